@@ -1,0 +1,15 @@
+// The tfd subcommands. Each takes its arguments after the command name and returns the exit
+// status: 0 on success, 1 when the work failed (the reason is printed), 2 on a usage error.
+#ifndef tfd_Commands_h
+#define tfd_Commands_h
+
+#include <string>
+#include <vector>
+
+namespace tfdcli
+{
+int Demo(const std::vector<std::string>& args);
+int Field(const std::vector<std::string>& args);
+}
+
+#endif

@@ -1,0 +1,67 @@
+// tfd demo: the embedded default design -> design.json, field.vti and field.png.
+#include "Commands.h"
+
+#include "CommandLine.h"
+#include "FieldIO.h"
+#include "FieldJob.h"
+#include "Picture.h"
+
+#include "AtomicFile.h"
+#include "DefaultDesign.h"
+#include "DesignFile.h"
+#include "Error.h"
+
+#include "vtkDataSet.h"
+
+#include <filesystem>
+#include <iostream>
+
+namespace tfdcli
+{
+
+int Demo(const std::vector<std::string>& args)
+{
+  CommandLine cl("demo", "tfd demo [-o DIR] [--width W] [--no-picture]",
+    "Samples the embedded default design (two centers, two trisectors and a regular element, after\n"
+    "paper 1's Fig. 10) and writes DIR/design.json (the design, to edit and re-run with\n"
+    "`tfd field`), DIR/field.vti (the tensor field, for ParaView) and DIR/field.png (a picture:\n"
+    "major eigenvector glyphs over the anisotropy, element markers). The picture is rendered\n"
+    "offscreen through X: run under `xvfb-run -a` where there is no display.");
+  cl.Option("-o", "--output", 1, "DIR", "output directory, created if missing (default: tfd-demo)");
+  cl.Option("", "--width", 1, "W", "picture width in pixels, 64 to 8192 (default 900)");
+  cl.Option("", "--no-picture", 0, "", "skip the PNG picture (no display needed)");
+  if (!cl.Parse(args))
+  {
+    return 0;
+  }
+  const std::string dir = cl.Value("--output", "tfd-demo");
+  PictureOptions picture;
+  if (cl.Has("--width"))
+  {
+    picture.width = cl.IntValue("--width", 0, 64, 8192);
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec)
+  {
+    throw tfd::Error("cannot create directory " + dir + ": " + ec.message());
+  }
+
+  const tfd::Design design = tfd::ParseDesign(tfd::DefaultDesignJSON());
+  vtkSmartPointer<vtkDataSet> field = SampleDesign(design, nullptr, 0.0);
+  tfd::SaveDesign(design, dir + "/design.json");
+  WriteField(field, dir + "/field.vti");
+  std::string wrote = dir + "/design.json, " + dir + "/field.vti";
+  if (!cl.Has("--no-picture"))
+  {
+    picture.title = "tfd demo: " + design.name;
+    RenderFieldPicture(field, &design, dir + "/field.png", picture);
+    wrote += ", " + dir + "/field.png";
+  }
+  std::cout << "tfd demo\n";
+  PrintSummary(std::cout, design, field);
+  std::cout << "  wrote       " << wrote << "\n";
+  return 0;
+}
+
+} // namespace tfdcli

@@ -1,0 +1,89 @@
+// tfd field: a design file -> a tensor field file (.vti on the design's grid, .vtp on a mesh).
+#include "Commands.h"
+
+#include "CommandLine.h"
+#include "FieldIO.h"
+#include "FieldJob.h"
+#include "Picture.h"
+
+#include "DesignFile.h"
+
+#include "vtkDataSet.h"
+#include "vtkPolyData.h"
+
+#include <iostream>
+
+namespace tfdcli
+{
+
+int Field(const std::vector<std::string>& args)
+{
+  CommandLine cl("field",
+    "tfd field DESIGN.json -o FIELD.vti [--resolution NX NY] [--mesh M.vtp -o FIELD.vtp]",
+    "Samples a design file's elements onto the design's grid (its domain bounds and resolution)\n"
+    "or onto the points of a planar triangle mesh, and writes the tensor field with the arrays\n"
+    "Tensors, MajorEigenvector, MinorEigenvector and Anisotropy (docs/arrays.md).");
+  cl.Positional("DESIGN.json", "the design file (docs/design-files.md)");
+  cl.Option("-o", "--output", 1, "FIELD", "output file: .vti for a grid, .vtp for a mesh (required)");
+  cl.Option("", "--resolution", 2, "NX NY",
+    "grid points along x and y, overriding the design's (each 2 to 8192)");
+  cl.Option("", "--mesh", 1, "M.vtp",
+    "sample onto this planar triangle mesh instead (.vtp, .vtk, .ply, .obj, .stl)");
+  cl.Option("", "--cutoff", 1, "TOL",
+    "skip basis terms below TOL; each tensor's deviator then is within (elements x TOL) of the\n"
+    "      full sum (default 0: exact)");
+  cl.Option("", "--picture", 1, "OUT.png", "also render a picture of the field (needs a display)");
+  cl.Option("", "--width", 1, "W", "picture width in pixels (default 900)");
+  if (!cl.Parse(args))
+  {
+    return 0;
+  }
+  if (!cl.Has("--output"))
+  {
+    throw UsageError{ "missing -o FIELD" };
+  }
+  if (cl.Has("--mesh") && cl.Has("--resolution"))
+  {
+    throw UsageError{ "--resolution applies to the design's grid, not to --mesh" };
+  }
+  tfd::Design design = tfd::LoadDesign(cl.PositionalValue(0));
+  if (cl.Has("--resolution"))
+  {
+    design.domain.resolution = { cl.IntValue("--resolution", 0, 2, 8192),
+      cl.IntValue("--resolution", 1, 2, 8192) };
+  }
+  double cutoff = 0.0;
+  if (cl.Has("--cutoff"))
+  {
+    cutoff = cl.DoubleValue("--cutoff", 0);
+    if (cutoff < 0.0)
+    {
+      throw UsageError{ "--cutoff must be >= 0" };
+    }
+  }
+  PictureOptions picture;
+  if (cl.Has("--width"))
+  {
+    picture.width = cl.IntValue("--width", 0, 64, 8192);
+  }
+  vtkSmartPointer<vtkPolyData> mesh;
+  if (cl.Has("--mesh"))
+  {
+    mesh = ReadMesh(cl.Value("--mesh"));
+  }
+  vtkSmartPointer<vtkDataSet> field = SampleDesign(design, mesh, cutoff);
+  WriteField(field, cl.Value("--output"));
+  std::string wrote = cl.Value("--output");
+  if (cl.Has("--picture"))
+  {
+    picture.title = design.name;
+    RenderFieldPicture(field, &design, cl.Value("--picture"), picture);
+    wrote += ", " + cl.Value("--picture");
+  }
+  std::cout << "tfd field " << cl.PositionalValue(0) << "\n";
+  PrintSummary(std::cout, design, field);
+  std::cout << "  wrote       " << wrote << "\n";
+  return 0;
+}
+
+} // namespace tfdcli

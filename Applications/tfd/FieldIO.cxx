@@ -1,0 +1,211 @@
+#include "FieldIO.h"
+
+#include "AtomicFile.h"
+#include "Error.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkLogger.h"
+#include "vtkOBJReader.h"
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
+#include "vtkPLYReader.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataReader.h"
+#include "vtkSTLReader.h"
+#include "vtkXMLImageDataWriter.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
+#include "vtkXMLWriter.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+
+namespace tfdcli
+{
+
+namespace
+{
+bool EndsWith(const std::string& s, const std::string& suffix)
+{
+  return s.size() >= suffix.size() &&
+    std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(), [](char a, char b) {
+      return std::tolower(static_cast<unsigned char>(a)) == b;
+    });
+}
+
+// Keeps the text of the last VTK error reported by an object, without VTK's "ERROR: In file,
+// line N\nClass (0x...): " prefix, so the command prints only the reason.
+struct ErrorCatcher
+{
+  std::string message;
+  vtkNew<vtkCallbackCommand> callback;
+
+  ErrorCatcher()
+  {
+    this->callback->SetClientData(this);
+    this->callback->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
+      std::string text = data ? static_cast<const char*>(data) : "";
+      const auto mark = text.find("): ");
+      if (mark != std::string::npos)
+      {
+        text = text.substr(mark + 3);
+      }
+      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+      {
+        text.pop_back();
+      }
+      auto* catcher = static_cast<ErrorCatcher*>(self);
+      if (catcher->message.empty())
+      {
+        catcher->message = text;
+      }
+    });
+  }
+
+  void Watch(vtkObject* object) { object->AddObserver(vtkCommand::ErrorEvent, this->callback); }
+};
+} // namespace
+
+namespace
+{
+class QuietOutputWindow : public vtkOutputWindow
+{
+public:
+  static QuietOutputWindow* New();
+  vtkTypeMacro(QuietOutputWindow, vtkOutputWindow);
+  void DisplayText(const char* text) override
+  {
+    if (this->Verbose && text)
+    {
+      std::cerr << text << "\n";
+    }
+  }
+  bool Verbose = false;
+};
+vtkStandardNewMacro(QuietOutputWindow);
+} // namespace
+
+void QuietVTKOutput()
+{
+  vtkNew<QuietOutputWindow> window;
+  const char* verbose = std::getenv("TFD_VERBOSE");
+  window->Verbose = verbose && *verbose && std::string(verbose) != "0";
+  vtkOutputWindow::SetInstance(window);
+  if (!window->Verbose)
+  {
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  }
+}
+
+void UpdateOrThrow(vtkAlgorithm* algorithm, const std::string& what)
+{
+  ErrorCatcher catcher;
+  catcher.Watch(algorithm);
+  catcher.Watch(algorithm->GetExecutive());
+  const int ok = algorithm->GetExecutive()->Update();
+  algorithm->RemoveObserver(catcher.callback);
+  algorithm->GetExecutive()->RemoveObserver(catcher.callback);
+  if (!catcher.message.empty() || !ok)
+  {
+    throw tfd::Error(what + ": " + (catcher.message.empty() ? "failed" : catcher.message));
+  }
+}
+
+vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
+{
+  if (!std::ifstream(path))
+  {
+    throw tfd::Error("cannot open mesh " + path);
+  }
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (EndsWith(path, ".vtp"))
+  {
+    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (EndsWith(path, ".vtk"))
+  {
+    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (EndsWith(path, ".ply"))
+  {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (EndsWith(path, ".obj"))
+  {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (EndsWith(path, ".stl"))
+  {
+    auto r = vtkSmartPointer<vtkSTLReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else
+  {
+    throw tfd::Error("mesh " + path + ": unknown format (expected .vtp, .vtk, .ply, .obj or .stl)");
+  }
+  UpdateOrThrow(reader, "cannot read mesh " + path);
+  vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!mesh || mesh->GetNumberOfPoints() == 0)
+  {
+    throw tfd::Error("mesh " + path + " has no points (empty or not a mesh file)");
+  }
+  return mesh;
+}
+
+void WriteField(vtkDataObject* data, const std::string& path)
+{
+  vtkSmartPointer<vtkXMLWriter> writer;
+  if (vtkImageData::SafeDownCast(data))
+  {
+    if (!EndsWith(path, ".vti"))
+    {
+      throw tfd::Error(path + ": an image field is written as VTK XML image data; name it *.vti");
+    }
+    writer = vtkSmartPointer<vtkXMLImageDataWriter>::New();
+  }
+  else if (vtkPolyData::SafeDownCast(data))
+  {
+    if (!EndsWith(path, ".vtp"))
+    {
+      throw tfd::Error(path + ": a mesh field is written as VTK XML poly data; name it *.vtp");
+    }
+    writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+  }
+  else
+  {
+    throw tfd::Error("cannot write a " + std::string(data->GetClassName()) + " field");
+  }
+  const std::string temporary = tfd::TemporaryPathFor(path);
+  writer->SetInputData(data);
+  writer->SetFileName(temporary.c_str());
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToZLib();
+  ErrorCatcher catcher;
+  catcher.Watch(writer);
+  if (!writer->Write() || writer->GetErrorCode() != 0 || !catcher.message.empty())
+  {
+    tfd::DiscardTemporaryFile(temporary);
+    throw tfd::Error("cannot write " + path +
+      (catcher.message.empty() ? std::string() : ": " + catcher.message));
+  }
+  tfd::CommitTemporaryFile(temporary, path);
+}
+
+} // namespace tfdcli

@@ -1,0 +1,78 @@
+#include "FieldJob.h"
+
+#include "FieldIO.h"
+
+#include "Design.h"
+#include "tfdDesign.h"
+#include "tfdDesignField.h"
+#include "tfdTensorArrays.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include <map>
+#include <ostream>
+
+namespace tfdcli
+{
+
+vtkSmartPointer<vtkDataSet> SampleDesign(
+  const tfd::Design& design, vtkPolyData* mesh, double cutoffTolerance)
+{
+  vtkNew<tfdDesign> holder;
+  holder->SetDesign(design);
+  vtkNew<tfdDesignField> field;
+  field->SetDesign(holder);
+  field->SetCutoffTolerance(cutoffTolerance);
+  if (mesh)
+  {
+    field->SetInputData(mesh);
+  }
+  UpdateOrThrow(field, "cannot sample the design");
+  return vtkDataSet::SafeDownCast(field->GetOutputDataObject(0));
+}
+
+void PrintSummary(std::ostream& os, const tfd::Design& design, vtkDataSet* field)
+{
+  std::map<std::string, int> counts;
+  for (const tfd::DesignElement& e : design.elements)
+  {
+    ++counts[tfd::ElementTypeName(e.type)];
+  }
+  os << "  design      " << (design.name.empty() ? "(unnamed)" : design.name) << "\n";
+  os << "  elements    " << design.elements.size();
+  const char* sep = ": ";
+  for (const auto& c : counts)
+  {
+    os << sep << c.second << " " << c.first;
+    sep = ", ";
+  }
+  os << " (total index " << (tfd::TotalIndex(design) > 0 ? "+" : "")
+     << tfd::TotalIndex(design) << ")\n";
+  double b[6];
+  field->GetBounds(b);
+  os << "  domain      [" << b[0] << ", " << b[1] << "] x [" << b[2] << ", " << b[3] << "]\n";
+  if (auto* image = vtkImageData::SafeDownCast(field))
+  {
+    int dims[3];
+    image->GetDimensions(dims);
+    os << "  grid        " << dims[0] << " x " << dims[1] << " points\n";
+  }
+  else
+  {
+    os << "  mesh        " << field->GetNumberOfPoints() << " points, " << field->GetNumberOfCells()
+       << " triangles\n";
+  }
+  if (vtkDataArray* a = field->GetPointData()->GetArray(tfd::arrays::Anisotropy))
+  {
+    double r[2];
+    a->GetRange(r);
+    os << "  anisotropy  " << r[0] << " to " << r[1] << " (major minus minor eigenvalue)\n";
+  }
+}
+
+} // namespace tfdcli

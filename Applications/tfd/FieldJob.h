@@ -1,0 +1,31 @@
+// FieldJob: the shared step of `tfd demo` and `tfd field`: sample a design with tfdDesignField
+// onto its own grid or a given mesh, and summarize what came out.
+#ifndef tfd_FieldJob_h
+#define tfd_FieldJob_h
+
+#include "vtkSmartPointer.h"
+
+#include <iosfwd>
+#include <string>
+
+class vtkDataSet;
+class vtkPolyData;
+
+namespace tfd
+{
+struct Design;
+}
+
+namespace tfdcli
+{
+
+/// Samples design (on mesh when it is not null). Throws tfd::Error with the filter's reason.
+vtkSmartPointer<vtkDataSet> SampleDesign(
+  const tfd::Design& design, vtkPolyData* mesh, double cutoffTolerance);
+
+/// Prints the design and field summary that both commands show.
+void PrintSummary(std::ostream& os, const tfd::Design& design, vtkDataSet* field);
+
+} // namespace tfdcli
+
+#endif

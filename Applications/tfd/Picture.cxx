@@ -1,0 +1,253 @@
+#include "Picture.h"
+
+#include "AtomicFile.h"
+#include "Design.h"
+#include "Error.h"
+#include "tfdTensorArrays.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkDataSetMapper.h"
+#include "vtkDoubleArray.h"
+#include "vtkExtractVOI.h"
+#include "vtkGlyph3D.h"
+#include "vtkGlyphSource2D.h"
+#include "vtkImageData.h"
+#include "vtkLineSource.h"
+#include "vtkLookupTable.h"
+#include "vtkMaskPoints.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace tfdcli
+{
+
+namespace
+{
+// Marker colours by element type; wedges yellow and trisectors blue as in the paper's figures.
+void TypeColor(tfd::ElementType type, double rgb[3])
+{
+  static const double colors[][3] = {
+    { 0.85, 0.10, 0.10 }, // regular
+    { 1.00, 0.80, 0.00 }, // wedge
+    { 0.10, 0.35, 1.00 }, // trisector
+    { 0.10, 0.65, 0.20 }, // node
+    { 0.90, 0.30, 0.00 }, // center
+    { 0.55, 0.15, 0.70 }, // saddle
+    { 0.35, 0.35, 0.35 }, // order
+  };
+  const double* c = colors[static_cast<int>(type)];
+  std::copy(c, c + 3, rgb);
+}
+
+vtkSmartPointer<vtkActor> ElementMarkers(
+  const tfd::Design& design, tfd::ElementType type, double size)
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkDoubleArray> directions;
+  directions->SetNumberOfComponents(3);
+  for (const tfd::DesignElement& e : design.elements)
+  {
+    if (e.type != type)
+    {
+      continue;
+    }
+    points->InsertNextPoint(e.center[0], e.center[1], 0.02 * size);
+    double angle = e.rotation;
+    if (type == tfd::ElementType::Regular)
+    {
+      angle += std::atan2(e.direction[1], e.direction[0]);
+    }
+    directions->InsertNextTuple3(std::cos(angle), std::sin(angle), 0.0);
+  }
+  if (points->GetNumberOfPoints() == 0)
+  {
+    return nullptr;
+  }
+  vtkNew<vtkPolyData> centers;
+  centers->SetPoints(points);
+  centers->GetPointData()->SetVectors(directions);
+  vtkNew<vtkGlyphSource2D> shape;
+  if (type == tfd::ElementType::Regular)
+  {
+    shape->SetGlyphTypeToArrow();
+  }
+  else
+  {
+    shape->SetGlyphTypeToSquare();
+  }
+  shape->FilledOff();
+  vtkNew<vtkGlyph3D> glyphs;
+  glyphs->SetInputData(centers);
+  glyphs->SetSourceConnection(shape->GetOutputPort());
+  glyphs->SetScaleModeToDataScalingOff();
+  glyphs->SetScaleFactor(size);
+  glyphs->OrientOn();
+  glyphs->SetVectorModeToUseVector();
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(glyphs->GetOutputPort());
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  double rgb[3];
+  TypeColor(type, rgb);
+  actor->GetProperty()->SetColor(rgb);
+  actor->GetProperty()->SetLineWidth(3.0);
+  return actor;
+}
+} // namespace
+
+void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std::string& png,
+  const PictureOptions& options)
+{
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    throw tfd::Error("no X display to render the picture with: run under `xvfb-run -a`, or "
+                     "pass --no-picture");
+  }
+  double b[6];
+  field->GetBounds(b);
+  const double width = std::max(b[1] - b[0], 1e-12);
+  const double height = std::max(b[3] - b[2], 1e-12);
+  const int pw = std::clamp(options.width, 64, 8192);
+  const int ph = std::clamp(static_cast<int>(std::lround(pw * height / width)), 64, 8192);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1.0, 1.0, 1.0);
+
+  // The anisotropy (major minus minor eigenvalue) as a light colour wash.
+  vtkNew<vtkLookupTable> lut;
+  lut->SetHueRange(0.58, 0.58);
+  lut->SetSaturationRange(0.0, 0.45);
+  lut->SetValueRange(1.0, 0.85);
+  lut->Build();
+  vtkNew<vtkDataSetMapper> washMapper;
+  washMapper->SetInputData(field);
+  washMapper->SetScalarModeToUsePointFieldData();
+  washMapper->SelectColorArray(tfd::arrays::Anisotropy);
+  if (vtkDataArray* a = field->GetPointData()->GetArray(tfd::arrays::Anisotropy))
+  {
+    double range[2];
+    a->GetRange(range);
+    washMapper->SetScalarRange(range[0], std::max(range[1], range[0] + 1e-12));
+  }
+  washMapper->SetLookupTable(lut);
+  vtkNew<vtkActor> wash;
+  wash->SetMapper(washMapper);
+  renderer->AddActor(wash);
+
+  // Major eigenvector glyphs on a coarse subset of the points, about 60 across.
+  const double glyphSpacing = width / 60.0;
+  vtkSmartPointer<vtkAlgorithm> subset;
+  if (auto* image = vtkImageData::SafeDownCast(field))
+  {
+    int ext[6];
+    image->GetExtent(ext);
+    const int rate = std::max(1, (ext[1] - ext[0]) / 60);
+    auto voi = vtkSmartPointer<vtkExtractVOI>::New();
+    voi->SetInputData(image);
+    voi->SetSampleRate(rate, rate, 1);
+    subset = voi;
+  }
+  else
+  {
+    auto mask = vtkSmartPointer<vtkMaskPoints>::New();
+    mask->SetInputData(field);
+    mask->SetMaximumNumberOfPoints(6000);
+    mask->RandomModeOn();
+    mask->SetRandomModeType(2);
+    subset = mask;
+  }
+  vtkNew<vtkLineSource> line;
+  line->SetPoint1(-0.5, 0.0, 0.0);
+  line->SetPoint2(0.5, 0.0, 0.0);
+  vtkNew<vtkGlyph3D> glyphs;
+  glyphs->SetInputConnection(subset->GetOutputPort());
+  glyphs->SetSourceConnection(line->GetOutputPort());
+  glyphs->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
+    tfd::arrays::MajorEigenvector);
+  glyphs->SetVectorModeToUseVector();
+  glyphs->OrientOn();
+  glyphs->SetScaleModeToDataScalingOff();
+  glyphs->SetScaleFactor(0.8 * glyphSpacing);
+  vtkNew<vtkPolyDataMapper> glyphMapper;
+  glyphMapper->SetInputConnection(glyphs->GetOutputPort());
+  glyphMapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> glyphActor;
+  glyphActor->SetMapper(glyphMapper);
+  glyphActor->GetProperty()->SetColor(0.1, 0.1, 0.15);
+  glyphActor->GetProperty()->SetLineWidth(1.5);
+  glyphActor->SetPosition(0.0, 0.0, 0.01 * width);
+  renderer->AddActor(glyphActor);
+
+  if (design)
+  {
+    for (int t = 0; t <= static_cast<int>(tfd::ElementType::Order); ++t)
+    {
+      if (auto markers = ElementMarkers(*design, static_cast<tfd::ElementType>(t), 0.05 * width))
+      {
+        renderer->AddActor(markers);
+      }
+    }
+  }
+
+  if (!options.title.empty())
+  {
+    vtkNew<vtkTextActor> title;
+    title->SetInput(options.title.c_str());
+    title->GetTextProperty()->SetFontSize(16);
+    title->GetTextProperty()->SetColor(0.0, 0.0, 0.0);
+    title->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);
+    title->GetTextProperty()->SetBackgroundOpacity(0.8);
+    title->SetDisplayPosition(8, ph - 26);
+    renderer->AddActor2D(title);
+  }
+
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  camera->SetFocalPoint(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.0);
+  camera->SetPosition(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 10.0 * width);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->SetParallelScale(0.5 * height);
+  renderer->ResetCameraClippingRange();
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->AddRenderer(renderer);
+  window->SetSize(pw, ph);
+  window->Render();
+
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  const std::string temporary = tfd::TemporaryPathFor(png);
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->SetFileName(temporary.c_str());
+  writer->Write();
+  if (writer->GetErrorCode() != 0)
+  {
+    tfd::DiscardTemporaryFile(temporary);
+    throw tfd::Error("cannot write " + png);
+  }
+  tfd::CommitTemporaryFile(temporary, png);
+}
+
+} // namespace tfdcli

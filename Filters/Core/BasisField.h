@@ -1,0 +1,98 @@
+// BasisField: the design's tensor field as a sum of decaying basis fields, ready to evaluate.
+//
+// Every element of paper 1 (section VI-A) reduces to one complex formula for the deviator
+// w = (Txx - Tyy) / 2 + i Txy (see SymmetricTensor.h). With zeta = (x - x0) + i (y - y0):
+//
+//   w(zeta) = exp(-d |zeta|^2) * (A zeta^N + B conj(zeta)^N)
+//
+// N = 0 for a regular element (eq. 5), N = 1 or 2 for the elements of eq. (6), any N for the
+// N-th order formula. A and B fold in the element's matrix, rotation, twist and scale
+// (docs/design-elements.md derives them). Designed fields are traceless.
+//
+// Decay cut-off: a term is skipped where |zeta_x| or |zeta_y| exceeds a radius R beyond which
+// (|A| + |B|) r^N exp(-d r^2) <= tolerance for every r >= R. Each point's |w| then differs from
+// the full sum by at most (number of elements) * tolerance. A tolerance of 0 still skips terms
+// below 1e-300, which cannot change a double sum.
+#ifndef tfd_BasisField_h
+#define tfd_BasisField_h
+
+#include "Design.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace tfd
+{
+
+/// A regular grid of points x_i = origin[0] + i spacing[0], y_j = origin[1] + j spacing[1],
+/// stored row by row (x fastest), as vtkImageData stores a 2D image.
+struct Grid
+{
+  double origin[2] = { 0.0, 0.0 };
+  double spacing[2] = { 1.0, 1.0 };
+  int size[2] = { 0, 0 };
+};
+
+/// The grid a domain asks for: bounds as the outer points, resolution points per axis.
+Grid DomainGrid(const Domain& domain);
+
+/// One element in evaluation form: w = g * (P Re(zeta^N) + Q Im(zeta^N)), P = A + B,
+/// Q = i (A - B), g = exp(-decay |zeta|^2).
+struct BasisTerm
+{
+  double x0 = 0.0, y0 = 0.0;
+  double decay = 0.0;
+  double cutoffRadius = 0.0; ///< infinite when decay is 0
+  int order = 0;
+  double pr = 0.0, pi = 0.0, qr = 0.0, qi = 0.0;
+};
+
+class BasisField
+{
+public:
+  /// Compiles a design whose elements have passed ValidateElement. tolerance >= 0 is the
+  /// cut-off described above.
+  explicit BasisField(const Design& design, double tolerance = 0.0);
+
+  const std::vector<BasisTerm>& Terms() const { return this->Terms_; }
+
+  /// Deviator at one point.
+  void Evaluate(double x, double y, double& u, double& v) const;
+
+  /// Deviators at n points xy[k * stride], xy[k * stride + 1]; writes u[k], v[k].
+  void EvaluatePoints(const double* xy, std::size_t n, std::size_t stride, double* u,
+    double* v) const;
+
+  /// Deviators at every grid point (size[0] * size[1] values each), row by row.
+  void EvaluateGrid(const Grid& grid, double* u, double* v) const;
+
+private:
+  std::vector<BasisTerm> Terms_;
+};
+
+/// Evaluates a basis field on a grid, row range by row range. The weight is separable,
+/// exp(-d(zx^2 + zy^2)) = exp(-d zx^2) exp(-d zy^2), so the sampler computes one exp per column
+/// and term once, and one per row and term as it goes, instead of one per point and term.
+/// EvaluateRows is const and rows are independent: disjoint ranges may run in parallel.
+class GridSampler
+{
+public:
+  GridSampler(const BasisField& field, const Grid& grid);
+
+  /// Writes rows [rowBegin, rowEnd); u and v hold the whole grid.
+  void EvaluateRows(int rowBegin, int rowEnd, double* u, double* v) const;
+
+private:
+  struct Span
+  {
+    int begin = 0, end = 0; ///< columns within the term's cut-off radius
+  };
+  const BasisField& Field;
+  Grid Grid_;
+  std::vector<Span> Spans;
+  std::vector<double> ColumnWeights; ///< exp(-d zx^2), one row of size[0] per term
+};
+
+} // namespace tfd
+
+#endif

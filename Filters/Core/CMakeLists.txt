@@ -1,0 +1,35 @@
+# tfdCore: the VTK-free algorithms (C++17, Eigen). Every VTK module and application calls into it.
+# The default design lives once, in Data/Designs/default.json, and is compiled in from there.
+set(tfd_default_design "${PROJECT_SOURCE_DIR}/Data/Designs/default.json")
+file(READ "${tfd_default_design}" TFD_DEFAULT_DESIGN_JSON)
+configure_file(DefaultDesign.cxx.in "${CMAKE_CURRENT_BINARY_DIR}/DefaultDesign.cxx" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${tfd_default_design}")
+
+add_library(tfdCore
+  AtomicFile.cxx
+  BasisField.cxx
+  "${CMAKE_CURRENT_BINARY_DIR}/DefaultDesign.cxx"
+  Design.cxx
+  DesignElement.cxx
+  DesignFile.cxx
+  SymmetricTensor.cxx)
+add_library(TFD::Core ALIAS tfdCore)
+set_target_properties(tfdCore PROPERTIES
+  EXPORT_NAME Core
+  OUTPUT_NAME tfdCore
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION "${PROJECT_VERSION_MAJOR}")
+target_compile_features(tfdCore PUBLIC cxx_std_17)
+target_include_directories(tfdCore PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tfd/Core>")
+target_link_libraries(tfdCore PRIVATE nlohmann_json::nlohmann_json)
+
+set(tfd_core_headers
+  AtomicFile.h BasisField.h DefaultDesign.h Design.h DesignElement.h DesignFile.h Error.h
+  SymmetricTensor.h)
+install(TARGETS tfdCore EXPORT TFD
+  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(FILES ${tfd_core_headers} DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/tfd/Core")

@@ -1,0 +1,45 @@
+// Design: a replayable recipe for a planar tensor field: a sampling domain, a default decay and a
+// list of design elements (paper 1, section VI-A). The field is the sum of the elements' basis
+// fields (BasisField.h).
+#ifndef tfd_Design_h
+#define tfd_Design_h
+
+#include "DesignElement.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace tfd
+{
+
+struct Domain
+{
+  std::array<double, 4> bounds = { -1.0, 1.0, -1.0, 1.0 }; ///< xmin, xmax, ymin, ymax
+  std::array<int, 2> resolution = { 256, 256 }; ///< grid points along x and y, each >= 2
+};
+
+struct Design
+{
+  std::string name; ///< free text, optional
+  Domain domain;
+  double decay = 1.0; ///< default decay d for elements that do not set their own; >= 0
+  std::vector<DesignElement> elements;
+};
+
+/// Empty if the domain is usable; otherwise why not (non-finite or empty bounds, fewer than two
+/// points along an axis, more than maxPoints points in all).
+std::string ValidateDomain(const Domain& domain, long long maxPoints);
+
+/// The decay that applies to one element of a design.
+inline double EffectiveDecay(const Design& design, const DesignElement& element)
+{
+  return element.decay ? *element.decay : design.decay;
+}
+
+/// Sum of the elements' indices: the total index the design asks for (paper 1, VI-A).
+double TotalIndex(const Design& design);
+
+} // namespace tfd
+
+#endif

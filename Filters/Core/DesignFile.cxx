@@ -1,0 +1,365 @@
+#include "DesignFile.h"
+
+#include "AtomicFile.h"
+#include "Error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <limits>
+#include <set>
+
+namespace tfd
+{
+
+namespace
+{
+using Json = nlohmann::json;
+using OrderedJson = nlohmann::ordered_json;
+
+const char* KindOf(const Json& j)
+{
+  return j.type_name();
+}
+
+[[noreturn]] void Fail(const std::string& path, const std::string& what)
+{
+  throw Error((path.empty() ? std::string("design") : path) + ": " + what);
+}
+
+std::string Join(const std::string& path, const std::string& key)
+{
+  return path.empty() ? key : path + "." + key;
+}
+
+// Every key of an object must be one of `allowed`.
+void CheckKeys(const Json& object, const std::string& path, const std::set<std::string>& allowed,
+  const std::string& context)
+{
+  for (auto it = object.begin(); it != object.end(); ++it)
+  {
+    if (!allowed.count(it.key()))
+    {
+      std::string list;
+      for (const std::string& k : allowed)
+      {
+        list += (list.empty() ? "" : ", ") + k;
+      }
+      Fail(Join(path, it.key()), "unknown key" + context + " (expected one of: " + list + ")");
+    }
+  }
+}
+
+double Number(const Json& j, const std::string& path)
+{
+  if (!j.is_number())
+  {
+    Fail(path, std::string("expected a number, got ") + KindOf(j));
+  }
+  const double v = j.get<double>();
+  if (!std::isfinite(v))
+  {
+    Fail(path, "expected a finite number");
+  }
+  return v;
+}
+
+int Integer(const Json& j, const std::string& path, long long lo, long long hi)
+{
+  if (!j.is_number_integer())
+  {
+    Fail(path, std::string("expected an integer, got ") +
+        (j.is_number() ? "a fractional number" : KindOf(j)));
+  }
+  const long long v = j.is_number_unsigned()
+    ? static_cast<long long>(std::min<unsigned long long>(j.get<unsigned long long>(),
+        static_cast<unsigned long long>(std::numeric_limits<long long>::max())))
+    : j.get<long long>();
+  if (v < lo || v > hi)
+  {
+    Fail(path,
+      "expected an integer from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
+        std::to_string(v));
+  }
+  return static_cast<int>(v);
+}
+
+template <std::size_t N>
+std::array<double, N> Numbers(const Json& j, const std::string& path)
+{
+  if (!j.is_array() || j.size() != N)
+  {
+    Fail(path,
+      "expected an array of " + std::to_string(N) + " numbers, got " +
+        (j.is_array() ? "an array of " + std::to_string(j.size()) : std::string(KindOf(j))));
+  }
+  std::array<double, N> out{};
+  for (std::size_t i = 0; i < N; ++i)
+  {
+    out[i] = Number(j[i], path + "[" + std::to_string(i) + "]");
+  }
+  return out;
+}
+
+Domain ParseDomain(const Json& j, const std::string& path)
+{
+  if (!j.is_object())
+  {
+    Fail(path, std::string("expected an object, got ") + KindOf(j));
+  }
+  CheckKeys(j, path, { "bounds", "resolution" }, "");
+  Domain d;
+  if (j.contains("bounds"))
+  {
+    d.bounds = Numbers<4>(j["bounds"], path + ".bounds");
+  }
+  if (j.contains("resolution"))
+  {
+    const Json& r = j["resolution"];
+    if (!r.is_array() || r.size() != 2)
+    {
+      Fail(path + ".resolution", "expected an array of 2 integers [nx, ny]");
+    }
+    for (int k = 0; k < 2; ++k)
+    {
+      d.resolution[k] = Integer(
+        r[k], path + ".resolution[" + std::to_string(k) + "]", 2, MaximumDesignPoints / 2);
+    }
+  }
+  const std::string why = ValidateDomain(d, MaximumDesignPoints);
+  if (!why.empty())
+  {
+    Fail(path, why);
+  }
+  return d;
+}
+
+DesignElement ParseElement(const Json& j, const std::string& path)
+{
+  if (!j.is_object())
+  {
+    Fail(path, std::string("expected an object, got ") + KindOf(j));
+  }
+  if (!j.contains("type") || !j["type"].is_string())
+  {
+    Fail(path + ".type",
+      "expected a string: wedge, trisector, node, center, saddle, regular or order");
+  }
+  DesignElement e;
+  const std::string typeName = j["type"].get<std::string>();
+  if (!ParseElementType(typeName, e.type))
+  {
+    Fail(path + ".type",
+      "unknown element type '" + typeName +
+        "' (expected wedge, trisector, node, center, saddle, regular or order)");
+  }
+  std::set<std::string> allowed = { "type", "center", "rotation", "scale", "decay" };
+  if (e.type == ElementType::Regular)
+  {
+    allowed.insert({ "direction", "magnitude" });
+  }
+  else
+  {
+    allowed.insert("twist");
+  }
+  if (e.type == ElementType::Order)
+  {
+    allowed.insert({ "order", "matrix" });
+  }
+  CheckKeys(j, path, allowed, std::string(" for a ") + typeName + " element");
+
+  if (j.contains("center"))
+  {
+    e.center = Numbers<2>(j["center"], path + ".center");
+  }
+  if (j.contains("rotation"))
+  {
+    e.rotation = Number(j["rotation"], path + ".rotation");
+  }
+  if (j.contains("scale"))
+  {
+    e.scale = Number(j["scale"], path + ".scale");
+  }
+  if (j.contains("decay"))
+  {
+    e.decay = Number(j["decay"], path + ".decay");
+    if (*e.decay < 0.0)
+    {
+      Fail(path + ".decay", "expected a number >= 0");
+    }
+  }
+  if (j.contains("twist"))
+  {
+    e.twist = Number(j["twist"], path + ".twist");
+  }
+  if (j.contains("direction"))
+  {
+    e.direction = Numbers<2>(j["direction"], path + ".direction");
+  }
+  if (j.contains("magnitude"))
+  {
+    e.magnitude = Number(j["magnitude"], path + ".magnitude");
+  }
+  if (j.contains("order"))
+  {
+    e.order = Integer(j["order"], path + ".order", 1, MaximumOrder);
+  }
+  if (j.contains("matrix"))
+  {
+    const Json& m = j["matrix"];
+    if (!m.is_array() || m.size() != 2)
+    {
+      Fail(path + ".matrix", "expected [[a, b], [c, d]]");
+    }
+    const auto row0 = Numbers<2>(m[0], path + ".matrix[0]");
+    const auto row1 = Numbers<2>(m[1], path + ".matrix[1]");
+    e.matrix = { row0[0], row0[1], row1[0], row1[1] };
+  }
+  const std::string why = ValidateElement(e);
+  if (!why.empty())
+  {
+    Fail(path, why);
+  }
+  return e;
+}
+} // namespace
+
+Design ParseDesign(const std::string& text)
+{
+  Json j;
+  try
+  {
+    j = Json::parse(text);
+  }
+  catch (const Json::exception& e)
+  {
+    // nlohmann's message carries the byte position of the problem.
+    throw Error(std::string("design: malformed JSON: ") + e.what());
+  }
+  if (!j.is_object())
+  {
+    Fail("", std::string("expected a JSON object, got ") + KindOf(j));
+  }
+  CheckKeys(j, "", { "format", "version", "name", "domain", "decay", "elements", "edits" }, "");
+  if (!j.contains("format") || j["format"] != "tfd-design")
+  {
+    Fail("format", "expected \"tfd-design\"");
+  }
+  if (!j.contains("version"))
+  {
+    Fail("version", "missing (this tfd reads version 1)");
+  }
+  const int version = Integer(j["version"], "version", 1, std::numeric_limits<int>::max());
+  if (version != 1)
+  {
+    Fail("version", std::to_string(version) + " is newer than this tfd reads (1)");
+  }
+  if (j.contains("name") && !j["name"].is_string())
+  {
+    Fail("name", std::string("expected a string, got ") + KindOf(j["name"]));
+  }
+
+  Design d;
+  if (j.contains("name"))
+  {
+    d.name = j["name"].get<std::string>();
+  }
+  if (j.contains("domain"))
+  {
+    d.domain = ParseDomain(j["domain"], "domain");
+  }
+  if (j.contains("decay"))
+  {
+    d.decay = Number(j["decay"], "decay");
+    if (d.decay < 0.0)
+    {
+      Fail("decay", "expected a number >= 0");
+    }
+  }
+  if (!j.contains("elements") || !j["elements"].is_array())
+  {
+    Fail("elements", "expected an array of design elements");
+  }
+  const Json& elements = j["elements"];
+  for (std::size_t i = 0; i < elements.size(); ++i)
+  {
+    d.elements.push_back(ParseElement(elements[i], "elements[" + std::to_string(i) + "]"));
+  }
+  if (j.contains("edits"))
+  {
+    const Json& edits = j["edits"];
+    if (!edits.is_array())
+    {
+      Fail("edits", std::string("expected an array, got ") + KindOf(edits));
+    }
+    if (!edits.empty())
+    {
+      Fail("edits[0]", "field edits are not supported by this version of tfd; remove them");
+    }
+  }
+  return d;
+}
+
+std::string WriteDesign(const Design& d)
+{
+  OrderedJson j;
+  j["format"] = "tfd-design";
+  j["version"] = 1;
+  if (!d.name.empty())
+  {
+    j["name"] = d.name;
+  }
+  j["domain"]["bounds"] = d.domain.bounds;
+  j["domain"]["resolution"] = d.domain.resolution;
+  j["decay"] = d.decay;
+  j["elements"] = OrderedJson::array();
+  for (const DesignElement& e : d.elements)
+  {
+    OrderedJson o;
+    o["type"] = ElementTypeName(e.type);
+    o["center"] = e.center;
+    o["rotation"] = e.rotation;
+    o["scale"] = e.scale;
+    if (e.decay)
+    {
+      o["decay"] = *e.decay;
+    }
+    if (e.type == ElementType::Regular)
+    {
+      o["direction"] = e.direction;
+      o["magnitude"] = e.magnitude;
+    }
+    else if (e.twist != 0.0)
+    {
+      o["twist"] = e.twist;
+    }
+    if (e.type == ElementType::Order)
+    {
+      o["order"] = e.order;
+      o["matrix"] = { { e.matrix[0], e.matrix[1] }, { e.matrix[2], e.matrix[3] } };
+    }
+    j["elements"].push_back(o);
+  }
+  j["edits"] = OrderedJson::array();
+  return j.dump(2) + "\n";
+}
+
+Design LoadDesign(const std::string& path)
+{
+  const std::string text = ReadFile(path);
+  try
+  {
+    return ParseDesign(text);
+  }
+  catch (const Error& e)
+  {
+    throw Error(path + ": " + e.what());
+  }
+}
+
+void SaveDesign(const Design& design, const std::string& path)
+{
+  WriteFileAtomically(path, WriteDesign(design));
+}
+
+} // namespace tfd

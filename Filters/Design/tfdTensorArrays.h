@@ -1,0 +1,53 @@
+/**
+ * tfdTensorArrays: moving tensor fields in and out of VTK arrays, per the data contract in
+ * docs/arrays.md.
+ *
+ * Tensors travel as VTK's 9-component row-major 3x3 layout with the z row and column zero, the
+ * layout vtkTensorGlyph and ParaView show as is. Readers also take the 6-component symmetric
+ * order XX, YY, ZZ, XY, YZ, XZ. Only the in-plane part (xx, xy, yy) is used; the off-diagonal
+ * pair is averaged.
+ */
+#ifndef tfdTensorArrays_h
+#define tfdTensorArrays_h
+
+#include "tfdFiltersDesignModule.h" // for export macro
+
+#include "SymmetricTensor.h" // for tfd::SymmetricTensor
+#include "vtkType.h"          // for vtkIdType
+
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class vtkDataArray;
+class vtkPointData;
+
+namespace tfd
+{
+/// Fixed array names (docs/arrays.md).
+namespace arrays
+{
+constexpr const char* Tensors = "Tensors";
+constexpr const char* MajorEigenvector = "MajorEigenvector";
+constexpr const char* MinorEigenvector = "MinorEigenvector";
+constexpr const char* Anisotropy = "Anisotropy";
+}
+
+/**
+ * Reads a 9- or 6-component tensor array into planar symmetric tensors. Returns false and says
+ * why for another number of components or a NaN or infinite value (naming the tuple).
+ */
+TFDFILTERSDESIGN_EXPORT bool ReadPlanarTensors(
+  vtkDataArray* array, std::vector<SymmetricTensor>& tensors, std::string& why);
+
+/**
+ * Adds the contract arrays for n points to pd: Tensors (active tensors, 9 components),
+ * MajorEigenvector (active vectors) and MinorEigenvector (unit, (0, 0, 0) at degenerate
+ * points), Anisotropy (major minus minor eigenvalue). The tensor at point k is base[k] (or zero
+ * when base is null) plus the traceless tensor with deviator u[k] + i v[k]. Runs in parallel.
+ * Returns false if any resulting value is not finite (the arrays are then not added).
+ */
+TFDFILTERSDESIGN_EXPORT bool AddTensorFieldArrays(vtkPointData* pd, vtkIdType n, const double* u,
+  const double* v, const SymmetricTensor* base);
+}
+
+#endif

@@ -1,0 +1,44 @@
+# The test suite: ctest runs all of it (render tests need an X display: run under xvfb-run -a).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Core: VTK-free unit tests of the algorithms.
+add_executable(tfdCoreTests
+  Core/TestBasisField.cxx
+  Core/TestDesignFile.cxx)
+target_include_directories(tfdCoreTests PRIVATE Core)
+target_link_libraries(tfdCoreTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main)
+gtest_discover_tests(tfdCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "core")
+
+# VTK modules.
+add_executable(tfdFilterTests
+  Design/TestDesignField.cxx)
+target_include_directories(tfdFilterTests PRIVATE Core)
+target_link_libraries(tfdFilterTests PRIVATE
+  TFD::Core TFD::FiltersDesign Eigen3::Eigen GTest::gtest_main
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
+gtest_discover_tests(tfdFilterTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "filters")
+
+add_subdirectory(Cli)
+
+if (TFD_WRAP_PYTHON AND NOT TFD_SANITIZE)
+  add_test(NAME python.design_field
+    COMMAND "${Python3_EXECUTABLE}" -m unittest -v test_design_field
+    WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/Python")
+  set_tests_properties(python.design_field PROPERTIES
+    LABELS "python"
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${TFD_PYTHON_DESTINATION};TFD_EXECUTABLE=$<TARGET_FILE:tfd>")
+endif ()
+
+if (NOT TFD_SANITIZE)
+  # Install into a scratch prefix, then build and run a separate project against it.
+  add_test(NAME consumer.find_package
+    COMMAND "${CMAKE_COMMAND}"
+      -DTFD_BUILD_DIR=${CMAKE_BINARY_DIR}
+      -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Consumer
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+      -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+      -DPYTHON_EXECUTABLE=${Python3_EXECUTABLE}
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/Consumer/RunConsumer.cmake")
+  set_tests_properties(consumer.find_package PROPERTIES LABELS "install" TIMEOUT 600)
+endif ()

@@ -1,0 +1,66 @@
+# The tfd command line as a user meets it: help, the two jobs, and bad input.
+set(out "${CMAKE_CURRENT_BINARY_DIR}/out")
+file(MAKE_DIRECTORY "${out}")
+set(data "${PROJECT_SOURCE_DIR}/Testing/Data")
+
+# tfd_cli_test(NAME RC REGEX ARGS... [FILES ...] [NO_FILES ...])
+function (tfd_cli_test name rc regex)
+  cmake_parse_arguments(PARSE_ARGV 3 arg "" "" "ARGS;FILES;NO_FILES")
+  add_test(NAME cli.${name}
+    COMMAND "${CMAKE_COMMAND}"
+      "-DCOMMAND=$<TARGET_FILE:tfd>;${arg_ARGS}"
+      "-DEXPECT_RC=${rc}"
+      "-DEXPECT_OUTPUT=${regex}"
+      "-DEXPECT_FILES=${arg_FILES}"
+      "-DEXPECT_NO_FILES=${arg_NO_FILES}"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/RunCli.cmake")
+  set_tests_properties(cli.${name} PROPERTIES LABELS "cli")
+endfunction ()
+
+tfd_cli_test(help 0 "commands:.*demo.*field" ARGS --help)
+tfd_cli_test(no_arguments 2 "usage: tfd <command>")
+tfd_cli_test(unknown_command 2 "unknown command 'frobnicate'" ARGS frobnicate)
+tfd_cli_test(version 0 "tfd [0-9]+\\.[0-9]+" ARGS --version)
+tfd_cli_test(demo_help 0 "--output DIR.*--no-picture" ARGS demo --help)
+tfd_cli_test(field_help 0 "--resolution NX NY.*--mesh" ARGS field --help)
+
+tfd_cli_test(demo 0 "total index \\+1.*400 x 300 points"
+  ARGS demo -o "${out}/demo"
+  FILES "${out}/demo/field.vti|${out}/demo/field.png|${out}/demo/design.json")
+tfd_cli_test(field 0 "64 x 48 points"
+  ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" -o "${out}/field.vti"
+    --resolution 64 48
+  FILES "${out}/field.vti")
+tfd_cli_test(field_on_mesh 0 "mesh +[0-9]+ points"
+  ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" --mesh "${data}/Meshes/disk.vtp"
+    -o "${out}/mesh_field.vtp"
+  FILES "${out}/mesh_field.vtp")
+
+# Bad input: a clear message, a non-zero exit, and no file written.
+tfd_cli_test(missing_design 1 "cannot open .*missing.json"
+  ARGS field "${data}/missing.json" -o "${out}/bad1.vti" NO_FILES "${out}/bad1.vti")
+tfd_cli_test(malformed_design 1 "malformed JSON"
+  ARGS field "${data}/Designs/malformed.json" -o "${out}/bad2.vti" NO_FILES "${out}/bad2.vti")
+tfd_cli_test(unknown_key 1 "elements\\[1\\]\\.rotaton: unknown key for a trisector element"
+  ARGS field "${data}/Designs/unknown_key.json" -o "${out}/bad3.vti" NO_FILES "${out}/bad3.vti")
+tfd_cli_test(singular_matrix 1 "elements\\[0\\]: matrix must have full rank"
+  ARGS field "${data}/Designs/singular_matrix.json" -o "${out}/bad4.vti" NO_FILES "${out}/bad4.vti")
+tfd_cli_test(absurd_resolution 2 "--resolution: expected an integer from 2 to 8192"
+  ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" -o "${out}/bad5.vti"
+    --resolution 100000 10 NO_FILES "${out}/bad5.vti")
+tfd_cli_test(non_triangle_mesh 1 "only triangles are supported"
+  ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" --mesh "${data}/Meshes/quads.vtp"
+    -o "${out}/bad6.vtp" NO_FILES "${out}/bad6.vtp")
+tfd_cli_test(unreadable_mesh 1 "cannot read mesh|has no points"
+  ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json"
+    --mesh "${data}/Designs/malformed.json.vtp" -o "${out}/bad7.vtp" NO_FILES "${out}/bad7.vtp")
+tfd_cli_test(wrong_extension 1 "name it \\*.vtp"
+  ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" --mesh "${data}/Meshes/disk.vtp"
+    -o "${out}/bad8.vti" NO_FILES "${out}/bad8.vti")
+tfd_cli_test(missing_output 2 "missing -o FIELD"
+  ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json")
+tfd_cli_test(unwritable_output 1 "cannot create a file in"
+  ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" -o "${out}/no/such/dir/f.vti")
+tfd_cli_test(bad_option 2 "unknown option --colour" ARGS demo --colour red)
+tfd_cli_test(option_needs_value 2 "--resolution needs 2 values"
+  ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" -o x.vti --resolution 5)

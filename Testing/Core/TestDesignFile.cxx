@@ -1,0 +1,232 @@
+// Design files: what reads, what round-trips, and the error each malformed document gets.
+#include "AtomicFile.h"
+#include "DefaultDesign.h"
+#include "DesignFile.h"
+#include "Error.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace
+{
+namespace fs = std::filesystem;
+
+std::string Wrap(const std::string& elements, const std::string& extra = "")
+{
+  return R"({"format": "tfd-design", "version": 1, )" + extra + R"("elements": [)" + elements +
+    "]}";
+}
+
+// The message ParseDesign throws for a document, or "" if it parses.
+std::string ErrorOf(const std::string& json)
+{
+  try
+  {
+    tfd::ParseDesign(json);
+  }
+  catch (const tfd::Error& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(DesignFile, ReadsEveryKey)
+{
+  const tfd::Design d = tfd::ParseDesign(R"({
+    "format": "tfd-design", "version": 1, "name": "n",
+    "domain": {"bounds": [-2, 3, -1, 4], "resolution": [20, 30]},
+    "decay": 0.5,
+    "elements": [
+      {"type": "wedge", "center": [1, 2], "rotation": 0.5, "scale": 2, "decay": 3, "twist": 0.1},
+      {"type": "regular", "center": [0, 0], "direction": [0, 1], "magnitude": 4},
+      {"type": "order", "center": [0, 1], "order": 5, "matrix": [[1, 2], [3, 4]]}
+    ],
+    "edits": []})");
+  EXPECT_EQ(d.name, "n");
+  EXPECT_EQ(d.domain.bounds[1], 3.0);
+  EXPECT_EQ(d.domain.resolution[1], 30);
+  EXPECT_EQ(d.decay, 0.5);
+  ASSERT_EQ(d.elements.size(), 3u);
+  EXPECT_EQ(d.elements[0].type, tfd::ElementType::Wedge);
+  EXPECT_EQ(d.elements[0].center[1], 2.0);
+  EXPECT_EQ(d.elements[0].rotation, 0.5);
+  EXPECT_EQ(d.elements[0].scale, 2.0);
+  EXPECT_EQ(*d.elements[0].decay, 3.0);
+  EXPECT_EQ(d.elements[0].twist, 0.1);
+  EXPECT_EQ(d.elements[1].direction[1], 1.0);
+  EXPECT_EQ(d.elements[1].magnitude, 4.0);
+  EXPECT_FALSE(d.elements[1].decay.has_value());
+  EXPECT_EQ(d.elements[2].order, 5);
+  EXPECT_EQ(d.elements[2].matrix[2], 3.0);
+}
+
+TEST(DesignFile, DefaultsAreDocumented)
+{
+  const tfd::Design d = tfd::ParseDesign(Wrap(R"({"type": "center"})"));
+  EXPECT_EQ(d.domain.bounds[0], -1.0);
+  EXPECT_EQ(d.domain.resolution[0], 256);
+  EXPECT_EQ(d.decay, 1.0);
+  EXPECT_EQ(d.elements[0].center[0], 0.0);
+  EXPECT_EQ(d.elements[0].rotation, 0.0);
+  EXPECT_EQ(d.elements[0].scale, 1.0);
+}
+
+TEST(DesignFile, RoundTrips)
+{
+  const tfd::Design d = tfd::ParseDesign(tfd::DefaultDesignJSON());
+  const tfd::Design again = tfd::ParseDesign(tfd::WriteDesign(d));
+  EXPECT_EQ(tfd::WriteDesign(again), tfd::WriteDesign(d));
+  EXPECT_EQ(again.elements.size(), 5u);
+  EXPECT_DOUBLE_EQ(tfd::TotalIndex(again), 1.0);
+}
+
+struct BadCase
+{
+  const char* json;
+  const char* message; // a part of the error the user must see
+};
+
+class BadDesign : public ::testing::TestWithParam<BadCase>
+{
+};
+
+TEST_P(BadDesign, IsRejectedWithItsPath)
+{
+  const std::string message = ErrorOf(GetParam().json);
+  ASSERT_FALSE(message.empty()) << GetParam().json;
+  EXPECT_NE(message.find(GetParam().message), std::string::npos) << message;
+}
+
+const BadCase BadCases[] = {
+  { R"({"format": "tfd-design", "version": 1, "elements": [)", "malformed JSON" },
+  { "", "malformed JSON" },
+  { "[1, 2]", "expected a JSON object" },
+  { R"({"version": 1, "elements": []})", "format: expected \"tfd-design\"" },
+  { R"({"format": "tfd-design", "elements": []})", "version: missing" },
+  { R"({"format": "tfd-design", "version": 2, "elements": []})", "version: 2 is newer" },
+  { R"({"format": "tfd-design", "version": 1})", "elements: expected an array" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "colour": 1})",
+    "colour: unknown key" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "edits": [{"rotate": 1}]})",
+    "edits[0]: field edits are not supported" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "decay": -1})",
+    "decay: expected a number >= 0" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "decay": "fast"})",
+    "decay: expected a number, got string" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [{"type": "wedge"}, {"center": [0, 0]}]})",
+    "elements[1].type: expected a string" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [{"type": "vortex"}]})",
+    "elements[0].type: unknown element type 'vortex'" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [{"type": "wedge", "center": [0]}]})",
+    "elements[0].center: expected an array of 2 numbers, got an array of 1" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [{"type": "wedge", "center": [0, "a"]}]})",
+    "elements[0].center[1]: expected a number, got string" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [{"type": "wedge", "rotaton": 1}]})",
+    "elements[0].rotaton: unknown key for a wedge element" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [{"type": "wedge", "direction": [1, 0]}]})",
+    "elements[0].direction: unknown key for a wedge element" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [{"type": "regular", "direction": [0, 0]}]})",
+    "elements[0]: direction must not be the zero vector" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [{"type": "order", "order": 0}]})",
+    "elements[0].order: expected an integer from 1 to 64" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [{"type": "order", "order": 2.5}]})",
+    "elements[0].order: expected an integer, got a fractional number" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [{"type": "order", "matrix": [[1, 2], [2, 4]]}]})",
+    "elements[0]: matrix must have full rank" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [{"type": "node", "decay": -2}]})",
+    "elements[0].decay" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "domain": {"bounds": [1, 0, 0, 1]}})",
+    "domain: bounds must satisfy xmin < xmax" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "domain": {"resolution": [100000, 100000]}})",
+    "exceeds the limit" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "domain": {"resolution": [1, 10]}})",
+    "domain.resolution[0]: expected an integer from 2" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "domain": {"resolution": [1e300, 10]}})",
+    "domain.resolution[0]: expected an integer" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [{"type": "wedge", "scale": 1e999}]})",
+    "malformed JSON" },
+};
+
+INSTANTIATE_TEST_SUITE_P(Documents, BadDesign, ::testing::ValuesIn(BadCases));
+
+class DesignFileOnDisk : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    this->Dir = fs::temp_directory_path() /
+      ("tfd-test-" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "-" +
+        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(this->Dir);
+    fs::create_directories(this->Dir);
+  }
+  void TearDown() override { fs::remove_all(this->Dir); }
+  std::size_t FileCount() const
+  {
+    return static_cast<std::size_t>(
+      std::distance(fs::directory_iterator(this->Dir), fs::directory_iterator()));
+  }
+  fs::path Dir;
+};
+
+TEST_F(DesignFileOnDisk, SaveIsAtomicAndLeavesNoTemporaryFile)
+{
+  const tfd::Design d = tfd::ParseDesign(tfd::DefaultDesignJSON());
+  const std::string path = (this->Dir / "design.json").string();
+  tfd::SaveDesign(d, path);
+  tfd::SaveDesign(d, path); // replacing an existing file
+  EXPECT_EQ(this->FileCount(), 1u);
+  EXPECT_EQ(tfd::WriteDesign(tfd::LoadDesign(path)), tfd::WriteDesign(d));
+  EXPECT_EQ(fs::status(path).permissions() & fs::perms::others_read, fs::perms::others_read);
+}
+
+TEST_F(DesignFileOnDisk, FailedSaveKeepsTheOldFile)
+{
+  const std::string path = (this->Dir / "design.json").string();
+  tfd::WriteFileAtomically(path, "old");
+  fs::permissions(this->Dir, fs::perms::owner_read | fs::perms::owner_exec);
+  const bool writable = std::ofstream((this->Dir / "probe").string()).good(); // root ignores modes
+  if (!writable)
+  {
+    EXPECT_THROW(tfd::WriteFileAtomically(path, "new"), tfd::Error);
+    EXPECT_EQ(tfd::ReadFile(path), "old");
+  }
+  fs::permissions(this->Dir, fs::perms::owner_all);
+  fs::remove(this->Dir / "probe");
+  // A directory that does not exist fails before anything is written.
+  EXPECT_THROW(tfd::SaveDesign(tfd::Design(), (this->Dir / "no/such/dir.json").string()), tfd::Error);
+  EXPECT_EQ(this->FileCount(), 1u);
+}
+
+TEST_F(DesignFileOnDisk, UnreadableFilesNameThePath)
+{
+  const std::string missing = (this->Dir / "missing.json").string();
+  try
+  {
+    tfd::LoadDesign(missing);
+    FAIL();
+  }
+  catch (const tfd::Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find(missing), std::string::npos);
+  }
+  EXPECT_THROW(tfd::LoadDesign(this->Dir.string()), tfd::Error); // a directory
+  const std::string bad = (this->Dir / "bad.json").string();
+  tfd::WriteFileAtomically(bad, "{\"format\": \"tfd-design\", \"version\": 1, \"elements\": 3}");
+  try
+  {
+    tfd::LoadDesign(bad);
+    FAIL();
+  }
+  catch (const tfd::Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find(bad + ": elements: expected an array"), std::string::npos)
+      << e.what();
+  }
+}
+
+} // namespace
