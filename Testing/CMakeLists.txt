@@ -26,7 +26,7 @@ if (TFD_WRAP_PYTHON AND NOT TFD_SANITIZE)
     COMMAND "${Python3_EXECUTABLE}" -m unittest -v test_design_field
     WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/Python")
   set_tests_properties(python.design_field PROPERTIES
-    LABELS "python"
+    LABELS "python;render"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${TFD_PYTHON_DESTINATION};TFD_EXECUTABLE=$<TARGET_FILE:tfd>")
 endif ()
 
@@ -39,6 +39,7 @@ if (NOT TFD_SANITIZE)
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
       -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
       -DPYTHON_EXECUTABLE=${Python3_EXECUTABLE}
+      -DEXPECT_PYTHON=${TFD_WRAP_PYTHON}
       -P "${CMAKE_CURRENT_SOURCE_DIR}/Consumer/RunConsumer.cmake")
   set_tests_properties(consumer.find_package PROPERTIES LABELS "install" TIMEOUT 600)
 endif ()

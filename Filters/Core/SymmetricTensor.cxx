@@ -11,7 +11,12 @@ EigenStructure Decompose(const SymmetricTensor& t)
   EigenStructure e;
   const double mu = 0.5 * (t.xx + t.yy);
   const std::complex<double> w = Deviator(t);
-  const double rho = std::abs(w);
+  // sqrt rather than hypot: several times faster, and exact enough short of 1e154.
+  double rho = std::sqrt(w.real() * w.real() + w.imag() * w.imag());
+  if (!std::isfinite(rho))
+  {
+    rho = std::hypot(w.real(), w.imag());
+  }
   e.majorValue = mu + rho;
   e.minorValue = mu - rho;
   e.anisotropy = 2.0 * rho;
@@ -30,7 +35,7 @@ EigenStructure Decompose(const SymmetricTensor& t)
       x = w.imag();
       y = rho - w.real();
     }
-    const double n = std::hypot(x, y);
+    const double n = std::sqrt(x * x + y * y);
     x /= n;
     y /= n;
     if (x < 0.0 || (x == 0.0 && y < 0.0))

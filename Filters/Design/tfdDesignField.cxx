@@ -154,7 +154,14 @@ std::string MeshSamples(vtkPolyData* mesh, Samples& s)
 }
 } // namespace
 
+struct tfdDesignField::Buffers
+{
+  tfd::TensorFieldArrays arrays;
+  std::vector<double> u, v;
+};
+
 tfdDesignField::tfdDesignField()
+  : Scratch(new Buffers)
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
@@ -313,7 +320,10 @@ int tfdDesignField::RequestData(
 
   // 3. Evaluate in blocks, reporting progress and honouring abort between them.
   const tfd::BasisField field(design, this->CutoffTolerance);
-  std::vector<double> u(samples.count), v(samples.count);
+  std::vector<double>& u = this->Scratch->u;
+  std::vector<double>& v = this->Scratch->v;
+  u.resize(samples.count);
+  v.resize(samples.count);
   const int blocks = 20;
   this->UpdateProgress(0.0);
   if (samples.isGrid)
@@ -364,7 +374,7 @@ int tfdDesignField::RequestData(
     image->SetSpacing(samples.grid.spacing[0], samples.grid.spacing[1], 1.0);
   }
   if (!tfd::AddTensorFieldArrays(output->GetPointData(), samples.count, u.data(), v.data(),
-        base.empty() ? nullptr : base.data()))
+        base.empty() ? nullptr : base.data(), &this->Scratch->arrays))
   {
     output->Initialize();
     vtkErrorMacro(<< "the sampled field overflows (a NaN or infinite tensor): lower the element "

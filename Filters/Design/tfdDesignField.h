@@ -27,6 +27,8 @@
 #include "tfdFiltersDesignModule.h" // for export macro
 #include "vtkDataSetAlgorithm.h"
 
+#include <memory> // for std::unique_ptr
+
 class tfdDesign;
 
 class TFDFILTERSDESIGN_EXPORT tfdDesignField : public vtkDataSetAlgorithm
@@ -83,6 +85,10 @@ protected:
 private:
   tfdDesignField(const tfdDesignField&) = delete;
   void operator=(const tfdDesignField&) = delete;
+
+  // Output arrays and scratch memory kept between executions (see tfd::TensorFieldArrays).
+  struct Buffers;
+  std::unique_ptr<Buffers> Scratch;
 };
 
 #endif

@@ -2,7 +2,6 @@
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
-#include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 
@@ -56,24 +55,32 @@ bool ReadPlanarTensors(vtkDataArray* array, std::vector<SymmetricTensor>& tensor
   return true;
 }
 
-bool AddTensorFieldArrays(
-  vtkPointData* pd, vtkIdType n, const double* u, const double* v, const SymmetricTensor* base)
+namespace
 {
-  vtkNew<vtkDoubleArray> tensors;
-  tensors->SetName(arrays::Tensors);
-  tensors->SetNumberOfComponents(9);
-  tensors->SetNumberOfTuples(n);
-  vtkNew<vtkDoubleArray> major;
-  major->SetName(arrays::MajorEigenvector);
-  major->SetNumberOfComponents(3);
-  major->SetNumberOfTuples(n);
-  vtkNew<vtkDoubleArray> minor;
-  minor->SetName(arrays::MinorEigenvector);
-  minor->SetNumberOfComponents(3);
-  minor->SetNumberOfTuples(n);
-  vtkNew<vtkDoubleArray> anisotropy;
-  anisotropy->SetName(arrays::Anisotropy);
-  anisotropy->SetNumberOfTuples(n);
+// A recycled array if only `slot` holds it (so no earlier output still shows it), else a new one.
+vtkDoubleArray* Array(vtkSmartPointer<vtkDoubleArray>& slot, const char* name, int components,
+  vtkIdType n)
+{
+  if (!slot || slot->GetReferenceCount() > 1)
+  {
+    slot = vtkSmartPointer<vtkDoubleArray>::New();
+  }
+  slot->SetName(name);
+  slot->SetNumberOfComponents(components);
+  slot->SetNumberOfTuples(n);
+  return slot;
+}
+} // namespace
+
+bool AddTensorFieldArrays(vtkPointData* pd, vtkIdType n, const double* u, const double* v,
+  const SymmetricTensor* base, TensorFieldArrays* recycle)
+{
+  TensorFieldArrays local;
+  TensorFieldArrays& a = recycle ? *recycle : local;
+  vtkDoubleArray* tensors = Array(a.tensors, arrays::Tensors, 9, n);
+  vtkDoubleArray* major = Array(a.major, arrays::MajorEigenvector, 3, n);
+  vtkDoubleArray* minor = Array(a.minor, arrays::MinorEigenvector, 3, n);
+  vtkDoubleArray* anisotropy = Array(a.anisotropy, arrays::Anisotropy, 1, n);
 
   double* T = tensors->GetPointer(0);
   double* E1 = major->GetPointer(0);

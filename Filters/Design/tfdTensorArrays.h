@@ -18,7 +18,10 @@
 #include <string> // for std::string
 #include <vector> // for std::vector
 
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+
 class vtkDataArray;
+class vtkDoubleArray;
 class vtkPointData;
 
 namespace tfd
@@ -40,14 +43,25 @@ TFDFILTERSDESIGN_EXPORT bool ReadPlanarTensors(
   vtkDataArray* array, std::vector<SymmetricTensor>& tensors, std::string& why);
 
 /**
+ * The contract arrays of one tensor field. A filter that keeps the set between executions lets
+ * AddTensorFieldArrays reuse arrays nobody else holds any more, which saves allocating and
+ * page-faulting fresh memory on every update of an interactive pipeline.
+ */
+struct TFDFILTERSDESIGN_EXPORT TensorFieldArrays
+{
+  vtkSmartPointer<vtkDoubleArray> tensors, major, minor, anisotropy;
+};
+
+/**
  * Adds the contract arrays for n points to pd: Tensors (active tensors, 9 components),
  * MajorEigenvector (active vectors) and MinorEigenvector (unit, (0, 0, 0) at degenerate
  * points), Anisotropy (major minus minor eigenvalue). The tensor at point k is base[k] (or zero
  * when base is null) plus the traceless tensor with deviator u[k] + i v[k]. Runs in parallel.
- * Returns false if any resulting value is not finite (the arrays are then not added).
+ * Returns false if any resulting value is not finite (the arrays are then not added). With
+ * recycle, arrays in it that only it still references are reused, and the new ones are kept.
  */
 TFDFILTERSDESIGN_EXPORT bool AddTensorFieldArrays(vtkPointData* pd, vtkIdType n, const double* u,
-  const double* v, const SymmetricTensor* base);
+  const double* v, const SymmetricTensor* base, TensorFieldArrays* recycle = nullptr);
 }
 
 #endif

@@ -3,9 +3,10 @@ set(out "${CMAKE_CURRENT_BINARY_DIR}/out")
 file(MAKE_DIRECTORY "${out}")
 set(data "${PROJECT_SOURCE_DIR}/Testing/Data")
 
-# tfd_cli_test(NAME RC REGEX ARGS... [FILES ...] [NO_FILES ...])
+# tfd_cli_test(NAME RC REGEX [RENDER] ARGS... [FILES ...] [NO_FILES ...]); RENDER marks tests that
+# open an OpenGL window (label "render").
 function (tfd_cli_test name rc regex)
-  cmake_parse_arguments(PARSE_ARGV 3 arg "" "" "ARGS;FILES;NO_FILES")
+  cmake_parse_arguments(PARSE_ARGV 3 arg "RENDER" "" "ARGS;FILES;NO_FILES")
   add_test(NAME cli.${name}
     COMMAND "${CMAKE_COMMAND}"
       "-DCOMMAND=$<TARGET_FILE:tfd>;${arg_ARGS}"
@@ -14,7 +15,11 @@ function (tfd_cli_test name rc regex)
       "-DEXPECT_FILES=${arg_FILES}"
       "-DEXPECT_NO_FILES=${arg_NO_FILES}"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/RunCli.cmake")
-  set_tests_properties(cli.${name} PROPERTIES LABELS "cli")
+  set(labels "cli")
+  if (arg_RENDER)
+    list(APPEND labels "render")
+  endif ()
+  set_tests_properties(cli.${name} PROPERTIES LABELS "${labels}")
 endfunction ()
 
 tfd_cli_test(help 0 "commands:.*demo.*field" ARGS --help)
@@ -24,7 +29,7 @@ tfd_cli_test(version 0 "tfd [0-9]+\\.[0-9]+" ARGS --version)
 tfd_cli_test(demo_help 0 "--output DIR.*--no-picture" ARGS demo --help)
 tfd_cli_test(field_help 0 "--resolution NX NY.*--mesh" ARGS field --help)
 
-tfd_cli_test(demo 0 "total index \\+1.*400 x 300 points"
+tfd_cli_test(demo 0 "total index \\+1.*400 x 300 points" RENDER
   ARGS demo -o "${out}/demo"
   FILES "${out}/demo/field.vti|${out}/demo/field.png|${out}/demo/design.json")
 tfd_cli_test(field 0 "64 x 48 points"

@@ -152,11 +152,23 @@ TEST(DesignField, ReexecutesWhenTheDesignChanges)
   f->Update();
   double before[9];
   f->GetOutput()->GetPointData()->GetTensors()->GetTuple(100, before);
+  // A copy that still shows the first result must keep it: the filter recycles its output
+  // arrays between executions only when nobody else holds them.
+  vtkNew<vtkImageData> kept;
+  kept->ShallowCopy(f->GetOutput());
   design->SetElementCenter(0, 1.0, 0.5);
   f->Update();
-  double after[9];
+  double after[9], still[9];
   f->GetOutput()->GetPointData()->GetTensors()->GetTuple(100, after);
+  kept->GetPointData()->GetTensors()->GetTuple(100, still);
   EXPECT_NE(before[0], after[0]);
+  EXPECT_EQ(before[0], still[0]);
+  // Without a copy held, the next execution recycles the arrays and gives the right values.
+  kept->Initialize();
+  design->SetElementCenter(0, -0.5, 0.1);
+  f->Update();
+  f->GetOutput()->GetPointData()->GetTensors()->GetTuple(100, after);
+  EXPECT_EQ(before[0], after[0]);
 }
 
 TEST(DesignField, SamplesAGivenImageAndAddsItsTensors)

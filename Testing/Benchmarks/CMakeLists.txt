@@ -1,0 +1,11 @@
+# Google Benchmark programs: run them with Testing/Benchmarks/run.sh (never from ctest).
+find_package(benchmark REQUIRED)
+
+add_executable(tfdBenchFieldEvaluation BenchFieldEvaluation.cxx RatioReporter.cxx)
+target_include_directories(tfdBenchFieldEvaluation PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
+target_link_libraries(tfdBenchFieldEvaluation PRIVATE
+  TFD::Core TFD::FiltersDesign Eigen3::Eigen benchmark::benchmark
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+target_compile_definitions(tfdBenchFieldEvaluation PRIVATE
+  "TFD_NUMPY_PEER=\"${CMAKE_CURRENT_SOURCE_DIR}/numpy_field.py\""
+  "TFD_PYTHON=\"${Python3_EXECUTABLE}\"")

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Sets up a Debian 12 machine for TFD, builds it, and runs the demo or the whole test suite.
+#
+#   Utilities/setup.sh demo   install what is missing, build, run `tfd demo` (writes tfd-demo/)
+#   Utilities/setup.sh test   install what is missing, build, run every test, then again under
+#                             AddressSanitizer and UndefinedBehaviorSanitizer
+#
+# Builds go to build/ (and build-asan/ for the sanitizer run), with ccache and two jobs.
+set -euo pipefail
+
+mode=${1:-}
+case "$mode" in
+  demo|test) ;;
+  *) echo "usage: $0 demo|test" >&2; exit 2 ;;
+esac
+root=$(cd "$(dirname "$0")/.." && pwd)
+jobs=${TFD_JOBS:-2}
+
+packages=(build-essential cmake ccache pkg-config
+  libvtk9-dev python3-vtk9 python3-dev python3-numpy
+  libeigen3-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
+  xvfb xauth libgl1-mesa-dri)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "== installing: ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# VTK's Python bindings belong to the system interpreter, whatever python3 is first on PATH.
+configure() { # build-dir, extra cmake arguments...
+  local dir=$1
+  shift
+  cmake -S "$root" -B "$dir" -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
+    -DPython3_EXECUTABLE=/usr/bin/python3 "$@"
+  cmake --build "$dir" -j "$jobs"
+}
+
+configure "$root/build" -DCMAKE_BUILD_TYPE=Release
+
+if [ "$mode" = demo ]; then
+  cd "$root"
+  xvfb-run -a "$root/build/bin/tfd" demo -o tfd-demo
+  echo "== open tfd-demo/field.vti in ParaView, or look at tfd-demo/field.png"
+  exit 0
+fi
+
+echo "== test suite"
+(cd "$root/build" && xvfb-run -a ctest --output-on-failure -j "$jobs")
+
+echo "== test suite under AddressSanitizer + UndefinedBehaviorSanitizer"
+configure "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DTFD_SANITIZE=address,undefined -DTFD_WRAP_PYTHON=OFF -DTFD_BUILD_BENCHMARKS=OFF
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+cd "$root/build-asan"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 xvfb-run -a ctest --output-on-failure -j "$jobs" -LE render
+# Tests that render: the OpenGL driver keeps allocations of its own until exit, so leak checking
+# is off for these; every other ASan check stays on.
+ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 xvfb-run -a ctest --output-on-failure -j "$jobs" -L render
