@@ -40,6 +40,10 @@ int Demo(const std::vector<std::string>& args)
   {
     picture.width = cl.IntValue("--width", 0, 64, 8192);
   }
+  if (!cl.Has("--no-picture"))
+  {
+    RequireDisplay();
+  }
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec)

@@ -46,6 +46,10 @@ int Field(const std::vector<std::string>& args)
   {
     throw UsageError{ "--resolution applies to the design's grid, not to --mesh" };
   }
+  if (cl.Has("--picture"))
+  {
+    RequireDisplay();
+  }
   tfd::Design design = tfd::LoadDesign(cl.PositionalValue(0));
   if (cl.Has("--resolution"))
   {

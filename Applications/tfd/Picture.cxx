@@ -111,15 +111,20 @@ vtkSmartPointer<vtkActor> ElementMarkers(
 }
 } // namespace
 
-void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std::string& png,
-  const PictureOptions& options)
+void RequireDisplay()
 {
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display)
   {
     throw tfd::Error("no X display to render the picture with: run under `xvfb-run -a`, or "
-                     "pass --no-picture");
+                     "leave the picture out (tfd demo --no-picture)");
   }
+}
+
+void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std::string& png,
+  const PictureOptions& options)
+{
+  RequireDisplay();
   double b[6];
   field->GetBounds(b);
   const double width = std::max(b[1] - b[0], 1e-12);

@@ -22,6 +22,10 @@ struct PictureOptions
   std::string title;
 };
 
+/// Throws tfd::Error, saying what to do, when there is no X display to render pictures with.
+/// Commands call it before any work, so a run that cannot finish writes nothing.
+void RequireDisplay();
+
 /// Renders field (with the contract's MajorEigenvector and Anisotropy arrays) and the elements of
 /// design (may be null) to png, atomically. Throws tfd::Error when there is no display to render
 /// with or the file cannot be written.

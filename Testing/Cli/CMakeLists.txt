@@ -3,13 +3,17 @@ set(out "${CMAKE_CURRENT_BINARY_DIR}/out")
 file(MAKE_DIRECTORY "${out}")
 set(data "${PROJECT_SOURCE_DIR}/Testing/Data")
 
-# tfd_cli_test(NAME RC REGEX [RENDER] ARGS... [FILES ...] [NO_FILES ...]); RENDER marks tests that
-# open an OpenGL window (label "render").
+# tfd_cli_test(NAME RC REGEX [RENDER] [NO_DISPLAY] ARGS... [FILES ...] [NO_FILES ...]): RENDER
+# marks tests that open an OpenGL window (label "render"); NO_DISPLAY runs without DISPLAY.
 function (tfd_cli_test name rc regex)
-  cmake_parse_arguments(PARSE_ARGV 3 arg "RENDER" "" "ARGS;FILES;NO_FILES")
+  cmake_parse_arguments(PARSE_ARGV 3 arg "RENDER;NO_DISPLAY" "" "ARGS;FILES;NO_FILES")
+  set(launcher "")
+  if (arg_NO_DISPLAY)
+    set(launcher "${CMAKE_COMMAND};-E;env;--unset=DISPLAY;")
+  endif ()
   add_test(NAME cli.${name}
     COMMAND "${CMAKE_COMMAND}"
-      "-DCOMMAND=$<TARGET_FILE:tfd>;${arg_ARGS}"
+      "-DCOMMAND=${launcher}$<TARGET_FILE:tfd>;${arg_ARGS}"
       "-DEXPECT_RC=${rc}"
       "-DEXPECT_OUTPUT=${regex}"
       "-DEXPECT_FILES=${arg_FILES}"
@@ -69,3 +73,13 @@ tfd_cli_test(unwritable_output 1 "cannot create a file in"
 tfd_cli_test(bad_option 2 "unknown option --colour" ARGS demo --colour red)
 tfd_cli_test(option_needs_value 2 "--resolution needs 2 values"
   ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" -o x.vti --resolution 5)
+tfd_cli_test(demo_without_display 1 "no X display.*xvfb-run" NO_DISPLAY
+  ARGS demo -o "${out}/nodisplay" NO_FILES "${out}/nodisplay")
+tfd_cli_test(demo_no_picture 0 "field.vti$" NO_DISPLAY
+  ARGS demo --no-picture -o "${out}/nopicture" FILES "${out}/nopicture/field.vti")
+tfd_cli_test(empty_mesh 1 "has no points"
+  ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" --mesh "${data}/Meshes/empty.vtp"
+    -o "${out}/bad9.vtp" NO_FILES "${out}/bad9.vtp")
+tfd_cli_test(nan_mesh 1 "NaN or infinite coordinate"
+  ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" --mesh "${data}/Meshes/nan_point.vtp"
+    -o "${out}/bad10.vtp" NO_FILES "${out}/bad10.vtp")
