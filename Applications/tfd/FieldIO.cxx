@@ -105,6 +105,14 @@ void QuietVTKOutput()
   }
 }
 
+// Every mesh reader has SetFileName, but no common base class declares it.
+template <typename Reader>
+vtkSmartPointer<Reader> SetFileName(vtkSmartPointer<Reader> reader, const std::string& path)
+{
+  reader->SetFileName(path.c_str());
+  return reader;
+}
+
 void UpdateOrThrow(vtkAlgorithm* algorithm, const std::string& what)
 {
   ErrorCatcher catcher;
@@ -128,33 +136,23 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   vtkSmartPointer<vtkAlgorithm> reader;
   if (EndsWith(path, ".vtp"))
   {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = SetFileName(vtkSmartPointer<vtkXMLPolyDataReader>::New(), path);
   }
   else if (EndsWith(path, ".vtk"))
   {
-    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = SetFileName(vtkSmartPointer<vtkPolyDataReader>::New(), path);
   }
   else if (EndsWith(path, ".ply"))
   {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = SetFileName(vtkSmartPointer<vtkPLYReader>::New(), path);
   }
   else if (EndsWith(path, ".obj"))
   {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = SetFileName(vtkSmartPointer<vtkOBJReader>::New(), path);
   }
   else if (EndsWith(path, ".stl"))
   {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = SetFileName(vtkSmartPointer<vtkSTLReader>::New(), path);
   }
   else
   {

@@ -25,38 +25,37 @@ bool tfdDesign::Fail(const std::string& message)
   return false;
 }
 
+template <typename Action>
+bool tfdDesign::Attempt(Action action, bool modifies)
+{
+  try
+  {
+    action();
+  }
+  catch (const tfd::Error& e)
+  {
+    return this->Fail(e.what());
+  }
+  this->LastError.clear();
+  if (modifies)
+  {
+    this->Modified();
+  }
+  return true;
+}
+
 bool tfdDesign::ReadFile(const char* fileName)
 {
   if (!fileName || !*fileName)
   {
     return this->Fail("no design file name given");
   }
-  try
-  {
-    *this->Design = tfd::LoadDesign(fileName);
-  }
-  catch (const tfd::Error& e)
-  {
-    return this->Fail(e.what());
-  }
-  this->LastError.clear();
-  this->Modified();
-  return true;
+  return this->Attempt([&] { *this->Design = tfd::LoadDesign(fileName); }, true);
 }
 
 bool tfdDesign::ReadString(const char* json)
 {
-  try
-  {
-    *this->Design = tfd::ParseDesign(json ? json : "");
-  }
-  catch (const tfd::Error& e)
-  {
-    return this->Fail(e.what());
-  }
-  this->LastError.clear();
-  this->Modified();
-  return true;
+  return this->Attempt([&] { *this->Design = tfd::ParseDesign(json ? json : ""); }, true);
 }
 
 bool tfdDesign::WriteFile(const char* fileName)
@@ -65,16 +64,7 @@ bool tfdDesign::WriteFile(const char* fileName)
   {
     return this->Fail("no design file name given");
   }
-  try
-  {
-    tfd::SaveDesign(*this->Design, fileName);
-  }
-  catch (const tfd::Error& e)
-  {
-    return this->Fail(e.what());
-  }
-  this->LastError.clear();
-  return true;
+  return this->Attempt([&] { tfd::SaveDesign(*this->Design, fileName); }, false);
 }
 
 std::string tfdDesign::WriteString() const

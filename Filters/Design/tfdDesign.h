@@ -155,6 +155,9 @@ private:
 
   template <typename Edit>
   void EditElement(int i, const char* what, Edit edit);
+  // Runs action; a tfd::Error becomes a failure with its message.
+  template <typename Action>
+  bool Attempt(Action action, bool modifies);
   bool Fail(const std::string& message);
 
   std::unique_ptr<tfd::Design> Design;

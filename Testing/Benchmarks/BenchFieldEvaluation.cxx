@@ -12,6 +12,7 @@
 #include "tfdDesignField.h"
 
 #include "vtkNew.h"
+#include "vtkSmartPointer.h"
 #include "vtkSMPTools.h"
 
 #include <Eigen/Core>
@@ -254,18 +255,37 @@ void BM_Numpy(benchmark::State& state)
 
 // --- the whole filter: sampling plus the Tensors / eigenvector / anisotropy arrays -------------
 
-void BM_Filter(benchmark::State& state)
+vtkSmartPointer<tfdDesign> FilterDesign(const benchmark::State& state)
 {
-  const int n = static_cast<int>(state.range(0));
-  vtkNew<tfdDesign> design;
+  auto design = vtkSmartPointer<tfdDesign>::New();
   tfd::Design d = BenchDesign(static_cast<int>(state.range(1)));
+  const int n = static_cast<int>(state.range(0));
   d.domain.resolution = { n, n };
   design->SetDesign(d);
+  return design;
+}
+
+void BM_Filter(benchmark::State& state)
+{
+  vtkSmartPointer<tfdDesign> design = FilterDesign(state);
   vtkNew<tfdDesignField> filter;
   filter->SetDesign(design);
   for (auto _ : state)
   {
     design->Modified();
+    filter->Update();
+    benchmark::DoNotOptimize(filter->GetOutput());
+  }
+}
+
+// A first execution: a new filter each time, so the output memory is fresh.
+void BM_FilterFirst(benchmark::State& state)
+{
+  vtkSmartPointer<tfdDesign> design = FilterDesign(state);
+  for (auto _ : state)
+  {
+    vtkNew<tfdDesignField> filter;
+    filter->SetDesign(design);
     filter->Update();
     benchmark::DoNotOptimize(filter->GetOutput());
   }
@@ -289,6 +309,7 @@ BENCHMARK(BM_Ours)->Name("FieldEvaluation/ours")->Apply(Sizes)->UseRealTime()->M
 BENCHMARK(BM_OursSerial)->Name("FieldEvaluation/ours_1thread")->Apply(Sizes)->MinTime(0.5);
 BENCHMARK(BM_EigenArray)->Name("FieldEvaluation/eigen_array")->Apply(Sizes)->MinTime(0.5);
 BENCHMARK(BM_Filter)->Name("DesignFieldFilter/ours")->Apply(Sizes)->UseRealTime()->MinTime(0.5);
+BENCHMARK(BM_FilterFirst)->Name("DesignFieldFilter/ours_first_run")->Apply(Sizes)->UseRealTime()->MinTime(0.5);
 BENCHMARK(BM_Numpy)->Name("FieldEvaluation/numpy")->Apply(Sizes)->UseManualTime()->Iterations(1);
 
 int main(int argc, char** argv)

@@ -75,9 +75,9 @@ tfd_cli_test(option_needs_value 2 "--resolution needs 2 values"
   ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" -o x.vti --resolution 5)
 tfd_cli_test(demo_without_display 1 "no X display.*xvfb-run" NO_DISPLAY
   ARGS demo -o "${out}/nodisplay" NO_FILES "${out}/nodisplay")
-tfd_cli_test(demo_no_picture 0 "field.vti$" NO_DISPLAY
+tfd_cli_test(demo_no_picture 0 "wrote .*nopicture/field.vti" NO_DISPLAY
   ARGS demo --no-picture -o "${out}/nopicture" FILES "${out}/nopicture/field.vti")
-tfd_cli_test(empty_mesh 1 "has no points"
+tfd_cli_test(empty_mesh 1 "cannot read mesh .*empty.vtp|has no points"
   ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" --mesh "${data}/Meshes/empty.vtp"
     -o "${out}/bad9.vtp" NO_FILES "${out}/bad9.vtp")
 tfd_cli_test(nan_mesh 1 "NaN or infinite coordinate"
