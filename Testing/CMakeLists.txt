@@ -5,6 +5,7 @@ include(GoogleTest)
 # Core: VTK-free unit tests of the algorithms.
 add_executable(tfdCoreTests
   Core/TestBasisField.cxx
+  Core/TestDegeneratePoints.cxx
   Core/TestDesignFile.cxx)
 target_include_directories(tfdCoreTests PRIVATE Core)
 target_link_libraries(tfdCoreTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main)

@@ -9,10 +9,12 @@ add_library(tfdCore
   AtomicFile.cxx
   BasisField.cxx
   "${CMAKE_CURRENT_BINARY_DIR}/DefaultDesign.cxx"
+  DegeneratePoints.cxx
   Design.cxx
   DesignElement.cxx
   DesignFile.cxx
-  SymmetricTensor.cxx)
+  SymmetricTensor.cxx
+  TriangleMesh.cxx)
 add_library(TFD::Core ALIAS tfdCore)
 set_target_properties(tfdCore PROPERTIES
   EXPORT_NAME Core
@@ -26,8 +28,8 @@ target_include_directories(tfdCore PUBLIC
 target_link_libraries(tfdCore PRIVATE nlohmann_json::nlohmann_json)
 
 set(tfd_core_headers
-  AtomicFile.h BasisField.h DefaultDesign.h Design.h DesignElement.h DesignFile.h Error.h
-  SymmetricTensor.h)
+  AtomicFile.h BasisField.h DefaultDesign.h DegeneratePoints.h Design.h DesignElement.h DesignFile.h Error.h
+  SymmetricTensor.h TriangleMesh.h)
 install(TARGETS tfdCore EXPORT TFD
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"

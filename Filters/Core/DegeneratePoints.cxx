@@ -1,0 +1,484 @@
+#include "DegeneratePoints.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+namespace tfd
+{
+
+namespace
+{
+using Id = TriangleMesh::Id;
+constexpr double Pi = 3.14159265358979323846;
+
+// s + e = a + b exactly (Knuth's two-sum).
+inline void TwoSum(double a, double b, double& s, double& e)
+{
+  s = a + b;
+  const double bb = s - a;
+  e = (a - (s - bb)) + (b - bb);
+}
+
+// The exact sign of a0 b1 - a1 b0. Rounded arithmetic gets the sign of a nearly vanishing cross
+// product wrong at random (a regular element's values are all parallel, for one), and wrong
+// signs would make spurious zeros; exact signs make every decision consistent.
+int CrossSign(const double* a, const double* b)
+{
+  const double p = a[0] * b[1];
+  const double q = a[1] * b[0];
+  const double d = p - q;
+  // Error of the rounded products and difference is below 3 eps (|p| + |q|).
+  if (std::abs(d) > 4.0 * 2.220446049250313e-16 * (std::abs(p) + std::abs(q)))
+  {
+    return d > 0.0 ? 1 : -1;
+  }
+  // Exact: p + ep - q - eq with ep, eq the products' rounding errors (fma is exact), summed as a
+  // nonoverlapping expansion; its sign is the sign of its largest nonzero component.
+  const double ep = std::fma(a[0], b[1], -p);
+  const double eq = std::fma(a[1], b[0], -q);
+  const double terms[4] = { ep, -eq, p, -q };
+  double h[4];
+  int n = 0;
+  for (double t : terms)
+  {
+    // Grow the expansion h[0..n) by t (Shewchuk's GROW-EXPANSION, zeros dropped).
+    double q0 = t;
+    int m = 0;
+    for (int k = 0; k < n; ++k)
+    {
+      double sum, err;
+      TwoSum(q0, h[k], sum, err);
+      q0 = sum;
+      if (err != 0.0)
+      {
+        h[m++] = err;
+      }
+    }
+    if (q0 != 0.0)
+    {
+      h[m++] = q0;
+    }
+    n = m;
+  }
+  return n == 0 ? 0 : (h[n - 1] > 0.0 ? 1 : -1);
+}
+
+// Which side of the directed w-space segment a -> b the perturbed origin (eps, eps^2) lies on:
+// the sign of cross(a - o, b - o) = cross(a, b) + eps (a_y - b_y) + eps^2 (b_x - a_x). Swapping
+// a and b negates every term exactly, so the two triangles of an edge always agree.
+int Side(const double* a, const double* b)
+{
+  const int c = CrossSign(a, b);
+  if (c != 0)
+  {
+    return c;
+  }
+  const double d = a[1] - b[1];
+  if (d != 0.0)
+  {
+    return d > 0.0 ? 1 : -1;
+  }
+  const double e = b[0] - a[0];
+  return e > 0.0 ? 1 : (e < 0.0 ? -1 : 0);
+}
+
+double Wrap(double a)
+{
+  return a - 2.0 * Pi * std::round(a / (2.0 * Pi));
+}
+
+// Union-find over cluster items.
+struct DisjointSets
+{
+  std::vector<std::size_t> parent;
+  explicit DisjointSets(std::size_t n)
+    : parent(n)
+  {
+    std::iota(parent.begin(), parent.end(), 0);
+  }
+  std::size_t Find(std::size_t i)
+  {
+    while (parent[i] != i)
+    {
+      parent[i] = parent[parent[i]];
+      i = parent[i];
+    }
+    return i;
+  }
+  void Join(std::size_t a, std::size_t b) { parent[this->Find(a)] = this->Find(b); }
+};
+
+struct Item
+{
+  double x, y;
+  Id triangle;
+  int sign; // 0 for a zero triangle
+};
+
+// Joins items closer than `radius`; only pairs that `joinable` accepts.
+template <typename Joinable>
+void JoinClose(const std::vector<Item>& items, double radius, DisjointSets& sets, Joinable joinable)
+{
+  std::unordered_map<long long, std::vector<std::size_t>> buckets;
+  auto key = [&](long long bx, long long by) { return bx * 73856093LL ^ by * 19349663LL; };
+  for (std::size_t i = 0; i < items.size(); ++i)
+  {
+    buckets[key(static_cast<long long>(std::floor(items[i].x / radius)),
+      static_cast<long long>(std::floor(items[i].y / radius)))]
+      .push_back(i);
+  }
+  const double r2 = radius * radius;
+  for (std::size_t i = 0; i < items.size(); ++i)
+  {
+    const long long bx = static_cast<long long>(std::floor(items[i].x / radius));
+    const long long by = static_cast<long long>(std::floor(items[i].y / radius));
+    for (long long dy = -1; dy <= 1; ++dy)
+    {
+      for (long long dx = -1; dx <= 1; ++dx)
+      {
+        auto it = buckets.find(key(bx + dx, by + dy));
+        if (it == buckets.end())
+        {
+          continue;
+        }
+        for (std::size_t j : it->second)
+        {
+          const double ex = items[j].x - items[i].x, ey = items[j].y - items[i].y;
+          if (j > i && ex * ex + ey * ey < r2 && joinable(items[i], items[j]))
+          {
+            sets.Join(i, j);
+          }
+        }
+      }
+    }
+  }
+}
+
+// The cluster's triangles grown by `rings` layers of edge neighbours, sorted.
+std::vector<Id> Grow(const TriangleMesh& mesh, std::vector<Id> seeds, int rings)
+{
+  std::sort(seeds.begin(), seeds.end());
+  seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
+  std::vector<Id> all = seeds, front = seeds;
+  for (int r = 0; r < rings; ++r)
+  {
+    std::vector<Id> next;
+    for (Id t : front)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const Id n = mesh.Neighbor(t, k);
+        if (n >= 0 && !std::binary_search(all.begin(), all.end(), n))
+        {
+          next.push_back(n);
+        }
+      }
+    }
+    std::sort(next.begin(), next.end());
+    next.erase(std::unique(next.begin(), next.end()), next.end());
+    std::vector<Id> merged;
+    std::merge(all.begin(), all.end(), next.begin(), next.end(), std::back_inserter(merged));
+    all.swap(merged);
+    front.swap(next);
+  }
+  return all;
+}
+
+// Mean of cos 2(major angle - radial angle) over the boundary vertices of `region`: +1 when the
+// major eigenvector is radial (node), -1 when tangential (center).
+double RadialAlignment(const TriangleMesh& mesh, const double* u, const double* v,
+  const std::vector<Id>& region, double cx, double cy)
+{
+  double sum = 0.0;
+  int count = 0;
+  for (Id t : region)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const Id n = mesh.Neighbor(t, k);
+      if (n >= 0 && std::binary_search(region.begin(), region.end(), n))
+      {
+        continue;
+      }
+      const Id p = mesh.Triangle(t)[k];
+      if (u[p] == 0.0 && v[p] == 0.0)
+      {
+        continue;
+      }
+      const double* q = mesh.Point(p);
+      const double major = 0.5 * std::atan2(v[p], u[p]);
+      const double radial = std::atan2(q[1] - cy, q[0] - cx);
+      sum += std::cos(2.0 * (major - radial));
+      ++count;
+    }
+  }
+  return count ? sum / count : 0.0;
+}
+
+DegeneratePoint Single(const Item& item)
+{
+  DegeneratePoint p;
+  p.x = item.x;
+  p.y = item.y;
+  p.triangle = item.triangle;
+  p.index = 0.5 * item.sign;
+  p.type = item.sign > 0 ? DegenerateType::Wedge : DegenerateType::Trisector;
+  return p;
+}
+} // namespace
+
+const char* DegenerateTypeName(DegenerateType type)
+{
+  switch (type)
+  {
+    case DegenerateType::Wedge:
+      return "wedge";
+    case DegenerateType::Trisector:
+      return "trisector";
+    case DegenerateType::Node:
+      return "node";
+    case DegenerateType::Center:
+      return "center";
+    case DegenerateType::Focus:
+      return "focus";
+    case DegenerateType::Saddle:
+      return "saddle";
+    case DegenerateType::HigherPositive:
+      return "higher-positive";
+    case DegenerateType::HigherNegative:
+      return "higher-negative";
+    case DegenerateType::Region:
+      return "region";
+  }
+  return "unknown";
+}
+
+int TriangleZero(const double w[3][2], double barycentric[3])
+{
+  const int s0 = Side(w[0], w[1]);
+  const int s1 = Side(w[1], w[2]);
+  const int s2 = Side(w[2], w[0]);
+  if (s0 == 0 || s0 != s1 || s1 != s2)
+  {
+    return 0;
+  }
+  // Solve l1 (w1 - w0) + l2 (w2 - w0) = -w0.
+  const double ax = w[1][0] - w[0][0], ay = w[1][1] - w[0][1];
+  const double bx = w[2][0] - w[0][0], by = w[2][1] - w[0][1];
+  const double det = ax * by - ay * bx;
+  double l1 = 1.0 / 3.0, l2 = 1.0 / 3.0;
+  if (det != 0.0)
+  {
+    l1 = (-w[0][0] * by + w[0][1] * bx) / det;
+    l2 = (-ax * w[0][1] + ay * w[0][0]) / det;
+  }
+  double l[3] = { 1.0 - l1 - l2, l1, l2 };
+  double total = 0.0;
+  for (double& c : l)
+  {
+    c = std::clamp(c, 0.0, 1.0);
+    total += c;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    barycentric[k] = total > 0.0 ? l[k] / total : 1.0 / 3.0;
+  }
+  return s0;
+}
+
+void FindFirstOrderZeros(const TriangleMesh& mesh, const double* u, const double* v, Id begin,
+  Id end, std::vector<FirstOrderZero>& zeros, std::vector<Id>& zeroTriangles)
+{
+  for (Id t = begin; t < end; ++t)
+  {
+    const Id* p = mesh.Triangle(t);
+    const double w[3][2] = { { u[p[0]], v[p[0]] }, { u[p[1]], v[p[1]] }, { u[p[2]], v[p[2]] } };
+    int zeroCorners = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      zeroCorners += w[k][0] == 0.0 && w[k][1] == 0.0;
+    }
+    if (zeroCorners >= 2)
+    {
+      zeroTriangles.push_back(t);
+      continue;
+    }
+    double l[3];
+    const int sign = TriangleZero(w, l);
+    if (sign != 0)
+    {
+      FirstOrderZero z;
+      z.triangle = t;
+      z.sign = sign;
+      for (int k = 0; k < 3; ++k)
+      {
+        z.x += l[k] * mesh.Point(p[k])[0];
+        z.y += l[k] * mesh.Point(p[k])[1];
+      }
+      zeros.push_back(z);
+    }
+  }
+}
+
+double BoundaryWinding(
+  const TriangleMesh& mesh, const double* u, const double* v, const std::vector<Id>& triangles)
+{
+  double total = 0.0;
+  for (Id t : triangles)
+  {
+    const Id* p = mesh.Triangle(t);
+    for (int k = 0; k < 3; ++k)
+    {
+      const Id n = mesh.Neighbor(t, k);
+      if (n >= 0 && std::binary_search(triangles.begin(), triangles.end(), n))
+      {
+        continue;
+      }
+      const Id a = p[k], b = p[(k + 1) % 3];
+      total += Wrap(std::atan2(v[b], u[b]) - std::atan2(v[a], u[a]));
+    }
+  }
+  return total / (2.0 * Pi);
+}
+
+double DomainBoundaryWinding(const TriangleMesh& mesh, const double* u, const double* v)
+{
+  double total = 0.0;
+  for (Id t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    const Id* p = mesh.Triangle(t);
+    for (int k = 0; k < 3; ++k)
+    {
+      if (mesh.Neighbor(t, k) < 0)
+      {
+        const Id a = p[k], b = p[(k + 1) % 3];
+        total += Wrap(std::atan2(v[b], u[b]) - std::atan2(v[a], u[a]));
+      }
+    }
+  }
+  return total / (2.0 * Pi);
+}
+
+std::vector<DegeneratePoint> ClassifyDegeneratePoints(const TriangleMesh& mesh, const double* u,
+  const double* v, const std::vector<FirstOrderZero>& zeros,
+  const std::vector<Id>& zeroTriangles, const DegeneratePointOptions& options)
+{
+  std::vector<Item> items;
+  items.reserve(zeros.size() + zeroTriangles.size());
+  for (const FirstOrderZero& z : zeros)
+  {
+    items.push_back({ z.x, z.y, z.triangle, z.sign });
+  }
+  for (Id t : zeroTriangles)
+  {
+    const Id* p = mesh.Triangle(t);
+    double x = 0.0, y = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      x += mesh.Point(p[k])[0] / 3.0;
+      y += mesh.Point(p[k])[1] / 3.0;
+    }
+    items.push_back({ x, y, t, 0 });
+  }
+  const double h = mesh.TypicalEdgeLength();
+  const double radius = std::max(options.mergeRadius, 2.5) * h;
+  DisjointSets sets(items.size());
+  // Zero triangles always join each other (one point per region); first-order zeros join when
+  // merging is on.
+  JoinClose(items, options.merge ? radius : 2.0 * h, sets,
+    [&](const Item& a, const Item& b) { return options.merge || (a.sign == 0 && b.sign == 0); });
+
+  std::unordered_map<std::size_t, std::vector<std::size_t>> clusters;
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < items.size(); ++i)
+  {
+    auto& members = clusters[sets.Find(i)];
+    if (members.empty())
+    {
+      order.push_back(sets.Find(i));
+    }
+    members.push_back(i);
+  }
+
+  std::vector<DegeneratePoint> points;
+  for (std::size_t root : order)
+  {
+    const std::vector<std::size_t>& members = clusters[root];
+    if (members.size() == 1 && items[members[0]].sign != 0)
+    {
+      points.push_back(Single(items[members[0]]));
+      continue;
+    }
+    bool region = false;
+    std::vector<Id> seeds;
+    double cx = 0.0, cy = 0.0;
+    for (std::size_t m : members)
+    {
+      region = region || items[m].sign == 0;
+      seeds.push_back(items[m].triangle);
+      cx += items[m].x / members.size();
+      cy += items[m].y / members.size();
+    }
+    const std::vector<Id> area = Grow(mesh, seeds, 2);
+    const double winding = std::round(BoundaryWinding(mesh, u, v, area));
+    if (!region && winding == 0.0)
+    {
+      for (std::size_t m : members)
+      {
+        points.push_back(Single(items[m]));
+      }
+      continue;
+    }
+    DegeneratePoint p;
+    p.x = cx;
+    p.y = cy;
+    p.index = 0.5 * winding;
+    p.members = static_cast<int>(members.size());
+    p.triangle = mesh.Locate(cx, cy, items[members[0]].triangle);
+    if (p.triangle < 0)
+    {
+      p.triangle = items[members[0]].triangle;
+    }
+    if (region)
+    {
+      p.type = DegenerateType::Region;
+    }
+    else if (winding == 1.0)
+    {
+      p.type = DegenerateType::Wedge;
+    }
+    else if (winding == -1.0)
+    {
+      p.type = DegenerateType::Trisector;
+    }
+    else if (winding == 2.0)
+    {
+      const double alignment = RadialAlignment(mesh, u, v, area, cx, cy);
+      p.type = alignment > 0.7 ? DegenerateType::Node
+                               : (alignment < -0.7 ? DegenerateType::Center : DegenerateType::Focus);
+    }
+    else if (winding == -2.0)
+    {
+      p.type = DegenerateType::Saddle;
+    }
+    else
+    {
+      p.type = winding > 0 ? DegenerateType::HigherPositive : DegenerateType::HigherNegative;
+    }
+    points.push_back(p);
+  }
+  return points;
+}
+
+std::vector<DegeneratePoint> FindDegeneratePoints(
+  const TriangleMesh& mesh, const double* u, const double* v, const DegeneratePointOptions& options)
+{
+  std::vector<FirstOrderZero> zeros;
+  std::vector<Id> zeroTriangles;
+  FindFirstOrderZeros(mesh, u, v, 0, mesh.NumberOfTriangles(), zeros, zeroTriangles);
+  return ClassifyDegeneratePoints(mesh, u, v, zeros, zeroTriangles, options);
+}
+
+} // namespace tfd
