@@ -37,7 +37,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 set(tfd_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath
-  FiltersCore FiltersGeneral FiltersSources FiltersGeometry
+  FiltersCore FiltersGeneral FiltersSources FiltersGeometry FiltersFlowPaths
   ImagingCore IOImage IOXML IOLegacy IOPLY IOGeometry
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle)
 if (TFD_WRAP_PYTHON)

@@ -6,18 +6,20 @@ include(GoogleTest)
 add_executable(tfdCoreTests
   Core/TestBasisField.cxx
   Core/TestDegeneratePoints.cxx
-  Core/TestDesignFile.cxx)
+  Core/TestDesignFile.cxx
+  Core/TestHyperstreamlines.cxx)
 target_include_directories(tfdCoreTests PRIVATE Core)
 target_link_libraries(tfdCoreTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main)
 gtest_discover_tests(tfdCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "core")
 
 # VTK modules.
 add_executable(tfdFilterTests
-  Design/TestDesignField.cxx)
+  Design/TestDesignField.cxx
+  Topology/TestTopologyFilters.cxx)
 target_include_directories(tfdFilterTests PRIVATE Core)
 target_link_libraries(tfdFilterTests PRIVATE
-  TFD::Core TFD::FiltersDesign Eigen3::Eigen GTest::gtest_main
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
+  TFD::Core TFD::FiltersDesign TFD::FiltersTopology Eigen3::Eigen GTest::gtest_main
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::FiltersFlowPaths)
 gtest_discover_tests(tfdFilterTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "filters")
 
 add_subdirectory(Cli)

@@ -13,6 +13,8 @@ add_library(tfdCore
   Design.cxx
   DesignElement.cxx
   DesignFile.cxx
+  Hyperstreamlines.cxx
+  Separatrices.cxx
   SymmetricTensor.cxx
   TriangleMesh.cxx)
 add_library(TFD::Core ALIAS tfdCore)
@@ -29,6 +31,7 @@ target_link_libraries(tfdCore PRIVATE nlohmann_json::nlohmann_json)
 
 set(tfd_core_headers
   AtomicFile.h BasisField.h DefaultDesign.h DegeneratePoints.h Design.h DesignElement.h DesignFile.h Error.h
+  Hyperstreamlines.h Separatrices.h
   SymmetricTensor.h TriangleMesh.h)
 install(TARGETS tfdCore EXPORT TFD
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"

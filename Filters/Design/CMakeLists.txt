@@ -4,6 +4,6 @@ set(classes
 
 vtk_module_add_module(TFD::FiltersDesign
   CLASSES ${classes}
-  SOURCES tfdTensorArrays.cxx
-  NOWRAP_HEADERS tfdTensorArrays.h)
+  SOURCES tfdPlanarDomain.cxx tfdTensorArrays.cxx
+  NOWRAP_HEADERS tfdPlanarDomain.h tfdTensorArrays.h)
 vtk_module_link(TFD::FiltersDesign PUBLIC TFD::Core)

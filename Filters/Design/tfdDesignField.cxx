@@ -1,22 +1,20 @@
 #include "tfdDesignField.h"
 
 #include "tfdDesign.h"
+#include "tfdPlanarDomain.h"
 #include "tfdTensorArrays.h"
 
 #include "BasisField.h"
 #include "Design.h"
 
-#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkMatrix3x3.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -29,130 +27,6 @@
 vtkStandardNewMacro(tfdDesignField);
 vtkCxxSetObjectMacro(tfdDesignField, Design, tfdDesign);
 
-namespace
-{
-// Where the design is sampled: a regular grid (the fast, separable path) or a list of points.
-struct Samples
-{
-  bool isGrid = false;
-  tfd::Grid grid;
-  std::vector<double> xy; ///< interleaved x, y when !isGrid
-  vtkIdType count = 0;
-};
-
-bool IsIdentity(vtkMatrix3x3* m)
-{
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      if (m->GetElement(r, c) != (r == c ? 1.0 : 0.0))
-      {
-        return false;
-      }
-    }
-  }
-  return true;
-}
-
-std::string ImageSamples(vtkImageData* image, Samples& s)
-{
-  int ext[6];
-  image->GetExtent(ext);
-  if (ext[0] > ext[1] || ext[2] > ext[3] || ext[4] > ext[5])
-  {
-    return "the input image is empty";
-  }
-  if (ext[4] != ext[5])
-  {
-    return "the input image is 3D (" + std::to_string(ext[5] - ext[4] + 1) +
-      " z slices); tensor field design needs a 2D image with one z slice";
-  }
-  s.count = image->GetNumberOfPoints();
-  if (IsIdentity(image->GetDirectionMatrix()))
-  {
-    const double* origin = image->GetOrigin();
-    const double* spacing = image->GetSpacing();
-    s.isGrid = true;
-    s.grid.origin[0] = origin[0] + ext[0] * spacing[0];
-    s.grid.origin[1] = origin[1] + ext[2] * spacing[1];
-    s.grid.spacing[0] = spacing[0];
-    s.grid.spacing[1] = spacing[1];
-    s.grid.size[0] = ext[1] - ext[0] + 1;
-    s.grid.size[1] = ext[3] - ext[2] + 1;
-    return {};
-  }
-  s.xy.resize(2 * s.count);
-  for (vtkIdType k = 0; k < s.count; ++k)
-  {
-    double p[3];
-    image->GetPoint(k, p);
-    s.xy[2 * k] = p[0];
-    s.xy[2 * k + 1] = p[1];
-  }
-  return {};
-}
-
-std::string MeshSamples(vtkPolyData* mesh, Samples& s)
-{
-  const vtkIdType np = mesh->GetNumberOfPoints();
-  if (np == 0 || mesh->GetNumberOfCells() == 0)
-  {
-    return "the input mesh is empty";
-  }
-  if (mesh->GetNumberOfVerts() || mesh->GetNumberOfLines() || mesh->GetNumberOfStrips())
-  {
-    return "the input mesh has vertex, line or strip cells; only triangles are supported";
-  }
-  vtkPoints* points = mesh->GetPoints();
-  double bounds[6];
-  points->GetBounds(bounds);
-  s.count = np;
-  s.xy.resize(2 * np);
-  double zmin = VTK_DOUBLE_MAX, zmax = -VTK_DOUBLE_MAX;
-  for (vtkIdType k = 0; k < np; ++k)
-  {
-    double p[3];
-    points->GetPoint(k, p);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-    {
-      return "input point " + std::to_string(k) + " has a NaN or infinite coordinate";
-    }
-    s.xy[2 * k] = p[0];
-    s.xy[2 * k + 1] = p[1];
-    zmin = std::min(zmin, p[2]);
-    zmax = std::max(zmax, p[2]);
-  }
-  const double diagonal = std::hypot(bounds[1] - bounds[0], bounds[3] - bounds[2]);
-  if (zmax - zmin > 1e-9 * std::max(diagonal, 1.0))
-  {
-    return "the input mesh is not planar (z varies from " + std::to_string(zmin) + " to " +
-      std::to_string(zmax) + "); design on surfaces is not supported yet";
-  }
-  vtkCellArray* polys = mesh->GetPolys();
-  vtkIdType npts = 0;
-  const vtkIdType* ids = nullptr;
-  vtkIdType cell = 0;
-  const double areaFloor = 1e-14 * diagonal * diagonal;
-  for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++cell)
-  {
-    if (npts != 3)
-    {
-      return "input cell " + std::to_string(cell) + " has " + std::to_string(npts) +
-        " points; only triangles are supported (vtkTriangleFilter converts polygons)";
-    }
-    const double* a = &s.xy[2 * ids[0]];
-    const double* b = &s.xy[2 * ids[1]];
-    const double* c = &s.xy[2 * ids[2]];
-    const double area = 0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-    if (!(area > areaFloor))
-    {
-      return "input triangle " + std::to_string(cell) + " has zero area";
-    }
-  }
-  return {};
-}
-} // namespace
 
 struct tfdDesignField::Buffers
 {
@@ -258,30 +132,22 @@ int tfdDesignField::RequestData(
   }
 
   // 1. Where to sample.
-  Samples samples;
+  tfd::PlanarDomain samples;
   std::string why;
   if (!input)
   {
     why = tfd::ValidateDomain(design.domain, this->MaximumNumberOfPoints);
     samples.isGrid = true;
     samples.grid = tfd::DomainGrid(design.domain);
-    samples.count = static_cast<vtkIdType>(samples.grid.size[0]) * samples.grid.size[1];
-  }
-  else if (auto* image = vtkImageData::SafeDownCast(input))
-  {
-    why = ImageSamples(image, samples);
-  }
-  else if (auto* mesh = vtkPolyData::SafeDownCast(input))
-  {
-    why = MeshSamples(mesh, samples);
+    samples.numberOfPoints = static_cast<vtkIdType>(samples.grid.size[0]) * samples.grid.size[1];
   }
   else
   {
-    why = std::string("unsupported input type ") + input->GetClassName();
+    why = tfd::ReadPlanarDomain(input, samples);
   }
-  if (why.empty() && samples.count > this->MaximumNumberOfPoints)
+  if (why.empty() && samples.numberOfPoints > this->MaximumNumberOfPoints)
   {
-    why = "the input has " + std::to_string(samples.count) + " points, more than " +
+    why = "the input has " + std::to_string(samples.numberOfPoints) + " points, more than " +
       "MaximumNumberOfPoints (" + std::to_string(this->MaximumNumberOfPoints) + ")";
   }
   if (!why.empty())
@@ -304,10 +170,10 @@ int tfdDesignField::RequestData(
     }
     if (tensors)
     {
-      if (tensors->GetNumberOfTuples() != samples.count)
+      if (tensors->GetNumberOfTuples() != samples.numberOfPoints)
       {
         vtkErrorMacro(<< "input tensor array has " << tensors->GetNumberOfTuples()
-                      << " tuples for " << samples.count << " points");
+                      << " tuples for " << samples.numberOfPoints << " points");
         return 0;
       }
       if (!tfd::ReadPlanarTensors(tensors, base, why))
@@ -322,8 +188,8 @@ int tfdDesignField::RequestData(
   const tfd::BasisField field(design, this->CutoffTolerance);
   std::vector<double>& u = this->Scratch->u;
   std::vector<double>& v = this->Scratch->v;
-  u.resize(samples.count);
-  v.resize(samples.count);
+  u.resize(samples.numberOfPoints);
+  v.resize(samples.numberOfPoints);
   const int blocks = 20;
   this->UpdateProgress(0.0);
   if (samples.isGrid)
@@ -342,7 +208,7 @@ int tfdDesignField::RequestData(
   }
   else
   {
-    const vtkIdType n = samples.count;
+    const vtkIdType n = samples.numberOfPoints;
     for (int b = 0; b < blocks && !this->GetAbortExecute(); ++b)
     {
       const vtkIdType k0 = n * b / blocks;
@@ -373,7 +239,7 @@ int tfdDesignField::RequestData(
     image->SetOrigin(samples.grid.origin[0], samples.grid.origin[1], 0.0);
     image->SetSpacing(samples.grid.spacing[0], samples.grid.spacing[1], 1.0);
   }
-  if (!tfd::AddTensorFieldArrays(output->GetPointData(), samples.count, u.data(), v.data(),
+  if (!tfd::AddTensorFieldArrays(output->GetPointData(), samples.numberOfPoints, u.data(), v.data(),
         base.empty() ? nullptr : base.data(), &this->Scratch->arrays))
   {
     output->Initialize();

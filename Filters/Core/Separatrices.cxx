@@ -1,0 +1,139 @@
+#include "Separatrices.h"
+
+#include <cmath>
+
+namespace tfd
+{
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+// u sin 2theta - v cos 2theta on the ray at theta; odd under theta -> theta + pi.
+double Misalignment(const std::array<double, 4>& g, double theta)
+{
+  const double c = std::cos(theta), s = std::sin(theta);
+  const double u = g[0] * c + g[1] * s, v = g[2] * c + g[3] * s;
+  return u * std::sin(2 * theta) - v * std::cos(2 * theta);
+}
+
+double Alignment(const std::array<double, 4>& g, double theta)
+{
+  const double c = std::cos(theta), s = std::sin(theta);
+  const double u = g[0] * c + g[1] * s, v = g[2] * c + g[3] * s;
+  return u * std::cos(2 * theta) + v * std::sin(2 * theta);
+}
+} // namespace
+
+std::array<double, 4> LinearField(
+  const TriangleMesh& mesh, const double* u, const double* v, TriangleMesh::Id t)
+{
+  const TriangleMesh::Id* p = mesh.Triangle(t);
+  const double* a = mesh.Point(p[0]);
+  const double* b = mesh.Point(p[1]);
+  const double* c = mesh.Point(p[2]);
+  const double x1 = b[0] - a[0], y1 = b[1] - a[1], x2 = c[0] - a[0], y2 = c[1] - a[1];
+  const double det = x1 * y2 - x2 * y1;
+  auto gradient = [&](const double* f, double& gx, double& gy) {
+    const double f1 = f[p[1]] - f[p[0]], f2 = f[p[2]] - f[p[0]];
+    gx = (f1 * y2 - f2 * y1) / det;
+    gy = (x1 * f2 - x2 * f1) / det;
+  };
+  std::array<double, 4> g{};
+  gradient(u, g[0], g[1]);
+  gradient(v, g[2], g[3]);
+  return g;
+}
+
+std::vector<double> SeparatrixAngles(const std::array<double, 4>& g, EigenFamily family)
+{
+  // The cubic's real roots, as sign changes of the misalignment over [0, pi) (a vertical root,
+  // d = 0, is one like any other), refined by bisection.
+  std::vector<double> roots;
+  const int samples = 720;
+  double prevTheta = 0.0, prev = Misalignment(g, 0.0);
+  if (prev == 0.0)
+  {
+    roots.push_back(0.0);
+  }
+  for (int k = 1; k <= samples; ++k)
+  {
+    const double theta = Pi * k / samples;
+    const double f = Misalignment(g, theta);
+    if (f == 0.0)
+    {
+      if (k < samples) // theta = pi is the line of theta = 0
+      {
+        roots.push_back(theta);
+      }
+    }
+    else if (prev != 0.0 && (prev < 0.0) != (f < 0.0))
+    {
+      double lo = prevTheta, hi = theta;
+      for (int it = 0; it < 60; ++it)
+      {
+        const double mid = 0.5 * (lo + hi);
+        ((Misalignment(g, mid) < 0.0) == (prev < 0.0) ? lo : hi) = mid;
+      }
+      roots.push_back(0.5 * (lo + hi));
+    }
+    prevTheta = theta;
+    prev = f;
+  }
+  // Each line has one major ray (aligned) and, opposite, one minor ray.
+  std::vector<double> angles;
+  for (double root : roots)
+  {
+    const bool majorHere = Alignment(g, root) > 0.0;
+    angles.push_back(majorHere == (family == EigenFamily::Major) ? root : root + Pi);
+  }
+  return angles;
+}
+
+std::vector<Separatrix> TraceSeparatrices(const TriangleMesh& mesh, const double* u,
+  const double* v, const std::vector<DegeneratePoint>& points, bool major, bool minor,
+  const TraceOptions& options)
+{
+  std::vector<std::array<double, 2>> stops;
+  for (const DegeneratePoint& p : points)
+  {
+    stops.push_back({ p.x, p.y });
+  }
+  std::vector<Separatrix> out;
+  for (int f = 0; f < 2; ++f)
+  {
+    if ((f == 0 && !major) || (f == 1 && !minor))
+    {
+      continue;
+    }
+    const EigenFamily family = f == 0 ? EigenFamily::Major : EigenFamily::Minor;
+    const EigenvectorField field(mesh, u, v, family);
+    TraceOptions o = options;
+    o.family = family;
+    for (std::size_t s = 0; s < points.size(); ++s)
+    {
+      const DegeneratePoint& p = points[s];
+      if (p.type != DegenerateType::Wedge && p.type != DegenerateType::Trisector)
+      {
+        continue;
+      }
+      for (double angle : SeparatrixAngles(LinearField(mesh, u, v, p.triangle), family))
+      {
+        const double dir[2] = { std::cos(angle), std::sin(angle) };
+        // Start a small step out along the ray: at p itself the eigenvector is undefined.
+        const double eps = 0.05 * mesh.TypicalEdgeLength();
+        Separatrix sep;
+        sep.seed = s;
+        sep.family = family;
+        sep.trace = TraceHyperstreamline(field, p.x + eps * dir[0], p.y + eps * dir[1], dir, o,
+          stops, s);
+        sep.trace.xy.insert(sep.trace.xy.begin(), { p.x, p.y });
+        sep.trace.length += eps;
+        out.push_back(std::move(sep));
+      }
+    }
+  }
+  return out;
+}
+
+} // namespace tfd

@@ -1,0 +1,170 @@
+#include "tfdPlanarDomain.h"
+
+#include "vtkCellArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tfd
+{
+
+namespace
+{
+bool IsIdentity(vtkMatrix3x3* m)
+{
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (m->GetElement(r, c) != (r == c ? 1.0 : 0.0))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+std::string ReadImage(vtkImageData* image, PlanarDomain& d)
+{
+  int ext[6];
+  image->GetExtent(ext);
+  if (ext[0] > ext[1] || ext[2] > ext[3] || ext[4] > ext[5])
+  {
+    return "the input image is empty";
+  }
+  if (ext[4] != ext[5])
+  {
+    return "the input image is 3D (" + std::to_string(ext[5] - ext[4] + 1) +
+      " z slices); tensor fields here live on 2D images with one z slice";
+  }
+  d.fromImage = true;
+  d.numberOfPoints = image->GetNumberOfPoints();
+  const int nx = ext[1] - ext[0] + 1, ny = ext[3] - ext[2] + 1;
+  if (IsIdentity(image->GetDirectionMatrix()))
+  {
+    const double* origin = image->GetOrigin();
+    const double* spacing = image->GetSpacing();
+    d.isGrid = true;
+    d.grid.origin[0] = origin[0] + ext[0] * spacing[0];
+    d.grid.origin[1] = origin[1] + ext[2] * spacing[1];
+    d.grid.spacing[0] = spacing[0];
+    d.grid.spacing[1] = spacing[1];
+    d.grid.size[0] = nx;
+    d.grid.size[1] = ny;
+    return {};
+  }
+  // A rotated image: explicit points, cells split as TriangleMesh::FromGrid splits them.
+  d.xy.resize(2 * d.numberOfPoints);
+  for (vtkIdType k = 0; k < d.numberOfPoints; ++k)
+  {
+    double p[3];
+    image->GetPoint(k, p);
+    d.xy[2 * k] = p[0];
+    d.xy[2 * k + 1] = p[1];
+  }
+  for (int j = 0; j + 1 < ny; ++j)
+  {
+    for (int i = 0; i + 1 < nx; ++i)
+    {
+      const TriangleMesh::Id a = static_cast<TriangleMesh::Id>(j) * nx + i, b = a + 1,
+                             c = a + nx + 1, e = a + nx;
+      d.triangles.insert(d.triangles.end(), { a, b, c, a, c, e });
+    }
+  }
+  return {};
+}
+
+std::string ReadMesh(vtkPolyData* mesh, PlanarDomain& d)
+{
+  const vtkIdType np = mesh->GetNumberOfPoints();
+  if (np == 0 || mesh->GetNumberOfCells() == 0)
+  {
+    return "the input mesh is empty";
+  }
+  if (mesh->GetNumberOfVerts() || mesh->GetNumberOfLines() || mesh->GetNumberOfStrips())
+  {
+    return "the input mesh has vertex, line or strip cells; only triangles are supported";
+  }
+  vtkPoints* points = mesh->GetPoints();
+  double bounds[6];
+  points->GetBounds(bounds);
+  d.numberOfPoints = np;
+  d.xy.resize(2 * np);
+  double zmin = VTK_DOUBLE_MAX, zmax = -VTK_DOUBLE_MAX;
+  for (vtkIdType k = 0; k < np; ++k)
+  {
+    double p[3];
+    points->GetPoint(k, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    {
+      return "input point " + std::to_string(k) + " has a NaN or infinite coordinate";
+    }
+    d.xy[2 * k] = p[0];
+    d.xy[2 * k + 1] = p[1];
+    zmin = std::min(zmin, p[2]);
+    zmax = std::max(zmax, p[2]);
+  }
+  const double diagonal = std::hypot(bounds[1] - bounds[0], bounds[3] - bounds[2]);
+  if (zmax - zmin > 1e-9 * std::max(diagonal, 1.0))
+  {
+    return "the input mesh is not planar (z varies from " + std::to_string(zmin) + " to " +
+      std::to_string(zmax) + "); fields on curved surfaces are not supported yet";
+  }
+  vtkCellArray* polys = mesh->GetPolys();
+  vtkIdType npts = 0;
+  const vtkIdType* ids = nullptr;
+  vtkIdType cell = 0;
+  const double areaFloor = 1e-14 * diagonal * diagonal;
+  d.triangles.reserve(3 * polys->GetNumberOfCells());
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++cell)
+  {
+    if (npts != 3)
+    {
+      return "input cell " + std::to_string(cell) + " has " + std::to_string(npts) +
+        " points; only triangles are supported (vtkTriangleFilter converts polygons)";
+    }
+    const double* a = &d.xy[2 * ids[0]];
+    const double* b = &d.xy[2 * ids[1]];
+    const double* c = &d.xy[2 * ids[2]];
+    const double area =
+      0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+    if (!(area > areaFloor))
+    {
+      return "input triangle " + std::to_string(cell) + " has zero area";
+    }
+    d.triangles.insert(d.triangles.end(), { ids[0], ids[1], ids[2] });
+  }
+  return {};
+}
+} // namespace
+
+std::string ReadPlanarDomain(vtkDataSet* input, PlanarDomain& domain)
+{
+  domain = PlanarDomain();
+  if (auto* image = vtkImageData::SafeDownCast(input))
+  {
+    return ReadImage(image, domain);
+  }
+  if (auto* mesh = vtkPolyData::SafeDownCast(input))
+  {
+    return ReadMesh(mesh, domain);
+  }
+  return std::string("unsupported input type ") + (input ? input->GetClassName() : "(none)") +
+    "; expected vtkImageData or vtkPolyData";
+}
+
+TriangleMesh MakeTriangleMesh(const PlanarDomain& domain)
+{
+  if (domain.isGrid)
+  {
+    return TriangleMesh::FromGrid(domain.grid);
+  }
+  return TriangleMesh::FromTriangles(domain.xy, domain.triangles);
+}
+
+} // namespace tfd

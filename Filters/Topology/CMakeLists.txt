@@ -1,0 +1,10 @@
+set(classes
+  tfdDegeneratePoints
+  tfdHyperstreamlines
+  tfdSeparatrices)
+
+vtk_module_add_module(TFD::FiltersTopology
+  CLASSES ${classes}
+  SOURCES tfdPolylineOutput.cxx tfdTensorFieldInput.cxx
+  PRIVATE_HEADERS tfdPolylineOutput.h tfdTensorFieldInput.h)
+vtk_module_link(TFD::FiltersTopology PUBLIC TFD::Core)

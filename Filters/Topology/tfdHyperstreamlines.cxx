@@ -1,0 +1,137 @@
+#include "tfdHyperstreamlines.h"
+
+#include "tfdPolylineOutput.h"
+#include "tfdTensorFieldInput.h"
+
+#include "DegeneratePoints.h"
+#include "Hyperstreamlines.h"
+
+#include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+
+#include <cmath>
+
+vtkStandardNewMacro(tfdHyperstreamlines);
+
+tfdHyperstreamlines::tfdHyperstreamlines()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::TENSORS);
+}
+
+int tfdHyperstreamlines::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  if (port == 0)
+  {
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    return 1;
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+int tfdHyperstreamlines::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
+  vtkDataSet* seeds =
+    this->GetNumberOfInputConnections(1) > 0 ? vtkDataSet::GetData(inputVector[1], 0) : nullptr;
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+
+  tfd::TensorFieldInput field;
+  const std::string why =
+    tfd::ReadTensorFieldInput(input, this->GetInputArrayToProcess(0, inputVector), field);
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+  if (this->Seeding == SEEDS && !seeds)
+  {
+    vtkErrorMacro(<< "no seed points: connect them to input 1, or SetSeedingToEvenlySpaced()");
+    return 0;
+  }
+
+  std::vector<std::array<double, 2>> stops;
+  if (this->StopAtDegeneratePoints)
+  {
+    for (const tfd::DegeneratePoint& p :
+      tfd::FindDegeneratePoints(field.mesh, field.u.data(), field.v.data()))
+    {
+      stops.push_back({ p.x, p.y });
+    }
+  }
+  const tfd::EigenFamily family =
+    this->Family == 0 ? tfd::EigenFamily::Major : tfd::EigenFamily::Minor;
+  const tfd::EigenvectorField eigen(field.mesh, field.u.data(), field.v.data(), family);
+  tfd::TraceOptions options;
+  options.family = family;
+  options.stepSize = this->StepSize;
+  options.maximumLength = this->MaximumLength;
+
+  std::vector<tfd::Trace> traces;
+  std::vector<tfd::PolylineRecord> records;
+  if (this->Seeding == SEEDS)
+  {
+    const vtkIdType n = seeds->GetNumberOfPoints();
+    std::vector<std::array<tfd::Termination, 2>> ends(n);
+    traces.reserve(n);
+    for (vtkIdType k = 0; k < n && !this->GetAbortExecute(); ++k)
+    {
+      double x[3];
+      seeds->GetPoint(k, x);
+      traces.push_back(tfd::TraceBothWays(eigen, x[0], x[1], options, stops, ends[k].data()));
+      if (k % 64 == 0)
+      {
+        this->UpdateProgress(static_cast<double>(k) / n);
+      }
+    }
+    for (std::size_t k = 0; k < traces.size(); ++k)
+    {
+      records.push_back(
+        { &traces[k], static_cast<vtkIdType>(k), family, ends[k][1], ends[k][0] });
+    }
+  }
+  else
+  {
+    double b[6];
+    input->GetBounds(b);
+    const double diagonal = std::hypot(b[1] - b[0], b[3] - b[2]);
+    const double separation = this->Separation > 0.0 ? this->Separation : diagonal / 30.0;
+    if (separation < 0.25 * field.mesh.TypicalEdgeLength() ||
+      diagonal / separation > 20000.0)
+    {
+      vtkErrorMacro(<< "Separation " << separation << " is too small for this field (at least "
+                    << 0.25 * field.mesh.TypicalEdgeLength() << ")");
+      return 0;
+    }
+    traces = tfd::EvenlySpacedHyperstreamlines(
+      eigen, separation, 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), options, stops);
+    for (const tfd::Trace& t : traces)
+    {
+      records.push_back({ &t, -1, family, t.end, t.end });
+    }
+  }
+  tfd::WritePolylines(records, true, output);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void tfdHyperstreamlines::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Seeding: " << (this->Seeding == SEEDS ? "seeds" : "evenly spaced") << "\n";
+  os << indent << "Family: " << (this->Family == 0 ? "major" : "minor") << "\n";
+  os << indent << "Separation: " << this->Separation << "\n";
+  os << indent << "StepSize: " << this->StepSize << "\n";
+  os << indent << "MaximumLength: " << this->MaximumLength << "\n";
+  os << indent << "StopAtDegeneratePoints: " << this->StopAtDegeneratePoints << "\n";
+}

@@ -1,0 +1,117 @@
+#include "tfdSeparatrices.h"
+
+#include "tfdPolylineOutput.h"
+#include "tfdTensorFieldInput.h"
+
+#include "DegeneratePoints.h"
+#include "Separatrices.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+vtkStandardNewMacro(tfdSeparatrices);
+
+tfdSeparatrices::tfdSeparatrices()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::TENSORS);
+}
+
+int tfdSeparatrices::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  if (port == 0)
+  {
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    return 1;
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+int tfdSeparatrices::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
+  vtkPolyData* given = this->GetNumberOfInputConnections(1) > 0
+    ? vtkPolyData::GetData(inputVector[1], 0)
+    : nullptr;
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+
+  tfd::TensorFieldInput field;
+  const std::string why =
+    tfd::ReadTensorFieldInput(input, this->GetInputArrayToProcess(0, inputVector), field);
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+
+  std::vector<tfd::DegeneratePoint> points;
+  if (given)
+  {
+    vtkDataArray* type = given->GetPointData()->GetArray("Type");
+    if (given->GetNumberOfPoints() > 0 && !type)
+    {
+      vtkErrorMacro(<< "the degenerate points (input 1) have no Type array; connect "
+                       "tfdDegeneratePoints' output");
+      return 0;
+    }
+    for (vtkIdType k = 0; k < given->GetNumberOfPoints(); ++k)
+    {
+      double x[3];
+      given->GetPoint(k, x);
+      tfd::DegeneratePoint p;
+      p.x = x[0];
+      p.y = x[1];
+      p.type = static_cast<tfd::DegenerateType>(static_cast<int>(type->GetTuple1(k)));
+      p.triangle = field.mesh.Locate(x[0], x[1]);
+      if (p.triangle < 0)
+      {
+        p.type = tfd::DegenerateType::Region; // outside: a stop, never a seed
+      }
+      points.push_back(p);
+    }
+  }
+  else
+  {
+    points = tfd::FindDegeneratePoints(field.mesh, field.u.data(), field.v.data());
+  }
+  this->UpdateProgress(0.3);
+
+  tfd::TraceOptions options;
+  options.stepSize = this->StepSize;
+  options.maximumLength = this->MaximumLength;
+  options.stopRadius = this->StopRadius;
+  const std::vector<tfd::Separatrix> separatrices = tfd::TraceSeparatrices(field.mesh,
+    field.u.data(), field.v.data(), points, this->TraceMajor, this->TraceMinor, options);
+
+  std::vector<tfd::PolylineRecord> records;
+  for (const tfd::Separatrix& s : separatrices)
+  {
+    records.push_back({ &s.trace, static_cast<vtkIdType>(s.seed), s.family, s.trace.end,
+      s.trace.end });
+  }
+  tfd::WritePolylines(records, false, output);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void tfdSeparatrices::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TraceMajor: " << this->TraceMajor << "\n";
+  os << indent << "TraceMinor: " << this->TraceMinor << "\n";
+  os << indent << "StepSize: " << this->StepSize << "\n";
+  os << indent << "MaximumLength: " << this->MaximumLength << "\n";
+  os << indent << "StopRadius: " << this->StopRadius << "\n";
+}

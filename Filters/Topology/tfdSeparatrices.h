@@ -1,0 +1,75 @@
+/**
+ * @class   tfdSeparatrices
+ * @brief   separatrices leaving the wedges and trisectors of a planar tensor field
+ *
+ * From every wedge and trisector, the separatrix directions are the roots of the cubic of the
+ * local linear field (trisectors have three, wedges one or three; docs/topology.md); each is
+ * traced along the major and/or minor eigenvector field with fourth-order Runge-Kutta until it
+ * leaves the domain, reaches another degenerate point, reaches MaximumLength, closes on itself or
+ * runs into a cycle.
+ *
+ * Port 0: the tensor field (2D vtkImageData or planar triangle vtkPolyData with point tensors).
+ * Port 1 (optional): its degenerate points, as tfdDegeneratePoints writes them (the "Type"
+ * array is required); without it they are computed with tfdDegeneratePoints' defaults.
+ * Output: polylines with cell arrays SeedPointId (the degenerate point's index), Family
+ * (0 major, 1 minor), Termination (int) and TerminationName.
+ */
+#ifndef tfdSeparatrices_h
+#define tfdSeparatrices_h
+
+#include "tfdFiltersTopologyModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class TFDFILTERSTOPOLOGY_EXPORT tfdSeparatrices : public vtkPolyDataAlgorithm
+{
+public:
+  static tfdSeparatrices* New();
+  vtkTypeMacro(tfdSeparatrices, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** The degenerate points (optional second input). */
+  void SetDegeneratePointsConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+  ///@{
+  /** Trace major (default on) and minor (default on) separatrices. */
+  vtkSetMacro(TraceMajor, bool);
+  vtkGetMacro(TraceMajor, bool);
+  vtkBooleanMacro(TraceMajor, bool);
+  vtkSetMacro(TraceMinor, bool);
+  vtkGetMacro(TraceMinor, bool);
+  vtkBooleanMacro(TraceMinor, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Runge-Kutta step in typical edge lengths (default 0.25); maximum length in the field's units
+   * (default 0: four times the domain's diagonal); distance, in edge lengths, at which another
+   * degenerate point ends a separatrix (default 1).
+   */
+  vtkSetClampMacro(StepSize, double, 1e-3, 10.0);
+  vtkGetMacro(StepSize, double);
+  vtkSetClampMacro(MaximumLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumLength, double);
+  vtkSetClampMacro(StopRadius, double, 0.0, 100.0);
+  vtkGetMacro(StopRadius, double);
+  ///@}
+
+protected:
+  tfdSeparatrices();
+  ~tfdSeparatrices() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  bool TraceMajor = true;
+  bool TraceMinor = true;
+  double StepSize = 0.25;
+  double MaximumLength = 0.0;
+  double StopRadius = 1.0;
+
+private:
+  tfdSeparatrices(const tfdSeparatrices&) = delete;
+  void operator=(const tfdSeparatrices&) = delete;
+};
+
+#endif

@@ -1,0 +1,61 @@
+#include "tfdTensorFieldInput.h"
+
+#include "tfdTensorArrays.h"
+
+#include "Error.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+
+namespace tfd
+{
+
+std::string ReadTensorFieldInput(vtkDataSet* input, vtkDataArray* tensors, TensorFieldInput& field)
+{
+  if (!input)
+  {
+    return "no input";
+  }
+  if (!tensors)
+  {
+    return "the input has no point tensors (set the active tensors or name the array with "
+           "SetInputArrayToProcess)";
+  }
+  std::string why = ReadPlanarDomain(input, field.domain);
+  if (!why.empty())
+  {
+    return why;
+  }
+  if (tensors->GetNumberOfTuples() != field.domain.numberOfPoints)
+  {
+    return "the tensor array has " + std::to_string(tensors->GetNumberOfTuples()) +
+      " tuples for " + std::to_string(field.domain.numberOfPoints) + " points";
+  }
+  std::vector<SymmetricTensor> t;
+  if (!ReadPlanarTensors(tensors, t, why))
+  {
+    return why;
+  }
+  field.u.resize(t.size());
+  field.v.resize(t.size());
+  for (std::size_t k = 0; k < t.size(); ++k)
+  {
+    field.u[k] = 0.5 * (t[k].xx - t[k].yy);
+    field.v[k] = t[k].xy;
+  }
+  try
+  {
+    field.mesh = MakeTriangleMesh(field.domain);
+  }
+  catch (const Error& e)
+  {
+    return e.what();
+  }
+  if (field.mesh.NumberOfTriangles() == 0)
+  {
+    return "the input has no triangles (an image needs at least 2 x 2 points)";
+  }
+  return {};
+}
+
+} // namespace tfd

@@ -1,0 +1,30 @@
+// tfdTensorFieldInput: what every topology filter reads from its input: the triangle mesh and
+// the deviator w = (Txx - Tyy) / 2 + i Txy at each point (alpha(T) of paper 1, VI-B3).
+#ifndef tfdTensorFieldInput_h
+#define tfdTensorFieldInput_h
+
+#include "tfdPlanarDomain.h"
+
+#include "TriangleMesh.h"
+
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkDataSet;
+
+namespace tfd
+{
+struct TensorFieldInput
+{
+  PlanarDomain domain;
+  TriangleMesh mesh;
+  std::vector<double> u, v;
+};
+
+/// Fills field from input and its tensor array (null: the input has none). Returns "" or why
+/// the input cannot be used.
+std::string ReadTensorFieldInput(vtkDataSet* input, vtkDataArray* tensors, TensorFieldInput& field);
+}
+
+#endif
