@@ -25,10 +25,9 @@ gtest_discover_tests(tfdFilterTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "filt
 add_subdirectory(Cli)
 
 if (TFD_WRAP_PYTHON AND NOT TFD_SANITIZE)
-  add_test(NAME python.design_field
-    COMMAND "${Python3_EXECUTABLE}" -m unittest -v test_design_field
-    WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/Python")
-  set_tests_properties(python.design_field PROPERTIES
+  add_test(NAME python.unittest
+    COMMAND "${Python3_EXECUTABLE}" -m unittest discover -v -s "${CMAKE_CURRENT_SOURCE_DIR}/Python")
+  set_tests_properties(python.unittest PROPERTIES
     LABELS "python;render"
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${TFD_PYTHON_DESTINATION};TFD_EXECUTABLE=$<TARGET_FILE:tfd>")
 endif ()

@@ -12,6 +12,7 @@
 #include "Error.h"
 
 #include "vtkDataSet.h"
+#include "vtkPolyData.h"
 
 #include <filesystem>
 #include <iostream>
@@ -24,9 +25,10 @@ int Demo(const std::vector<std::string>& args)
   CommandLine cl("demo", "tfd demo [-o DIR] [--width W] [--no-picture]",
     "Samples the embedded default design (two centers, two trisectors and a regular element, after\n"
     "paper 1's Fig. 10) and writes DIR/design.json (the design, to edit and re-run with\n"
-    "`tfd field`), DIR/field.vti (the tensor field, for ParaView) and DIR/field.png (a picture:\n"
-    "major eigenvector glyphs over the anisotropy, element markers). The picture is rendered\n"
-    "offscreen through X: run under `xvfb-run -a` where there is no display.");
+    "`tfd field`), DIR/field.vti (the tensor field, for ParaView), DIR/degenerate_points.vtp\n"
+    "and DIR/separatrices.vtp (its topology) and DIR/field.png (a picture: major eigenvector\n"
+    "glyphs over the anisotropy, element markers, degenerate points and separatrices). The\n"
+    "picture is rendered offscreen through X: run under `xvfb-run -a` where there is no display.");
   cl.Option("-o", "--output", 1, "DIR", "output directory, created if missing (default: tfd-demo)");
   cl.Option("", "--width", 1, "W", "picture width in pixels, 64 to 8192 (default 900)");
   cl.Option("", "--no-picture", 0, "", "skip the PNG picture (no display needed)");
@@ -53,17 +55,23 @@ int Demo(const std::vector<std::string>& args)
 
   const tfd::Design design = tfd::ParseDesign(tfd::DefaultDesignJSON());
   vtkSmartPointer<vtkDataSet> field = SampleDesign(design, nullptr, 0.0);
+  const FieldTopology topology = ComputeTopology(field, true, true);
   tfd::SaveDesign(design, dir + "/design.json");
   WriteField(field, dir + "/field.vti");
-  std::string wrote = dir + "/design.json, " + dir + "/field.vti";
+  WriteField(topology.points, dir + "/degenerate_points.vtp");
+  WriteField(topology.separatrices, dir + "/separatrices.vtp");
+  std::string wrote = dir + ": design.json, field.vti, degenerate_points.vtp, separatrices.vtp";
   if (!cl.Has("--no-picture"))
   {
     picture.title = "tfd demo: " + design.name;
+    picture.degeneratePoints = topology.points;
+    picture.separatrices = topology.separatrices;
     RenderFieldPicture(field, &design, dir + "/field.png", picture);
-    wrote += ", " + dir + "/field.png";
+    wrote += ", field.png";
   }
   std::cout << "tfd demo\n";
   PrintSummary(std::cout, design, field);
+  PrintTopologySummary(std::cout, topology);
   std::cout << "  wrote       " << wrote << "\n";
   return 0;
 }

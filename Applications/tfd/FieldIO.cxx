@@ -17,6 +17,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
 #include "vtkSTLReader.h"
+#include "vtkXMLImageDataReader.h"
 #include "vtkXMLImageDataWriter.h"
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -165,6 +166,34 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
     throw tfd::Error("mesh " + path + " has no points (empty or not a mesh file)");
   }
   return mesh;
+}
+
+vtkSmartPointer<vtkDataSet> ReadField(const std::string& path)
+{
+  if (!std::ifstream(path))
+  {
+    throw tfd::Error("cannot open field " + path);
+  }
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (EndsWith(path, ".vti"))
+  {
+    reader = SetFileName(vtkSmartPointer<vtkXMLImageDataReader>::New(), path);
+  }
+  else if (EndsWith(path, ".vtp"))
+  {
+    reader = SetFileName(vtkSmartPointer<vtkXMLPolyDataReader>::New(), path);
+  }
+  else
+  {
+    throw tfd::Error("field " + path + ": unknown format (expected .vti or .vtp)");
+  }
+  UpdateOrThrow(reader, "cannot read field " + path);
+  vtkSmartPointer<vtkDataSet> data = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!data || data->GetNumberOfPoints() == 0)
+  {
+    throw tfd::Error("field " + path + " has no points (empty or not a VTK XML file)");
+  }
+  return data;
 }
 
 void WriteField(vtkDataObject* data, const std::string& path)

@@ -9,6 +9,7 @@
 
 class vtkAlgorithm;
 class vtkDataObject;
+class vtkDataSet;
 class vtkPolyData;
 
 namespace tfdcli
@@ -20,6 +21,9 @@ void QuietVTKOutput();
 
 /// Reads a triangle mesh (.vtp, .vtk, .ply, .obj, .stl); throws tfd::Error.
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path);
+
+/// Reads a tensor field file (.vti image or .vtp mesh); throws tfd::Error.
+vtkSmartPointer<vtkDataSet> ReadField(const std::string& path);
 
 /// Writes an image as .vti or a mesh as .vtp (by the data's type); throws tfd::Error.
 void WriteField(vtkDataObject* data, const std::string& path);

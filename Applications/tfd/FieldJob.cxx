@@ -5,6 +5,8 @@
 #include "Design.h"
 #include "tfdDesign.h"
 #include "tfdDesignField.h"
+#include "tfdDegeneratePoints.h"
+#include "tfdSeparatrices.h"
 #include "tfdTensorArrays.h"
 
 #include "vtkDataArray.h"
@@ -13,6 +15,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 
 #include <map>
 #include <ostream>
@@ -72,6 +75,51 @@ void PrintSummary(std::ostream& os, const tfd::Design& design, vtkDataSet* field
     double r[2];
     a->GetRange(r);
     os << "  anisotropy  " << r[0] << " to " << r[1] << " (major minus minor eigenvalue)\n";
+  }
+}
+
+FieldTopology ComputeTopology(vtkDataSet* field, bool merge, bool separatrices)
+{
+  FieldTopology t;
+  vtkNew<tfdDegeneratePoints> points;
+  points->SetInputData(field);
+  points->SetMergeClusters(merge);
+  UpdateOrThrow(points, "cannot find the degenerate points");
+  t.points = points->GetOutput();
+  if (separatrices)
+  {
+    vtkNew<tfdSeparatrices> lines;
+    lines->SetInputData(field);
+    lines->SetInputData(1, t.points);
+    UpdateOrThrow(lines, "cannot trace the separatrices");
+    t.separatrices = lines->GetOutput();
+  }
+  return t;
+}
+
+void PrintTopologySummary(std::ostream& os, const FieldTopology& topology)
+{
+  std::map<std::string, int> counts;
+  double sum = 0.0;
+  vtkPolyData* p = topology.points;
+  auto* names = vtkStringArray::SafeDownCast(p->GetPointData()->GetAbstractArray("TypeName"));
+  vtkDataArray* index = p->GetPointData()->GetArray("TensorIndex");
+  for (vtkIdType k = 0; k < p->GetNumberOfPoints(); ++k)
+  {
+    ++counts[names->GetValue(k)];
+    sum += index->GetTuple1(k);
+  }
+  os << "  degenerate  " << p->GetNumberOfPoints();
+  const char* sep = ": ";
+  for (const auto& c : counts)
+  {
+    os << sep << c.second << " " << c.first;
+    sep = ", ";
+  }
+  os << " (index sum " << (sum > 0 ? "+" : "") << sum << ")\n";
+  if (topology.separatrices)
+  {
+    os << "  separatrices " << topology.separatrices->GetNumberOfLines() << "\n";
   }
 }
 

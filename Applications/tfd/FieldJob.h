@@ -26,6 +26,19 @@ vtkSmartPointer<vtkDataSet> SampleDesign(
 /// Prints the design and field summary that both commands show.
 void PrintSummary(std::ostream& os, const tfd::Design& design, vtkDataSet* field);
 
+/// A field's degenerate points and separatrices (tfdDegeneratePoints, tfdSeparatrices).
+struct FieldTopology
+{
+  vtkSmartPointer<vtkPolyData> points;
+  vtkSmartPointer<vtkPolyData> separatrices; ///< null unless asked for
+};
+
+/// Computes the topology; throws tfd::Error with the filters' reason.
+FieldTopology ComputeTopology(vtkDataSet* field, bool merge, bool separatrices);
+
+/// One line per point type ("2 center, 3 trisector, ...") with the index sum.
+void PrintTopologySummary(std::ostream& os, const FieldTopology& topology);
+
 } // namespace tfdcli
 
 #endif

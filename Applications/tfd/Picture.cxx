@@ -7,12 +7,14 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCoordinate.h"
 #include "vtkDataSetMapper.h"
 #include "vtkDoubleArray.h"
 #include "vtkExtractVOI.h"
 #include "vtkGlyph3D.h"
 #include "vtkGlyphSource2D.h"
 #include "vtkImageData.h"
+#include "vtkLegendBoxActor.h"
 #include "vtkLineSource.h"
 #include "vtkLookupTable.h"
 #include "vtkMaskPoints.h"
@@ -27,6 +29,7 @@
 #include "vtkRenderer.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
+#include "vtkThreshold.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <algorithm>
@@ -52,6 +55,112 @@ void TypeColor(tfd::ElementType type, double rgb[3])
   };
   const double* c = colors[static_cast<int>(type)];
   std::copy(c, c + 3, rgb);
+}
+
+// Degenerate point colours by tfd::DegenerateType code.
+const double PointColors[][3] = {
+  { 1.00, 0.85, 0.00 }, // wedge: yellow
+  { 0.10, 0.35, 1.00 }, // trisector: blue
+  { 0.10, 0.65, 0.20 }, // node
+  { 0.90, 0.20, 0.10 }, // center
+  { 0.85, 0.20, 0.75 }, // focus
+  { 0.55, 0.15, 0.70 }, // saddle
+  { 0.95, 0.55, 0.10 }, // higher-positive
+  { 0.20, 0.20, 0.20 }, // higher-negative
+  { 0.55, 0.40, 0.25 }, // region
+};
+const char* PointNames[] = { "wedge", "trisector", "node", "center", "focus", "saddle",
+  "higher-positive", "higher-negative", "region" };
+
+void AddTopology(vtkRenderer* renderer, const PictureOptions& options, double size, int ph)
+{
+  if (options.separatrices && options.separatrices->GetNumberOfLines() > 0)
+  {
+    for (int family = 0; family < 2; ++family)
+    {
+      vtkNew<vtkThreshold> pick;
+      pick->SetInputData(options.separatrices);
+      pick->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Family");
+      pick->SetLowerThreshold(family - 0.5);
+      pick->SetUpperThreshold(family + 0.5);
+      vtkNew<vtkDataSetMapper> mapper;
+      mapper->SetInputConnection(pick->GetOutputPort());
+      mapper->ScalarVisibilityOff();
+      vtkNew<vtkActor> lines;
+      lines->SetMapper(mapper);
+      lines->GetProperty()->SetColor(family == 0 ? 0.75 : 0.05, family == 0 ? 0.05 : 0.5,
+        family == 0 ? 0.05 : 0.15);
+      lines->GetProperty()->SetLineWidth(2.0);
+      lines->SetPosition(0.0, 0.0, 0.03 * size);
+      renderer->AddActor(lines);
+    }
+  }
+  vtkPolyData* points = options.degeneratePoints;
+  vtkDataArray* type = points ? points->GetPointData()->GetArray("Type") : nullptr;
+  if (!type || points->GetNumberOfPoints() == 0)
+  {
+    return;
+  }
+  vtkNew<vtkLookupTable> colors;
+  colors->SetNumberOfTableValues(9);
+  colors->SetTableRange(0, 8);
+  for (int k = 0; k < 9; ++k)
+  {
+    colors->SetTableValue(k, PointColors[k][0], PointColors[k][1], PointColors[k][2]);
+  }
+  colors->Build();
+  vtkNew<vtkGlyphSource2D> disc;
+  disc->SetGlyphTypeToCircle();
+  disc->FilledOn();
+  disc->SetResolution(24);
+  vtkNew<vtkGlyph3D> dots;
+  dots->SetInputData(points);
+  dots->SetSourceConnection(disc->GetOutputPort());
+  dots->SetScaleModeToDataScalingOff();
+  dots->SetScaleFactor(0.6 * size);
+  dots->SetColorModeToColorByScalar();
+  dots->SetInputArrayToProcess(3, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Type");
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(dots->GetOutputPort());
+  mapper->SetLookupTable(colors);
+  mapper->SetScalarRange(0, 8);
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SelectColorArray("Type");
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->SetPosition(0.0, 0.0, 0.05 * size);
+  renderer->AddActor(actor);
+
+  // Legend: the types present.
+  bool present[9] = {};
+  for (vtkIdType k = 0; k < points->GetNumberOfPoints(); ++k)
+  {
+    const int t = static_cast<int>(type->GetTuple1(k));
+    present[std::clamp(t, 0, 8)] = true;
+  }
+  vtkNew<vtkLegendBoxActor> legend;
+  legend->SetNumberOfEntries(static_cast<int>(std::count(present, present + 9, true)));
+  vtkNew<vtkGlyphSource2D> symbol;
+  symbol->SetGlyphTypeToCircle();
+  symbol->FilledOn();
+  symbol->Update();
+  int entry = 0;
+  for (int t = 0; t < 9; ++t)
+  {
+    if (present[t])
+    {
+      legend->SetEntry(entry++, symbol->GetOutput(), PointNames[t], const_cast<double*>(PointColors[t]));
+    }
+  }
+  legend->UseBackgroundOn();
+  legend->SetBackgroundColor(1.0, 1.0, 1.0);
+  legend->SetBackgroundOpacity(0.85);
+  legend->GetEntryTextProperty()->SetColor(0.0, 0.0, 0.0);
+  legend->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
+  legend->GetPositionCoordinate()->SetValue(8, 8);
+  legend->GetPosition2Coordinate()->SetCoordinateSystemToDisplay();
+  legend->GetPosition2Coordinate()->SetValue(150, std::min(ph / 3, 18 * entry + 10));
+  renderer->AddActor2D(legend);
 }
 
 vtkSmartPointer<vtkActor> ElementMarkers(
@@ -140,6 +249,7 @@ void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std:
   lut->SetHueRange(0.58, 0.58);
   lut->SetSaturationRange(0.0, 0.45);
   lut->SetValueRange(1.0, 0.85);
+  lut->SetScaleToLog10();
   lut->Build();
   vtkNew<vtkDataSetMapper> washMapper;
   washMapper->SetInputData(field);
@@ -149,7 +259,10 @@ void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std:
   {
     double range[2];
     a->GetRange(range);
-    washMapper->SetScalarRange(range[0], std::max(range[1], range[0] + 1e-12));
+    // Log scale over three decades: decaying basis fields span many orders of magnitude.
+    const double top = std::max(range[1], 1e-300);
+    washMapper->SetScalarRange(std::max(range[0], 1e-3 * top), top);
+    lut->SetRange(std::max(range[0], 1e-3 * top), top);
   }
   washMapper->SetLookupTable(lut);
   vtkNew<vtkActor> wash;
@@ -210,6 +323,8 @@ void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std:
       }
     }
   }
+
+  AddTopology(renderer, options, 0.05 * width, ph);
 
   if (!options.title.empty())
   {

@@ -1,12 +1,13 @@
 // Picture: an offscreen rendering of a tensor field as major-eigenvector glyphs over its
-// anisotropy, with the design's elements marked, written to PNG. (The IBFV texture will take
-// its place as the default picture.)
+// anisotropy, with the design's elements marked and optionally its topology, written to PNG.
+// (The IBFV texture will take the glyphs' place as the default picture.)
 #ifndef tfd_Picture_h
 #define tfd_Picture_h
 
 #include <string>
 
 class vtkDataSet;
+class vtkPolyData;
 
 namespace tfd
 {
@@ -20,6 +21,10 @@ struct PictureOptions
 {
   int width = 900; ///< pixels; the height follows the field's aspect ratio
   std::string title;
+  /// Topology overlays (may be null): degenerate points as dots coloured by type (yellow
+  /// wedges, blue trisectors, as in the paper) with a legend, separatrices as lines.
+  vtkPolyData* degeneratePoints = nullptr;
+  vtkPolyData* separatrices = nullptr;
 };
 
 /// Throws tfd::Error, saying what to do, when there is no X display to render pictures with.

@@ -22,6 +22,7 @@ struct Command
 const Command Commands[] = {
   { "demo", tfdcli::Demo, "sample the embedded default design; write design, field and picture" },
   { "field", tfdcli::Field, "sample a design file onto its grid or a mesh; write the field" },
+  { "topology", tfdcli::Topology, "degenerate points and separatrices of a field file" },
 };
 
 void PrintHelp(std::ostream& os)
@@ -32,7 +33,7 @@ void PrintHelp(std::ostream& os)
         "write them as VTK files for ParaView, and picture them.\n\ncommands:\n";
   for (const Command& c : Commands)
   {
-    os << "  " << c.name << std::string(8 - std::string(c.name).size(), ' ') << c.summary
+    os << "  " << c.name << std::string(10 - std::string(c.name).size(), ' ') << c.summary
        << "\n";
   }
   os << "\n`tfd <command> --help` explains a command's options. Exit status: 0 on success, 1 when\n"

@@ -33,13 +33,14 @@ tfd_cli_test(version 0 "tfd [0-9]+\\.[0-9]+" ARGS --version)
 tfd_cli_test(demo_help 0 "--output DIR.*--no-picture" ARGS demo --help)
 tfd_cli_test(field_help 0 "--resolution NX NY.*--mesh" ARGS field --help)
 
-tfd_cli_test(demo 0 "total index \\+1.*400 x 300 points" RENDER
+tfd_cli_test(demo 0 "total index \\+1.*400 x 300 points.*degenerate  6: 2 center, 3 trisector, 1 wedge \\(index sum \\+1\\)" RENDER
   ARGS demo -o "${out}/demo"
-  FILES "${out}/demo/field.vti|${out}/demo/field.png|${out}/demo/design.json")
+  FILES "${out}/demo/field.vti|${out}/demo/field.png|${out}/demo/design.json|${out}/demo/degenerate_points.vtp|${out}/demo/separatrices.vtp")
 tfd_cli_test(field 0 "64 x 48 points"
   ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" -o "${out}/field.vti"
     --resolution 64 48
   FILES "${out}/field.vti")
+set_tests_properties(cli.field PROPERTIES FIXTURES_SETUP field_vti)
 tfd_cli_test(field_on_mesh 0 "mesh +[0-9]+ points"
   ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" --mesh "${data}/Meshes/disk.vtp"
     -o "${out}/mesh_field.vtp"
@@ -75,7 +76,7 @@ tfd_cli_test(option_needs_value 2 "--resolution needs 2 values"
   ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" -o x.vti --resolution 5)
 tfd_cli_test(demo_without_display 1 "no X display.*xvfb-run" NO_DISPLAY
   ARGS demo -o "${out}/nodisplay" NO_FILES "${out}/nodisplay")
-tfd_cli_test(demo_no_picture 0 "wrote .*nopicture/field.vti" NO_DISPLAY
+tfd_cli_test(demo_no_picture 0 "wrote .*nopicture: design.json, field.vti" NO_DISPLAY
   ARGS demo --no-picture -o "${out}/nopicture" FILES "${out}/nopicture/field.vti")
 tfd_cli_test(empty_mesh 1 "cannot read mesh .*empty.vtp|has no points"
   ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" --mesh "${data}/Meshes/empty.vtp"
@@ -83,3 +84,20 @@ tfd_cli_test(empty_mesh 1 "cannot read mesh .*empty.vtp|has no points"
 tfd_cli_test(nan_mesh 1 "NaN or infinite coordinate"
   ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" --mesh "${data}/Meshes/nan_point.vtp"
     -o "${out}/bad10.vtp" NO_FILES "${out}/bad10.vtp")
+
+# tfd topology on the field cli.field writes.
+tfd_cli_test(topology_json 0 "\"degenerate_points\": \\[.*\"type\": \"center\".*\"separatrices\": 0"
+  ARGS topology "${out}/field.vti" --json)
+tfd_cli_test(topology_files 0 "degenerate  [0-9]+: .*separatrices [0-9]+"
+  ARGS topology "${out}/field.vti" --no-cluster -o "${out}/points.vtp" --separatrices "${out}/seps.vtp"
+  FILES "${out}/points.vtp|${out}/seps.vtp")
+set_tests_properties(cli.topology_json cli.topology_files PROPERTIES FIXTURES_REQUIRED field_vti)
+tfd_cli_test(topology_help 0 "--no-cluster.*--json" ARGS topology --help)
+tfd_cli_test(topology_no_tensors 1 "no point tensors"
+  ARGS topology "${data}/Meshes/disk.vtp" -o "${out}/bad11.vtp" NO_FILES "${out}/bad11.vtp")
+tfd_cli_test(topology_missing_field 1 "cannot open field"
+  ARGS topology "${data}/missing.vti")
+tfd_cli_test(topology_unknown_format 1 "unknown format \\(expected .vti or .vtp\\)"
+  ARGS topology "${PROJECT_SOURCE_DIR}/Data/Designs/default.json")
+tfd_cli_test(topology_unreadable 1 "cannot read field|has no points"
+  ARGS topology "${data}/Designs/malformed.json.vtp")
