@@ -207,7 +207,7 @@ double RadialAlignment(const TriangleMesh& mesh, const double* u, const double* 
       {
         continue;
       }
-      const double* q = mesh.Point(p);
+      const auto q = mesh.Point(p);
       const double major = 0.5 * std::atan2(v[p], u[p]);
       const double radial = std::atan2(q[1] - cy, q[0] - cx);
       sum += std::cos(2.0 * (major - radial));
@@ -288,37 +288,79 @@ int TriangleZero(const double w[3][2], double barycentric[3])
   return s0;
 }
 
+namespace
+{
+// The work for one triangle with corners a, b, c.
+inline void TestTriangle(const TriangleMesh& mesh, const double* u, const double* v, Id t, Id a,
+  Id b, Id c, std::vector<FirstOrderZero>& zeros, std::vector<Id>& zeroTriangles)
+{
+  // Quick rejection, exact under the perturbation: if all three u (or v) are strictly positive,
+  // or all strictly negative, the perturbed origin (eps, eps^2) is outside. Most triangles stop
+  // here.
+  const double ua = u[a], ub = u[b], uc = u[c], va = v[a], vb = v[b], vc = v[c];
+  if ((ua > 0.0 && ub > 0.0 && uc > 0.0) || (ua < 0.0 && ub < 0.0 && uc < 0.0) ||
+    (va > 0.0 && vb > 0.0 && vc > 0.0) || (va < 0.0 && vb < 0.0 && vc < 0.0))
+  {
+    return;
+  }
+  const double w[3][2] = { { ua, va }, { ub, vb }, { uc, vc } };
+  int zeroCorners = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    zeroCorners += w[k][0] == 0.0 && w[k][1] == 0.0;
+  }
+  if (zeroCorners >= 2)
+  {
+    zeroTriangles.push_back(t);
+    return;
+  }
+  double l[3];
+  const int sign = TriangleZero(w, l);
+  if (sign != 0)
+  {
+    FirstOrderZero z;
+    z.triangle = t;
+    z.sign = sign;
+    const Id corner[3] = { a, b, c };
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto p = mesh.Point(corner[k]);
+      z.x += l[k] * p[0];
+      z.y += l[k] * p[1];
+    }
+    zeros.push_back(z);
+  }
+}
+} // namespace
+
 void FindFirstOrderZeros(const TriangleMesh& mesh, const double* u, const double* v, Id begin,
   Id end, std::vector<FirstOrderZero>& zeros, std::vector<Id>& zeroTriangles)
 {
+  if (mesh.IsGrid())
+  {
+    // Walk cells in storage order: corners a = (i, j), b = a + 1, d = a + nx, e = d + 1.
+    const Id nx = mesh.SourceGrid().size[0], cx = nx - 1;
+    for (Id t = begin; t < end;)
+    {
+      const Id c = t / 2;
+      const Id a = (c / cx) * nx + c % cx;
+      if ((t & 1) == 0)
+      {
+        TestTriangle(mesh, u, v, t, a, a + 1, a + nx + 1, zeros, zeroTriangles);
+        ++t;
+      }
+      if (t < end)
+      {
+        TestTriangle(mesh, u, v, t, a, a + nx + 1, a + nx, zeros, zeroTriangles);
+        ++t;
+      }
+    }
+    return;
+  }
   for (Id t = begin; t < end; ++t)
   {
-    const Id* p = mesh.Triangle(t);
-    const double w[3][2] = { { u[p[0]], v[p[0]] }, { u[p[1]], v[p[1]] }, { u[p[2]], v[p[2]] } };
-    int zeroCorners = 0;
-    for (int k = 0; k < 3; ++k)
-    {
-      zeroCorners += w[k][0] == 0.0 && w[k][1] == 0.0;
-    }
-    if (zeroCorners >= 2)
-    {
-      zeroTriangles.push_back(t);
-      continue;
-    }
-    double l[3];
-    const int sign = TriangleZero(w, l);
-    if (sign != 0)
-    {
-      FirstOrderZero z;
-      z.triangle = t;
-      z.sign = sign;
-      for (int k = 0; k < 3; ++k)
-      {
-        z.x += l[k] * mesh.Point(p[k])[0];
-        z.y += l[k] * mesh.Point(p[k])[1];
-      }
-      zeros.push_back(z);
-    }
+    const auto p = mesh.Triangle(t);
+    TestTriangle(mesh, u, v, t, p[0], p[1], p[2], zeros, zeroTriangles);
   }
 }
 
@@ -328,7 +370,7 @@ double BoundaryWinding(
   double total = 0.0;
   for (Id t : triangles)
   {
-    const Id* p = mesh.Triangle(t);
+    const auto p = mesh.Triangle(t);
     for (int k = 0; k < 3; ++k)
     {
       const Id n = mesh.Neighbor(t, k);
@@ -348,7 +390,7 @@ double DomainBoundaryWinding(const TriangleMesh& mesh, const double* u, const do
   double total = 0.0;
   for (Id t = 0; t < mesh.NumberOfTriangles(); ++t)
   {
-    const Id* p = mesh.Triangle(t);
+    const auto p = mesh.Triangle(t);
     for (int k = 0; k < 3; ++k)
     {
       if (mesh.Neighbor(t, k) < 0)
@@ -373,7 +415,7 @@ std::vector<DegeneratePoint> ClassifyDegeneratePoints(const TriangleMesh& mesh, 
   }
   for (Id t : zeroTriangles)
   {
-    const Id* p = mesh.Triangle(t);
+    const auto p = mesh.Triangle(t);
     double x = 0.0, y = 0.0;
     for (int k = 0; k < 3; ++k)
     {

@@ -99,25 +99,14 @@ EigenvectorField::EigenvectorField(
   , V(v)
   , Family_(family)
 {
-  if (mesh.NumberOfPoints() > 0)
-  {
-    double lo[2] = { mesh.Point(0)[0], mesh.Point(0)[1] }, hi[2] = { lo[0], lo[1] };
-    for (Id p = 1; p < mesh.NumberOfPoints(); ++p)
-    {
-      for (int k = 0; k < 2; ++k)
-      {
-        lo[k] = std::min(lo[k], mesh.Point(p)[k]);
-        hi[k] = std::max(hi[k], mesh.Point(p)[k]);
-      }
-    }
-    this->Diagonal_ = std::hypot(hi[0] - lo[0], hi[1] - lo[1]);
-  }
+  const std::array<double, 4> b = mesh.Bounds();
+  this->Diagonal_ = std::hypot(b[1] - b[0], b[3] - b[2]);
 }
 
 void EigenvectorField::Deviator(Id t, double x, double y, double& u, double& v) const
 {
   const auto l = this->Mesh_.Barycentric(t, x, y);
-  const Id* p = this->Mesh_.Triangle(t);
+  const auto p = this->Mesh_.Triangle(t);
   u = l[0] * this->U[p[0]] + l[1] * this->U[p[1]] + l[2] * this->U[p[2]];
   v = l[0] * this->V[p[0]] + l[1] * this->V[p[1]] + l[2] * this->V[p[2]];
 }
@@ -383,16 +372,8 @@ std::vector<Trace> EvenlySpacedHyperstreamlines(const EigenvectorField& field, d
   // lines grown so far do not reach (and for a start point where the field vanishes).
   std::vector<std::array<double, 2>> lattice = { { x, y } };
   {
-    const TriangleMesh& mesh = field.Mesh();
-    double lo[2] = { mesh.Point(0)[0], mesh.Point(0)[1] }, hi[2] = { lo[0], lo[1] };
-    for (Id p = 1; p < mesh.NumberOfPoints(); ++p)
-    {
-      for (int k = 0; k < 2; ++k)
-      {
-        lo[k] = std::min(lo[k], mesh.Point(p)[k]);
-        hi[k] = std::max(hi[k], mesh.Point(p)[k]);
-      }
-    }
+    const std::array<double, 4> b = field.Mesh().Bounds();
+    const double lo[2] = { b[0], b[2] }, hi[2] = { b[1], b[3] };
     for (double sy = lo[1] + 0.5 * separation; sy < hi[1]; sy += separation)
     {
       for (double sx = lo[0] + 0.5 * separation; sx < hi[0]; sx += separation)

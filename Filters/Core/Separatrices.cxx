@@ -28,10 +28,10 @@ double Alignment(const std::array<double, 4>& g, double theta)
 std::array<double, 4> LinearField(
   const TriangleMesh& mesh, const double* u, const double* v, TriangleMesh::Id t)
 {
-  const TriangleMesh::Id* p = mesh.Triangle(t);
-  const double* a = mesh.Point(p[0]);
-  const double* b = mesh.Point(p[1]);
-  const double* c = mesh.Point(p[2]);
+  const auto p = mesh.Triangle(t);
+  const auto a = mesh.Point(p[0]);
+  const auto b = mesh.Point(p[1]);
+  const auto c = mesh.Point(p[2]);
   const double x1 = b[0] - a[0], y1 = b[1] - a[1], x2 = c[0] - a[0], y2 = c[1] - a[1];
   const double det = x1 * y2 - x2 * y1;
   auto gradient = [&](const double* f, double& gx, double& gy) {

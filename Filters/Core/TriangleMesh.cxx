@@ -18,148 +18,163 @@ TriangleMesh TriangleMesh::FromGrid(const Grid& grid)
 {
   TriangleMesh m;
   m.Grid_ = grid;
-  const Id nx = grid.size[0], ny = grid.size[1];
-  m.XY.resize(2 * nx * ny);
-  for (Id j = 0; j < ny; ++j)
-  {
-    for (Id i = 0; i < nx; ++i)
-    {
-      m.XY[2 * (j * nx + i)] = grid.origin[0] + i * grid.spacing[0];
-      m.XY[2 * (j * nx + i) + 1] = grid.origin[1] + j * grid.spacing[1];
-    }
-  }
-  const Id cx = nx - 1, cy = ny - 1;
-  m.Triangles.resize(6 * cx * cy);
-  m.Neighbors.resize(6 * cx * cy);
-  for (Id j = 0; j < cy; ++j)
-  {
-    for (Id i = 0; i < cx; ++i)
-    {
-      const Id c = j * cx + i;
-      const Id a = j * nx + i, b = a + 1, d = a + nx, e = d + 1; // e = (i + 1, j + 1)
-      Id* lower = &m.Triangles[6 * c];
-      lower[0] = a;
-      lower[1] = b;
-      lower[2] = e;
-      lower[3] = a;
-      lower[4] = e;
-      lower[5] = d;
-      Id* n = &m.Neighbors[6 * c];
-      n[0] = j > 0 ? 2 * (c - cx) + 1 : -1; // bottom
-      n[1] = i + 1 < cx ? 2 * (c + 1) + 1 : -1; // right
-      n[2] = 2 * c + 1; // diagonal
-      n[3] = 2 * c; // diagonal
-      n[4] = j + 1 < cy ? 2 * (c + cx) : -1; // top
-      n[5] = i > 0 ? 2 * (c - 1) : -1; // left
-    }
-  }
   m.EdgeLength = std::min(grid.spacing[0], grid.spacing[1]);
   return m;
 }
 
-TriangleMesh TriangleMesh::FromTriangles(std::vector<double> xy, std::vector<Id> triangles)
+TriangleMesh::Id TriangleMesh::GridNeighbor(Id t, int k) const
+{
+  const Id cx = this->Grid_.size[0] - 1, cy = this->Grid_.size[1] - 1;
+  const Id c = t / 2, i = c % cx, j = c / cx;
+  if ((t & 1) == 0) // lower: corners (i, j), (i + 1, j), (i + 1, j + 1)
+  {
+    switch (k)
+    {
+      case 0:
+        return j > 0 ? 2 * (c - cx) + 1 : -1; // bottom
+      case 1:
+        return i + 1 < cx ? 2 * (c + 1) + 1 : -1; // right
+      default:
+        return 2 * c + 1; // diagonal
+    }
+  }
+  switch (k) // upper: corners (i, j), (i + 1, j + 1), (i, j + 1)
+  {
+    case 0:
+      return 2 * c; // diagonal
+    case 1:
+      return j + 1 < cy ? 2 * (c + cx) : -1; // top
+    default:
+      return i > 0 ? 2 * (c - 1) : -1; // left
+  }
+}
+
+TriangleMesh TriangleMesh::FromTriangles(
+  std::vector<double> xy, std::vector<Id> triangles, bool counterclockwise)
 {
   TriangleMesh m;
   m.XY = std::move(xy);
   m.Triangles = std::move(triangles);
   const Id np = m.NumberOfPoints();
-  for (Id& id : m.Triangles)
+  if (!counterclockwise)
   {
-    if (id < 0 || id >= np)
+    for (Id& id : m.Triangles)
     {
-      throw Error("triangle point id " + std::to_string(id) + " is out of range (the mesh has " +
-        std::to_string(np) + " points)");
+      if (id < 0 || id >= np)
+      {
+        throw Error("triangle point id " + std::to_string(id) +
+          " is out of range (the mesh has " + std::to_string(np) + " points)");
+      }
+    }
+    for (Id t = 0; t < m.NumberOfTriangles(); ++t)
+    {
+      Id* v = &m.Triangles[3 * t];
+      const auto a = m.Point(v[0]);
+      const auto b = m.Point(v[1]);
+      const auto c = m.Point(v[2]);
+      if ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) < 0.0)
+      {
+        std::swap(v[1], v[2]);
+      }
     }
   }
+  // The median of a sample of edges (every 7th triangle's first edge).
   std::vector<double> lengths;
-  for (Id t = 0; t < m.NumberOfTriangles(); ++t)
+  for (Id t = 0; t < m.NumberOfTriangles(); t += 7)
   {
-    Id* v = &m.Triangles[3 * t];
-    const double* a = m.Point(v[0]);
-    const double* b = m.Point(v[1]);
-    const double* c = m.Point(v[2]);
-    if ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) < 0.0)
-    {
-      std::swap(v[1], v[2]);
-    }
-    if (t % 7 == 0)
-    {
-      lengths.push_back(std::hypot(b[0] - a[0], b[1] - a[1]));
-    }
+    const auto a = m.Point(m.Triangles[3 * t]);
+    const auto b = m.Point(m.Triangles[3 * t + 1]);
+    lengths.push_back(std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1])));
   }
   if (!lengths.empty())
   {
     std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
     m.EdgeLength = lengths[lengths.size() / 2];
   }
-  m.BuildNeighbors();
-  m.BuildBuckets();
   return m;
 }
 
-void TriangleMesh::BuildNeighbors()
+const std::vector<TriangleMesh::Id>& TriangleMesh::MeshNeighbors() const
 {
-  const Id nt = this->NumberOfTriangles();
-  struct HalfEdge
+  Lazy& lazy = *this->Cache;
+  std::call_once(lazy.neighborsBuilt, [&] { this->BuildNeighbors(lazy); });
+  return lazy.neighbors;
+}
+
+void TriangleMesh::BuildNeighbors(Lazy& lazy) const
+{
+  // Triangles around each point (counting sort), then for edge (a, b) of t the other triangle
+  // around a that has b: linear in the mesh size, no global sort.
+  const Id nt = this->NumberOfTriangles(), np = this->NumberOfPoints();
+  std::vector<Id> start(np + 1, 0);
+  for (Id id : this->Triangles)
   {
-    Id lo, hi, slot;
-    bool operator<(const HalfEdge& o) const { return std::tie(lo, hi) < std::tie(o.lo, o.hi); }
-  };
-  std::vector<HalfEdge> edges;
-  edges.reserve(3 * nt);
+    ++start[id + 1];
+  }
+  for (Id p = 0; p < np; ++p)
+  {
+    start[p + 1] += start[p];
+  }
+  std::vector<Id> around(this->Triangles.size());
+  {
+    std::vector<Id> fill(start.begin(), start.end() - 1);
+    for (std::size_t k = 0; k < this->Triangles.size(); ++k)
+    {
+      around[fill[this->Triangles[k]]++] = static_cast<Id>(k / 3);
+    }
+  }
+  lazy.neighbors.assign(3 * nt, -1);
   for (Id t = 0; t < nt; ++t)
   {
     for (int k = 0; k < 3; ++k)
     {
       const Id a = this->Triangles[3 * t + k], b = this->Triangles[3 * t + (k + 1) % 3];
-      edges.push_back({ std::min(a, b), std::max(a, b), 3 * t + k });
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  this->Neighbors.assign(3 * nt, -1);
-  for (std::size_t e = 0; e + 1 < edges.size(); ++e)
-  {
-    // Exactly two half-edges make an interior edge; three or more (non-manifold) stay borders.
-    if (edges[e].lo == edges[e + 1].lo && edges[e].hi == edges[e + 1].hi &&
-      (e + 2 >= edges.size() || edges[e + 2].lo != edges[e].lo || edges[e + 2].hi != edges[e].hi) &&
-      (e == 0 || edges[e - 1].lo != edges[e].lo || edges[e - 1].hi != edges[e].hi))
-    {
-      this->Neighbors[edges[e].slot] = edges[e + 1].slot / 3;
-      this->Neighbors[edges[e + 1].slot] = edges[e].slot / 3;
+      Id found = -1;
+      int count = 0;
+      for (Id s = start[a]; s < start[a + 1]; ++s)
+      {
+        const Id o = around[s];
+        if (o == t)
+        {
+          continue;
+        }
+        const Id* q = &this->Triangles[3 * o];
+        if (q[0] == b || q[1] == b || q[2] == b)
+        {
+          found = o;
+          ++count;
+        }
+      }
+      // Exactly one other triangle makes an interior edge; more (non-manifold) stay a border.
+      lazy.neighbors[3 * t + k] = count == 1 ? found : -1;
     }
   }
 }
 
-void TriangleMesh::BuildBuckets()
+void TriangleMesh::BuildBuckets(Lazy& lazy) const
 {
   const Id nt = this->NumberOfTriangles();
   if (nt == 0)
   {
     return;
   }
-  double lo[2] = { this->XY[0], this->XY[1] }, hi[2] = { lo[0], lo[1] };
-  for (std::size_t k = 0; k < this->XY.size(); k += 2)
-  {
-    lo[0] = std::min(lo[0], this->XY[k]);
-    hi[0] = std::max(hi[0], this->XY[k]);
-    lo[1] = std::min(lo[1], this->XY[k + 1]);
-    hi[1] = std::max(hi[1], this->XY[k + 1]);
-  }
+  const std::array<double, 4> b = this->Bounds();
+  const double lo[2] = { b[0], b[2] }, hi[2] = { b[1], b[3] };
   // About two triangles per bucket.
   const double area = std::max((hi[0] - lo[0]) * (hi[1] - lo[1]), 1e-300);
-  this->BucketSize = std::max(std::sqrt(2.0 * area / nt), 1e-300);
+  lazy.bucketSize = std::max(std::sqrt(2.0 * area / nt), 1e-300);
   for (int k = 0; k < 2; ++k)
   {
-    this->BucketOrigin[k] = lo[k];
-    this->BucketCount[k] =
-      std::clamp(static_cast<int>((hi[k] - lo[k]) / this->BucketSize) + 1, 1, 1 << 15);
+    lazy.bucketOrigin[k] = lo[k];
+    lazy.bucketCount[k] =
+      std::clamp(static_cast<int>((hi[k] - lo[k]) / lazy.bucketSize) + 1, 1, 1 << 15);
   }
-  const Id nb = static_cast<Id>(this->BucketCount[0]) * this->BucketCount[1];
+  const Id nb = static_cast<Id>(lazy.bucketCount[0]) * lazy.bucketCount[1];
   auto range = [&](Id t, int box[4]) {
     double tlo[2] = { 1e300, 1e300 }, thi[2] = { -1e300, -1e300 };
     for (int c = 0; c < 3; ++c)
     {
-      const double* p = this->Point(this->Triangles[3 * t + c]);
+      const auto p = this->Point(this->Triangles[3 * t + c]);
       for (int k = 0; k < 2; ++k)
       {
         tlo[k] = std::min(tlo[k], p[k]);
@@ -168,14 +183,14 @@ void TriangleMesh::BuildBuckets()
     }
     for (int k = 0; k < 2; ++k)
     {
-      box[2 * k] = std::clamp(static_cast<int>((tlo[k] - this->BucketOrigin[k]) / this->BucketSize),
-        0, this->BucketCount[k] - 1);
+      box[2 * k] = std::clamp(static_cast<int>((tlo[k] - lazy.bucketOrigin[k]) / lazy.bucketSize),
+        0, lazy.bucketCount[k] - 1);
       box[2 * k + 1] = std::clamp(
-        static_cast<int>((thi[k] - this->BucketOrigin[k]) / this->BucketSize), 0,
-        this->BucketCount[k] - 1);
+        static_cast<int>((thi[k] - lazy.bucketOrigin[k]) / lazy.bucketSize), 0,
+        lazy.bucketCount[k] - 1);
     }
   };
-  this->BucketStart.assign(nb + 1, 0);
+  lazy.bucketStart.assign(nb + 1, 0);
   int box[4];
   for (Id t = 0; t < nt; ++t)
   {
@@ -184,16 +199,16 @@ void TriangleMesh::BuildBuckets()
     {
       for (int bx = box[0]; bx <= box[1]; ++bx)
       {
-        ++this->BucketStart[static_cast<Id>(by) * this->BucketCount[0] + bx + 1];
+        ++lazy.bucketStart[static_cast<Id>(by) * lazy.bucketCount[0] + bx + 1];
       }
     }
   }
   for (Id b = 0; b < nb; ++b)
   {
-    this->BucketStart[b + 1] += this->BucketStart[b];
+    lazy.bucketStart[b + 1] += lazy.bucketStart[b];
   }
-  this->BucketTriangles.resize(this->BucketStart[nb]);
-  std::vector<Id> fill(this->BucketStart.begin(), this->BucketStart.end() - 1);
+  lazy.bucketTriangles.resize(lazy.bucketStart[nb]);
+  std::vector<Id> fill(lazy.bucketStart.begin(), lazy.bucketStart.end() - 1);
   for (Id t = 0; t < nt; ++t)
   {
     range(t, box);
@@ -201,18 +216,43 @@ void TriangleMesh::BuildBuckets()
     {
       for (int bx = box[0]; bx <= box[1]; ++bx)
       {
-        this->BucketTriangles[fill[static_cast<Id>(by) * this->BucketCount[0] + bx]++] = t;
+        lazy.bucketTriangles[fill[static_cast<Id>(by) * lazy.bucketCount[0] + bx]++] = t;
       }
     }
   }
 }
 
+std::array<double, 4> TriangleMesh::Bounds() const
+{
+  if (this->IsGrid())
+  {
+    const Grid& g = this->Grid_;
+    const double x1 = g.origin[0] + (g.size[0] - 1) * g.spacing[0];
+    const double y1 = g.origin[1] + (g.size[1] - 1) * g.spacing[1];
+    return { std::min(g.origin[0], x1), std::max(g.origin[0], x1), std::min(g.origin[1], y1),
+      std::max(g.origin[1], y1) };
+  }
+  std::array<double, 4> b = { 0.0, 0.0, 0.0, 0.0 };
+  if (!this->XY.empty())
+  {
+    b = { this->XY[0], this->XY[0], this->XY[1], this->XY[1] };
+    for (std::size_t k = 0; k < this->XY.size(); k += 2)
+    {
+      b[0] = std::min(b[0], this->XY[k]);
+      b[1] = std::max(b[1], this->XY[k]);
+      b[2] = std::min(b[2], this->XY[k + 1]);
+      b[3] = std::max(b[3], this->XY[k + 1]);
+    }
+  }
+  return b;
+}
+
 std::array<double, 3> TriangleMesh::Barycentric(Id t, double x, double y) const
 {
-  const Id* v = this->Triangle(t);
-  const double* a = this->Point(v[0]);
-  const double* b = this->Point(v[1]);
-  const double* c = this->Point(v[2]);
+  const auto v = this->Triangle(t);
+  const auto a = this->Point(v[0]);
+  const auto b = this->Point(v[1]);
+  const auto c = this->Point(v[2]);
   const double det = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
   const double l1 = ((x - a[0]) * (c[1] - a[1]) - (y - a[1]) * (c[0] - a[0])) / det;
   const double l2 = ((b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0])) / det;
@@ -221,20 +261,22 @@ std::array<double, 3> TriangleMesh::Barycentric(Id t, double x, double y) const
 
 TriangleMesh::Id TriangleMesh::LocateInBuckets(double x, double y) const
 {
-  if (this->BucketCount[0] == 0)
+  Lazy& lazy = *this->Cache;
+  std::call_once(lazy.bucketsBuilt, [&] { this->BuildBuckets(lazy); });
+  if (lazy.bucketCount[0] == 0)
   {
     return -1;
   }
-  const int bx = static_cast<int>(std::floor((x - this->BucketOrigin[0]) / this->BucketSize));
-  const int by = static_cast<int>(std::floor((y - this->BucketOrigin[1]) / this->BucketSize));
-  if (bx < 0 || by < 0 || bx >= this->BucketCount[0] || by >= this->BucketCount[1])
+  const int bx = static_cast<int>(std::floor((x - lazy.bucketOrigin[0]) / lazy.bucketSize));
+  const int by = static_cast<int>(std::floor((y - lazy.bucketOrigin[1]) / lazy.bucketSize));
+  if (bx < 0 || by < 0 || bx >= lazy.bucketCount[0] || by >= lazy.bucketCount[1])
   {
     return -1;
   }
-  const Id b = static_cast<Id>(by) * this->BucketCount[0] + bx;
-  for (Id k = this->BucketStart[b]; k < this->BucketStart[b + 1]; ++k)
+  const Id b = static_cast<Id>(by) * lazy.bucketCount[0] + bx;
+  for (Id k = lazy.bucketStart[b]; k < lazy.bucketStart[b + 1]; ++k)
   {
-    const Id t = this->BucketTriangles[k];
+    const Id t = lazy.bucketTriangles[k];
     const auto l = this->Barycentric(t, x, y);
     if (l[0] >= -InsideTolerance && l[1] >= -InsideTolerance && l[2] >= -InsideTolerance)
     {
@@ -247,7 +289,7 @@ TriangleMesh::Id TriangleMesh::LocateInBuckets(double x, double y) const
 TriangleMesh::Id TriangleMesh::Locate(double x, double y, Id hint) const
 {
   const Grid& g = this->Grid_;
-  if (g.size[0] > 1)
+  if (this->IsGrid())
   {
     const double fx = (x - g.origin[0]) / g.spacing[0];
     const double fy = (y - g.origin[1]) / g.spacing[1];

@@ -6,6 +6,7 @@
 //   triangle 2c:     (i, j), (i + 1, j), (i + 1, j + 1)
 //   triangle 2c + 1: (i, j), (i + 1, j + 1), (i, j + 1)      with c = j (nx - 1) + i
 // so every filter agrees on where the degenerate points are. Triangles are counterclockwise.
+// A grid's triangles, points and neighbours are computed on the fly, not stored.
 #ifndef tfd_TriangleMesh_h
 #define tfd_TriangleMesh_h
 
@@ -13,6 +14,8 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -29,16 +32,53 @@ public:
 
   /// A planar mesh from points (x, y interleaved) and triangles (three point ids each).
   /// Throws tfd::Error for ids out of range. Triangles are reoriented counterclockwise.
-  static TriangleMesh FromTriangles(std::vector<double> xy, std::vector<Id> triangles);
+  /// Neighbours and the point-location buckets are built on first use (thread-safe), so work
+  /// that only visits triangles (finding first-order zeros) does not pay for them.
+  /// `counterclockwise` promises that every triangle already is, which skips that pass.
+  static TriangleMesh FromTriangles(
+    std::vector<double> xy, std::vector<Id> triangles, bool counterclockwise = false);
 
-  Id NumberOfPoints() const { return static_cast<Id>(this->XY.size() / 2); }
-  Id NumberOfTriangles() const { return static_cast<Id>(this->Triangles.size() / 3); }
-  const double* Point(Id p) const { return &this->XY[2 * p]; }
-  const Id* Triangle(Id t) const { return &this->Triangles[3 * t]; }
+  Id NumberOfPoints() const
+  {
+    return this->IsGrid() ? static_cast<Id>(this->Grid_.size[0]) * this->Grid_.size[1]
+                          : static_cast<Id>(this->XY.size() / 2);
+  }
+  Id NumberOfTriangles() const
+  {
+    return this->IsGrid() ? 2 * static_cast<Id>(this->Grid_.size[0] - 1) * (this->Grid_.size[1] - 1)
+                          : static_cast<Id>(this->Triangles.size() / 3);
+  }
+  std::array<double, 2> Point(Id p) const
+  {
+    if (this->IsGrid())
+    {
+      const Id nx = this->Grid_.size[0];
+      return { this->Grid_.origin[0] + static_cast<double>(p % nx) * this->Grid_.spacing[0],
+        this->Grid_.origin[1] + static_cast<double>(p / nx) * this->Grid_.spacing[1] };
+    }
+    return { this->XY[2 * p], this->XY[2 * p + 1] };
+  }
+  std::array<Id, 3> Triangle(Id t) const
+  {
+    if (this->IsGrid())
+    {
+      const Id nx = this->Grid_.size[0], c = t / 2;
+      const Id a = (c / (nx - 1)) * nx + c % (nx - 1);
+      return (t & 1) ? std::array<Id, 3>{ a, a + nx + 1, a + nx }
+                     : std::array<Id, 3>{ a, a + 1, a + nx + 1 };
+    }
+    return { this->Triangles[3 * t], this->Triangles[3 * t + 1], this->Triangles[3 * t + 2] };
+  }
 
   /// The triangle across edge k of triangle t (edge k joins corners k and k + 1), or -1 on the
   /// boundary.
-  Id Neighbor(Id t, int k) const { return this->Neighbors[3 * t + k]; }
+  Id Neighbor(Id t, int k) const
+  {
+    return this->IsGrid() ? this->GridNeighbor(t, k) : this->MeshNeighbors()[3 * t + k];
+  }
+
+  /// True for a mesh made by FromGrid.
+  bool IsGrid() const { return this->Grid_.size[0] > 1; }
 
   /// Barycentric coordinates of (x, y) in triangle t.
   std::array<double, 3> Barycentric(Id t, double x, double y) const;
@@ -50,24 +90,36 @@ public:
   /// The grid this mesh came from, if any (size[0] == 0 otherwise).
   const Grid& SourceGrid() const { return this->Grid_; }
 
+  /// xmin, xmax, ymin, ymax of the points.
+  std::array<double, 4> Bounds() const;
+
   /// Median edge length: the scale for radii given "in cells".
   double TypicalEdgeLength() const { return this->EdgeLength; }
 
 private:
-  void BuildNeighbors();
-  void BuildBuckets();
+  Id GridNeighbor(Id t, int k) const;
+  const std::vector<Id>& MeshNeighbors() const;
   Id LocateInBuckets(double x, double y) const;
 
   std::vector<double> XY;
   std::vector<Id> Triangles;
-  std::vector<Id> Neighbors;
   Grid Grid_;
   double EdgeLength = 1.0;
-  // Uniform buckets of triangles by bounding box, to start walks on general meshes.
-  double BucketOrigin[2] = { 0.0, 0.0 };
-  double BucketSize = 1.0;
-  int BucketCount[2] = { 0, 0 };
-  std::vector<Id> BucketStart, BucketTriangles;
+
+  // Built on first use: neighbours across each edge, and uniform buckets of triangles by
+  // bounding box to start point-location walks.
+  struct Lazy
+  {
+    std::once_flag neighborsBuilt, bucketsBuilt;
+    std::vector<Id> neighbors;
+    double bucketOrigin[2] = { 0.0, 0.0 };
+    double bucketSize = 1.0;
+    int bucketCount[2] = { 0, 0 };
+    std::vector<Id> bucketStart, bucketTriangles;
+  };
+  std::shared_ptr<Lazy> Cache = std::make_shared<Lazy>();
+  void BuildNeighbors(Lazy& lazy) const;
+  void BuildBuckets(Lazy& lazy) const;
 };
 
 } // namespace tfd

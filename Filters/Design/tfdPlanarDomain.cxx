@@ -1,12 +1,15 @@
 #include "tfdPlanarDomain.h"
 
 #include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 namespace tfd
@@ -58,7 +61,9 @@ std::string ReadImage(vtkImageData* image, PlanarDomain& d)
     d.grid.size[1] = ny;
     return {};
   }
-  // A rotated image: explicit points, cells split as TriangleMesh::FromGrid splits them.
+  // A rotated image: explicit points, cells split as TriangleMesh::FromGrid splits them, wound
+  // counterclockwise in the plane (a mirroring direction matrix reverses index order).
+  const bool mirrored = image->GetDirectionMatrix()->Determinant() < 0.0;
   d.xy.resize(2 * d.numberOfPoints);
   for (vtkIdType k = 0; k < d.numberOfPoints; ++k)
   {
@@ -73,7 +78,14 @@ std::string ReadImage(vtkImageData* image, PlanarDomain& d)
     {
       const TriangleMesh::Id a = static_cast<TriangleMesh::Id>(j) * nx + i, b = a + 1,
                              c = a + nx + 1, e = a + nx;
-      d.triangles.insert(d.triangles.end(), { a, b, c, a, c, e });
+      if (mirrored)
+      {
+        d.triangles.insert(d.triangles.end(), { a, c, b, a, e, c });
+      }
+      else
+      {
+        d.triangles.insert(d.triangles.end(), { a, b, c, a, c, e });
+      }
     }
   }
   return {};
@@ -96,10 +108,15 @@ std::string ReadMesh(vtkPolyData* mesh, PlanarDomain& d)
   d.numberOfPoints = np;
   d.xy.resize(2 * np);
   double zmin = VTK_DOUBLE_MAX, zmax = -VTK_DOUBLE_MAX;
+  auto* doubles = vtkDoubleArray::FastDownCast(points->GetData());
   for (vtkIdType k = 0; k < np; ++k)
   {
-    double p[3];
-    points->GetPoint(k, p);
+    double buffer[3];
+    const double* p = doubles ? doubles->GetPointer(3 * k) : buffer;
+    if (!doubles)
+    {
+      points->GetPoint(k, buffer);
+    }
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
     {
       return "input point " + std::to_string(k) + " has a NaN or infinite coordinate";
@@ -116,30 +133,94 @@ std::string ReadMesh(vtkPolyData* mesh, PlanarDomain& d)
       std::to_string(zmax) + "); fields on curved surfaces are not supported yet";
   }
   vtkCellArray* polys = mesh->GetPolys();
-  vtkIdType npts = 0;
-  const vtkIdType* ids = nullptr;
-  vtkIdType cell = 0;
+  const vtkIdType nc = polys->GetNumberOfCells();
   const double areaFloor = 1e-14 * diagonal * diagonal;
-  d.triangles.reserve(3 * polys->GetNumberOfCells());
-  for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++cell)
+  d.triangles.resize(3 * nc);
+  // Straight through the offsets and connectivity arrays (32- or 64-bit storage), in parallel;
+  // the first bad cell (lowest id) is the one reported. Triangles are stored counterclockwise.
+  enum Problem
   {
-    if (npts != 3)
+    None,
+    NotATriangle,
+    BadPoint,
+    ZeroArea
+  };
+  auto read = [&](const auto* offsets, const auto* connectivity) -> std::string {
+    std::atomic<vtkIdType> first(nc);
+    vtkSMPTools::For(0, nc, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType cell = begin; cell < end && cell < first.load(); ++cell)
+      {
+        const auto at = offsets[cell], count = offsets[cell + 1] - at;
+        Problem p = None;
+        if (count != 3)
+        {
+          p = NotATriangle;
+        }
+        else
+        {
+          TriangleMesh::Id ia = connectivity[at], ib = connectivity[at + 1],
+                           ic = connectivity[at + 2];
+          if (ia < 0 || ib < 0 || ic < 0 || ia >= np || ib >= np || ic >= np)
+          {
+            p = BadPoint;
+          }
+          else
+          {
+            const double* a = &d.xy[2 * ia];
+            const double* b = &d.xy[2 * ib];
+            const double* c = &d.xy[2 * ic];
+            const double twice = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+            if (!(0.5 * std::abs(twice) > areaFloor))
+            {
+              p = ZeroArea;
+            }
+            else if (twice < 0.0)
+            {
+              std::swap(ib, ic);
+            }
+            d.triangles[3 * cell] = ia;
+            d.triangles[3 * cell + 1] = ib;
+            d.triangles[3 * cell + 2] = ic;
+          }
+        }
+        if (p != None)
+        {
+          vtkIdType seen = first.load();
+          while (cell < seen && !first.compare_exchange_weak(seen, cell))
+          {
+          }
+          return; // later cells of this range cannot be first
+        }
+      }
+    });
+    const vtkIdType cell = first.load();
+    if (cell == nc)
     {
-      return "input cell " + std::to_string(cell) + " has " + std::to_string(npts) +
+      return {};
+    }
+    const auto count = offsets[cell + 1] - offsets[cell];
+    if (count != 3)
+    {
+      return "input cell " + std::to_string(cell) + " has " + std::to_string(count) +
         " points; only triangles are supported (vtkTriangleFilter converts polygons)";
     }
-    const double* a = &d.xy[2 * ids[0]];
-    const double* b = &d.xy[2 * ids[1]];
-    const double* c = &d.xy[2 * ids[2]];
-    const double area =
-      0.5 * std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-    if (!(area > areaFloor))
+    for (int k = 0; k < 3; ++k)
     {
-      return "input triangle " + std::to_string(cell) + " has zero area";
+      const auto id = connectivity[offsets[cell] + k];
+      if (id < 0 || id >= np)
+      {
+        return "input cell " + std::to_string(cell) + " refers to a point that does not exist";
+      }
     }
-    d.triangles.insert(d.triangles.end(), { ids[0], ids[1], ids[2] });
+    return "input triangle " + std::to_string(cell) + " has zero area";
+  };
+  if (polys->IsStorage64Bit())
+  {
+    return read(polys->GetOffsetsArray64()->GetPointer(0),
+      polys->GetConnectivityArray64()->GetPointer(0));
   }
-  return {};
+  return read(
+    polys->GetOffsetsArray32()->GetPointer(0), polys->GetConnectivityArray32()->GetPointer(0));
 }
 } // namespace
 
@@ -158,13 +239,14 @@ std::string ReadPlanarDomain(vtkDataSet* input, PlanarDomain& domain)
     "; expected vtkImageData or vtkPolyData";
 }
 
-TriangleMesh MakeTriangleMesh(const PlanarDomain& domain)
+TriangleMesh MakeTriangleMesh(PlanarDomain& domain)
 {
   if (domain.isGrid)
   {
     return TriangleMesh::FromGrid(domain.grid);
   }
-  return TriangleMesh::FromTriangles(domain.xy, domain.triangles);
+  // ReadPlanarDomain checked the ids and stored the triangles counterclockwise.
+  return TriangleMesh::FromTriangles(std::move(domain.xy), std::move(domain.triangles), true);
 }
 
 } // namespace tfd

@@ -42,7 +42,8 @@ struct TFDFILTERSDESIGN_EXPORT PlanarDomain
 TFDFILTERSDESIGN_EXPORT std::string ReadPlanarDomain(vtkDataSet* input, PlanarDomain& domain);
 
 /// The triangle mesh topology algorithms work on (see TriangleMesh.h for the split of cells).
-TFDFILTERSDESIGN_EXPORT TriangleMesh MakeTriangleMesh(const PlanarDomain& domain);
+/// Moves the points and triangles out of domain (its other members stay).
+TFDFILTERSDESIGN_EXPORT TriangleMesh MakeTriangleMesh(PlanarDomain& domain);
 
 /// The VTK cell id of triangle t of MakeTriangleMesh(domain).
 inline vtkIdType CellOfTriangle(const PlanarDomain& domain, TriangleMesh::Id t)

@@ -11,48 +11,88 @@
 namespace tfd
 {
 
-bool ReadPlanarTensors(vtkDataArray* array, std::vector<SymmetricTensor>& tensors, std::string& why)
+namespace
+{
+// Calls f(k, xx, xy, yy) for every tuple, in parallel; reads double arrays directly. Returns false
+// and says why for a wrong component count or a non-finite value.
+template <typename F>
+bool ForEachPlanarTensor(vtkDataArray* array, std::string& why, F f)
 {
   const int nc = array->GetNumberOfComponents();
+  const std::string name = array->GetName() ? array->GetName() : "";
   if (nc != 9 && nc != 6)
   {
-    why = std::string("tensor array '") + (array->GetName() ? array->GetName() : "") + "' has " +
-      std::to_string(nc) + " components; expected 9 (3x3 row major) or 6 (XX, YY, ZZ, XY, YZ, XZ)";
+    why = "tensor array '" + name + "' has " + std::to_string(nc) +
+      " components; expected 9 (3x3 row major) or 6 (XX, YY, ZZ, XY, YZ, XZ)";
     return false;
   }
+  // In-plane entries: 9 components xx = 0, xy = (1 + 3) / 2, yy = 4; 6 components 0, 3, 1.
+  const int ixx = 0, iyy = nc == 9 ? 4 : 1, ixy = nc == 9 ? 1 : 3, iyx = nc == 9 ? 3 : 3;
   const vtkIdType n = array->GetNumberOfTuples();
-  tensors.resize(n);
-  std::atomic<vtkIdType> bad(-1);
+  std::atomic<vtkIdType> bad(n);
+  auto* doubles = vtkDoubleArray::FastDownCast(array);
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    double t[9];
+    double buffer[9];
     for (vtkIdType k = begin; k < end; ++k)
     {
-      array->GetTuple(k, t);
+      const double* t = doubles ? doubles->GetPointer(k * nc) : buffer;
+      if (!doubles)
+      {
+        array->GetTuple(k, buffer);
+      }
+      // One check of the sum first (NaN and infinity propagate); the exact per-component check
+      // only when it fails.
+      double sum = 0.0;
       for (int c = 0; c < nc; ++c)
       {
-        if (!std::isfinite(t[c]))
+        sum += t[c];
+      }
+      bool finite = std::isfinite(sum);
+      if (!finite) // an overflowing sum of finite values is still fine
+      {
+        finite = true;
+        for (int c = 0; c < nc; ++c)
         {
-          bad = k;
+          finite = finite && std::isfinite(t[c]);
         }
       }
-      SymmetricTensor& s = tensors[k];
-      if (nc == 9)
+      if (!finite)
       {
-        s = { t[0], 0.5 * (t[1] + t[3]), t[4] };
+        vtkIdType seen = bad.load();
+        while (k < seen && !bad.compare_exchange_weak(seen, k))
+        {
+        }
       }
-      else
-      {
-        s = { t[0], t[3], t[1] };
-      }
+      f(k, t[ixx], 0.5 * (t[ixy] + t[iyx]), t[iyy]);
     }
   });
-  if (bad >= 0)
+  if (bad < n)
   {
-    why = std::string("tensor array '") + (array->GetName() ? array->GetName() : "") +
-      "' holds a NaN or infinite value (tuple " + std::to_string(bad.load()) + ")";
+    why = "tensor array '" + name + "' holds a NaN or infinite value (tuple " +
+      std::to_string(bad.load()) + ")";
     return false;
   }
   return true;
+}
+} // namespace
+
+bool ReadPlanarTensors(vtkDataArray* array, std::vector<SymmetricTensor>& tensors, std::string& why)
+{
+  tensors.resize(array->GetNumberOfTuples());
+  return ForEachPlanarTensor(array, why, [&](vtkIdType k, double xx, double xy, double yy) {
+    tensors[k] = { xx, xy, yy };
+  });
+}
+
+bool ReadDeviators(
+  vtkDataArray* array, std::vector<double>& u, std::vector<double>& v, std::string& why)
+{
+  u.resize(array->GetNumberOfTuples());
+  v.resize(array->GetNumberOfTuples());
+  return ForEachPlanarTensor(array, why, [&](vtkIdType k, double xx, double xy, double yy) {
+    u[k] = 0.5 * (xx - yy);
+    v[k] = xy;
+  });
 }
 
 namespace

@@ -43,6 +43,14 @@ TFDFILTERSDESIGN_EXPORT bool ReadPlanarTensors(
   vtkDataArray* array, std::vector<SymmetricTensor>& tensors, std::string& why);
 
 /**
+ * Reads the deviator w = (Txx - Tyy) / 2 + i Txy of a 9- or 6-component tensor array: the vector
+ * field alpha(T) of paper 1, VI-B3, that the topology algorithms work on. Same checks and
+ * messages as ReadPlanarTensors.
+ */
+TFDFILTERSDESIGN_EXPORT bool ReadDeviators(
+  vtkDataArray* array, std::vector<double>& u, std::vector<double>& v, std::string& why);
+
+/**
  * The contract arrays of one tensor field. A filter that keeps the set between executions lets
  * AddTensorFieldArrays reuse arrays nobody else holds any more, which saves allocating and
  * page-faulting fresh memory on every update of an interactive pipeline.

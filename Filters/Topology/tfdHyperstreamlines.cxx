@@ -12,6 +12,7 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 
 #include <cmath>
 
@@ -81,18 +82,27 @@ int tfdHyperstreamlines::RequestData(
   std::vector<tfd::PolylineRecord> records;
   if (this->Seeding == SEEDS)
   {
+    // Seeds are independent: trace them in parallel, in blocks between progress reports.
     const vtkIdType n = seeds->GetNumberOfPoints();
     std::vector<std::array<tfd::Termination, 2>> ends(n);
-    traces.reserve(n);
-    for (vtkIdType k = 0; k < n && !this->GetAbortExecute(); ++k)
+    std::vector<std::array<double, 2>> at(n);
+    for (vtkIdType k = 0; k < n; ++k)
     {
       double x[3];
       seeds->GetPoint(k, x);
-      traces.push_back(tfd::TraceBothWays(eigen, x[0], x[1], options, stops, ends[k].data()));
-      if (k % 64 == 0)
-      {
-        this->UpdateProgress(static_cast<double>(k) / n);
-      }
+      at[k] = { x[0], x[1] };
+    }
+    traces.resize(n);
+    const vtkIdType blocks = 10;
+    for (vtkIdType b = 0; b < blocks && !this->GetAbortExecute(); ++b)
+    {
+      vtkSMPTools::For(n * b / blocks, n * (b + 1) / blocks, [&](vtkIdType k0, vtkIdType k1) {
+        for (vtkIdType k = k0; k < k1; ++k)
+        {
+          traces[k] = tfd::TraceBothWays(eigen, at[k][0], at[k][1], options, stops, ends[k].data());
+        }
+      });
+      this->UpdateProgress(static_cast<double>(b + 1) / blocks);
     }
     for (std::size_t k = 0; k < traces.size(); ++k)
     {

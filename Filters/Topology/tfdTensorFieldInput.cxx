@@ -31,17 +31,9 @@ std::string ReadTensorFieldInput(vtkDataSet* input, vtkDataArray* tensors, Tenso
     return "the tensor array has " + std::to_string(tensors->GetNumberOfTuples()) +
       " tuples for " + std::to_string(field.domain.numberOfPoints) + " points";
   }
-  std::vector<SymmetricTensor> t;
-  if (!ReadPlanarTensors(tensors, t, why))
+  if (!ReadDeviators(tensors, field.u, field.v, why))
   {
     return why;
-  }
-  field.u.resize(t.size());
-  field.v.resize(t.size());
-  for (std::size_t k = 0; k < t.size(); ++k)
-  {
-    field.u[k] = 0.5 * (t[k].xx - t[k].yy);
-    field.v[k] = t[k].xy;
   }
   try
   {

@@ -9,3 +9,9 @@ target_link_libraries(tfdBenchFieldEvaluation PRIVATE
 target_compile_definitions(tfdBenchFieldEvaluation PRIVATE
   "TFD_NUMPY_PEER=\"${CMAKE_CURRENT_SOURCE_DIR}/numpy_field.py\""
   "TFD_PYTHON=\"${Python3_EXECUTABLE}\"")
+
+add_executable(tfdBenchTopology BenchTopology.cxx RatioReporter.cxx)
+target_include_directories(tfdBenchTopology PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
+target_link_libraries(tfdBenchTopology PRIVATE
+  TFD::Core TFD::FiltersDesign TFD::FiltersTopology benchmark::benchmark
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersFlowPaths)

@@ -203,7 +203,7 @@ TEST(DegeneratePoints, VanishingFieldIsOneRegionNotAFlood)
   auto f = tfdtest::Sample(One(ElementType::Wedge, -0.5, -0.5), 41);
   for (tfd::TriangleMesh::Id p = 0; p < f.mesh.NumberOfPoints(); ++p)
   {
-    const double* q = f.mesh.Point(p);
+    const auto q = f.mesh.Point(p);
     if (q[0] > 0.3 && q[0] < 0.6 && q[1] > 0.2 && q[1] < 0.5)
     {
       f.u[p] = f.v[p] = 0.0;
@@ -224,7 +224,7 @@ TEST(DegeneratePoints, EdgeRuleCountsAZeroOnASharedEdgeOnce)
   std::vector<double> u, v;
   for (tfd::TriangleMesh::Id p = 0; p < 4; ++p)
   {
-    const double* q = mesh.Point(p);
+    const auto q = mesh.Point(p);
     u.push_back(q[0] + q[1] - 1.0);
     v.push_back(q[0] - q[1]);
   }

@@ -234,7 +234,7 @@ TEST(Hyperstreamline, EvenlySpacedLinesKeepTheirSeparationAndCoverTheDomain)
     int far = 0, tested = 0;
     for (tfd::TriangleMesh::Id p = 0; p < f.mesh.NumberOfPoints(); p += 37)
     {
-      const double* q = f.mesh.Point(p);
+      const auto q = f.mesh.Point(p);
       bool nearPoint = false;
       for (const auto& s : stops)
       {
