@@ -11,32 +11,45 @@ namespace
 {
 using Id = TriangleMesh::Id;
 
-// Spatial hash of a trace's points, to notice when it runs into itself.
+// Spatial hash of points (open addressing, linear probing; several entries may share a cell), to
+// notice when a trace runs into itself or into other lines.
 class PointHash
 {
 public:
   explicit PointHash(double cell)
     : Cell(cell)
+    , Slots(64)
   {
   }
-  void Add(double x, double y, std::size_t index) { this->Cells[this->Key(x, y)].push_back(index); }
-  // Is any point with index < maxIndex within radius of (x, y)?
+  void Add(double x, double y, std::size_t index)
+  {
+    if (2 * (this->Used + 1) > this->Slots.size())
+    {
+      this->Grow();
+    }
+    this->Insert(this->Key(x, y), index);
+  }
+  // Is any point with index < maxIndex within radius (<= cell) of (x, y)?
   bool Near(const std::vector<double>& xy, double x, double y, double radius, std::size_t maxIndex) const
   {
     const long long cx = static_cast<long long>(std::floor(x / this->Cell));
     const long long cy = static_cast<long long>(std::floor(y / this->Cell));
+    const double r2 = radius * radius;
+    const std::size_t mask = this->Slots.size() - 1;
     for (long long dy = -1; dy <= 1; ++dy)
     {
       for (long long dx = -1; dx <= 1; ++dx)
       {
-        auto it = this->Cells.find(Pack(cx + dx, cy + dy));
-        if (it == this->Cells.end())
+        const long long key = Pack(cx + dx, cy + dy);
+        for (std::size_t s = Hash(key) & mask; this->Slots[s].used; s = (s + 1) & mask)
         {
-          continue;
-        }
-        for (std::size_t k : it->second)
-        {
-          if (k < maxIndex && std::hypot(xy[2 * k] - x, xy[2 * k + 1] - y) < radius)
+          const Slot& slot = this->Slots[s];
+          if (slot.key != key || slot.index >= maxIndex)
+          {
+            continue;
+          }
+          const double ex = xy[2 * slot.index] - x, ey = xy[2 * slot.index + 1] - y;
+          if (ex * ex + ey * ey < r2)
           {
             return true;
           }
@@ -47,14 +60,49 @@ public:
   }
 
 private:
-  static long long Pack(long long x, long long y) { return x * 1000003LL ^ y; }
+  struct Slot
+  {
+    long long key = 0;
+    std::size_t index = 0;
+    bool used = false;
+  };
+  static long long Pack(long long x, long long y) { return x * 1000003LL ^ (y + (1LL << 40)); }
+  static std::size_t Hash(long long key)
+  {
+    return static_cast<std::size_t>(static_cast<unsigned long long>(key) * 0x9E3779B97F4A7C15ULL >> 20);
+  }
   long long Key(double x, double y) const
   {
     return Pack(static_cast<long long>(std::floor(x / this->Cell)),
       static_cast<long long>(std::floor(y / this->Cell)));
   }
+  void Insert(long long key, std::size_t index)
+  {
+    const std::size_t mask = this->Slots.size() - 1;
+    std::size_t s = Hash(key) & mask;
+    while (this->Slots[s].used)
+    {
+      s = (s + 1) & mask;
+    }
+    this->Slots[s] = { key, index, true };
+    ++this->Used;
+  }
+  void Grow()
+  {
+    std::vector<Slot> old(2 * this->Slots.size());
+    old.swap(this->Slots);
+    this->Used = 0;
+    for (const Slot& slot : old)
+    {
+      if (slot.used)
+      {
+        this->Insert(slot.key, slot.index);
+      }
+    }
+  }
   double Cell;
-  std::unordered_map<long long, std::vector<std::size_t>> Cells;
+  std::vector<Slot> Slots;
+  std::size_t Used = 0;
 };
 
 // Distance from c to the segment a-b.
@@ -111,21 +159,50 @@ void EigenvectorField::Deviator(Id t, double x, double y, double& u, double& v) 
   v = l[0] * this->V[p[0]] + l[1] * this->V[p[1]] + l[2] * this->V[p[2]];
 }
 
-bool EigenvectorField::Direction(
+int EigenvectorField::Sample(
   double x, double y, const double reference[2], Id& hint, double direction[2]) const
 {
-  const Id t = this->Mesh_.Locate(x, y, hint);
-  if (t < 0)
-  {
-    return false;
-  }
-  hint = t;
   double u, v;
-  this->Deviator(t, x, y, u, v);
+  const TriangleMesh& mesh = this->Mesh_;
+  if (mesh.IsGrid())
+  {
+    // Straight from the cell: the split of TriangleMesh.h, interpolated without a search.
+    const Grid& g = mesh.SourceGrid();
+    const double fx = (x - g.origin[0]) / g.spacing[0], fy = (y - g.origin[1]) / g.spacing[1];
+    const double eps = 1e-9;
+    if (!(fx >= -eps && fy >= -eps && fx <= g.size[0] - 1 + eps && fy <= g.size[1] - 1 + eps))
+    {
+      return 1;
+    }
+    const Id i = std::clamp<Id>(static_cast<Id>(fx), 0, g.size[0] - 2);
+    const Id j = std::clamp<Id>(static_cast<Id>(fy), 0, g.size[1] - 2);
+    const double s = fx - i, t = fy - j;
+    const Id a = j * g.size[0] + i, b = a + 1, d = a + g.size[0], e = d + 1;
+    if (t <= s) // lower triangle (a, b, e)
+    {
+      u = this->U[a] + s * (this->U[b] - this->U[a]) + t * (this->U[e] - this->U[b]);
+      v = this->V[a] + s * (this->V[b] - this->V[a]) + t * (this->V[e] - this->V[b]);
+    }
+    else // upper triangle (a, e, d)
+    {
+      u = this->U[a] + s * (this->U[e] - this->U[d]) + t * (this->U[d] - this->U[a]);
+      v = this->V[a] + s * (this->V[e] - this->V[d]) + t * (this->V[d] - this->V[a]);
+    }
+  }
+  else
+  {
+    const Id t = mesh.Locate(x, y, hint);
+    if (t < 0)
+    {
+      return 1;
+    }
+    hint = t;
+    this->Deviator(t, x, y, u, v);
+  }
   const double rho = std::sqrt(u * u + v * v);
   if (!(rho > 0.0))
   {
-    return false;
+    return 2;
   }
   // The unit vector at half the deviator's angle, without cancellation (see SymmetricTensor.cxx).
   double ex = u >= 0.0 ? rho + u : v;
@@ -146,7 +223,13 @@ bool EigenvectorField::Direction(
   }
   direction[0] = ex;
   direction[1] = ey;
-  return true;
+  return 0;
+}
+
+bool EigenvectorField::Direction(
+  double x, double y, const double reference[2], Id& hint, double direction[2]) const
+{
+  return this->Sample(x, y, reference, hint, direction) == 0;
 }
 
 Trace TraceHyperstreamline(const EigenvectorField& field, double x, double y,
@@ -173,8 +256,7 @@ Trace TraceHyperstreamline(const EigenvectorField& field, double x, double y,
     trace.end = Termination::VanishingField;
     return trace;
   }
-  PointHash visited(h);
-  visited.Add(x, y, 0);
+  PointHash visited(2.0 * h);
   for (int step = 0; step < options.maximumSteps; ++step)
   {
     const double px = trace.xy[trace.xy.size() - 2], py = trace.xy.back();
@@ -187,16 +269,9 @@ Trace TraceHyperstreamline(const EigenvectorField& field, double x, double y,
       const double sx = px + (s ? offsets[s] * h * k[s - 1][0] : 0.0);
       const double sy = py + (s ? offsets[s] * h * k[s - 1][1] : 0.0);
       Id stageHint = hint;
-      if (mesh.Locate(sx, sy, stageHint) < 0)
-      {
-        inside = false;
-        break;
-      }
-      if (!field.Direction(sx, sy, reference, stageHint, k[s]))
-      {
-        vanished = true;
-        break;
-      }
+      const int status = field.Sample(sx, sy, reference, stageHint, k[s]);
+      inside = status != 1;
+      vanished = status == 2;
       reference = k[s];
     }
     if (vanished)
@@ -211,7 +286,9 @@ Trace TraceHyperstreamline(const EigenvectorField& field, double x, double y,
       const double my = (k[0][1] + 2.0 * k[1][1] + 2.0 * k[2][1] + k[3][1]) / 6.0;
       nx = px + h * mx;
       ny = py + h * my;
-      inside = mesh.Locate(nx, ny, hint) >= 0;
+      const Id at = mesh.Locate(nx, ny, hint);
+      inside = at >= 0;
+      hint = inside ? at : hint;
     }
     if (!inside)
     {
@@ -242,7 +319,6 @@ Trace TraceHyperstreamline(const EigenvectorField& field, double x, double y,
       dir[0] = (nx - px) / stepLength;
       dir[1] = (ny - py) / stepLength;
     }
-    hint = mesh.Locate(nx, ny, hint);
     const double start[2] = { trace.xy[0], trace.xy[1] };
     const double from[2] = { px, py }, to[2] = { nx, ny };
     // Closed: back at the start after going somewhere.
@@ -284,13 +360,21 @@ Trace TraceHyperstreamline(const EigenvectorField& field, double x, double y,
         return trace;
       }
     }
-    // Running into itself, away from the last few steps: a cycle.
-    if (index > 12 && visited.Near(trace.xy, nx, ny, 0.3 * h, index - 12))
+    // Running into itself, away from the last steps: a cycle. Every fourth point is hashed and
+    // checked, with a radius of two steps; the first steps are left out, so that coming back to
+    // the start is a closed line, not a cycle.
+    if (index % 4 == 0)
     {
-      trace.end = Termination::Cycle;
-      return trace;
+      if (visited.Near(trace.xy, nx, ny, 2.0 * h, index > 16 ? index - 16 : 0))
+      {
+        trace.end = Termination::Cycle;
+        return trace;
+      }
+      if (index >= 16)
+      {
+        visited.Add(nx, ny, index);
+      }
     }
-    visited.Add(nx, ny, index);
     if (trace.length >= maxLength)
     {
       trace.end = Termination::MaximumLength;

@@ -61,6 +61,10 @@ public:
   bool Direction(double x, double y, const double reference[2], TriangleMesh::Id& hint,
     double direction[2]) const;
 
+  /// As Direction, telling why not: 0 sampled, 1 outside the mesh, 2 the field vanishes.
+  int Sample(double x, double y, const double reference[2], TriangleMesh::Id& hint,
+    double direction[2]) const;
+
   const TriangleMesh& Mesh() const { return this->Mesh_; }
   EigenFamily Family() const { return this->Family_; }
   /// The linearly interpolated deviator at (x, y) in triangle t.

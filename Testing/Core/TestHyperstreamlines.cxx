@@ -183,6 +183,38 @@ TEST(Hyperstreamline, EndsAtTheBoundaryAtMaximumLengthAndOnVanishingField)
     Termination::VanishingField);
 }
 
+TEST(Hyperstreamline, RunningOntoALimitCycleEndsAsACycle)
+{
+  // Major eigenvector at angle theta + pi/2 + 2 (r - 0.5): tangent to the circle r = 0.5 and
+  // spiralling towards it from both sides, so a line started off it winds onto it.
+  tfd::Domain domain;
+  domain.bounds = { -1.0, 1.0, -1.0, 1.0 };
+  domain.resolution = { 161, 161 };
+  const tfd::Grid grid = tfd::DomainGrid(domain);
+  const auto mesh = tfd::TriangleMesh::FromGrid(grid);
+  std::vector<double> u(161 * 161), v(u.size());
+  for (tfd::TriangleMesh::Id p = 0; p < mesh.NumberOfPoints(); ++p)
+  {
+    const auto q = mesh.Point(p);
+    const double r = std::hypot(q[0], q[1]);
+    const double angle = std::atan2(q[1], q[0]) + Pi / 2 + 2.0 * (r - 0.5);
+    u[p] = std::cos(2 * angle);
+    v[p] = std::sin(2 * angle);
+  }
+  const tfd::EigenvectorField field(mesh, u.data(), v.data(), EigenFamily::Major);
+  for (double r0 : { 0.62, 0.4 })
+  {
+    const double up[2] = { 0.0, 1.0 };
+    tfd::TraceOptions options;
+    options.maximumLength = 100.0;
+    const tfd::Trace t = tfd::TraceHyperstreamline(field, r0, 0.0, up, options);
+    EXPECT_EQ(t.end, Termination::Cycle) << "from r = " << r0;
+    EXPECT_LT(t.length, 30.0); // caught within a few turns, long before the maximum length
+    const double rEnd = std::hypot(t.xy[t.xy.size() - 2], t.xy.back());
+    EXPECT_NEAR(rEnd, 0.5, 0.05);
+  }
+}
+
 TEST(Hyperstreamline, EvenlySpacedLinesKeepTheirSeparationAndCoverTheDomain)
 {
   std::mt19937 rng(31);
