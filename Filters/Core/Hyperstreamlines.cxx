@@ -149,6 +149,11 @@ EigenvectorField::EigenvectorField(
 {
   const std::array<double, 4> b = mesh.Bounds();
   this->Diagonal_ = std::hypot(b[1] - b[0], b[3] - b[2]);
+  if (mesh.IsGrid())
+  {
+    this->InverseSpacing[0] = 1.0 / mesh.SourceGrid().spacing[0];
+    this->InverseSpacing[1] = 1.0 / mesh.SourceGrid().spacing[1];
+  }
 }
 
 void EigenvectorField::Deviator(Id t, double x, double y, double& u, double& v) const
@@ -168,7 +173,8 @@ int EigenvectorField::Sample(
   {
     // Straight from the cell: the split of TriangleMesh.h, interpolated without a search.
     const Grid& g = mesh.SourceGrid();
-    const double fx = (x - g.origin[0]) / g.spacing[0], fy = (y - g.origin[1]) / g.spacing[1];
+    const double fx = (x - g.origin[0]) * this->InverseSpacing[0];
+    const double fy = (y - g.origin[1]) * this->InverseSpacing[1];
     const double eps = 1e-9;
     if (!(fx >= -eps && fy >= -eps && fx <= g.size[0] - 1 + eps && fy <= g.size[1] - 1 + eps))
     {
@@ -207,9 +213,9 @@ int EigenvectorField::Sample(
   // The unit vector at half the deviator's angle, without cancellation (see SymmetricTensor.cxx).
   double ex = u >= 0.0 ? rho + u : v;
   double ey = u >= 0.0 ? v : rho - u;
-  const double n = std::sqrt(ex * ex + ey * ey);
-  ex /= n;
-  ey /= n;
+  const double inverse = 1.0 / std::sqrt(ex * ex + ey * ey);
+  ex *= inverse;
+  ey *= inverse;
   if (this->Family_ == EigenFamily::Minor)
   {
     const double t0 = ex;
@@ -245,6 +251,9 @@ Trace TraceHyperstreamline(const EigenvectorField& field, double x, double y,
     options.maximumLength > 0.0 ? options.maximumLength : 4.0 * field.Diagonal();
   Id hint = mesh.Locate(x, y);
   double dir[2];
+  // Room for the expected length up front (growing a long trace's buffer is costly).
+  const double expectedSteps = std::min(maxLength / h, static_cast<double>(options.maximumSteps));
+  trace.xy.reserve(2 * static_cast<std::size_t>(std::min(expectedSteps + 2.0, 8192.0)));
   trace.xy = { x, y };
   if (hint < 0)
   {
@@ -313,7 +322,7 @@ Trace TraceHyperstreamline(const EigenvectorField& field, double x, double y,
       trace.end = Termination::Boundary;
       return trace;
     }
-    const double stepLength = std::hypot(nx - px, ny - py);
+    const double stepLength = std::sqrt((nx - px) * (nx - px) + (ny - py) * (ny - py));
     if (stepLength > 0.0)
     {
       dir[0] = (nx - px) / stepLength;

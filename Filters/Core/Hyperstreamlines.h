@@ -78,6 +78,7 @@ private:
   const double* V;
   EigenFamily Family_;
   double Diagonal_ = 1.0;
+  double InverseSpacing[2] = { 1.0, 1.0 }; ///< of a grid mesh
 };
 
 struct Trace

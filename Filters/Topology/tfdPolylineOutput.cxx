@@ -15,19 +15,41 @@ namespace tfd
 void WritePolylines(
   const std::vector<PolylineRecord>& records, bool withBackward, vtkPolyData* output)
 {
+  // Sizes first, then every array written in place.
+  vtkIdType lines = 0, total = 0;
+  for (const PolylineRecord& r : records)
+  {
+    const vtkIdType n = static_cast<vtkIdType>(r.trace->xy.size() / 2);
+    if (n >= 2)
+    {
+      ++lines;
+      total += n;
+    }
+  }
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> lines;
+  points->SetNumberOfPoints(total);
+  double* xyz = static_cast<double*>(points->GetVoidPointer(0));
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfValues(lines + 1);
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfValues(total);
   vtkNew<vtkIdTypeArray> seed;
   seed->SetName("SeedPointId");
+  seed->SetNumberOfValues(lines);
   vtkNew<vtkIntArray> family;
   family->SetName("Family");
+  family->SetNumberOfValues(lines);
   vtkNew<vtkIntArray> end;
   end->SetName("Termination");
+  end->SetNumberOfValues(lines);
   vtkNew<vtkStringArray> endName;
   endName->SetName("TerminationName");
+  endName->SetNumberOfValues(lines);
   vtkNew<vtkIntArray> backEnd;
   backEnd->SetName("TerminationBackward");
+  backEnd->SetNumberOfValues(lines);
+  vtkIdType line = 0, at = 0;
   for (const PolylineRecord& r : records)
   {
     const std::vector<double>& xy = r.trace->xy;
@@ -36,20 +58,27 @@ void WritePolylines(
     {
       continue;
     }
-    lines->InsertNextCell(n);
-    for (vtkIdType k = 0; k < n; ++k)
+    offsets->SetValue(line, at);
+    for (vtkIdType k = 0; k < n; ++k, ++at)
     {
-      lines->InsertCellPoint(points->InsertNextPoint(xy[2 * k], xy[2 * k + 1], 0.0));
+      xyz[3 * at] = xy[2 * k];
+      xyz[3 * at + 1] = xy[2 * k + 1];
+      xyz[3 * at + 2] = 0.0;
+      connectivity->SetValue(at, at);
     }
-    seed->InsertNextValue(r.seed);
-    family->InsertNextValue(static_cast<int>(r.family));
-    end->InsertNextValue(static_cast<int>(r.end));
-    endName->InsertNextValue(TerminationName(r.end));
-    backEnd->InsertNextValue(static_cast<int>(r.backEnd));
+    seed->SetValue(line, r.seed);
+    family->SetValue(line, static_cast<int>(r.family));
+    end->SetValue(line, static_cast<int>(r.end));
+    endName->SetValue(line, TerminationName(r.end));
+    backEnd->SetValue(line, static_cast<int>(r.backEnd));
+    ++line;
   }
+  offsets->SetValue(lines, total);
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
   output->Initialize();
   output->SetPoints(points);
-  output->SetLines(lines);
+  output->SetLines(cells);
   output->GetCellData()->AddArray(seed);
   output->GetCellData()->AddArray(family);
   output->GetCellData()->AddArray(end);
