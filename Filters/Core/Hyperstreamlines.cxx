@@ -112,7 +112,8 @@ double SegmentDistance(const double* a, const double* b, const double* c)
   const double len2 = ex * ex + ey * ey;
   double t = len2 > 0.0 ? ((c[0] - a[0]) * ex + (c[1] - a[1]) * ey) / len2 : 0.0;
   t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(a[0] + t * ex - c[0], a[1] + t * ey - c[1]);
+  const double dx = a[0] + t * ex - c[0], dy = a[1] + t * ey - c[1];
+  return std::sqrt(dx * dx + dy * dy);
 }
 } // namespace
 
@@ -421,13 +422,16 @@ Trace TraceBothWays(const EigenvectorField& field, double x, double y, const Tra
   }
   end[0] = backward.end;
   end[1] = forward.end;
-  const std::size_t nb = backward.xy.size() / 2;
-  for (std::size_t k = nb; k-- > 1;)
+  // Reverse the backward half in place (point by point), then append the forward half without
+  // repeating the seed.
+  joined.xy = std::move(backward.xy);
+  const std::size_t nb = joined.xy.size() / 2;
+  for (std::size_t a = 0, b = nb - 1; a < b; ++a, --b)
   {
-    joined.xy.push_back(backward.xy[2 * k]);
-    joined.xy.push_back(backward.xy[2 * k + 1]);
+    std::swap(joined.xy[2 * a], joined.xy[2 * b]);
+    std::swap(joined.xy[2 * a + 1], joined.xy[2 * b + 1]);
   }
-  joined.xy.insert(joined.xy.end(), forward.xy.begin(), forward.xy.end());
+  joined.xy.insert(joined.xy.end(), forward.xy.begin() + 2, forward.xy.end());
   joined.length = forward.length + backward.length;
   joined.end = forward.end;
   return joined;

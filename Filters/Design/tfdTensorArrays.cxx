@@ -101,10 +101,7 @@ namespace
 vtkDoubleArray* Array(vtkSmartPointer<vtkDoubleArray>& slot, const char* name, int components,
   vtkIdType n)
 {
-  if (!slot || slot->GetReferenceCount() > 1)
-  {
-    slot = vtkSmartPointer<vtkDoubleArray>::New();
-  }
+  RecycledArray(slot);
   slot->SetName(name);
   slot->SetNumberOfComponents(components);
   slot->SetNumberOfTuples(n);

@@ -51,6 +51,20 @@ TFDFILTERSDESIGN_EXPORT bool ReadDeviators(
   vtkDataArray* array, std::vector<double>& u, std::vector<double>& v, std::string& why);
 
 /**
+ * The array in slot if nothing but slot holds it any more (no earlier output still shows it),
+ * else a new one put in slot: lets filters reuse their output memory between executions.
+ */
+template <typename ArrayType>
+ArrayType* RecycledArray(vtkSmartPointer<ArrayType>& slot)
+{
+  if (!slot || slot->GetReferenceCount() > 1)
+  {
+    slot = vtkSmartPointer<ArrayType>::New();
+  }
+  return slot;
+}
+
+/**
  * The contract arrays of one tensor field. A filter that keeps the set between executions lets
  * AddTensorFieldArrays reuse arrays nobody else holds any more, which saves allocating and
  * page-faulting fresh memory on every update of an interactive pipeline.

@@ -18,7 +18,13 @@
 
 vtkStandardNewMacro(tfdHyperstreamlines);
 
+struct tfdHyperstreamlines::Buffers
+{
+  tfd::PolylineArrays arrays;
+};
+
 tfdHyperstreamlines::tfdHyperstreamlines()
+  : Scratch(new Buffers)
 {
   this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(
@@ -130,10 +136,12 @@ int tfdHyperstreamlines::RequestData(
       records.push_back({ &t, -1, family, t.end, t.end });
     }
   }
-  tfd::WritePolylines(records, true, output);
+  tfd::WritePolylines(records, true, output, &this->Scratch->arrays);
   this->UpdateProgress(1.0);
   return 1;
 }
+
+tfdHyperstreamlines::~tfdHyperstreamlines() = default;
 
 void tfdHyperstreamlines::PrintSelf(ostream& os, vtkIndent indent)
 {

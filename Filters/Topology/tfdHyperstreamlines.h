@@ -19,6 +19,8 @@
 #include "tfdFiltersTopologyModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory> // for std::unique_ptr
+
 class TFDFILTERSTOPOLOGY_EXPORT tfdHyperstreamlines : public vtkPolyDataAlgorithm
 {
 public:
@@ -77,7 +79,7 @@ public:
 
 protected:
   tfdHyperstreamlines();
-  ~tfdHyperstreamlines() override = default;
+  ~tfdHyperstreamlines() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -92,6 +94,9 @@ protected:
 private:
   tfdHyperstreamlines(const tfdHyperstreamlines&) = delete;
   void operator=(const tfdHyperstreamlines&) = delete;
+
+  struct Buffers; // output arrays reused between executions
+  std::unique_ptr<Buffers> Scratch;
 };
 
 #endif

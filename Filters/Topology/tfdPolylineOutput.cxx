@@ -1,5 +1,7 @@
 #include "tfdPolylineOutput.h"
 
+#include "tfdTensorArrays.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkIdTypeArray.h"
@@ -12,9 +14,11 @@
 namespace tfd
 {
 
-void WritePolylines(
-  const std::vector<PolylineRecord>& records, bool withBackward, vtkPolyData* output)
+void WritePolylines(const std::vector<PolylineRecord>& records, bool withBackward,
+  vtkPolyData* output, PolylineArrays* recycle)
 {
+  PolylineArrays local;
+  PolylineArrays& big = recycle ? *recycle : local;
   // Sizes first, then every array written in place.
   vtkIdType lines = 0, total = 0;
   for (const PolylineRecord& r : records)
@@ -26,13 +30,16 @@ void WritePolylines(
       total += n;
     }
   }
+  output->Initialize(); // releases the previous output's arrays, so they can be reused
+  vtkDoubleArray* coordinates = RecycledArray(big.points);
+  coordinates->SetNumberOfComponents(3);
+  coordinates->SetNumberOfTuples(total);
+  double* xyz = coordinates->GetPointer(0);
   vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(total);
-  double* xyz = static_cast<double*>(points->GetVoidPointer(0));
-  vtkNew<vtkIdTypeArray> offsets;
+  points->SetData(coordinates);
+  vtkIdTypeArray* offsets = RecycledArray(big.offsets);
   offsets->SetNumberOfValues(lines + 1);
-  vtkNew<vtkIdTypeArray> connectivity;
+  vtkIdTypeArray* connectivity = RecycledArray(big.connectivity);
   connectivity->SetNumberOfValues(total);
   vtkNew<vtkIdTypeArray> seed;
   seed->SetName("SeedPointId");
@@ -76,7 +83,6 @@ void WritePolylines(
   offsets->SetValue(lines, total);
   vtkNew<vtkCellArray> cells;
   cells->SetData(offsets, connectivity);
-  output->Initialize();
   output->SetPoints(points);
   output->SetLines(cells);
   output->GetCellData()->AddArray(seed);

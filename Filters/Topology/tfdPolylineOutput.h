@@ -5,6 +5,9 @@
 
 #include "Hyperstreamlines.h"
 
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkSmartPointer.h"
 #include "vtkType.h"
 
 #include <vector>
@@ -22,9 +25,18 @@ struct PolylineRecord
   Termination backEnd; ///< backward end of a two-way hyperstreamline; same as end otherwise
 };
 
+/// The big arrays of the output, kept by a filter between executions and reused when nobody
+/// else holds them (see tfd::RecycledArray).
+struct PolylineArrays
+{
+  vtkSmartPointer<vtkDoubleArray> points;
+  vtkSmartPointer<vtkIdTypeArray> offsets, connectivity;
+};
+
 /// Replaces output's contents with the records' polylines (z = 0) and their cell arrays;
 /// withBackward adds TerminationBackward.
-void WritePolylines(const std::vector<PolylineRecord>& records, bool withBackward, vtkPolyData* output);
+void WritePolylines(const std::vector<PolylineRecord>& records, bool withBackward,
+  vtkPolyData* output, PolylineArrays* recycle = nullptr);
 }
 
 #endif

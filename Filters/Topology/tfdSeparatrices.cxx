@@ -17,7 +17,13 @@
 
 vtkStandardNewMacro(tfdSeparatrices);
 
+struct tfdSeparatrices::Buffers
+{
+  tfd::PolylineArrays arrays;
+};
+
 tfdSeparatrices::tfdSeparatrices()
+  : Scratch(new Buffers)
 {
   this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(
@@ -101,10 +107,12 @@ int tfdSeparatrices::RequestData(
     records.push_back({ &s.trace, static_cast<vtkIdType>(s.seed), s.family, s.trace.end,
       s.trace.end });
   }
-  tfd::WritePolylines(records, false, output);
+  tfd::WritePolylines(records, false, output, &this->Scratch->arrays);
   this->UpdateProgress(1.0);
   return 1;
 }
+
+tfdSeparatrices::~tfdSeparatrices() = default;
 
 void tfdSeparatrices::PrintSelf(ostream& os, vtkIndent indent)
 {

@@ -20,6 +20,8 @@
 #include "tfdFiltersTopologyModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory> // for std::unique_ptr
+
 class TFDFILTERSTOPOLOGY_EXPORT tfdSeparatrices : public vtkPolyDataAlgorithm
 {
 public:
@@ -56,7 +58,7 @@ public:
 
 protected:
   tfdSeparatrices();
-  ~tfdSeparatrices() override = default;
+  ~tfdSeparatrices() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -70,6 +72,9 @@ protected:
 private:
   tfdSeparatrices(const tfdSeparatrices&) = delete;
   void operator=(const tfdSeparatrices&) = delete;
+
+  struct Buffers; // output arrays reused between executions
+  std::unique_ptr<Buffers> Scratch;
 };
 
 #endif

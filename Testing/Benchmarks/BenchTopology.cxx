@@ -283,10 +283,10 @@ const TracingInput& Tracing()
 
 constexpr double MaxLength = 1.0;
 
-void BM_TraceOurs(benchmark::State& state)
+void TraceOurs(benchmark::State& state, int threads)
 {
   const TracingInput& in = Tracing();
-  vtkSMPTools::Initialize(static_cast<int>(state.range(0)));
+  vtkSMPTools::Initialize(threads);
   vtkNew<tfdHyperstreamlines> ours;
   ours->SetInputData(in.field);
   ours->SetInputData(1, in.seeds);
@@ -302,6 +302,16 @@ void BM_TraceOurs(benchmark::State& state)
   }
   vtkSMPTools::Initialize(0);
   state.counters["points/s"] = benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_TraceOurs(benchmark::State& state)
+{
+  TraceOurs(state, 0); // all threads
+}
+
+void BM_TraceOursOneThread(benchmark::State& state)
+{
+  TraceOurs(state, 1);
 }
 
 void BM_TracePeer(benchmark::State& state)
@@ -360,9 +370,9 @@ void BM_InteractiveLoop(benchmark::State& state)
 
 BENCHMARK(BM_PointsOurs)->Name("DegeneratePoints/ours")->Arg(0)->Arg(1)->ArgName("mesh")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PointsPeer)->Name("DegeneratePoints/vtkVectorFieldTopology")->Arg(0)->Arg(1)->ArgName("mesh")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_TraceOurs)->Name("Hyperstreamlines/ours")->Arg(2)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_TraceOurs)->Name("Hyperstreamlines/ours_1thread")->Arg(1)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_TracePeer)->Name("Hyperstreamlines/vtkStreamTracer")->Arg(0)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TraceOurs)->Name("Hyperstreamlines/ours")->Arg(2000)->ArgName("seeds")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_TraceOursOneThread)->Name("Hyperstreamlines/ours_1thread")->Arg(2000)->ArgName("seeds")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_TracePeer)->Name("Hyperstreamlines/vtkStreamTracer")->Arg(2000)->ArgName("seeds")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_InteractiveLoop)->Name("InteractiveLoop/ours/grid:512/elements:32")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv)
