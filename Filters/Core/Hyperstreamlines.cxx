@@ -152,8 +152,14 @@ EigenvectorField::EigenvectorField(
   this->Diagonal_ = std::hypot(b[1] - b[0], b[3] - b[2]);
   if (mesh.IsGrid())
   {
-    this->InverseSpacing[0] = 1.0 / mesh.SourceGrid().spacing[0];
-    this->InverseSpacing[1] = 1.0 / mesh.SourceGrid().spacing[1];
+    const Grid& g = mesh.SourceGrid();
+    this->InverseSpacing[0] = 1.0 / g.spacing[0];
+    this->InverseSpacing[1] = 1.0 / g.spacing[1];
+    // The same tolerance as Sample's: 1e-9 of a cell beyond the outer points.
+    this->GridBox[0] = g.origin[0] - 1e-9 * g.spacing[0];
+    this->GridBox[1] = g.origin[0] + (g.size[0] - 1 + 1e-9) * g.spacing[0];
+    this->GridBox[2] = g.origin[1] - 1e-9 * g.spacing[1];
+    this->GridBox[3] = g.origin[1] + (g.size[1] - 1 + 1e-9) * g.spacing[1];
   }
 }
 
@@ -239,66 +245,96 @@ bool EigenvectorField::Direction(
   return this->Sample(x, y, reference, hint, direction) == 0;
 }
 
-Trace TraceHyperstreamline(const EigenvectorField& field, double x, double y,
-  const double initial[2], const TraceOptions& options,
-  const std::vector<std::array<double, 2>>& stops, std::size_t seedStop,
-  const std::function<bool(double, double)>& tooClose)
+namespace
 {
-  Trace trace;
-  const TriangleMesh& mesh = field.Mesh();
-  const double h = options.stepSize * mesh.TypicalEdgeLength();
-  const double stopRadius = options.stopRadius * mesh.TypicalEdgeLength();
-  const double maxLength =
-    options.maximumLength > 0.0 ? options.maximumLength : 4.0 * field.Diagonal();
-  Id hint = mesh.Locate(x, y);
-  double dir[2];
-  // Room for the expected length up front (growing a long trace's buffer is costly).
-  const double expectedSteps = std::min(maxLength / h, static_cast<double>(options.maximumSteps));
-  trace.xy.reserve(2 * static_cast<std::size_t>(std::min(expectedSteps + 2.0, 8192.0)));
-  trace.xy = { x, y };
-  if (hint < 0)
+// One trace being integrated. A step is split into its four Runge-Kutta stages so that two lanes
+// (the two halves of a hyperstreamline) can be advanced in lockstep: their square roots and
+// divisions then overlap in the processor instead of waiting on each other.
+class Lane
+{
+public:
+  Lane(const EigenvectorField& field, double x, double y, const double initial[2],
+    const TraceOptions& options, const std::vector<std::array<double, 2>>& stops,
+    std::size_t seedStop, const std::function<bool(double, double)>& tooClose)
+    : Field(field)
+    , Mesh(field.Mesh())
+    , Options(options)
+    , Stops(stops)
+    , SeedStop(seedStop)
+    , TooClose(tooClose)
+    , H(options.stepSize * field.Mesh().TypicalEdgeLength())
+    , StopRadius(options.stopRadius * field.Mesh().TypicalEdgeLength())
+    , MaxLength(options.maximumLength > 0.0 ? options.maximumLength : 4.0 * field.Diagonal())
+    , Visited(2.0 * H)
   {
-    trace.end = Termination::Boundary;
-    return trace;
-  }
-  if (!field.Direction(x, y, initial, hint, dir))
-  {
-    trace.end = Termination::VanishingField;
-    return trace;
-  }
-  PointHash visited(2.0 * h);
-  for (int step = 0; step < options.maximumSteps; ++step)
-  {
-    const double px = trace.xy[trace.xy.size() - 2], py = trace.xy.back();
-    double k[4][2];
-    const double offsets[4] = { 0.0, 0.5, 0.5, 1.0 };
-    bool inside = true, vanished = false;
-    const double* reference = dir;
-    for (int s = 0; s < 4 && inside && !vanished; ++s)
+    // Room for the expected length up front (growing a long trace's buffer is costly).
+    const double expectedSteps = std::min(this->MaxLength / this->H, double(options.maximumSteps));
+    this->Result.xy.reserve(2 * static_cast<std::size_t>(std::min(expectedSteps + 2.0, 8192.0)));
+    this->Result.xy = { x, y };
+    this->Hint = this->Mesh.Locate(x, y);
+    if (this->Hint < 0)
     {
-      const double sx = px + (s ? offsets[s] * h * k[s - 1][0] : 0.0);
-      const double sy = py + (s ? offsets[s] * h * k[s - 1][1] : 0.0);
-      Id stageHint = hint;
-      const int status = field.Sample(sx, sy, reference, stageHint, k[s]);
-      inside = status != 1;
-      vanished = status == 2;
-      reference = k[s];
+      this->End(Termination::Boundary);
     }
-    if (vanished)
+    else if (!field.Direction(x, y, initial, this->Hint, this->Dir))
     {
-      trace.end = Termination::VanishingField;
-      return trace;
+      this->End(Termination::VanishingField);
     }
-    double nx, ny;
+  }
+
+  bool Active() const { return this->Running; }
+  Trace& Result_() { return this->Result; }
+
+  // Stage s (0 to 3) of the current step.
+  void Stage(int s)
+  {
+    if (s == 0)
+    {
+      this->Px = this->Result.xy[this->Result.xy.size() - 2];
+      this->Py = this->Result.xy.back();
+      this->Status = 0;
+    }
+    if (this->Status != 0)
+    {
+      return;
+    }
+    static constexpr double Offsets[4] = { 0.0, 0.5, 0.5, 1.0 };
+    const double sx = this->Px + (s ? Offsets[s] * this->H * this->K[s - 1][0] : 0.0);
+    const double sy = this->Py + (s ? Offsets[s] * this->H * this->K[s - 1][1] : 0.0);
+    const double* reference = s ? this->K[s - 1] : this->Dir;
+    Id stageHint = this->Hint;
+    this->Status = this->Field.Sample(sx, sy, reference, stageHint, this->K[s]);
+  }
+
+  // After the four stages: the new point and every termination test.
+  void Finish()
+  {
+    Trace& trace = this->Result;
+    const double px = this->Px, py = this->Py, h = this->H;
+    const double(&k)[4][2] = this->K;
+    if (this->Status == 2)
+    {
+      this->End(Termination::VanishingField);
+      return;
+    }
+    bool inside = this->Status == 0;
+    double nx = 0.0, ny = 0.0;
     if (inside)
     {
       const double mx = (k[0][0] + 2.0 * k[1][0] + 2.0 * k[2][0] + k[3][0]) / 6.0;
       const double my = (k[0][1] + 2.0 * k[1][1] + 2.0 * k[2][1] + k[3][1]) / 6.0;
       nx = px + h * mx;
       ny = py + h * my;
-      const Id at = mesh.Locate(nx, ny, hint);
-      inside = at >= 0;
-      hint = inside ? at : hint;
+      if (this->Mesh.IsGrid())
+      {
+        inside = this->Field.InsideGrid(nx, ny); // no triangle needed: sampling finds its own
+      }
+      else
+      {
+        const Id at = this->Mesh.Locate(nx, ny, this->Hint);
+        inside = at >= 0;
+        this->Hint = inside ? at : this->Hint;
+      }
     }
     if (!inside)
     {
@@ -307,27 +343,29 @@ Trace TraceHyperstreamline(const EigenvectorField& field, double x, double y,
       for (int it = 0; it < 40; ++it)
       {
         const double mid = 0.5 * (lo + hi);
-        (mesh.Locate(px + mid * dir[0], py + mid * dir[1], hint) >= 0 ? lo : hi) = mid;
+        (this->Mesh.Locate(px + mid * this->Dir[0], py + mid * this->Dir[1], this->Hint) >= 0
+            ? lo
+            : hi) = mid;
       }
-      if (tooClose && tooClose(px + lo * dir[0], py + lo * dir[1]))
+      if (this->TooClose && this->TooClose(px + lo * this->Dir[0], py + lo * this->Dir[1]))
       {
-        trace.end = Termination::TooClose;
-        return trace;
+        this->End(Termination::TooClose);
+        return;
       }
       if (lo > 0.0)
       {
-        trace.xy.push_back(px + lo * dir[0]);
-        trace.xy.push_back(py + lo * dir[1]);
+        trace.xy.push_back(px + lo * this->Dir[0]);
+        trace.xy.push_back(py + lo * this->Dir[1]);
         trace.length += lo;
       }
-      trace.end = Termination::Boundary;
-      return trace;
+      this->End(Termination::Boundary);
+      return;
     }
     const double stepLength = std::sqrt((nx - px) * (nx - px) + (ny - py) * (ny - py));
     if (stepLength > 0.0)
     {
-      dir[0] = (nx - px) / stepLength;
-      dir[1] = (ny - py) / stepLength;
+      this->Dir[0] = (nx - px) / stepLength;
+      this->Dir[1] = (ny - py) / stepLength;
     }
     const double start[2] = { trace.xy[0], trace.xy[1] };
     const double from[2] = { px, py }, to[2] = { nx, ny };
@@ -337,37 +375,37 @@ Trace TraceHyperstreamline(const EigenvectorField& field, double x, double y,
       trace.xy.push_back(start[0]);
       trace.xy.push_back(start[1]);
       trace.length += std::hypot(start[0] - px, start[1] - py);
-      trace.end = Termination::Closed;
-      return trace;
+      this->End(Termination::Closed);
+      return;
     }
-    if (tooClose && tooClose(nx, ny))
+    if (this->TooClose && this->TooClose(nx, ny))
     {
-      trace.end = Termination::TooClose;
-      return trace;
+      this->End(Termination::TooClose);
+      return;
     }
     trace.xy.push_back(nx);
     trace.xy.push_back(ny);
     trace.length += stepLength;
     const std::size_t index = trace.xy.size() / 2 - 1;
     // Another degenerate point (or its own seed, once it has left it).
-    for (std::size_t s = 0; s < stops.size(); ++s)
+    for (std::size_t s = 0; s < this->Stops.size(); ++s)
     {
-      if (s == seedStop && trace.length < 2.0 * stopRadius)
+      if (s == this->SeedStop && trace.length < 2.0 * this->StopRadius)
       {
         continue;
       }
-      if (SegmentDistance(from, to, stops[s].data()) < stopRadius)
+      if (SegmentDistance(from, to, this->Stops[s].data()) < this->StopRadius)
       {
-        if (tooClose && tooClose(stops[s][0], stops[s][1]))
+        if (this->TooClose && this->TooClose(this->Stops[s][0], this->Stops[s][1]))
         {
-          trace.end = Termination::TooClose;
-          return trace;
+          this->End(Termination::TooClose);
+          return;
         }
-        trace.xy.push_back(stops[s][0]);
-        trace.xy.push_back(stops[s][1]);
-        trace.length += std::hypot(stops[s][0] - nx, stops[s][1] - ny);
-        trace.end = Termination::DegeneratePoint;
-        return trace;
+        trace.xy.push_back(this->Stops[s][0]);
+        trace.xy.push_back(this->Stops[s][1]);
+        trace.length += std::hypot(this->Stops[s][0] - nx, this->Stops[s][1] - ny);
+        this->End(Termination::DegeneratePoint);
+        return;
       }
     }
     // Running into itself, away from the last steps: a cycle. Every fourth point is hashed and
@@ -375,24 +413,77 @@ Trace TraceHyperstreamline(const EigenvectorField& field, double x, double y,
     // the start is a closed line, not a cycle.
     if (index % 4 == 0)
     {
-      if (visited.Near(trace.xy, nx, ny, 2.0 * h, index > 16 ? index - 16 : 0))
+      if (this->Visited.Near(trace.xy, nx, ny, 2.0 * h, index > 16 ? index - 16 : 0))
       {
-        trace.end = Termination::Cycle;
-        return trace;
+        this->End(Termination::Cycle);
+        return;
       }
       if (index >= 16)
       {
-        visited.Add(nx, ny, index);
+        this->Visited.Add(nx, ny, index);
       }
     }
-    if (trace.length >= maxLength)
+    if (trace.length >= this->MaxLength)
     {
-      trace.end = Termination::MaximumLength;
-      return trace;
+      this->End(Termination::MaximumLength);
+      return;
+    }
+    if (++this->Steps >= this->Options.maximumSteps)
+    {
+      this->End(Termination::MaximumSteps);
     }
   }
-  trace.end = Termination::MaximumSteps;
-  return trace;
+
+  // One whole step.
+  void Step()
+  {
+    for (int s = 0; s < 4; ++s)
+    {
+      this->Stage(s);
+    }
+    this->Finish();
+  }
+
+private:
+  void End(Termination why)
+  {
+    this->Result.end = why;
+    this->Running = false;
+  }
+
+  const EigenvectorField& Field;
+  const TriangleMesh& Mesh;
+  const TraceOptions& Options;
+  const std::vector<std::array<double, 2>>& Stops;
+  std::size_t SeedStop;
+  const std::function<bool(double, double)>& TooClose;
+  double H, StopRadius, MaxLength;
+  PointHash Visited;
+  Trace Result;
+  bool Running = true;
+  int Steps = 0;
+  Id Hint = -1;
+  double Dir[2] = { 1.0, 0.0 };
+  // The current step.
+  double Px = 0.0, Py = 0.0;
+  double K[4][2] = {};
+  int Status = 0;
+};
+
+const std::function<bool(double, double)> NoTooClose;
+} // namespace
+
+Trace TraceHyperstreamline(const EigenvectorField& field, double x, double y,
+  const double initial[2], const TraceOptions& options,
+  const std::vector<std::array<double, 2>>& stops, std::size_t seedStop,
+  const std::function<bool(double, double)>& tooClose)
+{
+  Lane lane(field, x, y, initial, options, stops, seedStop, tooClose ? tooClose : NoTooClose);
+  while (lane.Active())
+  {
+    lane.Step();
+  }
+  return std::move(lane.Result_());
 }
 
 Trace TraceBothWays(const EigenvectorField& field, double x, double y, const TraceOptions& options,
@@ -412,28 +503,50 @@ Trace TraceBothWays(const EigenvectorField& field, double x, double y, const Tra
   }
   const double back[2] = { -dir[0], -dir[1] };
   const std::size_t none = std::numeric_limits<std::size_t>::max();
-  Trace forward = TraceHyperstreamline(field, x, y, dir, options, stops, none, tooClose);
-  Trace backward;
-  backward.xy = { x, y };
-  backward.end = Termination::Closed;
-  if (forward.end != Termination::Closed) // a closed orbit is whole already
+  const auto& close = tooClose ? tooClose : NoTooClose;
+  Lane forward(field, x, y, dir, options, stops, none, close);
+  Lane backward(field, x, y, back, options, stops, none, close);
+  // Both halves in lockstep while both run, then whichever is left alone.
+  while (forward.Active() && backward.Active())
   {
-    backward = TraceHyperstreamline(field, x, y, back, options, stops, none, tooClose);
+    for (int s = 0; s < 4; ++s)
+    {
+      forward.Stage(s);
+      backward.Stage(s);
+    }
+    forward.Finish();
+    backward.Finish();
   }
-  end[0] = backward.end;
-  end[1] = forward.end;
+  while (forward.Active())
+  {
+    forward.Step();
+  }
+  Trace& f = forward.Result_();
+  Trace& b = backward.Result_();
+  if (f.end == Termination::Closed)
+  {
+    // A closed orbit is whole already: the backward half only retraced part of it.
+    end[0] = end[1] = Termination::Closed;
+    return std::move(f);
+  }
+  while (backward.Active())
+  {
+    backward.Step();
+  }
+  end[0] = b.end;
+  end[1] = f.end;
   // Reverse the backward half in place (point by point), then append the forward half without
   // repeating the seed.
-  joined.xy = std::move(backward.xy);
+  joined.xy = std::move(b.xy);
   const std::size_t nb = joined.xy.size() / 2;
-  for (std::size_t a = 0, b = nb - 1; a < b; ++a, --b)
+  for (std::size_t a = 0, c = nb - 1; a < c; ++a, --c)
   {
-    std::swap(joined.xy[2 * a], joined.xy[2 * b]);
-    std::swap(joined.xy[2 * a + 1], joined.xy[2 * b + 1]);
+    std::swap(joined.xy[2 * a], joined.xy[2 * c]);
+    std::swap(joined.xy[2 * a + 1], joined.xy[2 * c + 1]);
   }
-  joined.xy.insert(joined.xy.end(), forward.xy.begin() + 2, forward.xy.end());
-  joined.length = forward.length + backward.length;
-  joined.end = forward.end;
+  joined.xy.insert(joined.xy.end(), f.xy.begin() + 2, f.xy.end());
+  joined.length = f.length + b.length;
+  joined.end = f.end;
   return joined;
 }
 

@@ -72,6 +72,13 @@ public:
   /// The diagonal of the mesh's bounding box.
   double Diagonal() const { return this->Diagonal_; }
 
+  /// For a grid mesh: is (x, y) inside (the same test Sample makes)?
+  bool InsideGrid(double x, double y) const
+  {
+    return x >= this->GridBox[0] && x <= this->GridBox[1] && y >= this->GridBox[2] &&
+      y <= this->GridBox[3];
+  }
+
 private:
   const TriangleMesh& Mesh_;
   const double* U;
@@ -79,6 +86,7 @@ private:
   EigenFamily Family_;
   double Diagonal_ = 1.0;
   double InverseSpacing[2] = { 1.0, 1.0 }; ///< of a grid mesh
+  double GridBox[4] = { 0.0, 0.0, 0.0, 0.0 };
 };
 
 struct Trace

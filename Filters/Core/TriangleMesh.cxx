@@ -78,9 +78,10 @@ TriangleMesh TriangleMesh::FromTriangles(
       }
     }
   }
-  // The median of a sample of edges (every 7th triangle's first edge).
+  // The median of a sample of at most about 4096 edges (triangles' first edges, evenly spread).
   std::vector<double> lengths;
-  for (Id t = 0; t < m.NumberOfTriangles(); t += 7)
+  const Id stride = std::max<Id>(1, m.NumberOfTriangles() / 4096);
+  for (Id t = 0; t < m.NumberOfTriangles(); t += stride)
   {
     const auto a = m.Point(m.Triangles[3 * t]);
     const auto b = m.Point(m.Triangles[3 * t + 1]);

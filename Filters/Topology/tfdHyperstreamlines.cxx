@@ -99,7 +99,7 @@ int tfdHyperstreamlines::RequestData(
       at[k] = { x[0], x[1] };
     }
     traces.resize(n);
-    const vtkIdType blocks = 10;
+    const vtkIdType blocks = 4; // few: each block ends waiting for its longest line
     for (vtkIdType b = 0; b < blocks && !this->GetAbortExecute(); ++b)
     {
       vtkSMPTools::For(n * b / blocks, n * (b + 1) / blocks, [&](vtkIdType k0, vtkIdType k1) {

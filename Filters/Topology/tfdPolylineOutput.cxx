@@ -9,6 +9,7 @@
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkStringArray.h"
 
 namespace tfd
@@ -56,29 +57,43 @@ void WritePolylines(const std::vector<PolylineRecord>& records, bool withBackwar
   vtkNew<vtkIntArray> backEnd;
   backEnd->SetName("TerminationBackward");
   backEnd->SetNumberOfValues(lines);
-  vtkIdType line = 0, at = 0;
+  // Where each line starts (a prefix sum), then the lines copied in parallel.
+  std::vector<const PolylineRecord*> kept;
+  kept.reserve(lines);
+  vtkIdType at = 0;
   for (const PolylineRecord& r : records)
   {
-    const std::vector<double>& xy = r.trace->xy;
-    const vtkIdType n = static_cast<vtkIdType>(xy.size() / 2);
-    if (n < 2)
+    if (r.trace->xy.size() >= 4)
     {
-      continue;
+      offsets->SetValue(static_cast<vtkIdType>(kept.size()), at);
+      at += static_cast<vtkIdType>(r.trace->xy.size() / 2);
+      kept.push_back(&r);
     }
-    offsets->SetValue(line, at);
-    for (vtkIdType k = 0; k < n; ++k, ++at)
+  }
+  vtkIdType* offset = offsets->GetPointer(0);
+  vtkIdType* ids = connectivity->GetPointer(0);
+  vtkSMPTools::For(0, lines, [&](vtkIdType first, vtkIdType last) {
+    for (vtkIdType line = first; line < last; ++line)
     {
-      xyz[3 * at] = xy[2 * k];
-      xyz[3 * at + 1] = xy[2 * k + 1];
-      xyz[3 * at + 2] = 0.0;
-      connectivity->SetValue(at, at);
+      const PolylineRecord& r = *kept[line];
+      const std::vector<double>& xy = r.trace->xy;
+      const vtkIdType n = static_cast<vtkIdType>(xy.size() / 2);
+      for (vtkIdType k = 0, p = offset[line]; k < n; ++k, ++p)
+      {
+        xyz[3 * p] = xy[2 * k];
+        xyz[3 * p + 1] = xy[2 * k + 1];
+        xyz[3 * p + 2] = 0.0;
+        ids[p] = p;
+      }
+      seed->SetValue(line, r.seed);
+      family->SetValue(line, static_cast<int>(r.family));
+      end->SetValue(line, static_cast<int>(r.end));
+      backEnd->SetValue(line, static_cast<int>(r.backEnd));
     }
-    seed->SetValue(line, r.seed);
-    family->SetValue(line, static_cast<int>(r.family));
-    end->SetValue(line, static_cast<int>(r.end));
-    endName->SetValue(line, TerminationName(r.end));
-    backEnd->SetValue(line, static_cast<int>(r.backEnd));
-    ++line;
+  });
+  for (vtkIdType line = 0; line < lines; ++line)
+  {
+    endName->SetValue(line, TerminationName(kept[line]->end)); // strings: serially
   }
   offsets->SetValue(lines, total);
   vtkNew<vtkCellArray> cells;

@@ -4,7 +4,8 @@
 //   on the tensor field against vtkVectorFieldTopology on alpha(T) given as a vtkUnstructuredGrid
 //   of the same triangles (so the peer skips its own triangulation, and both find the same
 //   points: the benchmark checks the count before timing).
-// - Hyperstreamline tracing: tfdHyperstreamlines from 2000 seeds against vtkStreamTracer on the
+// - Hyperstreamline tracing: tfdHyperstreamlines from 2000 seeds (seeds traced in parallel with
+//   vtkSMPTools, both threads) against vtkStreamTracer (one thread) on the
 //   major eigenvector field of a field without degenerate points (regular elements whose
 //   directions stay within 45 degrees of x, so the eigenvector with x >= 0 is a continuous vector
 //   field), both RK4, same step (a quarter cell), same maximum length, both directions.
@@ -283,10 +284,9 @@ const TracingInput& Tracing()
 
 constexpr double MaxLength = 1.0;
 
-void TraceOurs(benchmark::State& state, int threads)
+void BM_TraceOurs(benchmark::State& state)
 {
   const TracingInput& in = Tracing();
-  vtkSMPTools::Initialize(threads);
   vtkNew<tfdHyperstreamlines> ours;
   ours->SetInputData(in.field);
   ours->SetInputData(1, in.seeds);
@@ -300,18 +300,7 @@ void TraceOurs(benchmark::State& state, int threads)
     ours->Update();
     points = ours->GetOutput()->GetNumberOfPoints();
   }
-  vtkSMPTools::Initialize(0);
   state.counters["points/s"] = benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsIterationInvariantRate);
-}
-
-void BM_TraceOurs(benchmark::State& state)
-{
-  TraceOurs(state, 0); // all threads
-}
-
-void BM_TraceOursOneThread(benchmark::State& state)
-{
-  TraceOurs(state, 1);
 }
 
 void BM_TracePeer(benchmark::State& state)
@@ -371,7 +360,6 @@ void BM_InteractiveLoop(benchmark::State& state)
 BENCHMARK(BM_PointsOurs)->Name("DegeneratePoints/ours")->Arg(0)->Arg(1)->ArgName("mesh")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PointsPeer)->Name("DegeneratePoints/vtkVectorFieldTopology")->Arg(0)->Arg(1)->ArgName("mesh")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TraceOurs)->Name("Hyperstreamlines/ours")->Arg(2000)->ArgName("seeds")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK(BM_TraceOursOneThread)->Name("Hyperstreamlines/ours_1thread")->Arg(2000)->ArgName("seeds")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_TracePeer)->Name("Hyperstreamlines/vtkStreamTracer")->Arg(2000)->ArgName("seeds")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_InteractiveLoop)->Name("InteractiveLoop/ours/grid:512/elements:32")->Unit(benchmark::kMillisecond)->UseRealTime();
 
