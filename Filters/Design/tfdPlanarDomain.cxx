@@ -6,9 +6,11 @@
 #include "vtkMatrix3x3.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 
@@ -108,23 +110,45 @@ std::string ReadMesh(vtkPolyData* mesh, PlanarDomain& d)
   d.numberOfPoints = np;
   d.xy.resize(2 * np);
   double zmin = VTK_DOUBLE_MAX, zmax = -VTK_DOUBLE_MAX;
-  auto* doubles = vtkDoubleArray::FastDownCast(points->GetData());
-  for (vtkIdType k = 0; k < np; ++k)
+  // The raw pointer once: GetPointer marks the array modified, which is a global atomic.
+  auto* doubleArray = vtkDoubleArray::FastDownCast(points->GetData());
+  const double* doubles = doubleArray ? doubleArray->GetPointer(0) : nullptr;
+  std::atomic<vtkIdType> firstBad(np);
+  vtkSMPThreadLocal<std::array<double, 2>> zrange(
+    std::array<double, 2>{ VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX });
+  vtkSMPTools::For(0, np, [&](vtkIdType begin, vtkIdType end) {
+    std::array<double, 2>& z = zrange.Local();
+    for (vtkIdType k = begin; k < end; ++k)
+    {
+      double buffer[3];
+      const double* p = doubles ? doubles + 3 * k : buffer;
+      if (!doubles)
+      {
+        points->GetPoint(k, buffer);
+      }
+      if (!std::isfinite(p[0] + p[1] + p[2]))
+      {
+        vtkIdType seen = firstBad.load();
+        while (k < seen && !firstBad.compare_exchange_weak(seen, k))
+        {
+        }
+        return;
+      }
+      d.xy[2 * k] = p[0];
+      d.xy[2 * k + 1] = p[1];
+      z[0] = std::min(z[0], p[2]);
+      z[1] = std::max(z[1], p[2]);
+    }
+  });
+  if (firstBad < np)
   {
-    double buffer[3];
-    const double* p = doubles ? doubles->GetPointer(3 * k) : buffer;
-    if (!doubles)
-    {
-      points->GetPoint(k, buffer);
-    }
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-    {
-      return "input point " + std::to_string(k) + " has a NaN or infinite coordinate";
-    }
-    d.xy[2 * k] = p[0];
-    d.xy[2 * k + 1] = p[1];
-    zmin = std::min(zmin, p[2]);
-    zmax = std::max(zmax, p[2]);
+    return "input point " + std::to_string(firstBad.load()) +
+      " has a NaN or infinite coordinate";
+  }
+  for (const auto& z : zrange)
+  {
+    zmin = std::min(zmin, z[0]);
+    zmax = std::max(zmax, z[1]);
   }
   const double diagonal = std::hypot(bounds[1] - bounds[0], bounds[3] - bounds[2]);
   if (zmax - zmin > 1e-9 * std::max(diagonal, 1.0))

@@ -30,12 +30,14 @@ bool ForEachPlanarTensor(vtkDataArray* array, std::string& why, F f)
   const int ixx = 0, iyy = nc == 9 ? 4 : 1, ixy = nc == 9 ? 1 : 3, iyx = nc == 9 ? 3 : 3;
   const vtkIdType n = array->GetNumberOfTuples();
   std::atomic<vtkIdType> bad(n);
-  auto* doubles = vtkDoubleArray::FastDownCast(array);
+  // The raw pointer once: GetPointer marks the array modified, which is a global atomic.
+  auto* doubleArray = vtkDoubleArray::FastDownCast(array);
+  const double* doubles = doubleArray ? doubleArray->GetPointer(0) : nullptr;
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     double buffer[9];
     for (vtkIdType k = begin; k < end; ++k)
     {
-      const double* t = doubles ? doubles->GetPointer(k * nc) : buffer;
+      const double* t = doubles ? doubles + k * nc : buffer;
       if (!doubles)
       {
         array->GetTuple(k, buffer);
