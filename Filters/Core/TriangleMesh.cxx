@@ -53,12 +53,13 @@ TriangleMesh TriangleMesh::FromTriangles(
   std::vector<double> xy, std::vector<Id> triangles, bool counterclockwise)
 {
   TriangleMesh m;
-  m.XY = std::move(xy);
-  m.Triangles = std::move(triangles);
+  m.OwnedXY = std::move(xy);
+  m.OwnedTriangles = std::move(triangles);
+  m.PointAtOwned();
   const Id np = m.NumberOfPoints();
   if (!counterclockwise)
   {
-    for (Id& id : m.Triangles)
+    for (Id id : m.OwnedTriangles)
     {
       if (id < 0 || id >= np)
       {
@@ -68,7 +69,7 @@ TriangleMesh TriangleMesh::FromTriangles(
     }
     for (Id t = 0; t < m.NumberOfTriangles(); ++t)
     {
-      Id* v = &m.Triangles[3 * t];
+      Id* v = &m.OwnedTriangles[3 * t];
       const auto a = m.Point(v[0]);
       const auto b = m.Point(v[1]);
       const auto c = m.Point(v[2]);
@@ -78,21 +79,77 @@ TriangleMesh TriangleMesh::FromTriangles(
       }
     }
   }
+  m.MeasureEdges();
+  return m;
+}
+
+void TriangleMesh::MeasureEdges()
+{
   // The median of a sample of at most about 4096 edges (triangles' first edges, evenly spread).
   std::vector<double> lengths;
-  const Id stride = std::max<Id>(1, m.NumberOfTriangles() / 4096);
-  for (Id t = 0; t < m.NumberOfTriangles(); t += stride)
+  const Id step = std::max<Id>(1, this->TriangleCount / 4096);
+  for (Id t = 0; t < this->TriangleCount; t += step)
   {
-    const auto a = m.Point(m.Triangles[3 * t]);
-    const auto b = m.Point(m.Triangles[3 * t + 1]);
+    const auto a = this->Point(this->Triangles[3 * t]);
+    const auto b = this->Point(this->Triangles[3 * t + 1]);
     lengths.push_back(std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1])));
   }
   if (!lengths.empty())
   {
     std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
-    m.EdgeLength = lengths[lengths.size() / 2];
+    this->EdgeLength = lengths[lengths.size() / 2];
   }
+}
+
+void TriangleMesh::PointAtOwned()
+{
+  this->Coordinates = this->OwnedXY.data();
+  this->Stride = 2;
+  this->PointCount = static_cast<Id>(this->OwnedXY.size() / 2);
+  this->Triangles = this->OwnedTriangles.data();
+  this->TriangleCount = static_cast<Id>(this->OwnedTriangles.size() / 3);
+}
+
+TriangleMesh TriangleMesh::View(const double* coordinates, int stride, Id numberOfPoints,
+  const Id* triangles, Id numberOfTriangles)
+{
+  TriangleMesh m;
+  m.Coordinates = coordinates;
+  m.Stride = stride;
+  m.PointCount = numberOfPoints;
+  m.Triangles = triangles;
+  m.TriangleCount = numberOfTriangles;
+  m.MeasureEdges();
   return m;
+}
+
+TriangleMesh::TriangleMesh(const TriangleMesh& other)
+{
+  *this = other;
+}
+
+TriangleMesh& TriangleMesh::operator=(const TriangleMesh& other)
+{
+  if (this == &other)
+  {
+    return *this;
+  }
+  const bool owned = other.Coordinates == other.OwnedXY.data() && other.PointCount > 0;
+  this->OwnedXY = other.OwnedXY;
+  this->OwnedTriangles = other.OwnedTriangles;
+  this->Coordinates = other.Coordinates;
+  this->Stride = other.Stride;
+  this->PointCount = other.PointCount;
+  this->Triangles = other.Triangles;
+  this->TriangleCount = other.TriangleCount;
+  if (owned)
+  {
+    this->PointAtOwned();
+  }
+  this->Grid_ = other.Grid_;
+  this->EdgeLength = other.EdgeLength;
+  this->Cache = other.Cache; // same triangles, same adjacency
+  return *this;
 }
 
 const std::vector<TriangleMesh::Id>& TriangleMesh::MeshNeighbors() const
@@ -108,18 +165,20 @@ void TriangleMesh::BuildNeighbors(Lazy& lazy) const
   // around a that has b: linear in the mesh size, no global sort.
   const Id nt = this->NumberOfTriangles(), np = this->NumberOfPoints();
   std::vector<Id> start(np + 1, 0);
-  for (Id id : this->Triangles)
+  const std::size_t ids = 3 * static_cast<std::size_t>(nt);
+  for (std::size_t k = 0; k < ids; ++k)
   {
+    const Id id = this->Triangles[k];
     ++start[id + 1];
   }
   for (Id p = 0; p < np; ++p)
   {
     start[p + 1] += start[p];
   }
-  std::vector<Id> around(this->Triangles.size());
+  std::vector<Id> around(ids);
   {
     std::vector<Id> fill(start.begin(), start.end() - 1);
-    for (std::size_t k = 0; k < this->Triangles.size(); ++k)
+    for (std::size_t k = 0; k < ids; ++k)
     {
       around[fill[this->Triangles[k]]++] = static_cast<Id>(k / 3);
     }
@@ -139,7 +198,7 @@ void TriangleMesh::BuildNeighbors(Lazy& lazy) const
         {
           continue;
         }
-        const Id* q = &this->Triangles[3 * o];
+        const Id* q = this->Triangles + 3 * o;
         if (q[0] == b || q[1] == b || q[2] == b)
         {
           found = o;
@@ -234,15 +293,17 @@ std::array<double, 4> TriangleMesh::Bounds() const
       std::max(g.origin[1], y1) };
   }
   std::array<double, 4> b = { 0.0, 0.0, 0.0, 0.0 };
-  if (!this->XY.empty())
+  if (this->PointCount > 0)
   {
-    b = { this->XY[0], this->XY[0], this->XY[1], this->XY[1] };
-    for (std::size_t k = 0; k < this->XY.size(); k += 2)
+    const auto p0 = this->Point(0);
+    b = { p0[0], p0[0], p0[1], p0[1] };
+    for (Id p = 1; p < this->PointCount; ++p)
     {
-      b[0] = std::min(b[0], this->XY[k]);
-      b[1] = std::max(b[1], this->XY[k]);
-      b[2] = std::min(b[2], this->XY[k + 1]);
-      b[3] = std::max(b[3], this->XY[k + 1]);
+      const auto q = this->Point(p);
+      b[0] = std::min(b[0], q[0]);
+      b[1] = std::max(b[1], q[0]);
+      b[2] = std::min(b[2], q[1]);
+      b[3] = std::max(b[3], q[1]);
     }
   }
   return b;

@@ -38,15 +38,28 @@ public:
   static TriangleMesh FromTriangles(
     std::vector<double> xy, std::vector<Id> triangles, bool counterclockwise = false);
 
+  /// A mesh over arrays it does not own (for example VTK's own point and connectivity arrays):
+  /// point p at coordinates[stride p], [stride p + 1]; triangle t's ids at triangles[3 t ..].
+  /// The caller keeps the arrays alive as long as the mesh and promises ids in range and
+  /// counterclockwise triangles.
+  static TriangleMesh View(const double* coordinates, int stride, Id numberOfPoints,
+    const Id* triangles, Id numberOfTriangles);
+
+  TriangleMesh() = default;
+  TriangleMesh(TriangleMesh&&) = default;
+  TriangleMesh& operator=(TriangleMesh&&) = default;
+  TriangleMesh(const TriangleMesh& other);
+  TriangleMesh& operator=(const TriangleMesh& other);
+
   Id NumberOfPoints() const
   {
     return this->IsGrid() ? static_cast<Id>(this->Grid_.size[0]) * this->Grid_.size[1]
-                          : static_cast<Id>(this->XY.size() / 2);
+                          : this->PointCount;
   }
   Id NumberOfTriangles() const
   {
     return this->IsGrid() ? 2 * static_cast<Id>(this->Grid_.size[0] - 1) * (this->Grid_.size[1] - 1)
-                          : static_cast<Id>(this->Triangles.size() / 3);
+                          : this->TriangleCount;
   }
   std::array<double, 2> Point(Id p) const
   {
@@ -56,7 +69,8 @@ public:
       return { this->Grid_.origin[0] + static_cast<double>(p % nx) * this->Grid_.spacing[0],
         this->Grid_.origin[1] + static_cast<double>(p / nx) * this->Grid_.spacing[1] };
     }
-    return { this->XY[2 * p], this->XY[2 * p + 1] };
+    const double* c = this->Coordinates + this->Stride * p;
+    return { c[0], c[1] };
   }
   std::array<Id, 3> Triangle(Id t) const
   {
@@ -67,7 +81,8 @@ public:
       return (t & 1) ? std::array<Id, 3>{ a, a + nx + 1, a + nx }
                      : std::array<Id, 3>{ a, a + 1, a + nx + 1 };
     }
-    return { this->Triangles[3 * t], this->Triangles[3 * t + 1], this->Triangles[3 * t + 2] };
+    const Id* v = this->Triangles + 3 * t;
+    return { v[0], v[1], v[2] };
   }
 
   /// The triangle across edge k of triangle t (edge k joins corners k and k + 1), or -1 on the
@@ -101,8 +116,17 @@ private:
   const std::vector<Id>& MeshNeighbors() const;
   Id LocateInBuckets(double x, double y) const;
 
-  std::vector<double> XY;
-  std::vector<Id> Triangles;
+  // A mesh's storage: its own (OwnedXY, OwnedTriangles) or someone else's; always read through
+  // the pointers.
+  std::vector<double> OwnedXY;
+  std::vector<Id> OwnedTriangles;
+  const double* Coordinates = nullptr;
+  int Stride = 2;
+  Id PointCount = 0;
+  const Id* Triangles = nullptr;
+  Id TriangleCount = 0;
+  void PointAtOwned();
+  void MeasureEdges();
   Grid Grid_;
   double EdgeLength = 1.0;
 

@@ -214,7 +214,8 @@ int tfdDesignField::RequestData(
       const vtkIdType k0 = n * b / blocks;
       const vtkIdType k1 = n * (b + 1) / blocks;
       vtkSMPTools::For(k0, k1, [&](vtkIdType a, vtkIdType e) {
-        field.EvaluatePoints(samples.xy.data() + 2 * a, e - a, 2, u.data() + a, v.data() + a);
+        field.EvaluatePoints(samples.coordinates + samples.stride * a, e - a, samples.stride,
+          u.data() + a, v.data() + a);
       });
       this->UpdateProgress(0.9 * (b + 1) / blocks);
     }

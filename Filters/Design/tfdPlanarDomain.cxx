@@ -90,6 +90,10 @@ std::string ReadImage(vtkImageData* image, PlanarDomain& d)
       }
     }
   }
+  d.coordinates = d.xy.data();
+  d.stride = 2;
+  d.triangleIds = d.triangles.data();
+  d.numberOfTriangles = static_cast<vtkIdType>(d.triangles.size() / 3);
   return {};
 }
 
@@ -108,11 +112,22 @@ std::string ReadMesh(vtkPolyData* mesh, PlanarDomain& d)
   double bounds[6];
   points->GetBounds(bounds);
   d.numberOfPoints = np;
-  d.xy.resize(2 * np);
   double zmin = VTK_DOUBLE_MAX, zmax = -VTK_DOUBLE_MAX;
-  // The raw pointer once: GetPointer marks the array modified, which is a global atomic.
+  // Double points are used in place (stride 3); others are copied to xy. The raw pointer is taken
+  // once: GetPointer marks the array modified, which is a global atomic.
   auto* doubleArray = vtkDoubleArray::FastDownCast(points->GetData());
   const double* doubles = doubleArray ? doubleArray->GetPointer(0) : nullptr;
+  if (doubles)
+  {
+    d.coordinates = doubles;
+    d.stride = 3;
+  }
+  else
+  {
+    d.xy.resize(2 * np);
+    d.coordinates = d.xy.data();
+    d.stride = 2;
+  }
   std::atomic<vtkIdType> firstBad(np);
   vtkSMPThreadLocal<std::array<double, 2>> zrange(
     std::array<double, 2>{ VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX });
@@ -134,8 +149,11 @@ std::string ReadMesh(vtkPolyData* mesh, PlanarDomain& d)
         }
         return;
       }
-      d.xy[2 * k] = p[0];
-      d.xy[2 * k + 1] = p[1];
+      if (!doubles)
+      {
+        d.xy[2 * k] = p[0];
+        d.xy[2 * k + 1] = p[1];
+      }
       z[0] = std::min(z[0], p[2]);
       z[1] = std::max(z[1], p[2]);
     }
@@ -159,64 +177,49 @@ std::string ReadMesh(vtkPolyData* mesh, PlanarDomain& d)
   vtkCellArray* polys = mesh->GetPolys();
   const vtkIdType nc = polys->GetNumberOfCells();
   const double areaFloor = 1e-14 * diagonal * diagonal;
-  d.triangles.resize(3 * nc);
-  // Straight through the offsets and connectivity arrays (32- or 64-bit storage), in parallel;
-  // the first bad cell (lowest id) is the one reported. Triangles are stored counterclockwise.
-  enum Problem
-  {
-    None,
-    NotATriangle,
-    BadPoint,
-    ZeroArea
-  };
-  auto read = [&](const auto* offsets, const auto* connectivity) -> std::string {
+  d.numberOfTriangles = nc;
+  const double* xyz = d.coordinates;
+  const int stride = d.stride;
+  // One parallel pass over the offsets and connectivity arrays (32- or 64-bit storage) checks
+  // every cell; the first bad cell (lowest id) is the one reported.
+  auto check = [&](const auto* offsets, const auto* connectivity, bool& clockwise) -> std::string {
     std::atomic<vtkIdType> first(nc);
+    std::atomic<bool> anyClockwise(false);
     vtkSMPTools::For(0, nc, [&](vtkIdType begin, vtkIdType end) {
+      bool cw = false;
       for (vtkIdType cell = begin; cell < end && cell < first.load(); ++cell)
       {
-        const auto at = offsets[cell], count = offsets[cell + 1] - at;
-        Problem p = None;
-        if (count != 3)
+        const auto at = offsets[cell];
+        bool bad = offsets[cell + 1] - at != 3;
+        if (!bad)
         {
-          p = NotATriangle;
-        }
-        else
-        {
-          TriangleMesh::Id ia = connectivity[at], ib = connectivity[at + 1],
-                           ic = connectivity[at + 2];
-          if (ia < 0 || ib < 0 || ic < 0 || ia >= np || ib >= np || ic >= np)
+          const vtkIdType ia = connectivity[at], ib = connectivity[at + 1], ic = connectivity[at + 2];
+          bad = ia < 0 || ib < 0 || ic < 0 || ia >= np || ib >= np || ic >= np;
+          if (!bad)
           {
-            p = BadPoint;
-          }
-          else
-          {
-            const double* a = &d.xy[2 * ia];
-            const double* b = &d.xy[2 * ib];
-            const double* c = &d.xy[2 * ic];
-            const double twice = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-            if (!(0.5 * std::abs(twice) > areaFloor))
-            {
-              p = ZeroArea;
-            }
-            else if (twice < 0.0)
-            {
-              std::swap(ib, ic);
-            }
-            d.triangles[3 * cell] = ia;
-            d.triangles[3 * cell + 1] = ib;
-            d.triangles[3 * cell + 2] = ic;
+            const double* p = xyz + stride * ia;
+            const double* q = xyz + stride * ib;
+            const double* r = xyz + stride * ic;
+            const double twice = (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
+            bad = !(0.5 * std::abs(twice) > areaFloor);
+            cw = cw || twice < 0.0;
           }
         }
-        if (p != None)
+        if (bad)
         {
           vtkIdType seen = first.load();
           while (cell < seen && !first.compare_exchange_weak(seen, cell))
           {
           }
-          return; // later cells of this range cannot be first
+          break; // later cells of this range cannot be first
         }
       }
+      if (cw)
+      {
+        anyClockwise = true;
+      }
     });
+    clockwise = anyClockwise;
     const vtkIdType cell = first.load();
     if (cell == nc)
     {
@@ -238,19 +241,68 @@ std::string ReadMesh(vtkPolyData* mesh, PlanarDomain& d)
     }
     return "input triangle " + std::to_string(cell) + " has zero area";
   };
+  // Copies the triangles (three ids each), turning clockwise ones around.
+  auto copy = [&](const auto* connectivity) {
+    d.triangles.resize(3 * nc);
+    vtkSMPTools::For(0, nc, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType cell = begin; cell < end; ++cell)
+      {
+        TriangleMesh::Id ia = connectivity[3 * cell], ib = connectivity[3 * cell + 1],
+                         ic = connectivity[3 * cell + 2];
+        const double* p = xyz + stride * ia;
+        const double* q = xyz + stride * ib;
+        const double* r = xyz + stride * ic;
+        if ((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]) < 0.0)
+        {
+          std::swap(ib, ic);
+        }
+        d.triangles[3 * cell] = ia;
+        d.triangles[3 * cell + 1] = ib;
+        d.triangles[3 * cell + 2] = ic;
+      }
+    });
+    d.triangleIds = d.triangles.data();
+  };
+  bool clockwise = false;
+  std::string why;
   if (polys->IsStorage64Bit())
   {
-    return read(polys->GetOffsetsArray64()->GetPointer(0),
-      polys->GetConnectivityArray64()->GetPointer(0));
+    const auto* connectivity = polys->GetConnectivityArray64()->GetPointer(0);
+    why = check(polys->GetOffsetsArray64()->GetPointer(0), connectivity, clockwise);
+    if (why.empty() && !clockwise && sizeof(*connectivity) == sizeof(TriangleMesh::Id))
+    {
+      // Every cell a counterclockwise triangle: the connectivity array is the triangle list.
+      d.triangleIds = reinterpret_cast<const TriangleMesh::Id*>(connectivity);
+    }
+    else if (why.empty())
+    {
+      copy(connectivity);
+    }
   }
-  return read(
-    polys->GetOffsetsArray32()->GetPointer(0), polys->GetConnectivityArray32()->GetPointer(0));
+  else
+  {
+    const auto* connectivity = polys->GetConnectivityArray32()->GetPointer(0);
+    why = check(polys->GetOffsetsArray32()->GetPointer(0), connectivity, clockwise);
+    if (why.empty())
+    {
+      copy(connectivity);
+    }
+  }
+  return why;
 }
 } // namespace
 
 std::string ReadPlanarDomain(vtkDataSet* input, PlanarDomain& domain)
 {
+  // Start afresh but keep the vectors' memory: a filter that reads its input again and again
+  // then reuses it.
+  std::vector<double> xy = std::move(domain.xy);
+  std::vector<TriangleMesh::Id> triangles = std::move(domain.triangles);
+  xy.clear();
+  triangles.clear();
   domain = PlanarDomain();
+  domain.xy = std::move(xy);
+  domain.triangles = std::move(triangles);
   if (auto* image = vtkImageData::SafeDownCast(input))
   {
     return ReadImage(image, domain);
@@ -263,14 +315,15 @@ std::string ReadPlanarDomain(vtkDataSet* input, PlanarDomain& domain)
     "; expected vtkImageData or vtkPolyData";
 }
 
-TriangleMesh MakeTriangleMesh(PlanarDomain& domain)
+TriangleMesh MakeTriangleMesh(const PlanarDomain& domain)
 {
   if (domain.isGrid)
   {
     return TriangleMesh::FromGrid(domain.grid);
   }
-  // ReadPlanarDomain checked the ids and stored the triangles counterclockwise.
-  return TriangleMesh::FromTriangles(std::move(domain.xy), std::move(domain.triangles), true);
+  // ReadPlanarDomain checked the ids and made sure the triangles are counterclockwise.
+  return TriangleMesh::View(domain.coordinates, domain.stride, domain.numberOfPoints,
+    domain.triangleIds, domain.numberOfTriangles);
 }
 
 } // namespace tfd

@@ -25,8 +25,15 @@ struct TFDFILTERSDESIGN_EXPORT PlanarDomain
   /// An axis-aligned image: its points are this grid (x fastest).
   bool isGrid = false;
   Grid grid;
-  /// Otherwise (a mesh, or an image with a rotated direction matrix): the points, x and y
-  /// interleaved, and the triangles, three point ids each (an image's cells split as a grid's).
+  /// Otherwise (a mesh, or an image with a rotated direction matrix): point k at
+  /// coordinates[stride k], [stride k + 1], and triangle t's counterclockwise point ids at
+  /// triangleIds[3 t ..]. They point into the input's own arrays where those can be used as they
+  /// are (double points, 64-bit connectivity, counterclockwise triangles), into xy and triangles
+  /// below otherwise; either way the input and this domain must outlive their use.
+  const double* coordinates = nullptr;
+  int stride = 2;
+  const TriangleMesh::Id* triangleIds = nullptr;
+  vtkIdType numberOfTriangles = 0;
   std::vector<double> xy;
   std::vector<TriangleMesh::Id> triangles;
   vtkIdType numberOfPoints = 0;
@@ -41,9 +48,9 @@ struct TFDFILTERSDESIGN_EXPORT PlanarDomain
  */
 TFDFILTERSDESIGN_EXPORT std::string ReadPlanarDomain(vtkDataSet* input, PlanarDomain& domain);
 
-/// The triangle mesh topology algorithms work on (see TriangleMesh.h for the split of cells).
-/// Moves the points and triangles out of domain (its other members stay).
-TFDFILTERSDESIGN_EXPORT TriangleMesh MakeTriangleMesh(PlanarDomain& domain);
+/// The triangle mesh topology algorithms work on (see TriangleMesh.h for the split of cells):
+/// a view of the domain's arrays, valid while the domain and its input are.
+TFDFILTERSDESIGN_EXPORT TriangleMesh MakeTriangleMesh(const PlanarDomain& domain);
 
 /// The VTK cell id of triangle t of MakeTriangleMesh(domain).
 inline vtkIdType CellOfTriangle(const PlanarDomain& domain, TriangleMesh::Id t)

@@ -24,7 +24,13 @@
 
 vtkStandardNewMacro(tfdDegeneratePoints);
 
+struct tfdDegeneratePoints::Buffers
+{
+  tfd::TensorFieldInput field;
+};
+
 tfdDegeneratePoints::tfdDegeneratePoints()
+  : Scratch(new Buffers)
 {
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::TENSORS);
@@ -44,7 +50,7 @@ int tfdDegeneratePoints::RequestData(
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
 
-  tfd::TensorFieldInput field;
+  tfd::TensorFieldInput& field = this->Scratch->field;
   const std::string why =
     tfd::ReadTensorFieldInput(input, this->GetInputArrayToProcess(0, inputVector), field);
   if (!why.empty())
@@ -129,6 +135,8 @@ int tfdDegeneratePoints::RequestData(
   this->UpdateProgress(1.0);
   return 1;
 }
+
+tfdDegeneratePoints::~tfdDegeneratePoints() = default;
 
 void tfdDegeneratePoints::PrintSelf(ostream& os, vtkIndent indent)
 {

@@ -26,6 +26,8 @@
 #include "tfdFiltersTopologyModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory> // for std::unique_ptr
+
 class TFDFILTERSTOPOLOGY_EXPORT tfdDegeneratePoints : public vtkPolyDataAlgorithm
 {
 public:
@@ -54,7 +56,7 @@ public:
 
 protected:
   tfdDegeneratePoints();
-  ~tfdDegeneratePoints() override = default;
+  ~tfdDegeneratePoints() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -65,6 +67,9 @@ protected:
 private:
   tfdDegeneratePoints(const tfdDegeneratePoints&) = delete;
   void operator=(const tfdDegeneratePoints&) = delete;
+
+  struct Buffers; // input buffers reused between executions
+  std::unique_ptr<Buffers> Scratch;
 };
 
 #endif

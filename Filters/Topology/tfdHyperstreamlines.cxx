@@ -21,6 +21,7 @@ vtkStandardNewMacro(tfdHyperstreamlines);
 struct tfdHyperstreamlines::Buffers
 {
   tfd::PolylineArrays arrays;
+  tfd::TensorFieldInput field;
 };
 
 tfdHyperstreamlines::tfdHyperstreamlines()
@@ -53,7 +54,7 @@ int tfdHyperstreamlines::RequestData(
     this->GetNumberOfInputConnections(1) > 0 ? vtkDataSet::GetData(inputVector[1], 0) : nullptr;
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
 
-  tfd::TensorFieldInput field;
+  tfd::TensorFieldInput& field = this->Scratch->field;
   const std::string why =
     tfd::ReadTensorFieldInput(input, this->GetInputArrayToProcess(0, inputVector), field);
   if (!why.empty())

@@ -95,7 +95,7 @@ private:
   tfdHyperstreamlines(const tfdHyperstreamlines&) = delete;
   void operator=(const tfdHyperstreamlines&) = delete;
 
-  struct Buffers; // output arrays reused between executions
+  struct Buffers; // input buffers and output arrays reused between executions
   std::unique_ptr<Buffers> Scratch;
 };
 

@@ -20,6 +20,7 @@ vtkStandardNewMacro(tfdSeparatrices);
 struct tfdSeparatrices::Buffers
 {
   tfd::PolylineArrays arrays;
+  tfd::TensorFieldInput field;
 };
 
 tfdSeparatrices::tfdSeparatrices()
@@ -53,7 +54,7 @@ int tfdSeparatrices::RequestData(
     : nullptr;
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
 
-  tfd::TensorFieldInput field;
+  tfd::TensorFieldInput& field = this->Scratch->field;
   const std::string why =
     tfd::ReadTensorFieldInput(input, this->GetInputArrayToProcess(0, inputVector), field);
   if (!why.empty())

@@ -73,7 +73,7 @@ private:
   tfdSeparatrices(const tfdSeparatrices&) = delete;
   void operator=(const tfdSeparatrices&) = delete;
 
-  struct Buffers; // output arrays reused between executions
+  struct Buffers; // input buffers and output arrays reused between executions
   std::unique_ptr<Buffers> Scratch;
 };
 

@@ -79,7 +79,7 @@ vtkSmartPointer<vtkPolyData> JitteredMesh(const tfd::Design& d)
 {
   const int n = 708;
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  std::uniform_real_distribution<double> jitter(-0.15, 0.15); // small enough never to fold a triangle
   const double h = 2.0 / (n - 1);
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
@@ -357,7 +357,7 @@ void BM_InteractiveLoop(benchmark::State& state)
 
 } // namespace
 
-BENCHMARK(BM_PointsOurs)->Name("DegeneratePoints/ours")->Arg(0)->Arg(1)->ArgName("mesh")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PointsOurs)->Name("DegeneratePoints/ours")->Arg(0)->Arg(1)->ArgName("mesh")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_PointsPeer)->Name("DegeneratePoints/vtkVectorFieldTopology")->Arg(0)->Arg(1)->ArgName("mesh")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TraceOurs)->Name("Hyperstreamlines/ours")->Arg(2000)->ArgName("seeds")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_TracePeer)->Name("Hyperstreamlines/vtkStreamTracer")->Arg(2000)->ArgName("seeds")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
