@@ -29,6 +29,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -291,6 +293,76 @@ TEST(DegeneratePointsFilter, PoincareHopfOnAMeshWithAHole)
     const auto tm = tfd::TriangleMesh::FromTriangles(xy, ids);
     EXPECT_NEAR(IndexSum(points->GetOutput()),
       0.5 * tfd::DomainBoundaryWinding(tm, u.data(), v.data()), 1e-9);
+  }
+}
+
+// The same mesh stored every way tfd reads meshes: double or float points, 64- or 32-bit
+// connectivity, counterclockwise or partly clockwise triangles. The points found must not change.
+TEST(DegeneratePointsFilter, MeshStorageDoesNotChangeTheResult)
+{
+  std::mt19937 rng(47);
+  auto design = Wrap(tfdtest::RandomDesign(rng, 5), 3);
+  const int n = 40;
+  auto build = [&](bool doublePoints, bool storage32, bool flipSome) {
+    vtkNew<vtkPolyData> mesh;
+    vtkNew<vtkPoints> pts;
+    pts->SetDataType(doublePoints ? VTK_DOUBLE : VTK_FLOAT);
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        pts->InsertNextPoint(-1.0 + 2.0 * i / (n - 1), -1.0 + 2.0 * j / (n - 1), 0.0);
+      }
+    }
+    vtkNew<vtkCellArray> tris;
+    if (storage32)
+    {
+      tris->Use32BitStorage();
+    }
+    for (int j = 0; j + 1 < n; ++j)
+    {
+      for (int i = 0; i + 1 < n; ++i)
+      {
+        const vtkIdType a = j * n + i, b = a + 1, c = a + n + 1, d = a + n;
+        const bool flip = flipSome && (i + j) % 3 == 0;
+        const vtkIdType t1[3] = { a, flip ? c : b, flip ? b : c };
+        const vtkIdType t2[3] = { a, c, d };
+        tris->InsertNextCell(3, t1);
+        tris->InsertNextCell(3, t2);
+      }
+    }
+    mesh->SetPoints(pts);
+    mesh->SetPolys(tris);
+    vtkNew<tfdDesignField> field;
+    field->SetDesign(design);
+    field->SetInputData(mesh);
+    vtkNew<tfdDegeneratePoints> points;
+    points->SetInputConnection(field->GetOutputPort());
+    points->MergeClustersOff();
+    points->Update();
+    std::vector<std::array<double, 3>> found;
+    vtkPolyData* out = points->GetOutput();
+    for (vtkIdType k = 0; k < out->GetNumberOfPoints(); ++k)
+    {
+      double x[3];
+      out->GetPoint(k, x);
+      found.push_back({ x[0], x[1], out->GetPointData()->GetArray("TensorIndex")->GetTuple1(k) });
+    }
+    std::sort(found.begin(), found.end());
+    return found;
+  };
+  const auto reference = build(true, false, false);
+  ASSERT_FALSE(reference.empty());
+  for (int variant = 1; variant < 8; ++variant)
+  {
+    const auto other = build(variant & 1, variant & 2, variant & 4);
+    ASSERT_EQ(other.size(), reference.size()) << "variant " << variant;
+    for (std::size_t k = 0; k < other.size(); ++k)
+    {
+      EXPECT_NEAR(other[k][0], reference[k][0], 1e-6) << "variant " << variant;
+      EXPECT_NEAR(other[k][1], reference[k][1], 1e-6) << "variant " << variant;
+      EXPECT_EQ(other[k][2], reference[k][2]) << "variant " << variant;
+    }
   }
 }
 
