@@ -1,6 +1,7 @@
 #include "Hyperstreamlines.h"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <unordered_map>
 
@@ -486,57 +487,99 @@ Trace TraceHyperstreamline(const EigenvectorField& field, double x, double y,
   return std::move(lane.Result_());
 }
 
-Trace TraceBothWays(const EigenvectorField& field, double x, double y, const TraceOptions& options,
-  const std::vector<std::array<double, 2>>& stops, Termination end[2],
-  const std::function<bool(double, double)>& tooClose)
+namespace
+{
+// One seed's two halves, advanced together with other seeds' halves.
+struct SeedWork
+{
+  std::optional<Lane> forward, backward;
+  Trace result;
+  Termination end[2] = { Termination::Boundary, Termination::Boundary };
+};
+
+void StartSeed(SeedWork& w, const EigenvectorField& field, double x, double y,
+  const TraceOptions& options, const std::vector<std::array<double, 2>>& stops,
+  const std::function<bool(double, double)>& close)
 {
   Id hint = -1;
   double dir[2];
   const double any[2] = { 1.0, 1e-7 };
-  Trace joined;
   if (!field.Direction(x, y, any, hint, dir))
   {
-    joined.xy = { x, y };
-    end[0] = end[1] = field.Mesh().Locate(x, y) < 0 ? Termination::Boundary
-                                                     : Termination::VanishingField;
-    return joined;
+    w.result.xy = { x, y };
+    w.end[0] = w.end[1] =
+      field.Mesh().Locate(x, y) < 0 ? Termination::Boundary : Termination::VanishingField;
+    return;
   }
   const double back[2] = { -dir[0], -dir[1] };
   const std::size_t none = std::numeric_limits<std::size_t>::max();
-  const auto& close = tooClose ? tooClose : NoTooClose;
-  Lane forward(field, x, y, dir, options, stops, none, close);
-  Lane backward(field, x, y, back, options, stops, none, close);
-  // Both halves in lockstep while both run, then whichever is left alone.
-  while (forward.Active() && backward.Active())
+  w.forward.emplace(field, x, y, dir, options, stops, none, close);
+  w.backward.emplace(field, x, y, back, options, stops, none, close);
+}
+
+// Advances every running half stage by stage in lockstep: independent chains of square roots and
+// divisions then overlap in the processor instead of waiting on each other.
+void RunLockstep(SeedWork* work, std::size_t count)
+{
+  Lane* lanes[8];
+  while (true)
   {
+    int n = 0;
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      if (!work[k].forward)
+      {
+        continue;
+      }
+      // A closed orbit is whole once the forward half closes: the backward half can stop.
+      if (!work[k].forward->Active() && work[k].forward->Result_().end == Termination::Closed)
+      {
+        continue;
+      }
+      for (Lane* lane : { &*work[k].forward, &*work[k].backward })
+      {
+        if (lane->Active())
+        {
+          lanes[n++] = lane;
+        }
+      }
+    }
+    if (n == 0)
+    {
+      return;
+    }
     for (int s = 0; s < 4; ++s)
     {
-      forward.Stage(s);
-      backward.Stage(s);
+      for (int l = 0; l < n; ++l)
+      {
+        lanes[l]->Stage(s);
+      }
     }
-    forward.Finish();
-    backward.Finish();
+    for (int l = 0; l < n; ++l)
+    {
+      lanes[l]->Finish();
+    }
   }
-  while (forward.Active())
+}
+
+// The seed's polyline: the backward half reversed, then the forward half.
+void JoinSeed(SeedWork& w)
+{
+  if (!w.forward)
   {
-    forward.Step();
+    return; // nothing traced: result and end are set
   }
-  Trace& f = forward.Result_();
-  Trace& b = backward.Result_();
+  Trace& f = w.forward->Result_();
+  Trace& b = w.backward->Result_();
   if (f.end == Termination::Closed)
   {
-    // A closed orbit is whole already: the backward half only retraced part of it.
-    end[0] = end[1] = Termination::Closed;
-    return std::move(f);
+    w.end[0] = w.end[1] = Termination::Closed;
+    w.result = std::move(f);
+    return;
   }
-  while (backward.Active())
-  {
-    backward.Step();
-  }
-  end[0] = b.end;
-  end[1] = f.end;
-  // Reverse the backward half in place (point by point), then append the forward half without
-  // repeating the seed.
+  w.end[0] = b.end;
+  w.end[1] = f.end;
+  Trace& joined = w.result;
   joined.xy = std::move(b.xy);
   const std::size_t nb = joined.xy.size() / 2;
   for (std::size_t a = 0, c = nb - 1; a < c; ++a, --c)
@@ -547,7 +590,44 @@ Trace TraceBothWays(const EigenvectorField& field, double x, double y, const Tra
   joined.xy.insert(joined.xy.end(), f.xy.begin() + 2, f.xy.end());
   joined.length = f.length + b.length;
   joined.end = f.end;
-  return joined;
+}
+} // namespace
+
+Trace TraceBothWays(const EigenvectorField& field, double x, double y, const TraceOptions& options,
+  const std::vector<std::array<double, 2>>& stops, Termination end[2],
+  const std::function<bool(double, double)>& tooClose)
+{
+  SeedWork w;
+  StartSeed(w, field, x, y, options, stops, tooClose ? tooClose : NoTooClose);
+  RunLockstep(&w, 1);
+  JoinSeed(w);
+  end[0] = w.end[0];
+  end[1] = w.end[1];
+  return std::move(w.result);
+}
+
+void TraceSeedsBothWays(const EigenvectorField& field, const std::array<double, 2>* seeds,
+  std::size_t count, const TraceOptions& options,
+  const std::vector<std::array<double, 2>>& stops, Trace* traces,
+  std::array<Termination, 2>* ends)
+{
+  // Two seeds (four halves) at a time.
+  for (std::size_t k = 0; k < count; k += 2)
+  {
+    const std::size_t group = std::min<std::size_t>(2, count - k);
+    SeedWork work[2];
+    for (std::size_t g = 0; g < group; ++g)
+    {
+      StartSeed(work[g], field, seeds[k + g][0], seeds[k + g][1], options, stops, NoTooClose);
+    }
+    RunLockstep(work, group);
+    for (std::size_t g = 0; g < group; ++g)
+    {
+      JoinSeed(work[g]);
+      traces[k + g] = std::move(work[g].result);
+      ends[k + g] = { work[g].end[0], work[g].end[1] };
+    }
+  }
 }
 
 std::vector<Trace> EvenlySpacedHyperstreamlines(const EigenvectorField& field, double separation,

@@ -113,6 +113,13 @@ Trace TraceBothWays(const EigenvectorField& field, double x, double y, const Tra
   const std::vector<std::array<double, 2>>& stops, Termination end[2],
   const std::function<bool(double, double)>& tooClose = nullptr);
 
+/// TraceBothWays for many seeds: traces[k] and ends[k] (backward, forward) for seeds[k]. Seeds
+/// are traced two at a time in lockstep, which is faster than one by one.
+void TraceSeedsBothWays(const EigenvectorField& field, const std::array<double, 2>* seeds,
+  std::size_t count, const TraceOptions& options,
+  const std::vector<std::array<double, 2>>& stops, Trace* traces,
+  std::array<Termination, 2>* ends);
+
 /// Evenly spaced hyperstreamlines (after Jobard and Lefer): lines about `separation` apart
 /// (in the field's units) covering the domain, seeded from (x, y) and then from points
 /// `separation` away on either side of accepted lines; a line stops when it comes closer than

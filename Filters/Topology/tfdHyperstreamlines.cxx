@@ -104,10 +104,8 @@ int tfdHyperstreamlines::RequestData(
     for (vtkIdType b = 0; b < blocks && !this->GetAbortExecute(); ++b)
     {
       vtkSMPTools::For(n * b / blocks, n * (b + 1) / blocks, [&](vtkIdType k0, vtkIdType k1) {
-        for (vtkIdType k = k0; k < k1; ++k)
-        {
-          traces[k] = tfd::TraceBothWays(eigen, at[k][0], at[k][1], options, stops, ends[k].data());
-        }
+        tfd::TraceSeedsBothWays(eigen, &at[k0], static_cast<std::size_t>(k1 - k0), options,
+          stops, &traces[k0], &ends[k0]);
       });
       this->UpdateProgress(static_cast<double>(b + 1) / blocks);
     }
