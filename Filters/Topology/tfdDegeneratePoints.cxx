@@ -36,11 +36,9 @@ tfdDegeneratePoints::tfdDegeneratePoints()
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::TENSORS);
 }
 
-int tfdDegeneratePoints::FillInputPortInformation(int, vtkInformation* info)
+int tfdDegeneratePoints::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
-  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
-  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  tfd::FillTopologyInputPort(port, info, nullptr);
   return 1;
 }
 

@@ -4,11 +4,26 @@
 
 #include "Error.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
+#include "vtkInformation.h"
 
 namespace tfd
 {
+
+void FillTopologyInputPort(int port, vtkInformation* info, const char* optionalType)
+{
+  info->Remove(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE());
+  if (port == 0)
+  {
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    return;
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), optionalType);
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+}
 
 std::string ReadTensorFieldInput(vtkDataSet* input, vtkDataArray* tensors, TensorFieldInput& field)
 {

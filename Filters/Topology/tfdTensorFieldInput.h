@@ -12,6 +12,7 @@
 
 class vtkDataArray;
 class vtkDataSet;
+class vtkInformation;
 
 namespace tfd
 {
@@ -21,6 +22,10 @@ struct TensorFieldInput
   TriangleMesh mesh;
   std::vector<double> u, v;
 };
+
+/// The input ports every topology filter has: port 0 the tensor field (vtkImageData or
+/// vtkPolyData), port 1 (if any) an optional data set of the given type (points or seeds).
+void FillTopologyInputPort(int port, vtkInformation* info, const char* optionalType);
 
 /// Fills field from input and its tensor array (null: the input has none). Returns "" or why
 /// the input cannot be used.

@@ -314,13 +314,5 @@ BENCHMARK(BM_Numpy)->Name("FieldEvaluation/numpy")->Apply(Sizes)->UseManualTime(
 
 int main(int argc, char** argv)
 {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv))
-  {
-    return 1;
-  }
-  RatioReporter reporter("ours");
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
-  return 0;
+  return RunBenchmarksWithRatios(argc, argv);
 }

@@ -17,6 +17,7 @@
 #include "tfdHyperstreamlines.h"
 #include "tfdSeparatrices.h"
 
+#include "AlphaOnTriangles.h"
 #include "RatioReporter.h"
 
 #include "Design.h"
@@ -115,55 +116,6 @@ vtkSmartPointer<vtkPolyData> JitteredMesh(const tfd::Design& d)
   return vtkPolyData::SafeDownCast(field->GetOutput());
 }
 
-// alpha(T) on the data set's triangles (an image's cells split as tfd splits them).
-vtkSmartPointer<vtkUnstructuredGrid> Alpha(vtkDataSet* field)
-{
-  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  vtkNew<vtkDoubleArray> alpha;
-  alpha->SetName("alpha");
-  alpha->SetNumberOfComponents(3);
-  vtkDataArray* t = field->GetPointData()->GetTensors();
-  for (vtkIdType k = 0; k < field->GetNumberOfPoints(); ++k)
-  {
-    pts->InsertNextPoint(field->GetPoint(k));
-    double v[9];
-    t->GetTuple(k, v);
-    alpha->InsertNextTuple3(0.5 * (v[0] - v[4]), v[1], 0.0);
-  }
-  ug->SetPoints(pts);
-  if (auto* image = vtkImageData::SafeDownCast(field))
-  {
-    int dims[3];
-    image->GetDimensions(dims);
-    ug->Allocate(2 * (dims[0] - 1) * (dims[1] - 1));
-    for (int j = 0; j + 1 < dims[1]; ++j)
-    {
-      for (int i = 0; i + 1 < dims[0]; ++i)
-      {
-        const vtkIdType a = j * dims[0] + i, b = a + 1, c = a + dims[0] + 1, d = a + dims[0];
-        const vtkIdType t1[3] = { a, b, c }, t2[3] = { a, c, d };
-        ug->InsertNextCell(VTK_TRIANGLE, 3, t1);
-        ug->InsertNextCell(VTK_TRIANGLE, 3, t2);
-      }
-    }
-  }
-  else
-  {
-    auto* mesh = vtkPolyData::SafeDownCast(field);
-    vtkIdType npts;
-    const vtkIdType* ids;
-    ug->Allocate(mesh->GetNumberOfPolys());
-    for (mesh->GetPolys()->InitTraversal(); mesh->GetPolys()->GetNextCell(npts, ids);)
-    {
-      ug->InsertNextCell(VTK_TRIANGLE, npts, ids);
-    }
-  }
-  ug->GetPointData()->SetVectors(alpha);
-  return ug;
-}
-
 struct TopologyInput
 {
   vtkSmartPointer<vtkDataSet> field;
@@ -179,7 +131,7 @@ const TopologyInput& Input(int which)
     const tfd::Design d = SingularDesign(16, 512, 77);
     in.field = which == 0 ? vtkSmartPointer<vtkDataSet>(Sample(d))
                           : vtkSmartPointer<vtkDataSet>(JitteredMesh(d));
-    in.alpha = Alpha(in.field);
+    in.alpha = tfdtest::AlphaOnTriangles(in.field);
   }
   return in;
 }
@@ -365,13 +317,5 @@ BENCHMARK(BM_InteractiveLoop)->Name("InteractiveLoop/ours/grid:512/elements:32")
 
 int main(int argc, char** argv)
 {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv))
-  {
-    return 1;
-  }
-  RatioReporter reporter("ours");
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  benchmark::Shutdown();
-  return 0;
+  return RunBenchmarksWithRatios(argc, argv);
 }

@@ -11,7 +11,8 @@ target_compile_definitions(tfdBenchFieldEvaluation PRIVATE
   "TFD_PYTHON=\"${Python3_EXECUTABLE}\"")
 
 add_executable(tfdBenchTopology BenchTopology.cxx RatioReporter.cxx)
-target_include_directories(tfdBenchTopology PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
+target_include_directories(tfdBenchTopology PRIVATE
+  "${PROJECT_SOURCE_DIR}/Testing/Core" "${PROJECT_SOURCE_DIR}/Testing/Topology")
 target_link_libraries(tfdBenchTopology PRIVATE
   TFD::Core TFD::FiltersDesign TFD::FiltersTopology benchmark::benchmark
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersFlowPaths)

@@ -61,3 +61,16 @@ void RatioReporter::Finalize()
   }
   benchmark::ConsoleReporter::Finalize();
 }
+
+int RunBenchmarksWithRatios(int argc, char** argv)
+{
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv))
+  {
+    return 1;
+  }
+  RatioReporter reporter("ours");
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}

@@ -26,4 +26,7 @@ private:
   std::map<std::string, std::map<std::string, double>> Times;
 };
 
+/// The main of every benchmark program: Google Benchmark with a RatioReporter for "ours".
+int RunBenchmarksWithRatios(int argc, char** argv);
+
 #endif

@@ -16,6 +16,19 @@ struct SampledField
   std::vector<double> u, v;
 };
 
+/// A design of one element of the given type (decay 1).
+inline tfd::Design OneElement(tfd::ElementType type, double x, double y, double rotation)
+{
+  tfd::Design d;
+  d.decay = 1.0;
+  tfd::DesignElement e;
+  e.type = type;
+  e.center = { x, y };
+  e.rotation = rotation;
+  d.elements.push_back(e);
+  return d;
+}
+
 /// The design on an n x n grid over [-1, 1]^2 (spacing 2 / (n - 1)).
 inline SampledField Sample(const tfd::Design& design, int n = 101)
 {

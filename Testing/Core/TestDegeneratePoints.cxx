@@ -24,14 +24,7 @@ constexpr double H = 0.02; // grid spacing of tfdtest::Sample's default 101 x 10
 
 Design One(ElementType type, double x, double y, double rotation = 0.3)
 {
-  Design d;
-  d.decay = 1.0;
-  DesignElement e;
-  e.type = type;
-  e.center = { x, y };
-  e.rotation = rotation;
-  d.elements.push_back(e);
-  return d;
+  return tfdtest::OneElement(type, x, y, rotation);
 }
 
 double IndexSum(const std::vector<DegeneratePoint>& points)

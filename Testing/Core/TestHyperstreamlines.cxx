@@ -19,17 +19,6 @@ using tfd::Termination;
 
 constexpr double Pi = 3.14159265358979323846;
 
-Design One(ElementType type, double x, double y, double rotation)
-{
-  Design d;
-  d.decay = 1.0;
-  DesignElement e;
-  e.type = type;
-  e.center = { x, y };
-  e.rotation = rotation;
-  d.elements.push_back(e);
-  return d;
-}
 
 // Smallest difference between two angles modulo 2 pi.
 double AngleGap(double a, double b)
@@ -80,7 +69,7 @@ TEST_P(FirstOrderSeparatrices, LeaveAlongTheCubicsDirectionsAndStayTangent)
   const SeparatrixCase c = GetParam();
   for (double rotation : { 0.0, 0.7, -2.1 })
   {
-    const auto f = tfdtest::Sample(One(c.type, 0.0523, -0.0311, rotation));
+    const auto f = tfdtest::Sample(tfdtest::OneElement(c.type, 0.0523, -0.0311, rotation));
     const auto points = tfd::FindDegeneratePoints(f.mesh, f.u.data(), f.v.data());
     ASSERT_EQ(points.size(), 1u);
     // Expected rays: the unrotated ray turned by the rotation, every 2 pi / rays (a trisector's
@@ -129,7 +118,7 @@ INSTANTIATE_TEST_SUITE_P(Elements, FirstOrderSeparatrices,
 
 TEST(Hyperstreamline, AroundACenterIsAClosedCircle)
 {
-  const auto f = tfdtest::Sample(One(ElementType::Center, 0.013, 0.021, 0.0), 121);
+  const auto f = tfdtest::Sample(tfdtest::OneElement(ElementType::Center, 0.013, 0.021, 0.0), 121);
   const tfd::EigenvectorField field(f.mesh, f.u.data(), f.v.data(), EigenFamily::Major);
   for (double r : { 0.2, 0.45, 0.7 })
   {

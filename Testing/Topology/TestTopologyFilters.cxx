@@ -12,6 +12,7 @@
 #include "TriangleMesh.h"
 
 #include "../Design/ErrorObserver.h"
+#include "AlphaOnTriangles.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -108,40 +109,6 @@ TEST(DegeneratePointsFilter, FindsTheDefaultDesignsPoints)
   }
 }
 
-// alpha(T) as a vtkUnstructuredGrid of the same triangles tfd uses, for vtkVectorFieldTopology.
-vtkSmartPointer<vtkUnstructuredGrid> AlphaOnTriangles(vtkImageData* image)
-{
-  int dims[3];
-  image->GetDimensions(dims);
-  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  vtkNew<vtkDoubleArray> alpha;
-  alpha->SetName("alpha");
-  alpha->SetNumberOfComponents(3);
-  vtkDataArray* t = image->GetPointData()->GetTensors();
-  for (vtkIdType k = 0; k < image->GetNumberOfPoints(); ++k)
-  {
-    pts->InsertNextPoint(image->GetPoint(k));
-    double v[9];
-    t->GetTuple(k, v);
-    alpha->InsertNextTuple3(0.5 * (v[0] - v[4]), v[1], 0.0);
-  }
-  ug->SetPoints(pts);
-  for (int j = 0; j + 1 < dims[1]; ++j)
-  {
-    for (int i = 0; i + 1 < dims[0]; ++i)
-    {
-      const vtkIdType a = j * dims[0] + i, b = a + 1, c = a + dims[0] + 1, d = a + dims[0];
-      const vtkIdType lower[3] = { a, b, c }, upper[3] = { a, c, d };
-      ug->InsertNextCell(VTK_TRIANGLE, 3, lower);
-      ug->InsertNextCell(VTK_TRIANGLE, 3, upper);
-    }
-  }
-  ug->GetPointData()->SetVectors(alpha);
-  return ug;
-}
-
 TEST(DegeneratePointsFilter, AgreesWithVectorFieldTopologyOnAlpha)
 {
   std::mt19937 rng(41);
@@ -174,7 +141,7 @@ TEST(DegeneratePointsFilter, AgreesWithVectorFieldTopologyOnAlpha)
     vtkPolyData* mine = ours->GetOutput();
 
     vtkNew<vtkVectorFieldTopology> peer;
-    peer->SetInputData(AlphaOnTriangles(image));
+    peer->SetInputData(tfdtest::AlphaOnTriangles(image));
     peer->SetMaxNumSteps(0);
     peer->Update();
     vtkPolyData* theirs = vtkPolyData::SafeDownCast(peer->GetOutputDataObject(0));
@@ -223,7 +190,7 @@ TEST(DegeneratePointsFilter, AlphaOfAUniformFieldHasNoZeros)
   ours->Update();
   EXPECT_EQ(ours->GetOutput()->GetNumberOfPoints(), 0);
   vtkNew<vtkVectorFieldTopology> peer;
-  peer->SetInputData(AlphaOnTriangles(image));
+  peer->SetInputData(tfdtest::AlphaOnTriangles(image));
   peer->SetMaxNumSteps(0);
   peer->Update();
   // Recorded, not required: the peer's count here is what docs/topology.md explains.
