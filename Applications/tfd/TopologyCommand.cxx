@@ -42,8 +42,8 @@ int Topology(const std::vector<std::string>& args)
     return 0;
   }
   vtkSmartPointer<vtkDataSet> field = ReadField(cl.PositionalValue(0));
-  const FieldTopology topology =
-    ComputeTopology(field, !cl.Has("--no-cluster"), cl.Has("--separatrices"));
+  // Separatrices are always traced (the summary and --json count them); written when asked.
+  const FieldTopology topology = ComputeTopology(field, !cl.Has("--no-cluster"), true);
   if (cl.Has("--output"))
   {
     WriteField(topology.points, cl.Value("--output"));
@@ -66,8 +66,7 @@ int Topology(const std::vector<std::string>& args)
       out["degenerate_points"].push_back({ { "id", k }, { "type", names->GetValue(k) },
         { "index", index->GetTuple1(k) }, { "x", x[0] }, { "y", x[1] } });
     }
-    out["separatrices"] =
-      topology.separatrices ? topology.separatrices->GetNumberOfLines() : vtkIdType(0);
+    out["separatrices"] = topology.separatrices->GetNumberOfLines();
     std::cout << out.dump(2) << "\n";
     return 0;
   }

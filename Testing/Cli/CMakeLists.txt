@@ -86,7 +86,7 @@ tfd_cli_test(nan_mesh 1 "NaN or infinite coordinate"
     -o "${out}/bad10.vtp" NO_FILES "${out}/bad10.vtp")
 
 # tfd topology on the field cli.field writes.
-tfd_cli_test(topology_json 0 "\"degenerate_points\": \\[.*\"type\": \"center\".*\"separatrices\": 0"
+tfd_cli_test(topology_json 0 "\"degenerate_points\": \\[.*\"type\": \"center\".*\"separatrices\": [1-9][0-9]*"
   ARGS topology "${out}/field.vti" --json)
 tfd_cli_test(topology_files 0 "degenerate  [0-9]+: .*separatrices [0-9]+"
   ARGS topology "${out}/field.vti" --no-cluster -o "${out}/points.vtp" --separatrices "${out}/seps.vtp"
