@@ -7,6 +7,7 @@ add_executable(tfdCoreTests
   Core/TestBasisField.cxx
   Core/TestDegeneratePoints.cxx
   Core/TestDesignFile.cxx
+  Core/TestEditing.cxx
   Core/TestHyperstreamlines.cxx)
 target_include_directories(tfdCoreTests PRIVATE Core)
 target_link_libraries(tfdCoreTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main)

@@ -14,6 +14,9 @@ add_library(tfdCore
   DesignElement.cxx
   DesignFile.cxx
   Hyperstreamlines.cxx
+  MatrixAction.cxx
+  Region.cxx
+  RegionSmoothing.cxx
   Separatrices.cxx
   SymmetricTensor.cxx
   TriangleMesh.cxx)
@@ -27,11 +30,11 @@ target_compile_features(tfdCore PUBLIC cxx_std_17)
 target_include_directories(tfdCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tfd/Core>")
-target_link_libraries(tfdCore PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(tfdCore PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
 
 set(tfd_core_headers
   AtomicFile.h BasisField.h DefaultDesign.h DegeneratePoints.h Design.h DesignElement.h DesignFile.h Error.h
-  Hyperstreamlines.h Separatrices.h
+  Hyperstreamlines.h MatrixAction.h Region.h RegionSmoothing.h Separatrices.h
   SymmetricTensor.h TriangleMesh.h)
 install(TARGETS tfdCore EXPORT TFD
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"

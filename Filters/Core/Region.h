@@ -1,0 +1,24 @@
+// Region: where an edit applies: the mesh points inside a polygon in the plane, or a given set of
+// points. (Paper 1, section VI-B: smoothing and matrix actions act inside a user-drawn region.)
+#ifndef tfd_Region_h
+#define tfd_Region_h
+
+#include "TriangleMesh.h"
+
+#include <array>
+#include <vector>
+
+namespace tfd
+{
+
+/// Is (x, y) inside the polygon (vertices in order, closed implicitly)? Even-odd rule; points
+/// exactly on an edge count as inside.
+bool InsidePolygon(const std::vector<std::array<double, 2>>& polygon, double x, double y);
+
+/// The ids of the mesh points inside the polygon, ascending.
+std::vector<TriangleMesh::Id> PointsInPolygon(
+  const TriangleMesh& mesh, const std::vector<std::array<double, 2>>& polygon);
+
+} // namespace tfd
+
+#endif
