@@ -16,10 +16,12 @@ gtest_discover_tests(tfdCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "core")
 # VTK modules.
 add_executable(tfdFilterTests
   Design/TestDesignField.cxx
+  Editing/TestEditingFilters.cxx
   Topology/TestTopologyFilters.cxx)
 target_include_directories(tfdFilterTests PRIVATE Core)
 target_link_libraries(tfdFilterTests PRIVATE
-  TFD::Core TFD::FiltersDesign TFD::FiltersTopology Eigen3::Eigen GTest::gtest_main
+  TFD::Core TFD::FiltersDesign TFD::FiltersEditing TFD::FiltersTopology Eigen3::Eigen
+  GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::FiltersFlowPaths)
 gtest_discover_tests(tfdFilterTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "filters")
 

@@ -1,0 +1,8 @@
+set(classes
+  tfdFieldEdit
+  tfdMatrixAction
+  tfdRegionSmoothing)
+
+vtk_module_add_module(TFD::FiltersEditing
+  CLASSES ${classes})
+vtk_module_link(TFD::FiltersEditing PUBLIC TFD::Core)

@@ -1,0 +1,120 @@
+#include "tfdFieldEdit.h"
+
+#include "tfdPlanarDomain.h"
+#include "tfdTensorArrays.h"
+
+#include "Region.h"
+#include "TriangleMesh.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkPointData.h"
+
+tfdFieldEdit::tfdFieldEdit()
+{
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::TENSORS);
+}
+
+void tfdFieldEdit::AddRegionPoint(double x, double y)
+{
+  this->Region.push_back({ x, y });
+  this->Modified();
+}
+
+void tfdFieldEdit::RemoveAllRegionPoints()
+{
+  this->Region.clear();
+  this->Modified();
+}
+
+int tfdFieldEdit::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
+  vtkDataSet* output = vtkDataSet::GetData(outputVector, 0);
+  vtkDataArray* tensors = this->GetInputArrayToProcess(0, inputVector);
+  if (!tensors)
+  {
+    vtkErrorMacro(<< "the input has no point tensors (set the active tensors or name the array "
+                     "with SetInputArrayToProcess)");
+    return 0;
+  }
+  tfd::PlanarDomain domain;
+  std::string why = tfd::ReadPlanarDomain(input, domain);
+  if (why.empty() && tensors->GetNumberOfTuples() != domain.numberOfPoints)
+  {
+    why = "the tensor array has " + std::to_string(tensors->GetNumberOfTuples()) +
+      " tuples for " + std::to_string(domain.numberOfPoints) + " points";
+  }
+  std::vector<tfd::SymmetricTensor> t;
+  if (why.empty())
+  {
+    tfd::ReadPlanarTensors(tensors, t, why);
+  }
+  if (why.empty() && this->Region.size() > 0 && this->Region.size() < 3)
+  {
+    why = "the region polygon needs at least 3 points (it has " +
+      std::to_string(this->Region.size()) + ")";
+  }
+  if (why.empty() && this->Region.empty() && !this->AllowsWholeField())
+  {
+    why = "no region: give the polygon to edit inside with AddRegionPoint";
+  }
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+  const tfd::TriangleMesh mesh = tfd::MakeTriangleMesh(domain);
+  const bool whole = this->Region.empty();
+  const std::vector<std::int64_t> region =
+    whole ? std::vector<std::int64_t>() : tfd::PointsInPolygon(mesh, this->Region);
+  if (!whole && region.empty())
+  {
+    vtkErrorMacro(<< "the region polygon holds no point of the field");
+    return 0;
+  }
+  const std::size_t n = t.size();
+  std::vector<double> mu(n), u(n), v(n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    mu[k] = 0.5 * (t[k].xx + t[k].yy);
+    u[k] = 0.5 * (t[k].xx - t[k].yy);
+    v[k] = t[k].xy;
+  }
+  this->UpdateProgress(0.2);
+  why = this->Edit(mesh, region, whole, mu, u, v);
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+  // The isotropic part as the base the deviator is added to.
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    t[k] = { mu[k], 0.0, mu[k] };
+  }
+  output->CopyStructure(input);
+  output->GetPointData()->PassData(input->GetPointData());
+  output->GetCellData()->PassData(input->GetCellData());
+  if (!tfd::AddTensorFieldArrays(output->GetPointData(), static_cast<vtkIdType>(n), u.data(),
+        v.data(), t.data()))
+  {
+    output->Initialize();
+    vtkErrorMacro(<< "the edit produced NaN or infinite tensors");
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void tfdFieldEdit::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RegionPoints: " << this->Region.size() << "\n";
+}

@@ -1,0 +1,66 @@
+/**
+ * @class   tfdFieldEdit
+ * @brief   base of the filters that edit a tensor field inside a region
+ *
+ * Reads the input's tensors (the active point tensors by default; 9 or 6 components) on a 2D
+ * vtkImageData or planar triangle vtkPolyData, lets the subclass change them at the points inside
+ * the region polygon (or everywhere, for the edits that allow it, when no polygon is given), and
+ * writes the input's structure with the edited tensor field contract (docs/arrays.md). Every value
+ * outside the region is copied unchanged. Bad input and edits that cannot be done are errors with
+ * an empty output.
+ */
+#ifndef tfdFieldEdit_h
+#define tfdFieldEdit_h
+
+#include "tfdFiltersEditingModule.h" // for export macro
+#include "vtkDataSetAlgorithm.h"
+
+#include <array>   // for std::array
+#include <cstdint> // for std::int64_t
+#include <string>  // for std::string
+#include <vector>  // for std::vector
+
+namespace tfd
+{
+class TriangleMesh;
+}
+
+class TFDFILTERSEDITING_EXPORT tfdFieldEdit : public vtkDataSetAlgorithm
+{
+public:
+  vtkTypeMacro(tfdFieldEdit, vtkDataSetAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The region: a polygon in the plane, vertex by vertex (closed implicitly). Default: none.
+   */
+  void AddRegionPoint(double x, double y);
+  void RemoveAllRegionPoints();
+  int GetNumberOfRegionPoints() const { return static_cast<int>(this->Region.size()); }
+  ///@}
+
+protected:
+  tfdFieldEdit();
+  ~tfdFieldEdit() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /**
+   * The edit: change the isotropic part mu and the deviator (u, v) at the points in `region`
+   * (sorted ids; all points when `whole` is true). Return "" or why the edit cannot be done.
+   */
+  virtual std::string Edit(const tfd::TriangleMesh& mesh, const std::vector<std::int64_t>& region,
+    bool whole, std::vector<double>& mu, std::vector<double>& u, std::vector<double>& v) = 0;
+
+  /** Whether the edit may apply to the whole field when no polygon is given. */
+  virtual bool AllowsWholeField() const { return true; }
+
+  std::vector<std::array<double, 2>> Region;
+
+private:
+  tfdFieldEdit(const tfdFieldEdit&) = delete;
+  void operator=(const tfdFieldEdit&) = delete;
+};
+
+#endif

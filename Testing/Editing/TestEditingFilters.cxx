@@ -1,0 +1,195 @@
+// tfdMatrixAction and tfdRegionSmoothing in pipelines, and their bad input.
+#include "tfdDegeneratePoints.h"
+#include "tfdDesign.h"
+#include "tfdDesignField.h"
+#include "tfdMatrixAction.h"
+#include "tfdRegionSmoothing.h"
+
+#include "../Design/ErrorObserver.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkStringArray.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+bool InsideSquare(const double* x, double half)
+{
+  return std::abs(x[0]) <= half && std::abs(x[1]) <= half;
+}
+
+void AddSquare(tfdFieldEdit* edit, double half)
+{
+  edit->AddRegionPoint(-half, -half);
+  edit->AddRegionPoint(half, -half);
+  edit->AddRegionPoint(half, half);
+  edit->AddRegionPoint(-half, half);
+}
+
+std::string TypesOf(vtkAlgorithmOutput* field)
+{
+  vtkNew<tfdDegeneratePoints> points;
+  points->SetInputConnection(field);
+  points->Update();
+  auto* names =
+    vtkStringArray::SafeDownCast(points->GetOutput()->GetPointData()->GetAbstractArray("TypeName"));
+  std::string all;
+  for (vtkIdType k = 0; k < names->GetNumberOfValues(); ++k)
+  {
+    all += (k ? " " : "") + names->GetValue(k);
+  }
+  return all;
+}
+
+TEST(MatrixActionFilter, TurnsANodeIntoACenterAndLeavesTheOutsideAlone)
+{
+  vtkNew<tfdDesign> design;
+  design->AddElement("node", 0.03, -0.02);
+  design->SetResolution(61, 61);
+  vtkNew<tfdDesignField> field;
+  field->SetDesign(design);
+  EXPECT_EQ(TypesOf(field->GetOutputPort()), "node");
+
+  vtkNew<tfdMatrixAction> rotate;
+  rotate->SetInputConnection(field->GetOutputPort());
+  rotate->SetAngle(Pi / 2);
+  EXPECT_EQ(TypesOf(rotate->GetOutputPort()), "center");
+  rotate->SetActionToReflect();
+  rotate->SetAngle(0.0);
+  EXPECT_EQ(TypesOf(rotate->GetOutputPort()), "saddle"); // reflecting negates the index
+
+  // Inside a square only: outside, every tensor is exactly as it was.
+  vtkNew<tfdMatrixAction> local;
+  local->SetInputConnection(field->GetOutputPort());
+  local->SetAngle(0.7);
+  AddSquare(local, 0.4);
+  local->Update();
+  vtkDataSet* before = vtkDataSet::SafeDownCast(field->GetOutputDataObject(0));
+  vtkDataSet* after = vtkDataSet::SafeDownCast(local->GetOutputDataObject(0));
+  int changed = 0;
+  for (vtkIdType k = 0; k < before->GetNumberOfPoints(); ++k)
+  {
+    double x[3], a[9], b[9];
+    before->GetPoint(k, x);
+    before->GetPointData()->GetTensors()->GetTuple(k, a);
+    after->GetPointData()->GetTensors()->GetTuple(k, b);
+    if (!InsideSquare(x, 0.4))
+    {
+      for (int c = 0; c < 9; ++c)
+      {
+        ASSERT_EQ(a[c], b[c]);
+      }
+    }
+    else
+    {
+      changed += a[0] != b[0];
+    }
+  }
+  EXPECT_GT(changed, 100);
+}
+
+TEST(RegionSmoothingFilter, SmoothsANoisyFieldInsideTheRegion)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(61, 61, 1);
+  image->SetOrigin(-1, -1, 0);
+  image->SetSpacing(2.0 / 60, 2.0 / 60, 1);
+  vtkNew<vtkDoubleArray> t;
+  t->SetName("Noise");
+  t->SetNumberOfComponents(9);
+  t->SetNumberOfTuples(image->GetNumberOfPoints());
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  for (vtkIdType k = 0; k < image->GetNumberOfPoints(); ++k)
+  {
+    const double xx = 1.0 + noise(rng), yy = noise(rng), xy = noise(rng);
+    const double v[9] = { xx, xy, 0, xy, yy, 0, 0, 0, 0 };
+    t->SetTuple(k, v);
+  }
+  image->GetPointData()->SetTensors(t);
+  auto count = [](vtkAlgorithmOutput* port, double half) {
+    vtkNew<tfdDegeneratePoints> points;
+    points->SetInputConnection(port);
+    points->MergeClustersOff();
+    points->Update();
+    int inside = 0;
+    for (vtkIdType k = 0; k < points->GetOutput()->GetNumberOfPoints(); ++k)
+    {
+      double x[3];
+      points->GetOutput()->GetPoint(k, x);
+      inside += InsideSquare(x, half);
+    }
+    return inside;
+  };
+  vtkNew<tfdMatrixAction> identity; // the noisy field through the contract, unchanged
+  identity->SetInputData(image);
+  vtkNew<tfdRegionSmoothing> smooth;
+  smooth->SetInputData(image);
+  AddSquare(smooth, 0.5);
+  const int before = count(identity->GetOutputPort(), 0.45);
+  const int after = count(smooth->GetOutputPort(), 0.45);
+  EXPECT_GT(before, 20);
+  EXPECT_LT(after, before / 4) << before << " -> " << after;
+  smooth->SetWeightsToUniform();
+  smooth->SetIterations(30);
+  EXPECT_LT(count(smooth->GetOutputPort(), 0.45), before);
+}
+
+std::string ErrorsOf(tfdFieldEdit* edit)
+{
+  vtkNew<tfdtest::ErrorObserver> obs;
+  obs->Watch(edit);
+  obs->Watch(edit->GetExecutive());
+  edit->Update();
+  return obs->Errors;
+}
+
+TEST(EditingFilters, RejectBadInput)
+{
+  vtkNew<tfdDesign> design;
+  design->AddElement("wedge", 0.0, 0.0);
+  design->SetResolution(11, 11);
+  vtkNew<tfdDesignField> field;
+  field->SetDesign(design);
+
+  vtkNew<tfdRegionSmoothing> noRegion;
+  noRegion->SetInputConnection(field->GetOutputPort());
+  EXPECT_NE(ErrorsOf(noRegion).find("no region"), std::string::npos);
+
+  vtkNew<tfdMatrixAction> line;
+  line->SetInputConnection(field->GetOutputPort());
+  line->AddRegionPoint(0, 0);
+  line->AddRegionPoint(1, 1);
+  EXPECT_NE(ErrorsOf(line).find("at least 3 points"), std::string::npos);
+
+  vtkNew<tfdRegionSmoothing> away;
+  away->SetInputConnection(field->GetOutputPort());
+  away->AddRegionPoint(5, 5);
+  away->AddRegionPoint(6, 5);
+  away->AddRegionPoint(6, 6);
+  EXPECT_NE(ErrorsOf(away).find("holds no point"), std::string::npos);
+
+  vtkNew<tfdRegionSmoothing> all;
+  all->SetInputConnection(field->GetOutputPort());
+  AddSquare(all, 10.0);
+  EXPECT_NE(ErrorsOf(all).find("covers the whole field"), std::string::npos);
+
+  vtkNew<vtkImageData> bare;
+  bare->SetDimensions(4, 4, 1);
+  vtkNew<tfdMatrixAction> noTensors;
+  noTensors->SetInputData(bare);
+  EXPECT_NE(ErrorsOf(noTensors).find("no point tensors"), std::string::npos);
+}
+
+} // namespace
