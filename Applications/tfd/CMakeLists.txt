@@ -2,6 +2,7 @@ add_executable(tfd
   tfd.cxx
   CommandLine.cxx
   DemoCommand.cxx
+  EditCommand.cxx
   FieldCommand.cxx
   FieldIO.cxx
   FieldJob.cxx
@@ -11,6 +12,7 @@ target_compile_definitions(tfd PRIVATE TFD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tfd PRIVATE
   TFD::Core
   TFD::FiltersDesign
+  TFD::FiltersEditing
   TFD::FiltersTopology
   nlohmann_json::nlohmann_json
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel

@@ -23,6 +23,7 @@ const Command Commands[] = {
   { "demo", tfdcli::Demo, "sample the embedded default design; write design, field and picture" },
   { "field", tfdcli::Field, "sample a design file onto its grid or a mesh; write the field" },
   { "topology", tfdcli::Topology, "degenerate points and separatrices of a field file" },
+  { "edit", tfdcli::Edit, "rotate, reflect or smooth a field file, everywhere or in a region" },
 };
 
 void PrintHelp(std::ostream& os)

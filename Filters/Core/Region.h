@@ -6,6 +6,7 @@
 #include "TriangleMesh.h"
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace tfd
@@ -18,6 +19,10 @@ bool InsidePolygon(const std::vector<std::array<double, 2>>& polygon, double x, 
 /// The ids of the mesh points inside the polygon, ascending.
 std::vector<TriangleMesh::Id> PointsInPolygon(
   const TriangleMesh& mesh, const std::vector<std::array<double, 2>>& polygon);
+
+/// Reads a polygon file: a JSON array of [x, y] points, or {"polygon": [[x, y], ...]}, at least
+/// three points, all finite. Throws tfd::Error naming the file and the JSON path.
+std::vector<std::array<double, 2>> LoadPolygon(const std::string& path);
 
 } // namespace tfd
 

@@ -101,3 +101,28 @@ tfd_cli_test(topology_unknown_format 1 "unknown format \\(expected .vti or .vtp\
   ARGS topology "${PROJECT_SOURCE_DIR}/Data/Designs/default.json")
 tfd_cli_test(topology_unreadable 1 "cannot read field|has no points"
   ARGS topology "${data}/Designs/malformed.json.vtp")
+
+# tfd edit on the same field: smoothing the square between the centers removes the trisector-wedge
+# pair the basis sum made there, and nothing else.
+tfd_cli_test(edit_smooth 0 "smoothed inside"
+  ARGS edit "${out}/field.vti" --smooth "${data}/Regions/center_square.json" -o "${out}/smoothed.vti"
+  FILES "${out}/smoothed.vti")
+set_tests_properties(cli.edit_smooth PROPERTIES FIXTURES_REQUIRED field_vti FIXTURES_SETUP smoothed_vti)
+tfd_cli_test(edit_smooth_topology 0 "degenerate  4: 2 center, 2 trisector \\(index sum \\+1\\)"
+  ARGS topology "${out}/smoothed.vti")
+set_tests_properties(cli.edit_smooth_topology PROPERTIES FIXTURES_REQUIRED smoothed_vti)
+tfd_cli_test(edit_rotate 0 "rotated by 90 degrees"
+  ARGS edit "${out}/field.vti" --rotate 90 -o "${out}/rotated.vti" FILES "${out}/rotated.vti")
+set_tests_properties(cli.edit_rotate PROPERTIES FIXTURES_REQUIRED field_vti FIXTURES_SETUP rotated_vti)
+tfd_cli_test(edit_rotate_topology 0 "degenerate  6: 2 node, 3 trisector, 1 wedge"
+  ARGS topology "${out}/rotated.vti")
+set_tests_properties(cli.edit_rotate_topology PROPERTIES FIXTURES_REQUIRED rotated_vti)
+tfd_cli_test(edit_help 0 "--rotate DEG.*--smooth POLY.json" ARGS edit --help)
+tfd_cli_test(edit_no_action 2 "exactly one of --rotate, --reflect, --smooth"
+  ARGS edit "${out}/field.vti" -o "${out}/bad12.vti")
+tfd_cli_test(edit_bad_polygon 1 "two_points.json: polygon: expected an array of at least 3"
+  ARGS edit "${out}/field.vti" --smooth "${data}/Regions/two_points.json" -o "${out}/bad13.vti"
+  NO_FILES "${out}/bad13.vti")
+tfd_cli_test(edit_bad_angle 2 "--rotate: expected a finite number"
+  ARGS edit "${out}/field.vti" --rotate nan -o "${out}/bad14.vti" NO_FILES "${out}/bad14.vti")
+set_tests_properties(cli.edit_bad_polygon PROPERTIES FIXTURES_REQUIRED field_vti)

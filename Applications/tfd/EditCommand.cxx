@@ -1,0 +1,108 @@
+// tfd edit: matrix actions and region smoothing on a tensor field file (paper 1, VI-B).
+#include "Commands.h"
+
+#include "CommandLine.h"
+#include "FieldIO.h"
+
+#include "Region.h"
+
+#include "tfdMatrixAction.h"
+#include "tfdRegionSmoothing.h"
+
+#include "vtkDataSet.h"
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+
+#include <iostream>
+
+namespace tfdcli
+{
+
+int Edit(const std::vector<std::string>& args)
+{
+  CommandLine cl("edit",
+    "tfd edit FIELD.(vti|vtp) (--rotate DEG | --reflect DEG | --smooth POLY.json) "
+    "[--region POLY.json] -o OUT",
+    "Edits a tensor field file and writes the result (same structure, the Tensors contract of\n"
+    "docs/arrays.md; docs/editing.md). Rotating turns every eigenvector and keeps the indices of\n"
+    "the degenerate points; reflecting negates them; neither moves them. Smoothing replaces the\n"
+    "field inside a polygon by its harmonic fill, the values outside held fixed. A polygon file is\n"
+    "a JSON array of [x, y] points, or {\"polygon\": [[x, y], ...]}.");
+  cl.Positional("FIELD", "a .vti image or .vtp planar triangle mesh with point tensors");
+  cl.Option("-o", "--output", 1, "OUT", "the edited field (.vti or .vtp, as the input; required)");
+  cl.Option("", "--rotate", 1, "DEG", "turn the eigenvectors by DEG degrees counterclockwise");
+  cl.Option("", "--reflect", 1, "DEG", "mirror the eigenvectors in the line at DEG degrees");
+  cl.Option("", "--smooth", 1, "POLY.json", "smooth inside this polygon");
+  cl.Option("", "--region", 1, "POLY.json", "rotate or reflect inside this polygon only");
+  cl.Option("", "--iterations", 1, "N",
+    "with --smooth: N Gauss-Seidel sweeps instead of the exact harmonic fill");
+  cl.Option("", "--uniform", 0, "", "with --smooth: uniform instead of cotangent weights");
+  if (!cl.Parse(args))
+  {
+    return 0;
+  }
+  const int actions = cl.Has("--rotate") + cl.Has("--reflect") + cl.Has("--smooth");
+  if (actions != 1)
+  {
+    throw UsageError{ "give exactly one of --rotate, --reflect, --smooth" };
+  }
+  if (!cl.Has("--output"))
+  {
+    throw UsageError{ "missing -o OUT" };
+  }
+  if (cl.Has("--smooth") && cl.Has("--region"))
+  {
+    throw UsageError{ "--smooth takes its polygon itself; --region is for --rotate and --reflect" };
+  }
+  vtkSmartPointer<tfdFieldEdit> edit;
+  std::string done;
+  if (cl.Has("--smooth"))
+  {
+    auto smooth = vtkSmartPointer<tfdRegionSmoothing>::New();
+    if (cl.Has("--iterations"))
+    {
+      smooth->SetIterations(cl.IntValue("--iterations", 0, 1, 1000000));
+    }
+    if (cl.Has("--uniform"))
+    {
+      smooth->SetWeightsToUniform();
+    }
+    for (const auto& p : tfd::LoadPolygon(cl.Value("--smooth")))
+    {
+      smooth->AddRegionPoint(p[0], p[1]);
+    }
+    edit = smooth;
+    done = "smoothed inside " + cl.Value("--smooth");
+  }
+  else
+  {
+    if (cl.Has("--iterations") || cl.Has("--uniform"))
+    {
+      throw UsageError{ "--iterations and --uniform go with --smooth" };
+    }
+    auto action = vtkSmartPointer<tfdMatrixAction>::New();
+    const bool rotate = cl.Has("--rotate");
+    const double degrees = cl.DoubleValue(rotate ? "--rotate" : "--reflect", 0);
+    action->SetAction(rotate ? tfdMatrixAction::ROTATE : tfdMatrixAction::REFLECT);
+    action->SetAngle(degrees * 3.14159265358979323846 / 180.0);
+    if (cl.Has("--region"))
+    {
+      for (const auto& p : tfd::LoadPolygon(cl.Value("--region")))
+      {
+        action->AddRegionPoint(p[0], p[1]);
+      }
+    }
+    edit = action;
+    done = std::string(rotate ? "rotated by " : "reflected at ") + cl.Value(rotate ? "--rotate" : "--reflect") +
+      " degrees" + (cl.Has("--region") ? " inside " + cl.Value("--region") : "");
+  }
+  vtkSmartPointer<vtkDataSet> field = ReadField(cl.PositionalValue(0));
+  edit->SetInputData(field);
+  UpdateOrThrow(edit, "cannot edit the field");
+  WriteField(edit->GetOutputDataObject(0), cl.Value("--output"));
+  std::cout << "tfd edit " << cl.PositionalValue(0) << "\n  " << done << "\n  wrote       "
+            << cl.Value("--output") << "\n";
+  return 0;
+}
+
+} // namespace tfdcli
