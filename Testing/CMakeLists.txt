@@ -8,7 +8,8 @@ add_executable(tfdCoreTests
   Core/TestDegeneratePoints.cxx
   Core/TestDesignFile.cxx
   Core/TestEditing.cxx
-  Core/TestHyperstreamlines.cxx)
+  Core/TestHyperstreamlines.cxx
+  Core/TestTopologicalEditing.cxx)
 target_include_directories(tfdCoreTests PRIVATE Core)
 target_link_libraries(tfdCoreTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main)
 gtest_discover_tests(tfdCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "core")

@@ -19,6 +19,7 @@ add_library(tfdCore
   RegionSmoothing.cxx
   Separatrices.cxx
   SymmetricTensor.cxx
+  TopologicalEditing.cxx
   TriangleMesh.cxx)
 add_library(TFD::Core ALIAS tfdCore)
 set_target_properties(tfdCore PROPERTIES
@@ -35,6 +36,7 @@ target_link_libraries(tfdCore PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen
 set(tfd_core_headers
   AtomicFile.h BasisField.h DefaultDesign.h DegeneratePoints.h Design.h DesignElement.h DesignFile.h Error.h
   Hyperstreamlines.h MatrixAction.h Region.h RegionSmoothing.h Separatrices.h
+  TopologicalEditing.h
   SymmetricTensor.h TriangleMesh.h)
 install(TARGETS tfdCore EXPORT TFD
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"

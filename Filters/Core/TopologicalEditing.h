@@ -1,0 +1,59 @@
+// TopologicalEditing: pair cancellation and movement of degenerate points (paper 1, VI-B3).
+//
+// Both work on the vector field alpha(T) = w, the deviator, in a region of triangles around the
+// points (a capsule around the segment between them, widened step by step within a bound) that
+// holds no other degenerate point and is a topological disk:
+//
+// - Cancellation: the pair's indices sum to zero, so w winds zero times along the region's
+//   boundary and has a continuous angle there. The inside is refilled as
+//   w = exp(harmonic fill of log|w|) * exp(i harmonic fill of arg w): a field that matches the
+//   boundary, is smooth, and has no zero inside.
+// - Movement: with h(z) = (z - q)^n (or its conjugate for a negative index; n = |vector index|)
+//   the field g = w / h has winding zero along the boundary; it is refilled as above and the
+//   inside becomes g h, with exactly one zero, at the target q, of the same index. A wedge stays
+//   a wedge and a trisector a trisector; for index +1 the boundary decides whether it arrives as
+//   a node, a center or a focus.
+//
+// The result is checked on the piecewise-linear model (no zero left inside, or exactly the one
+// at the target); if the check fails the region is widened and the edit tried again. An edit that
+// cannot be done leaves the field untouched and says why.
+#ifndef tfd_TopologicalEditing_h
+#define tfd_TopologicalEditing_h
+
+#include "DegeneratePoints.h"
+#include "RegionSmoothing.h"
+
+#include <string>
+#include <vector>
+
+namespace tfd
+{
+
+struct TopologicalEditOptions
+{
+  double initialRadius = 2.0; ///< capsule radius to start with, in typical edge lengths
+  double maximumRadius = 40.0; ///< widest capsule tried, in typical edge lengths
+  LaplacianWeights weights = LaplacianWeights::Cotangent;
+};
+
+struct TopologicalEditResult
+{
+  std::string why; ///< empty on success
+  std::size_t regionTriangles = 0; ///< the region used
+  double radius = 0.0; ///< its capsule radius, in the field's units
+};
+
+/// Cancels the degenerate points `a` and `b` (indices summing to zero) of the field (u, v),
+/// given all of its degenerate points (a and b among them).
+TopologicalEditResult CancelPair(const TriangleMesh& mesh, double* u, double* v,
+  const DegeneratePoint& a, const DegeneratePoint& b, const std::vector<DegeneratePoint>& all,
+  const TopologicalEditOptions& options = {});
+
+/// Moves the degenerate point `p` to (x, y).
+TopologicalEditResult MovePoint(const TriangleMesh& mesh, double* u, double* v,
+  const DegeneratePoint& p, double x, double y, const std::vector<DegeneratePoint>& all,
+  const TopologicalEditOptions& options = {});
+
+} // namespace tfd
+
+#endif
