@@ -7,6 +7,8 @@
 #include "Region.h"
 
 #include "tfdMatrixAction.h"
+#include "tfdPairCancellation.h"
+#include "tfdPointMovement.h"
 #include "tfdRegionSmoothing.h"
 
 #include "vtkDataSet.h"
@@ -21,18 +23,22 @@ namespace tfdcli
 int Edit(const std::vector<std::string>& args)
 {
   CommandLine cl("edit",
-    "tfd edit FIELD.(vti|vtp) (--rotate DEG | --reflect DEG | --smooth POLY.json) "
-    "[--region POLY.json] -o OUT",
+    "tfd edit FIELD.(vti|vtp) (--rotate DEG | --reflect DEG | --smooth POLY.json | --cancel ID ID "
+    "| --move ID X Y) [--region POLY.json] -o OUT",
     "Edits a tensor field file and writes the result (same structure, the Tensors contract of\n"
     "docs/arrays.md; docs/editing.md). Rotating turns every eigenvector and keeps the indices of\n"
     "the degenerate points; reflecting negates them; neither moves them. Smoothing replaces the\n"
-    "field inside a polygon by its harmonic fill, the values outside held fixed. A polygon file is\n"
-    "a JSON array of [x, y] points, or {\"polygon\": [[x, y], ...]}.");
+    "field inside a polygon by its harmonic fill, the values outside held fixed. Cancelling removes\n"
+    "two degenerate points of opposite index and nothing else; moving puts one at (X, Y). IDs are\n"
+    "the ids `tfd topology` prints. A polygon file is a JSON array of [x, y] points, or\n"
+    "{\"polygon\": [[x, y], ...]}.");
   cl.Positional("FIELD", "a .vti image or .vtp planar triangle mesh with point tensors");
   cl.Option("-o", "--output", 1, "OUT", "the edited field (.vti or .vtp, as the input; required)");
   cl.Option("", "--rotate", 1, "DEG", "turn the eigenvectors by DEG degrees counterclockwise");
   cl.Option("", "--reflect", 1, "DEG", "mirror the eigenvectors in the line at DEG degrees");
   cl.Option("", "--smooth", 1, "POLY.json", "smooth inside this polygon");
+  cl.Option("", "--cancel", 2, "ID ID", "cancel these two degenerate points (ids of tfd topology)");
+  cl.Option("", "--move", 3, "ID X Y", "move this degenerate point to (X, Y)");
   cl.Option("", "--region", 1, "POLY.json", "rotate or reflect inside this polygon only");
   cl.Option("", "--iterations", 1, "N",
     "with --smooth: N Gauss-Seidel sweeps instead of the exact harmonic fill");
@@ -41,10 +47,16 @@ int Edit(const std::vector<std::string>& args)
   {
     return 0;
   }
-  const int actions = cl.Has("--rotate") + cl.Has("--reflect") + cl.Has("--smooth");
+  const int actions = cl.Has("--rotate") + cl.Has("--reflect") + cl.Has("--smooth") +
+    cl.Has("--cancel") + cl.Has("--move");
   if (actions != 1)
   {
-    throw UsageError{ "give exactly one of --rotate, --reflect, --smooth" };
+    throw UsageError{ "give exactly one of --rotate, --reflect, --smooth, --cancel, --move" };
+  }
+  if ((cl.Has("--cancel") || cl.Has("--move")) &&
+    (cl.Has("--region") || cl.Has("--iterations") || cl.Has("--uniform")))
+  {
+    throw UsageError{ "--region, --iterations and --uniform do not go with --cancel or --move" };
   }
   if (!cl.Has("--output"))
   {
@@ -56,7 +68,25 @@ int Edit(const std::vector<std::string>& args)
   }
   vtkSmartPointer<tfdFieldEdit> edit;
   std::string done;
-  if (cl.Has("--smooth"))
+  if (cl.Has("--cancel"))
+  {
+    auto cancel = vtkSmartPointer<tfdPairCancellation>::New();
+    cancel->SetPointIds(
+      cl.IntValue("--cancel", 0, 0, 1 << 30), cl.IntValue("--cancel", 1, 0, 1 << 30));
+    edit = cancel;
+    done = "cancelled degenerate points " + cl.Values("--cancel")[0] + " and " +
+      cl.Values("--cancel")[1];
+  }
+  else if (cl.Has("--move"))
+  {
+    auto move = vtkSmartPointer<tfdPointMovement>::New();
+    move->SetPointId(cl.IntValue("--move", 0, 0, 1 << 30));
+    move->SetTarget(cl.DoubleValue("--move", 1), cl.DoubleValue("--move", 2));
+    edit = move;
+    done = "moved degenerate point " + cl.Values("--move")[0] + " to (" + cl.Values("--move")[1] +
+      ", " + cl.Values("--move")[2] + ")";
+  }
+  else if (cl.Has("--smooth"))
   {
     auto smooth = vtkSmartPointer<tfdRegionSmoothing>::New();
     if (cl.Has("--iterations"))

@@ -1,6 +1,8 @@
 set(classes
   tfdFieldEdit
   tfdMatrixAction
+  tfdPairCancellation
+  tfdPointMovement
   tfdRegionSmoothing)
 
 vtk_module_add_module(TFD::FiltersEditing

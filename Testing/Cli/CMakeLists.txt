@@ -126,3 +126,31 @@ tfd_cli_test(edit_bad_polygon 1 "two_points.json: polygon: expected an array of 
 tfd_cli_test(edit_bad_angle 2 "--rotate: expected a finite number"
   ARGS edit "${out}/field.vti" --rotate nan -o "${out}/bad14.vti" NO_FILES "${out}/bad14.vti")
 set_tests_properties(cli.edit_bad_polygon PROPERTIES FIXTURES_REQUIRED field_vti)
+
+# Paper 1's Fig. 10 kind of sequence on the default design: cancel the trisector-wedge pair the
+# basis sum made between the centers (ids 2 and 3 at this resolution), then move a trisector.
+tfd_cli_test(fig10_field 0 "160 x 120 points"
+  ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" -o "${out}/fig10.vti"
+    --resolution 160 120 FILES "${out}/fig10.vti")
+set_tests_properties(cli.fig10_field PROPERTIES FIXTURES_SETUP fig10)
+tfd_cli_test(fig10_points 0 "\"id\": 2,[^}]*\"type\": \"wedge\".*\"id\": 3,[^}]*\"type\": \"trisector\""
+  ARGS topology "${out}/fig10.vti" --json)
+tfd_cli_test(fig10_cancel 0 "cancelled degenerate points 2 and 3"
+  ARGS edit "${out}/fig10.vti" --cancel 2 3 -o "${out}/fig10_cancelled.vti"
+  FILES "${out}/fig10_cancelled.vti")
+set_tests_properties(cli.fig10_points cli.fig10_cancel PROPERTIES FIXTURES_REQUIRED fig10)
+set_tests_properties(cli.fig10_cancel PROPERTIES FIXTURES_SETUP fig10_cancelled)
+tfd_cli_test(fig10_cancelled 0 "degenerate  4: 2 center, 2 trisector \\(index sum \\+1\\)"
+  ARGS topology "${out}/fig10_cancelled.vti")
+tfd_cli_test(fig10_move 0 "moved degenerate point 3 to \\(0.0, 0.5\\)"
+  ARGS edit "${out}/fig10_cancelled.vti" --move 3 0.0 0.5 -o "${out}/fig10_moved.vti"
+  FILES "${out}/fig10_moved.vti")
+tfd_cli_test(fig10_same_sign 1 "cannot cancel points 1 and 2: .*do not cancel: their indices sum to 2"
+  ARGS edit "${out}/fig10_cancelled.vti" --cancel 1 2 -o "${out}/bad15.vti"
+  NO_FILES "${out}/bad15.vti")
+set_tests_properties(cli.fig10_cancelled cli.fig10_move cli.fig10_same_sign PROPERTIES
+  FIXTURES_REQUIRED fig10_cancelled)
+set_tests_properties(cli.fig10_move PROPERTIES FIXTURES_SETUP fig10_moved)
+tfd_cli_test(fig10_moved 0 "\"type\": \"trisector\",[^}]*\"x\": -?0\\.0[0-9]*[^}]*\"y\": 0\\.5[0-9]*"
+  ARGS topology "${out}/fig10_moved.vti" --json)
+set_tests_properties(cli.fig10_moved PROPERTIES FIXTURES_REQUIRED fig10_moved)

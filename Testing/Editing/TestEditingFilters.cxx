@@ -3,6 +3,8 @@
 #include "tfdDesign.h"
 #include "tfdDesignField.h"
 #include "tfdMatrixAction.h"
+#include "tfdPairCancellation.h"
+#include "tfdPointMovement.h"
 #include "tfdRegionSmoothing.h"
 
 #include "../Design/ErrorObserver.h"
@@ -13,6 +15,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkStringArray.h"
 
 #include <gtest/gtest.h>
@@ -146,6 +149,39 @@ TEST(RegionSmoothingFilter, SmoothsANoisyFieldInsideTheRegion)
   EXPECT_LT(count(smooth->GetOutputPort(), 0.45), before);
 }
 
+TEST(TopologicalEditFilters, CancelByPositionThenMove)
+{
+  vtkNew<tfdDesign> design;
+  design->LoadDefault();
+  design->SetResolution(160, 120);
+  vtkNew<tfdDesignField> field;
+  field->SetDesign(design);
+  EXPECT_EQ(TypesOf(field->GetOutputPort()), "trisector center wedge trisector center trisector");
+  vtkNew<tfdPairCancellation> cancel;
+  cancel->SetInputConnection(field->GetOutputPort());
+  cancel->SetPositions(0.07, 0.0, 0.49, 0.0); // the wedge and the trisector between the centers
+  EXPECT_EQ(TypesOf(cancel->GetOutputPort()), "trisector center center trisector");
+  EXPECT_EQ(cancel->GetCancelledIds()[0], 2);
+  EXPECT_EQ(cancel->GetCancelledIds()[1], 3);
+  vtkNew<tfdPointMovement> move;
+  move->SetInputConnection(cancel->GetOutputPort());
+  move->SetPosition(0.0, 1.4);
+  move->SetTarget(0.0, 0.5);
+  vtkNew<tfdDegeneratePoints> points;
+  points->SetInputConnection(move->GetOutputPort());
+  points->Update();
+  vtkPolyData* out = points->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPoints(), 4);
+  bool arrived = false;
+  for (vtkIdType k = 0; k < 4; ++k)
+  {
+    double x[3];
+    out->GetPoint(k, x);
+    arrived = arrived || std::hypot(x[0], x[1] - 0.5) < 0.05; // one cell
+  }
+  EXPECT_TRUE(arrived);
+}
+
 std::string ErrorsOf(tfdFieldEdit* edit)
 {
   vtkNew<tfdtest::ErrorObserver> obs;
@@ -184,6 +220,15 @@ TEST(EditingFilters, RejectBadInput)
   all->SetInputConnection(field->GetOutputPort());
   AddSquare(all, 10.0);
   EXPECT_NE(ErrorsOf(all).find("covers the whole field"), std::string::npos);
+
+  vtkNew<tfdPairCancellation> noPair;
+  noPair->SetInputConnection(field->GetOutputPort());
+  EXPECT_NE(ErrorsOf(noPair).find("no such pair"), std::string::npos);
+  vtkNew<tfdPointMovement> outside;
+  outside->SetInputConnection(field->GetOutputPort());
+  outside->SetPointId(0);
+  outside->SetTarget(5.0, 5.0);
+  EXPECT_NE(ErrorsOf(outside).find("outside the field"), std::string::npos);
 
   vtkNew<vtkImageData> bare;
   bare->SetDimensions(4, 4, 1);

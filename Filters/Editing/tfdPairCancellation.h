@@ -1,0 +1,56 @@
+/**
+ * @class   tfdPairCancellation
+ * @brief   removes two degenerate points of opposite index, and nothing else
+ *
+ * Paper 1, section VI-B3. The points are given by their ids in tfdDegeneratePoints' output for
+ * the input field (default, merged clusters), or by positions (the nearest points are taken).
+ * The field is refilled inside a region around the pair (docs/editing.md) so that exactly the
+ * pair disappears; everything outside the region is copied unchanged. A pair that cannot be
+ * cancelled (same-sign indices, another point in the way, no region within the bound) is an
+ * error and the output is empty.
+ */
+#ifndef tfdPairCancellation_h
+#define tfdPairCancellation_h
+
+#include "tfdFieldEdit.h"
+#include "tfdFiltersEditingModule.h" // for export macro
+
+class TFDFILTERSEDITING_EXPORT tfdPairCancellation : public tfdFieldEdit
+{
+public:
+  static tfdPairCancellation* New();
+  vtkTypeMacro(tfdPairCancellation, tfdFieldEdit);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** The pair by degenerate point ids (default -1, -1: unset). */
+  vtkSetVector2Macro(PointIds, int);
+  vtkGetVector2Macro(PointIds, int);
+  ///@}
+
+  ///@{
+  /** Or by positions: the points nearest (x1, y1) and (x2, y2). Used when the ids are unset. */
+  void SetPositions(double x1, double y1, double x2, double y2);
+  ///@}
+
+  /** The ids of the cancelled points in the input's degenerate points, after an update. */
+  vtkGetVector2Macro(CancelledIds, int);
+
+protected:
+  tfdPairCancellation() = default;
+  ~tfdPairCancellation() override = default;
+
+  std::string Edit(const tfd::TriangleMesh& mesh, const std::vector<std::int64_t>& region,
+    bool whole, std::vector<double>& mu, std::vector<double>& u, std::vector<double>& v) override;
+
+  int PointIds[2] = { -1, -1 };
+  double Positions[4] = { 0.0, 0.0, 0.0, 0.0 };
+  bool UsePositions = false;
+  int CancelledIds[2] = { -1, -1 };
+
+private:
+  tfdPairCancellation(const tfdPairCancellation&) = delete;
+  void operator=(const tfdPairCancellation&) = delete;
+};
+
+#endif

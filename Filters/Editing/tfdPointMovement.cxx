@@ -1,0 +1,58 @@
+#include "tfdPointMovement.h"
+
+#include "TopologicalEditing.h"
+
+#include "vtkObjectFactory.h"
+
+#include <cmath>
+
+vtkStandardNewMacro(tfdPointMovement);
+
+void tfdPointMovement::SetPosition(double x, double y)
+{
+  this->Position[0] = x;
+  this->Position[1] = y;
+  this->UsePosition = true;
+  this->PointId = -1;
+  this->Modified();
+}
+
+std::string tfdPointMovement::Edit(const tfd::TriangleMesh& mesh, const std::vector<std::int64_t>&,
+  bool, std::vector<double>&, std::vector<double>& u, std::vector<double>& v)
+{
+  const auto points = tfd::FindDegeneratePoints(mesh, u.data(), v.data());
+  int id = this->PointId;
+  if (id < 0 && this->UsePosition)
+  {
+    double distance = 1e300;
+    for (std::size_t k = 0; k < points.size(); ++k)
+    {
+      const double d = std::hypot(points[k].x - this->Position[0], points[k].y - this->Position[1]);
+      if (d < distance)
+      {
+        distance = d;
+        id = static_cast<int>(k);
+      }
+    }
+  }
+  const int n = static_cast<int>(points.size());
+  if (id < 0 || id >= n)
+  {
+    return "no such degenerate point (the field has " + std::to_string(n) + ")";
+  }
+  if (!std::isfinite(this->Target[0]) || !std::isfinite(this->Target[1]))
+  {
+    return "the target must be finite";
+  }
+  const tfd::TopologicalEditResult result =
+    tfd::MovePoint(mesh, u.data(), v.data(), points[id], this->Target[0], this->Target[1], points);
+  return result.why.empty() ? std::string()
+                            : "cannot move point " + std::to_string(id) + ": " + result.why;
+}
+
+void tfdPointMovement::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "PointId: " << this->PointId << "\n";
+  os << indent << "Target: (" << this->Target[0] << ", " << this->Target[1] << ")\n";
+}

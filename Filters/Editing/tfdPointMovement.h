@@ -1,0 +1,56 @@
+/**
+ * @class   tfdPointMovement
+ * @brief   moves one degenerate point to a target, and nothing else
+ *
+ * Paper 1, section VI-B3. The point is given by its id in tfdDegeneratePoints' output for the
+ * input field (default, merged clusters), or by a position (the nearest point is taken). The
+ * field is refilled inside a region around the point and the target (docs/editing.md) so that
+ * exactly one degenerate point of the same index sits at the target and no other appears or
+ * moves. An impossible move is an error and the output is empty.
+ */
+#ifndef tfdPointMovement_h
+#define tfdPointMovement_h
+
+#include "tfdFieldEdit.h"
+#include "tfdFiltersEditingModule.h" // for export macro
+
+class TFDFILTERSEDITING_EXPORT tfdPointMovement : public tfdFieldEdit
+{
+public:
+  static tfdPointMovement* New();
+  vtkTypeMacro(tfdPointMovement, tfdFieldEdit);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** The point by degenerate point id (default -1: unset). */
+  vtkSetMacro(PointId, int);
+  vtkGetMacro(PointId, int);
+  ///@}
+
+  /** Or by position: the point nearest (x, y). Used when the id is unset. */
+  void SetPosition(double x, double y);
+
+  ///@{
+  /** Where the point goes. Default (0, 0). */
+  vtkSetVector2Macro(Target, double);
+  vtkGetVector2Macro(Target, double);
+  ///@}
+
+protected:
+  tfdPointMovement() = default;
+  ~tfdPointMovement() override = default;
+
+  std::string Edit(const tfd::TriangleMesh& mesh, const std::vector<std::int64_t>& region,
+    bool whole, std::vector<double>& mu, std::vector<double>& u, std::vector<double>& v) override;
+
+  int PointId = -1;
+  double Position[2] = { 0.0, 0.0 };
+  bool UsePosition = false;
+  double Target[2] = { 0.0, 0.0 };
+
+private:
+  tfdPointMovement(const tfdPointMovement&) = delete;
+  void operator=(const tfdPointMovement&) = delete;
+};
+
+#endif
