@@ -20,6 +20,7 @@ add_executable(tfdFilterTests
   Editing/TestEditingFilters.cxx
   Topology/TestTopologyFilters.cxx)
 target_include_directories(tfdFilterTests PRIVATE Core)
+target_compile_definitions(tfdFilterTests PRIVATE "TFD_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
 target_link_libraries(tfdFilterTests PRIVATE
   TFD::Core TFD::FiltersDesign TFD::FiltersEditing TFD::FiltersTopology Eigen3::Eigen
   GTest::gtest_main

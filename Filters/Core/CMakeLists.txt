@@ -13,6 +13,7 @@ add_library(tfdCore
   Design.cxx
   DesignElement.cxx
   DesignFile.cxx
+  FieldEdits.cxx
   Hyperstreamlines.cxx
   MatrixAction.cxx
   Region.cxx
@@ -34,7 +35,7 @@ target_include_directories(tfdCore PUBLIC
 target_link_libraries(tfdCore PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
 
 set(tfd_core_headers
-  AtomicFile.h BasisField.h DefaultDesign.h DegeneratePoints.h Design.h DesignElement.h DesignFile.h Error.h
+  AtomicFile.h BasisField.h DefaultDesign.h DegeneratePoints.h Design.h DesignElement.h DesignFile.h Error.h FieldEdits.h
   Hyperstreamlines.h MatrixAction.h Region.h RegionSmoothing.h Separatrices.h
   TopologicalEditing.h
   SymmetricTensor.h TriangleMesh.h)

@@ -19,12 +19,35 @@ struct Domain
   std::array<int, 2> resolution = { 256, 256 }; ///< grid points along x and y, each >= 2
 };
 
+/// A field edit of a design's `edits` list (paper 1, VI-B), replayed in order after the
+/// elements are summed (FieldEdits.h).
+enum class EditType
+{
+  Rotate,  ///< turn the eigenvectors by `angle` (inside `region`, or everywhere)
+  Reflect, ///< mirror them in the line at `angle` (inside `region`, or everywhere)
+  Smooth,  ///< harmonic fill inside `region` (`iterations`, `uniform` weights)
+  Cancel,  ///< cancel the degenerate points nearest `first` and `second`
+  Move     ///< move the degenerate point nearest `first` to `second`
+};
+
+struct FieldEdit
+{
+  EditType type = EditType::Rotate;
+  double angle = 0.0; ///< radians
+  std::vector<std::array<double, 2>> region; ///< polygon; empty: everywhere (rotate, reflect)
+  int iterations = 0;
+  bool uniform = false;
+  std::array<double, 2> first = { 0.0, 0.0 };
+  std::array<double, 2> second = { 0.0, 0.0 };
+};
+
 struct Design
 {
   std::string name; ///< free text, optional
   Domain domain;
   double decay = 1.0; ///< default decay d for elements that do not set their own; >= 0
   std::vector<DesignElement> elements;
+  std::vector<FieldEdit> edits;
 };
 
 /// Empty if the domain is usable; otherwise why not (non-finite or empty bounds, fewer than two

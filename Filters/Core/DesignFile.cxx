@@ -222,6 +222,105 @@ DesignElement ParseElement(const Json& j, const std::string& path)
   }
   return e;
 }
+std::vector<std::array<double, 2>> Polygon(const Json& j, const std::string& path)
+{
+  if (!j.is_array() || j.size() < 3)
+  {
+    Fail(path, "expected a polygon: an array of at least 3 [x, y] points");
+  }
+  std::vector<std::array<double, 2>> polygon;
+  for (std::size_t k = 0; k < j.size(); ++k)
+  {
+    polygon.push_back(Numbers<2>(j[k], path + "[" + std::to_string(k) + "]"));
+  }
+  return polygon;
+}
+
+FieldEdit ParseEdit(const Json& j, const std::string& path)
+{
+  if (!j.is_object())
+  {
+    Fail(path, std::string("expected an object, got ") + KindOf(j));
+  }
+  static const std::pair<const char*, EditType> types[] = { { "rotate", EditType::Rotate },
+    { "reflect", EditType::Reflect }, { "smooth", EditType::Smooth },
+    { "cancel", EditType::Cancel }, { "move", EditType::Move } };
+  if (!j.contains("type") || !j["type"].is_string())
+  {
+    Fail(path + ".type", "expected a string: rotate, reflect, smooth, cancel or move");
+  }
+  const std::string name = j["type"].get<std::string>();
+  FieldEdit e;
+  bool known = false;
+  for (const auto& t : types)
+  {
+    if (name == t.first)
+    {
+      e.type = t.second;
+      known = true;
+    }
+  }
+  if (!known)
+  {
+    Fail(path + ".type",
+      "unknown edit type '" + name + "' (expected rotate, reflect, smooth, cancel or move)");
+  }
+  switch (e.type)
+  {
+    case EditType::Rotate:
+    case EditType::Reflect:
+      CheckKeys(j, path, { "type", "angle", "region" }, " for a " + name + " edit");
+      if (!j.contains("angle"))
+      {
+        Fail(path + ".angle", "missing (radians)");
+      }
+      e.angle = Number(j["angle"], path + ".angle");
+      if (j.contains("region"))
+      {
+        e.region = Polygon(j["region"], path + ".region");
+      }
+      break;
+    case EditType::Smooth:
+      CheckKeys(j, path, { "type", "region", "iterations", "weights" }, " for a smooth edit");
+      if (!j.contains("region"))
+      {
+        Fail(path + ".region", "missing: the polygon to smooth inside");
+      }
+      e.region = Polygon(j["region"], path + ".region");
+      if (j.contains("iterations"))
+      {
+        e.iterations = Integer(j["iterations"], path + ".iterations", 0, 1000000);
+      }
+      if (j.contains("weights"))
+      {
+        if (j["weights"] != "cotangent" && j["weights"] != "uniform")
+        {
+          Fail(path + ".weights", "expected \"cotangent\" or \"uniform\"");
+        }
+        e.uniform = j["weights"] == "uniform";
+      }
+      break;
+    case EditType::Cancel:
+      CheckKeys(j, path, { "type", "points" }, " for a cancel edit");
+      if (!j.contains("points") || !j["points"].is_array() || j["points"].size() != 2)
+      {
+        Fail(path + ".points", "expected [[x1, y1], [x2, y2]]: near the two points to cancel");
+      }
+      e.first = Numbers<2>(j["points"][0], path + ".points[0]");
+      e.second = Numbers<2>(j["points"][1], path + ".points[1]");
+      break;
+    case EditType::Move:
+      CheckKeys(j, path, { "type", "point", "target" }, " for a move edit");
+      if (!j.contains("point") || !j.contains("target"))
+      {
+        Fail(path, "a move edit needs \"point\" (near the point to move) and \"target\"");
+      }
+      e.first = Numbers<2>(j["point"], path + ".point");
+      e.second = Numbers<2>(j["target"], path + ".target");
+      break;
+  }
+  return e;
+}
 } // namespace
 
 Design ParseDesign(const std::string& text)
@@ -292,9 +391,9 @@ Design ParseDesign(const std::string& text)
     {
       Fail("edits", std::string("expected an array, got ") + KindOf(edits));
     }
-    if (!edits.empty())
+    for (std::size_t i = 0; i < edits.size(); ++i)
     {
-      Fail("edits[0]", "field edits are not supported by this version of tfd; remove them");
+      d.edits.push_back(ParseEdit(edits[i], "edits[" + std::to_string(i) + "]"));
     }
   }
   return d;
@@ -341,6 +440,38 @@ std::string WriteDesign(const Design& d)
     j["elements"].push_back(o);
   }
   j["edits"] = OrderedJson::array();
+  for (const FieldEdit& e : d.edits)
+  {
+    OrderedJson o;
+    switch (e.type)
+    {
+      case EditType::Rotate:
+      case EditType::Reflect:
+        o["type"] = e.type == EditType::Rotate ? "rotate" : "reflect";
+        o["angle"] = e.angle;
+        if (!e.region.empty())
+        {
+          o["region"] = e.region;
+        }
+        break;
+      case EditType::Smooth:
+        o["type"] = "smooth";
+        o["region"] = e.region;
+        o["iterations"] = e.iterations;
+        o["weights"] = e.uniform ? "uniform" : "cotangent";
+        break;
+      case EditType::Cancel:
+        o["type"] = "cancel";
+        o["points"] = { e.first, e.second };
+        break;
+      case EditType::Move:
+        o["type"] = "move";
+        o["point"] = e.first;
+        o["target"] = e.second;
+        break;
+    }
+    j["edits"].push_back(o);
+  }
   return j.dump(2) + "\n";
 }
 

@@ -5,6 +5,8 @@
 #include "tfdTensorArrays.h"
 
 #include "BasisField.h"
+#include "FieldEdits.h"
+#include "TriangleMesh.h"
 #include "Design.h"
 
 #include "vtkCellData.h"
@@ -239,6 +241,32 @@ int tfdDesignField::RequestData(
     image->SetExtent(0, samples.grid.size[0] - 1, 0, samples.grid.size[1] - 1, 0, 0);
     image->SetOrigin(samples.grid.origin[0], samples.grid.origin[1], 0.0);
     image->SetSpacing(samples.grid.spacing[0], samples.grid.spacing[1], 1.0);
+  }
+  // 5. The design's edits, replayed in order on the whole field (the input's tensors and the
+  // design's together).
+  if (!design.edits.empty())
+  {
+    const vtkIdType n = samples.numberOfPoints;
+    std::vector<double> mu(n, 0.0);
+    for (vtkIdType k = 0; k < n && !base.empty(); ++k)
+    {
+      mu[k] = 0.5 * (base[k].xx + base[k].yy);
+      u[k] += 0.5 * (base[k].xx - base[k].yy);
+      v[k] += base[k].xy;
+    }
+    const tfd::TriangleMesh mesh = tfd::MakeTriangleMesh(samples);
+    why = tfd::ApplyEdits(design.edits, mesh, mu, u, v);
+    if (!why.empty())
+    {
+      output->Initialize();
+      vtkErrorMacro(<< "design " << why);
+      return 0;
+    }
+    base.assign(n, tfd::SymmetricTensor{});
+    for (vtkIdType k = 0; k < n; ++k)
+    {
+      base[k] = { mu[k], 0.0, mu[k] };
+    }
   }
   if (!tfd::AddTensorFieldArrays(output->GetPointData(), samples.numberOfPoints, u.data(), v.data(),
         base.empty() ? nullptr : base.data(), &this->Scratch->arrays))

@@ -75,6 +75,25 @@ TEST(DesignFile, DefaultsAreDocumented)
   EXPECT_EQ(d.elements[0].scale, 1.0);
 }
 
+TEST(DesignFile, EditsRoundTrip)
+{
+  const tfd::Design d = tfd::ParseDesign(R"({"format": "tfd-design", "version": 1,
+    "elements": [{"type": "wedge"}],
+    "edits": [{"type": "rotate", "angle": 0.5},
+              {"type": "reflect", "angle": 0.1, "region": [[0, 0], [1, 0], [0, 1]]},
+              {"type": "smooth", "region": [[0, 0], [1, 0], [0, 1]], "iterations": 3, "weights": "uniform"},
+              {"type": "cancel", "points": [[0, 0], [1, 1]]},
+              {"type": "move", "point": [0, 0], "target": [0.5, 0.25]}]})");
+  ASSERT_EQ(d.edits.size(), 5u);
+  EXPECT_EQ(d.edits[0].type, tfd::EditType::Rotate);
+  EXPECT_EQ(d.edits[1].region.size(), 3u);
+  EXPECT_EQ(d.edits[2].iterations, 3);
+  EXPECT_TRUE(d.edits[2].uniform);
+  EXPECT_EQ(d.edits[3].second[1], 1.0);
+  EXPECT_EQ(d.edits[4].second[0], 0.5);
+  EXPECT_EQ(tfd::WriteDesign(tfd::ParseDesign(tfd::WriteDesign(d))), tfd::WriteDesign(d));
+}
+
 TEST(DesignFile, RoundTrips)
 {
   const tfd::Design d = tfd::ParseDesign(tfd::DefaultDesignJSON());
@@ -112,7 +131,19 @@ const BadCase BadCases[] = {
   { R"({"format": "tfd-design", "version": 1, "elements": [], "colour": 1})",
     "colour: unknown key" },
   { R"({"format": "tfd-design", "version": 1, "elements": [], "edits": [{"rotate": 1}]})",
-    "edits[0]: field edits are not supported" },
+    "edits[0].type: expected a string" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "edits": [{"type": "twirl"}]})",
+    "edits[0].type: unknown edit type 'twirl'" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "edits": [{"type": "smooth"}]})",
+    "edits[0].region: missing" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "edits": [{"type": "rotate"}]})",
+    "edits[0].angle: missing" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "edits": [{"type": "rotate", "angle": 1, "region": [[0, 0], [1, 1]]}]})",
+    "edits[0].region: expected a polygon" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "edits": [{"type": "cancel", "points": [[0, 0]]}]})",
+    "edits[0].points: expected [[x1, y1], [x2, y2]]" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "edits": [{"type": "move", "point": [0, 0], "target": [1, 1], "speed": 2}]})",
+    "edits[0].speed: unknown key for a move edit" },
   { R"({"format": "tfd-design", "version": 1, "elements": [], "decay": -1})",
     "decay: expected a number >= 0" },
   { R"({"format": "tfd-design", "version": 1, "elements": [], "decay": "fast"})",

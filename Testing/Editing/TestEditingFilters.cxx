@@ -182,6 +182,39 @@ TEST(TopologicalEditFilters, CancelByPositionThenMove)
   EXPECT_TRUE(arrived);
 }
 
+TEST(DesignEdits, ReplayInOrderAfterTheElements)
+{
+  vtkNew<tfdDesign> design;
+  ASSERT_TRUE(design->ReadFile(TFD_DATA_DIR "/Designs/fig10.json")) << design->GetLastError();
+  vtkNew<tfdDesignField> field;
+  field->SetDesign(design);
+  EXPECT_EQ(TypesOf(field->GetOutputPort()), "trisector center center trisector");
+  vtkNew<tfdDegeneratePoints> points;
+  points->SetInputConnection(field->GetOutputPort());
+  points->Update();
+  bool moved = false;
+  for (vtkIdType k = 0; k < points->GetOutput()->GetNumberOfPoints(); ++k)
+  {
+    double x[3];
+    points->GetOutput()->GetPoint(k, x);
+    moved = moved || std::hypot(x[0], x[1] - 0.5) < 0.05;
+  }
+  EXPECT_TRUE(moved);
+
+  // An edit that cannot be done: an error naming it, and no output.
+  ASSERT_TRUE(design->ReadString(R"({"format": "tfd-design", "version": 1,
+    "domain": {"bounds": [-1, 1, -1, 1], "resolution": [41, 41]}, "decay": 10,
+    "elements": [{"type": "wedge", "center": [-0.5, 0]}, {"type": "wedge", "center": [0.5, 0]}],
+    "edits": [{"type": "rotate", "angle": 0.3}, {"type": "cancel", "points": [[-0.5, 0], [0.5, 0]]}]})"));
+  vtkNew<tfdtest::ErrorObserver> obs;
+  obs->Watch(field);
+  obs->Watch(field->GetExecutive());
+  field->Update();
+  EXPECT_NE(obs->Errors.find("design edits[1]: "), std::string::npos) << obs->Errors;
+  EXPECT_NE(obs->Errors.find("do not cancel"), std::string::npos) << obs->Errors;
+  EXPECT_EQ(field->GetOutput()->GetNumberOfPoints(), 0);
+}
+
 std::string ErrorsOf(tfdFieldEdit* edit)
 {
   vtkNew<tfdtest::ErrorObserver> obs;

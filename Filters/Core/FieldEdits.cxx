@@ -1,0 +1,94 @@
+#include "FieldEdits.h"
+
+#include "MatrixAction.h"
+#include "Region.h"
+#include "RegionSmoothing.h"
+#include "TopologicalEditing.h"
+
+#include <cmath>
+
+namespace tfd
+{
+
+namespace
+{
+std::size_t Nearest(const std::vector<DegeneratePoint>& points, const std::array<double, 2>& at)
+{
+  std::size_t best = 0;
+  double distance = 1e300;
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    const double d = std::hypot(points[k].x - at[0], points[k].y - at[1]);
+    if (d < distance)
+    {
+      distance = d;
+      best = k;
+    }
+  }
+  return best;
+}
+
+std::string Apply(const FieldEdit& e, const TriangleMesh& mesh, std::vector<double>& mu,
+  std::vector<double>& u, std::vector<double>& v)
+{
+  switch (e.type)
+  {
+    case EditType::Rotate:
+    case EditType::Reflect:
+    {
+      std::vector<TriangleMesh::Id> region;
+      if (!e.region.empty())
+      {
+        region = PointsInPolygon(mesh, e.region);
+        if (region.empty())
+        {
+          return "the region holds no point of the field";
+        }
+      }
+      ApplyMatrixAction(e.type == EditType::Rotate ? MatrixActionKind::Rotate
+                                                   : MatrixActionKind::Reflect,
+        e.angle, u.data(), v.data(), u.size(), region);
+      return {};
+    }
+    case EditType::Smooth:
+    {
+      SmoothingOptions options;
+      options.iterations = e.iterations;
+      options.weights = e.uniform ? LaplacianWeights::Uniform : LaplacianWeights::Cotangent;
+      return SmoothRegion(
+        mesh, PointsInPolygon(mesh, e.region), { mu.data(), u.data(), v.data() }, options);
+    }
+    case EditType::Cancel:
+    case EditType::Move:
+    {
+      const std::vector<DegeneratePoint> points = FindDegeneratePoints(mesh, u.data(), v.data());
+      if (points.empty())
+      {
+        return "the field has no degenerate points";
+      }
+      const DegeneratePoint& a = points[Nearest(points, e.first)];
+      const TopologicalEditResult r = e.type == EditType::Cancel
+        ? CancelPair(mesh, u.data(), v.data(), a, points[Nearest(points, e.second)], points)
+        : MovePoint(mesh, u.data(), v.data(), a, e.second[0], e.second[1], points);
+      return r.why;
+    }
+  }
+  return "unknown edit";
+}
+} // namespace
+
+std::string ApplyEdits(const std::vector<FieldEdit>& edits, const TriangleMesh& mesh,
+  std::vector<double>& mu, std::vector<double>& u, std::vector<double>& v)
+{
+  for (std::size_t k = 0; k < edits.size(); ++k)
+  {
+    const std::string why = Apply(edits[k], mesh, mu, u, v);
+    if (!why.empty())
+    {
+      return "edits[" + std::to_string(k) + "]: " + why;
+    }
+  }
+  return {};
+}
+
+} // namespace tfd
