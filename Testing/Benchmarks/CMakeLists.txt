@@ -16,3 +16,6 @@ target_include_directories(tfdBenchTopology PRIVATE
 target_link_libraries(tfdBenchTopology PRIVATE
   TFD::Core TFD::FiltersDesign TFD::FiltersTopology benchmark::benchmark
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersFlowPaths)
+
+add_executable(tfdBenchEditing BenchEditing.cxx RatioReporter.cxx)
+target_link_libraries(tfdBenchEditing PRIVATE TFD::Core Eigen3::Eigen benchmark::benchmark)

@@ -1,0 +1,224 @@
+// Editing: tfd's pair cancellation and region smoothing against the baseline the editing issue
+// names, Eigen's direct sparse solver (SimplicialLDLT) on the whole domain, on the same 512^2
+// field in the same run. Run with run.sh.
+//
+// - Cancellation: a wedge and a trisector about 100 cells apart; the capsule around them starts
+//   at a radius (35 cells) that gives a region of about 10k vertices. Ours: tfd::CancelPair
+//   (region, phase and log-magnitude harmonic fills, check), the field restored between
+//   iterations outside the timing. Baseline: the harmonic fill of both deviator components over
+//   the whole domain, the boundary fixed.
+// - Smoothing: a square region of about 100k vertices. Ours: tfd::SmoothRegion (exact harmonic
+//   fill of the isotropic part and both deviator components). Baseline: as above, three
+//   components.
+#include "RatioReporter.h"
+
+#include "BasisField.h"
+#include "Region.h"
+#include "RegionSmoothing.h"
+#include "TopologicalEditing.h"
+
+#include <benchmark/benchmark.h>
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <cmath>
+
+namespace
+{
+
+struct Field
+{
+  tfd::Grid grid;
+  tfd::TriangleMesh mesh;
+  std::vector<double> mu, u, v;
+};
+
+const Field& Input()
+{
+  static Field f;
+  if (f.u.empty())
+  {
+    tfd::Design d;
+    d.decay = 3.0;
+    tfd::DesignElement wedge, trisector, regular;
+    wedge.type = tfd::ElementType::Wedge;
+    wedge.center = { -0.2, 0.05 };
+    trisector.type = tfd::ElementType::Trisector;
+    trisector.center = { 0.2, -0.05 };
+    regular.type = tfd::ElementType::Regular;
+    regular.center = { 0.0, 0.8 };
+    regular.magnitude = 0.3;
+    d.elements = { wedge, trisector, regular };
+    tfd::Domain domain;
+    domain.bounds = { -1.0, 1.0, -1.0, 1.0 };
+    domain.resolution = { 512, 512 };
+    f.grid = tfd::DomainGrid(domain);
+    f.mesh = tfd::TriangleMesh::FromGrid(f.grid);
+    f.u.resize(512 * 512);
+    f.v.resize(f.u.size());
+    f.mu.assign(f.u.size(), 1.0);
+    tfd::BasisField(d).EvaluateGrid(f.grid, f.u.data(), f.v.data());
+  }
+  return f;
+}
+
+// The baseline: harmonic fill of `fields` over every interior point of the grid, the outer ring
+// fixed, with Eigen's SimplicialLDLT on the 5-point Laplacian (what the cotangent weights give on
+// this grid).
+void WholeDomainFill(const tfd::Grid& g, std::vector<std::vector<double>*> fields)
+{
+  const int nx = g.size[0], ny = g.size[1];
+  auto index = [&](int i, int j) { return static_cast<Eigen::Index>((j - 1) * (nx - 2) + (i - 1)); };
+  const Eigen::Index n = static_cast<Eigen::Index>(nx - 2) * (ny - 2);
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(5 * n);
+  for (int j = 1; j < ny - 1; ++j)
+  {
+    for (int i = 1; i < nx - 1; ++i)
+    {
+      entries.emplace_back(index(i, j), index(i, j), 4.0);
+      const int di[4] = { -1, 1, 0, 0 }, dj[4] = { 0, 0, -1, 1 };
+      for (int k = 0; k < 4; ++k)
+      {
+        const int a = i + di[k], b = j + dj[k];
+        if (a > 0 && a < nx - 1 && b > 0 && b < ny - 1)
+        {
+          entries.emplace_back(index(i, j), index(a, b), -1.0);
+        }
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(entries.begin(), entries.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+  for (std::vector<double>* f : fields)
+  {
+    Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+    for (int j = 1; j < ny - 1; ++j)
+    {
+      for (int i = 1; i < nx - 1; ++i)
+      {
+        const int di[4] = { -1, 1, 0, 0 }, dj[4] = { 0, 0, -1, 1 };
+        for (int k = 0; k < 4; ++k)
+        {
+          const int a = i + di[k], c = j + dj[k];
+          if (a == 0 || a == nx - 1 || c == 0 || c == ny - 1)
+          {
+            b[index(i, j)] += (*f)[static_cast<std::size_t>(c) * nx + a];
+          }
+        }
+      }
+    }
+    const Eigen::VectorXd x = solver.solve(b);
+    for (int j = 1; j < ny - 1; ++j)
+    {
+      for (int i = 1; i < nx - 1; ++i)
+      {
+        (*f)[static_cast<std::size_t>(j) * nx + i] = x[index(i, j)];
+      }
+    }
+  }
+}
+
+void BM_CancelOurs(benchmark::State& state)
+{
+  const Field& in = Input();
+  const auto points = tfd::FindDegeneratePoints(in.mesh, in.u.data(), in.v.data());
+  std::size_t a = points.size(), b = points.size();
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    if (points[k].type == tfd::DegenerateType::Wedge)
+    {
+      a = k;
+    }
+    else if (points[k].type == tfd::DegenerateType::Trisector)
+    {
+      b = k;
+    }
+  }
+  if (a >= points.size() || b >= points.size())
+  {
+    state.SkipWithError("the benchmark field lacks its wedge-trisector pair");
+    return;
+  }
+  tfd::TopologicalEditOptions options;
+  options.initialRadius = 35.0;
+  std::vector<double> u = in.u, v = in.v;
+  tfd::TopologicalEditResult result;
+  for (auto _ : state)
+  {
+    result = tfd::CancelPair(in.mesh, u.data(), v.data(), points[a], points[b], points, options);
+    state.PauseTiming();
+    if (!result.why.empty())
+    {
+      state.SkipWithError(result.why.c_str());
+      break;
+    }
+    u = in.u;
+    v = in.v;
+    state.ResumeTiming();
+  }
+  state.counters["region_triangles"] = static_cast<double>(result.regionTriangles);
+  state.counters["region_vertices"] = static_cast<double>(result.regionTriangles) / 2.0;
+}
+
+void BM_CancelBaseline(benchmark::State& state)
+{
+  const Field& in = Input();
+  std::vector<double> u = in.u, v = in.v;
+  for (auto _ : state)
+  {
+    WholeDomainFill(in.grid, { &u, &v });
+    benchmark::DoNotOptimize(u.data());
+  }
+}
+
+std::vector<tfd::TriangleMesh::Id> SmoothingRegion(const Field& in)
+{
+  // A square of about 316 x 316 grid points: 100k vertices.
+  const double half = 0.5 * 316 * in.grid.spacing[0];
+  return tfd::PointsInPolygon(
+    in.mesh, { { -half, -half }, { half, -half }, { half, half }, { -half, half } });
+}
+
+void BM_SmoothOurs(benchmark::State& state)
+{
+  const Field& in = Input();
+  const auto region = SmoothingRegion(in);
+  std::vector<double> mu = in.mu, u = in.u, v = in.v;
+  for (auto _ : state)
+  {
+    const std::string why = tfd::SmoothRegion(in.mesh, region, { mu.data(), u.data(), v.data() });
+    if (!why.empty())
+    {
+      state.SkipWithError(why.c_str());
+      break;
+    }
+    benchmark::DoNotOptimize(u.data());
+  }
+  state.counters["region_vertices"] = static_cast<double>(region.size());
+}
+
+void BM_SmoothBaseline(benchmark::State& state)
+{
+  const Field& in = Input();
+  std::vector<double> mu = in.mu, u = in.u, v = in.v;
+  for (auto _ : state)
+  {
+    WholeDomainFill(in.grid, { &mu, &u, &v });
+    benchmark::DoNotOptimize(u.data());
+  }
+}
+
+} // namespace
+
+BENCHMARK(BM_CancelOurs)->Name("PairCancellation/ours/grid:512")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CancelBaseline)->Name("PairCancellation/eigen_whole_domain/grid:512")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SmoothOurs)->Name("RegionSmoothing/ours/grid:512")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SmoothBaseline)->Name("RegionSmoothing/eigen_whole_domain/grid:512")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+int main(int argc, char** argv)
+{
+  return RunBenchmarksWithRatios(argc, argv);
+}
