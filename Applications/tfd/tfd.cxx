@@ -23,7 +23,7 @@ const Command Commands[] = {
   { "demo", tfdcli::Demo, "sample the embedded default design; write design, field and picture" },
   { "field", tfdcli::Field, "sample a design file onto its grid or a mesh; write the field" },
   { "topology", tfdcli::Topology, "degenerate points and separatrices of a field file" },
-  { "edit", tfdcli::Edit, "rotate, reflect or smooth a field file, everywhere or in a region" },
+  { "edit", tfdcli::Edit, "rotate, reflect, smooth a field file; cancel or move degenerate points" },
 };
 
 void PrintHelp(std::ostream& os)
@@ -31,7 +31,8 @@ void PrintHelp(std::ostream& os)
   os << "usage: tfd <command> [options]\n\n"
         "TFD, the Tensor Field Design toolkit: design 2D symmetric tensor fields from design\n"
         "elements (wedges, trisectors, nodes, centers, saddles, any order N, regular elements),\n"
-        "write them as VTK files for ParaView, and picture them.\n\ncommands:\n";
+        "find and edit their topology, write them as VTK files for ParaView, and picture them.\n"
+        "\ncommands:\n";
   for (const Command& c : Commands)
   {
     os << "  " << c.name << std::string(10 - std::string(c.name).size(), ' ') << c.summary
