@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <unordered_map>
 
@@ -383,6 +384,22 @@ double BoundaryWinding(
     }
   }
   return total / (2.0 * Pi);
+}
+
+int NearestDegeneratePoint(const std::vector<DegeneratePoint>& points, double x, double y)
+{
+  int best = -1;
+  double distance = std::numeric_limits<double>::max();
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    const double d = std::hypot(points[k].x - x, points[k].y - y);
+    if (d < distance)
+    {
+      distance = d;
+      best = static_cast<int>(k);
+    }
+  }
+  return best;
 }
 
 double DomainBoundaryWinding(const TriangleMesh& mesh, const double* u, const double* v)

@@ -90,6 +90,9 @@ std::vector<DegeneratePoint> ClassifyDegeneratePoints(const TriangleMesh& mesh, 
 std::vector<DegeneratePoint> FindDegeneratePoints(const TriangleMesh& mesh, const double* u,
   const double* v, const DegeneratePointOptions& options = {});
 
+/// The index of the point of `points` nearest (x, y); -1 if there is none.
+int NearestDegeneratePoint(const std::vector<DegeneratePoint>& points, double x, double y);
+
 /// Winding number (in turns) of w along the boundary of a set of triangles, counterclockwise:
 /// the sum of the vector indices of the zeros inside. `triangles` must be sorted.
 double BoundaryWinding(const TriangleMesh& mesh, const double* u, const double* v,

@@ -12,22 +12,6 @@ namespace tfd
 
 namespace
 {
-std::size_t Nearest(const std::vector<DegeneratePoint>& points, const std::array<double, 2>& at)
-{
-  std::size_t best = 0;
-  double distance = 1e300;
-  for (std::size_t k = 0; k < points.size(); ++k)
-  {
-    const double d = std::hypot(points[k].x - at[0], points[k].y - at[1]);
-    if (d < distance)
-    {
-      distance = d;
-      best = k;
-    }
-  }
-  return best;
-}
-
 std::string Apply(const FieldEdit& e, const TriangleMesh& mesh, std::vector<double>& mu,
   std::vector<double>& u, std::vector<double>& v)
 {
@@ -66,9 +50,10 @@ std::string Apply(const FieldEdit& e, const TriangleMesh& mesh, std::vector<doub
       {
         return "the field has no degenerate points";
       }
-      const DegeneratePoint& a = points[Nearest(points, e.first)];
+      const DegeneratePoint& a = points[NearestDegeneratePoint(points, e.first[0], e.first[1])];
       const TopologicalEditResult r = e.type == EditType::Cancel
-        ? CancelPair(mesh, u.data(), v.data(), a, points[Nearest(points, e.second)], points)
+        ? CancelPair(mesh, u.data(), v.data(), a,
+            points[NearestDegeneratePoint(points, e.second[0], e.second[1])], points)
         : MovePoint(mesh, u.data(), v.data(), a, e.second[0], e.second[1], points);
       return r.why;
     }

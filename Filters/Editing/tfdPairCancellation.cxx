@@ -8,24 +8,6 @@
 
 vtkStandardNewMacro(tfdPairCancellation);
 
-namespace
-{
-int Nearest(const std::vector<tfd::DegeneratePoint>& points, double x, double y)
-{
-  int best = -1;
-  double distance = 1e300;
-  for (std::size_t k = 0; k < points.size(); ++k)
-  {
-    const double d = std::hypot(points[k].x - x, points[k].y - y);
-    if (d < distance)
-    {
-      distance = d;
-      best = static_cast<int>(k);
-    }
-  }
-  return best;
-}
-} // namespace
 
 void tfdPairCancellation::SetPositions(double x1, double y1, double x2, double y2)
 {
@@ -46,8 +28,8 @@ std::string tfdPairCancellation::Edit(const tfd::TriangleMesh& mesh,
   int a = this->PointIds[0], b = this->PointIds[1];
   if ((a < 0 || b < 0) && this->UsePositions)
   {
-    a = Nearest(points, this->Positions[0], this->Positions[1]);
-    b = Nearest(points, this->Positions[2], this->Positions[3]);
+    a = tfd::NearestDegeneratePoint(points, this->Positions[0], this->Positions[1]);
+    b = tfd::NearestDegeneratePoint(points, this->Positions[2], this->Positions[3]);
   }
   const int n = static_cast<int>(points.size());
   if (a < 0 || b < 0 || a >= n || b >= n)

@@ -24,16 +24,7 @@ std::string tfdPointMovement::Edit(const tfd::TriangleMesh& mesh, const std::vec
   int id = this->PointId;
   if (id < 0 && this->UsePosition)
   {
-    double distance = 1e300;
-    for (std::size_t k = 0; k < points.size(); ++k)
-    {
-      const double d = std::hypot(points[k].x - this->Position[0], points[k].y - this->Position[1]);
-      if (d < distance)
-      {
-        distance = d;
-        id = static_cast<int>(k);
-      }
-    }
+    id = tfd::NearestDegeneratePoint(points, this->Position[0], this->Position[1]);
   }
   const int n = static_cast<int>(points.size());
   if (id < 0 || id >= n)
