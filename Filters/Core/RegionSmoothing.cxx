@@ -21,11 +21,51 @@ struct Stencil
   std::vector<std::vector<std::pair<Id, double>>> neighbors; ///< per region point
 };
 
-Stencil BuildStencil(const TriangleMesh& mesh, const std::vector<Id>& region,
-  const std::unordered_map<Id, std::size_t>& local, LaplacianWeights weights)
+// The triangles touching the region's points: given, computed from a grid's cells, or (for
+// general meshes) all of them, to be filtered.
+std::vector<Id> TrianglesAround(const TriangleMesh& mesh, const std::vector<Id>& region)
 {
+  std::vector<Id> triangles;
+  if (!mesh.IsGrid())
+  {
+    triangles.resize(mesh.NumberOfTriangles());
+    for (Id t = 0; t < mesh.NumberOfTriangles(); ++t)
+    {
+      triangles[t] = t;
+    }
+    return triangles;
+  }
+  const Id nx = mesh.SourceGrid().size[0], ny = mesh.SourceGrid().size[1];
+  triangles.reserve(8 * region.size());
+  for (Id p : region)
+  {
+    const Id i = p % nx, j = p / nx;
+    for (Id cj = j - 1; cj <= j; ++cj)
+    {
+      for (Id ci = i - 1; ci <= i; ++ci)
+      {
+        if (ci >= 0 && cj >= 0 && ci < nx - 1 && cj < ny - 1)
+        {
+          const Id c = cj * (nx - 1) + ci;
+          triangles.push_back(2 * c);
+          triangles.push_back(2 * c + 1);
+        }
+      }
+    }
+  }
+  std::sort(triangles.begin(), triangles.end());
+  triangles.erase(std::unique(triangles.begin(), triangles.end()), triangles.end());
+  return triangles;
+}
+
+Stencil BuildStencil(const TriangleMesh& mesh, const std::vector<Id>& region,
+  const std::unordered_map<Id, std::size_t>& local, LaplacianWeights weights,
+  const std::vector<Id>* around)
+{
+  const std::vector<Id> found = around ? std::vector<Id>() : TrianglesAround(mesh, region);
+  const std::vector<Id>& triangles = around ? *around : found;
   std::vector<std::unordered_map<Id, double>> w(region.size());
-  for (Id t = 0; t < mesh.NumberOfTriangles(); ++t)
+  for (Id t : triangles)
   {
     const auto p = mesh.Triangle(t);
     bool touches = false;
@@ -72,7 +112,8 @@ Stencil BuildStencil(const TriangleMesh& mesh, const std::vector<Id>& region,
 } // namespace
 
 std::string SmoothRegion(const TriangleMesh& mesh, const std::vector<Id>& region,
-  const std::vector<double*>& fields, const SmoothingOptions& options)
+  const std::vector<double*>& fields, const SmoothingOptions& options,
+  const std::vector<Id>* around)
 {
   if (region.empty())
   {
@@ -84,7 +125,7 @@ std::string SmoothRegion(const TriangleMesh& mesh, const std::vector<Id>& region
   {
     local[region[r]] = r;
   }
-  const Stencil stencil = BuildStencil(mesh, region, local, options.weights);
+  const Stencil stencil = BuildStencil(mesh, region, local, options.weights, around);
   bool anchored = false;
   for (const auto& row : stencil.neighbors)
   {
@@ -183,7 +224,7 @@ double HarmonicResidual(const TriangleMesh& mesh, const std::vector<Id>& region,
   {
     local[region[r]] = r;
   }
-  const Stencil stencil = BuildStencil(mesh, region, local, weights);
+  const Stencil stencil = BuildStencil(mesh, region, local, weights, nullptr);
   double worst = 0.0, scale = 0.0;
   for (std::size_t r = 0; r < region.size(); ++r)
   {

@@ -33,8 +33,11 @@ struct SmoothingOptions
 /// unique ids). Returns "" or why it could not: an empty region, a region with no fixed
 /// neighbour to hold it (it covers a whole connected part of the mesh), or a solver failure.
 /// Values outside the region are not touched.
+/// `around`, if given, lists (at least) every triangle that touches a region point, which spares
+/// the search for them.
 std::string SmoothRegion(const TriangleMesh& mesh, const std::vector<TriangleMesh::Id>& region,
-  const std::vector<double*>& fields, const SmoothingOptions& options = {});
+  const std::vector<double*>& fields, const SmoothingOptions& options = {},
+  const std::vector<TriangleMesh::Id>* around = nullptr);
 
 /// The largest |(L f)_i| over the region's points, relative to the largest |f| there: how far
 /// the fields are from harmonic (0 for an exact fill, up to rounding).

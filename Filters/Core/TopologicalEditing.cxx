@@ -143,8 +143,16 @@ bool FillWithoutZeros(const TriangleMesh& mesh, const Disk& disk, double* u, dou
     }
     return std::pow(z, std::abs(order));
   };
+  // Scratch arrays over the mesh's points, kept per thread between edits: only the disk's
+  // entries are written and read, so they need no clearing (and fresh zeroed memory for a large
+  // mesh costs more than the edit).
+  static thread_local std::vector<double> phase, logMagnitude;
   const Id n = mesh.NumberOfPoints();
-  std::vector<double> phase(n, 0.0), logMagnitude(n, 0.0);
+  if (static_cast<Id>(phase.size()) < n)
+  {
+    phase.resize(n);
+    logMagnitude.resize(n);
+  }
   double previous = 0.0, unwrapped = 0.0;
   for (std::size_t k = 0; k <= disk.loop.size(); ++k)
   {
@@ -181,7 +189,10 @@ bool FillWithoutZeros(const TriangleMesh& mesh, const Disk& disk, double* u, dou
   }
   SmoothingOptions options;
   options.weights = weights;
-  if (!SmoothRegion(mesh, disk.interior, { phase.data(), logMagnitude.data() }, options).empty())
+  // Every triangle around an interior point belongs to the disk.
+  if (!SmoothRegion(mesh, disk.interior, { phase.data(), logMagnitude.data() }, options,
+        &disk.triangles)
+         .empty())
   {
     return false;
   }

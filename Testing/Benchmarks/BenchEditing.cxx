@@ -3,7 +3,7 @@
 // field in the same run. Run with run.sh.
 //
 // - Cancellation: a wedge and a trisector about 100 cells apart; the capsule around them starts
-//   at a radius (35 cells) that gives a region of about 10k vertices. Ours: tfd::CancelPair
+//   at a radius (27 cells) that gives a region of about 10k vertices. Ours: tfd::CancelPair
 //   (region, phase and log-magnitude harmonic fills, check), the field restored between
 //   iterations outside the timing. Baseline: the harmonic fill of both deviator components over
 //   the whole domain, the boundary fixed.
@@ -143,7 +143,7 @@ void BM_CancelOurs(benchmark::State& state)
     return;
   }
   tfd::TopologicalEditOptions options;
-  options.initialRadius = 35.0;
+  options.initialRadius = 27.0; // a region of about 10k vertices, as the target names
   std::vector<double> u = in.u, v = in.v;
   tfd::TopologicalEditResult result;
   for (auto _ : state)
