@@ -55,7 +55,7 @@ int Demo(const std::vector<std::string>& args)
 
   const tfd::Design design = tfd::ParseDesign(tfd::DefaultDesignJSON());
   vtkSmartPointer<vtkDataSet> field = SampleDesign(design, nullptr, 0.0);
-  const FieldTopology topology = ComputeTopology(field, true, true);
+  const FieldTopology topology = ComputeTopology(field, true);
   tfd::SaveDesign(design, dir + "/design.json");
   WriteField(field, dir + "/field.vti");
   WriteField(topology.points, dir + "/degenerate_points.vtp");

@@ -78,7 +78,7 @@ void PrintSummary(std::ostream& os, const tfd::Design& design, vtkDataSet* field
   }
 }
 
-FieldTopology ComputeTopology(vtkDataSet* field, bool merge, bool separatrices)
+FieldTopology ComputeTopology(vtkDataSet* field, bool merge)
 {
   FieldTopology t;
   vtkNew<tfdDegeneratePoints> points;
@@ -86,14 +86,11 @@ FieldTopology ComputeTopology(vtkDataSet* field, bool merge, bool separatrices)
   points->SetMergeClusters(merge);
   UpdateOrThrow(points, "cannot find the degenerate points");
   t.points = points->GetOutput();
-  if (separatrices)
-  {
-    vtkNew<tfdSeparatrices> lines;
-    lines->SetInputData(field);
-    lines->SetInputData(1, t.points);
-    UpdateOrThrow(lines, "cannot trace the separatrices");
-    t.separatrices = lines->GetOutput();
-  }
+  vtkNew<tfdSeparatrices> lines;
+  lines->SetInputData(field);
+  lines->SetInputData(1, t.points);
+  UpdateOrThrow(lines, "cannot trace the separatrices");
+  t.separatrices = lines->GetOutput();
   return t;
 }
 
@@ -117,10 +114,7 @@ void PrintTopologySummary(std::ostream& os, const FieldTopology& topology)
     sep = ", ";
   }
   os << " (index sum " << (sum > 0 ? "+" : "") << sum << ")\n";
-  if (topology.separatrices)
-  {
-    os << "  separatrices " << topology.separatrices->GetNumberOfLines() << "\n";
-  }
+  os << "  separatrices " << topology.separatrices->GetNumberOfLines() << "\n";
 }
 
 } // namespace tfdcli

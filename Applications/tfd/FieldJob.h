@@ -30,11 +30,12 @@ void PrintSummary(std::ostream& os, const tfd::Design& design, vtkDataSet* field
 struct FieldTopology
 {
   vtkSmartPointer<vtkPolyData> points;
-  vtkSmartPointer<vtkPolyData> separatrices; ///< null unless asked for
+  vtkSmartPointer<vtkPolyData> separatrices;
 };
 
-/// Computes the topology; throws tfd::Error with the filters' reason.
-FieldTopology ComputeTopology(vtkDataSet* field, bool merge, bool separatrices);
+/// Computes the topology (points, merged or not, and their separatrices); throws tfd::Error with
+/// the filters' reason.
+FieldTopology ComputeTopology(vtkDataSet* field, bool merge);
 
 /// One line per point type ("2 center, 3 trisector, ...") with the index sum.
 void PrintTopologySummary(std::ostream& os, const FieldTopology& topology);

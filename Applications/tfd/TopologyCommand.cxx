@@ -43,7 +43,7 @@ int Topology(const std::vector<std::string>& args)
   }
   vtkSmartPointer<vtkDataSet> field = ReadField(cl.PositionalValue(0));
   // Separatrices are always traced (the summary and --json count them); written when asked.
-  const FieldTopology topology = ComputeTopology(field, !cl.Has("--no-cluster"), true);
+  const FieldTopology topology = ComputeTopology(field, !cl.Has("--no-cluster"));
   if (cl.Has("--output"))
   {
     WriteField(topology.points, cl.Value("--output"));

@@ -1,9 +1,8 @@
 #include "Hyperstreamlines.h"
 
 #include <algorithm>
-#include <optional>
 #include <cmath>
-#include <unordered_map>
+#include <optional>
 
 namespace tfd
 {
@@ -284,7 +283,7 @@ public:
   }
 
   bool Active() const { return this->Running; }
-  Trace& Result_() { return this->Result; }
+  Trace& Output() { return this->Result; }
 
   // Stage s (0 to 3) of the current step.
   void Stage(int s)
@@ -484,7 +483,7 @@ Trace TraceHyperstreamline(const EigenvectorField& field, double x, double y,
   {
     lane.Step();
   }
-  return std::move(lane.Result_());
+  return std::move(lane.Output());
 }
 
 namespace
@@ -532,7 +531,7 @@ void RunLockstep(SeedWork* work, std::size_t count)
         continue;
       }
       // A closed orbit is whole once the forward half closes: the backward half can stop.
-      if (!work[k].forward->Active() && work[k].forward->Result_().end == Termination::Closed)
+      if (!work[k].forward->Active() && work[k].forward->Output().end == Termination::Closed)
       {
         continue;
       }
@@ -569,8 +568,8 @@ void JoinSeed(SeedWork& w)
   {
     return; // nothing traced: result and end are set
   }
-  Trace& f = w.forward->Result_();
-  Trace& b = w.backward->Result_();
+  Trace& f = w.forward->Output();
+  Trace& b = w.backward->Output();
   if (f.end == Termination::Closed)
   {
     w.end[0] = w.end[1] = Termination::Closed;

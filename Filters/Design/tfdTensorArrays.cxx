@@ -26,8 +26,9 @@ bool ForEachPlanarTensor(vtkDataArray* array, std::string& why, F f)
       " components; expected 9 (3x3 row major) or 6 (XX, YY, ZZ, XY, YZ, XZ)";
     return false;
   }
-  // In-plane entries: 9 components xx = 0, xy = (1 + 3) / 2, yy = 4; 6 components 0, 3, 1.
-  const int ixx = 0, iyy = nc == 9 ? 4 : 1, ixy = nc == 9 ? 1 : 3, iyx = nc == 9 ? 3 : 3;
+  // In-plane entries: 9 components xx = 0, xy = (1 + 3) / 2, yy = 4; 6 components xx = 0,
+  // xy = 3, yy = 1 (index 3 read twice, so the same average serves both layouts).
+  const int ixx = 0, iyy = nc == 9 ? 4 : 1, ixy = nc == 9 ? 1 : 3, iyx = 3;
   const vtkIdType n = array->GetNumberOfTuples();
   std::atomic<vtkIdType> bad(n);
   // The raw pointer once: GetPointer marks the array modified, which is a global atomic.
