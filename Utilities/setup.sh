@@ -18,7 +18,7 @@ jobs=${TFD_JOBS:-2}
 
 packages=(build-essential cmake ccache pkg-config
   libvtk9-dev python3-vtk9 python3-dev python3-numpy
-  libeigen3-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
+  libeigen3-dev libopencv-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri)
 missing=()
 for p in "${packages[@]}"; do
