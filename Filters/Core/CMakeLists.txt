@@ -14,6 +14,7 @@ add_library(tfdCore
   DesignElement.cxx
   DesignFile.cxx
   FieldEdits.cxx
+  GridHarmonicFill.cxx
   Hyperstreamlines.cxx
   MatrixAction.cxx
   Region.cxx
@@ -35,7 +36,7 @@ target_include_directories(tfdCore PUBLIC
 target_link_libraries(tfdCore PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
 
 set(tfd_core_headers
-  AtomicFile.h BasisField.h DefaultDesign.h DegeneratePoints.h Design.h DesignElement.h DesignFile.h Error.h FieldEdits.h
+  AtomicFile.h BasisField.h DefaultDesign.h DegeneratePoints.h Design.h DesignElement.h DesignFile.h Error.h FieldEdits.h GridHarmonicFill.h
   Hyperstreamlines.h LineSingularity.h MatrixAction.h Region.h RegionSmoothing.h Separatrices.h
   TopologicalEditing.h
   SymmetricTensor.h TriangleMesh.h)

@@ -1,5 +1,7 @@
 #include "RegionSmoothing.h"
 
+#include "GridHarmonicFill.h"
+
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -58,6 +60,76 @@ std::vector<Id> TrianglesAround(const TriangleMesh& mesh, const std::vector<Id>&
   return triangles;
 }
 
+// Half the cotangent of the angle at corner o of the triangle (i, j, o): the share of edge (i, j)
+// this triangle gives.
+double HalfCotangent(const TriangleMesh& mesh, Id i, Id j, Id o)
+{
+  const auto a = mesh.Point(i), b = mesh.Point(j), c = mesh.Point(o);
+  const double ux = a[0] - c[0], uy = a[1] - c[1], vx = b[0] - c[0], vy = b[1] - c[1];
+  return 0.5 * (ux * vx + uy * vy) / std::abs(ux * vy - uy * vx);
+}
+
+// The same weights as BuildStencil, for a region of a grid, by neighbour offset. Every cell of a
+// grid is split the same way, so each of its two triangles gives the same weights in every cell:
+// they are worked out once, from the first cell, and then added up around each point.
+void BuildGridStencil(const TriangleMesh& mesh, const std::vector<Id>& region,
+  LaplacianWeights weights, GridRegionStencil& s)
+{
+  s.nx = mesh.SourceGrid().size[0];
+  s.ny = mesh.SourceGrid().size[1];
+  s.points.assign(region.begin(), region.end());
+  s.weights.assign(region.size(), {});
+  const Id nx = s.nx, ny = s.ny;
+  // For the two triangles of cell (0, 0): each corner's offset in the cell, and for each corner
+  // the weights of its two edges (to the next and the one after).
+  struct Corner
+  {
+    int dx, dy;
+    double toNext, toAfter;
+  };
+  Corner corners[2][3];
+  for (int t = 0; t < 2; ++t)
+  {
+    const auto tri = mesh.Triangle(t);
+    for (int k = 0; k < 3; ++k)
+    {
+      const Id p = tri[k], a = tri[(k + 1) % 3], b = tri[(k + 2) % 3];
+      corners[t][k] = { static_cast<int>(p % nx), static_cast<int>(p / nx),
+        weights == LaplacianWeights::Uniform ? 1.0 : HalfCotangent(mesh, p, a, b),
+        weights == LaplacianWeights::Uniform ? 1.0 : HalfCotangent(mesh, p, b, a) };
+    }
+  }
+  for (std::size_t r = 0; r < region.size(); ++r)
+  {
+    const Id p = region[r], i = p % nx, j = p / nx;
+    auto& w = s.weights[r];
+    for (Id cj = std::max<Id>(j - 1, 0); cj <= std::min(j, ny - 2); ++cj)
+    {
+      for (Id ci = std::max<Id>(i - 1, 0); ci <= std::min(i, nx - 2); ++ci)
+      {
+        const int ox = static_cast<int>(i - ci), oy = static_cast<int>(j - cj);
+        for (const auto& triangle : corners)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            if (triangle[k].dx != ox || triangle[k].dy != oy)
+            {
+              continue;
+            }
+            const Corner& a = triangle[(k + 1) % 3];
+            const Corner& b = triangle[(k + 2) % 3];
+            double& toA = w[(a.dy - oy + 1) * 3 + (a.dx - ox + 1)];
+            double& toB = w[(b.dy - oy + 1) * 3 + (b.dx - ox + 1)];
+            // Uniform: each edge weighs 1, however many triangles share it.
+            toA = weights == LaplacianWeights::Uniform ? 1.0 : toA + triangle[k].toNext;
+            toB = weights == LaplacianWeights::Uniform ? 1.0 : toB + triangle[k].toAfter;
+          }
+        }
+      }
+    }
+  }
+}
+
 Stencil BuildStencil(const TriangleMesh& mesh, const std::vector<Id>& region,
   const std::unordered_map<Id, std::size_t>& local, LaplacianWeights weights,
   const std::vector<Id>* around)
@@ -81,13 +153,8 @@ Stencil BuildStencil(const TriangleMesh& mesh, const std::vector<Id>& region,
     {
       // The edge (i, j) opposite corner o, weighted by half the cotangent of the angle at o.
       const Id i = p[(k + 1) % 3], j = p[(k + 2) % 3], o = p[k];
-      double weight = 0.5;
-      if (weights == LaplacianWeights::Cotangent)
-      {
-        const auto a = mesh.Point(i), b = mesh.Point(j), c = mesh.Point(o);
-        const double ux = a[0] - c[0], uy = a[1] - c[1], vx = b[0] - c[0], vy = b[1] - c[1];
-        weight = 0.5 * (ux * vx + uy * vy) / std::abs(ux * vy - uy * vx);
-      }
+      const double weight =
+        weights == LaplacianWeights::Cotangent ? HalfCotangent(mesh, i, j, o) : 0.5;
       for (const auto& e : { std::make_pair(i, j), std::make_pair(j, i) })
       {
         auto it = local.find(e.first);
@@ -118,6 +185,13 @@ std::string SmoothRegion(const TriangleMesh& mesh, const std::vector<Id>& region
   if (region.empty())
   {
     return "the region holds no points of the field";
+  }
+  if (mesh.IsGrid() && options.iterations == 0)
+  {
+    // Kept per thread: repeated edits of similar regions then touch no fresh memory.
+    static thread_local GridRegionStencil stencil;
+    BuildGridStencil(mesh, region, options.weights, stencil);
+    return FillGridHarmonic(stencil, fields);
   }
   std::unordered_map<Id, std::size_t> local;
   local.reserve(region.size());

@@ -3,8 +3,9 @@
 //
 // The region's points are the unknowns; every other point is a fixed (Dirichlet) value. Each
 // component is smoothed on its own: with `iterations` 0 (the default) the region gets the
-// discrete harmonic fill, the exact solution of L f = 0 at the region's points (Eigen's sparse
-// LDL^T), otherwise that many Gauss-Seidel sweeps towards it. L uses cotangent weights (on a grid
+// discrete harmonic fill, the solution of L f = 0 at the region's points (on a grid by multigrid
+// conjugate gradients to a residual of 1e-13 of the field's size, GridHarmonicFill.h; on other
+// meshes by Eigen's sparse LDL^T), otherwise that many Gauss-Seidel sweeps towards it. L uses cotangent weights (on a grid
 // split as TriangleMesh.h splits it, the 5-point Laplacian) or uniform weights over mesh edges.
 #ifndef tfd_RegionSmoothing_h
 #define tfd_RegionSmoothing_h

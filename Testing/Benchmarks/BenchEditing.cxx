@@ -7,9 +7,10 @@
 //   (region, phase and log-magnitude harmonic fills, check), the field restored between
 //   iterations outside the timing. Baseline: the harmonic fill of both deviator components over
 //   the whole domain, the boundary fixed.
-// - Smoothing: a square region of about 100k vertices. Ours: tfd::SmoothRegion (exact harmonic
-//   fill of the isotropic part and both deviator components). Baseline: as above, three
-//   components.
+// - Smoothing: a square region of about 100k vertices of the field with noise added. Ours:
+//   tfd::SmoothRegion (harmonic fill of the isotropic part and both deviator components; on a
+//   grid, multigrid conjugate gradients), warm (scratch memory reused) and first call (a fresh
+//   thread, so fresh memory). Baseline: as above, three components.
 #include "RatioReporter.h"
 
 #include "BasisField.h"
@@ -23,6 +24,8 @@
 #include <Eigen/SparseCore>
 
 #include <cmath>
+#include <random>
+#include <thread>
 
 namespace
 {
@@ -182,32 +185,84 @@ std::vector<tfd::TriangleMesh::Id> SmoothingRegion(const Field& in)
     in.mesh, { { -half, -half }, { half, -half }, { half, half }, { -half, half } });
 }
 
-void BM_SmoothOurs(benchmark::State& state)
+// What smoothing is for: the field with noise on every component (the same noise every run).
+const std::vector<std::vector<double>>& NoisyInput()
+{
+  static std::vector<std::vector<double>> noisy;
+  if (noisy.empty())
+  {
+    const Field& in = Input();
+    std::mt19937 rng(5);
+    std::normal_distribution<double> noise(0.0, 0.2);
+    for (const auto* f : { &in.mu, &in.u, &in.v })
+    {
+      noisy.push_back(*f);
+      for (double& value : noisy.back())
+      {
+        value += noise(rng);
+      }
+    }
+  }
+  return noisy;
+}
+
+// Ours on the noisy field, restored outside the timing before each fill (a fill of an already
+// harmonic region would cost nothing). With `freshThread`, each fill runs on a new thread, so it
+// pays for first-touch memory as the first edit of a session does; otherwise the per-thread
+// scratch memory of the previous fill is reused, as in interactive editing.
+void SmoothOurs(benchmark::State& state, bool freshThread)
 {
   const Field& in = Input();
   const auto region = SmoothingRegion(in);
-  std::vector<double> mu = in.mu, u = in.u, v = in.v;
+  std::vector<std::vector<double>> fields = NoisyInput();
   for (auto _ : state)
   {
-    const std::string why = tfd::SmoothRegion(in.mesh, region, { mu.data(), u.data(), v.data() });
+    state.PauseTiming();
+    fields = NoisyInput();
+    state.ResumeTiming();
+    std::string why;
+    auto fill = [&]() {
+      why = tfd::SmoothRegion(in.mesh, region, { fields[0].data(), fields[1].data(), fields[2].data() });
+    };
+    if (freshThread)
+    {
+      std::thread(fill).join();
+    }
+    else
+    {
+      fill();
+    }
     if (!why.empty())
     {
       state.SkipWithError(why.c_str());
       break;
     }
-    benchmark::DoNotOptimize(u.data());
+    benchmark::DoNotOptimize(fields[1].data());
   }
   state.counters["region_vertices"] = static_cast<double>(region.size());
+}
+
+void BM_SmoothOurs(benchmark::State& state)
+{
+  SmoothOurs(state, false);
+}
+
+void BM_SmoothOursFirstCall(benchmark::State& state)
+{
+  SmoothOurs(state, true);
 }
 
 void BM_SmoothBaseline(benchmark::State& state)
 {
   const Field& in = Input();
-  std::vector<double> mu = in.mu, u = in.u, v = in.v;
+  std::vector<std::vector<double>> fields = NoisyInput();
   for (auto _ : state)
   {
-    WholeDomainFill(in.grid, { &mu, &u, &v });
-    benchmark::DoNotOptimize(u.data());
+    state.PauseTiming();
+    fields = NoisyInput();
+    state.ResumeTiming();
+    WholeDomainFill(in.grid, { &fields[0], &fields[1], &fields[2] });
+    benchmark::DoNotOptimize(fields[1].data());
   }
 }
 
@@ -217,6 +272,8 @@ BENCHMARK(BM_CancelOurs)->Name("PairCancellation/ours/grid:512")->Unit(benchmark
 BENCHMARK(BM_CancelBaseline)->Name("PairCancellation/eigen_whole_domain/grid:512")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SmoothOurs)->Name("RegionSmoothing/ours/grid:512")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SmoothBaseline)->Name("RegionSmoothing/eigen_whole_domain/grid:512")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SmoothOursFirstCall)->Name("RegionSmoothingFirstCall/ours/grid:512")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SmoothBaseline)->Name("RegionSmoothingFirstCall/eigen_whole_domain/grid:512")->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv)
 {

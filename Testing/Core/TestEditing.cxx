@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -159,6 +160,83 @@ TEST(RegionSmoothing, HarmonicInsideUnchangedOutsideFewerDegeneratePoints)
   EXPECT_LT(tfd::HarmonicResidual(mesh, inside, iu.data(), tfd::LaplacianWeights::Cotangent),
     tfd::HarmonicResidual(mesh, inside, u.data(), tfd::LaplacianWeights::Cotangent));
   EXPECT_LT(countInside(iu, iv), before);
+}
+
+// The grid path (multigrid conjugate gradients) and the general mesh path (sparse LDL^T) solve
+// the same system: on a grid and on the same triangles given as a plain mesh they agree. The
+// region is irregular, reaches the domain's edge (where edges have one triangle) and includes
+// lone points, and the grid's cells are not square, so every special case of the stencil and of
+// the multigrid levels is met.
+TEST(RegionSmoothing, GridSolverAgreesWithSparseDirectSolve)
+{
+  tfd::Domain domain;
+  domain.bounds = { -1.0, 1.0, -0.5, 0.9 };
+  domain.resolution = { 157, 93 };
+  const auto grid = tfd::TriangleMesh::FromGrid(tfd::DomainGrid(domain));
+  std::vector<double> xy(2 * grid.NumberOfPoints());
+  for (tfd::TriangleMesh::Id p = 0; p < grid.NumberOfPoints(); ++p)
+  {
+    xy[2 * p] = grid.Point(p)[0];
+    xy[2 * p + 1] = grid.Point(p)[1];
+  }
+  std::vector<tfd::TriangleMesh::Id> triangles(3 * grid.NumberOfTriangles());
+  for (tfd::TriangleMesh::Id t = 0; t < grid.NumberOfTriangles(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      triangles[3 * t + k] = grid.Triangle(t)[k];
+    }
+  }
+  const auto mesh = tfd::TriangleMesh::FromTriangles(xy, triangles);
+  ASSERT_FALSE(mesh.IsGrid());
+
+  auto region = tfd::PointsInPolygon(grid,
+    { { -1.2, -0.7 }, { 0.6, -0.3 }, { 0.2, 0.5 }, { 0.8, 1.1 }, { -0.5, 0.6 }, { -0.9, 0.2 } });
+  for (tfd::TriangleMesh::Id lone : { 157 * 80 + 150, 157 * 10 + 140 })
+  {
+    region.push_back(lone);
+  }
+  std::sort(region.begin(), region.end());
+  region.erase(std::unique(region.begin(), region.end()), region.end());
+  ASSERT_GT(region.size(), 4000u); // several multigrid levels
+
+  std::mt19937 rng(21);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::vector<double> a(grid.NumberOfPoints()), b(a.size()), c(a.size());
+  for (std::size_t k = 0; k < a.size(); ++k)
+  {
+    a[k] = noise(rng);
+    b[k] = 5.0 + noise(rng);
+    c[k] = 1e-3 * noise(rng);
+  }
+  for (tfd::LaplacianWeights weights : { tfd::LaplacianWeights::Cotangent, tfd::LaplacianWeights::Uniform })
+  {
+    tfd::SmoothingOptions options;
+    options.weights = weights;
+    auto ga = a, gb = b, gc = c, ma = a, mb = b, mc = c;
+    ASSERT_EQ(tfd::SmoothRegion(grid, region, { ga.data(), gb.data(), gc.data() }, options), "");
+    ASSERT_EQ(tfd::SmoothRegion(mesh, region, { ma.data(), mb.data(), mc.data() }, options), "");
+    for (auto* f : { &ga, &gb, &gc })
+    {
+      EXPECT_LT(tfd::HarmonicResidual(grid, region, f->data(), weights), 1e-12);
+    }
+    double worst = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k)
+    {
+      worst = std::max({ worst, std::abs(ga[k] - ma[k]), std::abs(gb[k] - mb[k]),
+        std::abs(gc[k] - mc[k]) / 1e-3 });
+    }
+    EXPECT_LT(worst, 1e-9);
+    // A lone point ends as the weighted mean of its neighbours, which stay fixed.
+    const tfd::TriangleMesh::Id lone = 157 * 80 + 150;
+    if (weights == tfd::LaplacianWeights::Cotangent)
+    {
+      const double hx = 2.0 / 156, hy = 1.4 / 92, wx = hy / hx, wy = hx / hy;
+      const double mean = (wx * (a[lone - 1] + a[lone + 1]) + wy * (a[lone - 157] + a[lone + 157])) /
+        (2 * wx + 2 * wy);
+      EXPECT_NEAR(ga[lone], mean, 1e-12);
+    }
+  }
 }
 
 TEST(RegionSmoothing, RefusesRegionsItCannotHold)
