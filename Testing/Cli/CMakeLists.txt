@@ -139,6 +139,16 @@ tfd_cli_test(fig10_cancel 0 "cancelled degenerate points 2 and 3"
   ARGS edit "${out}/fig10.vti" --cancel 2 3 -o "${out}/fig10_cancelled.vti"
   FILES "${out}/fig10_cancelled.vti")
 set_tests_properties(cli.fig10_points cli.fig10_cancel PROPERTIES FIXTURES_REQUIRED fig10)
+
+# Paper 1's Fig. 10 as a design file: its four edits replay after the elements, leaving the two
+# centers and the four trisectors the basis sum adds (docs/editing.md).
+tfd_cli_test(fig10_design 0 "elements    6: 2 center, 2 trisector, 2 wedge"
+  ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" -o "${out}/fig10_design.vti"
+  FILES "${out}/fig10_design.vti")
+set_tests_properties(cli.fig10_design PROPERTIES FIXTURES_SETUP fig10_design)
+tfd_cli_test(fig10_design_points 0 "degenerate  6: 2 center, 4 trisector \\(index sum 0\\)"
+  ARGS topology "${out}/fig10_design.vti")
+set_tests_properties(cli.fig10_design_points PROPERTIES FIXTURES_REQUIRED fig10_design)
 set_tests_properties(cli.fig10_cancel PROPERTIES FIXTURES_SETUP fig10_cancelled)
 tfd_cli_test(fig10_cancelled 0 "degenerate  4: 2 center, 2 trisector \\(index sum \\+1\\)"
   ARGS topology "${out}/fig10_cancelled.vti")

@@ -2,11 +2,14 @@
 // outside the region stays bit for bit, and impossible edits say why and change nothing.
 #include "TopologicalEditing.h"
 
+#include "BasisField.h"
 #include "RandomDesign.h"
 #include "SampledField.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <tuple>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -252,6 +255,120 @@ TEST(Movement, RefusesATargetOutsideTheField)
               .why.find("outside the field"),
     std::string::npos);
   EXPECT_EQ(f.u, u0);
+}
+
+// Paper 1, Fig. 10: a design with two centers, two trisectors and two wedges; each trisector is
+// moved next to a wedge, then cancelled with it, and only the centers are left of the design.
+// Every element's field decays, so on the domain's boundary the field hardly turns and the
+// points inside sum to index 0 (Poincare-Hopf): the sum of the basis fields adds trisectors of
+// its own (total -2) between the elements. Those are not part of the edit and must stay exactly
+// where they are, as must the centers.
+TEST(FigureTen, MoveTrisectorsThenCancelEachWithAWedge)
+{
+  Design d;
+  d.decay = 3.0;
+  const std::vector<std::tuple<ElementType, double, double>> designed = {
+    { ElementType::Center, -2.4, 0.0 }, { ElementType::Center, 2.4, 0.0 },
+    { ElementType::Trisector, -0.6, 1.5 }, { ElementType::Trisector, 0.6, -1.5 },
+    { ElementType::Wedge, -0.8, -0.6 }, { ElementType::Wedge, 0.8, 0.6 } };
+  for (const auto& [type, x, y] : designed)
+  {
+    DesignElement e;
+    e.type = type;
+    e.center = { x, y };
+    d.elements.push_back(e);
+  }
+  tfd::Domain domain;
+  domain.bounds = { -4.0, 4.0, -3.0, 3.0 };
+  domain.resolution = { 241, 181 };
+  const tfd::Grid grid = tfd::DomainGrid(domain);
+  const auto mesh = tfd::TriangleMesh::FromGrid(grid);
+  std::vector<double> u(static_cast<std::size_t>(241) * 181), v(u.size());
+  tfd::BasisField(d).EvaluateGrid(grid, u.data(), v.data());
+
+  auto find = [&]() { return tfd::FindDegeneratePoints(mesh, u.data(), v.data()); };
+  auto near = [](const std::vector<DegeneratePoint>& points, DegenerateType type, double x,
+                double y, double within) {
+    std::size_t found = points.size();
+    for (std::size_t k = 0; k < points.size(); ++k)
+    {
+      if (points[k].type == type && std::hypot(points[k].x - x, points[k].y - y) < within)
+      {
+        found = k;
+      }
+    }
+    return found;
+  };
+  const auto start = find();
+  EXPECT_EQ(Sum(start), 0.0);
+  // Every designed element is there, where it was placed.
+  const DegenerateType designedType[6] = { DegenerateType::Center, DegenerateType::Center,
+    DegenerateType::Trisector, DegenerateType::Trisector, DegenerateType::Wedge,
+    DegenerateType::Wedge };
+  std::vector<std::size_t> designedPoints;
+  for (std::size_t k = 0; k < designed.size(); ++k)
+  {
+    const std::size_t at =
+      near(start, designedType[k], std::get<1>(designed[k]), std::get<2>(designed[k]), 0.1);
+    ASSERT_LT(at, start.size()) << "designed element " << k << " not found";
+    designedPoints.push_back(at);
+  }
+  // The rest are the sum's own trisectors.
+  std::vector<DegeneratePoint> own;
+  for (std::size_t k = 0; k < start.size(); ++k)
+  {
+    if (std::find(designedPoints.begin(), designedPoints.end(), k) == designedPoints.end())
+    {
+      EXPECT_EQ(start[k].type, DegenerateType::Trisector);
+      own.push_back(start[k]);
+    }
+  }
+  EXPECT_EQ(own.size(), 4u);
+
+  // Move each trisector next to a wedge: the upper one above the right wedge, the lower one
+  // below the left wedge.
+  const double targets[2][2] = { { 0.8, 1.0 }, { -0.8, -1.0 } };
+  for (int t = 0; t < 2; ++t)
+  {
+    const auto before = find();
+    const std::size_t trisector = near(before, DegenerateType::Trisector,
+      std::get<1>(designed[2 + t]), std::get<2>(designed[2 + t]), 0.1);
+    ASSERT_LT(trisector, before.size());
+    const auto moved = tfd::MovePoint(
+      mesh, u.data(), v.data(), before[trisector], targets[t][0], targets[t][1], before);
+    ASSERT_EQ(moved.why, "") << "trisector " << t;
+    const auto after = find();
+    ASSERT_EQ(after.size(), before.size());
+    EXPECT_LT(near(after, DegenerateType::Trisector, targets[t][0], targets[t][1], 1.0 / 30),
+      after.size());
+    ExpectKept(before, after, { trisector }, 1e-12);
+  }
+
+  // Cancel each moved trisector with the wedge next to it.
+  const double wedges[2][2] = { { 0.8, 0.6 }, { -0.8, -0.6 } };
+  for (int t = 0; t < 2; ++t)
+  {
+    const auto before = find();
+    const std::size_t trisector =
+      near(before, DegenerateType::Trisector, targets[t][0], targets[t][1], 0.1);
+    const std::size_t wedge = near(before, DegenerateType::Wedge, wedges[t][0], wedges[t][1], 0.1);
+    ASSERT_LT(trisector, before.size());
+    ASSERT_LT(wedge, before.size());
+    const auto cancelled = tfd::CancelPair(
+      mesh, u.data(), v.data(), before[trisector], before[wedge], before);
+    ASSERT_EQ(cancelled.why, "") << "pair " << t;
+    const auto after = find();
+    ASSERT_EQ(after.size(), before.size() - 2);
+    ExpectKept(before, after, { trisector, wedge }, 1e-12);
+  }
+
+  // What is left: the two centers, where they were designed, and the sum's own trisectors.
+  const auto end = find();
+  ASSERT_EQ(end.size(), 2 + own.size());
+  EXPECT_EQ(Sum(end), 0.0);
+  EXPECT_LT(near(end, DegenerateType::Center, -2.4, 0.0, 0.1), end.size());
+  EXPECT_LT(near(end, DegenerateType::Center, 2.4, 0.0, 0.1), end.size());
+  ExpectKept(own, end, {}, 1e-12);
 }
 
 } // namespace

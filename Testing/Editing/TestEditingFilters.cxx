@@ -188,18 +188,26 @@ TEST(DesignEdits, ReplayInOrderAfterTheElements)
   ASSERT_TRUE(design->ReadFile(TFD_DATA_DIR "/Designs/fig10.json")) << design->GetLastError();
   vtkNew<tfdDesignField> field;
   field->SetDesign(design);
-  EXPECT_EQ(TypesOf(field->GetOutputPort()), "trisector center center trisector");
+  // Paper 1, Fig. 10: both trisectors moved next to a wedge and cancelled with it; the centers
+  // are left, with the four trisectors the sum of the decaying basis fields adds between the
+  // elements (index -2, so that the field's total index is 0; see docs/editing.md).
+  EXPECT_EQ(TypesOf(field->GetOutputPort()),
+    "trisector center trisector center trisector trisector");
   vtkNew<tfdDegeneratePoints> points;
   points->SetInputConnection(field->GetOutputPort());
   points->Update();
-  bool moved = false;
+  // Nothing is left where the wedges and the trisectors were, or where the trisectors went.
+  const double gone[6][2] = { { 0.8, 0.6 }, { -0.8, -0.6 }, { 0.8, 1.0 }, { -0.8, -1.0 },
+    { -0.6, 1.5 }, { 0.6, -1.5 } };
   for (vtkIdType k = 0; k < points->GetOutput()->GetNumberOfPoints(); ++k)
   {
     double x[3];
     points->GetOutput()->GetPoint(k, x);
-    moved = moved || std::hypot(x[0], x[1] - 0.5) < 0.05;
+    for (const auto& g : gone)
+    {
+      EXPECT_GT(std::hypot(x[0] - g[0], x[1] - g[1]), 0.2) << x[0] << ", " << x[1];
+    }
   }
-  EXPECT_TRUE(moved);
 
   // An edit that cannot be done: an error naming it, and no output.
   ASSERT_TRUE(design->ReadString(R"({"format": "tfd-design", "version": 1,
