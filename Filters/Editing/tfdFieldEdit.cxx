@@ -7,12 +7,16 @@
 #include "TriangleMesh.h"
 
 #include "vtkCellData.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkPointData.h"
+
+#include <algorithm>
 
 tfdFieldEdit::tfdFieldEdit()
 {
@@ -31,6 +35,66 @@ void tfdFieldEdit::RemoveAllRegionPoints()
   this->Region.clear();
   this->Modified();
 }
+
+void tfdFieldEdit::AddRegionPointId(vtkIdType id)
+{
+  this->RegionPointIds.push_back(id);
+  this->Modified();
+}
+
+void tfdFieldEdit::AddRegionCellId(vtkIdType id)
+{
+  this->RegionCellIds.push_back(id);
+  this->Modified();
+}
+
+void tfdFieldEdit::RemoveAllRegionIds()
+{
+  this->RegionPointIds.clear();
+  this->RegionCellIds.clear();
+  this->Modified();
+}
+
+namespace
+{
+// The region's point ids: inside the polygon, named, or corners of named cells; sorted, unique.
+std::string GatherRegion(vtkDataSet* input, const tfd::TriangleMesh& mesh,
+  const std::vector<std::array<double, 2>>& polygon, const std::vector<vtkIdType>& pointIds,
+  const std::vector<vtkIdType>& cellIds, std::vector<std::int64_t>& region)
+{
+  if (!polygon.empty())
+  {
+    region = tfd::PointsInPolygon(mesh, polygon);
+  }
+  const vtkIdType points = input->GetNumberOfPoints(), cells = input->GetNumberOfCells();
+  for (vtkIdType id : pointIds)
+  {
+    if (id < 0 || id >= points)
+    {
+      return "region point id " + std::to_string(id) + " is out of range (the field has " +
+        std::to_string(points) + " points)";
+    }
+    region.push_back(id);
+  }
+  vtkNew<vtkIdList> corners;
+  for (vtkIdType id : cellIds)
+  {
+    if (id < 0 || id >= cells)
+    {
+      return "region cell id " + std::to_string(id) + " is out of range (the field has " +
+        std::to_string(cells) + " cells)";
+    }
+    input->GetCellPoints(id, corners);
+    for (vtkIdType k = 0; k < corners->GetNumberOfIds(); ++k)
+    {
+      region.push_back(corners->GetId(k));
+    }
+  }
+  std::sort(region.begin(), region.end());
+  region.erase(std::unique(region.begin(), region.end()), region.end());
+  return {};
+}
+} // namespace
 
 int tfdFieldEdit::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -61,9 +125,12 @@ int tfdFieldEdit::RequestData(
     why = "the region polygon needs at least 3 points (it has " +
       std::to_string(this->Region.size()) + ")";
   }
-  if (why.empty() && this->Region.empty() && !this->AllowsWholeField())
+  const bool whole =
+    this->Region.empty() && this->RegionPointIds.empty() && this->RegionCellIds.empty();
+  if (why.empty() && whole && !this->AllowsWholeField())
   {
-    why = "no region: give the polygon to edit inside with AddRegionPoint";
+    why = "no region: give the polygon to edit inside with AddRegionPoint, or points or cells "
+          "with AddRegionPointId / AddRegionCellId";
   }
   if (!why.empty())
   {
@@ -71,12 +138,19 @@ int tfdFieldEdit::RequestData(
     return 0;
   }
   const tfd::TriangleMesh mesh = tfd::MakeTriangleMesh(domain);
-  const bool whole = this->Region.empty();
-  const std::vector<std::int64_t> region =
-    whole ? std::vector<std::int64_t>() : tfd::PointsInPolygon(mesh, this->Region);
-  if (!whole && region.empty())
+  std::vector<std::int64_t> region;
+  if (!whole)
   {
-    vtkErrorMacro(<< "the region polygon holds no point of the field");
+    why = GatherRegion(
+      input, mesh, this->Region, this->RegionPointIds, this->RegionCellIds, region);
+  }
+  if (why.empty() && !whole && region.empty())
+  {
+    why = "the region holds no point of the field";
+  }
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< why);
     return 0;
   }
   const std::size_t n = t.size();
@@ -117,4 +191,6 @@ void tfdFieldEdit::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "RegionPoints: " << this->Region.size() << "\n";
+  os << indent << "RegionPointIds: " << this->RegionPointIds.size() << "\n";
+  os << indent << "RegionCellIds: " << this->RegionCellIds.size() << "\n";
 }

@@ -5,8 +5,9 @@
  * Reads the input's tensors (the active point tensors by default; 9 or 6 components) on a 2D
  * vtkImageData or planar triangle vtkPolyData, lets the subclass change them at the points inside
  * the region polygon (or everywhere, for the edits that allow it, when no polygon is given), and
- * writes the input's structure with the edited tensor field contract (docs/arrays.md). Every value
- * outside the region is copied unchanged. Bad input and edits that cannot be done are errors with
+ * writes the input's structure with the edited tensor field contract (docs/arrays.md). The region
+ * is the points inside the polygon, together with any points and cells named by id (a cell adds
+ * all its points). Every value outside the region is copied unchanged. Bad input and edits that cannot be done are errors with
  * an empty output.
  */
 #ifndef tfdFieldEdit_h
@@ -40,6 +41,18 @@ public:
   int GetNumberOfRegionPoints() const { return static_cast<int>(this->Region.size()); }
   ///@}
 
+  ///@{
+  /**
+   * The region as ids: points of the input, and cells of the input (each adds all its points),
+   * with or instead of the polygon. Default: none. An id out of range is an error.
+   */
+  void AddRegionPointId(vtkIdType id);
+  void AddRegionCellId(vtkIdType id);
+  void RemoveAllRegionIds();
+  int GetNumberOfRegionPointIds() const { return static_cast<int>(this->RegionPointIds.size()); }
+  int GetNumberOfRegionCellIds() const { return static_cast<int>(this->RegionCellIds.size()); }
+  ///@}
+
 protected:
   tfdFieldEdit();
   ~tfdFieldEdit() override = default;
@@ -53,10 +66,12 @@ protected:
   virtual std::string Edit(const tfd::TriangleMesh& mesh, const std::vector<std::int64_t>& region,
     bool whole, std::vector<double>& mu, std::vector<double>& u, std::vector<double>& v) = 0;
 
-  /** Whether the edit may apply to the whole field when no polygon is given. */
+  /** Whether the edit may apply to the whole field when no region is given. */
   virtual bool AllowsWholeField() const { return true; }
 
   std::vector<std::array<double, 2>> Region;
+  std::vector<vtkIdType> RegionPointIds;
+  std::vector<vtkIdType> RegionCellIds;
 
 private:
   tfdFieldEdit(const tfdFieldEdit&) = delete;

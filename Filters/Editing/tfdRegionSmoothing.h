@@ -2,10 +2,11 @@
  * @class   tfdRegionSmoothing
  * @brief   Laplacian smoothing of a tensor field inside a region, the outside held fixed
  *
- * Paper 1, section VI-B2: every tensor component is smoothed at the points inside the region
- * polygon while all other values (on and outside the region's boundary) stay exactly as they
- * were. Iterations 0 (the default) gives the exact harmonic fill (Eigen's sparse LDL^T), n > 0
- * that many Gauss-Seidel sweeps. Weights: cotangent (default; the 5-point Laplacian on images)
+ * Paper 1, section VI-B2: every tensor component is smoothed at the points of the region (a
+ * polygon, point ids or cell ids; see tfdFieldEdit) while all other values (on and outside the
+ * region's boundary) stay exactly as they were. Iterations 0 (the default) gives the harmonic
+ * fill (on images multigrid conjugate gradients, on meshes Eigen's sparse LDL^T), n > 0 that
+ * many Gauss-Seidel sweeps. Weights: cotangent (default; the 5-point Laplacian on images)
  * or uniform over mesh edges. A region is required.
  */
 #ifndef tfdRegionSmoothing_h

@@ -147,6 +147,53 @@ TEST(RegionSmoothingFilter, SmoothsANoisyFieldInsideTheRegion)
   smooth->SetWeightsToUniform();
   smooth->SetIterations(30);
   EXPECT_LT(count(smooth->GetOutputPort(), 0.45), before);
+
+  // The same region named by point ids, or by the cells inside it, smooths the same way.
+  smooth->SetWeightsToCotangent();
+  smooth->SetIterations(0);
+  smooth->Update();
+  vtkNew<vtkImageData> byPolygon;
+  byPolygon->DeepCopy(smooth->GetOutput());
+  vtkNew<tfdRegionSmoothing> byPoints, byCells;
+  byPoints->SetInputData(image);
+  byCells->SetInputData(image);
+  for (vtkIdType k = 0; k < image->GetNumberOfPoints(); ++k)
+  {
+    double x[3];
+    image->GetPoint(k, x);
+    if (InsideSquare(x, 0.5 + 1e-9))
+    {
+      byPoints->AddRegionPointId(k);
+    }
+  }
+  // Cells whose corners all lie in the square: their points are the square's points.
+  for (vtkIdType c = 0; c < image->GetNumberOfCells(); ++c)
+  {
+    double bounds[6]; // x min, x max, y min, y max, ...
+    image->GetCellBounds(c, bounds);
+    if (InsideSquare(bounds, 0.5 + 1e-9) && InsideSquare(bounds + 2, 0.5 + 1e-9))
+    {
+      byCells->AddRegionCellId(c);
+    }
+  }
+  ASSERT_GT(byPoints->GetNumberOfRegionPointIds(), 100);
+  ASSERT_GT(byCells->GetNumberOfRegionCellIds(), 100);
+  for (tfdRegionSmoothing* other : { byPoints.Get(), byCells.Get() })
+  {
+    other->Update();
+    vtkDataArray* a = byPolygon->GetPointData()->GetTensors();
+    vtkDataArray* b = other->GetOutput()->GetPointData()->GetTensors();
+    ASSERT_NE(b, nullptr);
+    double worst = 0.0;
+    for (vtkIdType k = 0; k < a->GetNumberOfTuples(); ++k)
+    {
+      for (int c = 0; c < 9; ++c)
+      {
+        worst = std::max(worst, std::abs(a->GetComponent(k, c) - b->GetComponent(k, c)));
+      }
+    }
+    EXPECT_LT(worst, 1e-12);
+  }
 }
 
 TEST(TopologicalEditFilters, CancelByPositionThenMove)
@@ -261,6 +308,15 @@ TEST(EditingFilters, RejectBadInput)
   all->SetInputConnection(field->GetOutputPort());
   AddSquare(all, 10.0);
   EXPECT_NE(ErrorsOf(all).find("covers the whole field"), std::string::npos);
+
+  vtkNew<tfdRegionSmoothing> badPoint, badCell;
+  badPoint->SetInputConnection(field->GetOutputPort());
+  badPoint->AddRegionPointId(121);
+  EXPECT_NE(ErrorsOf(badPoint).find("region point id 121 is out of range (the field has 121 points)"),
+    std::string::npos);
+  badCell->SetInputConnection(field->GetOutputPort());
+  badCell->AddRegionCellId(-1);
+  EXPECT_NE(ErrorsOf(badCell).find("region cell id -1 is out of range"), std::string::npos);
 
   vtkNew<tfdPairCancellation> noPair;
   noPair->SetInputConnection(field->GetOutputPort());

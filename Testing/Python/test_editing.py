@@ -29,6 +29,29 @@ class Editing(unittest.TestCase):
         found = sorted(names.GetValue(k) for k in range(out.GetNumberOfPoints()))
         self.assertEqual(found, ["node", "node", "trisector", "trisector"])
 
+    def test_region_by_point_ids(self):
+        design = tfd.tfdDesign()
+        design.LoadDefault()
+        field = tfd.tfdDesignField()
+        field.SetDesign(design)
+        field.Update()
+        image = field.GetOutput()
+        smooth = tfd.tfdRegionSmoothing()
+        smooth.SetInputConnection(field.GetOutputPort())
+        for k in range(image.GetNumberOfPoints()):
+            x, y, _ = image.GetPoint(k)
+            if abs(x) <= 1 and abs(y) <= 1:
+                smooth.AddRegionPointId(k)
+        self.assertGreater(smooth.GetNumberOfRegionPointIds(), 100)
+        points = tfd.tfdDegeneratePoints()
+        points.SetInputConnection(smooth.GetOutputPort())
+        points.Update()
+        out = points.GetOutput()
+        names = out.GetPointData().GetAbstractArray("TypeName")
+        found = sorted(names.GetValue(k) for k in range(out.GetNumberOfPoints()))
+        # The same square as a polygon: the extra trisector-wedge pair between the centers goes.
+        self.assertEqual(found, ["center", "center", "trisector", "trisector"])
+
 
 if __name__ == "__main__":
     unittest.main()
