@@ -5,6 +5,16 @@ import unittest
 import tfd
 
 
+def types_of(algorithm):
+    """The sorted type names of the degenerate points of an algorithm's output field."""
+    points = tfd.tfdDegeneratePoints()
+    points.SetInputConnection(algorithm.GetOutputPort())
+    points.Update()
+    out = points.GetOutput()
+    names = out.GetPointData().GetAbstractArray("TypeName")
+    return sorted(names.GetValue(k) for k in range(out.GetNumberOfPoints()))
+
+
 class Editing(unittest.TestCase):
     def test_rotate_then_smooth(self):
         design = tfd.tfdDesign()
@@ -21,13 +31,7 @@ class Editing(unittest.TestCase):
         rotate.SetInputConnection(smooth.GetOutputPort())
         rotate.SetAngle(1.5707963267948966)  # centers become nodes
 
-        points = tfd.tfdDegeneratePoints()
-        points.SetInputConnection(rotate.GetOutputPort())
-        points.Update()
-        out = points.GetOutput()
-        names = out.GetPointData().GetAbstractArray("TypeName")
-        found = sorted(names.GetValue(k) for k in range(out.GetNumberOfPoints()))
-        self.assertEqual(found, ["node", "node", "trisector", "trisector"])
+        self.assertEqual(types_of(rotate), ["node", "node", "trisector", "trisector"])
 
     def test_region_by_point_ids(self):
         design = tfd.tfdDesign()
@@ -43,14 +47,8 @@ class Editing(unittest.TestCase):
             if abs(x) <= 1 and abs(y) <= 1:
                 smooth.AddRegionPointId(k)
         self.assertGreater(smooth.GetNumberOfRegionPointIds(), 100)
-        points = tfd.tfdDegeneratePoints()
-        points.SetInputConnection(smooth.GetOutputPort())
-        points.Update()
-        out = points.GetOutput()
-        names = out.GetPointData().GetAbstractArray("TypeName")
-        found = sorted(names.GetValue(k) for k in range(out.GetNumberOfPoints()))
         # The same square as a polygon: the extra trisector-wedge pair between the centers goes.
-        self.assertEqual(found, ["center", "center", "trisector", "trisector"])
+        self.assertEqual(types_of(smooth), ["center", "center", "trisector", "trisector"])
 
 
 if __name__ == "__main__":
