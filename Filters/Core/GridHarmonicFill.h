@@ -44,7 +44,9 @@ struct GridHarmonicOptions
 
 /// Replaces each of `fields` (arrays over the grid's points) at the stencil's points by the
 /// harmonic fill of the values around them. Returns "" or why it could not (no fixed value holds
-/// the region, no convergence); the fields are written only on success.
+/// the region, no convergence); the fields are written only on success. The solver's arrays are
+/// kept per thread for the next fill (about 400 bytes per unknown), so that repeated edits, as in
+/// interactive use, do not pay for fresh memory each time.
 std::string FillGridHarmonic(const GridRegionStencil& stencil, const std::vector<double*>& fields,
   const GridHarmonicOptions& options = {});
 
