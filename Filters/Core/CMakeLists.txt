@@ -16,6 +16,7 @@ add_library(tfdCore
   FieldEdits.cxx
   GridHarmonicFill.cxx
   Hyperstreamlines.cxx
+  LargeBuffer.cxx
   MatrixAction.cxx
   Region.cxx
   RegionSmoothing.cxx
@@ -37,7 +38,7 @@ target_link_libraries(tfdCore PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen
 
 set(tfd_core_headers
   AtomicFile.h BasisField.h DefaultDesign.h DegeneratePoints.h Design.h DesignElement.h DesignFile.h Error.h FieldEdits.h GridHarmonicFill.h
-  Hyperstreamlines.h LineSingularity.h MatrixAction.h Region.h RegionSmoothing.h Separatrices.h
+  Hyperstreamlines.h LargeBuffer.h LineSingularity.h MatrixAction.h Region.h RegionSmoothing.h Separatrices.h
   TopologicalEditing.h
   SymmetricTensor.h TriangleMesh.h)
 install(TARGETS tfdCore EXPORT TFD

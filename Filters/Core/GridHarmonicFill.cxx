@@ -1,5 +1,7 @@
 #include "GridHarmonicFill.h"
 
+#include "LargeBuffer.h"
+
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -25,16 +27,16 @@ int Slot(int dx, int dy)
 struct Level
 {
   int nx = 0, ny = 0;
-  std::vector<int> index; ///< grid point -> unknown, -1 where the point is not one
-  std::vector<int> x, y;  ///< grid position of each unknown
-  std::vector<double> inverseDiagonal;
-  std::vector<double> diagonal;
-  std::vector<int> start, column; ///< off-diagonal rows of A
-  std::vector<int> lowerEnd;      ///< per row, the end of its entries for earlier unknowns
-  std::vector<double> value;
-  std::vector<int> pStart, pColumn; ///< rows of P: fine unknown -> coarse unknowns
-  std::vector<double> pValue;
-  std::vector<double> b, v; ///< scratch below the top level: right-hand side, solution (K each)
+  LargeVector<int> index; ///< grid point -> unknown, -1 where the point is not one
+  LargeVector<int> x, y;  ///< grid position of each unknown
+  LargeVector<double> inverseDiagonal;
+  LargeVector<double> diagonal;
+  LargeVector<int> start, column; ///< off-diagonal rows of A
+  LargeVector<int> lowerEnd;      ///< per row, the end of its entries for earlier unknowns
+  LargeVector<double> value;
+  LargeVector<int> pStart, pColumn; ///< rows of P: fine unknown -> coarse unknowns
+  LargeVector<double> pValue;
+  LargeVector<double> b, v; ///< scratch below the top level: right-hand side, solution (K each)
 
   int Size() const { return static_cast<int>(this->x.size()); }
 };
@@ -42,7 +44,7 @@ struct Level
 // Off-diagonal entries by neighbour offset, before they become rows.
 using SlotRow = std::array<double, 9>;
 
-void SetRows(Level& level, const std::vector<SlotRow>& off)
+void SetRows(Level& level, const LargeVector<SlotRow>& off)
 {
   const int n = level.Size();
   level.start.assign(static_cast<std::size_t>(n) + 1, 0);
@@ -85,7 +87,7 @@ void SetRows(Level& level, const std::vector<SlotRow>& off)
 // The coarse level under `fine`, with fine.P and the Galerkin operator P^T A P. `coarse` may hold
 // an earlier level: its arrays are reused, so repeated fills of similar regions touch no fresh
 // memory.
-void Coarsen(Level& fine, Level& coarse, std::vector<SlotRow>& off)
+void Coarsen(Level& fine, Level& coarse, LargeVector<SlotRow>& off)
 {
   coarse.x.clear();
   coarse.y.clear();
@@ -171,11 +173,11 @@ void Coarsen(Level& fine, Level& coarse, std::vector<SlotRow>& off)
 // Everything a fill allocates, kept per thread between fills.
 struct Workspace
 {
-  std::vector<Level> levels;
+  LargeVector<Level> levels;
   std::size_t used = 0; ///< levels in use by the current fill
-  std::vector<SlotRow> off;
-  std::vector<double> b, x, r, z, p, q;
-  std::vector<std::vector<double>> solutions;
+  LargeVector<SlotRow> off;
+  LargeVector<double> b, x, r, z, p, q;
+  std::vector<LargeVector<double>> solutions;
 };
 
 template <int K>
@@ -341,14 +343,14 @@ private:
     }
   }
 
-  std::vector<Level>& Levels;
+  LargeVector<Level>& Levels;
   int Used;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> Coarsest;
 };
 
 // Per field, the dot product of a and b (K interleaved fields) in one pass.
 template <int K>
-void Dots(const std::vector<double>& a, const std::vector<double>& b, double (&out)[K])
+void Dots(const LargeVector<double>& a, const LargeVector<double>& b, double (&out)[K])
 {
   double sum[K] = {};
   for (std::size_t i = 0; i < a.size(); i += K)
@@ -365,7 +367,7 @@ void Dots(const std::vector<double>& a, const std::vector<double>& b, double (&o
 template <int K>
 std::string Fill(Workspace& work, const GridRegionStencil& stencil,
   const std::vector<double*>& fields, const GridHarmonicOptions& options,
-  std::vector<double>* solutions)
+  LargeVector<double>* solutions)
 {
   Solver<K> solver(work);
   if (!solver.Factored())
@@ -375,7 +377,7 @@ std::string Fill(Workspace& work, const GridRegionStencil& stencil,
   const Level& top = work.levels[0];
   const int n = top.Size();
   const std::size_t size = static_cast<std::size_t>(n) * K;
-  std::vector<double>&b = work.b, &x = work.x, &r = work.r, &z = work.z, &p = work.p, &q = work.q;
+  LargeVector<double>&b = work.b, &x = work.x, &r = work.r, &z = work.z, &p = work.p, &q = work.q;
   b.assign(size, 0.0);
   for (auto* v : { &x, &r, &z, &p, &q })
   {
@@ -502,7 +504,7 @@ std::string Fill(Workspace& work, const GridRegionStencil& stencil,
   }
   for (int k = 0; k < K; ++k)
   {
-    std::vector<double>& solution = solutions[k];
+    LargeVector<double>& solution = solutions[k];
     solution.resize(static_cast<std::size_t>(n));
     for (int u = 0; u < n; ++u)
     {
@@ -541,7 +543,7 @@ std::string FillGridHarmonic(const GridRegionStencil& stencil, const std::vector
     top.y[u] = static_cast<int>(point / stencil.nx);
   }
   // A = diagonal sum of the weights, minus the weights to neighbours that are unknowns too.
-  std::vector<SlotRow>& off = work.off;
+  LargeVector<SlotRow>& off = work.off;
   off.assign(static_cast<std::size_t>(n), SlotRow{});
   top.diagonal.assign(static_cast<std::size_t>(n), 0.0);
   bool anchored = false;
@@ -593,7 +595,7 @@ std::string FillGridHarmonic(const GridRegionStencil& stencil, const std::vector
   }
 
   // Up to three fields share each pass over the stencil.
-  std::vector<std::vector<double>>& solutions = work.solutions;
+  std::vector<LargeVector<double>>& solutions = work.solutions;
   if (solutions.size() < fields.size())
   {
     solutions.resize(fields.size());

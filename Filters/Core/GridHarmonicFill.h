@@ -15,6 +15,8 @@
 #ifndef tfd_GridHarmonicFill_h
 #define tfd_GridHarmonicFill_h
 
+#include "LargeBuffer.h"
+
 #include <array>
 #include <cstdint>
 #include <string>
@@ -28,10 +30,10 @@ struct GridRegionStencil
 {
   int nx = 0;
   int ny = 0;
-  std::vector<std::int64_t> points; ///< the grid point of each unknown, ascending
+  LargeVector<std::int64_t> points; ///< the grid point of each unknown, ascending
   /// Per unknown, the weight w_ij of the edge to the neighbour at offset (dx, dy), stored at
   /// slot (dy + 1) * 3 + (dx + 1); 0 where there is no edge. Slot 4 (the point itself) is unused.
-  std::vector<std::array<double, 9>> weights;
+  LargeVector<std::array<double, 9>> weights;
 };
 
 struct GridHarmonicOptions
