@@ -12,8 +12,8 @@ namespace tfd
 
 namespace
 {
-std::string Apply(const FieldEdit& e, const TriangleMesh& mesh, std::vector<double>& mu,
-  std::vector<double>& u, std::vector<double>& v)
+std::string Apply(
+  const FieldEdit& e, const TriangleMesh& mesh, double* mu, double* u, double* v)
 {
   switch (e.type)
   {
@@ -31,7 +31,7 @@ std::string Apply(const FieldEdit& e, const TriangleMesh& mesh, std::vector<doub
       }
       ApplyMatrixAction(e.type == EditType::Rotate ? MatrixActionKind::Rotate
                                                    : MatrixActionKind::Reflect,
-        e.angle, u.data(), v.data(), u.size(), region);
+        e.angle, u, v, static_cast<std::size_t>(mesh.NumberOfPoints()), region);
       return {};
     }
     case EditType::Smooth:
@@ -40,21 +40,21 @@ std::string Apply(const FieldEdit& e, const TriangleMesh& mesh, std::vector<doub
       options.iterations = e.iterations;
       options.weights = e.uniform ? LaplacianWeights::Uniform : LaplacianWeights::Cotangent;
       return SmoothRegion(
-        mesh, PointsInPolygon(mesh, e.region), { mu.data(), u.data(), v.data() }, options);
+        mesh, PointsInPolygon(mesh, e.region), { mu, u, v }, options);
     }
     case EditType::Cancel:
     case EditType::Move:
     {
-      const std::vector<DegeneratePoint> points = FindDegeneratePoints(mesh, u.data(), v.data());
+      const std::vector<DegeneratePoint> points = FindDegeneratePoints(mesh, u, v);
       if (points.empty())
       {
         return "the field has no degenerate points";
       }
       const DegeneratePoint& a = points[NearestDegeneratePoint(points, e.first[0], e.first[1])];
       const TopologicalEditResult r = e.type == EditType::Cancel
-        ? CancelPair(mesh, u.data(), v.data(), a,
+        ? CancelPair(mesh, u, v, a,
             points[NearestDegeneratePoint(points, e.second[0], e.second[1])], points)
-        : MovePoint(mesh, u.data(), v.data(), a, e.second[0], e.second[1], points);
+        : MovePoint(mesh, u, v, a, e.second[0], e.second[1], points);
       return r.why;
     }
   }
@@ -63,7 +63,7 @@ std::string Apply(const FieldEdit& e, const TriangleMesh& mesh, std::vector<doub
 } // namespace
 
 std::string ApplyEdits(const std::vector<FieldEdit>& edits, const TriangleMesh& mesh,
-  std::vector<double>& mu, std::vector<double>& u, std::vector<double>& v)
+  double* mu, double* u, double* v)
 {
   for (std::size_t k = 0; k < edits.size(); ++k)
   {

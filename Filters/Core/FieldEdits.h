@@ -14,11 +14,11 @@
 namespace tfd
 {
 
-/// Applies the edits to the field given as isotropic part mu and deviator (u, v) at the mesh's
-/// points. Returns "" or the first failure, as "edits[k]: why"; the field is then as the edits
+/// Applies the edits to the field given as isotropic part mu and deviator (u, v), arrays over the
+/// mesh's points. Returns "" or the first failure, as "edits[k]: why"; the field is then as the edits
 /// before k left it.
 std::string ApplyEdits(const std::vector<FieldEdit>& edits, const TriangleMesh& mesh,
-  std::vector<double>& mu, std::vector<double>& u, std::vector<double>& v);
+  double* mu, double* u, double* v);
 
 } // namespace tfd
 

@@ -6,6 +6,7 @@
 
 #include "BasisField.h"
 #include "FieldEdits.h"
+#include "LargeBuffer.h"
 #include "TriangleMesh.h"
 #include "Design.h"
 
@@ -33,7 +34,7 @@ vtkCxxSetObjectMacro(tfdDesignField, Design, tfdDesign);
 struct tfdDesignField::Buffers
 {
   tfd::TensorFieldArrays arrays;
-  std::vector<double> u, v;
+  tfd::LargeVector<double> u, v; // big: in huge pages where the system gives them
 };
 
 tfdDesignField::tfdDesignField()
@@ -188,8 +189,8 @@ int tfdDesignField::RequestData(
 
   // 3. Evaluate in blocks, reporting progress and honouring abort between them.
   const tfd::BasisField field(design, this->CutoffTolerance);
-  std::vector<double>& u = this->Scratch->u;
-  std::vector<double>& v = this->Scratch->v;
+  tfd::LargeVector<double>& u = this->Scratch->u;
+  tfd::LargeVector<double>& v = this->Scratch->v;
   u.resize(samples.numberOfPoints);
   v.resize(samples.numberOfPoints);
   const int blocks = 20;
@@ -255,7 +256,7 @@ int tfdDesignField::RequestData(
       v[k] += base[k].xy;
     }
     const tfd::TriangleMesh mesh = tfd::MakeTriangleMesh(samples);
-    why = tfd::ApplyEdits(design.edits, mesh, mu, u, v);
+    why = tfd::ApplyEdits(design.edits, mesh, mu.data(), u.data(), v.data());
     if (!why.empty())
     {
       output->Initialize();

@@ -1,5 +1,7 @@
 #include "tfdTensorArrays.h"
 
+#include "LargeBuffer.h"
+
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkPointData.h"
@@ -107,6 +109,17 @@ vtkDoubleArray* Array(vtkSmartPointer<vtkDoubleArray>& slot, const char* name, i
   RecycledArray(slot);
   slot->SetName(name);
   slot->SetNumberOfComponents(components);
+  const vtkIdType values = n * components;
+  if (slot->GetSize() < values)
+  {
+    // Fresh memory in huge pages where the system gives them: a 1024^2 field's arrays are
+    // 130 MB, whose first touch in 4 KiB pages costs far more than computing them.
+    void* memory = tfd::AllocateLarge(static_cast<std::size_t>(values) * sizeof(double));
+    if (memory)
+    {
+      slot->SetArray(static_cast<double*>(memory), values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+    }
+  }
   slot->SetNumberOfTuples(n);
   return slot;
 }
