@@ -34,6 +34,8 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN;$ORIGIN/../.
 
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# OpenCV is used privately by the core (image filters and distance transforms for stroke design).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 set(tfd_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath

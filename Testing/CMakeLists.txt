@@ -9,6 +9,7 @@ add_executable(tfdCoreTests
   Core/TestDesignFile.cxx
   Core/TestEditing.cxx
   Core/TestHyperstreamlines.cxx
+  Core/TestStrokesFile.cxx
   Core/TestTopologicalEditing.cxx)
 target_include_directories(tfdCoreTests PRIVATE Core)
 target_link_libraries(tfdCoreTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main)

@@ -19,6 +19,7 @@ add_library(tfdCore
   Region.cxx
   RegionSmoothing.cxx
   Separatrices.cxx
+  StrokesFile.cxx
   SymmetricTensor.cxx
   TopologicalEditing.cxx
   TriangleMesh.cxx)
@@ -32,12 +33,14 @@ target_compile_features(tfdCore PUBLIC cxx_std_17)
 target_include_directories(tfdCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tfd/Core>")
-target_link_libraries(tfdCore PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_link_libraries(tfdCore PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen ${OpenCV_LIBS})
+target_include_directories(tfdCore SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 set(tfd_core_headers
   AtomicFile.h BasisField.h DefaultDesign.h DegeneratePoints.h Design.h DesignElement.h DesignFile.h Error.h FieldEdits.h
   Hyperstreamlines.h LineSingularity.h MatrixAction.h Region.h RegionSmoothing.h Separatrices.h
   TopologicalEditing.h
+  StrokesFile.h
   SymmetricTensor.h TriangleMesh.h)
 install(TARGETS tfdCore EXPORT TFD
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
