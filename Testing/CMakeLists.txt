@@ -9,6 +9,7 @@ add_executable(tfdCoreTests
   Core/TestDesignFile.cxx
   Core/TestEditing.cxx
   Core/TestHyperstreamlines.cxx
+  Core/TestStrokeFields.cxx
   Core/TestStrokesFile.cxx
   Core/TestTopologicalEditing.cxx)
 target_include_directories(tfdCoreTests PRIVATE Core)

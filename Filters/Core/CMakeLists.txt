@@ -15,10 +15,13 @@ add_library(tfdCore
   DesignFile.cxx
   FieldEdits.cxx
   Hyperstreamlines.cxx
+  ImageEdgeField.cxx
   MatrixAction.cxx
+  PointTree.cxx
   Region.cxx
   RegionSmoothing.cxx
   Separatrices.cxx
+  StrokeFields.cxx
   StrokesFile.cxx
   SymmetricTensor.cxx
   TopologicalEditing.cxx
@@ -41,6 +44,7 @@ set(tfd_core_headers
   Hyperstreamlines.h LineSingularity.h MatrixAction.h Region.h RegionSmoothing.h Separatrices.h
   TopologicalEditing.h
   StrokesFile.h
+  ImageEdgeField.h PointTree.h StrokeFields.h
   SymmetricTensor.h TriangleMesh.h)
 install(TARGETS tfdCore EXPORT TFD
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"

@@ -1,0 +1,54 @@
+// GaussianKernels: the separable Gaussian smoothing and first-derivative kernels the image fields
+// filter with (paper 2, IV-B, colour field; paper 1, III, edge fields). Private to the core's
+// sources (it speaks OpenCV); not installed.
+#ifndef tfd_GaussianKernels_h
+#define tfd_GaussianKernels_h
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tfd
+{
+namespace detail
+{
+
+/// Column kernels of standard deviation sigma over radius ceil(3 sigma): `smooth` sums to one,
+/// `derivative` is scaled so that a unit ramp gives a unit response.
+inline void GaussianKernels(double sigma, cv::Mat& smooth, cv::Mat& derivative)
+{
+  const int radius = std::max(1, static_cast<int>(std::ceil(3.0 * sigma)));
+  smooth.create(2 * radius + 1, 1, CV_32F);
+  derivative.create(2 * radius + 1, 1, CV_32F);
+  double sum = 0.0, moment = 0.0;
+  for (int i = -radius; i <= radius; ++i)
+  {
+    const double g = std::exp(-0.5 * i * i / (sigma * sigma));
+    sum += g;
+    moment += i * i * g;
+  }
+  for (int i = -radius; i <= radius; ++i)
+  {
+    const double g = std::exp(-0.5 * i * i / (sigma * sigma));
+    smooth.at<float>(i + radius) = static_cast<float>(g / sum);
+    derivative.at<float>(i + radius) = static_cast<float>(i * g / moment);
+  }
+}
+
+/// The x and y Gaussian derivatives of one float channel (replicated borders).
+inline void GaussianGradient(const cv::Mat& channel, double sigma, cv::Mat& dx, cv::Mat& dy)
+{
+  cv::Mat smooth, derivative;
+  GaussianKernels(sigma, smooth, derivative);
+  cv::sepFilter2D(
+    channel, dx, CV_32F, derivative, smooth, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
+  cv::sepFilter2D(
+    channel, dy, CV_32F, smooth, derivative, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
+}
+
+} // namespace detail
+} // namespace tfd
+
+#endif

@@ -1,0 +1,578 @@
+#include "StrokeFields.h"
+
+#include "Error.h"
+#include "GaussianKernels.h"
+#include "PointTree.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace tfd
+{
+
+namespace
+{
+
+// Eq. 4 of a direction, scaled to unit trace; zero for a zero direction.
+SymmetricTensor DirectionTensor(double vx, double vy)
+{
+  const double n = vx * vx + vy * vy;
+  if (!(n > 0.0))
+  {
+    return {};
+  }
+  return { vx * vx / n, vx * vy / n, vy * vy / n };
+}
+
+SymmetricTensor UnitTrace(const SymmetricTensor& t)
+{
+  const double tr = t.xx + t.yy;
+  if (!(tr > 0.0))
+  {
+    return {};
+  }
+  return { t.xx / tr, t.xy / tr, t.yy / tr };
+}
+
+// Rows [0, height) in parallel (OpenCV's thread pool; the core keeps OpenCV private).
+template <typename F>
+void ForRows(int begin, int end, F f)
+{
+  cv::parallel_for_(cv::Range(begin, end), [&](const cv::Range& r) {
+    for (int y = r.start; y < r.end; ++y)
+    {
+      f(y);
+    }
+  });
+}
+
+struct Box
+{
+  int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max();
+  int x1 = -1, y1 = -1; // inclusive
+  bool Empty() const { return x1 < x0; }
+};
+
+// The bounding box of every label 0..maxLabel (label 0's box is set to the whole image).
+std::vector<Box> LabelBoxes(const Raster<int>& regions, int& maxLabel)
+{
+  maxLabel = 0;
+  for (int v : regions.data)
+  {
+    if (v < 0)
+    {
+      throw Error("region labels must be >= 0 (found " + std::to_string(v) + ")");
+    }
+    maxLabel = std::max(maxLabel, v);
+  }
+  std::vector<Box> boxes(static_cast<std::size_t>(maxLabel) + 1);
+  for (int y = 0; y < regions.height; ++y)
+  {
+    const int* row = regions.data.data() + static_cast<std::size_t>(y) * regions.width;
+    for (int x = 0; x < regions.width; ++x)
+    {
+      Box& b = boxes[static_cast<std::size_t>(row[x])];
+      b.x0 = std::min(b.x0, x);
+      b.x1 = std::max(b.x1, x);
+      b.y0 = std::min(b.y0, y);
+      b.y1 = std::max(b.y1, y);
+    }
+  }
+  boxes[0] = { 0, 0, regions.width - 1, regions.height - 1 };
+  return boxes;
+}
+
+void CheckLabels(const Raster<int>& regions)
+{
+  if (regions.width <= 0 || regions.height <= 0 || regions.channels != 1 ||
+    regions.data.size() !=
+      static_cast<std::size_t>(regions.width) * static_cast<std::size_t>(regions.height))
+  {
+    throw Error("the region image is empty or not a one-channel raster");
+  }
+}
+
+// Does this spline shape the field of `region` (see the header)?
+bool Counts(const LineSingularitySpline& s, int region)
+{
+  return s.region == region ? s.inwardContinuous : s.outwardContinuous;
+}
+
+// The line field of one region inside its box. d_L: the exact Euclidean distance transform
+// (OpenCV's precise L2, Felzenszwalb-Huttenlocher) to the pixels the counting splines pass
+// through; within Band pixels of a spline, where the pixel staircase would bend the gradient, the
+// distance to the spline's own samples instead. Its Sobel gradient gives the direction; where that
+// gradient nearly vanishes (on a line, or on a ridge between two lines) the normal of the nearest
+// spline sample is used when one is within the band.
+constexpr int Band = 6;
+
+void RegionLineField(const Raster<int>& regions, const std::vector<LineSingularitySpline>& splines,
+  int region, Box box, int margin, WeightedTensorRaster& out)
+{
+  std::vector<const LineSingularitySpline*> lines;
+  for (const LineSingularitySpline& s : splines)
+  {
+    if (Counts(s, region))
+    {
+      lines.push_back(&s);
+    }
+  }
+  if (lines.empty())
+  {
+    return; // zero tensors, zero weights
+  }
+  const int W = regions.width, H = regions.height;
+  box.x0 = std::max(0, box.x0 - margin);
+  box.y0 = std::max(0, box.y0 - margin);
+  box.x1 = std::min(W - 1, box.x1 + margin);
+  box.y1 = std::min(H - 1, box.y1 + margin);
+  const int bw = box.x1 - box.x0 + 1, bh = box.y1 - box.y0 + 1;
+  const std::size_t bn = static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh);
+
+  // Samples a quarter pixel apart (box frame) and their unit normals.
+  struct Sample
+  {
+    double x, y, nx, ny;
+  };
+  std::vector<Sample> samples;
+  cv::Mat source(bh, bw, CV_8U, cv::Scalar(255));
+  for (const LineSingularitySpline* s : lines)
+  {
+    double length = 0.0;
+    PixelPoint previous = s->Evaluate(0.0);
+    for (int k = 1; k <= 16; ++k)
+    {
+      const PixelPoint p = s->Evaluate(k / 16.0);
+      length += std::hypot(p[0] - previous[0], p[1] - previous[1]);
+      previous = p;
+    }
+    if (!std::isfinite(length))
+    {
+      throw Error("a spline of region " + std::to_string(s->region) + " is not finite");
+    }
+    const int count = static_cast<int>(std::min(1e6, std::ceil(4.0 * length))) + 1;
+    for (int k = 0; k <= count; ++k)
+    {
+      const double t = static_cast<double>(k) / count;
+      const PixelPoint p = s->Evaluate(t);
+      const double x = p[0] - box.x0, y = p[1] - box.y0;
+      const int ix = static_cast<int>(std::lround(x)), iy = static_cast<int>(std::lround(y));
+      if (ix < -Band || iy < -Band || ix >= bw + Band || iy >= bh + Band)
+      {
+        continue;
+      }
+      const PixelPoint v = s->Tangent(t);
+      const double norm = std::hypot(v[0], v[1]);
+      if (!(norm > 0.0))
+      {
+        continue; // a degenerate point of the curve has no normal
+      }
+      samples.push_back({ x, y, -v[1] / norm, v[0] / norm });
+      if (ix >= 0 && iy >= 0 && ix < bw && iy < bh)
+      {
+        source.at<unsigned char>(iy, ix) = 0;
+      }
+    }
+  }
+  if (samples.empty())
+  {
+    return;
+  }
+  cv::Mat distance, gx, gy;
+  cv::distanceTransform(source, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  // The band: distance to the nearest sample, and which sample it is.
+  std::vector<float> near2(bn, std::numeric_limits<float>::infinity());
+  std::vector<int> nearest(bn, -1);
+  for (std::size_t i = 0; i < samples.size(); ++i)
+  {
+    const Sample& q = samples[i];
+    const int cx = static_cast<int>(std::lround(q.x)), cy = static_cast<int>(std::lround(q.y));
+    for (int y = std::max(0, cy - Band); y <= std::min(bh - 1, cy + Band); ++y)
+    {
+      for (int x = std::max(0, cx - Band); x <= std::min(bw - 1, cx + Band); ++x)
+      {
+        const float d2 = static_cast<float>((x - q.x) * (x - q.x) + (y - q.y) * (y - q.y));
+        const std::size_t at = static_cast<std::size_t>(y) * bw + x;
+        if (d2 < near2[at])
+        {
+          near2[at] = d2;
+          nearest[at] = static_cast<int>(i);
+        }
+      }
+    }
+  }
+  const float band2 = static_cast<float>(Band * Band);
+  for (int y = 0; y < bh; ++y)
+  {
+    float* d = distance.ptr<float>(y);
+    const float* b = near2.data() + static_cast<std::size_t>(y) * bw;
+    for (int x = 0; x < bw; ++x)
+    {
+      if (b[x] <= band2)
+      {
+        d[x] = std::sqrt(b[x]);
+      }
+    }
+  }
+  // Scaled so that a unit slope gives a unit gradient.
+  cv::Sobel(distance, gx, CV_32F, 1, 0, 3, 0.125, 0.0, cv::BORDER_REPLICATE);
+  cv::Sobel(distance, gy, CV_32F, 0, 1, 3, 0.125, 0.0, cv::BORDER_REPLICATE);
+
+  float dmax = 0.0f;
+  for (int y = 0; y < bh; ++y)
+  {
+    const int* labels = regions.data.data() + static_cast<std::size_t>(y + box.y0) * W + box.x0;
+    const float* d = distance.ptr<float>(y);
+    for (int x = 0; x < bw; ++x)
+    {
+      if (labels[x] == region)
+      {
+        dmax = std::max(dmax, d[x]);
+      }
+    }
+  }
+  ForRows(0, bh, [&](int y) {
+    const std::size_t row = static_cast<std::size_t>(y + box.y0) * W + box.x0;
+    const int* labels = regions.data.data() + row;
+    const float* d = distance.ptr<float>(y);
+    const float* dx = gx.ptr<float>(y);
+    const float* dy = gy.ptr<float>(y);
+    for (int x = 0; x < bw; ++x)
+    {
+      if (labels[x] != region)
+      {
+        continue;
+      }
+      const std::size_t at = static_cast<std::size_t>(y) * bw + x;
+      const double g2 = static_cast<double>(dx[x]) * dx[x] + static_cast<double>(dy[x]) * dy[x];
+      if (g2 < 0.25 && nearest[at] >= 0)
+      {
+        const Sample& q = samples[static_cast<std::size_t>(nearest[at])];
+        out.tensors[row + x] = DirectionTensor(q.nx, q.ny);
+      }
+      else
+      {
+        out.tensors[row + x] = DirectionTensor(dx[x], dy[x]);
+      }
+      out.weights[row + x] = dmax > 0.0f ? 1.0 - static_cast<double>(d[x]) / dmax : 1.0;
+      out.distances[row + x] = d[x];
+    }
+  });
+}
+
+// A stroke resampled at unit spacing along its polyline (its end points kept).
+std::vector<PixelPoint> Resample(const Stroke& stroke)
+{
+  std::vector<PixelPoint> out;
+  if (stroke.points.empty())
+  {
+    return out;
+  }
+  out.push_back(stroke.points.front());
+  double carried = 0.0; // length walked since the last emitted point
+  for (std::size_t i = 1; i < stroke.points.size(); ++i)
+  {
+    const PixelPoint a = stroke.points[i - 1], b = stroke.points[i];
+    const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+    if (!std::isfinite(len))
+    {
+      throw Error("stroke points must be finite");
+    }
+    double s = 1.0 - carried;
+    while (s <= len)
+    {
+      out.push_back({ a[0] + (b[0] - a[0]) * s / len, a[1] + (b[1] - a[1]) * s / len });
+      s += 1.0;
+    }
+    carried = len - (s - 1.0);
+  }
+  const PixelPoint last = stroke.points.back();
+  if (carried > 1e-9)
+  {
+    out.push_back(last);
+  }
+  return out;
+}
+
+} // namespace
+
+WeightedTensorRaster LineTensorField(const Raster<int>& regions,
+  const std::vector<LineSingularitySpline>& splines, const StrokeFieldOptions& options)
+{
+  CheckLabels(regions);
+  WeightedTensorRaster out;
+  out.width = regions.width;
+  out.height = regions.height;
+  out.tensors.assign(regions.data.size(), SymmetricTensor{});
+  out.weights.assign(regions.data.size(), 0.0);
+  out.distances.assign(regions.data.size(), std::numeric_limits<double>::infinity());
+  int maxLabel = 0;
+  const std::vector<Box> boxes = LabelBoxes(regions, maxLabel);
+  for (int k = 0; k <= maxLabel; ++k)
+  {
+    if (!boxes[static_cast<std::size_t>(k)].Empty())
+    {
+      RegionLineField(
+        regions, splines, k, boxes[static_cast<std::size_t>(k)], options.lineMargin, out);
+    }
+  }
+  return out;
+}
+
+WeightedTensorRaster UserTensorField(const Raster<int>& regions,
+  const std::vector<Stroke>& strokes, const std::vector<int>& strokeRegions,
+  const StrokeFieldOptions& options)
+{
+  CheckLabels(regions);
+  if (strokeRegions.size() != strokes.size())
+  {
+    throw Error("every stroke needs its region (" + std::to_string(strokes.size()) +
+      " strokes, " + std::to_string(strokeRegions.size()) + " regions)");
+  }
+  if (options.neighbours < 1 || options.tangentOffset < 1 || !(options.basisLength > 0.0))
+  {
+    throw Error("the user field needs neighbours >= 1, tangent offset >= 1, basis length > 0");
+  }
+  WeightedTensorRaster out;
+  out.width = regions.width;
+  out.height = regions.height;
+  out.tensors.assign(regions.data.size(), SymmetricTensor{});
+  out.weights.assign(regions.data.size(), 0.0);
+  int maxLabel = 0;
+  const std::vector<Box> boxes = LabelBoxes(regions, maxLabel);
+
+  // Per region: the resampled stroke points and the tensors T_j of their perpendiculars.
+  std::vector<std::vector<PixelPoint>> points(static_cast<std::size_t>(maxLabel) + 1);
+  std::vector<std::vector<SymmetricTensor>> tensors(points.size());
+  for (std::size_t i = 0; i < strokes.size(); ++i)
+  {
+    const int r = strokeRegions[i];
+    if (r < 1 || r > maxLabel)
+    {
+      continue; // a stroke whose region is not in the image shapes nothing
+    }
+    const std::vector<PixelPoint> p = Resample(strokes[i]);
+    const int n = static_cast<int>(p.size());
+    if (n < 2)
+    {
+      continue;
+    }
+    for (int j = 0; j < n; ++j)
+    {
+      const PixelPoint& a = p[static_cast<std::size_t>(std::min(n - 1, j + options.tangentOffset))];
+      const PixelPoint& b = p[static_cast<std::size_t>(std::max(0, j - options.tangentOffset))];
+      const double vx = 0.5 * (a[0] - b[0]), vy = 0.5 * (a[1] - b[1]);
+      points[static_cast<std::size_t>(r)].push_back(p[static_cast<std::size_t>(j)]);
+      tensors[static_cast<std::size_t>(r)].push_back(DirectionTensor(-vy, vx));
+    }
+  }
+
+  const int W = regions.width;
+  const int k = options.neighbours;
+  const double invLength = 1.0 / options.basisLength;
+  for (int r = 1; r <= maxLabel; ++r)
+  {
+    const Box box = boxes[static_cast<std::size_t>(r)];
+    const std::vector<PixelPoint>& p = points[static_cast<std::size_t>(r)];
+    if (box.Empty() || p.empty())
+    {
+      continue;
+    }
+    const PointTree tree(p);
+    const std::vector<SymmetricTensor>& t = tensors[static_cast<std::size_t>(r)];
+    std::vector<float> dU(static_cast<std::size_t>(box.x1 - box.x0 + 1) * (box.y1 - box.y0 + 1),
+      -1.0f);
+    const int bw = box.x1 - box.x0 + 1;
+    ForRows(box.y0, box.y1 + 1, [&](int y) {
+      PointTree::Neighbours found;
+      double bound = std::numeric_limits<double>::infinity();
+      const int* labels = regions.data.data() + static_cast<std::size_t>(y) * W;
+      for (int x = box.x0; x <= box.x1; ++x)
+      {
+        if (labels[x] != r)
+        {
+          bound = std::numeric_limits<double>::infinity();
+          continue;
+        }
+        // The k nearest of the previous pixel are within its k-th distance + 1 of this one.
+        tree.Nearest({ static_cast<double>(x), static_cast<double>(y) }, k, bound, found);
+        const double d0 = found.distance[0];
+        SymmetricTensor sum;
+        double wsum = 0.0;
+        for (int m = 0; m < found.count; ++m)
+        {
+          // b relative to the nearest point's, which stays finite far from the strokes.
+          const double b = std::exp(-(found.distance[m] - d0) * invLength);
+          const SymmetricTensor& tj = t[static_cast<std::size_t>(found.index[m])];
+          sum.xx += b * tj.xx;
+          sum.xy += b * tj.xy;
+          sum.yy += b * tj.yy;
+          wsum += b;
+        }
+        const std::size_t at = static_cast<std::size_t>(y) * W + x;
+        out.tensors[at] = { sum.xx / wsum, sum.xy / wsum, sum.yy / wsum };
+        dU[static_cast<std::size_t>(y - box.y0) * bw + (x - box.x0)] = static_cast<float>(d0);
+        bound = found.distance[found.count - 1] + 1.0;
+      }
+    });
+    float dmax = 0.0f;
+    for (float d : dU)
+    {
+      dmax = std::max(dmax, d);
+    }
+    ForRows(box.y0, box.y1 + 1, [&](int y) {
+      const float* d = dU.data() + static_cast<std::size_t>(y - box.y0) * bw - box.x0;
+      double* w = out.weights.data() + static_cast<std::size_t>(y) * W;
+      for (int x = box.x0; x <= box.x1; ++x)
+      {
+        if (d[x] >= 0.0f)
+        {
+          w[x] = dmax > 0.0f ? 1.0 - static_cast<double>(d[x]) / dmax : 1.0;
+        }
+      }
+    });
+  }
+  return out;
+}
+
+
+WeightedTensorRaster ColorTensorField(const Raster<float>& image, const StrokeFieldOptions& options)
+{
+  const int W = image.width, H = image.height, C = image.channels;
+  if (W <= 0 || H <= 0 || (C != 1 && C != 3 && C != 4) ||
+    image.data.size() != static_cast<std::size_t>(W) * H * C)
+  {
+    throw Error("the image must be a non-empty raster with 1, 3 or 4 channels");
+  }
+  if (!(options.colorSigma > 0.0) || options.colorSigma > 100.0)
+  {
+    throw Error("the colour filter's sigma must be in (0, 100]");
+  }
+  const int used = C == 1 ? 1 : 3;
+  cv::Mat jxx = cv::Mat::zeros(H, W, CV_32F), jxy = cv::Mat::zeros(H, W, CV_32F),
+          jyy = cv::Mat::zeros(H, W, CV_32F);
+  const cv::Mat all(H, W, CV_32FC(C), const_cast<float*>(image.data.data()));
+  for (int c = 0; c < used; ++c)
+  {
+    cv::Mat channel, dx, dy;
+    cv::extractChannel(all, channel, c);
+    detail::GaussianGradient(channel, options.colorSigma, dx, dy);
+    cv::accumulateSquare(dx, jxx);
+    cv::accumulateProduct(dx, dy, jxy);
+    cv::accumulateSquare(dy, jyy);
+  }
+  WeightedTensorRaster out;
+  out.width = W;
+  out.height = H;
+  out.tensors.resize(static_cast<std::size_t>(W) * H);
+  out.weights.resize(out.tensors.size());
+  // e_1, the major eigenvalue, into the weights first; e_1^max after.
+  ForRows(0, H, [&](int y) {
+    const float* a = jxx.ptr<float>(y);
+    const float* b = jxy.ptr<float>(y);
+    const float* c = jyy.ptr<float>(y);
+    for (int x = 0; x < W; ++x)
+    {
+      const std::size_t at = static_cast<std::size_t>(y) * W + x;
+      const double xx = a[x], xy = b[x], yy = c[x];
+      out.weights[at] = 0.5 * (xx + yy + std::sqrt((xx - yy) * (xx - yy) + 4.0 * xy * xy));
+      out.tensors[at] = UnitTrace({ xx, xy, yy });
+    }
+  });
+  double e1max = 0.0;
+  for (double w : out.weights)
+  {
+    e1max = std::isnan(w) ? w : std::max(e1max, w);
+    if (std::isnan(e1max))
+    {
+      break;
+    }
+  }
+  if (!std::isfinite(e1max))
+  {
+    throw Error("the image holds NaN or infinite values");
+  }
+  const double scale = e1max > 0.0 ? 1.0 / e1max : 0.0;
+  for (double& w : out.weights)
+  {
+    w = std::min(1.0, w * scale);
+  }
+  return out;
+}
+
+CombinedTensorField CombineTensorFields(const WeightedTensorRaster& line,
+  const WeightedTensorRaster& user, const WeightedTensorRaster& color,
+  const StrokeFieldOptions& options)
+{
+  if (!(options.continuityBand >= 0.0))
+  {
+    throw Error("the continuity band must be >= 0 pixels");
+  }
+  const std::size_t n = line.tensors.size();
+  for (const WeightedTensorRaster* f : { &line, &user, &color })
+  {
+    if (f->width != line.width || f->height != line.height || f->tensors.size() != n ||
+      f->weights.size() != n)
+    {
+      throw Error("the line, user and colour fields must have the same size");
+    }
+  }
+  CombinedTensorField out;
+  out.width = line.width;
+  out.height = line.height;
+  out.tensors.resize(n);
+  const bool fade = options.continuityBand > 0.0 && line.distances.size() == n;
+  const double band = options.continuityBand;
+  out.lineWeights = line.weights;
+  out.userWeights.resize(n);
+  out.colorWeights.resize(n);
+  ForRows(0, line.height, [&](int y) {
+    const std::size_t begin = static_cast<std::size_t>(y) * line.width;
+    for (std::size_t k = begin; k < begin + static_cast<std::size_t>(line.width); ++k)
+    {
+      double f = 1.0;
+      if (fade && line.distances[k] < band)
+      {
+        f = line.distances[k] / band;
+        f *= f;
+      }
+      const double wl = line.weights[k], wu = f * user.weights[k];
+      const double wc = f * std::max(color.weights[k] - wl, 0.0);
+      out.userWeights[k] = wu;
+      out.colorWeights[k] = wc;
+      const double s = wl + wu + wc;
+      if (!(s > 0.0))
+      {
+        out.tensors[k] = {};
+        continue;
+      }
+      const SymmetricTensor &a = line.tensors[k], &b = user.tensors[k], &c = color.tensors[k];
+      const SymmetricTensor t{ (wl * a.xx + wu * b.xx + wc * c.xx) / s,
+        (wl * a.xy + wu * b.xy + wc * c.xy) / s, (wl * a.yy + wu * b.yy + wc * c.yy) / s };
+      out.tensors[k] = TurnQuarter(t);
+    }
+  });
+  return out;
+}
+
+CombinedTensorField StrokeTensorField(const Raster<float>& image, const Raster<int>& regions,
+  const std::vector<LineSingularitySpline>& splines, const std::vector<Stroke>& strokes,
+  const std::vector<int>& strokeRegions, const StrokeFieldOptions& options)
+{
+  if (image.width != regions.width || image.height != regions.height)
+  {
+    throw Error("the image (" + std::to_string(image.width) + " x " +
+      std::to_string(image.height) + ") and the region image (" + std::to_string(regions.width) +
+      " x " + std::to_string(regions.height) + ") differ in size");
+  }
+  return CombineTensorFields(LineTensorField(regions, splines, options),
+    UserTensorField(regions, strokes, strokeRegions, options), ColorTensorField(image, options),
+    options);
+}
+
+} // namespace tfd

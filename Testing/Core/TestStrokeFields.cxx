@@ -1,0 +1,497 @@
+// The tensor fields of stroke-driven design (paper 2, IV-B) and paper 1's image edge fields.
+#include "Error.h"
+#include "ImageEdgeField.h"
+#include "PointTree.h"
+#include "StrokeFields.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace
+{
+const double Pi = 3.14159265358979323846;
+
+// The angle in degrees between the major eigenvector of t and the direction (dx, dy), in [0, 90].
+double MajorAngle(const tfd::SymmetricTensor& t, double dx, double dy)
+{
+  const tfd::EigenStructure e = tfd::Decompose(t);
+  const double dot = e.major[0] * dx + e.major[1] * dy;
+  const double cross = e.major[0] * dy - e.major[1] * dx;
+  return std::atan2(std::abs(cross), std::abs(dot)) * 180.0 / Pi;
+}
+
+// Sinusoidal stripes of the given period whose crests run along direction angle `along`, with a
+// different phase in each colour channel.
+tfd::Raster<float> Stripes(int w, int h, double along, double period)
+{
+  tfd::Raster<float> image(w, h, 3);
+  const double nx = -std::sin(along), ny = std::cos(along);
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      const double s = 2.0 * Pi * (nx * x + ny * y) / period;
+      for (int c = 0; c < 3; ++c)
+      {
+        image(x, y, c) = static_cast<float>(128.0 + 100.0 * std::sin(s + 0.7 * c));
+      }
+    }
+  }
+  return image;
+}
+
+// A cubic piece of the circle (centre c, radius r) from angle a to angle b (Bezier to power form).
+tfd::LineSingularitySpline Arc(double cx, double cy, double r, double a, double b, int region)
+{
+  const double k = 4.0 / 3.0 * std::tan((b - a) / 4.0);
+  const double p0[2] = { cx + r * std::cos(a), cy + r * std::sin(a) };
+  const double p3[2] = { cx + r * std::cos(b), cy + r * std::sin(b) };
+  const double p1[2] = { p0[0] - k * r * std::sin(a), p0[1] + k * r * std::cos(a) };
+  const double p2[2] = { p3[0] + k * r * std::sin(b), p3[1] - k * r * std::cos(b) };
+  tfd::LineSingularitySpline s;
+  s.region = region;
+  for (int d = 0; d < 2; ++d)
+  {
+    s.coefficients[0][d] = p0[d];
+    s.coefficients[1][d] = 3.0 * (p1[d] - p0[d]);
+    s.coefficients[2][d] = 3.0 * (p0[d] - 2.0 * p1[d] + p2[d]);
+    s.coefficients[3][d] = -p0[d] + 3.0 * p1[d] - 3.0 * p2[d] + p3[d];
+  }
+  return s;
+}
+
+tfd::Stroke Segment(double x0, double y0, double x1, double y1)
+{
+  tfd::Stroke s;
+  s.points = { { x0, y0 }, { x1, y1 } };
+  return s;
+}
+
+// A disk region (label 1) of radius 30 in a 100 x 100 image over stripes, its boundary as eight
+// cubic pieces with the given side continuity, a straight stroke across it at 45 degrees.
+struct DiskScene
+{
+  static constexpr double Cx = 50.0, Cy = 50.0, R = 30.0;
+  tfd::Raster<float> image = Stripes(100, 100, 0.3, 9.0);
+  tfd::Raster<int> regions{ 100, 100, 1, 0 };
+  std::vector<tfd::LineSingularitySpline> splines;
+  std::vector<tfd::Stroke> strokes{ Segment(40.0, 40.0, 60.0, 60.0) };
+  std::vector<int> strokeRegions{ 1 };
+
+  DiskScene(bool inward, bool outward)
+  {
+    for (int y = 0; y < 100; ++y)
+    {
+      for (int x = 0; x < 100; ++x)
+      {
+        regions(x, y) = std::hypot(x - Cx, y - Cy) <= R ? 1 : 0;
+      }
+    }
+    for (int i = 0; i < 8; ++i)
+    {
+      splines.push_back(Arc(Cx, Cy, R, i * Pi / 4.0, (i + 1) * Pi / 4.0, 1));
+      splines.back().inwardContinuous = inward;
+      splines.back().outwardContinuous = outward;
+    }
+  }
+  tfd::CombinedTensorField Field() const
+  {
+    return tfd::StrokeTensorField(image, regions, splines, strokes, strokeRegions);
+  }
+  // The field the same data give with no line singularity at all: "its own data".
+  tfd::CombinedTensorField OwnData() const
+  {
+    return tfd::StrokeTensorField(image, regions, {}, strokes, strokeRegions);
+  }
+};
+
+enum class Side
+{
+  Inward,
+  Outward
+};
+
+// The largest angle between the combined field's major eigenvector and the circle's tangent over
+// the pixels of one side within 3 pixels of the circle (but not on the rasterised line itself).
+double WorstTangentAngle(const tfd::CombinedTensorField& f, Side side)
+{
+  double worst = 0.0;
+  for (int y = 0; y < f.height; ++y)
+  {
+    for (int x = 0; x < f.width; ++x)
+    {
+      const double dx = x - DiskScene::Cx, dy = y - DiskScene::Cy;
+      const double r = std::hypot(dx, dy);
+      const bool band = side == Side::Inward ? (r >= DiskScene::R - 3.0 && r <= DiskScene::R - 1.0)
+                                             : (r >= DiskScene::R + 1.0 && r <= DiskScene::R + 3.0);
+      if (band)
+      {
+        worst = std::max(worst, MajorAngle(f.tensors[static_cast<std::size_t>(y) * f.width + x], -dy, dx));
+      }
+    }
+  }
+  return worst;
+}
+
+// The largest difference between two fields' tensors over one side's band (0 to 3 pixels away).
+double WorstDifference(
+  const tfd::CombinedTensorField& a, const tfd::CombinedTensorField& b, Side side, int& count)
+{
+  double worst = 0.0;
+  count = 0;
+  for (int y = 0; y < a.height; ++y)
+  {
+    for (int x = 0; x < a.width; ++x)
+    {
+      const double r = std::hypot(x - DiskScene::Cx, y - DiskScene::Cy);
+      const bool band = side == Side::Inward ? (r >= DiskScene::R - 3.0 && r <= DiskScene::R)
+                                             : (r > DiskScene::R && r <= DiskScene::R + 3.0);
+      if (!band)
+      {
+        continue;
+      }
+      ++count;
+      const std::size_t k = static_cast<std::size_t>(y) * a.width + x;
+      worst = std::max({ worst, std::abs(a.tensors[k].xx - b.tensors[k].xx),
+        std::abs(a.tensors[k].xy - b.tensors[k].xy), std::abs(a.tensors[k].yy - b.tensors[k].yy) });
+    }
+  }
+  return worst;
+}
+} // namespace
+
+TEST(PointTree, FindsTheExactNearestPointsWithAndWithoutABound)
+{
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 100.0);
+  std::vector<std::array<double, 2>> points(500);
+  for (auto& p : points)
+  {
+    p = { u(rng), u(rng) };
+  }
+  const tfd::PointTree tree(points);
+  for (int q = 0; q < 200; ++q)
+  {
+    const std::array<double, 2> x{ u(rng) * 1.2 - 10.0, u(rng) * 1.2 - 10.0 };
+    std::vector<double> d;
+    for (const auto& p : points)
+    {
+      d.push_back(std::hypot(p[0] - x[0], p[1] - x[1]));
+    }
+    std::sort(d.begin(), d.end());
+    for (double bound : { std::numeric_limits<double>::infinity(), d[4] + 0.5, 0.1 })
+    {
+      tfd::PointTree::Neighbours n;
+      tree.Nearest(x, 5, bound, n);
+      ASSERT_EQ(n.count, 5);
+      for (int i = 0; i < 5; ++i)
+      {
+        EXPECT_DOUBLE_EQ(n.distance[i], d[static_cast<std::size_t>(i)]);
+        const auto& p = points[static_cast<std::size_t>(n.index[i])];
+        EXPECT_DOUBLE_EQ(std::hypot(p[0] - x[0], p[1] - x[1]), n.distance[i]);
+      }
+    }
+  }
+}
+
+TEST(UserField, StraightStrokeGivesItsPerpendicularExactly)
+{
+  // A stroke at 30 degrees across a region covering the whole image: T_U's major eigenvector is
+  // the stroke's perpendicular everywhere (to rounding), and the combined field's major
+  // eigenvector is the stroke direction itself.
+  tfd::Raster<int> regions(64, 48, 1, 1);
+  const double a = 30.0 * Pi / 180.0;
+  const std::vector<tfd::Stroke> strokes{ Segment(
+    20.0, 20.0, 20.0 + 25.0 * std::cos(a), 20.0 + 25.0 * std::sin(a)) };
+  const tfd::WeightedTensorRaster user = tfd::UserTensorField(regions, strokes, { 1 });
+  double worstPerpendicular = 0.0, lo = 1.0, hi = 0.0;
+  for (std::size_t k = 0; k < user.tensors.size(); ++k)
+  {
+    worstPerpendicular =
+      std::max(worstPerpendicular, MajorAngle(user.tensors[k], -std::sin(a), std::cos(a)));
+    lo = std::min(lo, user.weights[k]);
+    hi = std::max(hi, user.weights[k]);
+  }
+  EXPECT_LT(worstPerpendicular, 1e-6);
+  EXPECT_GE(lo, 0.0);
+  EXPECT_DOUBLE_EQ(lo, 0.0); // the farthest pixel
+  EXPECT_LE(hi, 1.0);
+  EXPECT_GT(hi, 0.97); // pixels within a pixel of the stroke
+
+  tfd::Raster<float> flat(64, 48, 1, 0.5f);
+  const tfd::CombinedTensorField f = tfd::StrokeTensorField(flat, regions, {}, strokes, { 1 });
+  double worstAlong = 0.0;
+  for (std::size_t k = 0; k < f.tensors.size(); ++k)
+  {
+    if (f.userWeights[k] > 0.0)
+    {
+      worstAlong = std::max(worstAlong, MajorAngle(f.tensors[k], std::cos(a), std::sin(a)));
+    }
+  }
+  EXPECT_LT(worstAlong, 1e-6);
+}
+
+TEST(UserField, AveragesOnlyTheNearestPointsOfTheOwnRegion)
+{
+  // Two regions side by side, a vertical stroke in the left one and a horizontal one in the right:
+  // each region follows its own stroke only, and label 0 gets no user field.
+  tfd::Raster<int> regions(60, 30, 1, 0);
+  for (int y = 0; y < 30; ++y)
+  {
+    for (int x = 0; x < 60; ++x)
+    {
+      regions(x, y) = x < 28 ? 1 : (x >= 32 ? 2 : 0);
+    }
+  }
+  const std::vector<tfd::Stroke> strokes{ Segment(10.0, 5.0, 10.0, 25.0),
+    Segment(35.0, 15.0, 55.0, 15.0) };
+  const tfd::WeightedTensorRaster user = tfd::UserTensorField(regions, strokes, { 1, 2 });
+  for (int y = 0; y < 30; ++y)
+  {
+    for (int x = 0; x < 60; ++x)
+    {
+      const std::size_t k = static_cast<std::size_t>(y) * 60 + x;
+      if (regions(x, y) == 0)
+      {
+        EXPECT_EQ(user.weights[k], 0.0);
+        continue;
+      }
+      // perpendicular of a vertical stroke is horizontal, and the other way round
+      const bool left = regions(x, y) == 1;
+      EXPECT_LT(MajorAngle(user.tensors[k], left ? 1.0 : 0.0, left ? 0.0 : 1.0), 1e-6)
+        << x << " " << y;
+    }
+  }
+}
+
+TEST(ColorField, StripesGiveTheStripeDirection)
+{
+  const double along = 25.0 * Pi / 180.0;
+  const tfd::Raster<float> image = Stripes(80, 60, along, 10.0);
+  const tfd::WeightedTensorRaster c = tfd::ColorTensorField(image);
+  // The combined field outside every region is the colour field turned: along the stripes.
+  const tfd::Raster<int> none(80, 60, 1, 0);
+  const tfd::CombinedTensorField f = tfd::StrokeTensorField(image, none, {}, {}, {});
+  double worstAcross = 0.0, worstAlong = 0.0, hi = 0.0;
+  for (int y = 5; y < 55; ++y) // away from the replicated borders
+  {
+    for (int x = 5; x < 75; ++x)
+    {
+      const std::size_t k = static_cast<std::size_t>(y) * 80 + x;
+      hi = std::max(hi, c.weights[k]);
+      EXPECT_GE(c.weights[k], 0.0);
+      EXPECT_LE(c.weights[k], 1.0);
+      EXPECT_DOUBLE_EQ(f.colorWeights[k], c.weights[k]); // w_L = 0 here
+      worstAcross = std::max(worstAcross, MajorAngle(c.tensors[k], -std::sin(along), std::cos(along)));
+      worstAlong = std::max(worstAlong, MajorAngle(f.tensors[k], std::cos(along), std::sin(along)));
+    }
+  }
+  EXPECT_LT(worstAcross, 0.5);
+  EXPECT_LT(worstAlong, 0.5);
+  EXPECT_GT(hi, 0.99);
+}
+
+TEST(LineField, StraightLineGivesItsNormalAndWeightsFallWithDistance)
+{
+  // A horizontal spline along y = 20 of a region covering the image: T_L is the normal (y)
+  // everywhere, w_L is 1 on the line and falls linearly to 0 at the farthest row (to the
+  // distance error of quarter-pixel samples, 1/8 pixel at most).
+  tfd::Raster<int> regions(50, 40, 1, 1);
+  tfd::LineSingularitySpline s;
+  s.region = 1;
+  s.coefficients[0] = { 0.0, 20.0 };
+  s.coefficients[1] = { 49.0, 0.0 };
+  const tfd::WeightedTensorRaster line = tfd::LineTensorField(regions, { s });
+  for (int y = 0; y < 40; ++y)
+  {
+    for (int x = 0; x < 50; ++x)
+    {
+      const std::size_t k = static_cast<std::size_t>(y) * 50 + x;
+      ASSERT_LT(MajorAngle(line.tensors[k], 0.0, 1.0), 0.2) << x << " " << y;
+      ASSERT_NEAR(line.weights[k], 1.0 - std::abs(y - 20) / 20.0, 0.125 / 20.0) << x << " " << y;
+    }
+  }
+  // The same spline flagged discontinuous inward imposes nothing on its region.
+  s.inwardContinuous = false;
+  const tfd::WeightedTensorRaster none = tfd::LineTensorField(regions, { s });
+  EXPECT_EQ(*std::max_element(none.weights.begin(), none.weights.end()), 0.0);
+}
+
+TEST(CombinedField, DefaultSplineIsTangentInsideAndLeavesTheOutsideToItsData)
+{
+  // Default continuity: inward continuous, outward discontinuous (a single line singularity).
+  const DiskScene scene(true, false);
+  const tfd::CombinedTensorField f = scene.Field();
+  EXPECT_LT(WorstTangentAngle(f, Side::Inward), 5.0);
+  // Outside, the field is exactly what the data alone give (the colour field here), which is
+  // far from tangent somewhere.
+  int count = 0;
+  EXPECT_EQ(WorstDifference(f, scene.OwnData(), Side::Outward, count), 0.0);
+  EXPECT_GT(count, 100);
+  EXPECT_GT(WorstTangentAngle(f, Side::Outward), 45.0);
+  // And the inside is not its own data: the spline changed it.
+  EXPECT_GT(WorstTangentAngle(scene.OwnData(), Side::Inward), 45.0);
+}
+
+TEST(CombinedField, EquationThreeAloneIsNotTangentWhereTheStrokeWeighsIn)
+{
+  // Without the continuity band (eq. 3 exactly as printed) the stroke's weight near the boundary
+  // turns the field away from the tangent: the band is what makes the continuous side hold.
+  const DiskScene scene(true, false);
+  tfd::StrokeFieldOptions options;
+  options.continuityBand = 0.0;
+  const tfd::CombinedTensorField f = tfd::StrokeTensorField(
+    scene.image, scene.regions, scene.splines, scene.strokes, scene.strokeRegions, options);
+  EXPECT_GT(WorstTangentAngle(f, Side::Inward), 10.0);
+}
+
+TEST(CombinedField, EachSplineTypeConstrainsExactlyItsContinuousSides)
+{
+  struct Case
+  {
+    bool inward, outward;
+    tfd::LineSingularityType type;
+  };
+  for (const Case& c : { Case{ true, true, tfd::LineSingularityType::Separatrix },
+         Case{ false, false, tfd::LineSingularityType::Dual },
+         Case{ false, true, tfd::LineSingularityType::Single },
+         Case{ true, false, tfd::LineSingularityType::Single } })
+  {
+    const DiskScene scene(c.inward, c.outward);
+    ASSERT_EQ(scene.splines[0].Type(), c.type);
+    const tfd::CombinedTensorField f = scene.Field();
+    const tfd::CombinedTensorField own = scene.OwnData();
+    for (Side side : { Side::Inward, Side::Outward })
+    {
+      const bool continuous = side == Side::Inward ? c.inward : c.outward;
+      SCOPED_TRACE(std::string(side == Side::Inward ? "inward" : "outward") + " side of " +
+        (c.inward ? "C" : "D") + (c.outward ? "C" : "D"));
+      if (continuous)
+      {
+        EXPECT_LT(WorstTangentAngle(f, side), 5.0);
+      }
+      else
+      {
+        int count = 0;
+        EXPECT_EQ(WorstDifference(f, own, side, count), 0.0);
+        EXPECT_GT(count, 100);
+      }
+    }
+  }
+}
+
+TEST(CombinedField, WeightsLieInTheUnitIntervalAndFollowThePaper)
+{
+  const DiskScene scene(true, false);
+  const tfd::WeightedTensorRaster line = tfd::LineTensorField(scene.regions, scene.splines);
+  const tfd::WeightedTensorRaster color = tfd::ColorTensorField(scene.image);
+  const tfd::CombinedTensorField f = scene.Field();
+  for (std::size_t k = 0; k < f.tensors.size(); ++k)
+  {
+    for (double w : { f.lineWeights[k], f.userWeights[k], f.colorWeights[k] })
+    {
+      EXPECT_GE(w, 0.0);
+      EXPECT_LE(w, 1.0);
+    }
+    // w_C = max(e_1 / e_1^max - w_L, 0), and w_U, w_C faded in over the continuity band.
+    const double band = tfd::StrokeFieldOptions().continuityBand;
+    const double fade = std::pow(std::min(1.0, line.distances[k] / band), 2.0);
+    EXPECT_NEAR(
+      f.colorWeights[k], fade * std::max(color.weights[k] - line.weights[k], 0.0), 1e-12);
+    // Unit trace fields combine to unit trace (turning keeps the trace).
+    const double s = f.lineWeights[k] + f.userWeights[k] + f.colorWeights[k];
+    if (s > 0.0 && f.tensors[k].xx + f.tensors[k].yy > 0.0)
+    {
+      EXPECT_LE(f.tensors[k].xx + f.tensors[k].yy, 1.0 + 1e-9);
+    }
+  }
+  // Line weight: 1 on the circle, 0 at the farthest point of the disk (its centre).
+  EXPECT_NEAR(f.lineWeights[50 * 100 + 50], 0.0, 0.05);
+  EXPECT_DOUBLE_EQ(*std::max_element(f.lineWeights.begin(), f.lineWeights.end()), 1.0);
+}
+
+TEST(StrokeFields, BadInputIsAnError)
+{
+  const tfd::Raster<int> regions(10, 10, 1, 1);
+  const tfd::Raster<float> image(10, 10, 3, 1.0f);
+  const std::vector<tfd::Stroke> strokes{ Segment(1.0, 1.0, 8.0, 8.0) };
+  EXPECT_THROW(tfd::UserTensorField(regions, strokes, {}), tfd::Error);
+  EXPECT_THROW(tfd::ColorTensorField(tfd::Raster<float>(10, 10, 2)), tfd::Error);
+  EXPECT_THROW(tfd::ColorTensorField(tfd::Raster<float>()), tfd::Error);
+  tfd::Raster<float> nan(10, 10, 1, 1.0f);
+  nan(3, 4) = std::nanf("");
+  EXPECT_THROW(tfd::ColorTensorField(nan), tfd::Error);
+  EXPECT_THROW(
+    tfd::StrokeTensorField(tfd::Raster<float>(9, 10, 3), regions, {}, strokes, { 1 }), tfd::Error);
+  tfd::Raster<int> negative(10, 10, 1, 0);
+  negative(2, 2) = -1;
+  EXPECT_THROW(tfd::LineTensorField(negative, {}), tfd::Error);
+  tfd::Stroke bad = Segment(1.0, 1.0, std::nan(""), 3.0);
+  EXPECT_THROW(tfd::UserTensorField(regions, { bad }, { 1 }), tfd::Error);
+  tfd::StrokeFieldOptions options;
+  options.colorSigma = 0.0;
+  EXPECT_THROW(tfd::ColorTensorField(image, options), tfd::Error);
+  // A stroke of one point has no tangent: no user field, no crash.
+  tfd::Stroke dot;
+  dot.points = { { 4.0, 4.0 } };
+  const tfd::WeightedTensorRaster user = tfd::UserTensorField(regions, { dot }, { 1 });
+  EXPECT_EQ(*std::max_element(user.weights.begin(), user.weights.end()), 0.0);
+}
+
+namespace
+{
+// A bright upright rectangle (x 40..59, y 10..89) on a dark 100 x 100 image.
+tfd::Raster<float> TallRectangle()
+{
+  tfd::Raster<float> image(100, 100, 1, 20.0f);
+  for (int y = 10; y < 90; ++y)
+  {
+    for (int x = 40; x < 60; ++x)
+    {
+      image(x, y) = 220.0f;
+    }
+  }
+  return image;
+}
+} // namespace
+
+TEST(ImageEdgeField, TensorFieldIsSmoothWhereTheVectorFieldCancels)
+{
+  // Paper 1, Fig. 3: on the two long walls the turned gradients point opposite ways, so VIEF
+  // cancels in between; TIEF's tensors agree and stay vertical and anisotropic.
+  const tfd::Raster<float> image = TallRectangle();
+  tfd::ImageEdgeFieldOptions options;
+  const tfd::ImageEdgeField tief = tfd::ComputeImageEdgeField(image, options);
+  options.kind = tfd::EdgeFieldKind::Vector;
+  const tfd::ImageEdgeField vief = tfd::ComputeImageEdgeField(image, options);
+
+  // On a wall both are tangent to it.
+  for (const tfd::ImageEdgeField* f : { &tief, &vief })
+  {
+    const std::size_t wall = 50 * 100 + 40;
+    ASSERT_EQ(f->strong[wall], 1);
+    EXPECT_LT(MajorAngle(f->tensors[wall], 0.0, 1.0), 1e-6);
+  }
+  // At the centre: TIEF vertical with at least half the walls' anisotropy, VIEF nearly zero.
+  const std::size_t centre = 50 * 100 + 50;
+  EXPECT_EQ(tief.strong[centre], 0);
+  EXPECT_LT(MajorAngle(tief.tensors[centre], 0.0, 1.0), 2.0);
+  EXPECT_GT(tfd::Decompose(tief.tensors[centre]).anisotropy, 0.5);
+  const double vx = vief.vectors[2 * centre], vy = vief.vectors[2 * centre + 1];
+  EXPECT_LT(std::hypot(vx, vy), 0.1);
+  // The two walls' VIEF vectors are opposite.
+  const std::size_t left = 50 * 100 + 40, right = 50 * 100 + 59;
+  EXPECT_LT(vief.vectors[2 * left + 1] * vief.vectors[2 * right + 1], -0.5);
+}
+
+TEST(ImageEdgeField, FlatImageAndBadOptionsAreErrors)
+{
+  EXPECT_THROW(tfd::ComputeImageEdgeField(tfd::Raster<float>(20, 20, 1, 3.0f)), tfd::Error);
+  tfd::ImageEdgeFieldOptions options;
+  options.strongFraction = 0.0;
+  EXPECT_THROW(tfd::ComputeImageEdgeField(TallRectangle(), options), tfd::Error);
+  EXPECT_THROW(tfd::ComputeImageEdgeField(tfd::Raster<float>(1, 1, 1)), tfd::Error);
+}
