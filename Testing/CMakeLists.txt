@@ -10,6 +10,7 @@ add_executable(tfdCoreTests
   Core/TestEditing.cxx
   Core/TestHyperstreamlines.cxx
   Core/TestStrokeFields.cxx
+  Core/TestStrokeSegmentation.cxx
   Core/TestStrokesFile.cxx
   Core/TestTopologicalEditing.cxx)
 target_include_directories(tfdCoreTests PRIVATE Core)

@@ -8,6 +8,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${tfd_default_de
 add_library(tfdCore
   AtomicFile.cxx
   BasisField.cxx
+  BoundarySplines.cxx
   "${CMAKE_CURRENT_BINARY_DIR}/DefaultDesign.cxx"
   DegeneratePoints.cxx
   Design.cxx
@@ -22,6 +23,7 @@ add_library(tfdCore
   RegionSmoothing.cxx
   Separatrices.cxx
   StrokeFields.cxx
+  StrokeSegmentation.cxx
   StrokesFile.cxx
   SymmetricTensor.cxx
   TopologicalEditing.cxx
@@ -43,7 +45,7 @@ set(tfd_core_headers
   AtomicFile.h BasisField.h DefaultDesign.h DegeneratePoints.h Design.h DesignElement.h DesignFile.h Error.h FieldEdits.h
   Hyperstreamlines.h LineSingularity.h MatrixAction.h Region.h RegionSmoothing.h Separatrices.h
   TopologicalEditing.h
-  StrokesFile.h
+  StrokesFile.h BoundarySplines.h StrokeSegmentation.h
   ImageEdgeField.h PointTree.h StrokeFields.h
   SymmetricTensor.h TriangleMesh.h)
 install(TARGETS tfdCore EXPORT TFD

@@ -73,6 +73,11 @@ struct LineSingularitySpline
   int region = 0;                 ///< label of the region whose boundary this piece is on (>= 1)
   bool inwardContinuous = true;   ///< the field inside the region follows the tangent (default)
   bool outwardContinuous = false; ///< the field outside follows the tangent (default: no)
+  /// On a boundary shared with another region: that region's label and the index of the same
+  /// piece (traversed the other way) in its boundary; 0 and -1 elsewhere. The outward side of a
+  /// shared piece is the neighbour's inward side (paper 2, section IV-C).
+  int neighbourRegion = 0;
+  int neighbourSpline = -1;
 
   PixelPoint Evaluate(double t) const
   {
@@ -114,6 +119,8 @@ struct RegionBoundary
 {
   int region = 0;
   std::vector<PixelPoint> points;
+  /// Per point: the label of the pixel just outside it (0 outside every region).
+  std::vector<int> outsideRegions;
   std::vector<int> keyPoints;
   std::vector<LineSingularitySpline> splines;
 };

@@ -1,6 +1,7 @@
 #include "StrokesFile.h"
 
 #include "AtomicFile.h"
+#include "BoundarySplines.h"
 #include "Error.h"
 
 #include <nlohmann/json.hpp>
@@ -260,8 +261,19 @@ void ApplySplineChanges(const std::vector<SplineContinuityChange>& changes, Segm
     if (c.setOutward)
     {
       s.outwardContinuous = c.outwardContinuous;
+      // On a shared boundary the outward side is the neighbour's inward side.
+      for (RegionBoundary& n : result.boundaries)
+      {
+        if (s.neighbourRegion > 0 && n.region == s.neighbourRegion && s.neighbourSpline >= 0 &&
+          static_cast<std::size_t>(s.neighbourSpline) < n.splines.size())
+        {
+          n.splines[static_cast<std::size_t>(s.neighbourSpline)].inwardContinuous =
+            c.outwardContinuous;
+        }
+      }
     }
   }
+  UnifyContinuity(result.boundaries);
 }
 
 } // namespace tfd

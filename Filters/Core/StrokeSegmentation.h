@@ -1,0 +1,105 @@
+// StrokeSegmentation: the regions a user's strokes select in a reference image (paper 2,
+// section IV-A, eq. 1-2).
+//
+// Each stroke is rasterized into a mask M; the grey image, smoothed by a bilateral filter to
+// suppress noise, gives a Sobel gradient grad I; the geodesic distance
+//   D(x; M, grad I) = min over paths from M to x of  integral sqrt(|G'|^2 + gamma^2 (grad I . u)^2)
+// is computed by raster scans over the 8-neighbourhood, repeated until no distance changes; the
+// region of the stroke is {D <= tau}. With grey levels 0..255 and the Sobel gradient scaled to
+// grey levels per pixel, crossing an edge of contrast c costs about gamma * c on top of the path
+// length, so tau reads as "pixels of path plus grey levels crossed".
+//
+// Strokes are segmented in drawing order into one index image (0 outside every region, k inside
+// region k): see SegmentRegions for how a new region meets earlier ones. All coordinates are the
+// pixel frame of LineSingularity.h.
+#ifndef tfd_StrokeSegmentation_h
+#define tfd_StrokeSegmentation_h
+
+#include "BoundarySplines.h"
+#include "LineSingularity.h"
+
+#include <functional>
+#include <vector>
+
+namespace tfd
+{
+
+struct SegmentationOptions
+{
+  double tau = 60.0;              ///< region threshold on D (pixels + gamma * grey levels)
+  double gamma = 1.0;             ///< geodesic factor of eq. 2 (the paper uses 1)
+  int bilateralDiameter = 5;      ///< bilateral filter neighbourhood in pixels; 0 turns it off
+  double bilateralSigmaColor = 20.0; ///< bilateral filter range sigma, grey levels
+  double bilateralSigmaSpace = 3.0;  ///< bilateral filter spatial sigma, pixels
+  /// A new region covers (takes over) an earlier region's pixels when it overlaps at least this
+  /// fraction of the earlier region; otherwise it keeps out of the earlier region.
+  double coverFraction = 0.5;
+  /// Thin gaps of unlabelled pixels between two regions (a region within this many pixels on
+  /// each side) join the nearer region, so neighbouring regions share their boundary exactly.
+  int gapWidth = 2;
+};
+
+/// Throws tfd::Error when an option is out of range (tau <= 0 or not finite, gamma < 0, ...).
+void CheckSegmentationOptions(const SegmentationOptions& options);
+
+/// The grey image (0.299 R + 0.587 G + 0.114 B for 3 or 4 channels; alpha is ignored).
+Raster<float> GreyImage(const Raster<float>& image);
+
+/// The grey image after the bilateral filter of the options (a copy when it is off).
+Raster<float> SmoothGrey(const Raster<float>& grey, const SegmentationOptions& options);
+
+/// The 3x3 Sobel gradient, scaled to grey levels per pixel: channel 0 d/dx, channel 1 d/dy.
+Raster<float> SobelGradient(const Raster<float>& grey);
+
+/// The stroke mask M: 1 on every pixel the polyline passes through (each point rounded to its
+/// pixel, segments sampled every half pixel). Throws tfd::Error naming the point when the stroke
+/// is empty or a point lies outside the image (beyond the half-pixel border).
+Raster<unsigned char> StrokeMask(const Stroke& stroke, int width, int height, int strokeIndex = 0);
+
+/// The per-step costs of eq. 2 between 8-neighbours, computed once per image and reused for
+/// every stroke: sqrt(|d|^2 + gamma^2 a^2) with a = max(|g . d|, |grey difference|), g the mean
+/// Sobel gradient of the two pixels (the grey difference keeps paths from slipping diagonally
+/// through junctions of three regions, where both gradients can lie across the step).
+struct GeodesicSteps
+{
+  int width = 0;
+  int height = 0;
+  /// To the right, down, down-right and down-left neighbour of each pixel.
+  std::vector<float> right, down, downRight, downLeft;
+};
+GeodesicSteps MakeGeodesicSteps(
+  const Raster<float>& grey, const Raster<float>& gradient, double gamma);
+
+/// D(x; M, grad I) of eq. 1 (0 on the mask, +infinity where no path reaches). Returns the number
+/// of forward/backward scan pairs it took to converge.
+int GeodesicDistance(
+  const Raster<unsigned char>& mask, const GeodesicSteps& steps, Raster<float>& distance);
+
+/**
+ * Segments the strokes in order into an index image. Stroke k's region is the 4-connected part
+ * of {D <= tau} that holds most of its mask, with its holes of unlabelled pixels filled. Where
+ * it overlaps an earlier region j by at least coverFraction of j's pixels, it covers j there;
+ * otherwise it leaves j's pixels to j. A region that loses all its pixels disappears; labels are
+ * renumbered 1..K in order of the strokes that made them; each region keeps only its largest
+ * 4-connected part. strokeRegions[k] is the label holding most of stroke k's mask (0 if none).
+ * progress, when given, is called with a fraction in [0, 1] and returns false to abort (then the
+ * result is empty).
+ */
+bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& steps,
+  const SegmentationOptions& options, Raster<int>& regions, std::vector<int>& strokeRegions,
+  const std::function<bool(double)>& progress = {});
+
+/**
+ * The whole of section IV-A on an image of 1, 3 or 4 channels (grey levels 0..255): grey,
+ * bilateral smoothing, Sobel gradient, the regions of the strokes, their boundaries, key points
+ * and splines with shared boundaries unified. Throws tfd::Error on bad input (an empty image,
+ * another number of channels, no strokes, a stroke outside the image, options out of range).
+ * progress as for SegmentRegions; on abort the result is empty.
+ */
+Segmentation SegmentStrokes(const Raster<float>& image, const std::vector<Stroke>& strokes,
+  const SegmentationOptions& options, const BoundarySplineOptions& splineOptions = {},
+  const std::function<bool(double)>& progress = {});
+
+} // namespace tfd
+
+#endif

@@ -1,0 +1,356 @@
+// Stroke segmentation and line singularities (paper 2, IV-A): regions against the true shapes,
+// key points at corners, spline fit, shared boundaries without gaps, and bad input.
+#include "BoundarySplines.h"
+#include "Error.h"
+#include "StrokeImages.h"
+#include "StrokeSegmentation.h"
+#include "StrokesFile.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace
+{
+using tfd::testing::InDisk;
+using tfd::testing::PaintImage;
+using tfd::testing::RegionIoU;
+using tfd::testing::StraightStroke;
+
+tfd::SegmentationOptions WithTau(double tau)
+{
+  tfd::SegmentationOptions o;
+  o.tau = tau;
+  return o;
+}
+
+double WorstFit(const tfd::RegionBoundary& b)
+{
+  double worst = 0.0;
+  const std::size_t m = b.keyPoints.size();
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    worst = std::max(worst,
+      tfd::FitError(b.points, b.keyPoints[k], b.keyPoints[(k + 1) % m], b.splines[k]));
+  }
+  return worst;
+}
+
+// Every spline starts at its key point and ends where the next one starts.
+void ExpectJoined(const tfd::RegionBoundary& b)
+{
+  const std::size_t m = b.keyPoints.size();
+  ASSERT_EQ(b.splines.size(), m);
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    const tfd::PixelPoint end = b.splines[k].Evaluate(1.0);
+    const tfd::PixelPoint next = b.splines[(k + 1) % m].Evaluate(0.0);
+    EXPECT_NEAR(end[0], next[0], 1e-9);
+    EXPECT_NEAR(end[1], next[1], 1e-9);
+    const tfd::PixelPoint& key = b.points[b.keyPoints[k]];
+    EXPECT_NEAR(b.splines[k].Evaluate(0.0)[0], key[0], 1e-9);
+    EXPECT_NEAR(b.splines[k].Evaluate(0.0)[1], key[1], 1e-9);
+  }
+}
+
+TEST(StrokeSegmentation, DiskRegionMatchesTheDisk)
+{
+  const auto disk = [](int x, int y) { return InDisk(x, y, 64.0, 60.0, 35.0); };
+  const tfd::Raster<float> image =
+    PaintImage(128, 128, [&](int x, int y) { return disk(x, y) ? 230.0f : 20.0f; }, 3.0f);
+  const tfd::Segmentation s =
+    tfd::SegmentStrokes(image, { StraightStroke(50, 62, 78, 58) }, WithTau(120));
+  EXPECT_GE(RegionIoU(s.regions, 1, disk), 0.95);
+  ASSERT_EQ(s.boundaries.size(), 1u);
+  ASSERT_EQ(s.strokeRegions, std::vector<int>{ 1 });
+  const tfd::RegionBoundary& b = s.boundaries[0];
+  EXPECT_GT(b.points.size(), 200u);
+  // No key point interval longer than 30 points, every piece within a pixel of its points.
+  for (std::size_t k = 0; k < b.keyPoints.size(); ++k)
+  {
+    const int next = b.keyPoints[(k + 1) % b.keyPoints.size()];
+    const int gap = (next - b.keyPoints[k] + static_cast<int>(b.points.size())) %
+      static_cast<int>(b.points.size());
+    EXPECT_LE(gap, 30);
+  }
+  EXPECT_LT(WorstFit(b), 1.0);
+  ExpectJoined(b);
+  // Defaults: inward continuous, outward discontinuous: single line singularities.
+  for (const tfd::LineSingularitySpline& sp : b.splines)
+  {
+    EXPECT_EQ(sp.Type(), tfd::LineSingularityType::Single);
+    EXPECT_EQ(sp.neighbourRegion, 0);
+  }
+}
+
+TEST(StrokeSegmentation, RectangleKeyPointsSitAtItsCorners)
+{
+  // Pixels x 40..119, y 30..89: the region's corners are the pixel corners around them.
+  const auto rect = [](int x, int y) { return x >= 40 && x <= 119 && y >= 30 && y <= 89; };
+  const tfd::Raster<float> image =
+    PaintImage(160, 120, [&](int x, int y) { return rect(x, y) ? 255.0f : 0.0f; });
+  const tfd::Segmentation s =
+    tfd::SegmentStrokes(image, { StraightStroke(55, 45, 105, 75) }, WithTau(150));
+  EXPECT_GE(RegionIoU(s.regions, 1, rect), 0.95);
+  ASSERT_EQ(s.boundaries.size(), 1u);
+  const tfd::RegionBoundary& b = s.boundaries[0];
+  EXPECT_EQ(b.points.size(), 2u * (80 + 60));
+  const tfd::PixelPoint corners[4] = { { 39.5, 29.5 }, { 119.5, 29.5 }, { 119.5, 89.5 },
+    { 39.5, 89.5 } };
+  for (const tfd::PixelPoint& c : corners)
+  {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int k : b.keyPoints)
+    {
+      nearest = std::min(nearest, std::hypot(b.points[k][0] - c[0], b.points[k][1] - c[1]));
+    }
+    EXPECT_LE(nearest, 1.5) << "corner " << c[0] << ", " << c[1];
+  }
+  // The sides are straight: every piece reproduces them to well under a pixel.
+  EXPECT_LT(WorstFit(b), 0.75);
+  ExpectJoined(b);
+}
+
+TEST(StrokeSegmentation, TwoTouchingShapesShareOneBoundaryWithoutGap)
+{
+  // Two 40 x 40 squares side by side (x 30..69 and 70..109), of different grey.
+  const auto left = [](int x, int y) { return x >= 30 && x <= 69 && y >= 40 && y <= 79; };
+  const auto right = [](int x, int y) { return x >= 70 && x <= 109 && y >= 40 && y <= 79; };
+  const tfd::Raster<float> image = PaintImage(140, 120,
+    [&](int x, int y) { return left(x, y) ? 128.0f : (right(x, y) ? 255.0f : 0.0f); });
+  const tfd::Segmentation s = tfd::SegmentStrokes(image,
+    { StraightStroke(40, 50, 58, 70), StraightStroke(80, 70, 98, 50) }, WithTau(90));
+  ASSERT_EQ(s.boundaries.size(), 2u);
+  EXPECT_EQ(s.strokeRegions, (std::vector<int>{ 1, 2 }));
+  EXPECT_GE(RegionIoU(s.regions, 1, left), 0.95);
+  EXPECT_GE(RegionIoU(s.regions, 2, right), 0.95);
+
+  // Exactly the pieces on the shared side have a neighbour, each the other's reverse.
+  const tfd::RegionBoundary& a = s.boundaries[0];
+  const tfd::RegionBoundary& b = s.boundaries[1];
+  double sharedLength = 0.0;
+  int shared = 0;
+  for (const tfd::LineSingularitySpline& sa : a.splines)
+  {
+    if (sa.neighbourRegion == 0)
+    {
+      continue;
+    }
+    ++shared;
+    ASSERT_EQ(sa.neighbourRegion, 2);
+    ASSERT_GE(sa.neighbourSpline, 0);
+    ASSERT_LT(static_cast<std::size_t>(sa.neighbourSpline), b.splines.size());
+    const tfd::LineSingularitySpline& sb = b.splines[static_cast<std::size_t>(sa.neighbourSpline)];
+    EXPECT_EQ(sb.neighbourRegion, 1);
+    for (double t = 0.0; t <= 1.0; t += 0.125)
+    {
+      EXPECT_NEAR(sa.Evaluate(t)[0], sb.Evaluate(1.0 - t)[0], 1e-9);
+      EXPECT_NEAR(sa.Evaluate(t)[1], sb.Evaluate(1.0 - t)[1], 1e-9);
+    }
+    // The shared side lies on the crack x = 69.5 between the squares.
+    EXPECT_NEAR(sa.Evaluate(0.5)[0], 69.5, 0.75);
+    sharedLength += std::hypot(sa.Evaluate(1.0)[0] - sa.Evaluate(0.0)[0],
+      sa.Evaluate(1.0)[1] - sa.Evaluate(0.0)[1]);
+    // Types unified: inward kept, outward the neighbour's inward (continuous by default).
+    EXPECT_TRUE(sa.inwardContinuous);
+    EXPECT_TRUE(sa.outwardContinuous);
+    EXPECT_EQ(sa.Type(), tfd::LineSingularityType::Separatrix);
+  }
+  EXPECT_GE(shared, 2);
+  EXPECT_NEAR(sharedLength, 39.0, 2.0);
+  int sharedB = 0;
+  for (const tfd::LineSingularitySpline& sb : b.splines)
+  {
+    sharedB += sb.neighbourRegion != 0;
+  }
+  EXPECT_EQ(sharedB, shared);
+  ExpectJoined(a);
+  ExpectJoined(b);
+  EXPECT_LT(WorstFit(a), 1.0);
+  EXPECT_LT(WorstFit(b), 1.0);
+
+  // A user change to the outward side of a shared piece is the neighbour's inward side.
+  tfd::Segmentation edited = s;
+  int sharedIndex = -1;
+  for (std::size_t k = 0; k < a.splines.size() && sharedIndex < 0; ++k)
+  {
+    if (a.splines[k].neighbourRegion == 2)
+    {
+      sharedIndex = static_cast<int>(k);
+    }
+  }
+  tfd::SplineContinuityChange change;
+  change.region = 1;
+  change.spline = sharedIndex;
+  change.setOutward = true;
+  change.outwardContinuous = false;
+  tfd::ApplySplineChanges({ change }, edited);
+  const tfd::LineSingularitySpline& ea = edited.boundaries[0].splines[sharedIndex];
+  const tfd::LineSingularitySpline& eb =
+    edited.boundaries[1].splines[static_cast<std::size_t>(ea.neighbourSpline)];
+  EXPECT_FALSE(ea.outwardContinuous);
+  EXPECT_FALSE(eb.inwardContinuous);
+  EXPECT_TRUE(eb.outwardContinuous);
+  EXPECT_EQ(ea.Type(), tfd::LineSingularityType::Single);
+}
+
+TEST(StrokeSegmentation, ANewRegionCoversAnEarlierOneItMostlyOverlaps)
+{
+  const auto disk = [](int x, int y) { return InDisk(x, y, 50.0, 50.0, 30.0); };
+  const tfd::Raster<float> image =
+    PaintImage(100, 100, [&](int x, int y) { return disk(x, y) ? 200.0f : 10.0f; });
+  const tfd::Segmentation s = tfd::SegmentStrokes(
+    image, { StraightStroke(40, 40, 60, 40), StraightStroke(40, 60, 60, 60) }, WithTau(100));
+  EXPECT_EQ(s.boundaries.size(), 1u);
+  EXPECT_EQ(s.strokeRegions, (std::vector<int>{ 1, 1 }));
+  EXPECT_GE(RegionIoU(s.regions, 1, disk), 0.95);
+}
+
+TEST(StrokeSegmentation, GeodesicDistanceIsEuclideanOnAFlatImage)
+{
+  const tfd::Raster<float> flat(64, 64, 2, 0.0f);
+  const tfd::GeodesicSteps steps = tfd::MakeGeodesicSteps(tfd::Raster<float>(64, 64, 1, 7.0f), flat, 1.0);
+  tfd::Raster<unsigned char> mask(64, 64, 1, 0);
+  mask(10, 10) = 1;
+  tfd::Raster<float> d;
+  tfd::GeodesicDistance(mask, steps, d);
+  EXPECT_FLOAT_EQ(d(10, 10), 0.0f);
+  EXPECT_FLOAT_EQ(d(40, 10), 30.0f);
+  EXPECT_NEAR(d(40, 40), 30.0f * std::sqrt(2.0f), 1e-3);
+  // The 8-neighbourhood overestimates off the axes and diagonals by at most 8 %.
+  const double e = std::hypot(30.0, 12.0);
+  EXPECT_GE(d(40, 22), e - 1e-3);
+  EXPECT_LE(d(40, 22), 1.09 * e);
+}
+
+TEST(StrokeSegmentation, GeodesicDistanceFollowsAWindingCorridor)
+{
+  // A dark wall with a gap at alternating ends: the path must snake round, which takes more
+  // than one scan pair to find.
+  const tfd::Raster<float> image = PaintImage(60, 60, [](int x, int y) {
+    for (int wall = 10; wall < 60; wall += 10)
+    {
+      const bool gapRight = (wall / 10) % 2 == 1;
+      if (y == wall && (gapRight ? x < 55 : x > 4))
+      {
+        return 255.0f;
+      }
+    }
+    return 0.0f;
+  });
+  tfd::SegmentationOptions o;
+  o.bilateralDiameter = 0;
+  const tfd::Raster<float> grey = tfd::SmoothGrey(image, o);
+  const tfd::GeodesicSteps steps = tfd::MakeGeodesicSteps(grey, tfd::SobelGradient(grey), 1.0);
+  tfd::Raster<unsigned char> mask(60, 60, 1, 0);
+  mask(2, 2) = 1;
+  tfd::Raster<float> d;
+  const int pairs = tfd::GeodesicDistance(mask, steps, d);
+  EXPECT_GT(pairs, 2);
+  // Down the corridors without crossing a wall: more than 5 * 50 pixels of path, far less than
+  // the cost of crossing one wall (255 grey levels).
+  EXPECT_GT(d(2, 57), 250.0f);
+  EXPECT_LT(d(2, 57), 400.0f);
+}
+
+TEST(StrokeSegmentation, BadInputIsRejected)
+{
+  const tfd::Raster<float> image = PaintImage(50, 40, [](int, int) { return 0.0f; });
+  auto message = [&](const std::vector<tfd::Stroke>& strokes, const tfd::SegmentationOptions& o) {
+    try
+    {
+      tfd::SegmentStrokes(image, strokes, o);
+    }
+    catch (const tfd::Error& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const tfd::Stroke fine = StraightStroke(10, 10, 20, 20);
+  EXPECT_NE(message({}, {}).find("no strokes"), std::string::npos);
+  EXPECT_NE(message({ tfd::Stroke{} }, {}).find("stroke 0 has no points"), std::string::npos);
+  EXPECT_NE(message({ fine, StraightStroke(10, 10, 60, 20) }, {}).find("stroke 1, point"),
+    std::string::npos);
+  EXPECT_NE(message({ fine, StraightStroke(10, 10, 60, 20) }, {}).find("outside the 50 x 40 image"),
+    std::string::npos);
+  EXPECT_NE(message({ StraightStroke(-3, 10, 5, 5) }, {}).find("outside"), std::string::npos);
+  EXPECT_NE(message({ fine }, WithTau(0.0)).find("tau must be a positive number"),
+    std::string::npos);
+  EXPECT_NE(message({ fine }, WithTau(-1.0)).find("tau"), std::string::npos);
+  EXPECT_NE(message({ fine }, WithTau(std::nan(""))).find("tau"), std::string::npos);
+  tfd::SegmentationOptions g;
+  g.gamma = -1.0;
+  EXPECT_NE(message({ fine }, g).find("gamma"), std::string::npos);
+  tfd::Stroke nan;
+  nan.points.push_back({ std::nan(""), 3.0 });
+  EXPECT_NE(message({ nan }, {}).find("outside"), std::string::npos);
+  EXPECT_THROW(tfd::SegmentStrokes(tfd::Raster<float>(), { fine }, {}), tfd::Error);
+  EXPECT_THROW(tfd::SegmentStrokes(tfd::Raster<float>(8, 8, 2), { fine }, {}), tfd::Error);
+}
+
+TEST(StrokeSegmentation, AbortLeavesAnEmptyResult)
+{
+  const tfd::Raster<float> image = PaintImage(40, 40, [](int, int) { return 0.0f; });
+  const tfd::Segmentation s = tfd::SegmentStrokes(
+    image, { StraightStroke(5, 5, 30, 30) }, {}, {}, [](double f) { return f < 0.5; });
+  EXPECT_TRUE(s.boundaries.empty());
+  EXPECT_TRUE(s.regions.data.empty());
+}
+
+TEST(BoundarySplines, FitThroughTheEndsAndExactForACubic)
+{
+  std::vector<tfd::PixelPoint> points;
+  for (int j = 0; j <= 20; ++j)
+  {
+    const double t = j / 20.0;
+    points.push_back({ 1.0 + 2.0 * t - 3.0 * t * t + 4.0 * t * t * t, -2.0 + t * t * t });
+  }
+  for (int j = 1; j < 10; ++j)
+  {
+    points.push_back({ 4.0 - 0.3 * j, -1.0 - 0.1 * j }); // closes the loop
+  }
+  const tfd::LineSingularitySpline s = tfd::FitSpline(points, 0, 20);
+  EXPECT_NEAR(s.coefficients[1][0], 2.0, 1e-9);
+  EXPECT_NEAR(s.coefficients[2][0], -3.0, 1e-9);
+  EXPECT_NEAR(s.coefficients[3][0], 4.0, 1e-9);
+  EXPECT_NEAR(s.coefficients[3][1], 1.0, 1e-9);
+  EXPECT_LT(tfd::FitError(points, 0, 20, s), 1e-9);
+  const tfd::LineSingularitySpline r = tfd::ReversedSpline(s);
+  EXPECT_NEAR(r.Evaluate(0.3)[0], s.Evaluate(0.7)[0], 1e-12);
+  // Wrapping round the loop's start.
+  const tfd::LineSingularitySpline w = tfd::FitSpline(points, 25, 5);
+  EXPECT_NEAR(w.Evaluate(0.0)[0], points[25][0], 1e-12);
+  EXPECT_NEAR(w.Evaluate(1.0)[1], points[5][1], 1e-12);
+}
+
+TEST(BoundarySplines, TraceGoesClockwiseOnScreenAlongTheCracks)
+{
+  tfd::Raster<int> r(6, 5, 1, 0);
+  for (int y = 1; y <= 2; ++y)
+  {
+    for (int x = 1; x <= 3; ++x)
+    {
+      r(x, y) = 1;
+    }
+  }
+  const tfd::RegionBoundary b = tfd::TraceBoundary(r, 1);
+  ASSERT_EQ(b.points.size(), 10u); // perimeter 2 * (3 + 2)
+  EXPECT_DOUBLE_EQ(b.points[0][0], 1.0);
+  EXPECT_DOUBLE_EQ(b.points[0][1], 0.5); // top edge of pixel (1, 1)
+  EXPECT_DOUBLE_EQ(b.points[1][0], 2.0);
+  EXPECT_DOUBLE_EQ(b.points[3][0], 3.5); // then down the right side
+  EXPECT_DOUBLE_EQ(b.points[3][1], 1.0);
+  for (int o : b.outsideRegions)
+  {
+    EXPECT_EQ(o, 0);
+  }
+  // Pixels touching only at a corner are not one 4-connected region: the trace keeps to one.
+  tfd::Raster<int> d(4, 4, 1, 0);
+  d(1, 1) = 1;
+  d(2, 2) = 1;
+  EXPECT_EQ(tfd::TraceBoundary(d, 1).points.size(), 4u);
+}
+
+} // namespace
