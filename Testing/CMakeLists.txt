@@ -21,11 +21,13 @@ gtest_discover_tests(tfdCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "core")
 add_executable(tfdFilterTests
   Design/TestDesignField.cxx
   Editing/TestEditingFilters.cxx
+  LineSingularity/TestStrokeFieldFilters.cxx
   Topology/TestTopologyFilters.cxx)
 target_include_directories(tfdFilterTests PRIVATE Core)
 target_compile_definitions(tfdFilterTests PRIVATE "TFD_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
 target_link_libraries(tfdFilterTests PRIVATE
   TFD::Core TFD::FiltersDesign TFD::FiltersEditing TFD::FiltersTopology Eigen3::Eigen
+  TFD::FiltersLineSingularity
   GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::FiltersFlowPaths)
 gtest_discover_tests(tfdFilterTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "filters")

@@ -52,6 +52,8 @@ ImageEdgeField ComputeImageEdgeField(const Raster<float>& image, const ImageEdge
       }
     }
   }
+  double lo = 0.0, hi = 0.0;
+  cv::minMaxLoc(grey, &lo, &hi);
   cv::Mat gx, gy;
   detail::GaussianGradient(grey, options.sigma, gx, gy);
   double gmax = 0.0;
@@ -62,7 +64,8 @@ ImageEdgeField ComputeImageEdgeField(const Raster<float>& image, const ImageEdge
       gmax = std::max(gmax, std::hypot(double(gx.at<float>(y, x)), double(gy.at<float>(y, x))));
     }
   }
-  if (!(gmax > 0.0))
+  // Rounding leaves about 1e-7 of the values where the image is flat: that is no gradient.
+  if (!(hi > lo) || !(gmax > 1e-5 * (hi - lo)))
   {
     throw Error("the image is flat: it has no gradient to take edge directions from");
   }

@@ -466,6 +466,24 @@ WeightedTensorRaster ColorTensorField(const Raster<float>& image, const StrokeFi
     cv::accumulateProduct(dx, dy, jxy);
     cv::accumulateSquare(dy, jyy);
   }
+  // Rounding leaves derivatives of a flat image at about 1e-7 of its values, not zero: a
+  // gradient below 1e-5 of the image's value range (squared for e_1) is no gradient at all.
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  for (int c = 0; c < used; ++c)
+  {
+    for (std::size_t k = static_cast<std::size_t>(c); k < image.data.size(); k += static_cast<std::size_t>(C))
+    {
+      const float v = image.data[k];
+      if (!std::isfinite(v))
+      {
+        throw Error("the image holds NaN or infinite values");
+      }
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  }
+  const double range = static_cast<double>(hi) - static_cast<double>(lo);
+  const double floor = range > 0.0 ? 1e-10 * range * range : std::numeric_limits<double>::infinity();
   WeightedTensorRaster out;
   out.width = W;
   out.height = H;
@@ -480,22 +498,16 @@ WeightedTensorRaster ColorTensorField(const Raster<float>& image, const StrokeFi
     {
       const std::size_t at = static_cast<std::size_t>(y) * W + x;
       const double xx = a[x], xy = b[x], yy = c[x];
-      out.weights[at] = 0.5 * (xx + yy + std::sqrt((xx - yy) * (xx - yy) + 4.0 * xy * xy));
-      out.tensors[at] = UnitTrace({ xx, xy, yy });
+      const double e1 = 0.5 * (xx + yy + std::sqrt((xx - yy) * (xx - yy) + 4.0 * xy * xy));
+      const bool some = e1 > floor;
+      out.weights[at] = some ? e1 : 0.0;
+      out.tensors[at] = some ? UnitTrace({ xx, xy, yy }) : SymmetricTensor{};
     }
   });
   double e1max = 0.0;
   for (double w : out.weights)
   {
-    e1max = std::isnan(w) ? w : std::max(e1max, w);
-    if (std::isnan(e1max))
-    {
-      break;
-    }
-  }
-  if (!std::isfinite(e1max))
-  {
-    throw Error("the image holds NaN or infinite values");
+    e1max = std::max(e1max, w);
   }
   const double scale = e1max > 0.0 ? 1.0 / e1max : 0.0;
   for (double& w : out.weights)

@@ -1,0 +1,24 @@
+#include "tfdCombinedTensorField.h"
+
+#include "tfdStrokeFieldIO.h"
+
+#include "StrokeFields.h"
+
+#include "vtkImageData.h"
+#include "vtkObjectFactory.h"
+
+vtkStandardNewMacro(tfdCombinedTensorField);
+
+std::string tfdCombinedTensorField::Compute(const tfd::StrokeFieldInputs& inputs, vtkImageData* output)
+{
+  const tfd::CombinedTensorField f = tfd::StrokeTensorField(inputs.image, inputs.regions,
+    inputs.splines, inputs.strokes, inputs.strokeRegions, inputs.options);
+  if (!tfd::WritePixelTensors(output, f.width, f.height, f.tensors))
+  {
+    return "the combined field is not finite";
+  }
+  tfd::WritePixelValues(output, f.width, f.height, f.lineWeights, "LineWeight");
+  tfd::WritePixelValues(output, f.width, f.height, f.userWeights, "UserWeight");
+  tfd::WritePixelValues(output, f.width, f.height, f.colorWeights, "ColorWeight");
+  return "";
+}
