@@ -6,7 +6,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <string>
@@ -45,9 +47,31 @@ void CheckSegmentationOptions(const SegmentationOptions& o)
   }
 }
 
+namespace
+{
+// Gives r the shape, reusing its memory when the size is unchanged (fresh pages are costly).
+template <typename T>
+void Reshape(Raster<T>& r, int width, int height, int channels, T fill)
+{
+  r.width = width;
+  r.height = height;
+  r.channels = channels;
+  r.data.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
+      static_cast<std::size_t>(channels),
+    fill);
+}
+} // namespace
+
 Raster<float> GreyImage(const Raster<float>& image)
 {
-  Raster<float> grey(image.width, image.height, 1);
+  Raster<float> grey;
+  GreyImage(image, grey);
+  return grey;
+}
+
+void GreyImage(const Raster<float>& image, Raster<float>& grey)
+{
+  Reshape(grey, image.width, image.height, 1, 0.0f);
   const std::size_t n = grey.data.size();
   const std::size_t c = static_cast<std::size_t>(image.channels);
   for (std::size_t i = 0; i < n; ++i)
@@ -55,7 +79,6 @@ Raster<float> GreyImage(const Raster<float>& image)
     const float* p = image.data.data() + i * c;
     grey.data[i] = c >= 3 ? 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2] : p[0];
   }
-  return grey;
 }
 
 namespace
@@ -68,35 +91,82 @@ cv::Mat View(const Raster<float>& r)
 
 Raster<float> SmoothGrey(const Raster<float>& grey, const SegmentationOptions& options)
 {
+  Raster<float> out;
+  SmoothGrey(grey, options, out);
+  return out;
+}
+
+void SmoothGrey(const Raster<float>& grey, const SegmentationOptions& options, Raster<float>& out,
+  std::vector<unsigned char>* scratch)
+{
   if (options.bilateralDiameter <= 0)
   {
-    return grey;
+    out = grey;
+    return;
   }
-  Raster<float> out(grey.width, grey.height, 1);
+  Reshape(out, grey.width, grey.height, 1, 0.0f);
   cv::Mat dst = View(out);
+  const auto range = std::minmax_element(grey.data.begin(), grey.data.end());
+  if (range.first != grey.data.end() && *range.first >= 0.0f && *range.second <= 255.0f)
+  {
+    // Grey levels 0..255, as images are read: OpenCV's 8-bit bilateral filter is about twice
+    // as fast as its float one, and rounding to whole grey levels is far below its sigma.
+    std::vector<unsigned char> local;
+    std::vector<unsigned char>& bytes = scratch ? *scratch : local;
+    const std::size_t n = grey.data.size();
+    bytes.resize(2 * n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      bytes[i] = static_cast<unsigned char>(grey.data[i] + 0.5f);
+    }
+    cv::Mat in8(grey.height, grey.width, CV_8U, bytes.data());
+    cv::Mat out8(grey.height, grey.width, CV_8U, bytes.data() + n);
+    cv::bilateralFilter(in8, out8, options.bilateralDiameter, options.bilateralSigmaColor,
+      options.bilateralSigmaSpace, cv::BORDER_REPLICATE);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      out.data[i] = bytes[n + i];
+    }
+    return;
+  }
   cv::bilateralFilter(View(grey), dst, options.bilateralDiameter, options.bilateralSigmaColor,
     options.bilateralSigmaSpace, cv::BORDER_REPLICATE);
-  return out;
 }
 
 Raster<float> SobelGradient(const Raster<float>& grey)
 {
-  // The 3x3 Sobel kernel sums 8 central differences of one pixel each: scale 1/8 gives grey
-  // levels per pixel, so an edge's integral across it is its contrast.
-  Raster<float> gx(grey.width, grey.height, 1), gy(grey.width, grey.height, 1);
-  cv::Mat mx = View(gx), my = View(gy);
-  cv::Sobel(View(grey), mx, CV_32F, 1, 0, 3, 1.0 / 8.0, 0.0, cv::BORDER_REPLICATE);
-  cv::Sobel(View(grey), my, CV_32F, 0, 1, 3, 1.0 / 8.0, 0.0, cv::BORDER_REPLICATE);
-  Raster<float> g(grey.width, grey.height, 2);
-  for (std::size_t i = 0; i < gx.data.size(); ++i)
-  {
-    g.data[2 * i] = gx.data[i];
-    g.data[2 * i + 1] = gy.data[i];
-  }
+  Raster<float> g;
+  SobelGradient(grey, g);
   return g;
 }
 
-Raster<unsigned char> StrokeMask(const Stroke& stroke, int width, int height, int strokeIndex)
+void SobelGradient(const Raster<float>& grey, Raster<float>& g)
+{
+  // The 3x3 Sobel kernels (border pixels replicated) scaled by 1/8: they sum 8 central
+  // differences of one pixel each, so the result is in grey levels per pixel and an edge's
+  // integral across it is its contrast. Written out here to fill the interleaved (d/dx, d/dy)
+  // raster in one pass without temporaries.
+  const int w = grey.width, h = grey.height;
+  Reshape(g, w, h, 2, 0.0f);
+  for (int y = 0; y < h; ++y)
+  {
+    const float* up = grey.data.data() + static_cast<std::size_t>(std::max(y - 1, 0)) * w;
+    const float* mid = grey.data.data() + static_cast<std::size_t>(y) * w;
+    const float* dn = grey.data.data() + static_cast<std::size_t>(std::min(y + 1, h - 1)) * w;
+    float* out = g.data.data() + static_cast<std::size_t>(y) * w * 2;
+    for (int x = 0; x < w; ++x)
+    {
+      const int l = std::max(x - 1, 0), r = std::min(x + 1, w - 1);
+      out[2 * x] =
+        0.125f * ((up[r] - up[l]) + 2.0f * (mid[r] - mid[l]) + (dn[r] - dn[l]));
+      out[2 * x + 1] =
+        0.125f * ((dn[l] - up[l]) + 2.0f * (dn[x] - up[x]) + (dn[r] - up[r]));
+    }
+  }
+}
+
+std::vector<std::size_t> StrokePixels(
+  const Stroke& stroke, int width, int height, int strokeIndex)
 {
   const std::string name = "stroke " + std::to_string(strokeIndex);
   if (stroke.points.empty())
@@ -113,11 +183,12 @@ Raster<unsigned char> StrokeMask(const Stroke& stroke, int width, int height, in
         std::to_string(height) + " image");
     }
   }
-  Raster<unsigned char> mask(width, height, 1, 0);
+  std::vector<std::size_t> pixels;
   auto mark = [&](double x, double y) {
     const int px = std::clamp(static_cast<int>(std::lround(x)), 0, width - 1);
     const int py = std::clamp(static_cast<int>(std::lround(y)), 0, height - 1);
-    mask(px, py) = 1;
+    pixels.push_back(static_cast<std::size_t>(py) * static_cast<std::size_t>(width) +
+      static_cast<std::size_t>(px));
   };
   mark(stroke.points[0][0], stroke.points[0][1]);
   for (std::size_t k = 1; k < stroke.points.size(); ++k)
@@ -125,12 +196,25 @@ Raster<unsigned char> StrokeMask(const Stroke& stroke, int width, int height, in
     const PixelPoint& a = stroke.points[k - 1];
     const PixelPoint& b = stroke.points[k];
     const double length = std::hypot(b[0] - a[0], b[1] - a[1]);
-    const int samples = static_cast<int>(std::ceil(2.0 * length));
+    const int samples = static_cast<int>(std::min(std::ceil(2.0 * length), 1e7));
     for (int s = 1; s <= samples; ++s)
     {
       const double t = static_cast<double>(s) / samples;
       mark(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]));
     }
+  }
+  std::sort(pixels.begin(), pixels.end());
+  pixels.erase(std::unique(pixels.begin(), pixels.end()), pixels.end());
+  return pixels;
+}
+
+Raster<unsigned char> StrokeMask(const Stroke& stroke, int width, int height, int strokeIndex)
+{
+  const std::vector<std::size_t> pixels = StrokePixels(stroke, width, height, strokeIndex);
+  Raster<unsigned char> mask(width, height, 1, 0);
+  for (std::size_t i : pixels)
+  {
+    mask.data[i] = 1;
   }
   return mask;
 }
@@ -138,62 +222,37 @@ Raster<unsigned char> StrokeMask(const Stroke& stroke, int width, int height, in
 GeodesicSteps MakeGeodesicSteps(const Raster<float>& grey, const Raster<float>& gradient, double gamma)
 {
   if (grey.width != gradient.width || grey.height != gradient.height || gradient.channels != 2 ||
-    grey.channels != 1)
+    grey.channels != 1 || grey.data.size() != static_cast<std::size_t>(grey.width) * grey.height)
   {
     throw Error("the grey image and its gradient differ in size");
   }
   GeodesicSteps s;
-  s.width = gradient.width;
-  s.height = gradient.height;
-  const std::size_t n = static_cast<std::size_t>(s.width) * static_cast<std::size_t>(s.height);
-  s.right.assign(n, std::numeric_limits<float>::infinity());
-  s.down.assign(n, std::numeric_limits<float>::infinity());
-  s.downRight.assign(n, std::numeric_limits<float>::infinity());
-  s.downLeft.assign(n, std::numeric_limits<float>::infinity());
-  const float g2 = static_cast<float>(gamma * gamma);
-  const float* g = gradient.data.data();
-  const float* I = grey.data.data();
-  const int w = s.width;
-  // Step cost of eq. 2 for a straight step d: the mean Sobel gradient of its two pixels along d,
-  // but never less than the grey difference across the step, so that no path slips diagonally
-  // between two pixels of different grey where both gradients happen to lie across the step
-  // (where three regions meet).
-  auto cost = [&](std::size_t a, std::size_t b, float dx, float dy) {
-    const float gx = 0.5f * (g[2 * a] + g[2 * b]);
-    const float gy = 0.5f * (g[2 * a + 1] + g[2 * b + 1]);
-    const float along = std::max(std::abs(gx * dx + gy * dy), std::abs(I[b] - I[a]));
-    return std::sqrt(dx * dx + dy * dy + g2 * along * along);
-  };
-  for (int y = 0; y < s.height; ++y)
-  {
-    const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
-    for (int x = 0; x + 1 < w; ++x)
-    {
-      s.right[row + x] = cost(row + x, row + x + 1, 1.0f, 0.0f);
-    }
-    if (y + 1 == s.height)
-    {
-      continue;
-    }
-    const std::size_t next = row + static_cast<std::size_t>(w);
-    for (int x = 0; x < w; ++x)
-    {
-      s.down[row + x] = cost(row + x, next + x, 0.0f, 1.0f);
-    }
-    for (int x = 0; x + 1 < w; ++x)
-    {
-      s.downRight[row + x] = cost(row + x, next + x + 1, 1.0f, 1.0f);
-    }
-    for (int x = 1; x < w; ++x)
-    {
-      s.downLeft[row + x] = cost(row + x, next + x - 1, -1.0f, 1.0f);
-    }
-  }
+  s.width = grey.width;
+  s.height = grey.height;
+  s.grey = grey.data.data();
+  s.gradient = gradient.data.data();
+  s.gamma2 = static_cast<float>(gamma * gamma);
   return s;
 }
 
-int GeodesicDistance(
-  const Raster<unsigned char>& mask, const GeodesicSteps& steps, Raster<float>& distance)
+namespace
+{
+// Step cost of eq. 2 for the straight step d from pixel a to pixel b: the mean Sobel gradient of
+// the two pixels along d, but never less than the grey difference across the step, so that no
+// path slips diagonally between two pixels of different grey where both gradients happen to lie
+// across the step (where three regions meet).
+inline float StepCost(const GeodesicSteps& s, std::size_t a, std::size_t b, float dx, float dy)
+{
+  const float* g = s.gradient;
+  const float gx = 0.5f * (g[2 * a] + g[2 * b]);
+  const float gy = 0.5f * (g[2 * a + 1] + g[2 * b + 1]);
+  const float along = std::max(std::abs(gx * dx + gy * dy), std::abs(s.grey[b] - s.grey[a]));
+  return std::sqrt(dx * dx + dy * dy + s.gamma2 * along * along);
+}
+} // namespace
+
+int GeodesicDistance(const Raster<unsigned char>& mask, const GeodesicSteps& steps,
+  Raster<float>& distance, float maximum, GeodesicQueue* queue)
 {
   const int w = steps.width, h = steps.height;
   if (mask.width != w || mask.height != h)
@@ -201,101 +260,104 @@ int GeodesicDistance(
     throw Error("the stroke mask and the gradient image differ in size");
   }
   const float inf = std::numeric_limits<float>::infinity();
-  distance = Raster<float>(w, h, 1, inf);
+  if (distance.width != w || distance.height != h || distance.channels != 1)
+  {
+    distance = Raster<float>(w, h, 1, inf);
+  }
+  else
+  {
+    std::fill(distance.data.begin(), distance.data.end(), inf);
+  }
+  GeodesicQueue local;
+  GeodesicQueue& q = queue ? *queue : local;
+  for (auto& bucket : q.buckets)
+  {
+    bucket.clear();
+  }
+  q.settled.assign(distance.data.size(), 0);
+  if (q.buckets.empty())
+  {
+    q.buckets.resize(64);
+  }
   float* D = distance.data.data();
+  const std::size_t W = static_cast<std::size_t>(w);
   for (std::size_t i = 0; i < distance.data.size(); ++i)
   {
     if (mask.data[i])
     {
       D[i] = 0.0f;
+      q.buckets[0].push_back(static_cast<std::uint32_t>(i));
     }
   }
-  const float* right = steps.right.data();
-  const float* down = steps.down.data();
-  const float* dr = steps.downRight.data();
-  const float* dl = steps.downLeft.data();
-  const std::size_t W = static_cast<std::size_t>(w);
-  int pairs = 0;
-  bool changed = true;
-  // Forward scans pull from the row above and the left, backward scans from the row below and
-  // the right; the row-to-row part vectorizes, the in-row part is one sequential sweep. Curved
-  // paths need several pairs; stop at the first pair that changes nothing.
-  while (changed && pairs < 1000)
-  {
-    changed = false;
-    ++pairs;
-    for (int y = 0; y < h; ++y)
+  // Dijkstra over the 8-neighbour graph with a bucket queue of width 1 (Dial's algorithm): every
+  // step costs at least 1, so a pixel taken from bucket floor(D) can no longer be improved by
+  // anything still queued, and one sweep through the buckets gives the exact graph distance.
+  int settled = 0;
+  auto relax = [&](std::size_t i, std::size_t j, float dx, float dy) {
+    if (q.settled[j])
     {
-      float* d = D + y * W;
-      int rowChanged = 0;
-      if (y > 0)
-      {
-        const float* u = d - W;
-        const std::size_t up = (y - 1) * W;
-        for (int x = 0; x < w; ++x)
-        {
-          float v = u[x] + down[up + x];
-          if (x > 0)
-          {
-            v = std::min(v, u[x - 1] + dr[up + x - 1]);
-          }
-          if (x + 1 < w)
-          {
-            v = std::min(v, u[x + 1] + dl[up + x + 1]);
-          }
-          rowChanged |= v < d[x];
-          d[x] = std::min(d[x], v);
-        }
-      }
-      const float* r = right + y * W;
-      for (int x = 1; x < w; ++x)
-      {
-        const float v = d[x - 1] + r[x - 1];
-        if (v < d[x])
-        {
-          d[x] = v;
-          rowChanged = 1;
-        }
-      }
-      changed = changed || rowChanged;
+      return; // final already: the step cost need not be computed
     }
-    for (int y = h - 1; y >= 0; --y)
+    const float v = D[i] + StepCost(steps, i, j, dx, dy);
+    if (v < D[j] && v <= maximum)
     {
-      float* d = D + y * W;
-      int rowChanged = 0;
+      D[j] = v;
+      const std::size_t b = static_cast<std::size_t>(v);
+      if (b >= q.buckets.size())
+      {
+        q.buckets.resize(std::max(b + 1, 2 * q.buckets.size()));
+      }
+      q.buckets[b].push_back(static_cast<std::uint32_t>(j));
+    }
+  };
+  for (std::size_t b = 0; b < q.buckets.size(); ++b)
+  {
+    for (std::size_t k = 0; k < q.buckets[b].size(); ++k)
+    {
+      const std::size_t i = q.buckets[b][k];
+      if (q.settled[i])
+      {
+        continue; // queued more than once; settled at its smallest distance already
+      }
+      q.settled[i] = 1;
+      ++settled;
+      const int x = static_cast<int>(i % W), y = static_cast<int>(i / W);
+      if (x + 1 < w)
+      {
+        relax(i, i + 1, 1.0f, 0.0f);
+      }
+      if (x > 0)
+      {
+        relax(i, i - 1, -1.0f, 0.0f);
+      }
       if (y + 1 < h)
       {
-        const float* b = d + W;
-        const std::size_t here = y * W;
-        for (int x = 0; x < w; ++x)
+        relax(i, i + W, 0.0f, 1.0f);
+        if (x + 1 < w)
         {
-          float v = b[x] + down[here + x];
-          if (x + 1 < w)
-          {
-            v = std::min(v, b[x + 1] + dr[here + x]);
-          }
-          if (x > 0)
-          {
-            v = std::min(v, b[x - 1] + dl[here + x]);
-          }
-          rowChanged |= v < d[x];
-          d[x] = std::min(d[x], v);
+          relax(i, i + W + 1, 1.0f, 1.0f);
+        }
+        if (x > 0)
+        {
+          relax(i, i + W - 1, -1.0f, 1.0f);
         }
       }
-      const float* r = right + y * W;
-      for (int x = w - 2; x >= 0; --x)
+      if (y > 0)
       {
-        const float v = d[x + 1] + r[x];
-        if (v < d[x])
+        relax(i, i - W, 0.0f, -1.0f);
+        if (x > 0)
         {
-          d[x] = v;
-          rowChanged = 1;
+          relax(i, i - W - 1, -1.0f, -1.0f);
+        }
+        if (x + 1 < w)
+        {
+          relax(i, i - W + 1, 1.0f, -1.0f);
         }
       }
-      changed = changed || rowChanged;
     }
+    q.buckets[b].clear();
   }
-  return pairs;
+  return settled;
 }
 
 namespace
@@ -342,14 +404,14 @@ void Flood(int w, int h, std::vector<std::size_t>& stack, std::vector<unsigned c
 // rejected pixels joins to the border of member's bounding box (one pixel wider), and that
 // `fillable` accepts: the holes of a 4-connected set.
 template <typename Member, typename Fillable>
-void FillHoles(Raster<int>& regions, int box[4], Member member, Fillable fillable, int label)
+void FillHoles(Raster<int>& regions, int box[4], Member member, Fillable fillable, int label,
+  std::vector<unsigned char>& seen, std::vector<std::size_t>& stack)
 {
   const int w = regions.width, h = regions.height;
   const int x0 = std::max(box[0] - 1, 0), x1 = std::min(box[1] + 1, w - 1);
   const int y0 = std::max(box[2] - 1, 0), y1 = std::min(box[3] + 1, h - 1);
   const int bw = x1 - x0 + 1, bh = y1 - y0 + 1;
-  std::vector<unsigned char> seen(static_cast<std::size_t>(bw) * bh, 0);
-  std::vector<std::size_t> stack;
+  seen.assign(static_cast<std::size_t>(bw) * bh, 0);
   auto global = [&](std::size_t i) {
     return static_cast<std::size_t>(y0 + static_cast<int>(i / bw)) * w +
       static_cast<std::size_t>(x0 + static_cast<int>(i % bw));
@@ -372,7 +434,7 @@ void FillHoles(Raster<int>& regions, int box[4], Member member, Fillable fillabl
       }
     }
   }
-  for (std::size_t i = 0; i < seen.size(); ++i)
+  for (std::size_t i = 0; i < static_cast<std::size_t>(bw) * bh; ++i)
   {
     const std::size_t g = global(i);
     if (!seen[i] && !member(g) && fillable(g))
@@ -393,14 +455,16 @@ void GrowBox(int box[4], std::size_t i, int w)
 }
 
 // Keeps each label's largest 4-connected part, clearing the others.
-void KeepLargestParts(Raster<int>& regions)
+void KeepLargestParts(Raster<int>& regions, SegmentationWorkspace& ws)
 {
   const int w = regions.width, h = regions.height;
-  std::vector<unsigned char> seen(regions.data.size(), 0);
-  std::vector<int> part(regions.data.size(), -1);
+  std::vector<unsigned char>& seen = ws.seen;
+  seen.assign(regions.data.size(), 0);
+  std::vector<int>& part = ws.part;
+  part.assign(regions.data.size(), -1);
   std::vector<std::size_t> sizes;
   std::map<int, int> largest; // label -> part
-  std::vector<std::size_t> stack;
+  std::vector<std::size_t>& stack = ws.stack;
   for (std::size_t i = 0; i < regions.data.size(); ++i)
   {
     const int label = regions.data[i];
@@ -423,9 +487,14 @@ void KeepLargestParts(Raster<int>& regions)
       largest[label] = id;
     }
   }
+  std::vector<int> keep(sizes.size(), 0);
+  for (const auto& l : largest)
+  {
+    keep[static_cast<std::size_t>(l.second)] = 1;
+  }
   for (std::size_t i = 0; i < regions.data.size(); ++i)
   {
-    if (regions.data[i] != 0 && largest[regions.data[i]] != part[i])
+    if (regions.data[i] != 0 && !keep[static_cast<std::size_t>(part[i])])
     {
       regions.data[i] = 0;
     }
@@ -436,10 +505,10 @@ void KeepLargestParts(Raster<int>& regions)
 // another region on the opposite side (along a row, a column or a diagonal), each within
 // `width` pixels, joins the nearer one. Pixels beside a single region, or where a region meets
 // the background, are left alone.
-void CloseGaps(Raster<int>& regions, int width)
+void CloseGaps(Raster<int>& regions, int width, Raster<int>& before)
 {
   const int w = regions.width, h = regions.height;
-  const Raster<int> before = regions;
+  before = regions;
   static constexpr int dirs[4][2] = { { 1, 0 }, { 0, 1 }, { 1, 1 }, { 1, -1 } };
   auto at = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h ? before(x, y) : 0; };
   for (int y = 0; y < h; ++y)
@@ -481,7 +550,7 @@ void CloseGaps(Raster<int>& regions, int width)
 
 bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& steps,
   const SegmentationOptions& options, Raster<int>& regions, std::vector<int>& strokeRegions,
-  const std::function<bool(double)>& progress)
+  const std::function<bool(double)>& progress, SegmentationWorkspace* workspace)
 {
   CheckSegmentationOptions(options);
   if (strokes.empty())
@@ -493,37 +562,39 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
   {
     throw Error("the image is empty");
   }
+  SegmentationWorkspace local;
+  SegmentationWorkspace& ws = workspace ? *workspace : local;
   // Every stroke is checked before any work is done.
   std::vector<std::vector<std::size_t>> strokePixels(strokes.size());
   for (std::size_t k = 0; k < strokes.size(); ++k)
   {
-    const Raster<unsigned char> mask = StrokeMask(strokes[k], w, h, static_cast<int>(k));
-    for (std::size_t i = 0; i < mask.data.size(); ++i)
-    {
-      if (mask.data[i])
-      {
-        strokePixels[k].push_back(i);
-      }
-    }
+    strokePixels[k] = StrokePixels(strokes[k], w, h, static_cast<int>(k));
   }
-  regions = Raster<int>(w, h, 1, 0);
+  Reshape(regions, w, h, 1, 0);
   const std::size_t n = regions.data.size();
-  Raster<float> distance;
-  std::vector<unsigned char> seen(n);
-  std::vector<std::size_t> stack;
-  std::vector<int> part(n);
+  const float tau = static_cast<float>(options.tau);
+  std::vector<unsigned char>& seen = ws.seen;
+  std::vector<std::size_t>& stack = ws.stack;
+  std::vector<int>& part = ws.part;
+  Raster<unsigned char>& mask = ws.mask;
+  Raster<int>& own = ws.own;
+  Reshape(mask, w, h, 1, static_cast<unsigned char>(0));
   for (std::size_t k = 0; k < strokes.size(); ++k)
   {
-    Raster<unsigned char> mask(w, h, 1, 0);
     for (std::size_t i : strokePixels[k])
     {
       mask.data[i] = 1;
     }
-    GeodesicDistance(mask, steps, distance);
-    const float tau = static_cast<float>(options.tau);
-    auto within = [&](std::size_t j) { return distance.data[j] <= tau; };
+    GeodesicDistance(mask, steps, ws.distance, tau, &ws.queue);
+    for (std::size_t i : strokePixels[k])
+    {
+      mask.data[i] = 0;
+    }
+    const std::vector<float>& D = ws.distance.data;
+    auto within = [&](std::size_t j) { return D[j] <= tau; };
     // The 4-connected part of {D <= tau} holding most of the stroke.
-    std::fill(seen.begin(), seen.end(), 0);
+    seen.assign(n, 0);
+    part.resize(n);
     std::vector<std::size_t> partStrokePixels;
     for (std::size_t i : strokePixels[k])
     {
@@ -540,47 +611,35 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
     }
     const int best = static_cast<int>(
       std::max_element(partStrokePixels.begin(), partStrokePixels.end()) - partStrokePixels.begin());
+    // The new region, its holes filled whatever earlier regions hold there (the overlap rule
+    // decides below).
+    Reshape(own, w, h, 1, 0);
     int box[4] = { w, -1, h, -1 };
-    std::vector<std::size_t> pixels;
     for (std::size_t i = 0; i < n; ++i)
     {
       if (seen[i] && part[i] == best)
       {
-        pixels.push_back(i);
+        own.data[i] = 1;
         GrowBox(box, i, w);
       }
     }
-    // Fill its holes, whatever earlier regions hold there (the overlap rule decides below).
-    Raster<int> own(w, h, 1, 0);
-    for (std::size_t i : pixels)
-    {
-      own.data[i] = 1;
-    }
     FillHoles(own, box, [&](std::size_t j) { return own.data[j] == 1; },
-      [](std::size_t) { return true; }, 1);
+      [](std::size_t) { return true; }, 1, ws.holeSeen, stack);
     // Overlap with each earlier region decides whether the new one covers it there.
-    std::map<int, std::size_t> earlierSize, overlap;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      if (regions.data[i] != 0)
-      {
-        ++earlierSize[regions.data[i]];
-        if (own.data[i])
-        {
-          ++overlap[regions.data[i]];
-        }
-      }
-    }
     const int label = static_cast<int>(k) + 1;
+    std::vector<std::size_t> earlierSize(static_cast<std::size_t>(label), 0);
+    std::vector<std::size_t> overlap(static_cast<std::size_t>(label), 0);
     for (std::size_t i = 0; i < n; ++i)
     {
-      if (!own.data[i])
-      {
-        continue;
-      }
       const int old = regions.data[i];
-      if (old == 0 ||
-        static_cast<double>(overlap[old]) >= options.coverFraction * earlierSize[old])
+      earlierSize[static_cast<std::size_t>(old)] += old != 0;
+      overlap[static_cast<std::size_t>(old)] += old != 0 && own.data[i];
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const std::size_t old = static_cast<std::size_t>(regions.data[i]);
+      if (own.data[i] &&
+        (old == 0 || static_cast<double>(overlap[old]) >= options.coverFraction * earlierSize[old]))
       {
         regions.data[i] = label;
       }
@@ -592,45 +651,41 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
       return false;
     }
   }
-  KeepLargestParts(regions);
-  std::map<int, int> renumber;
-  for (int v : regions.data)
+  if (strokes.size() > 1)
   {
-    if (v != 0)
+    KeepLargestParts(regions, ws);
+    CloseGaps(regions, options.gapWidth, ws.before);
+  }
+  std::vector<int> renumber(strokes.size() + 1, 0);
+  std::vector<std::array<int, 4>> boxes(strokes.size() + 1, std::array<int, 4>{ w, -1, h, -1 });
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (regions.data[i] != 0)
     {
-      renumber[v] = 0;
+      renumber[static_cast<std::size_t>(regions.data[i])] = 1;
+      GrowBox(boxes[static_cast<std::size_t>(regions.data[i])].data(), i, w);
     }
   }
-  if (renumber.size() > 1)
-  {
-    CloseGaps(regions, options.gapWidth);
-  }
-  // Unlabelled holes left inside a region (after covering and gap closing) become that region.
-  for (auto& entry : renumber)
-  {
-    const int label = entry.first;
-    int box[4] = { w, -1, h, -1 };
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      if (regions.data[i] == label)
-      {
-        GrowBox(box, i, w);
-      }
-    }
-    FillHoles(regions, box, [&](std::size_t j) { return regions.data[j] == label; },
-      [&](std::size_t j) { return regions.data[j] == 0; }, label);
-  }
+  // Unlabelled holes left inside a region (after covering and gap closing) become that region;
+  // labels are renumbered 1..K in stroke order.
   int next = 0;
-  for (auto& entry : renumber)
+  for (std::size_t label = 1; label < renumber.size(); ++label)
   {
-    entry.second = ++next;
+    if (!renumber[label])
+    {
+      continue;
+    }
+    renumber[label] = ++next;
+    if (strokes.size() > 1)
+    {
+      const int l = static_cast<int>(label);
+      FillHoles(regions, boxes[label].data(), [&](std::size_t j) { return regions.data[j] == l; },
+        [&](std::size_t j) { return regions.data[j] == 0; }, l, ws.holeSeen, stack);
+    }
   }
   for (int& v : regions.data)
   {
-    if (v != 0)
-    {
-      v = renumber[v];
-    }
+    v = renumber[static_cast<std::size_t>(v)];
   }
   strokeRegions.assign(strokes.size(), 0);
   for (std::size_t k = 0; k < strokes.size(); ++k)
@@ -662,7 +717,7 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
 
 Segmentation SegmentStrokes(const Raster<float>& image, const std::vector<Stroke>& strokes,
   const SegmentationOptions& options, const BoundarySplineOptions& splineOptions,
-  const std::function<bool(double)>& progress)
+  const std::function<bool(double)>& progress, SegmentationWorkspace* workspace)
 {
   CheckSegmentationOptions(options);
   if (image.width < 1 || image.height < 1 || image.data.empty())
@@ -680,18 +735,22 @@ Segmentation SegmentStrokes(const Raster<float>& image, const std::vector<Stroke
   }
   for (std::size_t k = 0; k < strokes.size(); ++k)
   {
-    StrokeMask(strokes[k], image.width, image.height, static_cast<int>(k)); // checks only
+    StrokePixels(strokes[k], image.width, image.height, static_cast<int>(k)); // checks only
   }
   auto report = [&](double f) { return !progress || progress(f); };
+  SegmentationWorkspace local;
+  SegmentationWorkspace& ws = workspace ? *workspace : local;
   Segmentation result;
-  const Raster<float> grey = SmoothGrey(GreyImage(image), options);
-  const GeodesicSteps steps = MakeGeodesicSteps(grey, SobelGradient(grey), options.gamma);
+  GreyImage(image, ws.grey);
+  SmoothGrey(ws.grey, options, ws.smooth, &ws.bytes);
+  SobelGradient(ws.smooth, ws.gradient);
+  const GeodesicSteps steps = MakeGeodesicSteps(ws.smooth, ws.gradient, options.gamma);
   if (!report(0.2))
   {
     return {};
   }
   const bool done = SegmentRegions(strokes, steps, options, result.regions, result.strokeRegions,
-    [&](double f) { return report(0.2 + 0.6 * f); });
+    [&](double f) { return report(0.2 + 0.6 * f); }, &ws);
   if (!done || !report(0.8))
   {
     return {};

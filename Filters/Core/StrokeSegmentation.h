@@ -4,8 +4,7 @@
 // Each stroke is rasterized into a mask M; the grey image, smoothed by a bilateral filter to
 // suppress noise, gives a Sobel gradient grad I; the geodesic distance
 //   D(x; M, grad I) = min over paths from M to x of  integral sqrt(|G'|^2 + gamma^2 (grad I . u)^2)
-// is computed by raster scans over the 8-neighbourhood, repeated until no distance changes; the
-// region of the stroke is {D <= tau}. With grey levels 0..255 and the Sobel gradient scaled to
+// is computed on the 8-neighbour graph of the pixels; the region of the stroke is {D <= tau}. With grey levels 0..255 and the Sobel gradient scaled to
 // grey levels per pixel, crossing an edge of contrast c costs about gamma * c on top of the path
 // length, so tau reads as "pixels of path plus grey levels crossed".
 //
@@ -18,7 +17,9 @@
 #include "BoundarySplines.h"
 #include "LineSingularity.h"
 
+#include <cstdint>
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace tfd
@@ -44,36 +45,70 @@ void CheckSegmentationOptions(const SegmentationOptions& options);
 
 /// The grey image (0.299 R + 0.587 G + 0.114 B for 3 or 4 channels; alpha is ignored).
 Raster<float> GreyImage(const Raster<float>& image);
+void GreyImage(const Raster<float>& image, Raster<float>& grey);
 
 /// The grey image after the bilateral filter of the options (a copy when it is off).
 Raster<float> SmoothGrey(const Raster<float>& grey, const SegmentationOptions& options);
+/// (Grey levels all within 0..255 are filtered as 8-bit values, the others as floats; scratch,
+/// when given, holds the 8-bit copies between calls.)
+void SmoothGrey(const Raster<float>& grey, const SegmentationOptions& options, Raster<float>& out,
+  std::vector<unsigned char>* scratch = nullptr);
 
 /// The 3x3 Sobel gradient, scaled to grey levels per pixel: channel 0 d/dx, channel 1 d/dy.
 Raster<float> SobelGradient(const Raster<float>& grey);
+void SobelGradient(const Raster<float>& grey, Raster<float>& gradient);
 
 /// The stroke mask M: 1 on every pixel the polyline passes through (each point rounded to its
 /// pixel, segments sampled every half pixel). Throws tfd::Error naming the point when the stroke
 /// is empty or a point lies outside the image (beyond the half-pixel border).
 Raster<unsigned char> StrokeMask(const Stroke& stroke, int width, int height, int strokeIndex = 0);
+/// The same as pixel indices (y * width + x), ascending, each once.
+std::vector<std::size_t> StrokePixels(const Stroke& stroke, int width, int height, int strokeIndex = 0);
 
-/// The per-step costs of eq. 2 between 8-neighbours, computed once per image and reused for
-/// every stroke: sqrt(|d|^2 + gamma^2 a^2) with a = max(|g . d|, |grey difference|), g the mean
-/// Sobel gradient of the two pixels (the grey difference keeps paths from slipping diagonally
-/// through junctions of three regions, where both gradients can lie across the step).
+/// What the step costs of eq. 2 between 8-neighbours are made of, a view of the smoothed grey
+/// image and its gradient (both must outlive it). The cost of a step d between two pixels is
+/// sqrt(|d|^2 + gamma^2 a^2) with a = max(|g . d|, |grey difference|), g the mean Sobel gradient
+/// of the two pixels (the grey difference keeps paths from slipping diagonally through
+/// junctions of three regions, where both gradients can lie across the step).
 struct GeodesicSteps
 {
   int width = 0;
   int height = 0;
-  /// To the right, down, down-right and down-left neighbour of each pixel.
-  std::vector<float> right, down, downRight, downLeft;
+  const float* grey = nullptr;
+  const float* gradient = nullptr; ///< interleaved d/dx, d/dy
+  float gamma2 = 1.0f;
 };
 GeodesicSteps MakeGeodesicSteps(
   const Raster<float>& grey, const Raster<float>& gradient, double gamma);
 
-/// D(x; M, grad I) of eq. 1 (0 on the mask, +infinity where no path reaches). Returns the number
-/// of forward/backward scan pairs it took to converge.
-int GeodesicDistance(
-  const Raster<unsigned char>& mask, const GeodesicSteps& steps, Raster<float>& distance);
+/// The bucket queue GeodesicDistance works with; keep one to reuse its memory between calls.
+struct GeodesicQueue
+{
+  std::vector<std::vector<std::uint32_t>> buckets;
+  std::vector<unsigned char> settled;
+};
+
+/// D(x; M, grad I) of eq. 1 on the 8-neighbour graph of the pixels with the step costs above:
+/// 0 on the mask, +infinity where no path reaches or where D would exceed `maximum` (paths are
+/// not followed beyond it: a region D <= tau needs nothing more). Exact for that graph (a
+/// Dijkstra sweep with a bucket queue, see the .cxx). distance is reused when it has the right
+/// size. Returns the number of pixels reached.
+int GeodesicDistance(const Raster<unsigned char>& mask, const GeodesicSteps& steps,
+  Raster<float>& distance, float maximum = std::numeric_limits<float>::infinity(),
+  GeodesicQueue* queue = nullptr);
+
+/// Buffers the segmentation reuses between calls: a caller that segments again and again (an
+/// interactive pipeline) keeps one and saves allocating fresh memory each time.
+struct SegmentationWorkspace
+{
+  Raster<float> grey, smooth, gradient, distance;
+  GeodesicQueue queue;
+  Raster<unsigned char> mask;
+  Raster<int> own, before;
+  std::vector<int> part;
+  std::vector<unsigned char> seen, holeSeen, bytes;
+  std::vector<std::size_t> stack;
+};
 
 /**
  * Segments the strokes in order into an index image. Stroke k's region is the 4-connected part
@@ -87,7 +122,7 @@ int GeodesicDistance(
  */
 bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& steps,
   const SegmentationOptions& options, Raster<int>& regions, std::vector<int>& strokeRegions,
-  const std::function<bool(double)>& progress = {});
+  const std::function<bool(double)>& progress = {}, SegmentationWorkspace* workspace = nullptr);
 
 /**
  * The whole of section IV-A on an image of 1, 3 or 4 channels (grey levels 0..255): grey,
@@ -98,7 +133,7 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
  */
 Segmentation SegmentStrokes(const Raster<float>& image, const std::vector<Stroke>& strokes,
   const SegmentationOptions& options, const BoundarySplineOptions& splineOptions = {},
-  const std::function<bool(double)>& progress = {});
+  const std::function<bool(double)>& progress = {}, SegmentationWorkspace* workspace = nullptr);
 
 } // namespace tfd
 

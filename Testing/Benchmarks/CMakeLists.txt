@@ -19,3 +19,8 @@ target_link_libraries(tfdBenchTopology PRIVATE
 
 add_executable(tfdBenchEditing BenchEditing.cxx RatioReporter.cxx)
 target_link_libraries(tfdBenchEditing PRIVATE TFD::Core Eigen3::Eigen benchmark::benchmark)
+
+add_executable(tfdBenchStrokeSegmentation BenchStrokeSegmentation.cxx RatioReporter.cxx)
+target_include_directories(tfdBenchStrokeSegmentation SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(tfdBenchStrokeSegmentation PRIVATE
+  TFD::Core benchmark::benchmark ${OpenCV_LIBS})

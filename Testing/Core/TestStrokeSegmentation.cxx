@@ -210,7 +210,8 @@ TEST(StrokeSegmentation, ANewRegionCoversAnEarlierOneItMostlyOverlaps)
 TEST(StrokeSegmentation, GeodesicDistanceIsEuclideanOnAFlatImage)
 {
   const tfd::Raster<float> flat(64, 64, 2, 0.0f);
-  const tfd::GeodesicSteps steps = tfd::MakeGeodesicSteps(tfd::Raster<float>(64, 64, 1, 7.0f), flat, 1.0);
+  const tfd::Raster<float> grey(64, 64, 1, 7.0f);
+  const tfd::GeodesicSteps steps = tfd::MakeGeodesicSteps(grey, flat, 1.0);
   tfd::Raster<unsigned char> mask(64, 64, 1, 0);
   mask(10, 10) = 1;
   tfd::Raster<float> d;
@@ -219,6 +220,10 @@ TEST(StrokeSegmentation, GeodesicDistanceIsEuclideanOnAFlatImage)
   EXPECT_FLOAT_EQ(d(40, 10), 30.0f);
   EXPECT_NEAR(d(40, 40), 30.0f * std::sqrt(2.0f), 1e-3);
   // The 8-neighbourhood overestimates off the axes and diagonals by at most 8 %.
+  EXPECT_LT(tfd::GeodesicDistance(mask, steps, d, 20.0f), 64 * 64);
+  EXPECT_TRUE(std::isinf(d(40, 10)));
+  EXPECT_FLOAT_EQ(d(30, 10), 20.0f);
+  tfd::GeodesicDistance(mask, steps, d);
   const double e = std::hypot(30.0, 12.0);
   EXPECT_GE(d(40, 22), e - 1e-3);
   EXPECT_LE(d(40, 22), 1.09 * e);
@@ -226,8 +231,7 @@ TEST(StrokeSegmentation, GeodesicDistanceIsEuclideanOnAFlatImage)
 
 TEST(StrokeSegmentation, GeodesicDistanceFollowsAWindingCorridor)
 {
-  // A dark wall with a gap at alternating ends: the path must snake round, which takes more
-  // than one scan pair to find.
+  // A bright wall with a gap at alternating ends: the cheapest path snakes round.
   const tfd::Raster<float> image = PaintImage(60, 60, [](int x, int y) {
     for (int wall = 10; wall < 60; wall += 10)
     {
@@ -242,12 +246,12 @@ TEST(StrokeSegmentation, GeodesicDistanceFollowsAWindingCorridor)
   tfd::SegmentationOptions o;
   o.bilateralDiameter = 0;
   const tfd::Raster<float> grey = tfd::SmoothGrey(image, o);
-  const tfd::GeodesicSteps steps = tfd::MakeGeodesicSteps(grey, tfd::SobelGradient(grey), 1.0);
+  const tfd::Raster<float> gradient = tfd::SobelGradient(grey);
+  const tfd::GeodesicSteps steps = tfd::MakeGeodesicSteps(grey, gradient, 1.0);
   tfd::Raster<unsigned char> mask(60, 60, 1, 0);
   mask(2, 2) = 1;
   tfd::Raster<float> d;
-  const int pairs = tfd::GeodesicDistance(mask, steps, d);
-  EXPECT_GT(pairs, 2);
+  EXPECT_EQ(tfd::GeodesicDistance(mask, steps, d), 60 * 60);
   // Down the corridors without crossing a wall: more than 5 * 50 pixels of path, far less than
   // the cost of crossing one wall (255 grey levels).
   EXPECT_GT(d(2, 57), 250.0f);
