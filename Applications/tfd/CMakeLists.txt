@@ -7,12 +7,14 @@ add_executable(tfd
   FieldIO.cxx
   FieldJob.cxx
   Picture.cxx
+  StrokesCommand.cxx
   TopologyCommand.cxx)
 target_compile_definitions(tfd PRIVATE TFD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tfd PRIVATE
   TFD::Core
   TFD::FiltersDesign
   TFD::FiltersEditing
+  TFD::FiltersLineSingularity
   TFD::FiltersTopology
   nlohmann_json::nlohmann_json
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel

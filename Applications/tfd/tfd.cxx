@@ -24,6 +24,7 @@ const Command Commands[] = {
   { "field", tfdcli::Field, "sample a design file onto its grid or a mesh; write the field" },
   { "topology", tfdcli::Topology, "degenerate points and separatrices of a field file" },
   { "edit", tfdcli::Edit, "rotate, reflect, smooth a field file; cancel or move degenerate points" },
+  { "strokes", tfdcli::Strokes, "design a field from strokes over an image (line singularities)" },
 };
 
 void PrintHelp(std::ostream& os)

@@ -17,6 +17,7 @@ add_library(tfdCore
   FieldEdits.cxx
   Hyperstreamlines.cxx
   ImageEdgeField.cxx
+  ImageFile.cxx
   MatrixAction.cxx
   PointTree.cxx
   Region.cxx
@@ -46,7 +47,7 @@ set(tfd_core_headers
   Hyperstreamlines.h LineSingularity.h MatrixAction.h Region.h RegionSmoothing.h Separatrices.h
   TopologicalEditing.h
   StrokesFile.h BoundarySplines.h StrokeSegmentation.h
-  ImageEdgeField.h PointTree.h StrokeFields.h
+  ImageEdgeField.h ImageFile.h PointTree.h StrokeFields.h
   SymmetricTensor.h TriangleMesh.h)
 install(TARGETS tfdCore EXPORT TFD
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"

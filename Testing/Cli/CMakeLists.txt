@@ -154,3 +154,43 @@ set_tests_properties(cli.fig10_move PROPERTIES FIXTURES_SETUP fig10_moved)
 tfd_cli_test(fig10_moved 0 "\"type\": \"trisector\",[^}]*\"x\": -?0\\.0[0-9]*[^}]*\"y\": 0\\.5[0-9]*"
   ARGS topology "${out}/fig10_moved.vti" --json)
 set_tests_properties(cli.fig10_moved PROPERTIES FIXTURES_REQUIRED fig10_moved)
+
+# tfd strokes: the design from strokes over an image, and its bad input.
+set(images "${PROJECT_SOURCE_DIR}/Data/Images")
+set(strokes_data "${data}/StrokeFields")
+tfd_cli_test(strokes_help 0 "--tau T.*--splines S.vtp.*--regions R.vti.*--render OUT.png"
+  ARGS strokes --help)
+tfd_cli_test(strokes 0 "256 x 192 pixels.*strokes +2.*regions +2.*1 separatrix"
+  ARGS strokes "${images}/shapes.png" "${images}/shapes.json" -o "${out}/strokes.vti"
+    --splines "${out}/strokes_splines.vtp" --regions "${out}/strokes_regions.vti"
+  FILES "${out}/strokes.vti|${out}/strokes_splines.vtp|${out}/strokes_regions.vti")
+tfd_cli_test(strokes_render 0 "wrote .*strokes.png" RENDER
+  ARGS strokes "${images}/touching.png" "${images}/touching.json" -o "${out}/touching.vti"
+    --render "${out}/strokes.png"
+  FILES "${out}/touching.vti|${out}/strokes.png")
+tfd_cli_test(strokes_missing_image 1 "cannot open image .*missing.png"
+  ARGS strokes "${strokes_data}/missing.png" "${images}/shapes.json" -o "${out}/sbad1.vti"
+  NO_FILES "${out}/sbad1.vti")
+tfd_cli_test(strokes_unreadable_image 1 "cannot read image .*truncated.png: not an image file, or truncated"
+  ARGS strokes "${strokes_data}/truncated.png" "${images}/shapes.json" -o "${out}/sbad2.vti"
+  NO_FILES "${out}/sbad2.vti")
+tfd_cli_test(strokes_not_an_image 1 "cannot read image .*shapes.json"
+  ARGS strokes "${images}/shapes.json" "${images}/shapes.json" -o "${out}/sbad3.vti"
+  NO_FILES "${out}/sbad3.vti")
+tfd_cli_test(strokes_tau_zero 2 "--tau must be a number > 0"
+  ARGS strokes "${images}/shapes.png" "${images}/shapes.json" -o "${out}/sbad4.vti" --tau 0
+  NO_FILES "${out}/sbad4.vti")
+tfd_cli_test(strokes_tau_negative 2 "--tau must be a number > 0"
+  ARGS strokes "${images}/shapes.png" "${images}/shapes.json" -o "${out}/sbad5.vti" --tau -3
+  NO_FILES "${out}/sbad5.vti")
+tfd_cli_test(strokes_empty 1 "empty.json: strokes: expected at least one entry"
+  ARGS strokes "${images}/shapes.png" "${strokes_data}/empty.json" -o "${out}/sbad6.vti"
+  NO_FILES "${out}/sbad6.vti")
+tfd_cli_test(strokes_outside 1 "stroke 0, point 1 .* lies outside the 256 x 192 image"
+  ARGS strokes "${images}/shapes.png" "${strokes_data}/outside.json" -o "${out}/sbad7.vti"
+  NO_FILES "${out}/sbad7.vti")
+tfd_cli_test(strokes_missing_output 2 "missing -o FIELD.vti"
+  ARGS strokes "${images}/shapes.png" "${images}/shapes.json")
+tfd_cli_test(strokes_render_without_display 1 "no X display" NO_DISPLAY
+  ARGS strokes "${images}/shapes.png" "${images}/shapes.json" -o "${out}/sbad8.vti"
+    --render "${out}/sbad8.png" NO_FILES "${out}/sbad8.vti")
