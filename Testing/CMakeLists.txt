@@ -22,6 +22,7 @@ add_executable(tfdFilterTests
   Design/TestDesignField.cxx
   Editing/TestEditingFilters.cxx
   LineSingularity/TestStrokeFieldFilters.cxx
+  LineSingularity/TestStrokeSegmentationFilter.cxx
   Topology/TestTopologyFilters.cxx)
 target_include_directories(tfdFilterTests PRIVATE Core)
 target_compile_definitions(tfdFilterTests PRIVATE "TFD_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")

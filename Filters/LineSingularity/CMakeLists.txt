@@ -4,10 +4,11 @@ set(classes
   tfdImageEdgeField
   tfdLineTensorField
   tfdStrokeFieldAlgorithm
+  tfdStrokeSegmentation
   tfdUserTensorField)
 
 vtk_module_add_module(TFD::FiltersLineSingularity
   CLASSES ${classes}
-  SOURCES tfdPixelRaster.cxx tfdStrokeFieldIO.cxx
-  NOWRAP_HEADERS tfdPixelRaster.h tfdStrokeFieldIO.h)
+  SOURCES tfdLineSingularityPolyData.cxx tfdPixelRaster.cxx tfdStrokeFieldIO.cxx
+  NOWRAP_HEADERS tfdLineSingularityPolyData.h tfdPixelRaster.h tfdStrokeFieldIO.h)
 vtk_module_link(TFD::FiltersLineSingularity PUBLIC TFD::Core)
