@@ -14,6 +14,51 @@ PointTree::PointTree(const std::vector<std::array<double, 2>>& points)
 {
   std::iota(this->Original.begin(), this->Original.end(), 0);
   this->Build(0, this->Size(), 0);
+  this->Boxes.resize(this->Points.size());
+  // Boxes bottom-up: a node's box is its point's grown by its two subtrees' boxes.
+  struct Range
+  {
+    int begin, end;
+  };
+  std::vector<Range> order;
+  std::vector<Range> stack{ { 0, this->Size() } };
+  while (!stack.empty())
+  {
+    const Range r = stack.back();
+    stack.pop_back();
+    if (r.end <= r.begin)
+    {
+      continue;
+    }
+    order.push_back(r);
+    const int mid = r.begin + (r.end - r.begin) / 2;
+    stack.push_back({ r.begin, mid });
+    stack.push_back({ mid + 1, r.end });
+  }
+  for (auto it = order.rbegin(); it != order.rend(); ++it)
+  {
+    const int mid = it->begin + (it->end - it->begin) / 2;
+    const std::array<double, 2>& p = this->Points[mid];
+    std::array<double, 4> box{ p[0], p[1], p[0], p[1] };
+    for (const Range child : { Range{ it->begin, mid }, Range{ mid + 1, it->end } })
+    {
+      if (child.end > child.begin)
+      {
+        const std::array<double, 4>& c = this->Boxes[child.begin + (child.end - child.begin) / 2];
+        box = { std::min(box[0], c[0]), std::min(box[1], c[1]), std::max(box[2], c[2]),
+          std::max(box[3], c[3]) };
+      }
+    }
+    this->Boxes[mid] = box;
+  }
+}
+
+double PointTree::BoxDistance2(int begin, int end, const std::array<double, 2>& x) const
+{
+  const std::array<double, 4>& b = this->Boxes[begin + (end - begin) / 2];
+  const double dx = std::max({ b[0] - x[0], 0.0, x[0] - b[2] });
+  const double dy = std::max({ b[1] - x[1], 0.0, x[1] - b[3] });
+  return dx * dx + dy * dy;
 }
 
 // The node of [begin, end) is its middle element; the left half is below it on `axis`.
@@ -44,7 +89,7 @@ void PointTree::Build(int begin, int end, int axis)
 void PointTree::Search(int begin, int end, int axis, const std::array<double, 2>& x, int k,
   double& worst2, Neighbours& out) const
 {
-  while (end > begin)
+  while (end > begin && this->BoxDistance2(begin, end, x) <= worst2)
   {
     const int mid = begin + (end - begin) / 2;
     const std::array<double, 2>& p = this->Points[mid];

@@ -97,6 +97,34 @@ void CheckLabels(const Raster<int>& regions)
   }
 }
 
+// A spline sample a quarter pixel from the next (box frame) and its unit normal.
+struct Sample
+{
+  double x, y, nx, ny;
+};
+} // namespace
+
+// Scratch memory of the fields, kept by a workspace between calls.
+struct StrokeFieldWorkspace::Scratch
+{
+  std::vector<Sample> samples;
+  cv::Mat source, distance, gx, gy;
+  std::vector<float> near2, userDistance;
+  std::vector<int> nearest;
+  cv::Mat jxx, jxy, jyy, channel, dx, dy;
+};
+
+StrokeFieldWorkspace::StrokeFieldWorkspace()
+  : scratch(new Scratch)
+{
+}
+
+StrokeFieldWorkspace::~StrokeFieldWorkspace() = default;
+
+namespace
+{
+using Scratch = StrokeFieldWorkspace::Scratch;
+
 // Does this spline shape the field of `region` (see the header)?
 bool Counts(const LineSingularitySpline& s, int region)
 {
@@ -112,7 +140,7 @@ bool Counts(const LineSingularitySpline& s, int region)
 constexpr int Band = 6;
 
 void RegionLineField(const Raster<int>& regions, const std::vector<LineSingularitySpline>& splines,
-  int region, Box box, int margin, WeightedTensorRaster& out)
+  int region, Box box, int margin, WeightedTensorRaster& out, Scratch& scratch)
 {
   std::vector<const LineSingularitySpline*> lines;
   for (const LineSingularitySpline& s : splines)
@@ -135,12 +163,11 @@ void RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   const std::size_t bn = static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh);
 
   // Samples a quarter pixel apart (box frame) and their unit normals.
-  struct Sample
-  {
-    double x, y, nx, ny;
-  };
-  std::vector<Sample> samples;
-  cv::Mat source(bh, bw, CV_8U, cv::Scalar(255));
+  std::vector<Sample>& samples = scratch.samples;
+  samples.clear();
+  cv::Mat& source = scratch.source;
+  source.create(bh, bw, CV_8U);
+  source.setTo(cv::Scalar(255));
   for (const LineSingularitySpline* s : lines)
   {
     double length = 0.0;
@@ -183,11 +210,13 @@ void RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   {
     return;
   }
-  cv::Mat distance, gx, gy;
+  cv::Mat &distance = scratch.distance, &gx = scratch.gx, &gy = scratch.gy;
   cv::distanceTransform(source, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   // The band: distance to the nearest sample, and which sample it is.
-  std::vector<float> near2(bn, std::numeric_limits<float>::infinity());
-  std::vector<int> nearest(bn, -1);
+  std::vector<float>& near2 = scratch.near2;
+  std::vector<int>& nearest = scratch.nearest;
+  near2.assign(bn, std::numeric_limits<float>::infinity());
+  nearest.assign(bn, -1);
   for (std::size_t i = 0; i < samples.size(); ++i)
   {
     const Sample& q = samples[i];
@@ -301,11 +330,12 @@ std::vector<PixelPoint> Resample(const Stroke& stroke)
 
 } // namespace
 
-WeightedTensorRaster LineTensorField(const Raster<int>& regions,
-  const std::vector<LineSingularitySpline>& splines, const StrokeFieldOptions& options)
+namespace
+{
+void LineField(const Raster<int>& regions, const std::vector<LineSingularitySpline>& splines,
+  const StrokeFieldOptions& options, WeightedTensorRaster& out, Scratch& scratch)
 {
   CheckLabels(regions);
-  WeightedTensorRaster out;
   out.width = regions.width;
   out.height = regions.height;
   out.tensors.assign(regions.data.size(), SymmetricTensor{});
@@ -317,16 +347,15 @@ WeightedTensorRaster LineTensorField(const Raster<int>& regions,
   {
     if (!boxes[static_cast<std::size_t>(k)].Empty())
     {
-      RegionLineField(
-        regions, splines, k, boxes[static_cast<std::size_t>(k)], options.lineMargin, out);
+      RegionLineField(regions, splines, k, boxes[static_cast<std::size_t>(k)], options.lineMargin,
+        out, scratch);
     }
   }
-  return out;
 }
 
-WeightedTensorRaster UserTensorField(const Raster<int>& regions,
-  const std::vector<Stroke>& strokes, const std::vector<int>& strokeRegions,
-  const StrokeFieldOptions& options)
+void UserField(const Raster<int>& regions, const std::vector<Stroke>& strokes,
+  const std::vector<int>& strokeRegions, const StrokeFieldOptions& options,
+  WeightedTensorRaster& out, Scratch& scratch)
 {
   CheckLabels(regions);
   if (strokeRegions.size() != strokes.size())
@@ -338,7 +367,6 @@ WeightedTensorRaster UserTensorField(const Raster<int>& regions,
   {
     throw Error("the user field needs neighbours >= 1, tangent offset >= 1, basis length > 0");
   }
-  WeightedTensorRaster out;
   out.width = regions.width;
   out.height = regions.height;
   out.tensors.assign(regions.data.size(), SymmetricTensor{});
@@ -385,8 +413,8 @@ WeightedTensorRaster UserTensorField(const Raster<int>& regions,
     }
     const PointTree tree(p);
     const std::vector<SymmetricTensor>& t = tensors[static_cast<std::size_t>(r)];
-    std::vector<float> dU(static_cast<std::size_t>(box.x1 - box.x0 + 1) * (box.y1 - box.y0 + 1),
-      -1.0f);
+    std::vector<float>& dU = scratch.userDistance;
+    dU.assign(static_cast<std::size_t>(box.x1 - box.x0 + 1) * (box.y1 - box.y0 + 1), -1.0f);
     const int bw = box.x1 - box.x0 + 1;
     ForRows(box.y0, box.y1 + 1, [&](int y) {
       PointTree::Neighbours found;
@@ -399,7 +427,18 @@ WeightedTensorRaster UserTensorField(const Raster<int>& regions,
           bound = std::numeric_limits<double>::infinity();
           continue;
         }
-        // The k nearest of the previous pixel are within its k-th distance + 1 of this one.
+        // The previous pixel's k nearest points are k candidates: the k-th nearest of this
+        // pixel is no farther than the farthest of them, a tight bound that prunes the search.
+        if (found.count > 0 && std::isfinite(bound))
+        {
+          bound = 0.0;
+          for (int m = 0; m < found.count; ++m)
+          {
+            const PixelPoint& q = p[static_cast<std::size_t>(found.index[m])];
+            bound = std::max(bound, std::hypot(q[0] - x, q[1] - y));
+          }
+          bound *= 1.0 + 1e-12; // rounding must not drop a tie
+        }
         tree.Nearest({ static_cast<double>(x), static_cast<double>(y) }, k, bound, found);
         const double d0 = found.distance[0];
         SymmetricTensor sum;
@@ -417,7 +456,7 @@ WeightedTensorRaster UserTensorField(const Raster<int>& regions,
         const std::size_t at = static_cast<std::size_t>(y) * W + x;
         out.tensors[at] = { sum.xx / wsum, sum.xy / wsum, sum.yy / wsum };
         dU[static_cast<std::size_t>(y - box.y0) * bw + (x - box.x0)] = static_cast<float>(d0);
-        bound = found.distance[found.count - 1] + 1.0;
+        bound = found.distance[found.count - 1];
       }
     });
     float dmax = 0.0f;
@@ -437,11 +476,11 @@ WeightedTensorRaster UserTensorField(const Raster<int>& regions,
       }
     });
   }
-  return out;
 }
 
 
-WeightedTensorRaster ColorTensorField(const Raster<float>& image, const StrokeFieldOptions& options)
+void ColorField(const Raster<float>& image, const StrokeFieldOptions& options,
+  WeightedTensorRaster& out, Scratch& scratch)
 {
   const int W = image.width, H = image.height, C = image.channels;
   if (W <= 0 || H <= 0 || (C != 1 && C != 3 && C != 4) ||
@@ -454,12 +493,16 @@ WeightedTensorRaster ColorTensorField(const Raster<float>& image, const StrokeFi
     throw Error("the colour filter's sigma must be in (0, 100]");
   }
   const int used = C == 1 ? 1 : 3;
-  cv::Mat jxx = cv::Mat::zeros(H, W, CV_32F), jxy = cv::Mat::zeros(H, W, CV_32F),
-          jyy = cv::Mat::zeros(H, W, CV_32F);
+  cv::Mat &jxx = scratch.jxx, &jxy = scratch.jxy, &jyy = scratch.jyy;
+  for (cv::Mat* m : { &jxx, &jxy, &jyy })
+  {
+    m->create(H, W, CV_32F);
+    m->setTo(cv::Scalar(0));
+  }
   const cv::Mat all(H, W, CV_32FC(C), const_cast<float*>(image.data.data()));
   for (int c = 0; c < used; ++c)
   {
-    cv::Mat channel, dx, dy;
+    cv::Mat &channel = scratch.channel, &dx = scratch.dx, &dy = scratch.dy;
     cv::extractChannel(all, channel, c);
     detail::GaussianGradient(channel, options.colorSigma, dx, dy);
     cv::accumulateSquare(dx, jxx);
@@ -484,7 +527,6 @@ WeightedTensorRaster ColorTensorField(const Raster<float>& image, const StrokeFi
   }
   const double range = static_cast<double>(hi) - static_cast<double>(lo);
   const double floor = range > 0.0 ? 1e-10 * range * range : std::numeric_limits<double>::infinity();
-  WeightedTensorRaster out;
   out.width = W;
   out.height = H;
   out.tensors.resize(static_cast<std::size_t>(W) * H);
@@ -514,12 +556,38 @@ WeightedTensorRaster ColorTensorField(const Raster<float>& image, const StrokeFi
   {
     w = std::min(1.0, w * scale);
   }
+}
+} // namespace
+
+WeightedTensorRaster LineTensorField(const Raster<int>& regions,
+  const std::vector<LineSingularitySpline>& splines, const StrokeFieldOptions& options)
+{
+  WeightedTensorRaster out;
+  StrokeFieldWorkspace workspace;
+  LineField(regions, splines, options, out, *workspace.scratch);
   return out;
 }
 
-CombinedTensorField CombineTensorFields(const WeightedTensorRaster& line,
-  const WeightedTensorRaster& user, const WeightedTensorRaster& color,
+WeightedTensorRaster UserTensorField(const Raster<int>& regions,
+  const std::vector<Stroke>& strokes, const std::vector<int>& strokeRegions,
   const StrokeFieldOptions& options)
+{
+  WeightedTensorRaster out;
+  StrokeFieldWorkspace workspace;
+  UserField(regions, strokes, strokeRegions, options, out, *workspace.scratch);
+  return out;
+}
+
+WeightedTensorRaster ColorTensorField(const Raster<float>& image, const StrokeFieldOptions& options)
+{
+  WeightedTensorRaster out;
+  StrokeFieldWorkspace workspace;
+  ColorField(image, options, out, *workspace.scratch);
+  return out;
+}
+
+void CombineTensorFields(const WeightedTensorRaster& line, const WeightedTensorRaster& user,
+  const WeightedTensorRaster& color, const StrokeFieldOptions& options, CombinedTensorField& out)
 {
   if (!(options.continuityBand >= 0.0))
   {
@@ -534,13 +602,12 @@ CombinedTensorField CombineTensorFields(const WeightedTensorRaster& line,
       throw Error("the line, user and colour fields must have the same size");
     }
   }
-  CombinedTensorField out;
   out.width = line.width;
   out.height = line.height;
   out.tensors.resize(n);
   const bool fade = options.continuityBand > 0.0 && line.distances.size() == n;
   const double band = options.continuityBand;
-  out.lineWeights = line.weights;
+  out.lineWeights.assign(line.weights.begin(), line.weights.end());
   out.userWeights.resize(n);
   out.colorWeights.resize(n);
   ForRows(0, line.height, [&](int y) {
@@ -569,12 +636,21 @@ CombinedTensorField CombineTensorFields(const WeightedTensorRaster& line,
       out.tensors[k] = TurnQuarter(t);
     }
   });
+}
+
+CombinedTensorField CombineTensorFields(const WeightedTensorRaster& line,
+  const WeightedTensorRaster& user, const WeightedTensorRaster& color,
+  const StrokeFieldOptions& options)
+{
+  CombinedTensorField out;
+  CombineTensorFields(line, user, color, options, out);
   return out;
 }
 
-CombinedTensorField StrokeTensorField(const Raster<float>& image, const Raster<int>& regions,
+void StrokeTensorField(const Raster<float>& image, const Raster<int>& regions,
   const std::vector<LineSingularitySpline>& splines, const std::vector<Stroke>& strokes,
-  const std::vector<int>& strokeRegions, const StrokeFieldOptions& options)
+  const std::vector<int>& strokeRegions, const StrokeFieldOptions& options,
+  CombinedTensorField& out, StrokeFieldWorkspace& workspace)
 {
   if (image.width != regions.width || image.height != regions.height)
   {
@@ -582,9 +658,21 @@ CombinedTensorField StrokeTensorField(const Raster<float>& image, const Raster<i
       std::to_string(image.height) + ") and the region image (" + std::to_string(regions.width) +
       " x " + std::to_string(regions.height) + ") differ in size");
   }
-  return CombineTensorFields(LineTensorField(regions, splines, options),
-    UserTensorField(regions, strokes, strokeRegions, options), ColorTensorField(image, options),
-    options);
+  Scratch& scratch = *workspace.scratch;
+  LineField(regions, splines, options, workspace.line, scratch);
+  UserField(regions, strokes, strokeRegions, options, workspace.user, scratch);
+  ColorField(image, options, workspace.color, scratch);
+  CombineTensorFields(workspace.line, workspace.user, workspace.color, options, out);
+}
+
+CombinedTensorField StrokeTensorField(const Raster<float>& image, const Raster<int>& regions,
+  const std::vector<LineSingularitySpline>& splines, const std::vector<Stroke>& strokes,
+  const std::vector<int>& strokeRegions, const StrokeFieldOptions& options)
+{
+  CombinedTensorField out;
+  StrokeFieldWorkspace workspace;
+  StrokeTensorField(image, regions, splines, strokes, strokeRegions, options, out, workspace);
+  return out;
 }
 
 } // namespace tfd

@@ -26,6 +26,7 @@
 #include "LineSingularity.h"
 #include "SymmetricTensor.h"
 
+#include <memory>
 #include <vector>
 
 namespace tfd
@@ -98,6 +99,27 @@ CombinedTensorField CombineTensorFields(const WeightedTensorRaster& line,
 CombinedTensorField StrokeTensorField(const Raster<float>& image, const Raster<int>& regions,
   const std::vector<LineSingularitySpline>& splines, const std::vector<Stroke>& strokes,
   const std::vector<int>& strokeRegions, const StrokeFieldOptions& options = {});
+
+/// Buffers the construction reuses between calls: a caller that builds the field again and again
+/// (an interactive pipeline, the benchmark) keeps one and saves allocating and first touching
+/// fresh memory every time. line, user and color hold the last call's three fields.
+struct StrokeFieldWorkspace
+{
+  StrokeFieldWorkspace();
+  ~StrokeFieldWorkspace();
+  StrokeFieldWorkspace(const StrokeFieldWorkspace&) = delete;
+  StrokeFieldWorkspace& operator=(const StrokeFieldWorkspace&) = delete;
+
+  WeightedTensorRaster line, user, color;
+  struct Scratch;
+  std::unique_ptr<Scratch> scratch;
+};
+
+/// The same into `out`, with the workspace's buffers.
+void StrokeTensorField(const Raster<float>& image, const Raster<int>& regions,
+  const std::vector<LineSingularitySpline>& splines, const std::vector<Stroke>& strokes,
+  const std::vector<int>& strokeRegions, const StrokeFieldOptions& options,
+  CombinedTensorField& out, StrokeFieldWorkspace& workspace);
 
 /// The tensor turned by 90 degrees, tr(T) I - T: same eigenvalues, eigenvectors swapped.
 inline SymmetricTensor TurnQuarter(const SymmetricTensor& t)

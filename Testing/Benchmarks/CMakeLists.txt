@@ -24,3 +24,8 @@ add_executable(tfdBenchStrokeSegmentation BenchStrokeSegmentation.cxx RatioRepor
 target_include_directories(tfdBenchStrokeSegmentation SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(tfdBenchStrokeSegmentation PRIVATE
   TFD::Core benchmark::benchmark ${OpenCV_LIBS})
+
+add_executable(tfdBenchStrokeFields BenchStrokeFields.cxx RatioReporter.cxx)
+target_include_directories(tfdBenchStrokeFields SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_include_directories(tfdBenchStrokeFields PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
+target_link_libraries(tfdBenchStrokeFields PRIVATE TFD::Core benchmark::benchmark ${OpenCV_LIBS})

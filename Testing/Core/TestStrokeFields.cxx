@@ -1,4 +1,6 @@
 // The tensor fields of stroke-driven design (paper 2, IV-B) and paper 1's image edge fields.
+#include "CircleArc.h"
+
 #include "Error.h"
 #include "ImageEdgeField.h"
 #include "PointTree.h"
@@ -43,25 +45,6 @@ tfd::Raster<float> Stripes(int w, int h, double along, double period)
   return image;
 }
 
-// A cubic piece of the circle (centre c, radius r) from angle a to angle b (Bezier to power form).
-tfd::LineSingularitySpline Arc(double cx, double cy, double r, double a, double b, int region)
-{
-  const double k = 4.0 / 3.0 * std::tan((b - a) / 4.0);
-  const double p0[2] = { cx + r * std::cos(a), cy + r * std::sin(a) };
-  const double p3[2] = { cx + r * std::cos(b), cy + r * std::sin(b) };
-  const double p1[2] = { p0[0] - k * r * std::sin(a), p0[1] + k * r * std::cos(a) };
-  const double p2[2] = { p3[0] + k * r * std::sin(b), p3[1] - k * r * std::cos(b) };
-  tfd::LineSingularitySpline s;
-  s.region = region;
-  for (int d = 0; d < 2; ++d)
-  {
-    s.coefficients[0][d] = p0[d];
-    s.coefficients[1][d] = 3.0 * (p1[d] - p0[d]);
-    s.coefficients[2][d] = 3.0 * (p0[d] - 2.0 * p1[d] + p2[d]);
-    s.coefficients[3][d] = -p0[d] + 3.0 * p1[d] - 3.0 * p2[d] + p3[d];
-  }
-  return s;
-}
 
 tfd::Stroke Segment(double x0, double y0, double x1, double y1)
 {
@@ -92,7 +75,7 @@ struct DiskScene
     }
     for (int i = 0; i < 8; ++i)
     {
-      splines.push_back(Arc(Cx, Cy, R, i * Pi / 4.0, (i + 1) * Pi / 4.0, 1));
+      splines.push_back(tfdtest::CircleArc(Cx, Cy, R, i * Pi / 4.0, (i + 1) * Pi / 4.0, 1));
       splines.back().inwardContinuous = inward;
       splines.back().outwardContinuous = outward;
     }
