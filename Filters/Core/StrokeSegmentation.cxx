@@ -259,6 +259,10 @@ int GeodesicDistance(const Raster<unsigned char>& mask, const GeodesicSteps& ste
   {
     throw Error("the stroke mask and the gradient image differ in size");
   }
+  if (w > 65535 || h > 65535)
+  {
+    throw Error("the image is wider or taller than 65535 pixels");
+  }
   const float inf = std::numeric_limits<float>::infinity();
   if (distance.width != w || distance.height != h || distance.channels != 1)
   {
@@ -281,24 +285,30 @@ int GeodesicDistance(const Raster<unsigned char>& mask, const GeodesicSteps& ste
   }
   float* D = distance.data.data();
   const std::size_t W = static_cast<std::size_t>(w);
-  for (std::size_t i = 0; i < distance.data.size(); ++i)
+  // Queued pixels are packed as y << 16 | x: no division to find a pixel's neighbours.
+  auto pack = [](int x, int y) { return static_cast<std::uint32_t>(y) << 16 | static_cast<std::uint32_t>(x); };
+  for (int y = 0; y < h; ++y)
   {
-    if (mask.data[i])
+    for (int x = 0; x < w; ++x)
     {
-      D[i] = 0.0f;
-      q.buckets[0].push_back(static_cast<std::uint32_t>(i));
+      if (mask(x, y))
+      {
+        D[static_cast<std::size_t>(y) * W + x] = 0.0f;
+        q.buckets[0].push_back(pack(x, y));
+      }
     }
   }
   // Dijkstra over the 8-neighbour graph with a bucket queue of width 1 (Dial's algorithm): every
   // step costs at least 1, so a pixel taken from bucket floor(D) can no longer be improved by
   // anything still queued, and one sweep through the buckets gives the exact graph distance.
   int settled = 0;
-  auto relax = [&](std::size_t i, std::size_t j, float dx, float dy) {
+  auto relax = [&](std::size_t i, int x, int y, int dx, int dy) {
+    const std::size_t j = static_cast<std::size_t>(y + dy) * W + static_cast<std::size_t>(x + dx);
     if (q.settled[j])
     {
       return; // final already: the step cost need not be computed
     }
-    const float v = D[i] + StepCost(steps, i, j, dx, dy);
+    const float v = D[i] + StepCost(steps, i, j, static_cast<float>(dx), static_cast<float>(dy));
     if (v < D[j] && v <= maximum)
     {
       D[j] = v;
@@ -307,51 +317,34 @@ int GeodesicDistance(const Raster<unsigned char>& mask, const GeodesicSteps& ste
       {
         q.buckets.resize(std::max(b + 1, 2 * q.buckets.size()));
       }
-      q.buckets[b].push_back(static_cast<std::uint32_t>(j));
+      q.buckets[b].push_back(pack(x + dx, y + dy));
     }
   };
   for (std::size_t b = 0; b < q.buckets.size(); ++b)
   {
     for (std::size_t k = 0; k < q.buckets[b].size(); ++k)
     {
-      const std::size_t i = q.buckets[b][k];
+      const std::uint32_t p = q.buckets[b][k];
+      const int x = static_cast<int>(p & 0xffffu), y = static_cast<int>(p >> 16);
+      const std::size_t i = static_cast<std::size_t>(y) * W + static_cast<std::size_t>(x);
       if (q.settled[i])
       {
         continue; // queued more than once; settled at its smallest distance already
       }
       q.settled[i] = 1;
       ++settled;
-      const int x = static_cast<int>(i % W), y = static_cast<int>(i / W);
-      if (x + 1 < w)
+      for (int dy = -1; dy <= 1; ++dy)
       {
-        relax(i, i + 1, 1.0f, 0.0f);
-      }
-      if (x > 0)
-      {
-        relax(i, i - 1, -1.0f, 0.0f);
-      }
-      if (y + 1 < h)
-      {
-        relax(i, i + W, 0.0f, 1.0f);
-        if (x + 1 < w)
+        if (y + dy < 0 || y + dy >= h)
         {
-          relax(i, i + W + 1, 1.0f, 1.0f);
+          continue;
         }
-        if (x > 0)
+        for (int dx = -1; dx <= 1; ++dx)
         {
-          relax(i, i + W - 1, -1.0f, 1.0f);
-        }
-      }
-      if (y > 0)
-      {
-        relax(i, i - W, 0.0f, -1.0f);
-        if (x > 0)
-        {
-          relax(i, i - W - 1, -1.0f, -1.0f);
-        }
-        if (x + 1 < w)
-        {
-          relax(i, i - W + 1, 1.0f, -1.0f);
+          if ((dx != 0 || dy != 0) && x + dx >= 0 && x + dx < w)
+          {
+            relax(i, x, y, dx, dy);
+          }
         }
       }
     }
@@ -362,38 +355,50 @@ int GeodesicDistance(const Raster<unsigned char>& mask, const GeodesicSteps& ste
 
 namespace
 {
-// Flood fill from seeds over pixels where inside(i) holds, 4- or 8-connected; visit(i) is
-// called once per pixel reached (seeds included, which must satisfy inside).
-template <typename Inside, typename Visit>
-void Flood(int w, int h, std::vector<std::size_t>& stack, std::vector<unsigned char>& seen,
-  bool eight, Inside inside, Visit visit)
+// A pixel's position packed for the flood fill's stack, so that no division recovers it.
+inline std::size_t Packed(int x, int y)
 {
+  return (static_cast<std::size_t>(y) << 32) | static_cast<std::size_t>(x);
+}
+inline std::size_t PackedIndex(std::size_t i, int w)
+{
+  return Packed(static_cast<int>(i % static_cast<std::size_t>(w)),
+    static_cast<int>(i / static_cast<std::size_t>(w)));
+}
+
+// Flood fill from the seeds on the stack (Packed, already marked seen) over the pixels of the
+// box {x0, x1, y0, y1} where inside(index) holds, 4- or 8-connected; visit(index) is called once
+// per pixel reached, seeds included.
+template <typename Inside, typename Visit>
+void Flood(int w, const int box[4], std::vector<std::size_t>& stack,
+  std::vector<unsigned char>& seen, bool eight, Inside inside, Visit visit)
+{
+  const std::size_t W = static_cast<std::size_t>(w);
   while (!stack.empty())
   {
-    const std::size_t i = stack.back();
+    const std::size_t p = stack.back();
     stack.pop_back();
-    visit(i);
-    const int x = static_cast<int>(i % static_cast<std::size_t>(w));
-    const int y = static_cast<int>(i / static_cast<std::size_t>(w));
+    const int x = static_cast<int>(p & 0xffffffffu), y = static_cast<int>(p >> 32);
+    visit(static_cast<std::size_t>(y) * W + static_cast<std::size_t>(x));
     for (int dy = -1; dy <= 1; ++dy)
     {
+      const int ny = y + dy;
+      if (ny < box[2] || ny > box[3])
+      {
+        continue;
+      }
       for (int dx = -1; dx <= 1; ++dx)
       {
-        if ((dx == 0 && dy == 0) || (!eight && dx != 0 && dy != 0))
+        const int nx = x + dx;
+        if ((dx == 0 && dy == 0) || (!eight && dx != 0 && dy != 0) || nx < box[0] || nx > box[1])
         {
           continue;
         }
-        const int nx = x + dx, ny = y + dy;
-        if (nx < 0 || ny < 0 || nx >= w || ny >= h)
-        {
-          continue;
-        }
-        const std::size_t j = static_cast<std::size_t>(ny) * static_cast<std::size_t>(w) +
-          static_cast<std::size_t>(nx);
+        const std::size_t j = static_cast<std::size_t>(ny) * W + static_cast<std::size_t>(nx);
         if (!seen[j] && inside(j))
         {
           seen[j] = 1;
-          stack.push_back(j);
+          stack.push_back(Packed(nx, ny));
         }
       }
     }
@@ -404,50 +409,47 @@ void Flood(int w, int h, std::vector<std::size_t>& stack, std::vector<unsigned c
 // rejected pixels joins to the border of member's bounding box (one pixel wider), and that
 // `fillable` accepts: the holes of a 4-connected set.
 template <typename Member, typename Fillable>
-void FillHoles(Raster<int>& regions, int box[4], Member member, Fillable fillable, int label,
+void FillHoles(Raster<int>& regions, const int box[4], Member member, Fillable fillable, int label,
   std::vector<unsigned char>& seen, std::vector<std::size_t>& stack)
 {
   const int w = regions.width, h = regions.height;
-  const int x0 = std::max(box[0] - 1, 0), x1 = std::min(box[1] + 1, w - 1);
-  const int y0 = std::max(box[2] - 1, 0), y1 = std::min(box[3] + 1, h - 1);
-  const int bw = x1 - x0 + 1, bh = y1 - y0 + 1;
-  seen.assign(static_cast<std::size_t>(bw) * bh, 0);
-  auto global = [&](std::size_t i) {
-    return static_cast<std::size_t>(y0 + static_cast<int>(i / bw)) * w +
-      static_cast<std::size_t>(x0 + static_cast<int>(i % bw));
-  };
-  auto outside = [&](std::size_t i) { return !member(global(i)); };
-  for (int y = 0; y < bh; ++y)
+  const int grown[4] = { std::max(box[0] - 1, 0), std::min(box[1] + 1, w - 1),
+    std::max(box[2] - 1, 0), std::min(box[3] + 1, h - 1) };
+  seen.assign(regions.data.size(), 0);
+  auto outside = [&](std::size_t i) { return !member(i); };
+  auto index = [&](int x, int y) { return static_cast<std::size_t>(y) * w + x; };
+  for (int y = grown[2]; y <= grown[3]; ++y)
   {
-    for (int x = 0; x < bw; ++x)
+    for (int x = grown[0]; x <= grown[1]; ++x)
     {
-      if (x != 0 && y != 0 && x != bw - 1 && y != bh - 1)
+      if (x != grown[0] && y != grown[2] && x != grown[1] && y != grown[3])
       {
         continue;
       }
-      const std::size_t i = static_cast<std::size_t>(y) * bw + x;
+      const std::size_t i = index(x, y);
       if (!seen[i] && outside(i))
       {
         seen[i] = 1;
-        stack.push_back(i);
-        Flood(bw, bh, stack, seen, true, outside, [](std::size_t) {});
+        stack.push_back(Packed(x, y));
+        Flood(w, grown, stack, seen, true, outside, [](std::size_t) {});
       }
     }
   }
-  for (std::size_t i = 0; i < static_cast<std::size_t>(bw) * bh; ++i)
+  for (int y = grown[2]; y <= grown[3]; ++y)
   {
-    const std::size_t g = global(i);
-    if (!seen[i] && !member(g) && fillable(g))
+    for (int x = grown[0]; x <= grown[1]; ++x)
     {
-      regions.data[g] = label;
+      const std::size_t i = index(x, y);
+      if (!seen[i] && !member(i) && fillable(i))
+      {
+        regions.data[i] = label;
+      }
     }
   }
 }
 
-void GrowBox(int box[4], std::size_t i, int w)
+void GrowBox(int box[4], int x, int y)
 {
-  const int x = static_cast<int>(i % static_cast<std::size_t>(w));
-  const int y = static_cast<int>(i / static_cast<std::size_t>(w));
   box[0] = std::min(box[0], x);
   box[1] = std::max(box[1], x);
   box[2] = std::min(box[2], y);
@@ -465,6 +467,7 @@ void KeepLargestParts(Raster<int>& regions, SegmentationWorkspace& ws)
   std::vector<std::size_t> sizes;
   std::map<int, int> largest; // label -> part
   std::vector<std::size_t>& stack = ws.stack;
+  const int whole[4] = { 0, w - 1, 0, h - 1 };
   for (std::size_t i = 0; i < regions.data.size(); ++i)
   {
     const int label = regions.data[i];
@@ -475,8 +478,8 @@ void KeepLargestParts(Raster<int>& regions, SegmentationWorkspace& ws)
     const int id = static_cast<int>(sizes.size());
     sizes.push_back(0);
     seen[i] = 1;
-    stack.push_back(i);
-    Flood(w, h, stack, seen, false, [&](std::size_t j) { return regions.data[j] == label; },
+    stack.push_back(PackedIndex(i, w));
+    Flood(w, whole, stack, seen, false, [&](std::size_t j) { return regions.data[j] == label; },
       [&](std::size_t j) {
         part[j] = id;
         ++sizes[static_cast<std::size_t>(id)];
@@ -579,6 +582,7 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
   Raster<unsigned char>& mask = ws.mask;
   Raster<int>& own = ws.own;
   Reshape(mask, w, h, 1, static_cast<unsigned char>(0));
+  const int whole[4] = { 0, w - 1, 0, h - 1 };
   for (std::size_t k = 0; k < strokes.size(); ++k)
   {
     for (std::size_t i : strokePixels[k])
@@ -606,8 +610,8 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
       const int id = static_cast<int>(partStrokePixels.size());
       partStrokePixels.push_back(1);
       seen[i] = 1;
-      stack.push_back(i);
-      Flood(w, h, stack, seen, false, within, [&](std::size_t j) { part[j] = id; });
+      stack.push_back(PackedIndex(i, w));
+      Flood(w, whole, stack, seen, false, within, [&](std::size_t j) { part[j] = id; });
     }
     const int best = static_cast<int>(
       std::max_element(partStrokePixels.begin(), partStrokePixels.end()) - partStrokePixels.begin());
@@ -615,12 +619,16 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
     // decides below).
     Reshape(own, w, h, 1, 0);
     int box[4] = { w, -1, h, -1 };
-    for (std::size_t i = 0; i < n; ++i)
+    for (int y = 0; y < h; ++y)
     {
-      if (seen[i] && part[i] == best)
+      for (int x = 0; x < w; ++x)
       {
-        own.data[i] = 1;
-        GrowBox(box, i, w);
+        const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + x;
+        if (seen[i] && part[i] == best)
+        {
+          own.data[i] = 1;
+          GrowBox(box, x, y);
+        }
       }
     }
     FillHoles(own, box, [&](std::size_t j) { return own.data[j] == 1; },
@@ -658,12 +666,16 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
   }
   std::vector<int> renumber(strokes.size() + 1, 0);
   std::vector<std::array<int, 4>> boxes(strokes.size() + 1, std::array<int, 4>{ w, -1, h, -1 });
-  for (std::size_t i = 0; i < n; ++i)
+  for (int y = 0; y < h; ++y)
   {
-    if (regions.data[i] != 0)
+    for (int x = 0; x < w; ++x)
     {
-      renumber[static_cast<std::size_t>(regions.data[i])] = 1;
-      GrowBox(boxes[static_cast<std::size_t>(regions.data[i])].data(), i, w);
+      const int v = regions(x, y);
+      if (v != 0)
+      {
+        renumber[static_cast<std::size_t>(v)] = 1;
+        GrowBox(boxes[static_cast<std::size_t>(v)].data(), x, y);
+      }
     }
   }
   // Unlabelled holes left inside a region (after covering and gap closing) become that region;
