@@ -23,8 +23,9 @@ class vtkIntArray;
 namespace tfd
 {
 
-/// The largest image the line-singularity filters take, in pixels (16384 x 16384).
-constexpr long long MaximumImagePixels = 16384LL * 16384LL;
+/// The largest image the line-singularity filters take, in pixels (8192 x 8192): the
+/// segmentation and the fields keep several rasters of its size.
+constexpr long long MaximumImagePixels = 8192LL * 8192LL;
 
 /**
  * Reads a 2D image's point scalars (1, 3 or 4 components of any numeric type; pass nullptr for

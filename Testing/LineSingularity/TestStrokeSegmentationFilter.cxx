@@ -218,6 +218,12 @@ TEST(StrokeSegmentationFilter, BadInputIsAnError)
   volume->SetDimensions(8, 8, 3);
   volume->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
   EXPECT_NE(ErrorsFor(volume, Strokes(1, 2), 60).find("3D"), std::string::npos);
+  auto huge = vtkSmartPointer<vtkImageData>::New(); // refused before any scalars are read
+  huge->SetDimensions(9000, 8000, 1);
+  EXPECT_NE(ErrorsFor(huge, Strokes(1, 2), 60).find("allowed"), std::string::npos);
+  auto bare = vtkSmartPointer<vtkImageData>::New();
+  bare->SetDimensions(8, 8, 1);
+  EXPECT_NE(ErrorsFor(bare, Strokes(1, 2), 60).find("no point scalars"), std::string::npos);
 }
 
 } // namespace
