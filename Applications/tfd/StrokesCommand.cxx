@@ -6,23 +6,22 @@
 #include "FieldIO.h"
 #include "Picture.h"
 
+#include "tfdCombinedTensorField.h"
 #include "tfdPixelRaster.h"
 #include "tfdStrokeFieldIO.h"
+#include "tfdStrokeSegmentation.h"
 
 #include "Error.h"
 #include "ImageFile.h"
-#include "StrokeFields.h"
 #include "StrokeSegmentation.h"
 #include "StrokesFile.h"
 
-#include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
-#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
@@ -44,60 +43,6 @@ vtkSmartPointer<vtkImageData> ImageOf(const tfd::Raster<float>& pixels)
   return image;
 }
 
-// The splines as polylines (about a point per pixel of length) in world coordinates, with the
-// cell arrays the stroke-field filters read (tfdStrokeFieldIO.h).
-vtkSmartPointer<vtkPolyData> SplinePolyData(
-  vtkImageData* image, const std::vector<tfd::LineSingularitySpline>& splines)
-{
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> lines;
-  vtkNew<vtkIntArray> region, inward, outward, type;
-  vtkNew<vtkDoubleArray> coefficients;
-  region->SetName("RegionId");
-  inward->SetName("InwardContinuous");
-  outward->SetName("OutwardContinuous");
-  type->SetName("Type");
-  coefficients->SetName("Coefficients");
-  coefficients->SetNumberOfComponents(8);
-  for (const tfd::LineSingularitySpline& s : splines)
-  {
-    double length = 0.0;
-    tfd::PixelPoint previous = s.Evaluate(0.0);
-    for (int k = 1; k <= 16; ++k)
-    {
-      const tfd::PixelPoint p = s.Evaluate(k / 16.0);
-      length += std::hypot(p[0] - previous[0], p[1] - previous[1]);
-      previous = p;
-    }
-    const int n = std::max(1, static_cast<int>(std::ceil(length)));
-    lines->InsertNextCell(n + 1);
-    for (int k = 0; k <= n; ++k)
-    {
-      const std::array<double, 3> xyz = tfd::PixelToWorld(image, s.Evaluate(double(k) / n));
-      lines->InsertCellPoint(points->InsertNextPoint(xyz.data()));
-    }
-    region->InsertNextValue(s.region);
-    inward->InsertNextValue(s.inwardContinuous ? 1 : 0);
-    outward->InsertNextValue(s.outwardContinuous ? 1 : 0);
-    type->InsertNextValue(static_cast<int>(s.Type()));
-    double c[8];
-    for (int k = 0; k < 8; ++k)
-    {
-      c[k] = s.coefficients[static_cast<std::size_t>(k / 2)][static_cast<std::size_t>(k % 2)];
-    }
-    coefficients->InsertNextTuple(c);
-  }
-  out->SetPoints(points);
-  out->SetLines(lines);
-  for (vtkDataArray* a : { static_cast<vtkDataArray*>(region), static_cast<vtkDataArray*>(inward),
-         static_cast<vtkDataArray*>(outward), static_cast<vtkDataArray*>(type),
-         static_cast<vtkDataArray*>(coefficients) })
-  {
-    out->GetCellData()->AddArray(a);
-  }
-  return out;
-}
 } // namespace
 
 int Strokes(const std::vector<std::string>& args)
@@ -152,41 +97,34 @@ int Strokes(const std::vector<std::string>& args)
   vtkSmartPointer<vtkImageData> image = ImageOf(pixels);
   const tfd::StrokesDocument strokes = tfd::ReadStrokesFile(cl.PositionalValue(1));
 
-  tfd::Segmentation segmentation = tfd::SegmentStrokes(pixels, strokes.strokes, options);
-  tfd::ApplySplineChanges(strokes.splines, segmentation);
-  std::vector<tfd::LineSingularitySpline> splines;
-  for (const tfd::RegionBoundary& b : segmentation.boundaries)
-  {
-    splines.insert(splines.end(), b.splines.begin(), b.splines.end());
-  }
-  const tfd::CombinedTensorField field = tfd::StrokeTensorField(pixels, segmentation.regions,
-    splines, strokes.strokes, segmentation.strokeRegions);
-
-  const int w = pixels.width, h = pixels.height;
-  vtkNew<vtkImageData> out;
-  out->CopyStructure(image);
-  if (!tfd::WritePixelTensors(out, w, h, field.tensors))
-  {
-    throw tfd::Error("the designed field is not finite");
-  }
-  tfd::WritePixelValues(out, w, h, field.lineWeights, "LineWeight");
-  tfd::WritePixelValues(out, w, h, field.userWeights, "UserWeight");
-  tfd::WritePixelValues(out, w, h, field.colorWeights, "ColorWeight");
-  out->GetPointData()->AddArray(tfd::RasterToPointArray(segmentation.regions, "RegionId"));
+  // Section IV-A: regions, boundaries, splines (with the file's continuity changes).
+  vtkNew<tfdStrokeSegmentation> segmentation;
+  segmentation->SetImageData(image);
+  segmentation->SetStrokes(strokes.strokes);
+  segmentation->SetSplineChanges(strokes.splines);
+  segmentation->SetTau(options.tau);
+  segmentation->SetGamma(options.gamma);
+  UpdateOrThrow(segmentation, "segmentation");
+  // Section IV-B: the fields of each region, combined.
+  vtkNew<tfdCombinedTensorField> field;
+  field->SetInputData(image);
+  field->SetRegionsConnection(segmentation->GetOutputPort(0));
+  field->SetSplinesConnection(segmentation->GetOutputPort(1));
+  field->SetStrokesData(tfd::StrokesToPolyData(
+    image, strokes.strokes, &segmentation->GetSegmentation().strokeRegions));
+  UpdateOrThrow(field, "field");
+  vtkImageData* out = field->GetOutput();
   WriteField(out, cl.Value("--output"));
   std::string wrote = cl.Value("--output");
   if (cl.Has("--regions"))
   {
-    vtkNew<vtkImageData> regions;
-    regions->CopyStructure(image);
-    regions->GetPointData()->SetScalars(
-      tfd::RasterToPointArray(segmentation.regions, "RegionId"));
-    WriteField(regions, cl.Value("--regions"));
+    WriteField(segmentation->GetRegionOutput(), cl.Value("--regions"));
     wrote += ", " + cl.Value("--regions");
   }
+  vtkPolyData* splines = segmentation->GetSplineOutput();
   if (cl.Has("--splines"))
   {
-    WriteField(SplinePolyData(image, splines), cl.Value("--splines"));
+    WriteField(splines, cl.Value("--splines"));
     wrote += ", " + cl.Value("--splines");
   }
   if (cl.Has("--render"))
@@ -197,17 +135,19 @@ int Strokes(const std::vector<std::string>& args)
     wrote += ", " + cl.Value("--render");
   }
   int types[3] = { 0, 0, 0 };
-  for (const tfd::LineSingularitySpline& s : splines)
+  vtkDataArray* type = splines->GetCellData()->GetArray("Type");
+  for (vtkIdType c = 0; type && c < type->GetNumberOfTuples(); ++c)
   {
-    ++types[static_cast<int>(s.Type())];
+    const int t = static_cast<int>(type->GetComponent(c, 0));
+    types[t >= 0 && t <= 2 ? t : 0] += 1;
   }
   std::cout << "tfd strokes " << cl.PositionalValue(0) << " " << cl.PositionalValue(1) << "\n"
-            << "  image       " << w << " x " << h << " pixels, " << pixels.channels
-            << " channel(s)\n"
+            << "  image       " << pixels.width << " x " << pixels.height << " pixels, "
+            << pixels.channels << " channel(s)\n"
             << "  strokes     " << strokes.strokes.size() << "\n"
-            << "  regions     " << segmentation.boundaries.size() << "\n"
-            << "  splines     " << splines.size() << ": " << types[0] << " dual, " << types[1]
-            << " single, " << types[2] << " separatrix\n"
+            << "  regions     " << segmentation->GetSegmentation().boundaries.size() << "\n"
+            << "  splines     " << splines->GetNumberOfCells() << ": " << types[0] << " dual, "
+            << types[1] << " single, " << types[2] << " separatrix\n"
             << "  wrote       " << wrote << "\n";
   return 0;
 }

@@ -8,7 +8,10 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 
 #include <cmath>
@@ -164,6 +167,35 @@ std::string ReadStrokePolyData(vtkPolyData* strokes, vtkImageData* image,
     strokeRegions.push_back(region);
   }
   return "";
+}
+
+vtkSmartPointer<vtkPolyData> StrokesToPolyData(
+  vtkImageData* image, const std::vector<Stroke>& strokes, const std::vector<int>* strokeRegions)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  for (const Stroke& s : strokes)
+  {
+    lines->InsertNextCell(static_cast<int>(s.points.size()));
+    for (const PixelPoint& p : s.points)
+    {
+      lines->InsertCellPoint(points->InsertNextPoint(PixelToWorld(image, p).data()));
+    }
+  }
+  out->SetPoints(points);
+  out->SetLines(lines);
+  if (strokeRegions && strokeRegions->size() == strokes.size())
+  {
+    vtkNew<vtkIntArray> region;
+    region->SetName("RegionId");
+    for (int r : *strokeRegions)
+    {
+      region->InsertNextValue(r);
+    }
+    out->GetCellData()->AddArray(region);
+  }
+  return out;
 }
 
 bool WritePixelTensors(vtkImageData* output, int width, int height,

@@ -12,6 +12,8 @@
 #include "StrokeFields.h"    // for tfd::StrokeFieldOptions
 #include "SymmetricTensor.h" // for tfd::SymmetricTensor
 
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+
 #include <string> // for std::string
 #include <vector> // for std::vector
 
@@ -48,6 +50,11 @@ TFDFILTERSLINESINGULARITY_EXPORT std::string ReadSplinePolyData(
 TFDFILTERSLINESINGULARITY_EXPORT std::string ReadStrokePolyData(vtkPolyData* strokes,
   vtkImageData* image, const Raster<int>& regions, std::vector<Stroke>& out,
   std::vector<int>& strokeRegions);
+
+/// Pixel-frame strokes as polylines in the world coordinates of `image`, with the cell array
+/// RegionId when strokeRegions is given (one per stroke): what ReadStrokePolyData reads back.
+TFDFILTERSLINESINGULARITY_EXPORT vtkSmartPointer<vtkPolyData> StrokesToPolyData(
+  vtkImageData* image, const std::vector<Stroke>& strokes, const std::vector<int>* strokeRegions);
 
 /// Sets the tensor field contract arrays of `output` (width x height points) from pixel-frame
 /// tensors, turned by 90 degrees first if `turn` (the paper's single fields, StrokeFields.h);
