@@ -1,8 +1,11 @@
 #include "BoundarySplines.h"
 
+#include "Error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
 #include <unordered_map>
 
 namespace tfd
@@ -392,6 +395,11 @@ std::vector<RegionBoundary> ExtractLineSingularities(
   for (int v : regions.data)
   {
     labels = std::max(labels, v);
+  }
+  if (static_cast<std::size_t>(labels) > regions.data.size())
+  {
+    throw Error("region labels must run from 1 to at most the number of pixels, got " +
+      std::to_string(labels));
   }
   std::vector<Traced> traced(static_cast<std::size_t>(labels));
   for (int label = 1; label <= labels; ++label)

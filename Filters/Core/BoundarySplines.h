@@ -61,7 +61,8 @@ double FitError(const std::vector<PixelPoint>& points, int from, int to,
 
 /// Boundaries, key points and splines of every region of an index image (labels 1..K), with
 /// shared boundaries unified. Default continuity: inward continuous, outward discontinuous,
-/// except on shared stretches where outward is the neighbour's inward.
+/// except on shared stretches where outward is the neighbour's inward. Labels <= 0 are outside
+/// every region; a label above the number of pixels is an error (tfd::Error).
 std::vector<RegionBoundary> ExtractLineSingularities(
   const Raster<int>& regions, const BoundarySplineOptions& options = {});
 

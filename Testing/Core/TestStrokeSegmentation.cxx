@@ -355,6 +355,9 @@ TEST(BoundarySplines, TraceGoesClockwiseOnScreenAlongTheCracks)
   d(1, 1) = 1;
   d(2, 2) = 1;
   EXPECT_EQ(tfd::TraceBoundary(d, 1).points.size(), 4u);
+  // Absurd labels are refused rather than allocated for.
+  d(0, 0) = 1000;
+  EXPECT_THROW(tfd::ExtractLineSingularities(d), tfd::Error);
 }
 
 } // namespace
