@@ -208,6 +208,19 @@ TEST(StrokeSegmentationFilter, BadInputIsAnError)
   EXPECT_NE(ErrorsFor(Image(), Strokes(40, 80), -2).find("tau"), std::string::npos);
   EXPECT_NE(ErrorsFor(Image(), nullptr, 60, "/nonexistent/strokes.json").find("strokes.json"),
     std::string::npos);
+  const std::string bad =
+    (std::filesystem::temp_directory_path() / "tfd-test-segmentation-bad.json").string();
+  {
+    std::ofstream out(bad);
+    out << R"({"strokes": [{"points": [[40, 45], [80, 45]]}], "splines": [{"region": 1, "spline": 99, "inward": "discontinuous"}]})";
+  }
+  EXPECT_NE(ErrorsFor(Image(), nullptr, 150, bad.c_str()).find("no spline 99"), std::string::npos);
+  {
+    std::ofstream out(bad);
+    out << R"({"strokes": [{"points": [[40, 45], [80, 45)";
+  }
+  EXPECT_NE(ErrorsFor(Image(), nullptr, 150, bad.c_str()).find("malformed JSON"), std::string::npos);
+  std::remove(bad.c_str());
   vtkNew<vtkPolyData> empty;
   EXPECT_NE(ErrorsFor(Image(), empty, 60).find("polylines"), std::string::npos);
   auto grey2 = vtkSmartPointer<vtkImageData>::New();
