@@ -160,8 +160,7 @@ void FillGaps(std::vector<bool>& key, int spacing)
   }
 }
 
-std::vector<bool> SharpMaxima(
-  const std::vector<double>& s, const BoundarySplineOptions& options)
+std::vector<bool> SharpMaxima(const std::vector<double>& s, const BoundarySplineOptions& options)
 {
   const int n = static_cast<int>(s.size());
   std::vector<bool> sharp(s.size(), false);
@@ -297,8 +296,8 @@ LineSingularitySpline ReversedSpline(const LineSingularitySpline& f)
   return g;
 }
 
-double FitError(const std::vector<PixelPoint>& points, int from, int to,
-  const LineSingularitySpline& spline)
+double FitError(
+  const std::vector<PixelPoint>& points, int from, int to, const LineSingularitySpline& spline)
 {
   const int n = static_cast<int>(points.size());
   int l = Wrap(to - from, n);
@@ -309,8 +308,8 @@ double FitError(const std::vector<PixelPoint>& points, int from, int to,
   double worst = 0.0;
   for (int j = 0; j <= l; ++j)
   {
-    worst = std::max(worst,
-      Dist(spline.Evaluate(static_cast<double>(j) / l), points[Wrap(from + j, n)]));
+    worst =
+      std::max(worst, Dist(spline.Evaluate(static_cast<double>(j) / l), points[Wrap(from + j, n)]));
   }
   return worst;
 }
@@ -336,8 +335,8 @@ std::vector<int> StretchKeys(const Traced& a, const Traced& b, const std::vector
     const int j = partner[i];
     if (a.sharp[i] || b.sharp[j])
     {
-      candidates.push_back({ k, std::max(a.sharp[i] ? a.sharpness[i] : -1.0,
-                                  b.sharp[j] ? b.sharpness[j] : -1.0) });
+      candidates.push_back(
+        { k, std::max(a.sharp[i] ? a.sharpness[i] : -1.0, b.sharp[j] ? b.sharpness[j] : -1.0) });
     }
   }
   // Pull: of two candidates closer than mergeDistance, the sharper stays.
@@ -377,7 +376,8 @@ std::vector<int> StretchKeys(const Traced& a, const Traced& b, const std::vector
       const int pieces = (gap + o.keyPointSpacing - 1) / o.keyPointSpacing;
       for (int p = 1; p < pieces; ++p)
       {
-        filled.push_back(offsets[k] + static_cast<int>(std::lround(static_cast<double>(p) * gap / pieces)));
+        filled.push_back(
+          offsets[k] + static_cast<int>(std::lround(static_cast<double>(p) * gap / pieces)));
       }
     }
   }
@@ -612,7 +612,8 @@ void UnifyContinuity(std::vector<RegionBoundary>& boundaries)
       if (s.neighbourRegion > 0 && it != byRegion.end() && s.neighbourSpline >= 0 &&
         static_cast<std::size_t>(s.neighbourSpline) < it->second->splines.size())
       {
-        s.outwardContinuous = it->second->splines[static_cast<std::size_t>(s.neighbourSpline)].inwardContinuous;
+        s.outwardContinuous =
+          it->second->splines[static_cast<std::size_t>(s.neighbourSpline)].inwardContinuous;
       }
     }
   }

@@ -29,11 +29,12 @@ namespace tfd
 
 struct BoundarySplineOptions
 {
-  int sharpnessOffset = 10;          ///< s_i compares p_i with the points this far before and after
-  int keyPointSpacing = 30;          ///< at most this many points between adjacent key points
-  double sharpnessThreshold = -0.75; ///< a sharpness maximum below this is not a key point (~139 deg)
-  int maximumWindow = 10;            ///< a key point is the sharpest within this many points
-  int mergeDistance = 5;             ///< pull and delete distance, in boundary points
+  int sharpnessOffset = 10; ///< s_i compares p_i with the points this far before and after
+  int keyPointSpacing = 30; ///< at most this many points between adjacent key points
+  double sharpnessThreshold =
+    -0.75;                ///< a sharpness maximum below this is not a key point (~139 deg)
+  int maximumWindow = 10; ///< a key point is the sharpest within this many points
+  int mergeDistance = 5;  ///< pull and delete distance, in boundary points
 };
 
 /// The boundary of region `label` (crack midpoints, region on the right on screen) and, per
@@ -56,8 +57,8 @@ LineSingularitySpline FitSpline(const std::vector<PixelPoint>& points, int from,
 LineSingularitySpline ReversedSpline(const LineSingularitySpline& spline);
 
 /// Largest distance from points[from..to] to the spline at t = j / l.
-double FitError(const std::vector<PixelPoint>& points, int from, int to,
-  const LineSingularitySpline& spline);
+double FitError(
+  const std::vector<PixelPoint>& points, int from, int to, const LineSingularitySpline& spline);
 
 /// Boundaries, key points and splines of every region of an index image (labels 1..K), with
 /// shared boundaries unified. Default continuity: inward continuous, outward discontinuous,

@@ -157,16 +157,13 @@ void SobelGradient(const Raster<float>& grey, Raster<float>& g)
     for (int x = 0; x < w; ++x)
     {
       const int l = std::max(x - 1, 0), r = std::min(x + 1, w - 1);
-      out[2 * x] =
-        0.125f * ((up[r] - up[l]) + 2.0f * (mid[r] - mid[l]) + (dn[r] - dn[l]));
-      out[2 * x + 1] =
-        0.125f * ((dn[l] - up[l]) + 2.0f * (dn[x] - up[x]) + (dn[r] - up[r]));
+      out[2 * x] = 0.125f * ((up[r] - up[l]) + 2.0f * (mid[r] - mid[l]) + (dn[r] - dn[l]));
+      out[2 * x + 1] = 0.125f * ((dn[l] - up[l]) + 2.0f * (dn[x] - up[x]) + (dn[r] - up[r]));
     }
   }
 }
 
-std::vector<std::size_t> StrokePixels(
-  const Stroke& stroke, int width, int height, int strokeIndex)
+std::vector<std::size_t> StrokePixels(const Stroke& stroke, int width, int height, int strokeIndex)
 {
   const std::string name = "stroke " + std::to_string(strokeIndex);
   if (stroke.points.empty())
@@ -184,7 +181,8 @@ std::vector<std::size_t> StrokePixels(
     }
   }
   std::vector<std::size_t> pixels;
-  auto mark = [&](double x, double y) {
+  auto mark = [&](double x, double y)
+  {
     const int px = std::clamp(static_cast<int>(std::lround(x)), 0, width - 1);
     const int py = std::clamp(static_cast<int>(std::lround(y)), 0, height - 1);
     pixels.push_back(static_cast<std::size_t>(py) * static_cast<std::size_t>(width) +
@@ -219,7 +217,8 @@ Raster<unsigned char> StrokeMask(const Stroke& stroke, int width, int height, in
   return mask;
 }
 
-GeodesicSteps MakeGeodesicSteps(const Raster<float>& grey, const Raster<float>& gradient, double gamma)
+GeodesicSteps MakeGeodesicSteps(
+  const Raster<float>& grey, const Raster<float>& gradient, double gamma)
 {
   if (grey.width != gradient.width || grey.height != gradient.height || gradient.channels != 2 ||
     grey.channels != 1 || grey.data.size() != static_cast<std::size_t>(grey.width) * grey.height)
@@ -286,7 +285,8 @@ int GeodesicDistance(const Raster<unsigned char>& mask, const GeodesicSteps& ste
   float* D = distance.data.data();
   const std::size_t W = static_cast<std::size_t>(w);
   // Queued pixels are packed as y << 16 | x: no division to find a pixel's neighbours.
-  auto pack = [](int x, int y) { return static_cast<std::uint32_t>(y) << 16 | static_cast<std::uint32_t>(x); };
+  auto pack = [](int x, int y)
+  { return static_cast<std::uint32_t>(y) << 16 | static_cast<std::uint32_t>(x); };
   for (int y = 0; y < h; ++y)
   {
     for (int x = 0; x < w; ++x)
@@ -302,7 +302,8 @@ int GeodesicDistance(const Raster<unsigned char>& mask, const GeodesicSteps& ste
   // step costs at least 1, so a pixel taken from bucket floor(D) can no longer be improved by
   // anything still queued, and one sweep through the buckets gives the exact graph distance.
   int settled = 0;
-  auto relax = [&](std::size_t i, int x, int y, int dx, int dy) {
+  auto relax = [&](std::size_t i, int x, int y, int dx, int dy)
+  {
     const std::size_t j = static_cast<std::size_t>(y + dy) * W + static_cast<std::size_t>(x + dx);
     if (q.settled[j])
     {
@@ -479,8 +480,10 @@ void KeepLargestParts(Raster<int>& regions, SegmentationWorkspace& ws)
     sizes.push_back(0);
     seen[i] = 1;
     stack.push_back(PackedIndex(i, w));
-    Flood(w, whole, stack, seen, false, [&](std::size_t j) { return regions.data[j] == label; },
-      [&](std::size_t j) {
+    Flood(
+      w, whole, stack, seen, false, [&](std::size_t j) { return regions.data[j] == label; },
+      [&](std::size_t j)
+      {
         part[j] = id;
         ++sizes[static_cast<std::size_t>(id)];
       });
@@ -613,8 +616,9 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
       stack.push_back(PackedIndex(i, w));
       Flood(w, whole, stack, seen, false, within, [&](std::size_t j) { part[j] = id; });
     }
-    const int best = static_cast<int>(
-      std::max_element(partStrokePixels.begin(), partStrokePixels.end()) - partStrokePixels.begin());
+    const int best =
+      static_cast<int>(std::max_element(partStrokePixels.begin(), partStrokePixels.end()) -
+        partStrokePixels.begin());
     // The new region, its holes filled whatever earlier regions hold there (the overlap rule
     // decides below).
     Reshape(own, w, h, 1, 0);
@@ -631,8 +635,9 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
         }
       }
     }
-    FillHoles(own, box, [&](std::size_t j) { return own.data[j] == 1; },
-      [](std::size_t) { return true; }, 1, ws.holeSeen, stack);
+    FillHoles(
+      own, box, [&](std::size_t j) { return own.data[j] == 1; }, [](std::size_t) { return true; },
+      1, ws.holeSeen, stack);
     // Overlap with each earlier region decides whether the new one covers it there.
     const int label = static_cast<int>(k) + 1;
     std::vector<std::size_t> earlierSize(static_cast<std::size_t>(label), 0);
@@ -691,7 +696,8 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
     if (strokes.size() > 1)
     {
       const int l = static_cast<int>(label);
-      FillHoles(regions, boxes[label].data(), [&](std::size_t j) { return regions.data[j] == l; },
+      FillHoles(
+        regions, boxes[label].data(), [&](std::size_t j) { return regions.data[j] == l; },
         [&](std::size_t j) { return regions.data[j] == 0; }, l, ws.holeSeen, stack);
     }
   }
@@ -761,7 +767,8 @@ Segmentation SegmentStrokes(const Raster<float>& image, const std::vector<Stroke
   {
     return {};
   }
-  const bool done = SegmentRegions(strokes, steps, options, result.regions, result.strokeRegions,
+  const bool done = SegmentRegions(
+    strokes, steps, options, result.regions, result.strokeRegions,
     [&](double f) { return report(0.2 + 0.6 * f); }, &ws);
   if (!done || !report(0.8))
   {

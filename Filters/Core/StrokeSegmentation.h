@@ -4,9 +4,10 @@
 // Each stroke is rasterized into a mask M; the grey image, smoothed by a bilateral filter to
 // suppress noise, gives a Sobel gradient grad I; the geodesic distance
 //   D(x; M, grad I) = min over paths from M to x of  integral sqrt(|G'|^2 + gamma^2 (grad I . u)^2)
-// is computed on the 8-neighbour graph of the pixels; the region of the stroke is {D <= tau}. With grey levels 0..255 and the Sobel gradient scaled to
-// grey levels per pixel, crossing an edge of contrast c costs about gamma * c on top of the path
-// length, so tau reads as "pixels of path plus grey levels crossed".
+// is computed on the 8-neighbour graph of the pixels; the region of the stroke is {D <= tau}.
+// With grey levels 0..255 and the Sobel gradient scaled to grey levels per pixel, crossing an
+// edge of contrast c costs about gamma * c on top of the path length, so tau reads as "pixels of
+// path plus grey levels crossed".
 //
 // Strokes are segmented in drawing order into one index image (0 outside every region, k inside
 // region k): see SegmentRegions for how a new region meets earlier ones. All coordinates are the
@@ -27,9 +28,9 @@ namespace tfd
 
 struct SegmentationOptions
 {
-  double tau = 60.0;              ///< region threshold on D (pixels + gamma * grey levels)
-  double gamma = 1.0;             ///< geodesic factor of eq. 2 (the paper uses 1)
-  int bilateralDiameter = 5;      ///< bilateral filter neighbourhood in pixels; 0 turns it off
+  double tau = 60.0;                 ///< region threshold on D (pixels + gamma * grey levels)
+  double gamma = 1.0;                ///< geodesic factor of eq. 2 (the paper uses 1)
+  int bilateralDiameter = 5;         ///< bilateral filter neighbourhood in pixels; 0 turns it off
   double bilateralSigmaColor = 20.0; ///< bilateral filter range sigma, grey levels
   double bilateralSigmaSpace = 3.0;  ///< bilateral filter spatial sigma, pixels
   /// A new region covers (takes over) an earlier region's pixels when it overlaps at least this
@@ -63,7 +64,8 @@ void SobelGradient(const Raster<float>& grey, Raster<float>& gradient);
 /// is empty or a point lies outside the image (beyond the half-pixel border).
 Raster<unsigned char> StrokeMask(const Stroke& stroke, int width, int height, int strokeIndex = 0);
 /// The same as pixel indices (y * width + x), ascending, each once.
-std::vector<std::size_t> StrokePixels(const Stroke& stroke, int width, int height, int strokeIndex = 0);
+std::vector<std::size_t> StrokePixels(
+  const Stroke& stroke, int width, int height, int strokeIndex = 0);
 
 /// What the step costs of eq. 2 between 8-neighbours are made of, a view of the smoothed grey
 /// image and its gradient (both must outlive it). The cost of a step d between two pixels is

@@ -67,7 +67,9 @@ PixelPoint Point(const Json& j, const std::string& where)
 {
   if (!j.is_array() || j.size() != 2)
   {
-    Reject(where, "expected [x, y]" + (j.is_array() ? ", got an array of " + std::to_string(j.size()) : Got(j)));
+    Reject(where,
+      "expected [x, y]" +
+        (j.is_array() ? ", got an array of " + std::to_string(j.size()) : Got(j)));
   }
   PixelPoint p{};
   for (std::size_t d = 0; d < 2; ++d)
@@ -90,7 +92,8 @@ int Label(const Json& j, const std::string& where, int lowest)
 {
   if (!j.is_number_integer())
   {
-    Reject(where, "expected an integer" + (j.is_number() ? std::string(", got a fraction") : Got(j)));
+    Reject(
+      where, "expected an integer" + (j.is_number() ? std::string(", got a fraction") : Got(j)));
   }
   // nlohmann keeps non-negative literals as unsigned: compare in that domain first.
   const bool tooLarge = j.is_number_unsigned()
@@ -99,7 +102,8 @@ int Label(const Json& j, const std::string& where, int lowest)
   const long long value = tooLarge ? 0 : j.get<long long>();
   if (tooLarge || value < lowest)
   {
-    Reject(where, "expected an integer from " + std::to_string(lowest) + " to " +
+    Reject(where,
+      "expected an integer from " + std::to_string(lowest) + " to " +
         std::to_string(std::numeric_limits<int>::max()));
   }
   return static_cast<int>(value);

@@ -105,8 +105,8 @@ void WriteSplinePolyData(
   }
   out->SetPoints(points);
   out->SetLines(lines);
-  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ region, id, inward,
-         outward, type, typeName, coefficients, neighbour, neighbourSpline })
+  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{
+         region, id, inward, outward, type, typeName, coefficients, neighbour, neighbourSpline })
   {
     out->GetCellData()->AddArray(a);
   }

@@ -25,7 +25,8 @@ std::string ImageToRaster(vtkImageData* image, vtkDataArray* scalars, Raster<flo
   }
   if (dims[2] != 1)
   {
-    return "the reference image is 3D (" + std::to_string(dims[2]) + " slices); a 2D image is expected";
+    return "the reference image is 3D (" + std::to_string(dims[2]) +
+      " slices); a 2D image is expected";
   }
   if (static_cast<long long>(dims[0]) * dims[1] > MaximumImagePixels)
   {
@@ -43,8 +44,9 @@ std::string ImageToRaster(vtkImageData* image, vtkDataArray* scalars, Raster<flo
   const int channels = scalars->GetNumberOfComponents();
   if (channels != 1 && channels != 3 && channels != 4)
   {
-    return "the reference image's scalars '" + std::string(scalars->GetName() ? scalars->GetName() : "") +
-      "' have " + std::to_string(channels) + " components; 1 (grey), 3 (RGB) or 4 (RGBA) are expected";
+    return "the reference image's scalars '" +
+      std::string(scalars->GetName() ? scalars->GetName() : "") + "' have " +
+      std::to_string(channels) + " components; 1 (grey), 3 (RGB) or 4 (RGBA) are expected";
   }
   if (scalars->GetNumberOfTuples() != image->GetNumberOfPoints())
   {

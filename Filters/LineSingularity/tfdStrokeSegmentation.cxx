@@ -19,7 +19,6 @@
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
-
 vtkStandardNewMacro(tfdStrokeSegmentation);
 
 struct tfdStrokeSegmentation::Internals
@@ -138,7 +137,8 @@ int tfdStrokeSegmentation::RequestInformation(
       regions->CopyEntry(in, key);
     }
   }
-  for (auto* key : { vtkDataObject::SPACING(), vtkDataObject::ORIGIN(), vtkDataObject::DIRECTION() })
+  for (auto* key :
+    { vtkDataObject::SPACING(), vtkDataObject::ORIGIN(), vtkDataObject::DIRECTION() })
   {
     if (in->Has(key))
     {
@@ -185,7 +185,8 @@ int tfdStrokeSegmentation::RequestData(
   in.result = tfd::Segmentation();
 
   tfd::Raster<float> image;
-  const std::string why = tfd::ImageToRaster(input, this->GetInputArrayToProcess(0, inputVector), image);
+  const std::string why =
+    tfd::ImageToRaster(input, this->GetInputArrayToProcess(0, inputVector), image);
   if (!why.empty())
   {
     vtkErrorMacro(<< why);
@@ -232,8 +233,10 @@ int tfdStrokeSegmentation::RequestData(
     tfd::BoundarySplineOptions splineOptions;
     splineOptions.sharpnessOffset = this->SharpnessOffset;
     splineOptions.keyPointSpacing = this->KeyPointSpacing;
-    tfd::Segmentation result = tfd::SegmentStrokes(image, strokes, options, splineOptions,
-      [this](double f) {
+    tfd::Segmentation result = tfd::SegmentStrokes(
+      image, strokes, options, splineOptions,
+      [this](double f)
+      {
         this->UpdateProgress(0.9 * f);
         return !this->GetAbortExecute();
       },

@@ -127,7 +127,8 @@ void BM_DistanceOurs(benchmark::State& state)
   int reached = 0;
   for (auto _ : state)
   {
-    reached = tfd::GeodesicDistance(mask, steps, distance, static_cast<float>(in.options.tau), &queue);
+    reached =
+      tfd::GeodesicDistance(mask, steps, distance, static_cast<float>(in.options.tau), &queue);
     benchmark::DoNotOptimize(distance.data.data());
   }
   state.counters["pixels_reached"] = reached;
@@ -177,12 +178,30 @@ void BM_ContoursOpenCV(benchmark::State& state)
 
 } // namespace
 
-BENCHMARK(BM_SegmentationOurs)->Name("GeodesicSegmentation/ours/image:1024")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_DistanceTransformOpenCV)->Name("GeodesicSegmentation/opencv_distance_transform/image:1024")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_DistanceOurs)->Name("GeodesicDistance/ours/image:1024")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_DistanceTransformOpenCV)->Name("GeodesicDistance/opencv_distance_transform/image:1024")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_LineSingularitiesOurs)->Name("LineSingularities/ours/image:1024")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_ContoursOpenCV)->Name("LineSingularities/opencv_find_contours/image:1024")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SegmentationOurs)
+  ->Name("GeodesicSegmentation/ours/image:1024")
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+BENCHMARK(BM_DistanceTransformOpenCV)
+  ->Name("GeodesicSegmentation/opencv_distance_transform/image:1024")
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+BENCHMARK(BM_DistanceOurs)
+  ->Name("GeodesicDistance/ours/image:1024")
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+BENCHMARK(BM_DistanceTransformOpenCV)
+  ->Name("GeodesicDistance/opencv_distance_transform/image:1024")
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+BENCHMARK(BM_LineSingularitiesOurs)
+  ->Name("LineSingularities/ours/image:1024")
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+BENCHMARK(BM_ContoursOpenCV)
+  ->Name("LineSingularities/opencv_find_contours/image:1024")
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
 
 int main(int argc, char** argv)
 {

@@ -38,7 +38,8 @@ inline bool InDisk(int x, int y, double cx, double cy, double r)
 }
 
 /// Intersection over union of region `label` with the pixels where truth holds.
-inline double RegionIoU(const Raster<int>& regions, int label, const std::function<bool(int, int)>& truth)
+inline double RegionIoU(
+  const Raster<int>& regions, int label, const std::function<bool(int, int)>& truth)
 {
   long long both = 0, either = 0;
   for (int y = 0; y < regions.height; ++y)

@@ -31,8 +31,8 @@ double WorstFit(const tfd::RegionBoundary& b)
   const std::size_t m = b.keyPoints.size();
   for (std::size_t k = 0; k < m; ++k)
   {
-    worst = std::max(worst,
-      tfd::FitError(b.points, b.keyPoints[k], b.keyPoints[(k + 1) % m], b.splines[k]));
+    worst = std::max(
+      worst, tfd::FitError(b.points, b.keyPoints[k], b.keyPoints[(k + 1) % m], b.splines[k]));
   }
   return worst;
 }
@@ -57,8 +57,8 @@ void ExpectJoined(const tfd::RegionBoundary& b)
 TEST(StrokeSegmentation, DiskRegionMatchesTheDisk)
 {
   const auto disk = [](int x, int y) { return InDisk(x, y, 64.0, 60.0, 35.0); };
-  const tfd::Raster<float> image =
-    PaintImage(128, 128, [&](int x, int y) { return disk(x, y) ? 230.0f : 20.0f; }, 3.0f);
+  const tfd::Raster<float> image = PaintImage(
+    128, 128, [&](int x, int y) { return disk(x, y) ? 230.0f : 20.0f; }, 3.0f);
   const tfd::Segmentation s =
     tfd::SegmentStrokes(image, { StraightStroke(50, 62, 78, 58) }, WithTau(120));
   EXPECT_GE(RegionIoU(s.regions, 1, disk), 0.95);
@@ -117,10 +117,10 @@ TEST(StrokeSegmentation, TwoTouchingShapesShareOneBoundaryWithoutGap)
   // Two 40 x 40 squares side by side (x 30..69 and 70..109), of different grey.
   const auto left = [](int x, int y) { return x >= 30 && x <= 69 && y >= 40 && y <= 79; };
   const auto right = [](int x, int y) { return x >= 70 && x <= 109 && y >= 40 && y <= 79; };
-  const tfd::Raster<float> image = PaintImage(140, 120,
-    [&](int x, int y) { return left(x, y) ? 128.0f : (right(x, y) ? 255.0f : 0.0f); });
-  const tfd::Segmentation s = tfd::SegmentStrokes(image,
-    { StraightStroke(40, 50, 58, 70), StraightStroke(80, 70, 98, 50) }, WithTau(90));
+  const tfd::Raster<float> image = PaintImage(
+    140, 120, [&](int x, int y) { return left(x, y) ? 128.0f : (right(x, y) ? 255.0f : 0.0f); });
+  const tfd::Segmentation s = tfd::SegmentStrokes(
+    image, { StraightStroke(40, 50, 58, 70), StraightStroke(80, 70, 98, 50) }, WithTau(90));
   ASSERT_EQ(s.boundaries.size(), 2u);
   EXPECT_EQ(s.strokeRegions, (std::vector<int>{ 1, 2 }));
   EXPECT_GE(RegionIoU(s.regions, 1, left), 0.95);
@@ -150,8 +150,8 @@ TEST(StrokeSegmentation, TwoTouchingShapesShareOneBoundaryWithoutGap)
     }
     // The shared side lies on the crack x = 69.5 between the squares.
     EXPECT_NEAR(sa.Evaluate(0.5)[0], 69.5, 0.75);
-    sharedLength += std::hypot(sa.Evaluate(1.0)[0] - sa.Evaluate(0.0)[0],
-      sa.Evaluate(1.0)[1] - sa.Evaluate(0.0)[1]);
+    sharedLength += std::hypot(
+      sa.Evaluate(1.0)[0] - sa.Evaluate(0.0)[0], sa.Evaluate(1.0)[1] - sa.Evaluate(0.0)[1]);
     // Types unified: inward kept, outward the neighbour's inward (continuous by default).
     EXPECT_TRUE(sa.inwardContinuous);
     EXPECT_TRUE(sa.outwardContinuous);
@@ -232,17 +232,19 @@ TEST(StrokeSegmentation, GeodesicDistanceIsEuclideanOnAFlatImage)
 TEST(StrokeSegmentation, GeodesicDistanceFollowsAWindingCorridor)
 {
   // A bright wall with a gap at alternating ends: the cheapest path snakes round.
-  const tfd::Raster<float> image = PaintImage(60, 60, [](int x, int y) {
-    for (int wall = 10; wall < 60; wall += 10)
+  const tfd::Raster<float> image = PaintImage(60, 60,
+    [](int x, int y)
     {
-      const bool gapRight = (wall / 10) % 2 == 1;
-      if (y == wall && (gapRight ? x < 55 : x > 4))
+      for (int wall = 10; wall < 60; wall += 10)
       {
-        return 255.0f;
+        const bool gapRight = (wall / 10) % 2 == 1;
+        if (y == wall && (gapRight ? x < 55 : x > 4))
+        {
+          return 255.0f;
+        }
       }
-    }
-    return 0.0f;
-  });
+      return 0.0f;
+    });
   tfd::SegmentationOptions o;
   o.bilateralDiameter = 0;
   const tfd::Raster<float> grey = tfd::SmoothGrey(image, o);
@@ -261,7 +263,8 @@ TEST(StrokeSegmentation, GeodesicDistanceFollowsAWindingCorridor)
 TEST(StrokeSegmentation, BadInputIsRejected)
 {
   const tfd::Raster<float> image = PaintImage(50, 40, [](int, int) { return 0.0f; });
-  auto message = [&](const std::vector<tfd::Stroke>& strokes, const tfd::SegmentationOptions& o) {
+  auto message = [&](const std::vector<tfd::Stroke>& strokes, const tfd::SegmentationOptions& o)
+  {
     try
     {
       tfd::SegmentStrokes(image, strokes, o);
@@ -280,8 +283,8 @@ TEST(StrokeSegmentation, BadInputIsRejected)
   EXPECT_NE(message({ fine, StraightStroke(10, 10, 60, 20) }, {}).find("outside the 50 x 40 image"),
     std::string::npos);
   EXPECT_NE(message({ StraightStroke(-3, 10, 5, 5) }, {}).find("outside"), std::string::npos);
-  EXPECT_NE(message({ fine }, WithTau(0.0)).find("tau must be a positive number"),
-    std::string::npos);
+  EXPECT_NE(
+    message({ fine }, WithTau(0.0)).find("tau must be a positive number"), std::string::npos);
   EXPECT_NE(message({ fine }, WithTau(-1.0)).find("tau"), std::string::npos);
   EXPECT_NE(message({ fine }, WithTau(std::nan(""))).find("tau"), std::string::npos);
   tfd::SegmentationOptions g;

@@ -50,33 +50,46 @@ TEST(StrokesFile, ErrorsNameThePath)
   EXPECT_NE(ErrorOf("{\"strokes\": [").find("malformed JSON"), std::string::npos);
   EXPECT_NE(ErrorOf("[]").find("expected a JSON object"), std::string::npos);
   EXPECT_NE(ErrorOf("{}").find("strokes: missing"), std::string::npos);
-  EXPECT_NE(ErrorOf(R"({"strokes": []})").find("strokes: expected at least one"),
-    std::string::npos);
-  EXPECT_NE(ErrorOf(R"({"strokes": [{"points": []}]})").find("strokes[0].points: expected at least"),
+  EXPECT_NE(
+    ErrorOf(R"({"strokes": []})").find("strokes: expected at least one"), std::string::npos);
+  EXPECT_NE(
+    ErrorOf(R"({"strokes": [{"points": []}]})").find("strokes[0].points: expected at least"),
     std::string::npos);
   EXPECT_NE(ErrorOf(R"({"strokes": [{"points": [[1, 2]]}, {"points": [[1, 2], [3, "a"]]}]})")
               .find("strokes[1].points[1][1]: expected a number, got string"),
     std::string::npos);
-  EXPECT_NE(ErrorOf(R"({"strokes": [{"points": [[1, 2, 3]]}]})").find("strokes[0].points[0]: expected [x, y]"),
+  EXPECT_NE(ErrorOf(R"({"strokes": [{"points": [[1, 2, 3]]}]})")
+              .find("strokes[0].points[0]: expected [x, y]"),
     std::string::npos);
-  EXPECT_NE(ErrorOf(R"({"strokes": [{"points": [[1, 2]], "width": 3}]})").find("strokes[0].width: unknown key"),
+  EXPECT_NE(ErrorOf(R"({"strokes": [{"points": [[1, 2]], "width": 3}]})")
+              .find("strokes[0].width: unknown key"),
     std::string::npos);
-  EXPECT_NE(ErrorOf(R"({"strokes": [{"points": [[1, 2]]}], "colour": 1})").find("colour: unknown key"),
+  EXPECT_NE(
+    ErrorOf(R"({"strokes": [{"points": [[1, 2]]}], "colour": 1})").find("colour: unknown key"),
     std::string::npos);
-  EXPECT_NE(ErrorOf(R"({"strokes": [{"points": [[1, 2]]}], "splines": [{"region": 0, "spline": 0, "inward": "continuous"}]})")
-              .find("splines[0].region: expected an integer from 1 to"),
+  EXPECT_NE(
+    ErrorOf(
+      R"({"strokes": [{"points": [[1, 2]]}], "splines": [{"region": 0, "spline": 0, "inward": "continuous"}]})")
+      .find("splines[0].region: expected an integer from 1 to"),
     std::string::npos);
-  EXPECT_NE(ErrorOf(R"({"strokes": [{"points": [[1, 2]]}], "splines": [{"region": 1, "spline": 0.5, "inward": "continuous"}]})")
-              .find("splines[0].spline: expected an integer, got a fraction"),
+  EXPECT_NE(
+    ErrorOf(
+      R"({"strokes": [{"points": [[1, 2]]}], "splines": [{"region": 1, "spline": 0.5, "inward": "continuous"}]})")
+      .find("splines[0].spline: expected an integer, got a fraction"),
     std::string::npos);
-  EXPECT_NE(ErrorOf(R"({"strokes": [{"points": [[1, 2]]}], "splines": [{"region": 1, "spline": 0, "outward": "yes"}]})")
-              .find("splines[0].outward: expected \"continuous\" or \"discontinuous\""),
+  EXPECT_NE(
+    ErrorOf(
+      R"({"strokes": [{"points": [[1, 2]]}], "splines": [{"region": 1, "spline": 0, "outward": "yes"}]})")
+      .find("splines[0].outward: expected \"continuous\" or \"discontinuous\""),
     std::string::npos);
-  EXPECT_NE(ErrorOf(R"({"strokes": [{"points": [[1, 2]]}], "splines": [{"region": 1, "spline": 0}]})")
-              .find("splines[0]: expected \"inward\", \"outward\" or both"),
+  EXPECT_NE(
+    ErrorOf(R"({"strokes": [{"points": [[1, 2]]}], "splines": [{"region": 1, "spline": 0}]})")
+      .find("splines[0]: expected \"inward\", \"outward\" or both"),
     std::string::npos);
-  EXPECT_NE(ErrorOf(R"({"strokes": [{"points": [[1, 2]]}], "splines": [{"spline": 0, "inward": "continuous"}]})")
-              .find("splines[0].region: missing"),
+  EXPECT_NE(
+    ErrorOf(
+      R"({"strokes": [{"points": [[1, 2]]}], "splines": [{"spline": 0, "inward": "continuous"}]})")
+      .find("splines[0].region: missing"),
     std::string::npos);
   EXPECT_NE(ErrorOf(R"({"strokes": [{"points": [[1, 1e999]]}]})"), "");
 }

@@ -111,8 +111,8 @@ TEST(StrokeSegmentationFilter, OutputsInTheImageFrame)
   // Splines: world coordinates on the rectangle's border, pixel-frame coefficients.
   vtkPolyData* splines = seg->GetSplineOutput();
   ASSERT_GT(splines->GetNumberOfCells(), 4);
-  for (const char* name : { "RegionId", "SplineId", "InwardContinuous", "OutwardContinuous",
-         "Type", "Coefficients", "NeighbourRegion", "NeighbourSpline" })
+  for (const char* name : { "RegionId", "SplineId", "InwardContinuous", "OutwardContinuous", "Type",
+         "Coefficients", "NeighbourRegion", "NeighbourSpline" })
   {
     ASSERT_NE(splines->GetCellData()->GetArray(name), nullptr) << name;
   }
@@ -180,8 +180,8 @@ TEST(StrokeSegmentationFilter, StrokesFileWithSplineChanges)
   EXPECT_EQ(type->GetComponent(2, 0), 1.0); // untouched: single
 }
 
-std::string ErrorsFor(vtkImageData* image, vtkPolyData* strokes, double tau,
-  const char* file = nullptr)
+std::string ErrorsFor(
+  vtkImageData* image, vtkPolyData* strokes, double tau, const char* file = nullptr)
 {
   vtkNew<tfdStrokeSegmentation> seg;
   vtkNew<tfdtest::ErrorObserver> errors;
@@ -204,7 +204,8 @@ TEST(StrokeSegmentationFilter, BadInputIsAnError)
   EXPECT_NE(ErrorsFor(Image(), nullptr, 60).find("no strokes"), std::string::npos);
   EXPECT_NE(ErrorsFor(Image(), Strokes(40, 400), 60).find("outside the 120 x 100 image"),
     std::string::npos);
-  EXPECT_NE(ErrorsFor(Image(), Strokes(40, 80), 0).find("tau must be a positive"), std::string::npos);
+  EXPECT_NE(
+    ErrorsFor(Image(), Strokes(40, 80), 0).find("tau must be a positive"), std::string::npos);
   EXPECT_NE(ErrorsFor(Image(), Strokes(40, 80), -2).find("tau"), std::string::npos);
   EXPECT_NE(ErrorsFor(Image(), nullptr, 60, "/nonexistent/strokes.json").find("strokes.json"),
     std::string::npos);
@@ -212,14 +213,16 @@ TEST(StrokeSegmentationFilter, BadInputIsAnError)
     (std::filesystem::temp_directory_path() / "tfd-test-segmentation-bad.json").string();
   {
     std::ofstream out(bad);
-    out << R"({"strokes": [{"points": [[40, 45], [80, 45]]}], "splines": [{"region": 1, "spline": 99, "inward": "discontinuous"}]})";
+    out
+      << R"({"strokes": [{"points": [[40, 45], [80, 45]]}], "splines": [{"region": 1, "spline": 99, "inward": "discontinuous"}]})";
   }
   EXPECT_NE(ErrorsFor(Image(), nullptr, 150, bad.c_str()).find("no spline 99"), std::string::npos);
   {
     std::ofstream out(bad);
     out << R"({"strokes": [{"points": [[40, 45], [80, 45)";
   }
-  EXPECT_NE(ErrorsFor(Image(), nullptr, 150, bad.c_str()).find("malformed JSON"), std::string::npos);
+  EXPECT_NE(
+    ErrorsFor(Image(), nullptr, 150, bad.c_str()).find("malformed JSON"), std::string::npos);
   std::remove(bad.c_str());
   vtkNew<vtkPolyData> empty;
   EXPECT_NE(ErrorsFor(Image(), empty, 60).find("polylines"), std::string::npos);
