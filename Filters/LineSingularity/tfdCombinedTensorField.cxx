@@ -9,10 +9,24 @@
 
 vtkStandardNewMacro(tfdCombinedTensorField);
 
+struct tfdCombinedTensorField::Buffers
+{
+  tfd::StrokeFieldWorkspace workspace;
+  tfd::CombinedTensorField field;
+};
+
+tfdCombinedTensorField::tfdCombinedTensorField()
+  : Scratch(new Buffers)
+{
+}
+
+tfdCombinedTensorField::~tfdCombinedTensorField() = default;
+
 std::string tfdCombinedTensorField::Compute(const tfd::StrokeFieldInputs& inputs, vtkImageData* output)
 {
-  const tfd::CombinedTensorField f = tfd::StrokeTensorField(inputs.image, inputs.regions,
-    inputs.splines, inputs.strokes, inputs.strokeRegions, inputs.options);
+  tfd::CombinedTensorField& f = this->Scratch->field;
+  tfd::StrokeTensorField(inputs.image, inputs.regions, inputs.splines, inputs.strokes,
+    inputs.strokeRegions, inputs.options, f, this->Scratch->workspace);
   if (!tfd::WritePixelTensors(output, f.width, f.height, f.tensors))
   {
     return "the combined field is not finite";

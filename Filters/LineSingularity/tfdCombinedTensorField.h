@@ -16,6 +16,8 @@
 #include "tfdFiltersLineSingularityModule.h" // for export macro
 #include "tfdStrokeFieldAlgorithm.h"
 
+#include <memory> // for std::unique_ptr
+
 class TFDFILTERSLINESINGULARITY_EXPORT tfdCombinedTensorField : public tfdStrokeFieldAlgorithm
 {
 public:
@@ -23,14 +25,17 @@ public:
   vtkTypeMacro(tfdCombinedTensorField, tfdStrokeFieldAlgorithm);
 
 protected:
-  tfdCombinedTensorField() = default;
-  ~tfdCombinedTensorField() override = default;
+  tfdCombinedTensorField();
+  ~tfdCombinedTensorField() override;
 
   std::string Compute(const tfd::StrokeFieldInputs& inputs, vtkImageData* output) override;
 
 private:
   tfdCombinedTensorField(const tfdCombinedTensorField&) = delete;
   void operator=(const tfdCombinedTensorField&) = delete;
+
+  struct Buffers; // the core's workspace, kept between executions
+  std::unique_ptr<Buffers> Scratch;
 };
 
 #endif
