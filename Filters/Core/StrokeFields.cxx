@@ -431,13 +431,14 @@ void UserField(const Raster<int>& regions, const std::vector<Stroke>& strokes,
         // pixel is no farther than the farthest of them, a tight bound that prunes the search.
         if (found.count > 0 && std::isfinite(bound))
         {
-          bound = 0.0;
+          double bound2 = 0.0;
           for (int m = 0; m < found.count; ++m)
           {
             const PixelPoint& q = p[static_cast<std::size_t>(found.index[m])];
-            bound = std::max(bound, std::hypot(q[0] - x, q[1] - y));
+            const double dx = q[0] - x, dy = q[1] - y;
+            bound2 = std::max(bound2, dx * dx + dy * dy);
           }
-          bound *= 1.0 + 1e-12; // rounding must not drop a tie
+          bound = std::sqrt(bound2) * (1.0 + 1e-12); // rounding must not drop a tie
         }
         tree.Nearest({ static_cast<double>(x), static_cast<double>(y) }, k, bound, found);
         const double d0 = found.distance[0];
