@@ -161,7 +161,13 @@ std::string ReadStrokePolyData(vtkPolyData* strokes, vtkImageData* image,
     }
     if (given)
     {
-      region = static_cast<int>(given->GetComponent(cell, 0));
+      const double r = given->GetComponent(cell, 0);
+      if (!(r >= 0.0) || r > 1e9)
+      {
+        return "stroke " + std::to_string(cell) + " has RegionId " + std::to_string(r) +
+          "; a region label >= 0 is expected";
+      }
+      region = static_cast<int>(r);
     }
     out.push_back(s);
     strokeRegions.push_back(region);
