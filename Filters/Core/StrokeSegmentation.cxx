@@ -305,9 +305,12 @@ int GeodesicDistance(const Raster<unsigned char>& mask, const GeodesicSteps& ste
   auto relax = [&](std::size_t i, int x, int y, int dx, int dy)
   {
     const std::size_t j = static_cast<std::size_t>(y + dy) * W + static_cast<std::size_t>(x + dx);
-    if (q.settled[j])
+    // A step costs at least its length: when that cannot improve D[j], or D[j] is final, the
+    // square root is not needed.
+    const float lower = D[i] + ((dx != 0 && dy != 0) ? 1.41421356f : 1.0f);
+    if (q.settled[j] || lower >= D[j] || lower > maximum)
     {
-      return; // final already: the step cost need not be computed
+      return;
     }
     const float v = D[i] + StepCost(steps, i, j, static_cast<float>(dx), static_cast<float>(dy));
     if (v < D[j] && v <= maximum)
