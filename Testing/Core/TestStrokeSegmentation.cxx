@@ -207,6 +207,50 @@ TEST(StrokeSegmentation, ANewRegionCoversAnEarlierOneItMostlyOverlaps)
   EXPECT_GE(RegionIoU(s.regions, 1, disk), 0.95);
 }
 
+TEST(StrokeSegmentation, ANewRegionKeepsOutOfAnEarlierOneItOverlapsLittle)
+{
+  // A weak edge (grey 200 | 150) between two squares: each stroke's {D <= tau} spills across it.
+  // The second region overlaps less than half of the first, so it takes none of its pixels.
+  const auto left = [](int x, int y) { return x >= 30 && x <= 69 && y >= 40 && y <= 79; };
+  const auto right = [](int x, int y) { return x >= 70 && x <= 109 && y >= 40 && y <= 79; };
+  const tfd::Raster<float> image = PaintImage(
+    140, 120, [&](int x, int y) { return left(x, y) ? 200.0f : (right(x, y) ? 150.0f : 0.0f); });
+  const std::vector<tfd::Stroke> strokes = { StraightStroke(40, 50, 58, 70),
+    StraightStroke(80, 70, 98, 50) };
+  const tfd::SegmentationOptions o = WithTau(90);
+  const tfd::Raster<int> first = tfd::SegmentStrokes(image, { strokes[0] }, o).regions;
+  const tfd::Raster<int> second = tfd::SegmentStrokes(image, { strokes[1] }, o).regions;
+  std::size_t firstSize = 0, overlap = 0;
+  for (std::size_t i = 0; i < first.data.size(); ++i)
+  {
+    firstSize += first.data[i] == 1;
+    overlap += first.data[i] == 1 && second.data[i] == 1;
+  }
+  ASSERT_GT(overlap, 50u);           // the second region alone reaches into the first
+  ASSERT_LT(overlap, firstSize / 2); // but over less than CoverFraction of it
+  const tfd::Segmentation both = tfd::SegmentStrokes(image, strokes, o);
+  ASSERT_EQ(both.boundaries.size(), 2u);
+  std::size_t kept = 0, taken = 0;
+  for (std::size_t i = 0; i < first.data.size(); ++i)
+  {
+    kept += first.data[i] == 1 && both.regions.data[i] == 1;
+    taken += first.data[i] == 1 && both.regions.data[i] == 2;
+  }
+  EXPECT_EQ(kept, firstSize);
+  EXPECT_EQ(taken, 0u);
+  EXPECT_GT(RegionIoU(both.regions, 2, right), 0.5);
+  // With a lower cover fraction the same overlap is "much": the second region covers it.
+  tfd::SegmentationOptions eager = o;
+  eager.coverFraction = 0.01;
+  const tfd::Segmentation covered = tfd::SegmentStrokes(image, strokes, eager);
+  std::size_t coveredTaken = 0;
+  for (std::size_t i = 0; i < first.data.size(); ++i)
+  {
+    coveredTaken += first.data[i] == 1 && covered.regions.data[i] == 2;
+  }
+  EXPECT_GE(coveredTaken, overlap);
+}
+
 TEST(StrokeSegmentation, GeodesicDistanceIsEuclideanOnAFlatImage)
 {
   const tfd::Raster<float> flat(64, 64, 2, 0.0f);
