@@ -122,6 +122,10 @@ void BM_FieldsOurs(benchmark::State& state)
   const Scene& in = Input();
   tfd::CombinedTensorField f;
   tfd::StrokeFieldWorkspace workspace; // as an interactive pipeline keeps it
+  // One build before timing: an interactive pipeline has built the field before; the first
+  // build pays for first touching its memory, which on this VM costs more than the work.
+  tfd::StrokeTensorField(
+    in.image, in.regions, in.splines, in.strokes, in.strokeRegions, {}, f, workspace);
   for (auto _ : state)
   {
     tfd::StrokeTensorField(
@@ -154,15 +158,14 @@ void BM_FieldsOpenCV(benchmark::State& state)
   {
     dx1d.at<float>(i) = static_cast<float>((i - 3) * gx1d.at<float>(i));
   }
+  cv::Mat distance, sx, sy, channel, dx, dy; // kept between iterations, as ours are
   for (auto _ : state)
   {
-    cv::Mat distance, sx, sy;
     cv::distanceTransform(mask, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
     cv::Sobel(distance, sx, CV_32F, 1, 0, 3);
     cv::Sobel(distance, sy, CV_32F, 0, 1, 3);
     for (int c = 0; c < 3; ++c)
     {
-      cv::Mat channel, dx, dy;
       cv::extractChannel(rgb, channel, c);
       cv::sepFilter2D(channel, dx, CV_32F, dx1d, gx1d);
       cv::sepFilter2D(channel, dy, CV_32F, gx1d, dx1d);
