@@ -6,8 +6,10 @@
 
 #include "LineSingularity.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkImageData.h"
@@ -21,6 +23,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -178,6 +181,50 @@ TEST(StrokeSegmentationFilter, StrokesFileWithSplineChanges)
   EXPECT_EQ(type->GetComponent(0, 0), 2.0); // separatrix: both sides continuous
   EXPECT_EQ(type->GetComponent(1, 0), 0.0); // dual: both discontinuous
   EXPECT_EQ(type->GetComponent(2, 0), 1.0); // untouched: single
+}
+
+// Records progress and, if asked to, aborts at the first report.
+class ProgressWatch : public vtkCommand
+{
+public:
+  static ProgressWatch* New() { return new ProgressWatch; }
+  void Execute(vtkObject* caller, unsigned long, void* data) override
+  {
+    this->Values.push_back(*static_cast<double*>(data));
+    if (this->Abort)
+    {
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+    }
+  }
+  std::vector<double> Values;
+  bool Abort = false;
+};
+
+TEST(StrokeSegmentationFilter, ReportsProgressAndHonoursAbort)
+{
+  vtkNew<tfdStrokeSegmentation> seg;
+  vtkNew<ProgressWatch> watch;
+  seg->AddObserver(vtkCommand::ProgressEvent, watch);
+  seg->SetImageData(Image());
+  seg->SetStrokesData(Strokes(40, 80));
+  seg->SetTau(150);
+  seg->Update();
+  ASSERT_GE(watch->Values.size(), 3u);
+  EXPECT_TRUE(std::is_sorted(watch->Values.begin(), watch->Values.end()));
+  EXPECT_DOUBLE_EQ(watch->Values.back(), 1.0);
+  EXPECT_GT(seg->GetSplineOutput()->GetNumberOfCells(), 0);
+
+  vtkNew<tfdStrokeSegmentation> aborted;
+  vtkNew<ProgressWatch> stop;
+  stop->Abort = true;
+  aborted->AddObserver(vtkCommand::ProgressEvent, stop);
+  aborted->SetImageData(Image());
+  aborted->SetStrokesData(Strokes(40, 80));
+  aborted->SetTau(150);
+  aborted->Update();
+  EXPECT_EQ(aborted->GetSplineOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(aborted->GetRegionOutput()->GetNumberOfPoints(), 0);
+  EXPECT_TRUE(aborted->GetSegmentation().boundaries.empty());
 }
 
 std::string ErrorsFor(
