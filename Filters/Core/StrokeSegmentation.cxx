@@ -671,6 +671,7 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
   {
     KeepLargestParts(regions, ws);
     CloseGaps(regions, options.gapWidth, ws.before);
+    KeepLargestParts(regions, ws); // a gap pixel joined only diagonally is not 4-connected
   }
   std::vector<int> renumber(strokes.size() + 1, 0);
   std::vector<std::array<int, 4>> boxes(strokes.size() + 1, std::array<int, 4>{ w, -1, h, -1 });
