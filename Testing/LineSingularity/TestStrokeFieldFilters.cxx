@@ -4,6 +4,7 @@
 
 #include "tfdColorTensorField.h"
 #include "tfdCombinedTensorField.h"
+#include "tfdDegeneratePoints.h"
 #include "tfdImageEdgeField.h"
 #include "tfdLineTensorField.h"
 #include "tfdUserTensorField.h"
@@ -270,6 +271,43 @@ TEST(StrokeFieldFilters, CombinedFieldIsTangentOnContinuousSidesOnly)
   line->Update();
   EXPECT_LT(DiskPipeline::WorstTangent(line->GetOutput(), true), 5.0);
   EXPECT_EQ(line->GetOutput()->GetPointData()->GetArray("LineWeight")->GetComponent(0, 0), 0.0);
+}
+
+TEST(StrokeFieldFilters, TopologyInsideATangentBoundarySumsToOne)
+{
+  // The combined field is tangent to the disk's boundary on the inside, so by Poincare-Hopf the
+  // degenerate points inside sum to index +1, whatever the stroke and the colour make of the
+  // interior; tfdDegeneratePoints reads the output as it is.
+  for (const std::array<double, 4>& stroke : { std::array<double, 4>{ 40.0, 40.0, 60.0, 60.0 },
+         std::array<double, 4>{ 35.0, 52.0, 62.0, 45.0 } })
+  {
+    DiskPipeline scene(true, false);
+    vtkNew<tfdCombinedTensorField> field;
+    field->SetInputData(scene.image);
+    field->SetRegionsData(scene.regions);
+    field->SetSplinesData(scene.splines);
+    field->SetStrokesData(Strokes({ { stroke[0], stroke[1] }, { stroke[2], stroke[3] } }));
+    vtkNew<tfdDegeneratePoints> points;
+    points->SetInputConnection(field->GetOutputPort());
+    points->Update();
+    vtkPolyData* out = points->GetOutput();
+    vtkDataArray* index = out->GetPointData()->GetArray("TensorIndex");
+    ASSERT_NE(index, nullptr);
+    double sum = 0.0;
+    int inside = 0;
+    for (vtkIdType k = 0; k < out->GetNumberOfPoints(); ++k)
+    {
+      double p[3];
+      out->GetPoint(k, p);
+      if (std::hypot(p[0] - 50.0, p[1] - 49.0) < 27.0)
+      {
+        sum += index->GetComponent(k, 0);
+        ++inside;
+      }
+    }
+    EXPECT_GE(inside, 1);
+    EXPECT_DOUBLE_EQ(sum, 1.0);
+  }
 }
 
 TEST(StrokeFieldFilters, ColorFieldRunsAlongStripes)
