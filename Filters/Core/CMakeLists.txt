@@ -8,6 +8,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${tfd_default_de
 add_library(tfdCore
   AtomicFile.cxx
   BasisField.cxx
+  BoundarySplines.cxx
   "${CMAKE_CURRENT_BINARY_DIR}/DefaultDesign.cxx"
   DegeneratePoints.cxx
   Design.cxx
@@ -16,11 +17,17 @@ add_library(tfdCore
   FieldEdits.cxx
   GridHarmonicFill.cxx
   Hyperstreamlines.cxx
+  ImageEdgeField.cxx
+  ImageFile.cxx
   LargeBuffer.cxx
   MatrixAction.cxx
+  PointTree.cxx
   Region.cxx
   RegionSmoothing.cxx
   Separatrices.cxx
+  StrokeFields.cxx
+  StrokeSegmentation.cxx
+  StrokesFile.cxx
   SymmetricTensor.cxx
   TopologicalEditing.cxx
   TriangleMesh.cxx)
@@ -34,12 +41,15 @@ target_compile_features(tfdCore PUBLIC cxx_std_17)
 target_include_directories(tfdCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tfd/Core>")
-target_link_libraries(tfdCore PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_link_libraries(tfdCore PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen ${OpenCV_LIBS})
+target_include_directories(tfdCore SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 set(tfd_core_headers
   AtomicFile.h BasisField.h DefaultDesign.h DegeneratePoints.h Design.h DesignElement.h DesignFile.h Error.h FieldEdits.h GridHarmonicFill.h
   Hyperstreamlines.h LargeBuffer.h LineSingularity.h MatrixAction.h Region.h RegionSmoothing.h Separatrices.h
   TopologicalEditing.h
+  StrokesFile.h BoundarySplines.h StrokeSegmentation.h
+  ImageEdgeField.h ImageFile.h PointTree.h StrokeFields.h
   SymmetricTensor.h TriangleMesh.h)
 install(TARGETS tfdCore EXPORT TFD
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"

@@ -19,3 +19,13 @@ target_link_libraries(tfdBenchTopology PRIVATE
 
 add_executable(tfdBenchEditing BenchEditing.cxx RatioReporter.cxx)
 target_link_libraries(tfdBenchEditing PRIVATE TFD::Core Eigen3::Eigen benchmark::benchmark)
+
+add_executable(tfdBenchStrokeSegmentation BenchStrokeSegmentation.cxx RatioReporter.cxx)
+target_include_directories(tfdBenchStrokeSegmentation SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(tfdBenchStrokeSegmentation PRIVATE
+  TFD::Core benchmark::benchmark ${OpenCV_LIBS})
+
+add_executable(tfdBenchStrokeFields BenchStrokeFields.cxx RatioReporter.cxx)
+target_include_directories(tfdBenchStrokeFields SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_include_directories(tfdBenchStrokeFields PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
+target_link_libraries(tfdBenchStrokeFields PRIVATE TFD::Core benchmark::benchmark ${OpenCV_LIBS})
