@@ -9,6 +9,7 @@ add_executable(tfdCoreTests
   Core/TestDesignFile.cxx
   Core/TestEditing.cxx
   Core/TestHyperstreamlines.cxx
+  Core/TestIBFV.cxx
   Core/TestTopologicalEditing.cxx)
 target_include_directories(tfdCoreTests PRIVATE Core)
 target_link_libraries(tfdCoreTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main)
@@ -18,11 +19,13 @@ gtest_discover_tests(tfdCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "core")
 add_executable(tfdFilterTests
   Design/TestDesignField.cxx
   Editing/TestEditingFilters.cxx
+  Rendering/TestIBFVImage.cxx
   Topology/TestTopologyFilters.cxx)
 target_include_directories(tfdFilterTests PRIVATE Core)
 target_compile_definitions(tfdFilterTests PRIVATE "TFD_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
 target_link_libraries(tfdFilterTests PRIVATE
-  TFD::Core TFD::FiltersDesign TFD::FiltersEditing TFD::FiltersTopology Eigen3::Eigen
+  TFD::Core TFD::FiltersDesign TFD::FiltersEditing TFD::FiltersTopology TFD::RenderingIBFV
+  Eigen3::Eigen
   GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::FiltersFlowPaths)
 gtest_discover_tests(tfdFilterTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "filters")

@@ -15,6 +15,7 @@ add_library(tfdCore
   DesignFile.cxx
   FieldEdits.cxx
   Hyperstreamlines.cxx
+  IBFV.cxx
   MatrixAction.cxx
   Region.cxx
   RegionSmoothing.cxx
@@ -36,7 +37,7 @@ target_link_libraries(tfdCore PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen
 
 set(tfd_core_headers
   AtomicFile.h BasisField.h DefaultDesign.h DegeneratePoints.h Design.h DesignElement.h DesignFile.h Error.h FieldEdits.h
-  Hyperstreamlines.h LineSingularity.h MatrixAction.h Region.h RegionSmoothing.h Separatrices.h
+  Hyperstreamlines.h IBFV.h LineSingularity.h MatrixAction.h Region.h RegionSmoothing.h Separatrices.h
   TopologicalEditing.h
   SymmetricTensor.h TriangleMesh.h)
 install(TARGETS tfdCore EXPORT TFD

@@ -13,5 +13,6 @@ Every filter is a vtkAlgorithm; connect it to VTK readers, writers and filters a
 from .tfdFiltersDesign import *  # noqa: F401,F403
 from .tfdFiltersTopology import *  # noqa: F401,F403
 from .tfdFiltersEditing import *  # noqa: F401,F403
+from .tfdRenderingIBFV import *  # noqa: F401,F403
 
 __version__ = "@PROJECT_VERSION@"

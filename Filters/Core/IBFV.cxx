@@ -1,0 +1,351 @@
+#include "IBFV.h"
+
+#include "Error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace tfd
+{
+
+bool IBFVParameters::operator==(const IBFVParameters& o) const
+{
+  return noiseResolution == o.noiseResolution && noiseCellSize == o.noiseCellSize &&
+    numberOfPatterns == o.numberOfPatterns && blendAlpha == o.blendAlpha &&
+    advectionStep == o.advectionStep && stepsPerFrame == o.stepsPerFrame &&
+    warmUpFrames == o.warmUpFrames && minorField == o.minorField && contrast == o.contrast &&
+    seed == o.seed;
+}
+
+std::string CheckIBFVParameters(const IBFVParameters& p)
+{
+  if (p.noiseResolution < 2 || p.noiseResolution > 1024)
+  {
+    return "the noise resolution must be in [2, 1024] texels, not " +
+      std::to_string(p.noiseResolution);
+  }
+  if (p.noiseCellSize < 1 || p.noiseCellSize > 64)
+  {
+    return "the noise cell size must be in [1, 64] pixels, not " + std::to_string(p.noiseCellSize);
+  }
+  if (p.numberOfPatterns < 1 || p.numberOfPatterns > 1024)
+  {
+    return "the number of noise patterns must be in [1, 1024], not " +
+      std::to_string(p.numberOfPatterns);
+  }
+  if (!(p.blendAlpha > 0.0 && p.blendAlpha < 1.0))
+  {
+    return "the blend alpha must be in (0, 1), not " + std::to_string(p.blendAlpha);
+  }
+  if (!(p.advectionStep > 0.0 && p.advectionStep <= 16.0))
+  {
+    return "the advection step must be in (0, 16] pixels, not " + std::to_string(p.advectionStep);
+  }
+  if (p.stepsPerFrame < 1 || p.stepsPerFrame > 1000)
+  {
+    return "the steps per frame must be in [1, 1000], not " + std::to_string(p.stepsPerFrame);
+  }
+  if (p.warmUpFrames < 0 || p.warmUpFrames > 100000)
+  {
+    return "the warm-up frames must be in [0, 100000], not " + std::to_string(p.warmUpFrames);
+  }
+  if (!(p.contrast > 0.0 && p.contrast <= 100.0))
+  {
+    return "the contrast must be in (0, 100], not " + std::to_string(p.contrast);
+  }
+  return {};
+}
+
+namespace
+{
+constexpr int MaxPictureSide = 16384;
+
+void RunRows(const ParallelRows& parallel, int n, const std::function<void(int, int)>& body)
+{
+  if (parallel)
+  {
+    parallel(n, body);
+  }
+  else
+  {
+    body(0, n);
+  }
+}
+} // namespace
+
+bool DeviatorAt(const TriangleMesh& mesh, const double* u, const double* v, double x, double y,
+  TriangleMesh::Id& hint, double& wu, double& wv)
+{
+  const TriangleMesh::Id t = mesh.Locate(x, y, hint);
+  if (t < 0)
+  {
+    return false;
+  }
+  hint = t;
+  const auto l = mesh.Barycentric(t, x, y);
+  const auto c = mesh.Triangle(t);
+  wu = l[0] * u[c[0]] + l[1] * u[c[1]] + l[2] * u[c[2]];
+  wv = l[0] * v[c[0]] + l[1] * v[c[1]] + l[2] * v[c[2]];
+  return true;
+}
+
+IBFVDirections SampleIBFVDirections(const TriangleMesh& mesh, const double* u, const double* v,
+  const std::array<double, 4>& bounds, int width, int height, bool minorField,
+  const ParallelRows& parallel)
+{
+  if (width < 2 || height < 2 || width > MaxPictureSide || height > MaxPictureSide)
+  {
+    throw Error("the picture must be 2 to " + std::to_string(MaxPictureSide) +
+      " pixels per side, not " + std::to_string(width) + " x " + std::to_string(height));
+  }
+  const double dx = (bounds[1] - bounds[0]) / width;
+  const double dy = (bounds[3] - bounds[2]) / height;
+  if (!(dx > 0.0 && dy > 0.0) || !std::isfinite(dx) || !std::isfinite(dy))
+  {
+    throw Error("the field's bounds have no area to draw");
+  }
+  IBFVDirections d;
+  d.width = width;
+  d.height = height;
+  const std::size_t n = static_cast<std::size_t>(width) * height;
+  d.x.assign(n, 0.0f);
+  d.y.assign(n, 0.0f);
+  d.inside.assign(n, 0);
+  d.anisotropy.assign(n, 0.0f);
+  RunRows(parallel, height, [&](int begin, int end) {
+    TriangleMesh::Id hint = -1;
+    for (int j = begin; j < end; ++j)
+    {
+      const double y = bounds[2] + (j + 0.5) * dy;
+      for (int i = 0; i < width; ++i)
+      {
+        const double x = bounds[0] + (i + 0.5) * dx;
+        double wu = 0.0, wv = 0.0;
+        if (!DeviatorAt(mesh, u, v, x, y, hint, wu, wv))
+        {
+          continue;
+        }
+        const std::size_t p = static_cast<std::size_t>(j) * width + i;
+        d.inside[p] = 1;
+        const double rho = std::hypot(wu, wv);
+        d.anisotropy[p] = static_cast<float>(2.0 * rho);
+        if (!(rho > 0.0))
+        {
+          continue; // degenerate: no direction
+        }
+        // Major eigenvector at half the deviator's angle (SymmetricTensor.h), minor at +90 deg.
+        const double half = 0.5 * std::atan2(wv, wu);
+        double ex = std::cos(half), ey = std::sin(half);
+        if (minorField)
+        {
+          std::swap(ex, ey);
+          ex = -ex;
+        }
+        // Into pixel units, where the advection happens.
+        const double px = ex / dx, py = ey / dy, len = std::hypot(px, py);
+        d.x[p] = static_cast<float>(px / len);
+        d.y[p] = static_cast<float>(py / len);
+      }
+    }
+  });
+  return d;
+}
+
+std::vector<float> MakeIBFVNoise(int resolution, int count, std::uint32_t seed)
+{
+  const std::size_t texels = static_cast<std::size_t>(resolution) * resolution;
+  std::vector<float> phase(texels);
+  std::mt19937 rng(seed);
+  for (float& ph : phase)
+  {
+    ph = static_cast<float>(rng() / 4294967296.0);
+  }
+  std::vector<float> noise(texels * count);
+  for (int k = 0; k < count; ++k)
+  {
+    const double t = static_cast<double>(k) / count;
+    for (std::size_t s = 0; s < texels; ++s)
+    {
+      const double f = std::fmod(t + phase[s], 1.0);
+      noise[k * texels + s] = f < 0.5 ? 1.0f : 0.0f;
+    }
+  }
+  return noise;
+}
+
+IBFVSimulation::IBFVSimulation(
+  const IBFVParameters& parameters, IBFVDirections directions, ParallelRows parallel)
+  : Params(parameters)
+  , Directions(std::move(directions))
+  , Parallel(std::move(parallel))
+{
+  const std::string why = CheckIBFVParameters(parameters);
+  if (!why.empty())
+  {
+    throw Error(why);
+  }
+  const int w = this->Directions.width, h = this->Directions.height;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  if (w < 2 || h < 2 || w > MaxPictureSide || h > MaxPictureSide ||
+    this->Directions.x.size() != n || this->Directions.y.size() != n ||
+    this->Directions.inside.size() != n)
+  {
+    throw Error("IBFV directions of the wrong size");
+  }
+
+  const int r = parameters.noiseResolution, cell = parameters.noiseCellSize;
+  this->Noise = MakeIBFVNoise(r, parameters.numberOfPatterns, parameters.seed);
+  this->NoiseColumn.resize(w);
+  for (int i = 0; i < w; ++i)
+  {
+    this->NoiseColumn[i] = (i / cell) % r;
+  }
+  this->NoiseRow.resize(h);
+  for (int j = 0; j < h; ++j)
+  {
+    this->NoiseRow[j] = ((j / cell) % r) * r;
+  }
+
+  // Backward sources of eq. 3-4's two vector fields and the blend weight cos^2 theta.
+  for (auto& s : this->Sources)
+  {
+    s.resize(n);
+  }
+  this->Weight.resize(n);
+  const float step = static_cast<float>(parameters.advectionStep);
+  this->ForRows([&](int begin, int end) {
+    for (int j = begin; j < end; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        const std::size_t p = static_cast<std::size_t>(j) * w + i;
+        const float ex = this->Directions.x[p], ey = this->Directions.y[p];
+        const float norm2 = ex * ex + ey * ey;
+        this->Weight[p] = norm2 > 0.0f ? ex * ex / norm2 : 0.5f;
+        for (int f = 0; f < 2; ++f)
+        {
+          // f = 0: V_x, x component >= 0; f = 1: V_y, y component >= 0.
+          const float sign = (f == 0 ? ex : ey) < 0.0f ? -1.0f : 1.0f;
+          float sx = static_cast<float>(i) - step * sign * ex;
+          float sy = static_cast<float>(j) - step * sign * ey;
+          sx = std::min(std::max(sx, 0.0f), static_cast<float>(w - 1));
+          sy = std::min(std::max(sy, 0.0f), static_cast<float>(h - 1));
+          const int bx = std::min(static_cast<int>(sx), w - 2);
+          const int by = std::min(static_cast<int>(sy), h - 2);
+          this->Sources[f][p] = { static_cast<std::int32_t>(by * w + bx), sx - bx, sy - by };
+        }
+      }
+    }
+  });
+
+  // Start from the first pattern, so the warm-up begins from noise and not from grey.
+  for (int f = 0; f < 2; ++f)
+  {
+    this->Current[f].resize(n);
+    this->Next[f].resize(n);
+  }
+  this->ForRows([&](int begin, int end) {
+    for (int j = begin; j < end; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        const std::size_t p = static_cast<std::size_t>(j) * w + i;
+        const float value = this->Noise[this->NoiseRow[j] + this->NoiseColumn[i]];
+        this->Current[0][p] = value;
+        this->Current[1][p] = value;
+      }
+    }
+  });
+}
+
+void IBFVSimulation::ForRows(const std::function<void(int, int)>& body) const
+{
+  RunRows(this->Parallel, this->Directions.height, body);
+}
+
+void IBFVSimulation::Advance(int frames)
+{
+  for (int f = 0; f < frames; ++f)
+  {
+    for (int s = 0; s < this->Params.stepsPerFrame; ++s)
+    {
+      this->Step();
+    }
+    ++this->FrameCount;
+  }
+}
+
+void IBFVSimulation::Step()
+{
+  const std::size_t texels =
+    static_cast<std::size_t>(this->Params.noiseResolution) * this->Params.noiseResolution;
+  ++this->StepCount;
+  const float* noise =
+    this->Noise.data() + texels * (this->StepCount % this->Params.numberOfPatterns);
+  this->ForRows([&](int begin, int end) { this->StepRows(begin, end, noise); });
+  std::swap(this->Current[0], this->Next[0]);
+  std::swap(this->Current[1], this->Next[1]);
+}
+
+void IBFVSimulation::StepRows(int begin, int end, const float* noise)
+{
+  const int w = this->Directions.width;
+  const float alpha = static_cast<float>(this->Params.blendAlpha), keep = 1.0f - alpha;
+  const float* curX = this->Current[0].data();
+  const float* curY = this->Current[1].data();
+  float* nextX = this->Next[0].data();
+  float* nextY = this->Next[1].data();
+  const Source* srcX = this->Sources[0].data();
+  const Source* srcY = this->Sources[1].data();
+  const std::int32_t* column = this->NoiseColumn.data();
+  const auto sample = [w](const float* image, const Source& s) {
+    const float* c = image + s.base;
+    const float bottom = c[0] + s.fx * (c[1] - c[0]);
+    const float top = c[w] + s.fx * (c[w + 1] - c[w]);
+    return bottom + s.fy * (top - bottom);
+  };
+  for (int j = begin; j < end; ++j)
+  {
+    const float* noiseRow = noise + this->NoiseRow[j];
+    const std::size_t row = static_cast<std::size_t>(j) * w;
+    for (int i = 0; i < w; ++i)
+    {
+      const std::size_t p = row + i;
+      const float injected = alpha * noiseRow[column[i]];
+      nextX[p] = keep * sample(curX, srcX[p]) + injected;
+      nextY[p] = keep * sample(curY, srcY[p]) + injected;
+    }
+  }
+}
+
+template <typename T, typename Convert>
+void IBFVSimulation::ComposeWith(T* picture, Convert convert) const
+{
+  const int w = this->Directions.width;
+  const float gain = static_cast<float>(this->Params.contrast);
+  this->ForRows([&](int begin, int end) {
+    for (std::size_t p = static_cast<std::size_t>(begin) * w; p < static_cast<std::size_t>(end) * w;
+         ++p)
+    {
+      // Eq. of section V: I = I_x cos^2 theta + I_y sin^2 theta, then the contrast stretch.
+      const float wx = this->Weight[p];
+      const float value = this->Current[0][p] * wx + this->Current[1][p] * (1.0f - wx);
+      const float stretched = std::min(std::max(0.5f + gain * (value - 0.5f), 0.0f), 1.0f);
+      picture[p] = convert(this->Directions.inside[p] ? stretched : 0.0f);
+    }
+  });
+}
+
+void IBFVSimulation::Compose(float* picture) const
+{
+  this->ComposeWith(picture, [](float value) { return value; });
+}
+
+void IBFVSimulation::Compose(std::uint8_t* picture) const
+{
+  this->ComposeWith(
+    picture, [](float value) { return static_cast<std::uint8_t>(value * 255.0f + 0.5f); });
+}
+
+} // namespace tfd

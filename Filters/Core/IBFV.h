@@ -1,0 +1,143 @@
+// IBFV: image-based flow visualization of a tensor field (paper 1, section V, after van Wijk's
+// IBFV for vector fields).
+//
+// A line field has no consistent sign, so it is not advected directly. From the chosen
+// eigenvector field (major by default) at angle theta two vector fields are built (eq. 3-4):
+// V_x = +-(cos theta, sin theta) with the sign that makes its x component non-negative, and V_y
+// with the sign that makes its y component non-negative. V_x jumps where cos theta = 0, V_y where
+// sin theta = 0. Noise is advected along each, giving images I_x and I_y, and the picture is
+// I = I_x cos^2 theta + I_y sin^2 theta: each image's discontinuity sits where its weight is zero,
+// so neither shows.
+//
+// One step of either image (van Wijk's loop, sampled backwards since the field does not change):
+// I'(p) = (1 - alpha) I(p - d V(p)) + alpha N_k(p), with d the advection step in pixels and N_k
+// the k-th of a cycle of noise patterns. Each noise texel has a random phase phi in [0, 1) and is
+// on (1) in pattern k when (k / count + phi) mod 1 < 1/2, so spots blink in time and the
+// streaks move along the field as the animation runs.
+//
+// The field is static, so where every pixel samples from (its bilinear source) is computed once;
+// a step is then a gather and a blend per pixel, split by rows across threads by the caller.
+#ifndef tfd_IBFV_h
+#define tfd_IBFV_h
+
+#include "TriangleMesh.h"
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace tfd
+{
+
+/// The parameters shared by the CPU filter and the OpenGL mapper.
+struct IBFVParameters
+{
+  int noiseResolution = 64; ///< texels per side of each noise pattern, tiled over the picture
+  int noiseCellSize = 2;    ///< pixels per noise texel
+  int numberOfPatterns = 32; ///< noise patterns in one cycle of the animation
+  double blendAlpha = 0.1;  ///< weight of the fresh noise in each step, in (0, 1)
+  double advectionStep = 2.0; ///< pixels travelled along the field per step, in (0, 16]
+  int stepsPerFrame = 1;    ///< steps between two displayed frames
+  int warmUpFrames = 50;    ///< frames run before the first one shown, so the streaks form
+  bool minorField = false;  ///< follow the minor eigenvector instead of the major one
+  double contrast = 2.0;    ///< the picture is 1/2 + contrast (I - 1/2), clamped to [0, 1]
+  std::uint32_t seed = 1;   ///< noise seed: the same seed gives the same pictures
+
+  bool operator==(const IBFVParameters& o) const;
+  bool operator!=(const IBFVParameters& o) const { return !(*this == o); }
+};
+
+/// "" if the parameters can be used, otherwise which one is out of range and why.
+std::string CheckIBFVParameters(const IBFVParameters& parameters);
+
+/// The per-pixel field a picture shows. Pixel (i, j) (i to the right, j up, row-major from the
+/// bottom row) has its centre at bounds[0] + (i + 1/2) dx, bounds[2] + (j + 1/2) dy.
+struct IBFVDirections
+{
+  int width = 0, height = 0;
+  /// The chosen eigenvector in pixel units (unit length; (0, 0) at a degenerate point).
+  std::vector<float> x, y;
+  /// 1 where the pixel lies on the field's domain, 0 outside a mesh.
+  std::vector<std::uint8_t> inside;
+  /// The anisotropy 2 rho (major minus minor eigenvalue; 0 outside), for colour overlays.
+  std::vector<float> anisotropy;
+};
+
+/// The piecewise-linear deviator (u, v given at the vertices of mesh) at (x, y): false if the
+/// point is outside the mesh. hint is the triangle to start looking from and becomes the one
+/// found (start with -1).
+bool DeviatorAt(const TriangleMesh& mesh, const double* u, const double* v, double x, double y,
+  TriangleMesh::Id& hint, double& wu, double& wv);
+
+/// Samples the piecewise-linear field with deviators (u, v) at the vertices of mesh at the pixel
+/// centres of a width x height picture of bounds (xmin, xmax, ymin, ymax). parallel(n, body)
+/// must call body(begin, end) over disjoint ranges covering [0, n) (rows here); null runs them
+/// on this thread. Throws tfd::Error for a picture size below 2 x 2 or above 16384 per side.
+using ParallelRows = std::function<void(int n, const std::function<void(int, int)>& body)>;
+IBFVDirections SampleIBFVDirections(const TriangleMesh& mesh, const double* u, const double* v,
+  const std::array<double, 4>& bounds, int width, int height, bool minorField,
+  const ParallelRows& parallel = nullptr);
+
+/// The noise patterns: count patterns of resolution^2 values in {0, 1}, pattern k at
+/// [k resolution^2 ...], texel (s, t) at s + t resolution. The same seed gives the same values.
+std::vector<float> MakeIBFVNoise(int resolution, int count, std::uint32_t seed);
+
+/// The IBFV simulation of one picture: the two images I_x and I_y and their advection.
+class IBFVSimulation
+{
+public:
+  /// Throws tfd::Error if parameters fail CheckIBFVParameters or directions is malformed.
+  IBFVSimulation(const IBFVParameters& parameters, IBFVDirections directions,
+    ParallelRows parallel = nullptr);
+
+  /// Runs frames frames (stepsPerFrame steps each). The constructor runs no frame: call
+  /// Advance(parameters.warmUpFrames) before the first picture.
+  void Advance(int frames);
+
+  /// Frames run so far.
+  long long Frame() const { return this->FrameCount; }
+
+  /// The picture, width x height grey values in [0, 1] (0 outside the domain).
+  void Compose(float* picture) const;
+  /// The same as 8-bit grey (0..255).
+  void Compose(std::uint8_t* picture) const;
+
+  /// I_x cos^2 + I_y sin^2 without the contrast stretch, and the two images alone.
+  const std::vector<float>& ImageX() const { return this->Current[0]; }
+  const std::vector<float>& ImageY() const { return this->Current[1]; }
+  /// cos^2 theta per pixel: the weight of I_x.
+  const std::vector<float>& WeightX() const { return this->Weight; }
+
+  int Width() const { return this->Directions.width; }
+  int Height() const { return this->Directions.height; }
+  const IBFVParameters& Parameters() const { return this->Params; }
+
+private:
+  struct Source
+  {
+    std::int32_t base; ///< index of the lower-left of the four pixels sampled
+    float fx, fy;      ///< bilinear fractions
+  };
+  void Step();
+  void StepRows(int begin, int end, const float* noise);
+  template <typename T, typename Convert>
+  void ComposeWith(T* picture, Convert convert) const;
+  void ForRows(const std::function<void(int, int)>& body) const;
+
+  IBFVParameters Params;
+  IBFVDirections Directions;
+  ParallelRows Parallel;
+  std::vector<Source> Sources[2];
+  std::vector<float> Current[2], Next[2];
+  std::vector<float> Weight;
+  std::vector<float> Noise;
+  std::vector<std::int32_t> NoiseColumn, NoiseRow;
+  long long FrameCount = 0;
+  long long StepCount = 0;
+};
+
+} // namespace tfd
+
+#endif
