@@ -7,6 +7,7 @@ add_executable(tfd
   FieldIO.cxx
   FieldJob.cxx
   Picture.cxx
+  RenderCommand.cxx
   TopologyCommand.cxx)
 target_compile_definitions(tfd PRIVATE TFD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tfd PRIVATE
@@ -14,6 +15,7 @@ target_link_libraries(tfd PRIVATE
   TFD::FiltersDesign
   TFD::FiltersEditing
   TFD::FiltersTopology
+  TFD::RenderingIBFV
   nlohmann_json::nlohmann_json
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::ImagingCore

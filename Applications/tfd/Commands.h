@@ -11,6 +11,7 @@ namespace tfdcli
 int Demo(const std::vector<std::string>& args);
 int Edit(const std::vector<std::string>& args);
 int Field(const std::vector<std::string>& args);
+int Render(const std::vector<std::string>& args);
 int Topology(const std::vector<std::string>& args);
 }
 

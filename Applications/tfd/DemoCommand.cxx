@@ -12,6 +12,7 @@
 #include "Error.h"
 
 #include "vtkDataSet.h"
+#include "vtkImageData.h"
 #include "vtkPolyData.h"
 
 #include <filesystem>
@@ -26,9 +27,10 @@ int Demo(const std::vector<std::string>& args)
     "Samples the embedded default design (two centers, two trisectors and a regular element, after\n"
     "paper 1's Fig. 10) and writes DIR/design.json (the design, to edit and re-run with\n"
     "`tfd field`), DIR/field.vti (the tensor field, for ParaView), DIR/degenerate_points.vtp\n"
-    "and DIR/separatrices.vtp (its topology) and DIR/field.png (a picture: major eigenvector\n"
-    "glyphs over the anisotropy, element markers, degenerate points and separatrices). The\n"
-    "picture is rendered offscreen through X: run under `xvfb-run -a` where there is no display.");
+    "and DIR/separatrices.vtp (its topology) and DIR/field.png (a picture as `tfd render`\n"
+    "draws it: the IBFV texture coloured by the anisotropy, element markers, degenerate points\n"
+    "and separatrices). The picture is rendered offscreen through X: run under `xvfb-run -a`\n"
+    "where there is no display.");
   cl.Option("-o", "--output", 1, "DIR", "output directory, created if missing (default: tfd-demo)");
   cl.Option("", "--width", 1, "W", "picture width in pixels, 64 to 8192 (default 900)");
   cl.Option("", "--no-picture", 0, "", "skip the PNG picture (no display needed)");
@@ -66,6 +68,10 @@ int Demo(const std::vector<std::string>& args)
     picture.title = "tfd demo: " + design.name;
     picture.degeneratePoints = topology.points;
     picture.separatrices = topology.separatrices;
+    int pw = 0, ph = 0;
+    PictureSize(field, picture, pw, ph);
+    const vtkSmartPointer<vtkImageData> texture = MakeTexture(field, pw, ph, TextureOptions());
+    picture.texture = texture;
     RenderFieldPicture(field, &design, dir + "/field.png", picture);
     wrote += ", field.png";
   }

@@ -3,6 +3,8 @@
 #include "AtomicFile.h"
 #include "Design.h"
 #include "Error.h"
+#include "FieldIO.h"
+#include "tfdIBFVImage.h"
 #include "tfdTensorArrays.h"
 
 #include "vtkActor.h"
@@ -13,7 +15,9 @@
 #include "vtkExtractVOI.h"
 #include "vtkGlyph3D.h"
 #include "vtkGlyphSource2D.h"
+#include "vtkImageActor.h"
 #include "vtkImageData.h"
+#include "vtkImageMapper3D.h"
 #include "vtkLegendBoxActor.h"
 #include "vtkLineSource.h"
 #include "vtkLookupTable.h"
@@ -230,40 +234,55 @@ void RequireDisplay()
   }
 }
 
-void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std::string& png,
-  const PictureOptions& options)
+void PictureSize(vtkDataSet* field, const PictureOptions& options, int& pw, int& ph)
 {
-  RequireDisplay();
   double b[6];
   field->GetBounds(b);
   const double width = std::max(b[1] - b[0], 1e-12);
   const double height = std::max(b[3] - b[2], 1e-12);
-  const int pw = std::clamp(options.width, 64, 8192);
-  const int ph = std::clamp(static_cast<int>(std::lround(pw * height / width)), 64, 8192);
+  pw = std::clamp(options.width, 64, 8192);
+  ph = options.height > 0 ? options.height : static_cast<int>(std::lround(pw * height / width));
+  ph = std::clamp(ph, 64, 8192);
+}
 
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(1.0, 1.0, 1.0);
-
-  // The anisotropy (major minus minor eigenvalue) as a light colour wash.
-  vtkNew<vtkLookupTable> lut;
+namespace
+{
+// The anisotropy (major minus minor eigenvalue) as a light colour wash: a log scale over three
+// decades below the field's largest value, since decaying basis fields span many orders of
+// magnitude.
+vtkSmartPointer<vtkLookupTable> AnisotropyTable(vtkDataSet* field)
+{
+  auto lut = vtkSmartPointer<vtkLookupTable>::New();
   lut->SetHueRange(0.58, 0.58);
   lut->SetSaturationRange(0.0, 0.45);
   lut->SetValueRange(1.0, 0.85);
   lut->SetScaleToLog10();
+  double range[2] = { 1e-3, 1.0 };
+  if (vtkDataArray* a = field->GetPointData()->GetArray(tfd::arrays::Anisotropy))
+  {
+    a->GetRange(range);
+    const double top = std::max(range[1], 1e-300);
+    range[0] = std::max(range[0], 1e-3 * top);
+    range[1] = top;
+  }
+  lut->SetRange(range);
   lut->Build();
+  return lut;
+}
+
+// The default picture of a field: its anisotropy as a light wash under major-eigenvector glyphs.
+void AddGlyphs(vtkRenderer* renderer, vtkDataSet* field)
+{
+  double b[6];
+  field->GetBounds(b);
+  const double width = std::max(b[1] - b[0], 1e-12);
+
+  vtkSmartPointer<vtkLookupTable> lut = AnisotropyTable(field);
   vtkNew<vtkDataSetMapper> washMapper;
   washMapper->SetInputData(field);
   washMapper->SetScalarModeToUsePointFieldData();
   washMapper->SelectColorArray(tfd::arrays::Anisotropy);
-  if (vtkDataArray* a = field->GetPointData()->GetArray(tfd::arrays::Anisotropy))
-  {
-    double range[2];
-    a->GetRange(range);
-    // Log scale over three decades: decaying basis fields span many orders of magnitude.
-    const double top = std::max(range[1], 1e-300);
-    washMapper->SetScalarRange(std::max(range[0], 1e-3 * top), top);
-    lut->SetRange(std::max(range[0], 1e-3 * top), top);
-  }
+  washMapper->SetScalarRange(lut->GetRange());
   washMapper->SetLookupTable(lut);
   vtkNew<vtkActor> wash;
   wash->SetMapper(washMapper);
@@ -312,6 +331,61 @@ void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std:
   glyphActor->GetProperty()->SetLineWidth(1.5);
   glyphActor->SetPosition(0.0, 0.0, 0.01 * width);
   renderer->AddActor(glyphActor);
+}
+} // namespace
+
+vtkSmartPointer<vtkImageData> MakeTexture(
+  vtkDataSet* field, int pw, int ph, const TextureOptions& options)
+{
+  // As many texture pixels as the field's bounds cover on the screen (the camera fits them in).
+  double b[6];
+  field->GetBounds(b);
+  const double width = std::max(b[1] - b[0], 1e-12);
+  const double height = std::max(b[3] - b[2], 1e-12);
+  const double scale = std::min(pw / width, ph / height);
+  vtkNew<tfdIBFVImage> ibfv;
+  ibfv->SetInputData(field);
+  ibfv->SetSize(std::max(2, static_cast<int>(std::lround(width * scale))),
+    std::max(2, static_cast<int>(std::lround(height * scale))));
+  ibfv->SetFrame(options.frames);
+  ibfv->SetMinorField(options.minorField);
+  ibfv->SetSeed(options.seed);
+  if (options.color)
+  {
+    ibfv->ColorByAnisotropyOn();
+    ibfv->SetLookupTable(AnisotropyTable(field));
+  }
+  UpdateOrThrow(ibfv, "IBFV picture");
+  return ibfv->GetOutput();
+}
+
+void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std::string& png,
+  const PictureOptions& options)
+{
+  RequireDisplay();
+  double b[6];
+  field->GetBounds(b);
+  const double width = std::max(b[1] - b[0], 1e-12);
+  const double height = std::max(b[3] - b[2], 1e-12);
+  int pw = 0, ph = 0;
+  PictureSize(field, options, pw, ph);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1.0, 1.0, 1.0);
+  if (options.texture)
+  {
+    // Pixels centred on the image's points, edge pixels drawn whole, so the texture covers the
+    // field's bounds exactly.
+    vtkNew<vtkImageActor> texture;
+    texture->GetMapper()->SetInputData(options.texture);
+    texture->GetMapper()->BorderOn();
+    texture->InterpolateOff();
+    renderer->AddActor(texture);
+  }
+  else
+  {
+    AddGlyphs(renderer, field);
+  }
 
   if (design)
   {
@@ -343,7 +417,8 @@ void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std:
   camera->SetFocalPoint(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.0);
   camera->SetPosition(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 10.0 * width);
   camera->SetViewUp(0.0, 1.0, 0.0);
-  camera->SetParallelScale(0.5 * height);
+  // The whole field in view, whatever the window's aspect ratio.
+  camera->SetParallelScale(0.5 * std::max(height, width * ph / pw));
   renderer->ResetCameraClippingRange();
 
   vtkNew<vtkRenderWindow> window;
@@ -357,9 +432,14 @@ void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std:
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
   grab->Update();
+  WritePNG(grab->GetOutput(), png);
+}
+
+void WritePNG(vtkImageData* image, const std::string& png)
+{
   const std::string temporary = tfd::TemporaryPathFor(png);
   vtkNew<vtkPNGWriter> writer;
-  writer->SetInputConnection(grab->GetOutputPort());
+  writer->SetInputData(image);
   writer->SetFileName(temporary.c_str());
   writer->Write();
   if (writer->GetErrorCode() != 0)

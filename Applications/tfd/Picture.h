@@ -1,12 +1,15 @@
-// Picture: an offscreen rendering of a tensor field as major-eigenvector glyphs over its
-// anisotropy, with the design's elements marked and optionally its topology, written to PNG.
-// (The IBFV texture will take the glyphs' place as the default picture.)
+// Picture: an offscreen rendering of a tensor field, with the design's elements marked and
+// optionally its topology, written to PNG. The field is drawn as an IBFV texture when one is
+// given (tfd render, tfd demo), otherwise as major-eigenvector glyphs over its anisotropy.
 #ifndef tfd_Picture_h
 #define tfd_Picture_h
+
+#include "vtkSmartPointer.h"
 
 #include <string>
 
 class vtkDataSet;
+class vtkImageData;
 class vtkPolyData;
 
 namespace tfd
@@ -19,13 +22,35 @@ namespace tfdcli
 
 struct PictureOptions
 {
-  int width = 900; ///< pixels; the height follows the field's aspect ratio
+  int width = 900; ///< pixels
+  int height = 0;  ///< pixels; 0: follows the field's aspect ratio
   std::string title;
   /// Topology overlays (may be null): degenerate points as dots coloured by type (yellow
   /// wedges, blue trisectors, as in the paper) with a legend, separatrices as lines.
   vtkPolyData* degeneratePoints = nullptr;
   vtkPolyData* separatrices = nullptr;
+  /// An image over the field's bounds (an IBFV picture, grey or RGB scalars) drawn instead of
+  /// the glyphs and the anisotropy wash.
+  vtkImageData* texture = nullptr;
 };
+
+/// The picture's size in pixels for field: options.width by options.height, or by the field's
+/// aspect ratio when height is 0, each clamped to [64, 8192].
+void PictureSize(vtkDataSet* field, const PictureOptions& options, int& width, int& height);
+
+/// How the IBFV texture of a picture is made (tfdIBFVImage's parameters the command line sets).
+struct TextureOptions
+{
+  int frames = 0;          ///< animation frames after the warm-up
+  bool minorField = false; ///< follow the minor eigenvector
+  unsigned int seed = 1;   ///< noise seed
+  bool color = true;       ///< multiply by the anisotropy's colour (the wash of the glyph picture)
+};
+
+/// The IBFV texture of field (CPU path), with one pixel per screen pixel of a picture of
+/// pw x ph pixels showing the field's bounds. Throws tfd::Error with the filter's reason.
+vtkSmartPointer<vtkImageData> MakeTexture(
+  vtkDataSet* field, int pw, int ph, const TextureOptions& options);
 
 /// Throws tfd::Error, saying what to do, when there is no X display to render pictures with.
 /// Commands call it before any work, so a run that cannot finish writes nothing.
@@ -36,6 +61,9 @@ void RequireDisplay();
 /// with or the file cannot be written.
 void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std::string& png,
   const PictureOptions& options);
+
+/// Writes image (8-bit grey, RGB or RGBA scalars) to png, atomically; throws tfd::Error.
+void WritePNG(vtkImageData* image, const std::string& png);
 
 } // namespace tfdcli
 

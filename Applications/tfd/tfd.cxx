@@ -23,6 +23,7 @@ const Command Commands[] = {
   { "demo", tfdcli::Demo, "sample the embedded default design; write design, field and picture" },
   { "field", tfdcli::Field, "sample a design file onto its grid or a mesh; write the field" },
   { "topology", tfdcli::Topology, "degenerate points and separatrices of a field file" },
+  { "render", tfdcli::Render, "an IBFV picture of a design or field file, with its topology" },
   { "edit", tfdcli::Edit, "rotate, reflect, smooth a field file; cancel or move degenerate points" },
 };
 

@@ -154,3 +154,31 @@ set_tests_properties(cli.fig10_move PROPERTIES FIXTURES_SETUP fig10_moved)
 tfd_cli_test(fig10_moved 0 "\"type\": \"trisector\",[^}]*\"x\": -?0\\.0[0-9]*[^}]*\"y\": 0\\.5[0-9]*"
   ARGS topology "${out}/fig10_moved.vti" --json)
 set_tests_properties(cli.fig10_moved PROPERTIES FIXTURES_REQUIRED fig10_moved)
+
+# tfd render: IBFV pictures.
+tfd_cli_test(render_help 0 "--size W H.*--cpu.*--frames N" ARGS render --help)
+tfd_cli_test(render_design 0 "degenerate  4: 2 center, 2 trisector.*texture +600 x 450 pixels \\(CPU\\), frame 3" RENDER
+  ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" -o "${out}/render.png" --cpu
+    --size 600 450 --frames 3
+  FILES "${out}/render.png")
+tfd_cli_test(render_field_headless 0 "texture +200 x 150 pixels \\(CPU\\), frame 0, minor field" NO_DISPLAY
+  ARGS render "${out}/field.vti" -o "${out}/render_plain.png" --cpu --no-overlays --minor
+    --size 200 150
+  FILES "${out}/render_plain.png")
+set_tests_properties(cli.render_field_headless PROPERTIES FIXTURES_REQUIRED field_vti)
+tfd_cli_test(render_on_mesh 0 "texture +[0-9]+ x [0-9]+ pixels" NO_DISPLAY
+  ARGS render "${out}/mesh_field.vtp" -o "${out}/render_mesh.png" --cpu --no-overlays --grey
+  FILES "${out}/render_mesh.png")
+set_tests_properties(cli.field_on_mesh PROPERTIES FIXTURES_SETUP mesh_field_vtp)
+set_tests_properties(cli.render_on_mesh PROPERTIES FIXTURES_REQUIRED mesh_field_vtp)
+tfd_cli_test(render_without_tensors 1 "IBFV picture: the input has no point tensors" NO_DISPLAY
+  ARGS render "${data}/Meshes/disk.vtp" -o "${out}/bad_render1.png" --cpu --no-overlays
+  NO_FILES "${out}/bad_render1.png")
+tfd_cli_test(render_missing_output 2 "missing -o OUT.png"
+  ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" --cpu)
+tfd_cli_test(render_bad_frames 2 "--frames: expected an integer from 0 to 100000"
+  ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" -o "${out}/bad_render2.png" --cpu
+    --frames -4 NO_FILES "${out}/bad_render2.png")
+tfd_cli_test(render_without_display 1 "no X display.*xvfb-run" NO_DISPLAY
+  ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" -o "${out}/bad_render3.png" --cpu
+  NO_FILES "${out}/bad_render3.png")

@@ -1,0 +1,129 @@
+// tfd render: a design file or a tensor field file -> an IBFV picture (paper 1, section V) with
+// the topology and the design's elements drawn over it.
+#include "Commands.h"
+
+#include "CommandLine.h"
+#include "FieldIO.h"
+#include "FieldJob.h"
+#include "Picture.h"
+
+#include "Design.h"
+#include "DesignFile.h"
+#include "Error.h"
+
+#include "vtkDataSet.h"
+#include "vtkImageData.h"
+#include "vtkPolyData.h"
+
+#include <iostream>
+#include <memory>
+
+namespace tfdcli
+{
+
+namespace
+{
+bool IsDesignFile(const std::string& path)
+{
+  return path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+}
+} // namespace
+
+int Render(const std::vector<std::string>& args)
+{
+  CommandLine cl("render",
+    "tfd render (DESIGN.json | FIELD.vti | FIELD.vtp) -o OUT.png [--size W H] [--cpu] "
+    "[--frames N]",
+    "Pictures a tensor field with image-based flow visualization (docs/ibfv.md): noise advected\n"
+    "along the major eigenvector field, coloured by the anisotropy, with the degenerate points\n"
+    "(yellow wedges, blue trisectors, ...), the separatrices and, for a design file, its\n"
+    "elements (arrows for regular elements, boxes for singular ones) drawn over it. A design\n"
+    "file is sampled on its own grid first. Drawing the overlays renders offscreen through X:\n"
+    "run under `xvfb-run -a` where there is no display (--no-overlays with --cpu needs none).");
+  cl.Positional("INPUT", "a design file (.json) or a field file (.vti image, .vtp planar mesh)");
+  cl.Option("-o", "--output", 1, "OUT.png", "the picture to write (required)");
+  cl.Option("", "--size", 2, "W H",
+    "picture size in pixels, each 64 to 8192 (default 900 wide, the height by the field's "
+    "aspect ratio)");
+  cl.Option("", "--cpu", 0, "", "compute the texture on the CPU (tfdIBFVImage)");
+  cl.Option("", "--frames", 1, "N",
+    "animation frames to run after the warm-up, 0 to 100000 (default 0)");
+  cl.Option("", "--minor", 0, "", "follow the minor eigenvector instead of the major one");
+  cl.Option("", "--seed", 1, "S", "noise seed, 0 to 2^31 - 1 (default 1)");
+  cl.Option("", "--grey", 0, "", "leave out the anisotropy colours");
+  cl.Option("", "--no-overlays", 0, "", "the texture alone: no topology or element markers");
+  if (!cl.Parse(args))
+  {
+    return 0;
+  }
+  if (!cl.Has("--output"))
+  {
+    throw UsageError{ "missing -o OUT.png" };
+  }
+  if (!cl.Has("--cpu"))
+  {
+    throw UsageError{ "only the CPU path is available: add --cpu" };
+  }
+  PictureOptions picture;
+  if (cl.Has("--size"))
+  {
+    picture.width = cl.IntValue("--size", 0, 64, 8192);
+    picture.height = cl.IntValue("--size", 1, 64, 8192);
+  }
+  TextureOptions texture;
+  if (cl.Has("--frames"))
+  {
+    texture.frames = cl.IntValue("--frames", 0, 0, 100000);
+  }
+  if (cl.Has("--seed"))
+  {
+    texture.seed = static_cast<unsigned int>(cl.IntValue("--seed", 0, 0, 2147483647));
+  }
+  texture.minorField = cl.Has("--minor");
+  texture.color = !cl.Has("--grey");
+  const bool overlays = !cl.Has("--no-overlays");
+  if (overlays)
+  {
+    RequireDisplay();
+  }
+
+  const std::string input = cl.PositionalValue(0);
+  std::unique_ptr<tfd::Design> design;
+  vtkSmartPointer<vtkDataSet> field;
+  if (IsDesignFile(input))
+  {
+    design.reset(new tfd::Design(tfd::LoadDesign(input)));
+    field = SampleDesign(*design, nullptr, 0.0);
+  }
+  else
+  {
+    field = ReadField(input);
+  }
+  int pw = 0, ph = 0;
+  PictureSize(field, picture, pw, ph);
+  vtkSmartPointer<vtkImageData> image = MakeTexture(field, pw, ph, texture);
+  const std::string output = cl.Value("--output");
+  std::cout << "tfd render " << input << "\n";
+  if (overlays)
+  {
+    const FieldTopology topology = ComputeTopology(field, true);
+    picture.degeneratePoints = topology.points;
+    picture.separatrices = topology.separatrices;
+    picture.texture = image;
+    picture.title = design ? design->name : std::string();
+    RenderFieldPicture(field, design.get(), output, picture);
+    PrintTopologySummary(std::cout, topology);
+  }
+  else
+  {
+    WritePNG(image, output);
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  std::cout << "  texture     " << dims[0] << " x " << dims[1] << " pixels (CPU), frame "
+            << texture.frames << (texture.minorField ? ", minor field" : ", major field") << "\n";
+  std::cout << "  wrote       " << output << "\n";
+  return 0;
+}
+
+} // namespace tfdcli
