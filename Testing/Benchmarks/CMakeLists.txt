@@ -19,3 +19,8 @@ target_link_libraries(tfdBenchTopology PRIVATE
 
 add_executable(tfdBenchEditing BenchEditing.cxx RatioReporter.cxx)
 target_link_libraries(tfdBenchEditing PRIVATE TFD::Core Eigen3::Eigen benchmark::benchmark)
+
+add_executable(tfdBenchIBFV BenchIBFV.cxx RatioReporter.cxx)
+target_link_libraries(tfdBenchIBFV PRIVATE
+  TFD::Core TFD::FiltersDesign TFD::RenderingIBFV benchmark::benchmark
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
