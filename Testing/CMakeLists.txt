@@ -30,6 +30,18 @@ target_link_libraries(tfdFilterTests PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::FiltersFlowPaths)
 gtest_discover_tests(tfdFilterTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "filters")
 
+# Rendering: OpenGL tests in a render window (label "render"; a context that cannot run the IBFV
+# mapper skips them, reported as skipped by ctest).
+add_executable(tfdRenderTests Rendering/TestIBFVMapper.cxx)
+target_include_directories(tfdRenderTests PRIVATE Core)
+target_link_libraries(tfdRenderTests PRIVATE
+  TFD::Core TFD::FiltersDesign TFD::RenderingIBFV GTest::gtest_main
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeometry
+  VTK::RenderingCore VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS tfdRenderTests MODULES VTK::RenderingCore VTK::RenderingOpenGL2)
+gtest_discover_tests(tfdRenderTests DISCOVERY_TIMEOUT 60 PROPERTIES
+  LABELS "render" SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+
 add_subdirectory(Cli)
 
 if (TFD_WRAP_PYTHON AND NOT TFD_SANITIZE)

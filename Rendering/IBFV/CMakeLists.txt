@@ -1,6 +1,27 @@
 set(classes
-  tfdIBFVImage)
+  tfdIBFVImage
+  tfdIBFVMapper)
+
+# The GLSL sources become C++ strings at build time.
+set(shader_files
+  glsl/tfdIBFVAdvectFS.glsl
+  glsl/tfdIBFVSurfaceFragmentDec.glsl
+  glsl/tfdIBFVSurfaceFragmentImpl.glsl
+  glsl/tfdIBFVSurfaceVertexDec.glsl
+  glsl/tfdIBFVSurfaceVertexImpl.glsl)
+set(shader_sources)
+set(shader_headers)
+foreach (shader_file IN LISTS shader_files)
+  vtk_encode_string(
+    INPUT         "${shader_file}"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND shader_sources "${source}")
+  list(APPEND shader_headers "${header}")
+endforeach ()
 
 vtk_module_add_module(TFD::RenderingIBFV
-  CLASSES ${classes})
+  CLASSES ${classes}
+  SOURCES ${shader_sources}
+  PRIVATE_HEADERS tfdIBFVParameters.h ${shader_headers})
 vtk_module_link(TFD::RenderingIBFV PUBLIC TFD::Core)

@@ -1,5 +1,6 @@
 #include "tfdIBFVImage.h"
 
+#include "tfdIBFVParameters.h"
 #include "tfdTensorFieldInput.h"
 
 #include "Error.h"
@@ -26,40 +27,15 @@ vtkCxxSetObjectMacro(tfdIBFVImage, LookupTable, vtkScalarsToColors);
 struct tfdIBFVImage::Running
 {
   // What the simulation was built from: a later frame of the same is reached by advancing it.
-  vtkDataSet* input = nullptr;
-  vtkMTimeType inputTime = 0;
-  vtkDataArray* tensors = nullptr;
-  vtkMTimeType tensorsTime = 0;
-  tfd::IBFVParameters parameters;
-  int size[2] = { 0, 0 };
+  tfd::IBFVSource source;
   std::unique_ptr<tfd::IBFVSimulation> simulation;
   std::vector<float> anisotropy;
 };
 
-namespace
-{
-void ParallelRows(int n, const std::function<void(int, int)>& body)
-{
-  vtkSMPTools::For(0, n, 8, [&](int begin, int end) { body(begin, end); });
-}
-} // namespace
-
 tfdIBFVImage::tfdIBFVImage()
   : State(new Running)
 {
-  const tfd::IBFVParameters defaults;
-  this->NoiseResolution = defaults.noiseResolution;
-  this->NoiseCellSize = defaults.noiseCellSize;
-  this->NumberOfPatterns = defaults.numberOfPatterns;
-  this->Seed = defaults.seed;
-  this->AdvectionStep = defaults.advectionStep;
-  this->BlendAlpha = defaults.blendAlpha;
-  this->StepsPerFrame = defaults.stepsPerFrame;
-  this->WarmUpFrames = defaults.warmUpFrames;
-  this->MinorField = defaults.minorField;
-  this->Contrast = defaults.contrast;
-  this->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::TENSORS);
+  tfd::InitializeIBFVHolder(*this);
 }
 
 tfdIBFVImage::~tfdIBFVImage()
@@ -116,23 +92,11 @@ int tfdIBFVImage::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   output->Initialize();
 
-  tfd::IBFVParameters p;
-  p.noiseResolution = this->NoiseResolution;
-  p.noiseCellSize = this->NoiseCellSize;
-  p.numberOfPatterns = this->NumberOfPatterns;
-  p.seed = this->Seed;
-  p.advectionStep = this->AdvectionStep;
-  p.blendAlpha = this->BlendAlpha;
-  p.stepsPerFrame = this->StepsPerFrame;
-  p.warmUpFrames = this->WarmUpFrames;
-  p.minorField = this->MinorField;
-  p.contrast = this->Contrast;
+  const tfd::IBFVParameters p = tfd::IBFVParametersOf(*this);
   std::string why = tfd::CheckIBFVParameters(p);
-  if (why.empty() &&
-    (this->Size[0] < 2 || this->Size[1] < 2 || this->Size[0] > 16384 || this->Size[1] > 16384))
+  if (why.empty())
   {
-    why = "Size must be 2 to 16384 pixels per side, not " + std::to_string(this->Size[0]) + " x " +
-      std::to_string(this->Size[1]);
+    why = tfd::CheckIBFVSize(this->Size);
   }
   if (!why.empty())
   {
@@ -142,10 +106,7 @@ int tfdIBFVImage::RequestData(
   vtkDataArray* tensors = this->GetInputArrayToProcess(0, inputVector);
 
   Running& run = *this->State;
-  const bool same = run.simulation && run.input == input && input &&
-    run.inputTime == input->GetMTime() && run.tensors == tensors && tensors &&
-    run.tensorsTime == tensors->GetMTime() && run.parameters == p && run.size[0] == this->Size[0] &&
-    run.size[1] == this->Size[1] &&
+  const bool same = run.simulation && run.source.Same(input, tensors, p, this->Size) &&
     run.simulation->Frame() <= static_cast<long long>(p.warmUpFrames) + this->Frame;
   std::array<double, 4> bounds{};
   if (input)
@@ -168,22 +129,17 @@ int tfdIBFVImage::RequestData(
     try
     {
       tfd::IBFVDirections directions = tfd::SampleIBFVDirections(field.mesh, field.u.data(),
-        field.v.data(), bounds, this->Size[0], this->Size[1], p.minorField, ParallelRows);
+        field.v.data(), bounds, this->Size[0], this->Size[1], p.minorField, tfd::IBFVThreads);
       run.anisotropy = directions.anisotropy;
-      run.simulation.reset(new tfd::IBFVSimulation(p, std::move(directions), ParallelRows));
+      run.simulation.reset(
+        new tfd::IBFVSimulation(p, std::move(directions), tfd::IBFVThreads));
     }
     catch (const tfd::Error& e)
     {
       vtkErrorMacro(<< e.what());
       return 0;
     }
-    run.input = input;
-    run.inputTime = input->GetMTime();
-    run.tensors = tensors;
-    run.tensorsTime = tensors->GetMTime();
-    run.parameters = p;
-    run.size[0] = this->Size[0];
-    run.size[1] = this->Size[1];
+    run.source.Remember(input, tensors, p, this->Size);
   }
   this->UpdateProgress(0.2);
 
@@ -257,18 +213,8 @@ int tfdIBFVImage::RequestData(
 void tfdIBFVImage::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
-  os << indent << "NoiseResolution: " << this->NoiseResolution << "\n";
-  os << indent << "NoiseCellSize: " << this->NoiseCellSize << "\n";
-  os << indent << "NumberOfPatterns: " << this->NumberOfPatterns << "\n";
-  os << indent << "Seed: " << this->Seed << "\n";
-  os << indent << "AdvectionStep: " << this->AdvectionStep << "\n";
-  os << indent << "BlendAlpha: " << this->BlendAlpha << "\n";
-  os << indent << "StepsPerFrame: " << this->StepsPerFrame << "\n";
-  os << indent << "WarmUpFrames: " << this->WarmUpFrames << "\n";
+  tfd::PrintIBFVParameters(*this, os, indent);
   os << indent << "Frame: " << this->Frame << "\n";
-  os << indent << "MinorField: " << this->MinorField << "\n";
-  os << indent << "Contrast: " << this->Contrast << "\n";
   os << indent << "ColorByAnisotropy: " << this->ColorByAnisotropy << "\n";
   os << indent << "LookupTable: " << this->LookupTable << "\n";
 }

@@ -1,0 +1,2 @@
+//VTK::PositionVC::Impl
+  ibfvTCoord = (vertexMC.xy - ibfvOrigin) / ibfvExtent;

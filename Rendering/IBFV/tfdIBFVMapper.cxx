@@ -1,0 +1,380 @@
+#include "tfdIBFVMapper.h"
+
+#include "tfdIBFVParameters.h"
+#include "tfdTensorFieldInput.h"
+
+#include "Error.h"
+#include "IBFV.h"
+
+#include "tfdIBFVAdvectFS.h"
+#include "tfdIBFVSurfaceFragmentDec.h"
+#include "tfdIBFVSurfaceFragmentImpl.h"
+#include "tfdIBFVSurfaceVertexDec.h"
+#include "tfdIBFVSurfaceVertexImpl.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLHelper.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexBufferObject.h"
+#include "vtkPolyData.h"
+#include "vtkRenderer.h"
+#include "vtkSMPTools.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include <array>
+
+vtkStandardNewMacro(tfdIBFVMapper);
+
+struct tfdIBFVMapper::Internals
+{
+  vtkSmartPointer<vtkTextureObject> directions, noise, images[2];
+  vtkSmartPointer<vtkOpenGLFramebufferObject> targets[2]; // targets[k] draws into images[k]
+  std::unique_ptr<vtkOpenGLQuadHelper> advect;
+  int current = 0;
+  bool ready = false;
+  long long steps = 0;
+  long long frame = -1;
+  std::array<double, 4> bounds{};
+
+  // What the textures were built from, and in which window.
+  tfd::IBFVSource source;
+  vtkOpenGLRenderWindow* window = nullptr;
+
+  void Release(vtkWindow* w)
+  {
+    for (auto* t : { &this->directions, &this->noise, &this->images[0], &this->images[1] })
+    {
+      if (*t)
+      {
+        (*t)->ReleaseGraphicsResources(w);
+        *t = nullptr;
+      }
+    }
+    for (auto& f : this->targets)
+    {
+      if (f)
+      {
+        f->ReleaseGraphicsResources(w);
+        f = nullptr;
+      }
+    }
+    if (this->advect)
+    {
+      this->advect->ReleaseGraphicsResources(w);
+      this->advect.reset();
+    }
+    this->ready = false;
+    this->window = nullptr;
+  }
+};
+
+namespace
+{
+vtkSmartPointer<vtkTextureObject> FloatTexture(vtkOpenGLRenderWindow* window, int w, int h,
+  int components, const float* data, bool linear)
+{
+  static const unsigned int internal[] = { GL_R32F, GL_RG32F, GL_RGB32F, GL_RGBA32F };
+  static const unsigned int format[] = { GL_RED, GL_RG, GL_RGB, GL_RGBA };
+  auto t = vtkSmartPointer<vtkTextureObject>::New();
+  t->SetContext(window);
+  t->SetInternalFormat(internal[components - 1]);
+  t->SetFormat(format[components - 1]);
+  t->SetDataType(GL_FLOAT);
+  t->SetWrapS(vtkTextureObject::ClampToEdge);
+  t->SetWrapT(vtkTextureObject::ClampToEdge);
+  t->SetMinificationFilter(linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest);
+  t->SetMagnificationFilter(linear ? vtkTextureObject::Linear : vtkTextureObject::Nearest);
+  if (!t->Create2DFromRaw(static_cast<unsigned int>(w), static_cast<unsigned int>(h), components,
+        VTK_FLOAT, const_cast<float*>(data)))
+  {
+    return nullptr;
+  }
+  return t;
+}
+
+vtkSmartPointer<vtkOpenGLFramebufferObject> TargetFor(
+  vtkOpenGLRenderWindow* window, vtkTextureObject* texture)
+{
+  auto f = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+  f->SetContext(window);
+  window->GetState()->PushFramebufferBindings();
+  f->Bind();
+  f->AddColorAttachment(0, texture);
+  const bool complete = f->CheckFrameBufferStatus(vtkOpenGLFramebufferObject::GetDrawMode()) != 0;
+  window->GetState()->PopFramebufferBindings();
+  return complete ? f : nullptr;
+}
+} // namespace
+
+tfdIBFVMapper::tfdIBFVMapper()
+  : GL(new Internals)
+{
+  tfd::InitializeIBFVHolder(*this);
+  // The texture coordinates come from the vertices' own coordinates.
+  this->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
+}
+
+tfdIBFVMapper::~tfdIBFVMapper() = default;
+
+long long tfdIBFVMapper::GetFrame() const
+{
+  return this->GL->frame;
+}
+
+bool tfdIBFVMapper::IsSupported(vtkRenderWindow* window)
+{
+  auto* gl = vtkOpenGLRenderWindow::SafeDownCast(window);
+  if (!gl)
+  {
+    return false;
+  }
+  gl->MakeCurrent();
+  int major = 0, minor = 0;
+  gl->GetOpenGLVersion(major, minor);
+  if (major < 3)
+  {
+    return false; // not rendered yet, or a context older than the 3.2 VTK needs
+  }
+  const float texels[8] = {};
+  vtkSmartPointer<vtkTextureObject> t = FloatTexture(gl, 2, 2, 2, texels, true);
+  if (!t)
+  {
+    return false;
+  }
+  vtkSmartPointer<vtkOpenGLFramebufferObject> f = TargetFor(gl, t);
+  if (f)
+  {
+    f->ReleaseGraphicsResources(gl);
+  }
+  t->ReleaseGraphicsResources(gl);
+  return f != nullptr;
+}
+
+bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
+{
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  Internals& gl = *this->GL;
+  if (!window)
+  {
+    vtkErrorMacro(<< "the IBFV mapper needs an OpenGL render window");
+    return false;
+  }
+  const tfd::IBFVParameters p = tfd::IBFVParametersOf(*this);
+  std::string why = tfd::CheckIBFVParameters(p);
+  if (why.empty())
+  {
+    why = tfd::CheckIBFVSize(this->Size);
+  }
+  vtkPolyData* input = this->GetInput();
+  vtkDataArray* tensors = input ? this->GetInputArrayToProcess(0, input) : nullptr;
+  const bool same =
+    gl.ready && gl.window == window && gl.source.Same(input, tensors, p, this->Size);
+  const int w = this->Size[0], h = this->Size[1];
+  if (!same)
+  {
+    gl.Release(window);
+    tfd::TensorFieldInput field;
+    if (why.empty())
+    {
+      why = tfd::ReadTensorFieldInput(input, tensors, field);
+    }
+    if (!why.empty())
+    {
+      vtkErrorMacro(<< why);
+      return false;
+    }
+    double b[6];
+    input->GetBounds(b);
+    gl.bounds = { b[0], b[1], b[2], b[3] };
+    tfd::IBFVDirections d;
+    try
+    {
+      d = tfd::SampleIBFVDirections(field.mesh, field.u.data(), field.v.data(), gl.bounds, w, h,
+        p.minorField, tfd::IBFVThreads);
+    }
+    catch (const tfd::Error& e)
+    {
+      vtkErrorMacro(<< e.what());
+      return false;
+    }
+    const std::size_t n = static_cast<std::size_t>(w) * h;
+    std::vector<float> texels(4 * n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const float norm2 = d.x[k] * d.x[k] + d.y[k] * d.y[k];
+      texels[4 * k] = d.x[k];
+      texels[4 * k + 1] = d.y[k];
+      texels[4 * k + 2] = norm2 > 0.0f ? d.x[k] * d.x[k] / norm2 : 0.5f; // cos^2 theta
+      texels[4 * k + 3] = d.inside[k];
+    }
+    const std::vector<float> noise =
+      tfd::MakeIBFVNoise(p.noiseResolution, p.numberOfPatterns, p.seed);
+    // Both images start from the first pattern, as in the CPU simulation.
+    std::vector<float> start(2 * n);
+    for (int j = 0; j < h; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        const std::size_t k = static_cast<std::size_t>(j) * w + i;
+        const float value = noise[((j / p.noiseCellSize) % p.noiseResolution) * p.noiseResolution +
+          (i / p.noiseCellSize) % p.noiseResolution];
+        start[2 * k] = start[2 * k + 1] = value;
+      }
+    }
+    window->MakeCurrent();
+    gl.directions = FloatTexture(window, w, h, 4, texels.data(), true);
+    gl.noise = FloatTexture(
+      window, p.noiseResolution, p.noiseResolution * p.numberOfPatterns, 1, noise.data(), false);
+    for (int k = 0; k < 2; ++k)
+    {
+      gl.images[k] = FloatTexture(window, w, h, 2, start.data(), true);
+      gl.targets[k] = gl.images[k] ? TargetFor(window, gl.images[k]) : nullptr;
+    }
+    gl.advect.reset(new vtkOpenGLQuadHelper(window, nullptr, tfdIBFVAdvectFS, ""));
+    if (!gl.directions || !gl.noise || !gl.targets[0] || !gl.targets[1] || !gl.advect->Program)
+    {
+      vtkErrorMacro(<< "this OpenGL context cannot render into floating point textures; the IBFV "
+                       "mapper cannot draw (use tfdIBFVImage instead)");
+      gl.Release(window);
+      return false;
+    }
+    gl.window = window;
+    gl.source.Remember(input, tensors, p, this->Size);
+    gl.current = 0;
+    gl.steps = 0;
+    gl.frame = -static_cast<long long>(p.warmUpFrames);
+    gl.ready = true;
+  }
+  if (!same || this->Animate)
+  {
+    // The warm-up on the first render, then one frame per render.
+    const long long frames = same ? 1 : p.warmUpFrames;
+    vtkOpenGLState* state = window->GetState();
+    vtkOpenGLState::ScopedglViewport viewport(state);
+    vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depth(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDisable(GL_SCISSOR_TEST);
+    state->PushFramebufferBindings();
+    window->GetShaderCache()->ReadyShaderProgram(gl.advect->Program);
+    vtkShaderProgram* program = gl.advect->Program;
+    gl.directions->Activate();
+    gl.noise->Activate();
+    program->SetUniformi("directions", gl.directions->GetTextureUnit());
+    program->SetUniformi("noise", gl.noise->GetTextureUnit());
+    const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
+    program->SetUniform2f("size", size);
+    program->SetUniformf("advectionStep", static_cast<float>(p.advectionStep));
+    program->SetUniformf("blendAlpha", static_cast<float>(p.blendAlpha));
+    program->SetUniformi("noiseResolution", p.noiseResolution);
+    program->SetUniformi("noiseCellSize", p.noiseCellSize);
+    for (long long f = 0; f < frames; ++f)
+    {
+      for (int s = 0; s < p.stepsPerFrame; ++s)
+      {
+        const int next = 1 - gl.current;
+        gl.targets[next]->Bind();
+        gl.targets[next]->ActivateDrawBuffer(0);
+        state->vtkglViewport(0, 0, w, h);
+        gl.images[gl.current]->Activate();
+        program->SetUniformi("images", gl.images[gl.current]->GetTextureUnit());
+        program->SetUniformi("pattern", static_cast<int>(++gl.steps % p.numberOfPatterns));
+        gl.advect->Render();
+        gl.images[gl.current]->Deactivate();
+        gl.current = next;
+      }
+      ++gl.frame;
+    }
+    gl.directions->Deactivate();
+    gl.noise->Deactivate();
+    state->PopFramebufferBindings();
+  }
+  return true;
+}
+
+void tfdIBFVMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
+{
+  // The input must be up to date before the textures are built from it.
+  if (!this->Static && this->GetInputAlgorithm())
+  {
+    this->GetInputAlgorithm()->Update();
+  }
+  if (!this->GetInput() || !this->PrepareTextures(ren))
+  {
+    return;
+  }
+  this->Superclass::RenderPiece(ren, act);
+}
+
+void tfdIBFVMapper::ReplaceShaderValues(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  // Each tag is kept at the head of its replacement for the superclass to fill in.
+  std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  vtkShaderProgram::Substitute(vs, "//VTK::PositionVC::Dec", tfdIBFVSurfaceVertexDec);
+  vtkShaderProgram::Substitute(vs, "//VTK::PositionVC::Impl", tfdIBFVSurfaceVertexImpl);
+  vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", tfdIBFVSurfaceFragmentDec);
+  vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", tfdIBFVSurfaceFragmentImpl);
+  shaders[vtkShader::Vertex]->SetSource(vs);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+  this->Superclass::ReplaceShaderValues(shaders, ren, act);
+}
+
+void tfdIBFVMapper::SetMapperShaderParameters(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+{
+  this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
+  Internals& gl = *this->GL;
+  vtkShaderProgram* program = cellBO.Program;
+  if (!gl.ready || !program)
+  {
+    return;
+  }
+  gl.images[gl.current]->Activate();
+  gl.directions->Activate();
+  program->SetUniformi("ibfvImages", gl.images[gl.current]->GetTextureUnit());
+  program->SetUniformi("ibfvDirections", gl.directions->GetTextureUnit());
+  program->SetUniformf("ibfvContrast", static_cast<float>(gl.source.parameters.contrast));
+  const float origin[2] = { static_cast<float>(gl.bounds[0]), static_cast<float>(gl.bounds[2]) };
+  const float extent[2] = { static_cast<float>(gl.bounds[1] - gl.bounds[0]),
+    static_cast<float>(gl.bounds[3] - gl.bounds[2]) };
+  program->SetUniform2f("ibfvOrigin", origin);
+  program->SetUniform2f("ibfvExtent", extent);
+}
+
+void tfdIBFVMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act)
+{
+  Internals& gl = *this->GL;
+  if (gl.ready)
+  {
+    gl.images[gl.current]->Deactivate();
+    gl.directions->Deactivate();
+  }
+  this->Superclass::RenderPieceFinish(ren, act);
+}
+
+void tfdIBFVMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->GL->Release(window);
+  this->GL->frame = -1;
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+void tfdIBFVMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  tfd::PrintIBFVParameters(*this, os, indent);
+  os << indent << "Animate: " << this->Animate << "\n";
+  os << indent << "Frame: " << this->GL->frame << "\n";
+}

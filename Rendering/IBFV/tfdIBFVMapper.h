@@ -1,0 +1,135 @@
+/**
+ * @class   tfdIBFVMapper
+ * @brief   draws a planar tensor field as an animated IBFV texture with OpenGL
+ *
+ * The OpenGL counterpart of tfdIBFVImage, with the same parameters and the same algorithm
+ * (paper 1, section V; Filters/Core/IBFV.h): two images, advected along the sign-resolved
+ * vector fields V_x and V_y of the major (or minor) eigenvector (eq. 3-4), are kept in floating
+ * point textures of Size[0] x Size[1] texels over the input's bounds and advanced on the GPU by
+ * StepsPerFrame steps at every render (the first render also runs WarmUpFrames frames), each a
+ * full-screen pass into a framebuffer object. The surface is then drawn as an ordinary polygonal
+ * surface whose fragment colour (the actor's colour, or the scalar colours through the lookup
+ * table: the anisotropy or the field's own colours) is multiplied by
+ * I = I_x cos^2 theta + I_y sin^2 theta.
+ *
+ * The texture lives on the field, not on the screen, so resizing the window, zooming and
+ * panning show the same picture; the texture's resolution is Size, not the window's.
+ *
+ * Input: a planar vtkPolyData of triangles with point tensors (the active ones by default; 9 or
+ * 6 components). For a vtkImageData field, pass it through vtkDataSetSurfaceFilter and
+ * vtkTriangleFilter. A field without tensors, bad tensors or parameters are errors and nothing is
+ * drawn. IsSupported says whether a render window can run the mapper (floating point colour
+ * attachments to framebuffer objects).
+ */
+#ifndef tfdIBFVMapper_h
+#define tfdIBFVMapper_h
+
+#include "tfdRenderingIBFVModule.h" // for export macro
+#include "vtkOpenGLPolyDataMapper.h"
+
+#include <memory> // for std::unique_ptr
+
+class vtkRenderWindow;
+
+class TFDRENDERINGIBFV_EXPORT tfdIBFVMapper : public vtkOpenGLPolyDataMapper
+{
+public:
+  static tfdIBFVMapper* New();
+  vtkTypeMacro(tfdIBFVMapper, vtkOpenGLPolyDataMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Texture size in texels (width, height) over the input's bounds, each in [2, 16384].
+   * Default 512 x 512.
+   */
+  vtkSetVector2Macro(Size, int);
+  vtkGetVector2Macro(Size, int);
+  ///@}
+
+  ///@{
+  /**
+   * The algorithm's parameters, with tfdIBFVImage's meaning and defaults: NoiseResolution 64,
+   * NoiseCellSize 2, NumberOfPatterns 32, Seed 1, AdvectionStep 2, BlendAlpha 0.1,
+   * StepsPerFrame 1, WarmUpFrames 50, MinorField off, Contrast 2.
+   */
+  vtkSetMacro(NoiseResolution, int);
+  vtkGetMacro(NoiseResolution, int);
+  vtkSetMacro(NoiseCellSize, int);
+  vtkGetMacro(NoiseCellSize, int);
+  vtkSetMacro(NumberOfPatterns, int);
+  vtkGetMacro(NumberOfPatterns, int);
+  vtkSetMacro(Seed, unsigned int);
+  vtkGetMacro(Seed, unsigned int);
+  vtkSetMacro(AdvectionStep, double);
+  vtkGetMacro(AdvectionStep, double);
+  vtkSetMacro(BlendAlpha, double);
+  vtkGetMacro(BlendAlpha, double);
+  vtkSetMacro(StepsPerFrame, int);
+  vtkGetMacro(StepsPerFrame, int);
+  vtkSetMacro(WarmUpFrames, int);
+  vtkGetMacro(WarmUpFrames, int);
+  vtkSetMacro(MinorField, bool);
+  vtkGetMacro(MinorField, bool);
+  vtkBooleanMacro(MinorField, bool);
+  vtkSetMacro(Contrast, double);
+  vtkGetMacro(Contrast, double);
+  ///@}
+
+  ///@{
+  /**
+   * Animate: advance the texture at every render. Default on; off holds the current frame.
+   */
+  vtkSetMacro(Animate, bool);
+  vtkGetMacro(Animate, bool);
+  vtkBooleanMacro(Animate, bool);
+  ///@}
+
+  /**
+   * Frames run so far, counted after the warm-up (-1 before the first render).
+   */
+  long long GetFrame() const;
+
+  /**
+   * Whether window can run the mapper: an OpenGL render window that can render into floating
+   * point textures. Makes window's context current; the window must have been rendered once.
+   */
+  static bool IsSupported(vtkRenderWindow* window);
+
+  void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  tfdIBFVMapper();
+  ~tfdIBFVMapper() override;
+
+  void ReplaceShaderValues(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override;
+
+  int Size[2] = { 512, 512 };
+  int NoiseResolution;
+  int NoiseCellSize;
+  int NumberOfPatterns;
+  unsigned int Seed;
+  double AdvectionStep;
+  double BlendAlpha;
+  int StepsPerFrame;
+  int WarmUpFrames;
+  bool MinorField;
+  double Contrast;
+  bool Animate = true;
+
+private:
+  tfdIBFVMapper(const tfdIBFVMapper&) = delete;
+  void operator=(const tfdIBFVMapper&) = delete;
+
+  struct Internals; // the GL objects and what they were built from
+  std::unique_ptr<Internals> GL;
+  // Builds (when the field or parameters changed) and advances the textures; false if nothing
+  // can be drawn.
+  bool PrepareTextures(vtkRenderer* ren);
+};
+
+#endif

@@ -1,0 +1,293 @@
+// tfdIBFVMapper in a render window (under Xvfb here): the frame buffer shows the CPU filter's
+// picture (same parameters, same algorithm), its streaks follow the field, it animates one
+// frame per render, stays right after a resize, zoom and pan, survives releasing its graphics
+// resources, and draws nothing for a field without tensors. A window that cannot run it skips.
+#include "tfdIBFVImage.h"
+#include "tfdIBFVMapper.h"
+
+#include "tfdDesign.h"
+#include "tfdDesignField.h"
+
+#include "IBFV.h"
+#include "SampledField.h"
+#include "TextureOrientation.h"
+
+#include "../Design/ErrorObserver.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkDataSetSurfaceFilter.h"
+#include "vtkExecutive.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+
+const std::array<double, 4> Square = { -1.0, 1.0, -1.0, 1.0 };
+
+// The field as the mapper takes it: a triangulated surface with the point tensors.
+vtkSmartPointer<vtkPolyData> Surface()
+{
+  vtkNew<tfdDesign> design;
+  design->SetBounds(-1.0, 1.0, -1.0, 1.0);
+  design->SetResolution(81, 81);
+  design->SetDecay(1.0);
+  design->AddElement("wedge", -0.4, 0.1);
+  design->AddElement("trisector", 0.45, -0.1);
+  vtkNew<tfdDesignField> field;
+  field->SetDesign(design);
+  vtkNew<vtkDataSetSurfaceFilter> surface;
+  surface->SetInputConnection(field->GetOutputPort());
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(surface->GetOutputPort());
+  triangles->Update();
+  return triangles->GetOutput();
+}
+
+struct Scene
+{
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<tfdIBFVMapper> mapper;
+  vtkNew<vtkActor> actor;
+
+  explicit Scene(vtkPolyData* surface, int w = 256, int h = 256)
+  {
+    this->window->SetOffScreenRendering(1);
+    this->window->SetMultiSamples(0);
+    this->window->SetSize(w, h);
+    this->window->AddRenderer(this->renderer);
+    this->mapper->SetInputData(surface);
+    this->mapper->ScalarVisibilityOff();
+    this->mapper->SetSize(256, 256);
+    this->actor->SetMapper(this->mapper);
+    this->actor->GetProperty()->LightingOff();
+    this->actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
+    this->renderer->AddActor(this->actor);
+    this->renderer->SetBackground(0.0, 0.0, 0.0);
+    this->FitCamera(1.0, 0.0, 0.0);
+  }
+
+  // A parallel camera showing [-1, 1]^2 / zoom around (cx, cy), its height filling the window.
+  void FitCamera(double zoom, double cx, double cy)
+  {
+    vtkCamera* c = this->renderer->GetActiveCamera();
+    c->ParallelProjectionOn();
+    c->SetFocalPoint(cx, cy, 0.0);
+    c->SetPosition(cx, cy, 10.0);
+    c->SetViewUp(0.0, 1.0, 0.0);
+    c->SetParallelScale(1.0 / zoom);
+    this->renderer->ResetCameraClippingRange();
+  }
+
+  // The frame buffer as grey values in [0, 1], rows from the bottom.
+  std::vector<double> Grab()
+  {
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(this->window);
+    grab->ReadFrontBufferOff();
+    grab->ShouldRerenderOff(); // a render would advance the animation
+    grab->SetInputBufferTypeToRGB();
+    grab->Update();
+    vtkDataArray* rgb = grab->GetOutput()->GetPointData()->GetScalars();
+    std::vector<double> g(rgb->GetNumberOfTuples());
+    for (vtkIdType k = 0; k < rgb->GetNumberOfTuples(); ++k)
+    {
+      g[k] = rgb->GetComponent(k, 0) / 255.0;
+    }
+    return g;
+  }
+};
+
+bool Supported(Scene& scene)
+{
+  scene.window->Render();
+  return tfdIBFVMapper::IsSupported(scene.window);
+}
+
+std::vector<double> CpuPicture(vtkPolyData* surface, int frame)
+{
+  vtkNew<tfdIBFVImage> cpu;
+  cpu->SetInputData(surface);
+  cpu->SetSize(256, 256);
+  cpu->SetFrame(frame);
+  cpu->Update();
+  vtkDataArray* s = cpu->GetOutput()->GetPointData()->GetScalars();
+  std::vector<double> g(s->GetNumberOfTuples());
+  for (vtkIdType k = 0; k < s->GetNumberOfTuples(); ++k)
+  {
+    g[k] = s->GetComponent(k, 0) / 255.0;
+  }
+  return g;
+}
+
+double MeanAbsoluteDifference(const std::vector<double>& a, const std::vector<double>& b)
+{
+  double s = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+  {
+    s += std::abs(a[k] - b[k]);
+  }
+  return s / a.size();
+}
+
+double MaximumDifference(const std::vector<double>& a, const std::vector<double>& b)
+{
+  double m = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+  {
+    m = std::max(m, std::abs(a[k] - b[k]));
+  }
+  return m;
+}
+
+// The deviators of the surface's tensors on the mesh the topology works on.
+tfdtest::SampledField FieldOf(vtkPolyData* surface)
+{
+  std::vector<double> xy;
+  std::vector<tfd::TriangleMesh::Id> ids;
+  tfdtest::SampledField f;
+  vtkDataArray* t = surface->GetPointData()->GetTensors();
+  for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
+  {
+    xy.push_back(surface->GetPoint(p)[0]);
+    xy.push_back(surface->GetPoint(p)[1]);
+    double v[9];
+    t->GetTuple(p, v);
+    f.u.push_back(0.5 * (v[0] - v[4]));
+    f.v.push_back(v[1]);
+  }
+  for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ids.push_back(surface->GetCell(c)->GetPointId(k));
+    }
+  }
+  f.mesh = tfd::TriangleMesh::FromTriangles(xy, ids);
+  return f;
+}
+
+#define SKIP_UNLESS_SUPPORTED(scene)                                                               \
+  if (!Supported(scene))                                                                           \
+  {                                                                                                \
+    GTEST_SKIP() << "this OpenGL context cannot render into floating point textures";              \
+  }
+
+TEST(IBFVMapper, FrameBufferIsTheCpuPictureAndFollowsTheField)
+{
+  vtkSmartPointer<vtkPolyData> surface = Surface();
+  Scene scene(surface);
+  SKIP_UNLESS_SUPPORTED(scene);
+  EXPECT_EQ(scene.mapper->GetFrame(), 0);
+  const std::vector<double> frame0 = scene.Grab();
+  // One texel per window pixel, texel centres on pixel centres: the CPU filter's picture (the
+  // shader does the CPU's float arithmetic; a grey level of rounding apart at most).
+  const std::vector<double> cpu0 = CpuPicture(surface, 0);
+  ASSERT_EQ(frame0.size(), cpu0.size());
+  EXPECT_LE(MaximumDifference(frame0, cpu0), 1.5 / 255);
+
+  const auto f = FieldOf(surface);
+  const auto at =
+    tfdtest::SampleFieldAtPixels(f.mesh, f.u.data(), f.v.data(), Square, 256, 256, false, 5.0, 12);
+  const auto streaks = tfdtest::StreakAngles(frame0, 256, 256);
+  EXPECT_GE(tfdtest::AgreementFraction(streaks, at, 10.0, [](double) { return true; }), 0.9);
+
+  // Each render advances one frame, and the frames are the CPU filter's frames.
+  scene.window->Render();
+  scene.window->Render();
+  EXPECT_EQ(scene.mapper->GetFrame(), 2);
+  const std::vector<double> frame2 = scene.Grab();
+  EXPECT_GT(MeanAbsoluteDifference(frame2, frame0), 0.05);
+  EXPECT_LE(MaximumDifference(frame2, CpuPicture(surface, 2)), 1.5 / 255);
+  // Holding the animation holds the frame.
+  scene.mapper->AnimateOff();
+  scene.window->Render();
+  EXPECT_EQ(scene.mapper->GetFrame(), 2);
+  EXPECT_EQ(scene.Grab(), frame2);
+}
+
+TEST(IBFVMapper, ResizeZoomAndPanKeepTheTextureOnTheField)
+{
+  vtkSmartPointer<vtkPolyData> surface = Surface();
+  Scene scene(surface);
+  SKIP_UNLESS_SUPPORTED(scene);
+  scene.mapper->AnimateOff();
+  // A wider window, zoomed in twice around (0.3, -0.2): every pixel shows the texture at its
+  // world position, so the streaks still follow the field there.
+  const int w = 320, h = 200;
+  scene.window->SetSize(w, h);
+  const double zoom = 2.0, cx = 0.3, cy = -0.2;
+  scene.FitCamera(zoom, cx, cy);
+  scene.window->Render();
+  const std::vector<double> picture = scene.Grab();
+  ASSERT_EQ(picture.size(), static_cast<std::size_t>(w) * h);
+  // The world rectangle on screen: height 2 / zoom, width by the window's aspect ratio.
+  const double halfH = 1.0 / zoom, halfW = halfH * w / h;
+  const auto f = FieldOf(surface);
+  const auto at = tfdtest::SampleFieldAtPixels(f.mesh, f.u.data(), f.v.data(),
+    { cx - halfW, cx + halfW, cy - halfH, cy + halfH }, w, h, false, 5.0, 12);
+  // The texture is magnified twice: measure the streaks on the same texel scale.
+  const auto streaks = tfdtest::StreakAngles(picture, w, h, 12.0);
+  long counted = 0;
+  EXPECT_GE(
+    tfdtest::AgreementFraction(streaks, at, 10.0, [](double) { return true; }, &counted), 0.9);
+  EXPECT_GT(counted, 20000);
+}
+
+TEST(IBFVMapper, ReleasingResourcesStartsAgain)
+{
+  vtkSmartPointer<vtkPolyData> surface = Surface();
+  Scene scene(surface);
+  SKIP_UNLESS_SUPPORTED(scene);
+  const std::vector<double> frame0 = scene.Grab();
+  scene.window->Render();
+  scene.mapper->ReleaseGraphicsResources(scene.window);
+  EXPECT_EQ(scene.mapper->GetFrame(), -1);
+  scene.window->Render(); // rebuilds the textures and runs the warm-up again
+  EXPECT_EQ(scene.mapper->GetFrame(), 0);
+  EXPECT_EQ(scene.Grab(), frame0);
+  // Changing a parameter rebuilds too.
+  scene.mapper->SetSeed(3);
+  scene.window->Render();
+  EXPECT_EQ(scene.mapper->GetFrame(), 0);
+  EXPECT_GT(MeanAbsoluteDifference(scene.Grab(), frame0), 0.05);
+}
+
+TEST(IBFVMapper, AFieldWithoutTensorsIsAnErrorAndDrawsNothing)
+{
+  vtkSmartPointer<vtkPolyData> surface = Surface();
+  vtkNew<vtkPolyData> plain;
+  plain->ShallowCopy(surface);
+  plain->GetPointData()->Initialize();
+  Scene scene(plain);
+  vtkNew<tfdtest::ErrorObserver> errors;
+  errors.Get()->Watch(scene.mapper);
+  scene.window->Render();
+  if (!tfdIBFVMapper::IsSupported(scene.window))
+  {
+    GTEST_SKIP() << "this OpenGL context cannot render into floating point textures";
+  }
+  EXPECT_NE(errors.Get()->Errors.find("no point tensors"), std::string::npos)
+    << errors.Get()->Errors;
+  for (double g : scene.Grab())
+  {
+    ASSERT_EQ(g, 0.0); // the background only
+  }
+}
+
+} // namespace
