@@ -18,7 +18,7 @@ target_link_libraries(tfd PRIVATE
   TFD::RenderingIBFV
   nlohmann_json::nlohmann_json
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::ImagingCore
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersSources VTK::ImagingCore
   VTK::IOImage VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
   VTK::InteractionStyle)

@@ -5,12 +5,15 @@
 #include "Error.h"
 #include "FieldIO.h"
 #include "tfdIBFVImage.h"
+#include "tfdIBFVMapper.h"
+#include "tfdTensorFieldInput.h"
 #include "tfdTensorArrays.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCoordinate.h"
 #include "vtkDataSetMapper.h"
+#include "vtkDataSetSurfaceFilter.h"
 #include "vtkDoubleArray.h"
 #include "vtkExtractVOI.h"
 #include "vtkGlyph3D.h"
@@ -34,6 +37,7 @@
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
 #include "vtkThreshold.h"
+#include "vtkTriangleFilter.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <algorithm>
@@ -334,19 +338,79 @@ void AddGlyphs(vtkRenderer* renderer, vtkDataSet* field)
 }
 } // namespace
 
-vtkSmartPointer<vtkImageData> MakeTexture(
-  vtkDataSet* field, int pw, int ph, const TextureOptions& options)
+namespace
 {
-  // As many texture pixels as the field's bounds cover on the screen (the camera fits them in).
+// The texture's size in pixels: as many as the field's bounds cover on a pw x ph picture (the
+// camera fits them in).
+void TextureSize(vtkDataSet* field, int pw, int ph, int size[2])
+{
   double b[6];
   field->GetBounds(b);
   const double width = std::max(b[1] - b[0], 1e-12);
   const double height = std::max(b[3] - b[2], 1e-12);
   const double scale = std::min(pw / width, ph / height);
+  size[0] = std::max(2, static_cast<int>(std::lround(width * scale)));
+  size[1] = std::max(2, static_cast<int>(std::lround(height * scale)));
+}
+
+// The field drawn by tfdIBFVMapper: its surface (triangulated for an image) coloured by the
+// anisotropy, unlit, times the texture.
+vtkSmartPointer<vtkActor> GpuTexture(vtkDataSet* field, int pw, int ph, const TextureOptions& o)
+{
+  vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(field);
+  if (!surface)
+  {
+    vtkNew<vtkDataSetSurfaceFilter> outside;
+    outside->SetInputData(field);
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputConnection(outside->GetOutputPort());
+    UpdateOrThrow(triangles, "IBFV surface");
+    surface = triangles->GetOutput();
+  }
+  // The mapper only logs what is wrong with its input; say it here, before anything is drawn.
+  tfd::TensorFieldInput check;
+  const std::string why =
+    tfd::ReadTensorFieldInput(surface, surface->GetPointData()->GetTensors(), check);
+  if (!why.empty())
+  {
+    throw tfd::Error("IBFV picture: " + why);
+  }
+  vtkNew<tfdIBFVMapper> mapper;
+  mapper->SetInputData(surface);
+  int size[2];
+  TextureSize(field, pw, ph, size);
+  mapper->SetSize(size);
+  mapper->SetMinorField(o.minorField);
+  mapper->SetSeed(o.seed);
+  if (o.color && field->GetPointData()->GetArray(tfd::arrays::Anisotropy))
+  {
+    vtkSmartPointer<vtkLookupTable> lut = AnisotropyTable(field);
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectColorArray(tfd::arrays::Anisotropy);
+    mapper->SetScalarRange(lut->GetRange());
+    mapper->SetLookupTable(lut);
+    mapper->ScalarVisibilityOn();
+  }
+  else
+  {
+    mapper->ScalarVisibilityOff();
+  }
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->LightingOff();
+  actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
+  return actor;
+}
+} // namespace
+
+vtkSmartPointer<vtkImageData> MakeTexture(
+  vtkDataSet* field, int pw, int ph, const TextureOptions& options)
+{
   vtkNew<tfdIBFVImage> ibfv;
   ibfv->SetInputData(field);
-  ibfv->SetSize(std::max(2, static_cast<int>(std::lround(width * scale))),
-    std::max(2, static_cast<int>(std::lround(height * scale))));
+  int size[2];
+  TextureSize(field, pw, ph, size);
+  ibfv->SetSize(size);
   ibfv->SetFrame(options.frames);
   ibfv->SetMinorField(options.minorField);
   ibfv->SetSeed(options.seed);
@@ -372,6 +436,7 @@ void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std:
 
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
+  vtkSmartPointer<vtkActor> gpu;
   if (options.texture)
   {
     // Pixels centred on the image's points, edge pixels drawn whole, so the texture covers the
@@ -381,6 +446,11 @@ void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std:
     texture->GetMapper()->BorderOn();
     texture->InterpolateOff();
     renderer->AddActor(texture);
+  }
+  else if (options.gpuTexture)
+  {
+    gpu = GpuTexture(field, pw, ph, options.gpu);
+    renderer->AddActor(gpu);
   }
   else
   {
@@ -427,6 +497,19 @@ void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std:
   window->AddRenderer(renderer);
   window->SetSize(pw, ph);
   window->Render();
+  if (gpu)
+  {
+    if (!tfdIBFVMapper::IsSupported(window))
+    {
+      throw tfd::Error("this OpenGL context cannot draw the IBFV texture (it needs floating point "
+                       "framebuffer textures): use --cpu");
+    }
+    // The first render ran the warm-up and shows frame 0; each further render is a frame.
+    for (int f = 0; f < options.gpu.frames; ++f)
+    {
+      window->Render();
+    }
+  }
 
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);

@@ -20,6 +20,15 @@ struct Design;
 namespace tfdcli
 {
 
+/// How the IBFV texture of a picture is made (tfdIBFVImage's parameters the command line sets).
+struct TextureOptions
+{
+  int frames = 0;          ///< animation frames after the warm-up
+  bool minorField = false; ///< follow the minor eigenvector
+  unsigned int seed = 1;   ///< noise seed
+  bool color = true;       ///< multiply by the anisotropy's colour (the wash of the glyph picture)
+};
+
 struct PictureOptions
 {
   int width = 900; ///< pixels
@@ -32,20 +41,15 @@ struct PictureOptions
   /// An image over the field's bounds (an IBFV picture, grey or RGB scalars) drawn instead of
   /// the glyphs and the anisotropy wash.
   vtkImageData* texture = nullptr;
+  /// Or draw the IBFV texture on the GPU (tfdIBFVMapper) with these options.
+  bool gpuTexture = false;
+  TextureOptions gpu;
 };
 
 /// The picture's size in pixels for field: options.width by options.height, or by the field's
 /// aspect ratio when height is 0, each clamped to [64, 8192].
 void PictureSize(vtkDataSet* field, const PictureOptions& options, int& width, int& height);
 
-/// How the IBFV texture of a picture is made (tfdIBFVImage's parameters the command line sets).
-struct TextureOptions
-{
-  int frames = 0;          ///< animation frames after the warm-up
-  bool minorField = false; ///< follow the minor eigenvector
-  unsigned int seed = 1;   ///< noise seed
-  bool color = true;       ///< multiply by the anisotropy's colour (the wash of the glyph picture)
-};
 
 /// The IBFV texture of field (CPU path), with one pixel per screen pixel of a picture of
 /// pw x ph pixels showing the field's bounds. Throws tfd::Error with the filter's reason.
@@ -58,7 +62,7 @@ void RequireDisplay();
 
 /// Renders field (with the contract's MajorEigenvector and Anisotropy arrays) and the elements of
 /// design (may be null) to png, atomically. Throws tfd::Error when there is no display to render
-/// with or the file cannot be written.
+/// with, the GPU texture cannot be drawn in it, or the file cannot be written.
 void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std::string& png,
   const PictureOptions& options);
 

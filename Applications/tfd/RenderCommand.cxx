@@ -38,14 +38,16 @@ int Render(const std::vector<std::string>& args)
     "along the major eigenvector field, coloured by the anisotropy, with the degenerate points\n"
     "(yellow wedges, blue trisectors, ...), the separatrices and, for a design file, its\n"
     "elements (arrows for regular elements, boxes for singular ones) drawn over it. A design\n"
-    "file is sampled on its own grid first. Drawing the overlays renders offscreen through X:\n"
-    "run under `xvfb-run -a` where there is no display (--no-overlays with --cpu needs none).");
+    "file is sampled on its own grid first. The texture is computed on the GPU (tfdIBFVMapper)\n"
+    "or, with --cpu, on the CPU (tfdIBFVImage); both give the same picture. Rendering is\n"
+    "offscreen through X: run under `xvfb-run -a` where there is no display (--cpu with\n"
+    "--no-overlays needs none).");
   cl.Positional("INPUT", "a design file (.json) or a field file (.vti image, .vtp planar mesh)");
   cl.Option("-o", "--output", 1, "OUT.png", "the picture to write (required)");
   cl.Option("", "--size", 2, "W H",
     "picture size in pixels, each 64 to 8192 (default 900 wide, the height by the field's "
     "aspect ratio)");
-  cl.Option("", "--cpu", 0, "", "compute the texture on the CPU (tfdIBFVImage)");
+  cl.Option("", "--cpu", 0, "", "compute the texture on the CPU (tfdIBFVImage) instead of the GPU");
   cl.Option("", "--frames", 1, "N",
     "animation frames to run after the warm-up, 0 to 100000 (default 0)");
   cl.Option("", "--minor", 0, "", "follow the minor eigenvector instead of the major one");
@@ -59,10 +61,6 @@ int Render(const std::vector<std::string>& args)
   if (!cl.Has("--output"))
   {
     throw UsageError{ "missing -o OUT.png" };
-  }
-  if (!cl.Has("--cpu"))
-  {
-    throw UsageError{ "only the CPU path is available: add --cpu" };
   }
   PictureOptions picture;
   if (cl.Has("--size"))
@@ -82,7 +80,8 @@ int Render(const std::vector<std::string>& args)
   texture.minorField = cl.Has("--minor");
   texture.color = !cl.Has("--grey");
   const bool overlays = !cl.Has("--no-overlays");
-  if (overlays)
+  const bool cpu = cl.Has("--cpu");
+  if (overlays || !cpu)
   {
     RequireDisplay();
   }
@@ -101,27 +100,38 @@ int Render(const std::vector<std::string>& args)
   }
   int pw = 0, ph = 0;
   PictureSize(field, picture, pw, ph);
-  vtkSmartPointer<vtkImageData> image = MakeTexture(field, pw, ph, texture);
   const std::string output = cl.Value("--output");
   std::cout << "tfd render " << input << "\n";
+  vtkSmartPointer<vtkImageData> image;
+  if (cpu)
+  {
+    image = MakeTexture(field, pw, ph, texture);
+    picture.texture = image;
+  }
+  else
+  {
+    picture.gpuTexture = true;
+    picture.gpu = texture;
+  }
   if (overlays)
   {
     const FieldTopology topology = ComputeTopology(field, true);
     picture.degeneratePoints = topology.points;
     picture.separatrices = topology.separatrices;
-    picture.texture = image;
     picture.title = design ? design->name : std::string();
     RenderFieldPicture(field, design.get(), output, picture);
     PrintTopologySummary(std::cout, topology);
   }
-  else
+  else if (cpu)
   {
     WritePNG(image, output);
   }
-  int dims[3];
-  image->GetDimensions(dims);
-  std::cout << "  texture     " << dims[0] << " x " << dims[1] << " pixels (CPU), frame "
-            << texture.frames << (texture.minorField ? ", minor field" : ", major field") << "\n";
+  else
+  {
+    RenderFieldPicture(field, nullptr, output, picture);
+  }
+  std::cout << "  texture     " << (cpu ? "CPU" : "GPU") << ", frame " << texture.frames
+            << (texture.minorField ? ", minor field" : ", major field") << "\n";
   std::cout << "  wrote       " << output << "\n";
   return 0;
 }

@@ -157,18 +157,26 @@ set_tests_properties(cli.fig10_moved PROPERTIES FIXTURES_REQUIRED fig10_moved)
 
 # tfd render: IBFV pictures.
 tfd_cli_test(render_help 0 "--size W H.*--cpu.*--frames N" ARGS render --help)
-tfd_cli_test(render_design 0 "degenerate  4: 2 center, 2 trisector.*texture +600 x 450 pixels \\(CPU\\), frame 3" RENDER
-  ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" -o "${out}/render.png" --cpu
+tfd_cli_test(render_design 0 "degenerate  4: 2 center, 2 trisector.*texture +GPU, frame 3" RENDER
+  ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" -o "${out}/render.png"
     --size 600 450 --frames 3
   FILES "${out}/render.png")
-tfd_cli_test(render_field_headless 0 "texture +200 x 150 pixels \\(CPU\\), frame 0, minor field" NO_DISPLAY
+tfd_cli_test(render_design_cpu 0 "degenerate  4: 2 center, 2 trisector.*texture +CPU, frame 3" RENDER
+  ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" -o "${out}/render_cpu.png" --cpu
+    --size 600 450 --frames 3
+  FILES "${out}/render_cpu.png")
+tfd_cli_test(render_field_headless 0 "texture +CPU, frame 0, minor field" NO_DISPLAY
   ARGS render "${out}/field.vti" -o "${out}/render_plain.png" --cpu --no-overlays --minor
     --size 200 150
   FILES "${out}/render_plain.png")
 set_tests_properties(cli.render_field_headless PROPERTIES FIXTURES_REQUIRED field_vti)
-tfd_cli_test(render_on_mesh 0 "texture +[0-9]+ x [0-9]+ pixels" NO_DISPLAY
+tfd_cli_test(render_on_mesh 0 "texture +CPU" NO_DISPLAY
   ARGS render "${out}/mesh_field.vtp" -o "${out}/render_mesh.png" --cpu --no-overlays --grey
   FILES "${out}/render_mesh.png")
+tfd_cli_test(render_on_mesh_gpu 0 "texture +GPU" RENDER
+  ARGS render "${out}/mesh_field.vtp" -o "${out}/render_mesh_gpu.png" --no-overlays
+  FILES "${out}/render_mesh_gpu.png")
+set_tests_properties(cli.render_on_mesh_gpu PROPERTIES FIXTURES_REQUIRED mesh_field_vtp)
 set_tests_properties(cli.field_on_mesh PROPERTIES FIXTURES_SETUP mesh_field_vtp)
 set_tests_properties(cli.render_on_mesh PROPERTIES FIXTURES_REQUIRED mesh_field_vtp)
 tfd_cli_test(render_without_tensors 1 "IBFV picture: the input has no point tensors" NO_DISPLAY
@@ -180,5 +188,8 @@ tfd_cli_test(render_bad_frames 2 "--frames: expected an integer from 0 to 100000
   ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" -o "${out}/bad_render2.png" --cpu
     --frames -4 NO_FILES "${out}/bad_render2.png")
 tfd_cli_test(render_without_display 1 "no X display.*xvfb-run" NO_DISPLAY
-  ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" -o "${out}/bad_render3.png" --cpu
+  ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" -o "${out}/bad_render3.png"
   NO_FILES "${out}/bad_render3.png")
+tfd_cli_test(render_gpu_without_tensors 1 "no point tensors" RENDER
+  ARGS render "${data}/Meshes/disk.vtp" -o "${out}/bad_render4.png" --no-overlays
+  NO_FILES "${out}/bad_render4.png")
