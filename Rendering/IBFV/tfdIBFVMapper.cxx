@@ -29,6 +29,7 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <array>
 
 vtkStandardNewMacro(tfdIBFVMapper);
@@ -217,8 +218,9 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
     }
     const std::vector<float> noise =
       tfd::MakeIBFVNoise(p.noiseResolution, p.numberOfPatterns, p.seed);
-    // Both images start from the first pattern, as in the CPU simulation.
-    std::vector<float> start(2 * n);
+    // Both images start from the first pattern, as in the CPU simulation (and the picture is
+    // that pattern, stretched).
+    std::vector<float> start(4 * n);
     for (int j = 0; j < h; ++j)
     {
       for (int i = 0; i < w; ++i)
@@ -226,7 +228,10 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
         const std::size_t k = static_cast<std::size_t>(j) * w + i;
         const float value = noise[((j / p.noiseCellSize) % p.noiseResolution) * p.noiseResolution +
           (i / p.noiseCellSize) % p.noiseResolution];
-        start[2 * k] = start[2 * k + 1] = value;
+        start[4 * k] = start[4 * k + 1] = value;
+        start[4 * k + 2] = std::min(std::max(0.5f + static_cast<float>(p.contrast) * (value - 0.5f),
+          0.0f), 1.0f);
+        start[4 * k + 3] = 1.0f;
       }
     }
     window->MakeCurrent();
@@ -235,7 +240,7 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
       window, p.noiseResolution, p.noiseResolution * p.numberOfPatterns, 1, noise.data(), false);
     for (int k = 0; k < 2; ++k)
     {
-      gl.images[k] = FloatTexture(window, w, h, 2, start.data(), true);
+      gl.images[k] = FloatTexture(window, w, h, 4, start.data(), true);
       gl.targets[k] = gl.images[k] ? TargetFor(window, gl.images[k]) : nullptr;
     }
     gl.advect.reset(new vtkOpenGLQuadHelper(window, nullptr, tfdIBFVAdvectFS, ""));
@@ -278,6 +283,7 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
     program->SetUniformf("blendAlpha", static_cast<float>(p.blendAlpha));
     program->SetUniformi("noiseResolution", p.noiseResolution);
     program->SetUniformi("noiseCellSize", p.noiseCellSize);
+    program->SetUniformf("contrast", static_cast<float>(p.contrast));
     for (long long f = 0; f < frames; ++f)
     {
       for (int s = 0; s < p.stepsPerFrame; ++s)
@@ -342,10 +348,7 @@ void tfdIBFVMapper::SetMapperShaderParameters(
     return;
   }
   gl.images[gl.current]->Activate();
-  gl.directions->Activate();
   program->SetUniformi("ibfvImages", gl.images[gl.current]->GetTextureUnit());
-  program->SetUniformi("ibfvDirections", gl.directions->GetTextureUnit());
-  program->SetUniformf("ibfvContrast", static_cast<float>(gl.source.parameters.contrast));
   const float origin[2] = { static_cast<float>(gl.bounds[0]), static_cast<float>(gl.bounds[2]) };
   const float extent[2] = { static_cast<float>(gl.bounds[1] - gl.bounds[0]),
     static_cast<float>(gl.bounds[3] - gl.bounds[2]) };
@@ -359,7 +362,6 @@ void tfdIBFVMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act)
   if (gl.ready)
   {
     gl.images[gl.current]->Deactivate();
-    gl.directions->Deactivate();
   }
   this->Superclass::RenderPieceFinish(ren, act);
 }

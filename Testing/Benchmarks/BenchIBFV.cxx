@@ -1,5 +1,12 @@
-// IBFV: frames per second of the CPU path at 512^2 (and 1024^2), against a straightforward IBFV
-// loop on the same field in the same run. Run with run.sh.
+// IBFV: frames per second of the OpenGL mapper and of the CPU path at 512^2 and 1024^2, each
+// against a peer in the same run. Run with run.sh (the mapper needs an X display: run.sh starts
+// the programs under xvfb-run when there is none).
+//
+// - Mapper/ours: a 512^2 (1024^2) offscreen vtkRenderWindow showing the field's surface with
+//   tfdIBFVMapper (texture of the window's size), one render per iteration, which advances the
+//   animation one frame (one advection step of both images and the textured draw); the render
+//   is waited for. Mapper/textured: the same window showing a plain textured square of the same
+//   size (vtkTexture on a vtkPlaneSource), what any picture costs to show.
 //
 // - ours: one animation frame of tfdIBFVImage (Frame + 1, Update: one advection step of both
 //   images and the blend into an 8-bit picture), the field and parameters unchanged, as an
@@ -7,6 +14,7 @@
 // - loop: the textbook loop, one thread, double precision: each step finds every pixel's
 //   eigenvector afresh from the interpolated deviator (atan2, cos, sin), resolves both signs,
 //   samples both images bilinearly, blends in the noise, and composes the picture.
+//   (IBFVFrame is the CPU path: tfdIBFVImage.)
 #include "tfdDesign.h"
 #include "tfdDesignField.h"
 #include "tfdIBFVImage.h"
@@ -15,11 +23,24 @@
 
 #include "IBFV.h"
 
+#include "tfdIBFVMapper.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetSurfaceFilter.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkPlaneSource.h"
 #include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkTexture.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <benchmark/benchmark.h>
 
@@ -48,6 +69,99 @@ vtkSmartPointer<vtkImageData> Field()
     field = vtkImageData::SafeDownCast(sample->GetOutput());
   }
   return field;
+}
+
+// One window for both mapper benchmarks, the field's square filling it.
+struct Window
+{
+  vtkNew<vtkRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+  Window()
+  {
+    this->window->SetOffScreenRendering(1);
+    this->window->SetMultiSamples(0);
+    this->window->AddRenderer(this->renderer);
+    vtkCamera* c = this->renderer->GetActiveCamera();
+    c->ParallelProjectionOn();
+    c->SetFocalPoint(0.0, 0.0, 0.0);
+    c->SetPosition(0.0, 0.0, 10.0);
+    c->SetParallelScale(1.0);
+  }
+  double Run(benchmark::State& state, vtkActor* actor)
+  {
+    const int n = static_cast<int>(state.range(0));
+    this->window->SetSize(n, n);
+    this->renderer->RemoveAllViewProps();
+    this->renderer->AddActor(actor);
+    this->renderer->ResetCameraClippingRange();
+    this->window->Render(); // set-up (and the mapper's warm-up) outside the timing
+    this->window->WaitForCompletion();
+    for (auto _ : state)
+    {
+      this->window->Render();
+      this->window->WaitForCompletion();
+    }
+    state.counters["fps"] = benchmark::Counter(
+      static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+    return 0.0;
+  }
+};
+
+Window& TheWindow()
+{
+  static Window w;
+  return w;
+}
+
+void BM_MapperOurs(benchmark::State& state)
+{
+  const int n = static_cast<int>(state.range(0));
+  vtkNew<vtkDataSetSurfaceFilter> surface;
+  surface->SetInputData(Field());
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(surface->GetOutputPort());
+  triangles->Update();
+  vtkNew<tfdIBFVMapper> mapper;
+  mapper->SetInputData(triangles->GetOutput());
+  mapper->ScalarVisibilityOff();
+  mapper->SetSize(n, n);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->LightingOff();
+  TheWindow().window->Render();
+  if (!tfdIBFVMapper::IsSupported(TheWindow().window))
+  {
+    state.SkipWithError("this OpenGL context cannot run tfdIBFVMapper");
+    return;
+  }
+  TheWindow().Run(state, actor);
+}
+
+void BM_MapperTextured(benchmark::State& state)
+{
+  const int n = static_cast<int>(state.range(0));
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(n, n, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* rgb = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (vtkIdType k = 0; k < 3 * static_cast<vtkIdType>(n) * n; ++k)
+  {
+    rgb[k] = static_cast<unsigned char>((k * 2654435761u) >> 24);
+  }
+  vtkNew<vtkTexture> texture;
+  texture->SetInputData(image);
+  texture->InterpolateOn();
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(-1.0, -1.0, 0.0);
+  plane->SetPoint1(1.0, -1.0, 0.0);
+  plane->SetPoint2(-1.0, 1.0, 0.0);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(plane->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->SetTexture(texture);
+  actor->GetProperty()->LightingOff();
+  TheWindow().Run(state, actor);
 }
 
 void BM_Ours(benchmark::State& state)
@@ -152,6 +266,8 @@ void BM_Loop(benchmark::State& state)
 
 } // namespace
 
+BENCHMARK(BM_MapperOurs)->Name("Mapper/ours")->Arg(512)->Arg(1024)->ArgName("size")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_MapperTextured)->Name("Mapper/textured")->Arg(512)->Arg(1024)->ArgName("size")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_Ours)->Name("IBFVFrame/ours")->Arg(512)->Arg(1024)->ArgName("size")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_Loop)->Name("IBFVFrame/loop")->Arg(512)->Arg(1024)->ArgName("size")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 

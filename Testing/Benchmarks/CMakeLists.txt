@@ -23,4 +23,6 @@ target_link_libraries(tfdBenchEditing PRIVATE TFD::Core Eigen3::Eigen benchmark:
 add_executable(tfdBenchIBFV BenchIBFV.cxx RatioReporter.cxx)
 target_link_libraries(tfdBenchIBFV PRIVATE
   TFD::Core TFD::FiltersDesign TFD::RenderingIBFV benchmark::benchmark
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersGeometry
+  VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS tfdBenchIBFV MODULES VTK::RenderingCore VTK::RenderingOpenGL2)
