@@ -39,7 +39,8 @@ set(tfd_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath
   FiltersCore FiltersGeneral FiltersSources FiltersGeometry FiltersFlowPaths
   ImagingCore IOImage IOXML IOLegacy IOPLY IOGeometry
-  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle)
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle
+  TestingRendering)
 if (TFD_WRAP_PYTHON)
   list(APPEND tfd_vtk_components Python WrappingPythonCore)
 endif ()

@@ -32,12 +32,17 @@ gtest_discover_tests(tfdFilterTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "filt
 
 # Rendering: OpenGL tests in a render window (label "render"; a context that cannot run the IBFV
 # mapper skips them, reported as skipped by ctest).
-add_executable(tfdRenderTests Rendering/TestIBFVMapper.cxx)
+# Regression images compare with Testing/Data/Baselines; failures leave theirs in Temporary.
+add_executable(tfdRenderTests Rendering/TestIBFVMapper.cxx Rendering/TestIBFVRegression.cxx)
 target_include_directories(tfdRenderTests PRIVATE Core)
+target_compile_definitions(tfdRenderTests PRIVATE
+  "TFD_BASELINE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/Data/Baselines\""
+  "TFD_TEMPORARY_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/Temporary\"")
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 target_link_libraries(tfdRenderTests PRIVATE
-  TFD::Core TFD::FiltersDesign TFD::RenderingIBFV GTest::gtest_main
+  TFD::Core TFD::FiltersDesign TFD::FiltersTopology TFD::RenderingIBFV GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeometry
-  VTK::RenderingCore VTK::RenderingOpenGL2)
+  VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::TestingRendering)
 vtk_module_autoinit(TARGETS tfdRenderTests MODULES VTK::RenderingCore VTK::RenderingOpenGL2)
 gtest_discover_tests(tfdRenderTests DISCOVERY_TIMEOUT 60 PROPERTIES
   LABELS "render" SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
