@@ -1,4 +1,4 @@
-"""The CPU IBFV filter from Python: a picture of the field, frames, colour, bad input."""
+"""IBFV from Python: the CPU filter (picture, frames, colour, bad input) and the mapper."""
 
 import math
 import unittest
@@ -78,6 +78,61 @@ class IBFVImage(unittest.TestCase):
         ibfv.Update()
         self.assertTrue(errors)
         self.assertEqual(ibfv.GetOutput().GetNumberOfPoints(), 0)
+
+
+class IBFVMapper(unittest.TestCase):
+    def test_renders_and_animates_like_the_filter(self):
+        from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+        from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
+        from vtkmodules.vtkRenderingCore import (vtkActor, vtkRenderer, vtkRenderWindow,
+                                                 vtkWindowToImageFilter)
+        import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+
+        _, field = uniform_field(0.7)
+        surface = vtkDataSetSurfaceFilter()
+        surface.SetInputConnection(field.GetOutputPort())
+        triangles = vtkTriangleFilter()
+        triangles.SetInputConnection(surface.GetOutputPort())
+        mapper = tfd.tfdIBFVMapper()
+        mapper.SetInputConnection(triangles.GetOutputPort())
+        mapper.ScalarVisibilityOff()
+        mapper.SetSize(64, 64)
+        actor = vtkActor()
+        actor.SetMapper(mapper)
+        actor.GetProperty().LightingOff()
+        renderer = vtkRenderer()
+        renderer.AddActor(actor)
+        camera = renderer.GetActiveCamera()
+        camera.ParallelProjectionOn()
+        camera.SetPosition(0, 0, 10)
+        camera.SetFocalPoint(0, 0, 0)
+        camera.SetParallelScale(1.0)
+        window = vtkRenderWindow()
+        window.SetOffScreenRendering(1)
+        window.SetMultiSamples(0)
+        window.SetSize(64, 64)
+        window.AddRenderer(renderer)
+        window.Render()
+        renderer.ResetCameraClippingRange()
+        if not tfd.tfdIBFVMapper.IsSupported(window):
+            self.skipTest("this OpenGL context cannot render into floating point textures")
+        window.Render()
+        window.Render()
+        self.assertEqual(mapper.GetFrame(), 2)
+        grab = vtkWindowToImageFilter()
+        grab.SetInput(window)
+        grab.ReadFrontBufferOff()
+        grab.ShouldRerenderOff()
+        grab.Update()
+        rgb = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars())[:, 0].astype(float)
+        # The frame buffer is the CPU filter's frame 2 of the same surface.
+        ibfv = tfd.tfdIBFVImage()
+        ibfv.SetInputConnection(triangles.GetOutputPort())
+        ibfv.SetSize(64, 64)
+        ibfv.SetFrame(2)
+        ibfv.Update()
+        cpu = picture(ibfv).ravel()
+        self.assertLess(numpy.abs(rgb - cpu).mean(), 0.01 * 255)
 
 
 if __name__ == "__main__":
