@@ -139,17 +139,17 @@ protected:
 
   // The algorithm's parameters; the constructor takes their defaults from tfd::IBFVParameters.
   int Size[2] = { 512, 512 };
-  int NoiseResolution;
-  int NoiseCellSize;
-  int NumberOfPatterns;
-  unsigned int Seed;
-  double AdvectionStep;
-  double BlendAlpha;
-  int StepsPerFrame;
-  int WarmUpFrames;
+  int NoiseResolution = 0;
+  int NoiseCellSize = 0;
+  int NumberOfPatterns = 0;
+  unsigned int Seed = 0;
+  double AdvectionStep = 0.0;
+  double BlendAlpha = 0.0;
+  int StepsPerFrame = 0;
+  int WarmUpFrames = 0;
   int Frame = 0;
-  bool MinorField;
-  double Contrast;
+  bool MinorField = false;
+  double Contrast = 0.0;
   bool ColorByAnisotropy = false;
   vtkScalarsToColors* LookupTable = nullptr;
 

@@ -108,17 +108,18 @@ protected:
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override;
 
+  // The algorithm's parameters; the constructor takes their defaults from tfd::IBFVParameters.
   int Size[2] = { 512, 512 };
-  int NoiseResolution;
-  int NoiseCellSize;
-  int NumberOfPatterns;
-  unsigned int Seed;
-  double AdvectionStep;
-  double BlendAlpha;
-  int StepsPerFrame;
-  int WarmUpFrames;
-  bool MinorField;
-  double Contrast;
+  int NoiseResolution = 0;
+  int NoiseCellSize = 0;
+  int NumberOfPatterns = 0;
+  unsigned int Seed = 0;
+  double AdvectionStep = 0.0;
+  double BlendAlpha = 0.0;
+  int StepsPerFrame = 0;
+  int WarmUpFrames = 0;
+  bool MinorField = false;
+  double Contrast = 0.0;
   bool Animate = true;
 
 private:
