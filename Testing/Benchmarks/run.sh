@@ -9,6 +9,12 @@ cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILE
   -DPython3_EXECUTABLE=/usr/bin/python3 -DTFD_BUILD_BENCHMARKS=ON > /dev/null
 cmake --build "$root/build" -j 2 --target tfdBenchFieldEvaluation tfdBenchTopology tfdBenchEditing \
   tfdBenchIBFV
-for program in tfdBenchFieldEvaluation tfdBenchTopology tfdBenchEditing tfdBenchIBFV; do
+for program in tfdBenchFieldEvaluation tfdBenchTopology tfdBenchEditing; do
   "$root/build/bin/$program" "$@"
 done
+# The IBFV mapper renders: through Xvfb where there is no display.
+if [ -n "${DISPLAY:-}" ]; then
+  "$root/build/bin/tfdBenchIBFV" "$@"
+else
+  xvfb-run -a "$root/build/bin/tfdBenchIBFV" "$@"
+fi
