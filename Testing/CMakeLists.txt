@@ -31,21 +31,27 @@ target_link_libraries(tfdFilterTests PRIVATE
 gtest_discover_tests(tfdFilterTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "filters")
 
 # Rendering: OpenGL tests in a render window (label "render"; a context that cannot run the IBFV
-# mapper skips them, reported as skipped by ctest).
+# mapper skips them: the program then exits with 125, which ctest reports as skipped).
 # Regression images compare with Testing/Data/Baselines; failures leave theirs in Temporary.
-add_executable(tfdRenderTests Rendering/TestIBFVMapper.cxx Rendering/TestIBFVRegression.cxx)
+add_executable(tfdRenderTests
+  Rendering/RenderTestMain.cxx Rendering/TestIBFVMapper.cxx Rendering/TestIBFVRegression.cxx)
 target_include_directories(tfdRenderTests PRIVATE Core)
 target_compile_definitions(tfdRenderTests PRIVATE
   "TFD_BASELINE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/Data/Baselines\""
   "TFD_TEMPORARY_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/Temporary\"")
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 target_link_libraries(tfdRenderTests PRIVATE
-  TFD::Core TFD::FiltersDesign TFD::FiltersTopology TFD::RenderingIBFV GTest::gtest_main
+  TFD::Core TFD::FiltersDesign TFD::FiltersTopology TFD::RenderingIBFV GTest::gtest
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeometry
   VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::TestingRendering)
 vtk_module_autoinit(TARGETS tfdRenderTests MODULES VTK::RenderingCore VTK::RenderingOpenGL2)
 gtest_discover_tests(tfdRenderTests DISCOVERY_TIMEOUT 60 PROPERTIES
-  LABELS "render" SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  LABELS "render" SKIP_RETURN_CODE 125)
+# The skip itself: Mesa made to offer an OpenGL 3.0 context, which cannot run the mapper.
+add_test(NAME render.skips_without_the_gl_features
+  COMMAND sh -c "out=$(MESA_GL_VERSION_OVERRIDE=3.0 \"$0\" --gtest_filter=IBFVMapper.ReleasingResourcesStartsAgain 2>&1); rc=$?; echo \"$out\"; test $rc -eq 125 && echo \"$out\" | grep -q 'cannot render into floating point textures'"
+    "$<TARGET_FILE:tfdRenderTests>")
+set_tests_properties(render.skips_without_the_gl_features PROPERTIES LABELS "render")
 
 add_subdirectory(Cli)
 
