@@ -7,6 +7,7 @@ add_executable(tfd
   FieldIO.cxx
   FieldJob.cxx
   Picture.cxx
+  RenderCommand.cxx
   StrokesCommand.cxx
   TopologyCommand.cxx)
 target_compile_definitions(tfd PRIVATE TFD_VERSION="${PROJECT_VERSION}")
@@ -16,9 +17,10 @@ target_link_libraries(tfd PRIVATE
   TFD::FiltersEditing
   TFD::FiltersLineSingularity
   TFD::FiltersTopology
+  TFD::RenderingIBFV
   nlohmann_json::nlohmann_json
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::ImagingCore
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersSources VTK::ImagingCore
   VTK::IOImage VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
   VTK::InteractionStyle)

@@ -17,6 +17,7 @@ add_library(tfdCore
   FieldEdits.cxx
   GridHarmonicFill.cxx
   Hyperstreamlines.cxx
+  IBFV.cxx
   ImageEdgeField.cxx
   ImageFile.cxx
   LargeBuffer.cxx
@@ -46,7 +47,7 @@ target_include_directories(tfdCore SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 set(tfd_core_headers
   AtomicFile.h BasisField.h DefaultDesign.h DegeneratePoints.h Design.h DesignElement.h DesignFile.h Error.h FieldEdits.h GridHarmonicFill.h
-  Hyperstreamlines.h LargeBuffer.h LineSingularity.h MatrixAction.h Region.h RegionSmoothing.h Separatrices.h
+  Hyperstreamlines.h IBFV.h LargeBuffer.h LineSingularity.h MatrixAction.h Region.h RegionSmoothing.h Separatrices.h
   TopologicalEditing.h
   StrokesFile.h BoundarySplines.h StrokeSegmentation.h
   ImageEdgeField.h ImageFile.h PointTree.h StrokeFields.h

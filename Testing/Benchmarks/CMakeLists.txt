@@ -29,3 +29,10 @@ add_executable(tfdBenchStrokeFields BenchStrokeFields.cxx RatioReporter.cxx)
 target_include_directories(tfdBenchStrokeFields SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_include_directories(tfdBenchStrokeFields PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
 target_link_libraries(tfdBenchStrokeFields PRIVATE TFD::Core benchmark::benchmark ${OpenCV_LIBS})
+
+add_executable(tfdBenchIBFV BenchIBFV.cxx RatioReporter.cxx)
+target_link_libraries(tfdBenchIBFV PRIVATE
+  TFD::Core TFD::FiltersDesign TFD::RenderingIBFV benchmark::benchmark
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersGeometry
+  VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS tfdBenchIBFV MODULES VTK::RenderingCore VTK::RenderingOpenGL2)

@@ -204,3 +204,42 @@ tfd_cli_test(strokes_missing_output 2 "missing -o FIELD.vti"
 tfd_cli_test(strokes_render_without_display 1 "no X display" NO_DISPLAY
   ARGS strokes "${images}/shapes.png" "${images}/shapes.json" -o "${out}/sbad8.vti"
     --render "${out}/sbad8.png" NO_FILES "${out}/sbad8.vti")
+
+# tfd render: IBFV pictures.
+tfd_cli_test(render_help 0 "--size W H.*--cpu.*--frames N" ARGS render --help)
+tfd_cli_test(render_design 0 "degenerate  6: 2 center, 4 trisector.*texture +GPU, frame 3" RENDER
+  ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" -o "${out}/render.png"
+    --size 600 450 --frames 3
+  FILES "${out}/render.png")
+tfd_cli_test(render_design_cpu 0 "degenerate  6: 2 center, 4 trisector.*texture +CPU, frame 3" RENDER
+  ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" -o "${out}/render_cpu.png" --cpu
+    --size 600 450 --frames 3
+  FILES "${out}/render_cpu.png")
+tfd_cli_test(render_field_headless 0 "texture +CPU, frame 0, minor field" NO_DISPLAY
+  ARGS render "${out}/field.vti" -o "${out}/render_plain.png" --cpu --no-overlays --minor
+    --size 200 150
+  FILES "${out}/render_plain.png")
+set_tests_properties(cli.render_field_headless PROPERTIES FIXTURES_REQUIRED field_vti)
+tfd_cli_test(render_on_mesh 0 "texture +CPU" NO_DISPLAY
+  ARGS render "${out}/mesh_field.vtp" -o "${out}/render_mesh.png" --cpu --no-overlays --grey
+  FILES "${out}/render_mesh.png")
+tfd_cli_test(render_on_mesh_gpu 0 "texture +GPU" RENDER
+  ARGS render "${out}/mesh_field.vtp" -o "${out}/render_mesh_gpu.png" --no-overlays
+  FILES "${out}/render_mesh_gpu.png")
+set_tests_properties(cli.render_on_mesh_gpu PROPERTIES FIXTURES_REQUIRED mesh_field_vtp)
+set_tests_properties(cli.field_on_mesh PROPERTIES FIXTURES_SETUP mesh_field_vtp)
+set_tests_properties(cli.render_on_mesh PROPERTIES FIXTURES_REQUIRED mesh_field_vtp)
+tfd_cli_test(render_without_tensors 1 "IBFV picture: the input has no point tensors" NO_DISPLAY
+  ARGS render "${data}/Meshes/disk.vtp" -o "${out}/bad_render1.png" --cpu --no-overlays
+  NO_FILES "${out}/bad_render1.png")
+tfd_cli_test(render_missing_output 2 "missing -o OUT.png"
+  ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" --cpu)
+tfd_cli_test(render_bad_frames 2 "--frames: expected an integer from 0 to 100000"
+  ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" -o "${out}/bad_render2.png" --cpu
+    --frames -4 NO_FILES "${out}/bad_render2.png")
+tfd_cli_test(render_without_display 1 "no X display.*xvfb-run" NO_DISPLAY
+  ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" -o "${out}/bad_render3.png"
+  NO_FILES "${out}/bad_render3.png")
+tfd_cli_test(render_gpu_without_tensors 1 "no point tensors" RENDER
+  ARGS render "${data}/Meshes/disk.vtp" -o "${out}/bad_render4.png" --no-overlays
+  NO_FILES "${out}/bad_render4.png")

@@ -14,5 +14,6 @@ from .tfdFiltersDesign import *  # noqa: F401,F403
 from .tfdFiltersTopology import *  # noqa: F401,F403
 from .tfdFiltersEditing import *  # noqa: F401,F403
 from .tfdFiltersLineSingularity import *  # noqa: F401,F403
+from .tfdRenderingIBFV import *  # noqa: F401,F403
 
 __version__ = "@PROJECT_VERSION@"

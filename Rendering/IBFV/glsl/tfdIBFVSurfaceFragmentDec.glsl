@@ -1,0 +1,4 @@
+//VTK::Light::Dec
+// IBFV: the advected images, their picture in the blue channel.
+in vec2 ibfvTCoord;
+uniform sampler2D ibfvImages;
