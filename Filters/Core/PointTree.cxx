@@ -8,6 +8,31 @@
 namespace tfd
 {
 
+namespace
+{
+// Squared distance from x to the box {x0, y0, x1, y1} (0 inside).
+inline double BoxDistance2(const std::array<double, 4>& b, const std::array<double, 2>& x)
+{
+  const double dx = std::max({ b[0] - x[0], 0.0, x[0] - b[2] });
+  const double dy = std::max({ b[1] - x[1], 0.0, x[1] - b[3] });
+  return dx * dx + dy * dy;
+}
+
+// Squared distance between two boxes.
+inline double BoxBoxDistance2(const std::array<double, 4>& a, const std::array<double, 4>& b)
+{
+  const double dx = std::max({ a[0] - b[2], 0.0, b[0] - a[2] });
+  const double dy = std::max({ a[1] - b[3], 0.0, b[1] - a[3] });
+  return dx * dx + dy * dy;
+}
+
+inline double Distance2(const std::array<double, 2>& a, const std::array<double, 2>& b)
+{
+  const double dx = a[0] - b[0], dy = a[1] - b[1];
+  return dx * dx + dy * dy;
+}
+} // namespace
+
 PointTree::PointTree(const std::vector<std::array<double, 2>>& points)
   : Points(points)
   , Original(points.size())
@@ -53,14 +78,6 @@ PointTree::PointTree(const std::vector<std::array<double, 2>>& points)
   }
 }
 
-double PointTree::BoxDistance2(int begin, int end, const std::array<double, 2>& x) const
-{
-  const std::array<double, 4>& b = this->Boxes[begin + (end - begin) / 2];
-  const double dx = std::max({ b[0] - x[0], 0.0, x[0] - b[2] });
-  const double dy = std::max({ b[1] - x[1], 0.0, x[1] - b[3] });
-  return dx * dx + dy * dy;
-}
-
 // The node of [begin, end) is its middle element; the left half is below it on `axis`.
 void PointTree::Build(int begin, int end, int axis)
 {
@@ -89,7 +106,7 @@ void PointTree::Build(int begin, int end, int axis)
 void PointTree::Search(int begin, int end, int axis, const std::array<double, 2>& x, int k,
   double& worst2, Neighbours& out) const
 {
-  while (end > begin && this->BoxDistance2(begin, end, x) <= worst2)
+  while (end > begin && BoxDistance2(this->Boxes[begin + (end - begin) / 2], x) <= worst2)
   {
     const int mid = begin + (end - begin) / 2;
     const std::array<double, 2>& p = this->Points[mid];
@@ -130,7 +147,8 @@ void PointTree::Search(int begin, int end, int axis, const std::array<double, 2>
   }
 }
 
-void PointTree::Nearest(const std::array<double, 2>& x, int k, double bound, Neighbours& out) const
+void PointTree::NearestInTreeOrder(
+  const std::array<double, 2>& x, int k, double bound, Neighbours& out) const
 {
   k = std::min({ k, this->Size(), MaxNeighbours });
   out.count = 0;
@@ -146,10 +164,119 @@ void PointTree::Nearest(const std::array<double, 2>& x, int k, double bound, Nei
     worst2 = std::numeric_limits<double>::infinity();
     this->Search(0, this->Size(), 0, x, k, worst2, out);
   }
+}
+
+void PointTree::Nearest(const std::array<double, 2>& x, int k, double bound, Neighbours& out) const
+{
+  this->NearestInTreeOrder(x, k, bound, out);
   for (int i = 0; i < out.count; ++i)
   {
     out.distance[i] = std::sqrt(out.distance[i]);
     out.index[i] = this->Original[out.index[i]];
+  }
+}
+
+void PointTree::Within(const std::array<double, 4>& box, double r2, std::vector<int>& out) const
+{
+  struct Range
+  {
+    int begin, end;
+  };
+  Range stack[64];
+  int top = 0;
+  stack[top++] = { 0, this->Size() };
+  while (top > 0)
+  {
+    const Range r = stack[--top];
+    if (r.end <= r.begin)
+    {
+      continue;
+    }
+    const int mid = r.begin + (r.end - r.begin) / 2;
+    if (BoxBoxDistance2(this->Boxes[mid], box) > r2)
+    {
+      continue;
+    }
+    if (BoxDistance2(box, this->Points[mid]) <= r2)
+    {
+      out.push_back(mid);
+    }
+    // Median splits: depth <= log2(size) + 1, so the stack never holds more than 64 ranges.
+    stack[top++] = { r.begin, mid };
+    stack[top++] = { mid + 1, r.end };
+  }
+}
+
+void PointTree::BoxCandidates(const std::array<double, 4>& box, int k, std::vector<int>& out) const
+{
+  out.clear();
+  k = std::min({ k, this->Size(), MaxNeighbours });
+  if (k <= 0)
+  {
+    return;
+  }
+  const std::array<double, 2> corners[4] = { { box[0], box[1] }, { box[2], box[1] },
+    { box[0], box[3] }, { box[2], box[3] } };
+  // Q: the k nearest of each corner (tree order, no repeats); q2[c][i] = |corner c - Q_i|^2.
+  int q[4 * MaxNeighbours];
+  double q2[4][4 * MaxNeighbours];
+  int nq = 0;
+  double reach2 = std::numeric_limits<double>::infinity();
+  for (const std::array<double, 2>& c : corners)
+  {
+    Neighbours n;
+    this->NearestInTreeOrder(c, k, std::numeric_limits<double>::infinity(), n);
+    // Every point x of the box has these k points within max over them of |x - p|, which (a
+    // distance to a point being convex) is at most its largest value at the four corners.
+    double far2 = 0.0;
+    for (int m = 0; m < n.count; ++m)
+    {
+      const std::array<double, 2>& p = this->Points[n.index[m]];
+      for (const std::array<double, 2>& e : corners)
+      {
+        far2 = std::max(far2, Distance2(p, e));
+      }
+      if (std::find(q, q + nq, n.index[m]) == q + nq)
+      {
+        q[nq++] = n.index[m];
+      }
+    }
+    reach2 = std::min(reach2, far2);
+  }
+  for (int i = 0; i < nq; ++i)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      q2[c][i] = Distance2(this->Points[q[i]], corners[c]);
+    }
+  }
+  // Only points within that reach of the box can be among the k nearest of one of its points
+  // (the slack keeps rounding from dropping a point at exactly the reach).
+  const double reach = std::sqrt(reach2) * (1.0 + 1e-12) + 1e-9;
+  std::vector<int> near;
+  near.reserve(64);
+  this->Within(box, reach * reach, near);
+  for (const int p : near)
+  {
+    double p2[4];
+    for (int c = 0; c < 4; ++c)
+    {
+      // A point of Q beats p at a corner only by more than the rounding of these squares.
+      const double d2 = Distance2(this->Points[p], corners[c]);
+      p2[c] = d2 - 1e-12 * (1.0 + d2);
+    }
+    // p is out when k other points are strictly nearer at all four corners: the points nearer
+    // to q than to p form a half-plane, so then they are nearer everywhere in the box.
+    int beaten = 0;
+    for (int i = 0; i < nq && beaten < k; ++i)
+    {
+      beaten += q[i] != p && q2[0][i] < p2[0] && q2[1][i] < p2[1] && q2[2][i] < p2[2] &&
+        q2[3][i] < p2[3];
+    }
+    if (beaten < k)
+    {
+      out.push_back(this->Original[p]);
+    }
   }
 }
 

@@ -3,7 +3,8 @@
 //
 // Built once (median splits, alternating axes, stored in place as a permutation, each subtree
 // with the bounding box of its points so that a query far from the points prunes whole
-// subtrees), queried from any number of threads at once. A query may pass a bound: a distance that the k-th nearest
+// subtrees), queried from any number of threads at once. Besides single queries it gives, for a
+// block of query points at once, a short list of candidates that holds every point's k nearest. A query may pass a bound: a distance that the k-th nearest
 // point is known not to exceed (the previous pixel's k-th distance plus the step), which prunes
 // the search from the start; without one it is infinity.
 #ifndef tfd_PointTree_h
@@ -35,13 +36,25 @@ public:
   /// redone without the bound, so the answer is always the exact k nearest).
   void Nearest(const std::array<double, 2>& x, int k, double bound, Neighbours& out) const;
 
+  /// Candidates for a whole box {x0, y0, x1, y1} of query points: a subset of the points (input
+  /// indices, into `out`, which is cleared first) that holds, for EVERY point of the box, its
+  /// min(k, size, MaxNeighbours) nearest points, whichever way ties are broken. So the k nearest
+  /// of any point of the box are the k nearest among the candidates, found by a short scan. A
+  /// point is left out only when it is provably not among them anywhere in the box: farther from
+  /// the box than the k nearest of a corner are from every corner, or farther, at all four
+  /// corners and so (by convexity) everywhere in the box, than k other points.
+  void BoxCandidates(const std::array<double, 4>& box, int k, std::vector<int>& out) const;
+
   int Size() const { return static_cast<int>(this->Points.size()); }
 
 private:
   void Build(int begin, int end, int axis);
   void Search(int begin, int end, int axis, const std::array<double, 2>& x, int k,
     double& worst2, Neighbours& out) const;
-  double BoxDistance2(int begin, int end, const std::array<double, 2>& x) const;
+  // The k nearest as squared distances and tree-order indices.
+  void NearestInTreeOrder(const std::array<double, 2>& x, int k, double bound, Neighbours& out) const;
+  // Tree-order indices of the points within squared distance r2 of the box.
+  void Within(const std::array<double, 4>& box, double r2, std::vector<int>& out) const;
 
   std::vector<std::array<double, 2>> Points; // permuted into tree order
   std::vector<int> Original;                 // tree order -> input index

@@ -353,6 +353,9 @@ void LineField(const Raster<int>& regions, const std::vector<LineSingularitySpli
   }
 }
 
+// Side of the pixel blocks that share one candidate list in the user field.
+constexpr int UserBlock = 16;
+
 void UserField(const Raster<int>& regions, const std::vector<Stroke>& strokes,
   const std::vector<int>& strokeRegions, const StrokeFieldOptions& options,
   WeightedTensorRaster& out, Scratch& scratch)
@@ -413,51 +416,102 @@ void UserField(const Raster<int>& regions, const std::vector<Stroke>& strokes,
     }
     const PointTree tree(p);
     const std::vector<SymmetricTensor>& t = tensors[static_cast<std::size_t>(r)];
+    const int kk = std::min({ k, static_cast<int>(p.size()), PointTree::MaxNeighbours });
     std::vector<float>& dU = scratch.userDistance;
     dU.assign(static_cast<std::size_t>(box.x1 - box.x0 + 1) * (box.y1 - box.y0 + 1), -1.0f);
     const int bw = box.x1 - box.x0 + 1;
-    ForRows(box.y0, box.y1 + 1, [&](int y) {
-      PointTree::Neighbours found;
-      double bound = std::numeric_limits<double>::infinity();
-      const int* labels = regions.data.data() + static_cast<std::size_t>(y) * W;
-      for (int x = box.x0; x <= box.x1; ++x)
+    // Blocks of pixels: one candidate list per block (PointTree::BoxCandidates) holds every
+    // pixel's k nearest stroke points, found by scanning that short list.
+    const int blockRows = (box.y1 - box.y0) / UserBlock + 1;
+    ForRows(0, blockRows, [&](int by) {
+      std::vector<int> candidates;
+      std::vector<double> cx, cy;
+      const int y0 = box.y0 + by * UserBlock, y1 = std::min(box.y1, y0 + UserBlock - 1);
+      for (int x0 = box.x0; x0 <= box.x1; x0 += UserBlock)
       {
-        if (labels[x] != r)
+        const int x1 = std::min(box.x1, x0 + UserBlock - 1);
+        // The block's own pixels of the region, and their bounding box.
+        int lx0 = x1 + 1, lx1 = x0 - 1, ly0 = y1 + 1, ly1 = y0 - 1;
+        for (int y = y0; y <= y1; ++y)
         {
-          bound = std::numeric_limits<double>::infinity();
+          const int* labels = regions.data.data() + static_cast<std::size_t>(y) * W;
+          for (int x = x0; x <= x1; ++x)
+          {
+            if (labels[x] == r)
+            {
+              lx0 = std::min(lx0, x);
+              lx1 = std::max(lx1, x);
+              ly0 = std::min(ly0, y);
+              ly1 = std::max(ly1, y);
+            }
+          }
+        }
+        if (lx1 < lx0)
+        {
           continue;
         }
-        // The previous pixel's k nearest points are k candidates: the k-th nearest of this
-        // pixel is no farther than the farthest of them, a tight bound that prunes the search.
-        if (found.count > 0 && std::isfinite(bound))
+        tree.BoxCandidates({ static_cast<double>(lx0), static_cast<double>(ly0),
+                             static_cast<double>(lx1), static_cast<double>(ly1) },
+          kk, candidates);
+        cx.resize(candidates.size());
+        cy.resize(candidates.size());
+        for (std::size_t i = 0; i < candidates.size(); ++i)
         {
-          double bound2 = 0.0;
-          for (int m = 0; m < found.count; ++m)
+          cx[i] = p[static_cast<std::size_t>(candidates[i])][0];
+          cy[i] = p[static_cast<std::size_t>(candidates[i])][1];
+        }
+        const int nc = static_cast<int>(candidates.size());
+        for (int y = ly0; y <= ly1; ++y)
+        {
+          const int* labels = regions.data.data() + static_cast<std::size_t>(y) * W;
+          for (int x = lx0; x <= lx1; ++x)
           {
-            const PixelPoint& q = p[static_cast<std::size_t>(found.index[m])];
-            const double dx = q[0] - x, dy = q[1] - y;
-            bound2 = std::max(bound2, dx * dx + dy * dy);
+            if (labels[x] != r)
+            {
+              continue;
+            }
+            // The kk smallest squared distances among the candidates, sorted.
+            double d2[PointTree::MaxNeighbours];
+            int id[PointTree::MaxNeighbours];
+            int count = 0;
+            for (int i = 0; i < nc; ++i)
+            {
+              const double ex = cx[static_cast<std::size_t>(i)] - x;
+              const double ey = cy[static_cast<std::size_t>(i)] - y;
+              const double e = ex * ex + ey * ey;
+              if (count == kk && !(e < d2[kk - 1]))
+              {
+                continue;
+              }
+              int m = count < kk ? count++ : kk - 1;
+              while (m > 0 && d2[m - 1] > e)
+              {
+                d2[m] = d2[m - 1];
+                id[m] = id[m - 1];
+                --m;
+              }
+              d2[m] = e;
+              id[m] = i;
+            }
+            const double d0 = std::sqrt(d2[0]);
+            SymmetricTensor sum;
+            double wsum = 0.0;
+            for (int m = 0; m < count; ++m)
+            {
+              // b relative to the nearest point's, which stays finite far from the strokes.
+              const double b = std::exp(-(std::sqrt(d2[m]) - d0) * invLength);
+              const SymmetricTensor& tj =
+                t[static_cast<std::size_t>(candidates[static_cast<std::size_t>(id[m])])];
+              sum.xx += b * tj.xx;
+              sum.xy += b * tj.xy;
+              sum.yy += b * tj.yy;
+              wsum += b;
+            }
+            const std::size_t at = static_cast<std::size_t>(y) * W + x;
+            out.tensors[at] = { sum.xx / wsum, sum.xy / wsum, sum.yy / wsum };
+            dU[static_cast<std::size_t>(y - box.y0) * bw + (x - box.x0)] = static_cast<float>(d0);
           }
-          bound = std::sqrt(bound2) * (1.0 + 1e-12); // rounding must not drop a tie
         }
-        tree.Nearest({ static_cast<double>(x), static_cast<double>(y) }, k, bound, found);
-        const double d0 = found.distance[0];
-        SymmetricTensor sum;
-        double wsum = 0.0;
-        for (int m = 0; m < found.count; ++m)
-        {
-          // b relative to the nearest point's, which stays finite far from the strokes.
-          const double b = std::exp(-(found.distance[m] - d0) * invLength);
-          const SymmetricTensor& tj = t[static_cast<std::size_t>(found.index[m])];
-          sum.xx += b * tj.xx;
-          sum.xy += b * tj.xy;
-          sum.yy += b * tj.yy;
-          wsum += b;
-        }
-        const std::size_t at = static_cast<std::size_t>(y) * W + x;
-        out.tensors[at] = { sum.xx / wsum, sum.xy / wsum, sum.yy / wsum };
-        dU[static_cast<std::size_t>(y - box.y0) * bw + (x - box.x0)] = static_cast<float>(d0);
-        bound = found.distance[found.count - 1];
       }
     });
     float dmax = 0.0f;

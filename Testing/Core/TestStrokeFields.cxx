@@ -180,6 +180,169 @@ TEST(PointTree, FindsTheExactNearestPointsWithAndWithoutABound)
   }
 }
 
+TEST(PointTree, BoxCandidatesHoldEveryPointsNearestOnes)
+{
+  // Points along two wavy polylines at unit steps, as the user field's strokes are, plus a random
+  // cloud with exact repeats (ties); boxes near, on and far from them. For every integer point of
+  // each box, the k nearest among the candidates have the same distances as the k nearest of all.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 200.0);
+  std::vector<std::array<double, 2>> points;
+  for (int j = 0; j < 300; ++j)
+  {
+    points.push_back({ 20.0 + 0.5 * j, 60.0 + 15.0 * std::sin(j / 17.0) });
+    points.push_back({ 150.0 + 10.0 * std::cos(j / 9.0), 10.0 + 0.6 * j });
+  }
+  for (int j = 0; j < 40; ++j)
+  {
+    points.push_back({ std::floor(u(rng)), std::floor(u(rng)) });
+    points.push_back(points.back()); // the same point twice
+  }
+  const tfd::PointTree tree(points);
+  std::vector<int> candidates;
+  long total = 0, boxes = 0;
+  for (const int k : { 1, 5, 9 })
+  {
+    for (int b = 0; b < 30; ++b)
+    {
+      const int x0 = static_cast<int>(u(rng) * 1.5) - 50, y0 = static_cast<int>(u(rng) * 1.5) - 50;
+      const int side = 1 + b % 13;
+      tree.BoxCandidates({ double(x0), double(y0), double(x0 + side - 1), double(y0 + side - 1) },
+        k, candidates);
+      total += static_cast<long>(candidates.size());
+      ++boxes;
+      for (int y = y0; y < y0 + side; ++y)
+      {
+        for (int x = x0; x < x0 + side; ++x)
+        {
+          std::vector<double> all, some;
+          for (const auto& p : points)
+          {
+            all.push_back(std::hypot(p[0] - x, p[1] - y));
+          }
+          for (const int i : candidates)
+          {
+            const auto& p = points[static_cast<std::size_t>(i)];
+            some.push_back(std::hypot(p[0] - x, p[1] - y));
+          }
+          ASSERT_GE(some.size(), static_cast<std::size_t>(k));
+          std::sort(all.begin(), all.end());
+          std::sort(some.begin(), some.end());
+          for (int m = 0; m < k; ++m)
+          {
+            ASSERT_EQ(some[static_cast<std::size_t>(m)], all[static_cast<std::size_t>(m)])
+              << "k " << k << " box " << x0 << " " << y0 << " " << side << " at " << x << " " << y;
+          }
+        }
+      }
+    }
+  }
+  // And the lists are short: a few dozen of the 1280 points on average.
+  EXPECT_LT(static_cast<double>(total) / boxes, 60.0);
+}
+
+TEST(UserField, AgreesWithTheSumOverTheNearestPointsFoundByScanningThemAll)
+{
+  // A curved stroke and a straight one in one region, a third stroke in another: T_U and w_U of
+  // every pixel against eq. 5 evaluated from a brute-force scan of the region's resampled points.
+  tfd::Raster<int> regions(90, 70, 1, 0);
+  for (int y = 0; y < 70; ++y)
+  {
+    for (int x = 0; x < 90; ++x)
+    {
+      regions(x, y) = x + y < 70 ? 1 : (x > 50 ? 2 : 0);
+    }
+  }
+  tfd::Stroke curved;
+  for (int j = 0; j <= 12; ++j)
+  {
+    curved.points.push_back({ 5.0 + 3.0 * j, 20.0 + 8.0 * std::sin(j / 3.0) });
+  }
+  const std::vector<tfd::Stroke> strokes{ curved, Segment(10.0, 50.0, 30.0, 35.0),
+    Segment(60.0, 65.0, 85.0, 40.0) };
+  const std::vector<int> strokeRegions{ 1, 1, 2 };
+  const tfd::WeightedTensorRaster user = tfd::UserTensorField(regions, strokes, strokeRegions);
+  // The same resampling and tangents as the field (unit steps, offset 3), written out here.
+  std::vector<std::vector<std::array<double, 2>>> points(3);
+  std::vector<std::vector<tfd::SymmetricTensor>> tensors(3);
+  for (std::size_t i = 0; i < strokes.size(); ++i)
+  {
+    std::vector<std::array<double, 2>> q{ strokes[i].points.front() };
+    double carried = 0.0;
+    for (std::size_t j = 1; j < strokes[i].points.size(); ++j)
+    {
+      const auto a = strokes[i].points[j - 1], b = strokes[i].points[j];
+      const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+      double s = 1.0 - carried;
+      for (; s <= len; s += 1.0)
+      {
+        q.push_back({ a[0] + (b[0] - a[0]) * s / len, a[1] + (b[1] - a[1]) * s / len });
+      }
+      carried = len - (s - 1.0);
+    }
+    if (carried > 1e-9)
+    {
+      q.push_back(strokes[i].points.back());
+    }
+    const int n = static_cast<int>(q.size());
+    for (int j = 0; j < n; ++j)
+    {
+      const auto& a = q[static_cast<std::size_t>(std::min(n - 1, j + 3))];
+      const auto& b = q[static_cast<std::size_t>(std::max(0, j - 3))];
+      const double vx = -(a[1] - b[1]), vy = a[0] - b[0], m = vx * vx + vy * vy;
+      points[static_cast<std::size_t>(strokeRegions[i])].push_back(q[static_cast<std::size_t>(j)]);
+      tensors[static_cast<std::size_t>(strokeRegions[i])].push_back(
+        { vx * vx / m, vx * vy / m, vy * vy / m });
+    }
+  }
+  std::vector<double> nearest(regions.data.size(), -1.0);
+  double dmax[3] = { 0.0, 0.0, 0.0 };
+  double worst = 0.0;
+  for (int y = 0; y < 70; ++y)
+  {
+    for (int x = 0; x < 90; ++x)
+    {
+      const int r = regions(x, y);
+      if (r == 0)
+      {
+        continue;
+      }
+      std::vector<std::pair<double, int>> d;
+      const auto& p = points[static_cast<std::size_t>(r)];
+      for (std::size_t j = 0; j < p.size(); ++j)
+      {
+        d.push_back({ std::hypot(p[j][0] - x, p[j][1] - y), static_cast<int>(j) });
+      }
+      std::sort(d.begin(), d.end());
+      tfd::SymmetricTensor t;
+      double w = 0.0;
+      for (int m = 0; m < 5; ++m)
+      {
+        const double b = std::exp(-(d[static_cast<std::size_t>(m)].first - d[0].first) / 5.0);
+        const tfd::SymmetricTensor& tj =
+          tensors[static_cast<std::size_t>(r)][static_cast<std::size_t>(d[static_cast<std::size_t>(m)].second)];
+        t.xx += b * tj.xx;
+        t.xy += b * tj.xy;
+        t.yy += b * tj.yy;
+        w += b;
+      }
+      const std::size_t k = static_cast<std::size_t>(y) * 90 + x;
+      const tfd::SymmetricTensor& got = user.tensors[k];
+      worst = std::max({ worst, std::abs(got.xx - t.xx / w), std::abs(got.xy - t.xy / w),
+        std::abs(got.yy - t.yy / w) });
+      nearest[k] = d[0].first;
+      dmax[r] = std::max(dmax[r], d[0].first);
+    }
+  }
+  EXPECT_LT(worst, 1e-12);
+  for (std::size_t k = 0; k < nearest.size(); ++k)
+  {
+    const int r = regions.data[k];
+    // w_U = 1 - d_U / d_U^max (d_U kept in single precision by the field)
+    EXPECT_NEAR(user.weights[k], r == 0 ? 0.0 : 1.0 - nearest[k] / dmax[r], 1e-6) << k;
+  }
+}
+
 TEST(UserField, StraightStrokeGivesItsPerpendicularExactly)
 {
   // A stroke at 30 degrees across a region covering the whole image: T_U's major eigenvector is
