@@ -140,27 +140,36 @@ Raster<float> SobelGradient(const Raster<float>& grey)
   return g;
 }
 
-void SobelGradient(const Raster<float>& grey, Raster<float>& g)
+namespace
 {
-  // The 3x3 Sobel kernels (border pixels replicated) scaled by 1/8: they sum 8 central
-  // differences of one pixel each, so the result is in grey levels per pixel and an edge's
-  // integral across it is its contrast. Written out here to fill the interleaved (d/dx, d/dy)
-  // raster in one pass without temporaries.
+// The 3x3 Sobel kernels (border pixels replicated) scaled by 1/8: they sum 8 central
+// differences of one pixel each, so the result is in grey levels per pixel and an edge's
+// integral across it is its contrast. Written out here to fill the interleaved (d/dx, d/dy)
+// raster in one pass without temporaries; only the pixels x0..x1, y0..y1 are written (g has
+// the grey image's size already).
+void SobelRect(const Raster<float>& grey, Raster<float>& g, int x0, int x1, int y0, int y1)
+{
   const int w = grey.width, h = grey.height;
-  Reshape(g, w, h, 2, 0.0f);
-  for (int y = 0; y < h; ++y)
+  for (int y = y0; y <= y1; ++y)
   {
     const float* up = grey.data.data() + static_cast<std::size_t>(std::max(y - 1, 0)) * w;
     const float* mid = grey.data.data() + static_cast<std::size_t>(y) * w;
     const float* dn = grey.data.data() + static_cast<std::size_t>(std::min(y + 1, h - 1)) * w;
     float* out = g.data.data() + static_cast<std::size_t>(y) * w * 2;
-    for (int x = 0; x < w; ++x)
+    for (int x = x0; x <= x1; ++x)
     {
       const int l = std::max(x - 1, 0), r = std::min(x + 1, w - 1);
       out[2 * x] = 0.125f * ((up[r] - up[l]) + 2.0f * (mid[r] - mid[l]) + (dn[r] - dn[l]));
       out[2 * x + 1] = 0.125f * ((dn[l] - up[l]) + 2.0f * (dn[x] - up[x]) + (dn[r] - up[r]));
     }
   }
+}
+} // namespace
+
+void SobelGradient(const Raster<float>& grey, Raster<float>& g)
+{
+  Reshape(g, grey.width, grey.height, 2, 0.0f);
+  SobelRect(grey, g, 0, grey.width - 1, 0, grey.height - 1);
 }
 
 std::vector<std::size_t> StrokePixels(const Stroke& stroke, int width, int height, int strokeIndex)
@@ -250,6 +259,125 @@ inline float StepCost(const GeodesicSteps& s, std::size_t a, std::size_t b, floa
 }
 } // namespace
 
+namespace
+{
+// Dijkstra over the 8-neighbour graph with a bucket queue of width 1 (Dial's algorithm): every
+// step costs at least 1, so a pixel taken from bucket floor(D) can no longer be improved by
+// anything still queued, and one sweep through the buckets gives the exact graph distance.
+// Queued pixels are packed as y << 16 | x: no division to find a pixel's neighbours. The seeds
+// are in bucket 0 with D = 0; ensure(x, y) is called before a pixel's steps are first read
+// (the lazy smoothing of SegmentImage). Pixels beyond `maximum` are never queued. q.box gets the
+// bounding box of the pixels reached.
+template <typename Ensure>
+int Sweep(const GeodesicSteps& steps, float* D, float maximum, GeodesicQueue& q, Ensure&& ensure)
+{
+  const int w = steps.width, h = steps.height;
+  const std::size_t W = static_cast<std::size_t>(w);
+  int settled = 0;
+  const int whole[4] = { 0, w - 1, 0, h - 1 };
+  std::copy(whole, whole + 4, q.box); // should anything throw, all is cleared next time
+  int box[4] = { w, -1, h, -1 };
+  float d = 0.0f;
+  std::size_t i = 0;
+  int x = 0, y = 0;
+  // A step costs at least its length: when that cannot improve D[j] the square root is not
+  // needed. A settled neighbour never passes the test (its D is below floor(D[i]) + 1).
+  auto relax = [&](int dx, int dy, float length)
+  {
+    const std::size_t j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) +
+      static_cast<std::ptrdiff_t>(dy) * static_cast<std::ptrdiff_t>(W) + dx);
+    const float lower = d + length;
+    if (lower >= D[j] || lower > maximum)
+    {
+      return;
+    }
+    const float v = d + StepCost(steps, i, j, static_cast<float>(dx), static_cast<float>(dy));
+    if (v < D[j] && v <= maximum)
+    {
+      D[j] = v;
+      const std::size_t b = static_cast<std::size_t>(v);
+      if (b >= q.buckets.size())
+      {
+        q.buckets.resize(std::max(b + 1, 2 * q.buckets.size()));
+      }
+      q.buckets[b].push_back(static_cast<std::uint32_t>(y + dy) << 16 |
+        static_cast<std::uint32_t>(x + dx));
+    }
+  };
+  constexpr float diagonal = 1.41421356f;
+  for (std::size_t b = 0; b < q.buckets.size(); ++b)
+  {
+    for (std::size_t k = 0; k < q.buckets[b].size(); ++k)
+    {
+      const std::uint32_t p = q.buckets[b][k];
+      x = static_cast<int>(p & 0xffffu);
+      y = static_cast<int>(p >> 16);
+      i = static_cast<std::size_t>(y) * W + static_cast<std::size_t>(x);
+      if (q.settled[i])
+      {
+        continue; // queued more than once; settled at its smallest distance already
+      }
+      q.settled[i] = 1;
+      ++settled;
+      ensure(x, y);
+      box[0] = std::min(box[0], x);
+      box[1] = std::max(box[1], x);
+      box[2] = std::min(box[2], y);
+      box[3] = std::max(box[3], y);
+      d = D[i];
+      if (x > 0 && y > 0 && x < w - 1 && y < h - 1)
+      {
+        relax(-1, -1, diagonal);
+        relax(0, -1, 1.0f);
+        relax(1, -1, diagonal);
+        relax(-1, 0, 1.0f);
+        relax(1, 0, 1.0f);
+        relax(-1, 1, diagonal);
+        relax(0, 1, 1.0f);
+        relax(1, 1, diagonal);
+        continue;
+      }
+      for (int dy = -1; dy <= 1; ++dy)
+      {
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+          if ((dx != 0 || dy != 0) && x + dx >= 0 && x + dx < w && y + dy >= 0 && y + dy < h)
+          {
+            relax(dx, dy, dx != 0 && dy != 0 ? diagonal : 1.0f);
+          }
+        }
+      }
+    }
+    q.buckets[b].clear();
+  }
+  std::copy(box, box + 4, q.box);
+  return settled;
+}
+
+// Makes D the image's size, all +infinity, and the queue empty.
+void ResetSweep(int w, int h, Raster<float>& distance, GeodesicQueue& q)
+{
+  const float inf = std::numeric_limits<float>::infinity();
+  if (distance.width != w || distance.height != h || distance.channels != 1)
+  {
+    distance = Raster<float>(w, h, 1, inf);
+  }
+  else
+  {
+    std::fill(distance.data.begin(), distance.data.end(), inf);
+  }
+  for (auto& bucket : q.buckets)
+  {
+    bucket.clear();
+  }
+  q.settled.assign(distance.data.size(), 0);
+  if (q.buckets.empty())
+  {
+    q.buckets.resize(64);
+  }
+}
+} // namespace
+
 int GeodesicDistance(const Raster<unsigned char>& mask, const GeodesicSteps& steps,
   Raster<float>& distance, float maximum, GeodesicQueue* queue)
 {
@@ -262,99 +390,22 @@ int GeodesicDistance(const Raster<unsigned char>& mask, const GeodesicSteps& ste
   {
     throw Error("the image is wider or taller than 65535 pixels");
   }
-  const float inf = std::numeric_limits<float>::infinity();
-  if (distance.width != w || distance.height != h || distance.channels != 1)
-  {
-    distance = Raster<float>(w, h, 1, inf);
-  }
-  else
-  {
-    std::fill(distance.data.begin(), distance.data.end(), inf);
-  }
   GeodesicQueue local;
   GeodesicQueue& q = queue ? *queue : local;
-  for (auto& bucket : q.buckets)
-  {
-    bucket.clear();
-  }
-  q.settled.assign(distance.data.size(), 0);
-  if (q.buckets.empty())
-  {
-    q.buckets.resize(64);
-  }
+  ResetSweep(w, h, distance, q);
   float* D = distance.data.data();
-  const std::size_t W = static_cast<std::size_t>(w);
-  // Queued pixels are packed as y << 16 | x: no division to find a pixel's neighbours.
-  auto pack = [](int x, int y)
-  { return static_cast<std::uint32_t>(y) << 16 | static_cast<std::uint32_t>(x); };
   for (int y = 0; y < h; ++y)
   {
     for (int x = 0; x < w; ++x)
     {
       if (mask(x, y))
       {
-        D[static_cast<std::size_t>(y) * W + x] = 0.0f;
-        q.buckets[0].push_back(pack(x, y));
+        D[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + x] = 0.0f;
+        q.buckets[0].push_back(static_cast<std::uint32_t>(y) << 16 | static_cast<std::uint32_t>(x));
       }
     }
   }
-  // Dijkstra over the 8-neighbour graph with a bucket queue of width 1 (Dial's algorithm): every
-  // step costs at least 1, so a pixel taken from bucket floor(D) can no longer be improved by
-  // anything still queued, and one sweep through the buckets gives the exact graph distance.
-  int settled = 0;
-  auto relax = [&](std::size_t i, int x, int y, int dx, int dy)
-  {
-    const std::size_t j = static_cast<std::size_t>(y + dy) * W + static_cast<std::size_t>(x + dx);
-    // A step costs at least its length: when that cannot improve D[j], or D[j] is final, the
-    // square root is not needed.
-    const float lower = D[i] + ((dx != 0 && dy != 0) ? 1.41421356f : 1.0f);
-    if (q.settled[j] || lower >= D[j] || lower > maximum)
-    {
-      return;
-    }
-    const float v = D[i] + StepCost(steps, i, j, static_cast<float>(dx), static_cast<float>(dy));
-    if (v < D[j] && v <= maximum)
-    {
-      D[j] = v;
-      const std::size_t b = static_cast<std::size_t>(v);
-      if (b >= q.buckets.size())
-      {
-        q.buckets.resize(std::max(b + 1, 2 * q.buckets.size()));
-      }
-      q.buckets[b].push_back(pack(x + dx, y + dy));
-    }
-  };
-  for (std::size_t b = 0; b < q.buckets.size(); ++b)
-  {
-    for (std::size_t k = 0; k < q.buckets[b].size(); ++k)
-    {
-      const std::uint32_t p = q.buckets[b][k];
-      const int x = static_cast<int>(p & 0xffffu), y = static_cast<int>(p >> 16);
-      const std::size_t i = static_cast<std::size_t>(y) * W + static_cast<std::size_t>(x);
-      if (q.settled[i])
-      {
-        continue; // queued more than once; settled at its smallest distance already
-      }
-      q.settled[i] = 1;
-      ++settled;
-      for (int dy = -1; dy <= 1; ++dy)
-      {
-        if (y + dy < 0 || y + dy >= h)
-        {
-          continue;
-        }
-        for (int dx = -1; dx <= 1; ++dx)
-        {
-          if ((dx != 0 || dy != 0) && x + dx >= 0 && x + dx < w)
-          {
-            relax(i, x, y, dx, dy);
-          }
-        }
-      }
-    }
-    q.buckets[b].clear();
-  }
-  return settled;
+  return Sweep(steps, D, maximum, q, [](int, int) {});
 }
 
 namespace
@@ -409,6 +460,18 @@ void Flood(int w, const int box[4], std::vector<std::size_t>& stack,
   }
 }
 
+// Makes v w * h long (zeros when it grows) and zero inside the box {x0, x1, y0, y1}.
+template <typename T>
+void ClearBox(std::vector<T>& v, int w, int h, const int box[4])
+{
+  v.resize(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), T());
+  for (int y = box[2]; y <= box[3]; ++y)
+  {
+    std::fill(v.begin() + static_cast<std::ptrdiff_t>(y) * w + box[0],
+      v.begin() + static_cast<std::ptrdiff_t>(y) * w + box[1] + 1, T());
+  }
+}
+
 // Sets label on every pixel of `regions` that `member` rejects but that no 8-connected path of
 // rejected pixels joins to the border of member's bounding box (one pixel wider), and that
 // `fillable` accepts: the holes of a 4-connected set.
@@ -419,7 +482,7 @@ void FillHoles(Raster<int>& regions, const int box[4], Member member, Fillable f
   const int w = regions.width, h = regions.height;
   const int grown[4] = { std::max(box[0] - 1, 0), std::min(box[1] + 1, w - 1),
     std::max(box[2] - 1, 0), std::min(box[3] + 1, h - 1) };
-  seen.assign(regions.data.size(), 0);
+  ClearBox(seen, w, h, grown);
   auto outside = [&](std::size_t i) { return !member(i); };
   auto index = [&](int x, int y) { return static_cast<std::size_t>(y) * w + x; };
   for (int y = grown[2]; y <= grown[3]; ++y)
@@ -557,6 +620,129 @@ void CloseGaps(Raster<int>& regions, int width, Raster<int>& before)
 }
 } // namespace
 
+namespace
+{
+void FinishRegions(const std::vector<std::vector<std::size_t>>& strokePixels,
+  const SegmentationOptions& options, Raster<int>& regions, std::vector<int>& strokeRegions,
+  SegmentationWorkspace& ws, const int all[4]);
+
+// SegmentRegions with the geodesic distance left to distance(k): it fills ws.distance (+infinity
+// beyond tau) and ws.queue.box (the pixels reached) for stroke k, whose pixels are given.
+template <typename Distance>
+bool SegmentRegionsWith(const std::vector<std::vector<std::size_t>>& strokePixels, int w, int h,
+  const SegmentationOptions& options, Raster<int>& regions, std::vector<int>& strokeRegions,
+  const std::function<bool(double)>& progress, SegmentationWorkspace& ws, Distance&& distance)
+{
+  const std::size_t strokeCount = strokePixels.size();
+  Reshape(regions, w, h, 1, 0);
+  const float tau = static_cast<float>(options.tau);
+  std::vector<unsigned char>& seen = ws.seen;
+  std::vector<std::size_t>& stack = ws.stack;
+  std::vector<int>& part = ws.part;
+  Raster<int>& own = ws.own;
+  if (own.width != w || own.height != h || own.channels != 1)
+  {
+    Reshape(own, w, h, 1, 0); // kept all zero between strokes: only a box is used and cleared
+  }
+  part.resize(own.data.size());
+  // Pixels of each label, kept as pixels change hands.
+  std::vector<std::size_t> sizes(strokeCount + 1, 0);
+  int all[4] = { w, -1, h, -1 }; // every region's box
+  for (std::size_t k = 0; k < strokeCount; ++k)
+  {
+    distance(k);
+    const std::vector<float>& D = ws.distance.data;
+    const int* reached = ws.queue.box;
+    auto within = [&](std::size_t j) { return D[j] <= tau; };
+    // The 4-connected part of {D <= tau} holding most of the stroke (all of it lies in the box
+    // of the pixels reached).
+    ClearBox(seen, w, h, reached);
+    std::vector<std::size_t> partStrokePixels;
+    for (std::size_t i : strokePixels[k])
+    {
+      if (seen[i])
+      {
+        ++partStrokePixels[static_cast<std::size_t>(part[i])];
+        continue;
+      }
+      const int id = static_cast<int>(partStrokePixels.size());
+      partStrokePixels.push_back(1);
+      seen[i] = 1;
+      stack.push_back(PackedIndex(i, w));
+      Flood(w, reached, stack, seen, false, within, [&](std::size_t j) { part[j] = id; });
+    }
+    const int best =
+      static_cast<int>(std::max_element(partStrokePixels.begin(), partStrokePixels.end()) -
+        partStrokePixels.begin());
+    // The new region, its holes filled whatever earlier regions hold there (the overlap rule
+    // decides below).
+    int box[4] = { w, -1, h, -1 };
+    for (int y = reached[2]; y <= reached[3]; ++y)
+    {
+      for (int x = reached[0]; x <= reached[1]; ++x)
+      {
+        const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + x;
+        if (seen[i] && part[i] == best)
+        {
+          own.data[i] = 1;
+          GrowBox(box, x, y);
+        }
+      }
+    }
+    FillHoles(
+      own, box, [&](std::size_t j) { return own.data[j] == 1; }, [](std::size_t) { return true; },
+      1, ws.holeSeen, stack);
+    const int grown[4] = { std::max(box[0] - 1, 0), std::min(box[1] + 1, w - 1),
+      std::max(box[2] - 1, 0), std::min(box[3] + 1, h - 1) };
+    // Overlap with each earlier region decides whether the new one covers it there.
+    const int label = static_cast<int>(k) + 1;
+    std::vector<std::size_t> overlap(static_cast<std::size_t>(label), 0);
+    for (int y = grown[2]; y <= grown[3]; ++y)
+    {
+      const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+      for (std::size_t i = row + grown[0]; i <= row + grown[1]; ++i)
+      {
+        const int old = regions.data[i];
+        overlap[static_cast<std::size_t>(old)] += old != 0 && own.data[i];
+      }
+    }
+    for (int y = grown[2]; y <= grown[3]; ++y)
+    {
+      const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
+      for (std::size_t i = row + grown[0]; i <= row + grown[1]; ++i)
+      {
+        const std::size_t old = static_cast<std::size_t>(regions.data[i]);
+        if (own.data[i] &&
+          (old == 0 || static_cast<double>(overlap[old]) >= options.coverFraction * sizes[old]))
+        {
+          regions.data[i] = label;
+          --sizes[old];
+          ++sizes[static_cast<std::size_t>(label)];
+        }
+        own.data[i] = 0;
+      }
+    }
+    if (box[1] >= box[0])
+    {
+      GrowBox(all, grown[0], grown[2]);
+      GrowBox(all, grown[1], grown[3]);
+    }
+    if (progress && !progress(0.9 * static_cast<double>(k + 1) / strokeCount))
+    {
+      regions = Raster<int>();
+      strokeRegions.clear();
+      return false;
+    }
+  }
+  FinishRegions(strokePixels, options, regions, strokeRegions, ws, all);
+  if (progress)
+  {
+    progress(1.0);
+  }
+  return true;
+}
+} // namespace
+
 bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& steps,
   const SegmentationOptions& options, Raster<int>& regions, std::vector<int>& strokeRegions,
   const std::function<bool(double)>& progress, SegmentationWorkspace* workspace)
@@ -579,105 +765,46 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
   {
     strokePixels[k] = StrokePixels(strokes[k], w, h, static_cast<int>(k));
   }
-  Reshape(regions, w, h, 1, 0);
-  const std::size_t n = regions.data.size();
-  const float tau = static_cast<float>(options.tau);
-  std::vector<unsigned char>& seen = ws.seen;
-  std::vector<std::size_t>& stack = ws.stack;
-  std::vector<int>& part = ws.part;
   Raster<unsigned char>& mask = ws.mask;
-  Raster<int>& own = ws.own;
   Reshape(mask, w, h, 1, static_cast<unsigned char>(0));
-  const int whole[4] = { 0, w - 1, 0, h - 1 };
-  for (std::size_t k = 0; k < strokes.size(); ++k)
-  {
-    for (std::size_t i : strokePixels[k])
+  const float tau = static_cast<float>(options.tau);
+  return SegmentRegionsWith(strokePixels, w, h, options, regions, strokeRegions, progress, ws,
+    [&](std::size_t k)
     {
-      mask.data[i] = 1;
-    }
-    GeodesicDistance(mask, steps, ws.distance, tau, &ws.queue);
-    for (std::size_t i : strokePixels[k])
-    {
-      mask.data[i] = 0;
-    }
-    const std::vector<float>& D = ws.distance.data;
-    auto within = [&](std::size_t j) { return D[j] <= tau; };
-    // The 4-connected part of {D <= tau} holding most of the stroke.
-    seen.assign(n, 0);
-    part.resize(n);
-    std::vector<std::size_t> partStrokePixels;
-    for (std::size_t i : strokePixels[k])
-    {
-      if (seen[i])
+      for (std::size_t i : strokePixels[k])
       {
-        ++partStrokePixels[static_cast<std::size_t>(part[i])];
-        continue;
+        mask.data[i] = 1;
       }
-      const int id = static_cast<int>(partStrokePixels.size());
-      partStrokePixels.push_back(1);
-      seen[i] = 1;
-      stack.push_back(PackedIndex(i, w));
-      Flood(w, whole, stack, seen, false, within, [&](std::size_t j) { part[j] = id; });
-    }
-    const int best =
-      static_cast<int>(std::max_element(partStrokePixels.begin(), partStrokePixels.end()) -
-        partStrokePixels.begin());
-    // The new region, its holes filled whatever earlier regions hold there (the overlap rule
-    // decides below).
-    Reshape(own, w, h, 1, 0);
-    int box[4] = { w, -1, h, -1 };
-    for (int y = 0; y < h; ++y)
-    {
-      for (int x = 0; x < w; ++x)
+      GeodesicDistance(mask, steps, ws.distance, tau, &ws.queue);
+      for (std::size_t i : strokePixels[k])
       {
-        const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + x;
-        if (seen[i] && part[i] == best)
-        {
-          own.data[i] = 1;
-          GrowBox(box, x, y);
-        }
+        mask.data[i] = 0;
       }
-    }
-    FillHoles(
-      own, box, [&](std::size_t j) { return own.data[j] == 1; }, [](std::size_t) { return true; },
-      1, ws.holeSeen, stack);
-    // Overlap with each earlier region decides whether the new one covers it there.
-    const int label = static_cast<int>(k) + 1;
-    std::vector<std::size_t> earlierSize(static_cast<std::size_t>(label), 0);
-    std::vector<std::size_t> overlap(static_cast<std::size_t>(label), 0);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const int old = regions.data[i];
-      earlierSize[static_cast<std::size_t>(old)] += old != 0;
-      overlap[static_cast<std::size_t>(old)] += old != 0 && own.data[i];
-    }
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const std::size_t old = static_cast<std::size_t>(regions.data[i]);
-      if (own.data[i] &&
-        (old == 0 || static_cast<double>(overlap[old]) >= options.coverFraction * earlierSize[old]))
-      {
-        regions.data[i] = label;
-      }
-    }
-    if (progress && !progress(0.9 * static_cast<double>(k + 1) / strokes.size()))
-    {
-      regions = Raster<int>();
-      strokeRegions.clear();
-      return false;
-    }
-  }
-  if (strokes.size() > 1)
+    });
+}
+
+namespace
+{
+// After every stroke: parts, gaps, holes, labels 1..K and each stroke's label. `all` bounds
+// every labelled pixel.
+void FinishRegions(const std::vector<std::vector<std::size_t>>& strokePixels,
+  const SegmentationOptions& options, Raster<int>& regions, std::vector<int>& strokeRegions,
+  SegmentationWorkspace& ws, const int all[4])
+{
+  const int w = regions.width, h = regions.height;
+  const std::size_t strokeCount = strokePixels.size();
+  std::vector<std::size_t>& stack = ws.stack;
+  if (strokeCount > 1)
   {
     KeepLargestParts(regions, ws);
     CloseGaps(regions, options.gapWidth, ws.before);
     KeepLargestParts(regions, ws); // a gap pixel joined only diagonally is not 4-connected
   }
-  std::vector<int> renumber(strokes.size() + 1, 0);
-  std::vector<std::array<int, 4>> boxes(strokes.size() + 1, std::array<int, 4>{ w, -1, h, -1 });
-  for (int y = 0; y < h; ++y)
+  std::vector<int> renumber(strokeCount + 1, 0);
+  std::vector<std::array<int, 4>> boxes(strokeCount + 1, std::array<int, 4>{ w, -1, h, -1 });
+  for (int y = all[2]; y <= all[3]; ++y)
   {
-    for (int x = 0; x < w; ++x)
+    for (int x = all[0]; x <= all[1]; ++x)
     {
       const int v = regions(x, y);
       if (v != 0)
@@ -697,7 +824,7 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
       continue;
     }
     renumber[label] = ++next;
-    if (strokes.size() > 1)
+    if (strokeCount > 1)
     {
       const int l = static_cast<int>(label);
       FillHoles(
@@ -705,12 +832,16 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
         [&](std::size_t j) { return regions.data[j] == 0; }, l, ws.holeSeen, stack);
     }
   }
-  for (int& v : regions.data)
+  for (int y = all[2]; y <= all[3]; ++y)
   {
-    v = renumber[static_cast<std::size_t>(v)];
+    for (int x = all[0]; x <= all[1]; ++x)
+    {
+      int& v = regions(x, y);
+      v = renumber[static_cast<std::size_t>(v)];
+    }
   }
-  strokeRegions.assign(strokes.size(), 0);
-  for (std::size_t k = 0; k < strokes.size(); ++k)
+  strokeRegions.assign(strokeCount, 0);
+  for (std::size_t k = 0; k < strokeCount; ++k)
   {
     std::map<int, std::size_t> votes;
     for (std::size_t i : strokePixels[k])
@@ -730,15 +861,151 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
       }
     }
   }
-  if (progress)
-  {
-    progress(1.0);
-  }
-  return true;
+}
+} // namespace
+
+namespace
+{
+// Resizes r to the shape without touching its values when the shape is unchanged: what a lazy
+// pass reads it writes first.
+template <typename T>
+void Resize(Raster<T>& r, int width, int height, int channels)
+{
+  r.width = width;
+  r.height = height;
+  r.channels = channels;
+  r.data.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
+    static_cast<std::size_t>(channels));
 }
 
-Segmentation SegmentStrokes(const Raster<float>& image, const std::vector<Stroke>& strokes,
-  const SegmentationOptions& options, const BoundarySplineOptions& splineOptions,
+// The smoothed grey image and its gradient made tile by tile (grey levels 0..255; other ranges
+// are smoothed whole at the start), the first time the geodesic sweep reaches a tile: a tile's step costs read the gradient one pixel beyond it, which reads the
+// smoothed grey two pixels beyond it, which the bilateral filter makes from the grey image its
+// radius further out. OpenCV's filters on a view into a larger image read the real pixels beyond
+// the view, so every value is the one the whole-image pass gives.
+class LazySmoothing
+{
+public:
+  static constexpr int Shift = 6; // 64 x 64 tiles
+
+  LazySmoothing(const SegmentationOptions& options, SegmentationWorkspace& ws)
+    : Options(options)
+    , Ws(ws)
+    , W(ws.grey.width)
+    , H(ws.grey.height)
+  {
+    Resize(ws.smooth, W, H, 1);
+    Resize(ws.gradient, W, H, 2);
+    TilesX = ((W - 1) >> Shift) + 1;
+    ws.tileReady.assign(static_cast<std::size_t>(TilesX) * (((H - 1) >> Shift) + 1), 0);
+    const auto range = std::minmax_element(ws.grey.data.begin(), ws.grey.data.end());
+    // Grey levels 0..255 are filtered as 8-bit values, as SmoothGrey does.
+    EightBit = *range.first >= 0.0f && *range.second <= 255.0f;
+    if (EightBit && options.bilateralDiameter > 0)
+    {
+      ws.bytes.resize(2 * ws.grey.data.size());
+    }
+    else if (options.bilateralDiameter > 0)
+    {
+      // OpenCV's float bilateral filter scales its range table to the values in its view, so a
+      // tile would not give the whole image's values: other grey ranges are smoothed at once.
+      cv::Mat target = View(ws.smooth);
+      cv::bilateralFilter(View(ws.grey), target, options.bilateralDiameter,
+        options.bilateralSigmaColor, options.bilateralSigmaSpace, cv::BORDER_REPLICATE);
+    }
+  }
+
+  void Ensure(int x, int y)
+  {
+    unsigned char& ready =
+      Ws.tileReady[static_cast<std::size_t>(y >> Shift) * TilesX + (x >> Shift)];
+    if (!ready)
+    {
+      Prepare(x >> Shift, y >> Shift);
+      ready = 1;
+    }
+  }
+
+private:
+  // The box {x0, x1, y0, y1} of the tile grown by g pixels, within the image.
+  cv::Rect Grown(int tx, int ty, int g) const
+  {
+    const int x0 = std::max((tx << Shift) - g, 0), y0 = std::max((ty << Shift) - g, 0);
+    const int x1 = std::min(((tx + 1) << Shift) - 1 + g, W - 1);
+    const int y1 = std::min(((ty + 1) << Shift) - 1 + g, H - 1);
+    return cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+  }
+
+  void Prepare(int tx, int ty)
+  {
+    const cv::Rect smooth = Grown(tx, ty, 2);
+    const int d = Options.bilateralDiameter;
+    const std::vector<float>& grey = Ws.grey.data;
+    std::vector<float>& out = Ws.smooth.data;
+    auto rows = [&](const cv::Rect& r, auto f)
+    {
+      for (int y = r.y; y < r.y + r.height; ++y)
+      {
+        const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(W);
+        for (std::size_t i = row + r.x; i < row + r.x + r.width; ++i)
+        {
+          f(i);
+        }
+      }
+    };
+    if (d <= 0)
+    {
+      rows(smooth, [&](std::size_t i) { out[i] = grey[i]; });
+    }
+    else if (EightBit)
+    {
+      const std::size_t n = grey.size();
+      unsigned char* bytes = Ws.bytes.data();
+      rows(Grown(tx, ty, 2 + d / 2),
+        [&](std::size_t i) { bytes[i] = static_cast<unsigned char>(grey[i] + 0.5f); });
+      cv::Mat in8(H, W, CV_8U, bytes);
+      cv::Mat out8(H, W, CV_8U, bytes + n);
+      cv::Mat target = out8(smooth);
+      cv::bilateralFilter(in8(smooth), target, d, Options.bilateralSigmaColor,
+        Options.bilateralSigmaSpace, cv::BORDER_REPLICATE);
+      rows(smooth, [&](std::size_t i) { out[i] = bytes[n + i]; });
+    }
+    const cv::Rect g = Grown(tx, ty, 1);
+    SobelRect(Ws.smooth, Ws.gradient, g.x, g.x + g.width - 1, g.y, g.y + g.height - 1);
+  }
+
+  const SegmentationOptions& Options;
+  SegmentationWorkspace& Ws;
+  int W, H, TilesX = 0;
+  bool EightBit = true;
+};
+
+// Makes D +infinity and nothing settled again after a sweep that reached only q.box.
+void ClearSweep(int w, int h, Raster<float>& distance, GeodesicQueue& q)
+{
+  if (distance.width != w || distance.height != h || distance.channels != 1 ||
+    q.settled.size() != distance.data.size())
+  {
+    ResetSweep(w, h, distance, q);
+    return;
+  }
+  for (auto& bucket : q.buckets)
+  {
+    bucket.clear();
+  }
+  const float inf = std::numeric_limits<float>::infinity();
+  for (int y = q.box[2]; y <= q.box[3]; ++y)
+  {
+    const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(y) * w;
+    std::fill(distance.data.begin() + row + q.box[0], distance.data.begin() + row + q.box[1] + 1,
+      inf);
+    std::fill(q.settled.begin() + row + q.box[0], q.settled.begin() + row + q.box[1] + 1, 0);
+  }
+}
+} // namespace
+
+bool SegmentImage(const Raster<float>& image, const std::vector<Stroke>& strokes,
+  const SegmentationOptions& options, Raster<int>& regions, std::vector<int>& strokeRegions,
   const std::function<bool(double)>& progress, SegmentationWorkspace* workspace)
 {
   CheckSegmentationOptions(options);
@@ -755,25 +1022,59 @@ Segmentation SegmentStrokes(const Raster<float>& image, const std::vector<Stroke
   {
     throw Error("no strokes: at least one stroke is needed to segment the image");
   }
+  const int w = image.width, h = image.height;
+  if (w > 65535 || h > 65535)
+  {
+    throw Error("the image is wider or taller than 65535 pixels");
+  }
+  std::vector<std::vector<std::size_t>> strokePixels(strokes.size());
   for (std::size_t k = 0; k < strokes.size(); ++k)
   {
-    StrokePixels(strokes[k], image.width, image.height, static_cast<int>(k)); // checks only
+    strokePixels[k] = StrokePixels(strokes[k], w, h, static_cast<int>(k));
   }
-  auto report = [&](double f) { return !progress || progress(f); };
   SegmentationWorkspace local;
   SegmentationWorkspace& ws = workspace ? *workspace : local;
-  Segmentation result;
   GreyImage(image, ws.grey);
-  SmoothGrey(ws.grey, options, ws.smooth, &ws.bytes);
-  SobelGradient(ws.smooth, ws.gradient);
-  const GeodesicSteps steps = MakeGeodesicSteps(ws.smooth, ws.gradient, options.gamma);
-  if (!report(0.2))
+  LazySmoothing lazy(options, ws);
+  // The steps read ws.smooth and ws.gradient, filled where the sweep goes.
+  GeodesicSteps steps;
+  steps.width = w;
+  steps.height = h;
+  steps.grey = ws.smooth.data.data();
+  steps.gradient = ws.gradient.data.data();
+  steps.gamma2 = static_cast<float>(options.gamma * options.gamma);
+  if (progress && !progress(0.2))
   {
-    return {};
+    regions = Raster<int>();
+    strokeRegions.clear();
+    return false;
   }
-  const bool done = SegmentRegions(
-    strokes, steps, options, result.regions, result.strokeRegions,
-    [&](double f) { return report(0.2 + 0.6 * f); }, &ws);
+  const float tau = static_cast<float>(options.tau);
+  return SegmentRegionsWith(strokePixels, w, h, options, regions, strokeRegions,
+    [&](double f) { return !progress || progress(0.2 + 0.8 * f); }, ws,
+    [&](std::size_t k)
+    {
+      ClearSweep(w, h, ws.distance, ws.queue);
+      float* D = ws.distance.data.data();
+      for (std::size_t i : strokePixels[k])
+      {
+        D[i] = 0.0f;
+        ws.queue.buckets[0].push_back(static_cast<std::uint32_t>(i / w) << 16 |
+          static_cast<std::uint32_t>(i % w));
+      }
+      Sweep(steps, D, tau, ws.queue, [&](int x, int y) { lazy.Ensure(x, y); });
+    });
+}
+
+Segmentation SegmentStrokes(const Raster<float>& image, const std::vector<Stroke>& strokes,
+  const SegmentationOptions& options, const BoundarySplineOptions& splineOptions,
+  const std::function<bool(double)>& progress, SegmentationWorkspace* workspace)
+{
+  // SegmentImage checks the image, the strokes and the options before any work.
+  auto report = [&](double f) { return !progress || progress(f); };
+  Segmentation result;
+  const bool done = SegmentImage(image, strokes, options, result.regions, result.strokeRegions,
+    [&](double f) { return report(0.8 * f); }, workspace);
   if (!done || !report(0.8))
   {
     return {};

@@ -88,6 +88,7 @@ struct GeodesicQueue
 {
   std::vector<std::vector<std::uint32_t>> buckets;
   std::vector<unsigned char> settled;
+  int box[4] = { 0, -1, 0, -1 }; ///< pixels reached by the last call: x0, x1, y0, y1
 };
 
 /// D(x; M, grad I) of eq. 1 on the 8-neighbour graph of the pixels with the step costs above:
@@ -108,7 +109,7 @@ struct SegmentationWorkspace
   Raster<unsigned char> mask;
   Raster<int> own, before;
   std::vector<int> part;
-  std::vector<unsigned char> seen, holeSeen, bytes;
+  std::vector<unsigned char> seen, holeSeen, bytes, tileReady;
   std::vector<std::size_t> stack;
 };
 
@@ -123,6 +124,17 @@ struct SegmentationWorkspace
  * result is empty).
  */
 bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& steps,
+  const SegmentationOptions& options, Raster<int>& regions, std::vector<int>& strokeRegions,
+  const std::function<bool(double)>& progress = {}, SegmentationWorkspace* workspace = nullptr);
+
+/**
+ * Grey image, bilateral smoothing, Sobel gradient and SegmentRegions in one call, with the same
+ * result as those steps on the whole image; but the smoothing and the gradient are made only in
+ * the 64 x 64 tiles the geodesic distance reaches (D <= tau), and the region steps work in the
+ * box of the pixels reached. Bad input throws tfd::Error as for SegmentStrokes; progress as for
+ * SegmentRegions.
+ */
+bool SegmentImage(const Raster<float>& image, const std::vector<Stroke>& strokes,
   const SegmentationOptions& options, Raster<int>& regions, std::vector<int>& strokeRegions,
   const std::function<bool(double)>& progress = {}, SegmentationWorkspace* workspace = nullptr);
 

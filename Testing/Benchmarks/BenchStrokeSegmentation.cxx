@@ -2,12 +2,15 @@
 // OpenCV in the same run. Run with run.sh.
 //
 // The image: a large disk, a rectangle and a smaller disk of different colours on a background,
-// with +-6 grey levels of noise; one stroke across the large disk.
-// - GeodesicSegmentation: ours is the whole segmentation of one stroke (grey, bilateral filter,
-//   Sobel gradient, step costs, geodesic distance until stable, region {D <= tau} with its holes
-//   filled); the peer is OpenCV's precise L2 distanceTransform of the stroke mask, the Euclidean
-//   distance alone (the yardstick: at most 3x).
-// - GeodesicDistance: only the raster-scan geodesic distance, same peer.
+// with +-6 grey levels of noise, clamped to 0..255 as an image file gives them; one stroke across
+// the large disk (tau 400: its region is the whole disk, some 296k pixels).
+// - GeodesicSegmentation: ours is the whole segmentation of one stroke (SegmentImage: grey,
+//   bilateral filter and Sobel gradient in the tiles the distance reaches, the bucket-queue
+//   geodesic distance cut at tau, the region {D <= tau} with its holes filled), with the
+//   workspace an interactive pipeline keeps; the peer is OpenCV's precise L2 distanceTransform of
+//   the stroke mask, the Euclidean distance alone (the yardstick: at most 3x, and at most
+//   15 ms).
+// - GeodesicDistance: only the geodesic distance on ready step costs, same peer.
 // - LineSingularities: ours traces the region's boundary, finds its key points and fits its
 //   splines; the peer is OpenCV's findContours (CHAIN_APPROX_NONE) of the same region, the
 //   boundary alone.
@@ -20,6 +23,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -63,6 +67,7 @@ const Input& TheInput()
         {
           state = state * 1664525u + 1013904223u;
           c += 12.0f * (static_cast<float>(state >> 8) / static_cast<float>(1u << 24) - 0.5f);
+          c = std::clamp(c, 0.0f, 255.0f); // 8-bit levels, as an image file gives them
         }
         for (int c = 0; c < 3; ++c)
         {
@@ -99,12 +104,7 @@ void BM_SegmentationOurs(benchmark::State& state)
   tfd::SegmentationWorkspace ws; // what an interactive pipeline keeps between strokes
   for (auto _ : state)
   {
-    tfd::GreyImage(in.image, ws.grey);
-    tfd::SmoothGrey(ws.grey, in.options, ws.smooth, &ws.bytes);
-    tfd::SobelGradient(ws.smooth, ws.gradient);
-    const tfd::GeodesicSteps steps =
-      tfd::MakeGeodesicSteps(ws.smooth, ws.gradient, in.options.gamma);
-    tfd::SegmentRegions({ in.stroke }, steps, in.options, regions, strokeRegions, {}, &ws);
+    tfd::SegmentImage(in.image, { in.stroke }, in.options, regions, strokeRegions, {}, &ws);
     benchmark::DoNotOptimize(regions.data.data());
   }
   long long area = 0;

@@ -304,6 +304,59 @@ TEST(StrokeSegmentation, GeodesicDistanceFollowsAWindingCorridor)
   EXPECT_LT(d(2, 57), 400.0f);
 }
 
+// SegmentImage smooths and differentiates only the tiles the distance reaches and works in the
+// box it reaches: the regions must be those of the whole-image steps, pixel for pixel, for 8-bit
+// grey levels (smoothed per tile), other ranges (smoothed whole), no smoothing, and strokes
+// whose regions cross tiles, overlap and leave gaps, segmented twice with one workspace.
+TEST(StrokeSegmentation, SegmentImageMatchesTheWholeImageSteps)
+{
+  const auto shapes = [](int x, int y)
+  {
+    if (InDisk(x, y, 70.0, 80.0, 50.0))
+    {
+      return 220.0f;
+    }
+    if (x >= 125 && x <= 190 && y >= 30 && y <= 140)
+    {
+      return 120.0f;
+    }
+    return 30.0f;
+  };
+  const std::vector<tfd::Stroke> strokes = { StraightStroke(50, 80, 95, 85),
+    StraightStroke(140, 40, 170, 130), StraightStroke(20, 150, 60, 150) };
+  tfd::SegmentationWorkspace ws;
+  for (const float scale : { 1.0f, 1.5f })
+  {
+    const tfd::Raster<float> image =
+      PaintImage(210, 170, [&](int x, int y) { return scale * shapes(x, y); }, 8.0f);
+    for (const int diameter : { 5, 0 })
+    {
+      tfd::SegmentationOptions o = WithTau(90);
+      o.bilateralDiameter = diameter;
+      const tfd::Raster<float> grey = tfd::SmoothGrey(tfd::GreyImage(image), o);
+      const tfd::Raster<float> gradient = tfd::SobelGradient(grey);
+      tfd::Raster<int> whole, lazy;
+      std::vector<int> wholeStrokes, lazyStrokes;
+      ASSERT_TRUE(tfd::SegmentRegions(strokes, tfd::MakeGeodesicSteps(grey, gradient, o.gamma), o,
+        whole, wholeStrokes));
+      for (int pass = 0; pass < 2; ++pass)
+      {
+        ASSERT_TRUE(tfd::SegmentImage(image, strokes, o, lazy, lazyStrokes, {}, &ws));
+        EXPECT_EQ(lazyStrokes, wholeStrokes);
+        ASSERT_EQ(lazy.data.size(), whole.data.size());
+        std::size_t differ = 0, labelled = 0;
+        for (std::size_t i = 0; i < whole.data.size(); ++i)
+        {
+          differ += lazy.data[i] != whole.data[i];
+          labelled += whole.data[i] != 0;
+        }
+        EXPECT_EQ(differ, 0u) << "scale " << scale << ", diameter " << diameter;
+        EXPECT_GT(labelled, 10000u); // three real regions, not an empty match
+      }
+    }
+  }
+}
+
 TEST(StrokeSegmentation, BadInputIsRejected)
 {
   const tfd::Raster<float> image = PaintImage(50, 40, [](int, int) { return 0.0f; });
