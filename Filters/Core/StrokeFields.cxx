@@ -58,29 +58,39 @@ struct Box
   bool Empty() const { return x1 < x0; }
 };
 
-// The bounding box of every label 0..maxLabel (label 0's box is set to the whole image).
+// The bounding box of every label 0..maxLabel (label 0's box is set to the whole image). Rows
+// are read as runs of one label, so a box is touched once per run, not once per pixel.
 std::vector<Box> LabelBoxes(const Raster<int>& regions, int& maxLabel)
 {
   maxLabel = 0;
+  int lowest = 0;
   for (int v : regions.data)
   {
-    if (v < 0)
-    {
-      throw Error("region labels must be >= 0 (found " + std::to_string(v) + ")");
-    }
     maxLabel = std::max(maxLabel, v);
+    lowest = std::min(lowest, v);
+  }
+  if (lowest < 0)
+  {
+    throw Error("region labels must be >= 0 (found " + std::to_string(lowest) + ")");
   }
   std::vector<Box> boxes(static_cast<std::size_t>(maxLabel) + 1);
   for (int y = 0; y < regions.height; ++y)
   {
     const int* row = regions.data.data() + static_cast<std::size_t>(y) * regions.width;
-    for (int x = 0; x < regions.width; ++x)
+    for (int x = 0; x < regions.width;)
     {
-      Box& b = boxes[static_cast<std::size_t>(row[x])];
+      const int v = row[x];
+      int end = x + 1;
+      while (end < regions.width && row[end] == v)
+      {
+        ++end;
+      }
+      Box& b = boxes[static_cast<std::size_t>(v)];
       b.x0 = std::min(b.x0, x);
-      b.x1 = std::max(b.x1, x);
+      b.x1 = std::max(b.x1, end - 1);
       b.y0 = std::min(b.y0, y);
       b.y1 = std::max(b.y1, y);
+      x = end;
     }
   }
   boxes[0] = { 0, 0, regions.width - 1, regions.height - 1 };
@@ -108,10 +118,14 @@ struct Sample
 struct StrokeFieldWorkspace::Scratch
 {
   std::vector<Sample> samples;
+  // The line field's rasters of one region's box: headers over storage that only grows, so
+  // boxes of different sizes reuse the same memory.
+  std::vector<unsigned char> sourceStorage;
+  std::vector<float> distanceStorage, gxStorage, gyStorage;
   cv::Mat source, distance, gx, gy;
   std::vector<float> near2, userDistance;
   std::vector<int> nearest;
-  cv::Mat jxx, jxy, jyy, channel, dx, dy;
+  cv::Mat channel, dx, dy;
 };
 
 StrokeFieldWorkspace::StrokeFieldWorkspace()
@@ -124,6 +138,18 @@ StrokeFieldWorkspace::~StrokeFieldWorkspace() = default;
 namespace
 {
 using Scratch = StrokeFieldWorkspace::Scratch;
+
+// A rows x cols matrix over `storage`, grown when too small (never shrunk).
+template <typename T>
+cv::Mat Header(std::vector<T>& storage, int rows, int cols, int type)
+{
+  const std::size_t n = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
+  if (storage.size() < n)
+  {
+    storage.resize(n);
+  }
+  return cv::Mat(rows, cols, type, storage.data());
+}
 
 // Does this spline shape the field of `region` (see the header)?
 bool Counts(const LineSingularitySpline& s, int region)
@@ -166,7 +192,7 @@ void RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   std::vector<Sample>& samples = scratch.samples;
   samples.clear();
   cv::Mat& source = scratch.source;
-  source.create(bh, bw, CV_8U);
+  source = Header(scratch.sourceStorage, bh, bw, CV_8U);
   source.setTo(cv::Scalar(255));
   for (const LineSingularitySpline* s : lines)
   {
@@ -211,6 +237,9 @@ void RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
     return;
   }
   cv::Mat &distance = scratch.distance, &gx = scratch.gx, &gy = scratch.gy;
+  distance = Header(scratch.distanceStorage, bh, bw, CV_32F);
+  gx = Header(scratch.gxStorage, bh, bw, CV_32F);
+  gy = Header(scratch.gyStorage, bh, bw, CV_32F);
   cv::distanceTransform(source, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   // The band: distance to the nearest sample, and which sample it is.
   std::vector<float>& near2 = scratch.near2;
@@ -332,17 +361,16 @@ std::vector<PixelPoint> Resample(const Stroke& stroke)
 
 namespace
 {
-void LineField(const Raster<int>& regions, const std::vector<LineSingularitySpline>& splines,
-  const StrokeFieldOptions& options, WeightedTensorRaster& out, Scratch& scratch)
+void LineField(const Raster<int>& regions, const std::vector<Box>& boxes,
+  const std::vector<LineSingularitySpline>& splines, const StrokeFieldOptions& options,
+  WeightedTensorRaster& out, Scratch& scratch)
 {
-  CheckLabels(regions);
   out.width = regions.width;
   out.height = regions.height;
   out.tensors.assign(regions.data.size(), SymmetricTensor{});
   out.weights.assign(regions.data.size(), 0.0);
   out.distances.assign(regions.data.size(), std::numeric_limits<double>::infinity());
-  int maxLabel = 0;
-  const std::vector<Box> boxes = LabelBoxes(regions, maxLabel);
+  const int maxLabel = static_cast<int>(boxes.size()) - 1;
   for (int k = 0; k <= maxLabel; ++k)
   {
     if (!boxes[static_cast<std::size_t>(k)].Empty())
@@ -356,11 +384,10 @@ void LineField(const Raster<int>& regions, const std::vector<LineSingularitySpli
 // Side of the pixel blocks that share one candidate list in the user field.
 constexpr int UserBlock = 16;
 
-void UserField(const Raster<int>& regions, const std::vector<Stroke>& strokes,
-  const std::vector<int>& strokeRegions, const StrokeFieldOptions& options,
-  WeightedTensorRaster& out, Scratch& scratch)
+void UserField(const Raster<int>& regions, const std::vector<Box>& boxes,
+  const std::vector<Stroke>& strokes, const std::vector<int>& strokeRegions,
+  const StrokeFieldOptions& options, WeightedTensorRaster& out, Scratch& scratch)
 {
-  CheckLabels(regions);
   if (strokeRegions.size() != strokes.size())
   {
     throw Error("every stroke needs its region (" + std::to_string(strokes.size()) +
@@ -374,8 +401,7 @@ void UserField(const Raster<int>& regions, const std::vector<Stroke>& strokes,
   out.height = regions.height;
   out.tensors.assign(regions.data.size(), SymmetricTensor{});
   out.weights.assign(regions.data.size(), 0.0);
-  int maxLabel = 0;
-  const std::vector<Box> boxes = LabelBoxes(regions, maxLabel);
+  const int maxLabel = static_cast<int>(boxes.size()) - 1;
 
   // Per region: the resampled stroke points and the tensors T_j of their perpendiculars.
   std::vector<std::vector<PixelPoint>> points(static_cast<std::size_t>(maxLabel) + 1);
@@ -548,53 +574,71 @@ void ColorField(const Raster<float>& image, const StrokeFieldOptions& options,
     throw Error("the colour filter's sigma must be in (0, 100]");
   }
   const int used = C == 1 ? 1 : 3;
-  cv::Mat &jxx = scratch.jxx, &jxy = scratch.jxy, &jyy = scratch.jyy;
-  for (cv::Mat* m : { &jxx, &jxy, &jyy })
-  {
-    m->create(H, W, CV_32F);
-    m->setTo(cv::Scalar(0));
-  }
-  const cv::Mat all(H, W, CV_32FC(C), const_cast<float*>(image.data.data()));
-  for (int c = 0; c < used; ++c)
-  {
-    cv::Mat &channel = scratch.channel, &dx = scratch.dx, &dy = scratch.dy;
-    cv::extractChannel(all, channel, c);
-    detail::GaussianGradient(channel, options.colorSigma, dx, dy);
-    cv::accumulateSquare(dx, jxx);
-    cv::accumulateProduct(dx, dy, jxy);
-    cv::accumulateSquare(dy, jyy);
-  }
   // Rounding leaves derivatives of a flat image at about 1e-7 of its values, not zero: a
   // gradient below 1e-5 of the image's value range (squared for e_1) is no gradient at all.
-  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-  for (int c = 0; c < used; ++c)
-  {
-    for (std::size_t k = static_cast<std::size_t>(c); k < image.data.size(); k += static_cast<std::size_t>(C))
+  // The same pass checks that every value is finite.
+  std::vector<float> lows(static_cast<std::size_t>(H), 0.0f), highs(lows.size(), 0.0f);
+  std::vector<unsigned char> finite(lows.size(), 1);
+  ForRows(0, H, [&](int y) {
+    const float* row = image.data.data() + static_cast<std::size_t>(y) * W * C;
+    float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+    bool ok = true;
+    for (int x = 0; x < W; ++x)
     {
-      const float v = image.data[k];
-      if (!std::isfinite(v))
+      for (int c = 0; c < used; ++c)
       {
-        throw Error("the image holds NaN or infinite values");
+        const float v = row[x * C + c];
+        ok = ok && std::isfinite(v);
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
       }
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
     }
+    lows[static_cast<std::size_t>(y)] = lo;
+    highs[static_cast<std::size_t>(y)] = hi;
+    finite[static_cast<std::size_t>(y)] = ok;
+  });
+  if (std::find(finite.begin(), finite.end(), 0) != finite.end())
+  {
+    throw Error("the image holds NaN or infinite values");
   }
+  const float lo = *std::min_element(lows.begin(), lows.end());
+  const float hi = *std::max_element(highs.begin(), highs.end());
   const double range = static_cast<double>(hi) - static_cast<double>(lo);
   const double floor = range > 0.0 ? 1e-10 * range * range : std::numeric_limits<double>::infinity();
+
+  // The used channels as one 1- or 3-channel matrix, filtered at once (OpenCV filters every
+  // channel of a matrix with the same kernels).
+  const cv::Mat all(H, W, CV_32FC(C), const_cast<float*>(image.data.data()));
+  cv::Mat channels = all; // a header: scratch.channel never points into the caller's image
+  if (C == 4)
+  {
+    scratch.channel.create(H, W, CV_32FC3);
+    const int pairs[] = { 0, 0, 1, 1, 2, 2 };
+    cv::mixChannels(&all, 1, &scratch.channel, 1, pairs, 3);
+    channels = scratch.channel;
+  }
+  cv::Mat &dx = scratch.dx, &dy = scratch.dy;
+  detail::GaussianGradient(channels, options.colorSigma, dx, dy);
   out.width = W;
   out.height = H;
   out.tensors.resize(static_cast<std::size_t>(W) * H);
   out.weights.resize(out.tensors.size());
-  // e_1, the major eigenvalue, into the weights first; e_1^max after.
+  // The structure tensor summed over the channels, e_1 (the major eigenvalue) into the weights
+  // first; e_1^max after.
   ForRows(0, H, [&](int y) {
-    const float* a = jxx.ptr<float>(y);
-    const float* b = jxy.ptr<float>(y);
-    const float* c = jyy.ptr<float>(y);
+    const float* gx = dx.ptr<float>(y);
+    const float* gy = dy.ptr<float>(y);
     for (int x = 0; x < W; ++x)
     {
+      double xx = 0.0, xy = 0.0, yy = 0.0;
+      for (int c = 0; c < used; ++c)
+      {
+        const double u = gx[x * used + c], v = gy[x * used + c];
+        xx += u * u;
+        xy += u * v;
+        yy += v * v;
+      }
       const std::size_t at = static_cast<std::size_t>(y) * W + x;
-      const double xx = a[x], xy = b[x], yy = c[x];
       const double e1 = 0.5 * (xx + yy + std::sqrt((xx - yy) * (xx - yy) + 4.0 * xy * xy));
       const bool some = e1 > floor;
       out.weights[at] = some ? e1 : 0.0;
@@ -619,7 +663,9 @@ WeightedTensorRaster LineTensorField(const Raster<int>& regions,
 {
   WeightedTensorRaster out;
   StrokeFieldWorkspace workspace;
-  LineField(regions, splines, options, out, *workspace.scratch);
+  CheckLabels(regions);
+  int maxLabel = 0;
+  LineField(regions, LabelBoxes(regions, maxLabel), splines, options, out, *workspace.scratch);
   return out;
 }
 
@@ -629,7 +675,10 @@ WeightedTensorRaster UserTensorField(const Raster<int>& regions,
 {
   WeightedTensorRaster out;
   StrokeFieldWorkspace workspace;
-  UserField(regions, strokes, strokeRegions, options, out, *workspace.scratch);
+  CheckLabels(regions);
+  int maxLabel = 0;
+  UserField(regions, LabelBoxes(regions, maxLabel), strokes, strokeRegions, options, out,
+    *workspace.scratch);
   return out;
 }
 
@@ -714,8 +763,11 @@ void StrokeTensorField(const Raster<float>& image, const Raster<int>& regions,
       " x " + std::to_string(regions.height) + ") differ in size");
   }
   Scratch& scratch = *workspace.scratch;
-  LineField(regions, splines, options, workspace.line, scratch);
-  UserField(regions, strokes, strokeRegions, options, workspace.user, scratch);
+  CheckLabels(regions);
+  int maxLabel = 0;
+  const std::vector<Box> boxes = LabelBoxes(regions, maxLabel);
+  LineField(regions, boxes, splines, options, workspace.line, scratch);
+  UserField(regions, boxes, strokes, strokeRegions, options, workspace.user, scratch);
   ColorField(image, options, workspace.color, scratch);
   CombineTensorFields(workspace.line, workspace.user, workspace.color, options, out);
 }
