@@ -3,6 +3,7 @@
 #include "Error.h"
 
 #include <opencv2/core.hpp>
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -268,6 +269,84 @@ namespace
 // are in bucket 0 with D = 0; ensure(x, y) is called before a pixel's steps are first read
 // (the lazy smoothing of SegmentImage). Pixels beyond `maximum` are never queued. q.box gets the
 // bounding box of the pixels reached.
+// Queues pixel j (packed position p) at distance v.
+inline void Queue(GeodesicQueue& q, float v, std::uint32_t p)
+{
+  const std::size_t b = static_cast<std::size_t>(v);
+  if (b >= q.buckets.size())
+  {
+    q.buckets.resize(std::max(b + 1, 2 * q.buckets.size()));
+  }
+  q.buckets[b].push_back({ p, v });
+}
+
+// The eight steps from interior pixel i (packed position p, distance d) at once, four lanes at a
+// time with OpenCV's portable SIMD: the same arithmetic as StepCost in the same order, so the
+// same floats, but no branch per neighbour (whether a step improves is a coin toss for the branch
+// predictor on a wave front). Neighbours in the order up-left, up, up-right, left | right,
+// down-left, down, down-right.
+inline void RelaxInterior(const GeodesicSteps& s, float* D, std::size_t i, std::uint32_t p,
+  float d, float maximum, GeodesicQueue& q)
+{
+  using cv::v_float32x4;
+  const std::size_t W = static_cast<std::size_t>(s.width);
+  const std::size_t u = i - W, l = i + W;
+  const v_float32x4 d0(D[u - 1], D[u], D[u + 1], D[i - 1]);
+  const v_float32x4 d1(D[i + 1], D[l - 1], D[l], D[l + 1]);
+  const v_float32x4 vd = cv::v_setall_f32(d);
+  const v_float32x4 len0(2.0f, 1.0f, 2.0f, 1.0f), len1(1.0f, 2.0f, 1.0f, 2.0f);
+  const v_float32x4 root0(1.41421356f, 1.0f, 1.41421356f, 1.0f);
+  const v_float32x4 root1(1.0f, 1.41421356f, 1.0f, 1.41421356f);
+  // A step costs at least its length: most pixels behind the front are done here.
+  if (!cv::v_check_any((vd + root0 < d0) | (vd + root1 < d1)))
+  {
+    return;
+  }
+  const float* g = s.gradient;
+  const float* grey = s.grey;
+  const v_float32x4 half = cv::v_setall_f32(0.5f), g2 = cv::v_setall_f32(s.gamma2);
+  const v_float32x4 gxi = cv::v_setall_f32(g[2 * i]), gyi = cv::v_setall_f32(g[2 * i + 1]);
+  const v_float32x4 gri = cv::v_setall_f32(grey[i]);
+  auto cost = [&](const v_float32x4& gx, const v_float32x4& gy, const v_float32x4& gr,
+                const v_float32x4& dx, const v_float32x4& dy, const v_float32x4& len)
+  {
+    const v_float32x4 mx = half * (gxi + gx), my = half * (gyi + gy);
+    const v_float32x4 along = cv::v_max(cv::v_abs(mx * dx + my * dy), cv::v_abs(gr - gri));
+    return cv::v_sqrt(len + g2 * along * along);
+  };
+  const v_float32x4 v0 = vd +
+    cost(v_float32x4(g[2 * (u - 1)], g[2 * u], g[2 * (u + 1)], g[2 * (i - 1)]),
+      v_float32x4(g[2 * (u - 1) + 1], g[2 * u + 1], g[2 * (u + 1) + 1], g[2 * (i - 1) + 1]),
+      v_float32x4(grey[u - 1], grey[u], grey[u + 1], grey[i - 1]),
+      v_float32x4(-1.0f, 0.0f, 1.0f, -1.0f), v_float32x4(-1.0f, -1.0f, -1.0f, 0.0f), len0);
+  const v_float32x4 v1 = vd +
+    cost(v_float32x4(g[2 * (i + 1)], g[2 * (l - 1)], g[2 * l], g[2 * (l + 1)]),
+      v_float32x4(g[2 * (i + 1) + 1], g[2 * (l - 1) + 1], g[2 * l + 1], g[2 * (l + 1) + 1]),
+      v_float32x4(grey[i + 1], grey[l - 1], grey[l], grey[l + 1]),
+      v_float32x4(1.0f, -1.0f, 0.0f, 1.0f), v_float32x4(0.0f, 1.0f, 1.0f, 1.0f), len1);
+  const v_float32x4 top = cv::v_setall_f32(maximum);
+  int better = cv::v_signmask((v0 < d0) & (v0 <= top)) |
+    cv::v_signmask((v1 < d1) & (v1 <= top)) << 4;
+  if (better == 0)
+  {
+    return;
+  }
+  alignas(16) float v[8];
+  cv::v_store_aligned(v, v0);
+  cv::v_store_aligned(v + 4, v1);
+  const std::ptrdiff_t sw = static_cast<std::ptrdiff_t>(W);
+  const std::ptrdiff_t offset[8] = { -sw - 1, -sw, -sw + 1, -1, 1, sw - 1, sw, sw + 1 };
+  constexpr std::int32_t row = 1 << 16;
+  constexpr std::int32_t packed[8] = { -row - 1, -row, -row + 1, -1, 1, row - 1, row, row + 1 };
+  while (better != 0)
+  {
+    const int k = __builtin_ctz(static_cast<unsigned>(better));
+    better &= better - 1;
+    D[static_cast<std::ptrdiff_t>(i) + offset[k]] = v[k];
+    Queue(q, v[k], static_cast<std::uint32_t>(static_cast<std::int32_t>(p) + packed[k]));
+  }
+}
+
 template <typename Ensure>
 int Sweep(const GeodesicSteps& steps, float* D, float maximum, GeodesicQueue& q, Ensure&& ensure)
 {
@@ -281,7 +360,8 @@ int Sweep(const GeodesicSteps& steps, float* D, float maximum, GeodesicQueue& q,
   std::size_t i = 0;
   int x = 0, y = 0;
   // A step costs at least its length: when that cannot improve D[j] the square root is not
-  // needed. A settled neighbour never passes the test (its D is below floor(D[i]) + 1).
+  // needed. A settled neighbour never passes the test (its D is below floor(D[i]) + 1), so a
+  // pixel is queued only while it can still improve.
   auto relax = [&](int dx, int dy, float length)
   {
     const std::size_t j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) +
@@ -295,13 +375,7 @@ int Sweep(const GeodesicSteps& steps, float* D, float maximum, GeodesicQueue& q,
     if (v < D[j] && v <= maximum)
     {
       D[j] = v;
-      const std::size_t b = static_cast<std::size_t>(v);
-      if (b >= q.buckets.size())
-      {
-        q.buckets.resize(std::max(b + 1, 2 * q.buckets.size()));
-      }
-      q.buckets[b].push_back(static_cast<std::uint32_t>(y + dy) << 16 |
-        static_cast<std::uint32_t>(x + dx));
+      Queue(q, v, static_cast<std::uint32_t>(y + dy) << 16 | static_cast<std::uint32_t>(x + dx));
     }
   };
   constexpr float diagonal = 1.41421356f;
@@ -309,15 +383,15 @@ int Sweep(const GeodesicSteps& steps, float* D, float maximum, GeodesicQueue& q,
   {
     for (std::size_t k = 0; k < q.buckets[b].size(); ++k)
     {
-      const std::uint32_t p = q.buckets[b][k];
+      const GeodesicQueue::Entry e = q.buckets[b][k];
+      const std::uint32_t p = e.position;
       x = static_cast<int>(p & 0xffffu);
       y = static_cast<int>(p >> 16);
       i = static_cast<std::size_t>(y) * W + static_cast<std::size_t>(x);
-      if (q.settled[i])
+      if (D[i] != e.distance)
       {
-        continue; // queued more than once; settled at its smallest distance already
+        continue; // queued again since at a shorter distance, settled from that entry
       }
-      q.settled[i] = 1;
       ++settled;
       ensure(x, y);
       box[0] = std::min(box[0], x);
@@ -327,14 +401,7 @@ int Sweep(const GeodesicSteps& steps, float* D, float maximum, GeodesicQueue& q,
       d = D[i];
       if (x > 0 && y > 0 && x < w - 1 && y < h - 1)
       {
-        relax(-1, -1, diagonal);
-        relax(0, -1, 1.0f);
-        relax(1, -1, diagonal);
-        relax(-1, 0, 1.0f);
-        relax(1, 0, 1.0f);
-        relax(-1, 1, diagonal);
-        relax(0, 1, 1.0f);
-        relax(1, 1, diagonal);
+        RelaxInterior(steps, D, i, p, d, maximum, q);
         continue;
       }
       for (int dy = -1; dy <= 1; ++dy)
@@ -370,7 +437,6 @@ void ResetSweep(int w, int h, Raster<float>& distance, GeodesicQueue& q)
   {
     bucket.clear();
   }
-  q.settled.assign(distance.data.size(), 0);
   if (q.buckets.empty())
   {
     q.buckets.resize(64);
@@ -401,7 +467,8 @@ int GeodesicDistance(const Raster<unsigned char>& mask, const GeodesicSteps& ste
       if (mask(x, y))
       {
         D[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + x] = 0.0f;
-        q.buckets[0].push_back(static_cast<std::uint32_t>(y) << 16 | static_cast<std::uint32_t>(x));
+        q.buckets[0].push_back(
+          { static_cast<std::uint32_t>(y) << 16 | static_cast<std::uint32_t>(x), 0.0f });
       }
     }
   }
@@ -898,9 +965,10 @@ public:
     Resize(ws.gradient, W, H, 2);
     TilesX = ((W - 1) >> Shift) + 1;
     ws.tileReady.assign(static_cast<std::size_t>(TilesX) * (((H - 1) >> Shift) + 1), 0);
-    const auto range = std::minmax_element(ws.grey.data.begin(), ws.grey.data.end());
+    double low = 0.0, high = 0.0;
+    cv::minMaxIdx(View(ws.grey), &low, &high);
     // Grey levels 0..255 are filtered as 8-bit values, as SmoothGrey does.
-    EightBit = *range.first >= 0.0f && *range.second <= 255.0f;
+    EightBit = low >= 0.0 && high <= 255.0;
     if (EightBit && options.bilateralDiameter > 0)
     {
       ws.bytes.resize(2 * ws.grey.data.size());
@@ -980,11 +1048,11 @@ private:
   bool EightBit = true;
 };
 
-// Makes D +infinity and nothing settled again after a sweep that reached only q.box.
+// Makes D +infinity again after a sweep that reached only q.box.
 void ClearSweep(int w, int h, Raster<float>& distance, GeodesicQueue& q)
 {
   if (distance.width != w || distance.height != h || distance.channels != 1 ||
-    q.settled.size() != distance.data.size())
+    q.buckets.empty())
   {
     ResetSweep(w, h, distance, q);
     return;
@@ -999,7 +1067,6 @@ void ClearSweep(int w, int h, Raster<float>& distance, GeodesicQueue& q)
     const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(y) * w;
     std::fill(distance.data.begin() + row + q.box[0], distance.data.begin() + row + q.box[1] + 1,
       inf);
-    std::fill(q.settled.begin() + row + q.box[0], q.settled.begin() + row + q.box[1] + 1, 0);
   }
 }
 } // namespace
@@ -1059,8 +1126,8 @@ bool SegmentImage(const Raster<float>& image, const std::vector<Stroke>& strokes
       for (std::size_t i : strokePixels[k])
       {
         D[i] = 0.0f;
-        ws.queue.buckets[0].push_back(static_cast<std::uint32_t>(i / w) << 16 |
-          static_cast<std::uint32_t>(i % w));
+        ws.queue.buckets[0].push_back(
+          { static_cast<std::uint32_t>(i / w) << 16 | static_cast<std::uint32_t>(i % w), 0.0f });
       }
       Sweep(steps, D, tau, ws.queue, [&](int x, int y) { lazy.Ensure(x, y); });
     });

@@ -86,8 +86,14 @@ GeodesicSteps MakeGeodesicSteps(
 /// The bucket queue GeodesicDistance works with; keep one to reuse its memory between calls.
 struct GeodesicQueue
 {
-  std::vector<std::vector<std::uint32_t>> buckets;
-  std::vector<unsigned char> settled;
+  /// A queued pixel (y << 16 | x) and the distance it was queued at: an entry whose distance is
+  /// no longer the pixel's was superseded by a shorter path, so every pixel is settled once.
+  struct Entry
+  {
+    std::uint32_t position;
+    float distance;
+  };
+  std::vector<std::vector<Entry>> buckets;
   int box[4] = { 0, -1, 0, -1 }; ///< pixels reached by the last call: x0, x1, y0, y1
 };
 
