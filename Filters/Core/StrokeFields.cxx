@@ -165,7 +165,7 @@ bool Counts(const LineSingularitySpline& s, int region)
 // spline sample is used when one is within the band.
 constexpr int Band = 6;
 
-void RegionLineField(const Raster<int>& regions, const std::vector<LineSingularitySpline>& splines,
+bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingularitySpline>& splines,
   int region, Box box, int margin, WeightedTensorRaster& out, Scratch& scratch)
 {
   std::vector<const LineSingularitySpline*> lines;
@@ -178,7 +178,7 @@ void RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   }
   if (lines.empty())
   {
-    return; // zero tensors, zero weights
+    return false; // zero tensors, zero weights
   }
   const int W = regions.width, H = regions.height;
   box.x0 = std::max(0, box.x0 - margin);
@@ -234,7 +234,7 @@ void RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   }
   if (samples.empty())
   {
-    return;
+    return false;
   }
   cv::Mat &distance = scratch.distance, &gx = scratch.gx, &gy = scratch.gy;
   distance = Header(scratch.distanceStorage, bh, bw, CV_32F);
@@ -321,6 +321,7 @@ void RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
       out.distances[row + x] = d[x];
     }
   });
+  return true;
 }
 
 // A stroke resampled at unit spacing along its polyline (its end points kept).
@@ -361,24 +362,49 @@ std::vector<PixelPoint> Resample(const Stroke& stroke)
 
 namespace
 {
+// Sizes `out` to the label image and gives the zero tensor, zero weight (and an infinite
+// distance, when `out` keeps distances) to every pixel whose label's field was not written.
+void ClearUnwritten(
+  const Raster<int>& regions, const std::vector<unsigned char>& written, WeightedTensorRaster& out)
+{
+  const int W = regions.width;
+  ForRows(0, regions.height, [&](int y) {
+    const std::size_t row = static_cast<std::size_t>(y) * W;
+    const int* labels = regions.data.data() + row;
+    const bool distances = !out.distances.empty();
+    for (int x = 0; x < W; ++x)
+    {
+      if (!written[static_cast<std::size_t>(labels[x])])
+      {
+        out.tensors[row + x] = {};
+        out.weights[row + x] = 0.0;
+        if (distances)
+        {
+          out.distances[row + x] = std::numeric_limits<double>::infinity();
+        }
+      }
+    }
+  });
+}
+
 void LineField(const Raster<int>& regions, const std::vector<Box>& boxes,
   const std::vector<LineSingularitySpline>& splines, const StrokeFieldOptions& options,
   WeightedTensorRaster& out, Scratch& scratch)
 {
   out.width = regions.width;
   out.height = regions.height;
-  out.tensors.assign(regions.data.size(), SymmetricTensor{});
-  out.weights.assign(regions.data.size(), 0.0);
-  out.distances.assign(regions.data.size(), std::numeric_limits<double>::infinity());
-  const int maxLabel = static_cast<int>(boxes.size()) - 1;
-  for (int k = 0; k <= maxLabel; ++k)
+  // Every pixel is written once: by its region's field, or cleared after.
+  out.tensors.resize(regions.data.size());
+  out.weights.resize(regions.data.size());
+  out.distances.resize(regions.data.size());
+  std::vector<unsigned char> written(boxes.size(), 0);
+  for (std::size_t k = 0; k < boxes.size(); ++k)
   {
-    if (!boxes[static_cast<std::size_t>(k)].Empty())
-    {
-      RegionLineField(regions, splines, k, boxes[static_cast<std::size_t>(k)], options.lineMargin,
-        out, scratch);
-    }
+    written[k] = !boxes[k].Empty() &&
+      RegionLineField(regions, splines, static_cast<int>(k), boxes[k], options.lineMargin, out,
+        scratch);
   }
+  ClearUnwritten(regions, written, out);
 }
 
 // Side of the pixel blocks that share one candidate list in the user field.
@@ -399,9 +425,11 @@ void UserField(const Raster<int>& regions, const std::vector<Box>& boxes,
   }
   out.width = regions.width;
   out.height = regions.height;
-  out.tensors.assign(regions.data.size(), SymmetricTensor{});
-  out.weights.assign(regions.data.size(), 0.0);
+  out.tensors.resize(regions.data.size());
+  out.weights.resize(regions.data.size());
+  out.distances.clear();
   const int maxLabel = static_cast<int>(boxes.size()) - 1;
+  std::vector<unsigned char> written(boxes.size(), 0);
 
   // Per region: the resampled stroke points and the tensors T_j of their perpendiculars.
   std::vector<std::vector<PixelPoint>> points(static_cast<std::size_t>(maxLabel) + 1);
@@ -441,6 +469,7 @@ void UserField(const Raster<int>& regions, const std::vector<Box>& boxes,
       continue;
     }
     const PointTree tree(p);
+    written[static_cast<std::size_t>(r)] = 1;
     const std::vector<SymmetricTensor>& t = tensors[static_cast<std::size_t>(r)];
     const int kk = std::min({ k, static_cast<int>(p.size()), PointTree::MaxNeighbours });
     std::vector<float>& dU = scratch.userDistance;
@@ -451,7 +480,7 @@ void UserField(const Raster<int>& regions, const std::vector<Box>& boxes,
     const int blockRows = (box.y1 - box.y0) / UserBlock + 1;
     ForRows(0, blockRows, [&](int by) {
       std::vector<int> candidates;
-      std::vector<double> cx, cy;
+      std::vector<double> cx, cy, e2;
       const int y0 = box.y0 + by * UserBlock, y1 = std::min(box.y1, y0 + UserBlock - 1);
       for (int x0 = box.x0; x0 <= box.x1; x0 += UserBlock)
       {
@@ -481,6 +510,7 @@ void UserField(const Raster<int>& regions, const std::vector<Box>& boxes,
           kk, candidates);
         cx.resize(candidates.size());
         cy.resize(candidates.size());
+        e2.resize(candidates.size());
         for (std::size_t i = 0; i < candidates.size(); ++i)
         {
           cx[i] = p[static_cast<std::size_t>(candidates[i])][0];
@@ -504,7 +534,11 @@ void UserField(const Raster<int>& regions, const std::vector<Box>& boxes,
             {
               const double ex = cx[static_cast<std::size_t>(i)] - x;
               const double ey = cy[static_cast<std::size_t>(i)] - y;
-              const double e = ex * ex + ey * ey;
+              e2[static_cast<std::size_t>(i)] = ex * ex + ey * ey;
+            }
+            for (int i = 0; i < nc; ++i)
+            {
+              const double e = e2[static_cast<std::size_t>(i)];
               if (count == kk && !(e < d2[kk - 1]))
               {
                 continue;
@@ -520,9 +554,10 @@ void UserField(const Raster<int>& regions, const std::vector<Box>& boxes,
               id[m] = i;
             }
             const double d0 = std::sqrt(d2[0]);
-            SymmetricTensor sum;
-            double wsum = 0.0;
-            for (int m = 0; m < count; ++m)
+            // The nearest point's b is exp(0) = 1.
+            SymmetricTensor sum = t[static_cast<std::size_t>(candidates[static_cast<std::size_t>(id[0])])];
+            double wsum = 1.0;
+            for (int m = 1; m < count; ++m)
             {
               // b relative to the nearest point's, which stays finite far from the strokes.
               const double b = std::exp(-(std::sqrt(d2[m]) - d0) * invLength);
@@ -557,6 +592,7 @@ void UserField(const Raster<int>& regions, const std::vector<Box>& boxes,
       }
     });
   }
+  ClearUnwritten(regions, written, out);
 }
 
 
@@ -711,7 +747,7 @@ void CombineTensorFields(const WeightedTensorRaster& line, const WeightedTensorR
   out.tensors.resize(n);
   const bool fade = options.continuityBand > 0.0 && line.distances.size() == n;
   const double band = options.continuityBand;
-  out.lineWeights.assign(line.weights.begin(), line.weights.end());
+  out.lineWeights.resize(n);
   out.userWeights.resize(n);
   out.colorWeights.resize(n);
   ForRows(0, line.height, [&](int y) {
@@ -726,6 +762,7 @@ void CombineTensorFields(const WeightedTensorRaster& line, const WeightedTensorR
       }
       const double wl = line.weights[k], wu = f * user.weights[k];
       const double wc = f * std::max(color.weights[k] - wl, 0.0);
+      out.lineWeights[k] = wl;
       out.userWeights[k] = wu;
       out.colorWeights[k] = wc;
       const double s = wl + wu + wc;
