@@ -703,97 +703,93 @@ bool SegmentRegionsWith(const std::vector<std::vector<std::size_t>>& strokePixel
   const std::size_t strokeCount = strokePixels.size();
   Reshape(regions, w, h, 1, 0);
   const float tau = static_cast<float>(options.tau);
-  std::vector<unsigned char>& seen = ws.seen;
-  std::vector<std::size_t>& stack = ws.stack;
-  std::vector<int>& part = ws.part;
-  Raster<int>& own = ws.own;
-  if (own.width != w || own.height != h || own.channels != 1)
-  {
-    Reshape(own, w, h, 1, 0); // kept all zero between strokes: only a box is used and cleared
-  }
-  part.resize(own.data.size());
   // Pixels of each label, kept as pixels change hands.
   std::vector<std::size_t> sizes(strokeCount + 1, 0);
   int all[4] = { w, -1, h, -1 }; // every region's box
   for (std::size_t k = 0; k < strokeCount; ++k)
   {
     distance(k);
-    const std::vector<float>& D = ws.distance.data;
+    const float* D = ws.distance.data.data();
+    // Everything below happens in the box of the pixels reached (every pixel with D <= tau),
+    // framed by one pixel so that OpenCV's flood fill can go round the region: -1 where
+    // D <= tau, 0 elsewhere.
     const int* reached = ws.queue.box;
-    auto within = [&](std::size_t j) { return D[j] <= tau; };
-    // The 4-connected part of {D <= tau} holding most of the stroke (all of it lies in the box
-    // of the pixels reached).
-    ClearBox(seen, w, h, reached);
+    const int x0 = reached[0], y0 = reached[2];
+    const int bw = reached[1] - x0 + 3, bh = reached[3] - y0 + 3;
+    ws.boxLabels.assign(static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh), 0);
+    cv::Mat labels(bh, bw, CV_32S, ws.boxLabels.data());
+    for (int y = 1; y < bh - 1; ++y)
+    {
+      const float* row = D + static_cast<std::size_t>(y0 + y - 1) * w + x0;
+      int* out = labels.ptr<int>(y) + 1;
+      for (int x = 0; x < bw - 2; ++x)
+      {
+        out[x] = -static_cast<int>(row[x] <= tau);
+      }
+    }
+    auto at = [&](std::size_t i) -> int&
+    {
+      const int x = static_cast<int>(i % static_cast<std::size_t>(w)) - x0 + 1;
+      const int y = static_cast<int>(i / static_cast<std::size_t>(w)) - y0 + 1;
+      return labels.at<int>(y, x);
+    };
+    // The 4-connected parts of {D <= tau} the stroke touches, labelled 1, 2, ...; the region is
+    // the one holding most of the stroke.
     std::vector<std::size_t> partStrokePixels;
     for (std::size_t i : strokePixels[k])
     {
-      if (seen[i])
+      int& label = at(i);
+      if (label < 0)
       {
-        ++partStrokePixels[static_cast<std::size_t>(part[i])];
-        continue;
+        partStrokePixels.push_back(0);
+        const int x = static_cast<int>(i % static_cast<std::size_t>(w)) - x0 + 1;
+        const int y = static_cast<int>(i / static_cast<std::size_t>(w)) - y0 + 1;
+        cv::floodFill(labels, cv::Point(x, y), static_cast<int>(partStrokePixels.size()),
+          nullptr, 0, 0, 4);
       }
-      const int id = static_cast<int>(partStrokePixels.size());
-      partStrokePixels.push_back(1);
-      seen[i] = 1;
-      stack.push_back(PackedIndex(i, w));
-      Flood(w, reached, stack, seen, false, within, [&](std::size_t j) { part[j] = id; });
+      ++partStrokePixels[static_cast<std::size_t>(label - 1)];
     }
-    const int best =
+    const int best = 1 +
       static_cast<int>(std::max_element(partStrokePixels.begin(), partStrokePixels.end()) -
         partStrokePixels.begin());
-    // The new region, its holes filled whatever earlier regions hold there (the overlap rule
-    // decides below).
-    int box[4] = { w, -1, h, -1 };
-    for (int y = reached[2]; y <= reached[3]; ++y)
+    // The region's holes, whatever earlier regions hold there (the overlap rule decides
+    // below): what an 8-connected flood from the frame through other pixels cannot reach.
+    for (int& v : ws.boxLabels)
     {
-      for (int x = reached[0]; x <= reached[1]; ++x)
-      {
-        const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + x;
-        if (seen[i] && part[i] == best)
-        {
-          own.data[i] = 1;
-          GrowBox(box, x, y);
-        }
-      }
+      v = v == best ? 1 : 0;
     }
-    FillHoles(
-      own, box, [&](std::size_t j) { return own.data[j] == 1; }, [](std::size_t) { return true; },
-      1, ws.holeSeen, stack);
-    const int grown[4] = { std::max(box[0] - 1, 0), std::min(box[1] + 1, w - 1),
-      std::max(box[2] - 1, 0), std::min(box[3] + 1, h - 1) };
+    cv::floodFill(labels, cv::Point(0, 0), 2, nullptr, 0, 0, 8);
     // Overlap with each earlier region decides whether the new one covers it there.
     const int label = static_cast<int>(k) + 1;
     std::vector<std::size_t> overlap(static_cast<std::size_t>(label), 0);
-    for (int y = grown[2]; y <= grown[3]; ++y)
+    for (int y = 1; y < bh - 1; ++y)
     {
-      const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
-      for (std::size_t i = row + grown[0]; i <= row + grown[1]; ++i)
+      const int* mine = labels.ptr<int>(y) + 1;
+      const int* old = regions.data.data() + static_cast<std::size_t>(y0 + y - 1) * w + x0;
+      for (int x = 0; x < bw - 2; ++x)
       {
-        const int old = regions.data[i];
-        overlap[static_cast<std::size_t>(old)] += old != 0 && own.data[i];
+        overlap[static_cast<std::size_t>(old[x])] += mine[x] != 2;
       }
     }
-    for (int y = grown[2]; y <= grown[3]; ++y)
+    overlap[0] = 0;
+    for (int y = 1; y < bh - 1; ++y)
     {
-      const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(w);
-      for (std::size_t i = row + grown[0]; i <= row + grown[1]; ++i)
+      const int* mine = labels.ptr<int>(y) + 1;
+      int* old = regions.data.data() + static_cast<std::size_t>(y0 + y - 1) * w + x0;
+      for (int x = 0; x < bw - 2; ++x)
       {
-        const std::size_t old = static_cast<std::size_t>(regions.data[i]);
-        if (own.data[i] &&
-          (old == 0 || static_cast<double>(overlap[old]) >= options.coverFraction * sizes[old]))
+        const std::size_t o = static_cast<std::size_t>(old[x]);
+        if (mine[x] != 2 &&
+          (o == 0 || static_cast<double>(overlap[o]) >= options.coverFraction * sizes[o]))
         {
-          regions.data[i] = label;
-          --sizes[old];
+          old[x] = label;
+          --sizes[o];
           ++sizes[static_cast<std::size_t>(label)];
         }
-        own.data[i] = 0;
       }
     }
-    if (box[1] >= box[0])
-    {
-      GrowBox(all, grown[0], grown[2]);
-      GrowBox(all, grown[1], grown[3]);
-    }
+    GrowBox(all, reached[0], reached[2]);
+    GrowBox(all, reached[1], reached[3]);
     if (progress && !progress(0.9 * static_cast<double>(k + 1) / strokeCount))
     {
       regions = Raster<int>();
@@ -866,6 +862,11 @@ void FinishRegions(const std::vector<std::vector<std::size_t>>& strokePixels,
     KeepLargestParts(regions, ws);
     CloseGaps(regions, options.gapWidth, ws.before);
     KeepLargestParts(regions, ws); // a gap pixel joined only diagonally is not 4-connected
+  }
+  if (strokeCount == 1)
+  {
+    strokeRegions.assign(1, 1); // one region, label 1, its holes filled already
+    return;
   }
   std::vector<int> renumber(strokeCount + 1, 0);
   std::vector<std::array<int, 4>> boxes(strokeCount + 1, std::array<int, 4>{ w, -1, h, -1 });

@@ -113,8 +113,8 @@ struct SegmentationWorkspace
   Raster<float> grey, smooth, gradient, distance;
   GeodesicQueue queue;
   Raster<unsigned char> mask;
-  Raster<int> own, before;
-  std::vector<int> part;
+  Raster<int> before;
+  std::vector<int> part, boxLabels;
   std::vector<unsigned char> seen, holeSeen, bytes, tileReady;
   std::vector<std::size_t> stack;
 };
