@@ -508,6 +508,14 @@ void UserField(const Raster<int>& regions, const std::vector<Box>& boxes,
         tree.BoxCandidates({ static_cast<double>(lx0), static_cast<double>(ly0),
                              static_cast<double>(lx1), static_cast<double>(ly1) },
           kk, candidates);
+        // Nearest to the block's centre first: a pixel's scan then meets its own nearest points
+        // early and rejects the rest on a well-predicted branch.
+        const double mx = 0.5 * (lx0 + lx1), my = 0.5 * (ly0 + ly1);
+        std::sort(candidates.begin(), candidates.end(), [&](int a, int b) {
+          const PixelPoint &pa = p[static_cast<std::size_t>(a)], &pb = p[static_cast<std::size_t>(b)];
+          return (pa[0] - mx) * (pa[0] - mx) + (pa[1] - my) * (pa[1] - my) <
+            (pb[0] - mx) * (pb[0] - mx) + (pb[1] - my) * (pb[1] - my);
+        });
         cx.resize(candidates.size());
         cy.resize(candidates.size());
         e2.resize(candidates.size());
