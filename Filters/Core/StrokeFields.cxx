@@ -244,39 +244,55 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   // The band: distance to the nearest sample, and which sample it is.
   std::vector<float>& near2 = scratch.near2;
   std::vector<int>& nearest = scratch.nearest;
-  near2.assign(bn, std::numeric_limits<float>::infinity());
-  nearest.assign(bn, -1);
-  for (std::size_t i = 0; i < samples.size(); ++i)
-  {
-    const Sample& q = samples[i];
-    const int cx = static_cast<int>(std::lround(q.x)), cy = static_cast<int>(std::lround(q.y));
-    for (int y = std::max(0, cy - Band); y <= std::min(bh - 1, cy + Band); ++y)
+  near2.resize(bn);
+  nearest.resize(bn);
+  // In bands of rows at once, each band visiting the samples near it in the same order (so a
+  // pixel keeps the same nearest sample on a tie as one pass over all samples would).
+  constexpr int BandRows = 16;
+  const float band2 = static_cast<float>(Band * Band);
+  ForRows(0, (bh + BandRows - 1) / BandRows, [&](int chunk) {
+    const int r0 = chunk * BandRows, r1 = std::min(bh, r0 + BandRows) - 1;
+    std::fill(near2.begin() + static_cast<std::ptrdiff_t>(r0) * bw,
+      near2.begin() + static_cast<std::ptrdiff_t>(r1 + 1) * bw,
+      std::numeric_limits<float>::infinity());
+    std::fill(nearest.begin() + static_cast<std::ptrdiff_t>(r0) * bw,
+      nearest.begin() + static_cast<std::ptrdiff_t>(r1 + 1) * bw, -1);
+    for (std::size_t i = 0; i < samples.size(); ++i)
     {
-      for (int x = std::max(0, cx - Band); x <= std::min(bw - 1, cx + Band); ++x)
+      const Sample& q = samples[i];
+      const int cy = static_cast<int>(std::lround(q.y));
+      if (cy + Band < r0 || cy - Band > r1)
       {
-        const float d2 = static_cast<float>((x - q.x) * (x - q.x) + (y - q.y) * (y - q.y));
-        const std::size_t at = static_cast<std::size_t>(y) * bw + x;
-        if (d2 < near2[at])
+        continue;
+      }
+      const int cx = static_cast<int>(std::lround(q.x));
+      for (int y = std::max(r0, cy - Band); y <= std::min(r1, cy + Band); ++y)
+      {
+        for (int x = std::max(0, cx - Band); x <= std::min(bw - 1, cx + Band); ++x)
         {
-          near2[at] = d2;
-          nearest[at] = static_cast<int>(i);
+          const float d2 = static_cast<float>((x - q.x) * (x - q.x) + (y - q.y) * (y - q.y));
+          const std::size_t at = static_cast<std::size_t>(y) * bw + x;
+          if (d2 < near2[at])
+          {
+            near2[at] = d2;
+            nearest[at] = static_cast<int>(i);
+          }
         }
       }
     }
-  }
-  const float band2 = static_cast<float>(Band * Band);
-  for (int y = 0; y < bh; ++y)
-  {
-    float* d = distance.ptr<float>(y);
-    const float* b = near2.data() + static_cast<std::size_t>(y) * bw;
-    for (int x = 0; x < bw; ++x)
+    for (int y = r0; y <= r1; ++y)
     {
-      if (b[x] <= band2)
+      float* d = distance.ptr<float>(y);
+      const float* b = near2.data() + static_cast<std::size_t>(y) * bw;
+      for (int x = 0; x < bw; ++x)
       {
-        d[x] = std::sqrt(b[x]);
+        if (b[x] <= band2)
+        {
+          d[x] = std::sqrt(b[x]);
+        }
       }
     }
-  }
+  });
   // Scaled so that a unit slope gives a unit gradient.
   cv::Sobel(distance, gx, CV_32F, 1, 0, 3, 0.125, 0.0, cv::BORDER_REPLICATE);
   cv::Sobel(distance, gy, CV_32F, 0, 1, 3, 0.125, 0.0, cv::BORDER_REPLICATE);

@@ -2,13 +2,15 @@
 // against peers on the same input in the same run. Run with run.sh.
 //
 // - StrokeFields/ours: tfd::StrokeTensorField, the whole construction: line field (distance
-//   transform, sub-pixel band, Sobel, eq. 4, weights), user field (k-d tree, 5 nearest, eq. 5),
+//   transform, sub-pixel band, Sobel, eq. 4, weights), user field (5 nearest per pixel from one
+//   candidate list per pixel block, eq. 5),
 //   colour field (Gaussian derivatives of R, G, B, structure tensor, confidence), eq. 3.
 // - StrokeFields/opencv_primitives: only the OpenCV calls such a construction cannot do without,
 //   on the same pixels: the precise L2 distanceTransform of the line mask, two Sobel passes on
 //   it, and the x and y Gaussian derivative filters of the three channels. A floor, not a field.
-// - UserField/ours vs UserField/naive: the user field with the k-d tree against the same sum
-//   over the five nearest stroke points found by scanning every stroke point of the region.
+// - UserField/ours vs UserField/naive: tfd::UserTensorField (fresh buffers every call) against
+//   the same sum over the five nearest stroke points found by scanning every stroke point of the
+//   region.
 #include "RatioReporter.h"
 
 #include "StrokeFields.h"
