@@ -58,29 +58,39 @@ struct Box
   bool Empty() const { return x1 < x0; }
 };
 
-// The bounding box of every label 0..maxLabel (label 0's box is set to the whole image).
+// The bounding box of every label 0..maxLabel (label 0's box is set to the whole image). Rows
+// are read as runs of one label, so a box is touched once per run, not once per pixel.
 std::vector<Box> LabelBoxes(const Raster<int>& regions, int& maxLabel)
 {
   maxLabel = 0;
+  int lowest = 0;
   for (int v : regions.data)
   {
-    if (v < 0)
-    {
-      throw Error("region labels must be >= 0 (found " + std::to_string(v) + ")");
-    }
     maxLabel = std::max(maxLabel, v);
+    lowest = std::min(lowest, v);
+  }
+  if (lowest < 0)
+  {
+    throw Error("region labels must be >= 0 (found " + std::to_string(lowest) + ")");
   }
   std::vector<Box> boxes(static_cast<std::size_t>(maxLabel) + 1);
   for (int y = 0; y < regions.height; ++y)
   {
     const int* row = regions.data.data() + static_cast<std::size_t>(y) * regions.width;
-    for (int x = 0; x < regions.width; ++x)
+    for (int x = 0; x < regions.width;)
     {
-      Box& b = boxes[static_cast<std::size_t>(row[x])];
+      const int v = row[x];
+      int end = x + 1;
+      while (end < regions.width && row[end] == v)
+      {
+        ++end;
+      }
+      Box& b = boxes[static_cast<std::size_t>(v)];
       b.x0 = std::min(b.x0, x);
-      b.x1 = std::max(b.x1, x);
+      b.x1 = std::max(b.x1, end - 1);
       b.y0 = std::min(b.y0, y);
       b.y1 = std::max(b.y1, y);
+      x = end;
     }
   }
   boxes[0] = { 0, 0, regions.width - 1, regions.height - 1 };
@@ -108,10 +118,14 @@ struct Sample
 struct StrokeFieldWorkspace::Scratch
 {
   std::vector<Sample> samples;
+  // The line field's rasters of one region's box: headers over storage that only grows, so
+  // boxes of different sizes reuse the same memory.
+  std::vector<unsigned char> sourceStorage;
+  std::vector<float> distanceStorage, gxStorage, gyStorage;
   cv::Mat source, distance, gx, gy;
   std::vector<float> near2, userDistance;
   std::vector<int> nearest;
-  cv::Mat jxx, jxy, jyy, channel, dx, dy;
+  cv::Mat channel, dx, dy;
 };
 
 StrokeFieldWorkspace::StrokeFieldWorkspace()
@@ -124,6 +138,18 @@ StrokeFieldWorkspace::~StrokeFieldWorkspace() = default;
 namespace
 {
 using Scratch = StrokeFieldWorkspace::Scratch;
+
+// A rows x cols matrix over `storage`, grown when too small (never shrunk).
+template <typename T>
+cv::Mat Header(std::vector<T>& storage, int rows, int cols, int type)
+{
+  const std::size_t n = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
+  if (storage.size() < n)
+  {
+    storage.resize(n);
+  }
+  return cv::Mat(rows, cols, type, storage.data());
+}
 
 // Does this spline shape the field of `region` (see the header)?
 bool Counts(const LineSingularitySpline& s, int region)
@@ -139,7 +165,7 @@ bool Counts(const LineSingularitySpline& s, int region)
 // spline sample is used when one is within the band.
 constexpr int Band = 6;
 
-void RegionLineField(const Raster<int>& regions, const std::vector<LineSingularitySpline>& splines,
+bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingularitySpline>& splines,
   int region, Box box, int margin, WeightedTensorRaster& out, Scratch& scratch)
 {
   std::vector<const LineSingularitySpline*> lines;
@@ -152,7 +178,7 @@ void RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   }
   if (lines.empty())
   {
-    return; // zero tensors, zero weights
+    return false; // zero tensors, zero weights
   }
   const int W = regions.width, H = regions.height;
   box.x0 = std::max(0, box.x0 - margin);
@@ -166,7 +192,7 @@ void RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   std::vector<Sample>& samples = scratch.samples;
   samples.clear();
   cv::Mat& source = scratch.source;
-  source.create(bh, bw, CV_8U);
+  source = Header(scratch.sourceStorage, bh, bw, CV_8U);
   source.setTo(cv::Scalar(255));
   for (const LineSingularitySpline* s : lines)
   {
@@ -208,46 +234,65 @@ void RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   }
   if (samples.empty())
   {
-    return;
+    return false;
   }
   cv::Mat &distance = scratch.distance, &gx = scratch.gx, &gy = scratch.gy;
+  distance = Header(scratch.distanceStorage, bh, bw, CV_32F);
+  gx = Header(scratch.gxStorage, bh, bw, CV_32F);
+  gy = Header(scratch.gyStorage, bh, bw, CV_32F);
   cv::distanceTransform(source, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   // The band: distance to the nearest sample, and which sample it is.
   std::vector<float>& near2 = scratch.near2;
   std::vector<int>& nearest = scratch.nearest;
-  near2.assign(bn, std::numeric_limits<float>::infinity());
-  nearest.assign(bn, -1);
-  for (std::size_t i = 0; i < samples.size(); ++i)
-  {
-    const Sample& q = samples[i];
-    const int cx = static_cast<int>(std::lround(q.x)), cy = static_cast<int>(std::lround(q.y));
-    for (int y = std::max(0, cy - Band); y <= std::min(bh - 1, cy + Band); ++y)
+  near2.resize(bn);
+  nearest.resize(bn);
+  // In bands of rows at once, each band visiting the samples near it in the same order (so a
+  // pixel keeps the same nearest sample on a tie as one pass over all samples would).
+  constexpr int BandRows = 16;
+  const float band2 = static_cast<float>(Band * Band);
+  ForRows(0, (bh + BandRows - 1) / BandRows, [&](int chunk) {
+    const int r0 = chunk * BandRows, r1 = std::min(bh, r0 + BandRows) - 1;
+    std::fill(near2.begin() + static_cast<std::ptrdiff_t>(r0) * bw,
+      near2.begin() + static_cast<std::ptrdiff_t>(r1 + 1) * bw,
+      std::numeric_limits<float>::infinity());
+    std::fill(nearest.begin() + static_cast<std::ptrdiff_t>(r0) * bw,
+      nearest.begin() + static_cast<std::ptrdiff_t>(r1 + 1) * bw, -1);
+    for (std::size_t i = 0; i < samples.size(); ++i)
     {
-      for (int x = std::max(0, cx - Band); x <= std::min(bw - 1, cx + Band); ++x)
+      const Sample& q = samples[i];
+      const int cy = static_cast<int>(std::lround(q.y));
+      if (cy + Band < r0 || cy - Band > r1)
       {
-        const float d2 = static_cast<float>((x - q.x) * (x - q.x) + (y - q.y) * (y - q.y));
-        const std::size_t at = static_cast<std::size_t>(y) * bw + x;
-        if (d2 < near2[at])
+        continue;
+      }
+      const int cx = static_cast<int>(std::lround(q.x));
+      for (int y = std::max(r0, cy - Band); y <= std::min(r1, cy + Band); ++y)
+      {
+        for (int x = std::max(0, cx - Band); x <= std::min(bw - 1, cx + Band); ++x)
         {
-          near2[at] = d2;
-          nearest[at] = static_cast<int>(i);
+          const float d2 = static_cast<float>((x - q.x) * (x - q.x) + (y - q.y) * (y - q.y));
+          const std::size_t at = static_cast<std::size_t>(y) * bw + x;
+          if (d2 < near2[at])
+          {
+            near2[at] = d2;
+            nearest[at] = static_cast<int>(i);
+          }
         }
       }
     }
-  }
-  const float band2 = static_cast<float>(Band * Band);
-  for (int y = 0; y < bh; ++y)
-  {
-    float* d = distance.ptr<float>(y);
-    const float* b = near2.data() + static_cast<std::size_t>(y) * bw;
-    for (int x = 0; x < bw; ++x)
+    for (int y = r0; y <= r1; ++y)
     {
-      if (b[x] <= band2)
+      float* d = distance.ptr<float>(y);
+      const float* b = near2.data() + static_cast<std::size_t>(y) * bw;
+      for (int x = 0; x < bw; ++x)
       {
-        d[x] = std::sqrt(b[x]);
+        if (b[x] <= band2)
+        {
+          d[x] = std::sqrt(b[x]);
+        }
       }
     }
-  }
+  });
   // Scaled so that a unit slope gives a unit gradient.
   cv::Sobel(distance, gx, CV_32F, 1, 0, 3, 0.125, 0.0, cv::BORDER_REPLICATE);
   cv::Sobel(distance, gy, CV_32F, 0, 1, 3, 0.125, 0.0, cv::BORDER_REPLICATE);
@@ -292,6 +337,7 @@ void RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
       out.distances[row + x] = d[x];
     }
   });
+  return true;
 }
 
 // A stroke resampled at unit spacing along its polyline (its end points kept).
@@ -332,32 +378,58 @@ std::vector<PixelPoint> Resample(const Stroke& stroke)
 
 namespace
 {
-void LineField(const Raster<int>& regions, const std::vector<LineSingularitySpline>& splines,
-  const StrokeFieldOptions& options, WeightedTensorRaster& out, Scratch& scratch)
+// Sizes `out` to the label image and gives the zero tensor, zero weight (and an infinite
+// distance, when `out` keeps distances) to every pixel whose label's field was not written.
+void ClearUnwritten(
+  const Raster<int>& regions, const std::vector<unsigned char>& written, WeightedTensorRaster& out)
 {
-  CheckLabels(regions);
-  out.width = regions.width;
-  out.height = regions.height;
-  out.tensors.assign(regions.data.size(), SymmetricTensor{});
-  out.weights.assign(regions.data.size(), 0.0);
-  out.distances.assign(regions.data.size(), std::numeric_limits<double>::infinity());
-  int maxLabel = 0;
-  const std::vector<Box> boxes = LabelBoxes(regions, maxLabel);
-  for (int k = 0; k <= maxLabel; ++k)
-  {
-    if (!boxes[static_cast<std::size_t>(k)].Empty())
+  const int W = regions.width;
+  ForRows(0, regions.height, [&](int y) {
+    const std::size_t row = static_cast<std::size_t>(y) * W;
+    const int* labels = regions.data.data() + row;
+    const bool distances = !out.distances.empty();
+    for (int x = 0; x < W; ++x)
     {
-      RegionLineField(regions, splines, k, boxes[static_cast<std::size_t>(k)], options.lineMargin,
-        out, scratch);
+      if (!written[static_cast<std::size_t>(labels[x])])
+      {
+        out.tensors[row + x] = {};
+        out.weights[row + x] = 0.0;
+        if (distances)
+        {
+          out.distances[row + x] = std::numeric_limits<double>::infinity();
+        }
+      }
     }
-  }
+  });
 }
 
-void UserField(const Raster<int>& regions, const std::vector<Stroke>& strokes,
-  const std::vector<int>& strokeRegions, const StrokeFieldOptions& options,
+void LineField(const Raster<int>& regions, const std::vector<Box>& boxes,
+  const std::vector<LineSingularitySpline>& splines, const StrokeFieldOptions& options,
   WeightedTensorRaster& out, Scratch& scratch)
 {
-  CheckLabels(regions);
+  out.width = regions.width;
+  out.height = regions.height;
+  // Every pixel is written once: by its region's field, or cleared after.
+  out.tensors.resize(regions.data.size());
+  out.weights.resize(regions.data.size());
+  out.distances.resize(regions.data.size());
+  std::vector<unsigned char> written(boxes.size(), 0);
+  for (std::size_t k = 0; k < boxes.size(); ++k)
+  {
+    written[k] = !boxes[k].Empty() &&
+      RegionLineField(regions, splines, static_cast<int>(k), boxes[k], options.lineMargin, out,
+        scratch);
+  }
+  ClearUnwritten(regions, written, out);
+}
+
+// Side of the pixel blocks that share one candidate list in the user field.
+constexpr int UserBlock = 16;
+
+void UserField(const Raster<int>& regions, const std::vector<Box>& boxes,
+  const std::vector<Stroke>& strokes, const std::vector<int>& strokeRegions,
+  const StrokeFieldOptions& options, WeightedTensorRaster& out, Scratch& scratch)
+{
   if (strokeRegions.size() != strokes.size())
   {
     throw Error("every stroke needs its region (" + std::to_string(strokes.size()) +
@@ -369,10 +441,11 @@ void UserField(const Raster<int>& regions, const std::vector<Stroke>& strokes,
   }
   out.width = regions.width;
   out.height = regions.height;
-  out.tensors.assign(regions.data.size(), SymmetricTensor{});
-  out.weights.assign(regions.data.size(), 0.0);
-  int maxLabel = 0;
-  const std::vector<Box> boxes = LabelBoxes(regions, maxLabel);
+  out.tensors.resize(regions.data.size());
+  out.weights.resize(regions.data.size());
+  out.distances.clear();
+  const int maxLabel = static_cast<int>(boxes.size()) - 1;
+  std::vector<unsigned char> written(boxes.size(), 0);
 
   // Per region: the resampled stroke points and the tensors T_j of their perpendiculars.
   std::vector<std::vector<PixelPoint>> points(static_cast<std::size_t>(maxLabel) + 1);
@@ -412,52 +485,118 @@ void UserField(const Raster<int>& regions, const std::vector<Stroke>& strokes,
       continue;
     }
     const PointTree tree(p);
+    written[static_cast<std::size_t>(r)] = 1;
     const std::vector<SymmetricTensor>& t = tensors[static_cast<std::size_t>(r)];
+    const int kk = std::min({ k, static_cast<int>(p.size()), PointTree::MaxNeighbours });
     std::vector<float>& dU = scratch.userDistance;
     dU.assign(static_cast<std::size_t>(box.x1 - box.x0 + 1) * (box.y1 - box.y0 + 1), -1.0f);
     const int bw = box.x1 - box.x0 + 1;
-    ForRows(box.y0, box.y1 + 1, [&](int y) {
-      PointTree::Neighbours found;
-      double bound = std::numeric_limits<double>::infinity();
-      const int* labels = regions.data.data() + static_cast<std::size_t>(y) * W;
-      for (int x = box.x0; x <= box.x1; ++x)
+    // Blocks of pixels: one candidate list per block (PointTree::BoxCandidates) holds every
+    // pixel's k nearest stroke points, found by scanning that short list.
+    const int blockRows = (box.y1 - box.y0) / UserBlock + 1;
+    ForRows(0, blockRows, [&](int by) {
+      std::vector<int> candidates;
+      std::vector<double> cx, cy, e2;
+      const int y0 = box.y0 + by * UserBlock, y1 = std::min(box.y1, y0 + UserBlock - 1);
+      for (int x0 = box.x0; x0 <= box.x1; x0 += UserBlock)
       {
-        if (labels[x] != r)
+        const int x1 = std::min(box.x1, x0 + UserBlock - 1);
+        // The block's own pixels of the region, and their bounding box.
+        int lx0 = x1 + 1, lx1 = x0 - 1, ly0 = y1 + 1, ly1 = y0 - 1;
+        for (int y = y0; y <= y1; ++y)
         {
-          bound = std::numeric_limits<double>::infinity();
+          const int* labels = regions.data.data() + static_cast<std::size_t>(y) * W;
+          for (int x = x0; x <= x1; ++x)
+          {
+            if (labels[x] == r)
+            {
+              lx0 = std::min(lx0, x);
+              lx1 = std::max(lx1, x);
+              ly0 = std::min(ly0, y);
+              ly1 = std::max(ly1, y);
+            }
+          }
+        }
+        if (lx1 < lx0)
+        {
           continue;
         }
-        // The previous pixel's k nearest points are k candidates: the k-th nearest of this
-        // pixel is no farther than the farthest of them, a tight bound that prunes the search.
-        if (found.count > 0 && std::isfinite(bound))
+        tree.BoxCandidates({ static_cast<double>(lx0), static_cast<double>(ly0),
+                             static_cast<double>(lx1), static_cast<double>(ly1) },
+          kk, candidates);
+        // Nearest to the block's centre first: a pixel's scan then meets its own nearest points
+        // early and rejects the rest on a well-predicted branch.
+        const double mx = 0.5 * (lx0 + lx1), my = 0.5 * (ly0 + ly1);
+        std::sort(candidates.begin(), candidates.end(), [&](int a, int b) {
+          const PixelPoint &pa = p[static_cast<std::size_t>(a)], &pb = p[static_cast<std::size_t>(b)];
+          return (pa[0] - mx) * (pa[0] - mx) + (pa[1] - my) * (pa[1] - my) <
+            (pb[0] - mx) * (pb[0] - mx) + (pb[1] - my) * (pb[1] - my);
+        });
+        cx.resize(candidates.size());
+        cy.resize(candidates.size());
+        e2.resize(candidates.size());
+        for (std::size_t i = 0; i < candidates.size(); ++i)
         {
-          double bound2 = 0.0;
-          for (int m = 0; m < found.count; ++m)
+          cx[i] = p[static_cast<std::size_t>(candidates[i])][0];
+          cy[i] = p[static_cast<std::size_t>(candidates[i])][1];
+        }
+        const int nc = static_cast<int>(candidates.size());
+        for (int y = ly0; y <= ly1; ++y)
+        {
+          const int* labels = regions.data.data() + static_cast<std::size_t>(y) * W;
+          for (int x = lx0; x <= lx1; ++x)
           {
-            const PixelPoint& q = p[static_cast<std::size_t>(found.index[m])];
-            const double dx = q[0] - x, dy = q[1] - y;
-            bound2 = std::max(bound2, dx * dx + dy * dy);
+            if (labels[x] != r)
+            {
+              continue;
+            }
+            // The kk smallest squared distances among the candidates, sorted.
+            double d2[PointTree::MaxNeighbours];
+            int id[PointTree::MaxNeighbours];
+            int count = 0;
+            for (int i = 0; i < nc; ++i)
+            {
+              const double ex = cx[static_cast<std::size_t>(i)] - x;
+              const double ey = cy[static_cast<std::size_t>(i)] - y;
+              e2[static_cast<std::size_t>(i)] = ex * ex + ey * ey;
+            }
+            for (int i = 0; i < nc; ++i)
+            {
+              const double e = e2[static_cast<std::size_t>(i)];
+              if (count == kk && !(e < d2[kk - 1]))
+              {
+                continue;
+              }
+              int m = count < kk ? count++ : kk - 1;
+              while (m > 0 && d2[m - 1] > e)
+              {
+                d2[m] = d2[m - 1];
+                id[m] = id[m - 1];
+                --m;
+              }
+              d2[m] = e;
+              id[m] = i;
+            }
+            const double d0 = std::sqrt(d2[0]);
+            // The nearest point's b is exp(0) = 1.
+            SymmetricTensor sum = t[static_cast<std::size_t>(candidates[static_cast<std::size_t>(id[0])])];
+            double wsum = 1.0;
+            for (int m = 1; m < count; ++m)
+            {
+              // b relative to the nearest point's, which stays finite far from the strokes.
+              const double b = std::exp(-(std::sqrt(d2[m]) - d0) * invLength);
+              const SymmetricTensor& tj =
+                t[static_cast<std::size_t>(candidates[static_cast<std::size_t>(id[m])])];
+              sum.xx += b * tj.xx;
+              sum.xy += b * tj.xy;
+              sum.yy += b * tj.yy;
+              wsum += b;
+            }
+            const std::size_t at = static_cast<std::size_t>(y) * W + x;
+            out.tensors[at] = { sum.xx / wsum, sum.xy / wsum, sum.yy / wsum };
+            dU[static_cast<std::size_t>(y - box.y0) * bw + (x - box.x0)] = static_cast<float>(d0);
           }
-          bound = std::sqrt(bound2) * (1.0 + 1e-12); // rounding must not drop a tie
         }
-        tree.Nearest({ static_cast<double>(x), static_cast<double>(y) }, k, bound, found);
-        const double d0 = found.distance[0];
-        SymmetricTensor sum;
-        double wsum = 0.0;
-        for (int m = 0; m < found.count; ++m)
-        {
-          // b relative to the nearest point's, which stays finite far from the strokes.
-          const double b = std::exp(-(found.distance[m] - d0) * invLength);
-          const SymmetricTensor& tj = t[static_cast<std::size_t>(found.index[m])];
-          sum.xx += b * tj.xx;
-          sum.xy += b * tj.xy;
-          sum.yy += b * tj.yy;
-          wsum += b;
-        }
-        const std::size_t at = static_cast<std::size_t>(y) * W + x;
-        out.tensors[at] = { sum.xx / wsum, sum.xy / wsum, sum.yy / wsum };
-        dU[static_cast<std::size_t>(y - box.y0) * bw + (x - box.x0)] = static_cast<float>(d0);
-        bound = found.distance[found.count - 1];
       }
     });
     float dmax = 0.0f;
@@ -477,6 +616,7 @@ void UserField(const Raster<int>& regions, const std::vector<Stroke>& strokes,
       }
     });
   }
+  ClearUnwritten(regions, written, out);
 }
 
 
@@ -494,53 +634,71 @@ void ColorField(const Raster<float>& image, const StrokeFieldOptions& options,
     throw Error("the colour filter's sigma must be in (0, 100]");
   }
   const int used = C == 1 ? 1 : 3;
-  cv::Mat &jxx = scratch.jxx, &jxy = scratch.jxy, &jyy = scratch.jyy;
-  for (cv::Mat* m : { &jxx, &jxy, &jyy })
-  {
-    m->create(H, W, CV_32F);
-    m->setTo(cv::Scalar(0));
-  }
-  const cv::Mat all(H, W, CV_32FC(C), const_cast<float*>(image.data.data()));
-  for (int c = 0; c < used; ++c)
-  {
-    cv::Mat &channel = scratch.channel, &dx = scratch.dx, &dy = scratch.dy;
-    cv::extractChannel(all, channel, c);
-    detail::GaussianGradient(channel, options.colorSigma, dx, dy);
-    cv::accumulateSquare(dx, jxx);
-    cv::accumulateProduct(dx, dy, jxy);
-    cv::accumulateSquare(dy, jyy);
-  }
   // Rounding leaves derivatives of a flat image at about 1e-7 of its values, not zero: a
   // gradient below 1e-5 of the image's value range (squared for e_1) is no gradient at all.
-  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-  for (int c = 0; c < used; ++c)
-  {
-    for (std::size_t k = static_cast<std::size_t>(c); k < image.data.size(); k += static_cast<std::size_t>(C))
+  // The same pass checks that every value is finite.
+  std::vector<float> lows(static_cast<std::size_t>(H), 0.0f), highs(lows.size(), 0.0f);
+  std::vector<unsigned char> finite(lows.size(), 1);
+  ForRows(0, H, [&](int y) {
+    const float* row = image.data.data() + static_cast<std::size_t>(y) * W * C;
+    float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+    bool ok = true;
+    for (int x = 0; x < W; ++x)
     {
-      const float v = image.data[k];
-      if (!std::isfinite(v))
+      for (int c = 0; c < used; ++c)
       {
-        throw Error("the image holds NaN or infinite values");
+        const float v = row[x * C + c];
+        ok = ok && std::isfinite(v);
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
       }
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
     }
+    lows[static_cast<std::size_t>(y)] = lo;
+    highs[static_cast<std::size_t>(y)] = hi;
+    finite[static_cast<std::size_t>(y)] = ok;
+  });
+  if (std::find(finite.begin(), finite.end(), 0) != finite.end())
+  {
+    throw Error("the image holds NaN or infinite values");
   }
+  const float lo = *std::min_element(lows.begin(), lows.end());
+  const float hi = *std::max_element(highs.begin(), highs.end());
   const double range = static_cast<double>(hi) - static_cast<double>(lo);
   const double floor = range > 0.0 ? 1e-10 * range * range : std::numeric_limits<double>::infinity();
+
+  // The used channels as one 1- or 3-channel matrix, filtered at once (OpenCV filters every
+  // channel of a matrix with the same kernels).
+  const cv::Mat all(H, W, CV_32FC(C), const_cast<float*>(image.data.data()));
+  cv::Mat channels = all; // a header: scratch.channel never points into the caller's image
+  if (C == 4)
+  {
+    scratch.channel.create(H, W, CV_32FC3);
+    const int pairs[] = { 0, 0, 1, 1, 2, 2 };
+    cv::mixChannels(&all, 1, &scratch.channel, 1, pairs, 3);
+    channels = scratch.channel;
+  }
+  cv::Mat &dx = scratch.dx, &dy = scratch.dy;
+  detail::GaussianGradient(channels, options.colorSigma, dx, dy);
   out.width = W;
   out.height = H;
   out.tensors.resize(static_cast<std::size_t>(W) * H);
   out.weights.resize(out.tensors.size());
-  // e_1, the major eigenvalue, into the weights first; e_1^max after.
+  // The structure tensor summed over the channels, e_1 (the major eigenvalue) into the weights
+  // first; e_1^max after.
   ForRows(0, H, [&](int y) {
-    const float* a = jxx.ptr<float>(y);
-    const float* b = jxy.ptr<float>(y);
-    const float* c = jyy.ptr<float>(y);
+    const float* gx = dx.ptr<float>(y);
+    const float* gy = dy.ptr<float>(y);
     for (int x = 0; x < W; ++x)
     {
+      double xx = 0.0, xy = 0.0, yy = 0.0;
+      for (int c = 0; c < used; ++c)
+      {
+        const double u = gx[x * used + c], v = gy[x * used + c];
+        xx += u * u;
+        xy += u * v;
+        yy += v * v;
+      }
       const std::size_t at = static_cast<std::size_t>(y) * W + x;
-      const double xx = a[x], xy = b[x], yy = c[x];
       const double e1 = 0.5 * (xx + yy + std::sqrt((xx - yy) * (xx - yy) + 4.0 * xy * xy));
       const bool some = e1 > floor;
       out.weights[at] = some ? e1 : 0.0;
@@ -565,7 +723,9 @@ WeightedTensorRaster LineTensorField(const Raster<int>& regions,
 {
   WeightedTensorRaster out;
   StrokeFieldWorkspace workspace;
-  LineField(regions, splines, options, out, *workspace.scratch);
+  CheckLabels(regions);
+  int maxLabel = 0;
+  LineField(regions, LabelBoxes(regions, maxLabel), splines, options, out, *workspace.scratch);
   return out;
 }
 
@@ -575,7 +735,10 @@ WeightedTensorRaster UserTensorField(const Raster<int>& regions,
 {
   WeightedTensorRaster out;
   StrokeFieldWorkspace workspace;
-  UserField(regions, strokes, strokeRegions, options, out, *workspace.scratch);
+  CheckLabels(regions);
+  int maxLabel = 0;
+  UserField(regions, LabelBoxes(regions, maxLabel), strokes, strokeRegions, options, out,
+    *workspace.scratch);
   return out;
 }
 
@@ -608,7 +771,7 @@ void CombineTensorFields(const WeightedTensorRaster& line, const WeightedTensorR
   out.tensors.resize(n);
   const bool fade = options.continuityBand > 0.0 && line.distances.size() == n;
   const double band = options.continuityBand;
-  out.lineWeights.assign(line.weights.begin(), line.weights.end());
+  out.lineWeights.resize(n);
   out.userWeights.resize(n);
   out.colorWeights.resize(n);
   ForRows(0, line.height, [&](int y) {
@@ -623,6 +786,7 @@ void CombineTensorFields(const WeightedTensorRaster& line, const WeightedTensorR
       }
       const double wl = line.weights[k], wu = f * user.weights[k];
       const double wc = f * std::max(color.weights[k] - wl, 0.0);
+      out.lineWeights[k] = wl;
       out.userWeights[k] = wu;
       out.colorWeights[k] = wc;
       const double s = wl + wu + wc;
@@ -660,8 +824,11 @@ void StrokeTensorField(const Raster<float>& image, const Raster<int>& regions,
       " x " + std::to_string(regions.height) + ") differ in size");
   }
   Scratch& scratch = *workspace.scratch;
-  LineField(regions, splines, options, workspace.line, scratch);
-  UserField(regions, strokes, strokeRegions, options, workspace.user, scratch);
+  CheckLabels(regions);
+  int maxLabel = 0;
+  const std::vector<Box> boxes = LabelBoxes(regions, maxLabel);
+  LineField(regions, boxes, splines, options, workspace.line, scratch);
+  UserField(regions, boxes, strokes, strokeRegions, options, workspace.user, scratch);
   ColorField(image, options, workspace.color, scratch);
   CombineTensorFields(workspace.line, workspace.user, workspace.color, options, out);
 }

@@ -86,8 +86,15 @@ GeodesicSteps MakeGeodesicSteps(
 /// The bucket queue GeodesicDistance works with; keep one to reuse its memory between calls.
 struct GeodesicQueue
 {
-  std::vector<std::vector<std::uint32_t>> buckets;
-  std::vector<unsigned char> settled;
+  /// A queued pixel (y << 16 | x) and the distance it was queued at: an entry whose distance is
+  /// no longer the pixel's was superseded by a shorter path, so every pixel is settled once.
+  struct Entry
+  {
+    std::uint32_t position;
+    float distance;
+  };
+  std::vector<std::vector<Entry>> buckets;
+  int box[4] = { 0, -1, 0, -1 }; ///< pixels reached by the last call: x0, x1, y0, y1
 };
 
 /// D(x; M, grad I) of eq. 1 on the 8-neighbour graph of the pixels with the step costs above:
@@ -106,9 +113,9 @@ struct SegmentationWorkspace
   Raster<float> grey, smooth, gradient, distance;
   GeodesicQueue queue;
   Raster<unsigned char> mask;
-  Raster<int> own, before;
-  std::vector<int> part;
-  std::vector<unsigned char> seen, holeSeen, bytes;
+  Raster<int> before;
+  std::vector<int> part, boxLabels;
+  std::vector<unsigned char> seen, holeSeen, bytes, tileReady;
   std::vector<std::size_t> stack;
 };
 
@@ -123,6 +130,17 @@ struct SegmentationWorkspace
  * result is empty).
  */
 bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& steps,
+  const SegmentationOptions& options, Raster<int>& regions, std::vector<int>& strokeRegions,
+  const std::function<bool(double)>& progress = {}, SegmentationWorkspace* workspace = nullptr);
+
+/**
+ * Grey image, bilateral smoothing, Sobel gradient and SegmentRegions in one call, with the same
+ * result as those steps on the whole image; but the smoothing and the gradient are made only in
+ * the 64 x 64 tiles the geodesic distance reaches (D <= tau), and the region steps work in the
+ * box of the pixels reached. Bad input throws tfd::Error as for SegmentStrokes; progress as for
+ * SegmentRegions.
+ */
+bool SegmentImage(const Raster<float>& image, const std::vector<Stroke>& strokes,
   const SegmentationOptions& options, Raster<int>& regions, std::vector<int>& strokeRegions,
   const std::function<bool(double)>& progress = {}, SegmentationWorkspace* workspace = nullptr);
 
