@@ -15,11 +15,10 @@ import sys
 import tfd
 from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
 from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper
 
 # The segmentation pictures' offscreen renderer: the image, faded, under the actors.
-from segmentation_pictures import render
+from segmentation_pictures import render, segment
 
 
 def lines(field, colour=(1.0, 1.0, 1.0)):
@@ -58,22 +57,10 @@ def weights_image(field):
 
 
 def main(name, tau, gamma, folder):
-    here = os.path.dirname(os.path.abspath(__file__))
-    data = os.path.join(here, "..", "Data", "Images")
-    reader = vtkPNGReader()
-    reader.SetFileName(os.path.join(data, name + ".png"))
-    reader.Update()
-    image = reader.GetOutput()
-
-    seg = tfd.tfdStrokeSegmentation()
-    seg.SetInputConnection(reader.GetOutputPort())
-    seg.SetStrokesFileName(os.path.join(data, name + ".json"))
-    seg.SetTau(tau)
-    seg.SetGamma(gamma)
-    seg.Update()
+    image, seg, strokes_path = segment(name, tau, gamma)
 
     # The strokes as polydata in world coordinates, for the user and combined fields.
-    stroke_lines = stroke_polydata(os.path.join(data, name + ".json"), image)
+    stroke_lines = stroke_polydata(strokes_path, image)
 
     fields = {
         "line": tfd.tfdLineTensorField(),

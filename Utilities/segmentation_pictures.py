@@ -79,20 +79,24 @@ def lines_actor(polydata, width, colour=None, by_type=False):
     return actor
 
 
-def main(name, tau, gamma, folder):
+def segment(name, tau, gamma):
+    """Data/Images/<name>.png segmented with its strokes file: (image, segmentation, strokes path)."""
     here = os.path.dirname(os.path.abspath(__file__))
     data = os.path.join(here, "..", "Data", "Images")
     reader = vtkPNGReader()
     reader.SetFileName(os.path.join(data, name + ".png"))
     reader.Update()
-    image = reader.GetOutput()
-
     seg = tfd.tfdStrokeSegmentation()
     seg.SetInputConnection(reader.GetOutputPort())
     seg.SetStrokesFileName(os.path.join(data, name + ".json"))
     seg.SetTau(tau)
     seg.SetGamma(gamma)
     seg.Update()
+    return reader.GetOutput(), seg, os.path.join(data, name + ".json")
+
+
+def main(name, tau, gamma, folder):
+    image, seg, _ = segment(name, tau, gamma)
 
     # 1. The region image over the reference image.
     table = vtkLookupTable()

@@ -1,6 +1,5 @@
 """`import tfd` from the system Python: a design -> field -> file pipeline and back."""
 
-import math
 import os
 import subprocess
 import tempfile

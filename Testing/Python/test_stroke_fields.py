@@ -5,8 +5,9 @@ import math
 import unittest
 
 import tfd
-from vtkmodules.vtkCommonCore import vtkCommand, vtkUnsignedCharArray, vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkImageData, vtkPolyData
+from polylines import polyline
+from vtkmodules.vtkCommonCore import vtkCommand, vtkUnsignedCharArray
+from vtkmodules.vtkCommonDataModel import vtkImageData
 
 
 def stripes(width, height, along):
@@ -26,15 +27,7 @@ def stripes(width, height, along):
 
 
 def stroke(points):
-    data = vtkPolyData()
-    pts = vtkPoints()
-    lines = vtkCellArray()
-    lines.InsertNextCell(len(points))
-    for x, y in points:
-        lines.InsertCellPoint(pts.InsertNextPoint(x, y, 0.0))
-    data.SetPoints(pts)
-    data.SetLines(lines)
-    return data
+    return polyline(points)
 
 
 def angle(e, dx, dy):

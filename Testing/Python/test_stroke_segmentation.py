@@ -4,8 +4,9 @@ out; bad input reported as a VTK error."""
 import unittest
 
 import tfd
-from vtkmodules.vtkCommonCore import vtkCommand, vtkPoints, vtkUnsignedCharArray
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkImageData, vtkPolyData
+from polylines import polyline
+from vtkmodules.vtkCommonCore import vtkCommand, vtkUnsignedCharArray
+from vtkmodules.vtkCommonDataModel import vtkImageData
 
 W, H = 96, 80
 
@@ -29,15 +30,7 @@ def disk_image():
 
 def stroke(points_down):
     """A polyline given in pixel coordinates (y down), in the image's world frame (y up)."""
-    pd = vtkPolyData()
-    pts = vtkPoints()
-    lines = vtkCellArray()
-    lines.InsertNextCell(len(points_down))
-    for x, y in points_down:
-        lines.InsertCellPoint(pts.InsertNextPoint(x, H - 1 - y, 0.0))
-    pd.SetPoints(pts)
-    pd.SetLines(lines)
-    return pd
+    return polyline([(x, H - 1 - y) for x, y in points_down])
 
 
 class StrokeSegmentation(unittest.TestCase):
