@@ -100,6 +100,30 @@ vtkSmartPointer<vtkTextureObject> FloatTexture(vtkOpenGLRenderWindow* window, in
   return t;
 }
 
+// The noise patterns (count slices of resolution^2 texels, as MakeIBFVNoise lays them out) as
+// a 3D texture, tiled over the picture in x and y.
+vtkSmartPointer<vtkTextureObject> NoiseTexture(
+  vtkOpenGLRenderWindow* window, int resolution, int count, const float* data)
+{
+  auto t = vtkSmartPointer<vtkTextureObject>::New();
+  t->SetContext(window);
+  t->SetInternalFormat(GL_R32F);
+  t->SetFormat(GL_RED);
+  t->SetDataType(GL_FLOAT);
+  t->SetWrapS(vtkTextureObject::Repeat);
+  t->SetWrapT(vtkTextureObject::Repeat);
+  t->SetWrapR(vtkTextureObject::ClampToEdge);
+  t->SetMinificationFilter(vtkTextureObject::Nearest);
+  t->SetMagnificationFilter(vtkTextureObject::Nearest);
+  if (!t->Create3DFromRaw(static_cast<unsigned int>(resolution),
+        static_cast<unsigned int>(resolution), static_cast<unsigned int>(count), 1, VTK_FLOAT,
+        const_cast<float*>(data)))
+  {
+    return nullptr;
+  }
+  return t;
+}
+
 vtkSmartPointer<vtkOpenGLFramebufferObject> TargetFor(
   vtkOpenGLRenderWindow* window, vtkTextureObject* texture)
 {
@@ -235,8 +259,7 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
     }
     window->MakeCurrent();
     gl.directions = FloatTexture(window, w, h, 4, texels.data(), true);
-    gl.noise = FloatTexture(
-      window, p.noiseResolution, p.noiseResolution * p.numberOfPatterns, 1, noise.data(), false);
+    gl.noise = NoiseTexture(window, p.noiseResolution, p.numberOfPatterns, noise.data());
     for (int k = 0; k < 2; ++k)
     {
       gl.images[k] = FloatTexture(window, w, h, 4, start.data(), true);
@@ -280,8 +303,9 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
     program->SetUniform2f("size", size);
     program->SetUniformf("advectionStep", static_cast<float>(p.advectionStep));
     program->SetUniformf("blendAlpha", static_cast<float>(p.blendAlpha));
-    program->SetUniformi("noiseResolution", p.noiseResolution);
-    program->SetUniformi("noiseCellSize", p.noiseCellSize);
+    const float span = static_cast<float>(p.noiseCellSize * p.noiseResolution);
+    const float noiseScale[2] = { w / span, h / span };
+    program->SetUniform2f("noiseScale", noiseScale);
     program->SetUniformf("contrast", static_cast<float>(p.contrast));
     for (long long f = 0; f < frames; ++f)
     {
@@ -293,7 +317,8 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
         state->vtkglViewport(0, 0, w, h);
         gl.images[gl.current]->Activate();
         program->SetUniformi("images", gl.images[gl.current]->GetTextureUnit());
-        program->SetUniformi("pattern", static_cast<int>(++gl.steps % p.numberOfPatterns));
+        const long long k = ++gl.steps % p.numberOfPatterns;
+        program->SetUniformf("pattern", (k + 0.5f) / p.numberOfPatterns);
         gl.advect->Render();
         gl.images[gl.current]->Deactivate();
         gl.current = next;

@@ -8,13 +8,12 @@
 in vec2 texCoord;
 uniform sampler2D images;     // rg: I_x, I_y of the previous step (b: their picture), linear
 uniform sampler2D directions; // xy: the eigenvector in pixels; z: cos^2 theta; w: inside
-uniform sampler2D noise;      // the patterns stacked along y, nearest filtering
+uniform sampler3D noise;      // pattern k in slice k; nearest filtering, repeating in x and y
 uniform vec2 size;            // the texture size in pixels
 uniform float advectionStep;
 uniform float blendAlpha;
-uniform int noiseResolution;
-uniform int noiseCellSize;
-uniform int pattern;
+uniform vec2 noiseScale;      // size / (noise cell size * noise resolution)
+uniform float pattern;        // the slice's centre, (k + 1/2) / number of patterns
 uniform float contrast;
 
 void main()
@@ -30,9 +29,9 @@ void main()
   vec2 fromY = clamp(here - advectionStep * vy, vec2(0.0), size - 1.0);
   float ix = texture(images, (fromX + 0.5) / size).r;
   float iy = texture(images, (fromY + 0.5) / size).g;
-  ivec2 texel = ivec2((p.x / noiseCellSize) % noiseResolution,
-    (p.y / noiseCellSize) % noiseResolution + pattern * noiseResolution);
-  float injected = blendAlpha * texelFetch(noise, texel, 0).r;
+  // Texel (p / cell) mod resolution of the pattern, without integer division (slow on CPU
+  // rasterizers): the fragment's centre lies half a pixel inside its noise cell.
+  float injected = blendAlpha * texture(noise, vec3(texCoord * noiseScale, pattern)).r;
   vec2 next = (1.0 - blendAlpha) * vec2(ix, iy) + injected;
   float value = next.x * d.z + next.y * (1.0 - d.z);
   gl_FragData[0] = vec4(next, clamp(0.5 + contrast * (value - 0.5), 0.0, 1.0), 1.0);
