@@ -5,6 +5,8 @@ set(classes
 # The GLSL sources become C++ strings at build time.
 set(shader_files
   glsl/tfdIBFVAdvectFS.glsl
+  glsl/tfdIBFVProxyFS.glsl
+  glsl/tfdIBFVProxyVS.glsl
   glsl/tfdIBFVSurfaceFragmentDec.glsl
   glsl/tfdIBFVSurfaceFragmentImpl.glsl
   glsl/tfdIBFVSurfaceVertexDec.glsl

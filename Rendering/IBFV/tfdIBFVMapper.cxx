@@ -7,14 +7,21 @@
 #include "IBFV.h"
 
 #include "tfdIBFVAdvectFS.h"
+#include "tfdIBFVProxyFS.h"
+#include "tfdIBFVProxyVS.h"
 #include "tfdIBFVSurfaceFragmentDec.h"
 #include "tfdIBFVSurfaceFragmentImpl.h"
 #include "tfdIBFVSurfaceVertexDec.h"
 #include "tfdIBFVSurfaceVertexImpl.h"
 
+#include "vtkActor.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkObjectFactory.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkOpenGLActor.h"
+#include "vtkOpenGLCamera.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLQuadHelper.h"
@@ -23,9 +30,11 @@
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkPolyData.h"
+#include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
@@ -38,6 +47,13 @@ struct tfdIBFVMapper::Internals
   vtkSmartPointer<vtkTextureObject> directions, noise, images[2];
   vtkSmartPointer<vtkOpenGLFramebufferObject> targets[2]; // targets[k] draws into images[k]
   std::unique_ptr<vtkOpenGLQuadHelper> advect;
+  // The domain's proxy: a rectangle over the bounds, the surface's colours baked into colours.
+  std::unique_ptr<vtkOpenGLQuadHelper> proxy;
+  vtkSmartPointer<vtkTextureObject> colours;
+  vtkUnsignedCharArray* colouredBy = nullptr; // the point colours baked (nullptr: white)
+  vtkMTimeType colouredAt = 0;
+  vtkNew<vtkMatrix4x4> toClip;
+  bool drewProxy = false;
   int current = 0;
   bool ready = false;
   long long steps = 0;
@@ -47,10 +63,13 @@ struct tfdIBFVMapper::Internals
   // What the textures were built from, and in which window.
   tfd::IBFVSource source;
   vtkOpenGLRenderWindow* window = nullptr;
+  tfd::TriangleMesh mesh;
+  std::vector<std::uint8_t> inside;
 
   void Release(vtkWindow* w)
   {
-    for (auto* t : { &this->directions, &this->noise, &this->images[0], &this->images[1] })
+    for (auto* t : { &this->directions, &this->noise, &this->images[0], &this->images[1],
+           &this->colours })
     {
       if (*t)
       {
@@ -66,11 +85,15 @@ struct tfdIBFVMapper::Internals
         f = nullptr;
       }
     }
-    if (this->advect)
+    for (auto* q : { &this->advect, &this->proxy })
     {
-      this->advect->ReleaseGraphicsResources(w);
-      this->advect.reset();
+      if (*q)
+      {
+        (*q)->ReleaseGraphicsResources(w);
+        q->reset();
+      }
     }
+    this->colouredBy = nullptr;
     this->ready = false;
     this->window = nullptr;
   }
@@ -274,6 +297,8 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
       return false;
     }
     gl.window = window;
+    gl.mesh = std::move(field.mesh);
+    gl.inside = std::move(d.inside);
     gl.source.Remember(input, tensors, p, this->Size);
     gl.current = 0;
     gl.steps = 0;
@@ -343,7 +368,182 @@ void tfdIBFVMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   {
     return;
   }
-  this->Superclass::RenderPiece(ren, act);
+  this->GL->drewProxy = this->DrawProxy(ren, act);
+  if (!this->GL->drewProxy)
+  {
+    this->Superclass::RenderPiece(ren, act);
+  }
+}
+
+bool tfdIBFVMapper::GetDrewProxy() const
+{
+  return this->GL->drewProxy;
+}
+
+vtkUnsignedCharArray* tfdIBFVMapper::ProxyColours(vtkActor* act, bool& possible)
+{
+  // The proxy draws what the surface would show unlit and opaque, coloured by the actor or by
+  // point colours; anything else (lighting, translucency, wireframe, cell colours, colours
+  // interpolated through a texture map, picking) takes the surface's own triangles.
+  vtkProperty* property = act->GetProperty();
+  possible = !property->GetLighting() && property->GetRepresentation() == VTK_SURFACE &&
+    !property->GetEdgeVisibility() && !act->HasTranslucentPolygonalGeometry() &&
+    !act->GetTexture();
+  if (!possible)
+  {
+    return nullptr;
+  }
+  int cellFlag = 0;
+  vtkUnsignedCharArray* colours = this->MapScalars(this->GetInput(), 1.0, cellFlag);
+  if (this->ColorCoordinates || (colours && (cellFlag != 0 ||
+        colours->GetNumberOfTuples() != this->GetInput()->GetNumberOfPoints() ||
+        colours->GetNumberOfComponents() != 4)))
+  {
+    possible = false;
+    return nullptr;
+  }
+  return colours;
+}
+
+bool tfdIBFVMapper::BakeColours(vtkUnsignedCharArray* colours)
+{
+  Internals& gl = *this->GL;
+  const vtkMTimeType at = colours ? colours->GetMTime() : 0;
+  if (gl.colours && gl.colouredBy == colours && gl.colouredAt == at)
+  {
+    return true;
+  }
+  // Each texel gets the point colours interpolated linearly at its centre, as the surface's
+  // triangles would (alpha: on the domain or not).
+  const int w = this->Size[0], h = this->Size[1];
+  const double dx = (gl.bounds[1] - gl.bounds[0]) / w, dy = (gl.bounds[3] - gl.bounds[2]) / h;
+  std::vector<unsigned char> texels(4 * static_cast<std::size_t>(w) * h, 255);
+  std::vector<double> channels[3];
+  if (colours)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      channels[c].resize(colours->GetNumberOfTuples());
+      for (vtkIdType k = 0; k < colours->GetNumberOfTuples(); ++k)
+      {
+        channels[c][k] = colours->GetValue(4 * k + c);
+      }
+    }
+  }
+  tfd::IBFVThreads(h, [&](int first, int last) {
+    tfd::TriangleMesh::Id hint = -1;
+    for (int j = first; j < last; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        const std::size_t k = static_cast<std::size_t>(j) * w + i;
+        unsigned char* t = texels.data() + 4 * k;
+        t[3] = gl.inside[k] ? 255 : 0;
+        if (!colours || !gl.inside[k])
+        {
+          continue;
+        }
+        const double x = gl.bounds[0] + (i + 0.5) * dx, y = gl.bounds[2] + (j + 0.5) * dy;
+        double rgb[3] = { 255.0, 255.0, 255.0 }, ignored = 0.0;
+        // (DeviatorAt interpolates any two point values linearly: here two of the channels.)
+        tfd::TriangleMesh::Id cell = hint;
+        if (tfd::DeviatorAt(gl.mesh, channels[0].data(), channels[1].data(), x, y, cell, rgb[0],
+              rgb[1]))
+        {
+          tfd::DeviatorAt(gl.mesh, channels[2].data(), channels[2].data(), x, y, cell, rgb[2],
+            ignored);
+          hint = cell;
+        }
+        for (int c = 0; c < 3; ++c)
+        {
+          t[c] = static_cast<unsigned char>(std::min(std::max(rgb[c], 0.0), 255.0) + 0.5);
+        }
+      }
+    }
+  });
+  if (gl.colours)
+  {
+    gl.colours->ReleaseGraphicsResources(gl.window);
+  }
+  gl.colours = vtkSmartPointer<vtkTextureObject>::New();
+  gl.colours->SetContext(gl.window);
+  gl.colours->SetWrapS(vtkTextureObject::ClampToEdge);
+  gl.colours->SetWrapT(vtkTextureObject::ClampToEdge);
+  gl.colours->SetMinificationFilter(vtkTextureObject::Linear);
+  gl.colours->SetMagnificationFilter(vtkTextureObject::Linear);
+  if (!gl.colours->Create2DFromRaw(static_cast<unsigned int>(w), static_cast<unsigned int>(h), 4,
+        VTK_UNSIGNED_CHAR, texels.data()))
+  {
+    gl.colours = nullptr;
+    return false;
+  }
+  gl.colouredBy = colours;
+  gl.colouredAt = at;
+  return true;
+}
+
+bool tfdIBFVMapper::DrawProxy(vtkRenderer* ren, vtkActor* act)
+{
+  Internals& gl = *this->GL;
+  bool possible = false;
+  vtkUnsignedCharArray* colours = this->ProxyColours(act, possible);
+  if (!possible || ren->GetSelector() || !this->BakeColours(colours))
+  {
+    return false;
+  }
+  if (!gl.proxy)
+  {
+    gl.proxy.reset(new vtkOpenGLQuadHelper(gl.window, tfdIBFVProxyVS, tfdIBFVProxyFS, ""));
+  }
+  if (!gl.proxy->Program)
+  {
+    return false;
+  }
+  // Model to clip coordinates, as the polygonal mapper composes them (VTK keeps them transposed).
+  vtkMatrix4x4 *wcvc = nullptr, *vcdc = nullptr, *wcdc = nullptr;
+  vtkMatrix3x3* normals = nullptr;
+  static_cast<vtkOpenGLCamera*>(ren->GetActiveCamera())
+    ->GetKeyMatrices(ren, wcvc, normals, vcdc, wcdc);
+  if (act->GetIsIdentity())
+  {
+    gl.toClip->DeepCopy(wcdc);
+  }
+  else
+  {
+    vtkMatrix4x4* mcwc = nullptr;
+    vtkMatrix3x3* actorNormals = nullptr;
+    static_cast<vtkOpenGLActor*>(act)->GetKeyMatrices(mcwc, actorNormals);
+    vtkMatrix4x4::Multiply4x4(mcwc, wcdc, gl.toClip);
+  }
+  // The unlit colour VTK gives a surface: ambient plus diffuse, each the property's colour or
+  // the point colour.
+  vtkProperty* property = act->GetProperty();
+  float factor[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    factor[c] = static_cast<float>(colours
+        ? property->GetAmbient() + property->GetDiffuse()
+        : property->GetAmbient() * property->GetAmbientColor()[c] +
+          property->GetDiffuse() * property->GetDiffuseColor()[c]);
+  }
+  double b[6];
+  this->GetInput()->GetBounds(b);
+  const float bounds[4] = { static_cast<float>(gl.bounds[0]), static_cast<float>(gl.bounds[2]),
+    static_cast<float>(gl.bounds[1]), static_cast<float>(gl.bounds[3]) };
+  gl.window->GetShaderCache()->ReadyShaderProgram(gl.proxy->Program);
+  vtkShaderProgram* program = gl.proxy->Program;
+  gl.images[gl.current]->Activate();
+  gl.colours->Activate();
+  program->SetUniformi("images", gl.images[gl.current]->GetTextureUnit());
+  program->SetUniformi("colours", gl.colours->GetTextureUnit());
+  program->SetUniformMatrix("MCDCMatrix", gl.toClip);
+  program->SetUniform4f("bounds", bounds);
+  program->SetUniformf("planeZ", static_cast<float>(0.5 * (b[4] + b[5])));
+  program->SetUniform3f("colourFactor", factor);
+  gl.proxy->Render();
+  gl.colours->Deactivate();
+  gl.images[gl.current]->Deactivate();
+  return true;
 }
 
 void tfdIBFVMapper::ReplaceShaderValues(

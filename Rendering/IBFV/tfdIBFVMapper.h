@@ -30,6 +30,7 @@
 #include <memory> // for std::unique_ptr
 
 class vtkRenderWindow;
+class vtkUnsignedCharArray;
 
 class TFDRENDERINGIBFV_EXPORT tfdIBFVMapper : public vtkOpenGLPolyDataMapper
 {
@@ -91,6 +92,14 @@ public:
   long long GetFrame() const;
 
   /**
+   * Whether the last render drew the domain's proxy (one rectangle over the bounds, the
+   * surface's colours baked into a texture) rather than the surface's triangles. The proxy is
+   * drawn when the actor is unlit, opaque, a surface without edges or texture, coloured by the
+   * actor or by point colours, and not being picked; otherwise the triangles are.
+   */
+  bool GetDrewProxy() const;
+
+  /**
    * Whether window can run the mapper: an OpenGL render window that can render into floating
    * point textures. Makes window's context current; the window must have been rendered once.
    */
@@ -131,6 +140,11 @@ private:
   // Builds (when the field or parameters changed) and advances the textures; false if nothing
   // can be drawn.
   bool PrepareTextures(vtkRenderer* ren);
+  // The proxy: the point colours it bakes (nullptr: none) and whether it can be drawn at all;
+  // the baked texture; the draw (false: draw the triangles instead).
+  vtkUnsignedCharArray* ProxyColours(vtkActor* act, bool& possible);
+  bool BakeColours(vtkUnsignedCharArray* colours);
+  bool DrawProxy(vtkRenderer* ren, vtkActor* act);
 };
 
 #endif

@@ -16,6 +16,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkExecutive.h"
 #include "vtkImageData.h"
@@ -185,6 +186,7 @@ TEST(IBFVMapper, FrameBufferIsTheCpuPictureAndFollowsTheField)
   Scene scene(surface);
   SKIP_UNLESS_SUPPORTED(scene);
   EXPECT_EQ(scene.mapper->GetFrame(), 0);
+  EXPECT_TRUE(scene.mapper->GetDrewProxy()); // unlit and opaque: one rectangle over the bounds
   const std::vector<double> frame0 = scene.Grab();
   // One texel per window pixel, texel centres on pixel centres: the CPU filter's picture. (Mesa's
   // float texture filtering matches the CPU's bilinear weights to a grey level; a GPU whose
@@ -211,6 +213,74 @@ TEST(IBFVMapper, FrameBufferIsTheCpuPictureAndFollowsTheField)
   scene.window->Render();
   EXPECT_EQ(scene.mapper->GetFrame(), 2);
   EXPECT_EQ(scene.Grab(), frame2);
+}
+
+TEST(IBFVMapper, LitSurfaceDrawsItsTrianglesWithTheSamePicture)
+{
+  // Lighting needs the surface's own triangles; a headlight straight onto the plane (diffuse 1,
+  // no ambient or specular) leaves the colour white, so the picture is the CPU filter's again.
+  vtkSmartPointer<vtkPolyData> surface = Surface();
+  Scene scene(surface);
+  scene.actor->GetProperty()->LightingOn();
+  SKIP_UNLESS_SUPPORTED(scene);
+  EXPECT_FALSE(scene.mapper->GetDrewProxy());
+  EXPECT_LT(MeanAbsoluteDifference(scene.Grab(), CpuPicture(surface, 0)), 0.01);
+  scene.window->Render();
+  EXPECT_LT(MeanAbsoluteDifference(scene.Grab(), CpuPicture(surface, 1)), 0.01);
+  // Unlit again, the proxy takes over and shows the next frame.
+  scene.actor->GetProperty()->LightingOff();
+  scene.window->Render();
+  EXPECT_TRUE(scene.mapper->GetDrewProxy());
+  EXPECT_LT(MeanAbsoluteDifference(scene.Grab(), CpuPicture(surface, 2)), 0.01);
+}
+
+TEST(IBFVMapper, TheProxyDrawsOnlyTheMeshesDomain)
+{
+  // The square without its upper right corner: the proxy covers the bounds, but only the texels
+  // on the mesh are drawn, and the picture is the CPU filter's (black off the mesh) again.
+  vtkSmartPointer<vtkPolyData> square = Surface();
+  vtkNew<vtkCellArray> kept;
+  for (vtkIdType c = 0; c < square->GetNumberOfCells(); ++c)
+  {
+    double centre[2] = { 0.0, 0.0 };
+    vtkIdList* ids = square->GetCell(c)->GetPointIds();
+    for (vtkIdType k = 0; k < 3; ++k)
+    {
+      centre[0] += square->GetPoint(ids->GetId(k))[0] / 3.0;
+      centre[1] += square->GetPoint(ids->GetId(k))[1] / 3.0;
+    }
+    if (centre[0] < 0.5 || centre[1] < 0.5)
+    {
+      kept->InsertNextCell(ids);
+    }
+  }
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(square->GetPoints());
+  surface->SetPolys(kept);
+  surface->GetPointData()->ShallowCopy(square->GetPointData());
+  Scene scene(surface);
+  SKIP_UNLESS_SUPPORTED(scene);
+  EXPECT_TRUE(scene.mapper->GetDrewProxy());
+  const std::vector<double> frame = scene.Grab();
+  EXPECT_LT(MeanAbsoluteDifference(frame, CpuPicture(surface, 0)), 0.01);
+  long drawn = 0;
+  for (int j = 196; j < 256; ++j) // y > 0.53
+  {
+    for (int i = 196; i < 256; ++i)
+    {
+      drawn += frame[j * 256 + i] > 0.0;
+    }
+  }
+  EXPECT_EQ(drawn, 0);
+  double sum = 0.0;
+  for (int j = 0; j < 128; ++j)
+  {
+    for (int i = 0; i < 256; ++i)
+    {
+      sum += frame[j * 256 + i];
+    }
+  }
+  EXPECT_GT(sum / (128 * 256), 0.2); // the lower half is the texture
 }
 
 TEST(IBFVMapper, ResizeZoomAndPanKeepTheTextureOnTheField)

@@ -138,6 +138,7 @@ TEST(IBFVRegression, MapperWithOverlays)
   window->Render(); // frame 1
   window->Render(); // frame 2
   ASSERT_EQ(mapper->GetFrame(), 2);
+  EXPECT_TRUE(mapper->GetDrewProxy()); // the anisotropy's colours baked into the proxy's texture
   ExpectBaseline("IBFVMapperOverlays", [&](vtkTesting* t, std::ostream& log) {
     t->SetRenderWindow(window);
     return t->RegressionTest(10.0, log);
