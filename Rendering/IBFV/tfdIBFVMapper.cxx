@@ -52,6 +52,7 @@ struct tfdIBFVMapper::Internals
   vtkSmartPointer<vtkTextureObject> colours;
   vtkUnsignedCharArray* colouredBy = nullptr; // the point colours baked (nullptr: white)
   vtkMTimeType colouredAt = 0;
+  bool plain = false; // no colours to bake: white on the whole rectangle
   vtkNew<vtkMatrix4x4> toClip;
   bool drewProxy = false;
   int current = 0;
@@ -94,6 +95,7 @@ struct tfdIBFVMapper::Internals
       }
     }
     this->colouredBy = nullptr;
+    this->plain = false;
     this->ready = false;
     this->window = nullptr;
   }
@@ -409,9 +411,23 @@ bool tfdIBFVMapper::BakeColours(vtkUnsignedCharArray* colours)
 {
   Internals& gl = *this->GL;
   const vtkMTimeType at = colours ? colours->GetMTime() : 0;
-  if (gl.colours && gl.colouredBy == colours && gl.colouredAt == at)
+  if ((gl.colours || gl.plain) && gl.colouredBy == colours && gl.colouredAt == at)
   {
     return true;
+  }
+  if (gl.colours)
+  {
+    gl.colours->ReleaseGraphicsResources(gl.window);
+    gl.colours = nullptr;
+  }
+  gl.colouredBy = colours;
+  gl.colouredAt = at;
+  gl.plain = !colours && std::all_of(gl.inside.begin(), gl.inside.end(), [](std::uint8_t in) {
+    return in != 0;
+  });
+  if (gl.plain)
+  {
+    return true; // white everywhere: nothing to bake
   }
   // Each texel gets the point colours interpolated linearly at its centre, as the surface's
   // triangles would (alpha: on the domain or not).
@@ -461,10 +477,6 @@ bool tfdIBFVMapper::BakeColours(vtkUnsignedCharArray* colours)
       }
     }
   });
-  if (gl.colours)
-  {
-    gl.colours->ReleaseGraphicsResources(gl.window);
-  }
   gl.colours = vtkSmartPointer<vtkTextureObject>::New();
   gl.colours->SetContext(gl.window);
   gl.colours->SetWrapS(vtkTextureObject::ClampToEdge);
@@ -475,10 +487,9 @@ bool tfdIBFVMapper::BakeColours(vtkUnsignedCharArray* colours)
         VTK_UNSIGNED_CHAR, texels.data()))
   {
     gl.colours = nullptr;
+    gl.colouredBy = nullptr;
     return false;
   }
-  gl.colouredBy = colours;
-  gl.colouredAt = at;
   return true;
 }
 
@@ -533,15 +544,22 @@ bool tfdIBFVMapper::DrawProxy(vtkRenderer* ren, vtkActor* act)
   gl.window->GetShaderCache()->ReadyShaderProgram(gl.proxy->Program);
   vtkShaderProgram* program = gl.proxy->Program;
   gl.images[gl.current]->Activate();
-  gl.colours->Activate();
   program->SetUniformi("images", gl.images[gl.current]->GetTextureUnit());
-  program->SetUniformi("colours", gl.colours->GetTextureUnit());
+  program->SetUniformi("baked", gl.colours ? 1 : 0);
+  if (gl.colours)
+  {
+    gl.colours->Activate();
+    program->SetUniformi("colours", gl.colours->GetTextureUnit());
+  }
   program->SetUniformMatrix("MCDCMatrix", gl.toClip);
   program->SetUniform4f("bounds", bounds);
   program->SetUniformf("planeZ", static_cast<float>(0.5 * (b[4] + b[5])));
   program->SetUniform3f("colourFactor", factor);
   gl.proxy->Render();
-  gl.colours->Deactivate();
+  if (gl.colours)
+  {
+    gl.colours->Deactivate();
+  }
   gl.images[gl.current]->Deactivate();
   return true;
 }

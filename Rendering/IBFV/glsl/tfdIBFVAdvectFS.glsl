@@ -27,8 +27,14 @@ void main()
   vec2 here = vec2(p);
   vec2 fromX = clamp(here - advectionStep * vx, vec2(0.0), size - 1.0);
   vec2 fromY = clamp(here - advectionStep * vy, vec2(0.0), size - 1.0);
-  float ix = texture(images, (fromX + 0.5) / size).r;
-  float iy = texture(images, (fromY + 0.5) / size).g;
+  // Where both components have the same sign V_x = V_y, and one lookup serves both images.
+  vec2 from = texture(images, (fromX + 0.5) / size).rg;
+  float ix = from.r;
+  float iy = from.g;
+  if ((e.x < 0.0) != (e.y < 0.0))
+  {
+    iy = texture(images, (fromY + 0.5) / size).g;
+  }
   // Texel (p / cell) mod resolution of the pattern, without integer division (slow on CPU
   // rasterizers): the fragment's centre lies half a pixel inside its noise cell.
   float injected = blendAlpha * texture(noise, vec3(texCoord * noiseScale, pattern)).r;
