@@ -7,10 +7,14 @@
  * vector fields V_x and V_y of the major (or minor) eigenvector (eq. 3-4), are kept in floating
  * point textures of Size[0] x Size[1] texels over the input's bounds and advanced on the GPU by
  * StepsPerFrame steps at every render (the first render also runs WarmUpFrames frames), each a
- * full-screen pass into a framebuffer object. The surface is then drawn as an ordinary polygonal
- * surface whose fragment colour (the actor's colour, or the scalar colours through the lookup
- * table: the anisotropy or the field's own colours) is multiplied by
- * I = I_x cos^2 theta + I_y sin^2 theta.
+ * full-screen pass into a framebuffer object. The surface's colour (the actor's colour, or the
+ * scalar colours through the lookup table: the anisotropy or the field's own colours) is then
+ * multiplied by I = I_x cos^2 theta + I_y sin^2 theta. An unlit, opaque surface coloured by the
+ * actor or by point colours is drawn as a proxy, one rectangle over the input's bounds, its
+ * colours (and which texels lie on the mesh) baked once into a texture, so that a frame costs
+ * the same whatever the number of triangles; otherwise (lighting, translucency, wireframe, cell
+ * colours, picking) the surface's own triangles are drawn with the texture. GetDrewProxy says
+ * which.
  *
  * The texture lives on the field, not on the screen, so resizing the window, zooming and
  * panning show the same picture; the texture's resolution is Size, not the window's.
