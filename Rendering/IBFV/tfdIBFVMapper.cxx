@@ -64,7 +64,7 @@ struct tfdIBFVMapper::Internals
   // What the textures were built from, and in which window.
   tfd::IBFVSource source;
   vtkOpenGLRenderWindow* window = nullptr;
-  tfd::TriangleMesh mesh;
+  std::unique_ptr<tfd::TensorFieldInput> field;
   std::vector<std::uint8_t> inside;
 
   void Release(vtkWindow* w)
@@ -96,6 +96,8 @@ struct tfdIBFVMapper::Internals
     }
     this->colouredBy = nullptr;
     this->plain = false;
+    this->field.reset();
+    this->inside.clear();
     this->ready = false;
     this->window = nullptr;
   }
@@ -230,7 +232,9 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
   if (!same)
   {
     gl.Release(window);
-    tfd::TensorFieldInput field;
+    // Kept for baking the proxy's colours (its mesh refers to the domain's storage: no copies).
+    gl.field.reset(new tfd::TensorFieldInput);
+    tfd::TensorFieldInput& field = *gl.field;
     if (why.empty())
     {
       why = tfd::ReadTensorFieldInput(input, tensors, field);
@@ -299,7 +303,6 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
       return false;
     }
     gl.window = window;
-    gl.mesh = std::move(field.mesh);
     gl.inside = std::move(d.inside);
     gl.source.Remember(input, tensors, p, this->Size);
     gl.current = 0;
@@ -463,11 +466,12 @@ bool tfdIBFVMapper::BakeColours(vtkUnsignedCharArray* colours)
         double rgb[3] = { 255.0, 255.0, 255.0 }, ignored = 0.0;
         // (DeviatorAt interpolates any two point values linearly: here two of the channels.)
         tfd::TriangleMesh::Id cell = hint;
-        if (tfd::DeviatorAt(gl.mesh, channels[0].data(), channels[1].data(), x, y, cell, rgb[0],
-              rgb[1]))
+        const tfd::TriangleMesh& mesh = gl.field->mesh;
+        if (tfd::DeviatorAt(
+              mesh, channels[0].data(), channels[1].data(), x, y, cell, rgb[0], rgb[1]))
         {
-          tfd::DeviatorAt(gl.mesh, channels[2].data(), channels[2].data(), x, y, cell, rgb[2],
-            ignored);
+          tfd::DeviatorAt(
+            mesh, channels[2].data(), channels[2].data(), x, y, cell, rgb[2], ignored);
           hint = cell;
         }
         for (int c = 0; c < 3; ++c)
