@@ -625,4 +625,5 @@ void tfdIBFVMapper::PrintSelf(ostream& os, vtkIndent indent)
   tfd::PrintIBFVParameters(*this, os, indent);
   os << indent << "Animate: " << this->Animate << "\n";
   os << indent << "Frame: " << this->GL->frame << "\n";
+  os << indent << "DrewProxy: " << this->GL->drewProxy << "\n";
 }
