@@ -7,10 +7,14 @@
  * vector fields V_x and V_y of the major (or minor) eigenvector (eq. 3-4), are kept in floating
  * point textures of Size[0] x Size[1] texels over the input's bounds and advanced on the GPU by
  * StepsPerFrame steps at every render (the first render also runs WarmUpFrames frames), each a
- * full-screen pass into a framebuffer object. The surface is then drawn as an ordinary polygonal
- * surface whose fragment colour (the actor's colour, or the scalar colours through the lookup
- * table: the anisotropy or the field's own colours) is multiplied by
- * I = I_x cos^2 theta + I_y sin^2 theta.
+ * full-screen pass into a framebuffer object. The surface's colour (the actor's colour, or the
+ * scalar colours through the lookup table: the anisotropy or the field's own colours) is then
+ * multiplied by I = I_x cos^2 theta + I_y sin^2 theta. An unlit, opaque surface coloured by the
+ * actor or by point colours is drawn as a proxy, one rectangle over the input's bounds, its
+ * colours (and which texels lie on the mesh) baked once into a texture, so that a frame costs
+ * the same whatever the number of triangles; otherwise (lighting, translucency, wireframe, cell
+ * colours, picking) the surface's own triangles are drawn with the texture. GetDrewProxy says
+ * which.
  *
  * The texture lives on the field, not on the screen, so resizing the window, zooming and
  * panning show the same picture; the texture's resolution is Size, not the window's.
@@ -30,6 +34,7 @@
 #include <memory> // for std::unique_ptr
 
 class vtkRenderWindow;
+class vtkUnsignedCharArray;
 
 class TFDRENDERINGIBFV_EXPORT tfdIBFVMapper : public vtkOpenGLPolyDataMapper
 {
@@ -91,6 +96,14 @@ public:
   long long GetFrame() const;
 
   /**
+   * Whether the last render drew the domain's proxy (one rectangle over the bounds, the
+   * surface's colours baked into a texture) rather than the surface's triangles. The proxy is
+   * drawn when the actor is unlit, opaque, a surface without edges or texture, coloured by the
+   * actor or by point colours, and not being picked; otherwise the triangles are.
+   */
+  bool GetDrewProxy() const;
+
+  /**
    * Whether window can run the mapper: an OpenGL render window that can render into floating
    * point textures. Makes window's context current; the window must have been rendered once.
    */
@@ -131,6 +144,11 @@ private:
   // Builds (when the field or parameters changed) and advances the textures; false if nothing
   // can be drawn.
   bool PrepareTextures(vtkRenderer* ren);
+  // The proxy: the point colours it bakes (nullptr: none) and whether it can be drawn at all;
+  // the baked texture; the draw (false: draw the triangles instead).
+  vtkUnsignedCharArray* ProxyColours(vtkActor* act, bool& possible);
+  bool BakeColours(vtkUnsignedCharArray* colours);
+  bool DrawProxy(vtkRenderer* ren, vtkActor* act);
 };
 
 #endif
