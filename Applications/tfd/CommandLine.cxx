@@ -92,6 +92,23 @@ bool CommandLine::Has(const std::string& longName) const
   return this->Given.count(longName) > 0;
 }
 
+void CommandLine::Require(const std::string& longName) const
+{
+  if (this->Has(longName))
+  {
+    return;
+  }
+  for (const Spec& spec : this->Specs)
+  {
+    if (spec.longName == longName)
+    {
+      throw UsageError{ "missing " + (spec.shortName.empty() ? spec.longName : spec.shortName) +
+        (spec.metavar.empty() ? "" : " " + spec.metavar) };
+    }
+  }
+  throw UsageError{ "missing " + longName };
+}
+
 const std::vector<std::string>& CommandLine::Values(const std::string& longName) const
 {
   static const std::vector<std::string> none;

@@ -31,6 +31,8 @@ public:
   bool Parse(const std::vector<std::string>& args);
 
   bool Has(const std::string& longName) const;
+  /// Throws UsageError ("missing -o FIELD", from the option's own names) unless it was given.
+  void Require(const std::string& longName) const;
   /// The option's values; empty if not given.
   const std::vector<std::string>& Values(const std::string& longName) const;
   std::string Value(const std::string& longName, const std::string& fallback = "") const;

@@ -58,10 +58,7 @@ int Edit(const std::vector<std::string>& args)
   {
     throw UsageError{ "--region, --iterations and --uniform do not go with --cancel or --move" };
   }
-  if (!cl.Has("--output"))
-  {
-    throw UsageError{ "missing -o OUT" };
-  }
+  cl.Require("--output");
   if (cl.Has("--smooth") && cl.Has("--region"))
   {
     throw UsageError{ "--smooth takes its polygon itself; --region is for --rotate and --reflect" };

@@ -38,10 +38,7 @@ int Field(const std::vector<std::string>& args)
   {
     return 0;
   }
-  if (!cl.Has("--output"))
-  {
-    throw UsageError{ "missing -o FIELD" };
-  }
+  cl.Require("--output");
   if (cl.Has("--mesh") && cl.Has("--resolution"))
   {
     throw UsageError{ "--resolution applies to the design's grid, not to --mesh" };

@@ -58,10 +58,7 @@ int Render(const std::vector<std::string>& args)
   {
     return 0;
   }
-  if (!cl.Has("--output"))
-  {
-    throw UsageError{ "missing -o OUT.png" };
-  }
+  cl.Require("--output");
   PictureOptions picture;
   if (cl.Has("--size"))
   {

@@ -68,10 +68,7 @@ int Strokes(const std::vector<std::string>& args)
   {
     return 0;
   }
-  if (!cl.Has("--output"))
-  {
-    throw UsageError{ "missing -o FIELD.vti" };
-  }
+  cl.Require("--output");
   tfd::SegmentationOptions options;
   if (cl.Has("--tau"))
   {
