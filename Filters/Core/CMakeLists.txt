@@ -15,6 +15,7 @@ add_library(tfdCore
   DesignElement.cxx
   DesignFile.cxx
   FieldEdits.cxx
+  GeodesicSweep.cxx
   GridHarmonicFill.cxx
   Hyperstreamlines.cxx
   IBFV.cxx

@@ -1,6 +1,7 @@
 #include "StrokeSegmentation.h"
 
 #include "Error.h"
+#include "GeodesicSweep.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/core/hal/intrin.hpp>
@@ -75,7 +76,21 @@ void GreyImage(const Raster<float>& image, Raster<float>& grey)
   Reshape(grey, image.width, image.height, 1, 0.0f);
   const std::size_t n = grey.data.size();
   const std::size_t c = static_cast<std::size_t>(image.channels);
-  for (std::size_t i = 0; i < n; ++i)
+  std::size_t i = 0;
+  if (c == 3)
+  {
+    // Four pixels at a time, the same products and sums as below in the same order.
+    using cv::v_float32x4;
+    const v_float32x4 wr = cv::v_setall_f32(0.299f), wg = cv::v_setall_f32(0.587f),
+                      wb = cv::v_setall_f32(0.114f);
+    for (; i + 4 <= n; i += 4)
+    {
+      v_float32x4 r, g, b;
+      cv::v_load_deinterleave(image.data.data() + 3 * i, r, g, b);
+      cv::v_store(grey.data.data() + i, wr * r + wg * g + wb * b);
+    }
+  }
+  for (; i < n; ++i)
   {
     const float* p = image.data.data() + i * c;
     grey.data[i] = c >= 3 ? 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2] : p[0];
@@ -244,206 +259,6 @@ GeodesicSteps MakeGeodesicSteps(
   return s;
 }
 
-namespace
-{
-// Step cost of eq. 2 for the straight step d from pixel a to pixel b: the mean Sobel gradient of
-// the two pixels along d, but never less than the grey difference across the step, so that no
-// path slips diagonally between two pixels of different grey where both gradients happen to lie
-// across the step (where three regions meet).
-inline float StepCost(const GeodesicSteps& s, std::size_t a, std::size_t b, float dx, float dy)
-{
-  const float* g = s.gradient;
-  const float gx = 0.5f * (g[2 * a] + g[2 * b]);
-  const float gy = 0.5f * (g[2 * a + 1] + g[2 * b + 1]);
-  const float along = std::max(std::abs(gx * dx + gy * dy), std::abs(s.grey[b] - s.grey[a]));
-  return std::sqrt(dx * dx + dy * dy + s.gamma2 * along * along);
-}
-} // namespace
-
-namespace
-{
-// Dijkstra over the 8-neighbour graph with a bucket queue of width 1 (Dial's algorithm): every
-// step costs at least 1, so a pixel taken from bucket floor(D) can no longer be improved by
-// anything still queued, and one sweep through the buckets gives the exact graph distance.
-// Queued pixels are packed as y << 16 | x: no division to find a pixel's neighbours. The seeds
-// are in bucket 0 with D = 0; ensure(x, y) is called before a pixel's steps are first read
-// (the lazy smoothing of SegmentImage). Pixels beyond `maximum` are never queued. q.box gets the
-// bounding box of the pixels reached.
-// Queues pixel j (packed position p) at distance v.
-inline void Queue(GeodesicQueue& q, float v, std::uint32_t p)
-{
-  const std::size_t b = static_cast<std::size_t>(v);
-  if (b >= q.buckets.size())
-  {
-    q.buckets.resize(std::max(b + 1, 2 * q.buckets.size()));
-  }
-  q.buckets[b].push_back({ p, v });
-}
-
-// The eight steps from interior pixel i (packed position p, distance d) at once, four lanes at a
-// time with OpenCV's portable SIMD: the same arithmetic as StepCost in the same order, so the
-// same floats, but no branch per neighbour (whether a step improves is a coin toss for the branch
-// predictor on a wave front). Neighbours in the order up-left, up, up-right, left | right,
-// down-left, down, down-right.
-inline void RelaxInterior(const GeodesicSteps& s, float* D, std::size_t i, std::uint32_t p,
-  float d, float maximum, GeodesicQueue& q)
-{
-  using cv::v_float32x4;
-  const std::size_t W = static_cast<std::size_t>(s.width);
-  const std::size_t u = i - W, l = i + W;
-  const v_float32x4 d0(D[u - 1], D[u], D[u + 1], D[i - 1]);
-  const v_float32x4 d1(D[i + 1], D[l - 1], D[l], D[l + 1]);
-  const v_float32x4 vd = cv::v_setall_f32(d);
-  const v_float32x4 len0(2.0f, 1.0f, 2.0f, 1.0f), len1(1.0f, 2.0f, 1.0f, 2.0f);
-  const v_float32x4 root0(1.41421356f, 1.0f, 1.41421356f, 1.0f);
-  const v_float32x4 root1(1.0f, 1.41421356f, 1.0f, 1.41421356f);
-  // A step costs at least its length: most pixels behind the front are done here.
-  if (!cv::v_check_any((vd + root0 < d0) | (vd + root1 < d1)))
-  {
-    return;
-  }
-  const float* g = s.gradient;
-  const float* grey = s.grey;
-  const v_float32x4 half = cv::v_setall_f32(0.5f), g2 = cv::v_setall_f32(s.gamma2);
-  const v_float32x4 gxi = cv::v_setall_f32(g[2 * i]), gyi = cv::v_setall_f32(g[2 * i + 1]);
-  const v_float32x4 gri = cv::v_setall_f32(grey[i]);
-  auto cost = [&](const v_float32x4& gx, const v_float32x4& gy, const v_float32x4& gr,
-                const v_float32x4& dx, const v_float32x4& dy, const v_float32x4& len)
-  {
-    const v_float32x4 mx = half * (gxi + gx), my = half * (gyi + gy);
-    const v_float32x4 along = cv::v_max(cv::v_abs(mx * dx + my * dy), cv::v_abs(gr - gri));
-    return cv::v_sqrt(len + g2 * along * along);
-  };
-  const v_float32x4 v0 = vd +
-    cost(v_float32x4(g[2 * (u - 1)], g[2 * u], g[2 * (u + 1)], g[2 * (i - 1)]),
-      v_float32x4(g[2 * (u - 1) + 1], g[2 * u + 1], g[2 * (u + 1) + 1], g[2 * (i - 1) + 1]),
-      v_float32x4(grey[u - 1], grey[u], grey[u + 1], grey[i - 1]),
-      v_float32x4(-1.0f, 0.0f, 1.0f, -1.0f), v_float32x4(-1.0f, -1.0f, -1.0f, 0.0f), len0);
-  const v_float32x4 v1 = vd +
-    cost(v_float32x4(g[2 * (i + 1)], g[2 * (l - 1)], g[2 * l], g[2 * (l + 1)]),
-      v_float32x4(g[2 * (i + 1) + 1], g[2 * (l - 1) + 1], g[2 * l + 1], g[2 * (l + 1) + 1]),
-      v_float32x4(grey[i + 1], grey[l - 1], grey[l], grey[l + 1]),
-      v_float32x4(1.0f, -1.0f, 0.0f, 1.0f), v_float32x4(0.0f, 1.0f, 1.0f, 1.0f), len1);
-  const v_float32x4 top = cv::v_setall_f32(maximum);
-  int better = cv::v_signmask((v0 < d0) & (v0 <= top)) |
-    cv::v_signmask((v1 < d1) & (v1 <= top)) << 4;
-  if (better == 0)
-  {
-    return;
-  }
-  alignas(16) float v[8];
-  cv::v_store_aligned(v, v0);
-  cv::v_store_aligned(v + 4, v1);
-  const std::ptrdiff_t sw = static_cast<std::ptrdiff_t>(W);
-  const std::ptrdiff_t offset[8] = { -sw - 1, -sw, -sw + 1, -1, 1, sw - 1, sw, sw + 1 };
-  constexpr std::int32_t row = 1 << 16;
-  constexpr std::int32_t packed[8] = { -row - 1, -row, -row + 1, -1, 1, row - 1, row, row + 1 };
-  while (better != 0)
-  {
-    const int k = __builtin_ctz(static_cast<unsigned>(better));
-    better &= better - 1;
-    D[static_cast<std::ptrdiff_t>(i) + offset[k]] = v[k];
-    Queue(q, v[k], static_cast<std::uint32_t>(static_cast<std::int32_t>(p) + packed[k]));
-  }
-}
-
-template <typename Ensure>
-int Sweep(const GeodesicSteps& steps, float* D, float maximum, GeodesicQueue& q, Ensure&& ensure)
-{
-  const int w = steps.width, h = steps.height;
-  const std::size_t W = static_cast<std::size_t>(w);
-  int settled = 0;
-  const int whole[4] = { 0, w - 1, 0, h - 1 };
-  std::copy(whole, whole + 4, q.box); // should anything throw, all is cleared next time
-  int box[4] = { w, -1, h, -1 };
-  float d = 0.0f;
-  std::size_t i = 0;
-  int x = 0, y = 0;
-  // A step costs at least its length: when that cannot improve D[j] the square root is not
-  // needed. A settled neighbour never passes the test (its D is below floor(D[i]) + 1), so a
-  // pixel is queued only while it can still improve.
-  auto relax = [&](int dx, int dy, float length)
-  {
-    const std::size_t j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) +
-      static_cast<std::ptrdiff_t>(dy) * static_cast<std::ptrdiff_t>(W) + dx);
-    const float lower = d + length;
-    if (lower >= D[j] || lower > maximum)
-    {
-      return;
-    }
-    const float v = d + StepCost(steps, i, j, static_cast<float>(dx), static_cast<float>(dy));
-    if (v < D[j] && v <= maximum)
-    {
-      D[j] = v;
-      Queue(q, v, static_cast<std::uint32_t>(y + dy) << 16 | static_cast<std::uint32_t>(x + dx));
-    }
-  };
-  constexpr float diagonal = 1.41421356f;
-  for (std::size_t b = 0; b < q.buckets.size(); ++b)
-  {
-    for (std::size_t k = 0; k < q.buckets[b].size(); ++k)
-    {
-      const GeodesicQueue::Entry e = q.buckets[b][k];
-      const std::uint32_t p = e.position;
-      x = static_cast<int>(p & 0xffffu);
-      y = static_cast<int>(p >> 16);
-      i = static_cast<std::size_t>(y) * W + static_cast<std::size_t>(x);
-      if (D[i] != e.distance)
-      {
-        continue; // queued again since at a shorter distance, settled from that entry
-      }
-      ++settled;
-      ensure(x, y);
-      box[0] = std::min(box[0], x);
-      box[1] = std::max(box[1], x);
-      box[2] = std::min(box[2], y);
-      box[3] = std::max(box[3], y);
-      d = D[i];
-      if (x > 0 && y > 0 && x < w - 1 && y < h - 1)
-      {
-        RelaxInterior(steps, D, i, p, d, maximum, q);
-        continue;
-      }
-      for (int dy = -1; dy <= 1; ++dy)
-      {
-        for (int dx = -1; dx <= 1; ++dx)
-        {
-          if ((dx != 0 || dy != 0) && x + dx >= 0 && x + dx < w && y + dy >= 0 && y + dy < h)
-          {
-            relax(dx, dy, dx != 0 && dy != 0 ? diagonal : 1.0f);
-          }
-        }
-      }
-    }
-    q.buckets[b].clear();
-  }
-  std::copy(box, box + 4, q.box);
-  return settled;
-}
-
-// Makes D the image's size, all +infinity, and the queue empty.
-void ResetSweep(int w, int h, Raster<float>& distance, GeodesicQueue& q)
-{
-  const float inf = std::numeric_limits<float>::infinity();
-  if (distance.width != w || distance.height != h || distance.channels != 1)
-  {
-    distance = Raster<float>(w, h, 1, inf);
-  }
-  else
-  {
-    std::fill(distance.data.begin(), distance.data.end(), inf);
-  }
-  for (auto& bucket : q.buckets)
-  {
-    bucket.clear();
-  }
-  if (q.buckets.empty())
-  {
-    q.buckets.resize(64);
-  }
-}
-} // namespace
-
 int GeodesicDistance(const Raster<unsigned char>& mask, const GeodesicSteps& steps,
   Raster<float>& distance, float maximum, GeodesicQueue* queue)
 {
@@ -458,21 +273,21 @@ int GeodesicDistance(const Raster<unsigned char>& mask, const GeodesicSteps& ste
   }
   GeodesicQueue local;
   GeodesicQueue& q = queue ? *queue : local;
-  ResetSweep(w, h, distance, q);
-  float* D = distance.data.data();
-  for (int y = 0; y < h; ++y)
+  ResetGeodesicDistance(w, h, distance, q, false);
+  std::vector<std::size_t> seeds;
+  for (std::size_t i = 0; i < mask.data.size(); ++i)
   {
-    for (int x = 0; x < w; ++x)
+    if (mask.data[i])
     {
-      if (mask(x, y))
-      {
-        D[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + x] = 0.0f;
-        q.buckets[0].push_back(
-          { static_cast<std::uint32_t>(y) << 16 | static_cast<std::uint32_t>(x), 0.0f });
-      }
+      seeds.push_back(i);
     }
   }
-  return Sweep(steps, D, maximum, q, [](int, int) {});
+  return GeodesicSweep(w, h, seeds, steps.gamma2, maximum, distance, q,
+    [&](StepTile& tile)
+    {
+      FillTileGrey(tile, steps.grey, w, h);
+      FillTileGradient(tile, steps.gradient, w, h);
+    });
 }
 
 namespace
@@ -934,142 +749,86 @@ void FinishRegions(const std::vector<std::vector<std::size_t>>& strokePixels,
 
 namespace
 {
-// Resizes r to the shape without touching its values when the shape is unchanged: what a lazy
-// pass reads it writes first.
-template <typename T>
-void Resize(Raster<T>& r, int width, int height, int channels)
-{
-  r.width = width;
-  r.height = height;
-  r.channels = channels;
-  r.data.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
-    static_cast<std::size_t>(channels));
-}
-
-// The smoothed grey image and its gradient made tile by tile (grey levels 0..255; other ranges
-// are smoothed whole at the start), the first time the geodesic sweep reaches a tile: a tile's step costs read the gradient one pixel beyond it, which reads the
-// smoothed grey two pixels beyond it, which the bilateral filter makes from the grey image its
-// radius further out. OpenCV's filters on a view into a larger image read the real pixels beyond
-// the view, so every value is the one the whole-image pass gives.
-class LazySmoothing
+// The smoothed grey levels around a tile, made the first time the geodesic sweep reaches the
+// tile (grey levels 0..255; other ranges are smoothed whole at the start). A tile's step costs
+// read the smoothed grey 2 pixels beyond it, which the bilateral filter makes from the grey
+// image its radius further out. OpenCV's filter on a view into a larger image reads the real
+// pixels beyond the view, and replicates only the image's own border, so every value is the
+// one the whole-image pass gives.
+class TileSmoothing
 {
 public:
-  static constexpr int Shift = 6; // 64 x 64 tiles
-
-  LazySmoothing(const SegmentationOptions& options, SegmentationWorkspace& ws)
+  TileSmoothing(const SegmentationOptions& options, SegmentationWorkspace& ws)
     : Options(options)
     , Ws(ws)
     , W(ws.grey.width)
     , H(ws.grey.height)
   {
-    Resize(ws.smooth, W, H, 1);
-    Resize(ws.gradient, W, H, 2);
-    TilesX = ((W - 1) >> Shift) + 1;
-    ws.tileReady.assign(static_cast<std::size_t>(TilesX) * (((H - 1) >> Shift) + 1), 0);
     double low = 0.0, high = 0.0;
     cv::minMaxIdx(View(ws.grey), &low, &high);
     // Grey levels 0..255 are filtered as 8-bit values, as SmoothGrey does.
     EightBit = low >= 0.0 && high <= 255.0;
-    if (EightBit && options.bilateralDiameter > 0)
-    {
-      ws.bytes.resize(2 * ws.grey.data.size());
-    }
-    else if (options.bilateralDiameter > 0)
+    if (!EightBit && options.bilateralDiameter > 0)
     {
       // OpenCV's float bilateral filter scales its range table to the values in its view, so a
       // tile would not give the whole image's values: other grey ranges are smoothed at once.
+      Reshape(ws.smooth, W, H, 1, 0.0f);
       cv::Mat target = View(ws.smooth);
       cv::bilateralFilter(View(ws.grey), target, options.bilateralDiameter,
         options.bilateralSigmaColor, options.bilateralSigmaSpace, cv::BORDER_REPLICATE);
     }
   }
 
-  void Ensure(int x, int y)
+  // Fills the tile's grey levels and gradient (StepTilePreparer); called from the sweep's threads.
+  void operator()(StepTile& tile) const
   {
-    unsigned char& ready =
-      Ws.tileReady[static_cast<std::size_t>(y >> Shift) * TilesX + (x >> Shift)];
-    if (!ready)
+    const int d = Options.bilateralDiameter;
+    if (d <= 0 || !EightBit)
     {
-      Prepare(x >> Shift, y >> Shift);
-      ready = 1;
+      FillTileGrey(tile, d <= 0 ? Ws.grey.data.data() : Ws.smooth.data.data(), W, H);
+      TileSobel(tile);
+      return;
     }
+    // The tile grown by 2 (what the costs read), and that grown by the filter's radius.
+    const cv::Rect image(0, 0, W, H);
+    const cv::Rect out = cv::Rect(tile.X - 2, tile.Y - 2, StepTile::GreyStride,
+                           StepTile::GreyStride) & image;
+    const int r = d / 2;
+    const cv::Rect in = cv::Rect(out.x - r, out.y - r, out.width + 2 * r, out.height + 2 * r) &
+      image;
+    tile.Bytes.resize(static_cast<std::size_t>(in.area() + out.area()));
+    cv::Mat in8(in.height, in.width, CV_8U, tile.Bytes.data());
+    cv::Mat out8(out.height, out.width, CV_8U, tile.Bytes.data() + in.area());
+    for (int y = 0; y < in.height; ++y)
+    {
+      const float* row = Ws.grey.data.data() + static_cast<std::size_t>(in.y + y) * W + in.x;
+      unsigned char* bytes = in8.ptr<unsigned char>(y);
+      for (int x = 0; x < in.width; ++x)
+      {
+        bytes[x] = static_cast<unsigned char>(row[x] + 0.5f);
+      }
+    }
+    cv::bilateralFilter(in8(out - in.tl()), out8, d, Options.bilateralSigmaColor,
+      Options.bilateralSigmaSpace, cv::BORDER_REPLICATE);
+    constexpr int S = StepTile::GreyStride;
+    for (int j = 0; j < S; ++j)
+    {
+      const unsigned char* row =
+        out8.ptr<unsigned char>(std::clamp(tile.Y - 2 + j, 0, H - 1) - out.y);
+      for (int i = 0; i < S; ++i)
+      {
+        tile.Grey[j * S + i] = row[std::clamp(tile.X - 2 + i, 0, W - 1) - out.x];
+      }
+    }
+    TileSobel(tile);
   }
 
 private:
-  // The box {x0, x1, y0, y1} of the tile grown by g pixels, within the image.
-  cv::Rect Grown(int tx, int ty, int g) const
-  {
-    const int x0 = std::max((tx << Shift) - g, 0), y0 = std::max((ty << Shift) - g, 0);
-    const int x1 = std::min(((tx + 1) << Shift) - 1 + g, W - 1);
-    const int y1 = std::min(((ty + 1) << Shift) - 1 + g, H - 1);
-    return cv::Rect(x0, y0, x1 - x0 + 1, y1 - y0 + 1);
-  }
-
-  void Prepare(int tx, int ty)
-  {
-    const cv::Rect smooth = Grown(tx, ty, 2);
-    const int d = Options.bilateralDiameter;
-    const std::vector<float>& grey = Ws.grey.data;
-    std::vector<float>& out = Ws.smooth.data;
-    auto rows = [&](const cv::Rect& r, auto f)
-    {
-      for (int y = r.y; y < r.y + r.height; ++y)
-      {
-        const std::size_t row = static_cast<std::size_t>(y) * static_cast<std::size_t>(W);
-        for (std::size_t i = row + r.x; i < row + r.x + r.width; ++i)
-        {
-          f(i);
-        }
-      }
-    };
-    if (d <= 0)
-    {
-      rows(smooth, [&](std::size_t i) { out[i] = grey[i]; });
-    }
-    else if (EightBit)
-    {
-      const std::size_t n = grey.size();
-      unsigned char* bytes = Ws.bytes.data();
-      rows(Grown(tx, ty, 2 + d / 2),
-        [&](std::size_t i) { bytes[i] = static_cast<unsigned char>(grey[i] + 0.5f); });
-      cv::Mat in8(H, W, CV_8U, bytes);
-      cv::Mat out8(H, W, CV_8U, bytes + n);
-      cv::Mat target = out8(smooth);
-      cv::bilateralFilter(in8(smooth), target, d, Options.bilateralSigmaColor,
-        Options.bilateralSigmaSpace, cv::BORDER_REPLICATE);
-      rows(smooth, [&](std::size_t i) { out[i] = bytes[n + i]; });
-    }
-    const cv::Rect g = Grown(tx, ty, 1);
-    SobelRect(Ws.smooth, Ws.gradient, g.x, g.x + g.width - 1, g.y, g.y + g.height - 1);
-  }
-
   const SegmentationOptions& Options;
   SegmentationWorkspace& Ws;
-  int W, H, TilesX = 0;
+  int W, H;
   bool EightBit = true;
 };
-
-// Makes D +infinity again after a sweep that reached only q.box.
-void ClearSweep(int w, int h, Raster<float>& distance, GeodesicQueue& q)
-{
-  if (distance.width != w || distance.height != h || distance.channels != 1 ||
-    q.buckets.empty())
-  {
-    ResetSweep(w, h, distance, q);
-    return;
-  }
-  for (auto& bucket : q.buckets)
-  {
-    bucket.clear();
-  }
-  const float inf = std::numeric_limits<float>::infinity();
-  for (int y = q.box[2]; y <= q.box[3]; ++y)
-  {
-    const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(y) * w;
-    std::fill(distance.data.begin() + row + q.box[0], distance.data.begin() + row + q.box[1] + 1,
-      inf);
-  }
-}
 } // namespace
 
 bool SegmentImage(const Raster<float>& image, const std::vector<Stroke>& strokes,
@@ -1103,14 +862,8 @@ bool SegmentImage(const Raster<float>& image, const std::vector<Stroke>& strokes
   SegmentationWorkspace local;
   SegmentationWorkspace& ws = workspace ? *workspace : local;
   GreyImage(image, ws.grey);
-  LazySmoothing lazy(options, ws);
-  // The steps read ws.smooth and ws.gradient, filled where the sweep goes.
-  GeodesicSteps steps;
-  steps.width = w;
-  steps.height = h;
-  steps.grey = ws.smooth.data.data();
-  steps.gradient = ws.gradient.data.data();
-  steps.gamma2 = static_cast<float>(options.gamma * options.gamma);
+  const TileSmoothing smoothing(options, ws);
+  const float gamma2 = static_cast<float>(options.gamma * options.gamma);
   if (progress && !progress(0.2))
   {
     regions = Raster<int>();
@@ -1122,15 +875,8 @@ bool SegmentImage(const Raster<float>& image, const std::vector<Stroke>& strokes
     [&](double f) { return !progress || progress(0.2 + 0.8 * f); }, ws,
     [&](std::size_t k)
     {
-      ClearSweep(w, h, ws.distance, ws.queue);
-      float* D = ws.distance.data.data();
-      for (std::size_t i : strokePixels[k])
-      {
-        D[i] = 0.0f;
-        ws.queue.buckets[0].push_back(
-          { static_cast<std::uint32_t>(i / w) << 16 | static_cast<std::uint32_t>(i % w), 0.0f });
-      }
-      Sweep(steps, D, tau, ws.queue, [&](int x, int y) { lazy.Ensure(x, y); });
+      ResetGeodesicDistance(w, h, ws.distance, ws.queue, true);
+      GeodesicSweep(w, h, strokePixels[k], gamma2, tau, ws.distance, ws.queue, smoothing);
     });
 }
 

@@ -16,6 +16,7 @@
 #define tfd_StrokeSegmentation_h
 
 #include "BoundarySplines.h"
+#include "LargeBuffer.h"
 #include "LineSingularity.h"
 
 #include <cstdint>
@@ -83,7 +84,7 @@ struct GeodesicSteps
 GeodesicSteps MakeGeodesicSteps(
   const Raster<float>& grey, const Raster<float>& gradient, double gamma);
 
-/// The bucket queue GeodesicDistance works with; keep one to reuse its memory between calls.
+/// What GeodesicDistance works with; keep one to reuse its memory between calls.
 struct GeodesicQueue
 {
   /// A queued pixel (y << 16 | x) and the distance it was queued at: an entry whose distance is
@@ -93,15 +94,33 @@ struct GeodesicQueue
     std::uint32_t position;
     float distance;
   };
-  std::vector<std::vector<Entry>> buckets;
+  /// One thread's bucket queue: what it queued with floor(D) = b is in near[b % Near] while b is
+  /// less than Near buckets ahead of the one being settled (memory that stays in cache), and in
+  /// far[b] otherwise.
+  struct Buckets
+  {
+    static constexpr std::size_t Near = 16;
+    std::vector<Entry> near[Near];
+    std::vector<std::vector<Entry>> far;
+  };
+  std::vector<Buckets> buckets; ///< one per thread
+  /// Four step costs per pixel, made where the sweep goes (see GeodesicSweep.h in the sources).
+  LargeVector<float> costs;
   int box[4] = { 0, -1, 0, -1 }; ///< pixels reached by the last call: x0, x1, y0, y1
+  /// Threads the sweep may use: 1 (the default) runs on the calling thread; n > 1 share each
+  /// bucket among n threads, 0 among as many as the machine has cores (at most 4), on images of
+  /// 65536 pixels or more and with a maximum D of at most 65536. The distances are the same
+  /// whatever the number; whether more threads are faster depends on the machine (see
+  /// docs/benchmarks.md).
+  int threads = 1;
 };
 
 /// D(x; M, grad I) of eq. 1 on the 8-neighbour graph of the pixels with the step costs above:
 /// 0 on the mask, +infinity where no path reaches or where D would exceed `maximum` (paths are
 /// not followed beyond it: a region D <= tau needs nothing more). Exact for that graph (a
-/// Dijkstra sweep with a bucket queue, see the .cxx). distance is reused when it has the right
-/// size. Returns the number of pixels reached.
+/// Dijkstra sweep with a bucket queue on one or more threads, see GeodesicSweep.h in the
+/// sources). distance is reused when it has the right size. Returns the number of pixels
+/// reached.
 int GeodesicDistance(const Raster<unsigned char>& mask, const GeodesicSteps& steps,
   Raster<float>& distance, float maximum = std::numeric_limits<float>::infinity(),
   GeodesicQueue* queue = nullptr);
@@ -110,12 +129,12 @@ int GeodesicDistance(const Raster<unsigned char>& mask, const GeodesicSteps& ste
 /// interactive pipeline) keeps one and saves allocating fresh memory each time.
 struct SegmentationWorkspace
 {
-  Raster<float> grey, smooth, gradient, distance;
+  Raster<float> grey, smooth, distance;
   GeodesicQueue queue;
   Raster<unsigned char> mask;
   Raster<int> before;
   std::vector<int> part, boxLabels;
-  std::vector<unsigned char> seen, holeSeen, bytes, tileReady;
+  std::vector<unsigned char> seen, holeSeen;
   std::vector<std::size_t> stack;
 };
 

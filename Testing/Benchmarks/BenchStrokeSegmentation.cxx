@@ -9,7 +9,7 @@
 //   geodesic distance cut at tau, the region {D <= tau} with its holes filled), with the
 //   workspace an interactive pipeline keeps; the peer is OpenCV's precise L2 distanceTransform of
 //   the stroke mask, the Euclidean distance alone (the yardstick: at most 3x, and at most
-//   15 ms).
+//   15 ms). ours_2_threads is the same with the sweep's buckets shared by two threads.
 // - GeodesicDistance: only the geodesic distance on ready step costs, same peer.
 // - LineSingularities: ours traces the region's boundary, finds its key points and fits its
 //   splines; the peer is OpenCV's findContours (CHAIN_APPROX_NONE) of the same region, the
@@ -96,12 +96,14 @@ cv::Mat StrokeComplement(const Input& in)
   return m;
 }
 
+template <int Threads>
 void BM_SegmentationOurs(benchmark::State& state)
 {
   const Input& in = TheInput();
   tfd::Raster<int> regions;
   std::vector<int> strokeRegions;
   tfd::SegmentationWorkspace ws; // what an interactive pipeline keeps between strokes
+  ws.queue.threads = Threads; // 0: as many as the cores
   for (auto _ : state)
   {
     tfd::SegmentImage(in.image, { in.stroke }, in.options, regions, strokeRegions, {}, &ws);
@@ -115,6 +117,7 @@ void BM_SegmentationOurs(benchmark::State& state)
   state.counters["region_pixels"] = static_cast<double>(area);
 }
 
+template <int Threads>
 void BM_DistanceOurs(benchmark::State& state)
 {
   const Input& in = TheInput();
@@ -124,6 +127,7 @@ void BM_DistanceOurs(benchmark::State& state)
   const tfd::Raster<unsigned char> mask = tfd::StrokeMask(in.stroke, Size, Size);
   tfd::Raster<float> distance;
   tfd::GeodesicQueue queue;
+  queue.threads = Threads;
   int reached = 0;
   for (auto _ : state)
   {
@@ -178,17 +182,25 @@ void BM_ContoursOpenCV(benchmark::State& state)
 
 } // namespace
 
-BENCHMARK(BM_SegmentationOurs)
+BENCHMARK_TEMPLATE(BM_SegmentationOurs, 1)
   ->Name("GeodesicSegmentation/ours/image:1024")
-  ->Unit(benchmark::kMillisecond)
+    ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+BENCHMARK_TEMPLATE(BM_SegmentationOurs, 2)
+  ->Name("GeodesicSegmentation/ours_2_threads/image:1024")
+    ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 BENCHMARK(BM_DistanceTransformOpenCV)
   ->Name("GeodesicSegmentation/opencv_distance_transform/image:1024")
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
-BENCHMARK(BM_DistanceOurs)
+BENCHMARK_TEMPLATE(BM_DistanceOurs, 1)
   ->Name("GeodesicDistance/ours/image:1024")
-  ->Unit(benchmark::kMillisecond)
+    ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+BENCHMARK_TEMPLATE(BM_DistanceOurs, 2)
+  ->Name("GeodesicDistance/ours_2_threads/image:1024")
+    ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 BENCHMARK(BM_DistanceTransformOpenCV)
   ->Name("GeodesicDistance/opencv_distance_transform/image:1024")

@@ -2,6 +2,7 @@
 // key points at corners, spline fit, shared boundaries without gaps, and bad input.
 #include "BoundarySplines.h"
 #include "Error.h"
+#include "GeodesicSweep.h"
 #include "StrokeImages.h"
 #include "StrokeSegmentation.h"
 #include "StrokesFile.h"
@@ -9,7 +10,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <stdexcept>
 
 namespace
 {
@@ -354,6 +357,90 @@ TEST(StrokeSegmentation, SegmentImageMatchesTheWholeImageSteps)
         EXPECT_GT(labelled, 10000u); // three real regions, not an empty match
       }
     }
+  }
+}
+
+// The sweep shares each bucket among threads when asked: distances and regions must be the same
+// floats and labels as on one thread, on an image whose width is a multiple of neither the tile
+// size nor the SIMD width, with strokes whose regions cross many tiles.
+TEST(StrokeSegmentation, ThreadsGiveTheSameDistancesAndRegions)
+{
+  const tfd::Raster<float> image = PaintImage(
+    333, 251,
+    [](int x, int y)
+    {
+      if (InDisk(x, y, 120.0, 120.0, 90.0))
+      {
+        return 200.0f;
+      }
+      return x > 230 ? 90.0f : 20.0f;
+    },
+    10.0f);
+  const std::vector<tfd::Stroke> strokes = { StraightStroke(90, 110, 150, 130),
+    StraightStroke(250, 30, 300, 220), StraightStroke(10, 240, 200, 245) };
+  tfd::SegmentationOptions o = WithTau(150);
+  const tfd::Raster<float> grey = tfd::SmoothGrey(tfd::GreyImage(image), o);
+  const tfd::Raster<float> gradient = tfd::SobelGradient(grey);
+  const tfd::GeodesicSteps steps = tfd::MakeGeodesicSteps(grey, gradient, o.gamma);
+  const tfd::Raster<unsigned char> mask = tfd::StrokeMask(strokes[0], 333, 251);
+  tfd::Raster<float> one, many;
+  tfd::GeodesicQueue q1, qn;
+  const int reached = tfd::GeodesicDistance(mask, steps, one, 150.0f, &q1);
+  EXPECT_GT(reached, 20000);
+  for (const int threads : { 2, 3, 0 })
+  {
+    qn.threads = threads;
+    EXPECT_EQ(tfd::GeodesicDistance(mask, steps, many, 150.0f, &qn), reached);
+    ASSERT_EQ(many.data.size(), one.data.size());
+    EXPECT_EQ(std::memcmp(many.data.data(), one.data.data(), one.data.size() * sizeof(float)), 0)
+      << threads << " threads";
+    EXPECT_EQ(std::vector<int>(qn.box, qn.box + 4), std::vector<int>(q1.box, q1.box + 4));
+  }
+  tfd::Raster<int> single, shared;
+  std::vector<int> singleStrokes, sharedStrokes;
+  tfd::SegmentationWorkspace ws1, ws2;
+  ws2.queue.threads = 2;
+  ASSERT_TRUE(tfd::SegmentImage(image, strokes, o, single, singleStrokes, {}, &ws1));
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    ASSERT_TRUE(tfd::SegmentImage(image, strokes, o, shared, sharedStrokes, {}, &ws2));
+    EXPECT_EQ(shared.data, single.data);
+    EXPECT_EQ(sharedStrokes, singleStrokes);
+  }
+  EXPECT_EQ(singleStrokes.size(), 3u);
+}
+
+// An error while making a tile's step costs ends the sweep on every thread and reaches the
+// caller; the same queue then serves a full sweep.
+TEST(StrokeSegmentation, ATileErrorEndsTheSweep)
+{
+  const tfd::Raster<float> grey(300, 260, 1, 50.0f);
+  const tfd::Raster<float> gradient(300, 260, 2, 0.0f);
+  const std::vector<std::size_t> seeds = { 130 * 300 + 150 };
+  for (const int threads : { 1, 2 })
+  {
+    tfd::GeodesicQueue q;
+    q.threads = threads;
+    tfd::Raster<float> d;
+    int made = 0;
+    auto failing = [&](tfd::StepTile& tile)
+    {
+      if (++made == 4)
+      {
+        throw std::runtime_error("no memory for this tile");
+      }
+      tfd::FillTileGrey(tile, grey.data.data(), 300, 260);
+      tfd::FillTileGradient(tile, gradient.data.data(), 300, 260);
+    };
+    tfd::ResetGeodesicDistance(300, 260, d, q, true);
+    EXPECT_THROW(tfd::GeodesicSweep(300, 260, seeds, 1.0f, 500.0f, d, q, failing),
+      std::runtime_error);
+    made = 100;
+    tfd::ResetGeodesicDistance(300, 260, d, q, true);
+    EXPECT_EQ(tfd::GeodesicSweep(300, 260, seeds, 1.0f, 500.0f, d, q, failing), 300 * 260);
+    EXPECT_FLOAT_EQ(d(150, 130), 0.0f);
+    EXPECT_FLOAT_EQ(d(250, 130), 100.0f);
+    EXPECT_NEAR(d(250, 230), 100.0f * std::sqrt(2.0f), 1e-3);
   }
 }
 

@@ -1,0 +1,833 @@
+#include "GeodesicSweep.h"
+
+#include <opencv2/core/hal/intrin.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <exception>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <type_traits>
+
+namespace tfd
+{
+
+namespace
+{
+// Image columns x0 .. x0 + n - 1 clamped into 0 .. w - 1; true when none needed clamping.
+bool ClampedColumns(int x0, int n, int w, int* columns)
+{
+  for (int i = 0; i < n; ++i)
+  {
+    columns[i] = std::clamp(x0 + i, 0, w - 1);
+  }
+  return x0 >= 0 && x0 + n <= w;
+}
+} // namespace
+
+void FillTileGrey(StepTile& tile, const float* grey, int w, int h)
+{
+  constexpr int S = StepTile::GreyStride;
+  int columns[S];
+  const bool inside = ClampedColumns(tile.X - 2, S, w, columns);
+  for (int j = 0; j < S; ++j)
+  {
+    const float* row =
+      grey + static_cast<std::size_t>(std::clamp(tile.Y - 2 + j, 0, h - 1)) * w;
+    float* out = tile.Grey.data() + j * S;
+    if (inside)
+    {
+      std::copy(row + columns[0], row + columns[0] + S, out);
+      continue;
+    }
+    for (int i = 0; i < S; ++i)
+    {
+      out[i] = row[columns[i]];
+    }
+  }
+}
+
+void FillTileGradient(StepTile& tile, const float* gradient, int w, int h)
+{
+  constexpr int S = StepTile::GradientStride;
+  int columns[S];
+  const bool inside = ClampedColumns(tile.X - 1, S, w, columns);
+  for (int j = 0; j < S; ++j)
+  {
+    const float* row =
+      gradient + 2 * static_cast<std::size_t>(std::clamp(tile.Y - 1 + j, 0, h - 1)) * w;
+    float* gx = tile.Gx.data() + j * S;
+    float* gy = tile.Gy.data() + j * S;
+    if (inside)
+    {
+      const float* in = row + 2 * columns[0];
+      for (int i = 0; i < S; ++i)
+      {
+        gx[i] = in[2 * i];
+        gy[i] = in[2 * i + 1];
+      }
+      continue;
+    }
+    for (int i = 0; i < S; ++i)
+    {
+      gx[i] = row[2 * columns[i]];
+      gy[i] = row[2 * columns[i] + 1];
+    }
+  }
+}
+
+void TileSobel(StepTile& tile)
+{
+  // Gradient position (i, j) is grey position (i + 1, j + 1): the same sums in the same order as
+  // SobelGradient, whose clamped neighbours at the border are the replicated values here.
+  constexpr int G = StepTile::GradientStride, S = StepTile::GreyStride;
+  for (int j = 0; j < G; ++j)
+  {
+    const float* up = tile.Grey.data() + j * S;
+    const float* mid = up + S;
+    const float* dn = mid + S;
+    float* gx = tile.Gx.data() + j * G;
+    float* gy = tile.Gy.data() + j * G;
+    for (int i = 0; i < G; ++i)
+    {
+      const int l = i, x = i + 1, r = i + 2;
+      gx[i] = 0.125f * ((up[r] - up[l]) + 2.0f * (mid[r] - mid[l]) + (dn[r] - dn[l]));
+      gy[i] = 0.125f * ((dn[l] - up[l]) + 2.0f * (dn[x] - up[x]) + (dn[r] - up[r]));
+    }
+  }
+}
+
+namespace
+{
+// The four steps stored with a pixel, in the order of its costs.
+constexpr int StepDx[4] = { 1, -1, 0, 1 };
+constexpr int StepDy[4] = { 0, 1, 1, 1 };
+
+// The step cost of GeodesicSteps for pixels a and b, b = a + (dx, dy): sqrt(|d|^2 + gamma^2 a^2),
+// a = max(|g . d|, |grey(b) - grey(a)|), g the mean gradient of a and b. Written for floats and
+// for SIMD lanes with the same operations in the same order, so both give the same floats.
+template <typename V>
+V Cost(V gxa, V gxb, V gya, V gyb, V greyA, V greyB, V dx, V dy, V length2, V half, V gamma2)
+{
+  using std::abs;
+  using std::max;
+  using std::sqrt;
+  using cv::v_abs;
+  using cv::v_max;
+  using cv::v_sqrt;
+  const V mx = half * (gxa + gxb), my = half * (gya + gyb);
+  V along;
+  if constexpr (std::is_same<V, float>::value)
+  {
+    along = max(abs(mx * dx + my * dy), abs(greyB - greyA));
+    return sqrt(length2 + gamma2 * along * along);
+  }
+  else
+  {
+    along = v_max(v_abs(mx * dx + my * dy), v_abs(greyB - greyA));
+    return v_sqrt(length2 + gamma2 * along * along);
+  }
+}
+
+// The costs of the tile's pixels inside the image, four per pixel, into costs (4 w h floats).
+void TileStepCosts(const StepTile& tile, int w, int h, float gamma2, float* costs)
+{
+  constexpr int G = StepTile::GradientStride, S = StepTile::GreyStride;
+  const int nx = std::min(StepTileSize, w - tile.X), ny = std::min(StepTileSize, h - tile.Y);
+  const float* Gx = tile.Gx.data();
+  const float* Gy = tile.Gy.data();
+  const float* Grey = tile.Grey.data();
+  for (int j = 0; j < ny; ++j)
+  {
+    const int g0 = (j + 1) * G + 1, s0 = (j + 2) * S + 2; // the row's first pixel
+    float* out = costs + 4 * (static_cast<std::size_t>(tile.Y + j) * w + tile.X);
+    int i = 0;
+    using cv::v_float32x4;
+    const v_float32x4 half = cv::v_setall_f32(0.5f), g2 = cv::v_setall_f32(gamma2);
+    for (; i + 4 <= nx; i += 4)
+    {
+      const int ga = g0 + i, sa = s0 + i;
+      const v_float32x4 gxa = cv::v_load(Gx + ga), gya = cv::v_load(Gy + ga);
+      const v_float32x4 greyA = cv::v_load(Grey + sa);
+      v_float32x4 c[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        const int gb = ga + StepDy[k] * G + StepDx[k], sb = sa + StepDy[k] * S + StepDx[k];
+        const float dx = static_cast<float>(StepDx[k]), dy = static_cast<float>(StepDy[k]);
+        c[k] = Cost(gxa, cv::v_load(Gx + gb), gya, cv::v_load(Gy + gb), greyA,
+          cv::v_load(Grey + sb), cv::v_setall_f32(dx), cv::v_setall_f32(dy),
+          cv::v_setall_f32(dx * dx + dy * dy), half, g2);
+      }
+      v_float32x4 p0, p1, p2, p3;
+      cv::v_transpose4x4(c[0], c[1], c[2], c[3], p0, p1, p2, p3);
+      cv::v_store(out + 4 * i, p0);
+      cv::v_store(out + 4 * i + 4, p1);
+      cv::v_store(out + 4 * i + 8, p2);
+      cv::v_store(out + 4 * i + 12, p3);
+    }
+    for (; i < nx; ++i)
+    {
+      const int ga = g0 + i, sa = s0 + i;
+      for (int k = 0; k < 4; ++k)
+      {
+        const int gb = ga + StepDy[k] * G + StepDx[k], sb = sa + StepDy[k] * S + StepDx[k];
+        const float dx = static_cast<float>(StepDx[k]), dy = static_cast<float>(StepDy[k]);
+        out[4 * i + k] = Cost(Gx[ga], Gx[gb], Gy[ga], Gy[gb], Grey[sa], Grey[sb], dx, dy,
+          dx * dx + dy * dy, 0.5f, gamma2);
+      }
+    }
+  }
+}
+
+void Pause(int spin)
+{
+  if (spin < 2048)
+  {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#endif
+  }
+  else
+  {
+    std::this_thread::yield(); // the other threads may share a core with us
+  }
+}
+
+enum TileState : unsigned char
+{
+  Empty,
+  Busy,
+  Ready,
+  Failed
+};
+
+// Thrown to unwind a thread once another one has failed.
+struct SweepAborted
+{
+};
+
+using Entry = GeodesicQueue::Entry;
+using Buckets = GeodesicQueue::Buckets;
+constexpr std::size_t Near = Buckets::Near;
+
+// What the sweep's threads share.
+struct SweepShared
+{
+  int W = 0, H = 0, TilesX = 0, Threads = 1;
+  float* D = nullptr;
+  float* C = nullptr;
+  float Maximum = 0.0f, Gamma2 = 1.0f;
+  const StepTilePreparer* Prepare = nullptr;
+  std::unique_ptr<std::atomic<unsigned char>[]> Tiles;
+  std::atomic<bool> Abort{ false };
+  std::mutex ErrorMutex;
+  std::exception_ptr Error;
+  // The barrier between buckets; the last thread to arrive publishes the highest bucket queued.
+  std::atomic<int> Arrived{ 0 };
+  std::atomic<unsigned> Generation{ 0 };
+  std::size_t Top = 0;
+  std::vector<class SweepThread*> All;
+};
+
+template <bool Parallel>
+inline float LoadD(const float* p)
+{
+  if constexpr (Parallel)
+  {
+    float v;
+    __atomic_load(const_cast<float*>(p), &v, __ATOMIC_RELAXED);
+    return v;
+  }
+  else
+  {
+    return *p;
+  }
+}
+
+// Lowers *p to v when v is smaller; true when it did (the caller then queues the pixel).
+template <bool Parallel>
+inline bool Lower(float* p, float v)
+{
+  if constexpr (Parallel)
+  {
+    float old;
+    __atomic_load(p, &old, __ATOMIC_RELAXED);
+    while (v < old)
+    {
+      if (__atomic_compare_exchange(p, &old, &v, true, __ATOMIC_RELAXED, __ATOMIC_RELAXED))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+  else
+  {
+    if (v < *p)
+    {
+      *p = v;
+      return true;
+    }
+    return false;
+  }
+}
+
+class SweepThread
+{
+public:
+  SweepThread(SweepShared& shared, Buckets& buckets)
+    : Shared(shared)
+    , Queue(buckets)
+  {
+    Box[0] = shared.W;
+    Box[2] = shared.H;
+  }
+
+  int Box[4] = { 0, -1, 0, -1 }; // the pixels it settled: x0, x1, y0, y1
+  int Settled = 0;
+  std::size_t Top = 0; // the highest bucket this thread queued in
+
+  // Settles the pixels of every bucket, sharing each with the other threads.
+  void RunParallel(int t)
+  {
+    SweepShared& s = Shared;
+    for (std::size_t b = 0; b <= s.Top; ++b)
+    {
+      Current = b;
+      std::size_t total = 0;
+      for (const SweepThread* other : s.All)
+      {
+        total += other->NearList(b).size() + other->Queue.far[b].size();
+      }
+      constexpr std::size_t MinimumShare = 64; // fewer are not worth splitting
+      const std::size_t parts =
+        total >= MinimumShare * static_cast<std::size_t>(s.Threads) ? s.Threads : 1;
+      const std::size_t part = static_cast<std::size_t>(t);
+      if (part < parts)
+      {
+        std::size_t first = total * part / parts, last = total * (part + 1) / parts;
+        for (const SweepThread* other : s.All)
+        {
+          const std::vector<Entry>* lists[2] = { &other->NearList(b), &other->Queue.far[b] };
+          for (const std::vector<Entry>* list : lists)
+          {
+            const std::size_t n = list->size();
+            SettleList<true>(*list, first, std::min(last, n));
+            first = first > n ? first - n : 0;
+            last = last > n ? last - n : 0;
+          }
+        }
+      }
+      Barrier();
+      NearList(b).clear();
+      Queue.far[b].clear();
+    }
+  }
+
+  // The same on the calling thread alone, the queue growing as needed.
+  void RunSequential()
+  {
+    for (std::size_t b = 0; b <= Top; ++b)
+    {
+      Current = b;
+      SettleList<false>(NearList(b), 0, NearList(b).size());
+      NearList(b).clear();
+      if (b < Queue.far.size() && !Queue.far[b].empty())
+      {
+        // Out of the array while settled: queueing far ahead may grow the array.
+        std::vector<Entry> list = std::move(Queue.far[b]);
+        SettleList<false>(list, 0, list.size());
+        list.clear();
+        Queue.far[b] = std::move(list);
+      }
+    }
+  }
+
+private:
+  // How many entries ahead the sweep asks for the memory an entry's pixel will read: the
+  // pixels of a bucket lie along a wave front, far apart in memory.
+  static constexpr std::size_t Ahead = 8;
+
+  std::vector<Entry>& NearList(std::size_t b) { return Queue.near[b % Near]; }
+  const std::vector<Entry>& NearList(std::size_t b) const { return Queue.near[b % Near]; }
+
+  // Settles entries first .. last - 1 of the list, asking ahead for the memory they read.
+  template <bool Parallel>
+  void SettleList(const std::vector<Entry>& list, std::size_t first, std::size_t last)
+  {
+    for (std::size_t k = first; k < last; ++k)
+    {
+      if (k + Ahead < last)
+      {
+        Prefetch(list[k + Ahead]);
+      }
+      Settle<Parallel>(list[k]);
+    }
+  }
+
+  void Prefetch(const Entry& e) const
+  {
+    const std::size_t x = e.position & 0xffffu, y = e.position >> 16;
+    const std::size_t W = static_cast<std::size_t>(Shared.W);
+    const std::size_t i = y * W + x;
+    const std::size_t u = y > 0 ? i - W : i, l = y + 1 < static_cast<std::size_t>(Shared.H) ? i + W : i;
+    __builtin_prefetch(Shared.D + u);
+    __builtin_prefetch(Shared.D + i);
+    __builtin_prefetch(Shared.D + l);
+    __builtin_prefetch(Shared.C + 4 * u);
+    __builtin_prefetch(Shared.C + 4 * i);
+  }
+
+  void Barrier()
+  {
+    SweepShared& s = Shared;
+    const unsigned generation = s.Generation.load(std::memory_order_acquire);
+    if (s.Arrived.fetch_add(1, std::memory_order_acq_rel) == s.Threads - 1)
+    {
+      std::size_t top = 0;
+      for (const SweepThread* other : s.All)
+      {
+        top = std::max(top, other->Top);
+      }
+      s.Top = top;
+      s.Arrived.store(0, std::memory_order_relaxed);
+      s.Generation.fetch_add(1, std::memory_order_acq_rel);
+      return;
+    }
+    for (int spin = 0; s.Generation.load(std::memory_order_acquire) == generation; ++spin)
+    {
+      if (s.Abort.load(std::memory_order_relaxed))
+      {
+        throw SweepAborted();
+      }
+      Pause(spin);
+    }
+  }
+
+  template <bool Parallel>
+  void Push(float v, std::uint32_t p)
+  {
+    const std::size_t b = static_cast<std::size_t>(v);
+    std::vector<Entry>* list;
+    if (b < Current + Near)
+    {
+      list = &NearList(b);
+    }
+    else
+    {
+      if constexpr (!Parallel)
+      {
+        if (b >= Queue.far.size())
+        {
+          Queue.far.resize(std::max(b + 1, 2 * Queue.far.size()));
+        }
+      }
+      list = &Queue.far[b];
+    }
+    // In place, field by field: an Entry built elsewhere and copied costs a stalled load.
+    if (list->size() == list->capacity())
+    {
+      list->reserve(std::max<std::size_t>(256, 2 * list->capacity()));
+    }
+    Entry& e = list->emplace_back();
+    e.position = p;
+    e.distance = v;
+    Top = std::max(Top, b);
+  }
+
+  inline __attribute__((always_inline)) void Ensure(int tx, int ty)
+  {
+    std::atomic<unsigned char>& state = Shared.Tiles[static_cast<std::size_t>(ty) *
+        static_cast<std::size_t>(Shared.TilesX) + static_cast<std::size_t>(tx)];
+    if (state.load(std::memory_order_acquire) != Ready)
+    {
+      Make(state, tx, ty);
+    }
+  }
+
+  // Makes a tile this thread has just claimed (Busy).
+  void MakeClaimed(std::atomic<unsigned char>& state, int tx, int ty)
+  {
+    try
+    {
+      Tile.X = tx << StepTileShift;
+      Tile.Y = ty << StepTileShift;
+      (*Shared.Prepare)(Tile);
+      TileStepCosts(Tile, Shared.W, Shared.H, Shared.Gamma2, Shared.C);
+    }
+    catch (...)
+    {
+      state.store(Failed, std::memory_order_release);
+      throw;
+    }
+    state.store(Ready, std::memory_order_release);
+  }
+
+  __attribute__((noinline)) void Make(std::atomic<unsigned char>& state, int tx, int ty)
+  {
+    unsigned char expected = Empty;
+    if (state.compare_exchange_strong(expected, Busy, std::memory_order_acq_rel))
+    {
+      MakeClaimed(state, tx, ty);
+      return;
+    }
+    for (int spin = 0;; ++spin)
+    {
+      const unsigned char now = state.load(std::memory_order_acquire);
+      if (now == Ready)
+      {
+        return;
+      }
+      if (now == Failed || Shared.Abort.load(std::memory_order_relaxed))
+      {
+        throw SweepAborted();
+      }
+      Pause(spin);
+    }
+  }
+
+  // The tiles holding the costs pixel (x, y) reads: its own and, at a tile's edge, those of its
+  // left, upper-left, upper and upper-right neighbours.
+  template <typename F>
+  void ForTilesAround(int x, int y, F&& f) const
+  {
+    const int tx = x >> StepTileShift, ty = y >> StepTileShift;
+    const int lx = x & (StepTileSize - 1), ly = y & (StepTileSize - 1);
+    f(tx, ty);
+    const bool left = lx == 0 && x > 0, up = ly == 0 && y > 0;
+    const bool right = lx == StepTileSize - 1 && x + 1 < Shared.W;
+    if (left)
+    {
+      f(tx - 1, ty);
+    }
+    if (up)
+    {
+      f(tx, ty - 1);
+    }
+    if (left && up)
+    {
+      f(tx - 1, ty - 1);
+    }
+    if (right && y > 0)
+    {
+      f(tx + 1, up ? ty - 1 : ty);
+    }
+  }
+
+  void EnsureAround(int x, int y)
+  {
+    ForTilesAround(x, y, [this](int tx, int ty) { Ensure(tx, ty); });
+  }
+
+  template <bool Parallel>
+  void Settle(Entry e)
+  {
+    const std::uint32_t p = e.position;
+    const int x = static_cast<int>(p & 0xffffu), y = static_cast<int>(p >> 16);
+    const std::size_t i =
+      static_cast<std::size_t>(y) * static_cast<std::size_t>(Shared.W) + static_cast<std::size_t>(x);
+    const float d = LoadD<Parallel>(Shared.D + i);
+    if (d != e.distance)
+    {
+      return; // queued again since at a shorter distance, settled from that entry
+    }
+    ++Settled;
+    Box[0] = std::min(Box[0], x);
+    Box[1] = std::max(Box[1], x);
+    Box[2] = std::min(Box[2], y);
+    Box[3] = std::max(Box[3], y);
+    if (x > 0 && y > 0 && x < Shared.W - 1 && y < Shared.H - 1)
+    {
+      RelaxInterior<Parallel>(x, y, i, p, d);
+    }
+    else
+    {
+      RelaxBorder<Parallel>(x, y, i, p, d);
+    }
+  }
+
+  // The eight steps from interior pixel i (packed position p, distance d) at once, four lanes at
+  // a time, without a branch per neighbour (whether a step improves is a coin toss for the
+  // branch predictor on a wave front). Neighbours in the order up-left, up, up-right, left |
+  // right, down-left, down, down-right: the second four are the costs stored with i.
+  template <bool Parallel>
+  void RelaxInterior(int x, int y, std::size_t i, std::uint32_t p, float d)
+  {
+    using cv::v_float32x4;
+    float* D = Shared.D;
+    const std::size_t W = static_cast<std::size_t>(Shared.W);
+    const std::size_t u = i - W, l = i + W;
+    const v_float32x4 d0(LoadD<Parallel>(D + u - 1), LoadD<Parallel>(D + u),
+      LoadD<Parallel>(D + u + 1), LoadD<Parallel>(D + i - 1));
+    const v_float32x4 d1(LoadD<Parallel>(D + i + 1), LoadD<Parallel>(D + l - 1),
+      LoadD<Parallel>(D + l), LoadD<Parallel>(D + l + 1));
+    const v_float32x4 vd = cv::v_setall_f32(d);
+    const v_float32x4 root0(1.41421356f, 1.0f, 1.41421356f, 1.0f);
+    const v_float32x4 root1(1.0f, 1.41421356f, 1.0f, 1.41421356f);
+    // A step costs at least its length: most pixels behind the front are done here.
+    if (!cv::v_check_any((vd + root0 < d0) | (vd + root1 < d1)))
+    {
+      return;
+    }
+    EnsureAround(x, y);
+    const float* C = Shared.C;
+    const v_float32x4 v0 =
+      vd + v_float32x4(C[4 * (u - 1) + 3], C[4 * u + 2], C[4 * (u + 1) + 1], C[4 * (i - 1)]);
+    const v_float32x4 v1 = vd + cv::v_load(C + 4 * i);
+    const v_float32x4 top = cv::v_setall_f32(Shared.Maximum);
+    int better = cv::v_signmask((v0 < d0) & (v0 <= top)) |
+      cv::v_signmask((v1 < d1) & (v1 <= top)) << 4;
+    if (better == 0)
+    {
+      return;
+    }
+    alignas(16) float v[8];
+    cv::v_store_aligned(v, v0);
+    cv::v_store_aligned(v + 4, v1);
+    const std::ptrdiff_t sw = static_cast<std::ptrdiff_t>(W);
+    const std::ptrdiff_t offset[8] = { -sw - 1, -sw, -sw + 1, -1, 1, sw - 1, sw, sw + 1 };
+    constexpr std::int32_t row = 1 << 16;
+    constexpr std::int32_t packed[8] = { -row - 1, -row, -row + 1, -1, 1, row - 1, row, row + 1 };
+    while (better != 0)
+    {
+      const int k = __builtin_ctz(static_cast<unsigned>(better));
+      better &= better - 1;
+      if (Lower<Parallel>(D + static_cast<std::ptrdiff_t>(i) + offset[k], v[k]))
+      {
+        Push<Parallel>(v[k], static_cast<std::uint32_t>(static_cast<std::int32_t>(p) + packed[k]));
+      }
+    }
+  }
+
+  // The steps from a pixel on the image's border, one at a time.
+  template <bool Parallel>
+  void RelaxBorder(int x, int y, std::size_t i, std::uint32_t p, float d)
+  {
+    float* D = Shared.D;
+    const float* C = Shared.C;
+    const int w = Shared.W, h = Shared.H;
+    const std::ptrdiff_t W = static_cast<std::ptrdiff_t>(w);
+    bool ensured = false;
+    for (int dy = -1; dy <= 1; ++dy)
+    {
+      for (int dx = -1; dx <= 1; ++dx)
+      {
+        if ((dx == 0 && dy == 0) || x + dx < 0 || x + dx >= w || y + dy < 0 || y + dy >= h)
+        {
+          continue;
+        }
+        const std::size_t j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + dy * W + dx);
+        const float lower = d + (dx != 0 && dy != 0 ? 1.41421356f : 1.0f);
+        if (lower >= LoadD<Parallel>(D + j) || lower > Shared.Maximum)
+        {
+          continue;
+        }
+        if (!ensured)
+        {
+          EnsureAround(x, y);
+          ensured = true;
+        }
+        // A step up or to the left is stored with the pixel it comes from.
+        const bool stored = dy > 0 || (dy == 0 && dx > 0);
+        const std::size_t owner = stored ? i : j;
+        const int k = dy == 0 ? 0 : ((stored ? dx : -dx) + 2); // (1,0):0 (-1,1):1 (0,1):2 (1,1):3
+        const float v = d + C[4 * owner + static_cast<std::size_t>(k)];
+        if (v <= Shared.Maximum && Lower<Parallel>(D + j, v))
+        {
+          Push<Parallel>(v,
+            static_cast<std::uint32_t>(y + dy) << 16 | static_cast<std::uint32_t>(x + dx));
+        }
+      }
+    }
+    (void)p;
+  }
+
+  SweepShared& Shared;
+  Buckets& Queue;
+  std::size_t Current = 0; // the bucket being settled
+  StepTile Tile;
+};
+
+int SweepThreads(const GeodesicQueue& q, int w, int h, float maximum)
+{
+  // Buckets are laid out before a parallel sweep: only for a bounded maximum.
+  if (!(maximum <= 65536.0f))
+  {
+    return 1;
+  }
+  if (q.threads == 1 || static_cast<std::size_t>(w) * static_cast<std::size_t>(h) < 65536)
+  {
+    return 1;
+  }
+  const int threads = q.threads > 0
+    ? q.threads
+    : std::min(static_cast<int>(std::thread::hardware_concurrency()), 4);
+  return std::clamp(threads, 1, 64);
+}
+} // namespace
+
+int GeodesicSweep(int w, int h, const std::vector<std::size_t>& seeds, float gamma2,
+  float maximum, Raster<float>& distance, GeodesicQueue& q, const StepTilePreparer& prepare)
+{
+  const int threads = SweepThreads(q, w, h, maximum);
+  const std::size_t pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  if (q.costs.size() < 4 * pixels)
+  {
+    q.costs.resize(4 * pixels);
+  }
+  q.buckets.resize(std::max(q.buckets.size(), static_cast<std::size_t>(threads)));
+  const std::size_t bucketCount =
+    threads > 1 ? static_cast<std::size_t>(maximum) + 2 : std::size_t{ 64 };
+  for (Buckets& b : q.buckets)
+  {
+    for (auto& list : b.near)
+    {
+      list.clear(); // left over only when a sweep was interrupted
+    }
+    for (auto& list : b.far)
+    {
+      list.clear();
+    }
+  }
+  for (int t = 0; t < threads; ++t)
+  {
+    std::vector<std::vector<Entry>>& far = q.buckets[static_cast<std::size_t>(t)].far;
+    if (far.size() < bucketCount)
+    {
+      far.resize(bucketCount);
+    }
+  }
+  const int whole[4] = { 0, w - 1, 0, h - 1 };
+  std::copy(whole, whole + 4, q.box); // should anything throw, all is cleared next time
+
+  SweepShared shared;
+  shared.W = w;
+  shared.H = h;
+  shared.TilesX = ((w - 1) >> StepTileShift) + 1;
+  shared.Threads = threads;
+  shared.D = distance.data.data();
+  shared.C = q.costs.data();
+  shared.Maximum = maximum;
+  shared.Gamma2 = gamma2;
+  shared.Prepare = &prepare;
+  const std::size_t tiles =
+    static_cast<std::size_t>(shared.TilesX) * static_cast<std::size_t>(((h - 1) >> StepTileShift) + 1);
+  shared.Tiles.reset(new std::atomic<unsigned char>[tiles]);
+  for (std::size_t k = 0; k < tiles; ++k)
+  {
+    shared.Tiles[k].store(Empty, std::memory_order_relaxed);
+  }
+  std::vector<std::unique_ptr<SweepThread>> workers;
+  for (int t = 0; t < threads; ++t)
+  {
+    workers.push_back(std::make_unique<SweepThread>(shared, q.buckets[static_cast<std::size_t>(t)]));
+    shared.All.push_back(workers.back().get());
+  }
+  for (std::size_t i : seeds)
+  {
+    if (shared.D[i] != 0.0f)
+    {
+      shared.D[i] = 0.0f;
+      q.buckets[0].near[0].push_back({ static_cast<std::uint32_t>(i / static_cast<std::size_t>(w)) << 16 |
+          static_cast<std::uint32_t>(i % static_cast<std::size_t>(w)),
+        0.0f });
+    }
+  }
+
+  if (threads == 1)
+  {
+    workers[0]->RunSequential();
+  }
+  else
+  {
+    auto run = [&](int t)
+    {
+      try
+      {
+        workers[static_cast<std::size_t>(t)]->RunParallel(t);
+      }
+      catch (const SweepAborted&)
+      {
+      }
+      catch (...)
+      {
+        {
+          std::lock_guard<std::mutex> lock(shared.ErrorMutex);
+          if (!shared.Error)
+          {
+            shared.Error = std::current_exception();
+          }
+        }
+        shared.Abort.store(true);
+      }
+    };
+    std::vector<std::thread> started;
+    try
+    {
+      for (int t = 1; t < threads; ++t)
+      {
+        started.emplace_back(run, t);
+      }
+    }
+    catch (...)
+    {
+      shared.Abort.store(true);
+      for (std::thread& s : started)
+      {
+        s.join();
+      }
+      throw;
+    }
+    run(0);
+    for (std::thread& s : started)
+    {
+      s.join();
+    }
+    if (shared.Error)
+    {
+      std::rethrow_exception(shared.Error);
+    }
+  }
+
+  int box[4] = { w, -1, h, -1 };
+  int settled = 0;
+  for (const auto& worker : workers)
+  {
+    settled += worker->Settled;
+    box[0] = std::min(box[0], worker->Box[0]);
+    box[1] = std::max(box[1], worker->Box[1]);
+    box[2] = std::min(box[2], worker->Box[2]);
+    box[3] = std::max(box[3], worker->Box[3]);
+  }
+  std::copy(box, box + 4, q.box);
+  return settled;
+}
+
+void ResetGeodesicDistance(
+  int w, int h, Raster<float>& distance, const GeodesicQueue& q, bool onlyReached)
+{
+  const float inf = std::numeric_limits<float>::infinity();
+  if (distance.width != w || distance.height != h || distance.channels != 1 ||
+    distance.data.size() != static_cast<std::size_t>(w) * static_cast<std::size_t>(h))
+  {
+    distance = Raster<float>(w, h, 1, inf);
+    return;
+  }
+  if (!onlyReached)
+  {
+    std::fill(distance.data.begin(), distance.data.end(), inf);
+    return;
+  }
+  for (int y = std::max(q.box[2], 0); y <= std::min(q.box[3], h - 1); ++y)
+  {
+    const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(y) * w;
+    std::fill(distance.data.begin() + row + std::max(q.box[0], 0),
+      distance.data.begin() + row + std::min(q.box[1], w - 1) + 1, inf);
+  }
+}
+
+} // namespace tfd

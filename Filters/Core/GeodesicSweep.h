@@ -1,0 +1,79 @@
+// GeodesicSweep: the geodesic distance of eq. 1 (paper 2) over the 8-neighbour graph of the
+// pixels, from step costs made tile by tile where the sweep goes, on one or more threads.
+//
+// The sweep is Dijkstra's algorithm with a bucket queue of width 1 (Dial's): every step costs at
+// least its length, 1 or sqrt 2, so a pixel taken from bucket floor(D) = b can no longer be
+// improved by anything queued in b or later, and whatever it lowers goes to a later bucket. The
+// pixels of one bucket can therefore be settled in any order, and at once: the threads share
+// each bucket, lower their neighbours' D with an atomic minimum, and meet at a barrier before
+// the next bucket. The distances are the same floats whatever the number of threads, as every D
+// is the minimum of the same sums.
+//
+// Step costs are kept four to a pixel, those of the steps to (x + 1, y), (x - 1, y + 1),
+// (x, y + 1) and (x + 1, y + 1); a step costs the same both ways, so the four stored with a
+// pixel and one from each of its left, upper-left, upper and upper-right neighbours give its
+// eight. They are made for a 64 x 64 tile the first time the sweep needs one of its pixels.
+// Internal to tfdCore: StrokeSegmentation.h is the public face.
+#ifndef tfd_GeodesicSweep_h
+#define tfd_GeodesicSweep_h
+
+#include "StrokeSegmentation.h"
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace tfd
+{
+
+/// Tiles of 1 << StepTileShift pixels a side: the unit in which step costs are made.
+constexpr int StepTileShift = 6;
+constexpr int StepTileSize = 1 << StepTileShift;
+
+/// What one tile's step costs are made from, on fixed rectangles around the tile whose first
+/// pixel is (X, Y): the smoothed grey levels on the tile grown by 2 pixels (Grey, rows of
+/// GreyStride) and their gradient on the tile grown by 1 (Gx, Gy, rows of GradientStride).
+/// Positions beyond the image hold the value of the nearest pixel inside it (the replicated
+/// border of the Sobel filter); costs of steps leaving the image are never read.
+struct StepTile
+{
+  static constexpr int GreyStride = StepTileSize + 4;
+  static constexpr int GradientStride = StepTileSize + 2;
+  int X = 0, Y = 0;
+  std::vector<float> Grey = std::vector<float>(GreyStride * GreyStride);
+  std::vector<float> Gx = std::vector<float>(GradientStride * GradientStride);
+  std::vector<float> Gy = std::vector<float>(GradientStride * GradientStride);
+  std::vector<unsigned char> Bytes; ///< scratch for a preparer
+};
+
+/// Fills tile.Grey with grey(clamp(x), clamp(y)) around the tile, grey being a w x h image.
+void FillTileGrey(StepTile& tile, const float* grey, int w, int h);
+/// Fills tile.Gx and tile.Gy from an interleaved (d/dx, d/dy) w x h gradient, clamped likewise.
+void FillTileGradient(StepTile& tile, const float* gradient, int w, int h);
+/// Fills tile.Gx and tile.Gy with the 3x3 Sobel gradient (1/8 scaled, see SobelGradient) of
+/// tile.Grey; at the image border the same values as SobelGradient of the whole image.
+void TileSobel(StepTile& tile);
+
+/// Fills tile.Grey and tile.Gx, tile.Gy for the tile at (tile.X, tile.Y); called from whichever
+/// sweep thread first needs the tile, once per tile and sweep, with that thread's own tile.
+using StepTilePreparer = std::function<void(StepTile& tile)>;
+
+/**
+ * D of eq. 1 from the seed pixels (indices y * w + x, D = 0), exact for the 8-neighbour graph
+ * with the costs of GeodesicSteps, and +infinity where D would exceed `maximum`. `distance` must
+ * hold +infinity at every pixel (see ResetGeodesicDistance). Uses q.threads threads (see
+ * GeodesicQueue), q.costs for the step costs and q.buckets for the queue; sets q.box. Returns
+ * the number of pixels reached. An exception from `prepare` ends the sweep on every thread and
+ * is rethrown here.
+ */
+int GeodesicSweep(int w, int h, const std::vector<std::size_t>& seeds, float gamma2,
+  float maximum, Raster<float>& distance, GeodesicQueue& q, const StepTilePreparer& prepare);
+
+/// Makes `distance` w x h and +infinity everywhere; when it has that shape already and
+/// `onlyReached`, only the box q.box the last sweep reached is reset (the rest still is).
+void ResetGeodesicDistance(int w, int h, Raster<float>& distance, const GeodesicQueue& q,
+  bool onlyReached);
+
+} // namespace tfd
+
+#endif
