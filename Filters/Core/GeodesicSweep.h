@@ -12,7 +12,7 @@
 // Step costs are kept four to a pixel, those of the steps to (x + 1, y), (x - 1, y + 1),
 // (x, y + 1) and (x + 1, y + 1); a step costs the same both ways, so the four stored with a
 // pixel and one from each of its left, upper-left, upper and upper-right neighbours give its
-// eight. They are made for a 64 x 64 tile the first time the sweep needs one of its pixels.
+// eight. They are made for a 32 x 32 tile the first time the sweep needs one of its pixels.
 // Internal to tfdCore: StrokeSegmentation.h is the public face.
 #ifndef tfd_GeodesicSweep_h
 #define tfd_GeodesicSweep_h
@@ -27,7 +27,7 @@ namespace tfd
 {
 
 /// Tiles of 1 << StepTileShift pixels a side: the unit in which step costs are made.
-constexpr int StepTileShift = 6;
+constexpr int StepTileShift = 5;
 constexpr int StepTileSize = 1 << StepTileShift;
 
 /// What one tile's step costs are made from, on fixed rectangles around the tile whose first

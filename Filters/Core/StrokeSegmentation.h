@@ -155,7 +155,7 @@ bool SegmentRegions(const std::vector<Stroke>& strokes, const GeodesicSteps& ste
 /**
  * Grey image, bilateral smoothing, Sobel gradient and SegmentRegions in one call, with the same
  * result as those steps on the whole image; but the smoothing and the gradient are made only in
- * the 64 x 64 tiles the geodesic distance reaches (D <= tau), and the region steps work in the
+ * the 32 x 32 tiles the geodesic distance reaches (D <= tau), and the region steps work in the
  * box of the pixels reached. Bad input throws tfd::Error as for SegmentStrokes; progress as for
  * SegmentRegions.
  */
