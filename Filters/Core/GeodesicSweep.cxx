@@ -524,7 +524,7 @@ private:
   }
 
   template <bool Parallel>
-  void Settle(Entry e)
+  inline __attribute__((always_inline)) void Settle(Entry e)
   {
     const std::uint32_t p = e.position;
     const int x = static_cast<int>(p & 0xffffu), y = static_cast<int>(p >> 16);
@@ -555,7 +555,7 @@ private:
   // branch predictor on a wave front). Neighbours in the order up-left, up, up-right, left |
   // right, down-left, down, down-right: the second four are the costs stored with i.
   template <bool Parallel>
-  void RelaxInterior(int x, int y, std::size_t i, std::uint32_t p, float d)
+  inline __attribute__((always_inline)) void RelaxInterior(int x, int y, std::size_t i, std::uint32_t p, float d)
   {
     using cv::v_float32x4;
     float* D = Shared.D;
@@ -605,7 +605,7 @@ private:
 
   // The steps from a pixel on the image's border, one at a time.
   template <bool Parallel>
-  void RelaxBorder(int x, int y, std::size_t i, std::uint32_t p, float d)
+  __attribute__((noinline)) void RelaxBorder(int x, int y, std::size_t i, std::uint32_t p, float d)
   {
     float* D = Shared.D;
     const float* C = Shared.C;
