@@ -248,17 +248,17 @@ inline float LoadD(const float* p)
   }
 }
 
-// Lowers *p to v when v is smaller; true when it did (the caller then queues the pixel).
+// Lowers *p to v when v is smaller; true when it did (the caller then queues the pixel, unless
+// `before`, the value it lowered, lay in the same bucket already).
 template <bool Parallel>
-inline bool Lower(float* p, float v)
+inline bool Lower(float* p, float v, float& before)
 {
   if constexpr (Parallel)
   {
-    float old;
-    __atomic_load(p, &old, __ATOMIC_RELAXED);
-    while (v < old)
+    __atomic_load(p, &before, __ATOMIC_RELAXED);
+    while (v < before)
     {
-      if (__atomic_compare_exchange(p, &old, &v, true, __ATOMIC_RELAXED, __ATOMIC_RELAXED))
+      if (__atomic_compare_exchange(p, &before, &v, true, __ATOMIC_RELAXED, __ATOMIC_RELAXED))
       {
         return true;
       }
@@ -267,13 +267,22 @@ inline bool Lower(float* p, float v)
   }
   else
   {
-    if (v < *p)
+    before = *p;
+    if (v < before)
     {
       *p = v;
       return true;
     }
     return false;
   }
+}
+
+// floor(v) for a distance v >= 0; the largest index for +infinity and beyond what an index holds.
+inline std::size_t BucketOf(float v)
+{
+  // Through a signed integer: one instruction, where an unsigned one needs several.
+  return v < 1.0e18f ? static_cast<std::size_t>(static_cast<std::int64_t>(v))
+                     : static_cast<std::size_t>(-1);
 }
 
 class SweepThread
@@ -285,6 +294,9 @@ public:
   {
     Box[0] = shared.W;
     Box[2] = shared.H;
+    const std::ptrdiff_t w = shared.W;
+    const std::ptrdiff_t offset[8] = { -w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1 };
+    std::copy(offset, offset + 8, Offset);
   }
 
   int Box[4] = { 0, -1, 0, -1 }; // the pixels it settled: x0, x1, y0, y1
@@ -359,14 +371,17 @@ private:
   template <bool Parallel>
   void SettleList(const std::vector<Entry>& list, std::size_t first, std::size_t last)
   {
+    // The box in locals, which stay in registers through the loop.
+    int box[4] = { Box[0], Box[1], Box[2], Box[3] };
     for (std::size_t k = first; k < last; ++k)
     {
       if (k + Ahead < last)
       {
         Prefetch(list[k + Ahead]);
       }
-      Settle<Parallel>(list[k]);
+      Settle<Parallel>(list[k], box);
     }
+    std::copy(box, box + 4, Box);
   }
 
   void Prefetch(const Entry& e) const
@@ -408,10 +423,15 @@ private:
     }
   }
 
+  // Queues pixel p, its D lowered from `before` to v, unless it is in v's bucket already.
   template <bool Parallel>
-  void Push(float v, std::uint32_t p)
+  void Push(float v, float before, std::uint32_t p)
   {
-    const std::size_t b = static_cast<std::size_t>(v);
+    const std::size_t b = BucketOf(v);
+    if (BucketOf(before) == b)
+    {
+      return;
+    }
     std::vector<Entry>* list;
     if (b < Current + Near)
     {
@@ -428,14 +448,7 @@ private:
       }
       list = &Queue.far[b];
     }
-    // In place, field by field: an Entry built elsewhere and copied costs a stalled load.
-    if (list->size() == list->capacity())
-    {
-      list->reserve(std::max<std::size_t>(256, 2 * list->capacity()));
-    }
-    Entry& e = list->emplace_back();
-    e.position = p;
-    e.distance = v;
+    list->push_back({ p });
     Top = std::max(Top, b);
   }
 
@@ -520,27 +533,35 @@ private:
 
   void EnsureAround(int x, int y)
   {
+    // Most pixels lie inside their tile, off its left, right and top edges.
+    if (((x + 1) & (StepTileSize - 1)) >= 2 && (y & (StepTileSize - 1)) != 0)
+    {
+      Ensure(x >> StepTileShift, y >> StepTileShift);
+      return;
+    }
     ForTilesAround(x, y, [this](int tx, int ty) { Ensure(tx, ty); });
   }
 
   template <bool Parallel>
-  inline __attribute__((always_inline)) void Settle(Entry e)
+  inline __attribute__((always_inline)) void Settle(Entry e, int box[4])
   {
     const std::uint32_t p = e.position;
     const int x = static_cast<int>(p & 0xffffu), y = static_cast<int>(p >> 16);
     const std::size_t i =
       static_cast<std::size_t>(y) * static_cast<std::size_t>(Shared.W) + static_cast<std::size_t>(x);
     const float d = LoadD<Parallel>(Shared.D + i);
-    if (d != e.distance)
+    if (BucketOf(d) != Current)
     {
-      return; // queued again since at a shorter distance, settled from that entry
+      return; // queued again since in an earlier bucket, and settled there
     }
     ++Settled;
-    Box[0] = std::min(Box[0], x);
-    Box[1] = std::max(Box[1], x);
-    Box[2] = std::min(Box[2], y);
-    Box[3] = std::max(Box[3], y);
-    if (x > 0 && y > 0 && x < Shared.W - 1 && y < Shared.H - 1)
+    box[0] = std::min(box[0], x);
+    box[1] = std::max(box[1], x);
+    box[2] = std::min(box[2], y);
+    box[3] = std::max(box[3], y);
+    // 0 < x < W - 1 and 0 < y < H - 1, two comparisons.
+    if (static_cast<unsigned>(x - 1) < static_cast<unsigned>(Shared.W - 2) &&
+      static_cast<unsigned>(y - 1) < static_cast<unsigned>(Shared.H - 2))
     {
       RelaxInterior<Parallel>(x, y, i, p, d);
     }
@@ -588,17 +609,15 @@ private:
     alignas(16) float v[8];
     cv::v_store_aligned(v, v0);
     cv::v_store_aligned(v + 4, v1);
-    const std::ptrdiff_t sw = static_cast<std::ptrdiff_t>(W);
-    const std::ptrdiff_t offset[8] = { -sw - 1, -sw, -sw + 1, -1, 1, sw - 1, sw, sw + 1 };
-    constexpr std::int32_t row = 1 << 16;
-    constexpr std::int32_t packed[8] = { -row - 1, -row, -row + 1, -1, 1, row - 1, row, row + 1 };
     while (better != 0)
     {
       const int k = __builtin_ctz(static_cast<unsigned>(better));
       better &= better - 1;
-      if (Lower<Parallel>(D + static_cast<std::ptrdiff_t>(i) + offset[k], v[k]))
+      float before;
+      if (Lower<Parallel>(D + static_cast<std::ptrdiff_t>(i) + Offset[k], v[k], before))
       {
-        Push<Parallel>(v[k], static_cast<std::uint32_t>(static_cast<std::int32_t>(p) + packed[k]));
+        Push<Parallel>(
+          v[k], before, static_cast<std::uint32_t>(static_cast<std::int32_t>(p) + Packed[k]));
       }
     }
   }
@@ -636,9 +655,10 @@ private:
         const std::size_t owner = stored ? i : j;
         const int k = dy == 0 ? 0 : ((stored ? dx : -dx) + 2); // (1,0):0 (-1,1):1 (0,1):2 (1,1):3
         const float v = d + C[4 * owner + static_cast<std::size_t>(k)];
-        if (v <= Shared.Maximum && Lower<Parallel>(D + j, v))
+        float before;
+        if (v <= Shared.Maximum && Lower<Parallel>(D + j, v, before))
         {
-          Push<Parallel>(v,
+          Push<Parallel>(v, before,
             static_cast<std::uint32_t>(y + dy) << 16 | static_cast<std::uint32_t>(x + dx));
         }
       }
@@ -646,6 +666,11 @@ private:
     (void)p;
   }
 
+  // The eight neighbours in the order of RelaxInterior, as index and packed-position steps.
+  std::ptrdiff_t Offset[8];
+  static constexpr std::int32_t Row = 1 << 16;
+  static constexpr std::int32_t Packed[8] = { -Row - 1, -Row, -Row + 1, -1, 1, Row - 1, Row,
+    Row + 1 };
   SweepShared& Shared;
   Buckets& Queue;
   std::size_t Current = 0; // the bucket being settled
@@ -732,9 +757,9 @@ int GeodesicSweep(int w, int h, const std::vector<std::size_t>& seeds, float gam
     if (shared.D[i] != 0.0f)
     {
       shared.D[i] = 0.0f;
-      q.buckets[0].near[0].push_back({ static_cast<std::uint32_t>(i / static_cast<std::size_t>(w)) << 16 |
-          static_cast<std::uint32_t>(i % static_cast<std::size_t>(w)),
-        0.0f });
+      q.buckets[0].near[0].push_back({ static_cast<std::uint32_t>(i / static_cast<std::size_t>(w))
+          << 16 |
+        static_cast<std::uint32_t>(i % static_cast<std::size_t>(w)) });
     }
   }
 

@@ -87,12 +87,12 @@ GeodesicSteps MakeGeodesicSteps(
 /// What GeodesicDistance works with; keep one to reuse its memory between calls.
 struct GeodesicQueue
 {
-  /// A queued pixel (y << 16 | x) and the distance it was queued at: an entry whose distance is
-  /// no longer the pixel's was superseded by a shorter path, so every pixel is settled once.
+  /// A queued pixel (y << 16 | x). A pixel is queued in bucket floor(D) when its D first falls
+  /// into that bucket; an entry in a bucket above the pixel's floor(D) was superseded by a
+  /// shorter path, so every pixel is settled once.
   struct Entry
   {
     std::uint32_t position;
-    float distance;
   };
   /// One thread's bucket queue: what it queued with floor(D) = b is in near[b % Near] while b is
   /// less than Near buckets ahead of the one being settled (memory that stays in cache), and in
