@@ -292,14 +292,11 @@ public:
     : Shared(shared)
     , Queue(buckets)
   {
-    Box[0] = shared.W;
-    Box[2] = shared.H;
     const std::ptrdiff_t w = shared.W;
     const std::ptrdiff_t offset[8] = { -w - 1, -w, -w + 1, -1, 1, w - 1, w, w + 1 };
     std::copy(offset, offset + 8, Offset);
   }
 
-  int Box[4] = { 0, -1, 0, -1 }; // the pixels it settled: x0, x1, y0, y1
   int Settled = 0;
   std::size_t Top = 0; // the highest bucket this thread queued in
 
@@ -309,7 +306,7 @@ public:
     SweepShared& s = Shared;
     for (std::size_t b = 0; b <= s.Top; ++b)
     {
-      Current = b;
+      SetCurrent(b);
       std::size_t total = 0;
       for (const SweepThread* other : s.All)
       {
@@ -345,7 +342,7 @@ public:
   {
     for (std::size_t b = 0; b <= Top; ++b)
     {
-      Current = b;
+      SetCurrent(b);
       SettleList<false>(NearList(b), 0, NearList(b).size());
       NearList(b).clear();
       if (b < Queue.far.size() && !Queue.far[b].empty())
@@ -364,6 +361,12 @@ private:
   // pixels of a bucket lie along a wave front, far apart in memory.
   static constexpr std::size_t Ahead = 8;
 
+  void SetCurrent(std::size_t b)
+  {
+    Current = b;
+    CurrentFloor = static_cast<float>(b);
+  }
+
   std::vector<Entry>& NearList(std::size_t b) { return Queue.near[b % Near]; }
   const std::vector<Entry>& NearList(std::size_t b) const { return Queue.near[b % Near]; }
 
@@ -371,17 +374,14 @@ private:
   template <bool Parallel>
   void SettleList(const std::vector<Entry>& list, std::size_t first, std::size_t last)
   {
-    // The box in locals, which stay in registers through the loop.
-    int box[4] = { Box[0], Box[1], Box[2], Box[3] };
     for (std::size_t k = first; k < last; ++k)
     {
       if (k + Ahead < last)
       {
         Prefetch(list[k + Ahead]);
       }
-      Settle<Parallel>(list[k], box);
+      Settle<Parallel>(list[k]);
     }
-    std::copy(box, box + 4, Box);
   }
 
   void Prefetch(const Entry& e) const
@@ -428,9 +428,9 @@ private:
   void Push(float v, float before, std::uint32_t p)
   {
     const std::size_t b = BucketOf(v);
-    if (BucketOf(before) == b)
+    if (b + 1 < Exact ? before < static_cast<float>(b + 1) : BucketOf(before) == b)
     {
-      return;
+      return; // v < before < b + 1
     }
     std::vector<Entry>* list;
     if (b < Current + Near)
@@ -543,22 +543,20 @@ private:
   }
 
   template <bool Parallel>
-  inline __attribute__((always_inline)) void Settle(Entry e, int box[4])
+  inline __attribute__((always_inline)) void Settle(Entry e)
   {
     const std::uint32_t p = e.position;
     const int x = static_cast<int>(p & 0xffffu), y = static_cast<int>(p >> 16);
     const std::size_t i =
       static_cast<std::size_t>(y) * static_cast<std::size_t>(Shared.W) + static_cast<std::size_t>(x);
     const float d = LoadD<Parallel>(Shared.D + i);
-    if (BucketOf(d) != Current)
+    // An entry lies in a bucket at or above its pixel's: below this one, the pixel was settled.
+    // (Bucket numbers are exact floats below 2^24.)
+    if (Current < Exact ? d < CurrentFloor : BucketOf(d) < Current)
     {
       return; // queued again since in an earlier bucket, and settled there
     }
     ++Settled;
-    box[0] = std::min(box[0], x);
-    box[1] = std::max(box[1], x);
-    box[2] = std::min(box[2], y);
-    box[3] = std::max(box[3], y);
     // 0 < x < W - 1 and 0 < y < H - 1, two comparisons.
     if (static_cast<unsigned>(x - 1) < static_cast<unsigned>(Shared.W - 2) &&
       static_cast<unsigned>(y - 1) < static_cast<unsigned>(Shared.H - 2))
@@ -674,8 +672,75 @@ private:
   SweepShared& Shared;
   Buckets& Queue;
   std::size_t Current = 0; // the bucket being settled
+  float CurrentFloor = 0.0f; // the same as a float
+  static constexpr std::size_t Exact = std::size_t{ 1 } << 24;
   StepTile Tile;
 };
+
+// The box of the pixels with a finite D after a sweep, x0, x1, y0, y1 (x0 > x1 when none). Each
+// such pixel is a seed or was queued by a pixel whose tile was made, so it lies in the box of
+// the seeds or within one pixel of a made tile: D is searched only there, from the edges in.
+void ReachedBox(const SweepShared& s, const int seeds[4], int box[4])
+{
+  const int w = s.W, h = s.H;
+  int coarse[4] = { seeds[0], seeds[1], seeds[2], seeds[3] };
+  const std::size_t tilesY = static_cast<std::size_t>(((h - 1) >> StepTileShift) + 1);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(s.TilesX) * tilesY; ++k)
+  {
+    if (s.Tiles[k].load(std::memory_order_relaxed) == Ready)
+    {
+      const int tx = static_cast<int>(k % static_cast<std::size_t>(s.TilesX));
+      const int ty = static_cast<int>(k / static_cast<std::size_t>(s.TilesX));
+      coarse[0] = std::min(coarse[0], std::max((tx << StepTileShift) - 1, 0));
+      coarse[1] = std::max(coarse[1], std::min(((tx + 1) << StepTileShift), w - 1));
+      coarse[2] = std::min(coarse[2], std::max((ty << StepTileShift) - 1, 0));
+      coarse[3] = std::max(coarse[3], std::min(((ty + 1) << StepTileShift), h - 1));
+    }
+  }
+  box[0] = w, box[1] = -1, box[2] = h, box[3] = -1;
+  const float inf = std::numeric_limits<float>::infinity();
+  auto row = [&](int y) { return s.D + static_cast<std::size_t>(y) * static_cast<std::size_t>(w); };
+  auto reached = [&](int y)
+  {
+    const float* r = row(y);
+    return std::any_of(r + coarse[0], r + coarse[1] + 1, [&](float d) { return d < inf; });
+  };
+  int y0 = coarse[2], y1 = coarse[3];
+  while (y0 <= y1 && !reached(y0))
+  {
+    ++y0;
+  }
+  while (y1 >= y0 && !reached(y1))
+  {
+    --y1;
+  }
+  if (y0 > y1)
+  {
+    return;
+  }
+  int x0 = coarse[1] + 1, x1 = coarse[0] - 1;
+  for (int y = y0; y <= y1; ++y)
+  {
+    const float* r = row(y);
+    for (int x = coarse[0]; x < x0; ++x)
+    {
+      if (r[x] < inf)
+      {
+        x0 = x;
+        break;
+      }
+    }
+    for (int x = coarse[1]; x > x1; --x)
+    {
+      if (r[x] < inf)
+      {
+        x1 = x;
+        break;
+      }
+    }
+  }
+  box[0] = x0, box[1] = x1, box[2] = y0, box[3] = y1;
+}
 
 int SweepThreads(const GeodesicQueue& q, int w, int h, float maximum)
 {
@@ -752,10 +817,17 @@ int GeodesicSweep(int w, int h, const std::vector<std::size_t>& seeds, float gam
     workers.push_back(std::make_unique<SweepThread>(shared, q.buckets[static_cast<std::size_t>(t)]));
     shared.All.push_back(workers.back().get());
   }
+  int seedBox[4] = { w, -1, h, -1 };
   for (std::size_t i : seeds)
   {
     if (shared.D[i] != 0.0f)
     {
+      const int x = static_cast<int>(i % static_cast<std::size_t>(w));
+      const int y = static_cast<int>(i / static_cast<std::size_t>(w));
+      seedBox[0] = std::min(seedBox[0], x);
+      seedBox[1] = std::max(seedBox[1], x);
+      seedBox[2] = std::min(seedBox[2], y);
+      seedBox[3] = std::max(seedBox[3], y);
       shared.D[i] = 0.0f;
       q.buckets[0].near[0].push_back({ static_cast<std::uint32_t>(i / static_cast<std::size_t>(w))
           << 16 |
@@ -818,17 +890,12 @@ int GeodesicSweep(int w, int h, const std::vector<std::size_t>& seeds, float gam
     }
   }
 
-  int box[4] = { w, -1, h, -1 };
   int settled = 0;
   for (const auto& worker : workers)
   {
     settled += worker->Settled;
-    box[0] = std::min(box[0], worker->Box[0]);
-    box[1] = std::max(box[1], worker->Box[1]);
-    box[2] = std::min(box[2], worker->Box[2]);
-    box[3] = std::max(box[3], worker->Box[3]);
   }
-  std::copy(box, box + 4, q.box);
+  ReachedBox(shared, seedBox, q.box);
   return settled;
 }
 

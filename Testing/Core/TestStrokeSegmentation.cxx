@@ -387,6 +387,22 @@ TEST(StrokeSegmentation, ThreadsGiveTheSameDistancesAndRegions)
   tfd::GeodesicQueue q1, qn;
   const int reached = tfd::GeodesicDistance(mask, steps, one, 150.0f, &q1);
   EXPECT_GT(reached, 20000);
+  // The box is that of the pixels reached, exactly.
+  int box[4] = { 333, -1, 251, -1 }, finite = 0;
+  for (int y = 0; y < 251; ++y)
+  {
+    for (int x = 0; x < 333; ++x)
+    {
+      if (std::isfinite(one(x, y)))
+      {
+        ++finite;
+        box[0] = std::min(box[0], x), box[1] = std::max(box[1], x);
+        box[2] = std::min(box[2], y), box[3] = std::max(box[3], y);
+      }
+    }
+  }
+  EXPECT_EQ(finite, reached);
+  EXPECT_EQ(std::vector<int>(box, box + 4), std::vector<int>(q1.box, q1.box + 4));
   for (const int threads : { 2, 3, 0 })
   {
     qn.threads = threads;
