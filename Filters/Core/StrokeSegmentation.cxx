@@ -811,13 +811,20 @@ public:
     cv::bilateralFilter(in8(out - in.tl()), out8, d, Options.bilateralSigmaColor,
       Options.bilateralSigmaSpace, cv::BORDER_REPLICATE);
     constexpr int S = StepTile::GreyStride;
+    const bool inside = out.width == S; // no column clamped
     for (int j = 0; j < S; ++j)
     {
       const unsigned char* row =
         out8.ptr<unsigned char>(std::clamp(tile.Y - 2 + j, 0, H - 1) - out.y);
+      float* grey = tile.Grey.data() + j * S;
+      if (inside)
+      {
+        std::copy(row, row + S, grey);
+        continue;
+      }
       for (int i = 0; i < S; ++i)
       {
-        tile.Grey[j * S + i] = row[std::clamp(tile.X - 2 + i, 0, W - 1) - out.x];
+        grey[i] = row[std::clamp(tile.X - 2 + i, 0, W - 1) - out.x];
       }
     }
     TileSobel(tile);
