@@ -7,6 +7,7 @@ add_executable(tfdCoreTests
   Core/TestBasisField.cxx
   Core/TestDegeneratePoints.cxx
   Core/TestDesignFile.cxx
+  Core/TestDistanceTransform.cxx
   Core/TestEditing.cxx
   Core/TestHyperstreamlines.cxx
   Core/TestIBFV.cxx
@@ -16,7 +17,9 @@ add_executable(tfdCoreTests
   Core/TestStrokesFile.cxx
   Core/TestTopologicalEditing.cxx)
 target_include_directories(tfdCoreTests PRIVATE Core)
-target_link_libraries(tfdCoreTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main)
+target_link_libraries(tfdCoreTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main ${OpenCV_LIBS})
+# The distance transform's test compares with OpenCV's.
+target_include_directories(tfdCoreTests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 gtest_discover_tests(tfdCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "core")
 
 # VTK modules.

@@ -14,6 +14,7 @@ add_library(tfdCore
   Design.cxx
   DesignElement.cxx
   DesignFile.cxx
+  DistanceTransform.cxx
   FieldEdits.cxx
   GridHarmonicFill.cxx
   Hyperstreamlines.cxx
@@ -50,7 +51,7 @@ set(tfd_core_headers
   Hyperstreamlines.h IBFV.h LargeBuffer.h LineSingularity.h MatrixAction.h Region.h RegionSmoothing.h Separatrices.h
   TopologicalEditing.h
   StrokesFile.h BoundarySplines.h StrokeSegmentation.h
-  ImageEdgeField.h ImageFile.h PointTree.h StrokeFields.h
+  DistanceTransform.h ImageEdgeField.h ImageFile.h PointTree.h StrokeFields.h
   SymmetricTensor.h TriangleMesh.h)
 install(TARGETS tfdCore EXPORT TFD
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"

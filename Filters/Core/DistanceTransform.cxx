@@ -1,0 +1,147 @@
+#include "DistanceTransform.h"
+
+#include <opencv2/core.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace tfd
+{
+
+namespace
+{
+// A column distance no source gives (larger than any real one, and still exact plus one).
+constexpr float NoSource = 1e30f;
+
+// Stripes of [begin, end) over OpenCV's thread pool (the core keeps OpenCV private), a few per
+// thread so that uneven stripes still balance; f(first, last) gets a half-open range.
+template <typename F>
+void ForStripes(int begin, int end, F f)
+{
+  const int stripes = std::max(1, std::min(end - begin, 4 * cv::getNumThreads()));
+  cv::parallel_for_(
+    cv::Range(begin, end), [&](const cv::Range& r) { f(r.start, r.end); }, stripes);
+}
+
+// One row: g the column distances (NoSource where a column has none), out the distances. The
+// envelope's parabola k has its apex at column v[k] and F[k] = g(v[k])^2 + v[k]^2; it is the
+// lowest from breakpoint num[k] / den[k] (den > 0) on, parabola 0 from minus infinity.
+struct RowBuffers
+{
+  std::vector<float> g;
+  std::vector<int> v;
+  std::vector<long long> F, num, den;
+  explicit RowBuffers(int n)
+    : g(static_cast<std::size_t>(n))
+    , v(g.size())
+    , F(g.size())
+    , num(g.size() + 1)
+    , den(g.size() + 1)
+  {
+  }
+};
+
+void RowPass(float* row, int n, RowBuffers& b)
+{
+  std::copy(row, row + n, b.g.begin());
+  int k = -1;
+  for (int q = 0; q < n; ++q)
+  {
+    if (!(b.g[static_cast<std::size_t>(q)] < NoSource))
+    {
+      continue;
+    }
+    const long long gq = static_cast<long long>(b.g[static_cast<std::size_t>(q)]);
+    const long long Fq = gq * gq + static_cast<long long>(q) * q;
+    long long num = 0, den = 1;
+    while (k >= 0)
+    {
+      // Where parabola q overtakes the envelope's last one: s = (Fq - Fp) / (2 (q - p)).
+      const std::size_t kk = static_cast<std::size_t>(k);
+      num = Fq - b.F[kk];
+      den = 2LL * (q - b.v[kk]);
+      if (k > 0 && num * b.den[kk] <= b.num[kk] * den)
+      {
+        --k; // parabola k is nowhere the lowest
+        continue;
+      }
+      break;
+    }
+    ++k;
+    const std::size_t kk = static_cast<std::size_t>(k);
+    b.v[kk] = q;
+    b.F[kk] = Fq;
+    b.num[kk] = num;
+    b.den[kk] = den;
+  }
+  if (k < 0)
+  {
+    std::fill(row, row + n, std::numeric_limits<float>::infinity());
+    return;
+  }
+  const int last = k;
+  k = 0;
+  for (int x = 0; x < n; ++x)
+  {
+    // Move on while the next parabola's breakpoint lies before x: num / den < x.
+    while (k < last &&
+      b.num[static_cast<std::size_t>(k) + 1] < static_cast<long long>(x) * b.den[static_cast<std::size_t>(k) + 1])
+    {
+      ++k;
+    }
+    const long long p = b.v[static_cast<std::size_t>(k)];
+    const long long gp2 = b.F[static_cast<std::size_t>(k)] - p * p;
+    const long long d2 = (x - p) * (x - p) + gp2;
+    row[x] = std::sqrt(static_cast<float>(d2));
+  }
+}
+} // namespace
+
+void EuclideanDistanceTransform(
+  const unsigned char* sources, int width, int height, float* distances)
+{
+  const std::size_t W = static_cast<std::size_t>(width);
+  // Columns, in strips of neighbouring columns walked row by row (the inner loop runs along a
+  // row, so it vectorizes): down, then up.
+  constexpr int Strip = 64;
+  ForStripes(0, (width + Strip - 1) / Strip, [&](int first, int last) {
+    const std::size_t x0 = static_cast<std::size_t>(first) * Strip;
+    const std::size_t x1 = std::min(W, static_cast<std::size_t>(last) * Strip);
+    for (std::size_t x = x0; x < x1; ++x)
+    {
+      distances[x] = sources[x] != 0 ? 0.0f : NoSource;
+    }
+    for (int y = 1; y < height; ++y)
+    {
+      const unsigned char* s = sources + static_cast<std::size_t>(y) * W;
+      float* d = distances + static_cast<std::size_t>(y) * W;
+      const float* above = d - W;
+      for (std::size_t x = x0; x < x1; ++x)
+      {
+        d[x] = s[x] != 0 ? 0.0f : std::min(above[x] + 1.0f, NoSource);
+      }
+    }
+    for (int y = height - 2; y >= 0; --y)
+    {
+      float* d = distances + static_cast<std::size_t>(y) * W;
+      const float* below = d + W;
+      for (std::size_t x = x0; x < x1; ++x)
+      {
+        d[x] = std::min(d[x], below[x] + 1.0f);
+      }
+    }
+  });
+  // Rows.
+  ForStripes(0, height, [&](int first, int last) {
+    RowBuffers buffers(width);
+    for (int y = first; y < last; ++y)
+    {
+      RowPass(distances + static_cast<std::size_t>(y) * W, width, buffers);
+    }
+  });
+}
+
+} // namespace tfd
