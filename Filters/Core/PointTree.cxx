@@ -207,7 +207,24 @@ void PointTree::Within(const std::array<double, 4>& box, double r2, std::vector<
   }
 }
 
+void PointTree::CornerQuery(const std::array<double, 2>& corner, int k, Neighbours& out) const
+{
+  this->NearestInTreeOrder(corner, k, std::numeric_limits<double>::infinity(), out);
+}
+
 void PointTree::BoxCandidates(const std::array<double, 4>& box, int k, std::vector<int>& out) const
+{
+  Neighbours n[4];
+  const Neighbours* const corners[4] = { &n[0], &n[1], &n[2], &n[3] };
+  this->CornerQuery({ box[0], box[1] }, k, n[0]);
+  this->CornerQuery({ box[2], box[1] }, k, n[1]);
+  this->CornerQuery({ box[0], box[3] }, k, n[2]);
+  this->CornerQuery({ box[2], box[3] }, k, n[3]);
+  this->BoxCandidates(box, k, corners, out);
+}
+
+void PointTree::BoxCandidates(const std::array<double, 4>& box, int k,
+  const Neighbours* const cornerNeighbours[4], std::vector<int>& out) const
 {
   out.clear();
   k = std::min({ k, this->Size(), MaxNeighbours });
@@ -222,10 +239,9 @@ void PointTree::BoxCandidates(const std::array<double, 4>& box, int k, std::vect
   double q2[4][4 * MaxNeighbours];
   int nq = 0;
   double reach2 = std::numeric_limits<double>::infinity();
-  for (const std::array<double, 2>& c : corners)
+  for (int c = 0; c < 4; ++c)
   {
-    Neighbours n;
-    this->NearestInTreeOrder(c, k, std::numeric_limits<double>::infinity(), n);
+    const Neighbours& n = *cornerNeighbours[c];
     // Every point x of the box has these k points within max over them of |x - p|, which (a
     // distance to a point being convex) is at most its largest value at the four corners.
     double far2 = 0.0;

@@ -45,6 +45,15 @@ public:
   /// corners and so (by convexity) everywhere in the box, than k other points.
   void BoxCandidates(const std::array<double, 4>& box, int k, std::vector<int>& out) const;
 
+  /// The k nearest of a box corner, as BoxCandidates below takes them (an opaque answer: its
+  /// indices are the tree's own). A grid of boxes shares each corner between up to four boxes.
+  void CornerQuery(const std::array<double, 2>& corner, int k, Neighbours& out) const;
+
+  /// BoxCandidates with the CornerQuery answers of the box's corners (x0 y0, x1 y0, x0 y1,
+  /// x1 y1, the same k) already made.
+  void BoxCandidates(const std::array<double, 4>& box, int k, const Neighbours* const corners[4],
+    std::vector<int>& out) const;
+
   int Size() const { return static_cast<int>(this->Points.size()); }
 
 private:
