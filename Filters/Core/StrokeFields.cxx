@@ -1,10 +1,12 @@
 #include "StrokeFields.h"
 
+#include "DistanceTransform.h"
 #include "Error.h"
 #include "GaussianKernels.h"
 #include "PointTree.h"
 
 #include <opencv2/core.hpp>
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -26,7 +28,8 @@ SymmetricTensor DirectionTensor(double vx, double vy)
   {
     return {};
   }
-  return { vx * vx / n, vx * vy / n, vy * vy / n };
+  const double r = 1.0 / n;
+  return { vx * vx * r, vx * vy * r, vy * vy * r };
 }
 
 SymmetricTensor UnitTrace(const SymmetricTensor& t)
@@ -36,7 +39,8 @@ SymmetricTensor UnitTrace(const SymmetricTensor& t)
   {
     return {};
   }
-  return { t.xx / tr, t.xy / tr, t.yy / tr };
+  const double r = 1.0 / tr;
+  return { t.xx * r, t.xy * r, t.yy * r };
 }
 
 // Rows [0, height) in parallel (OpenCV's thread pool; the core keeps OpenCV private).
@@ -107,25 +111,58 @@ void CheckLabels(const Raster<int>& regions)
   }
 }
 
+// Stripes of [begin, end) in parallel, a few per thread; f(first, last) gets a half-open range
+// (for work that sets up buffers once per stripe, not once per row).
+template <typename F>
+void ForStripes(int begin, int end, F f)
+{
+  const int stripes = std::max(1, std::min(end - begin, 4 * cv::getNumThreads()));
+  cv::parallel_for_(
+    cv::Range(begin, end), [&](const cv::Range& r) { f(r.start, r.end); }, stripes);
+}
+
+// v grown to at least n elements (never shrunk, so buffers of different boxes share memory).
+template <typename T>
+T* Grow(std::vector<T>& v, std::size_t n)
+{
+  if (v.size() < n)
+  {
+    v.resize(n);
+  }
+  return v.data();
+}
+
 // A spline sample a quarter pixel from the next (box frame) and its unit normal.
 struct Sample
 {
-  double x, y, nx, ny;
+  float x, y, nx, ny;
 };
 } // namespace
 
-// Scratch memory of the fields, kept by a workspace between calls.
+// Scratch memory of the fields, kept by a workspace between calls. The three fields are kept
+// per pixel in single precision (what they are computed in) and turned into doubles only where
+// a result is written: by the combination, or by the single-field functions.
 struct StrokeFieldWorkspace::Scratch
 {
+  // The line field of one region's box at a time.
   std::vector<Sample> samples;
-  // The line field's rasters of one region's box: headers over storage that only grows, so
-  // boxes of different sizes reuse the same memory.
-  std::vector<unsigned char> sourceStorage;
-  std::vector<float> distanceStorage, gxStorage, gyStorage;
-  cv::Mat source, distance, gx, gy;
-  std::vector<float> near2, userDistance;
+  std::vector<unsigned char> source;
+  std::vector<float> distance, near2, rowMax;
   std::vector<int> nearest;
-  cv::Mat channel, dx, dy;
+  // Whole-image rasters, written at the pixels of the labels that have the field.
+  std::vector<float> lineDistance;    // d_L
+  std::vector<float> lineDirection;   // 2 per pixel: the direction T_L is eq. 4 of
+  std::vector<SymmetricTensor> userTensors; // T_U
+  std::vector<float> userDistance;           // d_U
+  std::vector<float> structure;       // 3 per pixel: the colour structure tensor
+  // Per label: whether the line (user) field exists there, and d_L^max (d_U^max).
+  std::vector<unsigned char> lineHas, userHas;
+  std::vector<float> lineMax, userMax;
+  std::vector<PointTree::Neighbours> corners;
+  std::vector<float> blockMax;
+  // Colour: 1 / e_1^max, and the e_1 below which there is no gradient.
+  double colorScale = 0.0, colorFloor = 0.0;
+  cv::Mat channel;
 };
 
 StrokeFieldWorkspace::StrokeFieldWorkspace()
@@ -139,34 +176,22 @@ namespace
 {
 using Scratch = StrokeFieldWorkspace::Scratch;
 
-// A rows x cols matrix over `storage`, grown when too small (never shrunk).
-template <typename T>
-cv::Mat Header(std::vector<T>& storage, int rows, int cols, int type)
-{
-  const std::size_t n = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
-  if (storage.size() < n)
-  {
-    storage.resize(n);
-  }
-  return cv::Mat(rows, cols, type, storage.data());
-}
-
 // Does this spline shape the field of `region` (see the header)?
 bool Counts(const LineSingularitySpline& s, int region)
 {
   return s.region == region ? s.inwardContinuous : s.outwardContinuous;
 }
 
-// The line field of one region inside its box. d_L: the exact Euclidean distance transform
-// (OpenCV's precise L2, Felzenszwalb-Huttenlocher) to the pixels the counting splines pass
-// through; within Band pixels of a spline, where the pixel staircase would bend the gradient, the
-// distance to the spline's own samples instead. Its Sobel gradient gives the direction; where that
-// gradient nearly vanishes (on a line, or on a ridge between two lines) the normal of the nearest
-// spline sample is used when one is within the band.
+// The line field of one region inside its box, into the scratch's whole-image rasters. d_L: the
+// exact Euclidean distance transform to the pixels the counting splines pass through; within
+// Band pixels of a spline, where the pixel staircase would bend the gradient, the distance to the
+// spline's own samples instead. Its Sobel gradient gives the direction; where that gradient
+// nearly vanishes (on a line, or on a ridge between two lines) the normal of the nearest spline
+// sample is used when one is within the band.
 constexpr int Band = 6;
 
 bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingularitySpline>& splines,
-  int region, Box box, int margin, WeightedTensorRaster& out, Scratch& scratch)
+  int region, Box box, int margin, Scratch& scratch)
 {
   std::vector<const LineSingularitySpline*> lines;
   for (const LineSingularitySpline& s : splines)
@@ -188,12 +213,13 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   const int bw = box.x1 - box.x0 + 1, bh = box.y1 - box.y0 + 1;
   const std::size_t bn = static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh);
 
-  // Samples a quarter pixel apart (box frame) and their unit normals.
+  // Samples a quarter pixel apart (box frame) and their unit normals; the pixels they fall in
+  // are the distance transform's sources.
   std::vector<Sample>& samples = scratch.samples;
   samples.clear();
-  cv::Mat& source = scratch.source;
-  source = Header(scratch.sourceStorage, bh, bw, CV_8U);
-  source.setTo(cv::Scalar(255));
+  unsigned char* source = Grow(scratch.source, bn);
+  std::fill(source, source + bn, 0);
+  bool sources = false;
   for (const LineSingularitySpline* s : lines)
   {
     double length = 0.0;
@@ -225,38 +251,36 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
       {
         continue; // a degenerate point of the curve has no normal
       }
-      samples.push_back({ x, y, -v[1] / norm, v[0] / norm });
+      samples.push_back({ static_cast<float>(x), static_cast<float>(y),
+        static_cast<float>(-v[1] / norm), static_cast<float>(v[0] / norm) });
       if (ix >= 0 && iy >= 0 && ix < bw && iy < bh)
       {
-        source.at<unsigned char>(iy, ix) = 0;
+        source[static_cast<std::size_t>(iy) * bw + ix] = 1;
+        sources = true;
       }
     }
   }
-  if (samples.empty())
+  // No line pixel in the box: every sample lies outside it, farther than the margin from the
+  // region's pixels, so beyond the band too; nothing shapes this region.
+  if (!sources)
   {
     return false;
   }
-  cv::Mat &distance = scratch.distance, &gx = scratch.gx, &gy = scratch.gy;
-  distance = Header(scratch.distanceStorage, bh, bw, CV_32F);
-  gx = Header(scratch.gxStorage, bh, bw, CV_32F);
-  gy = Header(scratch.gyStorage, bh, bw, CV_32F);
-  cv::distanceTransform(source, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  float* distance = Grow(scratch.distance, bn);
+  EuclideanDistanceTransform(source, bw, bh, distance);
   // The band: distance to the nearest sample, and which sample it is.
-  std::vector<float>& near2 = scratch.near2;
-  std::vector<int>& nearest = scratch.nearest;
-  near2.resize(bn);
-  nearest.resize(bn);
+  float* near2 = Grow(scratch.near2, bn);
+  int* nearest = Grow(scratch.nearest, bn);
   // In bands of rows at once, each band visiting the samples near it in the same order (so a
   // pixel keeps the same nearest sample on a tie as one pass over all samples would).
   constexpr int BandRows = 16;
   const float band2 = static_cast<float>(Band * Band);
   ForRows(0, (bh + BandRows - 1) / BandRows, [&](int chunk) {
     const int r0 = chunk * BandRows, r1 = std::min(bh, r0 + BandRows) - 1;
-    std::fill(near2.begin() + static_cast<std::ptrdiff_t>(r0) * bw,
-      near2.begin() + static_cast<std::ptrdiff_t>(r1 + 1) * bw,
-      std::numeric_limits<float>::infinity());
-    std::fill(nearest.begin() + static_cast<std::ptrdiff_t>(r0) * bw,
-      nearest.begin() + static_cast<std::ptrdiff_t>(r1 + 1) * bw, -1);
+    std::fill(near2 + static_cast<std::ptrdiff_t>(r0) * bw,
+      near2 + static_cast<std::ptrdiff_t>(r1 + 1) * bw, std::numeric_limits<float>::infinity());
+    std::fill(nearest + static_cast<std::ptrdiff_t>(r0) * bw,
+      nearest + static_cast<std::ptrdiff_t>(r1 + 1) * bw, -1);
     for (std::size_t i = 0; i < samples.size(); ++i)
     {
       const Sample& q = samples[i];
@@ -266,77 +290,69 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
         continue;
       }
       const int cx = static_cast<int>(std::lround(q.x));
+      const int xa = std::max(0, cx - Band), xb = std::min(bw - 1, cx + Band);
       for (int y = std::max(r0, cy - Band); y <= std::min(r1, cy + Band); ++y)
       {
-        for (int x = std::max(0, cx - Band); x <= std::min(bw - 1, cx + Band); ++x)
+        const float ey = static_cast<float>(y) - q.y;
+        float* n2 = near2 + static_cast<std::size_t>(y) * bw;
+        int* id = nearest + static_cast<std::size_t>(y) * bw;
+        for (int x = xa; x <= xb; ++x)
         {
-          const float d2 = static_cast<float>((x - q.x) * (x - q.x) + (y - q.y) * (y - q.y));
-          const std::size_t at = static_cast<std::size_t>(y) * bw + x;
-          if (d2 < near2[at])
-          {
-            near2[at] = d2;
-            nearest[at] = static_cast<int>(i);
-          }
+          const float ex = static_cast<float>(x) - q.x;
+          const float d2 = ex * ex + ey * ey;
+          const bool better = d2 < n2[x];
+          n2[x] = better ? d2 : n2[x];
+          id[x] = better ? static_cast<int>(i) : id[x];
         }
       }
     }
     for (int y = r0; y <= r1; ++y)
     {
-      float* d = distance.ptr<float>(y);
-      const float* b = near2.data() + static_cast<std::size_t>(y) * bw;
+      float* d = distance + static_cast<std::size_t>(y) * bw;
+      const float* b = near2 + static_cast<std::size_t>(y) * bw;
       for (int x = 0; x < bw; ++x)
       {
-        if (b[x] <= band2)
-        {
-          d[x] = std::sqrt(b[x]);
-        }
+        d[x] = b[x] <= band2 ? std::sqrt(b[x]) : d[x];
       }
     }
   });
-  // Scaled so that a unit slope gives a unit gradient.
-  cv::Sobel(distance, gx, CV_32F, 1, 0, 3, 0.125, 0.0, cv::BORDER_REPLICATE);
-  cv::Sobel(distance, gy, CV_32F, 0, 1, 3, 0.125, 0.0, cv::BORDER_REPLICATE);
-
-  float dmax = 0.0f;
-  for (int y = 0; y < bh; ++y)
-  {
-    const int* labels = regions.data.data() + static_cast<std::size_t>(y + box.y0) * W + box.x0;
-    const float* d = distance.ptr<float>(y);
-    for (int x = 0; x < bw; ++x)
-    {
-      if (labels[x] == region)
-      {
-        dmax = std::max(dmax, d[x]);
-      }
-    }
-  }
+  // The region's pixels: d_L, the direction (the 3x3 Sobel gradient of d_L, replicated at the
+  // box's edges, scaled so that a unit slope gives a unit gradient; or the nearest sample's
+  // normal), and the largest d_L of each row.
+  float* rowMax = Grow(scratch.rowMax, static_cast<std::size_t>(bh));
   ForRows(0, bh, [&](int y) {
     const std::size_t row = static_cast<std::size_t>(y + box.y0) * W + box.x0;
     const int* labels = regions.data.data() + row;
-    const float* d = distance.ptr<float>(y);
-    const float* dx = gx.ptr<float>(y);
-    const float* dy = gy.ptr<float>(y);
+    const float* d = distance + static_cast<std::size_t>(y) * bw;
+    const float* up = y > 0 ? d - bw : d;
+    const float* down = y < bh - 1 ? d + bw : d;
+    const int* id = nearest + static_cast<std::size_t>(y) * bw;
+    float* outD = scratch.lineDistance.data() + row;
+    float* outV = scratch.lineDirection.data() + 2 * row;
+    float m = 0.0f;
     for (int x = 0; x < bw; ++x)
     {
       if (labels[x] != region)
       {
         continue;
       }
-      const std::size_t at = static_cast<std::size_t>(y) * bw + x;
-      const double g2 = static_cast<double>(dx[x]) * dx[x] + static_cast<double>(dy[x]) * dy[x];
-      if (g2 < 0.25 && nearest[at] >= 0)
+      const int l = x > 0 ? x - 1 : x, r = x < bw - 1 ? x + 1 : x;
+      float vx = 0.125f * ((up[r] - up[l]) + 2.0f * (d[r] - d[l]) + (down[r] - down[l]));
+      float vy = 0.125f * ((down[l] - up[l]) + 2.0f * (down[x] - up[x]) + (down[r] - up[r]));
+      if (vx * vx + vy * vy < 0.25f && id[x] >= 0)
       {
-        const Sample& q = samples[static_cast<std::size_t>(nearest[at])];
-        out.tensors[row + x] = DirectionTensor(q.nx, q.ny);
+        const Sample& q = samples[static_cast<std::size_t>(id[x])];
+        vx = q.nx;
+        vy = q.ny;
       }
-      else
-      {
-        out.tensors[row + x] = DirectionTensor(dx[x], dy[x]);
-      }
-      out.weights[row + x] = dmax > 0.0f ? 1.0 - static_cast<double>(d[x]) / dmax : 1.0;
-      out.distances[row + x] = d[x];
+      outD[x] = d[x];
+      outV[2 * x] = vx;
+      outV[2 * x + 1] = vy;
+      m = std::max(m, d[x]);
     }
+    rowMax[y] = m;
   });
+  scratch.lineMax[static_cast<std::size_t>(region)] = *std::max_element(rowMax, rowMax + bh);
   return true;
 }
 
@@ -374,61 +390,122 @@ std::vector<PixelPoint> Resample(const Stroke& stroke)
   return out;
 }
 
-} // namespace
 
-namespace
-{
-// Sizes `out` to the label image and gives the zero tensor, zero weight (and an infinite
-// distance, when `out` keeps distances) to every pixel whose label's field was not written.
-void ClearUnwritten(
-  const Raster<int>& regions, const std::vector<unsigned char>& written, WeightedTensorRaster& out)
-{
-  const int W = regions.width;
-  ForRows(0, regions.height, [&](int y) {
-    const std::size_t row = static_cast<std::size_t>(y) * W;
-    const int* labels = regions.data.data() + row;
-    const bool distances = !out.distances.empty();
-    for (int x = 0; x < W; ++x)
-    {
-      if (!written[static_cast<std::size_t>(labels[x])])
-      {
-        out.tensors[row + x] = {};
-        out.weights[row + x] = 0.0;
-        if (distances)
-        {
-          out.distances[row + x] = std::numeric_limits<double>::infinity();
-        }
-      }
-    }
-  });
-}
-
-void LineField(const Raster<int>& regions, const std::vector<Box>& boxes,
+// Every region's line field into the scratch (lineHas, lineMax per label).
+void LineStage(const Raster<int>& regions, const std::vector<Box>& boxes,
   const std::vector<LineSingularitySpline>& splines, const StrokeFieldOptions& options,
-  WeightedTensorRaster& out, Scratch& scratch)
+  Scratch& scratch)
 {
-  out.width = regions.width;
-  out.height = regions.height;
-  // Every pixel is written once: by its region's field, or cleared after.
-  out.tensors.resize(regions.data.size());
-  out.weights.resize(regions.data.size());
-  out.distances.resize(regions.data.size());
-  std::vector<unsigned char> written(boxes.size(), 0);
+  const std::size_t n = regions.data.size();
+  Grow(scratch.lineDistance, n);
+  Grow(scratch.lineDirection, 2 * n);
+  scratch.lineHas.assign(boxes.size(), 0);
+  scratch.lineMax.assign(boxes.size(), 0.0f);
   for (std::size_t k = 0; k < boxes.size(); ++k)
   {
-    written[k] = !boxes[k].Empty() &&
-      RegionLineField(regions, splines, static_cast<int>(k), boxes[k], options.lineMargin, out,
-        scratch);
+    scratch.lineHas[k] = !boxes[k].Empty() &&
+      RegionLineField(regions, splines, static_cast<int>(k), boxes[k], options.lineMargin, scratch);
   }
-  ClearUnwritten(regions, written, out);
+}
+
+// Pixel `at` of label l: T_L, w_L = 1 - d_L / d_L^max and d_L (zero, zero and infinity where the
+// label has no line field). The combination and LineTensorField both read the field this way.
+inline void LineAt(const Scratch& s, int l, std::size_t at, SymmetricTensor& t, double& w, double& d)
+{
+  if (!s.lineHas[static_cast<std::size_t>(l)])
+  {
+    t = {};
+    w = 0.0;
+    d = std::numeric_limits<double>::infinity();
+    return;
+  }
+  const float dmax = s.lineMax[static_cast<std::size_t>(l)];
+  d = s.lineDistance[at];
+  w = dmax > 0.0f ? 1.0 - d / dmax : 1.0;
+  t = DirectionTensor(s.lineDirection[2 * at], s.lineDirection[2 * at + 1]);
+}
+
+// w_U = 1 - d_U / d_U^max of a pixel of label l that has a user field.
+inline double UserWeight(const Scratch& s, int l, float d)
+{
+  const float dmax = s.userMax[static_cast<std::size_t>(l)];
+  return dmax > 0.0f ? 1.0 - static_cast<double>(d) / dmax : 1.0;
 }
 
 // Side of the pixel blocks that share one candidate list in the user field.
 constexpr int UserBlock = 16;
 
-void UserField(const Raster<int>& regions, const std::vector<Box>& boxes,
+// e^x in four float lanes for x <= 0, to about two units in the last place (x = n ln 2 + r,
+// |r| <= ln 2 / 2, e^r by a degree-7 polynomial of minimal relative error, 2^n from the exponent
+// bits); below -87 it gives about 1.6e-38 instead of a denormal or zero.
+inline cv::v_float32x4 Exp(cv::v_float32x4 x)
+{
+  using cv::v_float32x4;
+  x = cv::v_max(x, cv::v_setall_f32(-87.0f));
+  const cv::v_int32x4 n = cv::v_round(x * cv::v_setall_f32(1.44269504f));
+  const v_float32x4 nf = cv::v_cvt_f32(n);
+  const v_float32x4 r =
+    x - nf * cv::v_setall_f32(0.693359375f) - nf * cv::v_setall_f32(-2.12194440e-4f);
+  v_float32x4 p = cv::v_setall_f32(1.9875691500e-4f);
+  p = p * r + cv::v_setall_f32(1.3981999507e-3f);
+  p = p * r + cv::v_setall_f32(8.3334519073e-3f);
+  p = p * r + cv::v_setall_f32(4.1665795894e-2f);
+  p = p * r + cv::v_setall_f32(1.6666665459e-1f);
+  p = p * r + cv::v_setall_f32(5.0000001201e-1f);
+  p = p * r * r + r + cv::v_setall_f32(1.0f);
+  const cv::v_int32x4 bits = cv::v_shl<23>(n + cv::v_setall_s32(127));
+  return p * cv::v_reinterpret_as_f32(bits);
+}
+
+// The five nearest of nc candidates for four neighbouring pixels of a row at once, in float lanes:
+// pixel `lane` (0 to 3) is at column first + lane, candidate i at column ex[i] of the same frame,
+// ey2[i] its squared row offset. A sorting
+// network of five stages keeps the five smallest squared distances and their candidates per
+// lane; on a tie the earlier candidate stays, as in the scalar scan. id[s][lane] gets the
+// candidate of rank s.
+inline void FiveNearest(const float* ex, const float* ey2, int nc, float first, float id[5][4])
+{
+  using cv::v_float32x4;
+  const v_float32x4 lane(first, first + 1.0f, first + 2.0f, first + 3.0f);
+  const v_float32x4 inf = cv::v_setall_f32(std::numeric_limits<float>::infinity());
+  v_float32x4 t0 = inf, t1 = inf, t2 = inf, t3 = inf, t4 = inf;
+  v_float32x4 i0 = cv::v_setzero_f32(), i1 = i0, i2 = i0, i3 = i0, i4 = i0;
+  for (int i = 0; i < nc; ++i)
+  {
+    const v_float32x4 dx = cv::v_setall_f32(ex[i]) - lane;
+    v_float32x4 d = dx * dx + cv::v_setall_f32(ey2[i]);
+    v_float32x4 c = cv::v_setall_f32(static_cast<float>(i));
+    const auto stage = [&](v_float32x4& t, v_float32x4& k) {
+      const v_float32x4 m = d < t;
+      const v_float32x4 nt = cv::v_select(m, d, t), nk = cv::v_select(m, c, k);
+      d = cv::v_select(m, t, d);
+      c = cv::v_select(m, k, c);
+      t = nt;
+      k = nk;
+    };
+    stage(t0, i0);
+    stage(t1, i1);
+    stage(t2, i2);
+    stage(t3, i3);
+    stage(t4, i4);
+  }
+  cv::v_store(id[0], i0);
+  cv::v_store(id[1], i1);
+  cv::v_store(id[2], i2);
+  cv::v_store(id[3], i3);
+  cv::v_store(id[4], i4);
+}
+
+// The user field (eq. 5) of every region with strokes: sink(at, T_U, d_U) for each of its
+// pixels; userHas and userMax per label into the scratch. The k nearest points are always the
+// exact ones (squared distances in double precision) and the sum is taken in double precision;
+// with Exact the basis functions b are evaluated in double precision too, without it (for the
+// combination) in float lanes, to a relative error of about 1e-7. Either way a field whose T_j
+// are all the same is that T_j to double rounding.
+template <bool Exact, typename Sink>
+void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
   const std::vector<Stroke>& strokes, const std::vector<int>& strokeRegions,
-  const StrokeFieldOptions& options, WeightedTensorRaster& out, Scratch& scratch)
+  const StrokeFieldOptions& options, Scratch& scratch, Sink sink)
 {
   if (strokeRegions.size() != strokes.size())
   {
@@ -439,13 +516,9 @@ void UserField(const Raster<int>& regions, const std::vector<Box>& boxes,
   {
     throw Error("the user field needs neighbours >= 1, tangent offset >= 1, basis length > 0");
   }
-  out.width = regions.width;
-  out.height = regions.height;
-  out.tensors.resize(regions.data.size());
-  out.weights.resize(regions.data.size());
-  out.distances.clear();
   const int maxLabel = static_cast<int>(boxes.size()) - 1;
-  std::vector<unsigned char> written(boxes.size(), 0);
+  scratch.userHas.assign(boxes.size(), 0);
+  scratch.userMax.assign(boxes.size(), 0.0f);
 
   // Per region: the resampled stroke points and the tensors T_j of their perpendiculars.
   std::vector<std::vector<PixelPoint>> points(static_cast<std::size_t>(maxLabel) + 1);
@@ -485,22 +558,35 @@ void UserField(const Raster<int>& regions, const std::vector<Box>& boxes,
       continue;
     }
     const PointTree tree(p);
-    written[static_cast<std::size_t>(r)] = 1;
     const std::vector<SymmetricTensor>& t = tensors[static_cast<std::size_t>(r)];
     const int kk = std::min({ k, static_cast<int>(p.size()), PointTree::MaxNeighbours });
-    std::vector<float>& dU = scratch.userDistance;
-    dU.assign(static_cast<std::size_t>(box.x1 - box.x0 + 1) * (box.y1 - box.y0 + 1), -1.0f);
-    const int bw = box.x1 - box.x0 + 1;
-    // Blocks of pixels: one candidate list per block (PointTree::BoxCandidates) holds every
-    // pixel's k nearest stroke points, found by scanning that short list.
-    const int blockRows = (box.y1 - box.y0) / UserBlock + 1;
-    ForRows(0, blockRows, [&](int by) {
+    // Blocks of pixels on a grid over the region's box: one candidate list per block
+    // (PointTree::BoxCandidates) holds every pixel's k nearest stroke points, found by scanning
+    // that short list. The k nearest of each grid corner are found once, for the four blocks
+    // that meet there.
+    const int bw = box.x1 - box.x0 + 1, bh = box.y1 - box.y0 + 1;
+    const int nbx = (bw + UserBlock - 1) / UserBlock, nby = (bh + UserBlock - 1) / UserBlock;
+    const auto cornerX = [&](int i) { return static_cast<double>(std::min(box.x0 + i * UserBlock, box.x1)); };
+    const auto cornerY = [&](int j) { return static_cast<double>(std::min(box.y0 + j * UserBlock, box.y1)); };
+    std::vector<PointTree::Neighbours>& corners = scratch.corners;
+    corners.resize(static_cast<std::size_t>(nbx + 1) * static_cast<std::size_t>(nby + 1));
+    ForRows(0, nby + 1, [&](int j) {
+      for (int i = 0; i <= nbx; ++i)
+      {
+        tree.CornerQuery({ cornerX(i), cornerY(j) }, kk,
+          corners[static_cast<std::size_t>(j) * (nbx + 1) + i]);
+      }
+    });
+    float* blockMax = Grow(scratch.blockMax, static_cast<std::size_t>(nby));
+    ForRows(0, nby, [&](int by) {
       std::vector<int> candidates;
       std::vector<double> cx, cy, e2;
+      std::vector<float> fx, fy2;
+      float m = 0.0f;
       const int y0 = box.y0 + by * UserBlock, y1 = std::min(box.y1, y0 + UserBlock - 1);
-      for (int x0 = box.x0; x0 <= box.x1; x0 += UserBlock)
+      for (int bx = 0; bx < nbx; ++bx)
       {
-        const int x1 = std::min(box.x1, x0 + UserBlock - 1);
+        const int x0 = box.x0 + bx * UserBlock, x1 = std::min(box.x1, x0 + UserBlock - 1);
         // The block's own pixels of the region, and their bounding box.
         int lx0 = x1 + 1, lx1 = x0 - 1, ly0 = y1 + 1, ly1 = y0 - 1;
         for (int y = y0; y <= y1; ++y)
@@ -521,11 +607,13 @@ void UserField(const Raster<int>& regions, const std::vector<Box>& boxes,
         {
           continue;
         }
-        tree.BoxCandidates({ static_cast<double>(lx0), static_cast<double>(ly0),
-                             static_cast<double>(lx1), static_cast<double>(ly1) },
-          kk, candidates);
-        // Nearest to the block's centre first: a pixel's scan then meets its own nearest points
-        // early and rejects the rest on a well-predicted branch.
+        const std::size_t c = static_cast<std::size_t>(by) * (nbx + 1) + bx;
+        const PointTree::Neighbours* const four[4] = { &corners[c], &corners[c + 1],
+          &corners[c + nbx + 1], &corners[c + nbx + 2] };
+        tree.BoxCandidates({ cornerX(bx), cornerY(by), cornerX(bx + 1), cornerY(by + 1) }, kk,
+          four, candidates);
+        // Nearest to the centre of the block's pixels first: a pixel's scan then meets its own
+        // nearest points early and rejects the rest on a well-predicted branch.
         const double mx = 0.5 * (lx0 + lx1), my = 0.5 * (ly0 + ly1);
         std::sort(candidates.begin(), candidates.end(), [&](int a, int b) {
           const PixelPoint &pa = p[static_cast<std::size_t>(a)], &pb = p[static_cast<std::size_t>(b)];
@@ -541,6 +629,87 @@ void UserField(const Raster<int>& regions, const std::vector<Box>& boxes,
           cy[i] = p[static_cast<std::size_t>(candidates[i])][1];
         }
         const int nc = static_cast<int>(candidates.size());
+        if (!Exact && kk == 5)
+        {
+          // Four pixels at a time: the five nearest in float lanes (where two candidates are
+          // within about 1e-7 of each other in squared distance either may be taken), then the
+          // chosen five in double precision.
+          fx.resize(candidates.size());
+          fy2.resize(candidates.size());
+          for (std::size_t i = 0; i < candidates.size(); ++i)
+          {
+            fx[i] = static_cast<float>(cx[i] - lx0);
+          }
+          for (int y = ly0; y <= ly1; ++y)
+          {
+            const int* labels = regions.data.data() + static_cast<std::size_t>(y) * W;
+            for (std::size_t i = 0; i < candidates.size(); ++i)
+            {
+              const float ey = static_cast<float>(cy[i] - y);
+              fy2[i] = ey * ey;
+            }
+            for (int x = lx0; x <= lx1; x += 4)
+            {
+              const int lanes = std::min(4, lx1 - x + 1);
+              bool any = false;
+              for (int j = 0; j < lanes; ++j)
+              {
+                any = any || labels[x + j] == r;
+              }
+              if (!any)
+              {
+                continue;
+              }
+              float id[5][4];
+              FiveNearest(fx.data(), fy2.data(), nc, static_cast<float>(x - lx0), id);
+              for (int j = 0; j < lanes; ++j)
+              {
+                if (labels[x + j] != r)
+                {
+                  continue;
+                }
+                const int px = x + j;
+                double d2[5];
+                int chosen[5];
+                double dmin2 = std::numeric_limits<double>::infinity();
+                for (int n = 0; n < 5; ++n)
+                {
+                  chosen[n] = static_cast<int>(id[n][j]);
+                  const double ex = cx[static_cast<std::size_t>(chosen[n])] - px;
+                  const double ey = cy[static_cast<std::size_t>(chosen[n])] - y;
+                  d2[n] = ex * ex + ey * ey;
+                  dmin2 = std::min(dmin2, d2[n]);
+                }
+                // b relative to the first chosen point's (any common factor cancels in eq. 5).
+                const double d0 = std::sqrt(d2[0]);
+                alignas(16) float dd[4] = { static_cast<float>(d2[1]), static_cast<float>(d2[2]),
+                  static_cast<float>(d2[3]), static_cast<float>(d2[4]) };
+                alignas(16) float b[4];
+                cv::v_store_aligned(b,
+                  Exp((cv::v_setall_f32(static_cast<float>(d0)) - cv::v_sqrt(cv::v_load_aligned(dd))) *
+                    cv::v_setall_f32(static_cast<float>(invLength))));
+                SymmetricTensor sum = t[static_cast<std::size_t>(candidates[static_cast<std::size_t>(chosen[0])])];
+                double wsum = 1.0;
+                for (int n = 1; n < 5; ++n)
+                {
+                  const SymmetricTensor& tj =
+                    t[static_cast<std::size_t>(candidates[static_cast<std::size_t>(chosen[n])])];
+                  const double bn = b[n - 1];
+                  sum.xx += bn * tj.xx;
+                  sum.xy += bn * tj.xy;
+                  sum.yy += bn * tj.yy;
+                  wsum += bn;
+                }
+                const std::size_t at = static_cast<std::size_t>(y) * W + px;
+                const float du = static_cast<float>(std::sqrt(dmin2));
+                const double rw = 1.0 / wsum;
+                sink(at, SymmetricTensor{ sum.xx * rw, sum.xy * rw, sum.yy * rw }, du);
+                m = std::max(m, du);
+              }
+            }
+          }
+          continue;
+        }
         for (int y = ly0; y <= ly1; ++y)
         {
           const int* labels = regions.data.data() + static_cast<std::size_t>(y) * W;
@@ -567,61 +736,109 @@ void UserField(const Raster<int>& regions, const std::vector<Box>& boxes,
               {
                 continue;
               }
-              int m = count < kk ? count++ : kk - 1;
-              while (m > 0 && d2[m - 1] > e)
+              int n = count < kk ? count++ : kk - 1;
+              while (n > 0 && d2[n - 1] > e)
               {
-                d2[m] = d2[m - 1];
-                id[m] = id[m - 1];
-                --m;
+                d2[n] = d2[n - 1];
+                id[n] = id[n - 1];
+                --n;
               }
-              d2[m] = e;
-              id[m] = i;
+              d2[n] = e;
+              id[n] = i;
             }
             const double d0 = std::sqrt(d2[0]);
             // The nearest point's b is exp(0) = 1.
             SymmetricTensor sum = t[static_cast<std::size_t>(candidates[static_cast<std::size_t>(id[0])])];
             double wsum = 1.0;
-            for (int m = 1; m < count; ++m)
+            for (int n = 1; !Exact && n < count; n += 4)
+            {
+              // Four at a time; lanes past the count have b = 0.
+              const int lanes = std::min(4, count - n);
+              alignas(16) float dd[4] = { 0.0f, 0.0f, 0.0f, 0.0f }, b[4];
+              for (int m = 0; m < lanes; ++m)
+              {
+                dd[m] = static_cast<float>(d2[n + m]);
+              }
+              cv::v_store_aligned(b,
+                Exp((cv::v_setall_f32(static_cast<float>(d0)) - cv::v_sqrt(cv::v_load_aligned(dd))) *
+                  cv::v_setall_f32(static_cast<float>(invLength))));
+              for (int m = 0; m < lanes; ++m)
+              {
+                const SymmetricTensor& tj =
+                  t[static_cast<std::size_t>(candidates[static_cast<std::size_t>(id[n + m])])];
+                const double bm = b[m];
+                sum.xx += bm * tj.xx;
+                sum.xy += bm * tj.xy;
+                sum.yy += bm * tj.yy;
+                wsum += bm;
+              }
+            }
+            for (int n = 1; Exact && n < count; ++n)
             {
               // b relative to the nearest point's, which stays finite far from the strokes.
-              const double b = std::exp(-(std::sqrt(d2[m]) - d0) * invLength);
+              const double b = std::exp(-(std::sqrt(d2[n]) - d0) * invLength);
               const SymmetricTensor& tj =
-                t[static_cast<std::size_t>(candidates[static_cast<std::size_t>(id[m])])];
+                t[static_cast<std::size_t>(candidates[static_cast<std::size_t>(id[n])])];
               sum.xx += b * tj.xx;
               sum.xy += b * tj.xy;
               sum.yy += b * tj.yy;
               wsum += b;
             }
             const std::size_t at = static_cast<std::size_t>(y) * W + x;
-            out.tensors[at] = { sum.xx / wsum, sum.xy / wsum, sum.yy / wsum };
-            dU[static_cast<std::size_t>(y - box.y0) * bw + (x - box.x0)] = static_cast<float>(d0);
+            const float du = static_cast<float>(d0);
+            sink(at, SymmetricTensor{ sum.xx / wsum, sum.xy / wsum, sum.yy / wsum }, du);
+            m = std::max(m, du);
           }
         }
       }
+      blockMax[by] = m;
     });
-    float dmax = 0.0f;
-    for (float d : dU)
-    {
-      dmax = std::max(dmax, d);
-    }
-    ForRows(box.y0, box.y1 + 1, [&](int y) {
-      const float* d = dU.data() + static_cast<std::size_t>(y - box.y0) * bw - box.x0;
-      double* w = out.weights.data() + static_cast<std::size_t>(y) * W;
-      for (int x = box.x0; x <= box.x1; ++x)
-      {
-        if (d[x] >= 0.0f)
-        {
-          w[x] = dmax > 0.0f ? 1.0 - static_cast<double>(d[x]) / dmax : 1.0;
-        }
-      }
-    });
+    scratch.userHas[static_cast<std::size_t>(r)] = 1;
+    scratch.userMax[static_cast<std::size_t>(r)] = *std::max_element(blockMax, blockMax + nby);
   }
-  ClearUnwritten(regions, written, out);
 }
 
+// Rows of the colour field filtered at once (small enough for the derivatives to stay cached).
+constexpr int ColorRows = 32;
 
-void ColorField(const Raster<float>& image, const StrokeFieldOptions& options,
-  WeightedTensorRaster& out, Scratch& scratch)
+// e_1, the major eigenvalue of the structure tensor.
+inline double MajorEigenvalue(double xx, double xy, double yy)
+{
+  return 0.5 * (xx + yy + std::sqrt((xx - yy) * (xx - yy) + 4.0 * xy * xy));
+}
+
+// The structure tensors (summed over the Channels channels) of a band's derivatives into s, three
+// floats per pixel; returns the band's largest e_1.
+template <int Channels>
+double StructureRows(const cv::Mat& dx, const cv::Mat& dy, int width, float* s)
+{
+  double e1 = 0.0;
+  for (int y = 0; y < dx.rows; ++y)
+  {
+    const float* gx = dx.ptr<float>(y);
+    const float* gy = dy.ptr<float>(y);
+    float* row = s + 3 * static_cast<std::size_t>(y) * width;
+    for (int x = 0; x < width; ++x)
+    {
+      float xx = 0.0f, xy = 0.0f, yy = 0.0f;
+      for (int c = 0; c < Channels; ++c)
+      {
+        const float u = gx[x * Channels + c], v = gy[x * Channels + c];
+        xx += u * u;
+        xy += u * v;
+        yy += v * v;
+      }
+      row[3 * x] = xx;
+      row[3 * x + 1] = xy;
+      row[3 * x + 2] = yy;
+      e1 = std::max(e1, MajorEigenvalue(xx, xy, yy));
+    }
+  }
+  return e1;
+}
+
+// The colour field's structure tensors into the scratch (and its scale and floor).
+void ColorStage(const Raster<float>& image, const StrokeFieldOptions& options, Scratch& scratch)
 {
   const int W = image.width, H = image.height, C = image.channels;
   if (W <= 0 || H <= 0 || (C != 1 && C != 3 && C != 4) ||
@@ -634,38 +851,6 @@ void ColorField(const Raster<float>& image, const StrokeFieldOptions& options,
     throw Error("the colour filter's sigma must be in (0, 100]");
   }
   const int used = C == 1 ? 1 : 3;
-  // Rounding leaves derivatives of a flat image at about 1e-7 of its values, not zero: a
-  // gradient below 1e-5 of the image's value range (squared for e_1) is no gradient at all.
-  // The same pass checks that every value is finite.
-  std::vector<float> lows(static_cast<std::size_t>(H), 0.0f), highs(lows.size(), 0.0f);
-  std::vector<unsigned char> finite(lows.size(), 1);
-  ForRows(0, H, [&](int y) {
-    const float* row = image.data.data() + static_cast<std::size_t>(y) * W * C;
-    float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-    bool ok = true;
-    for (int x = 0; x < W; ++x)
-    {
-      for (int c = 0; c < used; ++c)
-      {
-        const float v = row[x * C + c];
-        ok = ok && std::isfinite(v);
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-      }
-    }
-    lows[static_cast<std::size_t>(y)] = lo;
-    highs[static_cast<std::size_t>(y)] = hi;
-    finite[static_cast<std::size_t>(y)] = ok;
-  });
-  if (std::find(finite.begin(), finite.end(), 0) != finite.end())
-  {
-    throw Error("the image holds NaN or infinite values");
-  }
-  const float lo = *std::min_element(lows.begin(), lows.end());
-  const float hi = *std::max_element(highs.begin(), highs.end());
-  const double range = static_cast<double>(hi) - static_cast<double>(lo);
-  const double floor = range > 0.0 ? 1e-10 * range * range : std::numeric_limits<double>::infinity();
-
   // The used channels as one 1- or 3-channel matrix, filtered at once (OpenCV filters every
   // channel of a matrix with the same kernels).
   const cv::Mat all(H, W, CV_32FC(C), const_cast<float*>(image.data.data()));
@@ -677,55 +862,187 @@ void ColorField(const Raster<float>& image, const StrokeFieldOptions& options,
     cv::mixChannels(&all, 1, &scratch.channel, 1, pairs, 3);
     channels = scratch.channel;
   }
-  cv::Mat &dx = scratch.dx, &dy = scratch.dy;
-  detail::GaussianGradient(channels, options.colorSigma, dx, dy);
-  out.width = W;
-  out.height = H;
-  out.tensors.resize(static_cast<std::size_t>(W) * H);
-  out.weights.resize(out.tensors.size());
-  // The structure tensor summed over the channels, e_1 (the major eigenvalue) into the weights
-  // first; e_1^max after.
-  ForRows(0, H, [&](int y) {
-    const float* gx = dx.ptr<float>(y);
-    const float* gy = dy.ptr<float>(y);
-    for (int x = 0; x < W; ++x)
+  cv::Mat smooth, derivative;
+  detail::GaussianKernels(options.colorSigma, smooth, derivative);
+  float* structure = Grow(scratch.structure, 3 * static_cast<std::size_t>(W) * H);
+  // Bands of rows on both cores. A band's derivatives are filtered from a view of its rows in
+  // the whole image, so OpenCV reads the rows above and below from the image itself (the
+  // replicated border only at the image's edges): the values of one whole-image pass. Each band
+  // also checks that its values are finite and finds their range, and its largest e_1.
+  const int bands = (H + ColorRows - 1) / ColorRows;
+  std::vector<float> lows(static_cast<std::size_t>(bands)), highs(lows.size());
+  std::vector<unsigned char> finite(lows.size(), 1);
+  std::vector<double> e1max(lows.size(), 0.0);
+  ForStripes(0, bands, [&](int first, int last) {
+    cv::Mat dx, dy;
+    for (int b = first; b < last; ++b)
     {
-      double xx = 0.0, xy = 0.0, yy = 0.0;
-      for (int c = 0; c < used; ++c)
+      const int y0 = b * ColorRows, y1 = std::min(H, y0 + ColorRows);
+      float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+      bool ok = true;
+      for (int y = y0; y < y1; ++y)
       {
-        const double u = gx[x * used + c], v = gy[x * used + c];
-        xx += u * u;
-        xy += u * v;
-        yy += v * v;
+        const float* row = image.data.data() + static_cast<std::size_t>(y) * W * C;
+        for (int x = 0; x < W; ++x)
+        {
+          for (int c = 0; c < used; ++c)
+          {
+            const float v = row[x * C + c];
+            ok = ok && std::isfinite(v);
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+          }
+        }
       }
-      const std::size_t at = static_cast<std::size_t>(y) * W + x;
-      const double e1 = 0.5 * (xx + yy + std::sqrt((xx - yy) * (xx - yy) + 4.0 * xy * xy));
-      const bool some = e1 > floor;
-      out.weights[at] = some ? e1 : 0.0;
-      out.tensors[at] = some ? UnitTrace({ xx, xy, yy }) : SymmetricTensor{};
+      lows[static_cast<std::size_t>(b)] = lo;
+      highs[static_cast<std::size_t>(b)] = hi;
+      finite[static_cast<std::size_t>(b)] = ok;
+      if (!ok)
+      {
+        continue;
+      }
+      const cv::Mat rows = channels.rowRange(y0, y1);
+      cv::sepFilter2D(
+        rows, dx, CV_32F, derivative, smooth, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
+      cv::sepFilter2D(
+        rows, dy, CV_32F, smooth, derivative, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
+      e1max[static_cast<std::size_t>(b)] = used == 3
+        ? StructureRows<3>(dx, dy, W, structure + 3 * static_cast<std::size_t>(y0) * W)
+        : StructureRows<1>(dx, dy, W, structure + 3 * static_cast<std::size_t>(y0) * W);
     }
   });
-  double e1max = 0.0;
-  for (double w : out.weights)
+  if (std::find(finite.begin(), finite.end(), 0) != finite.end())
   {
-    e1max = std::max(e1max, w);
+    throw Error("the image holds NaN or infinite values");
   }
-  const double scale = e1max > 0.0 ? 1.0 / e1max : 0.0;
-  for (double& w : out.weights)
+  // Rounding leaves derivatives of a flat image at about 1e-7 of its values, not zero: a
+  // gradient below 1e-5 of the image's value range (squared for e_1) is no gradient at all.
+  const float lo = *std::min_element(lows.begin(), lows.end());
+  const float hi = *std::max_element(highs.begin(), highs.end());
+  const double range = static_cast<double>(hi) - static_cast<double>(lo);
+  scratch.colorFloor =
+    range > 0.0 ? 1e-10 * range * range : std::numeric_limits<double>::infinity();
+  const double top = *std::max_element(e1max.begin(), e1max.end());
+  scratch.colorScale = top > scratch.colorFloor ? 1.0 / top : 0.0;
+}
+
+// Pixel `at`: T_C (unit trace) and the confidence e_1 / e_1^max (zero where there is no
+// gradient). The combination and ColorTensorField both read the field this way.
+inline void ColorAt(const Scratch& s, std::size_t at, SymmetricTensor& t, double& confidence)
+{
+  const double xx = s.structure[3 * at], xy = s.structure[3 * at + 1], yy = s.structure[3 * at + 2];
+  const double e1 = MajorEigenvalue(xx, xy, yy);
+  if (e1 > s.colorFloor)
   {
-    w = std::min(1.0, w * scale);
+    confidence = std::min(1.0, e1 * s.colorScale);
+    t = UnitTrace({ xx, xy, yy });
   }
+  else
+  {
+    confidence = 0.0;
+    t = {};
+  }
+}
+
+void SizeRaster(WeightedTensorRaster& out, int width, int height, bool distances)
+{
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  out.width = width;
+  out.height = height;
+  out.tensors.resize(n);
+  out.weights.resize(n);
+  if (distances)
+  {
+    out.distances.resize(n);
+  }
+  else
+  {
+    out.distances.clear();
+  }
+}
+
+// Eq. 3 at pixel k: T_L with its weight and d_L, T_U with its weight, T_C with the colour
+// confidence; w_U and w_C faded in within `band` of a line (0: no fade); turned by 90 degrees.
+inline void EquationThree(const SymmetricTensor& a, double wl, double dl, const SymmetricTensor& b,
+  double wu, const SymmetricTensor& c, double confidence, double band, CombinedTensorField& out,
+  std::size_t k)
+{
+  double f = 1.0;
+  if (band > 0.0 && dl < band)
+  {
+    f = dl / band;
+    f *= f;
+  }
+  wu *= f;
+  const double wc = f * std::max(confidence - wl, 0.0);
+  out.lineWeights[k] = wl;
+  out.userWeights[k] = wu;
+  out.colorWeights[k] = wc;
+  const double sum = wl + wu + wc;
+  if (!(sum > 0.0))
+  {
+    out.tensors[k] = {};
+    return;
+  }
+  const double r = 1.0 / sum;
+  out.tensors[k] = TurnQuarter({ (wl * a.xx + wu * b.xx + wc * c.xx) * r,
+    (wl * a.xy + wu * b.xy + wc * c.xy) * r, (wl * a.yy + wu * b.yy + wc * c.yy) * r });
+}
+
+// Eq. 3 of the scratch's three fields, pixel by pixel, into `out`.
+void Combine(const Raster<int>& regions, const Scratch& s, const StrokeFieldOptions& options,
+  CombinedTensorField& out)
+{
+  if (!(options.continuityBand >= 0.0))
+  {
+    throw Error("the continuity band must be >= 0 pixels");
+  }
+  const int W = regions.width, H = regions.height;
+  const std::size_t n = regions.data.size();
+  out.width = W;
+  out.height = H;
+  out.tensors.resize(n);
+  out.lineWeights.resize(n);
+  out.userWeights.resize(n);
+  out.colorWeights.resize(n);
+  const double band = options.continuityBand;
+  ForRows(0, H, [&](int y) {
+    const std::size_t begin = static_cast<std::size_t>(y) * W;
+    for (std::size_t k = begin; k < begin + static_cast<std::size_t>(W); ++k)
+    {
+      const int l = regions.data[k];
+      SymmetricTensor a, b, c;
+      double wl, dl, confidence, wu = 0.0;
+      LineAt(s, l, k, a, wl, dl);
+      if (s.userHas[static_cast<std::size_t>(l)])
+      {
+        b = s.userTensors[k];
+        wu = UserWeight(s, l, s.userDistance[k]);
+      }
+      ColorAt(s, k, c, confidence);
+      EquationThree(a, wl, dl, b, wu, c, confidence, band, out, k);
+    }
+  });
 }
 } // namespace
 
 WeightedTensorRaster LineTensorField(const Raster<int>& regions,
   const std::vector<LineSingularitySpline>& splines, const StrokeFieldOptions& options)
 {
-  WeightedTensorRaster out;
-  StrokeFieldWorkspace workspace;
   CheckLabels(regions);
+  StrokeFieldWorkspace workspace;
+  Scratch& s = *workspace.scratch;
   int maxLabel = 0;
-  LineField(regions, LabelBoxes(regions, maxLabel), splines, options, out, *workspace.scratch);
+  LineStage(regions, LabelBoxes(regions, maxLabel), splines, options, s);
+  WeightedTensorRaster out;
+  SizeRaster(out, regions.width, regions.height, true);
+  ForRows(0, regions.height, [&](int y) {
+    const std::size_t begin = static_cast<std::size_t>(y) * regions.width;
+    for (std::size_t k = begin; k < begin + static_cast<std::size_t>(regions.width); ++k)
+    {
+      LineAt(s, regions.data[k], k, out.tensors[k], out.weights[k], out.distances[k]);
+    }
+  });
   return out;
 }
 
@@ -733,20 +1050,50 @@ WeightedTensorRaster UserTensorField(const Raster<int>& regions,
   const std::vector<Stroke>& strokes, const std::vector<int>& strokeRegions,
   const StrokeFieldOptions& options)
 {
-  WeightedTensorRaster out;
-  StrokeFieldWorkspace workspace;
   CheckLabels(regions);
+  StrokeFieldWorkspace workspace;
+  Scratch& s = *workspace.scratch;
   int maxLabel = 0;
-  UserField(regions, LabelBoxes(regions, maxLabel), strokes, strokeRegions, options, out,
-    *workspace.scratch);
+  WeightedTensorRaster out;
+  SizeRaster(out, regions.width, regions.height, false);
+  UserStage<true>(regions, LabelBoxes(regions, maxLabel), strokes, strokeRegions, options, s,
+    [&](std::size_t at, const SymmetricTensor& t, float d) {
+      out.tensors[at] = t;
+      out.weights[at] = d; // d_U for now, the weight below
+    });
+  ForRows(0, regions.height, [&](int y) {
+    const std::size_t begin = static_cast<std::size_t>(y) * regions.width;
+    for (std::size_t k = begin; k < begin + static_cast<std::size_t>(regions.width); ++k)
+    {
+      const int l = regions.data[k];
+      if (s.userHas[static_cast<std::size_t>(l)])
+      {
+        out.weights[k] = UserWeight(s, l, static_cast<float>(out.weights[k]));
+      }
+      else
+      {
+        out.tensors[k] = {};
+        out.weights[k] = 0.0;
+      }
+    }
+  });
   return out;
 }
 
 WeightedTensorRaster ColorTensorField(const Raster<float>& image, const StrokeFieldOptions& options)
 {
-  WeightedTensorRaster out;
   StrokeFieldWorkspace workspace;
-  ColorField(image, options, out, *workspace.scratch);
+  Scratch& s = *workspace.scratch;
+  ColorStage(image, options, s);
+  WeightedTensorRaster out;
+  SizeRaster(out, image.width, image.height, false);
+  ForRows(0, image.height, [&](int y) {
+    const std::size_t begin = static_cast<std::size_t>(y) * image.width;
+    for (std::size_t k = begin; k < begin + static_cast<std::size_t>(image.width); ++k)
+    {
+      ColorAt(s, k, out.tensors[k], out.weights[k]);
+    }
+  });
   return out;
 }
 
@@ -769,7 +1116,7 @@ void CombineTensorFields(const WeightedTensorRaster& line, const WeightedTensorR
   out.width = line.width;
   out.height = line.height;
   out.tensors.resize(n);
-  const bool fade = options.continuityBand > 0.0 && line.distances.size() == n;
+  const bool fade = line.distances.size() == n;
   const double band = options.continuityBand;
   out.lineWeights.resize(n);
   out.userWeights.resize(n);
@@ -778,27 +1125,9 @@ void CombineTensorFields(const WeightedTensorRaster& line, const WeightedTensorR
     const std::size_t begin = static_cast<std::size_t>(y) * line.width;
     for (std::size_t k = begin; k < begin + static_cast<std::size_t>(line.width); ++k)
     {
-      double f = 1.0;
-      if (fade && line.distances[k] < band)
-      {
-        f = line.distances[k] / band;
-        f *= f;
-      }
-      const double wl = line.weights[k], wu = f * user.weights[k];
-      const double wc = f * std::max(color.weights[k] - wl, 0.0);
-      out.lineWeights[k] = wl;
-      out.userWeights[k] = wu;
-      out.colorWeights[k] = wc;
-      const double s = wl + wu + wc;
-      if (!(s > 0.0))
-      {
-        out.tensors[k] = {};
-        continue;
-      }
-      const SymmetricTensor &a = line.tensors[k], &b = user.tensors[k], &c = color.tensors[k];
-      const SymmetricTensor t{ (wl * a.xx + wu * b.xx + wc * c.xx) / s,
-        (wl * a.xy + wu * b.xy + wc * c.xy) / s, (wl * a.yy + wu * b.yy + wc * c.yy) / s };
-      out.tensors[k] = TurnQuarter(t);
+      EquationThree(line.tensors[k], line.weights[k],
+        fade ? line.distances[k] : std::numeric_limits<double>::infinity(), user.tensors[k],
+        user.weights[k], color.tensors[k], color.weights[k], band, out, k);
     }
   });
 }
@@ -823,14 +1152,20 @@ void StrokeTensorField(const Raster<float>& image, const Raster<int>& regions,
       std::to_string(image.height) + ") and the region image (" + std::to_string(regions.width) +
       " x " + std::to_string(regions.height) + ") differ in size");
   }
-  Scratch& scratch = *workspace.scratch;
+  Scratch& s = *workspace.scratch;
   CheckLabels(regions);
   int maxLabel = 0;
   const std::vector<Box> boxes = LabelBoxes(regions, maxLabel);
-  LineField(regions, boxes, splines, options, workspace.line, scratch);
-  UserField(regions, boxes, strokes, strokeRegions, options, workspace.user, scratch);
-  ColorField(image, options, workspace.color, scratch);
-  CombineTensorFields(workspace.line, workspace.user, workspace.color, options, out);
+  LineStage(regions, boxes, splines, options, s);
+  SymmetricTensor* userTensors = Grow(s.userTensors, regions.data.size());
+  float* userDistance = Grow(s.userDistance, regions.data.size());
+  UserStage<false>(regions, boxes, strokes, strokeRegions, options, s,
+    [userTensors, userDistance](std::size_t at, const SymmetricTensor& t, float d) {
+      userTensors[at] = t;
+      userDistance[at] = d;
+    });
+  ColorStage(image, options, s);
+  Combine(regions, s, options, out);
 }
 
 CombinedTensorField StrokeTensorField(const Raster<float>& image, const Raster<int>& regions,

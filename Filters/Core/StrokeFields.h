@@ -102,7 +102,9 @@ CombinedTensorField StrokeTensorField(const Raster<float>& image, const Raster<i
 
 /// Buffers the construction reuses between calls: a caller that builds the field again and again
 /// (an interactive pipeline, the benchmark) keeps one and saves allocating and first touching
-/// fresh memory every time. line, user and color hold the last call's three fields.
+/// fresh memory every time. The three fields are kept there in single precision and combined
+/// pixel by pixel; only the combined field is written in double precision (LineTensorField,
+/// UserTensorField and ColorTensorField give a field alone).
 struct StrokeFieldWorkspace
 {
   StrokeFieldWorkspace();
@@ -110,7 +112,6 @@ struct StrokeFieldWorkspace
   StrokeFieldWorkspace(const StrokeFieldWorkspace&) = delete;
   StrokeFieldWorkspace& operator=(const StrokeFieldWorkspace&) = delete;
 
-  WeightedTensorRaster line, user, color;
   struct Scratch;
   std::unique_ptr<Scratch> scratch;
 };

@@ -343,6 +343,48 @@ TEST(UserField, AgreesWithTheSumOverTheNearestPointsFoundByScanningThemAll)
   }
 }
 
+TEST(UserField, CombinedFieldKeepsTheUserFieldOfTheExactSum)
+{
+  // The combination evaluates eq. 5 with the five nearest chosen in float lanes and b in single
+  // precision; on a flat image without splines its field is T_U turned, which must match the
+  // double-precision sum of UserTensorField to that precision, weights included.
+  tfd::Raster<int> regions(120, 90, 1, 0);
+  for (int y = 0; y < 90; ++y)
+  {
+    for (int x = 0; x < 120; ++x)
+    {
+      regions(x, y) = x < 70 ? 1 : (y < 50 ? 2 : 0);
+    }
+  }
+  tfd::Stroke curved;
+  for (int j = 0; j <= 14; ++j)
+  {
+    curved.points.push_back({ 4.0 + 4.3 * j, 40.0 + 15.0 * std::sin(j / 2.5) });
+  }
+  const std::vector<tfd::Stroke> strokes{ curved, Segment(80.0, 10.0, 110.0, 40.0),
+    Segment(90.0, 45.0, 115.0, 20.0) };
+  const std::vector<int> strokeRegions{ 1, 2, 2 };
+  const tfd::WeightedTensorRaster user = tfd::UserTensorField(regions, strokes, strokeRegions);
+  const tfd::Raster<float> flat(120, 90, 3, 0.25f);
+  const tfd::CombinedTensorField f = tfd::StrokeTensorField(flat, regions, {}, strokes, strokeRegions);
+  double worst = 0.0, worstWeight = 0.0;
+  int count = 0;
+  for (std::size_t k = 0; k < user.tensors.size(); ++k)
+  {
+    worstWeight = std::max(worstWeight, std::abs(f.userWeights[k] - user.weights[k]));
+    if (user.weights[k] > 0.0)
+    {
+      const tfd::SymmetricTensor turned = tfd::TurnQuarter(user.tensors[k]);
+      worst = std::max({ worst, std::abs(f.tensors[k].xx - turned.xx),
+        std::abs(f.tensors[k].xy - turned.xy), std::abs(f.tensors[k].yy - turned.yy) });
+      ++count;
+    }
+  }
+  EXPECT_GT(count, 8000);
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_EQ(worstWeight, 0.0);
+}
+
 TEST(UserField, StraightStrokeGivesItsPerpendicularExactly)
 {
   // A stroke at 30 degrees across a region covering the whole image: T_U's major eigenvector is
