@@ -111,16 +111,6 @@ void CheckLabels(const Raster<int>& regions)
   }
 }
 
-// Stripes of [begin, end) in parallel, a few per thread; f(first, last) gets a half-open range
-// (for work that sets up buffers once per stripe, not once per row).
-template <typename F>
-void ForStripes(int begin, int end, F f)
-{
-  const int stripes = std::max(1, std::min(end - begin, 4 * cv::getNumThreads()));
-  cv::parallel_for_(
-    cv::Range(begin, end), [&](const cv::Range& r) { f(r.start, r.end); }, stripes);
-}
-
 // v grown to at least n elements (never shrunk, so buffers of different boxes share memory).
 template <typename T>
 T* Grow(std::vector<T>& v, std::size_t n)
@@ -158,11 +148,13 @@ struct StrokeFieldWorkspace::Scratch
   // Per label: whether the line (user) field exists there, and d_L^max (d_U^max).
   std::vector<unsigned char> lineHas, userHas;
   std::vector<float> lineMax, userMax;
+  std::vector<double> lineScale, userScale; // 1 / d_L^max, 1 / d_U^max
   std::vector<PointTree::Neighbours> corners;
   std::vector<float> blockMax;
   // Colour: 1 / e_1^max, and the e_1 below which there is no gradient.
   double colorScale = 0.0, colorFloor = 0.0;
   cv::Mat channel;
+  std::vector<cv::Mat> bandDx, bandDy;
 };
 
 StrokeFieldWorkspace::StrokeFieldWorkspace()
@@ -180,6 +172,19 @@ using Scratch = StrokeFieldWorkspace::Scratch;
 bool Counts(const LineSingularitySpline& s, int region)
 {
   return s.region == region ? s.inwardContinuous : s.outwardContinuous;
+}
+
+// 1 - d / dmax as (dmax - d) * scale, scale = 1 / dmax (a multiplication where the pixel loops
+// would otherwise divide): exactly 0 at dmax, at most 1; 1 when dmax is 0.
+inline double Falling(float d, float dmax, double scale)
+{
+  return dmax > 0.0f ? std::min(1.0, (static_cast<double>(dmax) - d) * scale) : 1.0;
+}
+
+// 1 / dmax for Falling.
+inline double FallingScale(float dmax)
+{
+  return dmax > 0.0f ? 1.0 / dmax : 0.0;
 }
 
 // The line field of one region inside its box, into the scratch's whole-image rasters. d_L: the
@@ -268,7 +273,8 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   }
   float* distance = Grow(scratch.distance, bn);
   EuclideanDistanceTransform(source, bw, bh, distance);
-  // The band: distance to the nearest sample, and which sample it is.
+  // The band: distance to the nearest sample, and which sample it is (nearest is set where
+  // near2 is finite, which is where a sample's square reached).
   float* near2 = Grow(scratch.near2, bn);
   int* nearest = Grow(scratch.nearest, bn);
   // In bands of rows at once, each band visiting the samples near it in the same order (so a
@@ -279,8 +285,6 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
     const int r0 = chunk * BandRows, r1 = std::min(bh, r0 + BandRows) - 1;
     std::fill(near2 + static_cast<std::ptrdiff_t>(r0) * bw,
       near2 + static_cast<std::ptrdiff_t>(r1 + 1) * bw, std::numeric_limits<float>::infinity());
-    std::fill(nearest + static_cast<std::ptrdiff_t>(r0) * bw,
-      nearest + static_cast<std::ptrdiff_t>(r1 + 1) * bw, -1);
     for (std::size_t i = 0; i < samples.size(); ++i)
     {
       const Sample& q = samples[i];
@@ -327,6 +331,7 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
     const float* up = y > 0 ? d - bw : d;
     const float* down = y < bh - 1 ? d + bw : d;
     const int* id = nearest + static_cast<std::size_t>(y) * bw;
+    const float* n2 = near2 + static_cast<std::size_t>(y) * bw;
     float* outD = scratch.lineDistance.data() + row;
     float* outV = scratch.lineDirection.data() + 2 * row;
     float m = 0.0f;
@@ -339,7 +344,7 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
       const int l = x > 0 ? x - 1 : x, r = x < bw - 1 ? x + 1 : x;
       float vx = 0.125f * ((up[r] - up[l]) + 2.0f * (d[r] - d[l]) + (down[r] - down[l]));
       float vy = 0.125f * ((down[l] - up[l]) + 2.0f * (down[x] - up[x]) + (down[r] - up[r]));
-      if (vx * vx + vy * vy < 0.25f && id[x] >= 0)
+      if (vx * vx + vy * vy < 0.25f && n2[x] < std::numeric_limits<float>::infinity())
       {
         const Sample& q = samples[static_cast<std::size_t>(id[x])];
         vx = q.nx;
@@ -352,7 +357,9 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
     }
     rowMax[y] = m;
   });
-  scratch.lineMax[static_cast<std::size_t>(region)] = *std::max_element(rowMax, rowMax + bh);
+  const float dmax = *std::max_element(rowMax, rowMax + bh);
+  scratch.lineMax[static_cast<std::size_t>(region)] = dmax;
+  scratch.lineScale[static_cast<std::size_t>(region)] = FallingScale(dmax);
   return true;
 }
 
@@ -401,6 +408,7 @@ void LineStage(const Raster<int>& regions, const std::vector<Box>& boxes,
   Grow(scratch.lineDirection, 2 * n);
   scratch.lineHas.assign(boxes.size(), 0);
   scratch.lineMax.assign(boxes.size(), 0.0f);
+  scratch.lineScale.assign(boxes.size(), 0.0);
   for (std::size_t k = 0; k < boxes.size(); ++k)
   {
     scratch.lineHas[k] = !boxes[k].Empty() &&
@@ -419,17 +427,15 @@ inline void LineAt(const Scratch& s, int l, std::size_t at, SymmetricTensor& t, 
     d = std::numeric_limits<double>::infinity();
     return;
   }
-  const float dmax = s.lineMax[static_cast<std::size_t>(l)];
   d = s.lineDistance[at];
-  w = dmax > 0.0f ? 1.0 - d / dmax : 1.0;
+  w = Falling(d, s.lineMax[static_cast<std::size_t>(l)], s.lineScale[static_cast<std::size_t>(l)]);
   t = DirectionTensor(s.lineDirection[2 * at], s.lineDirection[2 * at + 1]);
 }
 
 // w_U = 1 - d_U / d_U^max of a pixel of label l that has a user field.
 inline double UserWeight(const Scratch& s, int l, float d)
 {
-  const float dmax = s.userMax[static_cast<std::size_t>(l)];
-  return dmax > 0.0f ? 1.0 - static_cast<double>(d) / dmax : 1.0;
+  return Falling(d, s.userMax[static_cast<std::size_t>(l)], s.userScale[static_cast<std::size_t>(l)]);
 }
 
 // Side of the pixel blocks that share one candidate list in the user field.
@@ -519,6 +525,7 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
   const int maxLabel = static_cast<int>(boxes.size()) - 1;
   scratch.userHas.assign(boxes.size(), 0);
   scratch.userMax.assign(boxes.size(), 0.0f);
+  scratch.userScale.assign(boxes.size(), 0.0);
 
   // Per region: the resampled stroke points and the tensors T_j of their perpendiculars.
   std::vector<std::vector<PixelPoint>> points(static_cast<std::size_t>(maxLabel) + 1);
@@ -794,7 +801,9 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
       blockMax[by] = m;
     });
     scratch.userHas[static_cast<std::size_t>(r)] = 1;
-    scratch.userMax[static_cast<std::size_t>(r)] = *std::max_element(blockMax, blockMax + nby);
+    const float dmax = *std::max_element(blockMax, blockMax + nby);
+    scratch.userMax[static_cast<std::size_t>(r)] = dmax;
+    scratch.userScale[static_cast<std::size_t>(r)] = FallingScale(dmax);
   }
 }
 
@@ -873,8 +882,15 @@ void ColorStage(const Raster<float>& image, const StrokeFieldOptions& options, S
   std::vector<float> lows(static_cast<std::size_t>(bands)), highs(lows.size());
   std::vector<unsigned char> finite(lows.size(), 1);
   std::vector<double> e1max(lows.size(), 0.0);
-  ForStripes(0, bands, [&](int first, int last) {
-    cv::Mat dx, dy;
+  // A few stripes of bands per thread, each with its own derivative buffers (kept in the
+  // scratch: fresh ones would be fresh pages every build).
+  const int stripes = std::max(1, std::min(bands, 2 * cv::getNumThreads()));
+  scratch.bandDx.resize(static_cast<std::size_t>(stripes));
+  scratch.bandDy.resize(scratch.bandDx.size());
+  ForRows(0, stripes, [&](int stripe) {
+    cv::Mat& dx = scratch.bandDx[static_cast<std::size_t>(stripe)];
+    cv::Mat& dy = scratch.bandDy[static_cast<std::size_t>(stripe)];
+    const int first = stripe * bands / stripes, last = (stripe + 1) * bands / stripes;
     for (int b = first; b < last; ++b)
     {
       const int y0 = b * ColorRows, y1 = std::min(H, y0 + ColorRows);
