@@ -126,6 +126,7 @@ T* Grow(std::vector<T>& v, std::size_t n)
 struct Sample
 {
   float x, y, nx, ny;
+  int ix, iy; // the pixel it falls in
 };
 } // namespace
 
@@ -257,7 +258,7 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
         continue; // a degenerate point of the curve has no normal
       }
       samples.push_back({ static_cast<float>(x), static_cast<float>(y),
-        static_cast<float>(-v[1] / norm), static_cast<float>(v[0] / norm) });
+        static_cast<float>(-v[1] / norm), static_cast<float>(v[0] / norm), ix, iy });
       if (ix >= 0 && iy >= 0 && ix < bw && iy < bh)
       {
         source[static_cast<std::size_t>(iy) * bw + ix] = 1;
@@ -288,12 +289,12 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
     for (std::size_t i = 0; i < samples.size(); ++i)
     {
       const Sample& q = samples[i];
-      const int cy = static_cast<int>(std::lround(q.y));
+      const int cy = q.iy;
       if (cy + Band < r0 || cy - Band > r1)
       {
         continue;
       }
-      const int cx = static_cast<int>(std::lround(q.x));
+      const int cx = q.ix;
       const int xa = std::max(0, cx - Band), xb = std::min(bw - 1, cx + Band);
       for (int y = std::max(r0, cy - Band); y <= std::min(r1, cy + Band); ++y)
       {
@@ -944,20 +945,24 @@ void ColorStage(const Raster<float>& image, const StrokeFieldOptions& options, S
 
 // Pixel `at`: T_C (unit trace) and the confidence e_1 / e_1^max (zero where there is no
 // gradient). The combination and ColorTensorField both read the field this way.
+// (ColorConfidence and ColorTensor: the two halves, for the combination, which needs T_C only
+// where w_C > 0.)
+inline double ColorConfidence(const Scratch& s, std::size_t at)
+{
+  const double e1 =
+    MajorEigenvalue(s.structure[3 * at], s.structure[3 * at + 1], s.structure[3 * at + 2]);
+  return e1 > s.colorFloor ? std::min(1.0, e1 * s.colorScale) : 0.0;
+}
+
+inline SymmetricTensor ColorTensor(const Scratch& s, std::size_t at)
+{
+  return UnitTrace({ s.structure[3 * at], s.structure[3 * at + 1], s.structure[3 * at + 2] });
+}
+
 inline void ColorAt(const Scratch& s, std::size_t at, SymmetricTensor& t, double& confidence)
 {
-  const double xx = s.structure[3 * at], xy = s.structure[3 * at + 1], yy = s.structure[3 * at + 2];
-  const double e1 = MajorEigenvalue(xx, xy, yy);
-  if (e1 > s.colorFloor)
-  {
-    confidence = std::min(1.0, e1 * s.colorScale);
-    t = UnitTrace({ xx, xy, yy });
-  }
-  else
-  {
-    confidence = 0.0;
-    t = {};
-  }
+  confidence = ColorConfidence(s, at);
+  t = confidence > 0.0 ? ColorTensor(s, at) : SymmetricTensor{};
 }
 
 void SizeRaster(WeightedTensorRaster& out, int width, int height, bool distances)
@@ -977,11 +982,13 @@ void SizeRaster(WeightedTensorRaster& out, int width, int height, bool distances
   }
 }
 
-// Eq. 3 at pixel k: T_L with its weight and d_L, T_U with its weight, T_C with the colour
-// confidence; w_U and w_C faded in within `band` of a line (0: no fade); turned by 90 degrees.
+// Eq. 3 at pixel k: T_L with its weight and d_L, T_U with its weight, T_C (colorTensor(), asked
+// only where w_C > 0) with the colour confidence; w_U and w_C faded in within `band` of a line
+// (0: no fade); turned by 90 degrees.
+template <typename ColorTensorOf>
 inline void EquationThree(const SymmetricTensor& a, double wl, double dl, const SymmetricTensor& b,
-  double wu, const SymmetricTensor& c, double confidence, double band, CombinedTensorField& out,
-  std::size_t k)
+  double wu, const ColorTensorOf& colorTensor, double confidence, double band,
+  CombinedTensorField& out, std::size_t k)
 {
   double f = 1.0;
   if (band > 0.0 && dl < band)
@@ -1001,6 +1008,7 @@ inline void EquationThree(const SymmetricTensor& a, double wl, double dl, const 
     return;
   }
   const double r = 1.0 / sum;
+  const SymmetricTensor c = wc > 0.0 ? colorTensor() : SymmetricTensor{};
   out.tensors[k] = TurnQuarter({ (wl * a.xx + wu * b.xx + wc * c.xx) * r,
     (wl * a.xy + wu * b.xy + wc * c.xy) * r, (wl * a.yy + wu * b.yy + wc * c.yy) * r });
 }
@@ -1027,16 +1035,16 @@ void Combine(const Raster<int>& regions, const Scratch& s, const StrokeFieldOpti
     for (std::size_t k = begin; k < begin + static_cast<std::size_t>(W); ++k)
     {
       const int l = regions.data[k];
-      SymmetricTensor a, b, c;
-      double wl, dl, confidence, wu = 0.0;
+      SymmetricTensor a, b;
+      double wl, dl, wu = 0.0;
       LineAt(s, l, k, a, wl, dl);
       if (s.userHas[static_cast<std::size_t>(l)])
       {
         b = s.userTensors[k];
         wu = UserWeight(s, l, s.userDistance[k]);
       }
-      ColorAt(s, k, c, confidence);
-      EquationThree(a, wl, dl, b, wu, c, confidence, band, out, k);
+      EquationThree(a, wl, dl, b, wu, [&s, k] { return ColorTensor(s, k); },
+        ColorConfidence(s, k), band, out, k);
     }
   });
 }
@@ -1143,7 +1151,7 @@ void CombineTensorFields(const WeightedTensorRaster& line, const WeightedTensorR
     {
       EquationThree(line.tensors[k], line.weights[k],
         fade ? line.distances[k] : std::numeric_limits<double>::infinity(), user.tensors[k],
-        user.weights[k], color.tensors[k], color.weights[k], band, out, k);
+        user.weights[k], [&color, k] { return color.tensors[k]; }, color.weights[k], band, out, k);
     }
   });
 }
