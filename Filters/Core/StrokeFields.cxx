@@ -590,6 +590,7 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
       std::vector<int> candidates;
       std::vector<double> cx, cy, e2;
       std::vector<float> fx, fy2;
+      std::vector<SymmetricTensor> tc; // the candidates' T_j
       float m = 0.0f;
       const int y0 = box.y0 + by * UserBlock, y1 = std::min(box.y1, y0 + UserBlock - 1);
       for (int bx = 0; bx < nbx; ++bx)
@@ -644,9 +645,11 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
           // chosen five in double precision.
           fx.resize(candidates.size());
           fy2.resize(candidates.size());
+          tc.resize(candidates.size());
           for (std::size_t i = 0; i < candidates.size(); ++i)
           {
             fx[i] = static_cast<float>(cx[i] - lx0);
+            tc[i] = t[static_cast<std::size_t>(candidates[i])];
           }
           for (int y = ly0; y <= ly1; ++y)
           {
@@ -696,12 +699,11 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
                 cv::v_store_aligned(b,
                   Exp((cv::v_setall_f32(static_cast<float>(d0)) - cv::v_sqrt(cv::v_load_aligned(dd))) *
                     cv::v_setall_f32(static_cast<float>(invLength))));
-                SymmetricTensor sum = t[static_cast<std::size_t>(candidates[static_cast<std::size_t>(chosen[0])])];
+                SymmetricTensor sum = tc[static_cast<std::size_t>(chosen[0])];
                 double wsum = 1.0;
                 for (int n = 1; n < 5; ++n)
                 {
-                  const SymmetricTensor& tj =
-                    t[static_cast<std::size_t>(candidates[static_cast<std::size_t>(chosen[n])])];
+                  const SymmetricTensor& tj = tc[static_cast<std::size_t>(chosen[n])];
                   const double bn = b[n - 1];
                   sum.xx += bn * tj.xx;
                   sum.xy += bn * tj.xy;
@@ -709,7 +711,7 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
                   wsum += bn;
                 }
                 const std::size_t at = static_cast<std::size_t>(y) * W + px;
-                const float du = static_cast<float>(std::sqrt(dmin2));
+                const float du = static_cast<float>(dmin2 == d2[0] ? d0 : std::sqrt(dmin2));
                 const double rw = 1.0 / wsum;
                 sink(at, SymmetricTensor{ sum.xx * rw, sum.xy * rw, sum.yy * rw }, du);
                 m = std::max(m, du);
