@@ -3,8 +3,8 @@
 //
 // - StrokeFields/ours: tfd::StrokeTensorField, the whole construction: line field (distance
 //   transform, sub-pixel band, Sobel, eq. 4, weights), user field (5 nearest per pixel from one
-//   candidate list per pixel block, eq. 5),
-//   colour field (Gaussian derivatives of R, G, B, structure tensor, confidence), eq. 3.
+//   candidate list per pixel block, eq. 5), colour field (Gaussian derivatives of R, G, B,
+//   structure tensor, confidence), eq. 3.
 // - StrokeFields/opencv_primitives: only the OpenCV calls such a construction cannot do without,
 //   on the same pixels: the precise L2 distanceTransform of the line mask, two Sobel passes on
 //   it, and the x and y Gaussian derivative filters of the three channels. A floor, not a field.
@@ -274,10 +274,11 @@ void BM_UserNaive(benchmark::State& state)
 
 } // namespace
 
-BENCHMARK(BM_FieldsOurs)->Name("StrokeFields/ours/image:1024")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_FieldsOpenCV)->Name("StrokeFields/opencv_primitives/image:1024")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_UserOurs)->Name("UserField/ours/image:1024")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_UserNaive)->Name("UserField/naive/image:1024")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+// The CPU column is the whole process's (both threads), not only the main thread's.
+BENCHMARK(BM_FieldsOurs)->Name("StrokeFields/ours/image:1024")->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_FieldsOpenCV)->Name("StrokeFields/opencv_primitives/image:1024")->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_UserOurs)->Name("UserField/ours/image:1024")->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_UserNaive)->Name("UserField/naive/image:1024")->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->Iterations(2);
 
 int main(int argc, char** argv)
 {
