@@ -638,7 +638,7 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
           cy[i] = p[static_cast<std::size_t>(candidates[i])][1];
         }
         const int nc = static_cast<int>(candidates.size());
-        if (!Exact && kk == 5)
+        if (!Exact && kk == 5 && nc >= 5)
         {
           // Four pixels at a time: the five nearest in float lanes (where two candidates are
           // within about 1e-7 of each other in squared distance either may be taken), then the
