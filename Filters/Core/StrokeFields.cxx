@@ -481,6 +481,10 @@ inline void FiveNearest(const float* ex, const float* ey2, int nc, float first, 
   {
     const v_float32x4 dx = cv::v_setall_f32(ex[i]) - lane;
     v_float32x4 d = dx * dx + cv::v_setall_f32(ey2[i]);
+    if (!cv::v_check_any(d < t4))
+    {
+      continue; // beyond every lane's fifth (the ranks are sorted): no stage would change
+    }
     v_float32x4 c = cv::v_setall_f32(static_cast<float>(i));
     const auto stage = [&](v_float32x4& t, v_float32x4& k) {
       const v_float32x4 m = d < t;
