@@ -145,7 +145,7 @@ struct StrokeFieldWorkspace::Scratch
   std::vector<float> lineDirection;   // 2 per pixel: the direction T_L is eq. 4 of
   std::vector<SymmetricTensor> userTensors; // T_U
   std::vector<float> userDistance;           // d_U
-  std::vector<float> structure;       // 3 per pixel: the colour structure tensor
+  std::vector<float> structure;       // 4 per pixel: the colour structure tensor and its e_1
   // Per label: whether the line (user) field exists there, and d_L^max (d_U^max).
   std::vector<unsigned char> lineHas, userHas;
   std::vector<float> lineMax, userMax;
@@ -823,8 +823,8 @@ inline double MajorEigenvalue(double xx, double xy, double yy)
   return 0.5 * (xx + yy + std::sqrt((xx - yy) * (xx - yy) + 4.0 * xy * xy));
 }
 
-// The structure tensors (summed over the Channels channels) of a band's derivatives into s, three
-// floats per pixel; returns the band's largest e_1.
+// The structure tensors (summed over the Channels channels) of a band's derivatives and their
+// e_1 into s, four floats per pixel; returns the band's largest e_1.
 template <int Channels>
 double StructureRows(const cv::Mat& dx, const cv::Mat& dy, int width, float* s)
 {
@@ -833,7 +833,7 @@ double StructureRows(const cv::Mat& dx, const cv::Mat& dy, int width, float* s)
   {
     const float* gx = dx.ptr<float>(y);
     const float* gy = dy.ptr<float>(y);
-    float* row = s + 3 * static_cast<std::size_t>(y) * width;
+    float* row = s + 4 * static_cast<std::size_t>(y) * width;
     for (int x = 0; x < width; ++x)
     {
       float xx = 0.0f, xy = 0.0f, yy = 0.0f;
@@ -844,10 +844,12 @@ double StructureRows(const cv::Mat& dx, const cv::Mat& dy, int width, float* s)
         xy += u * v;
         yy += v * v;
       }
-      row[3 * x] = xx;
-      row[3 * x + 1] = xy;
-      row[3 * x + 2] = yy;
-      e1 = std::max(e1, MajorEigenvalue(xx, xy, yy));
+      const float major = static_cast<float>(MajorEigenvalue(xx, xy, yy));
+      row[4 * x] = xx;
+      row[4 * x + 1] = xy;
+      row[4 * x + 2] = yy;
+      row[4 * x + 3] = major;
+      e1 = std::max(e1, static_cast<double>(major));
     }
   }
   return e1;
@@ -880,7 +882,7 @@ void ColorStage(const Raster<float>& image, const StrokeFieldOptions& options, S
   }
   cv::Mat smooth, derivative;
   detail::GaussianKernels(options.colorSigma, smooth, derivative);
-  float* structure = Grow(scratch.structure, 3 * static_cast<std::size_t>(W) * H);
+  float* structure = Grow(scratch.structure, 4 * static_cast<std::size_t>(W) * H);
   // Bands of rows on both cores. A band's derivatives are filtered from a view of its rows in
   // the whole image, so OpenCV reads the rows above and below from the image itself (the
   // replicated border only at the image's edges): the values of one whole-image pass. Each band
@@ -930,8 +932,8 @@ void ColorStage(const Raster<float>& image, const StrokeFieldOptions& options, S
       cv::sepFilter2D(
         rows, dy, CV_32F, smooth, derivative, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
       e1max[static_cast<std::size_t>(b)] = used == 3
-        ? StructureRows<3>(dx, dy, W, structure + 3 * static_cast<std::size_t>(y0) * W)
-        : StructureRows<1>(dx, dy, W, structure + 3 * static_cast<std::size_t>(y0) * W);
+        ? StructureRows<3>(dx, dy, W, structure + 4 * static_cast<std::size_t>(y0) * W)
+        : StructureRows<1>(dx, dy, W, structure + 4 * static_cast<std::size_t>(y0) * W);
     }
   });
   if (std::find(finite.begin(), finite.end(), 0) != finite.end())
@@ -955,14 +957,13 @@ void ColorStage(const Raster<float>& image, const StrokeFieldOptions& options, S
 // where w_C > 0.)
 inline double ColorConfidence(const Scratch& s, std::size_t at)
 {
-  const double e1 =
-    MajorEigenvalue(s.structure[3 * at], s.structure[3 * at + 1], s.structure[3 * at + 2]);
+  const double e1 = s.structure[4 * at + 3];
   return e1 > s.colorFloor ? std::min(1.0, e1 * s.colorScale) : 0.0;
 }
 
 inline SymmetricTensor ColorTensor(const Scratch& s, std::size_t at)
 {
-  return UnitTrace({ s.structure[3 * at], s.structure[3 * at + 1], s.structure[3 * at + 2] });
+  return UnitTrace({ s.structure[4 * at], s.structure[4 * at + 1], s.structure[4 * at + 2] });
 }
 
 inline void ColorAt(const Scratch& s, std::size_t at, SymmetricTensor& t, double& confidence)
