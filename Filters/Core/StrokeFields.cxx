@@ -469,8 +469,9 @@ inline cv::v_float32x4 Exp(cv::v_float32x4 x)
 // ey2[i] its squared row offset. A sorting
 // network of five stages keeps the five smallest squared distances and their candidates per
 // lane; on a tie the earlier candidate stays, as in the scalar scan. id[s][lane] gets the
-// candidate of rank s.
-inline void FiveNearest(const float* ex, const float* ey2, int nc, float first, float id[5][4])
+// candidate of rank s, d2[s] its squared distances (ascending in s).
+inline void FiveNearest(
+  const float* ex, const float* ey2, int nc, float first, float id[5][4], cv::v_float32x4 d2[5])
 {
   using cv::v_float32x4;
   const v_float32x4 lane(first, first + 1.0f, first + 2.0f, first + 3.0f);
@@ -505,6 +506,11 @@ inline void FiveNearest(const float* ex, const float* ey2, int nc, float first, 
   cv::v_store(id[2], i2);
   cv::v_store(id[3], i3);
   cv::v_store(id[4], i4);
+  d2[0] = t0;
+  d2[1] = t1;
+  d2[2] = t2;
+  d2[3] = t3;
+  d2[4] = t4;
 }
 
 // The user field (eq. 5) of every region with strokes: sink(at, T_U, d_U) for each of its
@@ -561,6 +567,7 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
   const int W = regions.width;
   const int k = options.neighbours;
   const double invLength = 1.0 / options.basisLength;
+  const float invLengthF = static_cast<float>(invLength);
   for (int r = 1; r <= maxLabel; ++r)
   {
     const Box box = boxes[static_cast<std::size_t>(r)];
@@ -644,9 +651,9 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
         const int nc = static_cast<int>(candidates.size());
         if (!Exact && kk == 5 && nc >= 5)
         {
-          // Four pixels at a time: the five nearest in float lanes (where two candidates are
-          // within about 1e-7 of each other in squared distance either may be taken), then the
-          // chosen five in double precision.
+          // Four pixels at a time: the five nearest, their distances and b in float lanes
+          // (where two candidates are within about 1e-7 of each other in squared distance
+          // either may be taken), the sum in double precision.
           fx.resize(candidates.size());
           fy2.resize(candidates.size());
           tc.resize(candidates.size());
@@ -676,49 +683,37 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
                 continue;
               }
               float id[5][4];
-              FiveNearest(fx.data(), fy2.data(), nc, static_cast<float>(x - lx0), id);
+              cv::v_float32x4 d2[5];
+              FiveNearest(fx.data(), fy2.data(), nc, static_cast<float>(x - lx0), id, d2);
+              // b of ranks 1 to 4 relative to rank 0's (the nearest), four pixels at once.
+              const cv::v_float32x4 d0 = cv::v_sqrt(d2[0]), scale = cv::v_setall_f32(-invLengthF);
+              alignas(16) float du[4], b[4][4];
+              cv::v_store_aligned(du, d0);
+              for (int n = 1; n < 5; ++n)
+              {
+                cv::v_store_aligned(b[n - 1], Exp((cv::v_sqrt(d2[n]) - d0) * scale));
+              }
               for (int j = 0; j < lanes; ++j)
               {
                 if (labels[x + j] != r)
                 {
                   continue;
                 }
-                const int px = x + j;
-                double d2[5];
-                int chosen[5];
-                double dmin2 = std::numeric_limits<double>::infinity();
-                for (int n = 0; n < 5; ++n)
-                {
-                  chosen[n] = static_cast<int>(id[n][j]);
-                  const double ex = cx[static_cast<std::size_t>(chosen[n])] - px;
-                  const double ey = cy[static_cast<std::size_t>(chosen[n])] - y;
-                  d2[n] = ex * ex + ey * ey;
-                  dmin2 = std::min(dmin2, d2[n]);
-                }
-                // b relative to the first chosen point's (any common factor cancels in eq. 5).
-                const double d0 = std::sqrt(d2[0]);
-                alignas(16) float dd[4] = { static_cast<float>(d2[1]), static_cast<float>(d2[2]),
-                  static_cast<float>(d2[3]), static_cast<float>(d2[4]) };
-                alignas(16) float b[4];
-                cv::v_store_aligned(b,
-                  Exp((cv::v_setall_f32(static_cast<float>(d0)) - cv::v_sqrt(cv::v_load_aligned(dd))) *
-                    cv::v_setall_f32(static_cast<float>(invLength))));
-                SymmetricTensor sum = tc[static_cast<std::size_t>(chosen[0])];
+                SymmetricTensor sum = tc[static_cast<std::size_t>(id[0][j])];
                 double wsum = 1.0;
                 for (int n = 1; n < 5; ++n)
                 {
-                  const SymmetricTensor& tj = tc[static_cast<std::size_t>(chosen[n])];
-                  const double bn = b[n - 1];
+                  const SymmetricTensor& tj = tc[static_cast<std::size_t>(id[n][j])];
+                  const double bn = b[n - 1][j];
                   sum.xx += bn * tj.xx;
                   sum.xy += bn * tj.xy;
                   sum.yy += bn * tj.yy;
                   wsum += bn;
                 }
-                const std::size_t at = static_cast<std::size_t>(y) * W + px;
-                const float du = static_cast<float>(dmin2 == d2[0] ? d0 : std::sqrt(dmin2));
                 const double rw = 1.0 / wsum;
-                sink(at, SymmetricTensor{ sum.xx * rw, sum.xy * rw, sum.yy * rw }, du);
-                m = std::max(m, du);
+                sink(static_cast<std::size_t>(y) * W + x + j,
+                  SymmetricTensor{ sum.xx * rw, sum.xy * rw, sum.yy * rw }, du[j]);
+                m = std::max(m, du[j]);
               }
             }
           }

@@ -345,8 +345,8 @@ TEST(UserField, AgreesWithTheSumOverTheNearestPointsFoundByScanningThemAll)
 
 TEST(UserField, CombinedFieldKeepsTheUserFieldOfTheExactSum)
 {
-  // The combination evaluates eq. 5 with the five nearest chosen in float lanes and b in single
-  // precision; on a flat image without splines its field is T_U turned, which must match the
+  // The combination evaluates eq. 5 with the five nearest, their distances and b in float lanes;
+  // on a flat image without splines its field is T_U turned, which must match the
   // double-precision sum of UserTensorField to that precision, weights included.
   tfd::Raster<int> regions(120, 90, 1, 0);
   for (int y = 0; y < 90; ++y)
@@ -382,7 +382,7 @@ TEST(UserField, CombinedFieldKeepsTheUserFieldOfTheExactSum)
   }
   EXPECT_GT(count, 8000);
   EXPECT_LT(worst, 1e-6);
-  EXPECT_EQ(worstWeight, 0.0);
+  EXPECT_LT(worstWeight, 1e-6); // d_U from the float lanes
 }
 
 TEST(UserField, StraightStrokeGivesItsPerpendicularExactly)
