@@ -95,14 +95,21 @@ CombinedTensorField CombineTensorFields(const WeightedTensorRaster& line,
   const WeightedTensorRaster& user, const WeightedTensorRaster& color,
   const StrokeFieldOptions& options = {});
 
-/// All of it: T_L, T_U and T_C of one image and combined.
+/// All of it: T_L, T_U and T_C of one image and combined. The three fields are built in single
+/// precision where they are (d_L, its gradient, the colour structure tensor) and combined pixel
+/// by pixel in double precision; T_U's five nearest points are chosen in float lanes (where two
+/// are within about 1e-7 of each other in squared distance either may be taken), d_U and the
+/// basis functions b evaluated there to about 1e-7 relative, the sum in double precision. UserTensorField
+/// alone evaluates eq. 5 wholly in double precision.
 CombinedTensorField StrokeTensorField(const Raster<float>& image, const Raster<int>& regions,
   const std::vector<LineSingularitySpline>& splines, const std::vector<Stroke>& strokes,
   const std::vector<int>& strokeRegions, const StrokeFieldOptions& options = {});
 
 /// Buffers the construction reuses between calls: a caller that builds the field again and again
 /// (an interactive pipeline, the benchmark) keeps one and saves allocating and first touching
-/// fresh memory every time. line, user and color hold the last call's three fields.
+/// fresh memory every time. The three fields are kept there in single precision and combined
+/// pixel by pixel; only the combined field is written in double precision (LineTensorField,
+/// UserTensorField and ColorTensorField give a field alone).
 struct StrokeFieldWorkspace
 {
   StrokeFieldWorkspace();
@@ -110,7 +117,6 @@ struct StrokeFieldWorkspace
   StrokeFieldWorkspace(const StrokeFieldWorkspace&) = delete;
   StrokeFieldWorkspace& operator=(const StrokeFieldWorkspace&) = delete;
 
-  WeightedTensorRaster line, user, color;
   struct Scratch;
   std::unique_ptr<Scratch> scratch;
 };
