@@ -44,11 +44,16 @@ vtkStandardNewMacro(tfdIBFVMapper);
 
 struct tfdIBFVMapper::Internals
 {
-  vtkSmartPointer<vtkTextureObject> directions, noise, images[2];
-  vtkSmartPointer<vtkOpenGLFramebufferObject> targets[2]; // targets[k] draws into images[k]
+  // The advection: images[k] holds I_x and I_y (red and green, floats); a step reads images[k]
+  // and draws through targets[1 - k] into the other one and into picture, the 8-bit picture both
+  // drawing paths look up.
+  vtkSmartPointer<vtkTextureObject> directions, noise, images[2], picture;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> targets[2];
   std::unique_ptr<vtkOpenGLQuadHelper> advect;
   // The domain's proxy: a rectangle over the bounds, the surface's colours baked into colours.
-  std::unique_ptr<vtkOpenGLQuadHelper> proxy;
+  // proxy[1] looks them up, proxy[0] draws white over the whole rectangle (a separate program:
+  // llvmpipe runs both sides of a branch, so a uniform switch would cost the lookup anyway).
+  std::unique_ptr<vtkOpenGLQuadHelper> proxy[2];
   vtkSmartPointer<vtkTextureObject> colours;
   vtkUnsignedCharArray* colouredBy = nullptr; // the point colours baked (nullptr: white)
   vtkMTimeType colouredAt = 0;
@@ -70,7 +75,7 @@ struct tfdIBFVMapper::Internals
   void Release(vtkWindow* w)
   {
     for (auto* t : { &this->directions, &this->noise, &this->images[0], &this->images[1],
-           &this->colours })
+           &this->picture, &this->colours })
     {
       if (*t)
       {
@@ -86,7 +91,7 @@ struct tfdIBFVMapper::Internals
         f = nullptr;
       }
     }
-    for (auto* q : { &this->advect, &this->proxy })
+    for (auto* q : { &this->advect, &this->proxy[0], &this->proxy[1] })
     {
       if (*q)
       {
@@ -151,14 +156,37 @@ vtkSmartPointer<vtkTextureObject> NoiseTexture(
   return t;
 }
 
+// The 8-bit picture (one channel), sampled linearly when drawn.
+vtkSmartPointer<vtkTextureObject> PictureTexture(
+  vtkOpenGLRenderWindow* window, int w, int h, const unsigned char* data)
+{
+  auto t = vtkSmartPointer<vtkTextureObject>::New();
+  t->SetContext(window);
+  t->SetWrapS(vtkTextureObject::ClampToEdge);
+  t->SetWrapT(vtkTextureObject::ClampToEdge);
+  t->SetMinificationFilter(vtkTextureObject::Linear);
+  t->SetMagnificationFilter(vtkTextureObject::Linear);
+  if (!t->Create2DFromRaw(static_cast<unsigned int>(w), static_cast<unsigned int>(h), 1,
+        VTK_UNSIGNED_CHAR, const_cast<unsigned char*>(data)))
+  {
+    return nullptr;
+  }
+  return t;
+}
+
+// A framebuffer drawing into the textures, attachment k into textures[k].
 vtkSmartPointer<vtkOpenGLFramebufferObject> TargetFor(
-  vtkOpenGLRenderWindow* window, vtkTextureObject* texture)
+  vtkOpenGLRenderWindow* window, std::initializer_list<vtkTextureObject*> textures)
 {
   auto f = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
   f->SetContext(window);
   window->GetState()->PushFramebufferBindings();
   f->Bind();
-  f->AddColorAttachment(0, texture);
+  unsigned int k = 0;
+  for (vtkTextureObject* t : textures)
+  {
+    f->AddColorAttachment(k++, t);
+  }
   const bool complete = f->CheckFrameBufferStatus(vtkOpenGLFramebufferObject::GetDrawMode()) != 0;
   window->GetState()->PopFramebufferBindings();
   return complete ? f : nullptr;
@@ -194,13 +222,13 @@ bool tfdIBFVMapper::IsSupported(vtkRenderWindow* window)
   {
     return false; // not rendered yet, or a context older than the 3.2 VTK needs
   }
-  const float texels[8] = {};
-  vtkSmartPointer<vtkTextureObject> t = FloatTexture(gl, 2, 2, 2, texels, true);
+  const float texels[4] = {};
+  vtkSmartPointer<vtkTextureObject> t = FloatTexture(gl, 2, 2, 1, texels, true);
   if (!t)
   {
     return false;
   }
-  vtkSmartPointer<vtkOpenGLFramebufferObject> f = TargetFor(gl, t);
+  vtkSmartPointer<vtkOpenGLFramebufferObject> f = TargetFor(gl, { t });
   if (f)
   {
     f->ReleaseGraphicsResources(gl);
@@ -258,21 +286,29 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
       vtkErrorMacro(<< e.what());
       return false;
     }
+    // Per texel, what a step needs of the field (eq. 3-4): the offset back to V_x's source in
+    // texture coordinates, advectionStep V_x / size, the sign s with V_y = s V_x, and the blend
+    // weight cos^2 theta. Clamping the sources to the texel centres, as the CPU simulation does,
+    // is what the textures' clamp-to-edge bilinear lookups do by themselves.
     const std::size_t n = static_cast<std::size_t>(w) * h;
     std::vector<float> texels(4 * n);
+    const float step = static_cast<float>(p.advectionStep);
     for (std::size_t k = 0; k < n; ++k)
     {
-      const float norm2 = d.x[k] * d.x[k] + d.y[k] * d.y[k];
-      texels[4 * k] = d.x[k];
-      texels[4 * k + 1] = d.y[k];
-      texels[4 * k + 2] = norm2 > 0.0f ? d.x[k] * d.x[k] / norm2 : 0.5f; // cos^2 theta
-      texels[4 * k + 3] = d.inside[k];
+      const float ex = d.x[k], ey = d.y[k];
+      const float norm2 = ex * ex + ey * ey;
+      const float signX = ex < 0.0f ? -1.0f : 1.0f, signY = ey < 0.0f ? -1.0f : 1.0f;
+      texels[4 * k] = step * signX * ex / static_cast<float>(w);
+      texels[4 * k + 1] = step * signX * ey / static_cast<float>(h);
+      texels[4 * k + 2] = signX * signY;
+      texels[4 * k + 3] = norm2 > 0.0f ? ex * ex / norm2 : 0.5f;
     }
     const std::vector<float> noise =
       tfd::MakeIBFVNoise(p.noiseResolution, p.numberOfPatterns, p.seed);
     // Both images start from the first pattern, as in the CPU simulation (and the picture is
     // that pattern, stretched).
-    std::vector<float> start(4 * n);
+    std::vector<float> start(2 * n);
+    std::vector<unsigned char> picture(n);
     for (int j = 0; j < h; ++j)
     {
       for (int i = 0; i < w; ++i)
@@ -280,22 +316,29 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
         const std::size_t k = static_cast<std::size_t>(j) * w + i;
         const float value = noise[((j / p.noiseCellSize) % p.noiseResolution) * p.noiseResolution +
           (i / p.noiseCellSize) % p.noiseResolution];
-        start[4 * k] = start[4 * k + 1] = value;
-        start[4 * k + 2] = std::min(std::max(0.5f + static_cast<float>(p.contrast) * (value - 0.5f),
-          0.0f), 1.0f);
-        start[4 * k + 3] = 1.0f;
+        start[2 * k] = start[2 * k + 1] = value;
+        const float stretched =
+          std::min(std::max(0.5f + static_cast<float>(p.contrast) * (value - 0.5f), 0.0f), 1.0f);
+        picture[k] = static_cast<unsigned char>(stretched * 255.0f + 0.5f);
       }
     }
     window->MakeCurrent();
-    gl.directions = FloatTexture(window, w, h, 4, texels.data(), true);
+    gl.directions = FloatTexture(window, w, h, 4, texels.data(), false);
     gl.noise = NoiseTexture(window, p.noiseResolution, p.numberOfPatterns, noise.data());
-    for (int k = 0; k < 2; ++k)
+    gl.picture = PictureTexture(window, w, h, picture.data());
+    bool made = gl.directions && gl.noise && gl.picture;
+    for (int k = 0; k < 2 && made; ++k)
     {
-      gl.images[k] = FloatTexture(window, w, h, 4, start.data(), true);
-      gl.targets[k] = gl.images[k] ? TargetFor(window, gl.images[k]) : nullptr;
+      gl.images[k] = FloatTexture(window, w, h, 2, start.data(), true);
+      made = gl.images[k] != nullptr;
+    }
+    for (int k = 0; k < 2 && made; ++k)
+    {
+      gl.targets[k] = TargetFor(window, { gl.images[k], gl.picture });
+      made = gl.targets[k] != nullptr;
     }
     gl.advect.reset(new vtkOpenGLQuadHelper(window, nullptr, tfdIBFVAdvectFS, ""));
-    if (!gl.directions || !gl.noise || !gl.targets[0] || !gl.targets[1] || !gl.advect->Program)
+    if (!made || !gl.advect->Program)
     {
       vtkErrorMacro(<< "this OpenGL context cannot render into floating point textures; the IBFV "
                        "mapper cannot draw (use tfdIBFVImage instead)");
@@ -329,9 +372,6 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
     gl.noise->Activate();
     program->SetUniformi("directions", gl.directions->GetTextureUnit());
     program->SetUniformi("noise", gl.noise->GetTextureUnit());
-    const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
-    program->SetUniform2f("size", size);
-    program->SetUniformf("advectionStep", static_cast<float>(p.advectionStep));
     program->SetUniformf("blendAlpha", static_cast<float>(p.blendAlpha));
     const float span = static_cast<float>(p.noiseCellSize * p.noiseResolution);
     const float noiseScale[2] = { w / span, h / span };
@@ -343,7 +383,10 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
       {
         const int next = 1 - gl.current;
         gl.targets[next]->Bind();
-        gl.targets[next]->ActivateDrawBuffer(0);
+        // Straight to GL: the state cache keeps one set of draw buffers for whichever
+        // framebuffer is bound and skips the call when the other target last had the same.
+        const GLenum drawBuffers[2] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1 };
+        glDrawBuffers(2, drawBuffers);
         state->vtkglViewport(0, 0, w, h);
         gl.images[gl.current]->Activate();
         program->SetUniformi("images", gl.images[gl.current]->GetTextureUnit());
@@ -506,11 +549,18 @@ bool tfdIBFVMapper::DrawProxy(vtkRenderer* ren, vtkActor* act)
   {
     return false;
   }
-  if (!gl.proxy)
+  const bool baked = gl.colours != nullptr;
+  std::unique_ptr<vtkOpenGLQuadHelper>& proxy = gl.proxy[baked ? 1 : 0];
+  if (!proxy)
   {
-    gl.proxy.reset(new vtkOpenGLQuadHelper(gl.window, tfdIBFVProxyVS, tfdIBFVProxyFS, ""));
+    std::string fs = tfdIBFVProxyFS;
+    if (baked)
+    {
+      vtkShaderProgram::Substitute(fs, "//VTK::System::Dec", "//VTK::System::Dec\n#define BAKED");
+    }
+    proxy.reset(new vtkOpenGLQuadHelper(gl.window, tfdIBFVProxyVS, fs.c_str(), ""));
   }
-  if (!gl.proxy->Program)
+  if (!proxy->Program)
   {
     return false;
   }
@@ -545,12 +595,11 @@ bool tfdIBFVMapper::DrawProxy(vtkRenderer* ren, vtkActor* act)
   this->GetInput()->GetBounds(b);
   const float bounds[4] = { static_cast<float>(gl.bounds[0]), static_cast<float>(gl.bounds[2]),
     static_cast<float>(gl.bounds[1]), static_cast<float>(gl.bounds[3]) };
-  gl.window->GetShaderCache()->ReadyShaderProgram(gl.proxy->Program);
-  vtkShaderProgram* program = gl.proxy->Program;
-  gl.images[gl.current]->Activate();
-  program->SetUniformi("images", gl.images[gl.current]->GetTextureUnit());
-  program->SetUniformi("baked", gl.colours ? 1 : 0);
-  if (gl.colours)
+  gl.window->GetShaderCache()->ReadyShaderProgram(proxy->Program);
+  vtkShaderProgram* program = proxy->Program;
+  gl.picture->Activate();
+  program->SetUniformi("picture", gl.picture->GetTextureUnit());
+  if (baked)
   {
     gl.colours->Activate();
     program->SetUniformi("colours", gl.colours->GetTextureUnit());
@@ -559,12 +608,12 @@ bool tfdIBFVMapper::DrawProxy(vtkRenderer* ren, vtkActor* act)
   program->SetUniform4f("bounds", bounds);
   program->SetUniformf("planeZ", static_cast<float>(0.5 * (b[4] + b[5])));
   program->SetUniform3f("colourFactor", factor);
-  gl.proxy->Render();
-  if (gl.colours)
+  proxy->Render();
+  if (baked)
   {
     gl.colours->Deactivate();
   }
-  gl.images[gl.current]->Deactivate();
+  gl.picture->Deactivate();
   return true;
 }
 
@@ -593,8 +642,8 @@ void tfdIBFVMapper::SetMapperShaderParameters(
   {
     return;
   }
-  gl.images[gl.current]->Activate();
-  program->SetUniformi("ibfvImages", gl.images[gl.current]->GetTextureUnit());
+  gl.picture->Activate();
+  program->SetUniformi("ibfvPicture", gl.picture->GetTextureUnit());
   const float origin[2] = { static_cast<float>(gl.bounds[0]), static_cast<float>(gl.bounds[2]) };
   const float extent[2] = { static_cast<float>(gl.bounds[1] - gl.bounds[0]),
     static_cast<float>(gl.bounds[3] - gl.bounds[2]) };
@@ -607,7 +656,7 @@ void tfdIBFVMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act)
   Internals& gl = *this->GL;
   if (gl.ready)
   {
-    gl.images[gl.current]->Deactivate();
+    gl.picture->Deactivate();
   }
   this->Superclass::RenderPieceFinish(ren, act);
 }

@@ -1,4 +1,4 @@
 //VTK::Light::Dec
-// IBFV: the advected images, their picture in the blue channel.
+// IBFV: the picture the last step drew.
 in vec2 ibfvTCoord;
-uniform sampler2D ibfvImages;
+uniform sampler2D ibfvPicture;

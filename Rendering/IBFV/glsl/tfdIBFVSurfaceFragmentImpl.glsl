@@ -1,3 +1,3 @@
 //VTK::Light::Impl
-  // IBFV: the lit colour times the picture the last step left in the images' blue channel.
-  gl_FragData[0].rgb *= texture(ibfvImages, ibfvTCoord).b;
+  // IBFV: the lit colour times the picture the last step drew.
+  gl_FragData[0].rgb *= texture(ibfvPicture, ibfvTCoord).r;
