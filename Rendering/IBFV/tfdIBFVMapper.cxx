@@ -162,6 +162,9 @@ vtkSmartPointer<vtkTextureObject> PictureTexture(
 {
   auto t = vtkSmartPointer<vtkTextureObject>::New();
   t->SetContext(window);
+  t->SetInternalFormat(GL_R8);
+  t->SetFormat(GL_RED);
+  t->SetDataType(GL_UNSIGNED_BYTE);
   t->SetWrapS(vtkTextureObject::ClampToEdge);
   t->SetWrapT(vtkTextureObject::ClampToEdge);
   t->SetMinificationFilter(vtkTextureObject::Linear);
