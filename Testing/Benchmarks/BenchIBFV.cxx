@@ -6,7 +6,9 @@
 //   tfdIBFVMapper (texture of the window's size), one render per iteration, which advances the
 //   animation one frame (one advection step of both images and the textured draw); the render
 //   is waited for. Mapper/textured: the same window showing a plain textured square of the same
-//   size (vtkTexture on a vtkPlaneSource), what any picture costs to show.
+//   size (vtkTexture on a vtkPlaneSource), what any picture costs to show. Their CPU column is
+//   the process's CPU time (llvmpipe's rasterizer threads included), which other jobs on the
+//   machine disturb less than the wall time.
 //
 // - ours: one animation frame of tfdIBFVImage (Frame + 1, Update: one advection step of both
 //   images and the blend into an 8-bit picture), the field and parameters unchanged, as an
@@ -266,8 +268,8 @@ void BM_Loop(benchmark::State& state)
 
 } // namespace
 
-BENCHMARK(BM_MapperOurs)->Name("Mapper/ours")->Arg(512)->Arg(1024)->ArgName("size")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-BENCHMARK(BM_MapperTextured)->Name("Mapper/textured")->Arg(512)->Arg(1024)->ArgName("size")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(BM_MapperOurs)->Name("Mapper/ours")->Arg(512)->Arg(1024)->ArgName("size")->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->MinTime(2.0);
+BENCHMARK(BM_MapperTextured)->Name("Mapper/textured")->Arg(512)->Arg(1024)->ArgName("size")->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->MinTime(2.0);
 BENCHMARK(BM_Ours)->Name("IBFVFrame/ours")->Arg(512)->Arg(1024)->ArgName("size")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_Loop)->Name("IBFVFrame/loop")->Arg(512)->Arg(1024)->ArgName("size")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
