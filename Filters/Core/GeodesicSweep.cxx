@@ -389,7 +389,8 @@ private:
     const std::size_t x = e.position & 0xffffu, y = e.position >> 16;
     const std::size_t W = static_cast<std::size_t>(Shared.W);
     const std::size_t i = y * W + x;
-    const std::size_t u = y > 0 ? i - W : i, l = y + 1 < static_cast<std::size_t>(Shared.H) ? i + W : i;
+    const std::size_t u = y > 0 ? i - W : i;
+    const std::size_t l = y + 1 < static_cast<std::size_t>(Shared.H) ? i + W : i;
     __builtin_prefetch(Shared.D + u);
     __builtin_prefetch(Shared.D + i);
     __builtin_prefetch(Shared.D + l);
@@ -548,7 +549,8 @@ private:
     const std::uint32_t p = e.position;
     const int x = static_cast<int>(p & 0xffffu), y = static_cast<int>(p >> 16);
     const std::size_t i =
-      static_cast<std::size_t>(y) * static_cast<std::size_t>(Shared.W) + static_cast<std::size_t>(x);
+      static_cast<std::size_t>(y) * static_cast<std::size_t>(Shared.W) +
+      static_cast<std::size_t>(x);
     const float d = LoadD<Parallel>(Shared.D + i);
     // An entry lies in a bucket at or above its pixel's: below this one, the pixel was settled.
     // (Bucket numbers are exact floats below 2^24.)
@@ -565,7 +567,7 @@ private:
     }
     else
     {
-      RelaxBorder<Parallel>(x, y, i, p, d);
+      RelaxBorder<Parallel>(x, y, i, d);
     }
   }
 
@@ -574,7 +576,8 @@ private:
   // branch predictor on a wave front). Neighbours in the order up-left, up, up-right, left |
   // right, down-left, down, down-right: the second four are the costs stored with i.
   template <bool Parallel>
-  inline __attribute__((always_inline)) void RelaxInterior(int x, int y, std::size_t i, std::uint32_t p, float d)
+  inline __attribute__((always_inline)) void RelaxInterior(
+    int x, int y, std::size_t i, std::uint32_t p, float d)
   {
     using cv::v_float32x4;
     float* D = Shared.D;
@@ -622,7 +625,7 @@ private:
 
   // The steps from a pixel on the image's border, one at a time.
   template <bool Parallel>
-  __attribute__((noinline)) void RelaxBorder(int x, int y, std::size_t i, std::uint32_t p, float d)
+  __attribute__((noinline)) void RelaxBorder(int x, int y, std::size_t i, float d)
   {
     float* D = Shared.D;
     const float* C = Shared.C;
@@ -637,7 +640,8 @@ private:
         {
           continue;
         }
-        const std::size_t j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + dy * W + dx);
+        const std::size_t j =
+          static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + dy * W + dx);
         const float lower = d + (dx != 0 && dy != 0 ? 1.41421356f : 1.0f);
         if (lower >= LoadD<Parallel>(D + j) || lower > Shared.Maximum)
         {
@@ -661,7 +665,6 @@ private:
         }
       }
     }
-    (void)p;
   }
 
   // The eight neighbours in the order of RelaxInterior, as index and packed-position steps.
@@ -805,7 +808,8 @@ int GeodesicSweep(int w, int h, const std::vector<std::size_t>& seeds, float gam
   shared.Gamma2 = gamma2;
   shared.Prepare = &prepare;
   const std::size_t tiles =
-    static_cast<std::size_t>(shared.TilesX) * static_cast<std::size_t>(((h - 1) >> StepTileShift) + 1);
+    static_cast<std::size_t>(shared.TilesX) *
+    static_cast<std::size_t>(((h - 1) >> StepTileShift) + 1);
   shared.Tiles.reset(new std::atomic<unsigned char>[tiles]);
   for (std::size_t k = 0; k < tiles; ++k)
   {
@@ -814,7 +818,8 @@ int GeodesicSweep(int w, int h, const std::vector<std::size_t>& seeds, float gam
   std::vector<std::unique_ptr<SweepThread>> workers;
   for (int t = 0; t < threads; ++t)
   {
-    workers.push_back(std::make_unique<SweepThread>(shared, q.buckets[static_cast<std::size_t>(t)]));
+    workers.push_back(
+      std::make_unique<SweepThread>(shared, q.buckets[static_cast<std::size_t>(t)]));
     shared.All.push_back(workers.back().get());
   }
   int seedBox[4] = { w, -1, h, -1 };
