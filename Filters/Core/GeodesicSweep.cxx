@@ -463,30 +463,24 @@ private:
     }
   }
 
-  // Makes a tile this thread has just claimed (Busy).
-  void MakeClaimed(std::atomic<unsigned char>& state, int tx, int ty)
-  {
-    try
-    {
-      Tile.X = tx << StepTileShift;
-      Tile.Y = ty << StepTileShift;
-      (*Shared.Prepare)(Tile);
-      TileStepCosts(Tile, Shared.W, Shared.H, Shared.Gamma2, Shared.C);
-    }
-    catch (...)
-    {
-      state.store(Failed, std::memory_order_release);
-      throw;
-    }
-    state.store(Ready, std::memory_order_release);
-  }
-
   __attribute__((noinline)) void Make(std::atomic<unsigned char>& state, int tx, int ty)
   {
     unsigned char expected = Empty;
     if (state.compare_exchange_strong(expected, Busy, std::memory_order_acq_rel))
     {
-      MakeClaimed(state, tx, ty);
+      try
+      {
+        Tile.X = tx << StepTileShift;
+        Tile.Y = ty << StepTileShift;
+        (*Shared.Prepare)(Tile);
+        TileStepCosts(Tile, Shared.W, Shared.H, Shared.Gamma2, Shared.C);
+      }
+      catch (...)
+      {
+        state.store(Failed, std::memory_order_release);
+        throw;
+      }
+      state.store(Ready, std::memory_order_release);
       return;
     }
     for (int spin = 0;; ++spin)
@@ -506,41 +500,34 @@ private:
 
   // The tiles holding the costs pixel (x, y) reads: its own and, at a tile's edge, those of its
   // left, upper-left, upper and upper-right neighbours.
-  template <typename F>
-  void ForTilesAround(int x, int y, F&& f) const
+  void EnsureAround(int x, int y)
   {
     const int tx = x >> StepTileShift, ty = y >> StepTileShift;
     const int lx = x & (StepTileSize - 1), ly = y & (StepTileSize - 1);
-    f(tx, ty);
+    Ensure(tx, ty);
+    // Most pixels lie inside their tile, off its left, right and top edges.
+    if (lx != 0 && lx != StepTileSize - 1 && ly != 0)
+    {
+      return;
+    }
     const bool left = lx == 0 && x > 0, up = ly == 0 && y > 0;
     const bool right = lx == StepTileSize - 1 && x + 1 < Shared.W;
     if (left)
     {
-      f(tx - 1, ty);
+      Ensure(tx - 1, ty);
     }
     if (up)
     {
-      f(tx, ty - 1);
+      Ensure(tx, ty - 1);
     }
     if (left && up)
     {
-      f(tx - 1, ty - 1);
+      Ensure(tx - 1, ty - 1);
     }
     if (right && y > 0)
     {
-      f(tx + 1, up ? ty - 1 : ty);
+      Ensure(tx + 1, up ? ty - 1 : ty);
     }
-  }
-
-  void EnsureAround(int x, int y)
-  {
-    // Most pixels lie inside their tile, off its left, right and top edges.
-    if (((x + 1) & (StepTileSize - 1)) >= 2 && (y & (StepTileSize - 1)) != 0)
-    {
-      Ensure(x >> StepTileShift, y >> StepTileShift);
-      return;
-    }
-    ForTilesAround(x, y, [this](int tx, int ty) { Ensure(tx, ty); });
   }
 
   template <bool Parallel>
