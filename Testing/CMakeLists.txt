@@ -12,6 +12,7 @@ add_executable(tfdCoreTests
   Core/TestHyperstreamlines.cxx
   Core/TestIBFV.cxx
   Core/TestLargeBuffer.cxx
+  Core/TestNearestLanes.cxx
   Core/TestStrokeFields.cxx
   Core/TestStrokeSegmentation.cxx
   Core/TestStrokesFile.cxx

@@ -24,6 +24,7 @@ add_library(tfdCore
   ImageFile.cxx
   LargeBuffer.cxx
   MatrixAction.cxx
+  NearestLanes.cxx
   PointTree.cxx
   Region.cxx
   RegionSmoothing.cxx

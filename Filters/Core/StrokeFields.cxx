@@ -3,6 +3,7 @@
 #include "DistanceTransform.h"
 #include "Error.h"
 #include "GaussianKernels.h"
+#include "NearestLanes.h"
 #include "PointTree.h"
 
 #include <opencv2/core.hpp>
@@ -442,77 +443,6 @@ inline double UserWeight(const Scratch& s, int l, float d)
 // Side of the pixel blocks that share one candidate list in the user field.
 constexpr int UserBlock = 16;
 
-// e^x in four float lanes for x <= 0, to about two units in the last place (x = n ln 2 + r,
-// |r| <= ln 2 / 2, e^r by a degree-7 polynomial of minimal relative error, 2^n from the exponent
-// bits); below -87 it gives about 1.6e-38 instead of a denormal or zero.
-inline cv::v_float32x4 Exp(cv::v_float32x4 x)
-{
-  using cv::v_float32x4;
-  x = cv::v_max(x, cv::v_setall_f32(-87.0f));
-  const cv::v_int32x4 n = cv::v_round(x * cv::v_setall_f32(1.44269504f));
-  const v_float32x4 nf = cv::v_cvt_f32(n);
-  const v_float32x4 r =
-    x - nf * cv::v_setall_f32(0.693359375f) - nf * cv::v_setall_f32(-2.12194440e-4f);
-  v_float32x4 p = cv::v_setall_f32(1.9875691500e-4f);
-  p = p * r + cv::v_setall_f32(1.3981999507e-3f);
-  p = p * r + cv::v_setall_f32(8.3334519073e-3f);
-  p = p * r + cv::v_setall_f32(4.1665795894e-2f);
-  p = p * r + cv::v_setall_f32(1.6666665459e-1f);
-  p = p * r + cv::v_setall_f32(5.0000001201e-1f);
-  p = p * r * r + r + cv::v_setall_f32(1.0f);
-  const cv::v_int32x4 bits = cv::v_shl<23>(n + cv::v_setall_s32(127));
-  return p * cv::v_reinterpret_as_f32(bits);
-}
-
-// The five nearest of nc candidates for four neighbouring pixels of a row at once, in float lanes:
-// pixel `lane` (0 to 3) is at column first + lane, candidate i at column ex[i] of the same frame,
-// ey2[i] its squared row offset. A sorting
-// network of five stages keeps the five smallest squared distances and their candidates per
-// lane; on a tie the earlier candidate stays, as in the scalar scan. id[s][lane] gets the
-// candidate of rank s, d2[s] its squared distances (ascending in s).
-inline void FiveNearest(
-  const float* ex, const float* ey2, int nc, float first, float id[5][4], cv::v_float32x4 d2[5])
-{
-  using cv::v_float32x4;
-  const v_float32x4 lane(first, first + 1.0f, first + 2.0f, first + 3.0f);
-  const v_float32x4 inf = cv::v_setall_f32(std::numeric_limits<float>::infinity());
-  v_float32x4 t0 = inf, t1 = inf, t2 = inf, t3 = inf, t4 = inf;
-  v_float32x4 i0 = cv::v_setzero_f32(), i1 = i0, i2 = i0, i3 = i0, i4 = i0;
-  for (int i = 0; i < nc; ++i)
-  {
-    const v_float32x4 dx = cv::v_setall_f32(ex[i]) - lane;
-    v_float32x4 d = dx * dx + cv::v_setall_f32(ey2[i]);
-    if (!cv::v_check_any(d < t4))
-    {
-      continue; // beyond every lane's fifth (the ranks are sorted): no stage would change
-    }
-    v_float32x4 c = cv::v_setall_f32(static_cast<float>(i));
-    const auto stage = [&](v_float32x4& t, v_float32x4& k) {
-      const v_float32x4 m = d < t;
-      const v_float32x4 nt = cv::v_select(m, d, t), nk = cv::v_select(m, c, k);
-      d = cv::v_select(m, t, d);
-      c = cv::v_select(m, k, c);
-      t = nt;
-      k = nk;
-    };
-    stage(t0, i0);
-    stage(t1, i1);
-    stage(t2, i2);
-    stage(t3, i3);
-    stage(t4, i4);
-  }
-  cv::v_store(id[0], i0);
-  cv::v_store(id[1], i1);
-  cv::v_store(id[2], i2);
-  cv::v_store(id[3], i3);
-  cv::v_store(id[4], i4);
-  d2[0] = t0;
-  d2[1] = t1;
-  d2[2] = t2;
-  d2[3] = t3;
-  d2[4] = t4;
-}
-
 // The user field (eq. 5) of every region with strokes: sink(at, T_U, d_U) for each of its
 // pixels; userHas and userMax per label into the scratch. The k nearest points are always the
 // exact ones (squared distances in double precision) and the sum is taken in double precision;
@@ -568,6 +498,8 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
   const int k = options.neighbours;
   const double invLength = 1.0 / options.basisLength;
   const float invLengthF = static_cast<float>(invLength);
+  int laneCount = 4;
+  const FiveNearestBasisFunction fiveNearest = FiveNearestBasis(laneCount);
   for (int r = 1; r <= maxLabel; ++r)
   {
     const Box box = boxes[static_cast<std::size_t>(r)];
@@ -651,8 +583,8 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
         const int nc = static_cast<int>(candidates.size());
         if (!Exact && kk == 5 && nc >= 5)
         {
-          // Four pixels at a time: the five nearest, their distances and b in float lanes
-          // (where two candidates are within about 1e-7 of each other in squared distance
+          // Four or eight pixels at a time (NearestLanes.h): the five nearest, their distances
+          // and b in float lanes (where two candidates are within about 1e-7 of each other in squared distance
           // either may be taken), the sum in double precision.
           fx.resize(candidates.size());
           fy2.resize(candidates.size());
@@ -670,9 +602,9 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
               const float ey = static_cast<float>(cy[i] - y);
               fy2[i] = ey * ey;
             }
-            for (int x = lx0; x <= lx1; x += 4)
+            for (int x = lx0; x <= lx1; x += laneCount)
             {
-              const int lanes = std::min(4, lx1 - x + 1);
+              const int lanes = std::min(laneCount, lx1 - x + 1);
               bool any = false;
               for (int j = 0; j < lanes; ++j)
               {
@@ -682,29 +614,24 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
               {
                 continue;
               }
-              float id[5][4];
-              cv::v_float32x4 d2[5];
-              FiveNearest(fx.data(), fy2.data(), nc, static_cast<float>(x - lx0), id, d2);
-              // b of ranks 1 to 4 relative to rank 0's (the nearest), four pixels at once.
-              const cv::v_float32x4 d0 = cv::v_sqrt(d2[0]), scale = cv::v_setall_f32(-invLengthF);
-              alignas(16) float du[4], b[4][4];
-              cv::v_store_aligned(du, d0);
-              for (int n = 1; n < 5; ++n)
-              {
-                cv::v_store_aligned(b[n - 1], Exp((cv::v_sqrt(d2[n]) - d0) * scale));
-              }
+              // The five nearest and b of ranks 1 to 4 relative to rank 0's (the nearest).
+              alignas(32) int id[5 * MaxNearestLanes];
+              alignas(32) float du[MaxNearestLanes], b[4 * MaxNearestLanes];
+              fiveNearest(fx.data(), fy2.data(), nc, static_cast<float>(x - lx0), invLengthF, id,
+                du, b);
               for (int j = 0; j < lanes; ++j)
               {
                 if (labels[x + j] != r)
                 {
                   continue;
                 }
-                SymmetricTensor sum = tc[static_cast<std::size_t>(id[0][j])];
+                SymmetricTensor sum = tc[static_cast<std::size_t>(id[j])];
                 double wsum = 1.0;
                 for (int n = 1; n < 5; ++n)
                 {
-                  const SymmetricTensor& tj = tc[static_cast<std::size_t>(id[n][j])];
-                  const double bn = b[n - 1][j];
+                  const SymmetricTensor& tj =
+                    tc[static_cast<std::size_t>(id[n * MaxNearestLanes + j])];
+                  const double bn = b[(n - 1) * MaxNearestLanes + j];
                   sum.xx += bn * tj.xx;
                   sum.xy += bn * tj.xy;
                   sum.yy += bn * tj.yy;
@@ -768,9 +695,12 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
               {
                 dd[m] = static_cast<float>(d2[n + m]);
               }
-              cv::v_store_aligned(b,
-                Exp((cv::v_setall_f32(static_cast<float>(d0)) - cv::v_sqrt(cv::v_load_aligned(dd))) *
-                  cv::v_setall_f32(static_cast<float>(invLength))));
+              alignas(16) float x4[4];
+              for (int m = 0; m < 4; ++m)
+              {
+                x4[m] = (static_cast<float>(d0) - std::sqrt(dd[m])) * static_cast<float>(invLength);
+              }
+              ExpLanes4(x4, b);
               for (int m = 0; m < lanes; ++m)
               {
                 const SymmetricTensor& tj =

@@ -1,0 +1,47 @@
+// NearestLanes: the user field's inner step (paper 2, eq. 5) for several neighbouring pixels of
+// a row at once, in float lanes: the five nearest of a short list of candidate stroke points and
+// their radial basis b = exp(-|x - p_j| / L), relative to the nearest one's.
+//
+// A sorting network of five stages keeps each lane's five smallest squared distances and their
+// candidates; a candidate beyond every lane's fifth is skipped. Eight lanes where the processor
+// has AVX2 (picked once, at run time; the build itself targets plain x86-64), four otherwise. Both widths do the same float operations in the same order, so each lane's result
+// is the same bits whichever width computed it.
+#ifndef tfd_NearestLanes_h
+#define tfd_NearestLanes_h
+
+namespace tfd
+{
+
+/// The largest number of lanes FiveNearestBasis fills; its arrays are laid out with this stride.
+constexpr int MaxNearestLanes = 8;
+
+/// The five nearest, their distances and basis functions for `lanes` pixels of a row.
+///
+/// Input: nc >= 5 candidates, candidate i at column ex[i] of the pixels' frame and at the
+/// squared row offset ey2[i]; the pixels at columns first, first + 1, ..., first + lanes - 1 of
+/// that frame; invLength = 1 / L.
+/// Output, for s = 0..4 and each lane: rank[s * MaxNearestLanes + lane] the index of the
+/// candidate of rank s (ascending squared distance; of candidates at exactly the same distance
+/// the network may keep any),
+/// nearest[lane] the distance to rank 0, basis[(s - 1) * MaxNearestLanes + lane] =
+/// exp(-(d_s - d_0) / L) for s = 1..4 (to about two units in the last place).
+using FiveNearestBasisFunction = void (*)(const float* ex, const float* ey2, int nc, float first,
+  float invLength, int* rank, float* nearest, float* basis);
+
+/// The widest FiveNearestBasis this processor runs, and its number of lanes (8 or 4).
+FiveNearestBasisFunction FiveNearestBasis(int& lanes);
+
+/// The four-lane version, which every x86-64 processor runs.
+void FiveNearestBasis4(const float* ex, const float* ey2, int nc, float first, float invLength,
+  int* rank, float* nearest, float* basis);
+
+/// The eight-lane version, or nullptr where the processor lacks AVX2.
+FiveNearestBasisFunction FiveNearestBasis8();
+
+/// exp(x[i]) for four x[i] <= 0 in float lanes, the same polynomial as FiveNearestBasis (about
+/// two units in the last place; below -87 about 1.6e-38 instead of a denormal or zero).
+void ExpLanes4(const float x[4], float out[4]);
+
+} // namespace tfd
+
+#endif

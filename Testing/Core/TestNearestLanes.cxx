@@ -1,0 +1,164 @@
+// The user field's five-nearest kernel (NearestLanes.h): every width against a brute-force
+// ranking, and the eight-lane kernel bit for bit against the four-lane one.
+#include "NearestLanes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <vector>
+
+namespace
+{
+struct Candidates
+{
+  std::vector<float> ex, ey2;
+};
+
+// Candidates on a coarse grid (many equal distances) or anywhere.
+Candidates RandomCandidates(std::mt19937& rng, int n, bool grid)
+{
+  std::uniform_real_distribution<float> u(-20.0f, 20.0f);
+  Candidates c;
+  for (int i = 0; i < n; ++i)
+  {
+    const float x = grid ? std::round(u(rng) / 4.0f) * 4.0f : u(rng);
+    const float y = grid ? std::round(u(rng) / 4.0f) * 4.0f : u(rng);
+    c.ex.push_back(x);
+    c.ey2.push_back(y * y);
+  }
+  return c;
+}
+
+struct Result
+{
+  int rank[5 * tfd::MaxNearestLanes];
+  float nearest[tfd::MaxNearestLanes];
+  float basis[4 * tfd::MaxNearestLanes];
+};
+
+// Eight pixels with the four-lane kernel, as two calls.
+Result FourLanesTwice(const Candidates& c, float first, float invLength)
+{
+  Result r{};
+  for (int half = 0; half < 2; ++half)
+  {
+    Result h{};
+    tfd::FiveNearestBasis4(c.ex.data(), c.ey2.data(), static_cast<int>(c.ex.size()),
+      first + 4.0f * half, invLength, h.rank, h.nearest, h.basis);
+    for (int lane = 0; lane < 4; ++lane)
+    {
+      const int to = 4 * half + lane;
+      for (int s = 0; s < 5; ++s)
+      {
+        r.rank[s * tfd::MaxNearestLanes + to] = h.rank[s * tfd::MaxNearestLanes + lane];
+      }
+      for (int s = 0; s < 4; ++s)
+      {
+        r.basis[s * tfd::MaxNearestLanes + to] = h.basis[s * tfd::MaxNearestLanes + lane];
+      }
+      r.nearest[to] = h.nearest[lane];
+    }
+  }
+  return r;
+}
+} // namespace
+
+TEST(NearestLanes, FourLanesRankLikeAStableSortAndGiveTheBasis)
+{
+  std::mt19937 rng(7);
+  const float invLength = 0.2f;
+  for (int trial = 0; trial < 400; ++trial)
+  {
+    const int n = 5 + trial % 36;
+    const Candidates c = RandomCandidates(rng, n, trial % 2 == 0);
+    const float first = static_cast<float>(trial % 9) - 4.0f;
+    const Result r = FourLanesTwice(c, first, invLength);
+    for (int lane = 0; lane < 8; ++lane)
+    {
+      const float px = first + 4.0f * (lane / 4) + static_cast<float>(lane % 4);
+      std::vector<float> d(c.ex.size());
+      for (std::size_t i = 0; i < d.size(); ++i)
+      {
+        const float dx = c.ex[i] - px;
+        d[i] = dx * dx + c.ey2[i];
+      }
+      std::vector<int> order(d.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return d[a] < d[b]; });
+      // The five smallest distances in order (of equal ones any may be kept), no candidate
+      // twice.
+      std::vector<int> kept;
+      for (int s = 0; s < 5; ++s)
+      {
+        const int id = r.rank[s * tfd::MaxNearestLanes + lane];
+        ASSERT_GE(id, 0);
+        ASSERT_LT(id, n);
+        ASSERT_EQ(d[id], d[order[s]]) << "trial " << trial << ", lane " << lane << ", rank " << s;
+        kept.push_back(id);
+      }
+      std::sort(kept.begin(), kept.end());
+      EXPECT_TRUE(std::adjacent_find(kept.begin(), kept.end()) == kept.end()) << trial;
+      const double d0 = std::sqrt(static_cast<double>(d[order[0]]));
+      EXPECT_NEAR(r.nearest[lane], d0, 1e-6 * (1.0 + d0));
+      for (int s = 1; s < 5; ++s)
+      {
+        const double expected =
+          std::exp(-(std::sqrt(static_cast<double>(d[order[s]])) - d0) * invLength);
+        EXPECT_NEAR(r.basis[(s - 1) * tfd::MaxNearestLanes + lane], expected, 1e-6 * expected);
+      }
+    }
+  }
+}
+
+TEST(NearestLanes, EightLanesGiveTheFourLanesBits)
+{
+  const tfd::FiveNearestBasisFunction eight = tfd::FiveNearestBasis8();
+  int lanes = 0;
+  const tfd::FiveNearestBasisFunction widest = tfd::FiveNearestBasis(lanes);
+  EXPECT_EQ(lanes, eight ? 8 : 4);
+  EXPECT_EQ(widest, eight ? eight : &tfd::FiveNearestBasis4);
+  if (!eight)
+  {
+    GTEST_SKIP() << "this processor has no AVX2: only the four-lane kernel runs";
+  }
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 400; ++trial)
+  {
+    const Candidates c = RandomCandidates(rng, 5 + trial % 40, trial % 3 == 0);
+    const float first = static_cast<float>(trial % 13) - 6.0f;
+    const Result four = FourLanesTwice(c, first, 0.2f);
+    Result r{};
+    eight(c.ex.data(), c.ey2.data(), static_cast<int>(c.ex.size()), first, 0.2f, r.rank,
+      r.nearest, r.basis);
+    for (int lane = 0; lane < 8; ++lane)
+    {
+      EXPECT_EQ(r.nearest[lane], four.nearest[lane]) << trial;
+      for (int s = 0; s < 5; ++s)
+      {
+        EXPECT_EQ(r.rank[s * 8 + lane], four.rank[s * 8 + lane]) << trial;
+      }
+      for (int s = 0; s < 4; ++s)
+      {
+        EXPECT_EQ(r.basis[s * 8 + lane], four.basis[s * 8 + lane]) << trial;
+      }
+    }
+  }
+}
+
+TEST(NearestLanes, ExponentialMatchesTheLibraryDownToItsFloor)
+{
+  for (float x = 0.0f; x > -100.0f; x -= 0.37f)
+  {
+    const float in[4] = { x, x / 2.0f, x / 3.0f, x / 5.0f };
+    float out[4];
+    tfd::ExpLanes4(in, out);
+    for (int i = 0; i < 4; ++i)
+    {
+      const double expected = std::exp(static_cast<double>(std::max(in[i], -87.0f)));
+      EXPECT_NEAR(out[i], expected, 3e-7 * expected) << in[i];
+    }
+  }
+}
