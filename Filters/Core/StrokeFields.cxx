@@ -441,7 +441,7 @@ inline double UserWeight(const Scratch& s, int l, float d)
 }
 
 // Side of the pixel blocks that share one candidate list in the user field.
-constexpr int UserBlock = 16;
+constexpr int UserBlock = 32;
 
 // The user field (eq. 5) of every region with strokes: sink(at, T_U, d_U) for each of its
 // pixels; userHas and userMax per label into the scratch. The k nearest points are always the
