@@ -748,18 +748,60 @@ inline double MajorEigenvalue(double xx, double xy, double yy)
   return 0.5 * (xx + yy + std::sqrt((xx - yy) * (xx - yy) + 4.0 * xy * xy));
 }
 
+// e_1 of four pixels, by MajorEigenvalue's operations in its order in double lanes (the same
+// bits as it gives), rounded to float.
+inline cv::v_float32x4 MajorEigenvalues(
+  const cv::v_float32x4& xx, const cv::v_float32x4& xy, const cv::v_float32x4& yy)
+{
+  using cv::v_float64x2;
+  const auto major = [](const v_float64x2& a, const v_float64x2& b, const v_float64x2& c) {
+    const v_float64x2 d = a - c;
+    return cv::v_setall_f64(0.5) * ((a + c) + cv::v_sqrt(d * d + cv::v_setall_f64(4.0) * b * b));
+  };
+  return cv::v_cvt_f32(major(cv::v_cvt_f64(xx), cv::v_cvt_f64(xy), cv::v_cvt_f64(yy)),
+    major(cv::v_cvt_f64_high(xx), cv::v_cvt_f64_high(xy), cv::v_cvt_f64_high(yy)));
+}
+
 // The structure tensors (summed over the Channels channels) of a band's derivatives and their
-// e_1 into s, four floats per pixel; returns the band's largest e_1.
+// e_1 into s, four floats per pixel; returns the band's largest e_1. Four pixels at a time in
+// float lanes, each sum from zero in channel order as a pixel-by-pixel loop would take it.
 template <int Channels>
 double StructureRows(const cv::Mat& dx, const cv::Mat& dy, int width, float* s)
 {
-  double e1 = 0.0;
+  using cv::v_float32x4;
+  float e1 = 0.0f;
+  v_float32x4 e1s = cv::v_setzero_f32();
   for (int y = 0; y < dx.rows; ++y)
   {
     const float* gx = dx.ptr<float>(y);
     const float* gy = dy.ptr<float>(y);
     float* row = s + 4 * static_cast<std::size_t>(y) * width;
-    for (int x = 0; x < width; ++x)
+    int x = 0;
+    for (; x + 4 <= width; x += 4)
+    {
+      v_float32x4 u[Channels], v[Channels];
+      if constexpr (Channels == 3)
+      {
+        cv::v_load_deinterleave(gx + 3 * x, u[0], u[1], u[2]);
+        cv::v_load_deinterleave(gy + 3 * x, v[0], v[1], v[2]);
+      }
+      else
+      {
+        u[0] = cv::v_load(gx + x);
+        v[0] = cv::v_load(gy + x);
+      }
+      v_float32x4 xx = cv::v_setzero_f32(), xy = xx, yy = xx;
+      for (int c = 0; c < Channels; ++c)
+      {
+        xx = xx + u[c] * u[c];
+        xy = xy + u[c] * v[c];
+        yy = yy + v[c] * v[c];
+      }
+      const v_float32x4 major = MajorEigenvalues(xx, xy, yy);
+      cv::v_store_interleave(row + 4 * x, xx, xy, yy, major);
+      e1s = cv::v_max(e1s, major);
+    }
+    for (; x < width; ++x)
     {
       float xx = 0.0f, xy = 0.0f, yy = 0.0f;
       for (int c = 0; c < Channels; ++c)
@@ -774,10 +816,37 @@ double StructureRows(const cv::Mat& dx, const cv::Mat& dy, int width, float* s)
       row[4 * x + 1] = xy;
       row[4 * x + 2] = yy;
       row[4 * x + 3] = major;
-      e1 = std::max(e1, static_cast<double>(major));
+      e1 = std::max(e1, major);
     }
   }
-  return e1;
+  return std::max(e1, cv::v_reduce_max(e1s));
+}
+
+// Whether the n values are all finite, and their range (meaningful only when they are).
+bool FiniteRange(const float* v, std::size_t n, float& lo, float& hi)
+{
+  using cv::v_float32x4;
+  v_float32x4 l = cv::v_setall_f32(std::numeric_limits<float>::infinity());
+  v_float32x4 h = cv::v_setall_f32(-std::numeric_limits<float>::infinity());
+  v_float32x4 zero = cv::v_setzero_f32(), bad = zero;
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4)
+  {
+    const v_float32x4 x = cv::v_load(v + i);
+    bad = bad | (x - x != zero); // NaN for an infinite or NaN value
+    l = cv::v_min(l, x);
+    h = cv::v_max(h, x);
+  }
+  lo = cv::v_reduce_min(l);
+  hi = cv::v_reduce_max(h);
+  bool ok = !cv::v_check_any(bad);
+  for (; i < n; ++i)
+  {
+    ok = ok && std::isfinite(v[i]);
+    lo = std::min(lo, v[i]);
+    hi = std::max(hi, v[i]);
+  }
+  return ok;
 }
 
 // The colour field's structure tensors into the scratch (and its scale and floor).
@@ -830,7 +899,13 @@ void ColorStage(const Raster<float>& image, const StrokeFieldOptions& options, S
       const int y0 = b * ColorRows, y1 = std::min(H, y0 + ColorRows);
       float lo = std::numeric_limits<float>::infinity(), hi = -lo;
       bool ok = true;
-      for (int y = y0; y < y1; ++y)
+      if (C == used)
+      {
+        // The band's values are contiguous.
+        ok = FiniteRange(image.data.data() + static_cast<std::size_t>(y0) * W * C,
+          static_cast<std::size_t>(y1 - y0) * W * C, lo, hi);
+      }
+      for (int y = y0; C != used && y < y1; ++y)
       {
         const float* row = image.data.data() + static_cast<std::size_t>(y) * W * C;
         for (int x = 0; x < W; ++x)
