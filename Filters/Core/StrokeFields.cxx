@@ -64,41 +64,80 @@ struct Box
 };
 
 // The bounding box of every label 0..maxLabel (label 0's box is set to the whole image). Rows
-// are read as runs of one label, so a box is touched once per run, not once per pixel.
+// are read as runs of one label, so a box is touched once per run, not once per pixel; stripes
+// of rows on both cores, each with its own boxes, merged at the end.
 std::vector<Box> LabelBoxes(const Raster<int>& regions, int& maxLabel)
 {
-  maxLabel = 0;
-  int lowest = 0;
-  for (int v : regions.data)
-  {
-    maxLabel = std::max(maxLabel, v);
-    lowest = std::min(lowest, v);
-  }
-  if (lowest < 0)
-  {
-    throw Error("region labels must be >= 0 (found " + std::to_string(lowest) + ")");
-  }
-  std::vector<Box> boxes(static_cast<std::size_t>(maxLabel) + 1);
-  for (int y = 0; y < regions.height; ++y)
-  {
-    const int* row = regions.data.data() + static_cast<std::size_t>(y) * regions.width;
-    for (int x = 0; x < regions.width;)
+  const int W = regions.width, H = regions.height;
+  constexpr int StripeRows = 32;
+  const int stripes = (H + StripeRows - 1) / StripeRows;
+  std::vector<std::vector<Box>> found(static_cast<std::size_t>(stripes));
+  // A label is at most the number of pixels (labels are 1..K for K regions); one outside
+  // [0, W H] is kept per stripe and reported after the stripes.
+  const long long largest = static_cast<long long>(W) * H;
+  std::vector<int> wrong(found.size(), 0);
+  ForRows(0, stripes, [&](int k) {
+    std::vector<Box>& boxes = found[static_cast<std::size_t>(k)];
+    int bad = 0;
+    for (int y = k * StripeRows; y < std::min(H, (k + 1) * StripeRows); ++y)
     {
-      const int v = row[x];
-      int end = x + 1;
-      while (end < regions.width && row[end] == v)
+      const int* row = regions.data.data() + static_cast<std::size_t>(y) * W;
+      for (int x = 0; x < W;)
       {
-        ++end;
+        const int v = row[x];
+        int end = x + 1;
+        while (end < W && row[end] == v)
+        {
+          ++end;
+        }
+        if (v < 0 || v > largest)
+        {
+          bad = v;
+        }
+        else
+        {
+          if (static_cast<std::size_t>(v) >= boxes.size())
+          {
+            boxes.resize(static_cast<std::size_t>(v) + 1);
+          }
+          Box& b = boxes[static_cast<std::size_t>(v)];
+          b.x0 = std::min(b.x0, x);
+          b.x1 = std::max(b.x1, end - 1);
+          b.y0 = std::min(b.y0, y);
+          b.y1 = std::max(b.y1, y);
+        }
+        x = end;
       }
-      Box& b = boxes[static_cast<std::size_t>(v)];
-      b.x0 = std::min(b.x0, x);
-      b.x1 = std::max(b.x1, end - 1);
-      b.y0 = std::min(b.y0, y);
-      b.y1 = std::max(b.y1, y);
-      x = end;
+    }
+    wrong[static_cast<std::size_t>(k)] = bad;
+  });
+  for (const int v : wrong)
+  {
+    if (v != 0)
+    {
+      throw Error("region labels must be >= 0 and at most the number of pixels (found " +
+        std::to_string(v) + ")");
     }
   }
-  boxes[0] = { 0, 0, regions.width - 1, regions.height - 1 };
+  std::size_t labels = 1;
+  for (const std::vector<Box>& f : found)
+  {
+    labels = std::max(labels, f.size());
+  }
+  std::vector<Box> boxes(labels);
+  for (const std::vector<Box>& f : found)
+  {
+    for (std::size_t v = 0; v < f.size(); ++v)
+    {
+      Box& b = boxes[v];
+      b.x0 = std::min(b.x0, f[v].x0);
+      b.x1 = std::max(b.x1, f[v].x1);
+      b.y0 = std::min(b.y0, f[v].y0);
+      b.y1 = std::max(b.y1, f[v].y1);
+    }
+  }
+  maxLabel = static_cast<int>(labels) - 1;
+  boxes[0] = { 0, 0, W - 1, H - 1 };
   return boxes;
 }
 

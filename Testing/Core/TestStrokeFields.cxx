@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace
@@ -612,11 +613,22 @@ TEST(StrokeFields, BadInputIsAnError)
   tfd::Raster<float> nan(10, 10, 1, 1.0f);
   nan(3, 4) = std::nanf("");
   EXPECT_THROW(tfd::ColorTensorField(nan), tfd::Error);
+  // In colour, in the SIMD part of a band and in its last few values.
+  for (const std::size_t at : { std::size_t{ 5 }, std::size_t{ 7 * 5 * 3 - 1 } })
+  {
+    tfd::Raster<float> colour(7, 5, 3, 1.0f);
+    colour.data[at] = std::numeric_limits<float>::infinity();
+    EXPECT_THROW(tfd::ColorTensorField(colour), tfd::Error) << at;
+  }
   EXPECT_THROW(
     tfd::StrokeTensorField(tfd::Raster<float>(9, 10, 3), regions, {}, strokes, { 1 }), tfd::Error);
   tfd::Raster<int> negative(10, 10, 1, 0);
   negative(2, 2) = -1;
   EXPECT_THROW(tfd::LineTensorField(negative, {}), tfd::Error);
+  tfd::Raster<int> huge(10, 10, 1, 0);
+  huge(7, 1) = 2000000000; // more labels than pixels: an error, not a 2-billion-entry table
+  EXPECT_THROW(tfd::LineTensorField(huge, {}), tfd::Error);
+  EXPECT_THROW(tfd::StrokeTensorField(image, huge, {}, strokes, { 1 }), tfd::Error);
   tfd::Stroke bad = Segment(1.0, 1.0, std::nan(""), 3.0);
   EXPECT_THROW(tfd::UserTensorField(regions, { bad }, { 1 }), tfd::Error);
   tfd::StrokeFieldOptions options;
