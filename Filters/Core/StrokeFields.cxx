@@ -336,26 +336,49 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
       }
       const int cx = q.ix;
       const int xa = std::max(0, cx - Band), xb = std::min(bw - 1, cx + Band);
+      const cv::v_int32x4 sample = cv::v_setall_s32(static_cast<int>(i));
       for (int y = std::max(r0, cy - Band); y <= std::min(r1, cy + Band); ++y)
       {
         const float ey = static_cast<float>(y) - q.y;
+        const float ey2 = ey * ey;
         float* n2 = near2 + static_cast<std::size_t>(y) * bw;
         int* id = nearest + static_cast<std::size_t>(y) * bw;
-        for (int x = xa; x <= xb; ++x)
+        // Four pixels at a time (the same float operations as one at a time), then the rest.
+        int x = xa;
+        for (; x + 3 <= xb; x += 4)
+        {
+          const cv::v_float32x4 ex =
+            cv::v_float32x4(static_cast<float>(x), static_cast<float>(x + 1),
+              static_cast<float>(x + 2), static_cast<float>(x + 3)) - cv::v_setall_f32(q.x);
+          const cv::v_float32x4 d2 = ex * ex + cv::v_setall_f32(ey2);
+          const cv::v_float32x4 old = cv::v_load(n2 + x);
+          const cv::v_float32x4 better = d2 < old;
+          cv::v_store(n2 + x, cv::v_select(better, d2, old));
+          cv::v_store(id + x,
+            cv::v_select(cv::v_reinterpret_as_s32(better), sample, cv::v_load(id + x)));
+        }
+        for (; x <= xb; ++x)
         {
           const float ex = static_cast<float>(x) - q.x;
-          const float d2 = ex * ex + ey * ey;
+          const float d2 = ex * ex + ey2;
           const bool better = d2 < n2[x];
           n2[x] = better ? d2 : n2[x];
           id[x] = better ? static_cast<int>(i) : id[x];
         }
       }
     }
+    const cv::v_float32x4 limit = cv::v_setall_f32(band2);
     for (int y = r0; y <= r1; ++y)
     {
       float* d = distance + static_cast<std::size_t>(y) * bw;
       const float* b = near2 + static_cast<std::size_t>(y) * bw;
-      for (int x = 0; x < bw; ++x)
+      int x = 0;
+      for (; x + 4 <= bw; x += 4)
+      {
+        const cv::v_float32x4 nb = cv::v_load(b + x);
+        cv::v_store(d + x, cv::v_select(nb <= limit, cv::v_sqrt(nb), cv::v_load(d + x)));
+      }
+      for (; x < bw; ++x)
       {
         d[x] = b[x] <= band2 ? std::sqrt(b[x]) : d[x];
       }
