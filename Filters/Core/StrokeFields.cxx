@@ -64,13 +64,13 @@ struct Box
 };
 
 // The bounding box of every label 0..maxLabel (label 0's box is set to the whole image). Rows
-// are read as runs of one label, so a box is touched once per run, not once per pixel; stripes
-// of rows on both cores, each with its own boxes, merged at the end.
+// are read as runs of one label, so a box is touched once per run, not once per pixel. A few
+// stripes of rows (at most four, so that an image of very many labels holds few copies of their
+// boxes) find their own boxes in parallel, merged at the end.
 std::vector<Box> LabelBoxes(const Raster<int>& regions, int& maxLabel)
 {
   const int W = regions.width, H = regions.height;
-  constexpr int StripeRows = 32;
-  const int stripes = (H + StripeRows - 1) / StripeRows;
+  const int stripes = std::max(1, std::min({ 4, cv::getNumThreads(), H }));
   std::vector<std::vector<Box>> found(static_cast<std::size_t>(stripes));
   // A label is at most the number of pixels (labels are 1..K for K regions); one outside
   // [0, W H] is kept per stripe and reported after the stripes.
@@ -79,7 +79,7 @@ std::vector<Box> LabelBoxes(const Raster<int>& regions, int& maxLabel)
   ForRows(0, stripes, [&](int k) {
     std::vector<Box>& boxes = found[static_cast<std::size_t>(k)];
     int bad = 0;
-    for (int y = k * StripeRows; y < std::min(H, (k + 1) * StripeRows); ++y)
+    for (int y = k * H / stripes; y < (k + 1) * H / stripes; ++y)
     {
       const int* row = regions.data.data() + static_cast<std::size_t>(y) * W;
       for (int x = 0; x < W;)
@@ -646,8 +646,8 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
         if (!Exact && kk == 5 && nc >= 5)
         {
           // Four or eight pixels at a time (NearestLanes.h): the five nearest, their distances
-          // and b in float lanes (where two candidates are within about 1e-7 of each other in squared distance
-          // either may be taken), the sum in double precision.
+          // and b in float lanes (where two candidates are within about 1e-7 of each other in
+          // squared distance either may be taken), the sum in double precision.
           fx.resize(candidates.size());
           fy2.resize(candidates.size());
           tc.resize(candidates.size());
