@@ -70,8 +70,8 @@ TFD_AVX2 inline __m256 Exp8(__m256 x)
 TFD_AVX2 void FiveNearestBasisAVX2(const float* ex, const float* ey2, int nc, float first,
   float invLength, int* rank, float* nearest, float* basis)
 {
-  const __m256 lane =
-    _mm256_add_ps(_mm256_set1_ps(first), _mm256_setr_ps(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f));
+  const __m256 lane = _mm256_add_ps(
+    _mm256_set1_ps(first), _mm256_setr_ps(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f));
   const __m256 inf = _mm256_set1_ps(std::numeric_limits<float>::infinity());
   __m256 t[5] = { inf, inf, inf, inf, inf };
   __m256 k[5] = { _mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps(),

@@ -4,8 +4,9 @@
 //
 // A sorting network of five stages keeps each lane's five smallest squared distances and their
 // candidates; a candidate beyond every lane's fifth is skipped. Eight lanes where the processor
-// has AVX2 (picked once, at run time; the build itself targets plain x86-64), four otherwise. Both widths do the same float operations in the same order, so each lane's result
-// is the same bits whichever width computed it.
+// has AVX2 (picked once, at run time; the build itself targets plain x86-64), four otherwise.
+// Both widths do the same float operations in the same order, so each lane's result is the
+// same bits whichever width computed it. Internal to tfdCore (StrokeFields.cxx uses it).
 #ifndef tfd_NearestLanes_h
 #define tfd_NearestLanes_h
 
@@ -22,9 +23,9 @@ constexpr int MaxNearestLanes = 8;
 /// that frame; invLength = 1 / L.
 /// Output, for s = 0..4 and each lane: rank[s * MaxNearestLanes + lane] the index of the
 /// candidate of rank s (ascending squared distance; of candidates at exactly the same distance
-/// the network may keep any),
-/// nearest[lane] the distance to rank 0, basis[(s - 1) * MaxNearestLanes + lane] =
-/// exp(-(d_s - d_0) / L) for s = 1..4 (to about two units in the last place).
+/// the network may keep any), nearest[lane] the distance to rank 0, and
+/// basis[(s - 1) * MaxNearestLanes + lane] = exp(-(d_s - d_0) / L) for s = 1..4 (to about two
+/// units in the last place).
 using FiveNearestBasisFunction = void (*)(const float* ex, const float* ey2, int nc, float first,
   float invLength, int* rank, float* nearest, float* basis);
 
