@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <type_traits>
 
 namespace tfd
 {
@@ -804,24 +805,23 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
 // Rows of the colour field filtered at once (small enough for the derivatives to stay cached).
 constexpr int ColorRows = 32;
 
-// e_1, the major eigenvalue of the structure tensor.
-inline double MajorEigenvalue(double xx, double xy, double yy)
+// e_1, the major eigenvalue of the structure tensor, in float: every term is positive, so there
+// is no cancellation, and the result is within a few units in the last place. Written for floats
+// and for SIMD lanes with the same operations in the same order, so both give the same floats.
+template <typename V>
+inline V MajorEigenvalue(V xx, V xy, V yy, V half, V four)
 {
-  return 0.5 * (xx + yy + std::sqrt((xx - yy) * (xx - yy) + 4.0 * xy * xy));
-}
-
-// e_1 of four pixels, by MajorEigenvalue's operations in its order in double lanes (the same
-// bits as it gives), rounded to float.
-inline cv::v_float32x4 MajorEigenvalues(
-  const cv::v_float32x4& xx, const cv::v_float32x4& xy, const cv::v_float32x4& yy)
-{
-  using cv::v_float64x2;
-  const auto major = [](const v_float64x2& a, const v_float64x2& b, const v_float64x2& c) {
-    const v_float64x2 d = a - c;
-    return cv::v_setall_f64(0.5) * ((a + c) + cv::v_sqrt(d * d + cv::v_setall_f64(4.0) * b * b));
-  };
-  return cv::v_cvt_f32(major(cv::v_cvt_f64(xx), cv::v_cvt_f64(xy), cv::v_cvt_f64(yy)),
-    major(cv::v_cvt_f64_high(xx), cv::v_cvt_f64_high(xy), cv::v_cvt_f64_high(yy)));
+  using std::sqrt;
+  using cv::v_sqrt;
+  const V d = xx - yy;
+  if constexpr (std::is_same<V, float>::value)
+  {
+    return half * ((xx + yy) + sqrt(d * d + four * xy * xy));
+  }
+  else
+  {
+    return half * ((xx + yy) + v_sqrt(d * d + four * xy * xy));
+  }
 }
 
 // The structure tensors (summed over the Channels channels) of a band's derivatives and their
@@ -833,6 +833,7 @@ double StructureRows(const cv::Mat& dx, const cv::Mat& dy, int width, float* s)
   using cv::v_float32x4;
   float e1 = 0.0f;
   v_float32x4 e1s = cv::v_setzero_f32();
+  const v_float32x4 half = cv::v_setall_f32(0.5f), four = cv::v_setall_f32(4.0f);
   for (int y = 0; y < dx.rows; ++y)
   {
     const float* gx = dx.ptr<float>(y);
@@ -859,7 +860,7 @@ double StructureRows(const cv::Mat& dx, const cv::Mat& dy, int width, float* s)
         xy = xy + u[c] * v[c];
         yy = yy + v[c] * v[c];
       }
-      const v_float32x4 major = MajorEigenvalues(xx, xy, yy);
+      const v_float32x4 major = MajorEigenvalue(xx, xy, yy, half, four);
       cv::v_store_interleave(row + 4 * x, xx, xy, yy, major);
       e1s = cv::v_max(e1s, major);
     }
@@ -873,7 +874,7 @@ double StructureRows(const cv::Mat& dx, const cv::Mat& dy, int width, float* s)
         xy += u * v;
         yy += v * v;
       }
-      const float major = static_cast<float>(MajorEigenvalue(xx, xy, yy));
+      const float major = MajorEigenvalue(xx, xy, yy, 0.5f, 4.0f);
       row[4 * x] = xx;
       row[4 * x + 1] = xy;
       row[4 * x + 2] = yy;
