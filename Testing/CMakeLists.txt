@@ -9,6 +9,7 @@ add_executable(tfdCoreTests
   Core/TestDesignFile.cxx
   Core/TestDistanceTransform.cxx
   Core/TestEditing.cxx
+  Core/TestFieldCombination.cxx
   Core/TestHyperstreamlines.cxx
   Core/TestIBFV.cxx
   Core/TestLargeBuffer.cxx

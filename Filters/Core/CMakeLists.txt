@@ -9,6 +9,7 @@ add_library(tfdCore
   AtomicFile.cxx
   BasisField.cxx
   BoundarySplines.cxx
+  FieldCombination.cxx
   "${CMAKE_CURRENT_BINARY_DIR}/DefaultDesign.cxx"
   DegeneratePoints.cxx
   Design.cxx

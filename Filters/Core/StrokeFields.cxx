@@ -2,6 +2,7 @@
 
 #include "DistanceTransform.h"
 #include "Error.h"
+#include "FieldCombination.h"
 #include "GaussianKernels.h"
 #include "NearestLanes.h"
 #include "PointTree.h"
@@ -22,28 +23,10 @@ namespace tfd
 namespace
 {
 
-// Eq. 4 of a direction, scaled to unit trace; zero for a zero direction.
-SymmetricTensor DirectionTensor(double vx, double vy)
-{
-  const double n = vx * vx + vy * vy;
-  if (!(n > 0.0))
-  {
-    return {};
-  }
-  const double r = 1.0 / n;
-  return { vx * vx * r, vx * vy * r, vy * vy * r };
-}
-
-SymmetricTensor UnitTrace(const SymmetricTensor& t)
-{
-  const double tr = t.xx + t.yy;
-  if (!(tr > 0.0))
-  {
-    return {};
-  }
-  const double r = 1.0 / tr;
-  return { t.xx * r, t.xy * r, t.yy * r };
-}
+using detail::DirectionTensor;
+using detail::Falling;
+using detail::FallingScale;
+using detail::UnitTrace;
 
 // Rows [0, height) in parallel (OpenCV's thread pool; the core keeps OpenCV private).
 template <typename F>
@@ -184,7 +167,7 @@ struct StrokeFieldWorkspace::Scratch
   // Whole-image rasters, written at the pixels of the labels that have the field.
   std::vector<float> lineDistance;    // d_L
   std::vector<float> lineDirection;   // 2 per pixel: the direction T_L is eq. 4 of
-  std::vector<SymmetricTensor> userTensors; // T_U
+  std::vector<double> userXX, userXY, userYY; // T_U's components
   std::vector<float> userDistance;           // d_U
   std::vector<float> structure;       // 4 per pixel: the colour structure tensor and its e_1
   // Per label: whether the line (user) field exists there, and d_L^max (d_U^max).
@@ -214,19 +197,6 @@ using Scratch = StrokeFieldWorkspace::Scratch;
 bool Counts(const LineSingularitySpline& s, int region)
 {
   return s.region == region ? s.inwardContinuous : s.outwardContinuous;
-}
-
-// 1 - d / dmax as (dmax - d) * scale, scale = 1 / dmax (a multiplication where the pixel loops
-// would otherwise divide): exactly 0 at dmax, at most 1; 1 when dmax is 0.
-inline double Falling(float d, float dmax, double scale)
-{
-  return dmax > 0.0f ? std::min(1.0, (static_cast<double>(dmax) - d) * scale) : 1.0;
-}
-
-// 1 / dmax for Falling.
-inline double FallingScale(float dmax)
-{
-  return dmax > 0.0f ? 1.0 / dmax : 0.0;
 }
 
 // The line field of one region inside its box, into the scratch's whole-image rasters. d_L: the
@@ -1052,38 +1022,9 @@ void SizeRaster(WeightedTensorRaster& out, int width, int height, bool distances
   }
 }
 
-// Eq. 3 at pixel k: T_L with its weight and d_L, T_U with its weight, T_C (colorTensor(), asked
-// only where w_C > 0) with the colour confidence; w_U and w_C faded in within `band` of a line
-// (0: no fade); turned by 90 degrees.
-template <typename ColorTensorOf>
-inline void EquationThree(const SymmetricTensor& a, double wl, double dl, const SymmetricTensor& b,
-  double wu, const ColorTensorOf& colorTensor, double confidence, double band,
-  CombinedTensorField& out, std::size_t k)
-{
-  double f = 1.0;
-  if (band > 0.0 && dl < band)
-  {
-    f = dl / band;
-    f *= f;
-  }
-  wu *= f;
-  const double wc = f * std::max(confidence - wl, 0.0);
-  out.lineWeights[k] = wl;
-  out.userWeights[k] = wu;
-  out.colorWeights[k] = wc;
-  const double sum = wl + wu + wc;
-  if (!(sum > 0.0))
-  {
-    out.tensors[k] = {};
-    return;
-  }
-  const double r = 1.0 / sum;
-  const SymmetricTensor c = wc > 0.0 ? colorTensor() : SymmetricTensor{};
-  out.tensors[k] = TurnQuarter({ (wl * a.xx + wu * b.xx + wc * c.xx) * r,
-    (wl * a.xy + wu * b.xy + wc * c.xy) * r, (wl * a.yy + wu * b.yy + wc * c.yy) * r });
-}
-
-// Eq. 3 of the scratch's three fields, pixel by pixel, into `out`.
+// Eq. 3 of the scratch's three fields into `out`: each row in runs of one label, four pixels at
+// a time in double lanes where the processor has them (FieldCombination.h, the same bits), the
+// rest pixel by pixel.
 void Combine(const Raster<int>& regions, const Scratch& s, const StrokeFieldOptions& options,
   CombinedTensorField& out)
 {
@@ -1099,22 +1040,46 @@ void Combine(const Raster<int>& regions, const Scratch& s, const StrokeFieldOpti
   out.lineWeights.resize(n);
   out.userWeights.resize(n);
   out.colorWeights.resize(n);
-  const double band = options.continuityBand;
+  const detail::CombineLanesFunction lanes = detail::CombineLanes();
   ForRows(0, H, [&](int y) {
     const std::size_t begin = static_cast<std::size_t>(y) * W;
-    for (std::size_t k = begin; k < begin + static_cast<std::size_t>(W); ++k)
+    const int* labels = regions.data.data() + begin;
+    for (int x = 0; x < W;)
     {
-      const int l = regions.data[k];
-      SymmetricTensor a, b;
-      double wl, dl, wu = 0.0;
-      LineAt(s, l, k, a, wl, dl);
-      if (s.userHas[static_cast<std::size_t>(l)])
+      const int l = labels[x];
+      int end = x + 1;
+      while (end < W && labels[end] == l)
       {
-        b = s.userTensors[k];
-        wu = UserWeight(s, l, s.userDistance[k]);
+        ++end;
       }
-      EquationThree(a, wl, dl, b, wu, [&s, k] { return ColorTensor(s, k); },
-        ColorConfidence(s, k), band, out, k);
+      const std::size_t label = static_cast<std::size_t>(l), first = begin + x;
+      detail::CombineRun run;
+      if (s.lineHas[label])
+      {
+        run.lineDistance = s.lineDistance.data() + first;
+        run.lineDirection = s.lineDirection.data() + 2 * first;
+        run.lineMax = s.lineMax[label];
+        run.lineScale = s.lineScale[label];
+      }
+      if (s.userHas[label])
+      {
+        run.userXX = s.userXX.data() + first;
+        run.userXY = s.userXY.data() + first;
+        run.userYY = s.userYY.data() + first;
+        run.userDistance = s.userDistance.data() + first;
+        run.userMax = s.userMax[label];
+        run.userScale = s.userScale[label];
+      }
+      run.structure = s.structure.data() + 4 * first;
+      run.colorFloor = s.colorFloor;
+      run.colorScale = s.colorScale;
+      run.band = options.continuityBand;
+      run.tensors = out.tensors.data() + first;
+      run.lineWeights = out.lineWeights.data() + first;
+      run.userWeights = out.userWeights.data() + first;
+      run.colorWeights = out.colorWeights.data() + first;
+      detail::CombinePixels(run, lanes ? lanes(run, end - x) : 0, end - x);
+      x = end;
     }
   });
 }
@@ -1219,9 +1184,10 @@ void CombineTensorFields(const WeightedTensorRaster& line, const WeightedTensorR
     const std::size_t begin = static_cast<std::size_t>(y) * line.width;
     for (std::size_t k = begin; k < begin + static_cast<std::size_t>(line.width); ++k)
     {
-      EquationThree(line.tensors[k], line.weights[k],
+      detail::EquationThree(line.tensors[k], line.weights[k],
         fade ? line.distances[k] : std::numeric_limits<double>::infinity(), user.tensors[k],
-        user.weights[k], [&color, k] { return color.tensors[k]; }, color.weights[k], band, out, k);
+        user.weights[k], [&color, k] { return color.tensors[k]; }, color.weights[k], band,
+        out.tensors[k], out.lineWeights[k], out.userWeights[k], out.colorWeights[k]);
     }
   });
 }
@@ -1251,11 +1217,15 @@ void StrokeTensorField(const Raster<float>& image, const Raster<int>& regions,
   int maxLabel = 0;
   const std::vector<Box> boxes = LabelBoxes(regions, maxLabel);
   LineStage(regions, boxes, splines, options, s);
-  SymmetricTensor* userTensors = Grow(s.userTensors, regions.data.size());
+  double* userXX = Grow(s.userXX, regions.data.size());
+  double* userXY = Grow(s.userXY, regions.data.size());
+  double* userYY = Grow(s.userYY, regions.data.size());
   float* userDistance = Grow(s.userDistance, regions.data.size());
   UserStage<false>(regions, boxes, strokes, strokeRegions, options, s,
-    [userTensors, userDistance](std::size_t at, const SymmetricTensor& t, float d) {
-      userTensors[at] = t;
+    [userXX, userXY, userYY, userDistance](std::size_t at, const SymmetricTensor& t, float d) {
+      userXX[at] = t.xx;
+      userXY[at] = t.xy;
+      userYY[at] = t.yy;
       userDistance[at] = d;
     });
   ColorStage(image, options, s);
