@@ -26,35 +26,33 @@ void ForStripes(int begin, int end, F f)
     cv::Range(begin, end), [&](const cv::Range& r) { f(r.start, r.end); }, stripes);
 }
 
-// One row: g the column distances (NoSource where a column has none), out the distances. The
+// One row: the column distances g (NoSource where a column has none) in, the distances out. The
 // envelope's parabola k has its apex at column v[k] and F[k] = g(v[k])^2 + v[k]^2; it is the
-// lowest from breakpoint num[k] / den[k] (den > 0) on, parabola 0 from minus infinity.
+// lowest from breakpoint num[k] / den[k] (den > 0) on, parabola 0 from minus infinity. The
+// envelope holds all that the distances need, so they overwrite g in place.
 struct RowBuffers
 {
-  std::vector<float> g;
   std::vector<int> v;
   std::vector<long long> F, num, den;
   explicit RowBuffers(int n)
-    : g(static_cast<std::size_t>(n))
-    , v(g.size())
-    , F(g.size())
-    , num(g.size() + 1)
-    , den(g.size() + 1)
+    : v(static_cast<std::size_t>(n))
+    , F(v.size())
+    , num(v.size() + 1)
+    , den(v.size() + 1)
   {
   }
 };
 
 void RowPass(float* row, int n, RowBuffers& b)
 {
-  std::copy(row, row + n, b.g.begin());
   int k = -1;
   for (int q = 0; q < n; ++q)
   {
-    if (!(b.g[static_cast<std::size_t>(q)] < NoSource))
+    if (!(row[q] < NoSource))
     {
       continue;
     }
-    const long long gq = static_cast<long long>(b.g[static_cast<std::size_t>(q)]);
+    const long long gq = static_cast<long long>(row[q]);
     const long long Fq = gq * gq + static_cast<long long>(q) * q;
     long long num = 0, den = 1;
     while (k >= 0)
