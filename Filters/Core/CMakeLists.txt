@@ -48,6 +48,10 @@ target_include_directories(tfdCore PUBLIC
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tfd/Core>")
 target_link_libraries(tfdCore PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen ${OpenCV_LIBS})
 target_include_directories(tfdCore SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+# The SIMD kernels promise the same bits at every lane width (their tests check it): no product
+# and sum may be fused into one FMA, which AVX-512 would otherwise allow the compiler to do.
+set_source_files_properties(NearestLanes.cxx FieldCombination.cxx PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>")
 
 set(tfd_core_headers
   AtomicFile.h BasisField.h DefaultDesign.h DegeneratePoints.h Design.h DesignElement.h DesignFile.h Error.h FieldEdits.h GridHarmonicFill.h

@@ -129,7 +129,8 @@ TFD_AVX2 int CombineRunAVX2(const CombineRun& r, int count)
     __m256d wu = zero, bxx = zero, bxy = zero, byy = zero;
     if constexpr (User)
     {
-      wu = Falling(_mm256_cvtps_pd(_mm_loadu_ps(r.userDistance + i)), userFalls, userMax, userScale);
+      const __m256d du = _mm256_cvtps_pd(_mm_loadu_ps(r.userDistance + i));
+      wu = Falling(du, userFalls, userMax, userScale);
       bxx = _mm256_loadu_pd(r.userXX + i);
       bxy = _mm256_loadu_pd(r.userXY + i);
       byy = _mm256_loadu_pd(r.userYY + i);

@@ -2,16 +2,19 @@
 
 #include <immintrin.h>
 
+#include <initializer_list>
 #include <limits>
 
-// The eight-lane kernel is compiled for AVX2 by a function attribute and called only where the
-// processor reports it, so the rest of the library stays plain x86-64. Without FMA in the target
-// the compiler cannot fuse a product and a sum, so both widths round the same way.
+// One kernel (NearestLanesKernel.inc) for three lane widths: SSE2's four lanes, which every
+// x86-64 processor runs, and AVX2's eight and AVX-512's sixteen, each compiled for its
+// instruction set by a target pragma and called only where the processor reports it, so the
+// rest of the library stays plain x86-64. The file is compiled with contraction off (AVX-512
+// has its own FMA instructions), so no product and sum are fused, and every width rounds the
+// same way.
 #if defined(__GNUC__) && defined(__x86_64__)
-#define TFD_HAVE_AVX2_KERNEL 1
-#define TFD_AVX2 __attribute__((target("avx2")))
+#define TFD_HAVE_WIDE_KERNELS 1
 #else
-#define TFD_HAVE_AVX2_KERNEL 0
+#define TFD_HAVE_WIDE_KERNELS 0
 #endif
 
 namespace tfd
@@ -19,155 +22,151 @@ namespace tfd
 
 namespace
 {
-// e^x for x <= 0: x = n ln 2 + r with |r| <= ln 2 / 2, e^r by a degree-7 polynomial of minimal
-// relative error, 2^n from the exponent bits; x is clamped at -87 so 2^n stays normal.
 constexpr float ExpLow = -87.0f, Log2E = 1.44269504f, Ln2High = 0.693359375f,
                 Ln2Low = -2.12194440e-4f;
 constexpr float ExpP[6] = { 1.9875691500e-4f, 1.3981999507e-3f, 8.3334519073e-3f,
   4.1665795894e-2f, 1.6666665459e-1f, 5.0000001201e-1f };
 
-inline __m128 Exp4(__m128 x)
+namespace sse
 {
-  x = _mm_max_ps(x, _mm_set1_ps(ExpLow));
-  const __m128i n = _mm_cvtps_epi32(_mm_mul_ps(x, _mm_set1_ps(Log2E)));
-  const __m128 nf = _mm_cvtepi32_ps(n);
-  const __m128 r = _mm_sub_ps(
-    _mm_sub_ps(x, _mm_mul_ps(nf, _mm_set1_ps(Ln2High))), _mm_mul_ps(nf, _mm_set1_ps(Ln2Low)));
-  __m128 p = _mm_set1_ps(ExpP[0]);
-  for (int i = 1; i < 6; ++i)
+struct Lanes
+{
+  using V = __m128;
+  using M = __m128;
+  using I = __m128i;
+  static V Set(float x) { return _mm_set1_ps(x); }
+  static V Iota() { return _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f); }
+  static V Add(V a, V b) { return _mm_add_ps(a, b); }
+  static V Sub(V a, V b) { return _mm_sub_ps(a, b); }
+  static V Mul(V a, V b) { return _mm_mul_ps(a, b); }
+  static V Max(V a, V b) { return _mm_max_ps(a, b); }
+  static V Sqrt(V a) { return _mm_sqrt_ps(a); }
+  static M Less(V a, V b) { return _mm_cmplt_ps(a, b); }
+  static bool Any(M m) { return _mm_movemask_ps(m) != 0; }
+  static V Select(M m, V a, V b) { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); }
+  static I Round(V a) { return _mm_cvtps_epi32(a); }
+  static V ToFloat(I n) { return _mm_cvtepi32_ps(n); }
+  static V TwoTo(I n)
   {
-    p = _mm_add_ps(_mm_mul_ps(p, r), _mm_set1_ps(ExpP[i]));
+    return _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(n, _mm_set1_epi32(127)), 23));
   }
-  p = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_mul_ps(p, r), r), r), _mm_set1_ps(1.0f));
-  const __m128i bits = _mm_slli_epi32(_mm_add_epi32(n, _mm_set1_epi32(127)), 23);
-  return _mm_mul_ps(p, _mm_castsi128_ps(bits));
-}
+  static void Store(float* p, V a) { _mm_storeu_ps(p, a); }
+  static void StoreIndex(int* p, V a)
+  {
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm_cvttps_epi32(a));
+  }
+};
+#include "NearestLanesKernel.inc"
+} // namespace sse
 
-inline __m128 Select4(__m128 m, __m128 a, __m128 b)
+#if TFD_HAVE_WIDE_KERNELS
+#pragma GCC push_options
+#pragma GCC target("avx2")
+namespace avx2
 {
-  return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b));
-}
+struct Lanes
+{
+  using V = __m256;
+  using M = __m256;
+  using I = __m256i;
+  static V Set(float x) { return _mm256_set1_ps(x); }
+  static V Iota() { return _mm256_setr_ps(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f); }
+  static V Add(V a, V b) { return _mm256_add_ps(a, b); }
+  static V Sub(V a, V b) { return _mm256_sub_ps(a, b); }
+  static V Mul(V a, V b) { return _mm256_mul_ps(a, b); }
+  static V Max(V a, V b) { return _mm256_max_ps(a, b); }
+  static V Sqrt(V a) { return _mm256_sqrt_ps(a); }
+  static M Less(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
+  static bool Any(M m) { return _mm256_movemask_ps(m) != 0; }
+  static V Select(M m, V a, V b) { return _mm256_blendv_ps(b, a, m); }
+  static I Round(V a) { return _mm256_cvtps_epi32(a); }
+  static V ToFloat(I n) { return _mm256_cvtepi32_ps(n); }
+  static V TwoTo(I n)
+  {
+    return _mm256_castsi256_ps(
+      _mm256_slli_epi32(_mm256_add_epi32(n, _mm256_set1_epi32(127)), 23));
+  }
+  static void Store(float* p, V a) { _mm256_storeu_ps(p, a); }
+  static void StoreIndex(int* p, V a)
+  {
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), _mm256_cvttps_epi32(a));
+  }
+};
+#include "NearestLanesKernel.inc"
+} // namespace avx2
+#pragma GCC pop_options
 
-#if TFD_HAVE_AVX2_KERNEL
-TFD_AVX2 inline __m256 Exp8(__m256 x)
+#pragma GCC push_options
+#pragma GCC target("avx512f")
+namespace avx512
 {
-  x = _mm256_max_ps(x, _mm256_set1_ps(ExpLow));
-  const __m256i n = _mm256_cvtps_epi32(_mm256_mul_ps(x, _mm256_set1_ps(Log2E)));
-  const __m256 nf = _mm256_cvtepi32_ps(n);
-  const __m256 r = _mm256_sub_ps(_mm256_sub_ps(x, _mm256_mul_ps(nf, _mm256_set1_ps(Ln2High))),
-    _mm256_mul_ps(nf, _mm256_set1_ps(Ln2Low)));
-  __m256 p = _mm256_set1_ps(ExpP[0]);
-  for (int i = 1; i < 6; ++i)
-  {
-    p = _mm256_add_ps(_mm256_mul_ps(p, r), _mm256_set1_ps(ExpP[i]));
-  }
-  p = _mm256_add_ps(
-    _mm256_add_ps(_mm256_mul_ps(_mm256_mul_ps(p, r), r), r), _mm256_set1_ps(1.0f));
-  const __m256i bits = _mm256_slli_epi32(_mm256_add_epi32(n, _mm256_set1_epi32(127)), 23);
-  return _mm256_mul_ps(p, _mm256_castsi256_ps(bits));
-}
-
-TFD_AVX2 void FiveNearestBasisAVX2(const float* ex, const float* ey2, int nc, float first,
-  float invLength, int* rank, float* nearest, float* basis)
+struct Lanes
 {
-  const __m256 lane = _mm256_add_ps(
-    _mm256_set1_ps(first), _mm256_setr_ps(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f));
-  const __m256 inf = _mm256_set1_ps(std::numeric_limits<float>::infinity());
-  __m256 t[5] = { inf, inf, inf, inf, inf };
-  __m256 k[5] = { _mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps(),
-    _mm256_setzero_ps(), _mm256_setzero_ps() };
-  for (int i = 0; i < nc; ++i)
+  using V = __m512;
+  using M = __mmask16;
+  using I = __m512i;
+  static V Set(float x) { return _mm512_set1_ps(x); }
+  static V Iota()
   {
-    const __m256 dx = _mm256_sub_ps(_mm256_set1_ps(ex[i]), lane);
-    __m256 d = _mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_set1_ps(ey2[i]));
-    if (!_mm256_movemask_ps(_mm256_cmp_ps(d, t[4], _CMP_LT_OQ)))
-    {
-      continue; // beyond every lane's fifth (the ranks are sorted): no stage would change
-    }
-    __m256 c = _mm256_set1_ps(static_cast<float>(i));
-    for (int s = 0; s < 5; ++s)
-    {
-      const __m256 m = _mm256_cmp_ps(d, t[s], _CMP_LT_OQ);
-      const __m256 nt = _mm256_blendv_ps(t[s], d, m), nk = _mm256_blendv_ps(k[s], c, m);
-      d = _mm256_blendv_ps(d, t[s], m);
-      c = _mm256_blendv_ps(c, k[s], m);
-      t[s] = nt;
-      k[s] = nk;
-    }
+    return _mm512_setr_ps(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f, 8.0f, 9.0f, 10.0f,
+      11.0f, 12.0f, 13.0f, 14.0f, 15.0f);
   }
-  for (int s = 0; s < 5; ++s)
+  static V Add(V a, V b) { return _mm512_add_ps(a, b); }
+  static V Sub(V a, V b) { return _mm512_sub_ps(a, b); }
+  static V Mul(V a, V b) { return _mm512_mul_ps(a, b); }
+  static V Max(V a, V b) { return _mm512_max_ps(a, b); }
+  static V Sqrt(V a) { return _mm512_sqrt_ps(a); }
+  static M Less(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
+  static bool Any(M m) { return m != 0; }
+  static V Select(M m, V a, V b) { return _mm512_mask_blend_ps(m, b, a); }
+  static I Round(V a) { return _mm512_cvtps_epi32(a); }
+  static V ToFloat(I n) { return _mm512_cvtepi32_ps(n); }
+  static V TwoTo(I n)
   {
-    _mm256_storeu_si256(
-      reinterpret_cast<__m256i*>(rank + s * MaxNearestLanes), _mm256_cvttps_epi32(k[s]));
+    return _mm512_castsi512_ps(
+      _mm512_slli_epi32(_mm512_add_epi32(n, _mm512_set1_epi32(127)), 23));
   }
-  const __m256 d0 = _mm256_sqrt_ps(t[0]), scale = _mm256_set1_ps(-invLength);
-  _mm256_storeu_ps(nearest, d0);
-  for (int s = 1; s < 5; ++s)
-  {
-    _mm256_storeu_ps(basis + (s - 1) * MaxNearestLanes,
-      Exp8(_mm256_mul_ps(_mm256_sub_ps(_mm256_sqrt_ps(t[s]), d0), scale)));
-  }
-}
+  static void Store(float* p, V a) { _mm512_storeu_ps(p, a); }
+  static void StoreIndex(int* p, V a) { _mm512_storeu_si512(p, _mm512_cvttps_epi32(a)); }
+};
+#include "NearestLanesKernel.inc"
+} // namespace avx512
+#pragma GCC pop_options
 #endif
 } // namespace
 
 void FiveNearestBasis4(const float* ex, const float* ey2, int nc, float first, float invLength,
   int* rank, float* nearest, float* basis)
 {
-  const __m128 lane = _mm_add_ps(_mm_set1_ps(first), _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f));
-  const __m128 inf = _mm_set1_ps(std::numeric_limits<float>::infinity());
-  __m128 t[5] = { inf, inf, inf, inf, inf };
-  __m128 k[5] = { _mm_setzero_ps(), _mm_setzero_ps(), _mm_setzero_ps(), _mm_setzero_ps(),
-    _mm_setzero_ps() };
-  for (int i = 0; i < nc; ++i)
-  {
-    const __m128 dx = _mm_sub_ps(_mm_set1_ps(ex[i]), lane);
-    __m128 d = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_set1_ps(ey2[i]));
-    if (!_mm_movemask_ps(_mm_cmplt_ps(d, t[4])))
-    {
-      continue;
-    }
-    __m128 c = _mm_set1_ps(static_cast<float>(i));
-    for (int s = 0; s < 5; ++s)
-    {
-      const __m128 m = _mm_cmplt_ps(d, t[s]);
-      const __m128 nt = Select4(m, d, t[s]), nk = Select4(m, c, k[s]);
-      d = Select4(m, t[s], d);
-      c = Select4(m, k[s], c);
-      t[s] = nt;
-      k[s] = nk;
-    }
-  }
-  for (int s = 0; s < 5; ++s)
-  {
-    _mm_storeu_si128(
-      reinterpret_cast<__m128i*>(rank + s * MaxNearestLanes), _mm_cvttps_epi32(k[s]));
-  }
-  const __m128 d0 = _mm_sqrt_ps(t[0]), scale = _mm_set1_ps(-invLength);
-  _mm_storeu_ps(nearest, d0);
-  for (int s = 1; s < 5; ++s)
-  {
-    _mm_storeu_ps(basis + (s - 1) * MaxNearestLanes,
-      Exp4(_mm_mul_ps(_mm_sub_ps(_mm_sqrt_ps(t[s]), d0), scale)));
-  }
+  sse::Kernel(ex, ey2, nc, first, invLength, rank, nearest, basis);
 }
 
-FiveNearestBasisFunction FiveNearestBasis8()
+FiveNearestBasisFunction FiveNearestBasisOfWidth(int lanes)
 {
-#if TFD_HAVE_AVX2_KERNEL
-  static const bool supported = __builtin_cpu_supports("avx2");
-  return supported ? &FiveNearestBasisAVX2 : nullptr;
-#else
-  return nullptr;
+#if TFD_HAVE_WIDE_KERNELS
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  if (lanes == 16)
+  {
+    return avx512 ? &avx512::Kernel : nullptr;
+  }
+  if (lanes == 8)
+  {
+    return avx2 ? &avx2::Kernel : nullptr;
+  }
 #endif
+  return lanes == 4 ? &FiveNearestBasis4 : nullptr;
 }
 
 FiveNearestBasisFunction FiveNearestBasis(int& lanes)
 {
-  if (FiveNearestBasisFunction eight = FiveNearestBasis8())
+  for (const int width : { 16, 8 })
   {
-    lanes = 8;
-    return eight;
+    if (FiveNearestBasisFunction f = FiveNearestBasisOfWidth(width))
+    {
+      lanes = width;
+      return f;
+    }
   }
   lanes = 4;
   return &FiveNearestBasis4;
@@ -175,7 +174,7 @@ FiveNearestBasisFunction FiveNearestBasis(int& lanes)
 
 void ExpLanes4(const float x[4], float out[4])
 {
-  _mm_storeu_ps(out, Exp4(_mm_loadu_ps(x)));
+  _mm_storeu_ps(out, sse::Exp(_mm_loadu_ps(x)));
 }
 
 } // namespace tfd

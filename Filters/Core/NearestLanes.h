@@ -3,10 +3,11 @@
 // their radial basis b = exp(-|x - p_j| / L), relative to the nearest one's.
 //
 // A sorting network of five stages keeps each lane's five smallest squared distances and their
-// candidates; a candidate beyond every lane's fifth is skipped. Eight lanes where the processor
-// has AVX2 (picked once, at run time; the build itself targets plain x86-64), four otherwise.
-// Both widths do the same float operations in the same order, so each lane's result is the
-// same bits whichever width computed it. Internal to tfdCore (StrokeFields.cxx uses it).
+// candidates; a candidate beyond every lane's fifth is skipped. Sixteen lanes where the
+// processor has AVX-512, eight where it has AVX2 (picked once, at run time; the build itself
+// targets plain x86-64), four otherwise. Every width does the same float operations in the
+// same order, so each lane's result is the same bits whichever width computed it. Internal to
+// tfdCore (StrokeFields.cxx uses it).
 #ifndef tfd_NearestLanes_h
 #define tfd_NearestLanes_h
 
@@ -14,7 +15,7 @@ namespace tfd
 {
 
 /// The largest number of lanes FiveNearestBasis fills; its arrays are laid out with this stride.
-constexpr int MaxNearestLanes = 8;
+constexpr int MaxNearestLanes = 16;
 
 /// The five nearest, their distances and basis functions for `lanes` pixels of a row.
 ///
@@ -29,15 +30,16 @@ constexpr int MaxNearestLanes = 8;
 using FiveNearestBasisFunction = void (*)(const float* ex, const float* ey2, int nc, float first,
   float invLength, int* rank, float* nearest, float* basis);
 
-/// The widest FiveNearestBasis this processor runs, and its number of lanes (8 or 4).
+/// The widest FiveNearestBasis this processor runs, and its number of lanes (16, 8 or 4).
 FiveNearestBasisFunction FiveNearestBasis(int& lanes);
 
 /// The four-lane version, which every x86-64 processor runs.
 void FiveNearestBasis4(const float* ex, const float* ey2, int nc, float first, float invLength,
   int* rank, float* nearest, float* basis);
 
-/// The eight-lane version, or nullptr where the processor lacks AVX2.
-FiveNearestBasisFunction FiveNearestBasis8();
+/// The version of 4, 8 (AVX2) or 16 (AVX-512) lanes, or nullptr where the processor lacks
+/// that instruction set (or for any other width).
+FiveNearestBasisFunction FiveNearestBasisOfWidth(int lanes);
 
 /// exp(x[i]) for four x[i] <= 0 in float lanes, the same polynomial as FiveNearestBasis (about
 /// two units in the last place; below -87 about 1.6e-38 instead of a denormal or zero).

@@ -648,8 +648,8 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
                 continue;
               }
               // The five nearest and b of ranks 1 to 4 relative to rank 0's (the nearest).
-              alignas(32) int id[5 * MaxNearestLanes];
-              alignas(32) float du[MaxNearestLanes], b[4 * MaxNearestLanes];
+              alignas(64) int id[5 * MaxNearestLanes];
+              alignas(64) float du[MaxNearestLanes], b[4 * MaxNearestLanes];
               fiveNearest(fx.data(), fy2.data(), nc, static_cast<float>(x - lx0), invLengthF, id,
                 du, b);
               for (int j = 0; j < lanes; ++j)

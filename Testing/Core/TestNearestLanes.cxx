@@ -1,5 +1,5 @@
-// The user field's five-nearest kernel (NearestLanes.h): every width against a brute-force
-// ranking, and the eight-lane kernel bit for bit against the four-lane one.
+// The user field's five-nearest kernel (NearestLanes.h): the four-lane kernel against a
+// brute-force ranking, and the eight- and sixteen-lane kernels bit for bit against it.
 #include "NearestLanes.h"
 
 #include <gtest/gtest.h>
@@ -39,11 +39,11 @@ struct Result
   float basis[4 * tfd::MaxNearestLanes];
 };
 
-// Eight pixels with the four-lane kernel, as two calls.
-Result FourLanesTwice(const Candidates& c, float first, float invLength)
+// `width` pixels with the four-lane kernel, four at a time.
+Result FourLanesRepeated(const Candidates& c, float first, float invLength, int width)
 {
   Result r{};
-  for (int half = 0; half < 2; ++half)
+  for (int half = 0; half < width / 4; ++half)
   {
     Result h{};
     tfd::FiveNearestBasis4(c.ex.data(), c.ey2.data(), static_cast<int>(c.ex.size()),
@@ -75,7 +75,7 @@ TEST(NearestLanes, FourLanesRankLikeAStableSortAndGiveTheBasis)
     const int n = 5 + trial % 36;
     const Candidates c = RandomCandidates(rng, n, trial % 2 == 0);
     const float first = static_cast<float>(trial % 9) - 4.0f;
-    const Result r = FourLanesTwice(c, first, invLength);
+    const Result r = FourLanesRepeated(c, first, invLength, 8);
     for (int lane = 0; lane < 8; ++lane)
     {
       const float px = first + 4.0f * (lane / 4) + static_cast<float>(lane % 4);
@@ -113,39 +113,51 @@ TEST(NearestLanes, FourLanesRankLikeAStableSortAndGiveTheBasis)
   }
 }
 
-TEST(NearestLanes, EightLanesGiveTheFourLanesBits)
+TEST(NearestLanes, WideLanesGiveTheFourLanesBits)
 {
-  const tfd::FiveNearestBasisFunction eight = tfd::FiveNearestBasis8();
+  const tfd::FiveNearestBasisFunction eight = tfd::FiveNearestBasisOfWidth(8);
+  const tfd::FiveNearestBasisFunction sixteen = tfd::FiveNearestBasisOfWidth(16);
+  EXPECT_EQ(tfd::FiveNearestBasisOfWidth(4), &tfd::FiveNearestBasis4);
+  EXPECT_EQ(tfd::FiveNearestBasisOfWidth(5), nullptr);
   int lanes = 0;
   const tfd::FiveNearestBasisFunction widest = tfd::FiveNearestBasis(lanes);
-  EXPECT_EQ(lanes, eight ? 8 : 4);
-  EXPECT_EQ(widest, eight ? eight : &tfd::FiveNearestBasis4);
-  if (!eight)
+  EXPECT_EQ(lanes, sixteen ? 16 : eight ? 8 : 4);
+  EXPECT_EQ(widest, sixteen ? sixteen : eight ? eight : &tfd::FiveNearestBasis4);
+  if (!eight && !sixteen)
   {
-    GTEST_SKIP() << "this processor has no AVX2: only the four-lane kernel runs";
+    GTEST_SKIP() << "this processor has neither AVX2 nor AVX-512: only the four-lane kernel runs";
   }
   std::mt19937 rng(11);
-  for (int trial = 0; trial < 400; ++trial)
+  int compared = 0;
+  for (const int width : { 8, 16 })
   {
-    const Candidates c = RandomCandidates(rng, 5 + trial % 40, trial % 3 == 0);
-    const float first = static_cast<float>(trial % 13) - 6.0f;
-    const Result four = FourLanesTwice(c, first, 0.2f);
-    Result r{};
-    eight(c.ex.data(), c.ey2.data(), static_cast<int>(c.ex.size()), first, 0.2f, r.rank,
-      r.nearest, r.basis);
-    for (int lane = 0; lane < 8; ++lane)
+    const tfd::FiveNearestBasisFunction wide = width == 8 ? eight : sixteen;
+    for (int trial = 0; wide && trial < 400; ++trial)
     {
-      EXPECT_EQ(r.nearest[lane], four.nearest[lane]) << trial;
-      for (int s = 0; s < 5; ++s)
+      const Candidates c = RandomCandidates(rng, 5 + trial % 40, trial % 3 == 0);
+      const float first = static_cast<float>(trial % 13) - 6.0f;
+      const Result four = FourLanesRepeated(c, first, 0.2f, width);
+      Result r{};
+      wide(c.ex.data(), c.ey2.data(), static_cast<int>(c.ex.size()), first, 0.2f, r.rank,
+        r.nearest, r.basis);
+      for (int lane = 0; lane < width; ++lane)
       {
-        EXPECT_EQ(r.rank[s * 8 + lane], four.rank[s * 8 + lane]) << trial;
-      }
-      for (int s = 0; s < 4; ++s)
-      {
-        EXPECT_EQ(r.basis[s * 8 + lane], four.basis[s * 8 + lane]) << trial;
+        EXPECT_EQ(r.nearest[lane], four.nearest[lane]) << width << " lanes, trial " << trial;
+        for (int s = 0; s < 5; ++s)
+        {
+          const int at = s * tfd::MaxNearestLanes + lane;
+          EXPECT_EQ(r.rank[at], four.rank[at]) << width << " lanes, trial " << trial;
+        }
+        for (int s = 0; s < 4; ++s)
+        {
+          const int at = s * tfd::MaxNearestLanes + lane;
+          EXPECT_EQ(r.basis[at], four.basis[at]) << width << " lanes, trial " << trial;
+        }
+        ++compared;
       }
     }
   }
+  EXPECT_GT(compared, 3000);
 }
 
 TEST(NearestLanes, ExponentialMatchesTheLibraryDownToItsFloor)
