@@ -572,21 +572,30 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
       for (int bx = 0; bx < nbx; ++bx)
       {
         const int x0 = box.x0 + bx * UserBlock, x1 = std::min(box.x1, x0 + UserBlock - 1);
-        // The block's own pixels of the region, and their bounding box.
+        // The bounding box of the block's own pixels of the region: each row's first and last,
+        // searched from either end (a row inside the region stops at once).
         int lx0 = x1 + 1, lx1 = x0 - 1, ly0 = y1 + 1, ly1 = y0 - 1;
         for (int y = y0; y <= y1; ++y)
         {
           const int* labels = regions.data.data() + static_cast<std::size_t>(y) * W;
-          for (int x = x0; x <= x1; ++x)
+          int a = x0;
+          while (a <= x1 && labels[a] != r)
           {
-            if (labels[x] == r)
-            {
-              lx0 = std::min(lx0, x);
-              lx1 = std::max(lx1, x);
-              ly0 = std::min(ly0, y);
-              ly1 = std::max(ly1, y);
-            }
+            ++a;
           }
+          if (a > x1)
+          {
+            continue;
+          }
+          int b = x1;
+          while (labels[b] != r)
+          {
+            --b;
+          }
+          lx0 = std::min(lx0, a);
+          lx1 = std::max(lx1, b);
+          ly0 = std::min(ly0, y);
+          ly1 = y;
         }
         if (lx1 < lx0)
         {
