@@ -10,6 +10,7 @@ add_executable(tfdCoreTests
   Core/TestDistanceTransform.cxx
   Core/TestEditing.cxx
   Core/TestFieldCombination.cxx
+  Core/TestGaussianDerivatives.cxx
   Core/TestHyperstreamlines.cxx
   Core/TestIBFV.cxx
   Core/TestLargeBuffer.cxx

@@ -3,6 +3,7 @@
 #include "DistanceTransform.h"
 #include "Error.h"
 #include "FieldCombination.h"
+#include "GaussianDerivatives.h"
 #include "GaussianKernels.h"
 #include "NearestLanes.h"
 #include "PointTree.h"
@@ -180,6 +181,7 @@ struct StrokeFieldWorkspace::Scratch
   double colorScale = 0.0, colorFloor = 0.0;
   cv::Mat channel;
   std::vector<cv::Mat> bandDx, bandDy;
+  std::vector<detail::DerivativeBuffers> bandBuffers;
 };
 
 StrokeFieldWorkspace::StrokeFieldWorkspace()
@@ -932,6 +934,11 @@ void ColorStage(const Raster<float>& image, const StrokeFieldOptions& options, S
   const int stripes = std::max(1, std::min(bands, 2 * cv::getNumThreads()));
   scratch.bandDx.resize(static_cast<std::size_t>(stripes));
   scratch.bandDy.resize(scratch.bandDx.size());
+  scratch.bandBuffers.resize(scratch.bandDx.size());
+  // Our one-pass filter where the processor has AVX2 (GaussianDerivatives.h), OpenCV's
+  // separable filter otherwise.
+  const bool onePass = detail::HasGaussianDerivativeBand() && channels.isContinuous();
+  const int radius = smooth.rows / 2;
   ForRows(0, stripes, [&](int stripe) {
     cv::Mat& dx = scratch.bandDx[static_cast<std::size_t>(stripe)];
     cv::Mat& dy = scratch.bandDy[static_cast<std::size_t>(stripe)];
@@ -968,11 +975,22 @@ void ColorStage(const Raster<float>& image, const StrokeFieldOptions& options, S
       {
         continue;
       }
-      const cv::Mat rows = channels.rowRange(y0, y1);
-      cv::sepFilter2D(
-        rows, dx, CV_32F, derivative, smooth, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
-      cv::sepFilter2D(
-        rows, dy, CV_32F, smooth, derivative, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
+      if (onePass)
+      {
+        dx.create(y1 - y0, W, CV_32FC(used));
+        dy.create(y1 - y0, W, CV_32FC(used));
+        detail::GaussianDerivativeBand(channels.ptr<float>(), W, H, used, y0, y1,
+          smooth.ptr<float>(), derivative.ptr<float>(), radius,
+          scratch.bandBuffers[static_cast<std::size_t>(stripe)], dx.ptr<float>(), dy.ptr<float>());
+      }
+      else
+      {
+        const cv::Mat rows = channels.rowRange(y0, y1);
+        cv::sepFilter2D(
+          rows, dx, CV_32F, derivative, smooth, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
+        cv::sepFilter2D(
+          rows, dy, CV_32F, smooth, derivative, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
+      }
       e1max[static_cast<std::size_t>(b)] = used == 3
         ? StructureRows<3>(dx, dy, W, structure + 4 * static_cast<std::size_t>(y0) * W)
         : StructureRows<1>(dx, dy, W, structure + 4 * static_cast<std::size_t>(y0) * W);
