@@ -176,37 +176,6 @@ void PointTree::Nearest(const std::array<double, 2>& x, int k, double bound, Nei
   }
 }
 
-void PointTree::Within(const std::array<double, 4>& box, double r2, std::vector<int>& out) const
-{
-  struct Range
-  {
-    int begin, end;
-  };
-  Range stack[64];
-  int top = 0;
-  stack[top++] = { 0, this->Size() };
-  while (top > 0)
-  {
-    const Range r = stack[--top];
-    if (r.end <= r.begin)
-    {
-      continue;
-    }
-    const int mid = r.begin + (r.end - r.begin) / 2;
-    if (BoxBoxDistance2(this->Boxes[mid], box) > r2)
-    {
-      continue;
-    }
-    if (BoxDistance2(box, this->Points[mid]) <= r2)
-    {
-      out.push_back(mid);
-    }
-    // Median splits: depth <= log2(size) + 1, so the stack never holds more than 64 ranges.
-    stack[top++] = { r.begin, mid };
-    stack[top++] = { mid + 1, r.end };
-  }
-}
-
 void PointTree::CornerQuery(const std::array<double, 2>& corner, int k, Neighbours& out) const
 {
   this->NearestInTreeOrder(corner, k, std::numeric_limits<double>::infinity(), out);
@@ -235,29 +204,38 @@ void PointTree::BoxCandidates(const std::array<double, 4>& box, int k,
   const std::array<double, 2> corners[4] = { { box[0], box[1] }, { box[2], box[1] },
     { box[0], box[3] }, { box[2], box[3] } };
   // Q: the k nearest of each corner (tree order, no repeats); q2[c][i] = |corner c - Q_i|^2.
+  // far2[c][e]: the largest squared distance from corner e to corner c's k nearest. Whatever
+  // lies farther than far2[c][e] from every corner e has those k points strictly nearer at all
+  // four corners, and so (the points nearer to q than to p forming a half-plane) everywhere in
+  // the box: it is none of the box's k nearest. That rejects whole subtrees of the tree.
   int q[4 * MaxNeighbours];
   double q2[4][4 * MaxNeighbours];
+  double far2[4][4];
   int nq = 0;
-  double reach2 = std::numeric_limits<double>::infinity();
   for (int c = 0; c < 4; ++c)
   {
     const Neighbours& n = *cornerNeighbours[c];
-    // Every point x of the box has these k points within max over them of |x - p|, which (a
-    // distance to a point being convex) is at most its largest value at the four corners.
-    double far2 = 0.0;
+    for (int e = 0; e < 4; ++e)
+    {
+      far2[c][e] = 0.0;
+    }
     for (int m = 0; m < n.count; ++m)
     {
       const std::array<double, 2>& p = this->Points[n.index[m]];
-      for (const std::array<double, 2>& e : corners)
+      for (int e = 0; e < 4; ++e)
       {
-        far2 = std::max(far2, Distance2(p, e));
+        far2[c][e] = std::max(far2[c][e], Distance2(p, corners[e]));
       }
       if (std::find(q, q + nq, n.index[m]) == q + nq)
       {
         q[nq++] = n.index[m];
       }
     }
-    reach2 = std::min(reach2, far2);
+    for (int e = 0; e < 4; ++e)
+    {
+      // The slack keeps rounding from rejecting a point at exactly that distance.
+      far2[c][e] = far2[c][e] * (1.0 + 1e-12) + 1e-9;
+    }
   }
   for (int i = 0; i < nq; ++i)
   {
@@ -266,19 +244,54 @@ void PointTree::BoxCandidates(const std::array<double, 4>& box, int k,
       q2[c][i] = Distance2(this->Points[q[i]], corners[c]);
     }
   }
-  // Only points within that reach of the box can be among the k nearest of one of its points
-  // (the slack keeps rounding from dropping a point at exactly the reach).
-  const double reach = std::sqrt(reach2) * (1.0 + 1e-12) + 1e-9;
-  std::vector<int> near;
-  near.reserve(64);
-  this->Within(box, reach * reach, near);
-  for (const int p : near)
+  // Is all of `b` farther from every corner than some corner's k nearest are?
+  const auto beyond = [&](const std::array<double, 4>& b) {
+    double d2[4];
+    for (int e = 0; e < 4; ++e)
+    {
+      d2[e] = BoxDistance2(b, corners[e]);
+    }
+    for (int c = 0; c < 4; ++c)
+    {
+      if (d2[0] > far2[c][0] && d2[1] > far2[c][1] && d2[2] > far2[c][2] && d2[3] > far2[c][3])
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  struct Range
   {
+    int begin, end;
+  };
+  Range stack[64];
+  int top = 0;
+  stack[top++] = { 0, this->Size() };
+  while (top > 0)
+  {
+    const Range r = stack[--top];
+    if (r.end <= r.begin)
+    {
+      continue;
+    }
+    const int mid = r.begin + (r.end - r.begin) / 2;
+    if (beyond(this->Boxes[mid]))
+    {
+      continue;
+    }
+    // Median splits: depth <= log2(size) + 1, so the stack never holds more than 64 ranges.
+    stack[top++] = { r.begin, mid };
+    stack[top++] = { mid + 1, r.end };
+    const std::array<double, 2>& point = this->Points[mid];
+    if (beyond({ point[0], point[1], point[0], point[1] }))
+    {
+      continue;
+    }
     double p2[4];
     for (int c = 0; c < 4; ++c)
     {
       // A point of Q beats p at a corner only by more than the rounding of these squares.
-      const double d2 = Distance2(this->Points[p], corners[c]);
+      const double d2 = Distance2(point, corners[c]);
       p2[c] = d2 - 1e-12 * (1.0 + d2);
     }
     // p is out when k other points are strictly nearer at all four corners: the points nearer
@@ -286,12 +299,12 @@ void PointTree::BoxCandidates(const std::array<double, 4>& box, int k,
     int beaten = 0;
     for (int i = 0; i < nq && beaten < k; ++i)
     {
-      beaten += q[i] != p && q2[0][i] < p2[0] && q2[1][i] < p2[1] && q2[2][i] < p2[2] &&
+      beaten += q[i] != mid && q2[0][i] < p2[0] && q2[1][i] < p2[1] && q2[2][i] < p2[2] &&
         q2[3][i] < p2[3];
     }
     if (beaten < k)
     {
-      out.push_back(this->Original[p]);
+      out.push_back(this->Original[mid]);
     }
   }
 }

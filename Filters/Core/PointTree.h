@@ -40,9 +40,10 @@ public:
   /// indices, into `out`, which is cleared first) that holds, for EVERY point of the box, its
   /// min(k, size, MaxNeighbours) nearest points, whichever way ties are broken. So the k nearest
   /// of any point of the box are the k nearest among the candidates, found by a short scan. A
-  /// point is left out only when it is provably not among them anywhere in the box: farther from
-  /// the box than the k nearest of a corner are from every corner, or farther, at all four
-  /// corners and so (by convexity) everywhere in the box, than k other points.
+  /// point is left out only when it is provably not among them anywhere in the box: farther, at
+  /// all four corners and so (by convexity) everywhere in the box, than k other points. The
+  /// tree's subtrees are rejected whole when all their points are farther from each corner
+  /// than one corner's k nearest are from it.
   void BoxCandidates(const std::array<double, 4>& box, int k, std::vector<int>& out) const;
 
   /// The k nearest of a box corner, as BoxCandidates below takes them (an opaque answer: its
@@ -62,8 +63,6 @@ private:
     double& worst2, Neighbours& out) const;
   // The k nearest as squared distances and tree-order indices.
   void NearestInTreeOrder(const std::array<double, 2>& x, int k, double bound, Neighbours& out) const;
-  // Tree-order indices of the points within squared distance r2 of the box.
-  void Within(const std::array<double, 4>& box, double r2, std::vector<int>& out) const;
 
   std::vector<std::array<double, 2>> Points; // permuted into tree order
   std::vector<int> Original;                 // tree order -> input index
