@@ -32,10 +32,11 @@ void CombinePixels(const CombineRun& r, int begin, int end)
       wl = Falling(r.lineDistance[i], r.lineMax, r.lineScale);
       a = DirectionTensor(r.lineDirection[2 * i], r.lineDirection[2 * i + 1]);
     }
-    if (r.userXX)
+    if (r.user)
     {
-      b = { r.userXX[i], r.userXY[i], r.userYY[i] };
-      wu = Falling(r.userDistance[i], r.userMax, r.userScale);
+      const float* u = r.user + 4 * static_cast<std::ptrdiff_t>(i);
+      b = { u[0], u[1], u[2] };
+      wu = Falling(u[3], r.userMax, r.userScale);
     }
     const float* s = r.structure + 4 * static_cast<std::ptrdiff_t>(i);
     const double e1 = s[3];
@@ -129,11 +130,13 @@ TFD_AVX2 int CombineRunAVX2(const CombineRun& r, int count)
     __m256d wu = zero, bxx = zero, bxy = zero, byy = zero;
     if constexpr (User)
     {
-      const __m256d du = _mm256_cvtps_pd(_mm_loadu_ps(r.userDistance + i));
-      wu = Falling(du, userFalls, userMax, userScale);
-      bxx = _mm256_loadu_pd(r.userXX + i);
-      bxy = _mm256_loadu_pd(r.userXY + i);
-      byy = _mm256_loadu_pd(r.userYY + i);
+      __m128 u0 = _mm_loadu_ps(r.user + 4 * i), u1 = _mm_loadu_ps(r.user + 4 * i + 4);
+      __m128 u2 = _mm_loadu_ps(r.user + 4 * i + 8), u3 = _mm_loadu_ps(r.user + 4 * i + 12);
+      _MM_TRANSPOSE4_PS(u0, u1, u2, u3);
+      wu = Falling(_mm256_cvtps_pd(u3), userFalls, userMax, userScale);
+      bxx = _mm256_cvtps_pd(u0);
+      bxy = _mm256_cvtps_pd(u1);
+      byy = _mm256_cvtps_pd(u2);
     }
     // The structure tensor and e_1, four pixels of four floats turned into four of each.
     __m128 s0 = _mm_loadu_ps(r.structure + 4 * i), s1 = _mm_loadu_ps(r.structure + 4 * i + 4);
@@ -178,10 +181,10 @@ TFD_AVX2 int CombineAVX2(const CombineRun& run, int count)
 {
   if (run.lineDistance)
   {
-    return run.userXX ? CombineRunAVX2<true, true>(run, count)
+    return run.user ? CombineRunAVX2<true, true>(run, count)
                       : CombineRunAVX2<true, false>(run, count);
   }
-  return run.userXX ? CombineRunAVX2<false, true>(run, count)
+  return run.user ? CombineRunAVX2<false, true>(run, count)
                     : CombineRunAVX2<false, false>(run, count);
 }
 

@@ -98,11 +98,9 @@ struct CombineRun
   const float* lineDirection = nullptr;
   float lineMax = 0.0f;   ///< d_L^max
   double lineScale = 0.0; ///< FallingScale(d_L^max)
-  /// T_U's three components and d_U; null where the label has no user field (T_U = 0, w_U = 0).
-  const double* userXX = nullptr;
-  const double* userXY = nullptr;
-  const double* userYY = nullptr;
-  const float* userDistance = nullptr;
+  /// T_U's three components and d_U, four floats per pixel; null where the label has no user
+  /// field (T_U = 0, w_U = 0).
+  const float* user = nullptr;
   float userMax = 0.0f;
   double userScale = 0.0;
   /// The colour structure tensor and its e_1, four floats per pixel; the confidence is

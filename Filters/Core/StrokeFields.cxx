@@ -168,8 +168,7 @@ struct StrokeFieldWorkspace::Scratch
   // Whole-image rasters, written at the pixels of the labels that have the field.
   std::vector<float> lineDistance;    // d_L
   std::vector<float> lineDirection;   // 2 per pixel: the direction T_L is eq. 4 of
-  std::vector<double> userXX, userXY, userYY; // T_U's components
-  std::vector<float> userDistance;           // d_U
+  std::vector<float> userField; // 4 per pixel: T_U (xx, xy, yy) and d_U
   std::vector<float> structure;       // 4 per pixel: the colour structure tensor and its e_1
   // Per label: whether the line (user) field exists there, and d_L^max (d_U^max).
   std::vector<unsigned char> lineHas, userHas;
@@ -1090,10 +1089,7 @@ void Combine(const Raster<int>& regions, const Scratch& s, const StrokeFieldOpti
       }
       if (s.userHas[label])
       {
-        run.userXX = s.userXX.data() + first;
-        run.userXY = s.userXY.data() + first;
-        run.userYY = s.userYY.data() + first;
-        run.userDistance = s.userDistance.data() + first;
+        run.user = s.userField.data() + 4 * first;
         run.userMax = s.userMax[label];
         run.userScale = s.userScale[label];
       }
@@ -1244,16 +1240,14 @@ void StrokeTensorField(const Raster<float>& image, const Raster<int>& regions,
   int maxLabel = 0;
   const std::vector<Box> boxes = LabelBoxes(regions, maxLabel);
   LineStage(regions, boxes, splines, options, s);
-  double* userXX = Grow(s.userXX, regions.data.size());
-  double* userXY = Grow(s.userXY, regions.data.size());
-  double* userYY = Grow(s.userYY, regions.data.size());
-  float* userDistance = Grow(s.userDistance, regions.data.size());
+  float* user = Grow(s.userField, 4 * regions.data.size());
   UserStage<false>(regions, boxes, strokes, strokeRegions, options, s,
-    [userXX, userXY, userYY, userDistance](std::size_t at, const SymmetricTensor& t, float d) {
-      userXX[at] = t.xx;
-      userXY[at] = t.xy;
-      userYY[at] = t.yy;
-      userDistance[at] = d;
+    [user](std::size_t at, const SymmetricTensor& t, float d) {
+      float* u = user + 4 * at;
+      u[0] = static_cast<float>(t.xx);
+      u[1] = static_cast<float>(t.xy);
+      u[2] = static_cast<float>(t.yy);
+      u[3] = d;
     });
   ColorStage(image, options, s);
   Combine(regions, s, options, out);

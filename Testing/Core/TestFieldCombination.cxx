@@ -16,8 +16,7 @@ namespace
 // d_L^max and d_U^max with no gradient, where no weight is positive.
 struct RunFields
 {
-  std::vector<float> lineDistance, lineDirection, userDistance, structure;
-  std::vector<double> userXX, userXY, userYY;
+  std::vector<float> lineDistance, lineDirection, user, structure;
   std::vector<tfd::SymmetricTensor> tensors;
   std::vector<double> lineWeights, userWeights, colorWeights;
 
@@ -33,10 +32,10 @@ struct RunFields
       lineDirection.push_back(c == 2 ? 0.0f : u(rng));
       const double a = u(rng), b = u(rng);
       const double n2 = a * a + b * b + 1e-3;
-      userXX.push_back(a * a / n2);
-      userXY.push_back(a * b / n2);
-      userYY.push_back(1.0 - a * a / n2);
-      userDistance.push_back(c == 0 ? 50.0f : d(rng) * 50.0f);
+      user.push_back(static_cast<float>(a * a / n2));
+      user.push_back(static_cast<float>(a * b / n2));
+      user.push_back(static_cast<float>(1.0 - a * a / n2));
+      user.push_back(c == 0 ? 50.0f : d(rng) * 50.0f);
       const float gx = c == 3 ? 0.0f : u(rng), gy = c == 3 ? 0.0f : u(rng);
       structure.push_back(gx * gx);
       structure.push_back(gx * gy);
@@ -61,10 +60,7 @@ struct RunFields
     }
     if (user)
     {
-      r.userXX = userXX.data();
-      r.userXY = userXY.data();
-      r.userYY = userYY.data();
-      r.userDistance = userDistance.data();
+      r.user = this->user.data();
       r.userMax = 50.0f;
       r.userScale = tfd::detail::FallingScale(50.0f);
     }
@@ -101,7 +97,8 @@ TEST(FieldCombination, PixelsFollowEquationThree)
     const double dl = f.lineDistance[i];
     const double fade = dl < band ? (dl / band) * (dl / band) : 1.0;
     const double wl = 1.0 - dl / lineMax;
-    const double wu = fade * (1.0 - f.userDistance[i] / 50.0);
+    const float* u = f.user.data() + 4 * i;
+    const double wu = fade * (1.0 - u[3] / 50.0);
     const double e1 = f.structure[4 * i + 3];
     const double confidence = e1 > 1e-10 ? std::min(1.0, 0.5 * e1) : 0.0;
     const double wc = fade * std::max(confidence - wl, 0.0);
@@ -126,9 +123,9 @@ TEST(FieldCombination, PixelsFollowEquationThree)
       ++none;
       continue;
     }
-    EXPECT_NEAR(t.yy, (wl * lxx + wu * f.userXX[i] + wc * cxx) / sum, 1e-12);
-    EXPECT_NEAR(t.xy, -(wl * lxy + wu * f.userXY[i] + wc * cxy) / sum, 1e-12);
-    EXPECT_NEAR(t.xx, (wl * lyy + wu * f.userYY[i] + wc * cyy) / sum, 1e-12);
+    EXPECT_NEAR(t.yy, (wl * lxx + wu * u[0] + wc * cxx) / sum, 1e-12);
+    EXPECT_NEAR(t.xy, -(wl * lxy + wu * u[1] + wc * cxy) / sum, 1e-12);
+    EXPECT_NEAR(t.xx, (wl * lyy + wu * u[2] + wc * cyy) / sum, 1e-12);
     mixed += wl > 0.0 && wu > 0.0 && wc > 0.0;
   }
   EXPECT_GT(mixed, 20); // all three fields in the sum
