@@ -51,9 +51,14 @@ struct Lanes
     return _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(n, _mm_set1_epi32(127)), 23));
   }
   static void Store(float* p, V a) { _mm_storeu_ps(p, a); }
-  static void StoreIndex(int* p, V a)
+  static V Div(V a, V b) { return _mm_div_ps(a, b); }
+  static I ToIndex(V a) { return _mm_cvttps_epi32(a); }
+  static void StoreIndex(int* p, I a) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), a); }
+  static V Lookup(const float* table, int, I index)
   {
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(p), _mm_cvttps_epi32(a));
+    alignas(16) int i[4];
+    _mm_store_si128(reinterpret_cast<__m128i*>(i), index);
+    return _mm_setr_ps(table[i[0]], table[i[1]], table[i[2]], table[i[3]]);
   }
 };
 #include "NearestLanesKernel.inc"
@@ -87,10 +92,10 @@ struct Lanes
       _mm256_slli_epi32(_mm256_add_epi32(n, _mm256_set1_epi32(127)), 23));
   }
   static void Store(float* p, V a) { _mm256_storeu_ps(p, a); }
-  static void StoreIndex(int* p, V a)
-  {
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), _mm256_cvttps_epi32(a));
-  }
+  static V Div(V a, V b) { return _mm256_div_ps(a, b); }
+  static I ToIndex(V a) { return _mm256_cvttps_epi32(a); }
+  static void StoreIndex(int* p, I a) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), a); }
+  static V Lookup(const float* table, int, I index) { return _mm256_i32gather_ps(table, index, 4); }
 };
 #include "NearestLanesKernel.inc"
 } // namespace avx2
@@ -127,7 +132,22 @@ struct Lanes
       _mm512_slli_epi32(_mm512_add_epi32(n, _mm512_set1_epi32(127)), 23));
   }
   static void Store(float* p, V a) { _mm512_storeu_ps(p, a); }
-  static void StoreIndex(int* p, V a) { _mm512_storeu_si512(p, _mm512_cvttps_epi32(a)); }
+  static V Div(V a, V b) { return _mm512_div_ps(a, b); }
+  static I ToIndex(V a) { return _mm512_cvttps_epi32(a); }
+  static void StoreIndex(int* p, I a) { _mm512_storeu_si512(p, a); }
+  // table[index] from 32 entries at a time by two-table permutes (no gather).
+  static V Lookup(const float* table, int stride, I index)
+  {
+    V out = _mm512_setzero_ps();
+    const __m512i block = _mm512_srli_epi32(index, 5);
+    for (int c = 0; c < stride; c += 32)
+    {
+      const V v =
+        _mm512_permutex2var_ps(_mm512_loadu_ps(table + c), index, _mm512_loadu_ps(table + c + 16));
+      out = _mm512_mask_mov_ps(out, _mm512_cmpeq_epi32_mask(block, _mm512_set1_epi32(c / 32)), v);
+    }
+    return out;
+  }
 };
 #include "NearestLanesKernel.inc"
 } // namespace avx512
@@ -136,9 +156,9 @@ struct Lanes
 } // namespace
 
 void FiveNearestBasis4(const float* ex, const float* ey2, int nc, float first, float invLength,
-  int* rank, float* nearest, float* basis)
+  const float* tensors, int stride, int* rank, float* nearest, float* basis, float* mean)
 {
-  sse::Kernel(ex, ey2, nc, first, invLength, rank, nearest, basis);
+  sse::Kernel(ex, ey2, nc, first, invLength, tensors, stride, rank, nearest, basis, mean);
 }
 
 FiveNearestBasisFunction FiveNearestBasisOfWidth(int lanes)

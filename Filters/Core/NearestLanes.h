@@ -1,6 +1,7 @@
 // NearestLanes: the user field's inner step (paper 2, eq. 5) for several neighbouring pixels of
-// a row at once, in float lanes: the five nearest of a short list of candidate stroke points and
-// their radial basis b = exp(-|x - p_j| / L), relative to the nearest one's.
+// a row at once, in float lanes: the five nearest of a short list of candidate stroke points,
+// their radial basis b = exp(-|x - p_j| / L) relative to the nearest one's, and the b-weighted
+// mean of their tensors T_j.
 //
 // A sorting network of five stages keeps each lane's five smallest squared distances and their
 // candidates; a candidate beyond every lane's fifth is skipped. Sixteen lanes where the
@@ -26,16 +27,27 @@ constexpr int MaxNearestLanes = 16;
 /// candidate of rank s (ascending squared distance; of candidates at exactly the same distance
 /// the network may keep any), nearest[lane] the distance to rank 0, and
 /// basis[(s - 1) * MaxNearestLanes + lane] = exp(-(d_s - d_0) / L) for s = 1..4 (to about two
-/// units in the last place).
+/// units in the last place), and mean[c * MaxNearestLanes + lane] for c = 0, 1, 2 the component
+/// c of (T_0 + sum_s b_s T_s) / (1 + sum_s b_s) over the five ranks (eq. 5), where `tensors`
+/// holds each candidate's T (xx, xy, yy) in three rows of `stride` floats: component c of
+/// candidate i at tensors[c * stride + i]. stride is NearestTensorStride(nc) (the kernel may
+/// read the whole row).
 using FiveNearestBasisFunction = void (*)(const float* ex, const float* ey2, int nc, float first,
-  float invLength, int* rank, float* nearest, float* basis);
+  float invLength, const float* tensors, int stride, int* rank, float* nearest, float* basis,
+  float* mean);
+
+/// The row length of FiveNearestBasis's candidate tensors: nc rounded up to a multiple of 32.
+constexpr int NearestTensorStride(int nc)
+{
+  return (nc + 31) / 32 * 32;
+}
 
 /// The widest FiveNearestBasis this processor runs, and its number of lanes (16, 8 or 4).
 FiveNearestBasisFunction FiveNearestBasis(int& lanes);
 
 /// The four-lane version, which every x86-64 processor runs.
 void FiveNearestBasis4(const float* ex, const float* ey2, int nc, float first, float invLength,
-  int* rank, float* nearest, float* basis);
+  const float* tensors, int stride, int* rank, float* nearest, float* basis, float* mean);
 
 /// The version of 4, 8 (AVX2) or 16 (AVX-512) lanes, or nullptr where the processor lacks
 /// that instruction set (or for any other width).

@@ -23,8 +23,8 @@ inline Lanes::V Exp(Lanes::V x)
 }
 
 // FiveNearestBasis (NearestLanes.h) for Lanes::Width pixels.
-void Kernel(const float* ex, const float* ey2, int nc, float first, float invLength, int* rank,
-  float* nearest, float* basis)
+void Kernel(const float* ex, const float* ey2, int nc, float first, float invLength,
+  const float* tensors, int stride, int* rank, float* nearest, float* basis, float* mean)
 {
   using L = Lanes;
   const L::V lane = L::Add(L::Set(first), L::Iota());
@@ -51,14 +51,32 @@ void Kernel(const float* ex, const float* ey2, int nc, float first, float invLen
       k[s] = nk;
     }
   }
+  L::I index[5];
   for (int s = 0; s < 5; ++s)
   {
-    L::StoreIndex(rank + s * MaxNearestLanes, k[s]);
+    index[s] = L::ToIndex(k[s]);
+    L::StoreIndex(rank + s * MaxNearestLanes, index[s]);
   }
   const L::V d0 = L::Sqrt(t[0]), scale = L::Set(-invLength);
   L::Store(nearest, d0);
+  L::V b[5];
+  L::V w = L::Set(1.0f); // the sum of b, rank 0's being exp(0)
   for (int s = 1; s < 5; ++s)
   {
-    L::Store(basis + (s - 1) * MaxNearestLanes, Exp(L::Mul(L::Sub(L::Sqrt(t[s]), d0), scale)));
+    b[s] = Exp(L::Mul(L::Sub(L::Sqrt(t[s]), d0), scale));
+    L::Store(basis + (s - 1) * MaxNearestLanes, b[s]);
+    w = L::Add(w, b[s]);
+  }
+  // Eq. 5: the b-weighted mean of the five candidates' tensors, component by component.
+  const L::V inverse = L::Div(L::Set(1.0f), w);
+  for (int c = 0; c < 3; ++c)
+  {
+    const float* row = tensors + static_cast<std::ptrdiff_t>(c) * stride;
+    L::V sum = L::Lookup(row, stride, index[0]);
+    for (int s = 1; s < 5; ++s)
+    {
+      sum = L::Add(sum, L::Mul(b[s], L::Lookup(row, stride, index[s])));
+    }
+    L::Store(mean + c * MaxNearestLanes, L::Mul(sum, inverse));
   }
 }

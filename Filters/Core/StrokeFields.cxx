@@ -478,11 +478,11 @@ inline double UserWeight(const Scratch& s, int l, float d)
 constexpr int UserBlock = 32;
 
 // The user field (eq. 5) of every region with strokes: sink(at, T_U, d_U) for each of its
-// pixels; userHas and userMax per label into the scratch. The k nearest points are always the
-// exact ones (squared distances in double precision) and the sum is taken in double precision;
-// with Exact the basis functions b are evaluated in double precision too, without it (for the
-// combination) in float lanes, to a relative error of about 1e-7. Either way a field whose T_j
-// are all the same is that T_j to double rounding.
+// pixels; userHas and userMax per label into the scratch. With Exact the k nearest points are
+// the exact ones (squared distances in double precision) and b and the sum are evaluated in
+// double precision, so a field whose T_j are all the same is that T_j to double rounding.
+// Without it (for the combination) the five nearest, b and the sum are evaluated in float
+// lanes (NearestLanes.h), to a relative error of about 1e-7.
 template <bool Exact, typename Sink>
 void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
   const std::vector<Stroke>& strokes, const std::vector<int>& strokeRegions,
@@ -567,7 +567,7 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
       std::vector<int> candidates;
       std::vector<double> cx, cy, e2;
       std::vector<float> fx, fy2;
-      std::vector<SymmetricTensor> tc; // the candidates' T_j
+      std::vector<float> ft; // the candidates' T_j in float, for NearestLanes.h
       float m = 0.0f;
       const int y0 = box.y0 + by * UserBlock, y1 = std::min(box.y1, y0 + UserBlock - 1);
       for (int bx = 0; bx < nbx; ++bx)
@@ -626,16 +626,20 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
         const int nc = static_cast<int>(candidates.size());
         if (!Exact && kk == 5 && nc >= 5)
         {
-          // Four or eight pixels at a time (NearestLanes.h): the five nearest, their distances
-          // and b in float lanes (where two candidates are within about 1e-7 of each other in
-          // squared distance either may be taken), the sum in double precision.
+          // Several pixels at a time (NearestLanes.h): the five nearest, their distances, b and
+          // eq. 5's mean in float lanes (where two candidates are within about 1e-7 of each
+          // other in squared distance either may be taken).
           fx.resize(candidates.size());
           fy2.resize(candidates.size());
-          tc.resize(candidates.size());
+          const int stride = NearestTensorStride(nc);
+          ft.assign(3 * static_cast<std::size_t>(stride), 0.0f);
           for (std::size_t i = 0; i < candidates.size(); ++i)
           {
             fx[i] = static_cast<float>(cx[i] - lx0);
-            tc[i] = t[static_cast<std::size_t>(candidates[i])];
+            const SymmetricTensor& tj = t[static_cast<std::size_t>(candidates[i])];
+            ft[i] = static_cast<float>(tj.xx);
+            ft[static_cast<std::size_t>(stride) + i] = static_cast<float>(tj.xy);
+            ft[2 * static_cast<std::size_t>(stride) + i] = static_cast<float>(tj.yy);
           }
           for (int y = ly0; y <= ly1; ++y)
           {
@@ -657,32 +661,21 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
               {
                 continue;
               }
-              // The five nearest and b of ranks 1 to 4 relative to rank 0's (the nearest).
+              // The five nearest, d_U and T_U of each lane.
               alignas(64) int id[5 * MaxNearestLanes];
               alignas(64) float du[MaxNearestLanes], b[4 * MaxNearestLanes];
-              fiveNearest(fx.data(), fy2.data(), nc, static_cast<float>(x - lx0), invLengthF, id,
-                du, b);
+              alignas(64) float mean[3 * MaxNearestLanes];
+              fiveNearest(fx.data(), fy2.data(), nc, static_cast<float>(x - lx0), invLengthF,
+                ft.data(), stride, id, du, b, mean);
               for (int j = 0; j < lanes; ++j)
               {
                 if (labels[x + j] != r)
                 {
                   continue;
                 }
-                SymmetricTensor sum = tc[static_cast<std::size_t>(id[j])];
-                double wsum = 1.0;
-                for (int n = 1; n < 5; ++n)
-                {
-                  const SymmetricTensor& tj =
-                    tc[static_cast<std::size_t>(id[n * MaxNearestLanes + j])];
-                  const double bn = b[(n - 1) * MaxNearestLanes + j];
-                  sum.xx += bn * tj.xx;
-                  sum.xy += bn * tj.xy;
-                  sum.yy += bn * tj.yy;
-                  wsum += bn;
-                }
-                const double rw = 1.0 / wsum;
                 sink(static_cast<std::size_t>(y) * W + x + j,
-                  SymmetricTensor{ sum.xx * rw, sum.xy * rw, sum.yy * rw }, du[j]);
+                  SymmetricTensor{ mean[j], mean[MaxNearestLanes + j], mean[2 * MaxNearestLanes + j] },
+                  du[j]);
                 m = std::max(m, du[j]);
               }
             }

@@ -98,9 +98,9 @@ CombinedTensorField CombineTensorFields(const WeightedTensorRaster& line,
 /// All of it: T_L, T_U and T_C of one image and combined. The three fields are kept in single
 /// precision (d_L, its gradient, the colour structure tensor, T_U and d_U) and combined pixel by
 /// pixel in double precision; T_U's five nearest points are chosen in float lanes (where two are
-/// within about 1e-7 of each other in squared distance either may be taken), d_U and the basis
-/// functions b evaluated there to about 1e-7 relative, their sum taken in double precision and
-/// kept in float. UserTensorField alone evaluates eq. 5 wholly in double precision.
+/// within about 1e-7 of each other in squared distance either may be taken), and d_U, the basis
+/// functions b and their weighted mean are evaluated there to about 1e-7 relative.
+/// UserTensorField alone evaluates eq. 5 wholly in double precision.
 CombinedTensorField StrokeTensorField(const Raster<float>& image, const Raster<int>& regions,
   const std::vector<LineSingularitySpline>& splines, const std::vector<Stroke>& strokes,
   const std::vector<int>& strokeRegions, const StrokeFieldOptions& options = {});

@@ -1,5 +1,6 @@
 // The user field's five-nearest kernel (NearestLanes.h): the four-lane kernel against a
-// brute-force ranking, and the eight- and sixteen-lane kernels bit for bit against it.
+// brute-force ranking and eq. 5 in double precision, and the eight- and sixteen-lane kernels
+// bit for bit against it.
 #include "NearestLanes.h"
 
 #include <gtest/gtest.h>
@@ -15,19 +16,28 @@ namespace
 struct Candidates
 {
   std::vector<float> ex, ey2;
+  int stride = 0;
+  std::vector<float> tensors; // three rows of `stride` (xx, xy, yy), unit trace
 };
 
-// Candidates on a coarse grid (many equal distances) or anywhere.
+// Candidates on a coarse grid (many equal distances) or anywhere, each with the tensor of a
+// random direction.
 Candidates RandomCandidates(std::mt19937& rng, int n, bool grid)
 {
-  std::uniform_real_distribution<float> u(-20.0f, 20.0f);
+  std::uniform_real_distribution<float> u(-20.0f, 20.0f), angle(0.0f, 3.14159265f);
   Candidates c;
+  c.stride = tfd::NearestTensorStride(n);
+  c.tensors.assign(3 * static_cast<std::size_t>(c.stride), 0.0f);
   for (int i = 0; i < n; ++i)
   {
     const float x = grid ? std::round(u(rng) / 4.0f) * 4.0f : u(rng);
     const float y = grid ? std::round(u(rng) / 4.0f) * 4.0f : u(rng);
     c.ex.push_back(x);
     c.ey2.push_back(y * y);
+    const float a = angle(rng);
+    c.tensors[static_cast<std::size_t>(i)] = std::cos(a) * std::cos(a);
+    c.tensors[static_cast<std::size_t>(c.stride + i)] = std::cos(a) * std::sin(a);
+    c.tensors[static_cast<std::size_t>(2 * c.stride + i)] = std::sin(a) * std::sin(a);
   }
   return c;
 }
@@ -37,7 +47,16 @@ struct Result
   int rank[5 * tfd::MaxNearestLanes];
   float nearest[tfd::MaxNearestLanes];
   float basis[4 * tfd::MaxNearestLanes];
+  float mean[3 * tfd::MaxNearestLanes];
 };
+
+Result RunKernel(tfd::FiveNearestBasisFunction f, const Candidates& c, float first, float invLength)
+{
+  Result r{};
+  f(c.ex.data(), c.ey2.data(), static_cast<int>(c.ex.size()), first, invLength,
+    c.tensors.data(), c.stride, r.rank, r.nearest, r.basis, r.mean);
+  return r;
+}
 
 // `width` pixels with the four-lane kernel, four at a time.
 Result FourLanesRepeated(const Candidates& c, float first, float invLength, int width)
@@ -45,9 +64,7 @@ Result FourLanesRepeated(const Candidates& c, float first, float invLength, int 
   Result r{};
   for (int half = 0; half < width / 4; ++half)
   {
-    Result h{};
-    tfd::FiveNearestBasis4(c.ex.data(), c.ey2.data(), static_cast<int>(c.ex.size()),
-      first + 4.0f * half, invLength, h.rank, h.nearest, h.basis);
+    const Result h = RunKernel(&tfd::FiveNearestBasis4, c, first + 4.0f * half, invLength);
     for (int lane = 0; lane < 4; ++lane)
     {
       const int to = 4 * half + lane;
@@ -58,6 +75,10 @@ Result FourLanesRepeated(const Candidates& c, float first, float invLength, int 
       for (int s = 0; s < 4; ++s)
       {
         r.basis[s * tfd::MaxNearestLanes + to] = h.basis[s * tfd::MaxNearestLanes + lane];
+      }
+      for (int s = 0; s < 3; ++s)
+      {
+        r.mean[s * tfd::MaxNearestLanes + to] = h.mean[s * tfd::MaxNearestLanes + lane];
       }
       r.nearest[to] = h.nearest[lane];
     }
@@ -72,7 +93,7 @@ TEST(NearestLanes, FourLanesRankLikeAStableSortAndGiveTheBasis)
   const float invLength = 0.2f;
   for (int trial = 0; trial < 400; ++trial)
   {
-    const int n = 5 + trial % 36;
+    const int n = 5 + trial % 76;
     const Candidates c = RandomCandidates(rng, n, trial % 2 == 0);
     const float first = static_cast<float>(trial % 9) - 4.0f;
     const Result r = FourLanesRepeated(c, first, invLength, 8);
@@ -109,6 +130,23 @@ TEST(NearestLanes, FourLanesRankLikeAStableSortAndGiveTheBasis)
           std::exp(-(std::sqrt(static_cast<double>(d[order[s]])) - d0) * invLength);
         EXPECT_NEAR(r.basis[(s - 1) * tfd::MaxNearestLanes + lane], expected, 1e-6 * expected);
       }
+      // Eq. 5 over the ranks kept, in double precision.
+      double sum[3] = { 0.0, 0.0, 0.0 }, weights = 0.0;
+      for (int s = 0; s < 5; ++s)
+      {
+        const int id = r.rank[s * tfd::MaxNearestLanes + lane];
+        const double b = std::exp(-(std::sqrt(static_cast<double>(d[id])) - d0) * invLength);
+        for (int k = 0; k < 3; ++k)
+        {
+          sum[k] += b * c.tensors[static_cast<std::size_t>(k * c.stride + id)];
+        }
+        weights += b;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        EXPECT_NEAR(r.mean[k * tfd::MaxNearestLanes + lane], sum[k] / weights, 1e-6)
+          << "trial " << trial << ", lane " << lane << ", component " << k;
+      }
     }
   }
 }
@@ -134,12 +172,10 @@ TEST(NearestLanes, WideLanesGiveTheFourLanesBits)
     const tfd::FiveNearestBasisFunction wide = width == 8 ? eight : sixteen;
     for (int trial = 0; wide && trial < 400; ++trial)
     {
-      const Candidates c = RandomCandidates(rng, 5 + trial % 40, trial % 3 == 0);
+      const Candidates c = RandomCandidates(rng, 5 + trial % 76, trial % 3 == 0);
       const float first = static_cast<float>(trial % 13) - 6.0f;
       const Result four = FourLanesRepeated(c, first, 0.2f, width);
-      Result r{};
-      wide(c.ex.data(), c.ey2.data(), static_cast<int>(c.ex.size()), first, 0.2f, r.rank,
-        r.nearest, r.basis);
+      const Result r = RunKernel(wide, c, first, 0.2f);
       for (int lane = 0; lane < width; ++lane)
       {
         EXPECT_EQ(r.nearest[lane], four.nearest[lane]) << width << " lanes, trial " << trial;
@@ -152,6 +188,11 @@ TEST(NearestLanes, WideLanesGiveTheFourLanesBits)
         {
           const int at = s * tfd::MaxNearestLanes + lane;
           EXPECT_EQ(r.basis[at], four.basis[at]) << width << " lanes, trial " << trial;
+        }
+        for (int s = 0; s < 3; ++s)
+        {
+          const int at = s * tfd::MaxNearestLanes + lane;
+          EXPECT_EQ(r.mean[at], four.mean[at]) << width << " lanes, trial " << trial;
         }
         ++compared;
       }

@@ -389,8 +389,9 @@ TEST(UserField, CombinedFieldKeepsTheUserFieldOfTheExactSum)
 TEST(UserField, StraightStrokeGivesItsPerpendicularExactly)
 {
   // A stroke at 30 degrees across a region covering the whole image: T_U's major eigenvector is
-  // the stroke's perpendicular everywhere (to rounding), and the combined field's major
-  // eigenvector is the stroke direction itself.
+  // the stroke's perpendicular everywhere (to double rounding: 1e-6 degrees), and the combined
+  // field's major eigenvector is the stroke direction itself (to float rounding, in which the
+  // combination evaluates and keeps T_U: 1e-5 degrees, about 2e-7 radians).
   tfd::Raster<int> regions(64, 48, 1, 1);
   const double a = 30.0 * Pi / 180.0;
   const std::vector<tfd::Stroke> strokes{ Segment(
@@ -420,7 +421,7 @@ TEST(UserField, StraightStrokeGivesItsPerpendicularExactly)
       worstAlong = std::max(worstAlong, MajorAngle(f.tensors[k], std::cos(a), std::sin(a)));
     }
   }
-  EXPECT_LT(worstAlong, 1e-6);
+  EXPECT_LT(worstAlong, 1e-5);
 }
 
 TEST(UserField, AveragesOnlyTheNearestPointsOfTheOwnRegion)
