@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cmath>
 #include <cstring>
 
 // The filter is compiled for AVX2 by a target pragma and called only where the processor
@@ -106,9 +107,134 @@ PairSumsFunction PairSumsOfRadius(int r)
 // Pixels per strip of columns: a strip's ring of filtered rows stays in the first-level cache.
 constexpr int StripPixels = 128;
 
+// Band's output when the caller wants the derivatives: straight into its rows.
+struct DerivativeRows
+{
+  float* dx;
+  float* dy;
+  std::size_t n, channels;
+  int y0;
+  float* X(int y, int x0) { return dx + At(y, x0); }
+  float* Y(int y, int x0) { return dy + At(y, x0); }
+  void Row(int, int, int, const float*, const float*) {}
+  std::size_t At(int y, int x0) const
+  {
+    return static_cast<std::size_t>(y - y0) * n + static_cast<std::size_t>(x0) * channels;
+  }
+};
+
+// e_1 of the structure tensor, the same operations for lanes and single values.
+inline __m256 MajorEigenvalue8(__m256 xx, __m256 xy, __m256 yy)
+{
+  const __m256 d = _mm256_sub_ps(xx, yy);
+  const __m256 root = _mm256_sqrt_ps(_mm256_add_ps(
+    _mm256_mul_ps(d, d), _mm256_mul_ps(_mm256_mul_ps(_mm256_set1_ps(4.0f), xy), xy)));
+  return _mm256_mul_ps(_mm256_set1_ps(0.5f), _mm256_add_ps(_mm256_add_ps(xx, yy), root));
+}
+
+inline float MajorEigenvalue1(float xx, float xy, float yy)
+{
+  const float d = xx - yy;
+  return 0.5f * ((xx + yy) + std::sqrt(d * d + 4.0f * xy * xy));
+}
+
+// Band's output when the caller wants the structure tensor: each strip row's derivatives stay
+// in two small buffers, and their structure tensors go out four floats per pixel.
+struct StructureRows
+{
+  float* structure;
+  std::size_t width;
+  int channels, y0;
+  std::vector<float>& dx;
+  std::vector<float>& dy;
+  __m256 top = _mm256_setzero_ps();
+  float topOne = 0.0f;
+  float* X(int, int) { return dx.data(); }
+  float* Y(int, int) { return dy.data(); }
+  void Row(int y, int x0, int pixels, const float* gx, const float* gy)
+  {
+    float* out = structure +
+      4 * (static_cast<std::size_t>(y - y0) * width + static_cast<std::size_t>(x0));
+    int x = 0;
+    for (; x + 8 <= pixels; x += 8)
+    {
+      __m256 xx, xy, yy;
+      if (channels == 3)
+      {
+        __m256 u[3], v[3];
+        Deinterleave3(gx + 3 * x, u);
+        Deinterleave3(gy + 3 * x, v);
+        xx = _mm256_mul_ps(u[0], u[0]);
+        xy = _mm256_mul_ps(u[0], v[0]);
+        yy = _mm256_mul_ps(v[0], v[0]);
+        for (int c = 1; c < 3; ++c)
+        {
+          xx = _mm256_add_ps(xx, _mm256_mul_ps(u[c], u[c]));
+          xy = _mm256_add_ps(xy, _mm256_mul_ps(u[c], v[c]));
+          yy = _mm256_add_ps(yy, _mm256_mul_ps(v[c], v[c]));
+        }
+      }
+      else
+      {
+        const __m256 u = _mm256_loadu_ps(gx + x), v = _mm256_loadu_ps(gy + x);
+        xx = _mm256_mul_ps(u, u);
+        xy = _mm256_mul_ps(u, v);
+        yy = _mm256_mul_ps(v, v);
+      }
+      const __m256 e1 = MajorEigenvalue8(xx, xy, yy);
+      top = _mm256_max_ps(top, e1);
+      // (xx, xy, yy, e1) of eight pixels into 32 floats.
+      const __m256 t0 = _mm256_unpacklo_ps(xx, xy), t1 = _mm256_unpackhi_ps(xx, xy);
+      const __m256 t2 = _mm256_unpacklo_ps(yy, e1), t3 = _mm256_unpackhi_ps(yy, e1);
+      const __m256 p0 = _mm256_shuffle_ps(t0, t2, 0x44), p1 = _mm256_shuffle_ps(t0, t2, 0xEE);
+      const __m256 p2 = _mm256_shuffle_ps(t1, t3, 0x44), p3 = _mm256_shuffle_ps(t1, t3, 0xEE);
+      float* o = out + 4 * static_cast<std::ptrdiff_t>(x);
+      _mm256_storeu_ps(o, _mm256_permute2f128_ps(p0, p1, 0x20));
+      _mm256_storeu_ps(o + 8, _mm256_permute2f128_ps(p2, p3, 0x20));
+      _mm256_storeu_ps(o + 16, _mm256_permute2f128_ps(p0, p1, 0x31));
+      _mm256_storeu_ps(o + 24, _mm256_permute2f128_ps(p2, p3, 0x31));
+    }
+    for (; x < pixels; ++x)
+    {
+      const float* u = gx + static_cast<std::ptrdiff_t>(x) * channels;
+      const float* v = gy + static_cast<std::ptrdiff_t>(x) * channels;
+      float xx = u[0] * u[0], xy = u[0] * v[0], yy = v[0] * v[0];
+      for (int c = 1; c < channels; ++c)
+      {
+        xx += u[c] * u[c];
+        xy += u[c] * v[c];
+        yy += v[c] * v[c];
+      }
+      float* o = out + 4 * static_cast<std::ptrdiff_t>(x);
+      o[0] = xx;
+      o[1] = xy;
+      o[2] = yy;
+      o[3] = MajorEigenvalue1(xx, xy, yy);
+      topOne = std::max(topOne, o[3]);
+    }
+  }
+  // Eight pixels of three interleaved channels into one vector per channel.
+  static void Deinterleave3(const float* p, __m256 out[3])
+  {
+    const __m256 a = _mm256_loadu_ps(p), b = _mm256_loadu_ps(p + 8), c = _mm256_loadu_ps(p + 16);
+    const __m256 c0 = _mm256_blend_ps(_mm256_blend_ps(a, b, 0x92), c, 0x24);
+    const __m256 c1 = _mm256_blend_ps(_mm256_blend_ps(a, b, 0x24), c, 0x49);
+    const __m256 c2 = _mm256_blend_ps(_mm256_blend_ps(a, b, 0x49), c, 0x92);
+    out[0] = _mm256_permutevar8x32_ps(c0, _mm256_setr_epi32(0, 3, 6, 1, 4, 7, 2, 5));
+    out[1] = _mm256_permutevar8x32_ps(c1, _mm256_setr_epi32(1, 4, 7, 2, 5, 0, 3, 6));
+    out[2] = _mm256_permutevar8x32_ps(c2, _mm256_setr_epi32(2, 5, 0, 3, 6, 1, 4, 7));
+  }
+  float Top() const
+  {
+    alignas(32) float lanes[8];
+    _mm256_store_ps(lanes, top);
+    return std::max(topOne, *std::max_element(lanes, lanes + 8));
+  }
+};
+
+template <typename Output>
 void Band(const float* image, int width, int height, int channels, int y0, int y1,
-  const float* smooth, const float* derivative, int r, DerivativeBuffers& buffers, float* dx,
-  float* dy)
+  const float* smooth, const float* derivative, int r, DerivativeBuffers& buffers, Output& output)
 {
   const PairSumsFunction pairSums = PairSumsOfRadius(r);
   const std::size_t C = static_cast<std::size_t>(channels);
@@ -171,12 +297,25 @@ void Band(const float* image, int width, int height, int channels, int y0, int y
         ts[static_cast<std::size_t>(i + r)] = buffers.derivative.data() + slot(y + i);
         ta[static_cast<std::size_t>(i + r)] = buffers.smooth.data() + slot(y + i);
       }
-      const std::size_t out =
-        static_cast<std::size_t>(y - y0) * n + static_cast<std::size_t>(x0) * C;
-      pairSums(
-        ts.data(), ta.data(), r, smooth, derivative, static_cast<int>(m), dx + out, dy + out);
+      float* dx = output.X(y, x0);
+      float* dy = output.Y(y, x0);
+      pairSums(ts.data(), ta.data(), r, smooth, derivative, static_cast<int>(m), dx, dy);
+      output.Row(y, x0, x1 - x0, dx, dy);
     }
   }
+}
+
+float StructureBand(const float* image, int width, int height, int channels, int y0, int y1,
+  const float* smooth, const float* derivative, int radius, DerivativeBuffers& buffers,
+  float* structure)
+{
+  const std::size_t strip = static_cast<std::size_t>(std::min(width, StripPixels)) * channels;
+  buffers.stripDx.resize(strip);
+  buffers.stripDy.resize(strip);
+  StructureRows rows{ structure, static_cast<std::size_t>(width), channels, y0, buffers.stripDx,
+    buffers.stripDy };
+  Band(image, width, height, channels, y0, y1, smooth, derivative, radius, buffers, rows);
+  return rows.Top();
 }
 
 #pragma GCC pop_options
@@ -202,12 +341,33 @@ bool GaussianDerivativeBand(const float* image, int width, int height, int chann
   {
     return false;
   }
-  Band(image, width, height, channels, y0, y1, smooth, derivative, radius, buffers, dx, dy);
+  DerivativeRows rows{ dx, dy, static_cast<std::size_t>(width) * static_cast<std::size_t>(channels),
+    static_cast<std::size_t>(channels), y0 };
+  Band(image, width, height, channels, y0, y1, smooth, derivative, radius, buffers, rows);
   return true;
 #else
   (void)image, (void)width, (void)height, (void)channels, (void)y0, (void)y1, (void)smooth;
   (void)derivative, (void)radius, (void)buffers, (void)dx, (void)dy;
   return false;
+#endif
+}
+
+double GaussianStructureBand(const float* image, int width, int height, int channels, int y0,
+  int y1, const float* smooth, const float* derivative, int radius, DerivativeBuffers& buffers,
+  float* structure)
+{
+#if TFD_HAVE_AVX2_DERIVATIVES
+  if (!HasGaussianDerivativeBand() || radius < 1 || radius > MaxRadius ||
+    (channels != 1 && channels != 3))
+  {
+    return -1.0;
+  }
+  return StructureBand(image, width, height, channels, y0, y1, smooth, derivative, radius,
+    buffers, structure);
+#else
+  (void)image, (void)width, (void)height, (void)channels, (void)y0, (void)y1, (void)smooth;
+  (void)derivative, (void)radius, (void)buffers, (void)structure;
+  return -1.0;
 #endif
 }
 

@@ -2,7 +2,8 @@
 // paper 2's colour field (IV-B), computed in one pass: each source row is smoothed and
 // differentiated along x once (both kernels from the same loads), and each output row takes
 // the derivative (for y) or the smoothing (for x) of those rows down the columns. The edges are
-// replicated, as cv::BORDER_REPLICATE does for the whole image.
+// replicated, as cv::BORDER_REPLICATE does for the whole image. The colour field takes the
+// structure tensors straight from each strip of derivatives while it is in cache.
 //
 // Eight float lanes where the processor has AVX2 (picked at run time; the build itself targets
 // plain x86-64); elsewhere the caller filters with OpenCV. The kernels are applied as OpenCV
@@ -22,7 +23,7 @@ namespace detail
 /// Rows of the filter kept between bands and builds.
 struct DerivativeBuffers
 {
-  std::vector<float> padded, smooth, derivative;
+  std::vector<float> padded, smooth, derivative, stripDx, stripDy;
 };
 
 /// Whether GaussianDerivativeBand runs on this processor.
@@ -37,6 +38,15 @@ bool HasGaussianDerivativeBand();
 bool GaussianDerivativeBand(const float* image, int width, int height, int channels, int y0,
   int y1, const float* smooth, const float* derivative, int radius, DerivativeBuffers& buffers,
   float* dx, float* dy);
+
+/// The same filter, straight on to the structure tensor of each pixel of rows [y0, y1), four
+/// floats per pixel into `structure` ((y1 - y0) * width pixels): xx, xy, yy summed over the
+/// channels (from the first, in channel order) and e_1 = ((xx + yy) + sqrt((xx - yy)^2 +
+/// 4 xy^2)) / 2. Returns the largest e_1 (0 if none is larger), or -1, writing nothing, where
+/// GaussianDerivativeBand would return false or channels is not 1 or 3.
+double GaussianStructureBand(const float* image, int width, int height, int channels, int y0,
+  int y1, const float* smooth, const float* derivative, int radius, DerivativeBuffers& buffers,
+  float* structure);
 
 } // namespace detail
 } // namespace tfd

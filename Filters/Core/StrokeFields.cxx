@@ -927,8 +927,8 @@ void ColorStage(const Raster<float>& image, const StrokeFieldOptions& options, S
   scratch.bandDx.resize(static_cast<std::size_t>(stripes));
   scratch.bandDy.resize(scratch.bandDx.size());
   scratch.bandBuffers.resize(scratch.bandDx.size());
-  // Our one-pass filter where the processor has AVX2 (GaussianDerivatives.h), OpenCV's
-  // separable filter otherwise.
+  // Our one-pass filter and structure tensors where the processor has AVX2
+  // (GaussianDerivatives.h), OpenCV's separable filter and StructureRows otherwise.
   const bool onePass = detail::HasGaussianDerivativeBand() && channels.isContinuous();
   const int radius = smooth.rows / 2;
   ForRows(0, stripes, [&](int stripe) {
@@ -967,25 +967,21 @@ void ColorStage(const Raster<float>& image, const StrokeFieldOptions& options, S
       {
         continue;
       }
+      float* out = structure + 4 * static_cast<std::size_t>(y0) * W;
       if (onePass)
       {
-        dx.create(y1 - y0, W, CV_32FC(used));
-        dy.create(y1 - y0, W, CV_32FC(used));
-        detail::GaussianDerivativeBand(channels.ptr<float>(), W, H, used, y0, y1,
-          smooth.ptr<float>(), derivative.ptr<float>(), radius,
-          scratch.bandBuffers[static_cast<std::size_t>(stripe)], dx.ptr<float>(), dy.ptr<float>());
+        e1max[static_cast<std::size_t>(b)] = detail::GaussianStructureBand(channels.ptr<float>(),
+          W, H, used, y0, y1, smooth.ptr<float>(), derivative.ptr<float>(), radius,
+          scratch.bandBuffers[static_cast<std::size_t>(stripe)], out);
+        continue;
       }
-      else
-      {
-        const cv::Mat rows = channels.rowRange(y0, y1);
-        cv::sepFilter2D(
-          rows, dx, CV_32F, derivative, smooth, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
-        cv::sepFilter2D(
-          rows, dy, CV_32F, smooth, derivative, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
-      }
-      e1max[static_cast<std::size_t>(b)] = used == 3
-        ? StructureRows<3>(dx, dy, W, structure + 4 * static_cast<std::size_t>(y0) * W)
-        : StructureRows<1>(dx, dy, W, structure + 4 * static_cast<std::size_t>(y0) * W);
+      const cv::Mat rows = channels.rowRange(y0, y1);
+      cv::sepFilter2D(
+        rows, dx, CV_32F, derivative, smooth, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
+      cv::sepFilter2D(
+        rows, dy, CV_32F, smooth, derivative, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
+      e1max[static_cast<std::size_t>(b)] =
+        used == 3 ? StructureRows<3>(dx, dy, W, out) : StructureRows<1>(dx, dy, W, out);
     }
   });
   if (std::find(finite.begin(), finite.end(), 0) != finite.end())

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace
@@ -105,6 +106,65 @@ TEST(GaussianDerivatives, ARampHasAUnitSlope)
       EXPECT_NEAR(dy[at + 1], 2.0f, 1e-5);
       EXPECT_NEAR(dx[at + 2], 0.0f, 1e-6);
       EXPECT_NEAR(dy[at + 2], 0.0f, 1e-6);
+    }
+  }
+}
+
+TEST(GaussianDerivatives, StructureBandIsTheStructureTensorOfTheDerivatives)
+{
+  // xx, xy, yy summed over the channels and e_1 of the band filter's own derivatives, and the
+  // band's largest e_1; bands at both edges and inside, one and three channels, widths that are
+  // not a multiple of the filter's eight lanes or of its strips.
+  if (!tfd::detail::HasGaussianDerivativeBand())
+  {
+    GTEST_SKIP() << "this processor has no AVX2";
+  }
+  cv::RNG rng(9);
+  for (const int type : { CV_32FC1, CV_32FC3 })
+  {
+    for (const cv::Size size : { cv::Size(301, 70), cv::Size(13, 9) })
+    {
+      cv::Mat image(size, type);
+      rng.fill(image, cv::RNG::UNIFORM, 0.0, 255.0);
+      cv::Mat smooth, derivative;
+      tfd::detail::GaussianKernels(1.0, smooth, derivative);
+      const int C = image.channels(), W = image.cols;
+      tfd::detail::DerivativeBuffers buffers;
+      for (int y0 = 0; y0 < image.rows; y0 += 32)
+      {
+        const int y1 = std::min(image.rows, y0 + 32), n = (y1 - y0) * W;
+        std::vector<float> dx(static_cast<std::size_t>(n * C)), dy(dx.size());
+        std::vector<float> structure(4 * static_cast<std::size_t>(n));
+        ASSERT_TRUE(tfd::detail::GaussianDerivativeBand(image.ptr<float>(), W, image.rows, C, y0,
+          y1, smooth.ptr<float>(), derivative.ptr<float>(), 3, buffers, dx.data(), dy.data()));
+        const double top = tfd::detail::GaussianStructureBand(image.ptr<float>(), W, image.rows,
+          C, y0, y1, smooth.ptr<float>(), derivative.ptr<float>(), 3, buffers, structure.data());
+        double largest = 0.0;
+        for (int i = 0; i < n; ++i)
+        {
+          double xx = 0.0, xy = 0.0, yy = 0.0;
+          for (int c = 0; c < C; ++c)
+          {
+            const double u = dx[static_cast<std::size_t>(i * C + c)];
+            const double v = dy[static_cast<std::size_t>(i * C + c)];
+            xx += u * u;
+            xy += u * v;
+            yy += v * v;
+          }
+          const double e1 = 0.5 * ((xx + yy) + std::sqrt((xx - yy) * (xx - yy) + 4.0 * xy * xy));
+          const float* s = structure.data() + 4 * i;
+          const double scale = 1e-6 * (1.0 + e1);
+          EXPECT_NEAR(s[0], xx, scale);
+          EXPECT_NEAR(s[1], xy, scale);
+          EXPECT_NEAR(s[2], yy, scale);
+          EXPECT_NEAR(s[3], e1, scale);
+          largest = std::max(largest, static_cast<double>(s[3]));
+        }
+        EXPECT_EQ(top, largest) << size << ", " << C << " channels, band at " << y0;
+      }
+      EXPECT_EQ(tfd::detail::GaussianStructureBand(image.ptr<float>(), W, image.rows, 2, 0, 1,
+                  smooth.ptr<float>(), derivative.ptr<float>(), 3, buffers, nullptr),
+        -1.0); // two channels: not this filter's
     }
   }
 }
