@@ -26,25 +26,22 @@ void ForStripes(int begin, int end, F f)
     cv::Range(begin, end), [&](const cv::Range& r) { f(r.start, r.end); }, stripes);
 }
 
-// One row: the column distances g (NoSource where a column has none) in, the distances out. The
-// envelope's parabola k has its apex at column v[k] and F[k] = g(v[k])^2 + v[k]^2; it is the
-// lowest from breakpoint num[k] / den[k] (den > 0) on, parabola 0 from minus infinity. The
+// One row: the column distances g (NoSource where a column has none) in, the distances out.
+// The envelope's parabola k has its apex at column v[k] and F[k] = g(v[k])^2 + v[k]^2; it is
+// the lowest from breakpoint num[k] / den[k] (den > 0) on, parabola 0 from minus infinity. The
 // envelope holds all that the distances need, so they overwrite g in place.
-struct RowBuffers
-{
-  std::vector<int> v;
-  std::vector<long long> F, num, den;
-  explicit RowBuffers(int n)
-    : v(static_cast<std::size_t>(n))
-    , F(v.size())
-    , num(v.size() + 1)
-    , den(v.size() + 1)
-  {
-  }
-};
+using detail::RowBuffers;
 
 void RowPass(float* row, int n, RowBuffers& b)
 {
+  const std::size_t size = static_cast<std::size_t>(n);
+  if (b.v.size() < size)
+  {
+    b.v.resize(size);
+    b.F.resize(size);
+    b.num.resize(size + 1);
+    b.den.resize(size + 1);
+  }
   int k = -1;
   for (int q = 0; q < n; ++q)
   {
@@ -101,6 +98,18 @@ void RowPass(float* row, int n, RowBuffers& b)
 void EuclideanDistanceTransform(
   const unsigned char* sources, int width, int height, float* distances)
 {
+  detail::ColumnDistances(sources, width, height, distances);
+  ForStripes(0, height, [&](int first, int last) {
+    RowBuffers buffers;
+    detail::RowDistances(distances, width, first, last, buffers);
+  });
+}
+
+namespace detail
+{
+
+void ColumnDistances(const unsigned char* sources, int width, int height, float* distances)
+{
   const std::size_t W = static_cast<std::size_t>(width);
   // Columns, in strips of neighbouring columns walked row by row (the inner loop runs along a
   // row, so it vectorizes): down, then up.
@@ -132,14 +141,17 @@ void EuclideanDistanceTransform(
       }
     }
   });
-  // Rows.
-  ForStripes(0, height, [&](int first, int last) {
-    RowBuffers buffers(width);
-    for (int y = first; y < last; ++y)
-    {
-      RowPass(distances + static_cast<std::size_t>(y) * W, width, buffers);
-    }
-  });
 }
+
+void RowDistances(float* distances, int width, int y0, int y1, RowBuffers& buffers)
+{
+  for (int y = y0; y < y1; ++y)
+  {
+    RowPass(distances + static_cast<std::size_t>(y) * static_cast<std::size_t>(width), width,
+      buffers);
+  }
+}
+
+} // namespace detail
 
 } // namespace tfd

@@ -10,6 +10,8 @@
 #ifndef tfd_DistanceTransform_h
 #define tfd_DistanceTransform_h
 
+#include <vector>
+
 namespace tfd
 {
 
@@ -19,6 +21,26 @@ namespace tfd
 /// width and height must be positive and width * height must fit the buffers (not checked).
 void EuclideanDistanceTransform(
   const unsigned char* sources, int width, int height, float* distances);
+
+namespace detail
+{
+/// The transform's two passes apart, for a caller that works on each band of rows while it is
+/// in cache. ColumnDistances: each pixel's distance to the nearest source in its column, or
+/// 1e30 where the column has none (columns split over the threads).
+void ColumnDistances(const unsigned char* sources, int width, int height, float* distances);
+
+/// RowDistances: rows [y0, y1) of ColumnDistances' output turned into the transform, in place,
+/// on the calling thread. `buffers` is scratch the caller may keep between calls.
+struct RowBuffers;
+void RowDistances(float* distances, int width, int y0, int y1, RowBuffers& buffers);
+
+/// Scratch for RowDistances.
+struct RowBuffers
+{
+  std::vector<int> v;
+  std::vector<long long> F, num, den;
+};
+} // namespace detail
 
 } // namespace tfd
 

@@ -284,8 +284,11 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   {
     return false;
   }
+  // d_L: the exact Euclidean distance transform of the sources (DistanceTransform.h), its
+  // column pass here and its row pass band by band below, each band's rows then still in cache
+  // for the sub-pixel band.
   float* distance = Grow(scratch.distance, bn);
-  EuclideanDistanceTransform(source, bw, bh, distance);
+  detail::ColumnDistances(source, bw, bh, distance);
   // The band: distance to the nearest sample, and which sample it is (nearest is set where
   // near2 is finite, which is where a sample's square reached).
   float* near2 = Grow(scratch.near2, bn);
@@ -296,6 +299,8 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   const float band2 = static_cast<float>(Band * Band);
   ForRows(0, (bh + BandRows - 1) / BandRows, [&](int chunk) {
     const int r0 = chunk * BandRows, r1 = std::min(bh, r0 + BandRows) - 1;
+    thread_local detail::RowBuffers envelope;
+    detail::RowDistances(distance, bw, r0, r1 + 1, envelope);
     std::fill(near2 + static_cast<std::ptrdiff_t>(r0) * bw,
       near2 + static_cast<std::ptrdiff_t>(r1 + 1) * bw, std::numeric_limits<float>::infinity());
     for (std::size_t i = 0; i < samples.size(); ++i)
