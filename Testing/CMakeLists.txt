@@ -4,6 +4,7 @@ include(GoogleTest)
 
 # Core: VTK-free unit tests of the algorithms.
 add_executable(tfdCoreTests
+  Core/TestBandWindows.cxx
   Core/TestBasisField.cxx
   Core/TestDegeneratePoints.cxx
   Core/TestDesignFile.cxx

@@ -7,6 +7,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${tfd_default_de
 
 add_library(tfdCore
   AtomicFile.cxx
+  BandWindows.cxx
   BasisField.cxx
   BoundarySplines.cxx
   FieldCombination.cxx
@@ -51,7 +52,8 @@ target_link_libraries(tfdCore PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen
 target_include_directories(tfdCore SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # The SIMD kernels promise the same bits at every lane width (their tests check it): no product
 # and sum may be fused into one FMA, which AVX-512 would otherwise allow the compiler to do.
-set_source_files_properties(NearestLanes.cxx FieldCombination.cxx GaussianDerivatives.cxx PROPERTIES
+set_source_files_properties(
+  BandWindows.cxx NearestLanes.cxx FieldCombination.cxx GaussianDerivatives.cxx PROPERTIES
   COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>")
 
 set(tfd_core_headers

@@ -1,5 +1,6 @@
 #include "StrokeFields.h"
 
+#include "BandWindows.h"
 #include "DistanceTransform.h"
 #include "Error.h"
 #include "FieldCombination.h"
@@ -207,6 +208,7 @@ bool Counts(const LineSingularitySpline& s, int region)
 // nearly vanishes (on a line, or on a ridge between two lines) the normal of the nearest spline
 // sample is used when one is within the band.
 constexpr int Band = 6;
+static_assert(2 * Band + 1 <= 16, "a band window's row is at most 16 pixels (BandWindows.h)");
 
 bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingularitySpline>& splines,
   int region, Box box, int margin, Scratch& scratch)
@@ -297,6 +299,7 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   // pixel keeps the same nearest sample on a tie as one pass over all samples would).
   constexpr int BandRows = 16;
   const float band2 = static_cast<float>(Band * Band);
+  const detail::BandWindowFunction window = detail::BandWindow(); // BandWindows.h
   ForRows(0, (bh + BandRows - 1) / BandRows, [&](int chunk) {
     const int r0 = chunk * BandRows, r1 = std::min(bh, r0 + BandRows) - 1;
     thread_local detail::RowBuffers envelope;
@@ -312,37 +315,8 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
         continue;
       }
       const int cx = q.ix;
-      const int xa = std::max(0, cx - Band), xb = std::min(bw - 1, cx + Band);
-      const cv::v_int32x4 sample = cv::v_setall_s32(static_cast<int>(i));
-      for (int y = std::max(r0, cy - Band); y <= std::min(r1, cy + Band); ++y)
-      {
-        const float ey = static_cast<float>(y) - q.y;
-        const float ey2 = ey * ey;
-        float* n2 = near2 + static_cast<std::size_t>(y) * bw;
-        int* id = nearest + static_cast<std::size_t>(y) * bw;
-        // Four pixels at a time (the same float operations as one at a time), then the rest.
-        int x = xa;
-        for (; x + 3 <= xb; x += 4)
-        {
-          const cv::v_float32x4 ex =
-            cv::v_float32x4(static_cast<float>(x), static_cast<float>(x + 1),
-              static_cast<float>(x + 2), static_cast<float>(x + 3)) - cv::v_setall_f32(q.x);
-          const cv::v_float32x4 d2 = ex * ex + cv::v_setall_f32(ey2);
-          const cv::v_float32x4 old = cv::v_load(n2 + x);
-          const cv::v_float32x4 better = d2 < old;
-          cv::v_store(n2 + x, cv::v_select(better, d2, old));
-          cv::v_store(id + x,
-            cv::v_select(cv::v_reinterpret_as_s32(better), sample, cv::v_load(id + x)));
-        }
-        for (; x <= xb; ++x)
-        {
-          const float ex = static_cast<float>(x) - q.x;
-          const float d2 = ex * ex + ey2;
-          const bool better = d2 < n2[x];
-          n2[x] = better ? d2 : n2[x];
-          id[x] = better ? static_cast<int>(i) : id[x];
-        }
-      }
+      window(q.x, q.y, std::max(0, cx - Band), std::min(bw - 1, cx + Band),
+        std::max(r0, cy - Band), std::min(r1, cy + Band), static_cast<int>(i), bw, near2, nearest);
     }
     const cv::v_float32x4 limit = cv::v_setall_f32(band2);
     for (int y = r0; y <= r1; ++y)
