@@ -108,38 +108,57 @@ void EuclideanDistanceTransform(
 namespace detail
 {
 
+} // namespace detail
+
+namespace
+{
+// Columns x0 to x1 walked row by row (the inner loop runs along a row, so it vectorizes): down,
+// then up. Where the compiler supports it, also built for x86-64-v4 (AVX-512) and picked at
+// load time; there is no product to fuse, so every build gives the same floats.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+__attribute__((target_clones("arch=x86-64-v4", "default")))
+#endif
+void ColumnStrip(const unsigned char* sources, std::size_t W, int height, std::size_t x0,
+  std::size_t x1, float* distances)
+{
+  for (std::size_t x = x0; x < x1; ++x)
+  {
+    distances[x] = sources[x] != 0 ? 0.0f : NoSource;
+  }
+  for (int y = 1; y < height; ++y)
+  {
+    const unsigned char* s = sources + static_cast<std::size_t>(y) * W;
+    float* d = distances + static_cast<std::size_t>(y) * W;
+    const float* above = d - W;
+    for (std::size_t x = x0; x < x1; ++x)
+    {
+      d[x] = s[x] != 0 ? 0.0f : std::min(above[x] + 1.0f, NoSource);
+    }
+  }
+  for (int y = height - 2; y >= 0; --y)
+  {
+    float* d = distances + static_cast<std::size_t>(y) * W;
+    const float* below = d + W;
+    for (std::size_t x = x0; x < x1; ++x)
+    {
+      d[x] = std::min(d[x], below[x] + 1.0f);
+    }
+  }
+}
+} // namespace
+
+namespace detail
+{
+
 void ColumnDistances(const unsigned char* sources, int width, int height, float* distances)
 {
   const std::size_t W = static_cast<std::size_t>(width);
-  // Columns, in strips of neighbouring columns walked row by row (the inner loop runs along a
-  // row, so it vectorizes): down, then up.
+  // Strips of neighbouring columns.
   constexpr int Strip = 64;
   ForStripes(0, (width + Strip - 1) / Strip, [&](int first, int last) {
     const std::size_t x0 = static_cast<std::size_t>(first) * Strip;
     const std::size_t x1 = std::min(W, static_cast<std::size_t>(last) * Strip);
-    for (std::size_t x = x0; x < x1; ++x)
-    {
-      distances[x] = sources[x] != 0 ? 0.0f : NoSource;
-    }
-    for (int y = 1; y < height; ++y)
-    {
-      const unsigned char* s = sources + static_cast<std::size_t>(y) * W;
-      float* d = distances + static_cast<std::size_t>(y) * W;
-      const float* above = d - W;
-      for (std::size_t x = x0; x < x1; ++x)
-      {
-        d[x] = s[x] != 0 ? 0.0f : std::min(above[x] + 1.0f, NoSource);
-      }
-    }
-    for (int y = height - 2; y >= 0; --y)
-    {
-      float* d = distances + static_cast<std::size_t>(y) * W;
-      const float* below = d + W;
-      for (std::size_t x = x0; x < x1; ++x)
-      {
-        d[x] = std::min(d[x], below[x] + 1.0f);
-      }
-    }
+    ColumnStrip(sources, W, height, x0, x1, distances);
   });
 }
 
