@@ -295,8 +295,9 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   // near2 is finite, which is where a sample's square reached).
   float* near2 = Grow(scratch.near2, bn);
   int* nearest = Grow(scratch.nearest, bn);
-  // In bands of rows at once, each band visiting the samples near it in the same order (so a
-  // pixel keeps the same nearest sample on a tie as one pass over all samples would).
+  // In bands of rows at once: the distance transform's row pass, then the windows of the
+  // samples near the band, visited in the same order in every band (so a pixel keeps the same
+  // nearest sample on a tie as one pass over all samples would), then the band's square roots.
   constexpr int BandRows = 16;
   const float band2 = static_cast<float>(Band * Band);
   const detail::BandWindowFunction window = detail::BandWindow(); // BandWindows.h
