@@ -14,6 +14,7 @@ add_executable(tfdCoreTests
   Core/TestGaussianDerivatives.cxx
   Core/TestHyperstreamlines.cxx
   Core/TestIBFV.cxx
+  Core/TestLineGradient.cxx
   Core/TestLargeBuffer.cxx
   Core/TestNearestLanes.cxx
   Core/TestStrokeFields.cxx

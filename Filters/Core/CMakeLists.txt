@@ -26,6 +26,7 @@ add_library(tfdCore
   ImageEdgeField.cxx
   ImageFile.cxx
   LargeBuffer.cxx
+  LineGradient.cxx
   MatrixAction.cxx
   NearestLanes.cxx
   PointTree.cxx
@@ -53,7 +54,8 @@ target_include_directories(tfdCore SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # The SIMD kernels promise the same bits at every lane width (their tests check it): no product
 # and sum may be fused into one FMA, which AVX-512 would otherwise allow the compiler to do.
 set_source_files_properties(
-  BandWindows.cxx NearestLanes.cxx FieldCombination.cxx GaussianDerivatives.cxx PROPERTIES
+  BandWindows.cxx NearestLanes.cxx FieldCombination.cxx GaussianDerivatives.cxx LineGradient.cxx
+  PROPERTIES
   COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>")
 
 set(tfd_core_headers

@@ -6,6 +6,7 @@
 #include "FieldCombination.h"
 #include "GaussianDerivatives.h"
 #include "GaussianKernels.h"
+#include "LineGradient.h"
 #include "NearestLanes.h"
 #include "PointTree.h"
 
@@ -154,6 +155,7 @@ struct Sample
   float x, y, nx, ny;
   int ix, iy; // the pixel it falls in
 };
+static_assert(sizeof(Sample) % sizeof(float) == 0, "LineGradient.h reads the normals in place");
 } // namespace
 
 // Scratch memory of the fields, kept by a workspace between calls. The three fields are kept
@@ -340,38 +342,23 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   // box's edges, scaled so that a unit slope gives a unit gradient; or the nearest sample's
   // normal), and the largest d_L of each row.
   float* rowMax = Grow(scratch.rowMax, static_cast<std::size_t>(bh));
+  const detail::LineRowFunction lineRow = detail::LineRowWidest(); // LineGradient.h
   ForRows(0, bh, [&](int y) {
     const std::size_t row = static_cast<std::size_t>(y + box.y0) * W + box.x0;
-    const int* labels = regions.data.data() + row;
-    const float* d = distance + static_cast<std::size_t>(y) * bw;
-    const float* up = y > 0 ? d - bw : d;
-    const float* down = y < bh - 1 ? d + bw : d;
-    const int* id = nearest + static_cast<std::size_t>(y) * bw;
-    const float* n2 = near2 + static_cast<std::size_t>(y) * bw;
-    float* outD = scratch.lineDistance.data() + row;
-    float* outV = scratch.lineDirection.data() + 2 * row;
-    float m = 0.0f;
-    for (int x = 0; x < bw; ++x)
-    {
-      if (labels[x] != region)
-      {
-        continue;
-      }
-      const int l = x > 0 ? x - 1 : x, r = x < bw - 1 ? x + 1 : x;
-      float vx = 0.125f * ((up[r] - up[l]) + 2.0f * (d[r] - d[l]) + (down[r] - down[l]));
-      float vy = 0.125f * ((down[l] - up[l]) + 2.0f * (down[x] - up[x]) + (down[r] - up[r]));
-      if (vx * vx + vy * vy < 0.25f && n2[x] < std::numeric_limits<float>::infinity())
-      {
-        const Sample& q = samples[static_cast<std::size_t>(id[x])];
-        vx = q.nx;
-        vy = q.ny;
-      }
-      outD[x] = d[x];
-      outV[2 * x] = vx;
-      outV[2 * x + 1] = vy;
-      m = std::max(m, d[x]);
-    }
-    rowMax[y] = m;
+    detail::LineRow r;
+    r.labels = regions.data.data() + row;
+    r.region = region;
+    r.d = distance + static_cast<std::size_t>(y) * bw;
+    r.up = y > 0 ? r.d - bw : r.d;
+    r.down = y < bh - 1 ? r.d + bw : r.d;
+    r.near2 = near2 + static_cast<std::size_t>(y) * bw;
+    r.nearest = nearest + static_cast<std::size_t>(y) * bw;
+    r.normals = &samples.data()->nx;
+    r.normalStride = static_cast<int>(sizeof(Sample) / sizeof(float));
+    r.width = bw;
+    r.distance = scratch.lineDistance.data() + row;
+    r.direction = scratch.lineDirection.data() + 2 * row;
+    rowMax[y] = lineRow(r);
   });
   const float dmax = *std::max_element(rowMax, rowMax + bh);
   scratch.lineMax[static_cast<std::size_t>(region)] = dmax;
