@@ -1,4 +1,5 @@
 #include "BandWindows.h"
+#include "CpuFeatures.h"
 
 #include <immintrin.h>
 
@@ -95,8 +96,7 @@ void BandWindowAVX512(float qx, float qy, int xa, int xb, int ya, int yb, int in
 BandWindowFunction BandWindow16()
 {
 #if TFD_HAVE_AVX512_WINDOWS
-  static const bool supported = __builtin_cpu_supports("avx512f");
-  return supported ? &BandWindowAVX512 : nullptr;
+  return HasAvx512() ? &BandWindowAVX512 : nullptr;
 #else
   return nullptr;
 #endif

@@ -1,4 +1,5 @@
 #include "FieldCombination.h"
+#include "CpuFeatures.h"
 
 #include <immintrin.h>
 
@@ -194,8 +195,7 @@ TFD_AVX2 int CombineAVX2(const CombineRun& run, int count)
 CombineLanesFunction CombineLanes()
 {
 #if TFD_HAVE_AVX2_COMBINE
-  static const bool supported = __builtin_cpu_supports("avx2");
-  return supported ? &CombineAVX2 : nullptr;
+  return HasAvx2() ? &CombineAVX2 : nullptr;
 #else
   return nullptr;
 #endif

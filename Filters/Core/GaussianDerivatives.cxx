@@ -1,4 +1,5 @@
 #include "GaussianDerivatives.h"
+#include "CpuFeatures.h"
 
 #include <immintrin.h>
 
@@ -325,8 +326,7 @@ float StructureBand(const float* image, int width, int height, int channels, int
 bool HasGaussianDerivativeBand()
 {
 #if TFD_HAVE_AVX2_DERIVATIVES
-  static const bool supported = __builtin_cpu_supports("avx2");
-  return supported;
+  return HasAvx2();
 #else
   return false;
 #endif

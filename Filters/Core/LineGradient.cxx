@@ -1,4 +1,5 @@
 #include "LineGradient.h"
+#include "CpuFeatures.h"
 
 #include <immintrin.h>
 
@@ -147,8 +148,7 @@ float LineRowAVX512(const LineRow& row)
 LineRowFunction LineRow16()
 {
 #if TFD_HAVE_AVX512_LINE_ROWS
-  static const bool supported = __builtin_cpu_supports("avx512f");
-  return supported ? &LineRowAVX512 : nullptr;
+  return HasAvx512() ? &LineRowAVX512 : nullptr;
 #else
   return nullptr;
 #endif

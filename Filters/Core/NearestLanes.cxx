@@ -1,4 +1,5 @@
 #include "NearestLanes.h"
+#include "CpuFeatures.h"
 
 #include <immintrin.h>
 
@@ -164,15 +165,13 @@ void FiveNearestBasis4(const float* ex, const float* ey2, int nc, float first, f
 FiveNearestBasisFunction FiveNearestBasisOfWidth(int lanes)
 {
 #if TFD_HAVE_WIDE_KERNELS
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  static const bool avx512 = __builtin_cpu_supports("avx512f");
   if (lanes == 16)
   {
-    return avx512 ? &avx512::Kernel : nullptr;
+    return detail::HasAvx512() ? &avx512::Kernel : nullptr;
   }
   if (lanes == 8)
   {
-    return avx2 ? &avx2::Kernel : nullptr;
+    return detail::HasAvx2() ? &avx2::Kernel : nullptr;
   }
 #endif
   return lanes == 4 ? &FiveNearestBasis4 : nullptr;
