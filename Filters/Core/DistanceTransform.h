@@ -29,17 +29,16 @@ namespace detail
 /// 1e30 where the column has none (columns split over the threads).
 void ColumnDistances(const unsigned char* sources, int width, int height, float* distances);
 
-/// RowDistances: rows [y0, y1) of ColumnDistances' output turned into the transform, in place,
-/// on the calling thread. `buffers` is scratch the caller may keep between calls.
-struct RowBuffers;
-void RowDistances(float* distances, int width, int y0, int y1, RowBuffers& buffers);
-
-/// Scratch for RowDistances.
+/// Scratch for RowDistances, which the caller may keep between calls.
 struct RowBuffers
 {
   std::vector<int> v;
   std::vector<long long> F, num, den;
 };
+
+/// RowDistances: rows [y0, y1) of ColumnDistances' output turned into the transform, in place,
+/// on the calling thread.
+void RowDistances(float* distances, int width, int y0, int y1, RowBuffers& buffers);
 } // namespace detail
 
 } // namespace tfd

@@ -40,8 +40,7 @@ void CombinePixels(const CombineRun& r, int begin, int end)
       wu = Falling(u[3], r.userMax, r.userScale);
     }
     const float* s = r.structure + 4 * static_cast<std::ptrdiff_t>(i);
-    const double e1 = s[3];
-    const double confidence = e1 > r.colorFloor ? std::min(1.0, e1 * r.colorScale) : 0.0;
+    const double confidence = ColorConfidence(s[3], r.colorFloor, r.colorScale);
     EquationThree(a, wl, dl, b, wu, [s] { return UnitTrace({ s[0], s[1], s[2] }); }, confidence,
       r.band, r.tensors[i], r.lineWeights[i], r.userWeights[i], r.colorWeights[i]);
   }

@@ -57,6 +57,13 @@ inline double FallingScale(float dmax)
   return dmax > 0.0f ? 1.0 / dmax : 0.0;
 }
 
+/// The colour confidence e_1 / e_1^max as min(1, e_1 scale), scale = 1 / e_1^max; zero where
+/// e_1 is at most `floor` (no gradient there).
+inline double ColorConfidence(double e1, double floor, double scale)
+{
+  return e1 > floor ? std::min(1.0, e1 * scale) : 0.0;
+}
+
 /// Eq. 3 at one pixel: T_L with its weight and d_L, T_U with its weight, T_C (colorTensor(),
 /// asked only where w_C > 0) with the colour confidence; w_U and w_C faded in within `band` of
 /// a line (0: no fade); turned by 90 degrees, (xx, xy, yy) -> (yy, -xy, xx). Zero where no

@@ -109,7 +109,7 @@ PairSumsFunction PairSumsOfRadius(int r)
 constexpr int StripPixels = 128;
 
 // Band's output when the caller wants the derivatives: straight into its rows.
-struct DerivativeRows
+struct DerivativeOutput
 {
   float* dx;
   float* dy;
@@ -141,7 +141,7 @@ inline float MajorEigenvalue1(float xx, float xy, float yy)
 
 // Band's output when the caller wants the structure tensor: each strip row's derivatives stay
 // in two small buffers, and their structure tensors go out four floats per pixel.
-struct StructureRows
+struct StructureOutput
 {
   float* structure;
   std::size_t width;
@@ -313,7 +313,7 @@ float StructureBand(const float* image, int width, int height, int channels, int
   const std::size_t strip = static_cast<std::size_t>(std::min(width, StripPixels)) * channels;
   buffers.stripDx.resize(strip);
   buffers.stripDy.resize(strip);
-  StructureRows rows{ structure, static_cast<std::size_t>(width), channels, y0, buffers.stripDx,
+  StructureOutput rows{ structure, static_cast<std::size_t>(width), channels, y0, buffers.stripDx,
     buffers.stripDy };
   Band(image, width, height, channels, y0, y1, smooth, derivative, radius, buffers, rows);
   return rows.Top();
@@ -341,7 +341,7 @@ bool GaussianDerivativeBand(const float* image, int width, int height, int chann
   {
     return false;
   }
-  DerivativeRows rows{ dx, dy, static_cast<std::size_t>(width) * static_cast<std::size_t>(channels),
+  DerivativeOutput rows{ dx, dy, static_cast<std::size_t>(width) * static_cast<std::size_t>(channels),
     static_cast<std::size_t>(channels), y0 };
   Band(image, width, height, channels, y0, y1, smooth, derivative, radius, buffers, rows);
   return true;

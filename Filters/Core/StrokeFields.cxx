@@ -420,7 +420,8 @@ void LineStage(const Raster<int>& regions, const std::vector<Box>& boxes,
 }
 
 // Pixel `at` of label l: T_L, w_L = 1 - d_L / d_L^max and d_L (zero, zero and infinity where the
-// label has no line field). The combination and LineTensorField both read the field this way.
+// label has no line field), from the pieces the combination takes them with
+// (FieldCombination.h), so LineTensorField gives the combination's values.
 inline void LineAt(const Scratch& s, int l, std::size_t at, SymmetricTensor& t, double& w, double& d)
 {
   if (!s.lineHas[static_cast<std::size_t>(l)])
@@ -967,24 +968,13 @@ void ColorStage(const Raster<float>& image, const StrokeFieldOptions& options, S
 }
 
 // Pixel `at`: T_C (unit trace) and the confidence e_1 / e_1^max (zero where there is no
-// gradient). The combination and ColorTensorField both read the field this way.
-// (ColorConfidence and ColorTensor: the two halves, for the combination, which needs T_C only
-// where w_C > 0.)
-inline double ColorConfidence(const Scratch& s, std::size_t at)
-{
-  const double e1 = s.structure[4 * at + 3];
-  return e1 > s.colorFloor ? std::min(1.0, e1 * s.colorScale) : 0.0;
-}
-
-inline SymmetricTensor ColorTensor(const Scratch& s, std::size_t at)
-{
-  return UnitTrace({ s.structure[4 * at], s.structure[4 * at + 1], s.structure[4 * at + 2] });
-}
-
+// gradient), from the pieces the combination takes them with (FieldCombination.h), so
+// ColorTensorField gives the combination's values.
 inline void ColorAt(const Scratch& s, std::size_t at, SymmetricTensor& t, double& confidence)
 {
-  confidence = ColorConfidence(s, at);
-  t = confidence > 0.0 ? ColorTensor(s, at) : SymmetricTensor{};
+  const float* c = s.structure.data() + 4 * at;
+  confidence = detail::ColorConfidence(c[3], s.colorFloor, s.colorScale);
+  t = confidence > 0.0 ? UnitTrace({ c[0], c[1], c[2] }) : SymmetricTensor{};
 }
 
 void SizeRaster(WeightedTensorRaster& out, int width, int height, bool distances)
