@@ -34,7 +34,9 @@ bool HasGaussianDerivativeBand();
 /// filter reaches them). smooth and derivative hold the 2 radius + 1 taps of a symmetric and an
 /// antisymmetric kernel; dx = smooth down the columns of derivative along the rows, dy the other
 /// way round. dx and dy receive (y1 - y0) rows of width * channels floats. Returns false, and
-/// writes nothing, where the processor lacks AVX2 or the radius is not in [1, 300].
+/// writes nothing, where the processor lacks AVX2 or the radius is not in [1, 300]. (The colour
+/// field takes GaussianStructureBand below; this is the filter's own output, which the tests
+/// compare with OpenCV's.)
 bool GaussianDerivativeBand(const float* image, int width, int height, int channels, int y0,
   int y1, const float* smooth, const float* derivative, int radius, DerivativeBuffers& buffers,
   float* dx, float* dy);

@@ -25,7 +25,7 @@ struct LineRow
   const float* down = nullptr; ///< d_L on the row below (the row itself at the box's bottom)
   const float* near2 = nullptr; ///< squared distance to the nearest sample, +inf beyond the band
   const int* nearest = nullptr; ///< that sample, where near2 is finite
-  const float* normals = nullptr; ///< sample i's normal at normals[i * normalStride], + 1
+  const float* normals = nullptr; ///< sample i's normal (nx, ny) from normals[i * normalStride]
   int normalStride = 2;
   int width = 0;
   float* distance = nullptr;  ///< out: d_L

@@ -938,10 +938,15 @@ void ColorStage(const Raster<float>& image, const StrokeFieldOptions& options, S
       float* out = structure + 4 * static_cast<std::size_t>(y0) * W;
       if (onePass)
       {
-        e1max[static_cast<std::size_t>(b)] = detail::GaussianStructureBand(channels.ptr<float>(),
-          W, H, used, y0, y1, smooth.ptr<float>(), derivative.ptr<float>(), radius,
+        // Negative where the filter does not take this kernel: then OpenCV's, below.
+        const double top = detail::GaussianStructureBand(channels.ptr<float>(), W, H, used, y0,
+          y1, smooth.ptr<float>(), derivative.ptr<float>(), radius,
           scratch.bandBuffers[static_cast<std::size_t>(stripe)], out);
-        continue;
+        if (top >= 0.0)
+        {
+          e1max[static_cast<std::size_t>(b)] = top;
+          continue;
+        }
       }
       const cv::Mat rows = channels.rowRange(y0, y1);
       cv::sepFilter2D(
