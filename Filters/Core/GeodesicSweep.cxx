@@ -1,5 +1,7 @@
 #include "GeodesicSweep.h"
 
+#include "CpuFeatures.h"
+
 #include <opencv2/core/hal/intrin.hpp>
 
 #include <algorithm>
@@ -12,6 +14,15 @@
 #include <mutex>
 #include <thread>
 #include <type_traits>
+
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+// The sweep's AVX-512 build of a pixel's steps, chosen at run time (CpuFeatures.h).
+#define TFD_SWEEP_WIDE 1
+#define TFD_SWEEP_TARGET __attribute__((target("avx512f")))
+#else
+#define TFD_SWEEP_WIDE 0
+#endif
 
 namespace tfd
 {
@@ -356,7 +367,190 @@ public:
     }
   }
 
+#if TFD_SWEEP_WIDE
+  // RunSequential with the eight steps of an interior pixel in one set of AVX-512 lanes: the same
+  // sums, minima and queue entries as RelaxInterior, with a mask where it branches per
+  // neighbour. A tile's flag in Around says that it and the tiles around it that its pixels read
+  // costs from are made, so an interior pixel checks one flag (RelaxBorder still checks each).
+  TFD_SWEEP_TARGET void RunSequentialWide()
+  {
+    const std::size_t tiles = static_cast<std::size_t>(Shared.TilesX) *
+      static_cast<std::size_t>(((Shared.H - 1) >> StepTileShift) + 1);
+    Around.assign(tiles, 0);
+    for (std::size_t b = 0; b <= Top; ++b)
+    {
+      SetCurrent(b);
+      SettleListWide(NearList(b));
+      NearList(b).clear();
+      if (b < Queue.far.size() && !Queue.far[b].empty())
+      {
+        std::vector<Entry> list = std::move(Queue.far[b]);
+        SettleListWide(list);
+        list.clear();
+        Queue.far[b] = std::move(list);
+      }
+    }
+  }
+#endif
+
 private:
+#if TFD_SWEEP_WIDE
+  TFD_SWEEP_TARGET void SettleListWide(const std::vector<Entry>& list)
+  {
+    const Entry* entries = list.data();
+    const std::size_t n = list.size();
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      if (k + Ahead < n)
+      {
+        PrefetchWide(entries[k + Ahead]);
+      }
+      SettleWide(entries[k]);
+    }
+  }
+
+  // Prefetch without clamping at the image's edges: a prefetch never faults, and the addresses
+  // are made as integers.
+  inline __attribute__((always_inline)) void PrefetchWide(const Entry& e) const
+  {
+    const std::uintptr_t W = static_cast<std::uintptr_t>(Shared.W);
+    const std::uintptr_t i = (e.position >> 16) * W + (e.position & 0xffffu);
+    const std::uintptr_t d = reinterpret_cast<std::uintptr_t>(Shared.D);
+    const std::uintptr_t c = reinterpret_cast<std::uintptr_t>(Shared.C);
+    __builtin_prefetch(reinterpret_cast<const void*>(d + 4 * (i - W)));
+    __builtin_prefetch(reinterpret_cast<const void*>(d + 4 * i));
+    __builtin_prefetch(reinterpret_cast<const void*>(d + 4 * (i + W)));
+    __builtin_prefetch(reinterpret_cast<const void*>(c + 16 * (i - W)));
+    __builtin_prefetch(reinterpret_cast<const void*>(c + 16 * i));
+  }
+
+  TFD_SWEEP_TARGET inline __attribute__((always_inline)) void SettleWide(Entry e)
+  {
+    const std::uint32_t p = e.position;
+    const int x = static_cast<int>(p & 0xffffu), y = static_cast<int>(p >> 16);
+    const std::size_t i =
+      static_cast<std::size_t>(y) * static_cast<std::size_t>(Shared.W) +
+      static_cast<std::size_t>(x);
+    const float d = Shared.D[i];
+    if (Current < Exact ? d < CurrentFloor : BucketOf(d) < Current)
+    {
+      return; // as in Settle
+    }
+    ++Settled;
+    if (static_cast<unsigned>(x - 1) < static_cast<unsigned>(Shared.W - 2) &&
+      static_cast<unsigned>(y - 1) < static_cast<unsigned>(Shared.H - 2))
+    {
+      RelaxInteriorWide(x, y, i, p, d);
+    }
+    else
+    {
+      RelaxBorder<false>(x, y, i, d);
+    }
+  }
+
+  // Lanes 0-2 hold the row above (up-left, up, up-right), lanes 4 and 6 the left and right
+  // neighbours, lanes 8-10 the row below; the other lanes are masked off. Masked loads and
+  // stores reach each row's three pixels from one address.
+  TFD_SWEEP_TARGET inline __attribute__((always_inline)) void RelaxInteriorWide(
+    int x, int y, std::size_t i, std::uint32_t p, float d)
+  {
+    constexpr __mmask16 Up = 0x0007, Side = 0x0050, Down = 0x0700;
+    float* D = Shared.D;
+    const std::size_t W = static_cast<std::size_t>(Shared.W);
+    float* up = D + (i - W - 1);
+    float* side = D + (i - 5);
+    float* down = D + (i + W - 9);
+    __m512 old = _mm512_maskz_loadu_ps(Up, up);
+    old = _mm512_mask_loadu_ps(old, Side, side);
+    old = _mm512_mask_loadu_ps(old, Down, down);
+    const std::size_t tile =
+      static_cast<std::size_t>(y >> StepTileShift) * static_cast<std::size_t>(Shared.TilesX) +
+      static_cast<std::size_t>(x >> StepTileShift);
+    if (!Around[tile])
+    {
+      MakeAround(x >> StepTileShift, y >> StepTileShift, tile);
+    }
+    // The costs of RelaxInterior: C[4(u-1)+3], C[4u+2], C[4(u+1)+1] lie 0, 3 and 6 floats from
+    // C + 4u - 1; C[4(i-1)] and C[4i .. 4i+3] lie 0 and 4 .. 7 floats from C + 4i - 4.
+    const float* C = Shared.C;
+    const __m512 above = _mm512_maskz_loadu_ps(0x00ff, C + (4 * (i - W) - 1));
+    const __m512 here = _mm512_maskz_loadu_ps(0x00ff, C + (4 * i - 4));
+    const __m512i lanes =
+      _mm512_setr_epi32(0, 3, 6, 0, 16, 0, 20, 0, 21, 22, 23, 0, 0, 0, 0, 0);
+    const __m512 v =
+      _mm512_add_ps(_mm512_set1_ps(d), _mm512_permutex2var_ps(above, lanes, here));
+    __mmask16 better = _mm512_mask_cmp_ps_mask(Up | Side | Down, v, old, _CMP_LT_OQ);
+    better = _mm512_mask_cmp_ps_mask(better, v, _mm512_set1_ps(Shared.Maximum), _CMP_LE_OQ);
+    if (better == 0)
+    {
+      return;
+    }
+    if (_mm512_mask_cmp_ps_mask(better, v, _mm512_set1_ps(Lanes), _CMP_GE_OQ) != 0)
+    {
+      RelaxInterior<false>(x, y, i, p, d); // a bucket number beyond a lane's integers
+      return;
+    }
+    _mm512_mask_storeu_ps(up, better & Up, v);
+    _mm512_mask_storeu_ps(side, better & Side, v);
+    _mm512_mask_storeu_ps(down, better & Down, v);
+    // Push's test in lanes: queued unless the value lowered lay in v's bucket already, that is
+    // unless before < floor(v) + 1.
+    const __m512i bucket = _mm512_cvttps_epi32(v);
+    const unsigned queued = _mm512_mask_cmp_ps_mask(better,
+      _mm512_add_ps(_mm512_cvtepi32_ps(bucket), _mm512_set1_ps(1.0f)), old, _CMP_LE_OQ);
+    if (queued == 0)
+    {
+      return;
+    }
+    const __m512i steps = _mm512_setr_epi32(Packed[0], Packed[1], Packed[2], 0, Packed[3], 0,
+      Packed[4], 0, Packed[5], Packed[6], Packed[7], 0, 0, 0, 0, 0);
+    alignas(64) std::int32_t where[16], which[16];
+    _mm512_store_si512(where, _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(p)), steps));
+    _mm512_store_si512(which, bucket);
+    for (unsigned q = queued; q != 0; q &= q - 1)
+    {
+      const int k = __builtin_ctz(q);
+      Queue1(static_cast<std::size_t>(which[k]), static_cast<std::uint32_t>(where[k]));
+    }
+  }
+
+  // Push's queueing, for an entry known to be needed in bucket b (sequential sweeps).
+  inline __attribute__((always_inline)) void Queue1(std::size_t b, std::uint32_t p)
+  {
+    std::vector<Entry>* list;
+    if (b < Current + Near)
+    {
+      list = &NearList(b);
+    }
+    else
+    {
+      if (b >= Queue.far.size())
+      {
+        Queue.far.resize(std::max(b + 1, 2 * Queue.far.size()));
+      }
+      list = &Queue.far[b];
+    }
+    list->push_back({ p });
+    Top = std::max(Top, b);
+  }
+
+  // Makes tile (tx, ty) and the tiles left of it, above it and beside those, and flags it.
+  __attribute__((noinline)) void MakeAround(int tx, int ty, std::size_t tile)
+  {
+    for (int j = std::max(ty - 1, 0); j <= ty; ++j)
+    {
+      for (int k = std::max(tx - 1, 0); k <= std::min(tx + 1, Shared.TilesX - 1); ++k)
+      {
+        Ensure(k, j);
+      }
+    }
+    Around[tile] = 1;
+  }
+
+  static constexpr float Lanes = 8388608.0f; // 2^23: bucket numbers below it fit a lane
+  std::vector<unsigned char> Around;
+#endif
+
   // How many entries ahead the sweep asks for the memory an entry's pixel will read: the
   // pixels of a bucket lie along a wave front, far apart in memory.
   static constexpr std::size_t Ahead = 8;
@@ -829,7 +1023,17 @@ int GeodesicSweep(int w, int h, const std::vector<std::size_t>& seeds, float gam
 
   if (threads == 1)
   {
-    workers[0]->RunSequential();
+#if TFD_SWEEP_WIDE
+    // The AVX-512 build addresses a row's pixels from 8 floats before it: images 8 or more wide.
+    if (w >= 8 && detail::HasAvx512())
+    {
+      workers[0]->RunSequentialWide();
+    }
+    else
+#endif
+    {
+      workers[0]->RunSequential();
+    }
   }
   else
   {

@@ -13,6 +13,10 @@
 // (x, y + 1) and (x + 1, y + 1); a step costs the same both ways, so the four stored with a
 // pixel and one from each of its left, upper-left, upper and upper-right neighbours give its
 // eight. They are made for a 32 x 32 tile the first time the sweep needs one of its pixels.
+//
+// On one thread, where the processor has AVX-512, an interior pixel's eight steps are taken in
+// one set of vector lanes, masks standing where the plain build branches per neighbour: the
+// same sums, minima and queue entries in the same order, so the same distances to the bit.
 // Internal to tfdCore: StrokeSegmentation.h is the public face.
 #ifndef tfd_GeodesicSweep_h
 #define tfd_GeodesicSweep_h

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <queue>
 #include <stdexcept>
 
 namespace
@@ -274,6 +275,136 @@ TEST(StrokeSegmentation, GeodesicDistanceIsEuclideanOnAFlatImage)
   const double e = std::hypot(30.0, 12.0);
   EXPECT_GE(d(40, 22), e - 1e-3);
   EXPECT_LE(d(40, 22), 1.09 * e);
+}
+
+// Dijkstra's algorithm with a binary heap over the 8-neighbour graph, each step's cost written
+// out from GeodesicSteps' documentation in the order of its operations: an implementation that
+// shares nothing with the bucket sweep.
+tfd::Raster<float> HeapDijkstra(const tfd::Raster<unsigned char>& mask,
+  const tfd::Raster<float>& grey, const tfd::Raster<float>& gradient, float gamma2, float maximum)
+{
+  const int w = grey.width, h = grey.height;
+  tfd::Raster<float> d(w, h, 1, std::numeric_limits<float>::infinity());
+  using Item = std::pair<float, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  for (std::size_t i = 0; i < mask.data.size(); ++i)
+  {
+    if (mask.data[i])
+    {
+      d.data[i] = 0.0f;
+      heap.push({ 0.0f, i });
+    }
+  }
+  while (!heap.empty())
+  {
+    const auto [di, i] = heap.top();
+    heap.pop();
+    if (di > d.data[i])
+    {
+      continue;
+    }
+    const int x = static_cast<int>(i % static_cast<std::size_t>(w));
+    const int y = static_cast<int>(i / static_cast<std::size_t>(w));
+    for (int dy = -1; dy <= 1; ++dy)
+    {
+      for (int dx = -1; dx <= 1; ++dx)
+      {
+        const int u = x + dx, v = y + dy;
+        if ((dx == 0 && dy == 0) || u < 0 || v < 0 || u >= w || v >= h)
+        {
+          continue;
+        }
+        const float mx = 0.5f * (gradient(x, y, 0) + gradient(u, v, 0));
+        const float my = 0.5f * (gradient(x, y, 1) + gradient(u, v, 1));
+        const float fx = static_cast<float>(dx), fy = static_cast<float>(dy);
+        const float along =
+          std::max(std::abs(mx * fx + my * fy), std::abs(grey(u, v) - grey(x, y)));
+        const float cost = std::sqrt((fx * fx + fy * fy) + gamma2 * along * along);
+        const float dj = di + cost;
+        float& target = d(u, v);
+        if (dj <= maximum && dj < target)
+        {
+          target = dj;
+          heap.push({ dj, static_cast<std::size_t>(v) * static_cast<std::size_t>(w) +
+              static_cast<std::size_t>(u) });
+        }
+      }
+    }
+  }
+  return d;
+}
+
+// The sweep (its AVX-512 build where the processor has it, its plain one on an image too narrow
+// for that, and threads sharing the buckets) gives the heap's distances to the last bit: on a
+// noisy image of shapes whose size is a multiple of neither the tile nor a vector, with and
+// without a maximum, for two gammas.
+TEST(StrokeSegmentation, GeodesicDistanceIsThatOfAPlainDijkstra)
+{
+  struct Case
+  {
+    int w, h;
+    tfd::Stroke stroke;
+  };
+  const Case cases[] = { { 203, 157, StraightStroke(60, 70, 120, 90) },
+    { 7, 150, StraightStroke(3, 20, 3, 60) } };
+  for (const Case& c : cases)
+  {
+    const tfd::Raster<float> image = PaintImage(
+      c.w, c.h,
+      [&](int x, int y)
+      {
+        if (InDisk(x, y, 0.45 * c.w, 0.5 * c.h, 0.3 * c.h))
+        {
+          return 200.0f;
+        }
+        return y > c.h / 2 ? 90.0f : 20.0f;
+      },
+      12.0f);
+    tfd::SegmentationOptions o;
+    const tfd::Raster<float> grey = tfd::SmoothGrey(tfd::GreyImage(image), o);
+    const tfd::Raster<float> gradient = tfd::SobelGradient(grey);
+    const tfd::Raster<unsigned char> mask = tfd::StrokeMask(c.stroke, c.w, c.h);
+    for (const double gamma : { 1.0, 0.3 })
+    {
+      const tfd::GeodesicSteps steps = tfd::MakeGeodesicSteps(grey, gradient, gamma);
+      for (const float maximum : { 120.0f, std::numeric_limits<float>::infinity() })
+      {
+        const tfd::Raster<float> expected =
+          HeapDijkstra(mask, grey, gradient, steps.gamma2, maximum);
+        std::size_t finite = 0;
+        for (float v : expected.data)
+        {
+          finite += std::isfinite(v);
+        }
+        for (const int threads : { 1, 2 })
+        {
+          tfd::GeodesicQueue q;
+          q.threads = threads;
+          tfd::Raster<float> d;
+          EXPECT_EQ(tfd::GeodesicDistance(mask, steps, d, maximum, &q), static_cast<int>(finite));
+          ASSERT_EQ(d.data.size(), expected.data.size());
+          std::size_t differ = 0;
+          for (std::size_t i = 0; i < d.data.size(); ++i)
+          {
+            differ += std::memcmp(&d.data[i], &expected.data[i], sizeof(float)) != 0;
+          }
+          EXPECT_EQ(differ, 0u) << c.w << " x " << c.h << ", gamma " << gamma << ", maximum "
+                                << maximum << ", " << threads << " threads";
+        }
+        // Not a trivial agreement: the maximum cuts the distances off inside the image.
+        const std::size_t all = static_cast<std::size_t>(c.w) * static_cast<std::size_t>(c.h);
+        if (std::isinf(maximum))
+        {
+          EXPECT_EQ(finite, all);
+        }
+        else
+        {
+          EXPECT_GT(finite, all / 20);
+          EXPECT_LT(finite, all);
+        }
+      }
+    }
+  }
 }
 
 TEST(StrokeSegmentation, GeodesicDistanceFollowsAWindingCorridor)
