@@ -6,6 +6,7 @@ include(GoogleTest)
 add_executable(tfdCoreTests
   Core/TestBandWindows.cxx
   Core/TestBasisField.cxx
+  Core/TestBilateralFilter.cxx
   Core/TestDegeneratePoints.cxx
   Core/TestDesignFile.cxx
   Core/TestDistanceTransform.cxx

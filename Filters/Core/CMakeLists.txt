@@ -9,6 +9,7 @@ add_library(tfdCore
   AtomicFile.cxx
   BandWindows.cxx
   BasisField.cxx
+  BilateralFilter.cxx
   BoundarySplines.cxx
   FieldCombination.cxx
   GaussianDerivatives.cxx
@@ -54,7 +55,8 @@ target_include_directories(tfdCore SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # The SIMD kernels promise the same bits at every lane width (their tests check it): no product
 # and sum may be fused into one FMA, which AVX-512 would otherwise allow the compiler to do.
 set_source_files_properties(
-  BandWindows.cxx NearestLanes.cxx FieldCombination.cxx GaussianDerivatives.cxx LineGradient.cxx
+  BandWindows.cxx BilateralFilter.cxx NearestLanes.cxx FieldCombination.cxx GaussianDerivatives.cxx
+  LineGradient.cxx
   PROPERTIES
   COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>")
 

@@ -1,5 +1,6 @@
 #include "StrokeSegmentation.h"
 
+#include "BilateralFilter.h"
 #include "Error.h"
 #include "GeodesicSweep.h"
 
@@ -103,6 +104,27 @@ cv::Mat View(const Raster<float>& r)
 {
   return cv::Mat(r.height, r.width, CV_32FC(r.channels), const_cast<float*>(r.data.data()));
 }
+
+// Whether every value lies in 0..255 (a NaN does not), in blocks that the compiler vectorizes.
+bool AllGreyLevels(const std::vector<float>& values)
+{
+  constexpr std::size_t Block = 4096;
+  for (std::size_t first = 0; first < values.size(); first += Block)
+  {
+    const std::size_t last = std::min(first + Block, values.size());
+    unsigned char inside = 1;
+    for (std::size_t i = first; i < last; ++i)
+    {
+      inside &= static_cast<unsigned char>(values[i] >= 0.0f) &
+        static_cast<unsigned char>(values[i] <= 255.0f);
+    }
+    if (!inside)
+    {
+      return false;
+    }
+  }
+  return !values.empty();
+}
 } // namespace
 
 Raster<float> SmoothGrey(const Raster<float>& grey, const SegmentationOptions& options)
@@ -113,7 +135,7 @@ Raster<float> SmoothGrey(const Raster<float>& grey, const SegmentationOptions& o
 }
 
 void SmoothGrey(const Raster<float>& grey, const SegmentationOptions& options, Raster<float>& out,
-  std::vector<unsigned char>* scratch)
+  std::vector<std::int32_t>* scratch)
 {
   if (options.bilateralDiameter <= 0)
   {
@@ -122,27 +144,19 @@ void SmoothGrey(const Raster<float>& grey, const SegmentationOptions& options, R
   }
   Reshape(out, grey.width, grey.height, 1, 0.0f);
   cv::Mat dst = View(out);
-  const auto range = std::minmax_element(grey.data.begin(), grey.data.end());
-  if (range.first != grey.data.end() && *range.first >= 0.0f && *range.second <= 255.0f)
+  if (AllGreyLevels(grey.data))
   {
-    // Grey levels 0..255, as images are read: OpenCV's 8-bit bilateral filter is about twice
-    // as fast as its float one, and rounding to whole grey levels is far below its sigma.
-    std::vector<unsigned char> local;
-    std::vector<unsigned char>& bytes = scratch ? *scratch : local;
-    const std::size_t n = grey.data.size();
-    bytes.resize(2 * n);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      bytes[i] = static_cast<unsigned char>(grey.data[i] + 0.5f);
-    }
-    cv::Mat in8(grey.height, grey.width, CV_8U, bytes.data());
-    cv::Mat out8(grey.height, grey.width, CV_8U, bytes.data() + n);
-    cv::bilateralFilter(in8, out8, options.bilateralDiameter, options.bilateralSigmaColor,
-      options.bilateralSigmaSpace, cv::BORDER_REPLICATE);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      out.data[i] = bytes[n + i];
-    }
+    // Grey levels 0..255, as images are read: rounded to whole levels, far below the filter's
+    // sigma, and smoothed by the filter SegmentImage applies tile by tile.
+    const detail::BilateralWeights weights = detail::MakeBilateralWeights(
+      options.bilateralDiameter, options.bilateralSigmaColor, options.bilateralSigmaSpace);
+    std::vector<std::int32_t> local;
+    std::vector<std::int32_t>& levels = scratch ? *scratch : local;
+    detail::ClampedGreyLevels(
+      grey.data.data(), grey.width, grey.height, 0, 0, grey.width, grey.height, weights.radius,
+      levels);
+    detail::BilateralBlockWidest()(
+      weights, levels.data(), grey.width, grey.height, out.data.data(), grey.width);
     return;
   }
   cv::bilateralFilter(View(grey), dst, options.bilateralDiameter, options.bilateralSigmaColor,
@@ -752,9 +766,9 @@ namespace
 // The smoothed grey levels around a tile, made the first time the geodesic sweep reaches the
 // tile (grey levels 0..255; other ranges are smoothed whole at the start). A tile's step costs
 // read the smoothed grey 2 pixels beyond it, which the bilateral filter makes from the grey
-// image its radius further out. OpenCV's filter on a view into a larger image reads the real
-// pixels beyond the view, and replicates only the image's own border, so every value is the
-// one the whole-image pass gives.
+// image its radius further out: the filter is applied to that rectangle (cut to the image) from
+// the levels around it, the image's border replicated as SmoothGrey replicates it, so every value
+// is the one the whole-image pass gives.
 class TileSmoothing
 {
 public:
@@ -764,19 +778,25 @@ public:
     , W(ws.grey.width)
     , H(ws.grey.height)
   {
-    double low = 0.0, high = 0.0;
-    cv::minMaxIdx(View(ws.grey), &low, &high);
-    // Grey levels 0..255 are filtered as 8-bit values, as SmoothGrey does.
-    EightBit = low >= 0.0 && high <= 255.0;
-    if (!EightBit && options.bilateralDiameter > 0)
+    // Grey levels 0..255 are filtered as whole levels, as SmoothGrey does.
+    EightBit = AllGreyLevels(ws.grey.data);
+    if (options.bilateralDiameter <= 0)
     {
-      // OpenCV's float bilateral filter scales its range table to the values in its view, so a
-      // tile would not give the whole image's values: other grey ranges are smoothed at once.
-      Reshape(ws.smooth, W, H, 1, 0.0f);
-      cv::Mat target = View(ws.smooth);
-      cv::bilateralFilter(View(ws.grey), target, options.bilateralDiameter,
-        options.bilateralSigmaColor, options.bilateralSigmaSpace, cv::BORDER_REPLICATE);
+      return;
     }
+    if (EightBit)
+    {
+      Weights = detail::MakeBilateralWeights(
+        options.bilateralDiameter, options.bilateralSigmaColor, options.bilateralSigmaSpace);
+      Block = detail::BilateralBlockWidest();
+      return;
+    }
+    // OpenCV's float bilateral filter scales its range table to the values in its view, so a
+    // tile would not give the whole image's values: other grey ranges are smoothed at once.
+    Reshape(ws.smooth, W, H, 1, 0.0f);
+    cv::Mat target = View(ws.smooth);
+    cv::bilateralFilter(View(ws.grey), target, options.bilateralDiameter,
+      options.bilateralSigmaColor, options.bilateralSigmaSpace, cv::BORDER_REPLICATE);
   }
 
   // Fills the tile's grey levels and gradient (StepTilePreparer); called from the sweep's threads.
@@ -789,42 +809,29 @@ public:
       TileSobel(tile);
       return;
     }
-    // The tile grown by 2 (what the costs read), and that grown by the filter's radius.
-    const cv::Rect image(0, 0, W, H);
-    const cv::Rect out = cv::Rect(tile.X - 2, tile.Y - 2, StepTile::GreyStride,
-                           StepTile::GreyStride) & image;
-    const int r = d / 2;
-    const cv::Rect in = cv::Rect(out.x - r, out.y - r, out.width + 2 * r, out.height + 2 * r) &
-      image;
-    tile.Bytes.resize(static_cast<std::size_t>(in.area() + out.area()));
-    cv::Mat in8(in.height, in.width, CV_8U, tile.Bytes.data());
-    cv::Mat out8(out.height, out.width, CV_8U, tile.Bytes.data() + in.area());
-    for (int y = 0; y < in.height; ++y)
-    {
-      const float* row = Ws.grey.data.data() + static_cast<std::size_t>(in.y + y) * W + in.x;
-      unsigned char* bytes = in8.ptr<unsigned char>(y);
-      for (int x = 0; x < in.width; ++x)
-      {
-        bytes[x] = static_cast<unsigned char>(row[x] + 0.5f);
-      }
-    }
-    cv::bilateralFilter(in8(out - in.tl()), out8, d, Options.bilateralSigmaColor,
-      Options.bilateralSigmaSpace, cv::BORDER_REPLICATE);
+    // The tile grown by 2 (what the costs read) and cut to the image, at (ox, oy) in tile.Grey.
     constexpr int S = StepTile::GreyStride;
-    const bool inside = out.width == S; // no column clamped
-    for (int j = 0; j < S; ++j)
+    const int x0 = std::max(tile.X - 2, 0), y0 = std::max(tile.Y - 2, 0);
+    const int x1 = std::min(tile.X - 2 + S, W), y1 = std::min(tile.Y - 2 + S, H);
+    const int ox = x0 - (tile.X - 2), oy = y0 - (tile.Y - 2);
+    detail::ClampedGreyLevels(
+      Ws.grey.data.data(), W, H, x0, y0, x1 - x0, y1 - y0, Weights.radius, tile.Levels);
+    float* grey = tile.Grey.data();
+    Block(Weights, tile.Levels.data(), x1 - x0, y1 - y0, grey + oy * S + ox, S);
+    if (x1 - x0 < S || y1 - y0 < S)
     {
-      const unsigned char* row =
-        out8.ptr<unsigned char>(std::clamp(tile.Y - 2 + j, 0, H - 1) - out.y);
-      float* grey = tile.Grey.data() + j * S;
-      if (inside)
+      // Positions beyond the image take the value of the nearest pixel inside it.
+      for (int j = 0; j < S; ++j)
       {
-        std::copy(row, row + S, grey);
-        continue;
-      }
-      for (int i = 0; i < S; ++i)
-      {
-        grey[i] = row[std::clamp(tile.X - 2 + i, 0, W - 1) - out.x];
+        const int sj = std::clamp(j, oy, oy + (y1 - y0) - 1);
+        for (int i = 0; i < S; ++i)
+        {
+          const int si = std::clamp(i, ox, ox + (x1 - x0) - 1);
+          if (si != i || sj != j)
+          {
+            grey[j * S + i] = grey[sj * S + si];
+          }
+        }
       }
     }
     TileSobel(tile);
@@ -835,6 +842,8 @@ private:
   SegmentationWorkspace& Ws;
   int W, H;
   bool EightBit = true;
+  detail::BilateralWeights Weights;
+  detail::BilateralBlockFunction Block = nullptr;
 };
 } // namespace
 

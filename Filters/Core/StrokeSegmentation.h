@@ -51,10 +51,11 @@ void GreyImage(const Raster<float>& image, Raster<float>& grey);
 
 /// The grey image after the bilateral filter of the options (a copy when it is off).
 Raster<float> SmoothGrey(const Raster<float>& grey, const SegmentationOptions& options);
-/// (Grey levels all within 0..255 are filtered as 8-bit values, the others as floats; scratch,
-/// when given, holds the 8-bit copies between calls.)
+/// (Grey levels all within 0..255 are rounded to whole levels and filtered by the project's own
+/// filter, which SegmentImage applies tile by tile; other ranges by OpenCV's float filter.
+/// scratch, when given, holds the levels between calls.)
 void SmoothGrey(const Raster<float>& grey, const SegmentationOptions& options, Raster<float>& out,
-  std::vector<unsigned char>* scratch = nullptr);
+  std::vector<std::int32_t>* scratch = nullptr);
 
 /// The 3x3 Sobel gradient, scaled to grey levels per pixel: channel 0 d/dx, channel 1 d/dy.
 Raster<float> SobelGradient(const Raster<float>& grey);

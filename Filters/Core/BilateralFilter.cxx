@@ -1,0 +1,202 @@
+#include "BilateralFilter.h"
+
+#include "CpuFeatures.h"
+#include "Error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+// The AVX-512 version is compiled for it by a target pragma and called only where the processor
+// reports it; the file is compiled with contraction off, so both versions round alike.
+#define TFD_HAVE_AVX512_BILATERAL 1
+#else
+#define TFD_HAVE_AVX512_BILATERAL 0
+#endif
+
+namespace tfd
+{
+namespace detail
+{
+
+BilateralWeights MakeBilateralWeights(int diameter, double sigmaColor, double sigmaSpace)
+{
+  if (diameter < 1 || diameter > 31)
+  {
+    throw Error("the bilateral diameter must be 1 to 31 pixels, got " + std::to_string(diameter));
+  }
+  if (!(sigmaColor > 0.0 && sigmaSpace > 0.0 && std::isfinite(sigmaColor) &&
+        std::isfinite(sigmaSpace)))
+  {
+    throw Error("the bilateral sigmas must be positive numbers");
+  }
+  BilateralWeights w;
+  w.radius = std::max(diameter / 2, 1);
+  const int r = w.radius;
+  const double space = -0.5 / (sigmaSpace * sigmaSpace);
+  const double color = -0.5 / (sigmaColor * sigmaColor);
+  for (int dy = -r; dy <= r; ++dy)
+  {
+    for (int dx = -r; dx <= r; ++dx)
+    {
+      const int r2 = dx * dx + dy * dy;
+      if (r2 <= r * r)
+      {
+        w.dx.push_back(dx);
+        w.dy.push_back(dy);
+        w.space.push_back(static_cast<float>(std::exp(space * r2)));
+      }
+    }
+  }
+  for (int c = 0; c < 256; ++c)
+  {
+    w.color[c] = static_cast<float>(std::exp(color * c * c));
+  }
+  return w;
+}
+
+void ClampedGreyLevels(const float* grey, int w, int h, int x0, int y0, int width, int height,
+  int radius, std::vector<std::int32_t>& levels)
+{
+  const int pw = width + 2 * radius, ph = height + 2 * radius;
+  levels.resize(static_cast<std::size_t>(pw) * static_cast<std::size_t>(ph));
+  const int left = x0 - radius;
+  const bool inside = left >= 0 && left + pw <= w; // no column clamped
+  for (int j = 0; j < ph; ++j)
+  {
+    const float* row = grey + static_cast<std::size_t>(std::clamp(y0 - radius + j, 0, h - 1)) *
+        static_cast<std::size_t>(w);
+    std::int32_t* out = levels.data() + static_cast<std::size_t>(j) * pw;
+    if (inside)
+    {
+      const float* in = row + left;
+      for (int i = 0; i < pw; ++i)
+      {
+        out[i] = static_cast<std::int32_t>(in[i] + 0.5f);
+      }
+      continue;
+    }
+    for (int i = 0; i < pw; ++i)
+    {
+      out[i] = static_cast<std::int32_t>(row[std::clamp(left + i, 0, w - 1)] + 0.5f);
+    }
+  }
+}
+
+void BilateralBlockPixels(const BilateralWeights& weights, const std::int32_t* levels, int width,
+  int height, float* out, std::size_t outStride)
+{
+  const int r = weights.radius;
+  const std::ptrdiff_t pw = width + 2 * r;
+  const std::size_t taps = weights.space.size();
+  for (int y = 0; y < height; ++y)
+  {
+    const std::int32_t* centre = levels + (y + r) * pw + r;
+    float* row = out + static_cast<std::size_t>(y) * outStride;
+    for (int x = 0; x < width; ++x)
+    {
+      const std::int32_t v = centre[x];
+      float sum = 0.0f, wsum = 0.0f;
+      for (std::size_t k = 0; k < taps; ++k)
+      {
+        const std::int32_t n = centre[x + weights.dy[k] * pw + weights.dx[k]];
+        const float wk = weights.space[k] * weights.color[std::abs(n - v)];
+        sum = sum + static_cast<float>(n) * wk;
+        wsum = wsum + wk;
+      }
+      row[x] = static_cast<float>(std::lrint(sum / wsum));
+    }
+  }
+}
+
+#if TFD_HAVE_AVX512_BILATERAL
+namespace
+{
+#pragma GCC push_options
+#pragma GCC target("avx512f")
+
+// The colour weight of each lane's difference c = 0..255 from the table held in 16 registers:
+// a two-table permute picks among 32 entries by c's low five bits, and c's bits 5, 6 and 7 pick
+// among the eight permutes; differences below 64, the common case away from edges, need two.
+inline __m512 ColorWeights(const __m512 (&table)[16], __m512i c, __mmask16 lanes)
+{
+  const __mmask16 b5 = _mm512_test_epi32_mask(c, _mm512_set1_epi32(32));
+  if (_mm512_mask_cmpge_epi32_mask(lanes, c, _mm512_set1_epi32(64)) == 0)
+  {
+    return _mm512_mask_blend_ps(b5, _mm512_permutex2var_ps(table[0], c, table[1]),
+      _mm512_permutex2var_ps(table[2], c, table[3]));
+  }
+  __m512 q[4];
+  for (int k = 0; k < 4; ++k)
+  {
+    q[k] = _mm512_mask_blend_ps(b5, _mm512_permutex2var_ps(table[4 * k], c, table[4 * k + 1]),
+      _mm512_permutex2var_ps(table[4 * k + 2], c, table[4 * k + 3]));
+  }
+  const __mmask16 b6 = _mm512_test_epi32_mask(c, _mm512_set1_epi32(64));
+  const __mmask16 b7 = _mm512_test_epi32_mask(c, _mm512_set1_epi32(128));
+  return _mm512_mask_blend_ps(b7, _mm512_mask_blend_ps(b6, q[0], q[1]),
+    _mm512_mask_blend_ps(b6, q[2], q[3]));
+}
+
+void BilateralBlockAVX512(const BilateralWeights& weights, const std::int32_t* levels, int width,
+  int height, float* out, std::size_t outStride)
+{
+  const int r = weights.radius;
+  const std::ptrdiff_t pw = width + 2 * r;
+  const int taps = static_cast<int>(weights.space.size());
+  __m512 table[16];
+  for (int k = 0; k < 16; ++k)
+  {
+    table[k] = _mm512_loadu_ps(weights.color + 16 * k);
+  }
+  for (int y = 0; y < height; ++y)
+  {
+    const std::int32_t* centre = levels + (y + r) * pw + r;
+    float* row = out + static_cast<std::size_t>(y) * outStride;
+    for (int x = 0; x < width; x += 16)
+    {
+      const int left = width - x;
+      const __mmask16 lanes = left >= 16 ? __mmask16(0xffff) : __mmask16((1u << left) - 1u);
+      const __m512i v = _mm512_maskz_loadu_epi32(lanes, centre + x);
+      __m512 sum = _mm512_setzero_ps(), wsum = _mm512_setzero_ps();
+      for (int k = 0; k < taps; ++k)
+      {
+        const __m512i n =
+          _mm512_maskz_loadu_epi32(lanes, centre + x + weights.dy[k] * pw + weights.dx[k]);
+        const __m512i c = _mm512_abs_epi32(_mm512_sub_epi32(n, v));
+        const __m512 wk =
+          _mm512_mul_ps(_mm512_set1_ps(weights.space[k]), ColorWeights(table, c, lanes));
+        sum = _mm512_add_ps(sum, _mm512_mul_ps(_mm512_cvtepi32_ps(n), wk));
+        wsum = _mm512_add_ps(wsum, wk);
+      }
+      // Rounded to the nearest level, ties to even, as lrint does in the default rounding mode.
+      const __m512 level =
+        _mm512_cvtepi32_ps(_mm512_cvtps_epi32(_mm512_maskz_div_ps(lanes, sum, wsum)));
+      _mm512_mask_storeu_ps(row + x, lanes, level);
+    }
+  }
+}
+
+#pragma GCC pop_options
+} // namespace
+#endif
+
+BilateralBlockFunction BilateralBlock16()
+{
+#if TFD_HAVE_AVX512_BILATERAL
+  return HasAvx512() ? &BilateralBlockAVX512 : nullptr;
+#else
+  return nullptr;
+#endif
+}
+
+BilateralBlockFunction BilateralBlockWidest()
+{
+  const BilateralBlockFunction wide = BilateralBlock16();
+  return wide ? wide : &BilateralBlockPixels;
+}
+
+} // namespace detail
+} // namespace tfd

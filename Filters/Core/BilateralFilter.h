@@ -1,0 +1,66 @@
+// BilateralFilter: the edge-preserving smoothing of the grey image before its gradient (paper 2,
+// IV-A), for grey levels 0..255.
+//
+// Each pixel becomes the mean of the pixels within a disk around it, each weighted by a space
+// weight that falls with its distance and a colour weight that falls with its grey-level
+// difference from the pixel, rounded to the nearest level. The filter works on blocks of levels
+// already grown by the disk's radius, so a tile of the image is smoothed exactly as the whole
+// image is: the geodesic sweep smooths only the tiles it reaches, and SmoothGrey the whole image,
+// with the same result at every pixel.
+//
+// A pixel at a time, or sixteen pixels in AVX-512 lanes where the processor has it (picked once,
+// at run time); both do the same float operations in the same order, so they leave the same
+// bits. Internal to tfdCore.
+#ifndef tfd_BilateralFilter_h
+#define tfd_BilateralFilter_h
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace tfd
+{
+namespace detail
+{
+
+/// The taps of a filter of diameter d: the offsets (dx, dy) with dx^2 + dy^2 <= r^2,
+/// r = max(d / 2, 1), row by row, each with its space weight exp(-(dx^2 + dy^2) / (2 sigmaSpace^2));
+/// and the colour weight exp(-c^2 / (2 sigmaColor^2)) of each grey-level difference c = 0..255.
+struct BilateralWeights
+{
+  int radius = 1;
+  std::vector<int> dx, dy;
+  std::vector<float> space;
+  float color[256] = {};
+};
+
+/// Throws tfd::Error unless 1 <= diameter <= 31 and both sigmas are positive and finite.
+BilateralWeights MakeBilateralWeights(int diameter, double sigmaColor, double sigmaSpace);
+
+/// Grey levels int(g + 0.5) of the w x h float image `grey` (values 0..255) on the rectangle
+/// x0 .. x0 + width - 1, y0 .. y0 + height - 1 grown by `radius` on every side, positions beyond
+/// the image taking the nearest pixel's level; (width + 2 radius) x (height + 2 radius) values.
+void ClampedGreyLevels(const float* grey, int w, int h, int x0, int y0, int width, int height,
+  int radius, std::vector<std::int32_t>& levels);
+
+/// Smooths a width x height block whose levels (grown by the weights' radius, as
+/// ClampedGreyLevels makes them) are given: out[y * outStride + x] receives the grey level
+/// nearest to sum_k w_k v_k / sum_k w_k over the taps in order, v_k the tap's level and
+/// w_k = space_k * color[|v_k - v|] (v the pixel's own level).
+using BilateralBlockFunction = void (*)(const BilateralWeights& weights,
+  const std::int32_t* levels, int width, int height, float* out, std::size_t outStride);
+
+/// A pixel at a time.
+void BilateralBlockPixels(const BilateralWeights& weights, const std::int32_t* levels, int width,
+  int height, float* out, std::size_t outStride);
+
+/// Sixteen pixels at a time, or nullptr where the processor lacks AVX-512.
+BilateralBlockFunction BilateralBlock16();
+
+/// The widest this processor runs.
+BilateralBlockFunction BilateralBlockWidest();
+
+} // namespace detail
+} // namespace tfd
+
+#endif
