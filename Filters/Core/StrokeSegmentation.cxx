@@ -74,7 +74,11 @@ Raster<float> GreyImage(const Raster<float>& image)
 
 void GreyImage(const Raster<float>& image, Raster<float>& grey)
 {
-  Reshape(grey, image.width, image.height, 1, 0.0f);
+  // Every value is written below: no fill first.
+  grey.width = image.width;
+  grey.height = image.height;
+  grey.channels = 1;
+  grey.data.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
   const std::size_t n = grey.data.size();
   const std::size_t c = static_cast<std::size_t>(image.channels);
   std::size_t i = 0;
@@ -590,6 +594,8 @@ bool SegmentRegionsWith(const std::vector<std::vector<std::size_t>>& strokePixel
     cv::floodFill(labels, cv::Point(0, 0), 2, nullptr, 0, 0, 8);
     // Overlap with each earlier region decides whether the new one covers it there.
     const int label = static_cast<int>(k) + 1;
+    // (Unlabelled pixels, the most, are counted apart: a count in memory per pixel would chain
+    // every increment to the one before.)
     std::vector<std::size_t> overlap(static_cast<std::size_t>(label), 0);
     for (int y = 1; y < bh - 1; ++y)
     {
@@ -597,10 +603,19 @@ bool SegmentRegionsWith(const std::vector<std::vector<std::size_t>>& strokePixel
       const int* old = regions.data.data() + static_cast<std::size_t>(y0 + y - 1) * w + x0;
       for (int x = 0; x < bw - 2; ++x)
       {
-        overlap[static_cast<std::size_t>(old[x])] += mine[x] != 2;
+        if (old[x] != 0)
+        {
+          overlap[static_cast<std::size_t>(old[x])] += mine[x] != 2;
+        }
       }
     }
-    overlap[0] = 0;
+    std::vector<unsigned char> covers(static_cast<std::size_t>(label), 1);
+    for (std::size_t o = 1; o < covers.size(); ++o)
+    {
+      covers[o] = static_cast<double>(overlap[o]) >= options.coverFraction * sizes[o];
+    }
+    std::vector<std::size_t> taken(static_cast<std::size_t>(label), 0);
+    std::size_t unlabelled = 0;
     for (int y = 1; y < bh - 1; ++y)
     {
       const int* mine = labels.ptr<int>(y) + 1;
@@ -608,14 +623,25 @@ bool SegmentRegionsWith(const std::vector<std::vector<std::size_t>>& strokePixel
       for (int x = 0; x < bw - 2; ++x)
       {
         const std::size_t o = static_cast<std::size_t>(old[x]);
-        if (mine[x] != 2 &&
-          (o == 0 || static_cast<double>(overlap[o]) >= options.coverFraction * sizes[o]))
+        if (mine[x] != 2 && covers[o])
         {
           old[x] = label;
-          --sizes[o];
-          ++sizes[static_cast<std::size_t>(label)];
+          if (o == 0)
+          {
+            ++unlabelled;
+          }
+          else
+          {
+            ++taken[o];
+          }
         }
       }
+    }
+    taken[0] = unlabelled;
+    for (std::size_t o = 0; o < taken.size(); ++o)
+    {
+      sizes[o] -= taken[o];
+      sizes[static_cast<std::size_t>(label)] += taken[o];
     }
     GrowBox(all, reached[0], reached[2]);
     GrowBox(all, reached[1], reached[3]);
