@@ -56,7 +56,7 @@ target_include_directories(tfdCore SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 # and sum may be fused into one FMA, which AVX-512 would otherwise allow the compiler to do.
 set_source_files_properties(
   BandWindows.cxx BilateralFilter.cxx NearestLanes.cxx FieldCombination.cxx GaussianDerivatives.cxx
-  LineGradient.cxx
+  GeodesicSweep.cxx LineGradient.cxx
   PROPERTIES
   COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>")
 

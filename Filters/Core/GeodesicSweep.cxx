@@ -91,8 +91,54 @@ void FillTileGradient(StepTile& tile, const float* gradient, int w, int h)
   }
 }
 
+namespace
+{
+#if TFD_SWEEP_WIDE
+// TileSobel sixteen positions at a time, the same operations in the same order.
+TFD_SWEEP_TARGET void TileSobelWide(StepTile& tile)
+{
+  constexpr int G = StepTile::GradientStride, S = StepTile::GreyStride;
+  const __m512 two = _mm512_set1_ps(2.0f), eighth = _mm512_set1_ps(0.125f);
+  for (int j = 0; j < G; ++j)
+  {
+    const float* up = tile.Grey.data() + j * S;
+    const float* mid = up + S;
+    const float* dn = mid + S;
+    float* gx = tile.Gx.data() + j * G;
+    float* gy = tile.Gy.data() + j * G;
+    for (int i = 0; i < G; i += 16)
+    {
+      const __mmask16 m = G - i >= 16 ? __mmask16(0xffff) : __mmask16((1u << (G - i)) - 1u);
+      const __m512 ul = _mm512_maskz_loadu_ps(m, up + i), ux = _mm512_maskz_loadu_ps(m, up + i + 1),
+                   ur = _mm512_maskz_loadu_ps(m, up + i + 2);
+      const __m512 ml = _mm512_maskz_loadu_ps(m, mid + i), mr = _mm512_maskz_loadu_ps(m, mid + i + 2);
+      const __m512 dl = _mm512_maskz_loadu_ps(m, dn + i), dx = _mm512_maskz_loadu_ps(m, dn + i + 1),
+                   dr = _mm512_maskz_loadu_ps(m, dn + i + 2);
+      const __m512 vx = _mm512_mul_ps(eighth,
+        _mm512_add_ps(_mm512_add_ps(_mm512_sub_ps(ur, ul),
+                        _mm512_mul_ps(two, _mm512_sub_ps(mr, ml))),
+          _mm512_sub_ps(dr, dl)));
+      const __m512 vy = _mm512_mul_ps(eighth,
+        _mm512_add_ps(_mm512_add_ps(_mm512_sub_ps(dl, ul),
+                        _mm512_mul_ps(two, _mm512_sub_ps(dx, ux))),
+          _mm512_sub_ps(dr, ur)));
+      _mm512_mask_storeu_ps(gx + i, m, vx);
+      _mm512_mask_storeu_ps(gy + i, m, vy);
+    }
+  }
+}
+#endif
+} // namespace
+
 void TileSobel(StepTile& tile)
 {
+#if TFD_SWEEP_WIDE
+  if (detail::HasAvx512())
+  {
+    TileSobelWide(tile);
+    return;
+  }
+#endif
   // Gradient position (i, j) is grey position (i + 1, j + 1): the same sums in the same order as
   // SobelGradient, whose clamped neighbours at the border are the replicated values here.
   constexpr int G = StepTile::GradientStride, S = StepTile::GreyStride;
@@ -193,6 +239,85 @@ void TileStepCosts(const StepTile& tile, int w, int h, float gamma2, float* cost
     }
   }
 }
+
+#if TFD_SWEEP_WIDE
+// Cost() in sixteen lanes, the same operations in the same order.
+TFD_SWEEP_TARGET inline __m512 CostWide(__m512 gxa, __m512 gxb, __m512 gya, __m512 gyb,
+  __m512 greyA, __m512 greyB, float dx, float dy, float gamma2)
+{
+  const __m512 half = _mm512_set1_ps(0.5f);
+  const __m512 mx = _mm512_mul_ps(half, _mm512_add_ps(gxa, gxb));
+  const __m512 my = _mm512_mul_ps(half, _mm512_add_ps(gya, gyb));
+  const __m512 along = _mm512_max_ps(
+    _mm512_abs_ps(_mm512_add_ps(_mm512_mul_ps(mx, _mm512_set1_ps(dx)),
+      _mm512_mul_ps(my, _mm512_set1_ps(dy)))),
+    _mm512_abs_ps(_mm512_sub_ps(greyB, greyA)));
+  const __m512 g2 = _mm512_set1_ps(gamma2);
+  return _mm512_sqrt_ps(_mm512_add_ps(
+    _mm512_set1_ps(dx * dx + dy * dy), _mm512_mul_ps(_mm512_mul_ps(g2, along), along)));
+}
+
+// TileStepCosts sixteen pixels at a time where a tile row has them; the rest as there.
+TFD_SWEEP_TARGET void TileStepCostsWide(
+  const StepTile& tile, int w, int h, float gamma2, float* costs)
+{
+  constexpr int G = StepTile::GradientStride, S = StepTile::GreyStride;
+  const int nx = std::min(StepTileSize, w - tile.X), ny = std::min(StepTileSize, h - tile.Y);
+  const float* Gx = tile.Gx.data();
+  const float* Gy = tile.Gy.data();
+  const float* Grey = tile.Grey.data();
+  for (int j = 0; j < ny; ++j)
+  {
+    const int g0 = (j + 1) * G + 1, s0 = (j + 2) * S + 2; // the row's first pixel
+    float* out = costs + 4 * (static_cast<std::size_t>(tile.Y + j) * w + tile.X);
+    int i = 0;
+    for (; i + 16 <= nx; i += 16)
+    {
+      const int ga = g0 + i, sa = s0 + i;
+      const __m512 gxa = _mm512_loadu_ps(Gx + ga), gya = _mm512_loadu_ps(Gy + ga);
+      const __m512 greyA = _mm512_loadu_ps(Grey + sa);
+      __m512 c[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        const int gb = ga + StepDy[k] * G + StepDx[k], sb = sa + StepDy[k] * S + StepDx[k];
+        c[k] = CostWide(gxa, _mm512_loadu_ps(Gx + gb), gya, _mm512_loadu_ps(Gy + gb), greyA,
+          _mm512_loadu_ps(Grey + sb), static_cast<float>(StepDx[k]),
+          static_cast<float>(StepDy[k]), gamma2);
+      }
+      // Four costs per pixel: transpose the 4 x 16 lanes into 16 runs of four.
+      const __m512 t0 = _mm512_unpacklo_ps(c[0], c[1]), t1 = _mm512_unpackhi_ps(c[0], c[1]);
+      const __m512 t2 = _mm512_unpacklo_ps(c[2], c[3]), t3 = _mm512_unpackhi_ps(c[2], c[3]);
+      const __m512 u0 = _mm512_castpd_ps(
+        _mm512_unpacklo_pd(_mm512_castps_pd(t0), _mm512_castps_pd(t2)));
+      const __m512 u1 = _mm512_castpd_ps(
+        _mm512_unpackhi_pd(_mm512_castps_pd(t0), _mm512_castps_pd(t2)));
+      const __m512 u2 = _mm512_castpd_ps(
+        _mm512_unpacklo_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
+      const __m512 u3 = _mm512_castpd_ps(
+        _mm512_unpackhi_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
+      // u0 holds pixels 0, 4, 8, 12 (one per 128-bit lane), u1 1, 5, 9, 13, and so on.
+      const __m512 v0 = _mm512_shuffle_f32x4(u0, u1, 0x44), v1 = _mm512_shuffle_f32x4(u0, u1, 0xee);
+      const __m512 v2 = _mm512_shuffle_f32x4(u2, u3, 0x44), v3 = _mm512_shuffle_f32x4(u2, u3, 0xee);
+      float* o = out + 4 * i;
+      _mm512_storeu_ps(o, _mm512_shuffle_f32x4(v0, v2, 0x88));
+      _mm512_storeu_ps(o + 16, _mm512_shuffle_f32x4(v0, v2, 0xdd));
+      _mm512_storeu_ps(o + 32, _mm512_shuffle_f32x4(v1, v3, 0x88));
+      _mm512_storeu_ps(o + 48, _mm512_shuffle_f32x4(v1, v3, 0xdd));
+    }
+    for (; i < nx; ++i)
+    {
+      const int ga = g0 + i, sa = s0 + i;
+      for (int k = 0; k < 4; ++k)
+      {
+        const int gb = ga + StepDy[k] * G + StepDx[k], sb = sa + StepDy[k] * S + StepDx[k];
+        const float dx = static_cast<float>(StepDx[k]), dy = static_cast<float>(StepDy[k]);
+        out[4 * i + k] = Cost(Gx[ga], Gx[gb], Gy[ga], Gy[gb], Grey[sa], Grey[sb], dx, dy,
+          dx * dx + dy * dy, 0.5f, gamma2);
+      }
+    }
+  }
+}
+#endif
 
 void Pause(int spin)
 {
@@ -504,13 +629,19 @@ private:
     }
     const __m512i steps = _mm512_setr_epi32(Packed[0], Packed[1], Packed[2], 0, Packed[3], 0,
       Packed[4], 0, Packed[5], Packed[6], Packed[7], 0, 0, 0, 0, 0);
-    alignas(64) std::int32_t where[16], which[16];
-    _mm512_store_si512(where, _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(p)), steps));
-    _mm512_store_si512(which, bucket);
-    for (unsigned q = queued; q != 0; q &= q - 1)
+    __m512i where = _mm512_maskz_compress_epi32(
+      queued, _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(p)), steps));
+    __m512i which = _mm512_maskz_compress_epi32(queued, bucket);
+    for (int n = __builtin_popcount(queued);;)
     {
-      const int k = __builtin_ctz(q);
-      Queue1(static_cast<std::size_t>(which[k]), static_cast<std::uint32_t>(where[k]));
+      Queue1(static_cast<std::size_t>(static_cast<unsigned>(_mm512_cvtsi512_si32(which))),
+        static_cast<std::uint32_t>(_mm512_cvtsi512_si32(where)));
+      if (--n == 0)
+      {
+        break;
+      }
+      where = _mm512_alignr_epi32(where, where, 1);
+      which = _mm512_alignr_epi32(which, which, 1);
     }
   }
 
@@ -667,7 +798,16 @@ private:
         Tile.X = tx << StepTileShift;
         Tile.Y = ty << StepTileShift;
         (*Shared.Prepare)(Tile);
-        TileStepCosts(Tile, Shared.W, Shared.H, Shared.Gamma2, Shared.C);
+#if TFD_SWEEP_WIDE
+        if (detail::HasAvx512())
+        {
+          TileStepCostsWide(Tile, Shared.W, Shared.H, Shared.Gamma2, Shared.C);
+        }
+        else
+#endif
+        {
+          TileStepCosts(Tile, Shared.W, Shared.H, Shared.Gamma2, Shared.C);
+        }
       }
       catch (...)
       {

@@ -557,6 +557,44 @@ TEST(StrokeSegmentation, ThreadsGiveTheSameDistancesAndRegions)
   EXPECT_EQ(singleStrokes.size(), 3u);
 }
 
+// A tile's Sobel gradient (sixteen lanes at a time where the processor has AVX-512) holds the
+// whole image's gradient at every position inside the image, to the bit, in the image's
+// interior and at its edges and corners.
+TEST(StrokeSegmentation, TileSobelIsTheWholeImagesGradient)
+{
+  const int w = 100, h = 77;
+  const tfd::Raster<float> grey = PaintImage(
+    w, h, [](int x, int y) { return InDisk(x, y, 40.0, 35.0, 25.0) ? 180.0f : 30.0f; }, 20.0f);
+  const tfd::Raster<float> gradient = tfd::SobelGradient(grey);
+  constexpr int G = tfd::StepTile::GradientStride;
+  for (const auto& corner : { std::make_pair(0, 0), std::make_pair(32, 32), std::make_pair(96, 64),
+         std::make_pair(64, 0) })
+  {
+    tfd::StepTile tile;
+    tile.X = corner.first;
+    tile.Y = corner.second;
+    tfd::FillTileGrey(tile, grey.data.data(), w, h);
+    tfd::TileSobel(tile);
+    int compared = 0, differ = 0;
+    for (int j = 0; j < G; ++j)
+    {
+      for (int i = 0; i < G; ++i)
+      {
+        const int x = tile.X - 1 + i, y = tile.Y - 1 + j;
+        if (x < 0 || y < 0 || x >= w || y >= h)
+        {
+          continue;
+        }
+        ++compared;
+        differ += std::memcmp(&tile.Gx[j * G + i], &gradient(x, y, 0), sizeof(float)) != 0;
+        differ += std::memcmp(&tile.Gy[j * G + i], &gradient(x, y, 1), sizeof(float)) != 0;
+      }
+    }
+    EXPECT_GT(compared, 0);
+    EXPECT_EQ(differ, 0) << "tile at " << tile.X << ", " << tile.Y;
+  }
+}
+
 // An error while making a tile's step costs ends the sweep on every thread and reaches the
 // caller; the same queue then serves a full sweep.
 TEST(StrokeSegmentation, ATileErrorEndsTheSweep)
