@@ -190,53 +190,60 @@ V Cost(V gxa, V gxb, V gya, V gyb, V greyA, V greyB, V dx, V dy, V length2, V ha
   }
 }
 
-// The costs of the tile's pixels inside the image, four per pixel, into costs (4 w h floats).
-void TileStepCosts(const StepTile& tile, int w, int h, float gamma2, float* costs)
+// The costs of row j of the tile from column `first` to nx - 1 (the columns inside the image),
+// four per pixel, into out (the row's first pixel's costs).
+void TileRowCosts(const StepTile& tile, int j, int first, int nx, float gamma2, float* out)
 {
   constexpr int G = StepTile::GradientStride, S = StepTile::GreyStride;
-  const int nx = std::min(StepTileSize, w - tile.X), ny = std::min(StepTileSize, h - tile.Y);
   const float* Gx = tile.Gx.data();
   const float* Gy = tile.Gy.data();
   const float* Grey = tile.Grey.data();
+  const int g0 = (j + 1) * G + 1, s0 = (j + 2) * S + 2; // the row's first pixel
+  int i = first;
+  using cv::v_float32x4;
+  const v_float32x4 half = cv::v_setall_f32(0.5f), g2 = cv::v_setall_f32(gamma2);
+  for (; i + 4 <= nx; i += 4)
+  {
+    const int ga = g0 + i, sa = s0 + i;
+    const v_float32x4 gxa = cv::v_load(Gx + ga), gya = cv::v_load(Gy + ga);
+    const v_float32x4 greyA = cv::v_load(Grey + sa);
+    v_float32x4 c[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      const int gb = ga + StepDy[k] * G + StepDx[k], sb = sa + StepDy[k] * S + StepDx[k];
+      const float dx = static_cast<float>(StepDx[k]), dy = static_cast<float>(StepDy[k]);
+      c[k] = Cost(gxa, cv::v_load(Gx + gb), gya, cv::v_load(Gy + gb), greyA,
+        cv::v_load(Grey + sb), cv::v_setall_f32(dx), cv::v_setall_f32(dy),
+        cv::v_setall_f32(dx * dx + dy * dy), half, g2);
+    }
+    v_float32x4 p0, p1, p2, p3;
+    cv::v_transpose4x4(c[0], c[1], c[2], c[3], p0, p1, p2, p3);
+    cv::v_store(out + 4 * i, p0);
+    cv::v_store(out + 4 * i + 4, p1);
+    cv::v_store(out + 4 * i + 8, p2);
+    cv::v_store(out + 4 * i + 12, p3);
+  }
+  for (; i < nx; ++i)
+  {
+    const int ga = g0 + i, sa = s0 + i;
+    for (int k = 0; k < 4; ++k)
+    {
+      const int gb = ga + StepDy[k] * G + StepDx[k], sb = sa + StepDy[k] * S + StepDx[k];
+      const float dx = static_cast<float>(StepDx[k]), dy = static_cast<float>(StepDy[k]);
+      out[4 * i + k] = Cost(Gx[ga], Gx[gb], Gy[ga], Gy[gb], Grey[sa], Grey[sb], dx, dy,
+        dx * dx + dy * dy, 0.5f, gamma2);
+    }
+  }
+}
+
+// The costs of the tile's pixels inside the image, four per pixel, into costs (4 w h floats).
+void TileStepCosts(const StepTile& tile, int w, int h, float gamma2, float* costs)
+{
+  const int nx = std::min(StepTileSize, w - tile.X), ny = std::min(StepTileSize, h - tile.Y);
   for (int j = 0; j < ny; ++j)
   {
-    const int g0 = (j + 1) * G + 1, s0 = (j + 2) * S + 2; // the row's first pixel
-    float* out = costs + 4 * (static_cast<std::size_t>(tile.Y + j) * w + tile.X);
-    int i = 0;
-    using cv::v_float32x4;
-    const v_float32x4 half = cv::v_setall_f32(0.5f), g2 = cv::v_setall_f32(gamma2);
-    for (; i + 4 <= nx; i += 4)
-    {
-      const int ga = g0 + i, sa = s0 + i;
-      const v_float32x4 gxa = cv::v_load(Gx + ga), gya = cv::v_load(Gy + ga);
-      const v_float32x4 greyA = cv::v_load(Grey + sa);
-      v_float32x4 c[4];
-      for (int k = 0; k < 4; ++k)
-      {
-        const int gb = ga + StepDy[k] * G + StepDx[k], sb = sa + StepDy[k] * S + StepDx[k];
-        const float dx = static_cast<float>(StepDx[k]), dy = static_cast<float>(StepDy[k]);
-        c[k] = Cost(gxa, cv::v_load(Gx + gb), gya, cv::v_load(Gy + gb), greyA,
-          cv::v_load(Grey + sb), cv::v_setall_f32(dx), cv::v_setall_f32(dy),
-          cv::v_setall_f32(dx * dx + dy * dy), half, g2);
-      }
-      v_float32x4 p0, p1, p2, p3;
-      cv::v_transpose4x4(c[0], c[1], c[2], c[3], p0, p1, p2, p3);
-      cv::v_store(out + 4 * i, p0);
-      cv::v_store(out + 4 * i + 4, p1);
-      cv::v_store(out + 4 * i + 8, p2);
-      cv::v_store(out + 4 * i + 12, p3);
-    }
-    for (; i < nx; ++i)
-    {
-      const int ga = g0 + i, sa = s0 + i;
-      for (int k = 0; k < 4; ++k)
-      {
-        const int gb = ga + StepDy[k] * G + StepDx[k], sb = sa + StepDy[k] * S + StepDx[k];
-        const float dx = static_cast<float>(StepDx[k]), dy = static_cast<float>(StepDy[k]);
-        out[4 * i + k] = Cost(Gx[ga], Gx[gb], Gy[ga], Gy[gb], Grey[sa], Grey[sb], dx, dy,
-          dx * dx + dy * dy, 0.5f, gamma2);
-      }
-    }
+    TileRowCosts(tile, j, 0, nx, gamma2,
+      costs + 4 * (static_cast<std::size_t>(tile.Y + j) * w + tile.X));
   }
 }
 
@@ -304,17 +311,7 @@ TFD_SWEEP_TARGET void TileStepCostsWide(
       _mm512_storeu_ps(o + 32, _mm512_shuffle_f32x4(v1, v3, 0x88));
       _mm512_storeu_ps(o + 48, _mm512_shuffle_f32x4(v1, v3, 0xdd));
     }
-    for (; i < nx; ++i)
-    {
-      const int ga = g0 + i, sa = s0 + i;
-      for (int k = 0; k < 4; ++k)
-      {
-        const int gb = ga + StepDy[k] * G + StepDx[k], sb = sa + StepDy[k] * S + StepDx[k];
-        const float dx = static_cast<float>(StepDx[k]), dy = static_cast<float>(StepDy[k]);
-        out[4 * i + k] = Cost(Gx[ga], Gx[gb], Gy[ga], Gy[gb], Grey[sa], Grey[sb], dx, dy,
-          dx * dx + dy * dy, 0.5f, gamma2);
-      }
-    }
+    TileRowCosts(tile, j, i, nx, gamma2, out);
   }
 }
 #endif
