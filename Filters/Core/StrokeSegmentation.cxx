@@ -72,7 +72,10 @@ Raster<float> GreyImage(const Raster<float>& image)
   return grey;
 }
 
-void GreyImage(const Raster<float>& image, Raster<float>& grey)
+namespace
+{
+// GreyImage, and whether every grey level lies in 0..255 (a NaN does not), in the same pass.
+bool GreyImageLevels(const Raster<float>& image, Raster<float>& grey)
 {
   // Every value is written below: no fill first.
   grey.width = image.width;
@@ -82,24 +85,39 @@ void GreyImage(const Raster<float>& image, Raster<float>& grey)
   const std::size_t n = grey.data.size();
   const std::size_t c = static_cast<std::size_t>(image.channels);
   std::size_t i = 0;
+  bool levels = n > 0;
   if (c == 3)
   {
     // Four pixels at a time, the same products and sums as below in the same order.
     using cv::v_float32x4;
     const v_float32x4 wr = cv::v_setall_f32(0.299f), wg = cv::v_setall_f32(0.587f),
                       wb = cv::v_setall_f32(0.114f);
+    const v_float32x4 zero = cv::v_setzero_f32(), top = cv::v_setall_f32(255.0f);
+    v_float32x4 inside = zero == zero;
     for (; i + 4 <= n; i += 4)
     {
       v_float32x4 r, g, b;
       cv::v_load_deinterleave(image.data.data() + 3 * i, r, g, b);
-      cv::v_store(grey.data.data() + i, wr * r + wg * g + wb * b);
+      const v_float32x4 v = wr * r + wg * g + wb * b;
+      cv::v_store(grey.data.data() + i, v);
+      inside = inside & (v >= zero) & (v <= top);
     }
+    levels = cv::v_check_all(inside);
   }
   for (; i < n; ++i)
   {
     const float* p = image.data.data() + i * c;
-    grey.data[i] = c >= 3 ? 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2] : p[0];
+    const float v = c >= 3 ? 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2] : p[0];
+    grey.data[i] = v;
+    levels = levels && v >= 0.0f && v <= 255.0f;
   }
+  return levels;
+}
+} // namespace
+
+void GreyImage(const Raster<float>& image, Raster<float>& grey)
+{
+  GreyImageLevels(image, grey);
 }
 
 namespace
@@ -597,7 +615,7 @@ bool SegmentRegionsWith(const std::vector<std::vector<std::size_t>>& strokePixel
     // (Unlabelled pixels, the most, are counted apart: a count in memory per pixel would chain
     // every increment to the one before.)
     std::vector<std::size_t> overlap(static_cast<std::size_t>(label), 0);
-    for (int y = 1; y < bh - 1; ++y)
+    for (int y = 1; k > 0 && y < bh - 1; ++y) // before the first region, every label is 0
     {
       const int* mine = labels.ptr<int>(y) + 1;
       const int* old = regions.data.data() + static_cast<std::size_t>(y0 + y - 1) * w + x0;
@@ -798,14 +816,15 @@ namespace
 class TileSmoothing
 {
 public:
-  TileSmoothing(const SegmentationOptions& options, SegmentationWorkspace& ws)
+  // levels: whether every grey level of ws.grey lies in 0..255 (see AllGreyLevels).
+  TileSmoothing(const SegmentationOptions& options, SegmentationWorkspace& ws, bool levels)
     : Options(options)
     , Ws(ws)
     , W(ws.grey.width)
     , H(ws.grey.height)
   {
     // Grey levels 0..255 are filtered as whole levels, as SmoothGrey does.
-    EightBit = AllGreyLevels(ws.grey.data);
+    EightBit = levels;
     if (options.bilateralDiameter <= 0)
     {
       return;
@@ -903,8 +922,8 @@ bool SegmentImage(const Raster<float>& image, const std::vector<Stroke>& strokes
   }
   SegmentationWorkspace local;
   SegmentationWorkspace& ws = workspace ? *workspace : local;
-  GreyImage(image, ws.grey);
-  const TileSmoothing smoothing(options, ws);
+  const bool levels = GreyImageLevels(image, ws.grey);
+  const TileSmoothing smoothing(options, ws, levels);
   const float gamma2 = static_cast<float>(options.gamma * options.gamma);
   if (progress && !progress(0.2))
   {

@@ -459,10 +459,20 @@ TEST(StrokeSegmentation, SegmentImageMatchesTheWholeImageSteps)
   const std::vector<tfd::Stroke> strokes = { StraightStroke(50, 80, 95, 85),
     StraightStroke(140, 40, 170, 130), StraightStroke(20, 150, 60, 150) };
   tfd::SegmentationWorkspace ws;
-  for (const float scale : { 1.0f, 1.5f })
+  for (const auto& [scale, channels] : { std::make_pair(1.0f, 1), std::make_pair(1.5f, 1),
+         std::make_pair(1.0f, 3), std::make_pair(1.5f, 3) })
   {
-    const tfd::Raster<float> image =
+    const tfd::Raster<float> painted =
       PaintImage(210, 170, [&](int x, int y) { return scale * shapes(x, y); }, 8.0f);
+    // Three channels take the colour path of the grey image and of its 0..255 test.
+    tfd::Raster<float> image(210, 170, channels);
+    for (std::size_t i = 0; i < painted.data.size(); ++i)
+    {
+      for (int c = 0; c < channels; ++c)
+      {
+        image.data[i * channels + c] = painted.data[i] * (c == 1 ? 1.0f : 0.9f);
+      }
+    }
     for (const int diameter : { 5, 0 })
     {
       tfd::SegmentationOptions o = WithTau(90);
@@ -484,7 +494,8 @@ TEST(StrokeSegmentation, SegmentImageMatchesTheWholeImageSteps)
           differ += lazy.data[i] != whole.data[i];
           labelled += whole.data[i] != 0;
         }
-        EXPECT_EQ(differ, 0u) << "scale " << scale << ", diameter " << diameter;
+        EXPECT_EQ(differ, 0u) << "scale " << scale << ", " << channels << " channels, diameter "
+                              << diameter;
         EXPECT_GT(labelled, 10000u); // three real regions, not an empty match
       }
     }
