@@ -58,34 +58,35 @@ BilateralWeights MakeBilateralWeights(int diameter, double sigmaColor, double si
 }
 
 void ClampedGreyLevels(const float* grey, int w, int h, int x0, int y0, int width, int height,
-  int radius, std::vector<std::int32_t>& levels)
+  int radius, std::vector<std::uint8_t>& levels)
 {
   const int pw = width + 2 * radius, ph = height + 2 * radius;
-  levels.resize(static_cast<std::size_t>(pw) * static_cast<std::size_t>(ph));
+  levels.resize(static_cast<std::size_t>(pw) * static_cast<std::size_t>(ph) + LevelSlack);
   const int left = x0 - radius;
   const bool inside = left >= 0 && left + pw <= w; // no column clamped
   for (int j = 0; j < ph; ++j)
   {
     const float* row = grey + static_cast<std::size_t>(std::clamp(y0 - radius + j, 0, h - 1)) *
         static_cast<std::size_t>(w);
-    std::int32_t* out = levels.data() + static_cast<std::size_t>(j) * pw;
+    std::uint8_t* out = levels.data() + static_cast<std::size_t>(j) * pw;
     if (inside)
     {
       const float* in = row + left;
       for (int i = 0; i < pw; ++i)
       {
-        out[i] = static_cast<std::int32_t>(in[i] + 0.5f);
+        out[i] = static_cast<std::uint8_t>(static_cast<std::int32_t>(in[i] + 0.5f));
       }
       continue;
     }
     for (int i = 0; i < pw; ++i)
     {
-      out[i] = static_cast<std::int32_t>(row[std::clamp(left + i, 0, w - 1)] + 0.5f);
+      out[i] = static_cast<std::uint8_t>(
+        static_cast<std::int32_t>(row[std::clamp(left + i, 0, w - 1)] + 0.5f));
     }
   }
 }
 
-void BilateralBlockPixels(const BilateralWeights& weights, const std::int32_t* levels, int width,
+void BilateralBlockPixels(const BilateralWeights& weights, const std::uint8_t* levels, int width,
   int height, float* out, std::size_t outStride)
 {
   const int r = weights.radius;
@@ -93,7 +94,7 @@ void BilateralBlockPixels(const BilateralWeights& weights, const std::int32_t* l
   const std::size_t taps = weights.space.size();
   for (int y = 0; y < height; ++y)
   {
-    const std::int32_t* centre = levels + (y + r) * pw + r;
+    const std::uint8_t* centre = levels + (y + r) * pw + r;
     float* row = out + static_cast<std::size_t>(y) * outStride;
     for (int x = 0; x < width; ++x)
     {
@@ -117,30 +118,62 @@ namespace
 #pragma GCC push_options
 #pragma GCC target("avx512f")
 
-// The colour weight of each lane's difference c = 0..255 from the table held in 16 registers:
-// a two-table permute picks among 32 entries by c's low five bits, and c's bits 5, 6 and 7 pick
-// among the eight permutes; differences below 64, the common case away from edges, need two.
-inline __m512 ColorWeights(const __m512 (&table)[16], __m512i c, __mmask16 lanes)
+// The colour weights of the lanes' differences c = 0..255 (two vectors of them) from the table
+// held in 16 registers: a two-table permute picks among 32 entries by c's low five bits, and c's
+// bits 5, 6 and 7 pick among the eight permutes. Differences below 32, the common case away
+// from edges, need one permute, below 64 two.
+inline void ColorWeights(const __m512 (&table)[16], __m512i c0, __m512i c1, __m512& w0, __m512& w1)
 {
-  const __mmask16 b5 = _mm512_test_epi32_mask(c, _mm512_set1_epi32(32));
-  if (_mm512_mask_cmpge_epi32_mask(lanes, c, _mm512_set1_epi32(64)) == 0)
+  const __m512i five = _mm512_set1_epi32(32), six = _mm512_set1_epi32(64);
+  const __m512i seven = _mm512_set1_epi32(128);
+  const __m512i high = _mm512_or_si512(c0, c1);
+  if (_mm512_test_epi32_mask(high, _mm512_set1_epi32(~31)) == 0)
   {
-    return _mm512_mask_blend_ps(b5, _mm512_permutex2var_ps(table[0], c, table[1]),
-      _mm512_permutex2var_ps(table[2], c, table[3]));
+    w0 = _mm512_permutex2var_ps(table[0], c0, table[1]);
+    w1 = _mm512_permutex2var_ps(table[0], c1, table[1]);
+    return;
   }
-  __m512 q[4];
-  for (int k = 0; k < 4; ++k)
+  const __m512i cs[2] = { c0, c1 };
+  __m512 ws[2];
+  const bool below64 = _mm512_test_epi32_mask(high, _mm512_set1_epi32(~63)) == 0;
+  for (int v = 0; v < 2; ++v)
   {
-    q[k] = _mm512_mask_blend_ps(b5, _mm512_permutex2var_ps(table[4 * k], c, table[4 * k + 1]),
-      _mm512_permutex2var_ps(table[4 * k + 2], c, table[4 * k + 3]));
+    const __m512i c = cs[v];
+    const __mmask16 b5 = _mm512_test_epi32_mask(c, five);
+    if (below64)
+    {
+      ws[v] = _mm512_mask_blend_ps(b5, _mm512_permutex2var_ps(table[0], c, table[1]),
+        _mm512_permutex2var_ps(table[2], c, table[3]));
+      continue;
+    }
+    __m512 q[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      q[k] = _mm512_mask_blend_ps(b5, _mm512_permutex2var_ps(table[4 * k], c, table[4 * k + 1]),
+        _mm512_permutex2var_ps(table[4 * k + 2], c, table[4 * k + 3]));
+    }
+    const __mmask16 b6 = _mm512_test_epi32_mask(c, six);
+    const __mmask16 b7 = _mm512_test_epi32_mask(c, seven);
+    ws[v] = _mm512_mask_blend_ps(b7, _mm512_mask_blend_ps(b6, q[0], q[1]),
+      _mm512_mask_blend_ps(b6, q[2], q[3]));
   }
-  const __mmask16 b6 = _mm512_test_epi32_mask(c, _mm512_set1_epi32(64));
-  const __mmask16 b7 = _mm512_test_epi32_mask(c, _mm512_set1_epi32(128));
-  return _mm512_mask_blend_ps(b7, _mm512_mask_blend_ps(b6, q[0], q[1]),
-    _mm512_mask_blend_ps(b6, q[2], q[3]));
+  w0 = ws[0];
+  w1 = ws[1];
 }
 
-void BilateralBlockAVX512(const BilateralWeights& weights, const std::int32_t* levels, int width,
+inline __m512i Load16(const std::uint8_t* p)
+{
+  return _mm512_cvtepu8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
+}
+
+inline __mmask16 Lanes(int left)
+{
+  return left >= 16 ? __mmask16(0xffff) : left <= 0 ? __mmask16(0) : __mmask16((1u << left) - 1u);
+}
+
+// Two vectors of sixteen pixels at a time, each summed in the taps' order: the two chains of
+// sums run side by side.
+void BilateralBlockAVX512(const BilateralWeights& weights, const std::uint8_t* levels, int width,
   int height, float* out, std::size_t outStride)
 {
   const int r = weights.radius;
@@ -153,28 +186,35 @@ void BilateralBlockAVX512(const BilateralWeights& weights, const std::int32_t* l
   }
   for (int y = 0; y < height; ++y)
   {
-    const std::int32_t* centre = levels + (y + r) * pw + r;
+    const std::uint8_t* centre = levels + (y + r) * pw + r;
     float* row = out + static_cast<std::size_t>(y) * outStride;
-    for (int x = 0; x < width; x += 16)
+    for (int x = 0; x < width; x += 32)
     {
-      const int left = width - x;
-      const __mmask16 lanes = left >= 16 ? __mmask16(0xffff) : __mmask16((1u << left) - 1u);
-      const __m512i v = _mm512_maskz_loadu_epi32(lanes, centre + x);
-      __m512 sum = _mm512_setzero_ps(), wsum = _mm512_setzero_ps();
+      // Sixteen levels a load: beyond a row's end they are its neighbours' or the slack, used in
+      // lanes that are not stored.
+      const __mmask16 m0 = Lanes(width - x), m1 = Lanes(width - x - 16);
+      const __m512i v0 = Load16(centre + x), v1 = Load16(centre + x + 16);
+      __m512 sum0 = _mm512_setzero_ps(), wsum0 = _mm512_setzero_ps();
+      __m512 sum1 = _mm512_setzero_ps(), wsum1 = _mm512_setzero_ps();
       for (int k = 0; k < taps; ++k)
       {
-        const __m512i n =
-          _mm512_maskz_loadu_epi32(lanes, centre + x + weights.dy[k] * pw + weights.dx[k]);
-        const __m512i c = _mm512_abs_epi32(_mm512_sub_epi32(n, v));
-        const __m512 wk =
-          _mm512_mul_ps(_mm512_set1_ps(weights.space[k]), ColorWeights(table, c, lanes));
-        sum = _mm512_add_ps(sum, _mm512_mul_ps(_mm512_cvtepi32_ps(n), wk));
-        wsum = _mm512_add_ps(wsum, wk);
+        const std::uint8_t* tap = centre + x + weights.dy[k] * pw + weights.dx[k];
+        const __m512i n0 = Load16(tap), n1 = Load16(tap + 16);
+        __m512 c0, c1;
+        ColorWeights(table, _mm512_abs_epi32(_mm512_sub_epi32(n0, v0)),
+          _mm512_abs_epi32(_mm512_sub_epi32(n1, v1)), c0, c1);
+        const __m512 space = _mm512_set1_ps(weights.space[k]);
+        const __m512 w0 = _mm512_mul_ps(space, c0), w1 = _mm512_mul_ps(space, c1);
+        sum0 = _mm512_add_ps(sum0, _mm512_mul_ps(_mm512_cvtepi32_ps(n0), w0));
+        sum1 = _mm512_add_ps(sum1, _mm512_mul_ps(_mm512_cvtepi32_ps(n1), w1));
+        wsum0 = _mm512_add_ps(wsum0, w0);
+        wsum1 = _mm512_add_ps(wsum1, w1);
       }
       // Rounded to the nearest level, ties to even, as lrint does in the default rounding mode.
-      const __m512 level =
-        _mm512_cvtepi32_ps(_mm512_cvtps_epi32(_mm512_maskz_div_ps(lanes, sum, wsum)));
-      _mm512_mask_storeu_ps(row + x, lanes, level);
+      _mm512_mask_storeu_ps(row + x, m0,
+        _mm512_cvtepi32_ps(_mm512_cvtps_epi32(_mm512_maskz_div_ps(m0, sum0, wsum0))));
+      _mm512_mask_storeu_ps(row + x + 16, m1,
+        _mm512_cvtepi32_ps(_mm512_cvtps_epi32(_mm512_maskz_div_ps(m1, sum1, wsum1))));
     }
   }
 }

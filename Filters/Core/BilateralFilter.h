@@ -39,19 +39,21 @@ BilateralWeights MakeBilateralWeights(int diameter, double sigmaColor, double si
 
 /// Grey levels int(g + 0.5) of the w x h float image `grey` (values 0..255) on the rectangle
 /// x0 .. x0 + width - 1, y0 .. y0 + height - 1 grown by `radius` on every side, positions beyond
-/// the image taking the nearest pixel's level; (width + 2 radius) x (height + 2 radius) values.
+/// the image taking the nearest pixel's level: (width + 2 radius) x (height + 2 radius) values,
+/// and LevelSlack more bytes that the filter may read (and not use) beyond the last.
 void ClampedGreyLevels(const float* grey, int w, int h, int x0, int y0, int width, int height,
-  int radius, std::vector<std::int32_t>& levels);
+  int radius, std::vector<std::uint8_t>& levels);
+constexpr std::size_t LevelSlack = 64;
 
 /// Smooths a width x height block whose levels (grown by the weights' radius, as
 /// ClampedGreyLevels makes them) are given: out[y * outStride + x] receives the grey level
 /// nearest to sum_k w_k v_k / sum_k w_k over the taps in order, v_k the tap's level and
 /// w_k = space_k * color[|v_k - v|] (v the pixel's own level).
 using BilateralBlockFunction = void (*)(const BilateralWeights& weights,
-  const std::int32_t* levels, int width, int height, float* out, std::size_t outStride);
+  const std::uint8_t* levels, int width, int height, float* out, std::size_t outStride);
 
 /// A pixel at a time.
-void BilateralBlockPixels(const BilateralWeights& weights, const std::int32_t* levels, int width,
+void BilateralBlockPixels(const BilateralWeights& weights, const std::uint8_t* levels, int width,
   int height, float* out, std::size_t outStride);
 
 /// Sixteen pixels at a time, or nullptr where the processor lacks AVX-512.

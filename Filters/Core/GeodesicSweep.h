@@ -48,7 +48,7 @@ struct StepTile
   std::vector<float> Grey = std::vector<float>(GreyStride * GreyStride);
   std::vector<float> Gx = std::vector<float>(GradientStride * GradientStride);
   std::vector<float> Gy = std::vector<float>(GradientStride * GradientStride);
-  std::vector<std::int32_t> Levels; ///< scratch for a preparer
+  std::vector<std::uint8_t> Levels; ///< scratch for a preparer
 };
 
 /// Fills tile.Grey with grey(clamp(x), clamp(y)) around the tile, grey being a w x h image.

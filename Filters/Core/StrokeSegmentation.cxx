@@ -157,7 +157,7 @@ Raster<float> SmoothGrey(const Raster<float>& grey, const SegmentationOptions& o
 }
 
 void SmoothGrey(const Raster<float>& grey, const SegmentationOptions& options, Raster<float>& out,
-  std::vector<std::int32_t>* scratch)
+  std::vector<std::uint8_t>* scratch)
 {
   if (options.bilateralDiameter <= 0)
   {
@@ -172,8 +172,8 @@ void SmoothGrey(const Raster<float>& grey, const SegmentationOptions& options, R
     // sigma, and smoothed by the filter SegmentImage applies tile by tile.
     const detail::BilateralWeights weights = detail::MakeBilateralWeights(
       options.bilateralDiameter, options.bilateralSigmaColor, options.bilateralSigmaSpace);
-    std::vector<std::int32_t> local;
-    std::vector<std::int32_t>& levels = scratch ? *scratch : local;
+    std::vector<std::uint8_t> local;
+    std::vector<std::uint8_t>& levels = scratch ? *scratch : local;
     detail::ClampedGreyLevels(
       grey.data.data(), grey.width, grey.height, 0, 0, grey.width, grey.height, weights.radius,
       levels);

@@ -55,7 +55,7 @@ Raster<float> SmoothGrey(const Raster<float>& grey, const SegmentationOptions& o
 /// filter, which SegmentImage applies tile by tile; other ranges by OpenCV's float filter.
 /// scratch, when given, holds the levels between calls.)
 void SmoothGrey(const Raster<float>& grey, const SegmentationOptions& options, Raster<float>& out,
-  std::vector<std::int32_t>* scratch = nullptr);
+  std::vector<std::uint8_t>* scratch = nullptr);
 
 /// The 3x3 Sobel gradient, scaled to grey levels per pixel: channel 0 d/dx, channel 1 d/dy.
 Raster<float> SobelGradient(const Raster<float>& grey);

@@ -39,7 +39,7 @@ std::vector<float> TestImage(int w, int h, unsigned seed)
 std::vector<float> Smooth(const BilateralWeights& weights, const std::vector<float>& grey, int w,
   int h, tfd::detail::BilateralBlockFunction block)
 {
-  std::vector<std::int32_t> levels;
+  std::vector<std::uint8_t> levels;
   tfd::detail::ClampedGreyLevels(grey.data(), w, h, 0, 0, w, h, weights.radius, levels);
   std::vector<float> out(grey.size(), -1.0f);
   block(weights, levels.data(), w, h, out.data(), static_cast<std::size_t>(w));
@@ -156,12 +156,12 @@ TEST(BilateralFilter, ABlockHasTheWholeImagesValues)
   };
   for (const Block b : { Block{ 0, 0, 20, 11 }, Block{ 30, 10, 19, 30 }, Block{ 52, 30, 18, 15 } })
   {
-    std::vector<std::int32_t> levels;
+    std::vector<std::uint8_t> levels;
     tfd::detail::ClampedGreyLevels(grey.data(), w, h, b.x0, b.y0, b.bw, b.bh, 3, levels);
     const int pw = b.bw + 6;
-    ASSERT_EQ(levels.size(), static_cast<std::size_t>(pw * (b.bh + 6)));
+    ASSERT_EQ(levels.size(), static_cast<std::size_t>(pw * (b.bh + 6)) + tfd::detail::LevelSlack);
     const int cx = std::min(std::max(b.x0 - 3, 0), w - 1), cy = std::min(std::max(b.y0 - 3, 0), h - 1);
-    EXPECT_EQ(levels[0], static_cast<std::int32_t>(grey[static_cast<std::size_t>(cy) * w + cx] + 0.5f));
+    EXPECT_EQ(levels[0], static_cast<std::uint8_t>(grey[static_cast<std::size_t>(cy) * w + cx] + 0.5f));
     std::vector<float> part(static_cast<std::size_t>(b.bw) * b.bh);
     tfd::detail::BilateralBlockWidest()(
       weights, levels.data(), b.bw, b.bh, part.data(), static_cast<std::size_t>(b.bw));
