@@ -171,50 +171,75 @@ inline __mmask16 Lanes(int left)
   return left >= 16 ? __mmask16(0xffff) : left <= 0 ? __mmask16(0) : __mmask16((1u << left) - 1u);
 }
 
-// Two vectors of sixteen pixels at a time, each summed in the taps' order: the two chains of
-// sums run side by side.
+// `count` consecutive outputs, out[t] from the levels at centre[t + dy pw + dx], two vectors of
+// sixteen at a time, each summed in the taps' order: the two chains of sums run side by side.
+// Sixteen levels a load: beyond the last output they are the following levels or the slack,
+// used in lanes that are not stored.
+void Run(const BilateralWeights& weights, const __m512 (&table)[16], const std::uint8_t* centre,
+  int count, std::ptrdiff_t pw, float* out)
+{
+  const int taps = static_cast<int>(weights.space.size());
+  for (int t = 0; t < count; t += 32)
+  {
+    const __mmask16 m0 = Lanes(count - t), m1 = Lanes(count - t - 16);
+    const __m512i v0 = Load16(centre + t), v1 = Load16(centre + t + 16);
+    __m512 sum0 = _mm512_setzero_ps(), wsum0 = _mm512_setzero_ps();
+    __m512 sum1 = _mm512_setzero_ps(), wsum1 = _mm512_setzero_ps();
+    for (int k = 0; k < taps; ++k)
+    {
+      const std::uint8_t* tap = centre + t + weights.dy[k] * pw + weights.dx[k];
+      const __m512i n0 = Load16(tap), n1 = Load16(tap + 16);
+      __m512 c0, c1;
+      ColorWeights(table, _mm512_abs_epi32(_mm512_sub_epi32(n0, v0)),
+        _mm512_abs_epi32(_mm512_sub_epi32(n1, v1)), c0, c1);
+      const __m512 space = _mm512_set1_ps(weights.space[k]);
+      const __m512 w0 = _mm512_mul_ps(space, c0), w1 = _mm512_mul_ps(space, c1);
+      sum0 = _mm512_add_ps(sum0, _mm512_mul_ps(_mm512_cvtepi32_ps(n0), w0));
+      sum1 = _mm512_add_ps(sum1, _mm512_mul_ps(_mm512_cvtepi32_ps(n1), w1));
+      wsum0 = _mm512_add_ps(wsum0, w0);
+      wsum1 = _mm512_add_ps(wsum1, w1);
+    }
+    // Rounded to the nearest level, ties to even, as lrint does in the default rounding mode.
+    _mm512_mask_storeu_ps(out + t, m0,
+      _mm512_cvtepi32_ps(_mm512_cvtps_epi32(_mm512_maskz_div_ps(m0, sum0, wsum0))));
+    _mm512_mask_storeu_ps(out + t + 16, m1,
+      _mm512_cvtepi32_ps(_mm512_cvtps_epi32(_mm512_maskz_div_ps(m1, sum1, wsum1))));
+  }
+}
+
+// Wide blocks row by row; narrow ones (a tile's) in bands of rows taken as one run of the padded
+// width, the 2r values between two rows' pixels computed and dropped, so that the lanes stay
+// full rather than a row's last vector being mostly empty.
 void BilateralBlockAVX512(const BilateralWeights& weights, const std::uint8_t* levels, int width,
   int height, float* out, std::size_t outStride)
 {
   const int r = weights.radius;
   const std::ptrdiff_t pw = width + 2 * r;
-  const int taps = static_cast<int>(weights.space.size());
   __m512 table[16];
   for (int k = 0; k < 16; ++k)
   {
     table[k] = _mm512_loadu_ps(weights.color + 16 * k);
   }
-  for (int y = 0; y < height; ++y)
+  const std::uint8_t* first = levels + r * pw + r; // pixel (0, 0)
+  constexpr int Buffer = 4096;
+  if (width >= 256 || 2 * pw > Buffer)
   {
-    const std::uint8_t* centre = levels + (y + r) * pw + r;
-    float* row = out + static_cast<std::size_t>(y) * outStride;
-    for (int x = 0; x < width; x += 32)
+    for (int y = 0; y < height; ++y)
     {
-      // Sixteen levels a load: beyond a row's end they are its neighbours' or the slack, used in
-      // lanes that are not stored.
-      const __mmask16 m0 = Lanes(width - x), m1 = Lanes(width - x - 16);
-      const __m512i v0 = Load16(centre + x), v1 = Load16(centre + x + 16);
-      __m512 sum0 = _mm512_setzero_ps(), wsum0 = _mm512_setzero_ps();
-      __m512 sum1 = _mm512_setzero_ps(), wsum1 = _mm512_setzero_ps();
-      for (int k = 0; k < taps; ++k)
-      {
-        const std::uint8_t* tap = centre + x + weights.dy[k] * pw + weights.dx[k];
-        const __m512i n0 = Load16(tap), n1 = Load16(tap + 16);
-        __m512 c0, c1;
-        ColorWeights(table, _mm512_abs_epi32(_mm512_sub_epi32(n0, v0)),
-          _mm512_abs_epi32(_mm512_sub_epi32(n1, v1)), c0, c1);
-        const __m512 space = _mm512_set1_ps(weights.space[k]);
-        const __m512 w0 = _mm512_mul_ps(space, c0), w1 = _mm512_mul_ps(space, c1);
-        sum0 = _mm512_add_ps(sum0, _mm512_mul_ps(_mm512_cvtepi32_ps(n0), w0));
-        sum1 = _mm512_add_ps(sum1, _mm512_mul_ps(_mm512_cvtepi32_ps(n1), w1));
-        wsum0 = _mm512_add_ps(wsum0, w0);
-        wsum1 = _mm512_add_ps(wsum1, w1);
-      }
-      // Rounded to the nearest level, ties to even, as lrint does in the default rounding mode.
-      _mm512_mask_storeu_ps(row + x, m0,
-        _mm512_cvtepi32_ps(_mm512_cvtps_epi32(_mm512_maskz_div_ps(m0, sum0, wsum0))));
-      _mm512_mask_storeu_ps(row + x + 16, m1,
-        _mm512_cvtepi32_ps(_mm512_cvtps_epi32(_mm512_maskz_div_ps(m1, sum1, wsum1))));
+      Run(weights, table, first + y * pw, width, pw, out + static_cast<std::size_t>(y) * outStride);
+    }
+    return;
+  }
+  alignas(64) float band[Buffer];
+  const int rows = static_cast<int>(Buffer / pw);
+  for (int y0 = 0; y0 < height; y0 += rows)
+  {
+    const int n = std::min(rows, height - y0);
+    Run(weights, table, first + y0 * pw, static_cast<int>((n - 1) * pw + width), pw, band);
+    for (int y = 0; y < n; ++y)
+    {
+      std::copy(band + y * pw, band + y * pw + width,
+        out + static_cast<std::size_t>(y0 + y) * outStride);
     }
   }
 }

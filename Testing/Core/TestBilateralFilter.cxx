@@ -125,7 +125,7 @@ TEST(BilateralFilter, SixteenLanesGiveThePixelsBits)
   {
     GTEST_SKIP() << "this processor has no AVX-512";
   }
-  for (const int w : { 1, 7, 16, 17, 31, 33, 50 })
+  for (const int w : { 1, 7, 16, 17, 31, 33, 50, 300 }) // 300: the filter goes row by row
   {
     const int h = 23;
     const std::vector<float> grey = TestImage(w, h, static_cast<unsigned>(w));
