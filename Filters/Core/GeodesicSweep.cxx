@@ -160,9 +160,11 @@ void TileSobel(StepTile& tile)
 
 namespace
 {
-// The four steps stored with a pixel, in the order of its costs.
-constexpr int StepDx[4] = { 1, -1, 0, 1 };
-constexpr int StepDy[4] = { 0, 1, 1, 1 };
+// The eight steps stored with a pixel, in the order of its costs: up-left, up, up-right, left,
+// right, down-left, down, down-right (the order of the sweep's neighbours).
+constexpr int Steps = 8;
+constexpr int StepDx[Steps] = { -1, 0, 1, -1, 1, -1, 0, 1 };
+constexpr int StepDy[Steps] = { -1, -1, -1, 0, 0, 1, 1, 1 };
 
 // The step cost of GeodesicSteps for pixels a and b, b = a + (dx, dy): sqrt(|d|^2 + gamma^2 a^2),
 // a = max(|g . d|, |grey(b) - grey(a)|), g the mean gradient of a and b. Written for floats and
@@ -191,7 +193,7 @@ V Cost(V gxa, V gxb, V gya, V gyb, V greyA, V greyB, V dx, V dy, V length2, V ha
 }
 
 // The costs of row j of the tile from column `first` to nx - 1 (the columns inside the image),
-// four per pixel, into out (the row's first pixel's costs).
+// eight per pixel, into out (the row's first pixel's costs).
 void TileRowCosts(const StepTile& tile, int j, int first, int nx, float gamma2, float* out)
 {
   constexpr int G = StepTile::GradientStride, S = StepTile::GreyStride;
@@ -207,8 +209,8 @@ void TileRowCosts(const StepTile& tile, int j, int first, int nx, float gamma2, 
     const int ga = g0 + i, sa = s0 + i;
     const v_float32x4 gxa = cv::v_load(Gx + ga), gya = cv::v_load(Gy + ga);
     const v_float32x4 greyA = cv::v_load(Grey + sa);
-    v_float32x4 c[4];
-    for (int k = 0; k < 4; ++k)
+    v_float32x4 c[Steps];
+    for (int k = 0; k < Steps; ++k)
     {
       const int gb = ga + StepDy[k] * G + StepDx[k], sb = sa + StepDy[k] * S + StepDx[k];
       const float dx = static_cast<float>(StepDx[k]), dy = static_cast<float>(StepDy[k]);
@@ -216,34 +218,36 @@ void TileRowCosts(const StepTile& tile, int j, int first, int nx, float gamma2, 
         cv::v_load(Grey + sb), cv::v_setall_f32(dx), cv::v_setall_f32(dy),
         cv::v_setall_f32(dx * dx + dy * dy), half, g2);
     }
-    v_float32x4 p0, p1, p2, p3;
-    cv::v_transpose4x4(c[0], c[1], c[2], c[3], p0, p1, p2, p3);
-    cv::v_store(out + 4 * i, p0);
-    cv::v_store(out + 4 * i + 4, p1);
-    cv::v_store(out + 4 * i + 8, p2);
-    cv::v_store(out + 4 * i + 12, p3);
+    v_float32x4 p[4], q[4];
+    cv::v_transpose4x4(c[0], c[1], c[2], c[3], p[0], p[1], p[2], p[3]);
+    cv::v_transpose4x4(c[4], c[5], c[6], c[7], q[0], q[1], q[2], q[3]);
+    for (int k = 0; k < 4; ++k)
+    {
+      cv::v_store(out + Steps * (i + k), p[k]);
+      cv::v_store(out + Steps * (i + k) + 4, q[k]);
+    }
   }
   for (; i < nx; ++i)
   {
     const int ga = g0 + i, sa = s0 + i;
-    for (int k = 0; k < 4; ++k)
+    for (int k = 0; k < Steps; ++k)
     {
       const int gb = ga + StepDy[k] * G + StepDx[k], sb = sa + StepDy[k] * S + StepDx[k];
       const float dx = static_cast<float>(StepDx[k]), dy = static_cast<float>(StepDy[k]);
-      out[4 * i + k] = Cost(Gx[ga], Gx[gb], Gy[ga], Gy[gb], Grey[sa], Grey[sb], dx, dy,
+      out[Steps * i + k] = Cost(Gx[ga], Gx[gb], Gy[ga], Gy[gb], Grey[sa], Grey[sb], dx, dy,
         dx * dx + dy * dy, 0.5f, gamma2);
     }
   }
 }
 
-// The costs of the tile's pixels inside the image, four per pixel, into costs (4 w h floats).
+// The costs of the tile's pixels inside the image, eight per pixel, into costs (8 w h floats).
 void TileStepCosts(const StepTile& tile, int w, int h, float gamma2, float* costs)
 {
   const int nx = std::min(StepTileSize, w - tile.X), ny = std::min(StepTileSize, h - tile.Y);
   for (int j = 0; j < ny; ++j)
   {
     TileRowCosts(tile, j, 0, nx, gamma2,
-      costs + 4 * (static_cast<std::size_t>(tile.Y + j) * w + tile.X));
+      costs + Steps * (static_cast<std::size_t>(tile.Y + j) * w + tile.X));
   }
 }
 
@@ -276,40 +280,56 @@ TFD_SWEEP_TARGET void TileStepCostsWide(
   for (int j = 0; j < ny; ++j)
   {
     const int g0 = (j + 1) * G + 1, s0 = (j + 2) * S + 2; // the row's first pixel
-    float* out = costs + 4 * (static_cast<std::size_t>(tile.Y + j) * w + tile.X);
+    float* out = costs + Steps * (static_cast<std::size_t>(tile.Y + j) * w + tile.X);
     int i = 0;
     for (; i + 16 <= nx; i += 16)
     {
       const int ga = g0 + i, sa = s0 + i;
       const __m512 gxa = _mm512_loadu_ps(Gx + ga), gya = _mm512_loadu_ps(Gy + ga);
       const __m512 greyA = _mm512_loadu_ps(Grey + sa);
-      __m512 c[4];
-      for (int k = 0; k < 4; ++k)
+      // Each half of the steps: transpose 4 x 16 lanes into 16 runs of four, then interleave
+      // the halves' runs into each pixel's eight.
+      __m512 half[2][4];
+      for (int h2 = 0; h2 < 2; ++h2)
       {
-        const int gb = ga + StepDy[k] * G + StepDx[k], sb = sa + StepDy[k] * S + StepDx[k];
-        c[k] = CostWide(gxa, _mm512_loadu_ps(Gx + gb), gya, _mm512_loadu_ps(Gy + gb), greyA,
-          _mm512_loadu_ps(Grey + sb), static_cast<float>(StepDx[k]),
-          static_cast<float>(StepDy[k]), gamma2);
+        __m512 c[4];
+        for (int k = 0; k < 4; ++k)
+        {
+          const int s = 4 * h2 + k;
+          const int gb = ga + StepDy[s] * G + StepDx[s], sb = sa + StepDy[s] * S + StepDx[s];
+          c[k] = CostWide(gxa, _mm512_loadu_ps(Gx + gb), gya, _mm512_loadu_ps(Gy + gb), greyA,
+            _mm512_loadu_ps(Grey + sb), static_cast<float>(StepDx[s]),
+            static_cast<float>(StepDy[s]), gamma2);
+        }
+        const __m512 t0 = _mm512_unpacklo_ps(c[0], c[1]), t1 = _mm512_unpackhi_ps(c[0], c[1]);
+        const __m512 t2 = _mm512_unpacklo_ps(c[2], c[3]), t3 = _mm512_unpackhi_ps(c[2], c[3]);
+        const __m512 u0 = _mm512_castpd_ps(
+          _mm512_unpacklo_pd(_mm512_castps_pd(t0), _mm512_castps_pd(t2)));
+        const __m512 u1 = _mm512_castpd_ps(
+          _mm512_unpackhi_pd(_mm512_castps_pd(t0), _mm512_castps_pd(t2)));
+        const __m512 u2 = _mm512_castpd_ps(
+          _mm512_unpacklo_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
+        const __m512 u3 = _mm512_castpd_ps(
+          _mm512_unpackhi_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
+        // u0 holds pixels 0, 4, 8, 12 (one per 128-bit lane), u1 1, 5, 9, 13, and so on.
+        const __m512 v0 = _mm512_shuffle_f32x4(u0, u1, 0x44);
+        const __m512 v1 = _mm512_shuffle_f32x4(u0, u1, 0xee);
+        const __m512 v2 = _mm512_shuffle_f32x4(u2, u3, 0x44);
+        const __m512 v3 = _mm512_shuffle_f32x4(u2, u3, 0xee);
+        half[h2][0] = _mm512_shuffle_f32x4(v0, v2, 0x88); // pixels 0-3
+        half[h2][1] = _mm512_shuffle_f32x4(v0, v2, 0xdd); // 4-7
+        half[h2][2] = _mm512_shuffle_f32x4(v1, v3, 0x88); // 8-11
+        half[h2][3] = _mm512_shuffle_f32x4(v1, v3, 0xdd); // 12-15
       }
-      // Four costs per pixel: transpose the 4 x 16 lanes into 16 runs of four.
-      const __m512 t0 = _mm512_unpacklo_ps(c[0], c[1]), t1 = _mm512_unpackhi_ps(c[0], c[1]);
-      const __m512 t2 = _mm512_unpacklo_ps(c[2], c[3]), t3 = _mm512_unpackhi_ps(c[2], c[3]);
-      const __m512 u0 = _mm512_castpd_ps(
-        _mm512_unpacklo_pd(_mm512_castps_pd(t0), _mm512_castps_pd(t2)));
-      const __m512 u1 = _mm512_castpd_ps(
-        _mm512_unpackhi_pd(_mm512_castps_pd(t0), _mm512_castps_pd(t2)));
-      const __m512 u2 = _mm512_castpd_ps(
-        _mm512_unpacklo_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
-      const __m512 u3 = _mm512_castpd_ps(
-        _mm512_unpackhi_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
-      // u0 holds pixels 0, 4, 8, 12 (one per 128-bit lane), u1 1, 5, 9, 13, and so on.
-      const __m512 v0 = _mm512_shuffle_f32x4(u0, u1, 0x44), v1 = _mm512_shuffle_f32x4(u0, u1, 0xee);
-      const __m512 v2 = _mm512_shuffle_f32x4(u2, u3, 0x44), v3 = _mm512_shuffle_f32x4(u2, u3, 0xee);
-      float* o = out + 4 * i;
-      _mm512_storeu_ps(o, _mm512_shuffle_f32x4(v0, v2, 0x88));
-      _mm512_storeu_ps(o + 16, _mm512_shuffle_f32x4(v0, v2, 0xdd));
-      _mm512_storeu_ps(o + 32, _mm512_shuffle_f32x4(v1, v3, 0x88));
-      _mm512_storeu_ps(o + 48, _mm512_shuffle_f32x4(v1, v3, 0xdd));
+      float* o = out + Steps * i;
+      for (int m = 0; m < 4; ++m)
+      {
+        // [a0 a1 b0 b1] -> [a0 b0 a1 b1]: pixel 4m and 4m + 1, then 4m + 2 and 4m + 3.
+        const __m512 low = _mm512_shuffle_f32x4(half[0][m], half[1][m], 0x44);
+        const __m512 high = _mm512_shuffle_f32x4(half[0][m], half[1][m], 0xee);
+        _mm512_storeu_ps(o + 32 * m, _mm512_shuffle_f32x4(low, low, 0xd8));
+        _mm512_storeu_ps(o + 32 * m + 16, _mm512_shuffle_f32x4(high, high, 0xd8));
+      }
     }
     TileRowCosts(tile, j, i, nx, gamma2, out);
   }
@@ -492,13 +512,9 @@ public:
 #if TFD_SWEEP_WIDE
   // RunSequential with the eight steps of an interior pixel in one set of AVX-512 lanes: the same
   // sums, minima and queue entries as RelaxInterior, with a mask where it branches per
-  // neighbour. A tile's flag in Around says that it and the tiles around it that its pixels read
-  // costs from are made, so an interior pixel checks one flag (RelaxBorder still checks each).
+  // neighbour.
   TFD_SWEEP_TARGET void RunSequentialWide()
   {
-    const std::size_t tiles = static_cast<std::size_t>(Shared.TilesX) *
-      static_cast<std::size_t>(((Shared.H - 1) >> StepTileShift) + 1);
-    Around.assign(tiles, 0);
     for (std::size_t b = 0; b <= Top; ++b)
     {
       SetCurrent(b);
@@ -542,8 +558,7 @@ private:
     __builtin_prefetch(reinterpret_cast<const void*>(d + 4 * (i - W)));
     __builtin_prefetch(reinterpret_cast<const void*>(d + 4 * i));
     __builtin_prefetch(reinterpret_cast<const void*>(d + 4 * (i + W)));
-    __builtin_prefetch(reinterpret_cast<const void*>(c + 16 * (i - W)));
-    __builtin_prefetch(reinterpret_cast<const void*>(c + 16 * i));
+    __builtin_prefetch(reinterpret_cast<const void*>(c + 4 * Steps * i));
   }
 
   TFD_SWEEP_TARGET inline __attribute__((always_inline)) void SettleWide(Entry e)
@@ -585,22 +600,11 @@ private:
     __m512 old = _mm512_maskz_loadu_ps(Up, up);
     old = _mm512_mask_loadu_ps(old, Side, side);
     old = _mm512_mask_loadu_ps(old, Down, down);
-    const std::size_t tile =
-      static_cast<std::size_t>(y >> StepTileShift) * static_cast<std::size_t>(Shared.TilesX) +
-      static_cast<std::size_t>(x >> StepTileShift);
-    if (!Around[tile])
-    {
-      MakeAround(x >> StepTileShift, y >> StepTileShift, tile);
-    }
-    // The costs of RelaxInterior: C[4(u-1)+3], C[4u+2], C[4(u+1)+1] lie 0, 3 and 6 floats from
-    // C + 4u - 1; C[4(i-1)] and C[4i .. 4i+3] lie 0 and 4 .. 7 floats from C + 4i - 4.
-    const float* C = Shared.C;
-    const __m512 above = _mm512_maskz_loadu_ps(0x00ff, C + (4 * (i - W) - 1));
-    const __m512 here = _mm512_maskz_loadu_ps(0x00ff, C + (4 * i - 4));
-    const __m512i lanes =
-      _mm512_setr_epi32(0, 3, 6, 0, 16, 0, 20, 0, 21, 22, 23, 0, 0, 0, 0, 0);
-    const __m512 v =
-      _mm512_add_ps(_mm512_set1_ps(d), _mm512_permutex2var_ps(above, lanes, here));
+    EnsureTile(x, y);
+    // The pixel's eight costs, spread over the lanes of its neighbours.
+    const __m512 eight = _mm512_maskz_loadu_ps(0x00ff, Shared.C + Steps * i);
+    const __m512i lanes = _mm512_setr_epi32(0, 1, 2, 0, 3, 0, 4, 0, 5, 6, 7, 0, 0, 0, 0, 0);
+    const __m512 v = _mm512_add_ps(_mm512_set1_ps(d), _mm512_permutexvar_ps(lanes, eight));
     __mmask16 better = _mm512_mask_cmp_ps_mask(Up | Side | Down, v, old, _CMP_LT_OQ);
     better = _mm512_mask_cmp_ps_mask(better, v, _mm512_set1_ps(Shared.Maximum), _CMP_LE_OQ);
     if (better == 0)
@@ -662,21 +666,7 @@ private:
     Top = std::max(Top, b);
   }
 
-  // Makes tile (tx, ty) and the tiles left of it, above it and beside those, and flags it.
-  __attribute__((noinline)) void MakeAround(int tx, int ty, std::size_t tile)
-  {
-    for (int j = std::max(ty - 1, 0); j <= ty; ++j)
-    {
-      for (int k = std::max(tx - 1, 0); k <= std::min(tx + 1, Shared.TilesX - 1); ++k)
-      {
-        Ensure(k, j);
-      }
-    }
-    Around[tile] = 1;
-  }
-
   static constexpr float Lanes = 8388608.0f; // 2^23: bucket numbers below it fit a lane
-  std::vector<unsigned char> Around;
 #endif
 
   // How many entries ahead the sweep asks for the memory an entry's pixel will read: the
@@ -716,8 +706,7 @@ private:
     __builtin_prefetch(Shared.D + u);
     __builtin_prefetch(Shared.D + i);
     __builtin_prefetch(Shared.D + l);
-    __builtin_prefetch(Shared.C + 4 * u);
-    __builtin_prefetch(Shared.C + 4 * i);
+    __builtin_prefetch(Shared.C + Steps * i);
   }
 
   void Barrier()
@@ -829,36 +818,10 @@ private:
     }
   }
 
-  // The tiles holding the costs pixel (x, y) reads: its own and, at a tile's edge, those of its
-  // left, upper-left, upper and upper-right neighbours.
-  void EnsureAround(int x, int y)
+  // The tile holding pixel (x, y) and its costs.
+  inline __attribute__((always_inline)) void EnsureTile(int x, int y)
   {
-    const int tx = x >> StepTileShift, ty = y >> StepTileShift;
-    const int lx = x & (StepTileSize - 1), ly = y & (StepTileSize - 1);
-    Ensure(tx, ty);
-    // Most pixels lie inside their tile, off its left, right and top edges.
-    if (lx != 0 && lx != StepTileSize - 1 && ly != 0)
-    {
-      return;
-    }
-    const bool left = lx == 0 && x > 0, up = ly == 0 && y > 0;
-    const bool right = lx == StepTileSize - 1 && x + 1 < Shared.W;
-    if (left)
-    {
-      Ensure(tx - 1, ty);
-    }
-    if (up)
-    {
-      Ensure(tx, ty - 1);
-    }
-    if (left && up)
-    {
-      Ensure(tx - 1, ty - 1);
-    }
-    if (right && y > 0)
-    {
-      Ensure(tx + 1, up ? ty - 1 : ty);
-    }
+    Ensure(x >> StepTileShift, y >> StepTileShift);
   }
 
   template <bool Parallel>
@@ -892,7 +855,7 @@ private:
   // The eight steps from interior pixel i (packed position p, distance d) at once, four lanes at
   // a time, without a branch per neighbour (whether a step improves is a coin toss for the
   // branch predictor on a wave front). Neighbours in the order up-left, up, up-right, left |
-  // right, down-left, down, down-right: the second four are the costs stored with i.
+  // right, down-left, down, down-right, the order of the costs stored with i.
   template <bool Parallel>
   inline __attribute__((always_inline)) void RelaxInterior(
     int x, int y, std::size_t i, std::uint32_t p, float d)
@@ -913,11 +876,10 @@ private:
     {
       return;
     }
-    EnsureAround(x, y);
-    const float* C = Shared.C;
-    const v_float32x4 v0 =
-      vd + v_float32x4(C[4 * (u - 1) + 3], C[4 * u + 2], C[4 * (u + 1) + 1], C[4 * (i - 1)]);
-    const v_float32x4 v1 = vd + cv::v_load(C + 4 * i);
+    EnsureTile(x, y);
+    const float* C = Shared.C + Steps * i;
+    const v_float32x4 v0 = vd + cv::v_load(C);
+    const v_float32x4 v1 = vd + cv::v_load(C + 4);
     const v_float32x4 top = cv::v_setall_f32(Shared.Maximum);
     int better = cv::v_signmask((v0 < d0) & (v0 <= top)) |
       cv::v_signmask((v1 < d1) & (v1 <= top)) << 4;
@@ -967,14 +929,11 @@ private:
         }
         if (!ensured)
         {
-          EnsureAround(x, y);
+          EnsureTile(x, y);
           ensured = true;
         }
-        // A step up or to the left is stored with the pixel it comes from.
-        const bool stored = dy > 0 || (dy == 0 && dx > 0);
-        const std::size_t owner = stored ? i : j;
-        const int k = dy == 0 ? 0 : ((stored ? dx : -dx) + 2); // (1,0):0 (-1,1):1 (0,1):2 (1,1):3
-        const float v = d + C[4 * owner + static_cast<std::size_t>(k)];
+        const int k = 3 * (dy + 1) + dx + 1 - (dy > 0 || (dy == 0 && dx > 0)); // StepDx order
+        const float v = d + C[Steps * i + static_cast<std::size_t>(k)];
         float before;
         if (v <= Shared.Maximum && Lower<Parallel>(D + j, v, before))
         {
@@ -1086,9 +1045,9 @@ int GeodesicSweep(int w, int h, const std::vector<std::size_t>& seeds, float gam
 {
   const int threads = SweepThreads(q, w, h, maximum);
   const std::size_t pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-  if (q.costs.size() < 4 * pixels)
+  if (q.costs.size() < Steps * pixels)
   {
-    q.costs.resize(4 * pixels);
+    q.costs.resize(Steps * pixels);
   }
   q.buckets.resize(std::max(q.buckets.size(), static_cast<std::size_t>(threads)));
   const std::size_t bucketCount =

@@ -9,10 +9,11 @@
 // the next bucket. The distances are the same floats whatever the number of threads, as every D
 // is the minimum of the same sums.
 //
-// Step costs are kept four to a pixel, those of the steps to (x + 1, y), (x - 1, y + 1),
-// (x, y + 1) and (x + 1, y + 1); a step costs the same both ways, so the four stored with a
-// pixel and one from each of its left, upper-left, upper and upper-right neighbours give its
-// eight. They are made for a 32 x 32 tile the first time the sweep needs one of its pixels.
+// Step costs are kept eight to a pixel, one per neighbour in the order up-left, up, up-right,
+// left, right, down-left, down, down-right: settling a pixel reads its own 32 bytes only, and
+// needs its own tile only. (A step costs the same both ways, to the bit, so each cost is made
+// twice, once from each end.) They are made for a 32 x 32 tile the first time the sweep needs
+// one of its pixels.
 //
 // On one thread, where the processor has AVX-512, an interior pixel's eight steps are taken in
 // one set of vector lanes, masks standing where the plain build branches per neighbour: the

@@ -105,7 +105,7 @@ struct GeodesicQueue
     std::vector<std::vector<Entry>> far;
   };
   std::vector<Buckets> buckets; ///< one per thread
-  /// Four step costs per pixel, made where the sweep goes (see GeodesicSweep.h in the sources).
+  /// Eight step costs per pixel, made where the sweep goes (see GeodesicSweep.h in the sources).
   LargeVector<float> costs;
   int box[4] = { 0, -1, 0, -1 }; ///< pixels reached by the last call: x0, x1, y0, y1
   /// Threads the sweep may use: 1 (the default) runs on the calling thread; n > 1 share each
