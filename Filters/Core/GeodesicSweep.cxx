@@ -268,6 +268,29 @@ TFD_SWEEP_TARGET inline __m512 CostWide(__m512 gxa, __m512 gxb, __m512 gya, __m5
     _mm512_set1_ps(dx * dx + dy * dy), _mm512_mul_ps(_mm512_mul_ps(g2, along), along)));
 }
 
+// Four vectors of sixteen lanes (one step's costs for sixteen pixels each) as sixteen runs of
+// four: out[m] holds pixels 4m .. 4m + 3, each pixel's four costs in one 128-bit lane.
+TFD_SWEEP_TARGET inline void RunsOfFour(const __m512 (&c)[4], __m512 (&out)[4])
+{
+  const __m512 t0 = _mm512_unpacklo_ps(c[0], c[1]), t1 = _mm512_unpackhi_ps(c[0], c[1]);
+  const __m512 t2 = _mm512_unpacklo_ps(c[2], c[3]), t3 = _mm512_unpackhi_ps(c[2], c[3]);
+  const __m512 u0 =
+    _mm512_castpd_ps(_mm512_unpacklo_pd(_mm512_castps_pd(t0), _mm512_castps_pd(t2)));
+  const __m512 u1 =
+    _mm512_castpd_ps(_mm512_unpackhi_pd(_mm512_castps_pd(t0), _mm512_castps_pd(t2)));
+  const __m512 u2 =
+    _mm512_castpd_ps(_mm512_unpacklo_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
+  const __m512 u3 =
+    _mm512_castpd_ps(_mm512_unpackhi_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
+  // u0 holds pixels 0, 4, 8, 12 (one per 128-bit lane), u1 1, 5, 9, 13, and so on.
+  const __m512 v0 = _mm512_shuffle_f32x4(u0, u1, 0x44), v1 = _mm512_shuffle_f32x4(u0, u1, 0xee);
+  const __m512 v2 = _mm512_shuffle_f32x4(u2, u3, 0x44), v3 = _mm512_shuffle_f32x4(u2, u3, 0xee);
+  out[0] = _mm512_shuffle_f32x4(v0, v2, 0x88);
+  out[1] = _mm512_shuffle_f32x4(v0, v2, 0xdd);
+  out[2] = _mm512_shuffle_f32x4(v1, v3, 0x88);
+  out[3] = _mm512_shuffle_f32x4(v1, v3, 0xdd);
+}
+
 // TileStepCosts sixteen pixels at a time where a tile row has them; the rest as there.
 TFD_SWEEP_TARGET void TileStepCostsWide(
   const StepTile& tile, int w, int h, float gamma2, float* costs)
@@ -287,46 +310,35 @@ TFD_SWEEP_TARGET void TileStepCostsWide(
       const int ga = g0 + i, sa = s0 + i;
       const __m512 gxa = _mm512_loadu_ps(Gx + ga), gya = _mm512_loadu_ps(Gy + ga);
       const __m512 greyA = _mm512_loadu_ps(Grey + sa);
-      // Each half of the steps: transpose 4 x 16 lanes into 16 runs of four, then interleave
-      // the halves' runs into each pixel's eight.
-      __m512 half[2][4];
-      for (int h2 = 0; h2 < 2; ++h2)
+      // Each half of the steps: transpose 4 x 16 lanes into 16 runs of four (a[m], b[m]: pixels
+      // 4m .. 4m + 3), then interleave the halves' runs into each pixel's eight.
+      __m512 c[4], a[4], b[4];
+#pragma GCC unroll 4
+      for (int k = 0; k < 4; ++k)
       {
-        __m512 c[4];
-        for (int k = 0; k < 4; ++k)
-        {
-          const int s = 4 * h2 + k;
-          const int gb = ga + StepDy[s] * G + StepDx[s], sb = sa + StepDy[s] * S + StepDx[s];
-          c[k] = CostWide(gxa, _mm512_loadu_ps(Gx + gb), gya, _mm512_loadu_ps(Gy + gb), greyA,
-            _mm512_loadu_ps(Grey + sb), static_cast<float>(StepDx[s]),
-            static_cast<float>(StepDy[s]), gamma2);
-        }
-        const __m512 t0 = _mm512_unpacklo_ps(c[0], c[1]), t1 = _mm512_unpackhi_ps(c[0], c[1]);
-        const __m512 t2 = _mm512_unpacklo_ps(c[2], c[3]), t3 = _mm512_unpackhi_ps(c[2], c[3]);
-        const __m512 u0 = _mm512_castpd_ps(
-          _mm512_unpacklo_pd(_mm512_castps_pd(t0), _mm512_castps_pd(t2)));
-        const __m512 u1 = _mm512_castpd_ps(
-          _mm512_unpackhi_pd(_mm512_castps_pd(t0), _mm512_castps_pd(t2)));
-        const __m512 u2 = _mm512_castpd_ps(
-          _mm512_unpacklo_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
-        const __m512 u3 = _mm512_castpd_ps(
-          _mm512_unpackhi_pd(_mm512_castps_pd(t1), _mm512_castps_pd(t3)));
-        // u0 holds pixels 0, 4, 8, 12 (one per 128-bit lane), u1 1, 5, 9, 13, and so on.
-        const __m512 v0 = _mm512_shuffle_f32x4(u0, u1, 0x44);
-        const __m512 v1 = _mm512_shuffle_f32x4(u0, u1, 0xee);
-        const __m512 v2 = _mm512_shuffle_f32x4(u2, u3, 0x44);
-        const __m512 v3 = _mm512_shuffle_f32x4(u2, u3, 0xee);
-        half[h2][0] = _mm512_shuffle_f32x4(v0, v2, 0x88); // pixels 0-3
-        half[h2][1] = _mm512_shuffle_f32x4(v0, v2, 0xdd); // 4-7
-        half[h2][2] = _mm512_shuffle_f32x4(v1, v3, 0x88); // 8-11
-        half[h2][3] = _mm512_shuffle_f32x4(v1, v3, 0xdd); // 12-15
+        const int gb = ga + StepDy[k] * G + StepDx[k], sb = sa + StepDy[k] * S + StepDx[k];
+        c[k] = CostWide(gxa, _mm512_loadu_ps(Gx + gb), gya, _mm512_loadu_ps(Gy + gb), greyA,
+          _mm512_loadu_ps(Grey + sb), static_cast<float>(StepDx[k]),
+          static_cast<float>(StepDy[k]), gamma2);
       }
+      RunsOfFour(c, a);
+#pragma GCC unroll 4
+      for (int k = 0; k < 4; ++k)
+      {
+        const int t = 4 + k;
+        const int gb = ga + StepDy[t] * G + StepDx[t], sb = sa + StepDy[t] * S + StepDx[t];
+        c[k] = CostWide(gxa, _mm512_loadu_ps(Gx + gb), gya, _mm512_loadu_ps(Gy + gb), greyA,
+          _mm512_loadu_ps(Grey + sb), static_cast<float>(StepDx[t]),
+          static_cast<float>(StepDy[t]), gamma2);
+      }
+      RunsOfFour(c, b);
       float* o = out + Steps * i;
+#pragma GCC unroll 4
       for (int m = 0; m < 4; ++m)
       {
         // [a0 a1 b0 b1] -> [a0 b0 a1 b1]: pixel 4m and 4m + 1, then 4m + 2 and 4m + 3.
-        const __m512 low = _mm512_shuffle_f32x4(half[0][m], half[1][m], 0x44);
-        const __m512 high = _mm512_shuffle_f32x4(half[0][m], half[1][m], 0xee);
+        const __m512 low = _mm512_shuffle_f32x4(a[m], b[m], 0x44);
+        const __m512 high = _mm512_shuffle_f32x4(a[m], b[m], 0xee);
         _mm512_storeu_ps(o + 32 * m, _mm512_shuffle_f32x4(low, low, 0xd8));
         _mm512_storeu_ps(o + 32 * m + 16, _mm512_shuffle_f32x4(high, high, 0xd8));
       }
