@@ -567,12 +567,17 @@ bool SegmentRegionsWith(const std::vector<std::vector<std::size_t>>& strokePixel
     const int* reached = ws.queue.box;
     const int x0 = reached[0], y0 = reached[2];
     const int bw = reached[1] - x0 + 3, bh = reached[3] - y0 + 3;
-    ws.boxLabels.assign(static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh), 0);
+    // (Every value is written: the frame's zeros here, the rest below; no fill first.)
+    ws.boxLabels.resize(static_cast<std::size_t>(bw) * static_cast<std::size_t>(bh));
     cv::Mat labels(bh, bw, CV_32S, ws.boxLabels.data());
+    std::fill(labels.ptr<int>(0), labels.ptr<int>(0) + bw, 0);
+    std::fill(labels.ptr<int>(bh - 1), labels.ptr<int>(bh - 1) + bw, 0);
     for (int y = 1; y < bh - 1; ++y)
     {
       const float* row = D + static_cast<std::size_t>(y0 + y - 1) * w + x0;
       int* out = labels.ptr<int>(y) + 1;
+      out[-1] = 0;
+      out[bw - 2] = 0;
       for (int x = 0; x < bw - 2; ++x)
       {
         out[x] = -static_cast<int>(row[x] <= tau);
