@@ -10,6 +10,8 @@
 
 #include <cstddef>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace tfd
@@ -61,6 +63,40 @@ struct LargeAllocator
 /// A std::vector whose big storage comes in huge pages.
 template <typename T>
 using LargeVector = std::vector<T, LargeAllocator<T>>;
+
+/// LargeAllocator whose vectors leave new elements default-initialized: resize() does not zero
+/// floats, so pages a caller never writes are never touched. For buffers whose every element is
+/// written before it is read.
+template <typename T>
+struct LargeUninitializedAllocator : LargeAllocator<T>
+{
+  template <typename U>
+  struct rebind
+  {
+    using other = LargeUninitializedAllocator<U>;
+  };
+
+  LargeUninitializedAllocator() = default;
+  template <typename U>
+  LargeUninitializedAllocator(const LargeUninitializedAllocator<U>&) noexcept
+  {
+  }
+
+  template <typename U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value)
+  {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+/// A LargeVector that resize() leaves unwritten.
+template <typename T>
+using LargeBufferVector = std::vector<T, LargeUninitializedAllocator<T>>;
 
 } // namespace tfd
 

@@ -105,8 +105,9 @@ struct GeodesicQueue
     std::vector<std::vector<Entry>> far;
   };
   std::vector<Buckets> buckets; ///< one per thread
-  /// Eight step costs per pixel, made where the sweep goes (see GeodesicSweep.h in the sources).
-  LargeVector<float> costs;
+  /// Eight step costs per pixel, made where the sweep goes (see GeodesicSweep.h in the sources);
+  /// only those are ever written, so the memory of the others is never touched.
+  LargeBufferVector<float> costs;
   int box[4] = { 0, -1, 0, -1 }; ///< pixels reached by the last call: x0, x1, y0, y1
   /// Threads the sweep may use: 1 (the default) runs on the calling thread; n > 1 share each
   /// bucket among n threads, 0 among as many as the machine has cores (at most 4), on images of

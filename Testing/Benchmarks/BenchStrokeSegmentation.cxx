@@ -9,7 +9,9 @@
 //   geodesic distance cut at tau, the region {D <= tau} with its holes filled), with the
 //   workspace an interactive pipeline keeps; the peer is OpenCV's precise L2 distanceTransform of
 //   the stroke mask, the Euclidean distance alone (the yardstick: at most 3x, and at most
-//   15 ms). ours_2_threads is the same with the sweep's buckets shared by two threads.
+//   15 ms). ours_2_threads is the same with the sweep's buckets shared by two threads. Each
+//   benchmark runs its code once before timing, so that first touching fresh buffers is not
+//   counted.
 // - GeodesicDistance: only the geodesic distance on ready step costs, same peer.
 // - LineSingularities: ours traces the region's boundary, finds its key points and fits its
 //   splines; the peer is OpenCV's findContours (CHAIN_APPROX_NONE) of the same region, the
@@ -104,6 +106,10 @@ void BM_SegmentationOurs(benchmark::State& state)
   std::vector<int> strokeRegions;
   tfd::SegmentationWorkspace ws; // what an interactive pipeline keeps between strokes
   ws.queue.threads = Threads; // 0: as many as the cores
+  // One segmentation before timing: an interactive pipeline has segmented before; the first one
+  // pays for first touching its buffers (some 14 MB here), which on this VM costs several times
+  // the work and would otherwise be spread over however many iterations the run takes.
+  tfd::SegmentImage(in.image, { in.stroke }, in.options, regions, strokeRegions, {}, &ws);
   for (auto _ : state)
   {
     tfd::SegmentImage(in.image, { in.stroke }, in.options, regions, strokeRegions, {}, &ws);
@@ -128,7 +134,8 @@ void BM_DistanceOurs(benchmark::State& state)
   tfd::Raster<float> distance;
   tfd::GeodesicQueue queue;
   queue.threads = Threads;
-  int reached = 0;
+  int reached = // one call before timing, as above
+    tfd::GeodesicDistance(mask, steps, distance, static_cast<float>(in.options.tau), &queue);
   for (auto _ : state)
   {
     reached =
