@@ -94,37 +94,30 @@ void FillTileGradient(StepTile& tile, const float* gradient, int w, int h)
 namespace
 {
 #if TFD_SWEEP_WIDE
-// TileSobel sixteen positions at a time, the same operations in the same order.
-TFD_SWEEP_TARGET void TileSobelWide(StepTile& tile)
+// One row of TileSobel sixteen positions at a time, the same operations in the same order.
+TFD_SWEEP_TARGET void TileSobelRowWide(
+  const float* up, const float* mid, const float* dn, float* gx, float* gy)
 {
-  constexpr int G = StepTile::GradientStride, S = StepTile::GreyStride;
+  constexpr int G = StepTile::GradientStride;
   const __m512 two = _mm512_set1_ps(2.0f), eighth = _mm512_set1_ps(0.125f);
-  for (int j = 0; j < G; ++j)
+  for (int i = 0; i < G; i += 16)
   {
-    const float* up = tile.Grey.data() + j * S;
-    const float* mid = up + S;
-    const float* dn = mid + S;
-    float* gx = tile.Gx.data() + j * G;
-    float* gy = tile.Gy.data() + j * G;
-    for (int i = 0; i < G; i += 16)
-    {
-      const __mmask16 m = G - i >= 16 ? __mmask16(0xffff) : __mmask16((1u << (G - i)) - 1u);
-      const __m512 ul = _mm512_maskz_loadu_ps(m, up + i), ux = _mm512_maskz_loadu_ps(m, up + i + 1),
-                   ur = _mm512_maskz_loadu_ps(m, up + i + 2);
-      const __m512 ml = _mm512_maskz_loadu_ps(m, mid + i), mr = _mm512_maskz_loadu_ps(m, mid + i + 2);
-      const __m512 dl = _mm512_maskz_loadu_ps(m, dn + i), dx = _mm512_maskz_loadu_ps(m, dn + i + 1),
-                   dr = _mm512_maskz_loadu_ps(m, dn + i + 2);
-      const __m512 vx = _mm512_mul_ps(eighth,
-        _mm512_add_ps(_mm512_add_ps(_mm512_sub_ps(ur, ul),
-                        _mm512_mul_ps(two, _mm512_sub_ps(mr, ml))),
-          _mm512_sub_ps(dr, dl)));
-      const __m512 vy = _mm512_mul_ps(eighth,
-        _mm512_add_ps(_mm512_add_ps(_mm512_sub_ps(dl, ul),
-                        _mm512_mul_ps(two, _mm512_sub_ps(dx, ux))),
-          _mm512_sub_ps(dr, ur)));
-      _mm512_mask_storeu_ps(gx + i, m, vx);
-      _mm512_mask_storeu_ps(gy + i, m, vy);
-    }
+    const __mmask16 m = G - i >= 16 ? __mmask16(0xffff) : __mmask16((1u << (G - i)) - 1u);
+    const __m512 ul = _mm512_maskz_loadu_ps(m, up + i), ux = _mm512_maskz_loadu_ps(m, up + i + 1),
+                 ur = _mm512_maskz_loadu_ps(m, up + i + 2);
+    const __m512 ml = _mm512_maskz_loadu_ps(m, mid + i), mr = _mm512_maskz_loadu_ps(m, mid + i + 2);
+    const __m512 dl = _mm512_maskz_loadu_ps(m, dn + i), dx = _mm512_maskz_loadu_ps(m, dn + i + 1),
+                 dr = _mm512_maskz_loadu_ps(m, dn + i + 2);
+    const __m512 vx = _mm512_mul_ps(eighth,
+      _mm512_add_ps(
+        _mm512_add_ps(_mm512_sub_ps(ur, ul), _mm512_mul_ps(two, _mm512_sub_ps(mr, ml))),
+        _mm512_sub_ps(dr, dl)));
+    const __m512 vy = _mm512_mul_ps(eighth,
+      _mm512_add_ps(
+        _mm512_add_ps(_mm512_sub_ps(dl, ul), _mm512_mul_ps(two, _mm512_sub_ps(dx, ux))),
+        _mm512_sub_ps(dr, ur)));
+    _mm512_mask_storeu_ps(gx + i, m, vx);
+    _mm512_mask_storeu_ps(gy + i, m, vy);
   }
 }
 #endif
@@ -132,16 +125,12 @@ TFD_SWEEP_TARGET void TileSobelWide(StepTile& tile)
 
 void TileSobel(StepTile& tile)
 {
-#if TFD_SWEEP_WIDE
-  if (detail::HasAvx512())
-  {
-    TileSobelWide(tile);
-    return;
-  }
-#endif
   // Gradient position (i, j) is grey position (i + 1, j + 1): the same sums in the same order as
   // SobelGradient, whose clamped neighbours at the border are the replicated values here.
   constexpr int G = StepTile::GradientStride, S = StepTile::GreyStride;
+#if TFD_SWEEP_WIDE
+  const bool wide = detail::HasAvx512();
+#endif
   for (int j = 0; j < G; ++j)
   {
     const float* up = tile.Grey.data() + j * S;
@@ -149,6 +138,13 @@ void TileSobel(StepTile& tile)
     const float* dn = mid + S;
     float* gx = tile.Gx.data() + j * G;
     float* gy = tile.Gy.data() + j * G;
+#if TFD_SWEEP_WIDE
+    if (wide)
+    {
+      TileSobelRowWide(up, mid, dn, gx, gy);
+      continue;
+    }
+#endif
     for (int i = 0; i < G; ++i)
     {
       const int l = i, x = i + 1, r = i + 2;
@@ -505,45 +501,40 @@ public:
   // The same on the calling thread alone, the queue growing as needed.
   void RunSequential()
   {
-    for (std::size_t b = 0; b <= Top; ++b)
-    {
-      SetCurrent(b);
-      SettleList<false>(NearList(b), 0, NearList(b).size());
-      NearList(b).clear();
-      if (b < Queue.far.size() && !Queue.far[b].empty())
-      {
-        // Out of the array while settled: queueing far ahead may grow the array.
-        std::vector<Entry> list = std::move(Queue.far[b]);
-        SettleList<false>(list, 0, list.size());
-        list.clear();
-        Queue.far[b] = std::move(list);
-      }
-    }
+    RunBuckets([this](const std::vector<Entry>& list) { SettleList<false>(list, 0, list.size()); });
   }
 
 #if TFD_SWEEP_WIDE
   // RunSequential with the eight steps of an interior pixel in one set of AVX-512 lanes: the same
   // sums, minima and queue entries as RelaxInterior, with a mask where it branches per
   // neighbour.
-  TFD_SWEEP_TARGET void RunSequentialWide()
+  void RunSequentialWide()
+  {
+    RunBuckets([this](const std::vector<Entry>& list) { SettleListWide(list); });
+  }
+#endif
+
+private:
+  // Settles bucket after bucket on the calling thread, settle(list) taking each list.
+  template <typename Settle>
+  void RunBuckets(Settle settle)
   {
     for (std::size_t b = 0; b <= Top; ++b)
     {
       SetCurrent(b);
-      SettleListWide(NearList(b));
+      settle(NearList(b));
       NearList(b).clear();
       if (b < Queue.far.size() && !Queue.far[b].empty())
       {
+        // Out of the array while settled: queueing far ahead may grow the array.
         std::vector<Entry> list = std::move(Queue.far[b]);
-        SettleListWide(list);
+        settle(list);
         list.clear();
         Queue.far[b] = std::move(list);
       }
     }
   }
-#endif
 
-private:
 #if TFD_SWEEP_WIDE
   TFD_SWEEP_TARGET void SettleListWide(const std::vector<Entry>& list)
   {

@@ -63,6 +63,13 @@ void Reshape(Raster<T>& r, int width, int height, int channels, T fill)
       static_cast<std::size_t>(channels),
     fill);
 }
+
+// Whether a grey value is a level 0..255, which picks the whole-level bilateral filter (a NaN
+// is not): the one test GreyImageLevels and AllGreyLevels make.
+inline bool IsGreyLevel(float v)
+{
+  return (v >= 0.0f) & (v <= 255.0f); // no branch, so AllGreyLevels' loop vectorizes
+}
 } // namespace
 
 Raster<float> GreyImage(const Raster<float>& image)
@@ -100,7 +107,7 @@ bool GreyImageLevels(const Raster<float>& image, Raster<float>& grey)
       cv::v_load_deinterleave(image.data.data() + 3 * i, r, g, b);
       const v_float32x4 v = wr * r + wg * g + wb * b;
       cv::v_store(grey.data.data() + i, v);
-      inside = inside & (v >= zero) & (v <= top);
+      inside = inside & (v >= zero) & (v <= top); // IsGreyLevel in lanes
     }
     levels = cv::v_check_all(inside);
   }
@@ -109,7 +116,7 @@ bool GreyImageLevels(const Raster<float>& image, Raster<float>& grey)
     const float* p = image.data.data() + i * c;
     const float v = c >= 3 ? 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2] : p[0];
     grey.data[i] = v;
-    levels = levels && v >= 0.0f && v <= 255.0f;
+    levels = levels && IsGreyLevel(v);
   }
   return levels;
 }
@@ -137,8 +144,7 @@ bool AllGreyLevels(const std::vector<float>& values)
     unsigned char inside = 1;
     for (std::size_t i = first; i < last; ++i)
     {
-      inside &= static_cast<unsigned char>(values[i] >= 0.0f) &
-        static_cast<unsigned char>(values[i] <= 255.0f);
+      inside &= static_cast<unsigned char>(IsGreyLevel(values[i]));
     }
     if (!inside)
     {

@@ -107,8 +107,8 @@ void BM_SegmentationOurs(benchmark::State& state)
   tfd::SegmentationWorkspace ws; // what an interactive pipeline keeps between strokes
   ws.queue.threads = Threads; // 0: as many as the cores
   // One segmentation before timing: an interactive pipeline has segmented before; the first one
-  // pays for first touching its buffers (some 14 MB here), which on this VM costs several times
-  // the work and would otherwise be spread over however many iterations the run takes.
+  // pays for first touching its buffers, which on this VM costs several times the work (50-65
+  // against 10-13 ms), and would otherwise be spread over however many iterations the run takes.
   tfd::SegmentImage(in.image, { in.stroke }, in.options, regions, strokeRegions, {}, &ws);
   for (auto _ : state)
   {
