@@ -3,7 +3,5 @@ set(classes
   tfdDesignField)
 
 vtk_module_add_module(TFD::FiltersDesign
-  CLASSES ${classes}
-  SOURCES tfdPlanarDomain.cxx tfdTensorArrays.cxx
-  NOWRAP_HEADERS tfdPlanarDomain.h tfdTensorArrays.h)
-vtk_module_link(TFD::FiltersDesign PUBLIC TFD::Core)
+  CLASSES ${classes})
+vtk_module_link(TFD::FiltersDesign PUBLIC TFD::CoreEditing)

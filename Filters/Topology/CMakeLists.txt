@@ -5,7 +5,6 @@ set(classes
 
 vtk_module_add_module(TFD::FiltersTopology
   CLASSES ${classes}
-  SOURCES tfdPolylineOutput.cxx tfdTensorFieldInput.cxx
-  PRIVATE_HEADERS tfdPolylineOutput.h
-  NOWRAP_HEADERS tfdTensorFieldInput.h)
-vtk_module_link(TFD::FiltersTopology PUBLIC TFD::Core)
+  SOURCES tfdPolylineOutput.cxx
+  PRIVATE_HEADERS tfdPolylineOutput.h)
+vtk_module_link(TFD::FiltersTopology PUBLIC TFD::CoreTopology)

@@ -26,4 +26,4 @@ vtk_module_add_module(TFD::RenderingIBFV
   CLASSES ${classes}
   SOURCES ${shader_sources}
   PRIVATE_HEADERS tfdIBFVParameters.h ${shader_headers})
-vtk_module_link(TFD::RenderingIBFV PUBLIC TFD::Core)
+vtk_module_link(TFD::RenderingIBFV PUBLIC TFD::CoreIBFV)

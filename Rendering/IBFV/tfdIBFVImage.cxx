@@ -129,10 +129,10 @@ int tfdIBFVImage::RequestData(
     try
     {
       tfd::IBFVDirections directions = tfd::SampleIBFVDirections(field.mesh, field.u.data(),
-        field.v.data(), bounds, this->Size[0], this->Size[1], p.minorField, tfd::IBFVThreads);
+        field.v.data(), bounds, this->Size[0], this->Size[1], p.minorField);
       run.anisotropy = directions.anisotropy;
       run.simulation.reset(
-        new tfd::IBFVSimulation(p, std::move(directions), tfd::IBFVThreads));
+        new tfd::IBFVSimulation(p, std::move(directions)));
     }
     catch (const tfd::Error& e)
     {

@@ -23,6 +23,7 @@
 #include "vtkOpenGLActor.h"
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLFramebufferObject.h"
+#include "vtkSMPTools.h"
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -282,7 +283,7 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
     try
     {
       d = tfd::SampleIBFVDirections(field.mesh, field.u.data(), field.v.data(), gl.bounds, w, h,
-        p.minorField, tfd::IBFVThreads);
+        p.minorField);
     }
     catch (const tfd::Error& e)
     {
@@ -495,7 +496,7 @@ bool tfdIBFVMapper::BakeColours(vtkUnsignedCharArray* colours)
       }
     }
   }
-  tfd::IBFVThreads(h, [&](int first, int last) {
+  vtkSMPTools::For(0, h, 8, [&](int first, int last) {
     tfd::TriangleMesh::Id hint = -1;
     for (int j = first; j < last; ++j)
     {

@@ -10,7 +10,6 @@
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkIndent.h"
-#include "vtkSMPTools.h"
 
 #include <ostream>
 #include <string>
@@ -34,12 +33,6 @@ IBFVParameters IBFVParametersOf(Holder& h)
   p.minorField = h.GetMinorField();
   p.contrast = h.GetContrast();
   return p;
-}
-
-/// The core's row loops on VTK's threads.
-inline void IBFVThreads(int n, const std::function<void(int, int)>& body)
-{
-  vtkSMPTools::For(0, n, 8, [&](int begin, int end) { body(begin, end); });
 }
 
 /// Sets the holder's properties to p.

@@ -9,8 +9,7 @@
 //   geodesic distance cut at tau, the region {D <= tau} with its holes filled), with the
 //   workspace an interactive pipeline keeps; the peer is OpenCV's precise L2 distanceTransform of
 //   the stroke mask, the Euclidean distance alone (the yardstick: at most 3x, and at most
-//   15 ms). ours_2_threads is the same with the sweep's buckets shared by two threads. Each
-//   benchmark runs its code once before timing, so that first touching fresh buffers is not
+//   15 ms). Each benchmark runs its code once before timing, so that first touching fresh buffers is not
 //   counted.
 // - GeodesicDistance: only the geodesic distance on ready step costs, same peer.
 // - LineSingularities: ours traces the region's boundary, finds its key points and fits its
@@ -98,14 +97,12 @@ cv::Mat StrokeComplement(const Input& in)
   return m;
 }
 
-template <int Threads>
 void BM_SegmentationOurs(benchmark::State& state)
 {
   const Input& in = TheInput();
   tfd::Raster<int> regions;
   std::vector<int> strokeRegions;
   tfd::SegmentationWorkspace ws; // what an interactive pipeline keeps between strokes
-  ws.queue.threads = Threads; // 0: as many as the cores
   // One segmentation before timing: an interactive pipeline has segmented before; the first one
   // pays for first touching its buffers, which on this VM costs several times the work (50-65
   // against 10-13 ms), and would otherwise be spread over however many iterations the run takes.
@@ -123,7 +120,6 @@ void BM_SegmentationOurs(benchmark::State& state)
   state.counters["region_pixels"] = static_cast<double>(area);
 }
 
-template <int Threads>
 void BM_DistanceOurs(benchmark::State& state)
 {
   const Input& in = TheInput();
@@ -133,7 +129,6 @@ void BM_DistanceOurs(benchmark::State& state)
   const tfd::Raster<unsigned char> mask = tfd::StrokeMask(in.stroke, Size, Size);
   tfd::Raster<float> distance;
   tfd::GeodesicQueue queue;
-  queue.threads = Threads;
   int reached = // one call before timing, as above
     tfd::GeodesicDistance(mask, steps, distance, static_cast<float>(in.options.tau), &queue);
   for (auto _ : state)
@@ -189,25 +184,17 @@ void BM_ContoursOpenCV(benchmark::State& state)
 
 } // namespace
 
-BENCHMARK_TEMPLATE(BM_SegmentationOurs, 1)
+BENCHMARK(BM_SegmentationOurs)
   ->Name("GeodesicSegmentation/ours/image:1024")
-    ->Unit(benchmark::kMillisecond)
-  ->UseRealTime();
-BENCHMARK_TEMPLATE(BM_SegmentationOurs, 2)
-  ->Name("GeodesicSegmentation/ours_2_threads/image:1024")
-    ->Unit(benchmark::kMillisecond)
+  ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 BENCHMARK(BM_DistanceTransformOpenCV)
   ->Name("GeodesicSegmentation/opencv_distance_transform/image:1024")
   ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
-BENCHMARK_TEMPLATE(BM_DistanceOurs, 1)
+BENCHMARK(BM_DistanceOurs)
   ->Name("GeodesicDistance/ours/image:1024")
-    ->Unit(benchmark::kMillisecond)
-  ->UseRealTime();
-BENCHMARK_TEMPLATE(BM_DistanceOurs, 2)
-  ->Name("GeodesicDistance/ours_2_threads/image:1024")
-    ->Unit(benchmark::kMillisecond)
+  ->Unit(benchmark::kMillisecond)
   ->UseRealTime();
 BENCHMARK(BM_DistanceTransformOpenCV)
   ->Name("GeodesicDistance/opencv_distance_transform/image:1024")

@@ -1,6 +1,6 @@
 // The line field's band windows (BandWindows.h): the four-lane version against the nearest
 // sample found pixel by pixel, and the AVX-512 version bit for bit against the four-lane one.
-#include "BandWindows.h"
+#include "detail/BandWindows.h"
 
 #include <gtest/gtest.h>
 

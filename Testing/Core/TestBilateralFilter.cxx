@@ -1,7 +1,7 @@
 // The bilateral filter of the segmentation's grey image: its taps and weights, its agreement with
 // OpenCV's 8-bit bilateral filter, the same bits from its pixel and lane versions, and the same
 // values from a block of the image as from the whole image.
-#include "BilateralFilter.h"
+#include "detail/BilateralFilter.h"
 #include "Error.h"
 
 #include <gtest/gtest.h>

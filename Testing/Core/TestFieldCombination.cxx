@@ -1,6 +1,6 @@
 // Eq. 3 of paper 2 (FieldCombination.h): the pixel-by-pixel combination against the equation
 // written out here, and the four-lane kernel bit for bit against the pixel-by-pixel one.
-#include "FieldCombination.h"
+#include "detail/FieldCombination.h"
 
 #include <gtest/gtest.h>
 

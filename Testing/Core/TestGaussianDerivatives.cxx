@@ -1,8 +1,8 @@
 // The colour field's one-pass derivative filter (GaussianDerivatives.h) against OpenCV's
 // separable filter on the whole image: bands at the edges and inside, one and three channels,
 // radii the filter unrolls and one it does not, images narrower and shorter than the kernel.
-#include "GaussianDerivatives.h"
-#include "GaussianKernels.h"
+#include "detail/GaussianDerivatives.h"
+#include "detail/GaussianKernels.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // One row of the line field's last pass (LineGradient.h): the pixel loop on a ramp and on a
 // ridge, and the AVX-512 version bit for bit against it.
-#include "LineGradient.h"
+#include "detail/LineGradient.h"
 
 #include <gtest/gtest.h>
 

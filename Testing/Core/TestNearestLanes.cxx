@@ -1,7 +1,7 @@
 // The user field's five-nearest kernel (NearestLanes.h): the four-lane kernel against a
 // brute-force ranking and eq. 5 in double precision, and the eight- and sixteen-lane kernels
 // bit for bit against it.
-#include "NearestLanes.h"
+#include "detail/NearestLanes.h"
 
 #include <gtest/gtest.h>
 

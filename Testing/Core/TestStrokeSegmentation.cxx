@@ -2,7 +2,7 @@
 // key points at corners, spline fit, shared boundaries without gaps, and bad input.
 #include "BoundarySplines.h"
 #include "Error.h"
-#include "GeodesicSweep.h"
+#include "detail/GeodesicSweep.h"
 #include "StrokeImages.h"
 #include "StrokeSegmentation.h"
 #include "StrokesFile.h"
@@ -334,9 +334,7 @@ tfd::Raster<float> HeapDijkstra(const tfd::Raster<unsigned char>& mask,
   return d;
 }
 
-// The sweep (its AVX-512 build where the processor has it, its plain one on an image too narrow
-// for that, and threads sharing the buckets) gives the heap's distances to the last bit: on a
-// noisy image of shapes whose size is a multiple of neither the tile nor a vector, with and
+// The sweep gives the heap's distances to the last bit: on a noisy image of shapes whose size is a multiple of neither the tile nor a vector, with and
 // without a maximum, for two gammas.
 TEST(StrokeSegmentation, GeodesicDistanceIsThatOfAPlainDijkstra)
 {
@@ -376,21 +374,17 @@ TEST(StrokeSegmentation, GeodesicDistanceIsThatOfAPlainDijkstra)
         {
           finite += std::isfinite(v);
         }
-        for (const int threads : { 1, 2 })
+        tfd::GeodesicQueue q;
+        tfd::Raster<float> d;
+        EXPECT_EQ(tfd::GeodesicDistance(mask, steps, d, maximum, &q), static_cast<int>(finite));
+        ASSERT_EQ(d.data.size(), expected.data.size());
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < d.data.size(); ++i)
         {
-          tfd::GeodesicQueue q;
-          q.threads = threads;
-          tfd::Raster<float> d;
-          EXPECT_EQ(tfd::GeodesicDistance(mask, steps, d, maximum, &q), static_cast<int>(finite));
-          ASSERT_EQ(d.data.size(), expected.data.size());
-          std::size_t differ = 0;
-          for (std::size_t i = 0; i < d.data.size(); ++i)
-          {
-            differ += std::memcmp(&d.data[i], &expected.data[i], sizeof(float)) != 0;
-          }
-          EXPECT_EQ(differ, 0u) << c.w << " x " << c.h << ", gamma " << gamma << ", maximum "
-                                << maximum << ", " << threads << " threads";
+          differ += std::memcmp(&d.data[i], &expected.data[i], sizeof(float)) != 0;
         }
+        EXPECT_EQ(differ, 0u) << c.w << " x " << c.h << ", gamma " << gamma << ", maximum "
+                              << maximum;
         // Not a trivial agreement: the maximum cuts the distances off inside the image.
         const std::size_t all = static_cast<std::size_t>(c.w) * static_cast<std::size_t>(c.h);
         if (std::isinf(maximum))
@@ -502,10 +496,11 @@ TEST(StrokeSegmentation, SegmentImageMatchesTheWholeImageSteps)
   }
 }
 
-// The sweep shares each bucket among threads when asked: distances and regions must be the same
-// floats and labels as on one thread, on an image whose width is a multiple of neither the tile
-// size nor the SIMD width, with strokes whose regions cross many tiles.
-TEST(StrokeSegmentation, ThreadsGiveTheSameDistancesAndRegions)
+// The box a sweep reports is that of the pixels it reached, exactly, and a queue and workspace
+// reused for later sweeps give the same distances and regions as fresh ones: on an image whose
+// width is a multiple of neither the tile size nor a vector width, with strokes whose regions
+// cross many tiles.
+TEST(StrokeSegmentation, ReusedQueuesGiveTheSameDistancesAndRegions)
 {
   const tfd::Raster<float> image = PaintImage(
     333, 251,
@@ -545,20 +540,18 @@ TEST(StrokeSegmentation, ThreadsGiveTheSameDistancesAndRegions)
   }
   EXPECT_EQ(finite, reached);
   EXPECT_EQ(std::vector<int>(box, box + 4), std::vector<int>(q1.box, q1.box + 4));
-  for (const int threads : { 2, 3, 0 })
-  {
-    qn.threads = threads;
-    EXPECT_EQ(tfd::GeodesicDistance(mask, steps, many, 150.0f, &qn), reached);
-    ASSERT_EQ(many.data.size(), one.data.size());
-    EXPECT_EQ(std::memcmp(many.data.data(), one.data.data(), one.data.size() * sizeof(float)), 0)
-      << threads << " threads";
-    EXPECT_EQ(std::vector<int>(qn.box, qn.box + 4), std::vector<int>(q1.box, q1.box + 4));
-  }
+  // The same queue, first used for another stroke's sweep.
+  const tfd::Raster<unsigned char> other = tfd::StrokeMask(strokes[1], 333, 251);
+  EXPECT_GT(tfd::GeodesicDistance(other, steps, many, 150.0f, &qn), 0);
+  many = tfd::Raster<float>();
+  EXPECT_EQ(tfd::GeodesicDistance(mask, steps, many, 150.0f, &qn), reached);
+  ASSERT_EQ(many.data.size(), one.data.size());
+  EXPECT_EQ(std::memcmp(many.data.data(), one.data.data(), one.data.size() * sizeof(float)), 0);
+  EXPECT_EQ(std::vector<int>(qn.box, qn.box + 4), std::vector<int>(q1.box, q1.box + 4));
   tfd::Raster<int> single, shared;
   std::vector<int> singleStrokes, sharedStrokes;
-  tfd::SegmentationWorkspace ws1, ws2;
-  ws2.queue.threads = 2;
-  ASSERT_TRUE(tfd::SegmentImage(image, strokes, o, single, singleStrokes, {}, &ws1));
+  tfd::SegmentationWorkspace ws2;
+  ASSERT_TRUE(tfd::SegmentImage(image, strokes, o, single, singleStrokes, {}, nullptr));
   for (int pass = 0; pass < 2; ++pass)
   {
     ASSERT_TRUE(tfd::SegmentImage(image, strokes, o, shared, sharedStrokes, {}, &ws2));
@@ -568,7 +561,7 @@ TEST(StrokeSegmentation, ThreadsGiveTheSameDistancesAndRegions)
   EXPECT_EQ(singleStrokes.size(), 3u);
 }
 
-// A tile's Sobel gradient (sixteen lanes at a time where the processor has AVX-512) holds the
+// A tile's Sobel gradient holds the
 // whole image's gradient at every position inside the image, to the bit, in the image's
 // interior and at its edges and corners.
 TEST(StrokeSegmentation, TileSobelIsTheWholeImagesGradient)
@@ -606,17 +599,15 @@ TEST(StrokeSegmentation, TileSobelIsTheWholeImagesGradient)
   }
 }
 
-// An error while making a tile's step costs ends the sweep on every thread and reaches the
-// caller; the same queue then serves a full sweep.
+// An error while making a tile's step costs ends the sweep and reaches the caller; the same
+// queue then serves a full sweep.
 TEST(StrokeSegmentation, ATileErrorEndsTheSweep)
 {
   const tfd::Raster<float> grey(300, 260, 1, 50.0f);
   const tfd::Raster<float> gradient(300, 260, 2, 0.0f);
   const std::vector<std::size_t> seeds = { 130 * 300 + 150 };
-  for (const int threads : { 1, 2 })
   {
     tfd::GeodesicQueue q;
-    q.threads = threads;
     tfd::Raster<float> d;
     int made = 0;
     auto failing = [&](tfd::StepTile& tile)

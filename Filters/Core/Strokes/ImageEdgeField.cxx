@@ -1,7 +1,7 @@
 #include "ImageEdgeField.h"
 
 #include "Error.h"
-#include "GaussianKernels.h"
+#include "detail/GaussianKernels.h"
 #include "RegionSmoothing.h"
 #include "TriangleMesh.h"
 

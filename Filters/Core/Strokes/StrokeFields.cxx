@@ -1,13 +1,14 @@
 #include "StrokeFields.h"
 
-#include "BandWindows.h"
+#include "detail/BandWindows.h"
 #include "DistanceTransform.h"
 #include "Error.h"
-#include "FieldCombination.h"
-#include "GaussianDerivatives.h"
-#include "GaussianKernels.h"
-#include "LineGradient.h"
-#include "NearestLanes.h"
+#include "Parallel.h"
+#include "detail/FieldCombination.h"
+#include "detail/GaussianDerivatives.h"
+#include "detail/GaussianKernels.h"
+#include "detail/LineGradient.h"
+#include "detail/NearestLanes.h"
 #include "PointTree.h"
 
 #include <opencv2/core.hpp>
@@ -31,16 +32,11 @@ using detail::Falling;
 using detail::FallingScale;
 using detail::UnitTrace;
 
-// Rows [0, height) in parallel (OpenCV's thread pool; the core keeps OpenCV private).
+// Rows (or stripes, or bands) [begin, end) in parallel, f(i) for each.
 template <typename F>
 void ForRows(int begin, int end, F f)
 {
-  cv::parallel_for_(cv::Range(begin, end), [&](const cv::Range& r) {
-    for (int y = r.start; y < r.end; ++y)
-    {
-      f(y);
-    }
-  });
+  ParallelForEach(begin, end, [&f](std::int64_t i) { f(static_cast<int>(i)); });
 }
 
 struct Box

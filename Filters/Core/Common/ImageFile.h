@@ -1,9 +1,9 @@
 // ImageFile: reading a reference image file (PNG, JPEG, TIFF, BMP, PNM, ... whatever OpenCV's
-// image codecs take) into a pixel-frame raster (LineSingularity.h: x right, y down).
+// image codecs take) into a pixel-frame raster (Raster.h: x right, y down).
 #ifndef tfd_ImageFile_h
 #define tfd_ImageFile_h
 
-#include "LineSingularity.h"
+#include "Raster.h"
 
 #include <string>
 

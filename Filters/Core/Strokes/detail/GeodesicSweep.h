@@ -1,24 +1,16 @@
 // GeodesicSweep: the geodesic distance of eq. 1 (paper 2) over the 8-neighbour graph of the
-// pixels, from step costs made tile by tile where the sweep goes, on one or more threads.
+// pixels, from step costs made tile by tile where the sweep goes.
 //
 // The sweep is Dijkstra's algorithm with a bucket queue of width 1 (Dial's): every step costs at
 // least its length, 1 or sqrt 2, so a pixel taken from bucket floor(D) = b can no longer be
-// improved by anything queued in b or later, and whatever it lowers goes to a later bucket. The
-// pixels of one bucket can therefore be settled in any order, and at once: the threads share
-// each bucket, lower their neighbours' D with an atomic minimum, and meet at a barrier before
-// the next bucket. The distances are the same floats whatever the number of threads, as every D
-// is the minimum of the same sums.
+// improved by anything queued in b or later, and whatever it lowers goes to a later bucket.
 //
 // Step costs are kept eight to a pixel, one per neighbour in the order up-left, up, up-right,
 // left, right, down-left, down, down-right: settling a pixel reads its own 32 bytes only, and
 // needs its own tile only. (A step costs the same both ways, to the bit, so each cost is made
 // twice, once from each end.) They are made for a 32 x 32 tile the first time the sweep needs
-// one of its pixels.
-//
-// On one thread, where the processor has AVX-512, an interior pixel's eight steps are taken in
-// one set of vector lanes, masks standing where the plain build branches per neighbour: the
-// same sums, minima and queue entries in the same order, so the same distances to the bit.
-// Internal to tfdCore: StrokeSegmentation.h is the public face.
+// one of its pixels. The sweep runs on the calling thread.
+// Internal to tfdCoreStrokes: StrokeSegmentation.h is the public face.
 #ifndef tfd_GeodesicSweep_h
 #define tfd_GeodesicSweep_h
 
@@ -60,17 +52,16 @@ void FillTileGradient(StepTile& tile, const float* gradient, int w, int h);
 /// tile.Grey; at the image border the same values as SobelGradient of the whole image.
 void TileSobel(StepTile& tile);
 
-/// Fills tile.Grey and tile.Gx, tile.Gy for the tile at (tile.X, tile.Y); called from whichever
-/// sweep thread first needs the tile, once per tile and sweep, with that thread's own tile.
+/// Fills tile.Grey and tile.Gx, tile.Gy for the tile at (tile.X, tile.Y); called the first time
+/// the sweep needs the tile, once per tile and sweep.
 using StepTilePreparer = std::function<void(StepTile& tile)>;
 
 /**
  * D of eq. 1 from the seed pixels (indices y * w + x, D = 0), exact for the 8-neighbour graph
  * with the costs of GeodesicSteps, and +infinity where D would exceed `maximum`. `distance` must
- * hold +infinity at every pixel (see ResetGeodesicDistance). Uses q.threads threads (see
- * GeodesicQueue), q.costs for the step costs and q.buckets for the queue; sets q.box. Returns
- * the number of pixels reached. An exception from `prepare` ends the sweep on every thread and
- * is rethrown here.
+ * hold +infinity at every pixel (see ResetGeodesicDistance). Uses q.costs for the step costs and
+ * q.buckets for the queue; sets q.box. Returns the number of pixels reached. An exception from
+ * `prepare` ends the sweep and propagates.
  */
 int GeodesicSweep(int w, int h, const std::vector<std::size_t>& seeds, float gamma2,
   float maximum, Raster<float>& distance, GeodesicQueue& q, const StepTilePreparer& prepare);

@@ -1,6 +1,6 @@
-#include "BilateralFilter.h"
+#include "detail/BilateralFilter.h"
 
-#include "CpuFeatures.h"
+#include "Dispatch.h"
 #include "Error.h"
 
 #include <algorithm>

@@ -17,21 +17,13 @@
 #define tfd_BasisField_h
 
 #include "Design.h"
+#include "Grid.h"
 
 #include <cstddef>
 #include <vector>
 
 namespace tfd
 {
-
-/// A regular grid of points x_i = origin[0] + i spacing[0], y_j = origin[1] + j spacing[1],
-/// stored row by row (x fastest), as vtkImageData stores a 2D image.
-struct Grid
-{
-  double origin[2] = { 0.0, 0.0 };
-  double spacing[2] = { 1.0, 1.0 };
-  int size[2] = { 0, 0 };
-};
 
 /// The grid a domain asks for: bounds as the outer points, resolution points per axis.
 Grid DomainGrid(const Domain& domain);

@@ -95,7 +95,7 @@ struct GeodesicQueue
   {
     std::uint32_t position;
   };
-  /// One thread's bucket queue: what it queued with floor(D) = b is in near[b % Near] while b is
+  /// The bucket queue: what it queued with floor(D) = b is in near[b % Near] while b is
   /// less than Near buckets ahead of the one being settled (memory that stays in cache), and in
   /// far[b] otherwise.
   struct Buckets
@@ -104,23 +104,17 @@ struct GeodesicQueue
     std::vector<Entry> near[Near];
     std::vector<std::vector<Entry>> far;
   };
-  std::vector<Buckets> buckets; ///< one per thread
+  Buckets buckets;
   /// Eight step costs per pixel, made where the sweep goes (see GeodesicSweep.h in the sources);
   /// only those are ever written, so the memory of the others is never touched.
   LargeBufferVector<float> costs;
   int box[4] = { 0, -1, 0, -1 }; ///< pixels reached by the last call: x0, x1, y0, y1
-  /// Threads the sweep may use: 1 (the default) runs on the calling thread; n > 1 share each
-  /// bucket among n threads, 0 among as many as the machine has cores (at most 4), on images of
-  /// 65536 pixels or more and with a maximum D of at most 65536. The distances are the same
-  /// whatever the number; whether more threads are faster depends on the machine (see
-  /// docs/benchmarks.md).
-  int threads = 1;
 };
 
 /// D(x; M, grad I) of eq. 1 on the 8-neighbour graph of the pixels with the step costs above:
 /// 0 on the mask, +infinity where no path reaches or where D would exceed `maximum` (paths are
 /// not followed beyond it: a region D <= tau needs nothing more). Exact for that graph (a
-/// Dijkstra sweep with a bucket queue on one or more threads, see GeodesicSweep.h in the
+/// Dijkstra sweep with a bucket queue on the calling thread, see GeodesicSweep.h in the
 /// sources). distance is reused when it has the right size. Returns the number of pixels
 /// reached.
 int GeodesicDistance(const Raster<unsigned char>& mask, const GeodesicSteps& steps,

@@ -4,7 +4,7 @@
 #ifndef tfdTensorFieldInput_h
 #define tfdTensorFieldInput_h
 
-#include "tfdFiltersTopologyModule.h" // for export macro
+#include "tfdFiltersCommonModule.h" // for export macro
 #include "tfdPlanarDomain.h"
 
 #include "TriangleMesh.h"
@@ -27,12 +27,12 @@ struct TensorFieldInput
 
 /// The input ports every topology filter has: port 0 the tensor field (vtkImageData or
 /// vtkPolyData), port 1 (if any) an optional data set of the given type (points or seeds).
-TFDFILTERSTOPOLOGY_EXPORT void FillTopologyInputPort(
+TFDFILTERSCOMMON_EXPORT void FillTopologyInputPort(
   int port, vtkInformation* info, const char* optionalType);
 
 /// Fills field from input and its tensor array (null: the input has none). Returns "" or why
 /// the input cannot be used.
-TFDFILTERSTOPOLOGY_EXPORT std::string ReadTensorFieldInput(
+TFDFILTERSCOMMON_EXPORT std::string ReadTensorFieldInput(
   vtkDataSet* input, vtkDataArray* tensors, TensorFieldInput& field);
 }
 

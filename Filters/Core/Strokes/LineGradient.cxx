@@ -1,5 +1,5 @@
-#include "LineGradient.h"
-#include "CpuFeatures.h"
+#include "detail/LineGradient.h"
+#include "Dispatch.h"
 
 #include <immintrin.h>
 

@@ -1,5 +1,5 @@
-#include "BandWindows.h"
-#include "CpuFeatures.h"
+#include "detail/BandWindows.h"
+#include "Dispatch.h"
 
 #include <immintrin.h>
 

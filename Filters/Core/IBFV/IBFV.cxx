@@ -1,6 +1,7 @@
 #include "IBFV.h"
 
 #include "Error.h"
+#include "Parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -61,16 +62,12 @@ namespace
 {
 constexpr int MaxPictureSide = 16384;
 
-void RunRows(const ParallelRows& parallel, int n, const std::function<void(int, int)>& body)
+// Rows [0, n) in parallel, a few rows a range.
+void RunRows(int n, const std::function<void(int, int)>& body)
 {
-  if (parallel)
-  {
-    parallel(n, body);
-  }
-  else
-  {
-    body(0, n);
-  }
+  ParallelFor(0, n, [&body](std::int64_t first, std::int64_t last) {
+    body(static_cast<int>(first), static_cast<int>(last));
+  }, 8);
 }
 } // namespace
 
@@ -91,8 +88,7 @@ bool DeviatorAt(const TriangleMesh& mesh, const double* u, const double* v, doub
 }
 
 IBFVDirections SampleIBFVDirections(const TriangleMesh& mesh, const double* u, const double* v,
-  const std::array<double, 4>& bounds, int width, int height, bool minorField,
-  const ParallelRows& parallel)
+  const std::array<double, 4>& bounds, int width, int height, bool minorField)
 {
   if (width < 2 || height < 2 || width > MaxPictureSide || height > MaxPictureSide)
   {
@@ -113,7 +109,7 @@ IBFVDirections SampleIBFVDirections(const TriangleMesh& mesh, const double* u, c
   d.y.assign(n, 0.0f);
   d.inside.assign(n, 0);
   d.anisotropy.assign(n, 0.0f);
-  RunRows(parallel, height, [&](int begin, int end) {
+  RunRows(height, [&](int begin, int end) {
     TriangleMesh::Id hint = -1;
     for (int j = begin; j < end; ++j)
     {
@@ -175,10 +171,9 @@ std::vector<float> MakeIBFVNoise(int resolution, int count, std::uint32_t seed)
 }
 
 IBFVSimulation::IBFVSimulation(
-  const IBFVParameters& parameters, IBFVDirections directions, ParallelRows parallel)
+  const IBFVParameters& parameters, IBFVDirections directions)
   : Params(parameters)
   , Directions(std::move(directions))
-  , Parallel(std::move(parallel))
 {
   const std::string why = CheckIBFVParameters(parameters);
   if (!why.empty())
@@ -261,7 +256,7 @@ IBFVSimulation::IBFVSimulation(
 
 void IBFVSimulation::ForRows(const std::function<void(int, int)>& body) const
 {
-  RunRows(this->Parallel, this->Directions.height, body);
+  RunRows(this->Directions.height, body);
 }
 
 void IBFVSimulation::Advance(int frames)

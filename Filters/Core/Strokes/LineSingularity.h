@@ -13,6 +13,8 @@
 #ifndef tfd_LineSingularity_h
 #define tfd_LineSingularity_h
 
+#include "Raster.h"
+
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -21,35 +23,6 @@ namespace tfd
 {
 
 using PixelPoint = std::array<double, 2>;
-
-/// A raster in pixel coordinates: channel c of pixel (x, y) is data[(y * width + x) * channels + c].
-template <typename T>
-struct Raster
-{
-  int width = 0;
-  int height = 0;
-  int channels = 1;
-  std::vector<T> data;
-
-  Raster() = default;
-  Raster(int w, int h, int c = 1, T fill = T())
-    : width(w)
-    , height(h)
-    , channels(c)
-    , data(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * static_cast<std::size_t>(c),
-        fill)
-  {
-  }
-  std::size_t Index(int x, int y, int c = 0) const
-  {
-    return (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-             static_cast<std::size_t>(x)) *
-      static_cast<std::size_t>(channels) +
-      static_cast<std::size_t>(c);
-  }
-  T& operator()(int x, int y, int c = 0) { return data[Index(x, y, c)]; }
-  const T& operator()(int x, int y, int c = 0) const { return data[Index(x, y, c)]; }
-};
 
 /// A user stroke: a polyline in pixel coordinates, in drawing order.
 struct Stroke

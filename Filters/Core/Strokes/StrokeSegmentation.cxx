@@ -1,8 +1,8 @@
 #include "StrokeSegmentation.h"
 
-#include "BilateralFilter.h"
+#include "detail/BilateralFilter.h"
 #include "Error.h"
-#include "GeodesicSweep.h"
+#include "detail/GeodesicSweep.h"
 
 #include <opencv2/core.hpp>
 #include <opencv2/core/hal/intrin.hpp>
@@ -855,7 +855,7 @@ public:
       options.bilateralSigmaColor, options.bilateralSigmaSpace, cv::BORDER_REPLICATE);
   }
 
-  // Fills the tile's grey levels and gradient (StepTilePreparer); called from the sweep's threads.
+  // Fills the tile's grey levels and gradient (StepTilePreparer), when the sweep first needs it.
   void operator()(StepTile& tile) const
   {
     const int d = Options.bilateralDiameter;

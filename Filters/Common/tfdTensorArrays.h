@@ -10,7 +10,7 @@
 #ifndef tfdTensorArrays_h
 #define tfdTensorArrays_h
 
-#include "tfdFiltersDesignModule.h" // for export macro
+#include "tfdFiltersCommonModule.h" // for export macro
 
 #include "SymmetricTensor.h" // for tfd::SymmetricTensor
 #include "vtkType.h"          // for vtkIdType
@@ -39,7 +39,7 @@ constexpr const char* Anisotropy = "Anisotropy";
  * Reads a 9- or 6-component tensor array into planar symmetric tensors. Returns false and says
  * why for another number of components or a NaN or infinite value (naming the tuple).
  */
-TFDFILTERSDESIGN_EXPORT bool ReadPlanarTensors(
+TFDFILTERSCOMMON_EXPORT bool ReadPlanarTensors(
   vtkDataArray* array, std::vector<SymmetricTensor>& tensors, std::string& why);
 
 /**
@@ -47,7 +47,7 @@ TFDFILTERSDESIGN_EXPORT bool ReadPlanarTensors(
  * field alpha(T) of paper 1, VI-B3, that the topology algorithms work on. Same checks and
  * messages as ReadPlanarTensors.
  */
-TFDFILTERSDESIGN_EXPORT bool ReadDeviators(
+TFDFILTERSCOMMON_EXPORT bool ReadDeviators(
   vtkDataArray* array, std::vector<double>& u, std::vector<double>& v, std::string& why);
 
 /**
@@ -69,7 +69,7 @@ ArrayType* RecycledArray(vtkSmartPointer<ArrayType>& slot)
  * AddTensorFieldArrays reuse arrays nobody else holds any more, which saves allocating and
  * page-faulting fresh memory on every update of an interactive pipeline.
  */
-struct TFDFILTERSDESIGN_EXPORT TensorFieldArrays
+struct TFDFILTERSCOMMON_EXPORT TensorFieldArrays
 {
   vtkSmartPointer<vtkDoubleArray> tensors, major, minor, anisotropy;
 };
@@ -82,7 +82,7 @@ struct TFDFILTERSDESIGN_EXPORT TensorFieldArrays
  * Returns false if any resulting value is not finite (the arrays are then not added). With
  * recycle, arrays in it that only it still references are reused, and the new ones are kept.
  */
-TFDFILTERSDESIGN_EXPORT bool AddTensorFieldArrays(vtkPointData* pd, vtkIdType n, const double* u,
+TFDFILTERSCOMMON_EXPORT bool AddTensorFieldArrays(vtkPointData* pd, vtkIdType n, const double* u,
   const double* v, const SymmetricTensor* base, TensorFieldArrays* recycle = nullptr);
 }
 

@@ -16,7 +16,7 @@
 // streaks move along the field as the animation runs.
 //
 // The field is static, so where every pixel samples from (its bilinear source) is computed once;
-// a step is then a gather and a blend per pixel, split by rows across threads by the caller.
+// a step is then a gather and a blend per pixel, split by rows across threads (ParallelFor).
 #ifndef tfd_IBFV_h
 #define tfd_IBFV_h
 
@@ -72,13 +72,10 @@ bool DeviatorAt(const TriangleMesh& mesh, const double* u, const double* v, doub
   TriangleMesh::Id& hint, double& wu, double& wv);
 
 /// Samples the piecewise-linear field with deviators (u, v) at the vertices of mesh at the pixel
-/// centres of a width x height picture of bounds (xmin, xmax, ymin, ymax). parallel(n, body)
-/// must call body(begin, end) over disjoint ranges covering [0, n) (rows here); null runs them
-/// on this thread. Throws tfd::Error for a picture size below 2 x 2 or above 16384 per side.
-using ParallelRows = std::function<void(int n, const std::function<void(int, int)>& body)>;
+/// centres of a width x height picture of bounds (xmin, xmax, ymin, ymax), rows in parallel
+/// (ParallelFor). Throws tfd::Error for a picture size below 2 x 2 or above 16384 per side.
 IBFVDirections SampleIBFVDirections(const TriangleMesh& mesh, const double* u, const double* v,
-  const std::array<double, 4>& bounds, int width, int height, bool minorField,
-  const ParallelRows& parallel = nullptr);
+  const std::array<double, 4>& bounds, int width, int height, bool minorField);
 
 /// The noise patterns: count patterns of resolution^2 values in {0, 1}, pattern k at
 /// [k resolution^2 ...], texel (s, t) at s + t resolution. The same seed gives the same values.
@@ -89,8 +86,7 @@ class IBFVSimulation
 {
 public:
   /// Throws tfd::Error if parameters fail CheckIBFVParameters or directions is malformed.
-  IBFVSimulation(const IBFVParameters& parameters, IBFVDirections directions,
-    ParallelRows parallel = nullptr);
+  IBFVSimulation(const IBFVParameters& parameters, IBFVDirections directions);
 
   /// Runs frames frames (stepsPerFrame steps each). The constructor runs no frame: call
   /// Advance(parameters.warmUpFrames) before the first picture.
@@ -128,7 +124,6 @@ private:
 
   IBFVParameters Params;
   IBFVDirections Directions;
-  ParallelRows Parallel;
   std::vector<Source> Sources[2];
   std::vector<float> Current[2], Next[2];
   std::vector<float> Weight;

@@ -1,5 +1,5 @@
-#include "FieldCombination.h"
-#include "CpuFeatures.h"
+#include "detail/FieldCombination.h"
+#include "Dispatch.h"
 
 #include <immintrin.h>
 

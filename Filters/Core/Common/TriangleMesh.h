@@ -10,7 +10,7 @@
 #ifndef tfd_TriangleMesh_h
 #define tfd_TriangleMesh_h
 
-#include "BasisField.h" // for tfd::Grid
+#include "Grid.h"
 
 #include <array>
 #include <cstdint>

@@ -1,5 +1,5 @@
-#include "NearestLanes.h"
-#include "CpuFeatures.h"
+#include "detail/NearestLanes.h"
+#include "Dispatch.h"
 
 #include <immintrin.h>
 
@@ -62,7 +62,7 @@ struct Lanes
     return _mm_setr_ps(table[i[0]], table[i[1]], table[i[2]], table[i[3]]);
   }
 };
-#include "NearestLanesKernel.inc"
+#include "detail/NearestLanesKernel.inc"
 } // namespace sse
 
 #if TFD_HAVE_WIDE_KERNELS
@@ -98,7 +98,7 @@ struct Lanes
   static void StoreIndex(int* p, I a) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), a); }
   static V Lookup(const float* table, int, I index) { return _mm256_i32gather_ps(table, index, 4); }
 };
-#include "NearestLanesKernel.inc"
+#include "detail/NearestLanesKernel.inc"
 } // namespace avx2
 #pragma GCC pop_options
 
@@ -150,7 +150,7 @@ struct Lanes
     return out;
   }
 };
-#include "NearestLanesKernel.inc"
+#include "detail/NearestLanesKernel.inc"
 } // namespace avx512
 #pragma GCC pop_options
 #endif

@@ -6,9 +6,9 @@
 #ifndef tfdPlanarDomain_h
 #define tfdPlanarDomain_h
 
-#include "tfdFiltersDesignModule.h" // for export macro
+#include "tfdFiltersCommonModule.h" // for export macro
 
-#include "BasisField.h"   // for tfd::Grid
+#include "Grid.h"         // for tfd::Grid
 #include "TriangleMesh.h" // for tfd::TriangleMesh
 #include "vtkType.h"      // for vtkIdType
 
@@ -20,7 +20,7 @@ class vtkDataSet;
 namespace tfd
 {
 
-struct TFDFILTERSDESIGN_EXPORT PlanarDomain
+struct TFDFILTERSCOMMON_EXPORT PlanarDomain
 {
   /// An axis-aligned image: its points are this grid (x fastest).
   bool isGrid = false;
@@ -46,11 +46,11 @@ struct TFDFILTERSDESIGN_EXPORT PlanarDomain
  * data set, a 3D image, cells that are not triangles, a mesh that is not planar, zero-area
  * triangles, non-finite coordinates, or an unsupported data set type.
  */
-TFDFILTERSDESIGN_EXPORT std::string ReadPlanarDomain(vtkDataSet* input, PlanarDomain& domain);
+TFDFILTERSCOMMON_EXPORT std::string ReadPlanarDomain(vtkDataSet* input, PlanarDomain& domain);
 
 /// The triangle mesh topology algorithms work on (see TriangleMesh.h for the split of cells):
 /// a view of the domain's arrays, valid while the domain and its input are.
-TFDFILTERSDESIGN_EXPORT TriangleMesh MakeTriangleMesh(const PlanarDomain& domain);
+TFDFILTERSCOMMON_EXPORT TriangleMesh MakeTriangleMesh(const PlanarDomain& domain);
 
 /// The VTK cell id of triangle t of MakeTriangleMesh(domain).
 inline vtkIdType CellOfTriangle(const PlanarDomain& domain, TriangleMesh::Id t)

@@ -1,5 +1,5 @@
-#include "GaussianDerivatives.h"
-#include "CpuFeatures.h"
+#include "detail/GaussianDerivatives.h"
+#include "Dispatch.h"
 
 #include <immintrin.h>
 

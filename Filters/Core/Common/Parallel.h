@@ -1,0 +1,41 @@
+// Parallel: the core's one way of running work in parallel (TBB's thread pool, the same pool
+// that VTK's vtkSMPTools and OpenCV use in Debian's builds, kept private to tfdCoreCommon).
+//
+// Every parallel loop in Filters/Core goes through these two functions; nothing else in the core
+// starts threads. Bodies must only write what their own range owns.
+#ifndef tfd_Parallel_h
+#define tfd_Parallel_h
+
+#include <cstdint>
+#include <functional>
+
+namespace tfd
+{
+
+/// Calls body(first, last) on disjoint half-open ranges that together cover [begin, end), on
+/// the pool's threads and the calling one; returns when all are done. Ranges hold at least
+/// `grain` indices (the last one may hold fewer). An exception thrown by a body cancels the
+/// ranges not yet started and is rethrown here once every running one has ended. An empty
+/// range calls nothing.
+void ParallelFor(std::int64_t begin, std::int64_t end,
+  const std::function<void(std::int64_t first, std::int64_t last)>& body, std::int64_t grain = 1);
+
+/// ParallelFor with body(i) for each index: for loops whose iterations are each a row, a
+/// stripe or a band of real work.
+template <typename F>
+void ParallelForEach(std::int64_t begin, std::int64_t end, F&& body)
+{
+  ParallelFor(begin, end, [&body](std::int64_t first, std::int64_t last) {
+    for (std::int64_t i = first; i < last; ++i)
+    {
+      body(i);
+    }
+  });
+}
+
+/// How many threads ParallelFor may use at most (the pool's concurrency, at least 1).
+int ParallelConcurrency();
+
+} // namespace tfd
+
+#endif
