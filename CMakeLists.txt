@@ -17,6 +17,9 @@ include(CTest)
 option(BUILD_SHARED_LIBS "Build shared libraries (one copy of each module for Python and apps)" ON)
 option(TFD_WRAP_PYTHON "Build the Python package 'tfd'" ON)
 option(TFD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# OFF builds the core for the baseline instruction set only (no x86-64-v3 builds, nothing that
+# Filters/Core/simd picks at run time): the sanitizer build in CI tests exactly that code.
+option(TFD_SIMD "Also build the core's vectorized loops for x86-64-v3, picked at run time" ON)
 set(TFD_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 if (TFD_SANITIZE)

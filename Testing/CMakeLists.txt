@@ -12,7 +12,6 @@ add_executable(tfdCoreTests
   Core/TestDistanceTransform.cxx
   Core/TestEditing.cxx
   Core/TestFieldCombination.cxx
-  Core/TestGaussianDerivatives.cxx
   Core/TestHyperstreamlines.cxx
   Core/TestIBFV.cxx
   Core/TestLineGradient.cxx

@@ -25,6 +25,9 @@ function (tfd_core_subject name)
     VERSION "${PROJECT_VERSION}"
     SOVERSION "${PROJECT_VERSION_MAJOR}")
   target_compile_features(${target} PUBLIC cxx_std_17)
+  # No product and sum fused into one FMA: every build of the core (baseline, x86-64-v3, other
+  # processors) rounds alike, so results are the same bits wherever they run (docs/internals).
+  target_compile_options(${target} PRIVATE "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>")
   target_include_directories(${target} PUBLIC
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${name}>"
     "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tfd/Core>")
@@ -60,7 +63,7 @@ tfd_core_subject(Design
     "${CMAKE_CURRENT_BINARY_DIR}/DefaultDesign.cxx"
   HEADERS BasisField.h DefaultDesign.h Design.h DesignElement.h DesignFile.h
   PUBLIC_LINK tfdCoreCommon
-  PRIVATE_LINK nlohmann_json::nlohmann_json)
+  PRIVATE_LINK tfdCoreSimd nlohmann_json::nlohmann_json)
 
 tfd_core_subject(Topology
   SOURCES Topology/DegeneratePoints.cxx Topology/Hyperstreamlines.cxx Topology/Separatrices.cxx
@@ -82,7 +85,7 @@ tfd_core_subject(IBFV
 
 tfd_core_subject(Strokes
   SOURCES Strokes/BandWindows.cxx Strokes/BilateralFilter.cxx Strokes/BoundarySplines.cxx
-    Strokes/DistanceTransform.cxx Strokes/FieldCombination.cxx Strokes/GaussianDerivatives.cxx
+    Strokes/DistanceTransform.cxx Strokes/FieldCombination.cxx
     Strokes/GeodesicSweep.cxx Strokes/ImageEdgeField.cxx Strokes/LineGradient.cxx
     Strokes/NearestLanes.cxx Strokes/PointTree.cxx Strokes/StrokeFields.cxx
     Strokes/StrokeSegmentation.cxx Strokes/StrokesFile.cxx
@@ -91,15 +94,6 @@ tfd_core_subject(Strokes
   PUBLIC_LINK tfdCoreEditing
   PRIVATE_LINK tfdCoreSimd nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 target_include_directories(tfdCoreStrokes SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-# The SIMD kernels promise the same bits at every lane width (their tests check it): no product
-# and sum may be fused into one FMA, which AVX-512 would otherwise allow the compiler to do.
-set_source_files_properties(
-  Strokes/BandWindows.cxx Strokes/BilateralFilter.cxx Strokes/NearestLanes.cxx
-  Strokes/FieldCombination.cxx Strokes/GaussianDerivatives.cxx Strokes/GeodesicSweep.cxx
-  Strokes/LineGradient.cxx
-  PROPERTIES
-  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>")
-
 # TFD::Core: every subject at once, for consumers that want the whole core.
 add_library(tfdCore INTERFACE)
 add_library(TFD::Core ALIAS tfdCore)

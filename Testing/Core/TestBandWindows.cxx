@@ -1,5 +1,4 @@
-// The line field's band windows (BandWindows.h): the four-lane version against the nearest
-// sample found pixel by pixel, and the AVX-512 version bit for bit against the four-lane one.
+// The line field's band windows (BandWindows.h) against the nearest sample found pixel by pixel.
 #include "detail/BandWindows.h"
 
 #include <gtest/gtest.h>
@@ -35,7 +34,7 @@ std::vector<Window> RandomWindows(std::mt19937& rng, int count)
   return w;
 }
 
-void Apply(tfd::detail::BandWindowFunction f, const std::vector<Window>& windows,
+void Apply(const std::vector<Window>& windows,
   std::vector<float>& near2, std::vector<int>& nearest)
 {
   near2.assign(40 * 30, std::numeric_limits<float>::infinity());
@@ -45,19 +44,19 @@ void Apply(tfd::detail::BandWindowFunction f, const std::vector<Window>& windows
     const Window& w = windows[i];
     if (w.xa <= w.xb && w.ya <= w.yb)
     {
-      f(w.qx, w.qy, w.xa, w.xb, w.ya, w.yb, static_cast<int>(i), 40, near2.data(), nearest.data());
+      tfd::detail::BandWindow(w.qx, w.qy, w.xa, w.xb, w.ya, w.yb, static_cast<int>(i), 40, near2.data(), nearest.data());
     }
   }
 }
 } // namespace
 
-TEST(BandWindows, FourLanesKeepEachPixelsNearestSample)
+TEST(BandWindows, KeepEachPixelsNearestSample)
 {
   std::mt19937 rng(4);
   const std::vector<Window> windows = RandomWindows(rng, 300);
   std::vector<float> near2;
   std::vector<int> nearest;
-  Apply(&tfd::detail::BandWindow4, windows, near2, nearest);
+  Apply(windows, near2, nearest);
   int reached = 0;
   for (int y = 0; y < 30; ++y)
   {
@@ -88,25 +87,4 @@ TEST(BandWindows, FourLanesKeepEachPixelsNearestSample)
     }
   }
   EXPECT_GT(reached, 1000);
-}
-
-TEST(BandWindows, SixteenLanesGiveTheFourLanesBits)
-{
-  const tfd::detail::BandWindowFunction wide = tfd::detail::BandWindow16();
-  EXPECT_EQ(tfd::detail::BandWindow(), wide ? wide : &tfd::detail::BandWindow4);
-  if (!wide)
-  {
-    GTEST_SKIP() << "this processor has no AVX-512";
-  }
-  std::mt19937 rng(8);
-  for (int trial = 0; trial < 20; ++trial)
-  {
-    const std::vector<Window> windows = RandomWindows(rng, 50 + 10 * trial);
-    std::vector<float> n4, n16;
-    std::vector<int> i4, i16;
-    Apply(&tfd::detail::BandWindow4, windows, n4, i4);
-    Apply(wide, windows, n16, i16);
-    ASSERT_EQ(n16, n4) << trial;
-    ASSERT_EQ(i16, i4) << trial;
-  }
 }

@@ -1,6 +1,7 @@
 // The bilateral filter of the segmentation's grey image: its taps and weights, its agreement with
-// OpenCV's 8-bit bilateral filter, the same bits from its pixel and lane versions, and the same
-// values from a block of the image as from the whole image.
+// OpenCV's 8-bit bilateral filter, the same bits from its baseline and x86-64-v3 builds as from a
+// pixel-at-a-time loop of its definition, and the same values from a block of the image as from
+// the whole image.
 #include "detail/BilateralFilter.h"
 #include "Error.h"
 
@@ -37,12 +38,42 @@ std::vector<float> TestImage(int w, int h, unsigned seed)
 }
 
 std::vector<float> Smooth(const BilateralWeights& weights, const std::vector<float>& grey, int w,
-  int h, tfd::detail::BilateralBlockFunction block)
+  int h, bool baseline = false)
 {
   std::vector<std::uint8_t> levels;
   tfd::detail::ClampedGreyLevels(grey.data(), w, h, 0, 0, w, h, weights.radius, levels);
   std::vector<float> out(grey.size(), -1.0f);
-  block(weights, levels.data(), w, h, out.data(), static_cast<std::size_t>(w));
+  tfd::detail::BilateralBlock(
+    weights, levels.data(), w, h, out.data(), static_cast<std::size_t>(w), baseline);
+  return out;
+}
+
+// The filter's definition a pixel at a time, the taps in order: the scalar twin.
+std::vector<float> SmoothPixels(
+  const BilateralWeights& weights, const std::vector<float>& grey, int w, int h)
+{
+  std::vector<std::uint8_t> levels;
+  tfd::detail::ClampedGreyLevels(grey.data(), w, h, 0, 0, w, h, weights.radius, levels);
+  const int r = weights.radius;
+  const std::ptrdiff_t pw = w + 2 * r;
+  std::vector<float> out(grey.size(), -1.0f);
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      const std::uint8_t* centre = levels.data() + (y + r) * pw + r + x;
+      const int v = centre[0];
+      float sum = 0.0f, wsum = 0.0f;
+      for (std::size_t k = 0; k < weights.space.size(); ++k)
+      {
+        const int n = centre[weights.dy[k] * pw + weights.dx[k]];
+        const float wk = weights.space[k] * weights.color[std::abs(n - v)];
+        sum = sum + static_cast<float>(n) * wk;
+        wsum = wsum + wk;
+      }
+      out[static_cast<std::size_t>(y) * w + x] = static_cast<float>(std::lrint(sum / wsum));
+    }
+  }
   return out;
 }
 } // namespace
@@ -78,8 +109,7 @@ TEST(BilateralFilter, AgreesWithOpenCVsEightBitFilter)
   for (const int d : { 5, 9 })
   {
     const BilateralWeights weights = tfd::detail::MakeBilateralWeights(d, 20.0, 3.0);
-    const std::vector<float> ours =
-      Smooth(weights, grey, w, h, tfd::detail::BilateralBlockWidest());
+    const std::vector<float> ours = Smooth(weights, grey, w, h);
     cv::Mat in(h, w, CV_8U), theirs;
     for (std::size_t i = 0; i < grey.size(); ++i)
     {
@@ -116,25 +146,21 @@ TEST(BilateralFilter, AgreesWithOpenCVsEightBitFilter)
   }
 }
 
-TEST(BilateralFilter, SixteenLanesGiveThePixelsBits)
+TEST(BilateralFilter, BuildsGiveThePixelLoopsBits)
 {
-  const tfd::detail::BilateralBlockFunction wide = tfd::detail::BilateralBlock16();
-  EXPECT_EQ(tfd::detail::BilateralBlockWidest(),
-    wide ? wide : &tfd::detail::BilateralBlockPixels);
-  if (!wide)
-  {
-    GTEST_SKIP() << "this processor has no AVX-512";
-  }
-  for (const int w : { 1, 7, 16, 17, 31, 33, 50, 300 }) // 300: the filter goes row by row
+  for (const int w : { 1, 7, 16, 17, 31, 33, 50, 64, 65, 300 }) // runs of 64 pixels a row
   {
     const int h = 23;
     const std::vector<float> grey = TestImage(w, h, static_cast<unsigned>(w));
     for (const int d : { 3, 5, 11 })
     {
       const BilateralWeights weights = tfd::detail::MakeBilateralWeights(d, 12.0, 2.5);
-      const std::vector<float> a = Smooth(weights, grey, w, h, &tfd::detail::BilateralBlockPixels);
-      const std::vector<float> b = Smooth(weights, grey, w, h, wide);
-      EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)), 0)
+      const std::vector<float> a = SmoothPixels(weights, grey, w, h);
+      const std::vector<float> baseline = Smooth(weights, grey, w, h, true);
+      const std::vector<float> widest = Smooth(weights, grey, w, h);
+      EXPECT_EQ(std::memcmp(a.data(), baseline.data(), a.size() * sizeof(float)), 0)
+        << "width " << w << ", diameter " << d;
+      EXPECT_EQ(std::memcmp(a.data(), widest.data(), a.size() * sizeof(float)), 0)
         << "width " << w << ", diameter " << d;
     }
   }
@@ -148,8 +174,7 @@ TEST(BilateralFilter, ABlockHasTheWholeImagesValues)
   const int w = 70, h = 45;
   const std::vector<float> grey = TestImage(w, h, 9);
   const BilateralWeights weights = tfd::detail::MakeBilateralWeights(7, 20.0, 3.0);
-  const std::vector<float> whole =
-    Smooth(weights, grey, w, h, tfd::detail::BilateralBlockWidest());
+  const std::vector<float> whole = Smooth(weights, grey, w, h);
   struct Block
   {
     int x0, y0, bw, bh;
@@ -163,7 +188,7 @@ TEST(BilateralFilter, ABlockHasTheWholeImagesValues)
     const int cx = std::min(std::max(b.x0 - 3, 0), w - 1), cy = std::min(std::max(b.y0 - 3, 0), h - 1);
     EXPECT_EQ(levels[0], static_cast<std::uint8_t>(grey[static_cast<std::size_t>(cy) * w + cx] + 0.5f));
     std::vector<float> part(static_cast<std::size_t>(b.bw) * b.bh);
-    tfd::detail::BilateralBlockWidest()(
+    tfd::detail::BilateralBlock(
       weights, levels.data(), b.bw, b.bh, part.data(), static_cast<std::size_t>(b.bw));
     std::size_t differ = 0;
     for (int y = 0; y < b.bh; ++y)

@@ -1,5 +1,5 @@
 // Eq. 3 of paper 2 (FieldCombination.h): the pixel-by-pixel combination against the equation
-// written out here, and the four-lane kernel bit for bit against the pixel-by-pixel one.
+// written out here.
 #include "detail/FieldCombination.h"
 
 #include <gtest/gtest.h>
@@ -130,46 +130,4 @@ TEST(FieldCombination, PixelsFollowEquationThree)
   }
   EXPECT_GT(mixed, 20); // all three fields in the sum
   EXPECT_GT(none, 0);   // at d_L^max and d_U^max with no gradient
-}
-
-TEST(FieldCombination, LanesGiveThePixelsBits)
-{
-  const tfd::detail::CombineLanesFunction lanes = tfd::detail::CombineLanes();
-  if (!lanes)
-  {
-    GTEST_SKIP() << "this processor has no AVX2";
-  }
-  std::mt19937 rng(11);
-  int compared = 0;
-  for (const float lineMax : { 20.0f, 0.0f })
-  {
-    for (const double band : { 6.0, 0.0 })
-    {
-      for (int mode = 0; mode < 4; ++mode)
-      {
-        for (int n = 0; n <= 37; n += 3)
-        {
-          const bool line = mode & 1, user = mode & 2;
-          RunFields a(rng, n, lineMax);
-          RunFields b = a;
-          const int done = lanes(a.Run(line, user, lineMax, band), n);
-          ASSERT_EQ(done, n - n % 4);
-          tfd::detail::CombinePixels(a.Run(line, user, lineMax, band), done, n);
-          tfd::detail::CombinePixels(b.Run(line, user, lineMax, band), 0, n);
-          for (int i = 0; i < n; ++i)
-          {
-            const std::size_t k = static_cast<std::size_t>(i);
-            ASSERT_TRUE(SameBits(a.tensors[k].xx, b.tensors[k].xx)) << "pixel " << i;
-            ASSERT_TRUE(SameBits(a.tensors[k].xy, b.tensors[k].xy)) << "pixel " << i;
-            ASSERT_TRUE(SameBits(a.tensors[k].yy, b.tensors[k].yy)) << "pixel " << i;
-            ASSERT_TRUE(SameBits(a.lineWeights[k], b.lineWeights[k])) << "pixel " << i;
-            ASSERT_TRUE(SameBits(a.userWeights[k], b.userWeights[k])) << "pixel " << i;
-            ASSERT_TRUE(SameBits(a.colorWeights[k], b.colorWeights[k])) << "pixel " << i;
-            ++compared;
-          }
-        }
-      }
-    }
-  }
-  EXPECT_GT(compared, 1000);
 }

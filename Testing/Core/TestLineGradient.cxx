@@ -1,5 +1,5 @@
 // One row of the line field's last pass (LineGradient.h): the pixel loop on a ramp and on a
-// ridge, and the AVX-512 version bit for bit against it.
+// ridge.
 #include "detail/LineGradient.h"
 
 #include <gtest/gtest.h>
@@ -88,59 +88,4 @@ TEST(LineGradient, RampGivesItsSlopeAndRidgeTheNearestNormal)
   EXPECT_EQ(flat.direction[7], 0.0f);
   EXPECT_EQ(flat.direction[30], 0.0f); // x = 15: beyond the band, the vanishing gradient
   EXPECT_EQ(flat.direction[31], 0.0f);
-}
-
-TEST(LineGradient, SixteenLanesGiveThePixelsBits)
-{
-  const tfd::detail::LineRowFunction wide = tfd::detail::LineRow16();
-  EXPECT_EQ(tfd::detail::LineRowWidest(), wide ? wide : &tfd::detail::LineRowPixels);
-  if (!wide)
-  {
-    GTEST_SKIP() << "this processor has no AVX-512";
-  }
-  std::mt19937 rng(6);
-  std::uniform_real_distribution<float> u(0.0f, 30.0f);
-  std::uniform_int_distribution<int> pick(0, 9);
-  int weak = 0;
-  for (const int w : { 5, 17, 18, 19, 33, 100, 257 })
-  {
-    for (int trial = 0; trial < 10; ++trial)
-    {
-      Rows a(w);
-      a.normals.resize(3 * 8);
-      for (float& n : a.normals)
-      {
-        n = u(rng);
-      }
-      int label = 1;
-      for (int x = 0; x < w; ++x)
-      {
-        const std::size_t i = static_cast<std::size_t>(x);
-        label = pick(rng) == 0 ? 3 - label : label; // runs of labels 1 and 2
-        a.labels[i] = label;
-        const bool flat = pick(rng) < 3;
-        a.up[i] = flat ? 5.0f : u(rng);
-        a.d[i] = flat ? 5.0f : u(rng);
-        a.down[i] = flat ? 5.0f : u(rng);
-        if (pick(rng) < 5)
-        {
-          a.near2[i] = u(rng);
-          a.nearest[i] = pick(rng) % 8;
-        }
-      }
-      Rows b = a;
-      const float ma = tfd::detail::LineRowPixels(a.Row(1));
-      const float mb = wide(b.Row(1));
-      ASSERT_EQ(ma, mb) << w << " " << trial;
-      ASSERT_TRUE(SameBits(a.distance, b.distance)) << w << " " << trial;
-      ASSERT_TRUE(SameBits(a.direction, b.direction)) << w << " " << trial;
-      for (int x = 0; x < w; ++x)
-      {
-        weak += a.labels[static_cast<std::size_t>(x)] == 1 &&
-          a.direction[2 * static_cast<std::size_t>(x)] ==
-            a.normals[3 * static_cast<std::size_t>(a.nearest[static_cast<std::size_t>(x)])];
-      }
-    }
-  }
-  EXPECT_GT(weak, 50); // pixels that took a sample's normal
 }

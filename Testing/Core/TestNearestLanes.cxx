@@ -1,6 +1,6 @@
-// The user field's five-nearest kernel (NearestLanes.h): the four-lane kernel against a
-// brute-force ranking and eq. 5 in double precision, and the eight- and sixteen-lane kernels
-// bit for bit against it.
+// The user field's five-nearest kernel (NearestLanes.h): its baseline build against a
+// brute-force ranking and eq. 5 in double precision, and its x86-64-v3 build bit for bit against
+// the baseline one.
 #include "detail/NearestLanes.h"
 
 #include <gtest/gtest.h>
@@ -44,50 +44,22 @@ Candidates RandomCandidates(std::mt19937& rng, int n, bool grid)
 
 struct Result
 {
-  int rank[5 * tfd::MaxNearestLanes];
-  float nearest[tfd::MaxNearestLanes];
-  float basis[4 * tfd::MaxNearestLanes];
-  float mean[3 * tfd::MaxNearestLanes];
+  int rank[5 * tfd::NearestLanes];
+  float nearest[tfd::NearestLanes];
+  float basis[4 * tfd::NearestLanes];
+  float mean[3 * tfd::NearestLanes];
 };
 
-Result RunKernel(tfd::FiveNearestBasisFunction f, const Candidates& c, float first, float invLength)
+Result RunKernel(const Candidates& c, float first, float invLength, bool baseline)
 {
   Result r{};
-  f(c.ex.data(), c.ey2.data(), static_cast<int>(c.ex.size()), first, invLength,
-    c.tensors.data(), c.stride, r.rank, r.nearest, r.basis, r.mean);
-  return r;
-}
-
-// `width` pixels with the four-lane kernel, four at a time.
-Result FourLanesRepeated(const Candidates& c, float first, float invLength, int width)
-{
-  Result r{};
-  for (int half = 0; half < width / 4; ++half)
-  {
-    const Result h = RunKernel(&tfd::FiveNearestBasis4, c, first + 4.0f * half, invLength);
-    for (int lane = 0; lane < 4; ++lane)
-    {
-      const int to = 4 * half + lane;
-      for (int s = 0; s < 5; ++s)
-      {
-        r.rank[s * tfd::MaxNearestLanes + to] = h.rank[s * tfd::MaxNearestLanes + lane];
-      }
-      for (int s = 0; s < 4; ++s)
-      {
-        r.basis[s * tfd::MaxNearestLanes + to] = h.basis[s * tfd::MaxNearestLanes + lane];
-      }
-      for (int s = 0; s < 3; ++s)
-      {
-        r.mean[s * tfd::MaxNearestLanes + to] = h.mean[s * tfd::MaxNearestLanes + lane];
-      }
-      r.nearest[to] = h.nearest[lane];
-    }
-  }
+  tfd::FiveNearestBasis(c.ex.data(), c.ey2.data(), static_cast<int>(c.ex.size()), first,
+    invLength, c.tensors.data(), c.stride, r.rank, r.nearest, r.basis, r.mean, baseline);
   return r;
 }
 } // namespace
 
-TEST(NearestLanes, FourLanesRankLikeAStableSortAndGiveTheBasis)
+TEST(NearestLanes, BaselineRanksLikeAStableSortAndGivesTheBasis)
 {
   std::mt19937 rng(7);
   const float invLength = 0.2f;
@@ -96,10 +68,10 @@ TEST(NearestLanes, FourLanesRankLikeAStableSortAndGiveTheBasis)
     const int n = 5 + trial % 76;
     const Candidates c = RandomCandidates(rng, n, trial % 2 == 0);
     const float first = static_cast<float>(trial % 9) - 4.0f;
-    const Result r = FourLanesRepeated(c, first, invLength, 8);
-    for (int lane = 0; lane < 8; ++lane)
+    const Result r = RunKernel(c, first, invLength, true);
+    for (int lane = 0; lane < tfd::NearestLanes; ++lane)
     {
-      const float px = first + 4.0f * (lane / 4) + static_cast<float>(lane % 4);
+      const float px = first + static_cast<float>(lane);
       std::vector<float> d(c.ex.size());
       for (std::size_t i = 0; i < d.size(); ++i)
       {
@@ -114,7 +86,7 @@ TEST(NearestLanes, FourLanesRankLikeAStableSortAndGiveTheBasis)
       std::vector<int> kept;
       for (int s = 0; s < 5; ++s)
       {
-        const int id = r.rank[s * tfd::MaxNearestLanes + lane];
+        const int id = r.rank[s * tfd::NearestLanes + lane];
         ASSERT_GE(id, 0);
         ASSERT_LT(id, n);
         ASSERT_EQ(d[id], d[order[s]]) << "trial " << trial << ", lane " << lane << ", rank " << s;
@@ -128,13 +100,13 @@ TEST(NearestLanes, FourLanesRankLikeAStableSortAndGiveTheBasis)
       {
         const double expected =
           std::exp(-(std::sqrt(static_cast<double>(d[order[s]])) - d0) * invLength);
-        EXPECT_NEAR(r.basis[(s - 1) * tfd::MaxNearestLanes + lane], expected, 1e-6 * expected);
+        EXPECT_NEAR(r.basis[(s - 1) * tfd::NearestLanes + lane], expected, 1e-6 * expected);
       }
       // Eq. 5 over the ranks kept, in double precision.
       double sum[3] = { 0.0, 0.0, 0.0 }, weights = 0.0;
       for (int s = 0; s < 5; ++s)
       {
-        const int id = r.rank[s * tfd::MaxNearestLanes + lane];
+        const int id = r.rank[s * tfd::NearestLanes + lane];
         const double b = std::exp(-(std::sqrt(static_cast<double>(d[id])) - d0) * invLength);
         for (int k = 0; k < 3; ++k)
         {
@@ -144,58 +116,44 @@ TEST(NearestLanes, FourLanesRankLikeAStableSortAndGiveTheBasis)
       }
       for (int k = 0; k < 3; ++k)
       {
-        EXPECT_NEAR(r.mean[k * tfd::MaxNearestLanes + lane], sum[k] / weights, 1e-6)
+        EXPECT_NEAR(r.mean[k * tfd::NearestLanes + lane], sum[k] / weights, 1e-6)
           << "trial " << trial << ", lane " << lane << ", component " << k;
       }
     }
   }
 }
 
-TEST(NearestLanes, WideLanesGiveTheFourLanesBits)
+// Where the x86-64-v3 build runs, it gives the baseline's bits (elsewhere both calls run the
+// baseline, and the test still checks that the call is deterministic).
+TEST(NearestLanes, BuildsGiveTheSameBits)
 {
-  const tfd::FiveNearestBasisFunction eight = tfd::FiveNearestBasisOfWidth(8);
-  const tfd::FiveNearestBasisFunction sixteen = tfd::FiveNearestBasisOfWidth(16);
-  EXPECT_EQ(tfd::FiveNearestBasisOfWidth(4), &tfd::FiveNearestBasis4);
-  EXPECT_EQ(tfd::FiveNearestBasisOfWidth(5), nullptr);
-  int lanes = 0;
-  const tfd::FiveNearestBasisFunction widest = tfd::FiveNearestBasis(lanes);
-  EXPECT_EQ(lanes, sixteen ? 16 : eight ? 8 : 4);
-  EXPECT_EQ(widest, sixteen ? sixteen : eight ? eight : &tfd::FiveNearestBasis4);
-  if (!eight && !sixteen)
-  {
-    GTEST_SKIP() << "this processor has neither AVX2 nor AVX-512: only the four-lane kernel runs";
-  }
   std::mt19937 rng(11);
   int compared = 0;
-  for (const int width : { 8, 16 })
+  for (int trial = 0; trial < 400; ++trial)
   {
-    const tfd::FiveNearestBasisFunction wide = width == 8 ? eight : sixteen;
-    for (int trial = 0; wide && trial < 400; ++trial)
+    const Candidates c = RandomCandidates(rng, 5 + trial % 76, trial % 3 == 0);
+    const float first = static_cast<float>(trial % 13) - 6.0f;
+    const Result base = RunKernel(c, first, 0.2f, true);
+    const Result r = RunKernel(c, first, 0.2f, false);
+    for (int lane = 0; lane < tfd::NearestLanes; ++lane)
     {
-      const Candidates c = RandomCandidates(rng, 5 + trial % 76, trial % 3 == 0);
-      const float first = static_cast<float>(trial % 13) - 6.0f;
-      const Result four = FourLanesRepeated(c, first, 0.2f, width);
-      const Result r = RunKernel(wide, c, first, 0.2f);
-      for (int lane = 0; lane < width; ++lane)
+      EXPECT_EQ(r.nearest[lane], base.nearest[lane]) << "trial " << trial;
+      for (int s = 0; s < 5; ++s)
       {
-        EXPECT_EQ(r.nearest[lane], four.nearest[lane]) << width << " lanes, trial " << trial;
-        for (int s = 0; s < 5; ++s)
-        {
-          const int at = s * tfd::MaxNearestLanes + lane;
-          EXPECT_EQ(r.rank[at], four.rank[at]) << width << " lanes, trial " << trial;
-        }
-        for (int s = 0; s < 4; ++s)
-        {
-          const int at = s * tfd::MaxNearestLanes + lane;
-          EXPECT_EQ(r.basis[at], four.basis[at]) << width << " lanes, trial " << trial;
-        }
-        for (int s = 0; s < 3; ++s)
-        {
-          const int at = s * tfd::MaxNearestLanes + lane;
-          EXPECT_EQ(r.mean[at], four.mean[at]) << width << " lanes, trial " << trial;
-        }
-        ++compared;
+        const int at = s * tfd::NearestLanes + lane;
+        EXPECT_EQ(r.rank[at], base.rank[at]) << "trial " << trial;
       }
+      for (int s = 0; s < 4; ++s)
+      {
+        const int at = s * tfd::NearestLanes + lane;
+        EXPECT_EQ(r.basis[at], base.basis[at]) << "trial " << trial;
+      }
+      for (int s = 0; s < 3; ++s)
+      {
+        const int at = s * tfd::NearestLanes + lane;
+        EXPECT_EQ(r.mean[at], base.mean[at]) << "trial " << trial;
+      }
+      ++compared;
     }
   }
   EXPECT_GT(compared, 3000);

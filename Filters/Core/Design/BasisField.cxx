@@ -1,18 +1,11 @@
 #include "BasisField.h"
 
+#include "Dispatch.h"
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
-
-// The row kernel is the hot loop of field evaluation; where the compiler and the C library
-// support it, build an AVX2/FMA clone beside the baseline one and pick at load time.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) &&     \
-  !defined(__SANITIZE_ADDRESS__)
-#define TFD_TARGET_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define TFD_TARGET_CLONES
-#endif
 
 namespace tfd
 {
@@ -109,9 +102,9 @@ inline void Power(double zx, double zy, int n, double& pr, double& pi)
 }
 
 // Adds one term to a run of points on one row: u[i] += g_i (P Re zeta_i^N + Q Im zeta_i^N).
-TFD_TARGET_CLONES
-void AccumulateRow(const BasisTerm& t, const double* ex, double ey, double zx0, double sx,
-  double zy, int count, double* __restrict u, double* __restrict v)
+// The hot loop of field evaluation: also built for x86-64-v3 (simd/Dispatch.h).
+TFD_SIMD_INLINE void AccumulateRowBody(const BasisTerm& t, const double* ex, double ey,
+  double zx0, double sx, double zy, int count, double* __restrict u, double* __restrict v)
 {
   const double pr = t.pr, pim = t.pi, qr = t.qr, qi = t.qi;
   switch (t.order)
@@ -155,6 +148,33 @@ void AccumulateRow(const BasisTerm& t, const double* ex, double ey, double zx0, 
       }
       return;
   }
+}
+
+void AccumulateRowBaseline(const BasisTerm& t, const double* ex, double ey, double zx0,
+  double sx, double zy, int count, double* __restrict u, double* __restrict v)
+{
+  AccumulateRowBody(t, ex, ey, zx0, sx, zy, count, u, v);
+}
+
+#if TFD_SIMD_HAVE_V3
+TFD_SIMD_V3 void AccumulateRowV3(const BasisTerm& t, const double* ex, double ey, double zx0,
+  double sx, double zy, int count, double* __restrict u, double* __restrict v)
+{
+  AccumulateRowBody(t, ex, ey, zx0, sx, zy, count, u, v);
+}
+#endif
+
+void AccumulateRow(const BasisTerm& t, const double* ex, double ey, double zx0, double sx,
+  double zy, int count, double* __restrict u, double* __restrict v)
+{
+#if TFD_SIMD_HAVE_V3
+  if (simd::UseV3())
+  {
+    AccumulateRowV3(t, ex, ey, zx0, sx, zy, count, u, v);
+    return;
+  }
+#endif
+  AccumulateRowBaseline(t, ex, ey, zx0, sx, zy, count, u, v);
 }
 
 } // namespace

@@ -116,11 +116,7 @@ namespace detail
 namespace
 {
 // Columns x0 to x1 walked row by row (the inner loop runs along a row, so it vectorizes): down,
-// then up. Where the compiler supports it, also built for x86-64-v4 (AVX-512) and picked at
-// load time; there is no product to fuse, so every build gives the same floats.
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-__attribute__((target_clones("arch=x86-64-v4", "default")))
-#endif
+// then up.
 void ColumnStrip(const unsigned char* sources, std::size_t W, int height, std::size_t x0,
   std::size_t x1, float* distances)
 {

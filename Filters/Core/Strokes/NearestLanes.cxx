@@ -1,23 +1,14 @@
 #include "detail/NearestLanes.h"
 #include "Dispatch.h"
 
-#include <immintrin.h>
-
-#include <initializer_list>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
-// One kernel (NearestLanesKernel.inc) for three lane widths: SSE2's four lanes, which every
-// x86-64 processor runs, and AVX2's eight and AVX-512's sixteen, each compiled for its
-// instruction set by a target pragma and called only where the processor reports it, so the
-// rest of the library stays plain x86-64. The file is compiled with contraction off (AVX-512
-// has its own FMA instructions), so no product and sum are fused, and every width rounds the
-// same way.
-#if defined(__GNUC__) && defined(__x86_64__)
-#define TFD_HAVE_WIDE_KERNELS 1
-#else
-#define TFD_HAVE_WIDE_KERNELS 0
-#endif
-
+// One kernel over a `Lanes` type of plain arrays, whose element loops
+// the compiler vectorizes. The file is compiled with contraction off, so no product and sum are
+// fused, and the baseline and x86-64-v3 builds round the same way.
 namespace tfd
 {
 
@@ -28,172 +19,243 @@ constexpr float ExpLow = -87.0f, Log2E = 1.44269504f, Ln2High = 0.693359375f,
 constexpr float ExpP[6] = { 1.9875691500e-4f, 1.3981999507e-3f, 8.3334519073e-3f,
   4.1665795894e-2f, 1.6666665459e-1f, 5.0000001201e-1f };
 
-namespace sse
+// N lanes of floats, their masks and their integers, each operation a loop over the lanes.
+template <int N>
+struct ArrayLanes
 {
-struct Lanes
-{
-  using V = __m128;
-  using M = __m128;
-  using I = __m128i;
-  static V Set(float x) { return _mm_set1_ps(x); }
-  static V Iota() { return _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f); }
-  static V Add(V a, V b) { return _mm_add_ps(a, b); }
-  static V Sub(V a, V b) { return _mm_sub_ps(a, b); }
-  static V Mul(V a, V b) { return _mm_mul_ps(a, b); }
-  static V Max(V a, V b) { return _mm_max_ps(a, b); }
-  static V Sqrt(V a) { return _mm_sqrt_ps(a); }
-  static M Less(V a, V b) { return _mm_cmplt_ps(a, b); }
-  static bool Any(M m) { return _mm_movemask_ps(m) != 0; }
-  static V Select(M m, V a, V b) { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); }
-  static I Round(V a) { return _mm_cvtps_epi32(a); }
-  static V ToFloat(I n) { return _mm_cvtepi32_ps(n); }
-  static V TwoTo(I n)
+  struct V
   {
-    return _mm_castsi128_ps(_mm_slli_epi32(_mm_add_epi32(n, _mm_set1_epi32(127)), 23));
-  }
-  static void Store(float* p, V a) { _mm_storeu_ps(p, a); }
-  static V Div(V a, V b) { return _mm_div_ps(a, b); }
-  static I ToIndex(V a) { return _mm_cvttps_epi32(a); }
-  static void StoreIndex(int* p, I a) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), a); }
-  static V Lookup(const float* table, int, I index)
+    float v[N];
+  };
+  struct M
   {
-    alignas(16) int i[4];
-    _mm_store_si128(reinterpret_cast<__m128i*>(i), index);
-    return _mm_setr_ps(table[i[0]], table[i[1]], table[i[2]], table[i[3]]);
-  }
-};
-#include "detail/NearestLanesKernel.inc"
-} // namespace sse
-
-#if TFD_HAVE_WIDE_KERNELS
-#pragma GCC push_options
-#pragma GCC target("avx2")
-namespace avx2
-{
-struct Lanes
-{
-  using V = __m256;
-  using M = __m256;
-  using I = __m256i;
-  static V Set(float x) { return _mm256_set1_ps(x); }
-  static V Iota() { return _mm256_setr_ps(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f); }
-  static V Add(V a, V b) { return _mm256_add_ps(a, b); }
-  static V Sub(V a, V b) { return _mm256_sub_ps(a, b); }
-  static V Mul(V a, V b) { return _mm256_mul_ps(a, b); }
-  static V Max(V a, V b) { return _mm256_max_ps(a, b); }
-  static V Sqrt(V a) { return _mm256_sqrt_ps(a); }
-  static M Less(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
-  static bool Any(M m) { return _mm256_movemask_ps(m) != 0; }
-  static V Select(M m, V a, V b) { return _mm256_blendv_ps(b, a, m); }
-  static I Round(V a) { return _mm256_cvtps_epi32(a); }
-  static V ToFloat(I n) { return _mm256_cvtepi32_ps(n); }
-  static V TwoTo(I n)
+    std::int32_t m[N]; ///< all ones or zero, as a vector compare gives
+  };
+  struct I
   {
-    return _mm256_castsi256_ps(
-      _mm256_slli_epi32(_mm256_add_epi32(n, _mm256_set1_epi32(127)), 23));
-  }
-  static void Store(float* p, V a) { _mm256_storeu_ps(p, a); }
-  static V Div(V a, V b) { return _mm256_div_ps(a, b); }
-  static I ToIndex(V a) { return _mm256_cvttps_epi32(a); }
-  static void StoreIndex(int* p, I a) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), a); }
-  static V Lookup(const float* table, int, I index) { return _mm256_i32gather_ps(table, index, 4); }
-};
-#include "detail/NearestLanesKernel.inc"
-} // namespace avx2
-#pragma GCC pop_options
-
-#pragma GCC push_options
-#pragma GCC target("avx512f")
-namespace avx512
-{
-struct Lanes
-{
-  using V = __m512;
-  using M = __mmask16;
-  using I = __m512i;
-  static V Set(float x) { return _mm512_set1_ps(x); }
-  static V Iota()
+    std::int32_t i[N];
+  };
+  template <typename F>
+  static TFD_SIMD_INLINE V Map(F f)
   {
-    return _mm512_setr_ps(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f, 8.0f, 9.0f, 10.0f,
-      11.0f, 12.0f, 13.0f, 14.0f, 15.0f);
-  }
-  static V Add(V a, V b) { return _mm512_add_ps(a, b); }
-  static V Sub(V a, V b) { return _mm512_sub_ps(a, b); }
-  static V Mul(V a, V b) { return _mm512_mul_ps(a, b); }
-  static V Max(V a, V b) { return _mm512_max_ps(a, b); }
-  static V Sqrt(V a) { return _mm512_sqrt_ps(a); }
-  static M Less(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
-  static bool Any(M m) { return m != 0; }
-  static V Select(M m, V a, V b) { return _mm512_mask_blend_ps(m, b, a); }
-  static I Round(V a) { return _mm512_cvtps_epi32(a); }
-  static V ToFloat(I n) { return _mm512_cvtepi32_ps(n); }
-  static V TwoTo(I n)
-  {
-    return _mm512_castsi512_ps(
-      _mm512_slli_epi32(_mm512_add_epi32(n, _mm512_set1_epi32(127)), 23));
-  }
-  static void Store(float* p, V a) { _mm512_storeu_ps(p, a); }
-  static V Div(V a, V b) { return _mm512_div_ps(a, b); }
-  static I ToIndex(V a) { return _mm512_cvttps_epi32(a); }
-  static void StoreIndex(int* p, I a) { _mm512_storeu_si512(p, a); }
-  // table[index] from 32 entries at a time by two-table permutes (no gather).
-  static V Lookup(const float* table, int stride, I index)
-  {
-    V out = _mm512_setzero_ps();
-    const __m512i block = _mm512_srli_epi32(index, 5);
-    for (int c = 0; c < stride; c += 32)
+    V r;
+    for (int k = 0; k < N; ++k)
     {
-      const V v =
-        _mm512_permutex2var_ps(_mm512_loadu_ps(table + c), index, _mm512_loadu_ps(table + c + 16));
-      out = _mm512_mask_mov_ps(out, _mm512_cmpeq_epi32_mask(block, _mm512_set1_epi32(c / 32)), v);
+      r.v[k] = f(k);
     }
-    return out;
+    return r;
+  }
+  static TFD_SIMD_INLINE V Set(float x)
+  {
+    return Map([x](int) { return x; });
+  }
+  static TFD_SIMD_INLINE V Iota()
+  {
+    return Map([](int k) { return static_cast<float>(k); });
+  }
+  static TFD_SIMD_INLINE V Add(V a, V b)
+  {
+    return Map([&](int k) { return a.v[k] + b.v[k]; });
+  }
+  static TFD_SIMD_INLINE V Sub(V a, V b)
+  {
+    return Map([&](int k) { return a.v[k] - b.v[k]; });
+  }
+  static TFD_SIMD_INLINE V Mul(V a, V b)
+  {
+    return Map([&](int k) { return a.v[k] * b.v[k]; });
+  }
+  static TFD_SIMD_INLINE V Div(V a, V b)
+  {
+    return Map([&](int k) { return a.v[k] / b.v[k]; });
+  }
+  static TFD_SIMD_INLINE V Max(V a, V b)
+  {
+    return Map([&](int k) { return a.v[k] > b.v[k] ? a.v[k] : b.v[k]; });
+  }
+  static TFD_SIMD_INLINE V Sqrt(V a)
+  {
+    return Map([&](int k) { return std::sqrt(a.v[k]); });
+  }
+  static TFD_SIMD_INLINE M Less(V a, V b)
+  {
+    M r;
+    for (int k = 0; k < N; ++k)
+    {
+      r.m[k] = a.v[k] < b.v[k] ? -1 : 0;
+    }
+    return r;
+  }
+  static TFD_SIMD_INLINE bool Any(M m)
+  {
+    std::int32_t any = 0;
+    for (int k = 0; k < N; ++k)
+    {
+      any |= m.m[k];
+    }
+    return any != 0;
+  }
+  static TFD_SIMD_INLINE V Select(M m, V a, V b)
+  {
+    return Map([&](int k) { return m.m[k] ? a.v[k] : b.v[k]; });
+  }
+  // Round to nearest, ties to even, as a vector conversion does.
+  static TFD_SIMD_INLINE I Round(V a)
+  {
+    I r;
+    for (int k = 0; k < N; ++k)
+    {
+      r.i[k] = static_cast<std::int32_t>(std::nearbyint(a.v[k]));
+    }
+    return r;
+  }
+  static TFD_SIMD_INLINE V ToFloat(I n)
+  {
+    return Map([&](int k) { return static_cast<float>(n.i[k]); });
+  }
+  // 2^n from the exponent bits (n in the normal range).
+  static TFD_SIMD_INLINE V TwoTo(I n)
+  {
+    V r;
+    for (int k = 0; k < N; ++k)
+    {
+      const std::uint32_t bits = static_cast<std::uint32_t>(n.i[k] + 127) << 23;
+      std::memcpy(&r.v[k], &bits, sizeof(float));
+    }
+    return r;
+  }
+  static TFD_SIMD_INLINE I ToIndex(V a)
+  {
+    I r;
+    for (int k = 0; k < N; ++k)
+    {
+      r.i[k] = static_cast<std::int32_t>(a.v[k]);
+    }
+    return r;
+  }
+  static TFD_SIMD_INLINE void Store(float* p, V a) { std::memcpy(p, a.v, sizeof(a.v)); }
+  static TFD_SIMD_INLINE void StoreIndex(int* p, I a) { std::memcpy(p, a.i, sizeof(a.i)); }
+  static TFD_SIMD_INLINE V Lookup(const float* table, int, I index)
+  {
+    return Map([&](int k) { return table[index.i[k]]; });
   }
 };
-#include "detail/NearestLanesKernel.inc"
-} // namespace avx512
-#pragma GCC pop_options
+
+// e^x for x <= 0: x = n ln 2 + r with |r| <= ln 2 / 2, e^r by a degree-7 polynomial of minimal
+// relative error, 2^n from the exponent bits; x is clamped at -87 so 2^n stays normal.
+template <typename L>
+TFD_SIMD_INLINE typename L::V Exp(typename L::V x)
+{
+  x = L::Max(x, L::Set(ExpLow));
+  const typename L::I n = L::Round(L::Mul(x, L::Set(Log2E)));
+  const typename L::V nf = L::ToFloat(n);
+  const typename L::V r =
+    L::Sub(L::Sub(x, L::Mul(nf, L::Set(Ln2High))), L::Mul(nf, L::Set(Ln2Low)));
+  typename L::V p = L::Set(ExpP[0]);
+  for (int i = 1; i < 6; ++i)
+  {
+    p = L::Add(L::Mul(p, r), L::Set(ExpP[i]));
+  }
+  p = L::Add(L::Add(L::Mul(L::Mul(p, r), r), r), L::Set(1.0f));
+  return L::Mul(p, L::TwoTo(n));
+}
+
+// FiveNearestBasis (NearestLanes.h) for NearestLanes pixels.
+TFD_SIMD_INLINE void Kernel(const float* ex, const float* ey2, int nc, float first, float invLength,
+  const float* tensors, int stride, int* rank, float* nearest, float* basis, float* mean)
+{
+  using L = ArrayLanes<NearestLanes>;
+  const L::V lane = L::Add(L::Set(first), L::Iota());
+  const L::V inf = L::Set(std::numeric_limits<float>::infinity());
+  L::V t[5] = { inf, inf, inf, inf, inf };
+  L::V k[5] = { L::Set(0.0f), L::Set(0.0f), L::Set(0.0f), L::Set(0.0f), L::Set(0.0f) };
+  for (int i = 0; i < nc; ++i)
+  {
+    const L::V dx = L::Sub(L::Set(ex[i]), lane);
+    L::V d = L::Add(L::Mul(dx, dx), L::Set(ey2[i]));
+    if (!L::Any(L::Less(d, t[4])))
+    {
+      continue; // beyond every lane's fifth (the ranks are sorted): no stage would change
+    }
+    L::V c = L::Set(static_cast<float>(i));
+    for (int s = 0; s < 5; ++s)
+    {
+      // Where d beats rank s it takes that place, and the old one moves on down.
+      const L::M m = L::Less(d, t[s]);
+      const L::V nt = L::Select(m, d, t[s]), nk = L::Select(m, c, k[s]);
+      d = L::Select(m, t[s], d);
+      c = L::Select(m, k[s], c);
+      t[s] = nt;
+      k[s] = nk;
+    }
+  }
+  L::I index[5];
+  for (int s = 0; s < 5; ++s)
+  {
+    index[s] = L::ToIndex(k[s]);
+    L::StoreIndex(rank + s * NearestLanes, index[s]);
+  }
+  const L::V d0 = L::Sqrt(t[0]), scale = L::Set(-invLength);
+  L::Store(nearest, d0);
+  L::V b[5];
+  L::V w = L::Set(1.0f); // the sum of b, rank 0's being exp(0)
+  for (int s = 1; s < 5; ++s)
+  {
+    b[s] = Exp<L>(L::Mul(L::Sub(L::Sqrt(t[s]), d0), scale));
+    L::Store(basis + (s - 1) * NearestLanes, b[s]);
+    w = L::Add(w, b[s]);
+  }
+  // Eq. 5: the b-weighted mean of the five candidates' tensors, component by component.
+  const L::V inverse = L::Div(L::Set(1.0f), w);
+  for (int c = 0; c < 3; ++c)
+  {
+    const float* row = tensors + static_cast<std::ptrdiff_t>(c) * stride;
+    L::V sum = L::Lookup(row, stride, index[0]);
+    for (int s = 1; s < 5; ++s)
+    {
+      sum = L::Add(sum, L::Mul(b[s], L::Lookup(row, stride, index[s])));
+    }
+    L::Store(mean + c * NearestLanes, L::Mul(sum, inverse));
+  }
+}
+
+void KernelBaseline(const float* ex, const float* ey2, int nc, float first, float invLength,
+  const float* tensors, int stride, int* rank, float* nearest, float* basis, float* mean)
+{
+  Kernel(ex, ey2, nc, first, invLength, tensors, stride, rank, nearest, basis, mean);
+}
+
+#if TFD_SIMD_HAVE_V3
+TFD_SIMD_V3 void KernelV3(const float* ex, const float* ey2, int nc, float first,
+  float invLength, const float* tensors, int stride, int* rank, float* nearest, float* basis,
+  float* mean)
+{
+  Kernel(ex, ey2, nc, first, invLength, tensors, stride, rank, nearest, basis, mean);
+}
 #endif
 } // namespace
 
-void FiveNearestBasis4(const float* ex, const float* ey2, int nc, float first, float invLength,
-  const float* tensors, int stride, int* rank, float* nearest, float* basis, float* mean)
+void FiveNearestBasis(const float* ex, const float* ey2, int nc, float first, float invLength,
+  const float* tensors, int stride, int* rank, float* nearest, float* basis, float* mean,
+  bool baseline)
 {
-  sse::Kernel(ex, ey2, nc, first, invLength, tensors, stride, rank, nearest, basis, mean);
-}
-
-FiveNearestBasisFunction FiveNearestBasisOfWidth(int lanes)
-{
-#if TFD_HAVE_WIDE_KERNELS
-  if (lanes == 16)
+#if TFD_SIMD_HAVE_V3
+  if (!baseline && simd::UseV3())
   {
-    return detail::HasAvx512() ? &avx512::Kernel : nullptr;
-  }
-  if (lanes == 8)
-  {
-    return detail::HasAvx2() ? &avx2::Kernel : nullptr;
+    KernelV3(ex, ey2, nc, first, invLength, tensors, stride, rank, nearest, basis, mean);
+    return;
   }
 #endif
-  return lanes == 4 ? &FiveNearestBasis4 : nullptr;
-}
-
-FiveNearestBasisFunction FiveNearestBasis(int& lanes)
-{
-  for (const int width : { 16, 8 })
-  {
-    if (FiveNearestBasisFunction f = FiveNearestBasisOfWidth(width))
-    {
-      lanes = width;
-      return f;
-    }
-  }
-  lanes = 4;
-  return &FiveNearestBasis4;
+  (void)baseline;
+  KernelBaseline(ex, ey2, nc, first, invLength, tensors, stride, rank, nearest, basis, mean);
 }
 
 void ExpLanes4(const float x[4], float out[4])
 {
-  _mm_storeu_ps(out, sse::Exp(_mm_loadu_ps(x)));
+  using Four = ArrayLanes<4>;
+  Four::V v;
+  std::memcpy(v.v, x, sizeof(v.v));
+  Four::Store(out, Exp<Four>(v));
 }
 
 } // namespace tfd

@@ -5,14 +5,12 @@
 #include "Error.h"
 #include "Parallel.h"
 #include "detail/FieldCombination.h"
-#include "detail/GaussianDerivatives.h"
 #include "detail/GaussianKernels.h"
 #include "detail/LineGradient.h"
 #include "detail/NearestLanes.h"
 #include "PointTree.h"
 
 #include <opencv2/core.hpp>
-#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -179,7 +177,6 @@ struct StrokeFieldWorkspace::Scratch
   double colorScale = 0.0, colorFloor = 0.0;
   cv::Mat channel;
   std::vector<cv::Mat> bandDx, bandDy;
-  std::vector<detail::DerivativeBuffers> bandBuffers;
 };
 
 StrokeFieldWorkspace::StrokeFieldWorkspace()
@@ -206,7 +203,6 @@ bool Counts(const LineSingularitySpline& s, int region)
 // nearly vanishes (on a line, or on a ridge between two lines) the normal of the nearest spline
 // sample is used when one is within the band.
 constexpr int Band = 6;
-static_assert(2 * Band + 1 <= 16, "a band window's row is at most 16 pixels (BandWindows.h)");
 
 bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingularitySpline>& splines,
   int region, Box box, int margin, Scratch& scratch)
@@ -298,7 +294,6 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   // nearest sample on a tie as one pass over all samples would), then the band's square roots.
   constexpr int BandRows = 16;
   const float band2 = static_cast<float>(Band * Band);
-  const detail::BandWindowFunction window = detail::BandWindow(); // BandWindows.h
   ForRows(0, (bh + BandRows - 1) / BandRows, [&](int chunk) {
     const int r0 = chunk * BandRows, r1 = std::min(bh, r0 + BandRows) - 1;
     thread_local detail::RowBuffers envelope;
@@ -314,23 +309,19 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
         continue;
       }
       const int cx = q.ix;
-      window(q.x, q.y, std::max(0, cx - Band), std::min(bw - 1, cx + Band),
+      detail::BandWindow(q.x, q.y, std::max(0, cx - Band), std::min(bw - 1, cx + Band),
         std::max(r0, cy - Band), std::min(r1, cy + Band), static_cast<int>(i), bw, near2, nearest);
     }
-    const cv::v_float32x4 limit = cv::v_setall_f32(band2);
     for (int y = r0; y <= r1; ++y)
     {
       float* d = distance + static_cast<std::size_t>(y) * bw;
       const float* b = near2 + static_cast<std::size_t>(y) * bw;
-      int x = 0;
-      for (; x + 4 <= bw; x += 4)
+      for (int x = 0; x < bw; ++x)
       {
-        const cv::v_float32x4 nb = cv::v_load(b + x);
-        cv::v_store(d + x, cv::v_select(nb <= limit, cv::v_sqrt(nb), cv::v_load(d + x)));
-      }
-      for (; x < bw; ++x)
-      {
-        d[x] = b[x] <= band2 ? std::sqrt(b[x]) : d[x];
+        // The root of a value beyond the band (+inf there) is computed and thrown away: the
+        // loop then has no branch.
+        const float root = std::sqrt(b[x]);
+        d[x] = b[x] <= band2 ? root : d[x];
       }
     }
   });
@@ -338,7 +329,6 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
   // box's edges, scaled so that a unit slope gives a unit gradient; or the nearest sample's
   // normal), and the largest d_L of each row.
   float* rowMax = Grow(scratch.rowMax, static_cast<std::size_t>(bh));
-  const detail::LineRowFunction lineRow = detail::LineRowWidest(); // LineGradient.h
   ForRows(0, bh, [&](int y) {
     const std::size_t row = static_cast<std::size_t>(y + box.y0) * W + box.x0;
     detail::LineRow r;
@@ -354,7 +344,7 @@ bool RegionLineField(const Raster<int>& regions, const std::vector<LineSingulari
     r.width = bw;
     r.distance = scratch.lineDistance.data() + row;
     r.direction = scratch.lineDirection.data() + 2 * row;
-    rowMax[y] = lineRow(r);
+    rowMax[y] = detail::LineRowPixels(r);
   });
   const float dmax = *std::max_element(rowMax, rowMax + bh);
   scratch.lineMax[static_cast<std::size_t>(region)] = dmax;
@@ -496,8 +486,6 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
   const int k = options.neighbours;
   const double invLength = 1.0 / options.basisLength;
   const float invLengthF = static_cast<float>(invLength);
-  int laneCount = 4;
-  const FiveNearestBasisFunction fiveNearest = FiveNearestBasis(laneCount);
   for (int r = 1; r <= maxLabel; ++r)
   {
     const Box box = boxes[static_cast<std::size_t>(r)];
@@ -613,9 +601,9 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
               const float ey = static_cast<float>(cy[i] - y);
               fy2[i] = ey * ey;
             }
-            for (int x = lx0; x <= lx1; x += laneCount)
+            for (int x = lx0; x <= lx1; x += NearestLanes)
             {
-              const int lanes = std::min(laneCount, lx1 - x + 1);
+              const int lanes = std::min(NearestLanes, lx1 - x + 1);
               bool any = false;
               for (int j = 0; j < lanes; ++j)
               {
@@ -626,10 +614,10 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
                 continue;
               }
               // The five nearest, d_U and T_U of each lane.
-              alignas(64) int id[5 * MaxNearestLanes];
-              alignas(64) float du[MaxNearestLanes], b[4 * MaxNearestLanes];
-              alignas(64) float mean[3 * MaxNearestLanes];
-              fiveNearest(fx.data(), fy2.data(), nc, static_cast<float>(x - lx0), invLengthF,
+              alignas(64) int id[5 * NearestLanes];
+              alignas(64) float du[NearestLanes], b[4 * NearestLanes];
+              alignas(64) float mean[3 * NearestLanes];
+              FiveNearestBasis(fx.data(), fy2.data(), nc, static_cast<float>(x - lx0), invLengthF,
                 ft.data(), stride, id, du, b, mean);
               for (int j = 0; j < lanes; ++j)
               {
@@ -638,7 +626,7 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
                   continue;
                 }
                 sink(static_cast<std::size_t>(y) * W + x + j,
-                  SymmetricTensor{ mean[j], mean[MaxNearestLanes + j], mean[2 * MaxNearestLanes + j] },
+                  SymmetricTensor{ mean[j], mean[NearestLanes + j], mean[2 * NearestLanes + j] },
                   du[j]);
                 m = std::max(m, du[j]);
               }
@@ -743,65 +731,25 @@ void UserStage(const Raster<int>& regions, const std::vector<Box>& boxes,
 constexpr int ColorRows = 32;
 
 // e_1, the major eigenvalue of the structure tensor, in float: every term is positive, so there
-// is no cancellation, and the result is within a few units in the last place. Written for floats
-// and for SIMD lanes with the same operations in the same order, so both give the same floats.
-template <typename V>
-inline V MajorEigenvalue(V xx, V xy, V yy, V half, V four)
+// is no cancellation, and the result is within a few units in the last place.
+inline float MajorEigenvalue(float xx, float xy, float yy)
 {
-  using std::sqrt;
-  using cv::v_sqrt;
-  const V d = xx - yy;
-  if constexpr (std::is_same<V, float>::value)
-  {
-    return half * ((xx + yy) + sqrt(d * d + four * xy * xy));
-  }
-  else
-  {
-    return half * ((xx + yy) + v_sqrt(d * d + four * xy * xy));
-  }
+  const float d = xx - yy;
+  return 0.5f * ((xx + yy) + std::sqrt(d * d + 4.0f * xy * xy));
 }
 
-// The structure tensors (summed over the Channels channels) of a band's derivatives and their
-// e_1 into s, four floats per pixel; returns the band's largest e_1. Four pixels at a time in
-// float lanes, each sum from zero in channel order as a pixel-by-pixel loop would take it.
+// The structure tensors (summed over the Channels channels, in channel order) of a band's
+// derivatives and their e_1 into s, four floats per pixel; returns the band's largest e_1.
 template <int Channels>
 double StructureRows(const cv::Mat& dx, const cv::Mat& dy, int width, float* s)
 {
-  using cv::v_float32x4;
   float e1 = 0.0f;
-  v_float32x4 e1s = cv::v_setzero_f32();
-  const v_float32x4 half = cv::v_setall_f32(0.5f), four = cv::v_setall_f32(4.0f);
   for (int y = 0; y < dx.rows; ++y)
   {
     const float* gx = dx.ptr<float>(y);
     const float* gy = dy.ptr<float>(y);
     float* row = s + 4 * static_cast<std::size_t>(y) * width;
-    int x = 0;
-    for (; x + 4 <= width; x += 4)
-    {
-      v_float32x4 u[Channels], v[Channels];
-      if constexpr (Channels == 3)
-      {
-        cv::v_load_deinterleave(gx + 3 * x, u[0], u[1], u[2]);
-        cv::v_load_deinterleave(gy + 3 * x, v[0], v[1], v[2]);
-      }
-      else
-      {
-        u[0] = cv::v_load(gx + x);
-        v[0] = cv::v_load(gy + x);
-      }
-      v_float32x4 xx = cv::v_setzero_f32(), xy = xx, yy = xx;
-      for (int c = 0; c < Channels; ++c)
-      {
-        xx = xx + u[c] * u[c];
-        xy = xy + u[c] * v[c];
-        yy = yy + v[c] * v[c];
-      }
-      const v_float32x4 major = MajorEigenvalue(xx, xy, yy, half, four);
-      cv::v_store_interleave(row + 4 * x, xx, xy, yy, major);
-      e1s = cv::v_max(e1s, major);
-    }
-    for (; x < width; ++x)
+    for (int x = 0; x < width; ++x)
     {
       float xx = 0.0f, xy = 0.0f, yy = 0.0f;
       for (int c = 0; c < Channels; ++c)
@@ -811,7 +759,7 @@ double StructureRows(const cv::Mat& dx, const cv::Mat& dy, int width, float* s)
         xy += u * v;
         yy += v * v;
       }
-      const float major = MajorEigenvalue(xx, xy, yy, 0.5f, 4.0f);
+      const float major = MajorEigenvalue(xx, xy, yy);
       row[4 * x] = xx;
       row[4 * x + 1] = xy;
       row[4 * x + 2] = yy;
@@ -819,34 +767,23 @@ double StructureRows(const cv::Mat& dx, const cv::Mat& dy, int width, float* s)
       e1 = std::max(e1, major);
     }
   }
-  return std::max(e1, cv::v_reduce_max(e1s));
+  return e1;
 }
 
 // Whether the n values are all finite, and their range (meaningful only when they are).
 bool FiniteRange(const float* v, std::size_t n, float& lo, float& hi)
 {
-  using cv::v_float32x4;
-  v_float32x4 l = cv::v_setall_f32(std::numeric_limits<float>::infinity());
-  v_float32x4 h = cv::v_setall_f32(-std::numeric_limits<float>::infinity());
-  v_float32x4 zero = cv::v_setzero_f32(), bad = zero;
-  std::size_t i = 0;
-  for (; i + 4 <= n; i += 4)
+  float l = std::numeric_limits<float>::infinity(), h = -l;
+  bool bad = false;
+  for (std::size_t i = 0; i < n; ++i)
   {
-    const v_float32x4 x = cv::v_load(v + i);
-    bad = bad | (x - x != zero); // NaN for an infinite or NaN value
-    l = cv::v_min(l, x);
-    h = cv::v_max(h, x);
+    bad |= v[i] - v[i] != 0.0f; // NaN for an infinite or NaN value
+    l = std::min(l, v[i]);
+    h = std::max(h, v[i]);
   }
-  lo = cv::v_reduce_min(l);
-  hi = cv::v_reduce_max(h);
-  bool ok = !cv::v_check_any(bad);
-  for (; i < n; ++i)
-  {
-    ok = ok && std::isfinite(v[i]);
-    lo = std::min(lo, v[i]);
-    hi = std::max(hi, v[i]);
-  }
-  return ok;
+  lo = l;
+  hi = h;
+  return !bad;
 }
 
 // The colour field's structure tensors into the scratch (and its scale and floor).
@@ -887,14 +824,9 @@ void ColorStage(const Raster<float>& image, const StrokeFieldOptions& options, S
   std::vector<double> e1max(lows.size(), 0.0);
   // A few stripes of bands per thread, each with its own derivative buffers (kept in the
   // scratch: fresh ones would be fresh pages every build).
-  const int stripes = std::max(1, std::min(bands, 2 * cv::getNumThreads()));
+  const int stripes = std::max(1, std::min(bands, 2 * ParallelConcurrency()));
   scratch.bandDx.resize(static_cast<std::size_t>(stripes));
   scratch.bandDy.resize(scratch.bandDx.size());
-  scratch.bandBuffers.resize(scratch.bandDx.size());
-  // Our one-pass filter and structure tensors where the processor has AVX2
-  // (GaussianDerivatives.h), OpenCV's separable filter and StructureRows otherwise.
-  const bool onePass = detail::HasGaussianDerivativeBand() && channels.isContinuous();
-  const int radius = smooth.rows / 2;
   ForRows(0, stripes, [&](int stripe) {
     cv::Mat& dx = scratch.bandDx[static_cast<std::size_t>(stripe)];
     cv::Mat& dy = scratch.bandDy[static_cast<std::size_t>(stripe)];
@@ -932,18 +864,6 @@ void ColorStage(const Raster<float>& image, const StrokeFieldOptions& options, S
         continue;
       }
       float* out = structure + 4 * static_cast<std::size_t>(y0) * W;
-      if (onePass)
-      {
-        // Negative where the filter does not take this kernel: then OpenCV's, below.
-        const double top = detail::GaussianStructureBand(channels.ptr<float>(), W, H, used, y0,
-          y1, smooth.ptr<float>(), derivative.ptr<float>(), radius,
-          scratch.bandBuffers[static_cast<std::size_t>(stripe)], out);
-        if (top >= 0.0)
-        {
-          e1max[static_cast<std::size_t>(b)] = top;
-          continue;
-        }
-      }
       const cv::Mat rows = channels.rowRange(y0, y1);
       cv::sepFilter2D(
         rows, dx, CV_32F, derivative, smooth, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
@@ -995,9 +915,8 @@ void SizeRaster(WeightedTensorRaster& out, int width, int height, bool distances
   }
 }
 
-// Eq. 3 of the scratch's three fields into `out`: each row in runs of one label, four pixels at
-// a time in double lanes where the processor has them (FieldCombination.h, the same bits), the
-// rest pixel by pixel.
+// Eq. 3 of the scratch's three fields into `out`: each row in runs of one label
+// (FieldCombination.h).
 void Combine(const Raster<int>& regions, const Scratch& s, const StrokeFieldOptions& options,
   CombinedTensorField& out)
 {
@@ -1013,7 +932,6 @@ void Combine(const Raster<int>& regions, const Scratch& s, const StrokeFieldOpti
   out.lineWeights.resize(n);
   out.userWeights.resize(n);
   out.colorWeights.resize(n);
-  const detail::CombineLanesFunction lanes = detail::CombineLanes();
   ForRows(0, H, [&](int y) {
     const std::size_t begin = static_cast<std::size_t>(y) * W;
     const int* labels = regions.data.data() + begin;
@@ -1048,7 +966,7 @@ void Combine(const Raster<int>& regions, const Scratch& s, const StrokeFieldOpti
       run.lineWeights = out.lineWeights.data() + first;
       run.userWeights = out.userWeights.data() + first;
       run.colorWeights = out.colorWeights.data() + first;
-      detail::CombinePixels(run, lanes ? lanes(run, end - x) : 0, end - x);
+      detail::CombinePixels(run, 0, end - x);
       x = end;
     }
   });

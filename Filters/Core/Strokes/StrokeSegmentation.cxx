@@ -5,7 +5,6 @@
 #include "detail/GeodesicSweep.h"
 
 #include <opencv2/core.hpp>
-#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -91,32 +90,28 @@ bool GreyImageLevels(const Raster<float>& image, Raster<float>& grey)
   grey.data.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
   const std::size_t n = grey.data.size();
   const std::size_t c = static_cast<std::size_t>(image.channels);
-  std::size_t i = 0;
   bool levels = n > 0;
-  if (c == 3)
+  const float* in = image.data.data();
+  float* out = grey.data.data();
+  // The 0..255 test without a branch (IsGreyLevel): the loops then vectorize.
+  if (c >= 3)
   {
-    // Four pixels at a time, the same products and sums as below in the same order.
-    using cv::v_float32x4;
-    const v_float32x4 wr = cv::v_setall_f32(0.299f), wg = cv::v_setall_f32(0.587f),
-                      wb = cv::v_setall_f32(0.114f);
-    const v_float32x4 zero = cv::v_setzero_f32(), top = cv::v_setall_f32(255.0f);
-    v_float32x4 inside = zero == zero;
-    for (; i + 4 <= n; i += 4)
+    for (std::size_t i = 0; i < n; ++i)
     {
-      v_float32x4 r, g, b;
-      cv::v_load_deinterleave(image.data.data() + 3 * i, r, g, b);
-      const v_float32x4 v = wr * r + wg * g + wb * b;
-      cv::v_store(grey.data.data() + i, v);
-      inside = inside & (v >= zero) & (v <= top); // IsGreyLevel in lanes
+      const float* p = in + i * c;
+      const float v = 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2];
+      out[i] = v;
+      levels &= IsGreyLevel(v);
     }
-    levels = cv::v_check_all(inside);
   }
-  for (; i < n; ++i)
+  else
   {
-    const float* p = image.data.data() + i * c;
-    const float v = c >= 3 ? 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2] : p[0];
-    grey.data[i] = v;
-    levels = levels && IsGreyLevel(v);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const float v = in[i * c];
+      out[i] = v;
+      levels &= IsGreyLevel(v);
+    }
   }
   return levels;
 }
@@ -183,7 +178,7 @@ void SmoothGrey(const Raster<float>& grey, const SegmentationOptions& options, R
     detail::ClampedGreyLevels(
       grey.data.data(), grey.width, grey.height, 0, 0, grey.width, grey.height, weights.radius,
       levels);
-    detail::BilateralBlockWidest()(
+    detail::BilateralBlock(
       weights, levels.data(), grey.width, grey.height, out.data.data(), grey.width);
     return;
   }
@@ -844,7 +839,6 @@ public:
     {
       Weights = detail::MakeBilateralWeights(
         options.bilateralDiameter, options.bilateralSigmaColor, options.bilateralSigmaSpace);
-      Block = detail::BilateralBlockWidest();
       return;
     }
     // OpenCV's float bilateral filter scales its range table to the values in its view, so a
@@ -873,7 +867,7 @@ public:
     detail::ClampedGreyLevels(
       Ws.grey.data.data(), W, H, x0, y0, x1 - x0, y1 - y0, Weights.radius, tile.Levels);
     float* grey = tile.Grey.data();
-    Block(Weights, tile.Levels.data(), x1 - x0, y1 - y0, grey + oy * S + ox, S);
+    detail::BilateralBlock(Weights, tile.Levels.data(), x1 - x0, y1 - y0, grey + oy * S + ox, S);
     if (x1 - x0 < S || y1 - y0 < S)
     {
       // Positions beyond the image take the value of the nearest pixel inside it.
@@ -899,7 +893,6 @@ private:
   int W, H;
   bool EightBit = true;
   detail::BilateralWeights Weights;
-  detail::BilateralBlockFunction Block = nullptr;
 };
 } // namespace
 

@@ -1,38 +1,45 @@
-// CpuFeatures: whether the processor running the library has the vector instructions that the
-// SIMD kernels (NearestLanes, BandWindows, LineGradient, GaussianDerivatives, FieldCombination)
-// are also built for. The library itself targets plain x86-64; each kernel asks here once and
-// falls back to its baseline version. Internal to tfdCore.
-#ifndef tfd_CpuFeatures_h
-#define tfd_CpuFeatures_h
+// Dispatch: the one place that says which instruction sets the core's code may use at run time.
+//
+// The core is plain C++ for baseline x86-64 (SSE2) and any other processor. Where a benchmark in
+// the repository shows that wider instructions pay on a whole workload, the same plain C++ body
+// is also compiled for x86-64-v3 (AVX2, FMA) and picked here at run time:
+//
+//   TFD_SIMD_INLINE void Body(...) { ... }            // the plain C++, written once
+//   void BodyBaseline(...) { Body(...); }
+//   TFD_SIMD_V3 void BodyV3(...) { Body(...); }       // only #if TFD_SIMD_HAVE_V3
+//   ... (simd::UseV3() ? BodyV3 : BodyBaseline)(...) ...
+//
+// docs/internals/simd.md states the policy. The CMake option TFD_SIMD=OFF builds no wider code at
+// all (TFD_SIMD_HAVE_V3 is 0), and the environment variable TFD_SIMD=baseline makes a build with
+// it run the baseline code anyway. Hand-written intrinsics live only in this folder.
+#ifndef tfd_Dispatch_h
+#define tfd_Dispatch_h
+
+#if defined(TFD_SIMD_ENABLED) && defined(__GNUC__) && defined(__x86_64__)
+#define TFD_SIMD_HAVE_V3 1
+#define TFD_SIMD_V3 __attribute__((target("arch=x86-64-v3")))
+#else
+#define TFD_SIMD_HAVE_V3 0
+#define TFD_SIMD_V3
+#endif
+
+// A body that each build inlines into itself, so that it is compiled for that build's target.
+#if defined(__GNUC__)
+#define TFD_SIMD_INLINE inline __attribute__((always_inline))
+#else
+#define TFD_SIMD_INLINE inline
+#endif
 
 namespace tfd
 {
-namespace detail
+namespace simd
 {
 
-/// AVX2 (eight float lanes).
-inline bool HasAvx2()
-{
-#if defined(__GNUC__) && defined(__x86_64__)
-  static const bool yes = __builtin_cpu_supports("avx2");
-  return yes;
-#else
-  return false;
-#endif
-}
+/// Whether the x86-64-v3 builds run here: the processor has AVX2 and FMA, the library was built
+/// with them, and the environment does not say TFD_SIMD=baseline. Decided once per process.
+bool UseV3();
 
-/// AVX-512 Foundation (sixteen float lanes and mask registers).
-inline bool HasAvx512()
-{
-#if defined(__GNUC__) && defined(__x86_64__)
-  static const bool yes = __builtin_cpu_supports("avx512f");
-  return yes;
-#else
-  return false;
-#endif
-}
-
-} // namespace detail
+} // namespace simd
 } // namespace tfd
 
 #endif

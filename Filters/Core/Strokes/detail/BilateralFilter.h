@@ -8,9 +8,9 @@
 // image is: the geodesic sweep smooths only the tiles it reaches, and SmoothGrey the whole image,
 // with the same result at every pixel.
 //
-// A pixel at a time, or sixteen pixels in AVX-512 lanes where the processor has it (picked once,
-// at run time); both do the same float operations in the same order, so they leave the same
-// bits. Internal to tfdCore.
+// Plain C++ that the compiler vectorizes, also built for x86-64-v3 (simd/Dispatch.h), where the
+// colour weights' look-up becomes a gather; both builds do the same float operations in the same
+// order, so they leave the same bits. Internal to tfdCoreStrokes.
 #ifndef tfd_BilateralFilter_h
 #define tfd_BilateralFilter_h
 
@@ -48,19 +48,10 @@ constexpr std::size_t LevelSlack = 64;
 /// Smooths a width x height block whose levels (grown by the weights' radius, as
 /// ClampedGreyLevels makes them) are given: out[y * outStride + x] receives the grey level
 /// nearest to sum_k w_k v_k / sum_k w_k over the taps in order, v_k the tap's level and
-/// w_k = space_k * color[|v_k - v|] (v the pixel's own level).
-using BilateralBlockFunction = void (*)(const BilateralWeights& weights,
-  const std::uint8_t* levels, int width, int height, float* out, std::size_t outStride);
-
-/// A pixel at a time.
-void BilateralBlockPixels(const BilateralWeights& weights, const std::uint8_t* levels, int width,
-  int height, float* out, std::size_t outStride);
-
-/// Sixteen pixels at a time, or nullptr where the processor lacks AVX-512.
-BilateralBlockFunction BilateralBlock16();
-
-/// The widest this processor runs.
-BilateralBlockFunction BilateralBlockWidest();
+/// w_k = space_k * color[|v_k - v|] (v the pixel's own level). `baseline` runs the baseline
+/// build even where the x86-64-v3 one would run (for the tests that hold the two together).
+void BilateralBlock(const BilateralWeights& weights, const std::uint8_t* levels, int width,
+  int height, float* out, std::size_t outStride, bool baseline = false);
 
 } // namespace detail
 } // namespace tfd

@@ -3,11 +3,7 @@
 // falling weights 1 - d / d^max).
 //
 // CombinePixels evaluates it pixel by pixel from the fields as StrokeFields.cxx keeps them (in
-// single precision, the sums in double precision); CombineLanes does the same four pixels at a
-// time in double lanes, with the same operations in the same order (compiled for AVX2 without
-// FMA, so no product and sum are fused): every pixel gets the same bits either way. The lanes
-// are picked once at run time where the processor has AVX2; the build itself targets plain
-// x86-64. Internal to tfdCore.
+// single precision, the sums in double precision). Internal to tfdCoreStrokes.
 #ifndef tfd_FieldCombination_h
 #define tfd_FieldCombination_h
 
@@ -124,12 +120,6 @@ struct CombineRun
 
 /// Pixels [begin, end) of the run, one at a time.
 void CombinePixels(const CombineRun& run, int begin, int end);
-
-/// Combines pixels [0, n) of the run, n the largest multiple of four <= count; returns n.
-using CombineLanesFunction = int (*)(const CombineRun& run, int count);
-
-/// The four-lane kernel, or nullptr where the processor lacks AVX2.
-CombineLanesFunction CombineLanes();
 
 } // namespace detail
 } // namespace tfd

@@ -3,10 +3,7 @@
 // of d_L scaled so that a unit slope gives a unit gradient, or, where that gradient nearly
 // vanishes (on a line, or on a ridge between two lines) and a spline sample is within the band,
 // that sample's normal.
-//
-// A pixel at a time, or sixteen pixels in AVX-512 lanes where the processor has it (picked once,
-// at run time); both do the same float operations, so they leave the same bits. Internal to
-// tfdCore.
+// Internal to tfdCoreStrokes.
 #ifndef tfd_LineGradient_h
 #define tfd_LineGradient_h
 
@@ -33,16 +30,7 @@ struct LineRow
 };
 
 /// Writes the row's region pixels; returns their largest d_L (0 if none).
-using LineRowFunction = float (*)(const LineRow& row);
-
-/// A pixel at a time.
 float LineRowPixels(const LineRow& row);
-
-/// Sixteen pixels at a time, or nullptr where the processor lacks AVX-512.
-LineRowFunction LineRow16();
-
-/// The widest this processor runs.
-LineRowFunction LineRowWidest();
 
 } // namespace detail
 } // namespace tfd

@@ -4,37 +4,18 @@
 // mean of their tensors T_j.
 //
 // A sorting network of five stages keeps each lane's five smallest squared distances and their
-// candidates; a candidate beyond every lane's fifth is skipped. Sixteen lanes where the
-// processor has AVX-512, eight where it has AVX2 (picked once, at run time; the build itself
-// targets plain x86-64), four otherwise. Every width does the same float operations in the
-// same order, so each lane's result is the same bits whichever width computed it. Internal to
-// tfdCore (StrokeFields.cxx uses it).
+// candidates; a candidate beyond every lane's fifth is skipped. Plain C++ over arrays of lanes,
+// which the compiler turns into vector code, also built for x86-64-v3 (simd/Dispatch.h); both
+// builds do the same float operations in the same order, so each lane's result is the same bits.
+// Internal to tfdCoreStrokes (StrokeFields.cxx uses it).
 #ifndef tfd_NearestLanes_h
 #define tfd_NearestLanes_h
 
 namespace tfd
 {
 
-/// The largest number of lanes FiveNearestBasis fills; its arrays are laid out with this stride.
-constexpr int MaxNearestLanes = 16;
-
-/// The five nearest, their distances and basis functions for `lanes` pixels of a row.
-///
-/// Input: nc >= 5 candidates, candidate i at column ex[i] of the pixels' frame and at the
-/// squared row offset ey2[i]; the pixels at columns first, first + 1, ..., first + lanes - 1 of
-/// that frame; invLength = 1 / L.
-/// Output, for s = 0..4 and each lane: rank[s * MaxNearestLanes + lane] the index of the
-/// candidate of rank s (ascending squared distance; of candidates at exactly the same distance
-/// the network may keep any), nearest[lane] the distance to rank 0, and
-/// basis[(s - 1) * MaxNearestLanes + lane] = exp(-(d_s - d_0) / L) for s = 1..4 (to about two
-/// units in the last place), and mean[c * MaxNearestLanes + lane] for c = 0, 1, 2 the component
-/// c of (T_0 + sum_s b_s T_s) / (1 + sum_s b_s) over the five ranks (eq. 5), where `tensors`
-/// holds each candidate's T (xx, xy, yy) in three rows of `stride` floats: component c of
-/// candidate i at tensors[c * stride + i]. stride is NearestTensorStride(nc) (the kernel may
-/// read the whole row).
-using FiveNearestBasisFunction = void (*)(const float* ex, const float* ey2, int nc, float first,
-  float invLength, const float* tensors, int stride, int* rank, float* nearest, float* basis,
-  float* mean);
+/// The number of pixels FiveNearestBasis fills; its arrays are laid out with this stride.
+constexpr int NearestLanes = 8;
 
 /// The row length of FiveNearestBasis's candidate tensors: nc rounded up to a multiple of 32.
 constexpr int NearestTensorStride(int nc)
@@ -42,19 +23,26 @@ constexpr int NearestTensorStride(int nc)
   return (nc + 31) / 32 * 32;
 }
 
-/// The widest FiveNearestBasis this processor runs, and its number of lanes (16, 8 or 4).
-FiveNearestBasisFunction FiveNearestBasis(int& lanes);
+/// The five nearest, their distances and basis functions for NearestLanes pixels of a row.
+///
+/// Input: nc >= 5 candidates, candidate i at column ex[i] of the pixels' frame and at the
+/// squared row offset ey2[i]; the pixels at columns first, first + 1, ..., first + NearestLanes - 1
+/// of that frame; invLength = 1 / L.
+/// Output, for s = 0..4 and each lane: rank[s * NearestLanes + lane] the index of the candidate
+/// of rank s (ascending squared distance; of candidates at exactly the same distance the network
+/// may keep any), nearest[lane] the distance to rank 0, and basis[(s - 1) * NearestLanes + lane]
+/// = exp(-(d_s - d_0) / L) for s = 1..4 (to about two units in the last place), and
+/// mean[c * NearestLanes + lane] for c = 0, 1, 2 the component c of
+/// (T_0 + sum_s b_s T_s) / (1 + sum_s b_s) over the five ranks (eq. 5), where `tensors` holds
+/// each candidate's T (xx, xy, yy) in three rows of `stride` floats: component c of candidate i
+/// at tensors[c * stride + i], stride = NearestTensorStride(nc). `baseline` runs the baseline
+/// build even where the x86-64-v3 one would run (for the tests that hold the two together).
+void FiveNearestBasis(const float* ex, const float* ey2, int nc, float first, float invLength,
+  const float* tensors, int stride, int* rank, float* nearest, float* basis, float* mean,
+  bool baseline = false);
 
-/// The four-lane version, which every x86-64 processor runs.
-void FiveNearestBasis4(const float* ex, const float* ey2, int nc, float first, float invLength,
-  const float* tensors, int stride, int* rank, float* nearest, float* basis, float* mean);
-
-/// The version of 4, 8 (AVX2) or 16 (AVX-512) lanes, or nullptr where the processor lacks
-/// that instruction set (or for any other width).
-FiveNearestBasisFunction FiveNearestBasisOfWidth(int lanes);
-
-/// exp(x[i]) for four x[i] <= 0 in float lanes, the same polynomial as FiveNearestBasis (about
-/// two units in the last place; below -87 about 1.6e-38 instead of a denormal or zero).
+/// exp(x[i]) for four x[i] <= 0, the same polynomial as FiveNearestBasis (about two units in the
+/// last place; below -87 about 1.6e-38 instead of a denormal or zero).
 void ExpLanes4(const float x[4], float out[4]);
 
 } // namespace tfd
