@@ -9,6 +9,7 @@ add_executable(tfdCoreTests
   Core/TestBilateralFilter.cxx
   Core/TestDegeneratePoints.cxx
   Core/TestDesignFile.cxx
+  Core/TestDispatch.cxx
   Core/TestDistanceTransform.cxx
   Core/TestEditing.cxx
   Core/TestFieldCombination.cxx
@@ -22,10 +23,33 @@ add_executable(tfdCoreTests
   Core/TestStrokesFile.cxx
   Core/TestTopologicalEditing.cxx)
 target_include_directories(tfdCoreTests PRIVATE Core)
-target_link_libraries(tfdCoreTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main ${OpenCV_LIBS})
+target_link_libraries(tfdCoreTests PRIVATE
+  TFD::Core tfdCoreSimd Eigen3::Eigen GTest::gtest_main ${OpenCV_LIBS})
 # The distance transform's test compares with OpenCV's.
 target_include_directories(tfdCoreTests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 gtest_discover_tests(tfdCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "core")
+
+# Portability (docs/internals/simd.md): every core source compiles for arm64, and the core tests
+# pass on an emulated x86-64 processor without AVX, where only the baseline builds may run.
+find_program(TFD_ARM64_CXX aarch64-linux-gnu-g++)
+if (TFD_ARM64_CXX)
+  get_target_property(tfd_eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+  add_test(NAME portability.core_compiles_for_arm64
+    COMMAND "${CMAKE_COMMAND}" "-DCOMPILER=${TFD_ARM64_CXX}"
+      "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}/Filters/Core"
+      "-DBINARY_DIR=${PROJECT_BINARY_DIR}/Filters/Core"
+      "-DINCLUDES=${tfd_eigen_includes};${OpenCV_INCLUDE_DIRS}"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/Portability/CompileForArm64.cmake")
+  set_tests_properties(portability.core_compiles_for_arm64 PROPERTIES
+    LABELS "portability" TIMEOUT 900)
+endif ()
+find_program(TFD_QEMU_X86_64 qemu-x86_64)
+if (TFD_QEMU_X86_64 AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND NOT TFD_SANITIZE)
+  add_test(NAME portability.core_tests_without_avx
+    COMMAND "${TFD_QEMU_X86_64}" -cpu Nehalem "$<TARGET_FILE:tfdCoreTests>")
+  set_tests_properties(portability.core_tests_without_avx PROPERTIES
+    LABELS "portability" TIMEOUT 1200 ENVIRONMENT "TFD_EXPECT_BASELINE=1")
+endif ()
 
 # VTK modules.
 add_executable(tfdFilterTests

@@ -2,10 +2,13 @@
 # Sets up a Debian 12 machine for TFD, builds it, and runs the demo or the whole test suite.
 #
 #   Utilities/setup.sh demo   install what is missing, build, run `tfd demo` (writes tfd-demo/)
-#   Utilities/setup.sh test   install what is missing, build, run every test, then again under
-#                             AddressSanitizer and UndefinedBehaviorSanitizer
+#   Utilities/setup.sh test   install what is missing, build, run every test; then again built
+#                             for the baseline instruction set only under AddressSanitizer and
+#                             UndefinedBehaviorSanitizer, and the core tests under
+#                             ThreadSanitizer
 #
-# Builds go to build/ (and build-asan/ for the sanitizer run), with ccache and two jobs.
+# Builds go to build/ (build-asan/ and build-tsan/ for the sanitizer runs), with ccache and two
+# jobs.
 set -euo pipefail
 
 mode=${1:-}
@@ -20,6 +23,9 @@ packages=(build-essential cmake ccache pkg-config
   libvtk9-dev python3-vtk9 python3-dev python3-numpy
   libeigen3-dev libopencv-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri)
+# The core's parallel runtime, a peer of its benchmarks, and the portability checks (an arm64
+# cross compiler, an emulated processor without AVX).
+packages+=(libtbb-dev libnanoflann-dev g++-aarch64-linux-gnu qemu-user)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -33,12 +39,15 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 # VTK's Python bindings belong to the system interpreter, whatever python3 is first on PATH.
-configure() { # build-dir, extra cmake arguments...
+configure() { # build-dir, extra cmake arguments... [-- build targets...]
   local dir=$1
   shift
+  local args=() targets=()
+  while [ $# -gt 0 ] && [ "$1" != "--" ]; do args+=("$1"); shift; done
+  [ $# -gt 0 ] && shift && targets=(--target "$@")
   cmake -S "$root" -B "$dir" -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
-    -DPython3_EXECUTABLE=/usr/bin/python3 "$@"
-  cmake --build "$dir" -j "$jobs"
+    -DPython3_EXECUTABLE=/usr/bin/python3 "${args[@]}"
+  cmake --build "$dir" -j "$jobs" "${targets[@]}"
 }
 
 configure "$root/build" -DCMAKE_BUILD_TYPE=Release
@@ -53,8 +62,9 @@ fi
 echo "== test suite"
 (cd "$root/build" && xvfb-run -a ctest --output-on-failure -j "$jobs")
 
-echo "== test suite under AddressSanitizer + UndefinedBehaviorSanitizer"
-configure "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# The portable build (TFD_SIMD=OFF: baseline x86-64 code only) is the one the sanitizers test.
+echo "== test suite, portable build, under AddressSanitizer + UndefinedBehaviorSanitizer"
+configure "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTFD_SIMD=OFF \
   -DTFD_SANITIZE=address,undefined -DTFD_WRAP_PYTHON=OFF -DTFD_BUILD_BENCHMARKS=OFF
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cd "$root/build-asan"
@@ -62,3 +72,9 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 xvfb-run -a ctest --output-on-failu
 # Tests that render: the OpenGL driver keeps allocations of its own until exit, so leak checking
 # is off for these; every other ASan check stays on.
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 xvfb-run -a ctest --output-on-failure -j "$jobs" -L render
+
+echo "== core tests under ThreadSanitizer"
+configure "$root/build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTFD_SIMD=OFF \
+  -DTFD_SANITIZE=thread -DTFD_WRAP_PYTHON=OFF -DTFD_BUILD_BENCHMARKS=OFF -- tfdCoreTests
+cd "$root/build-tsan"
+TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ctest --output-on-failure -j "$jobs" -L core

@@ -27,7 +27,9 @@ function (tfd_core_subject name)
   target_compile_features(${target} PUBLIC cxx_std_17)
   # No product and sum fused into one FMA: every build of the core (baseline, x86-64-v3, other
   # processors) rounds alike, so results are the same bits wherever they run (docs/internals).
-  target_compile_options(${target} PRIVATE "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>")
+  # No errno from the maths functions (the core never reads it): sqrt then vectorizes.
+  target_compile_options(${target} PRIVATE
+    "$<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off;-fno-math-errno>")
   target_include_directories(${target} PUBLIC
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${name}>"
     "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tfd/Core>")
@@ -40,7 +42,7 @@ function (tfd_core_subject name)
   install(FILES ${arg_HEADERS} DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/tfd/Core")
 endfunction ()
 
-find_package(TBB REQUIRED)
+find_package(Threads REQUIRED)
 
 tfd_core_subject(Common
   SOURCES Common/AtomicFile.cxx Common/ImageFile.cxx Common/LargeBuffer.cxx Common/Parallel.cxx
@@ -48,7 +50,7 @@ tfd_core_subject(Common
   HEADERS AtomicFile.h Error.h Grid.h ImageFile.h LargeBuffer.h Parallel.h Raster.h
     SymmetricTensor.h TriangleMesh.h
   PUBLIC_LINK Eigen3::Eigen
-  PRIVATE_LINK TBB::tbb ${OpenCV_LIBS})
+  PRIVATE_LINK Threads::Threads ${OpenCV_LIBS})
 target_include_directories(tfdCoreCommon SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 add_subdirectory(simd)

@@ -30,6 +30,10 @@ target_include_directories(tfdBenchStrokeFields SYSTEM PRIVATE ${OpenCV_INCLUDE_
 target_include_directories(tfdBenchStrokeFields PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Core")
 target_link_libraries(tfdBenchStrokeFields PRIVATE TFD::Core benchmark::benchmark ${OpenCV_LIBS})
 
+add_executable(tfdBenchLibraries BenchLibraries.cxx RatioReporter.cxx)
+target_include_directories(tfdBenchLibraries SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(tfdBenchLibraries PRIVATE TFD::CoreStrokes benchmark::benchmark ${OpenCV_LIBS})
+
 add_executable(tfdBenchIBFV BenchIBFV.cxx RatioReporter.cxx)
 target_link_libraries(tfdBenchIBFV PRIVATE
   TFD::Core TFD::FiltersDesign TFD::RenderingIBFV benchmark::benchmark

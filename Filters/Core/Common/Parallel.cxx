@@ -1,13 +1,154 @@
 #include "Parallel.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
 
 namespace tfd
 {
+
+namespace
+{
+// A fixed set of threads that share one loop at a time with the thread that asked for it.
+// Made on first use, with as many threads as the machine has cores less the caller's; ended at
+// exit. Everything is plain std::thread, mutex and atomics, so ThreadSanitizer sees every
+// synchronisation (the core's tests run under it in CI).
+class Pool
+{
+public:
+  static Pool& Instance()
+  {
+    static Pool pool;
+    return pool;
+  }
+
+  int Concurrency() const { return static_cast<int>(this->Workers.size()) + 1; }
+
+  // Runs the loop on the pool; false, having run nothing, when the pool is busy with another
+  // loop (a loop started from inside a body, or by another thread at the same time).
+  bool TryRun(std::int64_t begin, std::int64_t end, std::int64_t chunk,
+    const std::function<void(std::int64_t, std::int64_t)>& body)
+  {
+    std::unique_lock<std::mutex> busy(this->Busy, std::try_to_lock);
+    if (!busy.owns_lock() || this->Workers.empty())
+    {
+      return false;
+    }
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      this->Body = &body;
+      this->End = end;
+      this->Chunk = chunk;
+      this->Next.store(begin, std::memory_order_relaxed);
+      this->Failed.store(false, std::memory_order_relaxed);
+      this->Error = nullptr;
+      this->Running = static_cast<int>(this->Workers.size());
+      ++this->Generation;
+    }
+    this->Wake.notify_all();
+    this->Work();
+    std::unique_lock<std::mutex> lock(this->Mutex);
+    this->Done.wait(lock, [this] { return this->Running == 0; });
+    this->Body = nullptr;
+    if (this->Error)
+    {
+      std::rethrow_exception(this->Error);
+    }
+    return true;
+  }
+
+private:
+  Pool()
+  {
+    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    for (unsigned t = 1; t < std::min(cores, 64u); ++t)
+    {
+      this->Workers.emplace_back([this] { this->Serve(); });
+    }
+  }
+
+  ~Pool()
+  {
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      this->Stop = true;
+    }
+    this->Wake.notify_all();
+    for (std::thread& w : this->Workers)
+    {
+      w.join();
+    }
+  }
+
+  void Serve()
+  {
+    unsigned long long seen = 0;
+    for (;;)
+    {
+      {
+        std::unique_lock<std::mutex> lock(this->Mutex);
+        this->Wake.wait(lock, [&] { return this->Stop || this->Generation != seen; });
+        if (this->Stop)
+        {
+          return;
+        }
+        seen = this->Generation;
+      }
+      this->Work();
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      if (--this->Running == 0)
+      {
+        this->Done.notify_one();
+      }
+    }
+  }
+
+  // Takes chunks until none is left or a body has thrown; keeps the first exception.
+  void Work()
+  {
+    const std::function<void(std::int64_t, std::int64_t)>& body = *this->Body;
+    for (;;)
+    {
+      const std::int64_t first = this->Next.fetch_add(this->Chunk, std::memory_order_relaxed);
+      if (first >= this->End || this->Failed.load(std::memory_order_relaxed))
+      {
+        return;
+      }
+      try
+      {
+        body(first, std::min(first + this->Chunk, this->End));
+      }
+      catch (...)
+      {
+        std::lock_guard<std::mutex> lock(this->Mutex);
+        if (!this->Error)
+        {
+          this->Error = std::current_exception();
+        }
+        this->Failed.store(true, std::memory_order_relaxed);
+      }
+    }
+  }
+
+  std::vector<std::thread> Workers;
+  std::mutex Busy; // held by the thread whose loop the pool runs
+  std::mutex Mutex;
+  std::condition_variable Wake, Done;
+  bool Stop = false;
+  unsigned long long Generation = 0;
+  int Running = 0;
+  // The loop being run (set under Mutex before the workers are woken).
+  const std::function<void(std::int64_t, std::int64_t)>* Body = nullptr;
+  std::int64_t End = 0, Chunk = 1;
+  std::atomic<std::int64_t> Next{ 0 };
+  std::atomic<bool> Failed{ false };
+  std::exception_ptr Error;
+};
+} // namespace
 
 void ParallelFor(std::int64_t begin, std::int64_t end,
   const std::function<void(std::int64_t, std::int64_t)>& body, std::int64_t grain)
@@ -17,18 +158,25 @@ void ParallelFor(std::int64_t begin, std::int64_t end,
     return;
   }
   grain = std::max<std::int64_t>(1, grain);
-  if (end - begin <= grain)
+  const std::int64_t n = end - begin;
+  if (n <= grain)
   {
-    body(begin, end); // one range: no task to schedule
+    body(begin, end); // one range: nothing to share
     return;
   }
-  tbb::parallel_for(tbb::blocked_range<std::int64_t>(begin, end, static_cast<std::size_t>(grain)),
-    [&body](const tbb::blocked_range<std::int64_t>& r) { body(r.begin(), r.end()); });
+  Pool& pool = Pool::Instance();
+  // A few chunks per thread, so that uneven ones still balance.
+  const std::int64_t parts = 4 * static_cast<std::int64_t>(pool.Concurrency());
+  const std::int64_t chunk = std::max(grain, (n + parts - 1) / parts);
+  if (!pool.TryRun(begin, end, chunk, body))
+  {
+    body(begin, end); // nested in another loop's body: on this thread
+  }
 }
 
 int ParallelConcurrency()
 {
-  return std::max(1, tbb::this_task_arena::max_concurrency());
+  return Pool::Instance().Concurrency();
 }
 
 } // namespace tfd

@@ -1,8 +1,11 @@
-// Parallel: the core's one way of running work in parallel (TBB's thread pool, the same pool
-// that VTK's vtkSMPTools and OpenCV use in Debian's builds, kept private to tfdCoreCommon).
+// Parallel: the core's one way of running work in parallel: a pool of std::threads, one per core
+// beside the caller's, that shares one loop at a time (Parallel.cxx). It is the core's own so
+// that ThreadSanitizer sees all of its synchronisation (TBB's, in an uninstrumented library, it
+// cannot); VTK filters keep using vtkSMPTools.
 //
 // Every parallel loop in Filters/Core goes through these two functions; nothing else in the core
-// starts threads. Bodies must only write what their own range owns.
+// starts threads. Bodies must only write what their own range owns. A loop started while the
+// pool runs another (from inside a body, or from a second thread) runs on its caller's thread.
 #ifndef tfd_Parallel_h
 #define tfd_Parallel_h
 
@@ -15,8 +18,8 @@ namespace tfd
 /// Calls body(first, last) on disjoint half-open ranges that together cover [begin, end), on
 /// the pool's threads and the calling one; returns when all are done. Ranges hold at least
 /// `grain` indices (the last one may hold fewer). An exception thrown by a body cancels the
-/// ranges not yet started and is rethrown here once every running one has ended. An empty
-/// range calls nothing.
+/// ranges not yet started and the first one is rethrown here once every running one has ended.
+/// An empty range calls nothing.
 void ParallelFor(std::int64_t begin, std::int64_t end,
   const std::function<void(std::int64_t first, std::int64_t last)>& body, std::int64_t grain = 1);
 

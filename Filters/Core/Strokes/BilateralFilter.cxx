@@ -80,7 +80,22 @@ void ClampedGreyLevels(const float* grey, int w, int h, int x0, int y0, int widt
 
 namespace
 {
-// BilateralBlockPixels, written as loops over a run of a row's pixels for each tap (the taps in
+// One tap's weighted levels added to a run of n pixels. The pointers are restrict: levels are
+// bytes, which the language lets alias anything, and the loop vectorizes only when they cannot.
+TFD_SIMD_INLINE void AddTap(const std::uint8_t* __restrict centre,
+  const std::uint8_t* __restrict tap, const float* __restrict color, float space,
+  float* __restrict sum, float* __restrict wsum, int n)
+{
+  for (int x = 0; x < n; ++x)
+  {
+    const std::int32_t v = centre[x], t = tap[x];
+    const float wk = space * color[std::abs(v - t)];
+    sum[x] = sum[x] + static_cast<float>(t) * wk;
+    wsum[x] = wsum[x] + wk;
+  }
+}
+
+// The filter written as loops over a run of a row's pixels for each tap (the taps in
 // order, so every pixel's sums are the same as a pixel-at-a-time loop's), which the compiler
 // vectorizes; the colour weights are a table look-up, a gather where the target has one.
 TFD_SIMD_INLINE void BlockBody(const BilateralWeights& weights, const std::uint8_t* levels,
@@ -104,15 +119,7 @@ TFD_SIMD_INLINE void BlockBody(const BilateralWeights& weights, const std::uint8
       std::fill(wsum, wsum + n, 0.0f);
       for (std::size_t k = 0; k < taps; ++k)
       {
-        const std::uint8_t* tap = c + weights.dy[k] * pw + weights.dx[k];
-        const float space = weights.space[k];
-        for (int x = 0; x < n; ++x)
-        {
-          const std::int32_t v = c[x], t = tap[x];
-          const float wk = space * color[v > t ? v - t : t - v];
-          sum[x] = sum[x] + static_cast<float>(t) * wk;
-          wsum[x] = wsum[x] + wk;
-        }
+        AddTap(c, c + weights.dy[k] * pw + weights.dx[k], color, weights.space[k], sum, wsum, n);
       }
       for (int x = 0; x < n; ++x)
       {

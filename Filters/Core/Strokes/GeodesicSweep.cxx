@@ -101,6 +101,8 @@ namespace
 constexpr int Steps = 8;
 constexpr int StepDx[Steps] = { -1, 0, 1, -1, 1, -1, 0, 1 };
 constexpr int StepDy[Steps] = { -1, -1, -1, 0, 0, 1, 1, 1 };
+// Each step's bit in a mask of steps.
+constexpr unsigned StepBit[Steps] = { 1, 2, 4, 8, 16, 32, 64, 128 };
 // Each step's length, 1 or sqrt 2: the least it can cost.
 constexpr float StepLength[Steps] = { 1.41421356f, 1.0f, 1.41421356f, 1.0f, 1.0f, 1.41421356f,
   1.0f, 1.41421356f };
@@ -328,20 +330,21 @@ private:
 
   // The eight steps from interior pixel i (packed position p, distance d), each test written
   // without a branch per neighbour (whether a step improves is a coin toss for the branch
-  // predictor on a wave front). Neighbours in the order of the costs stored with i.
+  // predictor on a wave front), as loops the compiler turns into two vector compares each.
+  // Neighbours in the order of the costs stored with i.
   inline __attribute__((always_inline)) void RelaxInterior(
     int x, int y, std::size_t i, std::uint32_t p, float d)
   {
-    float old[Steps];
-    for (int k = 0; k < Steps; ++k)
-    {
-      old[k] = D[static_cast<std::ptrdiff_t>(i) + Offset[k]];
-    }
+    const float* up = D + (i - static_cast<std::size_t>(W)) - 1;
+    const float* down = D + (i + static_cast<std::size_t>(W)) - 1;
+    const float old[Steps] = { up[0], up[1], up[2], D[i - 1], D[i + 1], down[0], down[1],
+      down[2] };
     // A step costs at least its length: most pixels behind the front are done here.
-    unsigned reachable = 0;
+    int reachable = 0;
+#pragma GCC unroll 1 // kept a loop, for the loop vectorizer: unrolled, its OR is not vectorized
     for (int k = 0; k < Steps; ++k)
     {
-      reachable |= static_cast<unsigned>(d + StepLength[k] < old[k]) << k;
+      reachable |= d + StepLength[k] < old[k];
     }
     if (reachable == 0)
     {
@@ -349,12 +352,14 @@ private:
     }
     EnsureTile(x, y);
     const float* cost = C + Steps * i;
+    const float top = Maximum;
     float v[Steps];
     unsigned better = 0;
+#pragma GCC unroll 1
     for (int k = 0; k < Steps; ++k)
     {
       v[k] = d + cost[k];
-      better |= static_cast<unsigned>((v[k] < old[k]) & (v[k] <= Maximum)) << k;
+      better |= (v[k] < old[k]) & (v[k] <= top) ? StepBit[k] : 0u; // a vector OR
     }
     while (better != 0)
     {

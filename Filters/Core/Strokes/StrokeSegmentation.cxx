@@ -80,6 +80,25 @@ Raster<float> GreyImage(const Raster<float>& image)
 
 namespace
 {
+// The grey levels of n pixels of `stride` channels (Stride, where it is known at compile time),
+// and whether all are in 0..255. The pointers are restrict and the test is an integer AND without
+// a branch (IsGreyLevel): the loop then vectorizes.
+template <std::size_t Stride>
+bool GreyLevels(const float* __restrict in, std::size_t stride, float* __restrict out,
+  std::size_t n)
+{
+  const std::size_t c = Stride > 0 ? Stride : stride;
+  int inside = 1;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const float* p = in + i * c;
+    const float v = c >= 3 ? 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2] : p[0];
+    out[i] = v;
+    inside &= IsGreyLevel(v);
+  }
+  return inside != 0;
+}
+
 // GreyImage, and whether every grey level lies in 0..255 (a NaN does not), in the same pass.
 bool GreyImageLevels(const Raster<float>& image, Raster<float>& grey)
 {
@@ -90,30 +109,13 @@ bool GreyImageLevels(const Raster<float>& image, Raster<float>& grey)
   grey.data.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height));
   const std::size_t n = grey.data.size();
   const std::size_t c = static_cast<std::size_t>(image.channels);
-  bool levels = n > 0;
   const float* in = image.data.data();
   float* out = grey.data.data();
-  // The 0..255 test without a branch (IsGreyLevel): the loops then vectorize.
-  if (c >= 3)
-  {
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const float* p = in + i * c;
-      const float v = 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2];
-      out[i] = v;
-      levels &= IsGreyLevel(v);
-    }
-  }
-  else
-  {
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const float v = in[i * c];
-      out[i] = v;
-      levels &= IsGreyLevel(v);
-    }
-  }
-  return levels;
+  const bool levels = c == 1 ? GreyLevels<1>(in, c, out, n)
+    : c == 3                 ? GreyLevels<3>(in, c, out, n)
+    : c == 4                 ? GreyLevels<4>(in, c, out, n)
+                             : GreyLevels<0>(in, c, out, n);
+  return n > 0 && levels;
 }
 } // namespace
 

@@ -1,0 +1,32 @@
+# Checks that every core source compiles for arm64: runs the cross compiler with -fsyntax-only
+# on each Filters/Core/*/*.cxx, with the subjects' folders and the libraries' headers.
+#   cmake -DCOMPILER=aarch64-linux-gnu-g++ -DSOURCE_DIR=<Filters/Core> -DBINARY_DIR=<its build>
+#         "-DINCLUDES=<dir;dir;...>" -P CompileForArm64.cmake
+file(GLOB subjects LIST_DIRECTORIES true "${SOURCE_DIR}/*")
+set(flags -std=c++17 -fsyntax-only -Wall "-I${BINARY_DIR}")
+foreach (dir IN LISTS subjects)
+  if (IS_DIRECTORY "${dir}")
+    list(APPEND flags "-I${dir}")
+  endif ()
+endforeach ()
+foreach (dir IN LISTS INCLUDES)
+  list(APPEND flags "-isystem${dir}")
+endforeach ()
+file(GLOB sources "${SOURCE_DIR}/*/*.cxx")
+list(LENGTH sources count)
+if (count LESS 10)
+  message(FATAL_ERROR "found only ${count} core sources under ${SOURCE_DIR}")
+endif ()
+set(failed 0)
+foreach (source IN LISTS sources)
+  execute_process(COMMAND "${COMPILER}" ${flags} "${source}"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  if (NOT rc EQUAL 0)
+    message("${source} does not compile for arm64:\n${out}")
+    math(EXPR failed "${failed} + 1")
+  endif ()
+endforeach ()
+if (failed GREATER 0)
+  message(FATAL_ERROR "${failed} of ${count} core sources do not compile for arm64")
+endif ()
+message("all ${count} core sources compile for arm64")
