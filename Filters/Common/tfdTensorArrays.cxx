@@ -95,8 +95,9 @@ bool ReadDeviators(
   u.resize(array->GetNumberOfTuples());
   v.resize(array->GetNumberOfTuples());
   return ForEachPlanarTensor(array, why, [&](vtkIdType k, double xx, double xy, double yy) {
-    u[k] = 0.5 * (xx - yy);
-    v[k] = xy;
+    const std::complex<double> w = Deviator({ xx, xy, yy });
+    u[k] = w.real();
+    v[k] = w.imag();
   });
 }
 

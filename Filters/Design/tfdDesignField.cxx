@@ -251,9 +251,11 @@ int tfdDesignField::RequestData(
     std::vector<double> mu(n, 0.0);
     for (vtkIdType k = 0; k < n && !base.empty(); ++k)
     {
-      mu[k] = 0.5 * (base[k].xx + base[k].yy);
-      u[k] += 0.5 * (base[k].xx - base[k].yy);
-      v[k] += base[k].xy;
+      // The input's tensors split as eq. (1): mu apart, the deviator added to the design's.
+      mu[k] = tfd::IsotropicPart(base[k]);
+      const std::complex<double> w = tfd::Deviator(base[k]);
+      u[k] += w.real();
+      v[k] += w.imag();
     }
     const tfd::TriangleMesh mesh = tfd::MakeTriangleMesh(samples);
     why = tfd::ApplyEdits(design.edits, mesh, mu.data(), u.data(), v.data());
@@ -266,7 +268,7 @@ int tfdDesignField::RequestData(
     base.assign(n, tfd::SymmetricTensor{});
     for (vtkIdType k = 0; k < n; ++k)
     {
-      base[k] = { mu[k], 0.0, mu[k] };
+      base[k] = tfd::IsotropicTensor(mu[k]);
     }
   }
   if (!tfd::AddTensorFieldArrays(output->GetPointData(), samples.numberOfPoints, u.data(), v.data(),

@@ -157,9 +157,11 @@ int tfdFieldEdit::RequestData(
   std::vector<double> mu(n), u(n), v(n);
   for (std::size_t k = 0; k < n; ++k)
   {
-    mu[k] = 0.5 * (t[k].xx + t[k].yy);
-    u[k] = 0.5 * (t[k].xx - t[k].yy);
-    v[k] = t[k].xy;
+    // Edits act on the deviator (eq. 1's A); mu is carried through unchanged.
+    mu[k] = tfd::IsotropicPart(t[k]);
+    const std::complex<double> w = tfd::Deviator(t[k]);
+    u[k] = w.real();
+    v[k] = w.imag();
   }
   this->UpdateProgress(0.2);
   why = this->Edit(mesh, region, whole, mu, u, v);
@@ -171,7 +173,7 @@ int tfdFieldEdit::RequestData(
   // The isotropic part as the base the deviator is added to.
   for (std::size_t k = 0; k < n; ++k)
   {
-    t[k] = { mu[k], 0.0, mu[k] };
+    t[k] = tfd::IsotropicTensor(mu[k]);
   }
   output->CopyStructure(input);
   output->GetPointData()->PassData(input->GetPointData());

@@ -217,10 +217,10 @@ bool WritePixelTensors(vtkImageData* output, int width, int height,
     {
       const SymmetricTensor& given = tensors[static_cast<std::size_t>(y) * width + x];
       const SymmetricTensor t = turn ? TurnQuarter(given) : given;
-      const double mu = 0.5 * (t.xx + t.yy);
-      u[j + x] = 0.5 * (t.xx - t.yy);
-      v[j + x] = -t.xy; // y flips
-      base[j + x] = { mu, 0.0, mu };
+      const std::complex<double> w = Deviator(t);
+      u[j + x] = w.real();
+      v[j + x] = -w.imag(); // y flips
+      base[j + x] = IsotropicTensor(IsotropicPart(t));
     }
   }
   return AddTensorFieldArrays(

@@ -9,7 +9,7 @@ namespace tfd
 EigenStructure Decompose(const SymmetricTensor& t)
 {
   EigenStructure e;
-  const double mu = 0.5 * (t.xx + t.yy);
+  const double mu = IsotropicPart(t);
   const std::complex<double> w = Deviator(t);
   // sqrt rather than hypot: several times faster, and exact enough short of 1e154.
   double rho = std::sqrt(w.real() * w.real() + w.imag() * w.imag());

@@ -22,10 +22,22 @@ struct SymmetricTensor
   double yy = 0.0;
 };
 
+/// mu of eq. (1): half the trace, the scale of T's isotropic part S = mu I.
+inline double IsotropicPart(const SymmetricTensor& t)
+{
+  return 0.5 * (t.xx + t.yy);
+}
+
 /// The deviator of T as the complex number (xx - yy) / 2 + i xy.
 inline std::complex<double> Deviator(const SymmetricTensor& t)
 {
   return { 0.5 * (t.xx - t.yy), t.xy };
+}
+
+/// The isotropic tensor mu I: what is left of T = S + A (eq. 1) once the deviator is taken out.
+inline SymmetricTensor IsotropicTensor(double mu)
+{
+  return { mu, 0.0, mu };
 }
 
 /// The traceless tensor whose deviator is w: [[Re w, Im w], [Im w, -Re w]].
