@@ -279,53 +279,40 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
     double b[6];
     input->GetBounds(b);
     gl.bounds = { b[0], b[1], b[2], b[3] };
+    // The field and the advection's set-up come from the core, as for the CPU simulation.
     tfd::IBFVDirections d;
+    tfd::IBFVSetUp setUp;
     try
     {
       d = tfd::SampleIBFVDirections(field.mesh, field.u.data(), field.v.data(), gl.bounds, w, h,
         p.minorField);
+      setUp = tfd::MakeIBFVSetUp(p, d);
     }
     catch (const tfd::Error& e)
     {
       vtkErrorMacro(<< e.what());
       return false;
     }
-    // Per texel, what a step needs of the field (eq. 3-4): the offset back to V_x's source in
-    // texture coordinates, advectionStep V_x / size, the sign s with V_y = s V_x, and the blend
-    // weight cos^2 theta. Clamping the sources to the texel centres, as the CPU simulation does,
-    // is what the textures' clamp-to-edge bilinear lookups do by themselves.
+    // The set-up as textures: per texel the step field (tfd::IBFVStepField) with d V_x in
+    // texture coordinates, and both images' start with its picture. Clamping the sources to the
+    // texel centres, as the CPU simulation does, is what the textures' clamp-to-edge bilinear
+    // lookups do by themselves.
     const std::size_t n = static_cast<std::size_t>(w) * h;
     std::vector<float> texels(4 * n);
-    const float step = static_cast<float>(p.advectionStep);
-    for (std::size_t k = 0; k < n; ++k)
-    {
-      const float ex = d.x[k], ey = d.y[k];
-      const float norm2 = ex * ex + ey * ey;
-      const float signX = ex < 0.0f ? -1.0f : 1.0f, signY = ey < 0.0f ? -1.0f : 1.0f;
-      texels[4 * k] = step * signX * ex / static_cast<float>(w);
-      texels[4 * k + 1] = step * signX * ey / static_cast<float>(h);
-      texels[4 * k + 2] = signX * signY;
-      texels[4 * k + 3] = norm2 > 0.0f ? ex * ex / norm2 : 0.5f;
-    }
-    const std::vector<float> noise =
-      tfd::MakeIBFVNoise(p.noiseResolution, p.numberOfPatterns, p.seed);
-    // Both images start from the first pattern, as in the CPU simulation (and the picture is
-    // that pattern, stretched).
     std::vector<float> start(2 * n);
     std::vector<unsigned char> picture(n);
-    for (int j = 0; j < h; ++j)
+    const float contrast = static_cast<float>(p.contrast);
+    for (std::size_t k = 0; k < n; ++k)
     {
-      for (int i = 0; i < w; ++i)
-      {
-        const std::size_t k = static_cast<std::size_t>(j) * w + i;
-        const float value = noise[((j / p.noiseCellSize) % p.noiseResolution) * p.noiseResolution +
-          (i / p.noiseCellSize) % p.noiseResolution];
-        start[2 * k] = start[2 * k + 1] = value;
-        const float stretched =
-          std::min(std::max(0.5f + static_cast<float>(p.contrast) * (value - 0.5f), 0.0f), 1.0f);
-        picture[k] = static_cast<unsigned char>(stretched * 255.0f + 0.5f);
-      }
+      const tfd::IBFVStepField& step = setUp.steps[k];
+      texels[4 * k] = step.dx / static_cast<float>(w);
+      texels[4 * k + 1] = step.dy / static_cast<float>(h);
+      texels[4 * k + 2] = step.signY;
+      texels[4 * k + 3] = step.weightX;
+      start[2 * k] = start[2 * k + 1] = setUp.start[k];
+      picture[k] = tfd::IBFVGrey8(tfd::IBFVStretch(setUp.start[k], contrast));
     }
+    const std::vector<float>& noise = setUp.noise;
     window->MakeCurrent();
     gl.directions = FloatTexture(window, w, h, 4, texels.data(), false);
     gl.noise = NoiseTexture(window, p.noiseResolution, p.numberOfPatterns, noise.data());
@@ -394,7 +381,7 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
         state->vtkglViewport(0, 0, w, h);
         gl.images[gl.current]->Activate();
         program->SetUniformi("images", gl.images[gl.current]->GetTextureUnit());
-        const long long k = ++gl.steps % p.numberOfPatterns;
+        const int k = tfd::IBFVPatternOfStep(++gl.steps, p.numberOfPatterns);
         program->SetUniformf("pattern", (k + 0.5f) / p.numberOfPatterns);
         gl.advect->Render();
         gl.images[gl.current]->Deactivate();

@@ -16,6 +16,11 @@
  * colours, picking) the surface's own triangles are drawn with the texture. GetDrewProxy says
  * which.
  *
+ * The arithmetic of the set-up (the sampled eigenvectors, eq. 3-4's step field and blend weight,
+ * the noise and the images' start) comes from the core (tfd::MakeIBFVSetUp in
+ * Filters/Core/IBFV/IBFV.h), the same function the CPU simulation calls; the mapper only moves
+ * it into textures and runs the steps in GLSL.
+ *
  * The texture lives on the field, not on the screen, so resizing the window, zooming and
  * panning show the same picture; the texture's resolution is Size, not the window's.
  *

@@ -170,60 +170,97 @@ std::vector<float> MakeIBFVNoise(int resolution, int count, std::uint32_t seed)
   return noise;
 }
 
-IBFVSimulation::IBFVSimulation(
-  const IBFVParameters& parameters, IBFVDirections directions)
-  : Params(parameters)
-  , Directions(std::move(directions))
+IBFVStepField IBFVStepFieldAt(float ex, float ey, float advectionStep)
+{
+  // Eq. 3-4: V_x = s_x e has a non-negative x component, V_y = s_y e a non-negative y one.
+  const float signX = ex < 0.0f ? -1.0f : 1.0f, signY = ey < 0.0f ? -1.0f : 1.0f;
+  const float norm2 = ex * ex + ey * ey;
+  IBFVStepField f;
+  f.dx = advectionStep * signX * ex;
+  f.dy = advectionStep * signX * ey;
+  f.signY = signX * signY;
+  f.weightX = norm2 > 0.0f ? ex * ex / norm2 : 0.5f;
+  return f;
+}
+
+IBFVSetUp MakeIBFVSetUp(const IBFVParameters& parameters, const IBFVDirections& directions)
 {
   const std::string why = CheckIBFVParameters(parameters);
   if (!why.empty())
   {
     throw Error(why);
   }
-  const int w = this->Directions.width, h = this->Directions.height;
+  const int w = directions.width, h = directions.height;
   const std::size_t n = static_cast<std::size_t>(w) * h;
-  if (w < 2 || h < 2 || w > MaxPictureSide || h > MaxPictureSide ||
-    this->Directions.x.size() != n || this->Directions.y.size() != n ||
-    this->Directions.inside.size() != n)
+  if (w < 2 || h < 2 || w > MaxPictureSide || h > MaxPictureSide || directions.x.size() != n ||
+    directions.y.size() != n || directions.inside.size() != n)
   {
     throw Error("IBFV directions of the wrong size");
   }
-
+  IBFVSetUp setUp;
   const int r = parameters.noiseResolution, cell = parameters.noiseCellSize;
-  this->Noise = MakeIBFVNoise(r, parameters.numberOfPatterns, parameters.seed);
+  setUp.noise = MakeIBFVNoise(r, parameters.numberOfPatterns, parameters.seed);
+  setUp.steps.resize(n);
+  setUp.start.resize(n);
+  const float step = static_cast<float>(parameters.advectionStep);
+  RunRows(h, [&](int begin, int end) {
+    for (int j = begin; j < end; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        const std::size_t p = static_cast<std::size_t>(j) * w + i;
+        setUp.steps[p] = IBFVStepFieldAt(directions.x[p], directions.y[p], step);
+        setUp.start[p] = setUp.noise[IBFVNoiseTexel(i, j, cell, r)];
+      }
+    }
+  });
+  return setUp;
+}
+
+IBFVSimulation::IBFVSimulation(
+  const IBFVParameters& parameters, IBFVDirections directions)
+  : Params(parameters)
+  , Directions(std::move(directions))
+{
+  IBFVSetUp setUp = MakeIBFVSetUp(parameters, this->Directions);
+  const int w = this->Directions.width, h = this->Directions.height;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+
+  // The noise texel of pixel (i, j) is NoiseRow[j] + NoiseColumn[i], looked up per step.
+  const int r = parameters.noiseResolution, cell = parameters.noiseCellSize;
+  this->Noise = std::move(setUp.noise);
   this->NoiseColumn.resize(w);
   for (int i = 0; i < w; ++i)
   {
-    this->NoiseColumn[i] = (i / cell) % r;
+    this->NoiseColumn[i] = IBFVNoiseTexel(i, 0, cell, r);
   }
   this->NoiseRow.resize(h);
   for (int j = 0; j < h; ++j)
   {
-    this->NoiseRow[j] = ((j / cell) % r) * r;
+    this->NoiseRow[j] = IBFVNoiseTexel(0, j, cell, r);
   }
 
-  // Backward sources of eq. 3-4's two vector fields and the blend weight cos^2 theta.
+  // Backward bilinear sources of eq. 3-4's two vector fields, clamped to the pixel centres, and
+  // the blend weight cos^2 theta.
   for (auto& s : this->Sources)
   {
     s.resize(n);
   }
   this->Weight.resize(n);
-  const float step = static_cast<float>(parameters.advectionStep);
   this->ForRows([&](int begin, int end) {
     for (int j = begin; j < end; ++j)
     {
       for (int i = 0; i < w; ++i)
       {
         const std::size_t p = static_cast<std::size_t>(j) * w + i;
-        const float ex = this->Directions.x[p], ey = this->Directions.y[p];
-        const float norm2 = ex * ex + ey * ey;
-        this->Weight[p] = norm2 > 0.0f ? ex * ex / norm2 : 0.5f;
+        const IBFVStepField& d = setUp.steps[p];
+        this->Weight[p] = d.weightX;
         for (int f = 0; f < 2; ++f)
         {
-          // f = 0: V_x, x component >= 0; f = 1: V_y, y component >= 0.
-          const float sign = (f == 0 ? ex : ey) < 0.0f ? -1.0f : 1.0f;
-          float sx = static_cast<float>(i) - step * sign * ex;
-          float sy = static_cast<float>(j) - step * sign * ey;
+          // f = 0: back along V_x; f = 1: along V_y = signY V_x.
+          const float sign = f == 0 ? 1.0f : d.signY;
+          float sx = static_cast<float>(i) - sign * d.dx;
+          float sy = static_cast<float>(j) - sign * d.dy;
           sx = std::min(std::max(sx, 0.0f), static_cast<float>(w - 1));
           sy = std::min(std::max(sy, 0.0f), static_cast<float>(h - 1));
           const int bx = std::min(static_cast<int>(sx), w - 2);
@@ -234,24 +271,11 @@ IBFVSimulation::IBFVSimulation(
     }
   });
 
-  // Start from the first pattern, so the warm-up begins from noise and not from grey.
   for (int f = 0; f < 2; ++f)
   {
-    this->Current[f].resize(n);
+    this->Current[f] = setUp.start;
     this->Next[f].resize(n);
   }
-  this->ForRows([&](int begin, int end) {
-    for (int j = begin; j < end; ++j)
-    {
-      for (int i = 0; i < w; ++i)
-      {
-        const std::size_t p = static_cast<std::size_t>(j) * w + i;
-        const float value = this->Noise[this->NoiseRow[j] + this->NoiseColumn[i]];
-        this->Current[0][p] = value;
-        this->Current[1][p] = value;
-      }
-    }
-  });
 }
 
 void IBFVSimulation::ForRows(const std::function<void(int, int)>& body) const
@@ -276,8 +300,8 @@ void IBFVSimulation::Step()
   const std::size_t texels =
     static_cast<std::size_t>(this->Params.noiseResolution) * this->Params.noiseResolution;
   ++this->StepCount;
-  const float* noise =
-    this->Noise.data() + texels * (this->StepCount % this->Params.numberOfPatterns);
+  const float* noise = this->Noise.data() +
+    texels * IBFVPatternOfStep(this->StepCount, this->Params.numberOfPatterns);
   this->ForRows([&](int begin, int end) { this->StepRows(begin, end, noise); });
   std::swap(this->Current[0], this->Next[0]);
   std::swap(this->Current[1], this->Next[1]);
@@ -323,11 +347,10 @@ void IBFVSimulation::ComposeWith(T* picture, Convert convert) const
     for (std::size_t p = static_cast<std::size_t>(begin) * w; p < static_cast<std::size_t>(end) * w;
          ++p)
     {
-      // Eq. of section V: I = I_x cos^2 theta + I_y sin^2 theta, then the contrast stretch.
+      // Section V: I = I_x cos^2 theta + I_y sin^2 theta, then the contrast stretch.
       const float wx = this->Weight[p];
       const float value = this->Current[0][p] * wx + this->Current[1][p] * (1.0f - wx);
-      const float stretched = std::min(std::max(0.5f + gain * (value - 0.5f), 0.0f), 1.0f);
-      picture[p] = convert(this->Directions.inside[p] ? stretched : 0.0f);
+      picture[p] = convert(this->Directions.inside[p] ? IBFVStretch(value, gain) : 0.0f);
     }
   });
 }
@@ -339,8 +362,7 @@ void IBFVSimulation::Compose(float* picture) const
 
 void IBFVSimulation::Compose(std::uint8_t* picture) const
 {
-  this->ComposeWith(
-    picture, [](float value) { return static_cast<std::uint8_t>(value * 255.0f + 0.5f); });
+  this->ComposeWith(picture, IBFVGrey8);
 }
 
 } // namespace tfd

@@ -22,6 +22,7 @@
 
 #include "TriangleMesh.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -80,6 +81,63 @@ IBFVDirections SampleIBFVDirections(const TriangleMesh& mesh, const double* u, c
 /// The noise patterns: count patterns of resolution^2 values in {0, 1}, pattern k at
 /// [k resolution^2 ...], texel (s, t) at s + t resolution. The same seed gives the same values.
 std::vector<float> MakeIBFVNoise(int resolution, int count, std::uint32_t seed);
+
+/// What one advection step needs of the field at one pixel (eq. 3-4), the same for the CPU
+/// simulation and the OpenGL mapper. With e the pixel's unit eigenvector (IBFVDirections) and d
+/// the advection step, V_x = s_x e with s_x = +-1 making its x component non-negative and
+/// V_y = s_y e likewise for y.
+struct IBFVStepField
+{
+  float dx = 0.0f, dy = 0.0f; ///< d V_x: how far, in pixels, one step carries I_x
+  float signY = 1.0f;         ///< s_x s_y: V_y = signY V_x, so d V_y = signY (dx, dy)
+  float weightX = 0.5f;       ///< cos^2 theta, I_x's weight in the picture (1/2 where e = 0)
+};
+
+/// The step field at a pixel whose eigenvector is (ex, ey), for an advection step in pixels.
+IBFVStepField IBFVStepFieldAt(float ex, float ey, float advectionStep);
+
+/// Where each image starts: what both the CPU simulation and the mapper advect first.
+struct IBFVSetUp
+{
+  /// The noise patterns, as MakeIBFVNoise makes them from the parameters.
+  std::vector<float> noise;
+  /// Per pixel (row-major from the bottom row), the step field.
+  std::vector<IBFVStepField> steps;
+  /// Per pixel, the first pattern tiled over the picture (noiseCellSize pixels a texel): I_x and
+  /// I_y both start from it, so that the warm-up begins from noise and not from grey.
+  std::vector<float> start;
+};
+
+/// The set-up of a picture of directions (its size and eigenvectors) with parameters: throws
+/// tfd::Error if parameters fail CheckIBFVParameters or directions is malformed.
+IBFVSetUp MakeIBFVSetUp(const IBFVParameters& parameters, const IBFVDirections& directions);
+
+/// Texel (i / cell mod resolution, j / cell mod resolution) of a noise pattern, as an offset
+/// into the pattern: the pattern that pixel (i, j) gets when tiled over the picture.
+inline int IBFVNoiseTexel(int i, int j, int noiseCellSize, int noiseResolution)
+{
+  return ((j / noiseCellSize) % noiseResolution) * noiseResolution +
+    (i / noiseCellSize) % noiseResolution;
+}
+
+/// The pattern (0 to count - 1) blended in at step number step (the first step is 1).
+inline int IBFVPatternOfStep(long long step, int numberOfPatterns)
+{
+  return static_cast<int>(step % numberOfPatterns);
+}
+
+/// The picture's grey value of I = I_x cos^2 theta + I_y sin^2 theta (section V), stretched
+/// about mid-grey: 1/2 + contrast (I - 1/2), clamped to [0, 1].
+inline float IBFVStretch(float value, float contrast)
+{
+  return std::min(std::max(0.5f + contrast * (value - 0.5f), 0.0f), 1.0f);
+}
+
+/// A grey value in [0, 1] as 8 bits, rounded to the nearest.
+inline std::uint8_t IBFVGrey8(float value)
+{
+  return static_cast<std::uint8_t>(value * 255.0f + 0.5f);
+}
 
 /// The IBFV simulation of one picture: the two images I_x and I_y and their advection.
 class IBFVSimulation
