@@ -1,7 +1,8 @@
 set(classes
   tfdDegeneratePoints
   tfdHyperstreamlines
-  tfdSeparatrices)
+  tfdSeparatrices
+  tfdTopologyAlgorithm)
 
 vtk_module_add_module(TFD::FiltersTopology
   CLASSES ${classes}

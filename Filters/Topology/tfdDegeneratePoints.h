@@ -12,7 +12,8 @@
  * By default clusters of first-order points closer than MergeRadius are merged into one point
  * whose index is the winding of the field around the cluster: the piecewise-linear image of a
  * node, center, saddle or order-N element is such a cluster. MergeClusters off reports every
- * first-order point.
+ * first-order point. Both properties, and the reading of the input, come from
+ * tfdTopologyAlgorithm, shared with tfdSeparatrices and tfdHyperstreamlines.
  *
  * Input: a 2D vtkImageData or planar triangle vtkPolyData with point tensors (the active ones by
  * default; 9 or 6 components). Output: vtkPolyData vertices with point arrays TensorIndex
@@ -24,52 +25,23 @@
 #define tfdDegeneratePoints_h
 
 #include "tfdFiltersTopologyModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "tfdTopologyAlgorithm.h"
 
-#include <memory> // for std::unique_ptr
-
-class TFDFILTERSTOPOLOGY_EXPORT tfdDegeneratePoints : public vtkPolyDataAlgorithm
+class TFDFILTERSTOPOLOGY_EXPORT tfdDegeneratePoints : public tfdTopologyAlgorithm
 {
 public:
   static tfdDegeneratePoints* New();
-  vtkTypeMacro(tfdDegeneratePoints, vtkPolyDataAlgorithm);
-  void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /**
-   * Merge clusters of nearby first-order points into higher-order points. Default on.
-   */
-  vtkSetMacro(MergeClusters, bool);
-  vtkGetMacro(MergeClusters, bool);
-  vtkBooleanMacro(MergeClusters, bool);
-  ///@}
-
-  ///@{
-  /**
-   * Merge radius in typical edge lengths (grid spacing, or the median edge of a mesh).
-   * Default 3; values below 2.5 are raised to 2.5 (the winding is taken two triangle rings
-   * around a cluster, which must stay inside the radius).
-   */
-  vtkSetClampMacro(MergeRadius, double, 2.5, 1000.0);
-  vtkGetMacro(MergeRadius, double);
-  ///@}
+  vtkTypeMacro(tfdDegeneratePoints, tfdTopologyAlgorithm);
 
 protected:
   tfdDegeneratePoints();
   ~tfdDegeneratePoints() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
-  bool MergeClusters = true;
-  double MergeRadius = 3.0;
 
 private:
   tfdDegeneratePoints(const tfdDegeneratePoints&) = delete;
   void operator=(const tfdDegeneratePoints&) = delete;
-
-  struct Buffers; // input buffers reused between executions
-  std::unique_ptr<Buffers> Scratch;
 };
 
 #endif

@@ -7,8 +7,6 @@
 #include "Hyperstreamlines.h"
 
 #include "vtkDataSet.h"
-#include "vtkDataSetAttributes.h"
-#include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
@@ -21,21 +19,12 @@ vtkStandardNewMacro(tfdHyperstreamlines);
 struct tfdHyperstreamlines::Buffers
 {
   tfd::PolylineArrays arrays;
-  tfd::TensorFieldInput field;
 };
 
 tfdHyperstreamlines::tfdHyperstreamlines()
-  : Scratch(new Buffers)
+  : tfdTopologyAlgorithm("vtkDataSet")
+  , Scratch(new Buffers)
 {
-  this->SetNumberOfInputPorts(2);
-  this->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::TENSORS);
-}
-
-int tfdHyperstreamlines::FillInputPortInformation(int port, vtkInformation* info)
-{
-  tfd::FillTopologyInputPort(port, info, "vtkDataSet");
-  return 1;
 }
 
 int tfdHyperstreamlines::RequestData(
@@ -45,15 +34,11 @@ int tfdHyperstreamlines::RequestData(
   vtkDataSet* seeds =
     this->GetNumberOfInputConnections(1) > 0 ? vtkDataSet::GetData(inputVector[1], 0) : nullptr;
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-
-  tfd::TensorFieldInput& field = this->Scratch->field;
-  const std::string why =
-    tfd::ReadTensorFieldInput(input, this->GetInputArrayToProcess(0, inputVector), field);
-  if (!why.empty())
+  if (!this->ReadField(inputVector))
   {
-    vtkErrorMacro(<< why);
     return 0;
   }
+  const tfd::TensorFieldInput& field = this->Field();
   if (this->Seeding == SEEDS && !seeds)
   {
     vtkErrorMacro(<< "no seed points: connect them to input 1, or SetSeedingToEvenlySpaced()");
@@ -63,8 +48,12 @@ int tfdHyperstreamlines::RequestData(
   std::vector<std::array<double, 2>> stops;
   if (this->StopAtDegeneratePoints)
   {
-    for (const tfd::DegeneratePoint& p :
-      tfd::FindDegeneratePoints(field.mesh, field.u.data(), field.v.data()))
+    std::vector<tfd::DegeneratePoint> points;
+    if (!this->FindDegeneratePoints(points))
+    {
+      return 1;
+    }
+    for (const tfd::DegeneratePoint& p : points)
     {
       stops.push_back({ p.x, p.y });
     }

@@ -7,9 +7,10 @@
  * step. Seeds are the points of input 1, or, with SetSeedingToEvenlySpaced, chosen so that the
  * lines are about Separation apart and cover the domain (after Jobard and Lefer).
  *
- * Lines stop at the domain boundary, near a degenerate point (found internally, with
- * tfdDegeneratePoints' defaults), at MaximumLength, when they close on themselves or run into a
- * cycle, and, evenly spaced, when they come closer than Separation / 2 to another line.
+ * Lines stop at the domain boundary, near a degenerate point (found internally as
+ * tfdDegeneratePoints finds them, with MergeClusters and MergeRadius), at MaximumLength, when
+ * they close on themselves or run into a cycle, and, evenly spaced, when they come closer than
+ * Separation / 2 to another line.
  * Output: polylines with cell arrays SeedPointId (-1 for evenly spaced seeds), Family,
  * Termination and TerminationName (the forward end) and TerminationBackward.
  */
@@ -17,15 +18,15 @@
 #define tfdHyperstreamlines_h
 
 #include "tfdFiltersTopologyModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "tfdTopologyAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
 
-class TFDFILTERSTOPOLOGY_EXPORT tfdHyperstreamlines : public vtkPolyDataAlgorithm
+class TFDFILTERSTOPOLOGY_EXPORT tfdHyperstreamlines : public tfdTopologyAlgorithm
 {
 public:
   static tfdHyperstreamlines* New();
-  vtkTypeMacro(tfdHyperstreamlines, vtkPolyDataAlgorithm);
+  vtkTypeMacro(tfdHyperstreamlines, tfdTopologyAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /** The seed points (input 1), used with SetSeedingToSeeds. */
@@ -71,7 +72,9 @@ public:
   ///@}
 
   ///@{
-  /** Stop lines near degenerate points (default on). */
+  /**
+   * Stop lines near degenerate points (default on), found with MergeClusters and MergeRadius.
+   */
   vtkSetMacro(StopAtDegeneratePoints, bool);
   vtkGetMacro(StopAtDegeneratePoints, bool);
   vtkBooleanMacro(StopAtDegeneratePoints, bool);
@@ -81,7 +84,6 @@ protected:
   tfdHyperstreamlines();
   ~tfdHyperstreamlines() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Seeding = SEEDS;
@@ -95,7 +97,7 @@ private:
   tfdHyperstreamlines(const tfdHyperstreamlines&) = delete;
   void operator=(const tfdHyperstreamlines&) = delete;
 
-  struct Buffers; // input buffers and output arrays reused between executions
+  struct Buffers; // output arrays reused between executions
   std::unique_ptr<Buffers> Scratch;
 };
 

@@ -7,9 +7,6 @@
 #include "Separatrices.h"
 
 #include "vtkDataArray.h"
-#include "vtkDataSet.h"
-#include "vtkDataSetAttributes.h"
-#include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -20,40 +17,26 @@ vtkStandardNewMacro(tfdSeparatrices);
 struct tfdSeparatrices::Buffers
 {
   tfd::PolylineArrays arrays;
-  tfd::TensorFieldInput field;
 };
 
 tfdSeparatrices::tfdSeparatrices()
-  : Scratch(new Buffers)
+  : tfdTopologyAlgorithm("vtkPolyData")
+  , Scratch(new Buffers)
 {
-  this->SetNumberOfInputPorts(2);
-  this->SetInputArrayToProcess(
-    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::TENSORS);
-}
-
-int tfdSeparatrices::FillInputPortInformation(int port, vtkInformation* info)
-{
-  tfd::FillTopologyInputPort(port, info, "vtkPolyData");
-  return 1;
 }
 
 int tfdSeparatrices::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
   vtkPolyData* given = this->GetNumberOfInputConnections(1) > 0
     ? vtkPolyData::GetData(inputVector[1], 0)
     : nullptr;
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-
-  tfd::TensorFieldInput& field = this->Scratch->field;
-  const std::string why =
-    tfd::ReadTensorFieldInput(input, this->GetInputArrayToProcess(0, inputVector), field);
-  if (!why.empty())
+  if (!this->ReadField(inputVector))
   {
-    vtkErrorMacro(<< why);
     return 0;
   }
+  const tfd::TensorFieldInput& field = this->Field();
 
   std::vector<tfd::DegeneratePoint> points;
   if (given)
@@ -83,7 +66,10 @@ int tfdSeparatrices::RequestData(
   }
   else
   {
-    points = tfd::FindDegeneratePoints(field.mesh, field.u.data(), field.v.data());
+    if (!this->FindDegeneratePoints(points))
+    {
+      return 1;
+    }
   }
   this->UpdateProgress(0.3);
 

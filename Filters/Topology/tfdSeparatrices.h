@@ -10,7 +10,10 @@
  *
  * Port 0: the tensor field (2D vtkImageData or planar triangle vtkPolyData with point tensors).
  * Port 1 (optional): its degenerate points, as tfdDegeneratePoints writes them (the "Type"
- * array is required); without it they are computed with tfdDegeneratePoints' defaults.
+ * array is required); without it they are found here as tfdDegeneratePoints finds them, with
+ * MergeClusters and MergeRadius (tfdTopologyAlgorithm's, the same properties as
+ * tfdDegeneratePoints'; ignored when input 1 is connected), so that the separatrices leave the
+ * points tfdDegeneratePoints reports with the same settings.
  * Output: polylines with cell arrays SeedPointId (the degenerate point's index), Family
  * (0 major, 1 minor), Termination (int) and TerminationName.
  */
@@ -18,15 +21,15 @@
 #define tfdSeparatrices_h
 
 #include "tfdFiltersTopologyModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "tfdTopologyAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
 
-class TFDFILTERSTOPOLOGY_EXPORT tfdSeparatrices : public vtkPolyDataAlgorithm
+class TFDFILTERSTOPOLOGY_EXPORT tfdSeparatrices : public tfdTopologyAlgorithm
 {
 public:
   static tfdSeparatrices* New();
-  vtkTypeMacro(tfdSeparatrices, vtkPolyDataAlgorithm);
+  vtkTypeMacro(tfdSeparatrices, tfdTopologyAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /** The degenerate points (optional second input). */
@@ -60,7 +63,6 @@ protected:
   tfdSeparatrices();
   ~tfdSeparatrices() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   bool TraceMajor = true;
@@ -73,7 +75,7 @@ private:
   tfdSeparatrices(const tfdSeparatrices&) = delete;
   void operator=(const tfdSeparatrices&) = delete;
 
-  struct Buffers; // input buffers and output arrays reused between executions
+  struct Buffers; // output arrays reused between executions
   std::unique_ptr<Buffers> Scratch;
 };
 

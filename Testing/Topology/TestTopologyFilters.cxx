@@ -368,6 +368,71 @@ TEST(SeparatricesFilter, TracesThreeMajorAndThreeMinorFromATrisector)
   EXPECT_EQ(alone->GetOutput()->GetNumberOfLines(), 3);
 }
 
+// Without input 1 the separatrices' seeds are the wedges and trisectors tfdDegeneratePoints
+// finds with the same MergeClusters and MergeRadius. A wedge beside a saddle gives, on a coarse
+// grid, a wedge and two trisectors about 15 edge lengths from it; a radius of 20 edge lengths
+// merges them into one point of index -1/2 (a trisector), and the separatrices leave it alone.
+TEST(SeparatricesFilter, MergeRadiusChangesTheSeedsAsItChangesThePoints)
+{
+  vtkNew<tfdDesign> design;
+  design->SetBounds(-1.0, 1.0, -1.0, 1.0);
+  design->SetResolution(41, 41);
+  design->SetDecay(4.0);
+  design->AddElement("wedge", -0.1, 0.013);
+  design->AddElement("saddle", 0.1, -0.011);
+  vtkNew<tfdDesignField> field;
+  field->SetDesign(design);
+  using Seeds = std::vector<std::array<double, 2>>;
+  auto pointSeeds = [&](double radius) {
+    vtkNew<tfdDegeneratePoints> points;
+    points->SetInputConnection(field->GetOutputPort());
+    points->SetMergeRadius(radius);
+    points->Update();
+    vtkPolyData* out = points->GetOutput();
+    Seeds seeds;
+    for (vtkIdType k = 0; k < out->GetNumberOfPoints(); ++k)
+    {
+      const int type = static_cast<int>(out->GetPointData()->GetArray("Type")->GetTuple1(k));
+      if (type == static_cast<int>(tfd::DegenerateType::Wedge) ||
+        type == static_cast<int>(tfd::DegenerateType::Trisector))
+      {
+        double x[3];
+        out->GetPoint(k, x);
+        seeds.push_back({ x[0], x[1] });
+      }
+    }
+    return seeds;
+  };
+  auto separatrixSeeds = [&](double radius) {
+    vtkNew<tfdSeparatrices> separatrices;
+    separatrices->SetInputConnection(field->GetOutputPort());
+    separatrices->SetMergeRadius(radius);
+    separatrices->Update();
+    vtkPolyData* out = separatrices->GetOutput();
+    Seeds seeds;
+    for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    {
+      double x[3];
+      out->GetPoint(out->GetCell(c)->GetPointId(0), x); // a separatrix starts at its seed
+      seeds.push_back({ x[0], x[1] });
+    }
+    std::sort(seeds.begin(), seeds.end());
+    seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
+    return seeds;
+  };
+  const double radii[2] = { 3.0, 20.0 };
+  Seeds found[2];
+  for (int r = 0; r < 2; ++r)
+  {
+    Seeds expected = pointSeeds(radii[r]);
+    std::sort(expected.begin(), expected.end());
+    found[r] = separatrixSeeds(radii[r]);
+    EXPECT_EQ(found[r], expected) << "merge radius " << radii[r];
+  }
+  EXPECT_EQ(found[0].size(), 3u); // the wedge and the two trisectors
+  EXPECT_EQ(found[1].size(), 1u); // the merged trisector
+}
+
 TEST(HyperstreamlinesFilter, FromSeedsAndEvenlySpaced)
 {
   vtkNew<tfdDesign> design;

@@ -1,0 +1,96 @@
+#include "tfdTopologyAlgorithm.h"
+
+#include "tfdTensorFieldInput.h"
+
+#include "DegeneratePoints.h"
+
+#include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkInformationVector.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+
+tfdTopologyAlgorithm::tfdTopologyAlgorithm(const char* optionalType)
+  : OptionalType(optionalType)
+  , Input(new tfd::TensorFieldInput)
+{
+  this->SetNumberOfInputPorts(optionalType ? 2 : 1);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::TENSORS);
+}
+
+tfdTopologyAlgorithm::~tfdTopologyAlgorithm() = default;
+
+int tfdTopologyAlgorithm::FillInputPortInformation(int port, vtkInformation* info)
+{
+  tfd::FillTopologyInputPort(port, info, this->OptionalType);
+  return 1;
+}
+
+bool tfdTopologyAlgorithm::ReadField(vtkInformationVector** inputVector)
+{
+  const std::string why = tfd::ReadTensorFieldInput(vtkDataSet::GetData(inputVector[0], 0),
+    this->GetInputArrayToProcess(0, inputVector), *this->Input);
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< why);
+    return false;
+  }
+  return true;
+}
+
+const tfd::TensorFieldInput& tfdTopologyAlgorithm::Field() const
+{
+  return *this->Input;
+}
+
+bool tfdTopologyAlgorithm::FindDegeneratePoints(std::vector<tfd::DegeneratePoint>& points)
+{
+  points.clear();
+  const tfd::TensorFieldInput& field = *this->Input;
+  // Phase 1 per triangle, in parallel.
+  using Id = tfd::TriangleMesh::Id;
+  vtkSMPThreadLocal<std::vector<tfd::FirstOrderZero>> localZeros;
+  vtkSMPThreadLocal<std::vector<Id>> localZeroTriangles;
+  vtkSMPTools::For(0, field.mesh.NumberOfTriangles(), 4096, [&](Id begin, Id end) {
+    tfd::FindFirstOrderZeros(field.mesh, field.u.data(), field.v.data(), begin, end,
+      localZeros.Local(), localZeroTriangles.Local());
+  });
+  std::vector<tfd::FirstOrderZero> zeros;
+  std::vector<Id> zeroTriangles;
+  for (auto& z : localZeros)
+  {
+    zeros.insert(zeros.end(), z.begin(), z.end());
+  }
+  for (auto& z : localZeroTriangles)
+  {
+    zeroTriangles.insert(zeroTriangles.end(), z.begin(), z.end());
+  }
+  // Sorted by triangle, the order of one thread (a triangle holds at most one zero): the output
+  // does not depend on the threads.
+  std::sort(zeros.begin(), zeros.end(), [](const tfd::FirstOrderZero& a,
+                                           const tfd::FirstOrderZero& b) {
+    return a.triangle < b.triangle;
+  });
+  std::sort(zeroTriangles.begin(), zeroTriangles.end());
+  if (this->GetAbortExecute())
+  {
+    return false;
+  }
+  // Phase 2: clusters, indices and types.
+  tfd::DegeneratePointOptions options;
+  options.merge = this->MergeClusters;
+  options.mergeRadius = this->MergeRadius;
+  points = tfd::ClassifyDegeneratePoints(
+    field.mesh, field.u.data(), field.v.data(), zeros, zeroTriangles, options);
+  return true;
+}
+
+void tfdTopologyAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MergeClusters: " << this->MergeClusters << "\n";
+  os << indent << "MergeRadius: " << this->MergeRadius << "\n";
+}

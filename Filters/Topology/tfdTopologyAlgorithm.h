@@ -1,0 +1,81 @@
+/**
+ * @class   tfdTopologyAlgorithm
+ * @brief   superclass of the filters of a planar tensor field's topology
+ *
+ * tfdDegeneratePoints, tfdSeparatrices and tfdHyperstreamlines read the same field and find its
+ * degenerate points the same way, so that they agree on them: this class does both once.
+ *
+ * Port 0: the tensor field, a 2D vtkImageData or planar triangle vtkPolyData with point tensors
+ * (the active ones by default; 9 or 6 components), read as the piecewise-linear deviator field
+ * alpha(T) of paper 1, section VI-B3. Port 1, where a subclass has one: an optional data set.
+ *
+ * The degenerate points (paper 1, sections II and VI-A; docs/topology.md) are found triangle by
+ * triangle in parallel, then clustered with MergeClusters and MergeRadius.
+ */
+#ifndef tfdTopologyAlgorithm_h
+#define tfdTopologyAlgorithm_h
+
+#include "tfdFiltersTopologyModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
+#include <vector> // for std::vector
+
+namespace tfd
+{
+struct DegeneratePoint;
+struct TensorFieldInput;
+}
+
+class TFDFILTERSTOPOLOGY_EXPORT tfdTopologyAlgorithm : public vtkPolyDataAlgorithm
+{
+public:
+  vtkTypeMacro(tfdTopologyAlgorithm, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Merge clusters of nearby first-order points into higher-order points. Default on.
+   */
+  vtkSetMacro(MergeClusters, bool);
+  vtkGetMacro(MergeClusters, bool);
+  vtkBooleanMacro(MergeClusters, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Merge radius in typical edge lengths (grid spacing, or the median edge of a mesh).
+   * Default 3; values below 2.5 are raised to 2.5 (the winding is taken two triangle rings
+   * around a cluster, which must stay inside the radius).
+   */
+  vtkSetClampMacro(MergeRadius, double, 2.5, 1000.0);
+  vtkGetMacro(MergeRadius, double);
+  ///@}
+
+protected:
+  /// optionalType: the data type of the optional input 1, or nullptr for no input 1.
+  explicit tfdTopologyAlgorithm(const char* optionalType);
+  ~tfdTopologyAlgorithm() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  /// Reads port 0's field into Field(); false, the reason reported, where it cannot be used.
+  bool ReadField(vtkInformationVector** inputVector);
+  /// The field read last (its buffers are reused between executions).
+  const tfd::TensorFieldInput& Field() const;
+  /// The field's degenerate points with MergeClusters and MergeRadius; false, points empty,
+  /// where the filter was told to abort.
+  bool FindDegeneratePoints(std::vector<tfd::DegeneratePoint>& points);
+
+  bool MergeClusters = true;
+  double MergeRadius = 3.0;
+
+private:
+  tfdTopologyAlgorithm(const tfdTopologyAlgorithm&) = delete;
+  void operator=(const tfdTopologyAlgorithm&) = delete;
+
+  const char* OptionalType;
+  std::unique_ptr<tfd::TensorFieldInput> Input;
+};
+
+#endif
