@@ -19,6 +19,7 @@
 
 #include "AlphaOnTriangles.h"
 #include "RatioReporter.h"
+#include "TopologyPipeline.h"
 
 #include "Design.h"
 
@@ -285,14 +286,8 @@ void BM_InteractiveLoop(benchmark::State& state)
 {
   vtkNew<tfdDesign> design;
   design->SetDesign(SingularDesign(32, 512, 123));
-  vtkNew<tfdDesignField> field;
-  field->SetDesign(design);
-  vtkNew<tfdDegeneratePoints> points;
-  points->SetInputConnection(field->GetOutputPort());
-  vtkNew<tfdSeparatrices> separatrices;
-  separatrices->SetInputConnection(field->GetOutputPort());
-  separatrices->SetDegeneratePointsConnection(points->GetOutputPort());
-  separatrices->Update();
+  const auto separatrices = tfdtest::SeparatricesOfDesign(design);
+  vtkAlgorithm* points = separatrices->GetInputAlgorithm(1, 0);
   double c[2];
   design->GetElementCenter(0, c);
   int step = 0;
@@ -303,7 +298,8 @@ void BM_InteractiveLoop(benchmark::State& state)
     ++step;
     separatrices->Update();
   }
-  state.counters["points"] = points->GetOutput()->GetNumberOfPoints();
+  state.counters["points"] =
+    vtkPolyData::SafeDownCast(points->GetOutputDataObject(0))->GetNumberOfPoints();
   state.counters["separatrices"] = separatrices->GetOutput()->GetNumberOfLines();
 }
 

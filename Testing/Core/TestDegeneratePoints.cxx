@@ -16,7 +16,6 @@ namespace
 using tfd::DegeneratePoint;
 using tfd::DegenerateType;
 using tfd::Design;
-using tfd::DesignElement;
 using tfd::ElementType;
 
 constexpr double Pi = 3.14159265358979323846;

@@ -12,6 +12,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 import numpy as np
 
 import tfd
+from files import write_and_read
 
 
 def wedge_design():
@@ -27,17 +28,8 @@ class DesignFieldPipeline(unittest.TestCase):
     def test_write_and_read_back(self):
         field = tfd.tfdDesignField()
         field.SetDesign(wedge_design())
-        with tempfile.TemporaryDirectory() as tmp:
-            path = os.path.join(tmp, "field.vti")
-            writer = vtkXMLImageDataWriter()
-            writer.SetInputConnection(field.GetOutputPort())
-            writer.SetFileName(path)
-            self.assertEqual(writer.Write(), 1)
-
-            reader = vtkXMLImageDataReader()
-            reader.SetFileName(path)
-            reader.Update()
-            image = reader.GetOutput()
+        image = write_and_read(
+            field.GetOutputPort(), vtkXMLImageDataWriter(), vtkXMLImageDataReader(), "field.vti")
         self.assertEqual(image.GetDimensions(), (33, 33, 1))
         pd = image.GetPointData()
         self.assertEqual(pd.GetTensors().GetName(), "Tensors")

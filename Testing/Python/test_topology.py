@@ -1,12 +1,11 @@
 """Topology filters from Python: degenerate points, separatrices, hyperstreamlines."""
 
-import os
-import tempfile
 import unittest
 
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 
 import tfd
+from files import write_and_read
 
 
 def field_of(*elements, resolution=81):
@@ -24,16 +23,8 @@ class DegeneratePoints(unittest.TestCase):
         design, field = field_of(("wedge", -0.5, 0.1), ("trisector", 0.45, -0.2))
         points = tfd.tfdDegeneratePoints()
         points.SetInputConnection(field.GetOutputPort())
-        with tempfile.TemporaryDirectory() as tmp:
-            path = os.path.join(tmp, "points.vtp")
-            writer = vtkXMLPolyDataWriter()
-            writer.SetInputConnection(points.GetOutputPort())
-            writer.SetFileName(path)
-            self.assertEqual(writer.Write(), 1)
-            reader = vtkXMLPolyDataReader()
-            reader.SetFileName(path)
-            reader.Update()
-            out = reader.GetOutput()
+        out = write_and_read(
+            points.GetOutputPort(), vtkXMLPolyDataWriter(), vtkXMLPolyDataReader(), "points.vtp")
         names = out.GetPointData().GetAbstractArray("TypeName")
         index = out.GetPointData().GetArray("TensorIndex")
         found = sorted((names.GetValue(k), index.GetValue(k)) for k in range(out.GetNumberOfPoints()))

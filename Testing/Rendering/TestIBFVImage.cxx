@@ -9,6 +9,7 @@
 #include "IBFV.h"
 #include "SampledField.h"
 #include "TextureOrientation.h"
+#include "WedgeAndTrisector.h"
 
 #include "../Design/ErrorObserver.h"
 
@@ -30,16 +31,7 @@
 namespace
 {
 
-vtkSmartPointer<tfdDesign> WedgeAndTrisector()
-{
-  auto design = vtkSmartPointer<tfdDesign>::New();
-  design->SetBounds(-1.0, 1.0, -1.0, 1.0);
-  design->SetResolution(81, 81);
-  design->SetDecay(1.0);
-  design->AddElement("wedge", -0.4, 0.1);
-  design->AddElement("trisector", 0.45, -0.1);
-  return design;
-}
+using tfdtest::WedgeAndTrisector;
 
 std::vector<double> Grey(vtkImageData* image)
 {

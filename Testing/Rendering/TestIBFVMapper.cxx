@@ -11,6 +11,7 @@
 #include "IBFV.h"
 #include "SampledField.h"
 #include "TextureOrientation.h"
+#include "WedgeAndTrisector.h"
 
 #include "../Design/ErrorObserver.h"
 
@@ -43,14 +44,8 @@ const std::array<double, 4> Square = { -1.0, 1.0, -1.0, 1.0 };
 // The field as the mapper takes it: a triangulated surface with the point tensors.
 vtkSmartPointer<vtkPolyData> Surface()
 {
-  vtkNew<tfdDesign> design;
-  design->SetBounds(-1.0, 1.0, -1.0, 1.0);
-  design->SetResolution(81, 81);
-  design->SetDecay(1.0);
-  design->AddElement("wedge", -0.4, 0.1);
-  design->AddElement("trisector", 0.45, -0.1);
   vtkNew<tfdDesignField> field;
-  field->SetDesign(design);
+  field->SetDesign(tfdtest::WedgeAndTrisector());
   vtkNew<vtkDataSetSurfaceFilter> surface;
   surface->SetInputConnection(field->GetOutputPort());
   vtkNew<vtkTriangleFilter> triangles;

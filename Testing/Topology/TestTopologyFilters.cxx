@@ -13,6 +13,7 @@
 
 #include "../Design/ErrorObserver.h"
 #include "AlphaOnTriangles.h"
+#include "TopologyPipeline.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -230,15 +231,9 @@ TEST(DegeneratePointsFilter, PoincareHopfOnAMeshWithAHole)
   for (int trial = 0; trial < 10; ++trial)
   {
     auto design = Wrap(tfdtest::RandomDesign(rng, 4), 3);
-    vtkNew<tfdDesignField> field;
-    field->SetDesign(design);
-    field->SetInputData(mesh);
-    vtkNew<tfdDegeneratePoints> points;
-    points->SetInputConnection(field->GetOutputPort());
-    points->MergeClustersOff();
-    points->Update();
+    const auto points = tfdtest::UnmergedPointsOnMesh(design, mesh);
     // Boundary winding of alpha(T), outer ring counterclockwise and inner ring clockwise.
-    vtkDataSet* f = vtkDataSet::SafeDownCast(field->GetOutputDataObject(0));
+    vtkDataSet* f = vtkDataSet::SafeDownCast(points->GetInputDataObject(0, 0));
     std::vector<double> xy, u, v;
     std::vector<tfd::TriangleMesh::Id> ids;
     for (vtkIdType p = 0; p < f->GetNumberOfPoints(); ++p)
@@ -300,13 +295,7 @@ TEST(DegeneratePointsFilter, MeshStorageDoesNotChangeTheResult)
     }
     mesh->SetPoints(pts);
     mesh->SetPolys(tris);
-    vtkNew<tfdDesignField> field;
-    field->SetDesign(design);
-    field->SetInputData(mesh);
-    vtkNew<tfdDegeneratePoints> points;
-    points->SetInputConnection(field->GetOutputPort());
-    points->MergeClustersOff();
-    points->Update();
+    const auto points = tfdtest::UnmergedPointsOnMesh(design, mesh);
     std::vector<std::array<double, 3>> found;
     vtkPolyData* out = points->GetOutput();
     for (vtkIdType k = 0; k < out->GetNumberOfPoints(); ++k)
@@ -338,14 +327,7 @@ TEST(SeparatricesFilter, TracesThreeMajorAndThreeMinorFromATrisector)
   vtkNew<tfdDesign> design;
   design->AddElement("trisector", 0.05, -0.03);
   design->SetResolution(81, 81);
-  vtkNew<tfdDesignField> field;
-  field->SetDesign(design);
-  vtkNew<tfdDegeneratePoints> points;
-  points->SetInputConnection(field->GetOutputPort());
-  vtkNew<tfdSeparatrices> separatrices;
-  separatrices->SetInputConnection(field->GetOutputPort());
-  separatrices->SetDegeneratePointsConnection(points->GetOutputPort());
-  separatrices->Update();
+  const auto separatrices = tfdtest::SeparatricesOfDesign(design);
   vtkPolyData* out = separatrices->GetOutput();
   ASSERT_EQ(out->GetNumberOfLines(), 6);
   vtkDataArray* family = out->GetCellData()->GetArray("Family");
@@ -362,7 +344,7 @@ TEST(SeparatricesFilter, TracesThreeMajorAndThreeMinorFromATrisector)
   EXPECT_EQ(major, 3);
   // Without the points connected, the filter finds them itself: the same lines.
   vtkNew<tfdSeparatrices> alone;
-  alone->SetInputConnection(field->GetOutputPort());
+  alone->SetInputConnection(separatrices->GetInputConnection(0, 0));
   alone->TraceMinorOff();
   alone->Update();
   EXPECT_EQ(alone->GetOutput()->GetNumberOfLines(), 3);
