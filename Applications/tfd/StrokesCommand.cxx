@@ -8,13 +8,11 @@
 
 #include "tfdCombinedTensorField.h"
 #include "tfdPixelRaster.h"
-#include "tfdStrokeFieldIO.h"
 #include "tfdStrokeSegmentation.h"
 
 #include "Error.h"
 #include "ImageFile.h"
 #include "StrokeSegmentation.h"
-#include "StrokesFile.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -92,13 +90,12 @@ int Strokes(const std::vector<std::string>& args)
   }
   const tfd::Raster<float> pixels = tfd::ReadImageFile(cl.PositionalValue(0));
   vtkSmartPointer<vtkImageData> image = ImageOf(pixels);
-  const tfd::StrokesDocument strokes = tfd::ReadStrokesFile(cl.PositionalValue(1));
 
-  // Section IV-A: regions, boundaries, splines (with the file's continuity changes).
+  // Section IV-A: regions, boundaries, splines (with the file's continuity changes). The file
+  // goes through the filter, as in a Python pipeline, so both build the same field.
   vtkNew<tfdStrokeSegmentation> segmentation;
   segmentation->SetImageData(image);
-  segmentation->SetStrokes(strokes.strokes);
-  segmentation->SetSplineChanges(strokes.splines);
+  segmentation->SetStrokesFileName(cl.PositionalValue(1).c_str());
   segmentation->SetTau(options.tau);
   segmentation->SetGamma(options.gamma);
   UpdateOrThrow(segmentation, "segmentation");
@@ -107,8 +104,7 @@ int Strokes(const std::vector<std::string>& args)
   field->SetInputData(image);
   field->SetRegionsConnection(segmentation->GetOutputPort(0));
   field->SetSplinesConnection(segmentation->GetOutputPort(1));
-  field->SetStrokesData(tfd::StrokesToPolyData(
-    image, strokes.strokes, &segmentation->GetSegmentation().strokeRegions));
+  field->SetStrokesConnection(segmentation->GetOutputPort(3));
   UpdateOrThrow(field, "field");
   vtkImageData* out = field->GetOutput();
   WriteField(out, cl.Value("--output"));
@@ -141,7 +137,7 @@ int Strokes(const std::vector<std::string>& args)
   std::cout << "tfd strokes " << cl.PositionalValue(0) << " " << cl.PositionalValue(1) << "\n"
             << "  image       " << pixels.width << " x " << pixels.height << " pixels, "
             << pixels.channels << " channel(s)\n"
-            << "  strokes     " << strokes.strokes.size() << "\n"
+            << "  strokes     " << segmentation->GetStrokeOutput()->GetNumberOfLines() << "\n"
             << "  regions     " << segmentation->GetSegmentation().boundaries.size() << "\n"
             << "  splines     " << splines->GetNumberOfCells() << ": " << types[0] << " dual, "
             << types[1] << " single, " << types[2] << " separatrix\n"

@@ -26,6 +26,7 @@ struct tfdStrokeSegmentation::Internals
   std::vector<tfd::Stroke> strokes;
   std::vector<tfd::SplineContinuityChange> changes;
   tfd::Segmentation result;
+  std::vector<tfd::Stroke> segmented; // the strokes of the last execution, whatever the source
   tfd::SegmentationWorkspace workspace; // reused between executions
 };
 
@@ -33,7 +34,7 @@ tfdStrokeSegmentation::tfdStrokeSegmentation()
   : Internal(new Internals)
 {
   this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(3);
+  this->SetNumberOfOutputPorts(4);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
@@ -66,6 +67,11 @@ vtkPolyData* tfdStrokeSegmentation::GetSplineOutput()
 vtkPolyData* tfdStrokeSegmentation::GetBoundaryOutput()
 {
   return vtkPolyData::SafeDownCast(this->GetOutputDataObject(2));
+}
+
+vtkPolyData* tfdStrokeSegmentation::GetStrokeOutput()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(3));
 }
 
 void tfdStrokeSegmentation::SetStrokes(const std::vector<tfd::Stroke>& strokes)
@@ -146,7 +152,7 @@ int tfdStrokeSegmentation::RequestInformation(
     }
   }
   vtkDataObject::SetPointDataActiveScalarInfo(regions, VTK_INT, 1);
-  for (int port = 1; port < 3; ++port)
+  for (int port = 1; port < 4; ++port)
   {
     vtkInformation* out = outputVector->GetInformationObject(port);
     out->Remove(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
@@ -181,8 +187,10 @@ int tfdStrokeSegmentation::RequestData(
   vtkImageData* regionsOut = vtkImageData::GetData(outputVector, 0);
   vtkPolyData* splinesOut = vtkPolyData::GetData(outputVector, 1);
   vtkPolyData* boundariesOut = vtkPolyData::GetData(outputVector, 2);
+  vtkPolyData* strokesOut = vtkPolyData::GetData(outputVector, 3);
   Internals& in = *this->Internal;
   in.result = tfd::Segmentation();
+  in.segmented.clear();
 
   tfd::Raster<float> image;
   const std::string why =
@@ -247,6 +255,7 @@ int tfdStrokeSegmentation::RequestData(
     }
     tfd::ApplySplineChanges(changes, result);
     in.result = std::move(result);
+    in.segmented = std::move(strokes);
   }
   catch (const tfd::Error& e)
   {
@@ -258,6 +267,10 @@ int tfdStrokeSegmentation::RequestData(
   regionsOut->GetPointData()->SetScalars(tfd::RasterToPointArray(in.result.regions, "RegionId"));
   tfd::WriteSplinePolyData(input, in.result.boundaries, splinesOut);
   tfd::WriteBoundaryPolyData(input, in.result.boundaries, boundariesOut);
+  // With the regions the segmentation found, so the field filters need not guess them from
+  // the labels under the points (a stroke may lie partly in another region).
+  strokesOut->ShallowCopy(
+    tfd::StrokesToPolyData(input, in.segmented, &in.result.strokeRegions).GetPointer());
   this->UpdateProgress(1.0);
   return 1;
 }

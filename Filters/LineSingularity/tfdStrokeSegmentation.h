@@ -9,7 +9,8 @@
  * cut at key points (sharpness maxima, at least every KeyPointSpacing points) into cubic
  * splines, boundaries shared by two regions are unified, and each spline carries the
  * continuity of its two sides (default inward continuous, outward discontinuous; on a shared
- * boundary, outward is the neighbour's inward). docs/strokes.md describes every step.
+ * boundary, outward is the neighbour's inward). docs/strokes.md describes what it computes,
+ * docs/internals/strokes.md how.
  *
  * Inputs: port 0, the reference image (2D vtkImageData as VTK's readers give it, point scalars
  * of 1, 3 or 4 components in grey levels 0..255; the active scalars unless
@@ -29,6 +30,10 @@
  *    a shared boundary, 0 and -1 elsewhere).
  *  - 2: vtkPolyData of the boundaries: one vertex cell per key point, then one closed polyline
  *    per region (cell array RegionId for both), and the point array KeyPoint (1 at key points).
+ *  - 3: vtkPolyData of the strokes segmented (from whichever source), polylines in the image's
+ *    world coordinates with the cell array RegionId (the region holding most of each stroke).
+ *    It is what the field filters' strokes port reads: connecting it there gives them the
+ *    strokes of a strokes file, so a pipeline builds the field `tfd strokes` writes.
  *
  * Bad input (no strokes, a stroke outside the image, a 3D or empty image, other scalars,
  * Tau <= 0, an unreadable or malformed strokes file, a spline change naming a spline that does
@@ -70,16 +75,22 @@ public:
   ///@}
 
   ///@{
-  /** The outputs: region image (0), splines (1), boundaries with key points (2). */
+  /**
+   * The outputs: region image (0), splines (1), boundaries with key points (2), the strokes
+   * with their regions (3).
+   */
   vtkImageData* GetRegionOutput();
   vtkPolyData* GetSplineOutput();
   vtkPolyData* GetBoundaryOutput();
+  vtkPolyData* GetStrokeOutput();
   ///@}
 
   ///@{
   /**
    * A strokes file (JSON, docs/strokes.md) used when port 1 is not connected; its "splines"
-   * entries change the continuity of the splines made. Default none.
+   * entries change the continuity of the splines made, also when port 1 gives the strokes.
+   * Default none (nullptr or ""). A file that cannot be read or is malformed is a
+   * vtkErrorMacro naming the file and the JSON path, and leaves every output empty.
    */
   vtkSetStringMacro(StrokesFileName);
   vtkGetStringMacro(StrokesFileName);

@@ -1,4 +1,4 @@
-// tfdStrokeSegmentation: the VTK frame (y up, world coordinates), its three outputs, strokes from
+// tfdStrokeSegmentation: the VTK frame (y up, world coordinates), its four outputs, strokes from
 // polydata or a file with spline changes, and the errors bad input gets.
 #include "../Design/ErrorObserver.h"
 
@@ -181,6 +181,46 @@ TEST(StrokeSegmentationFilter, StrokesFileWithSplineChanges)
   EXPECT_EQ(type->GetComponent(0, 0), 2.0); // separatrix: both sides continuous
   EXPECT_EQ(type->GetComponent(1, 0), 0.0); // dual: both discontinuous
   EXPECT_EQ(type->GetComponent(2, 0), 1.0); // untouched: single
+
+  // Output 3 hands the file's strokes on in world coordinates, with the region of each, for
+  // the field filters' strokes port.
+  vtkPolyData* strokes = seg->GetStrokeOutput();
+  ASSERT_EQ(strokes->GetNumberOfLines(), 1);
+  ASSERT_EQ(strokes->GetNumberOfPoints(), 2);
+  double p[3];
+  strokes->GetPoint(0, p);
+  EXPECT_EQ(p[0], 10 + 0.5 * 40);
+  EXPECT_EQ(p[1], 20 + 0.5 * (H - 1 - 45));
+  strokes->GetPoint(1, p);
+  EXPECT_EQ(p[0], 10 + 0.5 * 80);
+  vtkDataArray* region = strokes->GetCellData()->GetArray("RegionId");
+  ASSERT_NE(region, nullptr);
+  EXPECT_EQ(region->GetComponent(0, 0), 1.0);
+}
+
+TEST(StrokeSegmentationFilter, StrokeOutputFollowsThePolyDataInput)
+{
+  // Strokes from port 1 come out on port 3 at the same places (to rounding: they go through
+  // the pixel frame), with the region each lies in.
+  vtkSmartPointer<vtkPolyData> input = Strokes(40, 80);
+  vtkNew<tfdStrokeSegmentation> seg;
+  seg->SetImageData(Image());
+  seg->SetStrokesData(input);
+  seg->SetTau(150);
+  seg->Update();
+  vtkPolyData* strokes = seg->GetStrokeOutput();
+  ASSERT_EQ(strokes->GetNumberOfPoints(), input->GetNumberOfPoints());
+  for (vtkIdType k = 0; k < input->GetNumberOfPoints(); ++k)
+  {
+    double a[3], b[3];
+    input->GetPoint(k, a);
+    strokes->GetPoint(k, b);
+    EXPECT_NEAR(a[0], b[0], 1e-12);
+    EXPECT_NEAR(a[1], b[1], 1e-12);
+  }
+  vtkDataArray* region = strokes->GetCellData()->GetArray("RegionId");
+  ASSERT_NE(region, nullptr);
+  EXPECT_EQ(region->GetComponent(0, 0), 1.0);
 }
 
 // Records progress and, if asked to, aborts at the first report.
@@ -243,6 +283,7 @@ std::string ErrorsFor(
   seg->SetTau(tau);
   seg->Update();
   EXPECT_EQ(seg->GetSplineOutput()->GetNumberOfCells(), 0);
+  EXPECT_EQ(seg->GetStrokeOutput()->GetNumberOfCells(), 0);
   return errors->Errors;
 }
 
