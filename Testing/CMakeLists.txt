@@ -78,6 +78,20 @@ if (TFD_WRAP_PYTHON AND NOT TFD_SANITIZE)
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${TFD_PYTHON_DESTINATION};TFD_EXECUTABLE=$<TARGET_FILE:tfd>")
 endif ()
 
+if (TFD_WRAP_PYTHON AND NOT TFD_SANITIZE)
+  # Every example of README.md and docs/ run as the docs show it (docs/internals/doc-tests.md
+  # says how a block is marked); the runner's own tests show that it fails on broken examples.
+  add_test(NAME docs.examples
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Docs/run_doc_examples.py"
+      --source-dir "${PROJECT_SOURCE_DIR}" --build-dir "${CMAKE_BINARY_DIR}"
+      --tfd "$<TARGET_FILE:tfd>" --pythonpath "${CMAKE_BINARY_DIR}/${TFD_PYTHON_DESTINATION}"
+      --work-dir "${CMAKE_CURRENT_BINARY_DIR}/docs")
+  set_tests_properties(docs.examples PROPERTIES LABELS "docs;render" TIMEOUT 900)
+  add_test(NAME docs.runner
+    COMMAND "${Python3_EXECUTABLE}" -m unittest discover -v -s "${CMAKE_CURRENT_SOURCE_DIR}/Docs")
+  set_tests_properties(docs.runner PROPERTIES LABELS "docs")
+endif ()
+
 if (NOT TFD_SANITIZE)
   # Install into a scratch prefix, then build and run a separate project against it.
   add_test(NAME consumer.find_package
