@@ -18,6 +18,8 @@ case "$mode" in
 esac
 root=$(cd "$(dirname "$0")/.." && pwd)
 jobs=${TFD_JOBS:-2}
+# ccache keys on paths relative to the checkout, so another clone of the project reuses them.
+export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
 
 packages=(build-essential cmake ccache pkg-config
   libvtk9-dev python3-vtk9 python3-dev python3-numpy
