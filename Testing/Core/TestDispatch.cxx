@@ -20,6 +20,7 @@ TEST(Dispatch, TheEnvironmentForcesTheBaseline)
 {
   if (Said("TFD_SIMD", "baseline"))
   {
+    EXPECT_FALSE(tfd::simd::UseKernels());
     EXPECT_FALSE(tfd::simd::UseV3());
   }
   // Set by the test that runs the suite on an emulated processor without AVX.
@@ -30,5 +31,9 @@ TEST(Dispatch, TheEnvironmentForcesTheBaseline)
 #if !TFD_SIMD_HAVE_V3
   EXPECT_FALSE(tfd::simd::UseV3()); // a TFD_SIMD=OFF build has nothing else to run
 #endif
+#if !TFD_SIMD_KERNELS
+  EXPECT_FALSE(tfd::simd::UseKernels());
+#endif
+  EXPECT_TRUE(tfd::simd::UseKernels() || !tfd::simd::UseV3()); // v3 builds only with kernels
   EXPECT_EQ(tfd::simd::UseV3(), tfd::simd::UseV3()); // decided once
 }

@@ -1,6 +1,6 @@
-// The user field's five-nearest kernel (NearestLanes.h): its baseline build against a
-// brute-force ranking and eq. 5 in double precision, and its x86-64-v3 build bit for bit against
-// the baseline one.
+// The user field's five-nearest kernel (NearestLanes.h): its plain C++ twin against a
+// brute-force ranking and eq. 5 in double precision, and its vector build (simd/VectorLanes.h,
+// and its x86-64-v3 build where that runs) bit for bit against the twin.
 #include "detail/NearestLanes.h"
 
 #include <gtest/gtest.h>
@@ -50,16 +50,16 @@ struct Result
   float mean[3 * tfd::NearestLanes];
 };
 
-Result RunKernel(const Candidates& c, float first, float invLength, bool baseline)
+Result RunKernel(const Candidates& c, float first, float invLength, bool portable)
 {
   Result r{};
   tfd::FiveNearestBasis(c.ex.data(), c.ey2.data(), static_cast<int>(c.ex.size()), first,
-    invLength, c.tensors.data(), c.stride, r.rank, r.nearest, r.basis, r.mean, baseline);
+    invLength, c.tensors.data(), c.stride, r.rank, r.nearest, r.basis, r.mean, portable);
   return r;
 }
 } // namespace
 
-TEST(NearestLanes, BaselineRanksLikeAStableSortAndGivesTheBasis)
+TEST(NearestLanes, TwinRanksLikeAStableSortAndGivesTheBasis)
 {
   std::mt19937 rng(7);
   const float invLength = 0.2f;
@@ -123,8 +123,8 @@ TEST(NearestLanes, BaselineRanksLikeAStableSortAndGivesTheBasis)
   }
 }
 
-// Where the x86-64-v3 build runs, it gives the baseline's bits (elsewhere both calls run the
-// baseline, and the test still checks that the call is deterministic).
+// The vector build gives the twin's bits (where TFD_SIMD is off both calls run the twin, and the
+// test still checks that the call is deterministic).
 TEST(NearestLanes, BuildsGiveTheSameBits)
 {
   std::mt19937 rng(11);

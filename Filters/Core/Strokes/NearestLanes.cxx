@@ -1,14 +1,18 @@
 #include "detail/NearestLanes.h"
 #include "Dispatch.h"
+#if TFD_SIMD_KERNELS
+#include "VectorLanes.h"
+#endif
 
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 
-// One kernel over a `Lanes` type of plain arrays, whose element loops
-// the compiler vectorizes. The file is compiled with contraction off, so no product and sum are
-// fused, and the baseline and x86-64-v3 builds round the same way.
+// One kernel written over a `Lanes` type: with ArrayLanes (plain arrays, a loop per operation) it
+// is the portable scalar twin; with simd::VectorLanes8 (simd/VectorLanes.h) the vector build,
+// also compiled for x86-64-v3. The file is compiled with contraction off, so no product and sum
+// are fused, and every build rounds the same way.
 namespace tfd
 {
 
@@ -19,10 +23,12 @@ constexpr float ExpLow = -87.0f, Log2E = 1.44269504f, Ln2High = 0.693359375f,
 constexpr float ExpP[6] = { 1.9875691500e-4f, 1.3981999507e-3f, 8.3334519073e-3f,
   4.1665795894e-2f, 1.6666665459e-1f, 5.0000001201e-1f };
 
-// N lanes of floats, their masks and their integers, each operation a loop over the lanes.
+// N lanes of floats, their masks and their integers, each operation a loop over the lanes: the
+// scalar twin of simd::VectorLanes8.
 template <int N>
 struct ArrayLanes
 {
+  static constexpr int Width = N;
   struct V
   {
     float v[N];
@@ -161,44 +167,45 @@ TFD_SIMD_INLINE typename L::V Exp(typename L::V x)
 }
 
 // FiveNearestBasis (NearestLanes.h) for NearestLanes pixels.
+template <typename L>
 TFD_SIMD_INLINE void Kernel(const float* ex, const float* ey2, int nc, float first, float invLength,
   const float* tensors, int stride, int* rank, float* nearest, float* basis, float* mean)
 {
-  using L = ArrayLanes<NearestLanes>;
-  const L::V lane = L::Add(L::Set(first), L::Iota());
-  const L::V inf = L::Set(std::numeric_limits<float>::infinity());
-  L::V t[5] = { inf, inf, inf, inf, inf };
-  L::V k[5] = { L::Set(0.0f), L::Set(0.0f), L::Set(0.0f), L::Set(0.0f), L::Set(0.0f) };
+  static_assert(L::Width == NearestLanes, "the kernel fills NearestLanes pixels");
+  const typename L::V lane = L::Add(L::Set(first), L::Iota());
+  const typename L::V inf = L::Set(std::numeric_limits<float>::infinity());
+  typename L::V t[5] = { inf, inf, inf, inf, inf };
+  typename L::V k[5] = { L::Set(0.0f), L::Set(0.0f), L::Set(0.0f), L::Set(0.0f), L::Set(0.0f) };
   for (int i = 0; i < nc; ++i)
   {
-    const L::V dx = L::Sub(L::Set(ex[i]), lane);
-    L::V d = L::Add(L::Mul(dx, dx), L::Set(ey2[i]));
+    const typename L::V dx = L::Sub(L::Set(ex[i]), lane);
+    typename L::V d = L::Add(L::Mul(dx, dx), L::Set(ey2[i]));
     if (!L::Any(L::Less(d, t[4])))
     {
       continue; // beyond every lane's fifth (the ranks are sorted): no stage would change
     }
-    L::V c = L::Set(static_cast<float>(i));
+    typename L::V c = L::Set(static_cast<float>(i));
     for (int s = 0; s < 5; ++s)
     {
       // Where d beats rank s it takes that place, and the old one moves on down.
-      const L::M m = L::Less(d, t[s]);
-      const L::V nt = L::Select(m, d, t[s]), nk = L::Select(m, c, k[s]);
+      const typename L::M m = L::Less(d, t[s]);
+      const typename L::V nt = L::Select(m, d, t[s]), nk = L::Select(m, c, k[s]);
       d = L::Select(m, t[s], d);
       c = L::Select(m, k[s], c);
       t[s] = nt;
       k[s] = nk;
     }
   }
-  L::I index[5];
+  typename L::I index[5];
   for (int s = 0; s < 5; ++s)
   {
     index[s] = L::ToIndex(k[s]);
     L::StoreIndex(rank + s * NearestLanes, index[s]);
   }
-  const L::V d0 = L::Sqrt(t[0]), scale = L::Set(-invLength);
+  const typename L::V d0 = L::Sqrt(t[0]), scale = L::Set(-invLength);
   L::Store(nearest, d0);
-  L::V b[5];
-  L::V w = L::Set(1.0f); // the sum of b, rank 0's being exp(0)
+  typename L::V b[5];
+  typename L::V w = L::Set(1.0f); // the sum of b, rank 0's being exp(0)
   for (int s = 1; s < 5; ++s)
   {
     b[s] = Exp<L>(L::Mul(L::Sub(L::Sqrt(t[s]), d0), scale));
@@ -206,11 +213,11 @@ TFD_SIMD_INLINE void Kernel(const float* ex, const float* ey2, int nc, float fir
     w = L::Add(w, b[s]);
   }
   // Eq. 5: the b-weighted mean of the five candidates' tensors, component by component.
-  const L::V inverse = L::Div(L::Set(1.0f), w);
+  const typename L::V inverse = L::Div(L::Set(1.0f), w);
   for (int c = 0; c < 3; ++c)
   {
     const float* row = tensors + static_cast<std::ptrdiff_t>(c) * stride;
-    L::V sum = L::Lookup(row, stride, index[0]);
+    typename L::V sum = L::Lookup(row, stride, index[0]);
     for (int s = 1; s < 5; ++s)
     {
       sum = L::Add(sum, L::Mul(b[s], L::Lookup(row, stride, index[s])));
@@ -219,35 +226,53 @@ TFD_SIMD_INLINE void Kernel(const float* ex, const float* ey2, int nc, float fir
   }
 }
 
-void KernelBaseline(const float* ex, const float* ey2, int nc, float first, float invLength,
+void KernelPortable(const float* ex, const float* ey2, int nc, float first, float invLength,
   const float* tensors, int stride, int* rank, float* nearest, float* basis, float* mean)
 {
-  Kernel(ex, ey2, nc, first, invLength, tensors, stride, rank, nearest, basis, mean);
+  Kernel<ArrayLanes<NearestLanes>>(
+    ex, ey2, nc, first, invLength, tensors, stride, rank, nearest, basis, mean);
 }
 
+#if TFD_SIMD_KERNELS
+void KernelVector(const float* ex, const float* ey2, int nc, float first, float invLength,
+  const float* tensors, int stride, int* rank, float* nearest, float* basis, float* mean)
+{
+  Kernel<simd::VectorLanes8>(
+    ex, ey2, nc, first, invLength, tensors, stride, rank, nearest, basis, mean);
+}
+#endif
+
 #if TFD_SIMD_HAVE_V3
-TFD_SIMD_V3 void KernelV3(const float* ex, const float* ey2, int nc, float first,
+TFD_SIMD_V3 void KernelVectorV3(const float* ex, const float* ey2, int nc, float first,
   float invLength, const float* tensors, int stride, int* rank, float* nearest, float* basis,
   float* mean)
 {
-  Kernel(ex, ey2, nc, first, invLength, tensors, stride, rank, nearest, basis, mean);
+  Kernel<simd::VectorLanes8>(
+    ex, ey2, nc, first, invLength, tensors, stride, rank, nearest, basis, mean);
 }
 #endif
 } // namespace
 
 void FiveNearestBasis(const float* ex, const float* ey2, int nc, float first, float invLength,
   const float* tensors, int stride, int* rank, float* nearest, float* basis, float* mean,
-  bool baseline)
+  bool portable)
 {
-#if TFD_SIMD_HAVE_V3
-  if (!baseline && simd::UseV3())
+#if TFD_SIMD_KERNELS
+  if (!portable && simd::UseKernels())
   {
-    KernelV3(ex, ey2, nc, first, invLength, tensors, stride, rank, nearest, basis, mean);
+#if TFD_SIMD_HAVE_V3
+    if (simd::UseV3())
+    {
+      KernelVectorV3(ex, ey2, nc, first, invLength, tensors, stride, rank, nearest, basis, mean);
+      return;
+    }
+#endif
+    KernelVector(ex, ey2, nc, first, invLength, tensors, stride, rank, nearest, basis, mean);
     return;
   }
 #endif
-  (void)baseline;
-  KernelBaseline(ex, ey2, nc, first, invLength, tensors, stride, rank, nearest, basis, mean);
+  (void)portable;
+  KernelPortable(ex, ey2, nc, first, invLength, tensors, stride, rank, nearest, basis, mean);
 }
 
 void ExpLanes4(const float x[4], float out[4])

@@ -740,32 +740,40 @@ inline float MajorEigenvalue(float xx, float xy, float yy)
 
 // The structure tensors (summed over the Channels channels, in channel order) of a band's
 // derivatives and their e_1 into s, four floats per pixel; returns the band's largest e_1.
+// One row of StructureRows; the pointers are restrict, so the loop vectorizes.
+template <int Channels>
+float StructureRow(const float* __restrict gx, const float* __restrict gy, int width,
+  float* __restrict row)
+{
+  float e1 = 0.0f;
+  for (int x = 0; x < width; ++x)
+  {
+    float xx = 0.0f, xy = 0.0f, yy = 0.0f;
+    for (int c = 0; c < Channels; ++c)
+    {
+      const float u = gx[x * Channels + c], v = gy[x * Channels + c];
+      xx += u * u;
+      xy += u * v;
+      yy += v * v;
+    }
+    const float major = MajorEigenvalue(xx, xy, yy);
+    row[4 * x] = xx;
+    row[4 * x + 1] = xy;
+    row[4 * x + 2] = yy;
+    row[4 * x + 3] = major;
+    e1 = std::max(e1, major);
+  }
+  return e1;
+}
+
 template <int Channels>
 double StructureRows(const cv::Mat& dx, const cv::Mat& dy, int width, float* s)
 {
   float e1 = 0.0f;
   for (int y = 0; y < dx.rows; ++y)
   {
-    const float* gx = dx.ptr<float>(y);
-    const float* gy = dy.ptr<float>(y);
-    float* row = s + 4 * static_cast<std::size_t>(y) * width;
-    for (int x = 0; x < width; ++x)
-    {
-      float xx = 0.0f, xy = 0.0f, yy = 0.0f;
-      for (int c = 0; c < Channels; ++c)
-      {
-        const float u = gx[x * Channels + c], v = gy[x * Channels + c];
-        xx += u * u;
-        xy += u * v;
-        yy += v * v;
-      }
-      const float major = MajorEigenvalue(xx, xy, yy);
-      row[4 * x] = xx;
-      row[4 * x + 1] = xy;
-      row[4 * x + 2] = yy;
-      row[4 * x + 3] = major;
-      e1 = std::max(e1, major);
-    }
+    e1 = std::max(e1, StructureRow<Channels>(dx.ptr<float>(y), dy.ptr<float>(y), width,
+      s + 4 * static_cast<std::size_t>(y) * width));
   }
   return e1;
 }

@@ -28,9 +28,19 @@ bool ProcessorRunsV3()
 }
 } // namespace
 
+bool UseKernels()
+{
+#if TFD_SIMD_KERNELS
+  static const bool use = !BaselineForced();
+  return use;
+#else
+  return false;
+#endif
+}
+
 bool UseV3()
 {
-  static const bool use = ProcessorRunsV3() && !BaselineForced();
+  static const bool use = UseKernels() && ProcessorRunsV3();
   return use;
 }
 

@@ -4,9 +4,10 @@
 // mean of their tensors T_j.
 //
 // A sorting network of five stages keeps each lane's five smallest squared distances and their
-// candidates; a candidate beyond every lane's fifth is skipped. Plain C++ over arrays of lanes,
-// which the compiler turns into vector code, also built for x86-64-v3 (simd/Dispatch.h); both
-// builds do the same float operations in the same order, so each lane's result is the same bits.
+// candidates; a candidate beyond every lane's fifth is skipped. The kernel is written once over a
+// type of lanes: compiler vector lanes (simd/VectorLanes.h, also built for x86-64-v3) where
+// TFD_SIMD is on, plain arrays (its scalar twin) otherwise; both do the same float operations in
+// the same order, so each lane's result is the same bits.
 // Internal to tfdCoreStrokes (StrokeFields.cxx uses it).
 #ifndef tfd_NearestLanes_h
 #define tfd_NearestLanes_h
@@ -35,11 +36,11 @@ constexpr int NearestTensorStride(int nc)
 /// mean[c * NearestLanes + lane] for c = 0, 1, 2 the component c of
 /// (T_0 + sum_s b_s T_s) / (1 + sum_s b_s) over the five ranks (eq. 5), where `tensors` holds
 /// each candidate's T (xx, xy, yy) in three rows of `stride` floats: component c of candidate i
-/// at tensors[c * stride + i], stride = NearestTensorStride(nc). `baseline` runs the baseline
-/// build even where the x86-64-v3 one would run (for the tests that hold the two together).
+/// at tensors[c * stride + i], stride = NearestTensorStride(nc). `portable` runs the scalar twin
+/// even where the vector build would run (for the tests that hold the two together).
 void FiveNearestBasis(const float* ex, const float* ey2, int nc, float first, float invLength,
   const float* tensors, int stride, int* rank, float* nearest, float* basis, float* mean,
-  bool baseline = false);
+  bool portable = false);
 
 /// exp(x[i]) for four x[i] <= 0, the same polynomial as FiveNearestBasis (about two units in the
 /// last place; below -87 about 1.6e-38 instead of a denormal or zero).
