@@ -46,14 +46,15 @@ public:
       this->Next.store(begin, std::memory_order_relaxed);
       this->Failed.store(false, std::memory_order_relaxed);
       this->Error = nullptr;
-      this->Running = static_cast<int>(this->Workers.size());
       ++this->Generation;
     }
     this->Wake.notify_all();
-    this->Work();
+    this->Work(body, end, chunk);
     std::unique_lock<std::mutex> lock(this->Mutex);
+    // Only the workers that joined before the chunks ran out are waited for: one that wakes
+    // late (its core busy with another job) finds the loop closed and does not hold it up.
     this->Done.wait(lock, [this] { return this->Running == 0; });
-    this->Body = nullptr;
+    this->Body = nullptr; // closed: no worker joins it any more
     if (this->Error)
     {
       std::rethrow_exception(this->Error);
@@ -84,43 +85,52 @@ private:
     }
   }
 
+  // Whether a worker may join the current loop: one is open and has chunks left (under Mutex).
+  bool Open() const
+  {
+    return this->Body != nullptr && this->Next.load(std::memory_order_relaxed) < this->End &&
+      !this->Failed.load(std::memory_order_relaxed);
+  }
+
   void Serve()
   {
     unsigned long long seen = 0;
+    std::unique_lock<std::mutex> lock(this->Mutex);
     for (;;)
     {
+      this->Wake.wait(lock, [&] { return this->Stop || (this->Generation != seen && this->Open()); });
+      if (this->Stop)
       {
-        std::unique_lock<std::mutex> lock(this->Mutex);
-        this->Wake.wait(lock, [&] { return this->Stop || this->Generation != seen; });
-        if (this->Stop)
-        {
-          return;
-        }
-        seen = this->Generation;
+        return;
       }
-      this->Work();
-      std::lock_guard<std::mutex> lock(this->Mutex);
+      seen = this->Generation;
+      ++this->Running;
+      const std::function<void(std::int64_t, std::int64_t)>& body = *this->Body;
+      const std::int64_t end = this->End, chunk = this->Chunk;
+      lock.unlock();
+      this->Work(body, end, chunk);
+      lock.lock();
       if (--this->Running == 0)
       {
-        this->Done.notify_one();
+        this->Done.notify_all();
       }
     }
   }
 
   // Takes chunks until none is left or a body has thrown; keeps the first exception.
-  void Work()
+  void Work(const std::function<void(std::int64_t, std::int64_t)>& body, std::int64_t end,
+    std::int64_t chunk)
   {
-    const std::function<void(std::int64_t, std::int64_t)>& body = *this->Body;
     for (;;)
     {
-      const std::int64_t first = this->Next.fetch_add(this->Chunk, std::memory_order_relaxed);
-      if (first >= this->End || this->Failed.load(std::memory_order_relaxed))
+      const std::int64_t first = this->Next.fetch_add(chunk, std::memory_order_relaxed);
+      if (first >= end || this->Failed.load(std::memory_order_relaxed))
       {
         return;
       }
       try
       {
-        body(first, std::min(first + this->Chunk, this->End));
+        body(first, std::min(first + chunk, end));
       }
       catch (...)
       {
@@ -140,8 +150,8 @@ private:
   std::condition_variable Wake, Done;
   bool Stop = false;
   unsigned long long Generation = 0;
-  int Running = 0;
-  // The loop being run (set under Mutex before the workers are woken).
+  int Running = 0; // workers inside the current loop
+  // The loop being run (set under Mutex before the workers are woken; Body null when none).
   const std::function<void(std::int64_t, std::int64_t)>* Body = nullptr;
   std::int64_t End = 0, Chunk = 1;
   std::atomic<std::int64_t> Next{ 0 };
