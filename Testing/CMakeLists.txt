@@ -18,6 +18,7 @@ add_executable(tfdCoreTests
   Core/TestLineGradient.cxx
   Core/TestLargeBuffer.cxx
   Core/TestNearestLanes.cxx
+  Core/TestParallel.cxx
   Core/TestStrokeFields.cxx
   Core/TestStrokeSegmentation.cxx
   Core/TestStrokesFile.cxx
