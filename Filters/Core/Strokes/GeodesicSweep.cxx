@@ -359,7 +359,7 @@ private:
     for (int k = 0; k < Steps; ++k)
     {
       v[k] = d + cost[k];
-      better |= (v[k] < old[k]) & (v[k] <= top) ? StepBit[k] : 0u; // a vector OR
+      better |= ((v[k] < old[k]) & (v[k] <= top)) ? StepBit[k] : 0u; // a vector OR
     }
     while (better != 0)
     {

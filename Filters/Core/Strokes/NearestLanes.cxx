@@ -2,6 +2,9 @@
 #include "Dispatch.h"
 #if TFD_SIMD_KERNELS
 #include "VectorLanes.h"
+// The kernel's vectors never cross a call (every lane operation is inlined), so the notes on
+// passing 32-byte vectors without AVX do not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 
 #include <cmath>

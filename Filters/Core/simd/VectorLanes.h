@@ -16,6 +16,13 @@
 #include <cstdint>
 #include <cstring>
 
+// Every function here is inlined into its caller, so no vector crosses a call and the ABI notes
+// about passing 32-byte vectors without AVX do not apply.
+#if defined(__GNUC__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 namespace tfd
 {
 namespace simd
@@ -84,5 +91,9 @@ struct VectorLanes8
 
 } // namespace simd
 } // namespace tfd
+
+#if defined(__GNUC__)
+#pragma GCC diagnostic pop
+#endif
 
 #endif
