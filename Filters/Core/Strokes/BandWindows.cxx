@@ -62,8 +62,7 @@ void BandWindow4(float qx, float qy, int xa, int xb, int ya, int yb, int index, 
 #if TFD_HAVE_AVX512_WINDOWS
 namespace
 {
-#pragma GCC push_options
-#pragma GCC target("avx512f")
+TFD_TARGET_BEGIN("avx512f")
 
 // A whole row of the window in one vector, the columns past xb masked off.
 void BandWindowAVX512(float qx, float qy, int xa, int xb, int ya, int yb, int index, int width,
@@ -89,7 +88,7 @@ void BandWindowAVX512(float qx, float qy, int xa, int xb, int ya, int yb, int in
   }
 }
 
-#pragma GCC pop_options
+TFD_TARGET_END
 } // namespace
 #endif
 

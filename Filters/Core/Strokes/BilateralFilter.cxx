@@ -115,8 +115,7 @@ void BilateralBlockPixels(const BilateralWeights& weights, const std::uint8_t* l
 #if TFD_HAVE_AVX512_BILATERAL
 namespace
 {
-#pragma GCC push_options
-#pragma GCC target("avx512f")
+TFD_TARGET_BEGIN("avx512f")
 
 // The colour weights of the lanes' differences c = 0..255 (two vectors of them) from the table
 // held in 16 registers: a two-table permute picks among 32 entries by c's low five bits, and c's
@@ -244,7 +243,7 @@ void BilateralBlockAVX512(const BilateralWeights& weights, const std::uint8_t* l
   }
 }
 
-#pragma GCC pop_options
+TFD_TARGET_END
 } // namespace
 #endif
 

@@ -25,8 +25,7 @@ namespace detail
 #if TFD_HAVE_AVX2_DERIVATIVES
 namespace
 {
-#pragma GCC push_options
-#pragma GCC target("avx2")
+TFD_TARGET_BEGIN("avx2")
 
 // The largest kernel radius the filter takes (a sigma of 100 pixels has radius 300).
 constexpr int MaxRadius = 300;
@@ -319,7 +318,7 @@ float StructureBand(const float* image, int width, int height, int channels, int
   return rows.Top();
 }
 
-#pragma GCC pop_options
+TFD_TARGET_END
 } // namespace
 #endif
 

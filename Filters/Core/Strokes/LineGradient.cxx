@@ -58,8 +58,7 @@ float LineRowPixels(const LineRow& row)
 #if TFD_HAVE_AVX512_LINE_ROWS
 namespace
 {
-#pragma GCC push_options
-#pragma GCC target("avx512f")
+TFD_TARGET_BEGIN("avx512f")
 
 float LineRowAVX512(const LineRow& row)
 {
@@ -141,7 +140,7 @@ float LineRowAVX512(const LineRow& row)
   return std::max(m, _mm512_reduce_max_ps(top));
 }
 
-#pragma GCC pop_options
+TFD_TARGET_END
 } // namespace
 #endif
 

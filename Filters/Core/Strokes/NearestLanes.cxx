@@ -66,8 +66,7 @@ struct Lanes
 } // namespace sse
 
 #if TFD_HAVE_WIDE_KERNELS
-#pragma GCC push_options
-#pragma GCC target("avx2")
+TFD_TARGET_BEGIN("avx2")
 namespace avx2
 {
 struct Lanes
@@ -100,10 +99,9 @@ struct Lanes
 };
 #include "detail/NearestLanesKernel.inc"
 } // namespace avx2
-#pragma GCC pop_options
+TFD_TARGET_END
 
-#pragma GCC push_options
-#pragma GCC target("avx512f")
+TFD_TARGET_BEGIN("avx512f")
 namespace avx512
 {
 struct Lanes
@@ -152,7 +150,7 @@ struct Lanes
 };
 #include "detail/NearestLanesKernel.inc"
 } // namespace avx512
-#pragma GCC pop_options
+TFD_TARGET_END
 #endif
 } // namespace
 

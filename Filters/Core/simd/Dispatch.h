@@ -5,6 +5,19 @@
 #ifndef tfd_CpuFeatures_h
 #define tfd_CpuFeatures_h
 
+// TFD_TARGET_BEGIN("avx2") ... TFD_TARGET_END: the functions between are built for that
+// instruction set. GCC takes its target pragma; clang ignores that pragma (and then refuses the
+// intrinsics), so there every function in the span gets the target attribute instead.
+#define TFD_PRAGMA(text) _Pragma(#text)
+#if defined(__clang__)
+#define TFD_TARGET_BEGIN(isa)                                                                      \
+  TFD_PRAGMA(clang attribute push(__attribute__((target(isa))), apply_to = function))
+#define TFD_TARGET_END TFD_PRAGMA(clang attribute pop)
+#else
+#define TFD_TARGET_BEGIN(isa) TFD_PRAGMA(GCC push_options) TFD_PRAGMA(GCC target(isa))
+#define TFD_TARGET_END TFD_PRAGMA(GCC pop_options)
+#endif
+
 namespace tfd
 {
 namespace detail
