@@ -53,9 +53,8 @@ std::vector<TriangleMesh::Id> PointsInPolygon(
   return ids;
 }
 
-std::vector<std::array<double, 2>> LoadPolygon(const std::string& path)
+std::vector<std::array<double, 2>> ParsePolygon(const std::string& text)
 {
-  const std::string text = ReadFile(path);
   nlohmann::json j;
   try
   {
@@ -63,40 +62,53 @@ std::vector<std::array<double, 2>> LoadPolygon(const std::string& path)
   }
   catch (const nlohmann::json::exception& e)
   {
-    throw Error(path + ": malformed JSON: " + e.what());
+    throw Error(std::string("malformed JSON: ") + e.what());
   }
   std::string where = "";
   if (j.is_object())
   {
     if (!j.contains("polygon") || j.size() != 1)
     {
-      throw Error(path + ": expected {\"polygon\": [[x, y], ...]} or an array of [x, y] points");
+      throw Error("expected {\"polygon\": [[x, y], ...]} or an array of [x, y] points");
     }
     j = j["polygon"];
     where = "polygon";
   }
   if (!j.is_array() || j.size() < 3)
   {
-    throw Error(path + ": " + (where.empty() ? std::string("polygon") : where) +
+    throw Error((where.empty() ? std::string("polygon") : where) +
       ": expected an array of at least 3 [x, y] points");
   }
   std::vector<std::array<double, 2>> polygon;
   for (std::size_t k = 0; k < j.size(); ++k)
   {
     const auto& p = j[k];
-    const std::string at = (where.empty() ? "" : where) + "[" + std::to_string(k) + "]";
+    const std::string at = where + "[" + std::to_string(k) + "]";
     if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
     {
-      throw Error(path + ": " + at + ": expected [x, y]");
+      throw Error(at + ": expected [x, y]");
     }
     const double x = p[0].get<double>(), y = p[1].get<double>();
     if (!std::isfinite(x) || !std::isfinite(y))
     {
-      throw Error(path + ": " + at + ": expected finite coordinates");
+      throw Error(at + ": expected finite coordinates");
     }
     polygon.push_back({ x, y });
   }
   return polygon;
+}
+
+std::vector<std::array<double, 2>> LoadPolygon(const std::string& path)
+{
+  const std::string text = ReadFile(path);
+  try
+  {
+    return ParsePolygon(text);
+  }
+  catch (const Error& e)
+  {
+    throw Error(path + ": " + e.what());
+  }
 }
 
 } // namespace tfd

@@ -20,8 +20,11 @@ bool InsidePolygon(const std::vector<std::array<double, 2>>& polygon, double x, 
 std::vector<TriangleMesh::Id> PointsInPolygon(
   const TriangleMesh& mesh, const std::vector<std::array<double, 2>>& polygon);
 
-/// Reads a polygon file: a JSON array of [x, y] points, or {"polygon": [[x, y], ...]}, at least
-/// three points, all finite. Throws tfd::Error naming the file and the JSON path.
+/// Parses a polygon document: a JSON array of [x, y] points, or {"polygon": [[x, y], ...]}, at
+/// least three points, all finite. Throws tfd::Error naming the JSON path.
+std::vector<std::array<double, 2>> ParsePolygon(const std::string& json);
+
+/// ReadFile + ParsePolygon; errors are prefixed with the file name.
 std::vector<std::array<double, 2>> LoadPolygon(const std::string& path);
 
 } // namespace tfd
