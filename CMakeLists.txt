@@ -18,10 +18,22 @@ option(BUILD_SHARED_LIBS "Build shared libraries (one copy of each module for Py
 option(TFD_WRAP_PYTHON "Build the Python package 'tfd'" ON)
 option(TFD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 set(TFD_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+option(TFD_FUZZ "Build the libFuzzer targets of Testing/Fuzz (clang; Utilities/fuzz.sh)" OFF)
 
 if (TFD_SANITIZE)
   add_compile_options(-fsanitize=${TFD_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${TFD_SANITIZE})
+endif ()
+if (TFD_FUZZ)
+  if (NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "TFD_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++), not "
+      "${CMAKE_CXX_COMPILER_ID}: libFuzzer is part of clang")
+  endif ()
+  # Everything is instrumented for coverage and checked by ASan and UBSan; only the fuzz targets
+  # link libFuzzer's main(). A UBSan report aborts, so libFuzzer keeps the input.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
 endif ()
 
 # Everything lands in one tree, as it will be installed, so tests and Python find it in place.
@@ -104,6 +116,10 @@ add_subdirectory(Applications/tfd)
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)
+endif ()
+# The fuzz targets: replayed as tests in every build, libFuzzer programs with TFD_FUZZ.
+if (BUILD_TESTING OR TFD_FUZZ)
+  add_subdirectory(Testing/Fuzz)
 endif ()
 if (TFD_BUILD_BENCHMARKS)
   add_subdirectory(Testing/Benchmarks)

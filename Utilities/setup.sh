@@ -19,7 +19,7 @@ jobs=${TFD_JOBS:-2}
 packages=(build-essential cmake ccache pkg-config
   libvtk9-dev python3-vtk9 python3-dev python3-numpy
   libeigen3-dev libopencv-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
-  xvfb xauth libgl1-mesa-dri)
+  xvfb xauth libgl1-mesa-dri clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -62,3 +62,4 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 xvfb-run -a ctest --output-on-failu
 # Tests that render: the OpenGL driver keeps allocations of its own until exit, so leak checking
 # is off for these; every other ASan check stays on.
 ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 xvfb-run -a ctest --output-on-failure -j "$jobs" -L render
+"$root/Utilities/fuzz.sh"

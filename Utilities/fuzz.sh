@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# Builds TFD's libFuzzer targets (Testing/Fuzz) with clang, ASan and UBSan in build-fuzz/, and runs
+# each for a bounded time on its seeds. Any finding (crash, sanitizer report, other exception,
+# hang, memory blow-up) fails the script, which prints how to reproduce it.
+#
+#   Utilities/fuzz.sh [TARGET...]    targets: DesignFile StrokesFile RegionFile FieldFile (default all)
+#
+# TFD_FUZZ_SECONDS (default 60) is each target's time, TFD_JOBS (default 2) how many build jobs and
+# targets run at once. The corpus grows in build-fuzz/corpus/<target>/ from run to run; findings go
+# to build-fuzz/findings/<target>/. docs/internals/fuzzing.md says how to keep one as a regression.
+set -euo pipefail
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+build="$root/build-fuzz"
+jobs=${TFD_JOBS:-2}
+seconds=${TFD_FUZZ_SECONDS:-60}
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(DesignFile StrokesFile RegionFile FieldFile)
+
+# Only what the targets need: no Python wrapping, benchmarks or other tests.
+mkdir -p "$build"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
+  -DTFD_FUZZ=ON -DTFD_WRAP_PYTHON=OFF -DTFD_BUILD_BENCHMARKS=OFF -DBUILD_TESTING=OFF \
+  -DPython3_EXECUTABLE=/usr/bin/python3 >"$build/configure.log" 2>&1 ||
+  { cat "$build/configure.log"; exit 1; }
+cmake --build "$build" -j "$jobs" --target "${targets[@]/#/tfdFuzz}"
+
+# -timeout: an input that runs longer is a hang; -rss_limit_mb and -malloc_limit_mb: one that
+# asks for more memory is a blow-up. Both are findings.
+run_target() { # target
+  local t=$1 corpus="$build/corpus/$1" findings="$build/findings/$1"
+  mkdir -p "$corpus" "$findings"
+  xargs -d '\n' cp -t "$corpus" <"$build/Testing/Fuzz/$t.seeds"
+  local kept="$root/Testing/Fuzz/regressions/$t"
+  [ ! -d "$kept" ] || cp "$kept"/* "$corpus"/ 2>/dev/null || true
+  local dict=()
+  [ ! -f "$root/Testing/Fuzz/$t.dict" ] || dict=(-dict="$root/Testing/Fuzz/$t.dict")
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    LSAN_OPTIONS=suppressions="$root/Testing/Fuzz/lsan.supp" \
+    "$build/bin/tfdFuzz$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    -malloc_limit_mb=1024 -max_len=8192 -print_final_stats=1 "${dict[@]}" \
+    -artifact_prefix="$findings/" "$corpus" >"$build/fuzz-$t.log" 2>&1
+}
+
+echo "== fuzzing ${targets[*]}, ${seconds} s each, $jobs at a time"
+failed=()
+running=0
+for t in "${targets[@]}"; do
+  rm -rf "$build/findings/$t"
+  run_target "$t" &
+  running=$((running + 1))
+  if [ "$running" -ge "$jobs" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+done
+wait || true
+for t in "${targets[@]}"; do
+  log="$build/fuzz-$t.log"
+  found=$(find "$build/findings/$t" -type f 2>/dev/null | sort)
+  if [ -n "$found" ] || ! grep -q "^Done [0-9]* runs" "$log"; then
+    failed+=("$t")
+    echo "== $t: FINDING (log: $log)"
+    grep -E "ERROR|BUG|runtime error|SUMMARY|Test unit written" "$log" | head -20 || tail -30 "$log"
+    for f in $found; do
+      echo "   reproduce: $build/bin/tfdFuzz$t $f"
+      echo "   keep:      cp $f $root/Testing/Fuzz/regressions/$t/"
+    done
+  else
+    echo "== $t: $(grep -E "^Done [0-9]* runs" "$log")"
+  fi
+done
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "== fuzzing found problems in: ${failed[*]}" >&2
+  exit 1
+fi
+echo "== fuzzing found nothing"
