@@ -1,5 +1,7 @@
 #include "DegeneratePoints.h"
 
+#include "detail/SpatialHash.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -122,24 +124,22 @@ struct Item
 template <typename Joinable>
 void JoinClose(const std::vector<Item>& items, double radius, DisjointSets& sets, Joinable joinable)
 {
-  std::unordered_map<long long, std::vector<std::size_t>> buckets;
-  auto key = [&](long long bx, long long by) { return bx * 73856093LL ^ by * 19349663LL; };
+  std::unordered_map<unsigned long long, std::vector<std::size_t>> buckets;
   for (std::size_t i = 0; i < items.size(); ++i)
   {
-    buckets[key(static_cast<long long>(std::floor(items[i].x / radius)),
-      static_cast<long long>(std::floor(items[i].y / radius)))]
+    buckets[detail::CellKey(detail::CellOf(items[i].x, radius), detail::CellOf(items[i].y, radius))]
       .push_back(i);
   }
   const double r2 = radius * radius;
   for (std::size_t i = 0; i < items.size(); ++i)
   {
-    const long long bx = static_cast<long long>(std::floor(items[i].x / radius));
-    const long long by = static_cast<long long>(std::floor(items[i].y / radius));
+    const long long bx = detail::CellOf(items[i].x, radius);
+    const long long by = detail::CellOf(items[i].y, radius);
     for (long long dy = -1; dy <= 1; ++dy)
     {
       for (long long dx = -1; dx <= 1; ++dx)
       {
-        auto it = buckets.find(key(bx + dx, by + dy));
+        auto it = buckets.find(detail::CellKey(bx + dx, by + dy));
         if (it == buckets.end())
         {
           continue;
@@ -388,8 +388,11 @@ double BoundaryWinding(
 
 int NearestDegeneratePoint(const std::vector<DegeneratePoint>& points, double x, double y)
 {
-  int best = -1;
-  double distance = std::numeric_limits<double>::max();
+  // A distance beyond the doubles (a point or (x, y) near the ends of the range) is infinite, a
+  // NaN one counts as infinite: any point is still nearer than none, so a caller that found
+  // points always gets one of them to index with.
+  int best = points.empty() ? -1 : 0;
+  double distance = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < points.size(); ++k)
   {
     const double d = std::hypot(points[k].x - x, points[k].y - y);

@@ -1,5 +1,7 @@
 #include "Hyperstreamlines.h"
 
+#include "detail/SpatialHash.h"
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -32,15 +34,15 @@ public:
   // Is any point with index < maxIndex within radius (<= cell) of (x, y)?
   bool Near(const std::vector<double>& xy, double x, double y, double radius, std::size_t maxIndex) const
   {
-    const long long cx = static_cast<long long>(std::floor(x / this->Cell));
-    const long long cy = static_cast<long long>(std::floor(y / this->Cell));
+    const long long cx = detail::CellOf(x, this->Cell);
+    const long long cy = detail::CellOf(y, this->Cell);
     const double r2 = radius * radius;
     const std::size_t mask = this->Slots.size() - 1;
     for (long long dy = -1; dy <= 1; ++dy)
     {
       for (long long dx = -1; dx <= 1; ++dx)
       {
-        const long long key = Pack(cx + dx, cy + dy);
+        const unsigned long long key = detail::CellKey(cx + dx, cy + dy);
         for (std::size_t s = Hash(key) & mask; this->Slots[s].used; s = (s + 1) & mask)
         {
           const Slot& slot = this->Slots[s];
@@ -62,21 +64,19 @@ public:
 private:
   struct Slot
   {
-    long long key = 0;
+    unsigned long long key = 0;
     std::size_t index = 0;
     bool used = false;
   };
-  static long long Pack(long long x, long long y) { return x * 1000003LL ^ (y + (1LL << 40)); }
-  static std::size_t Hash(long long key)
+  static std::size_t Hash(unsigned long long key)
   {
-    return static_cast<std::size_t>(static_cast<unsigned long long>(key) * 0x9E3779B97F4A7C15ULL >> 20);
+    return static_cast<std::size_t>(key * 0x9E3779B97F4A7C15ULL >> 20);
   }
-  long long Key(double x, double y) const
+  unsigned long long Key(double x, double y) const
   {
-    return Pack(static_cast<long long>(std::floor(x / this->Cell)),
-      static_cast<long long>(std::floor(y / this->Cell)));
+    return detail::CellKey(detail::CellOf(x, this->Cell), detail::CellOf(y, this->Cell));
   }
-  void Insert(long long key, std::size_t index)
+  void Insert(unsigned long long key, std::size_t index)
   {
     const std::size_t mask = this->Slots.size() - 1;
     std::size_t s = Hash(key) & mask;
