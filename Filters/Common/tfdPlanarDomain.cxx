@@ -19,6 +19,9 @@ namespace tfd
 
 namespace
 {
+// The most points along an image axis: far beyond any field's, and nx * ny fits a vtkIdType.
+constexpr long long MaximumImageSide = 1LL << 30;
+
 bool IsIdentity(vtkMatrix3x3* m)
 {
   for (int r = 0; r < 3; ++r)
@@ -44,16 +47,38 @@ std::string ReadImage(vtkImageData* image, PlanarDomain& d)
   }
   if (ext[4] != ext[5])
   {
-    return "the input image is 3D (" + std::to_string(ext[5] - ext[4] + 1) +
+    return "the input image is 3D (" + std::to_string(ext[5] - ext[4] + 1LL) +
       " z slices); tensor fields here live on 2D images with one z slice";
+  }
+  // In 64 bits: an extent from a file may span more than an int holds.
+  const long long width = ext[1] - static_cast<long long>(ext[0]) + 1;
+  const long long height = ext[3] - static_cast<long long>(ext[2]) + 1;
+  if (width > MaximumImageSide || height > MaximumImageSide)
+  {
+    return "the input image is " + std::to_string(width) + " x " + std::to_string(height) +
+      " points, more than " + std::to_string(MaximumImageSide) + " along an axis";
   }
   d.fromImage = true;
   d.numberOfPoints = image->GetNumberOfPoints();
-  const int nx = ext[1] - ext[0] + 1, ny = ext[3] - ext[2] + 1;
+  const int nx = static_cast<int>(width), ny = static_cast<int>(height);
+  const double* origin = image->GetOrigin();
+  const double* spacing = image->GetSpacing();
+  // A zero, negative or infinite spacing, or a far corner beyond the doubles, gives cells that
+  // are not counterclockwise triangles of positive area, which every filter relies on.
+  for (int k = 0; k < 2; ++k)
+  {
+    const double last = origin[k] + ext[2 * k + 1] * spacing[k];
+    const double first = origin[k] + ext[2 * k] * spacing[k];
+    if (!(spacing[k] > 0.0) || !std::isfinite(spacing[k]) || !std::isfinite(first) ||
+      !std::isfinite(last))
+    {
+      return std::string("the input image's ") + (k == 0 ? "x" : "y") +
+        " axis is unusable (origin " + std::to_string(origin[k]) + ", spacing " +
+        std::to_string(spacing[k]) + "): the spacing must be positive and every point finite";
+    }
+  }
   if (IsIdentity(image->GetDirectionMatrix()))
   {
-    const double* origin = image->GetOrigin();
-    const double* spacing = image->GetSpacing();
     d.isGrid = true;
     d.grid.origin[0] = origin[0] + ext[0] * spacing[0];
     d.grid.origin[1] = origin[1] + ext[2] * spacing[1];
@@ -65,12 +90,26 @@ std::string ReadImage(vtkImageData* image, PlanarDomain& d)
   }
   // A rotated image: explicit points, cells split as TriangleMesh::FromGrid splits them, wound
   // counterclockwise in the plane (a mirroring direction matrix reverses index order).
-  const bool mirrored = image->GetDirectionMatrix()->Determinant() < 0.0;
+  // The direction's in-plane part decides the cells' shape: singular, they collapse to lines.
+  vtkMatrix3x3* direction = image->GetDirectionMatrix();
+  const double inPlane = direction->GetElement(0, 0) * direction->GetElement(1, 1) -
+    direction->GetElement(0, 1) * direction->GetElement(1, 0);
+  if (!(std::abs(inPlane) > 1e-12) || !std::isfinite(inPlane))
+  {
+    return "the input image's direction matrix turns its x and y axes out of the plane or onto "
+           "one line (in-plane determinant " + std::to_string(inPlane) + ")";
+  }
+  const bool mirrored = inPlane < 0.0;
   d.xy.resize(2 * d.numberOfPoints);
   for (vtkIdType k = 0; k < d.numberOfPoints; ++k)
   {
     double p[3];
     image->GetPoint(k, p);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
+    {
+      return "input point " + std::to_string(k) + " has a NaN or infinite coordinate (the " +
+        "image's direction matrix is too large)";
+    }
     d.xy[2 * k] = p[0];
     d.xy[2 * k + 1] = p[1];
   }

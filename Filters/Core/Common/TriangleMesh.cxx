@@ -211,6 +211,18 @@ void TriangleMesh::BuildNeighbors(Lazy& lazy) const
   }
 }
 
+namespace
+{
+// The bucket an offset from the buckets' origin falls in, clamped to [0, count - 1] while still
+// a double: a point far outside the buckets (a near-flat mesh makes them tiny) or a NaN offset
+// (from infinite bounds) must not reach the conversion to int, which would be undefined.
+int ClampedBucket(double offset, double size, int count)
+{
+  const double b = offset / size;
+  return b >= 0.0 ? (b < count - 1 ? static_cast<int>(b) : count - 1) : 0;
+}
+} // namespace
+
 void TriangleMesh::BuildBuckets(Lazy& lazy) const
 {
   const Id nt = this->NumberOfTriangles();
@@ -226,8 +238,7 @@ void TriangleMesh::BuildBuckets(Lazy& lazy) const
   for (int k = 0; k < 2; ++k)
   {
     lazy.bucketOrigin[k] = lo[k];
-    lazy.bucketCount[k] =
-      std::clamp(static_cast<int>((hi[k] - lo[k]) / lazy.bucketSize) + 1, 1, 1 << 15);
+    lazy.bucketCount[k] = ClampedBucket(hi[k] - lo[k], lazy.bucketSize, 1 << 15) + 1;
   }
   const Id nb = static_cast<Id>(lazy.bucketCount[0]) * lazy.bucketCount[1];
   auto range = [&](Id t, int box[4]) {
@@ -243,11 +254,10 @@ void TriangleMesh::BuildBuckets(Lazy& lazy) const
     }
     for (int k = 0; k < 2; ++k)
     {
-      box[2 * k] = std::clamp(static_cast<int>((tlo[k] - lazy.bucketOrigin[k]) / lazy.bucketSize),
-        0, lazy.bucketCount[k] - 1);
-      box[2 * k + 1] = std::clamp(
-        static_cast<int>((thi[k] - lazy.bucketOrigin[k]) / lazy.bucketSize), 0,
-        lazy.bucketCount[k] - 1);
+      box[2 * k] =
+        ClampedBucket(tlo[k] - lazy.bucketOrigin[k], lazy.bucketSize, lazy.bucketCount[k]);
+      box[2 * k + 1] =
+        ClampedBucket(thi[k] - lazy.bucketOrigin[k], lazy.bucketSize, lazy.bucketCount[k]);
     }
   };
   lazy.bucketStart.assign(nb + 1, 0);
@@ -329,12 +339,14 @@ TriangleMesh::Id TriangleMesh::LocateInBuckets(double x, double y) const
   {
     return -1;
   }
-  const int bx = static_cast<int>(std::floor((x - lazy.bucketOrigin[0]) / lazy.bucketSize));
-  const int by = static_cast<int>(std::floor((y - lazy.bucketOrigin[1]) / lazy.bucketSize));
-  if (bx < 0 || by < 0 || bx >= lazy.bucketCount[0] || by >= lazy.bucketCount[1])
+  // Compared as doubles first: a point far away (or NaN) has no bucket and no int of its own.
+  const double fx = std::floor((x - lazy.bucketOrigin[0]) / lazy.bucketSize);
+  const double fy = std::floor((y - lazy.bucketOrigin[1]) / lazy.bucketSize);
+  if (!(fx >= 0.0 && fy >= 0.0 && fx < lazy.bucketCount[0] && fy < lazy.bucketCount[1]))
   {
     return -1;
   }
+  const int bx = static_cast<int>(fx), by = static_cast<int>(fy);
   const Id b = static_cast<Id>(by) * lazy.bucketCount[0] + bx;
   for (Id k = lazy.bucketStart[b]; k < lazy.bucketStart[b + 1]; ++k)
   {
