@@ -249,3 +249,16 @@ TEST(DegeneratePoints, EdgeRuleCountsAZeroOnASharedEdgeOnce)
 }
 
 } // namespace
+
+// Found by fuzzing (Testing/Fuzz/regressions/DesignFile/far_point_endless_refill.json): where
+// every distance overflows to infinity, the nearest point used to be -1, which the edits indexed.
+TEST(DegeneratePoints, NearestIsAPointEvenWhenDistancesOverflow)
+{
+  std::vector<tfd::DegeneratePoint> points(2);
+  points[0].x = points[0].y = 1e308;
+  points[1].x = 1e308;
+  points[1].y = std::nan("");
+  EXPECT_EQ(tfd::NearestDegeneratePoint(points, -1e308, -1e308), 0);
+  EXPECT_EQ(tfd::NearestDegeneratePoint(points, 1e308, 1e308), 0);
+  EXPECT_EQ(tfd::NearestDegeneratePoint({}, 0.0, 0.0), -1);
+}

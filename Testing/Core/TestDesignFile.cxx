@@ -172,6 +172,12 @@ const BadCase BadCases[] = {
     "elements[0].decay" },
   { R"({"format": "tfd-design", "version": 1, "elements": [], "domain": {"bounds": [1, 0, 0, 1]}})",
     "domain: bounds must satisfy xmin < xmax" },
+  // Found by fuzzing (Testing/Fuzz/regressions/DesignFile): finite bounds whose width overflows,
+  // and bounds so close that the spacing rounds to zero, gave grids of NaN or coincident points.
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "domain": {"bounds": [-1e308, 1e308, 0, 1]}})",
+    "domain: bounds must span a width and height below 1.8e308" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "domain": {"bounds": [0, 1, 0, 5e-324], "resolution": [2, 3]}})",
+    "domain: bounds [0, 1, 0, 4.94066e-324] are too close together for 2 x 3 points" },
   { R"({"format": "tfd-design", "version": 1, "elements": [], "domain": {"resolution": [100000, 100000]}})",
     "exceeds the limit" },
   { R"({"format": "tfd-design", "version": 1, "elements": [], "domain": {"resolution": [1, 10]}})",

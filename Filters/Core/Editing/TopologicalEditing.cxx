@@ -247,7 +247,12 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
   TopologicalEditResult result;
   const double h = mesh.TypicalEdgeLength();
   std::string lastWhy = "no region around them within the bound could be refilled";
-  for (double r = options.initialRadius * h; r <= options.maximumRadius * h; r *= 1.5)
+  // The radius grows by half each try up to the bound. Both are finite and positive on usual
+  // meshes; on one whose edges are near the doubles' range the bound overflows to infinity, and
+  // r with it, and inf <= inf would try forever.
+  const double largest = options.maximumRadius * h;
+  for (double r = options.initialRadius * h; r > 0.0 && std::isfinite(r) && r <= largest;
+       r *= 1.5)
   {
     std::vector<Id> region = Capsule(mesh, start, ax, ay, bx, by, r);
     if (!std::binary_search(region.begin(), region.end(), mustReach))

@@ -90,7 +90,8 @@ std::vector<DegeneratePoint> ClassifyDegeneratePoints(const TriangleMesh& mesh, 
 std::vector<DegeneratePoint> FindDegeneratePoints(const TriangleMesh& mesh, const double* u,
   const double* v, const DegeneratePointOptions& options = {});
 
-/// The index of the point of `points` nearest (x, y); -1 if there is none.
+/// The index of the point of `points` nearest (x, y) (the first where all distances overflow);
+/// -1 only if `points` is empty.
 int NearestDegeneratePoint(const std::vector<DegeneratePoint>& points, double x, double y);
 
 /// Winding number (in turns) of w along the boundary of a set of triangles, counterclockwise:
