@@ -136,6 +136,13 @@ std::string ReadStrokePolyData(vtkPolyData* strokes, vtkImageData* image,
     std::map<int, int> votes;
     for (vtkIdType k = 0; k < npts; ++k)
     {
+      // A file's connectivity may name points it does not hold; VTK's reader does not check.
+      if (ids[k] < 0 || ids[k] >= strokes->GetNumberOfPoints())
+      {
+        return "stroke " + std::to_string(cell) + " refers to point " + std::to_string(ids[k]) +
+          ", which does not exist (the strokes have " +
+          std::to_string(strokes->GetNumberOfPoints()) + " points)";
+      }
       double xyz[3];
       strokes->GetPoint(ids[k], xyz);
       if (!std::isfinite(xyz[0]) || !std::isfinite(xyz[1]) || !std::isfinite(xyz[2]))

@@ -445,6 +445,21 @@ TEST(StrokeFieldFilters, BadInputIsAnErrorWithEmptyOutput)
     EXPECT_NE(ErrorOf(f).find("NaN"), std::string::npos);
   }
   {
+    // Found by reading the code for the field fuzz target (Testing/Fuzz/regressions/FieldFile):
+    // a polyline naming a point the data does not hold was read out of bounds.
+    auto strokes = Strokes({ { 11.0, -4.0 }, { 12.0, -5.0 } });
+    vtkIdType ids[2] = { 0, 7 };
+    vtkNew<vtkCellArray> lines;
+    lines->InsertNextCell(2, ids);
+    strokes->SetLines(lines);
+    vtkNew<tfdUserTensorField> f;
+    f->SetInputData(image);
+    f->SetStrokesData(strokes);
+    EXPECT_NE(ErrorOf(f).find("stroke 0 refers to point 7, which does not exist"),
+      std::string::npos)
+      << ErrorOf(f);
+  }
+  {
     auto flat = MakeImage(20, 20, [](int, int) { return 50.0; });
     vtkNew<tfdImageEdgeField> f;
     f->SetInputData(flat);
