@@ -24,10 +24,10 @@ export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
 packages=(build-essential cmake ccache pkg-config
   libvtk9-dev python3-vtk9 python3-dev python3-numpy
   libeigen3-dev libopencv-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
-  xvfb xauth libgl1-mesa-dri)
-# The core's parallel runtime, a peer of its benchmarks, and the portability checks (an arm64
-# cross compiler, an emulated processor without AVX).
-packages+=(libtbb-dev libnanoflann-dev g++-aarch64-linux-gnu qemu-user)
+  xvfb xauth libgl1-mesa-dri clang libclang-rt-14-dev)
+# A peer of the benchmarks, and the portability checks (an arm64 cross compiler, an emulated
+# processor without AVX).
+packages+=(libnanoflann-dev g++-aarch64-linux-gnu qemu-user)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -80,3 +80,5 @@ configure "$root/build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTFD_SIMD=OFF \
   -DTFD_SANITIZE=thread -DTFD_WRAP_PYTHON=OFF -DTFD_BUILD_BENCHMARKS=OFF -- tfdCoreTests
 cd "$root/build-tsan"
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ctest --output-on-failure -j "$jobs" -L core
+
+"$root/Utilities/fuzz.sh"
