@@ -95,6 +95,9 @@ set_tests_properties(cli.topology_json cli.topology_files PROPERTIES FIXTURES_RE
 tfd_cli_test(topology_help 0 "--no-cluster.*--json" ARGS topology --help)
 tfd_cli_test(topology_no_tensors 1 "no point tensors"
   ARGS topology "${data}/Meshes/disk.vtp" -o "${out}/bad11.vtp" NO_FILES "${out}/bad11.vtp")
+# A file VTK 9.1's reader would crash on (two cell arrays of one name, found by the fuzzer).
+tfd_cli_test(topology_repeated_array_name 1 "CellData names two arrays Coefficients"
+  ARGS topology "${PROJECT_SOURCE_DIR}/Testing/Fuzz/regressions/FieldFile/vtk_repeated_cell_array_name.vtp")
 tfd_cli_test(topology_missing_field 1 "cannot open field"
   ARGS topology "${data}/missing.vti")
 tfd_cli_test(topology_unknown_format 1 "unknown format \\(expected .vti or .vtp\\)"
