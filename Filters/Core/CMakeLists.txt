@@ -9,6 +9,7 @@
 #   Editing    matrix actions, region smoothing, pair cancellation      -> Topology, Design
 #   IBFV       paper 1's advection and blending                        -> Common
 #   Strokes    paper 2: segmentation, splines, line/user/colour fields  -> Editing, simd
+#   (Surface, Painterly: the subjects to come, each its own tfd_core_subject below)
 #
 # Public headers sit in a subject's folder and are installed (flat, under include/tfd/Core);
 # headers under a subject's detail/ folder are internal: not installed, included as
