@@ -78,7 +78,7 @@ void PrintSummary(std::ostream& os, const tfd::Design& design, vtkDataSet* field
   }
 }
 
-FieldTopology ComputeTopology(vtkDataSet* field, bool merge)
+FieldTopology ComputeTopology(vtkDataSet* field, bool merge, bool separatrices)
 {
   FieldTopology t;
   vtkNew<tfdDegeneratePoints> points;
@@ -86,6 +86,10 @@ FieldTopology ComputeTopology(vtkDataSet* field, bool merge)
   points->SetMergeClusters(merge);
   UpdateOrThrow(points, "cannot find the degenerate points");
   t.points = points->GetOutput();
+  if (!separatrices)
+  {
+    return t;
+  }
   vtkNew<tfdSeparatrices> lines;
   lines->SetInputData(field);
   lines->SetInputData(1, t.points);
@@ -114,7 +118,10 @@ void PrintTopologySummary(std::ostream& os, const FieldTopology& topology)
     sep = ", ";
   }
   os << " (index sum " << (sum > 0 ? "+" : "") << sum << ")\n";
-  os << "  separatrices " << topology.separatrices->GetNumberOfLines() << "\n";
+  if (topology.separatrices)
+  {
+    os << "  separatrices " << topology.separatrices->GetNumberOfLines() << "\n";
+  }
 }
 
 } // namespace tfdcli

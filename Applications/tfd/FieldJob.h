@@ -33,11 +33,12 @@ struct FieldTopology
   vtkSmartPointer<vtkPolyData> separatrices;
 };
 
-/// Computes the topology (points, merged or not, and their separatrices); throws tfd::Error with
-/// the filters' reason.
-FieldTopology ComputeTopology(vtkDataSet* field, bool merge);
+/// Computes the topology (points, merged or not, and, when `separatrices`, their separatrices;
+/// otherwise those stay null); throws tfd::Error with the filters' reason.
+FieldTopology ComputeTopology(vtkDataSet* field, bool merge, bool separatrices = true);
 
-/// One line per point type ("2 center, 3 trisector, ...") with the index sum.
+/// One line per point type ("2 center, 3 trisector, ...") with the index sum, and the number of
+/// separatrices where they were traced.
 void PrintTopologySummary(std::ostream& os, const FieldTopology& topology);
 
 } // namespace tfdcli

@@ -36,19 +36,21 @@ int Topology(const std::vector<std::string>& args)
     "report every first-order point instead of merging clusters into higher-order points");
   cl.Option("", "--json", 0, "",
     "print {\"degenerate_points\": [{\"id\", \"type\", \"index\", \"x\", \"y\"}, ...], "
-    "\"separatrices\": N}\n      instead of the summary");
+    "\"separatrices\": N}\n      instead of the summary (N is null without --separatrices)");
   if (!cl.Parse(args))
   {
     return 0;
   }
   vtkSmartPointer<vtkDataSet> field = ReadField(cl.PositionalValue(0));
-  // Separatrices are always traced (the summary and --json count them); written when asked.
-  const FieldTopology topology = ComputeTopology(field, !cl.Has("--no-cluster"));
+  // Separatrices are traced only when asked for: on a field with thousands of points they are
+  // most of the work.
+  const bool separatrices = cl.Has("--separatrices");
+  const FieldTopology topology = ComputeTopology(field, !cl.Has("--no-cluster"), separatrices);
   if (cl.Has("--output"))
   {
     WriteField(topology.points, cl.Value("--output"));
   }
-  if (cl.Has("--separatrices"))
+  if (separatrices)
   {
     WriteField(topology.separatrices, cl.Value("--separatrices"));
   }
@@ -66,7 +68,9 @@ int Topology(const std::vector<std::string>& args)
       out["degenerate_points"].push_back({ { "id", k }, { "type", names->GetValue(k) },
         { "index", index->GetTuple1(k) }, { "x", x[0] }, { "y", x[1] } });
     }
-    out["separatrices"] = topology.separatrices->GetNumberOfLines();
+    out["separatrices"] = topology.separatrices
+      ? nlohmann::ordered_json(topology.separatrices->GetNumberOfLines())
+      : nlohmann::ordered_json(nullptr);
     std::cout << out.dump(2) << "\n";
     return 0;
   }

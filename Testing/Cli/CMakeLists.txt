@@ -87,11 +87,15 @@ tfd_cli_test(nan_mesh 1 "NaN or infinite coordinate"
 
 # tfd topology on the field cli.field writes.
 tfd_cli_test(topology_json 0 "\"degenerate_points\": \\[.*\"type\": \"center\".*\"separatrices\": [1-9][0-9]*"
+  ARGS topology "${out}/field.vti" --json --separatrices "${out}/seps_json.vtp")
+# Without --separatrices none are traced: null in the JSON.
+tfd_cli_test(topology_json_no_separatrices 0 "\"separatrices\": null"
   ARGS topology "${out}/field.vti" --json)
 tfd_cli_test(topology_files 0 "degenerate  [0-9]+: .*separatrices [0-9]+"
   ARGS topology "${out}/field.vti" --no-cluster -o "${out}/points.vtp" --separatrices "${out}/seps.vtp"
   FILES "${out}/points.vtp|${out}/seps.vtp")
-set_tests_properties(cli.topology_json cli.topology_files PROPERTIES FIXTURES_REQUIRED field_vti)
+set_tests_properties(cli.topology_json cli.topology_files cli.topology_json_no_separatrices
+  PROPERTIES FIXTURES_REQUIRED field_vti)
 tfd_cli_test(topology_help 0 "--no-cluster.*--json" ARGS topology --help)
 tfd_cli_test(topology_no_tensors 1 "no point tensors"
   ARGS topology "${data}/Meshes/disk.vtp" -o "${out}/bad11.vtp" NO_FILES "${out}/bad11.vtp")
