@@ -51,7 +51,7 @@ struct Box
 std::vector<Box> LabelBoxes(const Raster<int>& regions, int& maxLabel)
 {
   const int W = regions.width, H = regions.height;
-  const int stripes = std::max(1, std::min({ 4, cv::getNumThreads(), H }));
+  const int stripes = std::max(1, std::min({ 4, ParallelConcurrency(), H }));
   std::vector<std::vector<Box>> found(static_cast<std::size_t>(stripes));
   // A label is at most the number of pixels (labels are 1..K for K regions); one outside
   // [0, W H] is kept per stripe and reported after the stripes.
