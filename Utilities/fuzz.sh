@@ -5,15 +5,31 @@
 #
 #   Utilities/fuzz.sh [TARGET...]    targets: DesignFile StrokesFile RegionFile FieldFile (default all)
 #
-# TFD_FUZZ_SECONDS (default 60) is each target's time, TFD_JOBS (default 2) how many build jobs and
-# targets run at once. The corpus grows in build-fuzz/corpus/<target>/ from run to run; findings go
+# By default each target makes a fixed number of runs from a fixed seed (below); TFD_FUZZ_SECONDS
+# fuzzes each that long from a random seed instead. TFD_JOBS (default 2) is how many build jobs
+# and targets run at once. The corpus grows in build-fuzz/corpus/<target>/ from run to run; findings go
 # to build-fuzz/findings/<target>/. docs/internals/fuzzing.md says how to keep one as a regression.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build-fuzz"
 jobs=${TFD_JOBS:-2}
-seconds=${TFD_FUZZ_SECONDS:-60}
+# By default (as CI runs it) each target makes a fixed number of runs from a fixed seed: the same
+# binary then meets the same inputs on every machine and every run, so CI passes or fails
+# reproducibly (about a minute each here). TFD_FUZZ_SECONDS asks for exploration instead: that
+# long, from a random seed.
+if [ -n "${TFD_FUZZ_SECONDS:-}" ]; then
+  seconds=$TFD_FUZZ_SECONDS
+  budget() { echo "-max_total_time=$seconds -seed=0"; }
+else
+  seconds=180 # an upper bound only
+  budget() { # target: runs that take about a minute here
+    case $1 in
+      FieldFile) echo "-runs=40000 -seed=1 -max_total_time=$seconds" ;;
+      *) echo "-runs=200000 -seed=1 -max_total_time=$seconds" ;;
+    esac
+  }
+fi
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(DesignFile StrokesFile RegionFile FieldFile)
 
@@ -38,12 +54,12 @@ run_target() { # target
   [ ! -f "$root/Testing/Fuzz/$t.dict" ] || dict=(-dict="$root/Testing/Fuzz/$t.dict")
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     LSAN_OPTIONS=suppressions="$root/Testing/Fuzz/lsan.supp" \
-    "$build/bin/tfdFuzz$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    "$build/bin/tfdFuzz$t" $(budget "$t") -timeout=10 -rss_limit_mb=2048 \
     -malloc_limit_mb=1024 -max_len=8192 -print_final_stats=1 "${dict[@]}" \
     -artifact_prefix="$findings/" "$corpus" >"$build/fuzz-$t.log" 2>&1
 }
 
-echo "== fuzzing ${targets[*]}, ${seconds} s each, $jobs at a time"
+echo "== fuzzing ${targets[*]}, $jobs at a time ($(budget DesignFile) ...)"
 failed=()
 running=0
 for t in "${targets[@]}"; do

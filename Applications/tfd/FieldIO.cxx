@@ -1,5 +1,7 @@
 #include "FieldIO.h"
 
+#include "tfdXMLFieldCheck.h"
+
 #include "AtomicFile.h"
 #include "Error.h"
 
@@ -22,8 +24,6 @@
 #include "vtkXMLPolyDataReader.h"
 #include "vtkXMLPolyDataWriter.h"
 #include "vtkXMLWriter.h"
-#include "vtkXMLDataElement.h"
-#include "vtkXMLDataParser.h"
 
 #include <algorithm>
 #include <cctype>
@@ -172,48 +172,6 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   return mesh;
 }
 
-namespace
-{
-// VTK 9.1's XML readers crash (vtkXMLPolyDataReader::ReadArrayForCells) on a file one of whose
-// data sections names two arrays alike, so such a file is refused before they read it. Returns
-// what repeats ("CellData names two arrays Coefficients"), or nothing: a file the parser cannot
-// read is left to the reader, which reports it.
-std::string RepeatedArrayName(vtkXMLDataElement* element)
-{
-  std::set<std::string> names;
-  for (int i = 0; i < element->GetNumberOfNestedElements(); ++i)
-  {
-    vtkXMLDataElement* child = element->GetNestedElement(i);
-    const char* name = child->GetAttribute("Name");
-    if (child->GetName() && std::strcmp(child->GetName(), "DataArray") == 0 && name &&
-      !names.insert(name).second)
-    {
-      return std::string(element->GetName() ? element->GetName() : "a section") +
-        " names two arrays " + name;
-    }
-    const std::string nested = RepeatedArrayName(child);
-    if (!nested.empty())
-    {
-      return nested;
-    }
-  }
-  return {};
-}
-
-std::string RepeatedArrayName(const std::string& path)
-{
-  vtkNew<vtkXMLDataParser> parser;
-  ErrorCatcher ignored; // the reader reports a malformed file in its own words
-  ignored.Watch(parser);
-  parser->SetFileName(path.c_str());
-  if (!parser->Parse() || !parser->GetRootElement())
-  {
-    return {};
-  }
-  return RepeatedArrayName(parser->GetRootElement());
-}
-} // namespace
-
 vtkSmartPointer<vtkDataSet> ReadField(const std::string& path)
 {
   if (!std::ifstream(path))
@@ -233,10 +191,11 @@ vtkSmartPointer<vtkDataSet> ReadField(const std::string& path)
   {
     throw tfd::Error("field " + path + ": unknown format (expected .vti or .vtp)");
   }
-  const std::string repeated = RepeatedArrayName(path);
-  if (!repeated.empty())
+  std::ifstream xml(path, std::ios::binary);
+  const std::string problem = tfd::XMLFieldProblem(xml); // what VTK's readers would crash on
+  if (!problem.empty())
   {
-    throw tfd::Error("cannot read field " + path + ": " + repeated);
+    throw tfd::Error("cannot read field " + path + ": " + problem);
   }
   UpdateOrThrow(reader, "cannot read field " + path);
   vtkSmartPointer<vtkDataSet> data = vtkDataSet::SafeDownCast(reader->GetOutputDataObject(0));

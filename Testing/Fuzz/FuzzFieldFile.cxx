@@ -5,6 +5,7 @@
 // degenerate points of an accepted field, and the stroke-field readers (tfdPixelRaster,
 // tfdStrokeFieldIO) of reference and region images, spline poly data and stroke poly data.
 // VTK's parser is not TFD's code; what it rejects ends the input, what it accepts TFD must check.
+#include "tfdXMLFieldCheck.h"
 #include "FuzzTarget.h"
 
 #include "DegeneratePoints.h"
@@ -27,6 +28,7 @@
 #include "vtkXMLPolyDataReader.h"
 
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -34,36 +36,6 @@ namespace
 {
 // The harness bounds the work per input: degenerate points only on fields of up to 4096 points.
 constexpr vtkIdType MaximumTopologyPoints = 4096;
-
-// VTK 9.1's XML reader crashes (a null array in vtkXMLPolyDataReader::ReadArrayForCells) when
-// one data section names two arrays alike: VTK's bug, not TFD's, and one the fuzzer finds within
-// minutes. Such files are left out so that the fuzzer keeps looking for TFD's bugs
-// (docs/internals/fuzzing.md; the input is kept in regressions/FieldFile/).
-bool RepeatsAnArrayName(const std::string& text)
-{
-  std::set<std::string> names;
-  for (std::size_t at = text.find('<'); at != std::string::npos; at = text.find('<', at + 1))
-  {
-    const std::size_t end = text.find('>', at);
-    const std::string tag = text.substr(at, end == std::string::npos ? end : end - at);
-    if (tag.rfind("<DataArray", 0) != 0)
-    {
-      // Any other opening tag starts a new section (PointData, CellData, Points, Lines, ...).
-      if (tag.rfind("</", 0) != 0)
-      {
-        names.clear();
-      }
-      continue;
-    }
-    const std::size_t name = tag.find("Name=\"");
-    const std::size_t close = name == std::string::npos ? name : tag.find('"', name + 6);
-    if (close != std::string::npos && !names.insert(tag.substr(name + 6, close - name - 6)).second)
-    {
-      return true;
-    }
-  }
-  return false;
-}
 
 // What the tfd command reads: the data set, or null where VTK reported an error or read nothing
 // (ReadField's "cannot read field" and "has no points").
@@ -77,9 +49,10 @@ vtkSmartPointer<vtkDataSet> Read(const std::string& text)
     return true;
   }();
   (void)quiet;
-  if (RepeatsAnArrayName(text))
+  std::istringstream xml(text);
+  if (!tfd::XMLFieldProblem(xml).empty())
   {
-    return nullptr;
+    return nullptr; // what tfd's ReadField refuses before VTK's readers see it
   }
   vtkSmartPointer<vtkXMLReader> reader;
   if (text.find("ImageData") != std::string::npos)
