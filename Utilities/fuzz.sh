@@ -16,14 +16,14 @@ build="$root/build-fuzz"
 jobs=${TFD_JOBS:-2}
 # By default (as CI runs it) each target makes a fixed number of runs from a fixed seed: the same
 # binary then meets the same inputs on every machine and every run, so CI passes or fails
-# reproducibly (about a minute each here). TFD_FUZZ_SECONDS asks for exploration instead: that
+# reproducibly (20 to 40 s each here). TFD_FUZZ_SECONDS asks for exploration instead: that
 # long, from a random seed.
 if [ -n "${TFD_FUZZ_SECONDS:-}" ]; then
   seconds=$TFD_FUZZ_SECONDS
   budget() { echo "-max_total_time=$seconds -seed=0"; }
 else
   seconds=180 # an upper bound only
-  budget() { # target: runs that take about a minute here
+  budget() { # target: runs that take 20 to 40 s here
     case $1 in
       FieldFile) echo "-runs=40000 -seed=1 -max_total_time=$seconds" ;;
       *) echo "-runs=200000 -seed=1 -max_total_time=$seconds" ;;
