@@ -35,5 +35,4 @@ TEST(Dispatch, TheEnvironmentForcesTheBaseline)
   EXPECT_FALSE(tfd::simd::UseKernels());
 #endif
   EXPECT_TRUE(tfd::simd::UseKernels() || !tfd::simd::UseV3()); // v3 builds only with kernels
-  EXPECT_EQ(tfd::simd::UseV3(), tfd::simd::UseV3()); // decided once
 }

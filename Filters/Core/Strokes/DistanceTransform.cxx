@@ -18,15 +18,14 @@ namespace
 // A column distance no source gives (larger than any real one, and still exact plus one).
 constexpr float NoSource = 1e30f;
 
-// Stripes of [begin, end) in parallel, a few per thread so that uneven stripes still balance;
-// f(first, last) gets a half-open range.
+// Stripes of [begin, end) in parallel (ParallelFor makes a few per thread, so that uneven
+// stripes still balance); f(first, last) gets a half-open range.
 template <typename F>
 void ForStripes(int begin, int end, F f)
 {
-  const int stripes = std::max(1, std::min(end - begin, 4 * ParallelConcurrency()));
   ParallelFor(begin, end, [&f](std::int64_t first, std::int64_t last) {
     f(static_cast<int>(first), static_cast<int>(last));
-  }, std::max(1, (end - begin) / stripes));
+  });
 }
 
 // One row: the column distances g (NoSource where a column has none) in, the distances out.
