@@ -54,6 +54,7 @@ endif ()
 
 # VTK modules.
 add_executable(tfdFilterTests
+  Common/TestXMLFieldCheck.cxx
   Design/TestDesignField.cxx
   Editing/TestEditingFilters.cxx
   LineSingularity/TestStrokeFieldFilters.cxx

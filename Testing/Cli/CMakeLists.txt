@@ -102,6 +102,9 @@ tfd_cli_test(topology_no_tensors 1 "no point tensors"
 # A file VTK 9.1's reader would crash on (two cell arrays of one name, found by the fuzzer).
 tfd_cli_test(topology_repeated_array_name 1 "CellData names two arrays Coefficients"
   ARGS topology "${PROJECT_SOURCE_DIR}/Testing/Fuzz/regressions/FieldFile/vtk_repeated_cell_array_name.vtp")
+# One whose NumberOfComponents overflows: VTK 9.1's reader loops on it.
+tfd_cli_test(topology_overflowing_components 1 "NumberOfComponents .* is not an integer from 1 to 1024"
+  ARGS topology "${PROJECT_SOURCE_DIR}/Testing/Fuzz/regressions/FieldFile/vtk_overflowing_component_count.vtp")
 tfd_cli_test(topology_missing_field 1 "cannot open field"
   ARGS topology "${data}/missing.vti")
 tfd_cli_test(topology_unknown_format 1 "unknown format \\(expected .vti or .vtp\\)"
