@@ -1,24 +1,32 @@
 #!/usr/bin/env bash
 # Builds TFD's libFuzzer targets (Testing/Fuzz) with clang, ASan and UBSan in build-fuzz/, and runs
-# each for a bounded time on its seeds. Any finding (crash, sanitizer report, other exception,
-# hang, memory blow-up) fails the script, which prints how to reproduce it.
+# each on its seeds. Any finding (crash, sanitizer report, other exception, hang, memory blow-up)
+# fails the script, which prints how to reproduce it.
 #
-#   Utilities/fuzz.sh [TARGET...]    targets: DesignFile StrokesFile RegionFile FieldFile (default all)
+#   Utilities/fuzz.sh [--replay] [TARGET...]   targets: DesignFile StrokesFile RegionFile FieldFile
+#                                              (default all)
 #
-# By default each target makes a fixed number of runs from a fixed seed (below); TFD_FUZZ_SECONDS
-# fuzzes each that long from a random seed instead. TFD_JOBS (default 2) is how many build jobs
-# and targets run at once. The corpus grows in build-fuzz/corpus/<target>/ from run to run; findings go
-# to build-fuzz/findings/<target>/. docs/internals/fuzzing.md says how to keep one as a regression.
+# By default each target fuzzes: a fixed number of runs (20 to 40 s each here) from a fixed seed,
+# or, with TFD_FUZZ_SECONDS, that long from a random seed. Which inputs a run meets still varies
+# from machine to machine and run to run (the order a directory lists its seeds in, threads), so
+# a run can find what the last did not. --replay, as CI runs it, only runs each seed and kept
+# regression once under the same sanitizers and limits: it passes or fails the same way
+# everywhere. TFD_JOBS (default 2) is how many build jobs and targets run at once. The corpus grows in
+# build-fuzz/corpus/<target>/ from run to run; findings go to build-fuzz/findings/<target>/.
+# docs/internals/fuzzing.md says how to keep one as a regression.
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build-fuzz"
 jobs=${TFD_JOBS:-2}
-# By default (as CI runs it) each target makes a fixed number of runs from a fixed seed: the same
-# binary then meets the same inputs on every machine and every run, so CI passes or fails
-# reproducibly (20 to 40 s each here). TFD_FUZZ_SECONDS asks for exploration instead: that
-# long, from a random seed.
-if [ -n "${TFD_FUZZ_SECONDS:-}" ]; then
+replay=
+if [ "${1:-}" = --replay ]; then
+  replay=1
+  shift
+fi
+if [ -n "$replay" ]; then
+  budget() { echo "-runs=0"; } # the corpus once, nothing more
+elif [ -n "${TFD_FUZZ_SECONDS:-}" ]; then
   seconds=$TFD_FUZZ_SECONDS
   budget() { echo "-max_total_time=$seconds -seed=0"; }
 else
@@ -46,6 +54,10 @@ cmake --build "$build" -j "$jobs" --target "${targets[@]/#/tfdFuzz}"
 # asks for more memory is a blow-up. Both are findings.
 run_target() { # target
   local t=$1 corpus="$build/corpus/$1" findings="$build/findings/$1"
+  if [ -n "$replay" ]; then # the seeds and regressions only, not what earlier runs added
+    corpus="$build/replay/$1"
+    rm -rf "$corpus"
+  fi
   mkdir -p "$corpus" "$findings"
   xargs -d '\n' cp -t "$corpus" <"$build/Testing/Fuzz/$t.seeds"
   local kept="$root/Testing/Fuzz/regressions/$t"

@@ -81,4 +81,6 @@ configure "$root/build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTFD_SIMD=OFF \
 cd "$root/build-tsan"
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ctest --output-on-failure -j "$jobs" -L core
 
-"$root/Utilities/fuzz.sh"
+# The fuzz targets, built with clang and libFuzzer, on their seeds and kept regressions
+# (Utilities/fuzz.sh without --replay fuzzes; see docs/internals/fuzzing.md).
+"$root/Utilities/fuzz.sh" --replay
