@@ -12,6 +12,7 @@ add_executable(tfdCoreTests
   Core/TestDispatch.cxx
   Core/TestDistanceTransform.cxx
   Core/TestEditing.cxx
+  Core/TestExactDesign.cxx
   Core/TestFieldCombination.cxx
   Core/TestHyperstreamlines.cxx
   Core/TestIBFV.cxx

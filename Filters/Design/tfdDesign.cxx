@@ -137,6 +137,22 @@ double tfdDesign::GetDecay() const
   return this->Design->decay;
 }
 
+void tfdDesign::SetCombine(const char* combine)
+{
+  if (!combine || !tfd::ParseCombination(combine, this->Design->combine))
+  {
+    this->Fail(std::string("SetCombine: unknown combination '") + (combine ? combine : "") +
+      "' (expected sum or exact)");
+    return;
+  }
+  this->Modified();
+}
+
+const char* tfdDesign::GetCombine() const
+{
+  return tfd::CombinationName(this->Design->combine);
+}
+
 int tfdDesign::AddElement(const char* type, double x, double y)
 {
   tfd::DesignElement e;
@@ -340,6 +356,7 @@ void tfdDesign::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Resolution: (" << this->Design->domain.resolution[0] << ", "
      << this->Design->domain.resolution[1] << ")\n";
   os << indent << "Decay: " << this->Design->decay << "\n";
+  os << indent << "Combine: " << this->GetCombine() << "\n";
   os << indent << "NumberOfElements: " << this->Design->elements.size() << "\n";
   os << indent << "TotalIndex: " << this->GetTotalIndex() << "\n";
 }

@@ -90,6 +90,16 @@ public:
 
   ///@{
   /**
+   * How the elements' basis fields combine: "sum" (paper 1's plain sum, the default) or
+   * "exact", where every singular element's centre is a degenerate point of its own index and
+   * type (docs/design-elements.md). SetCombine reports an unknown name and keeps the old one.
+   */
+  void SetCombine(const char* combine);
+  const char* GetCombine() const;
+  ///@}
+
+  ///@{
+  /**
    * Add an element: type is one of "wedge", "trisector", "node", "center", "saddle",
    * "regular", "order". Return its index, or -1 (with an error) for an unknown type.
    * The element starts with rotation 0, scale 1, the design's decay, direction (1, 0) and

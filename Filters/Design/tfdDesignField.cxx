@@ -133,6 +133,11 @@ int tfdDesignField::RequestData(
       return 0;
     }
   }
+  if (const std::string why = tfd::ValidateCombination(design); !why.empty())
+  {
+    vtkErrorMacro(<< "design: " << why);
+    return 0;
+  }
 
   // 1. Where to sample.
   tfd::PlanarDomain samples;

@@ -103,6 +103,18 @@ TEST(DesignFile, RoundTrips)
   EXPECT_DOUBLE_EQ(tfd::TotalIndex(again), 1.0);
 }
 
+TEST(DesignFile, CombineReadsAndRoundTrips)
+{
+  EXPECT_EQ(tfd::ParseDesign(Wrap(R"({"type": "node"})")).combine, tfd::Combination::Sum);
+  const tfd::Design d = tfd::ParseDesign(Wrap(R"({"type": "node"})", R"("combine": "exact", )"));
+  EXPECT_EQ(d.combine, tfd::Combination::Exact);
+  EXPECT_EQ(tfd::ParseDesign(tfd::WriteDesign(d)).combine, tfd::Combination::Exact);
+  EXPECT_NE(tfd::WriteDesign(d).find(R"("combine": "exact")"), std::string::npos);
+  // A plain sum writes no key: files written before "combine" existed read back unchanged.
+  EXPECT_EQ(tfd::WriteDesign(tfd::ParseDesign(Wrap(R"({"type": "node"})"))).find("combine"),
+    std::string::npos);
+}
+
 struct BadCase
 {
   const char* json;
@@ -186,6 +198,12 @@ const BadCase BadCases[] = {
     "domain.resolution[0]: expected an integer" },
   { R"({"format": "tfd-design", "version": 1, "elements": [{"type": "wedge", "scale": 1e999}]})",
     "malformed JSON" },
+  { R"({"format": "tfd-design", "version": 1, "combine": "exakt", "elements": []})",
+    "combine: unknown combination 'exakt' (expected \"sum\" or \"exact\")" },
+  { R"({"format": "tfd-design", "version": 1, "combine": 1, "elements": []})",
+    "combine: expected a string, got number" },
+  { R"({"format": "tfd-design", "version": 1, "combine": "exact", "elements": [{"type": "node"}, {"type": "wedge"}]})",
+    "elements: elements 0 and 1 are both singular at (0, 0)" },
 };
 
 INSTANTIATE_TEST_SUITE_P(Documents, BadDesign, ::testing::ValuesIn(BadCases));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <utility>
 
 namespace tfd
 {
@@ -46,6 +47,27 @@ double CutoffRadius(double c, int n, double d, double tol)
     (excess(mid) > 0.0 ? lo : hi) = mid;
   }
   return hi;
+}
+
+double Distance(const DesignElement& a, const DesignElement& b)
+{
+  return std::hypot(a.center[0] - b.center[0], a.center[1] - b.center[1]);
+}
+
+// ||A| - |B|| and |A| + |B| of a term: the least and the most |A zeta^N + B conj(zeta)^N| / r^N.
+std::pair<double, double> Strength(const BasisTerm& t)
+{
+  const Complex p(t.pr, t.pi), q(t.qr, t.qi), i(0.0, 1.0);
+  const double a = std::abs(0.5 * (p - i * q)), b = std::abs(0.5 * (p + i * q));
+  return { std::abs(a - b), a + b };
+}
+
+// The largest r^N exp(-d r^2) for r in [lo, hi]: it rises up to r = sqrt(N / (2d)), then falls.
+double PeakWeight(int n, double d, double lo, double hi)
+{
+  const double peak = d > 0.0 ? std::sqrt(n / (2.0 * d)) : hi;
+  const double r = std::clamp(peak, lo, hi);
+  return std::pow(r, n) * std::exp(-d * r * r);
 }
 
 BasisTerm Compile(const Design& design, const DesignElement& e, double tolerance)
@@ -192,20 +214,134 @@ Grid DomainGrid(const Domain& domain)
   return g;
 }
 
+double IsolationFactor::operator()(double zx, double zy) const
+{
+  const double t = (zx * zx + zy * zy) * this->inverseRadius2;
+  double tp = t;
+  for (int k = 1; k < this->power; ++k)
+  {
+    tp *= t;
+  }
+  return -std::expm1(-tp); // exactly 1 once tp > 37
+}
+
 BasisField::BasisField(const Design& design, double tolerance)
 {
-  this->Terms_.reserve(design.elements.size());
-  for (const DesignElement& e : design.elements)
+  const std::vector<DesignElement>& elements = design.elements;
+  this->Terms_.reserve(elements.size());
+  for (const DesignElement& e : elements)
   {
     this->Terms_.push_back(Compile(design, e, tolerance));
   }
+  if (design.combine != Combination::Exact)
+  {
+    return;
+  }
+  // 2^-60: where exp(-t^p) is below it, 1 - exp(-t^p) rounds to 1.
+  const double logOne = 60.0 * std::log(2.0);
+  const std::size_t n = elements.size();
+  std::vector<double> rho(n, 0.0);
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const double d = Distance(elements[j], elements[k]);
+      if (d > 0.0)
+      {
+        nearest = std::min(nearest, d);
+      }
+    }
+    const double decay = this->Terms_[j].decay;
+    rho[j] = std::min(0.5 * nearest, decay > 0.0 ? 1.0 / std::sqrt(decay) : nearest);
+  }
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    if (!IsSingular(elements[j].type) || std::isinf(rho[j]))
+    {
+      continue; // no other centre: nothing else to keep away
+    }
+    const BasisTerm& own = this->Terms_[j];
+    const double r = IsolationDisk * rho[j]; // the disk where j must be alone
+    // Within the disk, every other term is at most `others`, and the other factors at least
+    // `floor` (each is 1 - exp(-t^p) >= 1 - exp(-t) there, as t >= 1).
+    double others = 0.0, floor = 1.0;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const double d = Distance(elements[j], elements[k]);
+      if (k == j)
+      {
+        continue;
+      }
+      const BasisTerm& t = this->Terms_[k];
+      others += Strength(t).second * PeakWeight(t.order, t.decay, std::max(0.0, d - r), d + r);
+      if (IsSingular(elements[k].type) && !std::isinf(rho[k]))
+      {
+        floor *= -std::expm1(-std::pow(std::max(0.0, d - r) / rho[k], 2.0));
+      }
+    }
+    // j's own pattern is at least (|A| - |B|) r^N exp(-d r^2) * floor on the disk's rim, and the
+    // others times m_j at most others * (r / rho)^2p: the smallest p that keeps them below a
+    // sixteenth of it leaves c_j the only zero in the disk, with a margin for the piecewise-linear
+    // field (and the field smooth: p > N / 2 at least).
+    const double mine = Strength(own).first * std::pow(r, own.order) *
+      std::exp(-own.decay * r * r) * floor;
+    int power = own.order / 2 + 1;
+    if (others > 0.0 && mine > 0.0)
+    {
+      power = std::max(power, static_cast<int>(std::ceil(std::log(16.0 * others / mine) / (-2.0 * std::log(IsolationDisk)))));
+    }
+    IsolationFactor f;
+    f.x0 = own.x0;
+    f.y0 = own.y0;
+    f.inverseRadius2 = 1.0 / (rho[j] * rho[j]);
+    f.power = std::min(power, MaximumIsolationPower);
+    f.cutoffRadius = rho[j] * std::pow(logOne, 0.5 / f.power);
+    this->Terms_[j].factor = static_cast<int>(this->Factors_.size());
+    this->Factors_.push_back(f);
+  }
 }
 
-void BasisField::Evaluate(double x, double y, double& u, double& v) const
+namespace
+{
+// The isolation factors whose box holds (x, y), ascending, as (factor, value) pairs.
+void PointFactors(const std::vector<IsolationFactor>& factors, double x, double y,
+  std::vector<std::pair<int, double>>& active)
+{
+  active.clear();
+  for (std::size_t j = 0; j < factors.size(); ++j)
+  {
+    const IsolationFactor& f = factors[j];
+    const double zx = x - f.x0;
+    const double zy = y - f.y0;
+    if (std::abs(zx) <= f.cutoffRadius && std::abs(zy) <= f.cutoffRadius)
+    {
+      active.emplace_back(static_cast<int>(j), f(zx, zy));
+    }
+  }
+}
+
+// The product of the active factors but `own`, in ascending order.
+double OtherFactors(const std::vector<std::pair<int, double>>& active, int own)
+{
+  double product = 1.0;
+  for (const std::pair<int, double>& f : active)
+  {
+    if (f.first != own)
+    {
+      product *= f.second;
+    }
+  }
+  return product;
+}
+
+void EvaluateWith(const BasisField& field, double x, double y, double& u, double& v,
+  std::vector<std::pair<int, double>>& active)
 {
   u = 0.0;
   v = 0.0;
-  for (const BasisTerm& t : this->Terms_)
+  PointFactors(field.Factors(), x, y, active);
+  for (const BasisTerm& t : field.Terms())
   {
     const double zx = x - t.x0;
     const double zy = y - t.y0;
@@ -213,20 +349,32 @@ void BasisField::Evaluate(double x, double y, double& u, double& v) const
     {
       continue;
     }
-    const double g = std::exp(-t.decay * (zx * zx + zy * zy));
+    double g = std::exp(-t.decay * (zx * zx + zy * zy));
+    if (!active.empty())
+    {
+      g *= OtherFactors(active, t.factor);
+    }
     double re, im;
     Power(zx, zy, t.order, re, im);
     u += g * (t.pr * re + t.qr * im);
     v += g * (t.pi * re + t.qi * im);
   }
 }
+} // namespace
+
+void BasisField::Evaluate(double x, double y, double& u, double& v) const
+{
+  std::vector<std::pair<int, double>> active;
+  EvaluateWith(*this, x, y, u, v, active);
+}
 
 void BasisField::EvaluatePoints(
   const double* xy, std::size_t n, std::size_t stride, double* u, double* v) const
 {
+  std::vector<std::pair<int, double>> active;
   for (std::size_t k = 0; k < n; ++k)
   {
-    this->Evaluate(xy[k * stride], xy[k * stride + 1], u[k], v[k]);
+    EvaluateWith(*this, xy[k * stride], xy[k * stride + 1], u[k], v[k], active);
   }
 }
 
@@ -244,26 +392,58 @@ GridSampler::GridSampler(const BasisField& field, const Grid& grid)
   const double sx = grid.spacing[0];
   this->Spans.resize(terms.size());
   this->ColumnWeights.resize(terms.size() * static_cast<std::size_t>(nx));
+  // The columns within radius r of x0.
+  auto columns = [&](double x0, double r) {
+    if (std::isinf(r))
+    {
+      return Span{ 0, nx };
+    }
+    const double lo = std::ceil((x0 - r - grid.origin[0]) / sx);
+    const double hi = std::floor((x0 + r - grid.origin[0]) / sx) + 1.0;
+    return Span{ static_cast<int>(std::clamp(lo, 0.0, static_cast<double>(nx))),
+      static_cast<int>(std::clamp(hi, 0.0, static_cast<double>(nx))) };
+  };
+  for (const IsolationFactor& f : field.Factors())
+  {
+    this->FactorSpans.push_back(columns(f.x0, f.cutoffRadius));
+  }
   for (std::size_t k = 0; k < terms.size(); ++k)
   {
     const BasisTerm& t = terms[k];
     Span& s = this->Spans[k];
-    if (std::isinf(t.cutoffRadius))
-    {
-      s = { 0, nx };
-    }
-    else
-    {
-      const double lo = std::ceil((t.x0 - t.cutoffRadius - grid.origin[0]) / sx);
-      const double hi = std::floor((t.x0 + t.cutoffRadius - grid.origin[0]) / sx) + 1.0;
-      s.begin = static_cast<int>(std::clamp(lo, 0.0, static_cast<double>(nx)));
-      s.end = static_cast<int>(std::clamp(hi, 0.0, static_cast<double>(nx)));
-    }
+    s = columns(t.x0, t.cutoffRadius);
     double* row = this->ColumnWeights.data() + k * nx;
     for (int i = s.begin; i < s.end; ++i)
     {
       const double zx = grid.origin[0] + i * sx - t.x0;
       row[i] = std::exp(-t.decay * zx * zx);
+    }
+  }
+}
+
+void GridSampler::EvaluateFactors(double y, std::vector<double>& values,
+  std::vector<double>& product, std::vector<int>& active) const
+{
+  const std::vector<IsolationFactor>& factors = this->Field.Factors();
+  const Grid& grid = this->Grid_;
+  const int nx = grid.size[0];
+  std::fill(product.begin(), product.end(), 1.0);
+  active.clear();
+  for (std::size_t f = 0; f < factors.size(); ++f)
+  {
+    const IsolationFactor& m = factors[f];
+    const Span& s = this->FactorSpans[f];
+    const double zy = y - m.y0;
+    if (std::abs(zy) > m.cutoffRadius || s.begin >= s.end)
+    {
+      continue;
+    }
+    active.push_back(static_cast<int>(f));
+    double* row = values.data() + f * static_cast<std::size_t>(nx);
+    for (int i = s.begin; i < s.end; ++i)
+    {
+      row[i] = m(grid.origin[0] + i * grid.spacing[0] - m.x0, zy);
+      product[i] *= row[i];
     }
   }
 }
@@ -274,6 +454,11 @@ void GridSampler::EvaluateRows(int rowBegin, int rowEnd, double* u, double* v) c
   const Grid& grid = this->Grid_;
   const int nx = grid.size[0];
   const double sx = grid.spacing[0];
+  // Exact designs: the isolation factors of the row, their product, and each term's weights.
+  const bool exact = !this->Field.Factors().empty();
+  std::vector<double> values(exact ? this->Field.Factors().size() * nx : 0);
+  std::vector<double> product(exact ? nx : 0), weights(exact ? nx : 0);
+  std::vector<int> active;
   for (int j = rowBegin; j < rowEnd; ++j)
   {
     double* ur = u + static_cast<std::size_t>(j) * nx;
@@ -281,6 +466,10 @@ void GridSampler::EvaluateRows(int rowBegin, int rowEnd, double* u, double* v) c
     std::fill(ur, ur + nx, 0.0);
     std::fill(vr, vr + nx, 0.0);
     const double y = grid.origin[1] + j * grid.spacing[1];
+    if (exact)
+    {
+      this->EvaluateFactors(y, values, product, active);
+    }
     for (std::size_t k = 0; k < terms.size(); ++k)
     {
       const BasisTerm& t = terms[k];
@@ -292,8 +481,36 @@ void GridSampler::EvaluateRows(int rowBegin, int rowEnd, double* u, double* v) c
       }
       const double ey = std::exp(-t.decay * zy * zy);
       const double zx0 = grid.origin[0] + s.begin * sx - t.x0;
-      AccumulateRow(t, this->ColumnWeights.data() + k * nx + s.begin, ey, zx0, sx, zy,
-        s.end - s.begin, ur + s.begin, vr + s.begin);
+      const double* ex = this->ColumnWeights.data() + k * nx;
+      if (exact && !active.empty())
+      {
+        // Every other factor: the row's product, except within the term's own factor's span,
+        // where the product is taken again without it.
+        for (int i = s.begin; i < s.end; ++i)
+        {
+          weights[i] = ex[i] * product[i];
+        }
+        if (t.factor >= 0 && std::count(active.begin(), active.end(), t.factor))
+        {
+          const Span& own = this->FactorSpans[t.factor];
+          for (int i = std::max(s.begin, own.begin); i < std::min(s.end, own.end); ++i)
+          {
+            double others = 1.0;
+            for (int f : active)
+            {
+              const Span& fs = this->FactorSpans[f];
+              if (f != t.factor && i >= fs.begin && i < fs.end)
+              {
+                others *= values[static_cast<std::size_t>(f) * nx + i];
+              }
+            }
+            weights[i] = ex[i] * others;
+          }
+        }
+        ex = weights.data();
+      }
+      AccumulateRow(t, ex + s.begin, ey, zx0, sx, zy, s.end - s.begin, ur + s.begin,
+        vr + s.begin);
     }
   }
 }

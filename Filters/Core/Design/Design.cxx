@@ -49,6 +49,47 @@ std::string ValidateDomain(const Domain& d, long long maxPoints)
   return why.str();
 }
 
+const char* CombinationName(Combination combination)
+{
+  return combination == Combination::Exact ? "exact" : "sum";
+}
+
+bool ParseCombination(const std::string& name, Combination& combination)
+{
+  for (Combination c : { Combination::Sum, Combination::Exact })
+  {
+    if (name == CombinationName(c))
+    {
+      combination = c;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string ValidateCombination(const Design& design)
+{
+  if (design.combine != Combination::Exact)
+  {
+    return {};
+  }
+  const std::vector<DesignElement>& e = design.elements;
+  for (std::size_t i = 0; i < e.size(); ++i)
+  {
+    for (std::size_t j = i + 1; j < e.size() && IsSingular(e[i].type); ++j)
+    {
+      if (IsSingular(e[j].type) && e[i].center == e[j].center)
+      {
+        std::ostringstream why;
+        why << "elements " << i << " and " << j << " are both singular at (" << e[i].center[0]
+            << ", " << e[i].center[1] << "): combined exact, each needs a centre of its own";
+        return why.str();
+      }
+    }
+  }
+  return {};
+}
+
 double TotalIndex(const Design& design)
 {
   double sum = 0.0;

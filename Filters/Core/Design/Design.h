@@ -1,6 +1,7 @@
 // Design: a replayable recipe for a planar tensor field: a sampling domain, a default decay and a
 // list of design elements (paper 1, section VI-A). The field is the sum of the elements' basis
-// fields (BasisField.h).
+// fields, or, combined "exact", a sum in which each singular element is alone near its centre
+// (BasisField.h).
 #ifndef tfd_Design_h
 #define tfd_Design_h
 
@@ -41,9 +42,23 @@ struct FieldEdit
   std::array<double, 2> second = { 0.0, 0.0 };
 };
 
+/// How the elements' basis fields make the field.
+enum class Combination
+{
+  Sum,  ///< paper 1's plain sum (the default)
+  Exact ///< every singular element's centre is a degenerate point of its index and pattern
+};
+
+/// "sum", "exact".
+const char* CombinationName(Combination combination);
+
+/// Inverse of CombinationName; false for an unknown name.
+bool ParseCombination(const std::string& name, Combination& combination);
+
 struct Design
 {
   std::string name; ///< free text, optional
+  Combination combine = Combination::Sum;
   Domain domain;
   double decay = 1.0; ///< default decay d for elements that do not set their own; >= 0
   std::vector<DesignElement> elements;
@@ -53,6 +68,10 @@ struct Design
 /// Empty if the domain is usable; otherwise why not (non-finite or empty bounds, fewer than two
 /// points along an axis, more than maxPoints points in all).
 std::string ValidateDomain(const Domain& domain, long long maxPoints);
+
+/// Empty if the elements can be combined as the design asks; otherwise why not (exact: two
+/// singular elements share a centre, where neither could be alone).
+std::string ValidateCombination(const Design& design);
 
 /// The decay that applies to one element of a design.
 inline double EffectiveDecay(const Design& design, const DesignElement& element)

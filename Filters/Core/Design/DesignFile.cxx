@@ -339,7 +339,8 @@ Design ParseDesign(const std::string& text)
   {
     Fail("", std::string("expected a JSON object, got ") + KindOf(j));
   }
-  CheckKeys(j, "", { "format", "version", "name", "domain", "decay", "elements", "edits" }, "");
+  CheckKeys(
+    j, "", { "format", "version", "name", "combine", "domain", "decay", "elements", "edits" }, "");
   if (!j.contains("format") || j["format"] != "tfd-design")
   {
     Fail("format", "expected \"tfd-design\"");
@@ -362,6 +363,16 @@ Design ParseDesign(const std::string& text)
   if (j.contains("name"))
   {
     d.name = j["name"].get<std::string>();
+  }
+  if (j.contains("combine"))
+  {
+    const Json& c = j["combine"];
+    if (!c.is_string() || !ParseCombination(c.get<std::string>(), d.combine))
+    {
+      Fail("combine", (c.is_string() ? "unknown combination '" + c.get<std::string>() + "'"
+                                     : std::string("expected a string, got ") + KindOf(c)) +
+          " (expected \"sum\" or \"exact\")");
+    }
   }
   if (j.contains("domain"))
   {
@@ -396,6 +407,11 @@ Design ParseDesign(const std::string& text)
       d.edits.push_back(ParseEdit(edits[i], "edits[" + std::to_string(i) + "]"));
     }
   }
+  const std::string why = ValidateCombination(d);
+  if (!why.empty())
+  {
+    Fail("elements", why);
+  }
   return d;
 }
 
@@ -407,6 +423,10 @@ std::string WriteDesign(const Design& d)
   if (!d.name.empty())
   {
     j["name"] = d.name;
+  }
+  if (d.combine != Combination::Sum)
+  {
+    j["combine"] = CombinationName(d.combine);
   }
   j["domain"]["bounds"] = d.domain.bounds;
   j["domain"]["resolution"] = d.domain.resolution;
