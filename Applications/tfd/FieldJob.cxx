@@ -55,7 +55,8 @@ void PrintSummary(std::ostream& os, const tfd::Design& design, vtkDataSet* field
     sep = ", ";
   }
   os << " (total index " << (tfd::TotalIndex(design) > 0 ? "+" : "")
-     << tfd::TotalIndex(design) << ")\n";
+     << tfd::TotalIndex(design)
+     << (design.combine == tfd::Combination::Exact ? ", combined exact" : "") << ")\n";
   double b[6];
   field->GetBounds(b);
   os << "  domain      [" << b[0] << ", " << b[1] << "] x [" << b[2] << ", " << b[3] << "]\n";
@@ -118,6 +119,17 @@ void PrintTopologySummary(std::ostream& os, const FieldTopology& topology)
     sep = ", ";
   }
   os << " (index sum " << (sum > 0 ? "+" : "") << sum << ")\n";
+  vtkDataArray* element = p->GetPointData()->GetArray(tfd::arrays::ElementId);
+  vtkIdType designed = 0;
+  for (vtkIdType k = 0; element && k < p->GetNumberOfPoints(); ++k)
+  {
+    designed += element->GetTuple1(k) >= 0;
+  }
+  if (designed > 0)
+  {
+    os << "  designed    " << designed << " at their elements' centres, "
+       << p->GetNumberOfPoints() - designed << " induced\n";
+  }
   if (topology.separatrices)
   {
     os << "  separatrices " << topology.separatrices->GetNumberOfLines() << "\n";

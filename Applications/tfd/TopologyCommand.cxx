@@ -4,6 +4,7 @@
 #include "CommandLine.h"
 #include "FieldIO.h"
 #include "FieldJob.h"
+#include "tfdTensorArrays.h"
 
 #include "Error.h"
 
@@ -29,14 +30,15 @@ int Topology(const std::vector<std::string>& args)
     "separatrices from its wedges and trisectors (docs/topology.md).");
   cl.Positional("FIELD", "a .vti image or .vtp planar triangle mesh with point tensors");
   cl.Option("-o", "--output", 1, "POINTS.vtp", "write the degenerate points (vertices with "
-                                               "TensorIndex, Type, TypeName, CellId)");
+                                               "TensorIndex, Type, TypeName, CellId, ElementId)");
   cl.Option("", "--separatrices", 1, "SEPS.vtp",
     "trace the separatrices and write them (polylines with SeedPointId, Family, Termination)");
   cl.Option("", "--no-cluster", 0, "",
     "report every first-order point instead of merging clusters into higher-order points");
   cl.Option("", "--json", 0, "",
-    "print {\"degenerate_points\": [{\"id\", \"type\", \"index\", \"x\", \"y\"}, ...], "
-    "\"separatrices\": N}\n      instead of the summary (N is null without --separatrices)");
+    "print {\"degenerate_points\": [{\"id\", \"type\", \"index\", \"x\", \"y\", \"element\"}, ...], "
+    "\"separatrices\": N}\n      instead of the summary (element: the design element whose "
+    "centre the point is, -1 if induced;\n      N is null without --separatrices)");
   if (!cl.Parse(args))
   {
     return 0;
@@ -59,6 +61,7 @@ int Topology(const std::vector<std::string>& args)
     vtkPolyData* p = topology.points;
     auto* names = vtkStringArray::SafeDownCast(p->GetPointData()->GetAbstractArray("TypeName"));
     vtkDataArray* index = p->GetPointData()->GetArray("TensorIndex");
+    vtkDataArray* element = p->GetPointData()->GetArray(tfd::arrays::ElementId);
     nlohmann::ordered_json out;
     out["degenerate_points"] = nlohmann::ordered_json::array();
     for (vtkIdType k = 0; k < p->GetNumberOfPoints(); ++k)
@@ -66,7 +69,8 @@ int Topology(const std::vector<std::string>& args)
       double x[3];
       p->GetPoint(k, x);
       out["degenerate_points"].push_back({ { "id", k }, { "type", names->GetValue(k) },
-        { "index", index->GetTuple1(k) }, { "x", x[0] }, { "y", x[1] } });
+        { "index", index->GetTuple1(k) }, { "x", x[0] }, { "y", x[1] },
+        { "element", static_cast<int>(element->GetTuple1(k)) } });
     }
     out["separatrices"] = topology.separatrices
       ? nlohmann::ordered_json(topology.separatrices->GetNumberOfLines())

@@ -33,6 +33,11 @@ constexpr const char* Tensors = "Tensors";
 constexpr const char* MajorEigenvector = "MajorEigenvector";
 constexpr const char* MinorEigenvector = "MinorEigenvector";
 constexpr const char* Anisotropy = "Anisotropy";
+/// Field data of a designed field: every design element's centre (x, y, 0) and tensor index.
+constexpr const char* ElementCenter = "ElementCenter";
+constexpr const char* ElementIndex = "ElementIndex";
+/// Point data of degenerate points: the element whose centre the point is, -1 if induced.
+constexpr const char* ElementId = "ElementId";
 }
 
 /**

@@ -13,9 +13,12 @@
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -284,6 +287,19 @@ int tfdDesignField::RequestData(
                      "orders or scales, or raise the decay");
     return 0;
   }
+  // 6. Where the elements are, so that topology filters can tell designed points from induced.
+  vtkNew<vtkDoubleArray> centers;
+  centers->SetName(tfd::arrays::ElementCenter);
+  centers->SetNumberOfComponents(3);
+  vtkNew<vtkDoubleArray> indices;
+  indices->SetName(tfd::arrays::ElementIndex);
+  for (const tfd::DesignElement& e : design.elements)
+  {
+    centers->InsertNextTuple3(e.center[0], e.center[1], 0.0);
+    indices->InsertNextValue(tfd::ElementIndex(e));
+  }
+  output->GetFieldData()->AddArray(centers);
+  output->GetFieldData()->AddArray(indices);
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -7,6 +7,7 @@
 #include "TriangleMesh.h"
 
 #include "vtkCellData.h"
+#include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkDataArray.h"
@@ -178,6 +179,7 @@ int tfdFieldEdit::RequestData(
   output->CopyStructure(input);
   output->GetPointData()->PassData(input->GetPointData());
   output->GetCellData()->PassData(input->GetCellData());
+  output->GetFieldData()->PassData(input->GetFieldData()); // the design's element centres
   if (!tfd::AddTensorFieldArrays(output->GetPointData(), static_cast<vtkIdType>(n), u.data(),
         v.data(), t.data()))
   {

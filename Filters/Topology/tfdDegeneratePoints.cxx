@@ -1,11 +1,15 @@
 #include "tfdDegeneratePoints.h"
 
+#include "tfdTensorArrays.h"
 #include "tfdTensorFieldInput.h"
 
 #include "DegeneratePoints.h"
+#include "DesignedPoints.h"
 
 #include "vtkCellArray.h"
+#include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -23,6 +27,31 @@ tfdDegeneratePoints::tfdDegeneratePoints()
 }
 
 tfdDegeneratePoints::~tfdDegeneratePoints() = default;
+
+std::vector<int> tfdDegeneratePoints::DesignedElements(
+  vtkDataSet* input, const std::vector<tfd::DegeneratePoint>& points) const
+{
+  vtkFieldData* data = input ? input->GetFieldData() : nullptr;
+  vtkDataArray* centers = data ? data->GetArray(tfd::arrays::ElementCenter) : nullptr;
+  vtkDataArray* indices = data ? data->GetArray(tfd::arrays::ElementIndex) : nullptr;
+  std::vector<tfd::DesignedCentre> designed;
+  if (centers && indices && centers->GetNumberOfComponents() >= 2 &&
+    indices->GetNumberOfTuples() == centers->GetNumberOfTuples())
+  {
+    for (vtkIdType k = 0; k < centers->GetNumberOfTuples(); ++k)
+    {
+      const double index = indices->GetComponent(k, 0);
+      if (index != 0.0) // regular elements place no point
+      {
+        designed.push_back({ centers->GetComponent(k, 0), centers->GetComponent(k, 1), index,
+          static_cast<int>(k) });
+      }
+    }
+  }
+  // A designed point lies where the element is, within a cluster's merge radius.
+  return tfd::DesignedElements(
+    points, designed, this->MergeRadius * this->Field().mesh.TypicalEdgeLength());
+}
 
 int tfdDegeneratePoints::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -61,6 +90,11 @@ int tfdDegeneratePoints::RequestData(
   vtkNew<vtkIntArray> members;
   members->SetName("Members");
   members->SetNumberOfTuples(n);
+  vtkNew<vtkIntArray> element;
+  element->SetName(tfd::arrays::ElementId);
+  element->SetNumberOfTuples(n);
+  const std::vector<int> elements =
+    this->DesignedElements(vtkDataSet::GetData(inputVector[0], 0), points);
   for (vtkIdType k = 0; k < n; ++k)
   {
     const tfd::DegeneratePoint& p = points[k];
@@ -71,6 +105,7 @@ int tfdDegeneratePoints::RequestData(
     typeName->SetValue(k, tfd::DegenerateTypeName(p.type));
     cell->SetValue(k, tfd::CellOfTriangle(this->Field().domain, p.triangle));
     members->SetValue(k, p.members);
+    element->SetValue(k, elements[k]);
   }
   output->SetPoints(xyz);
   output->SetVerts(verts);
@@ -78,6 +113,7 @@ int tfdDegeneratePoints::RequestData(
   output->GetPointData()->AddArray(type);
   output->GetPointData()->AddArray(typeName);
   output->GetPointData()->AddArray(cell);
+  output->GetPointData()->AddArray(element);
   output->GetPointData()->AddArray(members);
   output->GetPointData()->SetActiveScalars("Type");
   this->UpdateProgress(1.0);

@@ -19,13 +19,21 @@
  * default; 9 or 6 components). Output: vtkPolyData vertices with point arrays TensorIndex
  * (double), Type (int: 0 wedge, 1 trisector, 2 node, 3 center, 4 focus, 5 saddle,
  * 6 higher-positive, 7 higher-negative, 8 region), TypeName (string), CellId (the input cell it
- * lies in) and Members (first-order points merged into it).
+ * lies in), Members (first-order points merged into it) and ElementId: where the input's field
+ * data holds the design's ElementCenter and ElementIndex (tfdDesignField writes them), the
+ * design element whose centre the point is (the point of the element's index nearest its
+ * centre, within the merge radius), and -1 for a point the elements' combination induced (or
+ * for every point of a field that names no elements).
  */
 #ifndef tfdDegeneratePoints_h
 #define tfdDegeneratePoints_h
 
 #include "tfdFiltersTopologyModule.h" // for export macro
 #include "tfdTopologyAlgorithm.h"
+
+#include <vector> // for std::vector
+
+class vtkDataSet;
 
 class TFDFILTERSTOPOLOGY_EXPORT tfdDegeneratePoints : public tfdTopologyAlgorithm
 {
@@ -40,6 +48,10 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
+  /// The ElementId of each point (all -1 where the input names no elements).
+  std::vector<int> DesignedElements(
+    vtkDataSet* input, const std::vector<tfd::DegeneratePoint>& points) const;
+
   tfdDegeneratePoints(const tfdDegeneratePoints&) = delete;
   void operator=(const tfdDegeneratePoints&) = delete;
 };

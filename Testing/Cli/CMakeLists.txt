@@ -55,6 +55,19 @@ tfd_cli_test(unknown_key 1 "elements\\[1\\]\\.rotaton: unknown key for a trisect
   ARGS field "${data}/Designs/unknown_key.json" -o "${out}/bad3.vti" NO_FILES "${out}/bad3.vti")
 tfd_cli_test(singular_matrix 1 "elements\\[0\\]: matrix must have full rank"
   ARGS field "${data}/Designs/singular_matrix.json" -o "${out}/bad4.vti" NO_FILES "${out}/bad4.vti")
+tfd_cli_test(combine_typo 1 "combine: unknown combination 'exakt' \\(expected \"sum\" or \"exact\"\\)"
+  ARGS field "${data}/Designs/combine_typo.json" -o "${out}/bad_combine.vti"
+    NO_FILES "${out}/bad_combine.vti")
+# Five elements combined exact: each of the four singular ones is a point at its centre.
+tfd_cli_test(field_exact 0 "combined exact"
+  ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/five-elements.json" -o "${out}/five.vti"
+  FILES "${out}/five.vti")
+set_tests_properties(cli.field_exact PROPERTIES FIXTURES_SETUP five_vti)
+tfd_cli_test(topology_exact 0 "degenerate  6: 1 node, 1 saddle, 2 trisector, 2 wedge \\(index sum 0\\).*designed    4 at their elements' centres, 2 induced"
+  ARGS topology "${out}/five.vti")
+tfd_cli_test(topology_exact_json 0 "\"type\": \"saddle\",[^}]*\"element\": 1"
+  ARGS topology "${out}/five.vti" --json)
+set_tests_properties(cli.topology_exact cli.topology_exact_json PROPERTIES FIXTURES_REQUIRED five_vti)
 tfd_cli_test(absurd_resolution 2 "--resolution: expected an integer from 2 to 8192"
   ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" -o "${out}/bad5.vti"
     --resolution 100000 10 NO_FILES "${out}/bad5.vti")

@@ -3,6 +3,7 @@
 // triangle mesh; the plain sum is what it was; the grid and point evaluations agree.
 #include "BasisField.h"
 #include "DegeneratePoints.h"
+#include "DesignedPoints.h"
 
 #include "SampledField.h"
 
@@ -102,6 +103,22 @@ DegeneratePoint Alone(const DesignElement& e)
 // point is the centroid of a cluster).
 void ExpectElementsKept(const Design& d, const std::vector<DegeneratePoint>& points, int trial)
 {
+  std::vector<tfd::DesignedCentre> centres;
+  for (std::size_t k = 0; k < d.elements.size(); ++k)
+  {
+    if (tfd::IsSingular(d.elements[k].type))
+    {
+      centres.push_back({ d.elements[k].center[0], d.elements[k].center[1],
+        tfd::ElementIndex(d.elements[k]), static_cast<int>(k) });
+    }
+  }
+  const std::vector<int> ids = tfd::DesignedElements(points, centres, 3 * H);
+  int designed = 0;
+  for (int id : ids)
+  {
+    designed += id >= 0;
+  }
+  EXPECT_EQ(designed, static_cast<int>(centres.size())) << "trial " << trial;
   for (std::size_t k = 0; k < d.elements.size(); ++k)
   {
     const DesignElement& e = d.elements[k];
@@ -125,10 +142,35 @@ void ExpectElementsKept(const Design& d, const std::vector<DegeneratePoint>& poi
     EXPECT_EQ(found->type, alone.type) << "trial " << trial << " element " << k << ": "
                                        << tfd::DegenerateTypeName(found->type) << " for "
                                        << tfd::DegenerateTypeName(alone.type);
+    EXPECT_EQ(ids[found - points.data()], static_cast<int>(k)) << "trial " << trial;
     const double tolerance = std::abs(alone.index) == 0.5 ? 0.5 * H : std::sqrt(2.0) * H;
     EXPECT_LT(std::hypot(found->x - e.center[0], found->y - e.center[1]), tolerance)
       << "trial " << trial << " element " << k;
   }
+}
+
+TEST(DesignedElements, EachCentreClaimsTheNearestPointOfItsIndex)
+{
+  auto point = [](double x, double y, double index) {
+    DegeneratePoint p;
+    p.x = x;
+    p.y = y;
+    p.index = index;
+    return p;
+  };
+  const std::vector<DegeneratePoint> points = { point(0.0, 0.0, 0.5), point(0.05, 0.0, -0.5),
+    point(1.0, 1.0, 1.0), point(1.02, 1.0, 1.0), point(3.0, 3.0, 0.5), point(-2.0, 0.0, 0.5) };
+  const std::vector<tfd::DesignedCentre> centres = {
+    { 0.04, 0.0, 0.5, 7 },   // the wedge at 0.04, not the nearer trisector
+    { 1.015, 1.0, 1.0, 2 },  // the nearer of two nodes
+    { 3.5, 3.0, 0.5, 4 },    // too far away
+    { -2.0, 0.0, -0.5, 5 } }; // an index the point does not have
+  const std::vector<int> ids = tfd::DesignedElements(points, centres, 0.1);
+  EXPECT_EQ(ids, (std::vector<int>{ 7, -1, -1, 2, -1, -1 }));
+  // Two centres near one point: the nearer claims it.
+  const std::vector<int> shared =
+    tfd::DesignedElements(points, { { 0.09, 0.0, 0.5, 1 }, { 0.01, 0.0, 0.5, 3 } }, 0.1);
+  EXPECT_EQ(shared[0], 3);
 }
 
 TEST(ExactDesign, EveryElementKeepsItsPointOnAGrid)

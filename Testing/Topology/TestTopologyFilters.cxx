@@ -20,6 +20,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
+#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -108,6 +109,63 @@ TEST(DegeneratePointsFilter, FindsTheDefaultDesignsPoints)
     EXPECT_EQ(image->FindCell(x, nullptr, -1, 1e-9, subId, pcoords, weights),
       static_cast<vtkIdType>(cell->GetTuple1(k)));
   }
+}
+
+// The ElementId of every point: which design element's centre it is.
+std::vector<int> ElementIds(tfdDesign* design, bool withElements = true)
+{
+  vtkNew<tfdDesignField> field;
+  field->SetDesign(design);
+  field->Update();
+  vtkSmartPointer<vtkDataSet> input = field->GetOutput();
+  if (!withElements)
+  {
+    input = vtkSmartPointer<vtkImageData>::New();
+    input->ShallowCopy(field->GetOutput());
+    input->GetFieldData()->Initialize();
+  }
+  vtkNew<tfdDegeneratePoints> points;
+  points->SetInputData(input);
+  points->Update();
+  vtkDataArray* ids = points->GetOutput()->GetPointData()->GetArray("ElementId");
+  std::vector<int> out;
+  for (vtkIdType k = 0; ids && k < ids->GetNumberOfTuples(); ++k)
+  {
+    out.push_back(static_cast<int>(ids->GetTuple1(k)));
+  }
+  EXPECT_EQ(static_cast<vtkIdType>(out.size()), points->GetOutput()->GetNumberOfPoints());
+  return out;
+}
+
+TEST(DegeneratePointsFilter, PointsKnowTheirElements)
+{
+  // The default design's four singular elements: summed, three of their points stay within a
+  // merge radius of their centres and one drifts away; combined exact, all four are there.
+  vtkNew<tfdDesign> design;
+  design->LoadDefault();
+  std::vector<int> singular;
+  for (int k = 0; k < design->GetNumberOfElements(); ++k)
+  {
+    if (design->GetElementIndex(k) != 0.0)
+    {
+      singular.push_back(k);
+    }
+  }
+  ASSERT_EQ(singular.size(), 4u);
+  auto designed = [](std::vector<int> ids) {
+    ids.erase(std::remove(ids.begin(), ids.end(), -1), ids.end());
+    std::sort(ids.begin(), ids.end());
+    return ids;
+  };
+  const std::vector<int> summed = designed(ElementIds(design));
+  EXPECT_EQ(summed.size(), 3u);
+  EXPECT_TRUE(std::includes(singular.begin(), singular.end(), summed.begin(), summed.end()));
+  design->SetCombine("exact");
+  EXPECT_EQ(designed(ElementIds(design)), singular);
+  // A field that names no elements: every point is -1.
+  const std::vector<int> unnamed = ElementIds(design, false);
+  EXPECT_FALSE(unnamed.empty());
+  EXPECT_EQ(designed(unnamed), std::vector<int>{});
 }
 
 TEST(DegeneratePointsFilter, AgreesWithVectorFieldTopologyOnAlpha)

@@ -257,9 +257,9 @@ BasisField::BasisField(const Design& design, double tolerance)
   }
   for (std::size_t j = 0; j < n; ++j)
   {
-    if (!IsSingular(elements[j].type) || std::isinf(rho[j]))
+    if (!IsSingular(elements[j].type) || std::isinf(rho[j]) || std::isinf(1.0 / (rho[j] * rho[j])))
     {
-      continue; // no other centre: nothing else to keep away
+      continue; // no other centre (or one too close to measure): nothing to keep away
     }
     const BasisTerm& own = this->Terms_[j];
     const double r = IsolationDisk * rho[j]; // the disk where j must be alone
