@@ -291,6 +291,33 @@ void BM_FilterFirst(benchmark::State& state)
   }
 }
 
+// --- the same designs combined exact (isolation factors) beside the plain sum, one thread ------
+
+void Combined(benchmark::State& state, tfd::Combination combine)
+{
+  const int n = static_cast<int>(state.range(0));
+  tfd::Design design = BenchDesign(static_cast<int>(state.range(1)));
+  design.combine = combine;
+  const tfd::Grid grid = BenchGrid(n);
+  std::vector<double> u(static_cast<std::size_t>(n) * n), v(u.size());
+  for (auto _ : state)
+  {
+    const tfd::BasisField field(design);
+    tfd::GridSampler(field, grid).EvaluateRows(0, n, u.data(), v.data());
+    benchmark::DoNotOptimize(u.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+void BM_Exact(benchmark::State& state)
+{
+  Combined(state, tfd::Combination::Exact);
+}
+void BM_PlainSum(benchmark::State& state)
+{
+  Combined(state, tfd::Combination::Sum);
+}
+
 void Sizes(benchmark::internal::Benchmark* b)
 {
   for (int n : { 512, 1024 })
@@ -311,6 +338,8 @@ BENCHMARK(BM_EigenArray)->Name("FieldEvaluation/eigen_array")->Apply(Sizes)->Min
 BENCHMARK(BM_Filter)->Name("DesignFieldFilter/ours")->Apply(Sizes)->UseRealTime()->MinTime(0.5);
 BENCHMARK(BM_FilterFirst)->Name("DesignFieldFilter/ours_first_run")->Apply(Sizes)->UseRealTime()->MinTime(0.5);
 BENCHMARK(BM_Numpy)->Name("FieldEvaluation/numpy")->Apply(Sizes)->UseManualTime()->Iterations(1);
+BENCHMARK(BM_Exact)->Name("ExactCombination/ours")->Apply(Sizes)->MinTime(0.5);
+BENCHMARK(BM_PlainSum)->Name("ExactCombination/plain_sum")->Apply(Sizes)->MinTime(0.5);
 
 int main(int argc, char** argv)
 {

@@ -422,7 +422,7 @@ GridSampler::GridSampler(const BasisField& field, const Grid& grid)
 }
 
 void GridSampler::EvaluateFactors(double y, std::vector<double>& values,
-  std::vector<double>& product, std::vector<int>& active) const
+  std::vector<double>& product, std::vector<Span>& spans, std::vector<int>& active) const
 {
   const std::vector<IsolationFactor>& factors = this->Field.Factors();
   const Grid& grid = this->Grid_;
@@ -432,10 +432,20 @@ void GridSampler::EvaluateFactors(double y, std::vector<double>& values,
   for (std::size_t f = 0; f < factors.size(); ++f)
   {
     const IsolationFactor& m = factors[f];
-    const Span& s = this->FactorSpans[f];
     const double zy = y - m.y0;
+    // The chord of the disk where the factor is below 1 (it is exactly 1 outside).
+    const double chord = std::sqrt(std::max(0.0, m.cutoffRadius * m.cutoffRadius - zy * zy));
+    Span& s = spans[f];
+    s = this->FactorSpans[f];
+    s.begin = std::max(s.begin,
+      static_cast<int>(std::clamp(std::ceil((m.x0 - chord - grid.origin[0]) / grid.spacing[0]), 0.0,
+        static_cast<double>(nx))));
+    s.end = std::min(s.end,
+      static_cast<int>(std::clamp(std::floor((m.x0 + chord - grid.origin[0]) / grid.spacing[0]) + 1.0,
+        0.0, static_cast<double>(nx))));
     if (std::abs(zy) > m.cutoffRadius || s.begin >= s.end)
     {
+      s = Span{};
       continue;
     }
     active.push_back(static_cast<int>(f));
@@ -454,11 +464,20 @@ void GridSampler::EvaluateRows(int rowBegin, int rowEnd, double* u, double* v) c
   const Grid& grid = this->Grid_;
   const int nx = grid.size[0];
   const double sx = grid.spacing[0];
-  // Exact designs: the isolation factors of the row, their product, and each term's weights.
+  // Exact designs: the isolation factors of the row and their product M. A term whose own
+  // factor does not reach a point is multiplied there by M, as every other term: the row's
+  // plain sum of those is scaled by M once. Within its own factor's span a term is multiplied
+  // by the product of the others only, and added after the scaling.
   const bool exact = !this->Field.Factors().empty();
   std::vector<double> values(exact ? this->Field.Factors().size() * nx : 0);
   std::vector<double> product(exact ? nx : 0), weights(exact ? nx : 0);
+  std::vector<Span> spans(this->Field.Factors().size()); // of the factors, on this row
   std::vector<int> active;
+  auto own = [&](const BasisTerm& t) {
+    return t.factor >= 0 && std::count(active.begin(), active.end(), t.factor)
+      ? spans[t.factor]
+      : Span{};
+  };
   for (int j = rowBegin; j < rowEnd; ++j)
   {
     double* ur = u + static_cast<std::size_t>(j) * nx;
@@ -468,49 +487,70 @@ void GridSampler::EvaluateRows(int rowBegin, int rowEnd, double* u, double* v) c
     const double y = grid.origin[1] + j * grid.spacing[1];
     if (exact)
     {
-      this->EvaluateFactors(y, values, product, active);
+      this->EvaluateFactors(y, values, product, spans, active);
     }
+    // Adds term k over columns [begin, end) with weights ex (the row's column weights or others).
+    auto accumulate = [&](std::size_t k, int begin, int end, const double* ex) {
+      const BasisTerm& t = terms[k];
+      const double zy = y - t.y0;
+      const double ey = std::exp(-t.decay * zy * zy);
+      const double zx0 = grid.origin[0] + begin * sx - t.x0;
+      AccumulateRow(t, ex + begin, ey, zx0, sx, zy, end - begin, ur + begin, vr + begin);
+    };
+    auto reaches = [&](std::size_t k) {
+      const Span& s = this->Spans[k];
+      return std::abs(y - terms[k].y0) <= terms[k].cutoffRadius && s.begin < s.end;
+    };
     for (std::size_t k = 0; k < terms.size(); ++k)
     {
-      const BasisTerm& t = terms[k];
-      const Span& s = this->Spans[k];
-      const double zy = y - t.y0;
-      if (std::abs(zy) > t.cutoffRadius || s.begin >= s.end)
+      if (!reaches(k))
       {
         continue;
       }
-      const double ey = std::exp(-t.decay * zy * zy);
-      const double zx0 = grid.origin[0] + s.begin * sx - t.x0;
+      const Span& s = this->Spans[k];
       const double* ex = this->ColumnWeights.data() + k * nx;
-      if (exact && !active.empty())
+      const Span mine = exact ? own(terms[k]) : Span{};
+      if (mine.begin >= mine.end)
       {
-        // Every other factor: the row's product, except within the term's own factor's span,
-        // where the product is taken again without it.
-        for (int i = s.begin; i < s.end; ++i)
+        accumulate(k, s.begin, s.end, ex);
+        continue;
+      }
+      accumulate(k, s.begin, std::max(s.begin, std::min(s.end, mine.begin)), ex);
+      accumulate(k, std::min(s.end, std::max(s.begin, mine.end)), s.end, ex);
+    }
+    if (!exact || active.empty())
+    {
+      continue;
+    }
+    for (int i = 0; i < nx; ++i)
+    {
+      ur[i] *= product[i];
+      vr[i] *= product[i];
+    }
+    for (std::size_t k = 0; k < terms.size(); ++k)
+    {
+      const Span mine = own(terms[k]);
+      const Span& s = this->Spans[k];
+      const int begin = std::max(s.begin, mine.begin), end = std::min(s.end, mine.end);
+      if (begin >= end || !reaches(k))
+      {
+        continue;
+      }
+      const double* ex = this->ColumnWeights.data() + k * nx;
+      for (int i = begin; i < end; ++i)
+      {
+        double others = 1.0;
+        for (int f : active)
         {
-          weights[i] = ex[i] * product[i];
-        }
-        if (t.factor >= 0 && std::count(active.begin(), active.end(), t.factor))
-        {
-          const Span& own = this->FactorSpans[t.factor];
-          for (int i = std::max(s.begin, own.begin); i < std::min(s.end, own.end); ++i)
+          const Span& fs = spans[f];
+          if (f != terms[k].factor && i >= fs.begin && i < fs.end)
           {
-            double others = 1.0;
-            for (int f : active)
-            {
-              const Span& fs = this->FactorSpans[f];
-              if (f != t.factor && i >= fs.begin && i < fs.end)
-              {
-                others *= values[static_cast<std::size_t>(f) * nx + i];
-              }
-            }
-            weights[i] = ex[i] * others;
+            others *= values[static_cast<std::size_t>(f) * nx + i];
           }
         }
-        ex = weights.data();
+        weights[i] = ex[i] * others;
       }
-      AccumulateRow(t, ex + s.begin, ey, zx0, sx, zy, s.end - s.begin, ur + s.begin,
-        vr + s.begin);
+      accumulate(k, begin, end, weights.data());
     }
   }
 }

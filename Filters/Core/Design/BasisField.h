@@ -120,10 +120,11 @@ private:
   {
     int begin = 0, end = 0; ///< columns within the term's (or factor's) cut-off radius
   };
-  // Exact designs: the factors of row y into `values` (one row per factor, within its span) and
-  // their product into `product`; the factors that reach the row into `active`.
+  // Exact designs: the factors of row y into `values` (one row per factor, within its span on
+  // the row, into `spans`) and their product into `product`; the factors that reach the row into
+  // `active`.
   void EvaluateFactors(double y, std::vector<double>& values, std::vector<double>& product,
-    std::vector<int>& active) const;
+    std::vector<Span>& spans, std::vector<int>& active) const;
 
   const BasisField& Field;
   Grid Grid_;
