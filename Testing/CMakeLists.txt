@@ -104,6 +104,22 @@ if (TFD_WRAP_PYTHON AND NOT TFD_SANITIZE)
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${TFD_PYTHON_DESTINATION};TFD_EXECUTABLE=$<TARGET_FILE:tfd>")
 endif ()
 
+if (NOT TFD_SANITIZE)
+  # Fields from real photographs (scikit-image's, copied from the system at test time) with the
+  # defaults: few degenerate points, directions that follow the photograph's structure.
+  set(photos "${CMAKE_CURRENT_SOURCE_DIR}/Photos")
+  foreach (design IN ITEMS coffee-strokes coffee-strokes-2)
+    add_test(NAME photos.${design}
+      COMMAND "${Python3_EXECUTABLE}" "${photos}/check_photo_fields.py" --tfd "$<TARGET_FILE:tfd>"
+        --work "${CMAKE_CURRENT_BINARY_DIR}/photos/${design}" strokes "${photos}/${design}.json")
+  endforeach ()
+  add_test(NAME photos.chelsea-edge-field
+    COMMAND "${Python3_EXECUTABLE}" "${photos}/check_photo_fields.py" --tfd "$<TARGET_FILE:tfd>"
+      --work "${CMAKE_CURRENT_BINARY_DIR}/photos/chelsea" edge)
+  set_tests_properties(photos.coffee-strokes photos.coffee-strokes-2 photos.chelsea-edge-field
+    PROPERTIES LABELS "photos" SKIP_RETURN_CODE 125 TIMEOUT 300)
+endif ()
+
 if (TFD_WRAP_PYTHON AND NOT TFD_SANITIZE)
   # Every example of README.md and docs/ run as the docs show it (docs/internals/doc-tests.md
   # says how a block is marked); the runner's own tests show that it fails on broken examples.

@@ -28,6 +28,9 @@ packages=(build-essential cmake ccache pkg-config
 # A peer of the benchmarks, and the portability checks (an arm64 cross compiler, an emulated
 # processor without AVX).
 packages+=(libnanoflann-dev g++-aarch64-linux-gnu qemu-user)
+# Real photographs for the tests of fields from images (scikit-image's, with SciPy for the
+# reference structure tensor).
+packages+=(python3-skimage python3-scipy)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,12 +1,15 @@
 // tfd strokes: a reference image and strokes drawn over it -> the line-singularity design field
 // (paper 2, section IV): segmentation, boundary splines, line/user/colour fields, combination.
+// tfd edge-field: an image -> paper 1's image edge field (section III), TIEF or VIEF.
 #include "Commands.h"
 
 #include "CommandLine.h"
 #include "FieldIO.h"
+#include "FieldJob.h"
 #include "Picture.h"
 
 #include "tfdCombinedTensorField.h"
+#include "tfdImageEdgeField.h"
 #include "tfdPixelRaster.h"
 #include "tfdStrokeSegmentation.h"
 
@@ -41,7 +44,70 @@ vtkSmartPointer<vtkImageData> ImageOf(const tfd::Raster<float>& pixels)
   return image;
 }
 
+// An option's number within [lo, hi], or its default.
+double Bounded(const CommandLine& cl, const std::string& option, double fallback, double lo,
+  double hi, const char* what)
+{
+  const double value = cl.Has(option) ? cl.DoubleValue(option, 0) : fallback;
+  if (!(value >= lo && value <= hi))
+  {
+    throw UsageError{ option + " must be " + what };
+  }
+  return value;
+}
 } // namespace
+
+int EdgeField(const std::vector<std::string>& args)
+{
+  CommandLine cl("edge-field", "tfd edge-field IMAGE -o FIELD.vti [--vector] [--scale F] [--confidence C]",
+    "The image edge field of paper 1, section III (docs/strokes.md): where the image's\n"
+    "structure is coherent its edge direction is held, elsewhere it is filled in harmonically.\n"
+    "TIEF (default) fills the tensor t t^T of the edge direction t, VIEF (--vector) the turned\n"
+    "gradient. The field's major eigenvector is the edge direction. Writes Tensors,\n"
+    "MajorEigenvector, MinorEigenvector, Anisotropy and Strong (and EdgeVector for VIEF).");
+  cl.Positional("IMAGE", "the image (PNG, JPEG, TIFF, BMP, PNM, ...; colour or grey)");
+  cl.Option("-o", "--output", 1, "FIELD.vti", "output field (required)");
+  cl.Option("", "--vector", 0, "", "VIEF instead of TIEF");
+  cl.Option("", "--sigma", 1, "S", "standard deviation of the derivative filters, pixels (default 1)");
+  cl.Option("", "--scale", 1, "F",
+    "integration scale of the structure tensor, a fraction of the image's larger side\n"
+    "      (default 0.02; 0: the paper's per-pixel gradient, strong from 0.2 of the largest)");
+  cl.Option("", "--confidence", 1, "C",
+    "the coherence, 0 to 1, from which a pixel's direction is held (default 0.5)");
+  cl.Option("", "--contrast", 1, "C",
+    "how far below the image's mean contrast a pixel still counts (default 0.1)");
+  if (!cl.Parse(args))
+  {
+    return 0;
+  }
+  cl.Require("--output");
+  vtkNew<tfdImageEdgeField> field;
+  field->SetKind(cl.Has("--vector") ? tfdImageEdgeField::VECTOR : tfdImageEdgeField::TENSOR);
+  field->SetSigma(Bounded(cl, "--sigma", 1.0, 0.01, 100.0, "a number from 0.01 to 100"));
+  field->SetScale(Bounded(cl, "--scale", 0.02, 0.0, 1.0, "a fraction from 0 to 1"));
+  field->SetConfidence(Bounded(cl, "--confidence", 0.5, 0.0, 1.0, "a number from 0 to 1"));
+  field->SetContrast(Bounded(cl, "--contrast", 0.1, 0.0, 1000.0, "a number from 0 to 1000"));
+  const tfd::Raster<float> pixels = tfd::ReadImageFile(cl.PositionalValue(0));
+  field->SetInputData(ImageOf(pixels));
+  UpdateOrThrow(field, "edge field");
+  vtkImageData* out = field->GetOutput();
+  WriteField(out, cl.Value("--output"));
+  vtkDataArray* strong = out->GetPointData()->GetArray("Strong");
+  vtkIdType held = 0;
+  for (vtkIdType k = 0; strong && k < strong->GetNumberOfTuples(); ++k)
+  {
+    held += strong->GetComponent(k, 0) != 0.0;
+  }
+  std::cout << "tfd edge-field " << cl.PositionalValue(0) << "\n"
+            << "  image       " << pixels.width << " x " << pixels.height << " pixels, "
+            << pixels.channels << " channel(s)\n"
+            << "  held        " << held << " pixels ("
+            << (100 * held + out->GetNumberOfPoints() / 2) / std::max<vtkIdType>(1, out->GetNumberOfPoints())
+            << "%), the rest filled\n";
+  PrintTopologySummary(std::cout, ComputeTopology(out, true, false));
+  std::cout << "  wrote       " << cl.Value("--output") << "\n";
+  return 0;
+}
 
 int Strokes(const std::vector<std::string>& args)
 {
@@ -59,6 +125,12 @@ int Strokes(const std::vector<std::string>& args)
   cl.Option("-o", "--output", 1, "FIELD.vti", "output field (required)");
   cl.Option("", "--tau", 1, "T", "region threshold on the geodesic distance (default 60)");
   cl.Option("", "--gamma", 1, "G", "geodesic factor of the image gradient (default 1)");
+  cl.Option("", "--color-scale", 1, "F",
+    "the colour field's integration scale, a fraction of the image's larger side (default\n"
+    "      0.02; 0: per pixel, as paper 2 prints it)");
+  cl.Option("", "--color-contrast", 1, "C",
+    "how far below the image's mean contrast a pixel's colour direction still counts (default\n"
+    "      0.1; docs/strokes.md)");
   cl.Option("", "--splines", 1, "S.vtp", "also write the splines (polylines with their flags)");
   cl.Option("", "--regions", 1, "R.vti", "also write the region index image (RegionId)");
   cl.Option("", "--render", 1, "OUT.png", "also render a picture of the field (needs a display)");
@@ -84,6 +156,9 @@ int Strokes(const std::vector<std::string>& args)
       throw UsageError{ "--gamma must be a number >= 0" };
     }
   }
+  const double colorScale = Bounded(cl, "--color-scale", 0.02, 0.0, 1.0, "a fraction from 0 to 1");
+  const double colorContrast =
+    Bounded(cl, "--color-contrast", 0.1, 0.0, 1000.0, "a number from 0 to 1000");
   if (cl.Has("--render"))
   {
     RequireDisplay();
@@ -105,6 +180,8 @@ int Strokes(const std::vector<std::string>& args)
   field->SetRegionsConnection(segmentation->GetOutputPort(0));
   field->SetSplinesConnection(segmentation->GetOutputPort(1));
   field->SetStrokesConnection(segmentation->GetOutputPort(3));
+  field->SetColorScale(colorScale);
+  field->SetColorContrast(colorContrast);
   UpdateOrThrow(field, "field");
   vtkImageData* out = field->GetOutput();
   WriteField(out, cl.Value("--output"));
@@ -140,8 +217,10 @@ int Strokes(const std::vector<std::string>& args)
             << "  strokes     " << segmentation->GetStrokeOutput()->GetNumberOfLines() << "\n"
             << "  regions     " << segmentation->GetSegmentation().boundaries.size() << "\n"
             << "  splines     " << splines->GetNumberOfCells() << ": " << types[0] << " dual, "
-            << types[1] << " single, " << types[2] << " separatrix\n"
-            << "  wrote       " << wrote << "\n";
+            << types[1] << " single, " << types[2] << " separatrix\n";
+  // What the design made: its degenerate points (merged, as tfd topology reports them).
+  PrintTopologySummary(std::cout, ComputeTopology(out, true, false));
+  std::cout << "  wrote       " << wrote << "\n";
   return 0;
 }
 

@@ -26,6 +26,7 @@ const Command Commands[] = {
   { "render", tfdcli::Render, "an IBFV picture of a design or field file, with its topology" },
   { "edit", tfdcli::Edit, "rotate, reflect, smooth a field file; cancel or move degenerate points" },
   { "strokes", tfdcli::Strokes, "design a field from strokes over an image (line singularities)" },
+  { "edge-field", tfdcli::EdgeField, "the edge field of an image (paper 1's TIEF or VIEF)" },
 };
 
 void PrintHelp(std::ostream& os)

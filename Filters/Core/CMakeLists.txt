@@ -70,9 +70,9 @@ tfd_core_subject(Design
 
 tfd_core_subject(Topology
   SOURCES Topology/DegeneratePoints.cxx Topology/Hyperstreamlines.cxx Topology/Separatrices.cxx
-    Topology/DesignedPoints.cxx
+    Topology/DesignedPoints.cxx Topology/RegionBoundaries.cxx
   HEADERS DegeneratePoints.h Hyperstreamlines.h Separatrices.h
-    DesignedPoints.h
+    DesignedPoints.h RegionBoundaries.h
   PUBLIC_LINK tfdCoreCommon)
 
 tfd_core_subject(Editing

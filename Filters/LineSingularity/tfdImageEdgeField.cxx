@@ -41,6 +41,9 @@ int tfdImageEdgeField::RequestData(
   options.kind = this->Kind == VECTOR ? tfd::EdgeFieldKind::Vector : tfd::EdgeFieldKind::Tensor;
   options.sigma = this->Sigma;
   options.strongFraction = this->StrongFraction;
+  options.scale = this->Scale;
+  options.confidence = this->Confidence;
+  options.contrast = this->Contrast;
   options.iterations = this->Iterations;
   tfd::ImageEdgeField field;
   try
@@ -99,5 +102,8 @@ void tfdImageEdgeField::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Kind: " << (this->Kind == VECTOR ? "vector (VIEF)" : "tensor (TIEF)") << "\n";
   os << indent << "Sigma: " << this->Sigma << "\n";
   os << indent << "StrongFraction: " << this->StrongFraction << "\n";
+  os << indent << "Scale: " << this->Scale << "\n";
+  os << indent << "Confidence: " << this->Confidence << "\n";
+  os << indent << "Contrast: " << this->Contrast << "\n";
   os << indent << "Iterations: " << this->Iterations << "\n";
 }

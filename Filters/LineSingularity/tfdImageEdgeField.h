@@ -47,7 +47,22 @@ public:
   ///@}
 
   ///@{
-  /** A gradient is strong from this fraction of the largest magnitude on. Default 0.2. */
+  /**
+   * The integration scale of the gradient's structure tensor, a fraction of the image's larger
+   * side. Default 0.02 (12 pixels for 600 x 400): a pixel is strong where the averaged tensor's
+   * coherence is at least Confidence, with the contrast floor Contrast (ImageEdgeField.h). 0: the
+   * paper's per-pixel gradient, strong from StrongFraction of the largest magnitude on.
+   */
+  vtkSetClampMacro(Scale, double, 0.0, 1.0);
+  vtkGetMacro(Scale, double);
+  vtkSetClampMacro(Confidence, double, 0.0, 1.0);
+  vtkGetMacro(Confidence, double);
+  vtkSetClampMacro(Contrast, double, 0.0, 1000.0);
+  vtkGetMacro(Contrast, double);
+  ///@}
+
+  ///@{
+  /** Without a Scale, a gradient is strong from this fraction of the largest magnitude on. Default 0.2. */
   vtkSetClampMacro(StrongFraction, double, 1e-6, 1.0);
   vtkGetMacro(StrongFraction, double);
   ///@}
@@ -67,6 +82,9 @@ protected:
   int Kind = TENSOR;
   double Sigma = 1.0;
   double StrongFraction = 0.2;
+  double Scale = 0.02;
+  double Confidence = 0.5;
+  double Contrast = 0.1;
   int Iterations = 0;
 
 private:

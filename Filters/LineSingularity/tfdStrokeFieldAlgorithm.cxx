@@ -99,6 +99,8 @@ int tfdStrokeFieldAlgorithm::RequestData(
 
   tfd::StrokeFieldInputs inputs;
   inputs.options.colorSigma = this->ColorSigma;
+  inputs.options.colorScale = this->ColorScale;
+  inputs.options.colorContrast = this->ColorContrast;
   inputs.options.continuityBand = this->ContinuityBand;
   std::string why;
   if (!image)
@@ -172,5 +174,7 @@ void tfdStrokeFieldAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ColorSigma: " << this->ColorSigma << "\n";
+  os << indent << "ColorScale: " << this->ColorScale << "\n";
+  os << indent << "ColorContrast: " << this->ColorContrast << "\n";
   os << indent << "ContinuityBand: " << this->ContinuityBand << "\n";
 }

@@ -62,6 +62,27 @@ public:
 
   ///@{
   /**
+   * The colour field's integration scale: the standard deviation of the Gaussian that averages
+   * its structure tensor, as a fraction of the image's larger side. Default 0.02 (12 pixels for
+   * 600 x 400); 0 leaves the tensor per pixel, as paper 2 prints it, with the confidence
+   * e_1 / e_1^max.
+   */
+  vtkSetClampMacro(ColorScale, double, 0.0, 1.0);
+  vtkGetMacro(ColorScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * With an integration scale, the colour confidence is the coherence
+   * (e_1 - e_2) / (e_1 + e_2 + ColorContrast * mean(e_1 + e_2)): pixels much less contrasted
+   * than the image's average count for little. Default 0.1.
+   */
+  vtkSetClampMacro(ColorContrast, double, 0.0, 1000.0);
+  vtkGetMacro(ColorContrast, double);
+  ///@}
+
+  ///@{
+  /**
    * Width in pixels of the band near counting lines over which the user and colour weights fade
    * in, so that continuous sides are exactly tangent. Default 6; 0 gives eq. 3 as printed.
    */
@@ -88,6 +109,8 @@ protected:
   virtual std::string Compute(const tfd::StrokeFieldInputs& inputs, vtkImageData* output) = 0;
 
   double ColorSigma = 1.0;
+  double ColorScale = 0.02;
+  double ColorContrast = 0.1;
   double ContinuityBand = 6.0;
 
 private:

@@ -3,8 +3,11 @@
 #include "tfdTensorFieldInput.h"
 
 #include "DegeneratePoints.h"
+#include "RegionBoundaries.h"
 
+#include "vtkDataArray.h"
 #include "vtkDataSet.h"
+#include "vtkPointData.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkInformationVector.h"
 #include "vtkSMPThreadLocal.h"
@@ -37,6 +40,18 @@ bool tfdTopologyAlgorithm::ReadField(vtkInformationVector** inputVector)
   {
     vtkErrorMacro(<< why);
     return false;
+  }
+  this->Regions.clear();
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
+  vtkDataArray* regions = input->GetPointData()->GetArray("RegionId");
+  if (this->SkipRegionBoundaries && regions && regions->GetNumberOfComponents() == 1 &&
+    regions->GetNumberOfTuples() == this->Input->mesh.NumberOfPoints())
+  {
+    this->Regions.resize(static_cast<std::size_t>(regions->GetNumberOfTuples()));
+    for (vtkIdType k = 0; k < regions->GetNumberOfTuples(); ++k)
+    {
+      this->Regions[static_cast<std::size_t>(k)] = static_cast<int>(regions->GetComponent(k, 0));
+    }
   }
   return true;
 }
@@ -75,6 +90,10 @@ bool tfdTopologyAlgorithm::FindDegeneratePoints(std::vector<tfd::DegeneratePoint
     return a.triangle < b.triangle;
   });
   std::sort(zeroTriangles.begin(), zeroTriangles.end());
+  if (!this->Regions.empty())
+  {
+    tfd::DropAcrossRegions(field.mesh, this->Regions.data(), zeros, zeroTriangles);
+  }
   if (this->GetAbortExecute())
   {
     return false;
@@ -93,4 +112,5 @@ void tfdTopologyAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "MergeClusters: " << this->MergeClusters << "\n";
   os << indent << "MergeRadius: " << this->MergeRadius << "\n";
+  os << indent << "SkipRegionBoundaries: " << this->SkipRegionBoundaries << "\n";
 }

@@ -52,6 +52,18 @@ public:
   vtkGetMacro(MergeRadius, double);
   ///@}
 
+  ///@{
+  /**
+   * Where the field has the point array RegionId (the stroke-field filters write it), the
+   * field is designed region by region and is discontinuous across their boundaries, the line
+   * singularities, by design: a triangle whose corners lie in different regions is then not
+   * searched, since its zero would be the interpolation's between two fields. Default on.
+   */
+  vtkSetMacro(SkipRegionBoundaries, bool);
+  vtkGetMacro(SkipRegionBoundaries, bool);
+  vtkBooleanMacro(SkipRegionBoundaries, bool);
+  ///@}
+
 protected:
   /// optionalType: the data type of the optional input 1, or nullptr for no input 1.
   explicit tfdTopologyAlgorithm(const char* optionalType);
@@ -69,6 +81,7 @@ protected:
 
   bool MergeClusters = true;
   double MergeRadius = 3.0;
+  bool SkipRegionBoundaries = true;
 
 private:
   tfdTopologyAlgorithm(const tfdTopologyAlgorithm&) = delete;
@@ -76,6 +89,7 @@ private:
 
   const char* OptionalType;
   std::unique_ptr<tfd::TensorFieldInput> Input;
+  std::vector<int> Regions; ///< the field's RegionId per point, or empty
 };
 
 #endif

@@ -210,6 +210,22 @@ tfd_cli_test(strokes_unreadable_image 1 "cannot read image .*truncated.png: not 
 tfd_cli_test(strokes_not_an_image 1 "cannot read image .*shapes.json"
   ARGS strokes "${images}/shapes.json" "${images}/shapes.json" -o "${out}/sbad3.vti"
   NO_FILES "${out}/sbad3.vti")
+tfd_cli_test(strokes_bad_color_scale 2 "--color-scale must be a fraction from 0 to 1"
+  ARGS strokes "${images}/shapes.png" "${images}/shapes.json" -o "${out}/sbad_scale.vti"
+    --color-scale 2 NO_FILES "${out}/sbad_scale.vti")
+# tfd edge-field: TIEF and VIEF of an image, and its bad input.
+tfd_cli_test(edge_field_help 0 "--vector.*--scale F.*--confidence C.*--contrast C"
+  ARGS edge-field --help)
+tfd_cli_test(edge_field 0 "held +[0-9]+ pixels.*degenerate +[0-9]+:"
+  ARGS edge-field "${images}/shapes.png" -o "${out}/edges.vti" FILES "${out}/edges.vti")
+tfd_cli_test(edge_field_vector 0 "held +[0-9]+ pixels"
+  ARGS edge-field "${images}/shapes.png" -o "${out}/edges_vief.vti" --vector --scale 0
+  FILES "${out}/edges_vief.vti")
+tfd_cli_test(edge_field_bad_confidence 2 "--confidence must be a number from 0 to 1"
+  ARGS edge-field "${images}/shapes.png" -o "${out}/ebad1.vti" --confidence -1
+  NO_FILES "${out}/ebad1.vti")
+tfd_cli_test(edge_field_missing_image 1 "cannot open image .*missing.png"
+  ARGS edge-field "${strokes_data}/missing.png" -o "${out}/ebad2.vti" NO_FILES "${out}/ebad2.vti")
 tfd_cli_test(strokes_tau_zero 2 "--tau must be a number > 0"
   ARGS strokes "${images}/shapes.png" "${images}/shapes.json" -o "${out}/sbad4.vti" --tau 0
   NO_FILES "${out}/sbad4.vti")

@@ -1,5 +1,6 @@
 // The tensor fields of stroke-driven design (paper 2, IV-B) and paper 1's image edge fields.
 #include "CircleArc.h"
+#include "DegeneratePoints.h"
 
 #include "Error.h"
 #include "ImageEdgeField.h"
@@ -457,14 +458,86 @@ TEST(UserField, AveragesOnlyTheNearestPointsOfTheOwnRegion)
   }
 }
 
+// Stripes at `along` with uniform noise of +-amplitude on every channel (a fixed seed).
+tfd::Raster<float> NoisyStripes(int w, int h, double along, double period, double amplitude)
+{
+  tfd::Raster<float> image = Stripes(w, h, along, period);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> noise(-amplitude, amplitude);
+  for (float& v : image.data)
+  {
+    v += static_cast<float>(noise(rng));
+  }
+  return image;
+}
+
+// The first-order zeros of a pixel field's deviator (the raster as a grid, y down).
+std::size_t ZerosOf(const std::vector<tfd::SymmetricTensor>& tensors, int w, int h)
+{
+  tfd::Grid grid;
+  grid.size[0] = w;
+  grid.size[1] = h;
+  std::vector<double> u(tensors.size()), v(tensors.size());
+  for (std::size_t k = 0; k < tensors.size(); ++k)
+  {
+    u[k] = 0.5 * (tensors[k].xx - tensors[k].yy);
+    v[k] = tensors[k].xy;
+  }
+  tfd::DegeneratePointOptions unmerged;
+  unmerged.merge = false;
+  return tfd::FindDegeneratePoints(tfd::TriangleMesh::FromGrid(grid), u.data(), v.data(), unmerged)
+    .size();
+}
+
+// The share of a 200 x 150 field's pixels, 10 pixels in from its borders, whose major
+// eigenvector is within `degrees` of (dx, dy).
+double ShareWithin(const std::vector<tfd::SymmetricTensor>& tensors, double dx, double dy,
+  double degrees)
+{
+  int within = 0, total = 0;
+  for (int y = 10; y < 140; ++y)
+  {
+    for (int x = 10; x < 190; ++x)
+    {
+      within += MajorAngle(tensors[static_cast<std::size_t>(y) * 200 + x], dx, dy) < degrees;
+      ++total;
+    }
+  }
+  return static_cast<double>(within) / total;
+}
+
+TEST(ColorField, AveragedOverItsScaleNoisyStripesGiveTheirDirection)
+{
+  // A photograph's texture at the scale of a pixel: stripes under noise of four times their
+  // contrast. Per pixel (colorScale 0, as paper 2 prints it) the field's direction is noise with
+  // hundreds of zeros; averaged over 2% of the image (4 pixels) it follows the stripes.
+  const double along = 25.0 * Pi / 180.0;
+  const tfd::Raster<float> image = NoisyStripes(200, 150, along, 8.0, 400.0);
+  tfd::StrokeFieldOptions perPixel;
+  perPixel.colorScale = 0.0;
+  const tfd::WeightedTensorRaster raw = tfd::ColorTensorField(image, perPixel);
+  const tfd::WeightedTensorRaster averaged = tfd::ColorTensorField(image);
+  EXPECT_GT(ZerosOf(raw.tensors, 200, 150), 200u);
+  EXPECT_LT(ZerosOf(averaged.tensors, 200, 150), 10u);
+  EXPECT_GT(ShareWithin(averaged.tensors, -std::sin(along), std::cos(along), 15.0), 0.9);
+  for (double w : averaged.weights)
+  {
+    EXPECT_GE(w, 0.0);
+    EXPECT_LE(w, 1.0);
+  }
+}
+
 TEST(ColorField, StripesGiveTheStripeDirection)
 {
   const double along = 25.0 * Pi / 180.0;
   const tfd::Raster<float> image = Stripes(80, 60, along, 10.0);
-  const tfd::WeightedTensorRaster c = tfd::ColorTensorField(image);
+  // Per pixel, with paper 2's confidence e_1 / e_1^max.
+  tfd::StrokeFieldOptions options;
+  options.colorScale = 0.0;
+  const tfd::WeightedTensorRaster c = tfd::ColorTensorField(image, options);
   // The combined field outside every region is the colour field turned: along the stripes.
   const tfd::Raster<int> none(80, 60, 1, 0);
-  const tfd::CombinedTensorField f = tfd::StrokeTensorField(image, none, {}, {}, {});
+  const tfd::CombinedTensorField f = tfd::StrokeTensorField(image, none, {}, {}, {}, options);
   double worstAcross = 0.0, worstAlong = 0.0, hi = 0.0;
   for (int y = 5; y < 55; ++y) // away from the replicated borders
   {
@@ -665,6 +738,7 @@ TEST(ImageEdgeField, TensorFieldIsSmoothWhereTheVectorFieldCancels)
   // cancels in between; TIEF's tensors agree and stay vertical and anisotropic.
   const tfd::Raster<float> image = TallRectangle();
   tfd::ImageEdgeFieldOptions options;
+  options.scale = 0.0; // the paper's per-pixel gradient, as in its Fig. 3
   const tfd::ImageEdgeField tief = tfd::ComputeImageEdgeField(image, options);
   options.kind = tfd::EdgeFieldKind::Vector;
   const tfd::ImageEdgeField vief = tfd::ComputeImageEdgeField(image, options);
@@ -686,6 +760,25 @@ TEST(ImageEdgeField, TensorFieldIsSmoothWhereTheVectorFieldCancels)
   // The two walls' VIEF vectors are opposite.
   const std::size_t left = 50 * 100 + 40, right = 50 * 100 + 59;
   EXPECT_LT(vief.vectors[2 * left + 1] * vief.vectors[2 * right + 1], -0.5);
+}
+
+TEST(ImageEdgeField, AveragedOverItsScaleNoisyStripesGiveTheirDirection)
+{
+  // TIEF of the noisy stripes: per pixel the strong gradients are the noise's and the fill
+  // between them has hundreds of zeros; held where the averaged structure is coherent, the
+  // field follows the stripes.
+  const double along = -40.0 * Pi / 180.0;
+  const tfd::Raster<float> image = NoisyStripes(200, 150, along, 8.0, 100.0);
+  tfd::ImageEdgeFieldOptions perPixel;
+  perPixel.scale = 0.0;
+  const tfd::ImageEdgeField raw = tfd::ComputeImageEdgeField(image, perPixel);
+  const tfd::ImageEdgeField averaged = tfd::ComputeImageEdgeField(image);
+  EXPECT_GT(ZerosOf(raw.tensors, 200, 150), 100u);
+  EXPECT_LT(ZerosOf(averaged.tensors, 200, 150), 10u);
+  EXPECT_GT(ShareWithin(averaged.tensors, std::cos(along), std::sin(along), 10.0), 0.95);
+  tfd::ImageEdgeFieldOptions bad;
+  bad.confidence = 1.5;
+  EXPECT_THROW(tfd::ComputeImageEdgeField(image, bad), tfd::Error);
 }
 
 TEST(ImageEdgeField, FlatImageAndBadOptionsAreErrors)

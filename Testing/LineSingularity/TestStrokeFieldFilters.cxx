@@ -349,10 +349,12 @@ TEST(StrokeFieldFilters, ImageEdgeFieldTensorStaysWhereVectorCancels)
   });
   vtkNew<tfdImageEdgeField> tief;
   tief->SetInputData(image);
+  tief->SetScale(0.0); // the paper's per-pixel gradient, as in its Fig. 3
   tief->Update();
   vtkNew<tfdImageEdgeField> vief;
   vief->SetInputData(image);
   vief->SetKindToVector();
+  vief->SetScale(0.0);
   vief->Update();
   const vtkIdType centre = 50 * 100 + 50, wall = 50 * 100 + 40;
   EXPECT_LT(Angle(Major(tief->GetOutput())->GetPointer(3 * centre), 0.0, 1.0), 2.0);

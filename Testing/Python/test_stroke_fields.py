@@ -60,7 +60,9 @@ class StrokeFields(unittest.TestCase):
         weight = out.GetPointData().GetArray("ColorWeight")
         lo, hi = weight.GetRange()
         self.assertGreaterEqual(lo, 0.0)
-        self.assertAlmostEqual(hi, 1.0)
+        # The coherence of clean stripes, less the contrast floor's share (0.1 of the mean).
+        self.assertGreater(hi, 0.85)
+        self.assertLessEqual(hi, 1.0)
         inner = [j * 60 + i for j in range(6, 54) for i in range(6, 54)]
         worst = max(angle(major.GetTuple3(k), math.cos(along), math.sin(along))
                     for k in inner if weight.GetValue(k) > 0.05)

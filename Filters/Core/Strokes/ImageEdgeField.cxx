@@ -28,6 +28,11 @@ ImageEdgeField ComputeImageEdgeField(const Raster<float>& image, const ImageEdge
   {
     throw Error("the strong-gradient fraction must be in (0, 1]");
   }
+  if (!(options.scale >= 0.0 && options.scale <= 1.0) ||
+    !(options.confidence >= 0.0 && options.confidence <= 1.0) || !(options.contrast >= 0.0))
+  {
+    throw Error("the edge field's scale and confidence must be in [0, 1] and its contrast >= 0");
+  }
   if (options.iterations < 0)
   {
     throw Error("the number of smoothing iterations must be >= 0");
@@ -80,6 +85,19 @@ ImageEdgeField ComputeImageEdgeField(const Raster<float>& image, const ImageEdge
   std::vector<std::vector<double>> fields(tensor ? 3 : 2, std::vector<double>(n, 0.0));
   std::vector<TriangleMesh::Id> weak;
   const double threshold = options.strongFraction * gmax;
+  // With a scale: the structure tensor (gx^2, gx gy, gy^2), averaged, and the contrast floor.
+  cv::Mat structure;
+  double eps = 0.0;
+  if (options.scale > 0.0)
+  {
+    std::vector<cv::Mat> parts = { gx.mul(gx), gx.mul(gy), gy.mul(gy) };
+    cv::merge(parts, structure);
+    eps = options.contrast * (cv::mean(parts[0])[0] + cv::mean(parts[2])[0]);
+    cv::Mat kernel, unused;
+    detail::GaussianKernels(detail::IntegrationSigma(options.scale, W, H), kernel, unused);
+    cv::sepFilter2D(structure, structure, CV_32F, kernel, kernel, cv::Point(-1, -1), 0.0,
+      cv::BORDER_REPLICATE);
+  }
   for (int y = 0; y < H; ++y)
   {
     for (int x = 0; x < W; ++x)
@@ -87,15 +105,27 @@ ImageEdgeField ComputeImageEdgeField(const Raster<float>& image, const ImageEdge
       const std::size_t k = static_cast<std::size_t>(y) * W + x;
       const double dx = gx.at<float>(y, x), dy = gy.at<float>(y, x);
       const double g = std::hypot(dx, dy);
-      if (g < threshold)
+      // The gradient turned by pi/2 counterclockwise as the paper's figures show it (y up):
+      // in this y-down frame that is (gy, -gx).
+      double tx = g > 0.0 ? dy / g : 0.0, ty = g > 0.0 ? -dx / g : 0.0;
+      bool strong = g >= threshold;
+      if (options.scale > 0.0)
+      {
+        const cv::Vec3f j = structure.at<cv::Vec3f>(y, x);
+        strong = detail::Coherence(j[0], j[1], j[2], eps) >= options.confidence && j[0] + j[2] > 0.0f;
+        // The edge direction: the minor eigenvector, turned to the local turned gradient's side.
+        const double gradient = 0.5 * std::atan2(2.0 * j[1], static_cast<double>(j[0]) - j[2]);
+        const double ex = -std::sin(gradient), ey = std::cos(gradient);
+        const double side = ex * tx + ey * ty < 0.0 ? -1.0 : 1.0;
+        tx = side * ex;
+        ty = side * ey;
+      }
+      if (!strong)
       {
         weak.push_back(static_cast<TriangleMesh::Id>(k));
         continue;
       }
       out.strong[k] = 1;
-      // The gradient turned by pi/2 counterclockwise as the paper's figures show it (y up):
-      // in this y-down frame that is (gy, -gx).
-      const double tx = dy / g, ty = -dx / g;
       if (tensor)
       {
         fields[0][k] = tx * tx;

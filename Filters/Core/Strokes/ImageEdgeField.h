@@ -2,7 +2,9 @@
 // LineSingularity.h.
 //
 // Where the image gradient is strong the edge direction is known: perpendicular to the gradient.
-// Elsewhere it is propagated from there, here by the discrete harmonic fill of RegionSmoothing.h
+// A photograph's gradient is noise at the scale of a pixel, so by default the direction is the
+// gradient's structure tensor averaged over a scale that follows the image's size, and strong
+// means coherent there. Elsewhere it is propagated from there, here by the discrete harmonic fill of RegionSmoothing.h
 // (the strong pixels held fixed, the weak ones solved for).
 // - TIEF, the tensor-based field: at strong pixels the unit tensor t t^T of the edge direction t
 //   (so the minor eigenvector lies along the gradient); its three components are filled.
@@ -32,7 +34,15 @@ struct ImageEdgeFieldOptions
 {
   EdgeFieldKind kind = EdgeFieldKind::Tensor;
   double sigma = 1.0;          ///< Gaussian derivative filters on the grey image (pixels)
-  double strongFraction = 0.2; ///< strong: |grad| >= strongFraction * max |grad|, in (0, 1]
+  double strongFraction = 0.2; ///< without a scale: strong where |grad| >= strongFraction * max |grad|, in (0, 1]
+  /// The integration scale of the gradient's structure tensor, a fraction of the image's larger
+  /// side (0.02: 12 pixels for 600 x 400). A pixel is strong where the averaged tensor's
+  /// coherence (e_1 - e_2) / (e_1 + e_2 + contrast * mean(e_1 + e_2)) is at least `confidence`,
+  /// and its edge direction is the tensor's minor eigenvector. 0: the paper's per-pixel
+  /// gradient and strongFraction.
+  double scale = 0.02;
+  double confidence = 0.5; ///< in [0, 1]
+  double contrast = 0.1;   ///< >= 0
   int iterations = 0;          ///< 0: exact harmonic fill; n > 0: n Gauss-Seidel sweeps
 };
 

@@ -167,6 +167,7 @@ struct StrokeFieldWorkspace::Scratch
   std::vector<float> lineDirection;   // 2 per pixel: the direction T_L is eq. 4 of
   std::vector<float> userField; // 4 per pixel: T_U (xx, xy, yy) and d_U
   std::vector<float> structure;       // 4 per pixel: the colour structure tensor and its e_1
+  std::vector<float> integrated;      // the same averaged (its fourth: the confidence)
   // Per label: whether the line (user) field exists there, and d_L^max (d_U^max).
   std::vector<unsigned char> lineHas, userHas;
   std::vector<float> lineMax, userMax;
@@ -794,6 +795,47 @@ bool FiniteRange(const float* v, std::size_t n, float& lo, float& hi)
   return !bad;
 }
 
+// The structure tensors averaged by a Gaussian of options.colorScale times the larger side,
+// with the coherence confidence in the fourth float: into the scratch's `structure`, in place of
+// the per-pixel ones, and the floor and scale set so that ColorConfidence gives it as it is.
+void IntegrateStructure(int W, int H, const StrokeFieldOptions& options, Scratch& scratch)
+{
+  if (!(options.colorScale <= 1.0) || !(options.colorContrast >= 0.0))
+  {
+    throw Error("the colour scale must be in [0, 1] and the colour contrast >= 0");
+  }
+  cv::Mat kernel, unused;
+  detail::GaussianKernels(detail::IntegrationSigma(options.colorScale, W, H), kernel, unused);
+  const std::size_t n = static_cast<std::size_t>(W) * H;
+  float* out = Grow(scratch.integrated, 4 * n);
+  const cv::Mat all(H, W, CV_32FC4, scratch.structure.data());
+  // The image's mean e_1 + e_2 (the trace), which the averaging keeps.
+  double trace = 0.0;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    trace += static_cast<double>(scratch.structure[4 * k]) + scratch.structure[4 * k + 2];
+  }
+  const double eps = options.colorContrast * trace / static_cast<double>(n);
+  const bool flat = !(trace / static_cast<double>(n) > scratch.colorFloor);
+  const int bands = (H + ColorRows - 1) / ColorRows;
+  ForRows(0, bands, [&](int b) {
+    const int y0 = b * ColorRows, y1 = std::min(H, y0 + ColorRows);
+    // The band filtered from a view of its rows in the whole raster: the rows above and below
+    // are read from there (as in one whole-raster pass).
+    cv::Mat band(y1 - y0, W, CV_32FC4, out + 4 * static_cast<std::size_t>(y0) * W);
+    cv::sepFilter2D(all.rowRange(y0, y1), band, CV_32F, kernel, kernel, cv::Point(-1, -1), 0.0,
+      cv::BORDER_REPLICATE);
+    const std::size_t end = 4 * static_cast<std::size_t>(y1) * W;
+    for (std::size_t k = 4 * static_cast<std::size_t>(y0) * W; k < end; k += 4)
+    {
+      out[k + 3] = flat ? 0.0f : static_cast<float>(detail::Coherence(out[k], out[k + 1], out[k + 2], eps));
+    }
+  });
+  std::swap(scratch.structure, scratch.integrated);
+  scratch.colorFloor = -1.0; // every pixel's confidence is the coherence itself, or 0
+  scratch.colorScale = 1.0;
+}
+
 // The colour field's structure tensors into the scratch (and its scale and floor).
 void ColorStage(const Raster<float>& image, const StrokeFieldOptions& options, Scratch& scratch)
 {
@@ -894,6 +936,10 @@ void ColorStage(const Raster<float>& image, const StrokeFieldOptions& options, S
     range > 0.0 ? 1e-10 * range * range : std::numeric_limits<double>::infinity();
   const double top = *std::max_element(e1max.begin(), e1max.end());
   scratch.colorScale = top > scratch.colorFloor ? 1.0 / top : 0.0;
+  if (options.colorScale > 0.0)
+  {
+    IntegrateStructure(W, H, options, scratch);
+  }
 }
 
 // Pixel `at`: T_C (unit trace) and the confidence e_1 / e_1^max (zero where there is no

@@ -46,6 +46,14 @@ struct WeightedTensorRaster
 struct StrokeFieldOptions
 {
   double colorSigma = 1.0;  ///< standard deviation of the Gaussian derivative filters (pixels)
+  /// The colour structure tensor's integration scale: the standard deviation of the Gaussian
+  /// that averages it, as a fraction of the image's larger side (0.02: 12 pixels for 600 x 400).
+  /// 0 leaves it per pixel, as paper 2 prints it, with the confidence e_1 / e_1^max.
+  double colorScale = 0.02;
+  /// With an integration scale, the confidence is the coherence (e_1 - e_2) / (e_1 + e_2 + eps),
+  /// eps = colorContrast times the image's mean e_1 + e_2: a direction is trusted where it is
+  /// clear and the image's contrast there is not far below its average.
+  double colorContrast = 0.1;
   int tangentOffset = 3;    ///< zeta of v_j = (p_{j+zeta} - p_{j-zeta}) / 2
   int neighbours = 5;       ///< stroke points averaged for T_U (the nearest ones)
   double basisLength = 5.0; ///< b(x, p) = exp(-|x - p| / basisLength)
@@ -74,8 +82,10 @@ WeightedTensorRaster UserTensorField(const Raster<int>& regions,
   const StrokeFieldOptions& options = {});
 
 /// The colour tensor field T_C: the structure tensor of the Gaussian first derivatives of every
-/// channel of `image` (1, 3 or 4 channels; a fourth, alpha, is ignored), scaled to unit trace,
-/// and its confidence e_1 / e_1^max in the weights (before the line weight is taken off).
+/// channel of `image` (1, 3 or 4 channels; a fourth, alpha, is ignored), averaged over
+/// options.colorScale, scaled to unit trace, and its confidence in the weights (before the line
+/// weight is taken off): the coherence described with colorContrast, or e_1 / e_1^max without
+/// averaging.
 WeightedTensorRaster ColorTensorField(
   const Raster<float>& image, const StrokeFieldOptions& options = {});
 

@@ -48,6 +48,22 @@ inline void GaussianGradient(const cv::Mat& channel, double sigma, cv::Mat& dx, 
     channel, dy, CV_32F, smooth, derivative, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
 }
 
+/// The integration scale of a structure tensor, as a fraction of the image's larger side, in
+/// pixels (at least half a pixel).
+inline double IntegrationSigma(double scale, int width, int height)
+{
+  return std::max(0.5, scale * std::max(width, height));
+}
+
+/// The confidence of a structure tensor's direction: its coherence (e_1 - e_2) / (e_1 + e_2 + eps),
+/// eps the contrast floor (colorContrast times the image's mean trace); 0 for a zero tensor.
+inline double Coherence(double xx, double xy, double yy, double eps)
+{
+  const double d = xx - yy;
+  const double trace = xx + yy + eps;
+  return trace > 0.0 ? std::sqrt(d * d + 4.0 * xy * xy) / trace : 0.0;
+}
+
 } // namespace detail
 } // namespace tfd
 
