@@ -26,7 +26,8 @@ int Topology(const std::vector<std::string>& args)
     "tfd topology FIELD.(vti|vtp) [-o POINTS.vtp] [--separatrices SEPS.vtp] [--no-cluster] [--json]",
     "Finds the degenerate points of a tensor field file (the Tensors contract of docs/arrays.md,\n"
     "or any point tensors), with their tensor index and type, and optionally traces the\n"
-    "separatrices from its wedges and trisectors (docs/topology.md).");
+    "separatrices from its wedges, trisectors, saddles and negative higher-order points\n"
+    "(docs/topology.md).");
   cl.Positional("FIELD", "a .vti image or .vtp planar triangle mesh with point tensors");
   cl.Option("-o", "--output", 1, "POINTS.vtp", "write the degenerate points (vertices with "
                                                "TensorIndex, Type, TypeName, CellId)");

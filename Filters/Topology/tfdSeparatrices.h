@@ -1,9 +1,12 @@
 /**
  * @class   tfdSeparatrices
- * @brief   separatrices leaving the wedges and trisectors of a planar tensor field
+ * @brief   separatrices leaving the degenerate points of a planar tensor field
  *
- * From every wedge and trisector, the separatrix directions are the roots of the cubic of the
- * local linear field (trisectors have three, wedges one or three; docs/topology.md); each is
+ * Separatrices leave every point with hyperbolic sectors and no elliptic ones: wedges,
+ * trisectors, saddles and negative higher-order points. A wedge's or trisector's directions are
+ * the roots of the cubic of the local linear field (trisectors have three, wedges one or three);
+ * a saddle's or higher-order point's are where the eigenvector is radial on a circle four edge
+ * lengths around it (a point of index i has 2 - 2i per family; docs/topology.md). Each is
  * traced along the major and/or minor eigenvector field with fourth-order Runge-Kutta until it
  * leaves the domain, reaches another degenerate point, reaches MaximumLength, closes on itself or
  * runs into a cycle.

@@ -11,6 +11,7 @@
 
 namespace
 {
+using tfd::DegenerateType;
 using tfd::Design;
 using tfd::DesignElement;
 using tfd::EigenFamily;
@@ -115,6 +116,124 @@ INSTANTIATE_TEST_SUITE_P(Elements, FirstOrderSeparatrices,
   ::testing::Values(SeparatrixCase{ ElementType::Wedge, 1, 0.0 },
     SeparatrixCase{ ElementType::Trisector, 3, 0.0 }),
   [](const auto& info) { return std::string(tfd::ElementTypeName(info.param.type)); });
+
+struct HyperbolicCase
+{
+  const char* name;
+  int order; // N of the N-th order formula, matrix diag(1, -1): index -N/2
+  DegenerateType type;
+};
+
+class MergedPointSeparatrices : public ::testing::TestWithParam<HyperbolicCase>
+{
+};
+
+// w = D^N exp(-i N theta) turned by the rotation r: the major eigenvector is radial where
+// -N (theta - r) = 2 (theta - r) mod 2 pi, so at r + 2 pi k / (N + 2); the minor one where the
+// difference is pi, half a step further. N + 2 = 2 - 2i rays of each family.
+TEST_P(MergedPointSeparatrices, LeaveAlongThePatternsDirectionsInBothFamilies)
+{
+  const HyperbolicCase c = GetParam();
+  const int rays = c.order + 2;
+  for (double rotation : { 0.0, 0.7, -2.1 })
+  {
+    Design d = tfdtest::OneElement(ElementType::Order, 0.0523, -0.0311, rotation);
+    d.elements[0].order = c.order;
+    d.elements[0].matrix = { 1.0, 0.0, 0.0, -1.0 };
+    const auto f = tfdtest::Sample(d);
+    const auto points = tfd::FindDegeneratePoints(f.mesh, f.u.data(), f.v.data());
+    ASSERT_EQ(points.size(), 1u);
+    ASSERT_EQ(points[0].type, c.type);
+    ASSERT_DOUBLE_EQ(points[0].index, -0.5 * c.order);
+    tfd::TraceOptions options;
+    const auto separatrices =
+      tfd::TraceSeparatrices(f.mesh, f.u.data(), f.v.data(), points, true, true, options);
+    ASSERT_EQ(separatrices.size(), 2u * rays) << "rotation " << rotation;
+    // Each expected ray of each family is left along by exactly one separatrix.
+    std::vector<int> hits(2 * rays, 0);
+    const double h = f.mesh.TypicalEdgeLength();
+    for (const tfd::Separatrix& s : separatrices)
+    {
+      EXPECT_EQ(s.trace.xy[0], points[0].x);
+      EXPECT_EQ(s.trace.xy[1], points[0].y);
+      // The trace's direction between where it is 6 and 12 edge lengths out (the merged point
+      // lies up to a fraction of an edge off the element's center, so the direction seen from it
+      // would be off by as much over a few edges).
+      auto outTo = [&](double distance) {
+        std::size_t k = 2;
+        while (k + 2 < s.trace.xy.size() &&
+          std::hypot(s.trace.xy[k] - points[0].x, s.trace.xy[k + 1] - points[0].y) < distance)
+        {
+          k += 2;
+        }
+        return k;
+      };
+      const std::size_t a = outTo(6 * h), b = outTo(12 * h);
+      ASSERT_LT(a, b);
+      const double leave =
+        std::atan2(s.trace.xy[b + 1] - s.trace.xy[a + 1], s.trace.xy[b] - s.trace.xy[a]);
+      const int family = s.family == EigenFamily::Major ? 0 : 1;
+      int best = -1;
+      double gap = 1e9;
+      for (int r = 0; r < rays; ++r)
+      {
+        const double expected = rotation + 2 * Pi * (r + 0.5 * family) / rays;
+        if (AngleGap(leave, expected) < gap)
+        {
+          gap = AngleGap(leave, expected);
+          best = r;
+        }
+      }
+      EXPECT_LT(gap * 180 / Pi, 1.0) << "rotation " << rotation << " family " << family;
+      ++hits[family * rays + best];
+      const tfd::EigenvectorField field(f.mesh, f.u.data(), f.v.data(), s.family);
+      EXPECT_LT(WorstTangencyDegrees(field, s.trace, 2), 1.0);
+      EXPECT_EQ(s.trace.end, Termination::Boundary);
+    }
+    for (int hit : hits)
+    {
+      EXPECT_EQ(hit, 1) << "rotation " << rotation;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Elements, MergedPointSeparatrices,
+  ::testing::Values(HyperbolicCase{ "saddle", 2, DegenerateType::Saddle },
+    HyperbolicCase{ "order_minus_3_2", 3, DegenerateType::HigherNegative }),
+  [](const auto& info) { return std::string(info.param.name); });
+
+TEST(MergedPointSeparatrices, TheNamedSaddleGivesFourRaysOfEachFamily)
+{
+  const auto f = tfdtest::Sample(tfdtest::OneElement(ElementType::Saddle, -0.0712, 0.0437, 0.4));
+  const auto points = tfd::FindDegeneratePoints(f.mesh, f.u.data(), f.v.data());
+  ASSERT_EQ(points.size(), 1u);
+  const auto separatrices =
+    tfd::TraceSeparatrices(f.mesh, f.u.data(), f.v.data(), points, true, true, {});
+  EXPECT_EQ(separatrices.size(), 8u);
+  const auto majorOnly =
+    tfd::TraceSeparatrices(f.mesh, f.u.data(), f.v.data(), points, true, false, {});
+  EXPECT_EQ(majorOnly.size(), 4u);
+}
+
+TEST(MergedPointSeparatrices, NoneLeaveNodesCentersOrPositiveHigherOrderPoints)
+{
+  for (ElementType type : { ElementType::Node, ElementType::Center })
+  {
+    const auto f = tfdtest::Sample(tfdtest::OneElement(type, 0.0312, 0.0198, 0.2));
+    const auto points = tfd::FindDegeneratePoints(f.mesh, f.u.data(), f.v.data());
+    ASSERT_EQ(points.size(), 1u);
+    EXPECT_TRUE(
+      tfd::TraceSeparatrices(f.mesh, f.u.data(), f.v.data(), points, true, true, {}).empty());
+  }
+  Design d = tfdtest::OneElement(ElementType::Order, 0.0312, 0.0198, 0.2);
+  d.elements[0].order = 3;
+  const auto f = tfdtest::Sample(d);
+  const auto points = tfd::FindDegeneratePoints(f.mesh, f.u.data(), f.v.data());
+  ASSERT_EQ(points.size(), 1u);
+  ASSERT_EQ(points[0].type, DegenerateType::HigherPositive);
+  EXPECT_TRUE(
+    tfd::TraceSeparatrices(f.mesh, f.u.data(), f.v.data(), points, true, true, {}).empty());
+}
 
 TEST(Hyperstreamline, AroundACenterIsAClosedCircle)
 {

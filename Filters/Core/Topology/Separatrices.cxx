@@ -1,6 +1,7 @@
 #include "Separatrices.h"
 
 #include <cmath>
+#include <limits>
 
 namespace tfd
 {
@@ -45,41 +46,60 @@ std::array<double, 4> LinearField(
   return g;
 }
 
-std::vector<double> SeparatrixAngles(const std::array<double, 4>& g, EigenFamily family)
+namespace
 {
-  // The cubic's real roots, as sign changes of the misalignment over [0, pi) (a vertical root,
-  // d = 0, is one like any other), refined by bisection.
+// The roots of f over [0, span) as sign changes over `samples` steps, refined by bisection; an
+// exact zero at a sample is a root (span itself is the start again and is left out). f may
+// return NaN where it is undefined: no root is looked for next to such a sample.
+template <typename F>
+std::vector<double> SignChanges(F f, double span, int samples)
+{
   std::vector<double> roots;
-  const int samples = 720;
-  double prevTheta = 0.0, prev = Misalignment(g, 0.0);
+  double prevTheta = 0.0, prev = f(0.0);
   if (prev == 0.0)
   {
     roots.push_back(0.0);
   }
   for (int k = 1; k <= samples; ++k)
   {
-    const double theta = Pi * k / samples;
-    const double f = Misalignment(g, theta);
-    if (f == 0.0)
+    const double theta = span * k / samples;
+    const double value = f(theta);
+    if (value == 0.0)
     {
-      if (k < samples) // theta = pi is the line of theta = 0
+      if (k < samples)
       {
         roots.push_back(theta);
       }
     }
-    else if (prev != 0.0 && (prev < 0.0) != (f < 0.0))
+    else if (prev != 0.0 && !std::isnan(prev) && !std::isnan(value) &&
+      (prev < 0.0) != (value < 0.0))
     {
       double lo = prevTheta, hi = theta;
       for (int it = 0; it < 60; ++it)
       {
         const double mid = 0.5 * (lo + hi);
-        ((Misalignment(g, mid) < 0.0) == (prev < 0.0) ? lo : hi) = mid;
+        const double m = f(mid);
+        if (std::isnan(m))
+        {
+          break;
+        }
+        ((m < 0.0) == (prev < 0.0) ? lo : hi) = mid;
       }
       roots.push_back(0.5 * (lo + hi));
     }
     prevTheta = theta;
-    prev = f;
+    prev = value;
   }
+  return roots;
+}
+} // namespace
+
+std::vector<double> SeparatrixAngles(const std::array<double, 4>& g, EigenFamily family)
+{
+  // The cubic's real roots, as sign changes of the misalignment over [0, pi) (a vertical root,
+  // d = 0, is one like any other).
+  const std::vector<double> roots =
+    SignChanges([&](double theta) { return Misalignment(g, theta); }, Pi, 720);
   // Each line has one major ray (aligned) and, opposite, one minor ray.
   std::vector<double> angles;
   for (double root : roots)
@@ -88,6 +108,53 @@ std::vector<double> SeparatrixAngles(const std::array<double, 4>& g, EigenFamily
     angles.push_back(majorHere == (family == EigenFamily::Major) ? root : root + Pi);
   }
   return angles;
+}
+
+std::vector<double> RadialSeparatrixAngles(
+  const EigenvectorField& field, double x, double y, double radius)
+{
+  const TriangleMesh& mesh = field.Mesh();
+  TriangleMesh::Id hint = mesh.Locate(x, y);
+  // w on the ray at theta, turned by -2 theta: its imaginary part is the misalignment, its real
+  // part the alignment of the major eigenvector with the ray. False outside the mesh.
+  auto turned = [&](double theta, double& re, double& im) {
+    const double c = std::cos(theta), s = std::sin(theta);
+    const TriangleMesh::Id t = mesh.Locate(x + radius * c, y + radius * s, hint);
+    if (t < 0)
+    {
+      return false;
+    }
+    hint = t;
+    double u, v;
+    field.Deviator(t, x + radius * c, y + radius * s, u, v);
+    const double c2 = c * c - s * s, s2 = 2.0 * s * c;
+    re = u * c2 + v * s2;
+    im = v * c2 - u * s2;
+    return true;
+  };
+  const std::vector<double> roots = SignChanges(
+    [&](double theta) {
+      double re, im;
+      return turned(theta, re, im) ? im : std::numeric_limits<double>::quiet_NaN();
+    },
+    2.0 * Pi, 720);
+  // A major ray where the major eigenvector points along the ray, a minor one where it is across.
+  std::vector<double> angles;
+  for (double root : roots)
+  {
+    double re, im;
+    if (turned(root, re, im) && re != 0.0 && (re > 0.0) == (field.Family() == EigenFamily::Major))
+    {
+      angles.push_back(root);
+    }
+  }
+  return angles;
+}
+
+bool HasSeparatrices(DegenerateType type)
+{
+  return type == DegenerateType::Wedge || type == DegenerateType::Trisector ||
+    type == DegenerateType::Saddle || type == DegenerateType::HigherNegative;
 }
 
 std::vector<Separatrix> TraceSeparatrices(const TriangleMesh& mesh, const double* u,
@@ -113,15 +180,24 @@ std::vector<Separatrix> TraceSeparatrices(const TriangleMesh& mesh, const double
     for (std::size_t s = 0; s < points.size(); ++s)
     {
       const DegeneratePoint& p = points[s];
-      if (p.type != DegenerateType::Wedge && p.type != DegenerateType::Trisector)
+      if (!HasSeparatrices(p.type))
       {
         continue;
       }
-      for (double angle : SeparatrixAngles(LinearField(mesh, u, v, p.triangle), family))
+      // A first-order point's rays from its triangle's linear field; a merged one's (several
+      // triangles, the field not linear across them) where the eigenvector is radial on a circle
+      // around the cluster.
+      const bool firstOrder =
+        p.type == DegenerateType::Wedge || p.type == DegenerateType::Trisector;
+      const double eps = (firstOrder ? 0.05 : RadialSeparatrixRadius) * mesh.TypicalEdgeLength();
+      const std::vector<double> rays = firstOrder
+        ? SeparatrixAngles(LinearField(mesh, u, v, p.triangle), family)
+        : RadialSeparatrixAngles(field, p.x, p.y, eps);
+      for (double angle : rays)
       {
         const double dir[2] = { std::cos(angle), std::sin(angle) };
-        // Start a small step out along the ray: at p itself the eigenvector is undefined.
-        const double eps = 0.05 * mesh.TypicalEdgeLength();
+        // Start out along the ray: at p itself the eigenvector is undefined, and inside a
+        // merged cluster it follows the first-order points, not the pattern.
         Separatrix sep;
         sep.seed = s;
         sep.family = family;
