@@ -7,9 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <random>
+#include <string>
 
 namespace
 {
@@ -260,4 +263,163 @@ TEST(DegeneratePoints, NearestIsAPointEvenWhenDistancesOverflow)
   EXPECT_EQ(tfd::NearestDegeneratePoint(points, -1e308, -1e308), 0);
   EXPECT_EQ(tfd::NearestDegeneratePoint(points, 1e308, 1e308), 0);
   EXPECT_EQ(tfd::NearestDegeneratePoint({}, 0.0, 0.0), -1);
+}
+
+// --- clustering ----------------------------------------------------------------------------
+
+namespace
+{
+// The plain definition: every pair compared, transitively joined; each point labelled with the
+// first point of its cluster.
+std::vector<std::size_t> ReferenceClusters(
+  const std::vector<std::array<double, 2>>& xy, double radius)
+{
+  std::vector<std::size_t> label(xy.size());
+  for (std::size_t i = 0; i < xy.size(); ++i)
+  {
+    label[i] = i;
+  }
+  bool changed = true;
+  while (changed)
+  {
+    changed = false;
+    for (std::size_t i = 0; i < xy.size(); ++i)
+    {
+      for (std::size_t j = i + 1; j < xy.size(); ++j)
+      {
+        const double dx = xy[j][0] - xy[i][0], dy = xy[j][1] - xy[i][1];
+        if (dx * dx + dy * dy < radius * radius && label[i] != label[j])
+        {
+          label[i] = label[j] = std::min(label[i], label[j]);
+          changed = true;
+        }
+      }
+    }
+  }
+  return label;
+}
+} // namespace
+
+TEST(CloseClusters, SameAsComparingEveryPair)
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial)
+  {
+    const double radius = 0.01 + 0.1 * unit(rng);
+    std::vector<std::array<double, 2>> xy;
+    // Scattered points, tight clouds, and chains with steps just under and over the radius.
+    for (int k = 0; k < 150; ++k)
+    {
+      xy.push_back({ unit(rng), unit(rng) });
+    }
+    for (int c = 0; c < 5; ++c)
+    {
+      const double cx = unit(rng), cy = unit(rng);
+      for (int k = 0; k < 30; ++k)
+      {
+        xy.push_back({ cx + 0.3 * radius * unit(rng), cy + 0.3 * radius * unit(rng) });
+      }
+    }
+    const double x0 = unit(rng), y0 = unit(rng);
+    for (int k = 0; k < 20; ++k)
+    {
+      xy.push_back({ x0 + k * radius * (k < 10 ? 0.999 : 1.001), y0 - 0.5 * k * radius });
+    }
+    const auto ours = tfd::CloseClusters(xy, radius);
+    EXPECT_EQ(ours, ReferenceClusters(xy, radius)) << "trial " << trial;
+    std::size_t clusters = 0;
+    for (std::size_t i = 0; i < ours.size(); ++i)
+    {
+      clusters += ours[i] == i;
+    }
+    EXPECT_GT(clusters, 1u);
+    EXPECT_LT(clusters, xy.size());
+  }
+}
+
+TEST(CloseClusters, ExactRadiusApartIsApartAndFarOrNonFinitePointsStayApart)
+{
+  // A lattice with steps of exactly the radius: nothing is strictly closer, nothing joins.
+  std::vector<std::array<double, 2>> lattice;
+  for (int j = 0; j < 10; ++j)
+  {
+    for (int i = 0; i < 10; ++i)
+    {
+      lattice.push_back({ 0.5 * i, 0.5 * j });
+    }
+  }
+  const auto apart = tfd::CloseClusters(lattice, 0.5);
+  for (std::size_t i = 0; i < apart.size(); ++i)
+  {
+    EXPECT_EQ(apart[i], i);
+  }
+  // The same a hair larger: one cluster.
+  for (std::size_t label : tfd::CloseClusters(lattice, 0.5000001))
+  {
+    EXPECT_EQ(label, 0u);
+  }
+  // Far beyond 2^52 cells (clamped into shared cells): only the truly close pair joins; a NaN
+  // or infinite point joins nothing.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<std::array<double, 2>> far = { { 1e20, 0.0 }, { 1e20, 1e5 },
+    { 1e20 + 1e5, 0.0 }, { 1e20, 1e5 + 1e-3 }, { nan, 0.0 }, { 0.0, 0.0 }, { inf, 0.0 },
+    { 0.0, 1e-3 } };
+  const std::vector<std::size_t> expected = { 0, 1, 2, 1, 4, 5, 6, 5 };
+  EXPECT_EQ(tfd::CloseClusters(far, 1e-2), expected);
+  EXPECT_EQ(tfd::CloseClusters(far, 1e-2), ReferenceClusters(far, 1e-2));
+}
+
+// The points of lightly smoothed noise, as they were before clustering went from hash buckets to
+// sorted cells (the same clusters, so the same points): count, members, coordinate sums and the
+// sum of squared indices, merged or not, at two merge radii.
+TEST(DegeneratePoints, NoiseFieldsGiveThePointsTheyGaveBefore)
+{
+  struct Row
+  {
+    unsigned seed;
+    double sigma, radius;
+    bool merge;
+    std::size_t count;
+    long members;
+    double sx, sy, squares;
+  };
+  const Row rows[] = {
+    { 1, 0.7, 3.0, true, 488, 2594, 32841.678333, 36728.687397, 129.00 },
+    { 1, 0.7, 3.0, false, 2594, 2594, 195561.936550, 123636.383915, 648.50 },
+    { 1, 1.0, 3.0, true, 774, 1224, 58541.485358, 40157.719099, 199.50 },
+    { 2, 1.0, 6.0, true, 3, 1197, 76.581897, 53.927244, 2.75 },
+    { 2, 1.5, 3.0, true, 420, 514, 31128.963121, 21053.768118, 106.50 },
+    { 2, 1.5, 6.0, true, 76, 514, 5991.183001, 4177.996567, 22.00 },
+    { 3, 1.0, 6.0, true, 39, 1196, 4808.074693, 3076.428642, 10.50 },
+    { 3, 1.5, 3.0, false, 538, 538, 39900.772274, 26890.579586, 134.50 },
+  };
+  for (const Row& r : rows)
+  {
+    const auto f = tfdtest::SmoothedNoise(150, 100, r.sigma, r.seed);
+    tfd::DegeneratePointOptions options;
+    options.merge = r.merge;
+    options.mergeRadius = r.radius;
+    const auto points = tfd::FindDegeneratePoints(f.mesh, f.u.data(), f.v.data(), options);
+    double sx = 0.0, sy = 0.0, squares = 0.0;
+    long members = 0;
+    for (const DegeneratePoint& p : points)
+    {
+      sx += p.x;
+      sy += p.y;
+      squares += p.index * p.index;
+      members += p.members;
+    }
+    const std::string where = "seed " + std::to_string(r.seed) + " sigma " +
+      std::to_string(r.sigma) + " radius " + std::to_string(r.radius);
+    EXPECT_EQ(points.size(), r.count) << where;
+    EXPECT_EQ(members, r.members) << where;
+    EXPECT_NEAR(sx, r.sx, 1e-5) << where;
+    EXPECT_NEAR(sy, r.sy, 1e-5) << where;
+    EXPECT_DOUBLE_EQ(squares, r.squares) << where;
+    EXPECT_DOUBLE_EQ(IndexSum(points),
+      0.5 * std::round(tfd::DomainBoundaryWinding(f.mesh, f.u.data(), f.v.data())))
+      << where;
+  }
 }

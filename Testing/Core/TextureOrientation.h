@@ -10,6 +10,7 @@
 #define tfd_Testing_TextureOrientation_h
 
 #include "DegeneratePoints.h"
+#include "GaussianBlur.h"
 #include "IBFV.h"
 #include "TriangleMesh.h"
 
@@ -20,49 +21,6 @@
 
 namespace tfdtest
 {
-
-/// Gaussian blur of a w x h image, separable, edges clamped.
-inline std::vector<double> Blur(const std::vector<double>& image, int w, int h, double sigma)
-{
-  const int r = static_cast<int>(std::ceil(3.0 * sigma));
-  std::vector<double> kernel(2 * r + 1);
-  double sum = 0.0;
-  for (int k = -r; k <= r; ++k)
-  {
-    kernel[k + r] = std::exp(-0.5 * k * k / (sigma * sigma));
-    sum += kernel[k + r];
-  }
-  for (double& k : kernel)
-  {
-    k /= sum;
-  }
-  std::vector<double> tmp(image.size()), out(image.size());
-  for (int j = 0; j < h; ++j)
-  {
-    for (int i = 0; i < w; ++i)
-    {
-      double s = 0.0;
-      for (int k = -r; k <= r; ++k)
-      {
-        s += kernel[k + r] * image[j * w + std::clamp(i + k, 0, w - 1)];
-      }
-      tmp[j * w + i] = s;
-    }
-  }
-  for (int j = 0; j < h; ++j)
-  {
-    for (int i = 0; i < w; ++i)
-    {
-      double s = 0.0;
-      for (int k = -r; k <= r; ++k)
-      {
-        s += kernel[k + r] * tmp[std::clamp(j + k, 0, h - 1) * w + i];
-      }
-      out[j * w + i] = s;
-    }
-  }
-  return out;
-}
 
 /// Streak orientation (radians, mod pi) per pixel of a w x h picture, rows from the bottom.
 inline std::vector<double> StreakAngles(const std::vector<double>& picture, int w, int h,

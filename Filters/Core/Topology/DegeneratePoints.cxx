@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <unordered_map>
 
 namespace tfd
 {
@@ -119,43 +118,6 @@ struct Item
   Id triangle;
   int sign; // 0 for a zero triangle
 };
-
-// Joins items closer than `radius`; only pairs that `joinable` accepts.
-template <typename Joinable>
-void JoinClose(const std::vector<Item>& items, double radius, DisjointSets& sets, Joinable joinable)
-{
-  std::unordered_map<unsigned long long, std::vector<std::size_t>> buckets;
-  for (std::size_t i = 0; i < items.size(); ++i)
-  {
-    buckets[detail::CellKey(detail::CellOf(items[i].x, radius), detail::CellOf(items[i].y, radius))]
-      .push_back(i);
-  }
-  const double r2 = radius * radius;
-  for (std::size_t i = 0; i < items.size(); ++i)
-  {
-    const long long bx = detail::CellOf(items[i].x, radius);
-    const long long by = detail::CellOf(items[i].y, radius);
-    for (long long dy = -1; dy <= 1; ++dy)
-    {
-      for (long long dx = -1; dx <= 1; ++dx)
-      {
-        auto it = buckets.find(detail::CellKey(bx + dx, by + dy));
-        if (it == buckets.end())
-        {
-          continue;
-        }
-        for (std::size_t j : it->second)
-        {
-          const double ex = items[j].x - items[i].x, ey = items[j].y - items[i].y;
-          if (j > i && ex * ex + ey * ey < r2 && joinable(items[i], items[j]))
-          {
-            sets.Join(i, j);
-          }
-        }
-      }
-    }
-  }
-}
 
 // The cluster's triangles grown by `rings` layers of edge neighbours, sorted.
 std::vector<Id> Grow(const TriangleMesh& mesh, std::vector<Id> seeds, int rings)
@@ -423,6 +385,128 @@ double DomainBoundaryWinding(const TriangleMesh& mesh, const double* u, const do
   return total / (2.0 * Pi);
 }
 
+std::vector<std::size_t> CloseClusters(const std::vector<std::array<double, 2>>& xy, double radius)
+{
+  const std::size_t n = xy.size();
+  DisjointSets sets(n);
+  // Square cells of side radius / 1.5: two points of one cell are at most 0.95 radius apart, so
+  // they join without a test; points closer than the radius are at most two cells apart.
+  const double side = radius / 1.5;
+  constexpr long long limit = 4503599627370496LL; // detail::CellOf's clamp
+  struct Entry
+  {
+    long long cx, cy;
+    std::size_t point;
+  };
+  std::vector<Entry> entries;
+  entries.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    // A point with a coordinate that is not finite is closer than the radius to no point.
+    if (std::isfinite(xy[i][0]) && std::isfinite(xy[i][1]) && radius > 0.0)
+    {
+      entries.push_back({ detail::CellOf(xy[i][0], side), detail::CellOf(xy[i][1], side), i });
+    }
+  }
+  auto before = [](const Entry& a, const Entry& b) {
+    return a.cy != b.cy ? a.cy < b.cy : (a.cx != b.cx ? a.cx < b.cx : a.point < b.point);
+  };
+  std::sort(entries.begin(), entries.end(), before);
+  // The cells: [start[c], start[c + 1]) of entries.
+  std::vector<std::size_t> start;
+  for (std::size_t e = 0; e < entries.size(); ++e)
+  {
+    if (e == 0 || entries[e].cx != entries[e - 1].cx || entries[e].cy != entries[e - 1].cy)
+    {
+      start.push_back(e);
+    }
+  }
+  start.push_back(entries.size());
+  const double r2 = radius * radius;
+  auto close = [&](std::size_t i, std::size_t j) {
+    const double ex = xy[j][0] - xy[i][0], ey = xy[j][1] - xy[i][1];
+    return ex * ex + ey * ey < r2;
+  };
+  // A clamped cell (coordinates beyond 2^52 cells) gathers far points: its points are tested
+  // pair by pair like those of two cells.
+  auto clamped = [&](const Entry& e) {
+    return e.cx <= -limit || e.cx >= limit || e.cy <= -limit || e.cy >= limit;
+  };
+  for (std::size_t c = 0; c + 1 < start.size(); ++c)
+  {
+    const std::size_t b0 = start[c], b1 = start[c + 1];
+    const bool exact = !clamped(entries[b0]);
+    for (std::size_t e = b0 + 1; e < b1; ++e)
+    {
+      if (exact)
+      {
+        sets.Join(entries[b0].point, entries[e].point);
+        continue;
+      }
+      for (std::size_t f = b0; f < e; ++f)
+      {
+        if (close(entries[f].point, entries[e].point))
+        {
+          sets.Join(entries[f].point, entries[e].point);
+        }
+      }
+    }
+    // The neighbouring cells after this one in the sort order, each pair of cells once. Two
+    // exact cells need one close pair to become one cluster; pairs are tested until then.
+    for (long long dy = 0; dy <= 2; ++dy)
+    {
+      for (long long dx = -2; dx <= 2; ++dx)
+      {
+        if (dy == 0 && dx <= 0)
+        {
+          continue;
+        }
+        const Entry key{ entries[b0].cx + dx, entries[b0].cy + dy, 0 };
+        const auto it = std::lower_bound(entries.begin() + b1, entries.end(), key, before);
+        if (it == entries.end() || it->cx != key.cx || it->cy != key.cy)
+        {
+          continue;
+        }
+        const std::size_t n0 = static_cast<std::size_t>(it - entries.begin());
+        const std::size_t n1 = *std::upper_bound(start.begin(), start.end(), n0);
+        const bool bothExact = exact && !clamped(*it);
+        if (bothExact && sets.Find(entries[b0].point) == sets.Find(entries[n0].point))
+        {
+          continue;
+        }
+        bool joined = false;
+        for (std::size_t e = b0; e < b1 && !joined; ++e)
+        {
+          for (std::size_t f = n0; f < n1; ++f)
+          {
+            if (close(entries[e].point, entries[f].point))
+            {
+              sets.Join(entries[e].point, entries[f].point);
+              if (bothExact)
+              {
+                joined = true;
+                break;
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+  // Each point's cluster as its smallest member.
+  std::vector<std::size_t> smallest(n, n), label(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    std::size_t& m = smallest[sets.Find(i)];
+    m = std::min(m, i);
+  }
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    label[i] = smallest[sets.Find(i)];
+  }
+  return label;
+}
+
 std::vector<DegeneratePoint> ClassifyDegeneratePoints(const TriangleMesh& mesh, const double* u,
   const double* v, const std::vector<FirstOrderZero>& zeros,
   const std::vector<Id>& zeroTriangles, const DegeneratePointOptions& options)
@@ -446,28 +530,52 @@ std::vector<DegeneratePoint> ClassifyDegeneratePoints(const TriangleMesh& mesh, 
   }
   const double h = mesh.TypicalEdgeLength();
   const double radius = std::max(options.mergeRadius, 2.5) * h;
-  DisjointSets sets(items.size());
   // Zero triangles always join each other (one point per region); first-order zeros join when
   // merging is on.
-  JoinClose(items, options.merge ? radius : 2.0 * h, sets,
-    [&](const Item& a, const Item& b) { return options.merge || (a.sign == 0 && b.sign == 0); });
-
-  std::unordered_map<std::size_t, std::vector<std::size_t>> clusters;
-  std::vector<std::size_t> order;
+  std::vector<std::size_t> label(items.size());
+  std::iota(label.begin(), label.end(), 0);
+  {
+    const std::size_t first = options.merge ? 0 : zeros.size();
+    std::vector<std::array<double, 2>> xy;
+    for (std::size_t i = first; i < items.size(); ++i)
+    {
+      xy.push_back({ items[i].x, items[i].y });
+    }
+    const std::vector<std::size_t> joined = CloseClusters(xy, options.merge ? radius : 2.0 * h);
+    for (std::size_t i = first; i < items.size(); ++i)
+    {
+      label[i] = first + joined[i - first];
+    }
+  }
+  // The clusters in the order of their smallest members, each listing its members in order:
+  // members[begin[k] .. begin[k + 1]) of cluster order[k].
+  std::vector<std::size_t> order, slot(items.size()), count;
   for (std::size_t i = 0; i < items.size(); ++i)
   {
-    auto& members = clusters[sets.Find(i)];
-    if (members.empty())
+    if (label[i] == i)
     {
-      order.push_back(sets.Find(i));
+      slot[i] = order.size();
+      order.push_back(i);
+      count.push_back(0);
     }
-    members.push_back(i);
+    ++count[slot[label[i]]];
+  }
+  std::vector<std::size_t> begin(order.size() + 1, 0);
+  for (std::size_t k = 0; k < order.size(); ++k)
+  {
+    begin[k + 1] = begin[k] + count[k];
+  }
+  std::vector<std::size_t> memberList(items.size()), fill(begin.begin(), begin.end() - 1);
+  for (std::size_t i = 0; i < items.size(); ++i)
+  {
+    memberList[fill[slot[label[i]]]++] = i;
   }
 
   std::vector<DegeneratePoint> points;
-  for (std::size_t root : order)
+  for (std::size_t k = 0; k < order.size(); ++k)
   {
-    const std::vector<std::size_t>& members = clusters[root];
+    const std::vector<std::size_t> members(
+      memberList.begin() + begin[k], memberList.begin() + begin[k + 1]);
     if (members.size() == 1 && items[members[0]].sign != 0)
     {
       points.push_back(Single(items[members[0]]));

@@ -25,6 +25,8 @@
 
 #include "TriangleMesh.h"
 
+#include <array>
+#include <cstddef>
 #include <vector>
 
 namespace tfd
@@ -81,7 +83,14 @@ void FindFirstOrderZeros(const TriangleMesh& mesh, const double* u, const double
   TriangleMesh::Id begin, TriangleMesh::Id end, std::vector<FirstOrderZero>& zeros,
   std::vector<TriangleMesh::Id>& zeroTriangles);
 
-/// Phase 2: clusters, indices and types.
+/// Single-linkage clusters: points closer than `radius` belong to one cluster, transitively
+/// (points with a coordinate that is not finite are alone). Returns each point's cluster as the
+/// index of its first point. O(n log n) on meshes of bounded density: the points are sorted into
+/// square cells of side radius / 1.5, the points of a cell join without a test, and two cells up
+/// to two apart are compared pair by pair only until one pair is close or all pairs are not.
+std::vector<std::size_t> CloseClusters(const std::vector<std::array<double, 2>>& xy, double radius);
+
+/// Phase 2: clusters (CloseClusters at the merge radius), indices and types.
 std::vector<DegeneratePoint> ClassifyDegeneratePoints(const TriangleMesh& mesh, const double* u,
   const double* v, const std::vector<FirstOrderZero>& zeros,
   const std::vector<TriangleMesh::Id>& zeroTriangles, const DegeneratePointOptions& options);
