@@ -13,6 +13,7 @@
 #include "vtkSMPTools.h"
 
 #include <cmath>
+#include <utility>
 
 vtkStandardNewMacro(tfdHyperstreamlines);
 
@@ -58,6 +59,7 @@ int tfdHyperstreamlines::RequestData(
       stops.push_back({ p.x, p.y });
     }
   }
+  const tfd::StopPoints stopPoints(std::move(stops)); // sorted once for every line
   const tfd::EigenFamily family =
     this->Family == 0 ? tfd::EigenFamily::Major : tfd::EigenFamily::Minor;
   const tfd::EigenvectorField eigen(field.mesh, field.u.data(), field.v.data(), family);
@@ -86,7 +88,7 @@ int tfdHyperstreamlines::RequestData(
     {
       vtkSMPTools::For(n * b / blocks, n * (b + 1) / blocks, [&](vtkIdType k0, vtkIdType k1) {
         tfd::TraceSeedsBothWays(eigen, &at[k0], static_cast<std::size_t>(k1 - k0), options,
-          stops, &traces[k0], &ends[k0]);
+          stopPoints, &traces[k0], &ends[k0]);
       });
       this->UpdateProgress(static_cast<double>(b + 1) / blocks);
     }
@@ -110,7 +112,7 @@ int tfdHyperstreamlines::RequestData(
       return 0;
     }
     traces = tfd::EvenlySpacedHyperstreamlines(
-      eigen, separation, 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), options, stops);
+      eigen, separation, 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), options, stopPoints);
     for (const tfd::Trace& t : traces)
     {
       records.push_back({ &t, -1, family, t.end, t.end });

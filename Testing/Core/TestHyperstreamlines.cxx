@@ -400,3 +400,46 @@ TEST(Hyperstreamline, EvenlySpacedLinesKeepTheirSeparationAndCoverTheDomain)
 }
 
 } // namespace
+
+// The stops a trace tests each step are looked up by cell: the same answer as testing them all,
+// the lowest index first, for steps of every length and radii small and large.
+TEST(StopPoints, FirstNearIsTheLowestIndexATestOfAllPointsFinds)
+{
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<std::array<double, 2>> points;
+  for (int k = 0; k < 3000; ++k)
+  {
+    points.push_back({ unit(rng), 0.5 * unit(rng) });
+  }
+  points.push_back(points[17]); // a duplicate: the lower index wins
+  const tfd::StopPoints stops(points);
+  int found = 0;
+  for (int q = 0; q < 20000; ++q)
+  {
+    const double a[2] = { 1.1 * unit(rng), 0.6 * unit(rng) };
+    const double length = q % 10 == 0 ? 0.5 : 0.01;
+    const double b[2] = { a[0] + length * unit(rng), a[1] + length * unit(rng) };
+    const double radius = q % 7 == 0 ? 0.3 : 0.02;
+    const std::size_t skip = q % 3 == 0 ? 17 : tfd::StopPoints::None;
+    std::size_t expected = tfd::StopPoints::None;
+    for (std::size_t k = 0; k < points.size() && expected == tfd::StopPoints::None; ++k)
+    {
+      const double ex = b[0] - a[0], ey = b[1] - a[1];
+      const double t = std::clamp(
+        ((points[k][0] - a[0]) * ex + (points[k][1] - a[1]) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+      if (k != skip &&
+        std::hypot(a[0] + t * ex - points[k][0], a[1] + t * ey - points[k][1]) < radius)
+      {
+        expected = k;
+      }
+    }
+    ASSERT_EQ(stops.FirstNear(a, b, radius, skip), expected) << "query " << q;
+    found += expected != tfd::StopPoints::None;
+  }
+  EXPECT_GT(found, 2000);
+  EXPECT_LT(found, 19000);
+  const double a[2] = { points[17][0], points[17][1] };
+  EXPECT_EQ(stops.FirstNear(a, a, 1e-9, 17), points.size() - 1);
+  EXPECT_EQ(stops.FirstNear(a, a, 1e-9, tfd::StopPoints::None), 17u);
+}

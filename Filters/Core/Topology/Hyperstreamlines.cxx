@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
+#include <utility>
 
 namespace tfd
 {
@@ -116,6 +118,94 @@ double SegmentDistance(const double* a, const double* b, const double* c)
   return std::sqrt(dx * dx + dy * dy);
 }
 } // namespace
+
+StopPoints::StopPoints(std::initializer_list<std::array<double, 2>> points)
+  : StopPoints(std::vector<std::array<double, 2>>(points))
+{
+}
+
+StopPoints::StopPoints(std::vector<std::array<double, 2>> points)
+  : Points_(std::move(points))
+{
+  // Cells of about one point each over the points' bounding box; none (a scan of all points)
+  // for a few points or coordinates that are not finite.
+  const std::size_t n = this->Points_.size();
+  if (n < 16)
+  {
+    return;
+  }
+  double box[4] = { std::numeric_limits<double>::infinity(),
+    -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+    -std::numeric_limits<double>::infinity() };
+  for (const auto& p : this->Points_)
+  {
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]))
+    {
+      return;
+    }
+    box[0] = std::min(box[0], p[0]);
+    box[1] = std::max(box[1], p[0]);
+    box[2] = std::min(box[2], p[1]);
+    box[3] = std::max(box[3], p[1]);
+  }
+  const double extent = std::max(box[1] - box[0], box[3] - box[2]);
+  if (!(extent > 0.0) || !std::isfinite(extent))
+  {
+    return;
+  }
+  this->Cell = extent / std::sqrt(static_cast<double>(n));
+  this->Cells.reserve(n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    this->Cells.push_back({ detail::CellOf(this->Points_[k][0], this->Cell),
+      detail::CellOf(this->Points_[k][1], this->Cell), k });
+  }
+  std::sort(this->Cells.begin(), this->Cells.end(), [](const Entry& a, const Entry& b) {
+    return a.cy != b.cy ? a.cy < b.cy : (a.cx != b.cx ? a.cx < b.cx : a.point < b.point);
+  });
+}
+
+std::size_t StopPoints::FirstNear(
+  const double a[2], const double b[2], double radius, std::size_t skip) const
+{
+  std::size_t best = None;
+  auto consider = [&](std::size_t k) {
+    if (k < best && k != skip && SegmentDistance(a, b, this->Points_[k].data()) < radius)
+    {
+      best = k;
+    }
+  };
+  // The cells the segment's box grown by the radius overlaps; all points where that is many
+  // cells (a long segment or a large radius) or the segment is not finite.
+  const long long x0 = detail::CellOf(std::min(a[0], b[0]) - radius, this->Cell);
+  const long long x1 = detail::CellOf(std::max(a[0], b[0]) + radius, this->Cell);
+  const long long y0 = detail::CellOf(std::min(a[1], b[1]) - radius, this->Cell);
+  const long long y1 = detail::CellOf(std::max(a[1], b[1]) + radius, this->Cell);
+  const bool finite = std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(b[0]) &&
+    std::isfinite(b[1]) && std::isfinite(radius);
+  if (this->Cells.empty() || !finite || x1 - x0 > 8 || y1 - y0 > 8)
+  {
+    for (std::size_t k = 0; k < this->Points_.size(); ++k)
+    {
+      consider(k);
+    }
+    return best;
+  }
+  for (long long cy = y0; cy <= y1; ++cy)
+  {
+    for (long long cx = x0; cx <= x1; ++cx)
+    {
+      const Entry key{ cx, cy, 0 };
+      auto it = std::lower_bound(this->Cells.begin(), this->Cells.end(), key,
+        [](const Entry& e, const Entry& k) { return e.cy != k.cy ? e.cy < k.cy : e.cx < k.cx; });
+      for (; it != this->Cells.end() && it->cx == cx && it->cy == cy; ++it)
+      {
+        consider(it->point);
+      }
+    }
+  }
+  return best;
+}
 
 const char* TerminationName(Termination end)
 {
@@ -254,7 +344,7 @@ class Lane
 {
 public:
   Lane(const EigenvectorField& field, double x, double y, const double initial[2],
-    const TraceOptions& options, const std::vector<std::array<double, 2>>& stops,
+    const TraceOptions& options, const StopPoints& stops,
     std::size_t seedStop, const std::function<bool(double, double)>& tooClose)
     : Field(field)
     , Mesh(field.Mesh())
@@ -388,25 +478,21 @@ public:
     trace.length += stepLength;
     const std::size_t index = trace.xy.size() / 2 - 1;
     // Another degenerate point (or its own seed, once it has left it).
-    for (std::size_t s = 0; s < this->Stops.size(); ++s)
+    const std::size_t s = this->Stops.FirstNear(from, to, this->StopRadius,
+      trace.length < 2.0 * this->StopRadius ? this->SeedStop : StopPoints::None);
+    if (s != StopPoints::None)
     {
-      if (s == this->SeedStop && trace.length < 2.0 * this->StopRadius)
+      const std::array<double, 2>& stop = this->Stops.Points()[s];
+      if (this->TooClose && this->TooClose(stop[0], stop[1]))
       {
-        continue;
-      }
-      if (SegmentDistance(from, to, this->Stops[s].data()) < this->StopRadius)
-      {
-        if (this->TooClose && this->TooClose(this->Stops[s][0], this->Stops[s][1]))
-        {
-          this->End(Termination::TooClose);
-          return;
-        }
-        trace.xy.push_back(this->Stops[s][0]);
-        trace.xy.push_back(this->Stops[s][1]);
-        trace.length += std::hypot(this->Stops[s][0] - nx, this->Stops[s][1] - ny);
-        this->End(Termination::DegeneratePoint);
+        this->End(Termination::TooClose);
         return;
       }
+      trace.xy.push_back(stop[0]);
+      trace.xy.push_back(stop[1]);
+      trace.length += std::hypot(stop[0] - nx, stop[1] - ny);
+      this->End(Termination::DegeneratePoint);
+      return;
     }
     // Running into itself, away from the last steps: a cycle. Every fourth point is hashed and
     // checked, with a radius of two steps; the first steps are left out, so that coming back to
@@ -454,7 +540,7 @@ private:
   const EigenvectorField& Field;
   const TriangleMesh& Mesh;
   const TraceOptions& Options;
-  const std::vector<std::array<double, 2>>& Stops;
+  const StopPoints& Stops;
   std::size_t SeedStop;
   const std::function<bool(double, double)>& TooClose;
   double H, StopRadius, MaxLength;
@@ -475,7 +561,7 @@ const std::function<bool(double, double)> NoTooClose;
 
 Trace TraceHyperstreamline(const EigenvectorField& field, double x, double y,
   const double initial[2], const TraceOptions& options,
-  const std::vector<std::array<double, 2>>& stops, std::size_t seedStop,
+  const StopPoints& stops, std::size_t seedStop,
   const std::function<bool(double, double)>& tooClose)
 {
   Lane lane(field, x, y, initial, options, stops, seedStop, tooClose ? tooClose : NoTooClose);
@@ -497,7 +583,7 @@ struct SeedWork
 };
 
 void StartSeed(SeedWork& w, const EigenvectorField& field, double x, double y,
-  const TraceOptions& options, const std::vector<std::array<double, 2>>& stops,
+  const TraceOptions& options, const StopPoints& stops,
   const std::function<bool(double, double)>& close)
 {
   Id hint = -1;
@@ -593,7 +679,7 @@ void JoinSeed(SeedWork& w)
 } // namespace
 
 Trace TraceBothWays(const EigenvectorField& field, double x, double y, const TraceOptions& options,
-  const std::vector<std::array<double, 2>>& stops, Termination end[2],
+  const StopPoints& stops, Termination end[2],
   const std::function<bool(double, double)>& tooClose)
 {
   SeedWork w;
@@ -607,7 +693,7 @@ Trace TraceBothWays(const EigenvectorField& field, double x, double y, const Tra
 
 void TraceSeedsBothWays(const EigenvectorField& field, const std::array<double, 2>* seeds,
   std::size_t count, const TraceOptions& options,
-  const std::vector<std::array<double, 2>>& stops, Trace* traces,
+  const StopPoints& stops, Trace* traces,
   std::array<Termination, 2>* ends)
 {
   // Two seeds (four halves) at a time.
@@ -630,7 +716,7 @@ void TraceSeedsBothWays(const EigenvectorField& field, const std::array<double, 
 }
 
 std::vector<Trace> EvenlySpacedHyperstreamlines(const EigenvectorField& field, double separation,
-  double x, double y, const TraceOptions& options, const std::vector<std::array<double, 2>>& stops)
+  double x, double y, const TraceOptions& options, const StopPoints& stops)
 {
   std::vector<Trace> lines;
   if (!(separation > 0.0))

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <vector>
 
@@ -89,6 +90,36 @@ private:
   double GridBox[4] = { 0.0, 0.0, 0.0, 0.0 };
 };
 
+/// Degenerate points that end traces, sorted into square cells so that the test each step makes
+/// (is a stop within the stop radius of the step?) looks at the stops near the step only, not at
+/// all of them. A vector or a braced list of points converts to it; callers that trace many lines
+/// build it once.
+class StopPoints
+{
+public:
+  static constexpr std::size_t None = std::numeric_limits<std::size_t>::max();
+
+  StopPoints() = default;
+  StopPoints(std::vector<std::array<double, 2>> points);
+  StopPoints(std::initializer_list<std::array<double, 2>> points);
+
+  const std::vector<std::array<double, 2>>& Points() const { return this->Points_; }
+
+  /// The lowest index k other than `skip` whose point is closer than `radius` to the segment
+  /// from a to b, or None.
+  std::size_t FirstNear(const double a[2], const double b[2], double radius, std::size_t skip) const;
+
+private:
+  struct Entry
+  {
+    long long cx, cy;
+    std::size_t point;
+  };
+  std::vector<std::array<double, 2>> Points_;
+  std::vector<Entry> Cells; ///< sorted by cell, then point; empty: every query scans all points
+  double Cell = 1.0;
+};
+
 struct Trace
 {
   std::vector<double> xy; ///< points, x and y interleaved
@@ -103,21 +134,21 @@ struct Trace
 /// ends there (TooClose) without it.
 Trace TraceHyperstreamline(const EigenvectorField& field, double x, double y,
   const double initial[2], const TraceOptions& options,
-  const std::vector<std::array<double, 2>>& stops = {},
+  const StopPoints& stops = {},
   std::size_t seedStop = std::numeric_limits<std::size_t>::max(),
   const std::function<bool(double, double)>& tooClose = nullptr);
 
 /// A full hyperstreamline through (x, y): both halves joined, the backward one reversed.
 /// end[0] is the backward half's termination, end[1] the forward one's.
 Trace TraceBothWays(const EigenvectorField& field, double x, double y, const TraceOptions& options,
-  const std::vector<std::array<double, 2>>& stops, Termination end[2],
+  const StopPoints& stops, Termination end[2],
   const std::function<bool(double, double)>& tooClose = nullptr);
 
 /// TraceBothWays for many seeds: traces[k] and ends[k] (backward, forward) for seeds[k]. Seeds
 /// are traced two at a time in lockstep, which is faster than one by one.
 void TraceSeedsBothWays(const EigenvectorField& field, const std::array<double, 2>* seeds,
   std::size_t count, const TraceOptions& options,
-  const std::vector<std::array<double, 2>>& stops, Trace* traces,
+  const StopPoints& stops, Trace* traces,
   std::array<Termination, 2>* ends);
 
 /// Evenly spaced hyperstreamlines (after Jobard and Lefer): lines about `separation` apart
@@ -126,7 +157,7 @@ void TraceSeedsBothWays(const EigenvectorField& field, const std::array<double, 
 /// half the separation to another one. Lines shorter than the separation are dropped.
 std::vector<Trace> EvenlySpacedHyperstreamlines(const EigenvectorField& field, double separation,
   double x, double y, const TraceOptions& options,
-  const std::vector<std::array<double, 2>>& stops = {});
+  const StopPoints& stops = {});
 
 } // namespace tfd
 

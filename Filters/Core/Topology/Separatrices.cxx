@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace tfd
 {
@@ -161,11 +162,12 @@ std::vector<Separatrix> TraceSeparatrices(const TriangleMesh& mesh, const double
   const double* v, const std::vector<DegeneratePoint>& points, bool major, bool minor,
   const TraceOptions& options)
 {
-  std::vector<std::array<double, 2>> stops;
+  std::vector<std::array<double, 2>> xy;
   for (const DegeneratePoint& p : points)
   {
-    stops.push_back({ p.x, p.y });
+    xy.push_back({ p.x, p.y });
   }
+  const StopPoints stops(std::move(xy)); // sorted once for every separatrix
   std::vector<Separatrix> out;
   for (int f = 0; f < 2; ++f)
   {
