@@ -9,6 +9,10 @@
 //   major eigenvector field of a field without degenerate points (regular elements whose
 //   directions stay within 45 degrees of x, so the eigenvector with x >= 0 is a continuous vector
 //   field), both RK4, same step (a quarter cell), same maximum length, both directions.
+// - Degenerate points of lightly smoothed random tensors on a 600 x 400 grid (about 19,000
+//   first-order points, 11,000 once merged): tfdDegeneratePoints merged (what tfd topology
+//   reports) and unmerged, against vtkVectorFieldTopology on alpha(T) over the same triangles;
+//   and the separatrices of its merged points.
 // - The interactive loop: move one element of a 32-element design at 512^2, then update the
 //   field, its degenerate points and its separatrices.
 #include "tfdDegeneratePoints.h"
@@ -19,6 +23,7 @@
 
 #include "AlphaOnTriangles.h"
 #include "RatioReporter.h"
+#include "SampledField.h"
 #include "TopologyPipeline.h"
 
 #include "Design.h"
@@ -168,17 +173,104 @@ void BM_PointsOurs(benchmark::State& state)
   state.counters["triangles"] = static_cast<double>(in.alpha->GetNumberOfCells());
 }
 
-void BM_PointsPeer(benchmark::State& state)
+// vtkVectorFieldTopology's critical points (no separatrices) on alpha, timed; returns how many.
+vtkIdType TimePeer(benchmark::State& state, vtkUnstructuredGrid* alpha)
 {
-  const TopologyInput& in = Input(static_cast<int>(state.range(0)));
   vtkNew<vtkVectorFieldTopology> peer;
-  peer->SetInputData(in.alpha);
+  peer->SetInputData(alpha);
   peer->SetMaxNumSteps(0);
   for (auto _ : state)
   {
     peer->Modified();
     peer->Update();
   }
+  return vtkPolyData::SafeDownCast(peer->GetOutputDataObject(0))->GetNumberOfPoints();
+}
+
+void BM_PointsPeer(benchmark::State& state)
+{
+  TimePeer(state, Input(static_cast<int>(state.range(0))).alpha);
+}
+
+// --- many points -------------------------------------------------------------------------
+
+// Lightly smoothed noise as a tensor image (T = [[u, v], [v, -u]]) and alpha(T) on its triangles.
+const TopologyInput& NoiseInput()
+{
+  static TopologyInput in;
+  if (!in.field)
+  {
+    const int nx = 600, ny = 400;
+    const tfdtest::SampledField f = tfdtest::SmoothedNoise(nx, ny, 1.0, 1);
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    image->SetDimensions(nx, ny, 1);
+    vtkNew<vtkDoubleArray> tensors;
+    tensors->SetName("Tensors");
+    tensors->SetNumberOfComponents(9);
+    tensors->SetNumberOfTuples(static_cast<vtkIdType>(nx) * ny);
+    for (vtkIdType k = 0; k < tensors->GetNumberOfTuples(); ++k)
+    {
+      const double u = f.u[k], v = f.v[k];
+      const double t[9] = { u, v, 0.0, v, -u, 0.0, 0.0, 0.0, 0.0 };
+      tensors->SetTuple(k, t);
+    }
+    image->GetPointData()->SetTensors(tensors);
+    in.field = image;
+    in.alpha = tfdtest::AlphaOnTriangles(in.field);
+  }
+  return in;
+}
+
+vtkIdType FirstOrderCount(vtkDataSet* field)
+{
+  vtkNew<tfdDegeneratePoints> unmerged;
+  unmerged->SetInputData(field);
+  unmerged->MergeClustersOff();
+  unmerged->Update();
+  return unmerged->GetOutput()->GetNumberOfPoints();
+}
+
+void NoisePoints(benchmark::State& state, bool merge)
+{
+  const TopologyInput& in = NoiseInput();
+  vtkNew<tfdDegeneratePoints> ours;
+  ours->SetInputData(in.field);
+  ours->SetMergeClusters(merge);
+  for (auto _ : state)
+  {
+    ours->Modified();
+    ours->Update();
+  }
+  state.counters["points"] = static_cast<double>(ours->GetOutput()->GetNumberOfPoints());
+  state.counters["first_order"] = static_cast<double>(FirstOrderCount(in.field));
+}
+
+// One iteration: the peer takes over a minute on this field. It must find the same first-order
+// points as ours.
+void BM_NoisePeer(benchmark::State& state)
+{
+  const TopologyInput& in = NoiseInput();
+  const vtkIdType found = TimePeer(state, in.alpha);
+  if (found != FirstOrderCount(in.field))
+  {
+    state.SkipWithError("tfd and vtkVectorFieldTopology found different numbers of points");
+  }
+  state.counters["points"] = static_cast<double>(found);
+}
+
+// Separatrices of every merged point of the noise field (what tfd topology --separatrices
+// traces), both families.
+void BM_NoiseSeparatrices(benchmark::State& state)
+{
+  const TopologyInput& in = NoiseInput();
+  vtkNew<tfdSeparatrices> ours;
+  ours->SetInputData(in.field);
+  for (auto _ : state)
+  {
+    ours->Modified();
+    ours->Update();
+  }
+  state.counters["separatrices"] = static_cast<double>(ours->GetOutput()->GetNumberOfLines());
 }
 
 // --- tracing -------------------------------------------------------------------------------
@@ -307,6 +399,10 @@ void BM_InteractiveLoop(benchmark::State& state)
 
 BENCHMARK(BM_PointsOurs)->Name("DegeneratePoints/ours")->Arg(0)->Arg(1)->ArgName("mesh")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_PointsPeer)->Name("DegeneratePoints/vtkVectorFieldTopology")->Arg(0)->Arg(1)->ArgName("mesh")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(NoisePoints, merged, true)->Name("NoisePoints/ours/600x400")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(NoisePoints, unmerged, false)->Name("NoisePoints/ours-unmerged/600x400")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_NoisePeer)->Name("NoisePoints/vtkVectorFieldTopology/600x400")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_NoiseSeparatrices)->Name("NoiseSeparatrices/ours/600x400")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_TraceOurs)->Name("Hyperstreamlines/ours")->Arg(2000)->ArgName("seeds")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_TracePeer)->Name("Hyperstreamlines/vtkStreamTracer")->Arg(2000)->ArgName("seeds")->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_InteractiveLoop)->Name("InteractiveLoop/ours/grid:512/elements:32")->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -169,6 +169,10 @@ std::size_t StopPoints::FirstNear(
   const double a[2], const double b[2], double radius, std::size_t skip) const
 {
   std::size_t best = None;
+  if (this->Points_.empty())
+  {
+    return best;
+  }
   auto consider = [&](std::size_t k) {
     if (k < best && k != skip && SegmentDistance(a, b, this->Points_[k].data()) < radius)
     {
