@@ -322,12 +322,18 @@ TEST(DegeneratePointsFilter, MeshStorageDoesNotChangeTheResult)
   }
 }
 
-TEST(SeparatricesFilter, TracesThreeMajorAndThreeMinorFromATrisector)
+// The separatrices of one element at (0.05, -0.03) on an 81 x 81 grid.
+vtkSmartPointer<tfdSeparatrices> SeparatricesOfOne(const char* type)
 {
   vtkNew<tfdDesign> design;
-  design->AddElement("trisector", 0.05, -0.03);
+  design->AddElement(type, 0.05, -0.03);
   design->SetResolution(81, 81);
-  const auto separatrices = tfdtest::SeparatricesOfDesign(design);
+  return tfdtest::SeparatricesOfDesign(design);
+}
+
+TEST(SeparatricesFilter, TracesThreeMajorAndThreeMinorFromATrisector)
+{
+  const auto separatrices = SeparatricesOfOne("trisector");
   vtkPolyData* out = separatrices->GetOutput();
   ASSERT_EQ(out->GetNumberOfLines(), 6);
   vtkDataArray* family = out->GetCellData()->GetArray("Family");
@@ -348,6 +354,26 @@ TEST(SeparatricesFilter, TracesThreeMajorAndThreeMinorFromATrisector)
   alone->TraceMinorOff();
   alone->Update();
   EXPECT_EQ(alone->GetOutput()->GetNumberOfLines(), 3);
+}
+
+// A saddle is a merged point (a cluster of first-order points): four rays of each family, found
+// on a circle around it, with the points connected (typed by tfdDegeneratePoints) or found here.
+TEST(SeparatricesFilter, TracesFourMajorAndFourMinorFromASaddle)
+{
+  const auto separatrices = SeparatricesOfOne("saddle");
+  vtkPolyData* out = separatrices->GetOutput();
+  ASSERT_EQ(out->GetNumberOfLines(), 8);
+  vtkDataArray* family = out->GetCellData()->GetArray("Family");
+  int major = 0;
+  for (vtkIdType c = 0; c < 8; ++c)
+  {
+    major += family->GetTuple1(c) == 0;
+  }
+  EXPECT_EQ(major, 4);
+  vtkNew<tfdSeparatrices> alone;
+  alone->SetInputConnection(separatrices->GetInputConnection(0, 0));
+  alone->Update();
+  EXPECT_EQ(alone->GetOutput()->GetNumberOfLines(), 8);
 }
 
 // Without input 1 the separatrices' seeds are the wedges and trisectors tfdDegeneratePoints
