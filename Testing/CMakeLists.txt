@@ -54,6 +54,7 @@ endif ()
 
 # VTK modules.
 add_executable(tfdFilterTests
+  Common/TestTensorArrays.cxx
   Common/TestXMLFieldCheck.cxx
   Design/TestDesignField.cxx
   Editing/TestEditingFilters.cxx

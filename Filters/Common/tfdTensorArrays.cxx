@@ -4,6 +4,8 @@
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 
@@ -184,6 +186,36 @@ bool AddTensorFieldArrays(vtkPointData* pd, vtkIdType n, const double* u, const 
   pd->SetTensors(tensors);
   pd->SetVectors(major);
   return true;
+}
+
+void UseSinglePrecisionDerivedArrays(vtkPointData* pd)
+{
+  for (const char* name : { arrays::MajorEigenvector, arrays::MinorEigenvector, arrays::Anisotropy })
+  {
+    auto* doubles = vtkDoubleArray::FastDownCast(pd->GetAbstractArray(name));
+    if (!doubles)
+    {
+      continue;
+    }
+    vtkNew<vtkFloatArray> floats;
+    floats->SetName(name);
+    floats->SetNumberOfComponents(doubles->GetNumberOfComponents());
+    floats->SetNumberOfTuples(doubles->GetNumberOfTuples());
+    const double* from = doubles->GetPointer(0);
+    float* to = floats->GetPointer(0);
+    vtkSMPTools::For(0, doubles->GetNumberOfValues(), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType k = begin; k < end; ++k)
+      {
+        to[k] = static_cast<float>(from[k]);
+      }
+    });
+    const bool active = pd->GetVectors() == doubles;
+    pd->AddArray(floats); // replaces the array of the same name
+    if (active)
+    {
+      pd->SetVectors(floats);
+    }
+  }
 }
 
 } // namespace tfd

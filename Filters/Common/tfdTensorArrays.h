@@ -84,6 +84,14 @@ struct TFDFILTERSCOMMON_EXPORT TensorFieldArrays
  */
 TFDFILTERSCOMMON_EXPORT bool AddTensorFieldArrays(vtkPointData* pd, vtkIdType n, const double* u,
   const double* v, const SymmetricTensor* base, TensorFieldArrays* recycle = nullptr);
+
+/**
+ * Replaces the derived contract arrays of pd held in double (MajorEigenvector, MinorEigenvector,
+ * Anisotropy) by single-precision copies under the same names; the active vectors stay active.
+ * Tensors and every other array are left as they are. Runs in parallel. For files: the derived
+ * arrays follow from the tensors, and single precision is more than a picture needs.
+ */
+TFDFILTERSCOMMON_EXPORT void UseSinglePrecisionDerivedArrays(vtkPointData* pd);
 }
 
 #endif
