@@ -24,7 +24,8 @@ int Edit(const std::vector<std::string>& args)
 {
   CommandLine cl("edit",
     "tfd edit FIELD.(vti|vtp) (--rotate DEG | --reflect DEG | --smooth POLY.json | --cancel ID ID "
-    "| --move ID X Y) [--region POLY.json] -o OUT",
+    "| --move ID X Y) [--region POLY.json] -o OUT\n"
+    "          [--compress] [--double-derived]",
     "Edits a tensor field file and writes the result (same structure, the Tensors contract of\n"
     "docs/arrays.md; docs/editing.md). Rotating turns every eigenvector and keeps the indices of\n"
     "the degenerate points; reflecting negates them; neither moves them. Smoothing replaces the\n"
@@ -43,6 +44,7 @@ int Edit(const std::vector<std::string>& args)
   cl.Option("", "--iterations", 1, "N",
     "with --smooth: N Gauss-Seidel sweeps instead of the exact harmonic fill");
   cl.Option("", "--uniform", 0, "", "with --smooth: uniform instead of cotangent weights");
+  DeclareFieldFileOptions(cl);
   if (!cl.Parse(args))
   {
     return 0;
@@ -126,7 +128,7 @@ int Edit(const std::vector<std::string>& args)
   vtkSmartPointer<vtkDataSet> field = ReadField(cl.PositionalValue(0));
   edit->SetInputData(field);
   UpdateOrThrow(edit, "cannot edit the field");
-  WriteField(edit->GetOutputDataObject(0), cl.Value("--output"));
+  WriteField(edit->GetOutputDataObject(0), cl.Value("--output"), FieldFileOptionsOf(cl));
   std::cout << "tfd edit " << cl.PositionalValue(0) << "\n  " << done << "\n  wrote       "
             << cl.Value("--output") << "\n";
   return 0;

@@ -19,7 +19,8 @@ namespace tfdcli
 int Field(const std::vector<std::string>& args)
 {
   CommandLine cl("field",
-    "tfd field DESIGN.json -o FIELD.vti [--resolution NX NY] [--mesh M.vtp -o FIELD.vtp]",
+    "tfd field DESIGN.json -o FIELD.vti [--resolution NX NY] [--mesh M.vtp -o FIELD.vtp]\n"
+    "          [--compress] [--double-derived]",
     "Samples a design file's elements onto the design's grid (its domain bounds and resolution)\n"
     "or onto the points of a planar triangle mesh, and writes the tensor field with the arrays\n"
     "Tensors, MajorEigenvector, MinorEigenvector and Anisotropy (docs/arrays.md).");
@@ -34,6 +35,7 @@ int Field(const std::vector<std::string>& args)
     "      full sum (default 0: exact)");
   cl.Option("", "--picture", 1, "OUT.png", "also render a picture of the field (needs a display)");
   cl.Option("", "--width", 1, "W", "picture width in pixels (default 900)");
+  DeclareFieldFileOptions(cl);
   if (!cl.Parse(args))
   {
     return 0;
@@ -73,7 +75,7 @@ int Field(const std::vector<std::string>& args)
     mesh = ReadMesh(cl.Value("--mesh"));
   }
   vtkSmartPointer<vtkDataSet> field = SampleDesign(design, mesh, cutoff);
-  WriteField(field, cl.Value("--output"));
+  WriteField(field, cl.Value("--output"), FieldFileOptionsOf(cl));
   std::string wrote = cl.Value("--output");
   if (cl.Has("--picture"))
   {

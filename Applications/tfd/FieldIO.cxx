@@ -1,5 +1,8 @@
 #include "FieldIO.h"
 
+#include "CommandLine.h"
+
+#include "tfdTensorArrays.h"
 #include "tfdXMLFieldCheck.h"
 
 #include "AtomicFile.h"
@@ -15,6 +18,7 @@
 #include "vtkOBJReader.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
+#include "vtkPointData.h"
 #include "vtkPLYReader.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
@@ -206,7 +210,25 @@ vtkSmartPointer<vtkDataSet> ReadField(const std::string& path)
   return data;
 }
 
-void WriteField(vtkDataObject* data, const std::string& path)
+void DeclareFieldFileOptions(CommandLine& cl)
+{
+  cl.Option("", "--compress", 0, "",
+    "zlib-compress the file: a quarter smaller, several times slower to write and read\n"
+    "      (default: uncompressed raw binary)");
+  cl.Option("", "--double-derived", 0, "",
+    "write the eigenvectors and anisotropy in double precision (default single; Tensors are\n"
+    "      always double)");
+}
+
+FieldFileOptions FieldFileOptionsOf(const CommandLine& cl)
+{
+  FieldFileOptions options;
+  options.zlib = cl.Has("--compress");
+  options.doubleDerived = cl.Has("--double-derived");
+  return options;
+}
+
+void WriteField(vtkDataObject* data, const std::string& path, const FieldFileOptions& options)
 {
   vtkSmartPointer<vtkXMLWriter> writer;
   if (vtkImageData::SafeDownCast(data))
@@ -229,11 +251,32 @@ void WriteField(vtkDataObject* data, const std::string& path)
   {
     throw tfd::Error("cannot write a " + std::string(data->GetClassName()) + " field");
   }
+  vtkSmartPointer<vtkDataObject> written = data;
+  auto* dataset = vtkDataSet::SafeDownCast(data);
+  if (!options.doubleDerived && dataset)
+  {
+    // A copy sharing every array but the converted ones, so the caller's data is unchanged.
+    vtkSmartPointer<vtkDataSet> copy = vtkSmartPointer<vtkDataSet>::Take(dataset->NewInstance());
+    copy->ShallowCopy(dataset);
+    tfd::UseSinglePrecisionDerivedArrays(copy->GetPointData());
+    written = copy;
+  }
   const std::string temporary = tfd::TemporaryPathFor(path);
-  writer->SetInputData(data);
+  writer->SetInputData(written);
   writer->SetFileName(temporary.c_str());
   writer->SetDataModeToAppended();
-  writer->SetCompressorTypeToZLib();
+  writer->EncodeAppendedDataOff(); // raw bytes, not base64
+  writer->SetHeaderTypeToUInt64(); // arrays over 4 GiB (8192^2 tensors)
+  // Raw bytes by default: at 2048^2 they write and read faster than LZ4's (which shrinks these
+  // doubles to only two thirds) and many times faster than zlib's (docs/benchmarks.md).
+  if (options.zlib)
+  {
+    writer->SetCompressorTypeToZLib();
+  }
+  else
+  {
+    writer->SetCompressorTypeToNone();
+  }
   ErrorCatcher catcher;
   catcher.Watch(writer);
   if (!writer->Write() || writer->GetErrorCode() != 0 || !catcher.message.empty())

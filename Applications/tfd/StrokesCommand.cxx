@@ -47,7 +47,7 @@ int Strokes(const std::vector<std::string>& args)
 {
   CommandLine cl("strokes",
     "tfd strokes IMAGE STROKES.json -o FIELD.vti [--tau T] [--gamma G] [--splines S.vtp]\n"
-    "                   [--regions R.vti] [--render OUT.png]",
+    "                   [--regions R.vti] [--render OUT.png] [--compress] [--double-derived]",
     "Designs a tensor field from strokes drawn over a reference image (docs/strokes.md): each\n"
     "stroke selects a region by geodesic distance, the regions' boundaries become cubic line\n"
     "singularities, and the line, user and colour tensor fields are combined per region. The\n"
@@ -62,6 +62,7 @@ int Strokes(const std::vector<std::string>& args)
   cl.Option("", "--splines", 1, "S.vtp", "also write the splines (polylines with their flags)");
   cl.Option("", "--regions", 1, "R.vti", "also write the region index image (RegionId)");
   cl.Option("", "--render", 1, "OUT.png", "also render a picture of the field (needs a display)");
+  DeclareFieldFileOptions(cl);
   if (!cl.Parse(args))
   {
     return 0;
@@ -107,11 +108,11 @@ int Strokes(const std::vector<std::string>& args)
   field->SetStrokesConnection(segmentation->GetOutputPort(3));
   UpdateOrThrow(field, "field");
   vtkImageData* out = field->GetOutput();
-  WriteField(out, cl.Value("--output"));
+  WriteField(out, cl.Value("--output"), FieldFileOptionsOf(cl));
   std::string wrote = cl.Value("--output");
   if (cl.Has("--regions"))
   {
-    WriteField(segmentation->GetRegionOutput(), cl.Value("--regions"));
+    WriteField(segmentation->GetRegionOutput(), cl.Value("--regions"), FieldFileOptionsOf(cl));
     wrote += ", " + cl.Value("--regions");
   }
   vtkPolyData* splines = segmentation->GetSplineOutput();

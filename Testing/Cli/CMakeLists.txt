@@ -253,3 +253,14 @@ tfd_cli_test(render_without_display 1 "no X display.*xvfb-run" NO_DISPLAY
 tfd_cli_test(render_gpu_without_tensors 1 "no point tensors" RENDER
   ARGS render "${data}/Meshes/disk.vtp" -o "${out}/bad_render4.png" --no-overlays
   NO_FILES "${out}/bad_render4.png")
+
+# How field files are encoded, old and new (docs/arrays.md): raw by default, zlib with --compress,
+# the same tensors bit for bit as the earlier tfd's zlib and base64 file, which still reads.
+add_test(NAME cli.field_files
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/field_files.py" "$<TARGET_FILE:tfd>"
+    "${PROJECT_SOURCE_DIR}/Data/Designs/default.json"
+    "${data}/Fields/default_16x12_zlib_base64.vti" "${out}/field_files")
+set_tests_properties(cli.field_files PROPERTIES LABELS "cli")
+tfd_cli_test(field_help_compress 0 "--compress.*zlib.*--double-derived" ARGS field --help)
+tfd_cli_test(edit_help_compress 0 "--compress.*--double-derived" ARGS edit --help)
+tfd_cli_test(strokes_help_compress 0 "--compress.*--double-derived" ARGS strokes --help)
