@@ -23,7 +23,8 @@ namespace tfdcli
 
 int Demo(const std::vector<std::string>& args)
 {
-  CommandLine cl("demo", "tfd demo [-o DIR] [--width W] [--no-picture]",
+  CommandLine cl("demo",
+    "tfd demo [-o DIR] [--width W] [--no-picture] [--compress] [--double-derived]",
     "Samples the embedded default design (two centers, two trisectors and a regular element, after\n"
     "paper 1's Fig. 10) and writes DIR/design.json (the design, to edit and re-run with\n"
     "`tfd field`), DIR/field.vti (the tensor field, for ParaView), DIR/degenerate_points.vtp\n"
@@ -34,6 +35,7 @@ int Demo(const std::vector<std::string>& args)
   cl.Option("-o", "--output", 1, "DIR", "output directory, created if missing (default: tfd-demo)");
   cl.Option("", "--width", 1, "W", "picture width in pixels, 64 to 8192 (default 900)");
   cl.Option("", "--no-picture", 0, "", "skip the PNG picture (no display needed)");
+  DeclareFieldFileOptions(cl);
   if (!cl.Parse(args))
   {
     return 0;
@@ -59,7 +61,7 @@ int Demo(const std::vector<std::string>& args)
   vtkSmartPointer<vtkDataSet> field = SampleDesign(design, nullptr, 0.0);
   const FieldTopology topology = ComputeTopology(field, true);
   tfd::SaveDesign(design, dir + "/design.json");
-  WriteField(field, dir + "/field.vti");
+  WriteField(field, dir + "/field.vti", FieldFileOptionsOf(cl));
   WriteField(topology.points, dir + "/degenerate_points.vtp");
   WriteField(topology.separatrices, dir + "/separatrices.vtp");
   std::string wrote = dir + ": design.json, field.vti, degenerate_points.vtp, separatrices.vtp";

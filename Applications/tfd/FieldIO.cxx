@@ -213,7 +213,7 @@ vtkSmartPointer<vtkDataSet> ReadField(const std::string& path)
 void DeclareFieldFileOptions(CommandLine& cl)
 {
   cl.Option("", "--compress", 0, "",
-    "zlib-compress the file: a quarter smaller, several times slower to write and read\n"
+    "zlib-compress the file: 2.6 times smaller, several times slower to write and read\n"
     "      (default: uncompressed raw binary)");
   cl.Option("", "--double-derived", 0, "",
     "write the eigenvectors and anisotropy in double precision (default single; Tensors are\n"
@@ -267,8 +267,9 @@ void WriteField(vtkDataObject* data, const std::string& path, const FieldFileOpt
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff(); // raw bytes, not base64
   writer->SetHeaderTypeToUInt64(); // arrays over 4 GiB (8192^2 tensors)
-  // Raw bytes by default: at 2048^2 they write and read faster than LZ4's (which shrinks these
-  // doubles to only two thirds) and many times faster than zlib's (docs/benchmarks.md).
+  // Raw bytes by default: at 2048^2 they write as fast as LZ4's (which shrinks these doubles to
+  // only two thirds), read 2.5 times faster, and both many times faster than zlib's
+  // (docs/benchmarks.md).
   if (options.zlib)
   {
     writer->SetCompressorTypeToZLib();

@@ -40,3 +40,10 @@ target_link_libraries(tfdBenchIBFV PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersGeometry
   VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS tfdBenchIBFV MODULES VTK::RenderingCore VTK::RenderingOpenGL2)
+
+add_executable(tfdBenchFieldFiles BenchFieldFiles.cxx)
+target_link_libraries(tfdBenchFieldFiles PRIVATE
+  TFD::Core TFD::FiltersDesign TFD::FiltersTopology benchmark::benchmark
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
+target_compile_definitions(tfdBenchFieldFiles PRIVATE
+  "TFD_DEFAULT_DESIGN=\"${PROJECT_SOURCE_DIR}/Data/Designs/default.json\"")
