@@ -24,6 +24,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <string>
 #include <unistd.h>
 
@@ -115,6 +116,8 @@ void BM_Write(benchmark::State& state)
   {
     Write(image, path, lz4);
   }
+  struct stat file;
+  state.counters["MB"] = stat(path.c_str(), &file) == 0 ? file.st_size / 1e6 : 0.0;
   std::remove(path.c_str());
 }
 
