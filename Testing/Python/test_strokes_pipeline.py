@@ -6,6 +6,7 @@ import subprocess
 import tempfile
 import unittest
 
+import numpy
 import tfd
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -16,6 +17,8 @@ from vtkmodules.vtkIOXML import vtkXMLImageDataReader
 IMAGES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data", "Images")
 COMPARED = ("Tensors", "MajorEigenvector", "MinorEigenvector", "Anisotropy", "LineWeight",
             "UserWeight", "ColorWeight", "RegionId")
+# Written in single precision (docs/arrays.md, "Field files"): the file holds the doubles rounded.
+SINGLE = ("MajorEigenvector", "MinorEigenvector", "Anisotropy")
 
 
 def documented_field(image, strokes, tau, gamma):
@@ -66,6 +69,9 @@ class StrokesPipeline(unittest.TestCase):
             self.assertIsNotNone(a, array)
             self.assertIsNotNone(b, array)
             a, b = vtk_to_numpy(a), vtk_to_numpy(b)
+            if array in SINGLE:
+                self.assertEqual(b.dtype, numpy.float32, array)
+                a = a.astype(numpy.float32)
             self.assertEqual(a.shape, b.shape, array)
             # The same filters on the same pixels: the same bits, so no tolerance.
             self.assertEqual(abs(a - b).max(), 0.0, array)
