@@ -76,6 +76,7 @@ int EdgeField(const std::vector<std::string>& args)
     "the coherence, 0 to 1, from which a pixel's direction is held (default 0.5)");
   cl.Option("", "--contrast", 1, "C",
     "how far below the image's mean contrast a pixel still counts (default 0.1)");
+  DeclareFieldFileOptions(cl);
   if (!cl.Parse(args))
   {
     return 0;
@@ -91,7 +92,7 @@ int EdgeField(const std::vector<std::string>& args)
   field->SetInputData(ImageOf(pixels));
   UpdateOrThrow(field, "edge field");
   vtkImageData* out = field->GetOutput();
-  WriteField(out, cl.Value("--output"));
+  WriteField(out, cl.Value("--output"), FieldFileOptionsOf(cl));
   vtkDataArray* strong = out->GetPointData()->GetArray("Strong");
   vtkIdType held = 0;
   for (vtkIdType k = 0; strong && k < strong->GetNumberOfTuples(); ++k)

@@ -11,6 +11,7 @@ Usage: field_files.py TFD DESIGN.json OLD.vti WORKDIR (the old file sampled from
 a 16 x 12 grid).
 """
 
+import json
 import os
 import re
 import subprocess
@@ -105,12 +106,21 @@ class FieldFiles(unittest.TestCase):
 
     def test_readers_take_old_and_new_files_alike(self):
         def topology(path):
-            return run("topology", path, "--json")
+            return json.loads(run("topology", path, "--json"))
+
+        def points(result):
+            # The old file was written before fields carried their design's elements, so its
+            # points are all "element": -1; everything else must agree.
+            return [{k: v for k, v in p.items() if k != "element"}
+                    for p in result["degenerate_points"]]
 
         expected = topology(OLD)
-        self.assertIn('"degenerate_points"', expected)
-        for path in (self.plain, self.zlib, self.double):
-            self.assertEqual(topology(path), expected, path)
+        self.assertTrue(expected["degenerate_points"])
+        new = topology(self.plain)
+        self.assertEqual(points(new), points(expected))
+        self.assertEqual(new["separatrices"], expected["separatrices"])
+        for path in (self.zlib, self.double):
+            self.assertEqual(topology(path), new, path)
         for k, path in enumerate((OLD, self.plain)):
             rotated = os.path.join(WORK, f"rotated{k}.vti")
             run("edit", path, "--rotate", "90", "-o", rotated)
