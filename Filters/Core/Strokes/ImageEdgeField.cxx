@@ -93,10 +93,7 @@ ImageEdgeField ComputeImageEdgeField(const Raster<float>& image, const ImageEdge
     std::vector<cv::Mat> parts = { gx.mul(gx), gx.mul(gy), gy.mul(gy) };
     cv::merge(parts, structure);
     eps = options.contrast * (cv::mean(parts[0])[0] + cv::mean(parts[2])[0]);
-    cv::Mat kernel, unused;
-    detail::GaussianKernels(detail::IntegrationSigma(options.scale, W, H), kernel, unused);
-    cv::sepFilter2D(structure, structure, CV_32F, kernel, kernel, cv::Point(-1, -1), 0.0,
-      cv::BORDER_REPLICATE);
+    detail::GaussianAverage(structure, structure, detail::IntegrationSigma(options.scale, W, H));
   }
   for (int y = 0; y < H; ++y)
   {

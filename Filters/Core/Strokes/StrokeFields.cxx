@@ -804,8 +804,6 @@ void IntegrateStructure(int W, int H, const StrokeFieldOptions& options, Scratch
   {
     throw Error("the colour scale must be in [0, 1] and the colour contrast >= 0");
   }
-  cv::Mat kernel, unused;
-  detail::GaussianKernels(detail::IntegrationSigma(options.colorScale, W, H), kernel, unused);
   const std::size_t n = static_cast<std::size_t>(W) * H;
   float* out = Grow(scratch.integrated, 4 * n);
   const cv::Mat all(H, W, CV_32FC4, scratch.structure.data());
@@ -817,18 +815,18 @@ void IntegrateStructure(int W, int H, const StrokeFieldOptions& options, Scratch
   }
   const double eps = options.colorContrast * trace / static_cast<double>(n);
   const bool flat = !(trace / static_cast<double>(n) > scratch.colorFloor);
-  const int bands = (H + ColorRows - 1) / ColorRows;
-  ForRows(0, bands, [&](int b) {
-    const int y0 = b * ColorRows, y1 = std::min(H, y0 + ColorRows);
-    // The band filtered from a view of its rows in the whole raster: the rows above and below
-    // are read from there (as in one whole-raster pass).
-    cv::Mat band(y1 - y0, W, CV_32FC4, out + 4 * static_cast<std::size_t>(y0) * W);
-    cv::sepFilter2D(all.rowRange(y0, y1), band, CV_32F, kernel, kernel, cv::Point(-1, -1), 0.0,
-      cv::BORDER_REPLICATE);
-    const std::size_t end = 4 * static_cast<std::size_t>(y1) * W;
-    for (std::size_t k = 4 * static_cast<std::size_t>(y0) * W; k < end; k += 4)
+  cv::Mat averaged(H, W, CV_32FC4, out);
+  detail::GaussianAverage(all, averaged, detail::IntegrationSigma(options.colorScale, W, H));
+  if (averaged.data != reinterpret_cast<uchar*>(out))
+  {
+    averaged.copyTo(cv::Mat(H, W, CV_32FC4, out));
+  }
+  ForRows(0, H, [&](int y) {
+    const std::size_t end = 4 * static_cast<std::size_t>(y + 1) * W;
+    for (std::size_t k = 4 * static_cast<std::size_t>(y) * W; k < end; k += 4)
     {
-      out[k + 3] = flat ? 0.0f : static_cast<float>(detail::Coherence(out[k], out[k + 1], out[k + 2], eps));
+      out[k + 3] =
+        flat ? 0.0f : static_cast<float>(detail::Coherence(out[k], out[k + 1], out[k + 2], eps));
     }
   });
   std::swap(scratch.structure, scratch.integrated);

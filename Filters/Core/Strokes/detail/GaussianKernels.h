@@ -55,6 +55,32 @@ inline double IntegrationSigma(double scale, int width, int height)
   return std::max(0.5, scale * std::max(width, height));
 }
 
+/// A Gaussian average of standard deviation sigma (pixels) of a float image of any number of
+/// channels, `out` the size of `in` (replicated borders). Above 6 pixels it is taken on the image
+/// reduced by an integer factor of about sigma / 3 (area averages), then interpolated back: the
+/// average is smooth at that scale, and the cost no longer grows with sigma squared. The box of
+/// the reduction and the interpolation add their variance, which the reduced Gaussian leaves out.
+inline void GaussianAverage(const cv::Mat& in, cv::Mat& out, double sigma)
+{
+  const int factor = std::max(1, static_cast<int>(sigma / 3.0));
+  cv::Mat smooth, unused;
+  if (factor < 2)
+  {
+    GaussianKernels(sigma, smooth, unused);
+    cv::sepFilter2D(in, out, CV_32F, smooth, smooth, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
+    return;
+  }
+  cv::Mat reduced;
+  cv::resize(in, reduced, cv::Size((in.cols + factor - 1) / factor, (in.rows + factor - 1) / factor),
+    0.0, 0.0, cv::INTER_AREA);
+  // Box of `factor` pixels: variance factor^2 / 12; linear interpolation: about factor^2 / 6.
+  const double f2 = static_cast<double>(factor) * factor;
+  GaussianKernels(std::sqrt(std::max(0.25, sigma * sigma - f2 / 4.0)) / factor, smooth, unused);
+  cv::sepFilter2D(reduced, reduced, CV_32F, smooth, smooth, cv::Point(-1, -1), 0.0,
+    cv::BORDER_REPLICATE);
+  cv::resize(reduced, out, in.size(), 0.0, 0.0, cv::INTER_LINEAR);
+}
+
 /// The confidence of a structure tensor's direction: its coherence (e_1 - e_2) / (e_1 + e_2 + eps),
 /// eps the contrast floor (colorContrast times the image's mean trace); 0 for a zero tensor.
 inline double Coherence(double xx, double xy, double yy, double eps)
