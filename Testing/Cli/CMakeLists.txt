@@ -68,6 +68,14 @@ tfd_cli_test(topology_exact 0 "degenerate  6: 1 node, 1 saddle, 2 trisector, 2 w
 tfd_cli_test(topology_exact_json 0 "\"type\": \"saddle\",[^}]*\"element\": 1"
   ARGS topology "${out}/five.vti" --json)
 set_tests_properties(cli.topology_exact cli.topology_exact_json PROPERTIES FIXTURES_REQUIRED five_vti)
+# One element of every singular kind, exact: all eight are points at their centres.
+tfd_cli_test(field_every_element 0 "combined exact"
+  ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/every-element.json" -o "${out}/every.vti"
+  FILES "${out}/every.vti")
+set_tests_properties(cli.field_every_element PROPERTIES FIXTURES_SETUP every_vti)
+tfd_cli_test(topology_every_element 0 "1 center, 1 focus, 1 higher-negative, 1 higher-positive, 1 node, 1 saddle.*designed    8 at their elements' centres"
+  ARGS topology "${out}/every.vti")
+set_tests_properties(cli.topology_every_element PROPERTIES FIXTURES_REQUIRED every_vti)
 tfd_cli_test(absurd_resolution 2 "--resolution: expected an integer from 2 to 8192"
   ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" -o "${out}/bad5.vti"
     --resolution 100000 10 NO_FILES "${out}/bad5.vti")
