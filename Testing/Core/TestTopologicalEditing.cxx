@@ -5,13 +5,16 @@
 #include "BasisField.h"
 #include "RandomDesign.h"
 #include "SampledField.h"
+#include "Separatrices.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <tuple>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <limits>
 #include <random>
 
 namespace
@@ -372,3 +375,228 @@ TEST(FigureTen, MoveTrisectorsThenCancelEachWithAWedge)
 }
 
 } // namespace
+
+// Issue: edits without kinks. Over random designs, cancellations and movements change the field
+// in a region whose edge the field crosses as smoothly as it varies next to it, and separatrices
+// drawn afterwards do not bend where they cross that edge.
+namespace kinks
+{
+constexpr double Pi = 3.14159265358979323846;
+
+// The angle between the major eigenvectors at grid points a and b, in [0, pi/2].
+double DirectionChange(const tfdtest::SampledField& f, std::size_t a, std::size_t b)
+{
+  return std::abs(std::remainder(
+    0.5 * (std::atan2(f.v[a], f.u[a]) - std::atan2(f.v[b], f.u[b])), Pi));
+}
+
+struct Measure
+{
+  /// The largest ratio, over the neighbours a (changed) and b (not) across the region's edge, of
+  /// their direction change to the median change between the unchanged neighbours around b.
+  double largestRatio = 0.0;
+  double largestTurn = 0.0; ///< largest turn of a separatrix where it crosses the edge
+  std::size_t changed = 0;
+};
+
+Measure Kinks(const tfdtest::SampledField& f, const std::vector<double>& u0,
+  const std::vector<double>& v0, int n)
+{
+  Measure m;
+  std::vector<char> changed(f.u.size());
+  for (std::size_t p = 0; p < f.u.size(); ++p)
+  {
+    changed[p] = f.u[p] != u0[p] || f.v[p] != v0[p];
+    m.changed += changed[p];
+  }
+  // The field's own variation at an unchanged point: its largest direction change to an
+  // unchanged grid neighbour; and its median over the unchanged points within 3 cells (a disk).
+  auto variation = [&](int i, int j) {
+    const std::size_t a = static_cast<std::size_t>(j) * n + i;
+    double largest = -1.0;
+    for (const auto& [di, dj] :
+      { std::pair(1, 0), std::pair(-1, 0), std::pair(0, 1), std::pair(0, -1) })
+    {
+      const int x = i + di, y = j + dj;
+      if (!changed[a] && x >= 0 && x < n && y >= 0 && y < n && !changed[y * n + x])
+      {
+        largest = std::max(largest, DirectionChange(f, a, static_cast<std::size_t>(y) * n + x));
+      }
+    }
+    return largest;
+  };
+  auto medianAround = [&](int i, int j) {
+    std::vector<double> values;
+    for (int y = std::max(0, j - 3); y <= std::min(n - 1, j + 3); ++y)
+    {
+      for (int x = std::max(0, i - 3); x <= std::min(n - 1, i + 3); ++x)
+      {
+        const int dx = x - i, dy = y - j;
+        if (const double value = variation(x, y); value >= 0.0 && dx * dx + dy * dy <= 9)
+        {
+          values.push_back(value);
+        }
+      }
+    }
+    if (values.empty())
+    {
+      return 0.0;
+    }
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    return values[values.size() / 2];
+  };
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const std::size_t a = static_cast<std::size_t>(j) * n + i;
+      for (const auto& [di, dj] : { std::pair(1, 0), std::pair(0, 1) })
+      {
+        if (i + di >= n || j + dj >= n)
+        {
+          continue;
+        }
+        const std::size_t b = a + di + static_cast<std::size_t>(dj) * n;
+        if (changed[a] != changed[b])
+        {
+          const bool aOutside = !changed[a];
+          m.largestRatio = std::max(m.largestRatio,
+            DirectionChange(f, a, b) /
+              medianAround(aOutside ? i : i + di, aOutside ? j : j + dj));
+        }
+      }
+    }
+  }
+  // Separatrices: the turn between the steps before and after each crossing of the edge (a
+  // position is inside when its nearest grid point changed).
+  const double spacing = 2.0 / (n - 1);
+  auto inside = [&](double x, double y) {
+    const long i = std::lround((x + 1.0) / spacing), j = std::lround((y + 1.0) / spacing);
+    return i >= 0 && i < n && j >= 0 && j < n && changed[j * n + i];
+  };
+  const auto points = tfd::FindDegeneratePoints(f.mesh, f.u.data(), f.v.data());
+  tfd::TraceOptions options;
+  options.maximumLength = 3.0;
+  for (const auto& s :
+    tfd::TraceSeparatrices(f.mesh, f.u.data(), f.v.data(), points, true, false, options))
+  {
+    const auto& xy = s.trace.xy;
+    for (std::size_t k = 1; 2 * k + 5 < xy.size(); ++k)
+    {
+      if (inside(xy[2 * k], xy[2 * k + 1]) == inside(xy[2 * k + 2], xy[2 * k + 3]))
+      {
+        continue;
+      }
+      const double before = std::atan2(xy[2 * k + 1] - xy[2 * k - 1], xy[2 * k] - xy[2 * k - 2]);
+      const double after =
+        std::atan2(xy[2 * k + 5] - xy[2 * k + 3], xy[2 * k + 4] - xy[2 * k + 2]);
+      m.largestTurn = std::max(m.largestTurn, std::abs(std::remainder(after - before, 2.0 * Pi)));
+    }
+  }
+  return m;
+}
+} // namespace kinks
+
+TEST(EditsWithoutKinks, RandomCancellationsAndMovesMeetTheFieldSmoothly)
+{
+  using kinks::Pi;
+  std::mt19937 rng(15);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const int n = 101;
+  int cancelled = 0, moved = 0, refused = 0, rough = 0;
+  double worstRatio = 0.0, worstTurn = 0.0;
+  std::size_t smallest = std::numeric_limits<std::size_t>::max(), largest = 0;
+  for (int trial = 0; trial < 100; ++trial)
+  {
+    Design d = tfdtest::RandomDesign(rng, 1 + trial % 4);
+    for (auto& e : d.elements)
+    {
+      if (e.type == ElementType::Order)
+      {
+        e.order = 1 + e.order % 2;
+      }
+    }
+    // And a wedge and a trisector 0.15 to 0.35 apart: a pair to cancel.
+    d.decay = 4.0; // each element rules its neighbourhood
+    DesignElement wedge, trisector;
+    wedge.type = ElementType::Wedge;
+    trisector.type = ElementType::Trisector;
+    wedge.center = { 0.6 * unit(rng), 0.6 * unit(rng) };
+    const double turn = Pi * unit(rng), apart = 0.25 + 0.1 * unit(rng);
+    trisector.center = { wedge.center[0] + apart * std::cos(turn),
+      wedge.center[1] + apart * std::sin(turn) };
+    wedge.rotation = Pi * unit(rng);
+    trisector.rotation = Pi * unit(rng);
+    d.elements.push_back(wedge);
+    d.elements.push_back(trisector);
+    auto f = tfdtest::Sample(d, n);
+    const auto before = tfd::FindDegeneratePoints(f.mesh, f.u.data(), f.v.data(), Unmerged());
+    const auto u0 = f.u, v0 = f.v;
+    tfd::TopologicalEditResult result;
+    result.why = "nothing to edit";
+    if (trial % 2 == 0)
+    {
+      // The closest pair whose indices cancel.
+      std::size_t a = before.size(), b = before.size();
+      double closest = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < before.size(); ++i)
+      {
+        for (std::size_t j = i + 1; j < before.size(); ++j)
+        {
+          const double distance = std::hypot(before[i].x - before[j].x, before[i].y - before[j].y);
+          if (before[i].index + before[j].index == 0.0 && distance < closest &&
+            before[i].type != DegenerateType::Region && before[j].type != DegenerateType::Region)
+          {
+            closest = distance;
+            a = i;
+            b = j;
+          }
+        }
+      }
+      if (a < before.size())
+      {
+        result = tfd::CancelPair(f.mesh, f.u.data(), f.v.data(), before[a], before[b], before);
+        cancelled += result.why.empty();
+      }
+    }
+    else if (!before.empty())
+    {
+      const auto& p = before[rng() % before.size()];
+      const double angle = Pi * unit(rng), distance = 0.1 + 0.1 * (unit(rng) + 1.0);
+      const double x = std::clamp(p.x + distance * std::cos(angle), -0.9, 0.9);
+      const double y = std::clamp(p.y + distance * std::sin(angle), -0.9, 0.9);
+      result = tfd::MovePoint(f.mesh, f.u.data(), f.v.data(), p, x, y, before);
+      moved += result.why.empty();
+    }
+    if (!result.why.empty())
+    {
+      ++refused;
+      EXPECT_EQ(f.u, u0) << result.why;
+      continue;
+    }
+    const auto m = kinks::Kinks(f, u0, v0, n);
+    // The edit says when no region it tried met the field smoothly.
+    if (result.roughness > 1.8)
+    {
+      ++rough;
+      continue;
+    }
+    EXPECT_LE(m.largestRatio, 2.0) << "trial " << trial;
+    EXPECT_LE(m.largestTurn, Pi / 6.0) << "trial " << trial;
+    worstRatio = std::max(worstRatio, m.largestRatio);
+    worstTurn = std::max(worstTurn, m.largestTurn);
+    smallest = std::min(smallest, m.changed);
+    largest = std::max(largest, m.changed);
+  }
+  EXPECT_GE(cancelled, 15);
+  EXPECT_GE(moved, 30);
+  EXPECT_LE(rough, (cancelled + moved) / 5);
+  RecordProperty("refused", refused);
+  RecordProperty("worstRatio", std::to_string(worstRatio));
+  RecordProperty("worstTurnDegrees", std::to_string(worstTurn * 180.0 / Pi));
+  RecordProperty("changedPoints", std::to_string(smallest) + ".." + std::to_string(largest));
+  std::printf("cancelled %d, moved %d (%d of them rough), refused %d; largest change across the edge %.2f x the "
+              "median beside it; largest separatrix turn there %.1f degrees; %zu to %zu points "
+              "changed\n",
+    cancelled, moved, rough, refused, worstRatio, worstTurn * 180.0 / Pi, smallest, largest);
+}

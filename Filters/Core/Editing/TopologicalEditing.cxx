@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -62,17 +63,20 @@ std::vector<Id> Capsule(const TriangleMesh& mesh, Id start, double ax, double ay
   return found;
 }
 
-// A region that is a topological disk: its boundary as one counterclockwise loop of points, and
-// the points inside it (every triangle around them in the region).
+// A region that is a topological disk: its boundary as one counterclockwise loop of points; the
+// points of the loop that hold it (those on an edge shared with a triangle outside: the field is
+// fixed there), and the points it changes: the rest, the inside and the stretches of the loop
+// along the domain's edge, where the fill is free (its natural boundary condition) so that the
+// edit fades out along the domain's edge as well.
 struct Disk
 {
-  std::vector<Id> triangles, loop, interior;
+  std::vector<Id> triangles, loop, fixed, interior;
 };
 
 bool MakeDisk(const TriangleMesh& mesh, std::vector<Id> triangles, Disk& disk)
 {
   std::unordered_map<Id, Id> nextOnBoundary;
-  std::unordered_set<Id> all;
+  std::unordered_set<Id> all, fixed;
   for (Id t : triangles)
   {
     const auto p = mesh.Triangle(t);
@@ -88,9 +92,14 @@ bool MakeDisk(const TriangleMesh& mesh, std::vector<Id> triangles, Disk& disk)
       {
         return false; // a pinch point: two boundary edges leave one point
       }
+      if (n >= 0)
+      {
+        fixed.insert(p[k]);
+        fixed.insert(p[(k + 1) % 3]);
+      }
     }
   }
-  if (nextOnBoundary.empty())
+  if (nextOnBoundary.empty() || fixed.empty())
   {
     return false;
   }
@@ -111,10 +120,12 @@ bool MakeDisk(const TriangleMesh& mesh, std::vector<Id> triangles, Disk& disk)
   {
     return false; // more than one boundary loop: the region has a hole
   }
+  disk.fixed.assign(fixed.begin(), fixed.end());
+  std::sort(disk.fixed.begin(), disk.fixed.end());
   disk.interior.clear();
   for (Id p : all)
   {
-    if (!nextOnBoundary.count(p))
+    if (!fixed.count(p))
     {
       disk.interior.push_back(p);
     }
@@ -124,11 +135,47 @@ bool MakeDisk(const TriangleMesh& mesh, std::vector<Id> triangles, Disk& disk)
   return true;
 }
 
+// The weight of the fill at distance d from the segment: 1 out to r, falling to 0 at R along
+// the smooth step f(1 - t) / (f(1 - t) + f(t)), t = (d - r) / (R - r), f(x) = exp(-1 / x). All its
+// derivatives vanish at both ends, and it stays near 0 for the first tenths of the band, so the
+// blended field leaves the untouched one without a kink.
+double FillWeight(double d, double r, double R)
+{
+  if (d <= r)
+  {
+    return 1.0;
+  }
+  if (d >= R)
+  {
+    return 0.0;
+  }
+  const double t = (d - r) / (R - r);
+  const double inner = std::exp(-1.0 / (1.0 - t)), outer = std::exp(-1.0 / t);
+  return inner / (inner + outer);
+}
+
+// Where the fill and the old field are blended: each point's weight of the fill (1 in the core)
+// and where it lies.
+struct Blend
+{
+  double ax, ay, bx, by; ///< the segment
+  double r, R;           ///< core and outer radius
+  double Weight(const TriangleMesh& mesh, Id p) const
+  {
+    const auto x = mesh.Point(p);
+    return FillWeight(DistanceToSegment(x[0], x[1], ax, ay, bx, by), r, R);
+  }
+};
+
 // Refills the disk's inside with w = g h, where g matches w / h on the boundary loop and is the
 // exponential of a harmonic fill of log|g| + i arg g (so g has no zero). Returns false when
 // w / h vanishes on the loop or winds around zero along it.
+//
+// Outside the blend's core the result is w_old (w_fill / w_old)^s, s the fill's weight: no zero
+// where the old field has none, w_fill where s = 1, w_old where s = 0. The power takes the
+// ratio's phase unwrapped inwards from the fixed points, where the ratio is 1.
 bool FillWithoutZeros(const TriangleMesh& mesh, const Disk& disk, double* u, double* v,
-  int order, double qx, double qy, LaplacianWeights weights)
+  int order, double qx, double qy, const Blend& blend, LaplacianWeights weights)
 {
   auto h = [&](Id p) {
     if (order == 0)
@@ -196,11 +243,90 @@ bool FillWithoutZeros(const TriangleMesh& mesh, const Disk& disk, double* u, dou
   {
     return false;
   }
+  // log(w_fill / w_old) at the blended points, its phase unwrapped breadth-first from the fixed
+  // points (through the core too, where the ratio is finite).
+  std::unordered_map<Id, Complex> logRatio;
+  std::unordered_map<Id, double> weight;
   for (Id p : disk.interior)
   {
-    const Complex w = std::polar(std::exp(logMagnitude[p]), phase[p]) * h(p);
-    u[p] = w.real();
-    v[p] = w.imag();
+    const double s = blend.Weight(mesh, p);
+    if (s < 1.0)
+    {
+      weight.emplace(p, s);
+    }
+  }
+  std::unordered_map<Id, std::vector<Id>> neighbours;
+  for (Id t : disk.triangles)
+  {
+    const auto c = mesh.Triangle(t);
+    for (int k = 0; k < 3; ++k)
+    {
+      neighbours[c[k]].push_back(c[(k + 1) % 3]);
+      neighbours[c[(k + 1) % 3]].push_back(c[k]);
+    }
+  }
+  auto ratioAt = [&](Id p) {
+    return std::polar(std::exp(logMagnitude[p]), phase[p]) * h(p) / Complex(u[p], v[p]);
+  };
+  std::vector<Id> front;
+  std::unordered_map<Id, double> ratioPhase;
+  for (Id p : disk.fixed)
+  {
+    ratioPhase.emplace(p, 0.0);
+    front.push_back(p);
+  }
+  while (!front.empty())
+  {
+    std::vector<Id> next;
+    for (Id p : front)
+    {
+      const double at = ratioPhase[p];
+      const double angle = logRatio.count(p) ? std::arg(ratioAt(p)) : 0.0;
+      for (Id q : neighbours[p])
+      {
+        if (ratioPhase.count(q) || !std::binary_search(disk.interior.begin(), disk.interior.end(), q))
+        {
+          continue;
+        }
+        const Complex ratio = ratioAt(q);
+        if (!(std::abs(ratio) > 0.0) || !std::isfinite(std::abs(ratio)))
+        {
+          if (weight.count(q))
+          {
+            return false; // the old field vanishes where it is blended
+          }
+          continue; // in the core, where only the fill counts: go round
+        }
+        const double unwrappedPhase = at + std::remainder(std::arg(ratio) - angle, 2.0 * Pi);
+        ratioPhase.emplace(q, unwrappedPhase);
+        logRatio.emplace(q, Complex(std::log(std::abs(ratio)), unwrappedPhase));
+        next.push_back(q);
+      }
+    }
+    front.swap(next);
+  }
+  for (const auto& [p, s] : weight)
+  {
+    if (!logRatio.count(p))
+    {
+      return false; // a blended point not reached from the fixed ones
+    }
+  }
+  for (Id p : disk.interior)
+  {
+    const auto s = weight.find(p);
+    if (s == weight.end())
+    {
+      const Complex w = std::polar(std::exp(logMagnitude[p]), phase[p]) * h(p);
+      u[p] = w.real();
+      v[p] = w.imag();
+    }
+    else if (s->second > 0.0)
+    {
+      const Complex w = Complex(u[p], v[p]) * std::exp(s->second * logRatio[p]);
+      u[p] = w.real();
+      v[p] = w.imag();
+    }
   }
   return true;
 }
@@ -235,9 +361,145 @@ std::string Describe(const DegeneratePoint& p)
     std::to_string(p.y) + ")";
 }
 
-// The edit shared by cancellation and movement: capsule from (ax, ay) to (bx, by), refilled with
-// a field whose only zero is of vector index `order` at (qx, qy) (none for order 0), accepted when
-// `accept` says the piecewise-linear zeros in the region are right.
+// The angle between the major eigenvectors of w at points a and b, in [0, pi/2].
+double DirectionChange(const double* u, const double* v, Id a, Id b)
+{
+  return 0.5 * std::abs(std::remainder(std::atan2(v[a], u[a]) - std::atan2(v[b], u[b]), 2.0 * Pi));
+}
+
+// How much sharper the field turns across the edge of the points the edit changes (`inside`)
+// than it does around there: the largest ratio, over the mesh edges
+// that cross, of the direction change along the edge to the field's own variation next to it,
+// the median over the unchanged points within 3 edge lengths of the edge's outer end of their
+// largest direction change per edge length (times the typical edge length). The old field
+// decides, before the edit: a boundary through a place where the field turns fast for a few
+// edges only (near a near-zero of w) would meet the edit with a kink of the field's own.
+template <typename Inside>
+double BoundaryRoughness(const TriangleMesh& mesh, const double* u, const double* v, Id start,
+  const Blend& blend, Inside inside)
+{
+  const double h = mesh.TypicalEdgeLength();
+  std::unordered_map<Id, std::vector<Id>> neighbours;
+  for (Id t : Capsule(mesh, start, blend.ax, blend.ay, blend.bx, blend.by, blend.R + 5.0 * h))
+  {
+    const auto c = mesh.Triangle(t);
+    for (int k = 0; k < 3; ++k)
+    {
+      neighbours[c[k]].push_back(c[(k + 1) % 3]);
+      neighbours[c[(k + 1) % 3]].push_back(c[k]);
+    }
+  }
+  auto distance = [&](Id a, Id b) {
+    const auto x = mesh.Point(a), y = mesh.Point(b);
+    return std::hypot(x[0] - y[0], x[1] - y[1]);
+  };
+  std::unordered_map<Id, double> variation;
+  auto variationAt = [&](Id a) {
+    auto it = variation.find(a);
+    if (it != variation.end())
+    {
+      return it->second;
+    }
+    double largest = 0.0;
+    for (Id b : neighbours[a])
+    {
+      if (!inside(b))
+      {
+        largest = std::max(largest, DirectionChange(u, v, a, b) * h / distance(a, b));
+      }
+    }
+    return variation[a] = largest;
+  };
+  double roughness = 0.0;
+  for (const auto& [p, around] : neighbours)
+  {
+    if (inside(p))
+    {
+      continue;
+    }
+    const double largest = [&] {
+      double l = 0.0;
+      for (Id q : around)
+      {
+        if (inside(q))
+        {
+          l = std::max(l, DirectionChange(u, v, p, q));
+        }
+      }
+      return l;
+    }();
+    if (largest == 0.0)
+    {
+      continue;
+    }
+    // The unchanged points within 3 edge lengths of p, breadth-first.
+    std::vector<double> values;
+    std::unordered_set<Id> seen = { p };
+    std::vector<Id> front = { p };
+    for (int hop = 0; hop < 6 && !front.empty(); ++hop)
+    {
+      std::vector<Id> next;
+      for (Id a : front)
+      {
+        values.push_back(variationAt(a));
+        for (Id b : neighbours[a])
+        {
+          if (!inside(b) && distance(p, b) <= 3.0 * h && seen.insert(b).second)
+          {
+            next.push_back(b);
+          }
+        }
+      }
+      front.swap(next);
+    }
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    const double median = values[values.size() / 2];
+    roughness = std::max(roughness, median > 0.0 ? largest / median
+                                                  : std::numeric_limits<double>::infinity());
+  }
+  return roughness;
+}
+
+// The most the field may turn across the edited region's edge, relative to its own variation
+// beside it (BoundaryRoughness), for the edit to count as smooth. Past it the region is widened;
+// when none is smooth enough the smoothest one found is used, and its roughness reported.
+constexpr double smoothEnough = 1.8;
+
+// The degenerate point other than the given ones nearest to the segment (null if none), and its
+// distance.
+const DegeneratePoint* NearestOther(const std::vector<DegeneratePoint>& all,
+  const std::vector<const DegeneratePoint*>& mine, double ax, double ay, double bx, double by,
+  double& distance)
+{
+  const DegeneratePoint* nearest = nullptr;
+  distance = std::numeric_limits<double>::infinity();
+  for (const DegeneratePoint& p : all)
+  {
+    bool isMine = false;
+    for (const DegeneratePoint* m : mine)
+    {
+      isMine = isMine || Same(p, *m);
+    }
+    const double d = DistanceToSegment(p.x, p.y, ax, ay, bx, by);
+    if (!isMine && d < distance)
+    {
+      distance = d;
+      nearest = &p;
+    }
+  }
+  return nearest;
+}
+
+// The edit shared by cancellation and movement: a capsule from (ax, ay) to (bx, by), refilled
+// with a field whose only zero is of vector index `order` at (qx, qy) (none for order 0), accepted
+// when `accept` says the piecewise-linear zeros in the region are right.
+//
+// The capsule has a core of radius r, where the field is the fill, and a band out to R where the
+// fill fades into the old field. r starts at the largest of half the pair's distance, the initial
+// radius and half the minimum radius (within the bound); R is 2 r, the band at least 8 edge
+// lengths wide where there is room. Other degenerate points are kept 2 edge lengths outside R,
+// by narrowing the core and the band when they are near. Around R, radii a few edge lengths
+// either way are tried for the smoothest edge (BoundaryRoughness).
 template <typename Accept>
 TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id start, double ax,
   double ay, double bx, double by, Id mustReach, int order, double qx, double qy,
@@ -245,20 +507,92 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
   const TopologicalEditOptions& options, Accept accept)
 {
   TopologicalEditResult result;
+  if (!(options.minimumRadius >= 0.0) || !std::isfinite(options.minimumRadius))
+  {
+    result.why = "the radius must be a finite number, 0 or more, not " +
+      std::to_string(options.minimumRadius);
+    return result;
+  }
   const double h = mesh.TypicalEdgeLength();
   std::string lastWhy = "no region around them within the bound could be refilled";
+  double others = 0.0;
+  const DegeneratePoint* nearest = NearestOther(all, mine, ax, ay, bx, by, others);
+  const double band = 8.0 * h, leastBand = 3.0 * h, clearance = 2.0 * h;
+  const double hold = std::min(options.initialRadius, 1.0) * h; // a core that holds the points
+  if (nearest && std::max(others - clearance, options.minimumRadius) - leastBand < hold)
+  {
+    result.why = "the " + Describe(*nearest) +
+      " is too near for a smooth edit; edit it first, or choose other points";
+    return result;
+  }
   // The radius grows by half each try up to the bound. Both are finite and positive on usual
   // meshes; on one whose edges are near the doubles' range the bound overflows to infinity, and
   // r with it, and inf <= inf would try forever.
   const double largest = options.maximumRadius * h;
-  for (double r = options.initialRadius * h; r > 0.0 && std::isfinite(r) && r <= largest;
-       r *= 1.5)
+  const double first = std::min(largest,
+    std::max({ options.initialRadius * h, 0.5 * options.minimumRadius,
+      0.5 * std::hypot(bx - ax, by - ay) }));
+  double previous = 0.0, previousR = 0.0;
+  struct
   {
-    std::vector<Id> region = Capsule(mesh, start, ax, ay, bx, by, r);
-    if (!std::binary_search(region.begin(), region.end(), mustReach))
+    double roughness = std::numeric_limits<double>::infinity();
+    std::vector<Id> points;
+    std::vector<double> u, v;
+    TopologicalEditResult result;
+  } roughest;
+  for (double tried = first; tried > 0.0 && std::isfinite(tried) && tried <= largest;
+       tried *= 1.5)
+  {
+    double r = tried, R = std::max({ 2.0 * r, r + band, options.minimumRadius });
+    if (R > others - clearance)
+    {
+      R = std::max(others - clearance, options.minimumRadius);
+      r = std::max(hold, std::min(r, R - band));
+    }
+    if (r == previous && R == previousR)
+    {
+      break; // held by the other points: a wider try would be the same
+    }
+    previous = r;
+    previousR = R;
+    // Where the field turns calmly enough along the edge: R or the first of R -+ 2, 4, 6 edge
+    // lengths (the core narrowed to keep the band, the clearance kept) whose roughness is at
+    // most 1.3, else the least rough.
+    {
+      const double upper = std::max(R, std::min(3.0 * r, others - clearance));
+      double best = std::numeric_limits<double>::infinity(), chosenR = R, chosenr = r;
+      for (double offset : { 0.0, -2.0, 2.0, -4.0, 4.0, -6.0, 6.0 })
+      {
+        const double candidate = R + offset * h;
+        const double core = std::max(hold, std::min(r, candidate - band));
+        if (offset != 0.0 && (candidate - core < leastBand || candidate > upper ||
+                               candidate < options.minimumRadius))
+        {
+          continue;
+        }
+        const Blend b{ ax, ay, bx, by, core, candidate };
+        const double roughness = BoundaryRoughness(
+          mesh, u, v, start, b, [&](Id p) { return b.Weight(mesh, p) > 0.0; });
+        if (roughness < best)
+        {
+          best = roughness;
+          chosenR = candidate;
+          chosenr = core;
+        }
+        if (roughness <= 1.3)
+        {
+          break;
+        }
+      }
+      R = chosenR;
+      r = chosenr;
+    }
+    std::vector<Id> core = Capsule(mesh, start, ax, ay, bx, by, r);
+    if (!std::binary_search(core.begin(), core.end(), mustReach))
     {
       continue;
     }
+    std::vector<Id> region = Capsule(mesh, start, ax, ay, bx, by, R);
     if (const DegeneratePoint* other = OtherInside(all, mine, region))
     {
       result.why = "the " + Describe(*other) +
@@ -277,7 +611,8 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
       oldU.push_back(u[p]);
       oldV.push_back(v[p]);
     }
-    if (FillWithoutZeros(mesh, disk, u, v, order, qx, qy, options.weights))
+    const Blend blend{ ax, ay, bx, by, r, R };
+    if (FillWithoutZeros(mesh, disk, u, v, order, qx, qy, blend, options.weights))
     {
       std::vector<FirstOrderZero> zeros;
       std::vector<Id> zeroTriangles;
@@ -285,19 +620,65 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
       {
         FindFirstOrderZeros(mesh, u, v, t, t + 1, zeros, zeroTriangles);
       }
-      if (zeroTriangles.empty() && accept(zeros))
+      // The edge as drawn now: the new field inside against the untouched one around.
+      std::unordered_set<Id> changed;
+      for (std::size_t k = 0; k < disk.interior.size(); ++k)
+      {
+        const Id p = disk.interior[k];
+        if (u[p] != oldU[k] || v[p] != oldV[k])
+        {
+          changed.insert(p);
+        }
+      }
+      const double roughness = zeroTriangles.empty() && accept(zeros)
+        ? BoundaryRoughness(mesh, u, v, start, blend, [&](Id p) { return changed.count(p) > 0; })
+        : std::numeric_limits<double>::infinity();
+      if (std::isfinite(roughness) && roughness < roughest.roughness)
+      {
+        // The smoothest edit so far, kept in case no region is smooth enough.
+        roughest.roughness = roughness;
+        roughest.points = disk.interior;
+        roughest.u.clear();
+        roughest.v.clear();
+        for (Id p : disk.interior)
+        {
+          roughest.u.push_back(u[p]);
+          roughest.v.push_back(v[p]);
+        }
+        roughest.result.regionTriangles = disk.triangles.size();
+        roughest.result.regionPoints = changed.size();
+        roughest.result.radius = r;
+        roughest.result.outerRadius = R;
+        roughest.result.roughness = roughness;
+      }
+      if (roughness <= smoothEnough)
       {
         result.regionTriangles = disk.triangles.size();
+        result.regionPoints = changed.size();
         result.radius = r;
+        result.outerRadius = R;
+        result.roughness = roughness;
         return result;
       }
-      lastWhy = "the refilled field kept unwanted degenerate points in every region tried";
+      if (!std::isfinite(roughness))
+      {
+        lastWhy = "the refilled field kept unwanted degenerate points in every region tried";
+      }
     }
     for (std::size_t k = 0; k < disk.interior.size(); ++k)
     {
       u[disk.interior[k]] = oldU[k];
       v[disk.interior[k]] = oldV[k];
     }
+  }
+  if (!roughest.points.empty())
+  {
+    for (std::size_t k = 0; k < roughest.points.size(); ++k)
+    {
+      u[roughest.points[k]] = roughest.u[k];
+      v[roughest.points[k]] = roughest.v[k];
+    }
+    return roughest.result;
   }
   result.why = lastWhy;
   return result;

@@ -14,6 +14,13 @@
 //   a wedge and a trisector a trisector; for index +1 the boundary decides whether it arrives as
 //   a node, a center or a focus.
 //
+// The fill alone would meet the untouched field with a jump in its derivative: the region's edge
+// would show as a kink in every hyperstreamline crossing it. So the fill is the field only in the
+// capsule's core (radius r, at least the pair's distance); across a band out to R (about 2 r) it
+// fades into the old field as w_old (w_fill / w_old)^s, s falling smoothly from 1 to 0 with zero
+// slope at both ends. Where the old field has no zero neither has the blend, and at R it meets
+// the old field with a matching derivative.
+//
 // The result is checked on the piecewise-linear model (no zero left inside, or exactly the one
 // at the target); if the check fails the region is widened and the edit tried again. An edit that
 // cannot be done leaves the field untouched and says why.
@@ -32,7 +39,9 @@ namespace tfd
 struct TopologicalEditOptions
 {
   double initialRadius = 2.0; ///< capsule radius to start with, in typical edge lengths
-  double maximumRadius = 40.0; ///< widest capsule tried, in typical edge lengths
+  double maximumRadius = 40.0; ///< widest capsule core tried, in typical edge lengths
+  /// The least outer radius of the region (core and blending band), in the field's units.
+  double minimumRadius = 0.0;
   LaplacianWeights weights = LaplacianWeights::Cotangent;
 };
 
@@ -40,7 +49,13 @@ struct TopologicalEditResult
 {
   std::string why; ///< empty on success
   std::size_t regionTriangles = 0; ///< the region used
-  double radius = 0.0; ///< its capsule radius, in the field's units
+  std::size_t regionPoints = 0; ///< the field's points the edit changed
+  double radius = 0.0; ///< the radius of its core, where the field is the fill, in the field's units
+  double outerRadius = 0.0; ///< where the fill has faded into the old field
+  /// How much faster the field turns across the region's edge than beside it (the largest ratio
+  /// over the edges that cross, to the median variation of the untouched field next to them).
+  /// At most 1.8 unless no region tried was smoother; then the smoothest is used.
+  double roughness = 0.0;
 };
 
 /// Cancels the degenerate points `a` and `b` (indices summing to zero) of the field (u, v),
