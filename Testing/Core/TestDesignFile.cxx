@@ -83,7 +83,7 @@ TEST(DesignFile, EditsRoundTrip)
               {"type": "reflect", "angle": 0.1, "region": [[0, 0], [1, 0], [0, 1]]},
               {"type": "smooth", "region": [[0, 0], [1, 0], [0, 1]], "iterations": 3, "weights": "uniform"},
               {"type": "cancel", "points": [[0, 0], [1, 1]]},
-              {"type": "move", "point": [0, 0], "target": [0.5, 0.25]}]})");
+              {"type": "move", "point": [0, 0], "target": [0.5, 0.25], "radius": 0.3}]})");
   ASSERT_EQ(d.edits.size(), 5u);
   EXPECT_EQ(d.edits[0].type, tfd::EditType::Rotate);
   EXPECT_EQ(d.edits[1].region.size(), 3u);
@@ -91,6 +91,8 @@ TEST(DesignFile, EditsRoundTrip)
   EXPECT_TRUE(d.edits[2].uniform);
   EXPECT_EQ(d.edits[3].second[1], 1.0);
   EXPECT_EQ(d.edits[4].second[0], 0.5);
+  EXPECT_EQ(d.edits[3].radius, 0.0); // any size
+  EXPECT_EQ(d.edits[4].radius, 0.3);
   EXPECT_EQ(tfd::WriteDesign(tfd::ParseDesign(tfd::WriteDesign(d))), tfd::WriteDesign(d));
 }
 
@@ -156,6 +158,10 @@ const BadCase BadCases[] = {
     "edits[0].points: expected [[x1, y1], [x2, y2]]" },
   { R"({"format": "tfd-design", "version": 1, "elements": [], "edits": [{"type": "move", "point": [0, 0], "target": [1, 1], "speed": 2}]})",
     "edits[0].speed: unknown key for a move edit" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "edits": [{"type": "cancel", "points": [[0, 0], [1, 1]], "radius": -0.5}]})",
+    "edits[0].radius: expected 0 or more" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [], "edits": [{"type": "move", "point": [0, 0], "target": [1, 1], "radius": "wide"}]})",
+    "edits[0].radius: expected a number, got string" },
   { R"({"format": "tfd-design", "version": 1, "elements": [], "decay": -1})",
     "decay: expected a number >= 0" },
   { R"({"format": "tfd-design", "version": 1, "elements": [], "decay": "fast"})",

@@ -40,6 +40,7 @@ struct FieldEdit
   bool uniform = false;
   std::array<double, 2> first = { 0.0, 0.0 };
   std::array<double, 2> second = { 0.0, 0.0 };
+  double radius = 0.0; ///< cancel, move: the least radius of the region changed (0: any)
 };
 
 /// How the elements' basis fields make the field.

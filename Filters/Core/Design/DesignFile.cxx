@@ -301,7 +301,7 @@ FieldEdit ParseEdit(const Json& j, const std::string& path)
       }
       break;
     case EditType::Cancel:
-      CheckKeys(j, path, { "type", "points" }, " for a cancel edit");
+      CheckKeys(j, path, { "type", "points", "radius" }, " for a cancel edit");
       if (!j.contains("points") || !j["points"].is_array() || j["points"].size() != 2)
       {
         Fail(path + ".points", "expected [[x1, y1], [x2, y2]]: near the two points to cancel");
@@ -310,7 +310,7 @@ FieldEdit ParseEdit(const Json& j, const std::string& path)
       e.second = Numbers<2>(j["points"][1], path + ".points[1]");
       break;
     case EditType::Move:
-      CheckKeys(j, path, { "type", "point", "target" }, " for a move edit");
+      CheckKeys(j, path, { "type", "point", "target", "radius" }, " for a move edit");
       if (!j.contains("point") || !j.contains("target"))
       {
         Fail(path, "a move edit needs \"point\" (near the point to move) and \"target\"");
@@ -318,6 +318,14 @@ FieldEdit ParseEdit(const Json& j, const std::string& path)
       e.first = Numbers<2>(j["point"], path + ".point");
       e.second = Numbers<2>(j["target"], path + ".target");
       break;
+  }
+  if (j.contains("radius"))
+  {
+    e.radius = Number(j["radius"], path + ".radius");
+    if (!(e.radius >= 0.0))
+    {
+      Fail(path + ".radius", "expected 0 or more: the least radius of the region the edit changes");
+    }
   }
   return e;
 }
@@ -483,11 +491,19 @@ std::string WriteDesign(const Design& d)
       case EditType::Cancel:
         o["type"] = "cancel";
         o["points"] = { e.first, e.second };
+        if (e.radius > 0.0)
+        {
+          o["radius"] = e.radius;
+        }
         break;
       case EditType::Move:
         o["type"] = "move";
         o["point"] = e.first;
         o["target"] = e.second;
+        if (e.radius > 0.0)
+        {
+          o["radius"] = e.radius;
+        }
         break;
     }
     j["edits"].push_back(o);

@@ -51,10 +51,12 @@ std::string Apply(
         return "the field has no degenerate points";
       }
       const DegeneratePoint& a = points[NearestDegeneratePoint(points, e.first[0], e.first[1])];
+      TopologicalEditOptions options;
+      options.minimumRadius = e.radius;
       const TopologicalEditResult r = e.type == EditType::Cancel
         ? CancelPair(mesh, u, v, a,
-            points[NearestDegeneratePoint(points, e.second[0], e.second[1])], points)
-        : MovePoint(mesh, u, v, a, e.second[0], e.second[1], points);
+            points[NearestDegeneratePoint(points, e.second[0], e.second[1])], points, options)
+        : MovePoint(mesh, u, v, a, e.second[0], e.second[1], points, options);
       return r.why;
     }
   }
