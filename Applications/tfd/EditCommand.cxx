@@ -1,10 +1,12 @@
-// tfd edit: matrix actions and region smoothing on a tensor field file (paper 1, VI-B).
+// tfd edit: matrix actions, region smoothing, pair cancellation and movement on a tensor field
+// file (paper 1, VI-B).
 #include "Commands.h"
 
 #include "CommandLine.h"
 #include "FieldIO.h"
 
 #include "Region.h"
+#include "TopologicalEditing.h"
 
 #include "tfdMatrixAction.h"
 #include "tfdPairCancellation.h"
@@ -15,6 +17,7 @@
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
+#include <functional>
 #include <iostream>
 
 namespace tfdcli
@@ -24,13 +27,14 @@ int Edit(const std::vector<std::string>& args)
 {
   CommandLine cl("edit",
     "tfd edit FIELD.(vti|vtp) (--rotate DEG | --reflect DEG | --smooth POLY.json | --cancel ID ID "
-    "| --move ID X Y) [--region POLY.json] -o OUT",
+    "| --move ID X Y) [--radius R] [--region POLY.json] -o OUT",
     "Edits a tensor field file and writes the result (same structure, the Tensors contract of\n"
     "docs/arrays.md; docs/editing.md). Rotating turns every eigenvector and keeps the indices of\n"
     "the degenerate points; reflecting negates them; neither moves them. Smoothing replaces the\n"
     "field inside a polygon by its harmonic fill, the values outside held fixed. Cancelling removes\n"
-    "two degenerate points of opposite index and nothing else; moving puts one at (X, Y). IDs are\n"
-    "the ids `tfd topology` prints. A polygon file is a JSON array of [x, y] points, or\n"
+    "two degenerate points of opposite index and nothing else; moving puts one at (X, Y); both\n"
+    "change a region that fades smoothly into the field around it. IDs are the ids\n"
+    "`tfd topology` prints. A polygon file is a JSON array of [x, y] points, or\n"
     "{\"polygon\": [[x, y], ...]}.");
   cl.Positional("FIELD", "a .vti image or .vtp planar triangle mesh with point tensors");
   cl.Option("-o", "--output", 1, "OUT", "the edited field (.vti or .vtp, as the input; required)");
@@ -39,6 +43,8 @@ int Edit(const std::vector<std::string>& args)
   cl.Option("", "--smooth", 1, "POLY.json", "smooth inside this polygon");
   cl.Option("", "--cancel", 2, "ID ID", "cancel these two degenerate points (ids of tfd topology)");
   cl.Option("", "--move", 3, "ID X Y", "move this degenerate point to (X, Y)");
+  cl.Option("", "--radius", 1, "R",
+    "with --cancel or --move: change a region of at least this radius around the points");
   cl.Option("", "--region", 1, "POLY.json", "rotate or reflect inside this polygon only");
   cl.Option("", "--iterations", 1, "N",
     "with --smooth: N Gauss-Seidel sweeps instead of the exact harmonic fill");
@@ -59,18 +65,34 @@ int Edit(const std::vector<std::string>& args)
     throw UsageError{ "--region, --iterations and --uniform do not go with --cancel or --move" };
   }
   cl.Require("--output");
+  double radius = 0.0;
+  if (cl.Has("--radius"))
+  {
+    if (!cl.Has("--cancel") && !cl.Has("--move"))
+    {
+      throw UsageError{ "--radius goes with --cancel or --move" };
+    }
+    radius = cl.DoubleValue("--radius", 0);
+    if (const std::string why = tfd::CheckMinimumRadius(radius); !why.empty())
+    {
+      throw UsageError{ "--radius: " + why };
+    }
+  }
   if (cl.Has("--smooth") && cl.Has("--region"))
   {
     throw UsageError{ "--smooth takes its polygon itself; --region is for --rotate and --reflect" };
   }
   vtkSmartPointer<tfdFieldEdit> edit;
   std::string done;
+  std::function<vtkIdType()> changed; // points changed, for --cancel and --move
   if (cl.Has("--cancel"))
   {
     auto cancel = vtkSmartPointer<tfdPairCancellation>::New();
     cancel->SetPointIds(
       cl.IntValue("--cancel", 0, 0, 1 << 30), cl.IntValue("--cancel", 1, 0, 1 << 30));
+    cancel->SetMinimumRadius(radius);
     edit = cancel;
+    changed = [cancel]() { return cancel->GetChangedPoints(); };
     done = "cancelled degenerate points " + cl.Values("--cancel")[0] + " and " +
       cl.Values("--cancel")[1];
   }
@@ -79,7 +101,9 @@ int Edit(const std::vector<std::string>& args)
     auto move = vtkSmartPointer<tfdPointMovement>::New();
     move->SetPointId(cl.IntValue("--move", 0, 0, 1 << 30));
     move->SetTarget(cl.DoubleValue("--move", 1), cl.DoubleValue("--move", 2));
+    move->SetMinimumRadius(radius);
     edit = move;
+    changed = [move]() { return move->GetChangedPoints(); };
     done = "moved degenerate point " + cl.Values("--move")[0] + " to (" + cl.Values("--move")[1] +
       ", " + cl.Values("--move")[2] + ")";
   }
@@ -127,8 +151,12 @@ int Edit(const std::vector<std::string>& args)
   edit->SetInputData(field);
   UpdateOrThrow(edit, "cannot edit the field");
   WriteField(edit->GetOutputDataObject(0), cl.Value("--output"));
-  std::cout << "tfd edit " << cl.PositionalValue(0) << "\n  " << done << "\n  wrote       "
-            << cl.Value("--output") << "\n";
+  std::cout << "tfd edit " << cl.PositionalValue(0) << "\n  " << done << "\n";
+  if (changed)
+  {
+    std::cout << "  changed     " << changed() << " points\n";
+  }
+  std::cout << "  wrote       " << cl.Value("--output") << "\n";
   return 0;
 }
 

@@ -24,6 +24,10 @@ std::string tfdPairCancellation::Edit(const tfd::TriangleMesh& mesh,
   const std::vector<std::int64_t>&, bool, std::vector<double>&, std::vector<double>& u,
   std::vector<double>& v)
 {
+  if (const std::string why = tfd::CheckMinimumRadius(this->MinimumRadius); !why.empty())
+  {
+    return why;
+  }
   const auto points = tfd::FindDegeneratePoints(mesh, u.data(), v.data());
   int a = this->PointIds[0], b = this->PointIds[1];
   if ((a < 0 || b < 0) && this->UsePositions)
@@ -37,8 +41,11 @@ std::string tfdPairCancellation::Edit(const tfd::TriangleMesh& mesh,
     return "no such pair of degenerate points (the field has " + std::to_string(n) +
       "; give two ids from 0 to " + std::to_string(n - 1) + " or two positions)";
   }
+  tfd::TopologicalEditOptions options;
+  options.minimumRadius = this->MinimumRadius;
   const tfd::TopologicalEditResult result =
-    tfd::CancelPair(mesh, u.data(), v.data(), points[a], points[b], points);
+    tfd::CancelPair(mesh, u.data(), v.data(), points[a], points[b], points, options);
+  this->ChangedPoints = static_cast<vtkIdType>(result.regionPoints);
   this->CancelledIds[0] = result.why.empty() ? a : -1;
   this->CancelledIds[1] = result.why.empty() ? b : -1;
   return result.why.empty() ? std::string() : "cannot cancel points " + std::to_string(a) +
@@ -49,4 +56,5 @@ void tfdPairCancellation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "PointIds: " << this->PointIds[0] << ", " << this->PointIds[1] << "\n";
+  os << indent << "MinimumRadius: " << this->MinimumRadius << "\n";
 }

@@ -36,6 +36,18 @@ public:
   /** The ids of the cancelled points in the input's degenerate points, after an update. */
   vtkGetVector2Macro(CancelledIds, int);
 
+  ///@{
+  /**
+   * The least radius of the region the edit changes, in the field's units (default 0: as small
+   * as a smooth edit allows). Negative is an error.
+   */
+  vtkSetMacro(MinimumRadius, double);
+  vtkGetMacro(MinimumRadius, double);
+  ///@}
+
+  /** How many of the field's points the last update changed. */
+  vtkGetMacro(ChangedPoints, vtkIdType);
+
 protected:
   tfdPairCancellation() = default;
   ~tfdPairCancellation() override = default;
@@ -47,6 +59,9 @@ protected:
   double Positions[4] = { 0.0, 0.0, 0.0, 0.0 };
   bool UsePositions = false;
   int CancelledIds[2] = { -1, -1 };
+
+  double MinimumRadius = 0.0;
+  vtkIdType ChangedPoints = 0;
 
 private:
   tfdPairCancellation(const tfdPairCancellation&) = delete;

@@ -20,6 +20,10 @@ void tfdPointMovement::SetPosition(double x, double y)
 std::string tfdPointMovement::Edit(const tfd::TriangleMesh& mesh, const std::vector<std::int64_t>&,
   bool, std::vector<double>&, std::vector<double>& u, std::vector<double>& v)
 {
+  if (const std::string why = tfd::CheckMinimumRadius(this->MinimumRadius); !why.empty())
+  {
+    return why;
+  }
   const auto points = tfd::FindDegeneratePoints(mesh, u.data(), v.data());
   int id = this->PointId;
   if (id < 0 && this->UsePosition)
@@ -35,8 +39,11 @@ std::string tfdPointMovement::Edit(const tfd::TriangleMesh& mesh, const std::vec
   {
     return "the target must be finite";
   }
-  const tfd::TopologicalEditResult result =
-    tfd::MovePoint(mesh, u.data(), v.data(), points[id], this->Target[0], this->Target[1], points);
+  tfd::TopologicalEditOptions options;
+  options.minimumRadius = this->MinimumRadius;
+  const tfd::TopologicalEditResult result = tfd::MovePoint(
+    mesh, u.data(), v.data(), points[id], this->Target[0], this->Target[1], points, options);
+  this->ChangedPoints = static_cast<vtkIdType>(result.regionPoints);
   return result.why.empty() ? std::string()
                             : "cannot move point " + std::to_string(id) + ": " + result.why;
 }
@@ -46,4 +53,5 @@ void tfdPointMovement::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "PointId: " << this->PointId << "\n";
   os << indent << "Target: (" << this->Target[0] << ", " << this->Target[1] << ")\n";
+  os << indent << "MinimumRadius: " << this->MinimumRadius << "\n";
 }

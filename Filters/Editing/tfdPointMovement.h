@@ -36,6 +36,18 @@ public:
   vtkGetVector2Macro(Target, double);
   ///@}
 
+  ///@{
+  /**
+   * The least radius of the region the edit changes, in the field's units (default 0: as small
+   * as a smooth edit allows). Negative is an error.
+   */
+  vtkSetMacro(MinimumRadius, double);
+  vtkGetMacro(MinimumRadius, double);
+  ///@}
+
+  /** How many of the field's points the last update changed. */
+  vtkGetMacro(ChangedPoints, vtkIdType);
+
 protected:
   tfdPointMovement() = default;
   ~tfdPointMovement() override = default;
@@ -47,6 +59,9 @@ protected:
   double Position[2] = { 0.0, 0.0 };
   bool UsePosition = false;
   double Target[2] = { 0.0, 0.0 };
+
+  double MinimumRadius = 0.0;
+  vtkIdType ChangedPoints = 0;
 
 private:
   tfdPointMovement(const tfdPointMovement&) = delete;

@@ -210,6 +210,8 @@ TEST(TopologicalEditFilters, CancelByPositionThenMove)
   EXPECT_EQ(TypesOf(cancel->GetOutputPort()), "trisector center center trisector");
   EXPECT_EQ(cancel->GetCancelledIds()[0], 2);
   EXPECT_EQ(cancel->GetCancelledIds()[1], 3);
+  // The region fades into the field around it: more than a thin strip changes.
+  EXPECT_GT(cancel->GetChangedPoints(), 200);
   vtkNew<tfdPointMovement> move;
   move->SetInputConnection(cancel->GetOutputPort());
   move->SetPosition(0.0, 1.4);
@@ -326,6 +328,12 @@ TEST(EditingFilters, RejectBadInput)
   outside->SetPointId(0);
   outside->SetTarget(5.0, 5.0);
   EXPECT_NE(ErrorsOf(outside).find("outside the field"), std::string::npos);
+  vtkNew<tfdPointMovement> negative;
+  negative->SetInputConnection(field->GetOutputPort());
+  negative->SetPointId(0);
+  negative->SetMinimumRadius(-0.5);
+  EXPECT_NE(ErrorsOf(negative).find("the radius must be a finite number, 0 or more, not -0.5"),
+    std::string::npos);
 
   vtkNew<vtkImageData> bare;
   bare->SetDimensions(4, 4, 1);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <sstream>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -507,10 +508,9 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
   const TopologicalEditOptions& options, Accept accept)
 {
   TopologicalEditResult result;
-  if (!(options.minimumRadius >= 0.0) || !std::isfinite(options.minimumRadius))
+  result.why = CheckMinimumRadius(options.minimumRadius);
+  if (!result.why.empty())
   {
-    result.why = "the radius must be a finite number, 0 or more, not " +
-      std::to_string(options.minimumRadius);
     return result;
   }
   const double h = mesh.TypicalEdgeLength();
@@ -684,6 +684,17 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
   return result;
 }
 } // namespace
+
+std::string CheckMinimumRadius(double radius)
+{
+  if (radius >= 0.0 && std::isfinite(radius))
+  {
+    return {};
+  }
+  std::ostringstream text;
+  text << "the radius must be a finite number, 0 or more, not " << radius;
+  return text.str();
+}
 
 TopologicalEditResult CancelPair(const TriangleMesh& mesh, double* u, double* v,
   const DegeneratePoint& a, const DegeneratePoint& b, const std::vector<DegeneratePoint>& all,

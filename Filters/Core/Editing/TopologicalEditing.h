@@ -58,6 +58,9 @@ struct TopologicalEditResult
   double roughness = 0.0;
 };
 
+/// "" for a usable minimum radius (finite, 0 or more), else why not.
+std::string CheckMinimumRadius(double radius);
+
 /// Cancels the degenerate points `a` and `b` (indices summing to zero) of the field (u, v),
 /// given all of its degenerate points (a and b among them).
 TopologicalEditResult CancelPair(const TriangleMesh& mesh, double* u, double* v,
