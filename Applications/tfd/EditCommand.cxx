@@ -6,7 +6,6 @@
 #include "FieldIO.h"
 
 #include "Region.h"
-#include "TopologicalEditing.h"
 
 #include "tfdMatrixAction.h"
 #include "tfdPairCancellation.h"
@@ -72,11 +71,7 @@ int Edit(const std::vector<std::string>& args)
     {
       throw UsageError{ "--radius goes with --cancel or --move" };
     }
-    radius = cl.DoubleValue("--radius", 0);
-    if (const std::string why = tfd::CheckMinimumRadius(radius); !why.empty())
-    {
-      throw UsageError{ "--radius: " + why };
-    }
+    radius = cl.DoubleValue("--radius", 0); // the edit says what it cannot use
   }
   if (cl.Has("--smooth") && cl.Has("--region"))
   {

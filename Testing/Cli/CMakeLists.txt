@@ -181,7 +181,7 @@ tfd_cli_test(fig10_move 0 "moved degenerate point 3 to \\(0.0, 0.5\\)"
 tfd_cli_test(fig10_same_sign 1 "cannot cancel points 1 and 2: .*do not cancel: their indices sum to 2"
   ARGS edit "${out}/fig10_cancelled.vti" --cancel 1 2 -o "${out}/bad15.vti"
   NO_FILES "${out}/bad15.vti")
-tfd_cli_test(fig10_negative_radius 2 "--radius: the radius must be a finite number, 0 or more, not -0.1"
+tfd_cli_test(fig10_negative_radius 1 "error: cannot edit the field: the radius must be a finite number, 0 or more, not -0.1"
   ARGS edit "${out}/fig10_cancelled.vti" --move 3 0.0 0.5 --radius -0.1 -o "${out}/bad16.vti"
   NO_FILES "${out}/bad16.vti")
 set_tests_properties(cli.fig10_negative_radius PROPERTIES FIXTURES_REQUIRED fig10_cancelled)
