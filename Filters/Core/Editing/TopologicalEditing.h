@@ -16,10 +16,11 @@
 //
 // The fill alone would meet the untouched field with a jump in its derivative: the region's edge
 // would show as a kink in every hyperstreamline crossing it. So the fill is the field only in the
-// capsule's core (radius r, at least the pair's distance); across a band out to R (about 2 r) it
-// fades into the old field as w_old (w_fill / w_old)^s, s falling smoothly from 1 to 0 with zero
-// slope at both ends. Where the old field has no zero neither has the blend, and at R it meets
-// the old field with a matching derivative.
+// capsule's core (radius r, at least half the pair's distance); across a band out to R (about
+// 2 r) it fades into the old field as w_old (w_fill / w_old)^s, s falling smoothly from 1 to 0
+// with every derivative 0 at both ends. Where the old field has no zero neither has the blend,
+// and at R it meets the old field without a kink. R is picked among a few nearby radii where the
+// field itself varies evenly, and the result's roughness says how the edge came out.
 //
 // The result is checked on the piecewise-linear model (no zero left inside, or exactly the one
 // at the target); if the check fails the region is widened and the edit tried again. An edit that
