@@ -412,8 +412,11 @@ double BoundaryRoughness(const TriangleMesh& mesh, const double* u, const double
     return variation[a] = largest;
   };
   double roughness = 0.0;
-  for (const auto& [p, around] : neighbours)
+  for (const auto& entry : neighbours)
   {
+    // Named, not structured, bindings: a lambda below captures them (C++17 does not allow it).
+    const Id p = entry.first;
+    const auto& around = entry.second;
     if (inside(p))
     {
       continue;
