@@ -15,6 +15,7 @@
 
 #include "Error.h"
 #include "ImageFile.h"
+#include "StrokeFields.h"
 #include "StrokeSegmentation.h"
 
 #include "vtkCellData.h"
@@ -84,10 +85,13 @@ int EdgeField(const std::vector<std::string>& args)
   cl.Require("--output");
   vtkNew<tfdImageEdgeField> field;
   field->SetKind(cl.Has("--vector") ? tfdImageEdgeField::VECTOR : tfdImageEdgeField::TENSOR);
-  field->SetSigma(Bounded(cl, "--sigma", 1.0, 0.01, 100.0, "a number from 0.01 to 100"));
-  field->SetScale(Bounded(cl, "--scale", 0.02, 0.0, 1.0, "a fraction from 0 to 1"));
-  field->SetConfidence(Bounded(cl, "--confidence", 0.5, 0.0, 1.0, "a number from 0 to 1"));
-  field->SetContrast(Bounded(cl, "--contrast", 0.1, 0.0, 1000.0, "a number from 0 to 1000"));
+  // The filter's own defaults where an option is not given.
+  field->SetSigma(Bounded(cl, "--sigma", field->GetSigma(), 0.01, 100.0, "a number from 0.01 to 100"));
+  field->SetScale(Bounded(cl, "--scale", field->GetScale(), 0.0, 1.0, "a fraction from 0 to 1"));
+  field->SetConfidence(
+    Bounded(cl, "--confidence", field->GetConfidence(), 0.0, 1.0, "a number from 0 to 1"));
+  field->SetContrast(
+    Bounded(cl, "--contrast", field->GetContrast(), 0.0, 1000.0, "a number from 0 to 1000"));
   const tfd::Raster<float> pixels = tfd::ReadImageFile(cl.PositionalValue(0));
   field->SetInputData(ImageOf(pixels));
   UpdateOrThrow(field, "edge field");
@@ -158,9 +162,11 @@ int Strokes(const std::vector<std::string>& args)
       throw UsageError{ "--gamma must be a number >= 0" };
     }
   }
-  const double colorScale = Bounded(cl, "--color-scale", 0.02, 0.0, 1.0, "a fraction from 0 to 1");
+  const tfd::StrokeFieldOptions defaults;
+  const double colorScale =
+    Bounded(cl, "--color-scale", defaults.colorScale, 0.0, 1.0, "a fraction from 0 to 1");
   const double colorContrast =
-    Bounded(cl, "--color-contrast", 0.1, 0.0, 1000.0, "a number from 0 to 1000");
+    Bounded(cl, "--color-contrast", defaults.colorContrast, 0.0, 1000.0, "a number from 0 to 1000");
   if (cl.Has("--render"))
   {
     RequireDisplay();
