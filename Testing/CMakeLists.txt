@@ -31,6 +31,30 @@ target_link_libraries(tfdCoreTests PRIVATE
 target_include_directories(tfdCoreTests SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 gtest_discover_tests(tfdCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "core")
 
+# Surfaces: the core's surface half, checked against CGAL (header-only here) and run on CGAL's data
+# set, which the build extracts from Debian's libcgal-demo package (never committed).
+find_package(CGAL QUIET)
+add_executable(tfdSurfaceTests
+  Surface/TestSurfaceMesh.cxx)
+target_include_directories(tfdSurfaceTests PRIVATE Surface Core)
+target_link_libraries(tfdSurfaceTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main)
+if (CGAL_FOUND)
+  target_link_libraries(tfdSurfaceTests PRIVATE CGAL::CGAL)
+  target_compile_definitions(tfdSurfaceTests PRIVATE TFD_HAVE_CGAL=1)
+endif ()
+set(tfd_cgal_data "/usr/share/doc/libcgal-dev/data.tar.gz")
+set(tfd_test_meshes "${CMAKE_CURRENT_BINARY_DIR}/meshes")
+if (EXISTS "${tfd_cgal_data}")
+  if (NOT EXISTS "${tfd_test_meshes}/data/meshes/eight.off")
+    file(ARCHIVE_EXTRACT INPUT "${tfd_cgal_data}" DESTINATION "${tfd_test_meshes}"
+      PATTERNS data/meshes/bunny00.off data/meshes/eight.off data/meshes/knot1.off
+        data/meshes/elephant.off data/meshes/sphere.off data/meshes/armadillo.off)
+  endif ()
+  target_compile_definitions(tfdSurfaceTests PRIVATE
+    "TFD_TEST_MESHES=\"${tfd_test_meshes}/data/meshes\"")
+endif ()
+gtest_discover_tests(tfdSurfaceTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "surface")
+
 # Portability (docs/internals/simd.md): every core source compiles for arm64, and the core tests
 # pass on an emulated x86-64 processor without AVX, where only the baseline builds may run.
 find_program(TFD_ARM64_CXX aarch64-linux-gnu-g++)

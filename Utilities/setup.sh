@@ -31,6 +31,9 @@ packages+=(libnanoflann-dev g++-aarch64-linux-gnu qemu-user)
 # Real photographs for the tests of fields from images (scikit-image's, with SciPy for the
 # reference structure tensor).
 packages+=(python3-skimage python3-scipy)
+# Surfaces: CGAL (header-only) as the independent implementation the surface tests compare with,
+# and its data set of real meshes (bunny, genus-2 "eight", knot, ...).
+packages+=(libcgal-dev libcgal-demo libgmp-dev libmpfr-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

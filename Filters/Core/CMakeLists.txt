@@ -9,7 +9,9 @@
 #   Editing    matrix actions, region smoothing, pair cancellation      -> Topology, Design
 #   IBFV       paper 1's advection and blending                        -> Common
 #   Strokes    paper 2: segmentation, splines, line/user/colour fields  -> Editing, simd
-#   (Surface, Painterly: the subjects to come, each its own tfd_core_subject below)
+#   Surface    meshes in 3D, frames and transport, OFF files (the surface half)
+#                                                                     -> Topology, Design
+#   (Painterly: the subject to come, its own tfd_core_subject below)
 #
 # Public headers sit in a subject's folder and are installed (flat, under include/tfd/Core);
 # headers under a subject's detail/ folder are internal: not installed, included as
@@ -99,10 +101,16 @@ tfd_core_subject(Strokes
   PUBLIC_LINK tfdCoreEditing
   PRIVATE_LINK tfdCoreSimd nlohmann_json::nlohmann_json ${OpenCV_LIBS})
 target_include_directories(tfdCoreStrokes SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+tfd_core_subject(Surface
+  SOURCES Surface/OffFile.cxx Surface/SurfaceMesh.cxx
+  HEADERS OffFile.h SurfaceMesh.h
+  PUBLIC_LINK tfdCoreTopology tfdCoreDesign)
+
 # TFD::Core: every subject at once, for consumers that want the whole core.
 add_library(tfdCore INTERFACE)
 add_library(TFD::Core ALIAS tfdCore)
 set_target_properties(tfdCore PROPERTIES EXPORT_NAME Core)
 target_link_libraries(tfdCore INTERFACE
-  tfdCoreCommon tfdCoreDesign tfdCoreTopology tfdCoreEditing tfdCoreIBFV tfdCoreStrokes)
+  tfdCoreCommon tfdCoreDesign tfdCoreTopology tfdCoreEditing tfdCoreIBFV tfdCoreStrokes
+  tfdCoreSurface)
 install(TARGETS tfdCore EXPORT TFD)

@@ -1,0 +1,175 @@
+// Meshes: surfaces made for the tests (spheres, tori, ellipsoids, cylinders, flat sheets placed
+// anywhere in 3D), and CGAL's data set, extracted by the build (TFD_TEST_MESHES).
+#ifndef tfd_Testing_Meshes_h
+#define tfd_Testing_Meshes_h
+
+#include "OffFile.h"
+#include "SurfaceMesh.h"
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace tfdtest
+{
+
+constexpr double SurfacePi = 3.14159265358979323846;
+
+/// An icosahedron subdivided `levels` times (each triangle into four), projected onto the sphere
+/// of the given radius, outward-facing.
+inline tfd::TriangleSoup Icosphere(int levels, double radius = 1.0)
+{
+  const double g = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<double> xyz = { -1, g, 0, 1, g, 0, -1, -g, 0, 1, -g, 0, 0, -1, g, 0, 1, g, 0, -1,
+    -g, 0, 1, -g, g, 0, -1, g, 0, 1, -g, 0, -1, -g, 0, 1 };
+  std::vector<std::int64_t> t = { 0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11,
+    4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8, 3, 8, 9, 4, 9, 5, 2, 4, 11,
+    6, 2, 10, 8, 6, 7, 9, 8, 1 };
+  for (int level = 0; level < levels; ++level)
+  {
+    std::map<std::pair<std::int64_t, std::int64_t>, std::int64_t> middle;
+    const auto mid = [&](std::int64_t a, std::int64_t b) {
+      const auto key = std::minmax(a, b);
+      auto it = middle.find(key);
+      if (it != middle.end())
+      {
+        return it->second;
+      }
+      const std::int64_t id = static_cast<std::int64_t>(xyz.size() / 3);
+      for (int c = 0; c < 3; ++c)
+      {
+        xyz.push_back(0.5 * (xyz[3 * a + c] + xyz[3 * b + c]));
+      }
+      middle.emplace(key, id);
+      return id;
+    };
+    std::vector<std::int64_t> finer;
+    for (std::size_t i = 0; i < t.size(); i += 3)
+    {
+      const std::int64_t a = t[i], b = t[i + 1], c = t[i + 2];
+      const std::int64_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
+      finer.insert(finer.end(), { a, ab, ca, b, bc, ab, c, ca, bc, ab, bc, ca });
+    }
+    t = std::move(finer);
+  }
+  for (std::size_t i = 0; i < xyz.size(); i += 3)
+  {
+    const double r = std::sqrt(xyz[i] * xyz[i] + xyz[i + 1] * xyz[i + 1] + xyz[i + 2] * xyz[i + 2]);
+    for (int c = 0; c < 3; ++c)
+    {
+      xyz[i + c] *= radius / r;
+    }
+  }
+  return { xyz, t };
+}
+
+/// A surface z = f(u, v) style parametric grid: nu x nv vertices of point(i / nu, j / nv)
+/// (i, j wrapping where `wrapU` / `wrapV`), two triangles a cell, counterclockwise in (u, v).
+inline tfd::TriangleSoup ParametricGrid(int nu, int nv, bool wrapU, bool wrapV,
+  const std::function<std::array<double, 3>(double, double)>& point)
+{
+  tfd::TriangleSoup soup;
+  const int pu = wrapU ? nu : nu + 1, pv = wrapV ? nv : nv + 1;
+  for (int j = 0; j < pv; ++j)
+  {
+    for (int i = 0; i < pu; ++i)
+    {
+      const auto p = point(static_cast<double>(i) / nu, static_cast<double>(j) / nv);
+      soup.xyz.insert(soup.xyz.end(), p.begin(), p.end());
+    }
+  }
+  const auto id = [&](int i, int j) { return static_cast<std::int64_t>((j % pv) * pu + (i % pu)); };
+  for (int j = 0; j < nv; ++j)
+  {
+    for (int i = 0; i < nu; ++i)
+    {
+      const auto a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+      soup.triangles.insert(soup.triangles.end(), { a, b, c, a, c, d });
+    }
+  }
+  return soup;
+}
+
+/// The torus of radii R (around the z axis) and r (of the tube), outward-facing.
+inline tfd::TriangleSoup Torus(int nu, int nv, double R = 1.0, double r = 0.4)
+{
+  return ParametricGrid(nu, nv, true, true, [R, r](double u, double v) {
+    const double a = 2.0 * SurfacePi * u, b = 2.0 * SurfacePi * v;
+    return std::array<double, 3>{ (R + r * std::cos(b)) * std::cos(a),
+      (R + r * std::cos(b)) * std::sin(a), r * std::sin(b) };
+  });
+}
+
+/// The open cylinder of radius r around the z axis from z = 0 to z = height, outward-facing.
+inline tfd::TriangleSoup Cylinder(int nu, int nv, double r = 1.0, double height = 2.0)
+{
+  return ParametricGrid(nu, nv, true, false, [r, height](double u, double v) {
+    const double a = 2.0 * SurfacePi * u;
+    return std::array<double, 3>{ r * std::cos(a), r * std::sin(a), height * v };
+  });
+}
+
+/// The ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1: an icosphere scaled along the axes.
+inline tfd::TriangleSoup Ellipsoid(int levels, double a, double b, double c)
+{
+  auto soup = Icosphere(levels);
+  for (std::size_t i = 0; i < soup.xyz.size(); i += 3)
+  {
+    soup.xyz[i] *= a;
+    soup.xyz[i + 1] *= b;
+    soup.xyz[i + 2] *= c;
+  }
+  return soup;
+}
+
+/// A flat n x n grid over [-1, 1]^2 split like tfd::TriangleMesh::FromGrid splits a grid, moved
+/// by the rotation R (row major) and the shift s.
+inline tfd::TriangleSoup FlatSheet(int n, const std::array<double, 9>& R, const std::array<double, 3>& s)
+{
+  tfd::TriangleSoup soup;
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const double x = -1.0 + 2.0 * i / (n - 1), y = -1.0 + 2.0 * j / (n - 1);
+      for (int c = 0; c < 3; ++c)
+      {
+        soup.xyz.push_back(R[3 * c] * x + R[3 * c + 1] * y + s[c]);
+      }
+    }
+  }
+  for (int j = 0; j + 1 < n; ++j)
+  {
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      const std::int64_t a = j * n + i;
+      soup.triangles.insert(soup.triangles.end(), { a, a + 1, a + n + 1, a, a + n + 1, a + n });
+    }
+  }
+  return soup;
+}
+
+inline tfd::SurfaceMesh Build(const tfd::TriangleSoup& soup)
+{
+  return tfd::SurfaceMesh::FromTriangles(soup.xyz, soup.triangles);
+}
+
+/// A mesh of CGAL's data set (for example "bunny00", "eight", "knot1"), or an empty soup when
+/// the build found no data set (the caller skips).
+inline tfd::TriangleSoup CgalMesh(const std::string& name)
+{
+#ifdef TFD_TEST_MESHES
+  return tfd::ReadOffFile(std::string(TFD_TEST_MESHES) + "/" + name + ".off");
+#else
+  (void)name;
+  return {};
+#endif
+}
+
+} // namespace tfdtest
+
+#endif
