@@ -86,14 +86,19 @@ add_executable(tfdFilterTests
   LineSingularity/TestStrokeFieldFilters.cxx
   LineSingularity/TestStrokeSegmentationFilter.cxx
   Rendering/TestIBFVImage.cxx
+  Surface/TestSurfaceFilters.cxx
   Topology/TestTopologyFilters.cxx)
-target_include_directories(tfdFilterTests PRIVATE Core)
+target_include_directories(tfdFilterTests PRIVATE Core Surface)
 target_compile_definitions(tfdFilterTests PRIVATE "TFD_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
 target_link_libraries(tfdFilterTests PRIVATE
   TFD::Core TFD::FiltersDesign TFD::FiltersEditing TFD::FiltersTopology
-  TFD::FiltersLineSingularity TFD::RenderingIBFV Eigen3::Eigen
+  TFD::FiltersLineSingularity TFD::FiltersSurface TFD::RenderingIBFV Eigen3::Eigen
   GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::FiltersFlowPaths)
+if (EXISTS "${tfd_cgal_data}")
+  target_compile_definitions(tfdFilterTests PRIVATE
+    "TFD_TEST_MESHES=\"${tfd_test_meshes}/data/meshes\"")
+endif ()
 gtest_discover_tests(tfdFilterTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "filters")
 
 # Rendering: OpenGL tests in a render window (label "render"; a context that cannot run the IBFV

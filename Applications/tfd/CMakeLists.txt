@@ -16,6 +16,7 @@ target_link_libraries(tfd PRIVATE
   TFD::FiltersDesign
   TFD::FiltersEditing
   TFD::FiltersLineSingularity
+  TFD::FiltersSurface
   TFD::FiltersTopology
   TFD::RenderingIBFV
   nlohmann_json::nlohmann_json

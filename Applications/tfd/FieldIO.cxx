@@ -2,6 +2,7 @@
 
 #include "CommandLine.h"
 
+#include "tfdOFFReader.h"
 #include "tfdTensorArrays.h"
 #include "tfdXMLFieldCheck.h"
 
@@ -10,6 +11,7 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
+#include "vtkCleanPolyData.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
 #include "vtkImageData.h"
@@ -163,11 +165,30 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& path)
   {
     reader = SetFileName(vtkSmartPointer<vtkSTLReader>::New(), path);
   }
+  else if (EndsWith(path, ".off"))
+  {
+    reader = SetFileName(vtkSmartPointer<tfdOFFReader>::New(), path);
+  }
   else
   {
-    throw tfd::Error("mesh " + path + ": unknown format (expected .vtp, .vtk, .ply, .obj or .stl)");
+    throw tfd::Error(
+      "mesh " + path + ": unknown format (expected .vtp, .vtk, .ply, .obj, .stl or .off)");
   }
   UpdateOrThrow(reader, "cannot read mesh " + path);
+  if (EndsWith(path, ".stl") || EndsWith(path, ".obj"))
+  {
+    // STL repeats every corner per triangle, OBJ where texture coordinates differ: merge points
+    // at the same place so the triangles share their edges.
+    vtkNew<vtkCleanPolyData> merge;
+    merge->SetInputData(reader->GetOutputDataObject(0));
+    merge->ToleranceIsAbsoluteOn();
+    merge->SetAbsoluteTolerance(0.0);
+    merge->ConvertLinesToPointsOff();
+    merge->ConvertPolysToLinesOff();
+    merge->ConvertStripsToPolysOff();
+    UpdateOrThrow(merge, "cannot read mesh " + path);
+    reader = merge;
+  }
   vtkSmartPointer<vtkPolyData> mesh = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!mesh || mesh->GetNumberOfPoints() == 0)
   {

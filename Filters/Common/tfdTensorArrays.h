@@ -33,6 +33,8 @@ constexpr const char* Tensors = "Tensors";
 constexpr const char* MajorEigenvector = "MajorEigenvector";
 constexpr const char* MinorEigenvector = "MinorEigenvector";
 constexpr const char* Anisotropy = "Anisotropy";
+/// Point data of surface fields: the unit vertex normals the tangent tensors are normal to.
+constexpr const char* Normals = "Normals";
 /// Field data of a designed field: every design element's centre (x, y, 0) and tensor index.
 constexpr const char* ElementCenter = "ElementCenter";
 constexpr const char* ElementIndex = "ElementIndex";

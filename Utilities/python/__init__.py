@@ -14,6 +14,7 @@ from .tfdFiltersDesign import *  # noqa: F401,F403
 from .tfdFiltersTopology import *  # noqa: F401,F403
 from .tfdFiltersEditing import *  # noqa: F401,F403
 from .tfdFiltersLineSingularity import *  # noqa: F401,F403
+from .tfdFiltersSurface import *  # noqa: F401,F403
 from .tfdRenderingIBFV import *  # noqa: F401,F403
 
 __version__ = "@PROJECT_VERSION@"
