@@ -117,6 +117,30 @@ TEST(DesignFile, CombineReadsAndRoundTrips)
     std::string::npos);
 }
 
+TEST(DesignFile, SurfaceDesignsReadAndRoundTrip)
+{
+  const tfd::Design d = tfd::ParseDesign(R"({
+    "format": "tfd-design", "version": 1, "combine": "exact",
+    "domain": {"surface": "bunny.off"},
+    "input": {"field": "curvature", "weight": 0.5},
+    "elements": [
+      {"type": "center", "center": [1, 2, 3], "reference": [0, 0, 1], "rotation": 0.5},
+      {"type": "regular", "center": [0, 0, 1], "direction": [0, 1, 1]}
+    ]})");
+  EXPECT_TRUE(tfd::IsSurfaceDesign(d));
+  EXPECT_EQ(d.domain.surface, "bunny.off");
+  ASSERT_TRUE(d.input.has_value());
+  EXPECT_EQ(d.input->weight, 0.5);
+  EXPECT_EQ(d.elements[0].worldCenter[2], 3.0);
+  EXPECT_EQ((*d.elements[0].reference)[2], 1.0);
+  EXPECT_FALSE(d.elements[1].reference.has_value());
+  EXPECT_EQ(d.elements[1].worldDirection[2], 1.0);
+  const std::string written = tfd::WriteDesign(d);
+  EXPECT_EQ(tfd::WriteDesign(tfd::ParseDesign(written)), written);
+  EXPECT_EQ(written.find("bounds"), std::string::npos);
+  EXPECT_FALSE(tfd::IsSurfaceDesign(tfd::ParseDesign(Wrap(R"({"type": "node"})"))));
+}
+
 struct BadCase
 {
   const char* json;
@@ -210,6 +234,25 @@ const BadCase BadCases[] = {
     "combine: expected a string, got number" },
   { R"({"format": "tfd-design", "version": 1, "combine": "exact", "elements": [{"type": "node"}, {"type": "wedge"}]})",
     "elements: elements 0 and 1 are both singular at (0, 0)" },
+  // Surface designs.
+  { R"({"format": "tfd-design", "version": 1, "domain": {"surface": "m.off"}, "elements": [{"type": "wedge", "center": [0, 0]}]})",
+    "elements[0].center: expected an array of 3 numbers, got an array of 2" },
+  { R"({"format": "tfd-design", "version": 1, "domain": {"surface": "m.off", "bounds": [0, 1, 0, 1]}, "elements": []})",
+    "domain.bounds: unknown key for a surface domain" },
+  { R"({"format": "tfd-design", "version": 1, "domain": {"surface": ""}, "elements": []})",
+    "domain.surface: expected the path of a mesh file" },
+  { R"({"format": "tfd-design", "version": 1, "elements": [{"type": "wedge", "reference": [1, 0, 0]}]})",
+    "elements[0].reference: unknown key for a wedge element" },
+  { R"({"format": "tfd-design", "version": 1, "domain": {"surface": "m.off"}, "elements": [{"type": "wedge", "reference": [0, 0, 0]}]})",
+    "elements[0].reference: expected a direction, not zero" },
+  { R"({"format": "tfd-design", "version": 1, "input": {"field": "curvature"}, "elements": []})",
+    "input: an input field needs a surface domain" },
+  { R"({"format": "tfd-design", "version": 1, "domain": {"surface": "m.off"}, "input": {"field": "curvatur"}, "elements": []})",
+    "input.field: expected \"curvature\"" },
+  { R"({"format": "tfd-design", "version": 1, "domain": {"surface": "m.off"}, "elements": [], "edits": [{"type": "rotate", "angle": 1}]})",
+    "edits: edits on surfaces are not supported yet" },
+  { R"({"format": "tfd-design", "version": 1, "domain": {"surface": "m.off"}, "combine": "exact", "elements": [{"type": "node", "center": [1, 0, 0]}, {"type": "wedge", "center": [1, 0, 0]}]})",
+    "elements: elements 0 and 1 are both singular at (1, 0, 0)" },
 };
 
 INSTANTIATE_TEST_SUITE_P(Documents, BadDesign, ::testing::ValuesIn(BadCases));

@@ -78,11 +78,21 @@ std::string ValidateCombination(const Design& design)
   {
     for (std::size_t j = i + 1; j < e.size() && IsSingular(e[i].type); ++j)
     {
-      if (IsSingular(e[j].type) && e[i].center == e[j].center)
+      const bool shared = IsSurfaceDesign(design) ? e[i].worldCenter == e[j].worldCenter
+                                                  : e[i].center == e[j].center;
+      if (IsSingular(e[j].type) && shared)
       {
         std::ostringstream why;
-        why << "elements " << i << " and " << j << " are both singular at (" << e[i].center[0]
-            << ", " << e[i].center[1] << "): combined exact, each needs a centre of its own";
+        why << "elements " << i << " and " << j << " are both singular at (";
+        if (IsSurfaceDesign(design))
+        {
+          why << e[i].worldCenter[0] << ", " << e[i].worldCenter[1] << ", " << e[i].worldCenter[2];
+        }
+        else
+        {
+          why << e[i].center[0] << ", " << e[i].center[1];
+        }
+        why << "): combined exact, each needs a centre of its own";
         return why.str();
       }
     }

@@ -8,6 +8,7 @@
 #include "DesignElement.h"
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,17 @@ struct Domain
 {
   std::array<double, 4> bounds = { -1.0, 1.0, -1.0, 1.0 }; ///< xmin, xmax, ymin, ymax
   std::array<int, 2> resolution = { 256, 256 }; ///< grid points along x and y, each >= 2
+  /// A surface design's mesh file as the design names it (relative to the design file's
+  /// folder unless absolute); empty for a planar design, which uses bounds and resolution.
+  std::string surface;
+};
+
+/// A field a surface design adds its elements to: `field` (only "curvature", the surface's
+/// curvature tensor) times `weight` (paper 1, VII: curvature plus elements).
+struct InputField
+{
+  std::string field = "curvature";
+  double weight = 1.0;
 };
 
 /// A field edit of a design's `edits` list (paper 1, VI-B), replayed in order after the
@@ -64,7 +76,15 @@ struct Design
   double decay = 1.0; ///< default decay d for elements that do not set their own; >= 0
   std::vector<DesignElement> elements;
   std::vector<FieldEdit> edits;
+  /// Surface designs only: the field the elements are added to, if any.
+  std::optional<InputField> input;
 };
+
+/// True for a design whose domain is a surface.
+inline bool IsSurfaceDesign(const Design& design)
+{
+  return !design.domain.surface.empty();
+}
 
 /// Empty if the domain is usable; otherwise why not (non-finite or empty bounds, fewer than two
 /// points along an axis, more than maxPoints points in all).

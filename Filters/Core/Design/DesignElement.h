@@ -54,6 +54,13 @@ struct DesignElement
   /// N is at most MaximumOrder.
   int order = 1;
   std::array<double, 4> matrix = { 1.0, 0.0, 0.0, 1.0 };
+  /// Surface designs only, in world space: the centre as given (snapped to the closest surface
+  /// point when sampled), the direction the rotation is measured from (projected on the tangent
+  /// plane; unset: the x axis, or y where x is nearly normal), and a regular element's
+  /// direction (projected likewise). `center` and `direction` above are then unused.
+  std::array<double, 3> worldCenter = { 0.0, 0.0, 0.0 };
+  std::optional<std::array<double, 3>> reference;
+  std::array<double, 3> worldDirection = { 1.0, 0.0, 0.0 };
 };
 
 /// The largest order an element may have.

@@ -107,8 +107,18 @@ Domain ParseDomain(const Json& j, const std::string& path)
   {
     Fail(path, std::string("expected an object, got ") + KindOf(j));
   }
-  CheckKeys(j, path, { "bounds", "resolution" }, "");
   Domain d;
+  if (j.contains("surface"))
+  {
+    CheckKeys(j, path, { "surface" }, " for a surface domain");
+    if (!j["surface"].is_string() || j["surface"].get<std::string>().empty())
+    {
+      Fail(path + ".surface", "expected the path of a mesh file (.off, .ply, .obj, .stl, .vtp, .vtk)");
+    }
+    d.surface = j["surface"].get<std::string>();
+    return d;
+  }
+  CheckKeys(j, path, { "bounds", "resolution", "surface" }, "");
   if (j.contains("bounds"))
   {
     d.bounds = Numbers<4>(j["bounds"], path + ".bounds");
@@ -134,7 +144,7 @@ Domain ParseDomain(const Json& j, const std::string& path)
   return d;
 }
 
-DesignElement ParseElement(const Json& j, const std::string& path)
+DesignElement ParseElement(const Json& j, const std::string& path, bool surface)
 {
   if (!j.is_object())
   {
@@ -166,11 +176,31 @@ DesignElement ParseElement(const Json& j, const std::string& path)
   {
     allowed.insert({ "order", "matrix" });
   }
-  CheckKeys(j, path, allowed, std::string(" for a ") + typeName + " element");
+  if (surface)
+  {
+    allowed.insert("reference");
+  }
+  CheckKeys(j, path, allowed,
+    std::string(" for a ") + typeName + " element" + (surface ? " on a surface" : ""));
 
   if (j.contains("center"))
   {
-    e.center = Numbers<2>(j["center"], path + ".center");
+    if (surface)
+    {
+      e.worldCenter = Numbers<3>(j["center"], path + ".center");
+    }
+    else
+    {
+      e.center = Numbers<2>(j["center"], path + ".center");
+    }
+  }
+  if (j.contains("reference"))
+  {
+    e.reference = Numbers<3>(j["reference"], path + ".reference");
+    if ((*e.reference)[0] == 0.0 && (*e.reference)[1] == 0.0 && (*e.reference)[2] == 0.0)
+    {
+      Fail(path + ".reference", "expected a direction, not zero");
+    }
   }
   if (j.contains("rotation"))
   {
@@ -194,7 +224,18 @@ DesignElement ParseElement(const Json& j, const std::string& path)
   }
   if (j.contains("direction"))
   {
-    e.direction = Numbers<2>(j["direction"], path + ".direction");
+    if (surface)
+    {
+      e.worldDirection = Numbers<3>(j["direction"], path + ".direction");
+      if (e.worldDirection[0] == 0.0 && e.worldDirection[1] == 0.0 && e.worldDirection[2] == 0.0)
+      {
+        Fail(path + ".direction", "expected a direction, not zero");
+      }
+    }
+    else
+    {
+      e.direction = Numbers<2>(j["direction"], path + ".direction");
+    }
   }
   if (j.contains("magnitude"))
   {
@@ -222,6 +263,29 @@ DesignElement ParseElement(const Json& j, const std::string& path)
   }
   return e;
 }
+InputField ParseInput(const Json& j, const std::string& path, bool surface)
+{
+  if (!surface)
+  {
+    Fail(path, "an input field needs a surface domain (\"domain\": {\"surface\": ...})");
+  }
+  if (!j.is_object())
+  {
+    Fail(path, std::string("expected an object, got ") + KindOf(j));
+  }
+  CheckKeys(j, path, { "field", "weight" }, "");
+  InputField input;
+  if (!j.contains("field") || j["field"] != "curvature")
+  {
+    Fail(path + ".field", "expected \"curvature\" (the surface's curvature tensor)");
+  }
+  if (j.contains("weight"))
+  {
+    input.weight = Number(j["weight"], path + ".weight");
+  }
+  return input;
+}
+
 std::vector<std::array<double, 2>> Polygon(const Json& j, const std::string& path)
 {
   if (!j.is_array() || j.size() < 3)
@@ -348,7 +412,7 @@ Design ParseDesign(const std::string& text)
     Fail("", std::string("expected a JSON object, got ") + KindOf(j));
   }
   CheckKeys(
-    j, "", { "format", "version", "name", "combine", "domain", "decay", "elements", "edits" }, "");
+    j, "", { "format", "version", "name", "combine", "domain", "decay", "elements", "edits", "input" }, "");
   if (!j.contains("format") || j["format"] != "tfd-design")
   {
     Fail("format", "expected \"tfd-design\"");
@@ -394,6 +458,10 @@ Design ParseDesign(const std::string& text)
       Fail("decay", "expected a number >= 0");
     }
   }
+  if (j.contains("input"))
+  {
+    d.input = ParseInput(j["input"], "input", IsSurfaceDesign(d));
+  }
   if (!j.contains("elements") || !j["elements"].is_array())
   {
     Fail("elements", "expected an array of design elements");
@@ -401,7 +469,12 @@ Design ParseDesign(const std::string& text)
   const Json& elements = j["elements"];
   for (std::size_t i = 0; i < elements.size(); ++i)
   {
-    d.elements.push_back(ParseElement(elements[i], "elements[" + std::to_string(i) + "]"));
+    d.elements.push_back(
+      ParseElement(elements[i], "elements[" + std::to_string(i) + "]", IsSurfaceDesign(d)));
+  }
+  if (IsSurfaceDesign(d) && j.contains("edits") && !j["edits"].empty())
+  {
+    Fail("edits", "edits on surfaces are not supported yet; a surface design has none");
   }
   if (j.contains("edits"))
   {
@@ -436,15 +509,39 @@ std::string WriteDesign(const Design& d)
   {
     j["combine"] = CombinationName(d.combine);
   }
-  j["domain"]["bounds"] = d.domain.bounds;
-  j["domain"]["resolution"] = d.domain.resolution;
+  const bool surface = IsSurfaceDesign(d);
+  if (surface)
+  {
+    j["domain"]["surface"] = d.domain.surface;
+  }
+  else
+  {
+    j["domain"]["bounds"] = d.domain.bounds;
+    j["domain"]["resolution"] = d.domain.resolution;
+  }
+  if (d.input)
+  {
+    j["input"]["field"] = d.input->field;
+    j["input"]["weight"] = d.input->weight;
+  }
   j["decay"] = d.decay;
   j["elements"] = OrderedJson::array();
   for (const DesignElement& e : d.elements)
   {
     OrderedJson o;
     o["type"] = ElementTypeName(e.type);
-    o["center"] = e.center;
+    if (surface)
+    {
+      o["center"] = e.worldCenter;
+      if (e.reference)
+      {
+        o["reference"] = *e.reference;
+      }
+    }
+    else
+    {
+      o["center"] = e.center;
+    }
     o["rotation"] = e.rotation;
     o["scale"] = e.scale;
     if (e.decay)
@@ -453,7 +550,14 @@ std::string WriteDesign(const Design& d)
     }
     if (e.type == ElementType::Regular)
     {
-      o["direction"] = e.direction;
+      if (surface)
+      {
+        o["direction"] = e.worldDirection;
+      }
+      else
+      {
+        o["direction"] = e.direction;
+      }
       o["magnitude"] = e.magnitude;
     }
     else if (e.twist != 0.0)

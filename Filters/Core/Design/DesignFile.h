@@ -4,6 +4,9 @@
 //    "domain": {"bounds": [xmin, xmax, ymin, ymax], "resolution": [nx, ny]},
 //    "decay": d, "elements": [ {...}, ... ], "edits": []}
 //
+// or, on a surface, "domain": {"surface": "mesh.off"} with [x, y, z] centres (and an optional
+// "input" field the elements are added to).
+//
 // docs/design-files.md lists every key, its type and its default. Reading is strict: an error
 // names the JSON path (for example elements[2].center) and what was expected there, and a key
 // this version does not know, or one that does not apply to an element's type, is an error
