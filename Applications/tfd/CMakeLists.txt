@@ -9,6 +9,7 @@ add_executable(tfd
   Picture.cxx
   RenderCommand.cxx
   StrokesCommand.cxx
+  SurfacePicture.cxx
   TopologyCommand.cxx)
 target_compile_definitions(tfd PRIVATE TFD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tfd PRIVATE

@@ -80,36 +80,11 @@ const double PointColors[][3] = {
 const char* PointNames[] = { "wedge", "trisector", "node", "center", "focus", "saddle",
   "higher-positive", "higher-negative", "region" };
 
-void AddTopology(vtkRenderer* renderer, const PictureOptions& options, double size, int ph)
+} // namespace
+
+vtkSmartPointer<vtkLookupTable> PointTypeTable()
 {
-  if (options.separatrices && options.separatrices->GetNumberOfLines() > 0)
-  {
-    for (int family = 0; family < 2; ++family)
-    {
-      vtkNew<vtkThreshold> pick;
-      pick->SetInputData(options.separatrices);
-      pick->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Family");
-      pick->SetLowerThreshold(family - 0.5);
-      pick->SetUpperThreshold(family + 0.5);
-      vtkNew<vtkDataSetMapper> mapper;
-      mapper->SetInputConnection(pick->GetOutputPort());
-      mapper->ScalarVisibilityOff();
-      vtkNew<vtkActor> lines;
-      lines->SetMapper(mapper);
-      lines->GetProperty()->SetColor(family == 0 ? 0.75 : 0.05, family == 0 ? 0.05 : 0.5,
-        family == 0 ? 0.05 : 0.15);
-      lines->GetProperty()->SetLineWidth(2.0);
-      lines->SetPosition(0.0, 0.0, 0.03 * size);
-      renderer->AddActor(lines);
-    }
-  }
-  vtkPolyData* points = options.degeneratePoints;
-  vtkDataArray* type = points ? points->GetPointData()->GetArray("Type") : nullptr;
-  if (!type || points->GetNumberOfPoints() == 0)
-  {
-    return;
-  }
-  vtkNew<vtkLookupTable> colors;
+  auto colors = vtkSmartPointer<vtkLookupTable>::New();
   colors->SetNumberOfTableValues(9);
   colors->SetTableRange(0, 8);
   for (int k = 0; k < 9; ++k)
@@ -117,29 +92,13 @@ void AddTopology(vtkRenderer* renderer, const PictureOptions& options, double si
     colors->SetTableValue(k, PointColors[k][0], PointColors[k][1], PointColors[k][2]);
   }
   colors->Build();
-  vtkNew<vtkGlyphSource2D> disc;
-  disc->SetGlyphTypeToCircle();
-  disc->FilledOn();
-  disc->SetResolution(24);
-  vtkNew<vtkGlyph3D> dots;
-  dots->SetInputData(points);
-  dots->SetSourceConnection(disc->GetOutputPort());
-  dots->SetScaleModeToDataScalingOff();
-  dots->SetScaleFactor(0.6 * size);
-  dots->SetColorModeToColorByScalar();
-  dots->SetInputArrayToProcess(3, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Type");
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(dots->GetOutputPort());
-  mapper->SetLookupTable(colors);
-  mapper->SetScalarRange(0, 8);
-  mapper->SetScalarModeToUsePointFieldData();
-  mapper->SelectColorArray("Type");
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  actor->SetPosition(0.0, 0.0, 0.05 * size);
-  renderer->AddActor(actor);
+  return colors;
+}
 
-  // Legend: the types present.
+void AddPointLegend(vtkRenderer* renderer, vtkPolyData* points, int ph)
+{
+  vtkDataArray* type = points->GetPointData()->GetArray("Type");
+  // The types present.
   bool present[9] = {};
   for (vtkIdType k = 0; k < points->GetNumberOfPoints(); ++k)
   {
@@ -169,6 +128,64 @@ void AddTopology(vtkRenderer* renderer, const PictureOptions& options, double si
   legend->GetPosition2Coordinate()->SetCoordinateSystemToDisplay();
   legend->GetPosition2Coordinate()->SetValue(150, std::min(ph / 3, 18 * entry + 10));
   renderer->AddActor2D(legend);
+}
+
+namespace
+{
+
+void AddTopology(vtkRenderer* renderer, const PictureOptions& options, double size, int ph)
+{
+  if (options.separatrices && options.separatrices->GetNumberOfLines() > 0)
+  {
+    for (int family = 0; family < 2; ++family)
+    {
+      vtkNew<vtkThreshold> pick;
+      pick->SetInputData(options.separatrices);
+      pick->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Family");
+      pick->SetLowerThreshold(family - 0.5);
+      pick->SetUpperThreshold(family + 0.5);
+      vtkNew<vtkDataSetMapper> mapper;
+      mapper->SetInputConnection(pick->GetOutputPort());
+      mapper->ScalarVisibilityOff();
+      vtkNew<vtkActor> lines;
+      lines->SetMapper(mapper);
+      lines->GetProperty()->SetColor(family == 0 ? 0.75 : 0.05, family == 0 ? 0.05 : 0.5,
+        family == 0 ? 0.05 : 0.15);
+      lines->GetProperty()->SetLineWidth(2.0);
+      lines->SetPosition(0.0, 0.0, 0.03 * size);
+      renderer->AddActor(lines);
+    }
+  }
+  vtkPolyData* points = options.degeneratePoints;
+  vtkDataArray* type = points ? points->GetPointData()->GetArray("Type") : nullptr;
+  if (!type || points->GetNumberOfPoints() == 0)
+  {
+    return;
+  }
+  vtkSmartPointer<vtkLookupTable> colors = PointTypeTable();
+  vtkNew<vtkGlyphSource2D> disc;
+  disc->SetGlyphTypeToCircle();
+  disc->FilledOn();
+  disc->SetResolution(24);
+  vtkNew<vtkGlyph3D> dots;
+  dots->SetInputData(points);
+  dots->SetSourceConnection(disc->GetOutputPort());
+  dots->SetScaleModeToDataScalingOff();
+  dots->SetScaleFactor(0.6 * size);
+  dots->SetColorModeToColorByScalar();
+  dots->SetInputArrayToProcess(3, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Type");
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(dots->GetOutputPort());
+  mapper->SetLookupTable(colors);
+  mapper->SetScalarRange(0, 8);
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SelectColorArray("Type");
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->SetPosition(0.0, 0.0, 0.05 * size);
+  renderer->AddActor(actor);
+
+  AddPointLegend(renderer, points, ph);
 }
 
 vtkSmartPointer<vtkActor> ElementMarkers(
@@ -249,11 +266,6 @@ void PictureSize(vtkDataSet* field, const PictureOptions& options, int& pw, int&
   ph = std::clamp(ph, 64, 8192);
 }
 
-namespace
-{
-// The anisotropy (major minus minor eigenvalue) as a light colour wash: a log scale over three
-// decades below the field's largest value, since decaying basis fields span many orders of
-// magnitude.
 vtkSmartPointer<vtkLookupTable> AnisotropyTable(vtkDataSet* field)
 {
   auto lut = vtkSmartPointer<vtkLookupTable>::New();
@@ -274,6 +286,8 @@ vtkSmartPointer<vtkLookupTable> AnisotropyTable(vtkDataSet* field)
   return lut;
 }
 
+namespace
+{
 // The default picture of a field: its anisotropy as a light wash under major-eigenvector glyphs.
 void AddGlyphs(vtkRenderer* renderer, vtkDataSet* field)
 {

@@ -10,7 +10,9 @@
 
 class vtkDataSet;
 class vtkImageData;
+class vtkLookupTable;
 class vtkPolyData;
+class vtkRenderer;
 
 namespace tfd
 {
@@ -65,6 +67,23 @@ void RequireDisplay();
 /// with, the GPU texture cannot be drawn in it, or the file cannot be written.
 void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std::string& png,
   const PictureOptions& options);
+
+/// Renders a surface field (a vtkPolyData in 3D with the contract's Anisotropy) shaded and
+/// washed by its anisotropy, with field lines (hyperstreamlines, may be null) drawn on it, the
+/// topology overlays of options as spheres and lines, seen from the front-right-above of its
+/// bounding box, to png, atomically. Throws tfd::Error as RenderFieldPicture does.
+void RenderSurfacePicture(vtkPolyData* field, vtkPolyData* fieldLines, const std::string& png,
+  const PictureOptions& options);
+
+/// The colours of degenerate point types (by tfd::DegenerateType code), and a legend of the
+/// types present in points (with a Type array) in the lower left corner of a picture ph high.
+vtkSmartPointer<vtkLookupTable> PointTypeTable();
+void AddPointLegend(vtkRenderer* renderer, vtkPolyData* points, int ph);
+
+/// The anisotropy (major minus minor eigenvalue) as a light colour wash: a log scale over three
+/// decades below the field's largest value, since decaying basis fields span many orders of
+/// magnitude.
+vtkSmartPointer<vtkLookupTable> AnisotropyTable(vtkDataSet* field);
 
 /// Writes image (8-bit grey, RGB or RGBA scalars) to png, atomically; throws tfd::Error.
 void WritePNG(vtkImageData* image, const std::string& png);

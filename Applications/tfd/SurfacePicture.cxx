@@ -1,0 +1,164 @@
+#include "Picture.h"
+
+#include "Error.h"
+#include "tfdTensorArrays.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkGlyph3D.h"
+#include "vtkLight.h"
+#include "vtkLookupTable.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
+#include "vtkThreshold.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkDataSetMapper.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tfdcli
+{
+
+namespace
+{
+// Lines drawn over a surface, pulled towards the camera so the surface does not hide them.
+vtkSmartPointer<vtkActor> LinesOnSurface(vtkDataSet* lines, double r, double g, double b, double width)
+{
+  vtkNew<vtkDataSetMapper> mapper;
+  mapper->SetInputData(lines);
+  mapper->ScalarVisibilityOff();
+  mapper->SetRelativeCoincidentTopologyLineOffsetParameters(0.0, -66000.0);
+  mapper->SetResolveCoincidentTopologyToPolygonOffset();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(r, g, b);
+  actor->GetProperty()->SetLineWidth(width);
+  actor->GetProperty()->LightingOff();
+  return actor;
+}
+} // namespace
+
+void RenderSurfacePicture(vtkPolyData* field, vtkPolyData* fieldLines, const std::string& png,
+  const PictureOptions& options)
+{
+  RequireDisplay();
+  double b[6];
+  field->GetBounds(b);
+  const double diagonal =
+    std::max(std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+               (b[5] - b[4]) * (b[5] - b[4])),
+      1e-12);
+  const int pw = std::clamp(options.width, 64, 8192);
+  const int ph = std::clamp(options.height > 0 ? options.height : options.width * 3 / 4, 64, 8192);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1.0, 1.0, 1.0);
+
+  vtkNew<vtkPolyDataMapper> surfaceMapper;
+  surfaceMapper->SetInputData(field);
+  if (field->GetPointData()->GetArray(tfd::arrays::Anisotropy))
+  {
+    vtkSmartPointer<vtkLookupTable> lut = AnisotropyTable(field);
+    surfaceMapper->SetScalarModeToUsePointFieldData();
+    surfaceMapper->SelectColorArray(tfd::arrays::Anisotropy);
+    surfaceMapper->SetScalarRange(lut->GetRange());
+    surfaceMapper->SetLookupTable(lut);
+  }
+  else
+  {
+    surfaceMapper->ScalarVisibilityOff();
+  }
+  vtkNew<vtkActor> surface;
+  surface->SetMapper(surfaceMapper);
+  surface->GetProperty()->SetInterpolationToGouraud();
+  surface->GetProperty()->SetAmbient(0.35);
+  surface->GetProperty()->SetDiffuse(0.7);
+  renderer->AddActor(surface);
+
+  if (fieldLines && fieldLines->GetNumberOfLines() > 0)
+  {
+    renderer->AddActor(LinesOnSurface(fieldLines, 0.15, 0.15, 0.2, 1.0));
+  }
+  if (options.separatrices && options.separatrices->GetNumberOfLines() > 0)
+  {
+    for (int family = 0; family < 2; ++family)
+    {
+      vtkNew<vtkThreshold> pick;
+      pick->SetInputData(options.separatrices);
+      pick->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Family");
+      pick->SetLowerThreshold(family - 0.5);
+      pick->SetUpperThreshold(family + 0.5);
+      pick->Update();
+      renderer->AddActor(LinesOnSurface(pick->GetOutput(), family == 0 ? 0.75 : 0.05,
+        family == 0 ? 0.05 : 0.5, family == 0 ? 0.05 : 0.15, 2.5));
+    }
+  }
+  vtkPolyData* points = options.degeneratePoints;
+  if (points && points->GetNumberOfPoints() > 0 && points->GetPointData()->GetArray("Type"))
+  {
+    vtkNew<vtkSphereSource> ball;
+    ball->SetThetaResolution(16);
+    ball->SetPhiResolution(12);
+    vtkNew<vtkGlyph3D> dots;
+    dots->SetInputData(points);
+    dots->SetSourceConnection(ball->GetOutputPort());
+    dots->SetScaleModeToDataScalingOff();
+    dots->SetScaleFactor(0.02 * diagonal);
+    dots->SetColorModeToColorByScalar();
+    dots->SetInputArrayToProcess(3, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Type");
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputConnection(dots->GetOutputPort());
+    mapper->SetLookupTable(PointTypeTable());
+    mapper->SetScalarRange(0, 8);
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectColorArray("Type");
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    renderer->AddActor(actor);
+    AddPointLegend(renderer, points, ph);
+  }
+  if (!options.title.empty())
+  {
+    vtkNew<vtkTextActor> title;
+    title->SetInput(options.title.c_str());
+    title->GetTextProperty()->SetFontSize(16);
+    title->GetTextProperty()->SetColor(0.0, 0.0, 0.0);
+    title->SetDisplayPosition(8, ph - 26);
+    renderer->AddActor2D(title);
+  }
+
+  // From the front, a little right and above: the view of the paper's figures.
+  const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(c);
+  camera->SetPosition(c[0] + 0.9 * diagonal, c[1] + 0.7 * diagonal, c[2] + 1.8 * diagonal);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->SetViewAngle(30.0);
+  renderer->ResetCamera();
+  camera->Zoom(1.25);
+  renderer->ResetCameraClippingRange();
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(8);
+  window->AddRenderer(renderer);
+  window->SetSize(pw, ph);
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  WritePNG(grab->GetOutput(), png);
+}
+
+} // namespace tfdcli
