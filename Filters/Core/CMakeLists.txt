@@ -75,6 +75,7 @@ tfd_core_subject(Topology
     Topology/DesignedPoints.cxx Topology/RegionBoundaries.cxx
   HEADERS DegeneratePoints.h Hyperstreamlines.h Separatrices.h
     DesignedPoints.h RegionBoundaries.h
+    TriangleRings.h
   PUBLIC_LINK tfdCoreCommon)
 
 tfd_core_subject(Editing

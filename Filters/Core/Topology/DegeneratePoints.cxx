@@ -1,5 +1,6 @@
 #include "DegeneratePoints.h"
 
+#include "TriangleRings.h"
 #include "detail/SpatialHash.h"
 
 #include <algorithm>
@@ -119,36 +120,6 @@ struct Item
   int sign; // 0 for a zero triangle
 };
 
-// The cluster's triangles grown by `rings` layers of edge neighbours, sorted.
-std::vector<Id> Grow(const TriangleMesh& mesh, std::vector<Id> seeds, int rings)
-{
-  std::sort(seeds.begin(), seeds.end());
-  seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
-  std::vector<Id> all = seeds, front = seeds;
-  for (int r = 0; r < rings; ++r)
-  {
-    std::vector<Id> next;
-    for (Id t : front)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const Id n = mesh.Neighbor(t, k);
-        if (n >= 0 && !std::binary_search(all.begin(), all.end(), n))
-        {
-          next.push_back(n);
-        }
-      }
-    }
-    std::sort(next.begin(), next.end());
-    next.erase(std::unique(next.begin(), next.end()), next.end());
-    std::vector<Id> merged;
-    std::merge(all.begin(), all.end(), next.begin(), next.end(), std::back_inserter(merged));
-    all.swap(merged);
-    front.swap(next);
-  }
-  return all;
-}
-
 // Mean of cos 2(major angle - radial angle) over the boundary vertices of `region`: +1 when the
 // major eigenvector is radial (node), -1 when tangential (center).
 double RadialAlignment(const TriangleMesh& mesh, const double* u, const double* v,
@@ -218,15 +189,8 @@ const char* DegenerateTypeName(DegenerateType type)
   return "unknown";
 }
 
-int TriangleZero(const double w[3][2], double barycentric[3])
+void LinearZero(const double w[3][2], double barycentric[3])
 {
-  const int s0 = Side(w[0], w[1]);
-  const int s1 = Side(w[1], w[2]);
-  const int s2 = Side(w[2], w[0]);
-  if (s0 == 0 || s0 != s1 || s1 != s2)
-  {
-    return 0;
-  }
   // Solve l1 (w1 - w0) + l2 (w2 - w0) = -w0.
   const double ax = w[1][0] - w[0][0], ay = w[1][1] - w[0][1];
   const double bx = w[2][0] - w[0][0], by = w[2][1] - w[0][1];
@@ -248,6 +212,18 @@ int TriangleZero(const double w[3][2], double barycentric[3])
   {
     barycentric[k] = total > 0.0 ? l[k] / total : 1.0 / 3.0;
   }
+}
+
+int TriangleZero(const double w[3][2], double barycentric[3])
+{
+  const int s0 = Side(w[0], w[1]);
+  const int s1 = Side(w[1], w[2]);
+  const int s2 = Side(w[2], w[0]);
+  if (s0 == 0 || s0 != s1 || s1 != s2)
+  {
+    return 0;
+  }
+  LinearZero(w, barycentric);
   return s0;
 }
 
@@ -385,17 +361,22 @@ double DomainBoundaryWinding(const TriangleMesh& mesh, const double* u, const do
   return total / (2.0 * Pi);
 }
 
-std::vector<std::size_t> CloseClusters(const std::vector<std::array<double, 2>>& xy, double radius)
+namespace
 {
-  const std::size_t n = xy.size();
+// CloseClusters in D dimensions: cells of side radius / 1.5 (D = 2) or radius / 1.8 (D = 3), so
+// that two points of one cell are less than the radius apart (side sqrt(D) < radius) and points
+// closer than the radius are at most two cells apart along each axis.
+template <std::size_t D>
+std::vector<std::size_t> ClustersOf(const std::vector<std::array<double, D>>& points, double radius)
+{
+  static_assert(D == 2 || D == 3, "cells are sized for 2 and 3 dimensions");
+  const std::size_t n = points.size();
   DisjointSets sets(n);
-  // Square cells of side radius / 1.5: two points of one cell are at most 0.95 radius apart, so
-  // they join without a test; points closer than the radius are at most two cells apart.
-  const double side = radius / 1.5;
+  const double side = radius / (D == 2 ? 1.5 : 1.8);
   constexpr long long limit = 4503599627370496LL; // detail::CellOf's clamp
   struct Entry
   {
-    long long cx, cy;
+    std::array<long long, D> cell; // compared from the last axis to the first
     std::size_t point;
   };
   std::vector<Entry> entries;
@@ -403,34 +384,73 @@ std::vector<std::size_t> CloseClusters(const std::vector<std::array<double, 2>>&
   for (std::size_t i = 0; i < n; ++i)
   {
     // A point with a coordinate that is not finite is closer than the radius to no point.
-    if (std::isfinite(xy[i][0]) && std::isfinite(xy[i][1]) && radius > 0.0)
+    bool finite = radius > 0.0;
+    Entry e{ {}, i };
+    for (std::size_t a = 0; a < D; ++a)
     {
-      entries.push_back({ detail::CellOf(xy[i][0], side), detail::CellOf(xy[i][1], side), i });
+      finite = finite && std::isfinite(points[i][a]);
+      e.cell[a] = detail::CellOf(points[i][a], side);
+    }
+    if (finite)
+    {
+      entries.push_back(e);
     }
   }
-  auto before = [](const Entry& a, const Entry& b) {
-    return a.cy != b.cy ? a.cy < b.cy : (a.cx != b.cx ? a.cx < b.cx : a.point < b.point);
+  auto cellBefore = [](const std::array<long long, D>& a, const std::array<long long, D>& b) {
+    for (std::size_t k = D; k-- > 0;)
+    {
+      if (a[k] != b[k])
+      {
+        return a[k] < b[k];
+      }
+    }
+    return false;
+  };
+  auto before = [&](const Entry& a, const Entry& b) {
+    return a.cell != b.cell ? cellBefore(a.cell, b.cell) : a.point < b.point;
   };
   std::sort(entries.begin(), entries.end(), before);
   // The cells: [start[c], start[c + 1]) of entries.
   std::vector<std::size_t> start;
   for (std::size_t e = 0; e < entries.size(); ++e)
   {
-    if (e == 0 || entries[e].cx != entries[e - 1].cx || entries[e].cy != entries[e - 1].cy)
+    if (e == 0 || entries[e].cell != entries[e - 1].cell)
     {
       start.push_back(e);
     }
   }
   start.push_back(entries.size());
+  // The neighbouring cells after a cell in the sort order (offsets in [-2, 2]^D whose last
+  // nonzero axis is positive), so that each pair of cells is visited once.
+  std::vector<std::array<long long, D>> offsets;
+  std::array<long long, D> offset{};
+  constexpr long long codes = D == 2 ? 25 : 125; // 5^D
+  for (long long code = 0; code < codes; ++code)
+  {
+    long long rest = code;
+    for (std::size_t a = 0; a < D; ++a, rest /= 5)
+    {
+      offset[a] = rest % 5 - 2;
+    }
+    if (cellBefore(std::array<long long, D>{}, offset))
+    {
+      offsets.push_back(offset);
+    }
+  }
   const double r2 = radius * radius;
   auto close = [&](std::size_t i, std::size_t j) {
-    const double ex = xy[j][0] - xy[i][0], ey = xy[j][1] - xy[i][1];
-    return ex * ex + ey * ey < r2;
+    double d2 = 0.0;
+    for (std::size_t a = 0; a < D; ++a)
+    {
+      d2 += (points[j][a] - points[i][a]) * (points[j][a] - points[i][a]);
+    }
+    return d2 < r2;
   };
   // A clamped cell (coordinates beyond 2^52 cells) gathers far points: its points are tested
   // pair by pair like those of two cells.
   auto clamped = [&](const Entry& e) {
-    return e.cx <= -limit || e.cx >= limit || e.cy <= -limit || e.cy >= limit;
+    return std::any_of(e.cell.begin(), e.cell.end(),
+      [&](long long c) { return c <= -limit || c >= limit; });
   };
   for (std::size_t c = 0; c + 1 < start.size(); ++c)
   {
@@ -451,42 +471,38 @@ std::vector<std::size_t> CloseClusters(const std::vector<std::array<double, 2>>&
         }
       }
     }
-    // The neighbouring cells after this one in the sort order, each pair of cells once. Two
-    // exact cells need one close pair to become one cluster; pairs are tested until then.
-    for (long long dy = 0; dy <= 2; ++dy)
+    // Two exact cells need one close pair to become one cluster; pairs are tested until then.
+    for (const auto& d : offsets)
     {
-      for (long long dx = -2; dx <= 2; ++dx)
+      Entry key{ entries[b0].cell, 0 };
+      for (std::size_t a = 0; a < D; ++a)
       {
-        if (dy == 0 && dx <= 0)
+        key.cell[a] += d[a];
+      }
+      const auto it = std::lower_bound(entries.begin() + b1, entries.end(), key, before);
+      if (it == entries.end() || it->cell != key.cell)
+      {
+        continue;
+      }
+      const std::size_t n0 = static_cast<std::size_t>(it - entries.begin());
+      const std::size_t n1 = *std::upper_bound(start.begin(), start.end(), n0);
+      const bool bothExact = exact && !clamped(*it);
+      if (bothExact && sets.Find(entries[b0].point) == sets.Find(entries[n0].point))
+      {
+        continue;
+      }
+      bool joined = false;
+      for (std::size_t e = b0; e < b1 && !joined; ++e)
+      {
+        for (std::size_t f = n0; f < n1; ++f)
         {
-          continue;
-        }
-        const Entry key{ entries[b0].cx + dx, entries[b0].cy + dy, 0 };
-        const auto it = std::lower_bound(entries.begin() + b1, entries.end(), key, before);
-        if (it == entries.end() || it->cx != key.cx || it->cy != key.cy)
-        {
-          continue;
-        }
-        const std::size_t n0 = static_cast<std::size_t>(it - entries.begin());
-        const std::size_t n1 = *std::upper_bound(start.begin(), start.end(), n0);
-        const bool bothExact = exact && !clamped(*it);
-        if (bothExact && sets.Find(entries[b0].point) == sets.Find(entries[n0].point))
-        {
-          continue;
-        }
-        bool joined = false;
-        for (std::size_t e = b0; e < b1 && !joined; ++e)
-        {
-          for (std::size_t f = n0; f < n1; ++f)
+          if (close(entries[e].point, entries[f].point))
           {
-            if (close(entries[e].point, entries[f].point))
+            sets.Join(entries[e].point, entries[f].point);
+            if (bothExact)
             {
-              sets.Join(entries[e].point, entries[f].point);
-              if (bothExact)
-              {
-                joined = true;
-                break;
-              }
+              joined = true;
+              break;
             }
           }
         }
@@ -505,6 +521,65 @@ std::vector<std::size_t> CloseClusters(const std::vector<std::array<double, 2>>&
     label[i] = smallest[sets.Find(i)];
   }
   return label;
+}
+} // namespace
+
+std::vector<std::size_t> CloseClusters(const std::vector<std::array<double, 2>>& xy, double radius)
+{
+  return ClustersOf<2>(xy, radius);
+}
+
+std::vector<std::size_t> CloseClusters(const std::vector<std::array<double, 3>>& xyz, double radius)
+{
+  return ClustersOf<3>(xyz, radius);
+}
+
+ClusterLists GroupClusters(const std::vector<std::size_t>& label)
+{
+  // The clusters in the order of their smallest members (a label is its cluster's first point).
+  const std::size_t n = label.size();
+  std::vector<std::size_t> slot(n), count;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (label[i] == i)
+    {
+      slot[i] = count.size();
+      count.push_back(0);
+    }
+    ++count[slot[label[i]]];
+  }
+  ClusterLists lists;
+  lists.begin.assign(count.size() + 1, 0);
+  for (std::size_t k = 0; k < count.size(); ++k)
+  {
+    lists.begin[k + 1] = lists.begin[k] + count[k];
+  }
+  lists.members.resize(n);
+  std::vector<std::size_t> fill(lists.begin.begin(), lists.begin.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    lists.members[fill[slot[label[i]]]++] = i;
+  }
+  return lists;
+}
+
+DegenerateType WindingType(int winding, double radialAlignment)
+{
+  switch (winding)
+  {
+    case 1:
+      return DegenerateType::Wedge;
+    case -1:
+      return DegenerateType::Trisector;
+    case 2:
+      return radialAlignment > 0.7
+        ? DegenerateType::Node
+        : (radialAlignment < -0.7 ? DegenerateType::Center : DegenerateType::Focus);
+    case -2:
+      return DegenerateType::Saddle;
+    default:
+      return winding > 0 ? DegenerateType::HigherPositive : DegenerateType::HigherNegative;
+  }
 }
 
 std::vector<DegeneratePoint> ClassifyDegeneratePoints(const TriangleMesh& mesh, const double* u,
@@ -547,35 +622,12 @@ std::vector<DegeneratePoint> ClassifyDegeneratePoints(const TriangleMesh& mesh, 
       label[i] = first + joined[i - first];
     }
   }
-  // The clusters in the order of their smallest members, each listing its members in order:
-  // members[begin[k] .. begin[k + 1]) of cluster order[k].
-  std::vector<std::size_t> order, slot(items.size()), count;
-  for (std::size_t i = 0; i < items.size(); ++i)
-  {
-    if (label[i] == i)
-    {
-      slot[i] = order.size();
-      order.push_back(i);
-      count.push_back(0);
-    }
-    ++count[slot[label[i]]];
-  }
-  std::vector<std::size_t> begin(order.size() + 1, 0);
-  for (std::size_t k = 0; k < order.size(); ++k)
-  {
-    begin[k + 1] = begin[k] + count[k];
-  }
-  std::vector<std::size_t> memberList(items.size()), fill(begin.begin(), begin.end() - 1);
-  for (std::size_t i = 0; i < items.size(); ++i)
-  {
-    memberList[fill[slot[label[i]]]++] = i;
-  }
-
+  const ClusterLists clusters = GroupClusters(label);
   std::vector<DegeneratePoint> points;
-  for (std::size_t k = 0; k < order.size(); ++k)
+  for (std::size_t k = 0; k < clusters.Count(); ++k)
   {
-    const std::vector<std::size_t> members(
-      memberList.begin() + begin[k], memberList.begin() + begin[k + 1]);
+    const std::vector<std::size_t> members(clusters.members.begin() + clusters.begin[k],
+      clusters.members.begin() + clusters.begin[k + 1]);
     if (members.size() == 1 && items[members[0]].sign != 0)
     {
       points.push_back(Single(items[members[0]]));
@@ -591,7 +643,7 @@ std::vector<DegeneratePoint> ClassifyDegeneratePoints(const TriangleMesh& mesh, 
       cx += items[m].x / members.size();
       cy += items[m].y / members.size();
     }
-    const std::vector<Id> area = Grow(mesh, seeds, 2);
+    const std::vector<Id> area = GrowTriangles(mesh, seeds, 2);
     const double winding = std::round(BoundaryWinding(mesh, u, v, area));
     if (!region && winding == 0.0)
     {
@@ -611,32 +663,9 @@ std::vector<DegeneratePoint> ClassifyDegeneratePoints(const TriangleMesh& mesh, 
     {
       p.triangle = items[members[0]].triangle;
     }
-    if (region)
-    {
-      p.type = DegenerateType::Region;
-    }
-    else if (winding == 1.0)
-    {
-      p.type = DegenerateType::Wedge;
-    }
-    else if (winding == -1.0)
-    {
-      p.type = DegenerateType::Trisector;
-    }
-    else if (winding == 2.0)
-    {
-      const double alignment = RadialAlignment(mesh, u, v, area, cx, cy);
-      p.type = alignment > 0.7 ? DegenerateType::Node
-                               : (alignment < -0.7 ? DegenerateType::Center : DegenerateType::Focus);
-    }
-    else if (winding == -2.0)
-    {
-      p.type = DegenerateType::Saddle;
-    }
-    else
-    {
-      p.type = winding > 0 ? DegenerateType::HigherPositive : DegenerateType::HigherNegative;
-    }
+    const int turns = static_cast<int>(winding);
+    const double alignment = turns == 2 ? RadialAlignment(mesh, u, v, area, cx, cy) : 0.0;
+    p.type = region ? DegenerateType::Region : WindingType(turns, alignment);
     points.push_back(p);
   }
   return points;

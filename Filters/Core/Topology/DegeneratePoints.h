@@ -90,6 +90,28 @@ void FindFirstOrderZeros(const TriangleMesh& mesh, const double* u, const double
 /// to two apart are compared pair by pair only until one pair is close or all pairs are not.
 std::vector<std::size_t> CloseClusters(const std::vector<std::array<double, 2>>& xy, double radius);
 
+/// CloseClusters for points in 3D (x, y, z), with cubic cells of side radius / 1.8.
+std::vector<std::size_t> CloseClusters(
+  const std::vector<std::array<double, 3>>& xyz, double radius);
+
+/// CloseClusters' labels as lists: cluster k, in the order of the clusters' first points, has
+/// the points members[begin[k]] .. members[begin[k + 1] - 1], in increasing order.
+struct ClusterLists
+{
+  std::vector<std::size_t> begin, members;
+  std::size_t Count() const { return this->begin.empty() ? 0 : this->begin.size() - 1; }
+};
+ClusterLists GroupClusters(const std::vector<std::size_t>& label);
+
+/// The type of a merged point of the given vector winding (twice its tensor index). For winding
+/// 2, `radialAlignment` (the mean of cos 2(major angle - radial angle) around it) tells a node
+/// (above 0.7), a center (below -0.7) and a focus apart; it is not read for other windings.
+DegenerateType WindingType(int winding, double radialAlignment);
+
+/// Barycentric coordinates of the zero of the linear field with corner values w[k] = (u, v),
+/// clamped into the triangle (the centroid where the values are collinear).
+void LinearZero(const double w[3][2], double barycentric[3]);
+
 /// Phase 2: clusters (CloseClusters at the merge radius), indices and types.
 std::vector<DegeneratePoint> ClassifyDegeneratePoints(const TriangleMesh& mesh, const double* u,
   const double* v, const std::vector<FirstOrderZero>& zeros,
