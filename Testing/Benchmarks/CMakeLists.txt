@@ -47,3 +47,7 @@ target_link_libraries(tfdBenchFieldFiles PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
 target_compile_definitions(tfdBenchFieldFiles PRIVATE
   "TFD_DEFAULT_DESIGN=\"${PROJECT_SOURCE_DIR}/Data/Designs/default.json\"")
+
+add_executable(tfdBenchSurfaceTopology BenchSurfaceTopology.cxx RatioReporter.cxx)
+target_include_directories(tfdBenchSurfaceTopology PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Surface")
+target_link_libraries(tfdBenchSurfaceTopology PRIVATE TFD::Core benchmark::benchmark)

@@ -10,9 +10,10 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
   -DPython3_EXECUTABLE=/usr/bin/python3 -DTFD_BUILD_BENCHMARKS=ON > /dev/null
 cmake --build "$root/build" -j 2 --target tfdBenchFieldEvaluation tfdBenchTopology tfdBenchEditing \
-  tfdBenchStrokeFields tfdBenchStrokeSegmentation tfdBenchLibraries tfdBenchIBFV tfdBenchFieldFiles tfd
+  tfdBenchStrokeFields tfdBenchStrokeSegmentation tfdBenchLibraries tfdBenchIBFV tfdBenchFieldFiles \
+  tfdBenchSurfaceTopology tfd
 for program in tfdBenchFieldEvaluation tfdBenchTopology tfdBenchEditing tfdBenchStrokeFields \
-  tfdBenchStrokeSegmentation tfdBenchLibraries; do
+  tfdBenchStrokeSegmentation tfdBenchLibraries tfdBenchSurfaceTopology; do
   "$root/build/bin/$program" "$@"
 done
 # The IBFV mapper renders: through Xvfb where there is no display.
