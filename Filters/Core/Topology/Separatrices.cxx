@@ -47,13 +47,8 @@ std::array<double, 4> LinearField(
   return g;
 }
 
-namespace
-{
-// The roots of f over [0, span) as sign changes over `samples` steps, refined by bisection; an
-// exact zero at a sample is a root (span itself is the start again and is left out). f may
-// return NaN where it is undefined: no root is looked for next to such a sample.
-template <typename F>
-std::vector<double> SignChanges(F f, double span, int samples)
+std::vector<double> SignChangeRoots(
+  const std::function<double(double)>& f, double span, int samples)
 {
   std::vector<double> roots;
   double prevTheta = 0.0, prev = f(0.0);
@@ -93,14 +88,13 @@ std::vector<double> SignChanges(F f, double span, int samples)
   }
   return roots;
 }
-} // namespace
 
 std::vector<double> SeparatrixAngles(const std::array<double, 4>& g, EigenFamily family)
 {
   // The cubic's real roots, as sign changes of the misalignment over [0, pi) (a vertical root,
   // d = 0, is one like any other).
   const std::vector<double> roots =
-    SignChanges([&](double theta) { return Misalignment(g, theta); }, Pi, 720);
+    SignChangeRoots([&](double theta) { return Misalignment(g, theta); }, Pi, 720);
   // Each line has one major ray (aligned) and, opposite, one minor ray.
   std::vector<double> angles;
   for (double root : roots)
@@ -133,7 +127,7 @@ std::vector<double> RadialSeparatrixAngles(
     im = v * c2 - u * s2;
     return true;
   };
-  const std::vector<double> roots = SignChanges(
+  const std::vector<double> roots = SignChangeRoots(
     [&](double theta) {
       double re, im;
       return turned(theta, re, im) ? im : std::numeric_limits<double>::quiet_NaN();

@@ -23,6 +23,7 @@
 #include "DegeneratePoints.h"
 #include "Hyperstreamlines.h"
 
+#include <functional>
 #include <vector>
 
 namespace tfd
@@ -36,6 +37,12 @@ std::array<double, 4> LinearField(const TriangleMesh& mesh, const double* u, con
 /// Angles (radians, in [0, 2 pi)) of the separatrix rays of the given family for the linear
 /// field {a, b, c, d}.
 std::vector<double> SeparatrixAngles(const std::array<double, 4>& gradient, EigenFamily family);
+
+/// The roots of f over [0, span) as sign changes over `samples` steps, refined by bisection; an
+/// exact zero at a sample is a root (span itself is the start again and is left out). f may
+/// return NaN where it is undefined: no root is looked for next to such a sample.
+std::vector<double> SignChangeRoots(
+  const std::function<double(double)>& f, double span, int samples);
 
 /// The radius, in typical edge lengths, of the circle on which a merged point's rays are found;
 /// its separatrices start on it.
