@@ -105,8 +105,10 @@ target_include_directories(tfdCoreStrokes SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 tfd_core_subject(Surface
   SOURCES Surface/OffFile.cxx Surface/SurfaceMesh.cxx
     Surface/SurfaceTransport.cxx Surface/SurfaceDegeneratePoints.cxx
+    Surface/SurfaceTracing.cxx
   HEADERS OffFile.h SurfaceField.h SurfaceMesh.h
     SurfaceTransport.h SurfaceDegeneratePoints.h
+    SurfaceTracing.h
   PUBLIC_LINK tfdCoreTopology tfdCoreDesign)
 
 # TFD::Core: every subject at once, for consumers that want the whole core.
