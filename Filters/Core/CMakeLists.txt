@@ -75,6 +75,7 @@ tfd_core_subject(Topology
     Topology/DesignedPoints.cxx Topology/RegionBoundaries.cxx
   HEADERS DegeneratePoints.h Hyperstreamlines.h Separatrices.h
     DesignedPoints.h RegionBoundaries.h
+    TriangleRings.h
   PUBLIC_LINK tfdCoreCommon)
 
 tfd_core_subject(Editing
@@ -104,8 +105,12 @@ target_include_directories(tfdCoreStrokes SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 tfd_core_subject(Surface
   SOURCES Surface/OffFile.cxx Surface/SurfaceMesh.cxx
     Surface/SurfaceShapes.cxx
+    Surface/SurfaceTransport.cxx Surface/SurfaceDegeneratePoints.cxx
+    Surface/SurfaceTracing.cxx
   HEADERS OffFile.h SurfaceField.h SurfaceMesh.h
     SurfaceShapes.h
+    SurfaceTransport.h SurfaceDegeneratePoints.h
+    SurfaceTracing.h
   PUBLIC_LINK tfdCoreTopology tfdCoreDesign)
 
 # TFD::Core: every subject at once, for consumers that want the whole core.
