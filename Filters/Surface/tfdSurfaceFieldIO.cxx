@@ -153,6 +153,33 @@ std::string ReadSurfaceField(vtkDataArray* tensors, const SurfaceMesh& mesh, Sur
   return "";
 }
 
+std::string ReadSurfaceFieldInput(
+  vtkPolyData* surface, vtkDataArray* tensors, SurfaceFieldInput& input)
+{
+  vtkObject* points = surface ? surface->GetPoints() : nullptr;
+  vtkObject* polys = surface ? surface->GetPolys() : nullptr;
+  const bool same = input.mesh && points == input.points && polys == input.polys &&
+    points->GetMTime() == input.pointsTime && polys->GetMTime() == input.polysTime;
+  if (!same)
+  {
+    input.transport.reset();
+    input.mesh.reset();
+    auto mesh = std::make_unique<SurfaceMesh>();
+    const std::string why = ReadSurfaceMesh(surface, *mesh);
+    if (!why.empty())
+    {
+      return why;
+    }
+    input.mesh = std::move(mesh);
+    input.transport = std::make_unique<SurfaceTransport>(*input.mesh);
+    input.points = points;
+    input.polys = polys;
+    input.pointsTime = points->GetMTime();
+    input.polysTime = polys->GetMTime();
+  }
+  return ReadSurfaceField(tensors, *input.mesh, input.field);
+}
+
 vtkSmartPointer<vtkPolyData> TrianglePolyData(
   const std::vector<double>& xyz, const std::vector<SurfaceMesh::Id>& triangles)
 {

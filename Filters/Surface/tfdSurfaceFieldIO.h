@@ -10,16 +10,19 @@
 
 #include "tfdFiltersSurfaceModule.h" // for export macro
 
-#include "SurfaceField.h" // for tfd::SurfaceField
-#include "SurfaceMesh.h"  // for tfd::SurfaceMesh
+#include "SurfaceField.h"     // for tfd::SurfaceField
+#include "SurfaceMesh.h"      // for tfd::SurfaceMesh
+#include "SurfaceTransport.h" // for tfd::SurfaceTransport
 
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+#include <memory> // for std::unique_ptr
 #include <string> // for std::string
 #include <vector> // for std::vector
 
 class vtkDataArray;
 class vtkDataSet;
+class vtkObject;
 class vtkPolyData;
 
 namespace tfd
@@ -42,6 +45,27 @@ TFDFILTERSSURFACE_EXPORT std::string ReadSurfaceMesh(vtkPolyData* input, Surface
  */
 TFDFILTERSSURFACE_EXPORT std::string ReadSurfaceField(
   vtkDataArray* tensors, const SurfaceMesh& mesh, SurfaceField& field);
+
+/**
+ * What the topology filters read from a surface input: the checked mesh, its transports and the
+ * field in vertex frames. The mesh and transports are kept while the input's points and
+ * triangles stay the same objects, unmodified, so a pipeline that only changes the tensors
+ * does not rebuild them.
+ */
+struct TFDFILTERSSURFACE_EXPORT SurfaceFieldInput
+{
+  std::unique_ptr<SurfaceMesh> mesh;
+  std::unique_ptr<SurfaceTransport> transport;
+  SurfaceField field;
+  // What the mesh was built from.
+  const vtkObject* points = nullptr;
+  const vtkObject* polys = nullptr;
+  unsigned long long pointsTime = 0, polysTime = 0;
+};
+
+/// Fills input from a surface vtkPolyData and its tensor array; returns "" or why not.
+TFDFILTERSSURFACE_EXPORT std::string ReadSurfaceFieldInput(
+  vtkPolyData* surface, vtkDataArray* tensors, SurfaceFieldInput& input);
 
 /// Points (x, y, z interleaved) and triangles (three ids each) as vtkPolyData, nothing else.
 TFDFILTERSSURFACE_EXPORT vtkSmartPointer<vtkPolyData> TrianglePolyData(

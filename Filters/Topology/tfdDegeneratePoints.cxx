@@ -5,6 +5,8 @@
 
 #include "DegeneratePoints.h"
 #include "DesignedPoints.h"
+#include "SurfaceDegeneratePoints.h"
+#include "tfdSurfaceFieldIO.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataSet.h"
@@ -29,7 +31,7 @@ tfdDegeneratePoints::tfdDegeneratePoints()
 tfdDegeneratePoints::~tfdDegeneratePoints() = default;
 
 std::vector<int> tfdDegeneratePoints::DesignedElements(
-  vtkDataSet* input, const std::vector<tfd::DegeneratePoint>& points) const
+  vtkDataSet* input, const std::vector<std::array<double, 4>>& points, double edge) const
 {
   vtkFieldData* data = input ? input->GetFieldData() : nullptr;
   vtkDataArray* centers = data ? data->GetArray(tfd::arrays::ElementCenter) : nullptr;
@@ -44,13 +46,13 @@ std::vector<int> tfdDegeneratePoints::DesignedElements(
       if (index != 0.0) // regular elements place no point
       {
         designed.push_back({ centers->GetComponent(k, 0), centers->GetComponent(k, 1), index,
-          static_cast<int>(k) });
+          static_cast<int>(k),
+          centers->GetNumberOfComponents() >= 3 ? centers->GetComponent(k, 2) : 0.0 });
       }
     }
   }
   // A designed point lies where the element is, within a cluster's merge radius.
-  return tfd::DesignedElements(
-    points, designed, this->MergeRadius * this->Field().mesh.TypicalEdgeLength());
+  return tfd::DesignedElements(points, designed, this->MergeRadius * edge);
 }
 
 int tfdDegeneratePoints::RequestData(
@@ -62,15 +64,47 @@ int tfdDegeneratePoints::RequestData(
     return 0;
   }
   this->UpdateProgress(0.2);
-
-  std::vector<tfd::DegeneratePoint> points;
-  if (!this->FindDegeneratePoints(points))
+  // Every point as x, y, z and index, with its type, cell and members.
+  std::vector<std::array<double, 4>> located;
+  std::vector<tfd::DegenerateType> types;
+  std::vector<vtkIdType> cells;
+  std::vector<int> memberCounts;
+  double edge = 1.0;
+  if (this->OnSurface())
   {
-    return 1;
+    std::vector<tfd::SurfaceDegeneratePoint> points;
+    if (!this->FindSurfaceDegeneratePoints(points))
+    {
+      return 1;
+    }
+    for (const tfd::SurfaceDegeneratePoint& p : points)
+    {
+      located.push_back({ p.x, p.y, p.z, p.index });
+      types.push_back(p.type);
+      cells.push_back(p.triangle);
+      memberCounts.push_back(p.members);
+    }
+    edge = this->Surface().mesh->TypicalEdgeLength();
+  }
+  else
+  {
+    std::vector<tfd::DegeneratePoint> points;
+    if (!this->FindDegeneratePoints(points))
+    {
+      return 1;
+    }
+    for (const tfd::DegeneratePoint& p : points)
+    {
+      located.push_back({ p.x, p.y, 0.0, p.index });
+      types.push_back(p.type);
+      cells.push_back(tfd::CellOfTriangle(this->Field().domain, p.triangle));
+      memberCounts.push_back(p.members);
+    }
+    edge = this->Field().mesh.TypicalEdgeLength();
   }
   this->UpdateProgress(0.7);
 
-  const vtkIdType n = static_cast<vtkIdType>(points.size());
+  const vtkIdType n = static_cast<vtkIdType>(located.size());
   vtkNew<vtkPoints> xyz;
   xyz->SetDataTypeToDouble();
   xyz->SetNumberOfPoints(n);
@@ -94,17 +128,16 @@ int tfdDegeneratePoints::RequestData(
   element->SetName(tfd::arrays::ElementId);
   element->SetNumberOfTuples(n);
   const std::vector<int> elements =
-    this->DesignedElements(vtkDataSet::GetData(inputVector[0], 0), points);
+    this->DesignedElements(vtkDataSet::GetData(inputVector[0], 0), located, edge);
   for (vtkIdType k = 0; k < n; ++k)
   {
-    const tfd::DegeneratePoint& p = points[k];
-    xyz->SetPoint(k, p.x, p.y, 0.0);
+    xyz->SetPoint(k, located[k][0], located[k][1], located[k][2]);
     verts->InsertNextCell(1, &k);
-    index->SetValue(k, p.index);
-    type->SetValue(k, static_cast<int>(p.type));
-    typeName->SetValue(k, tfd::DegenerateTypeName(p.type));
-    cell->SetValue(k, tfd::CellOfTriangle(this->Field().domain, p.triangle));
-    members->SetValue(k, p.members);
+    index->SetValue(k, located[k][3]);
+    type->SetValue(k, static_cast<int>(types[k]));
+    typeName->SetValue(k, tfd::DegenerateTypeName(types[k]));
+    cell->SetValue(k, cells[k]);
+    members->SetValue(k, memberCounts[k]);
     element->SetValue(k, elements[k]);
   }
   output->SetPoints(xyz);

@@ -1,6 +1,6 @@
 /**
  * @class   tfdDegeneratePoints
- * @brief   degenerate points of a planar tensor field, with tensor index and type
+ * @brief   degenerate points of a planar or surface tensor field, with tensor index and type
  *
  * Finds every isolated degenerate point of the piecewise-linear tensor field (linear in each
  * triangle; an image cell is two triangles split along its lower-left to upper-right diagonal),
@@ -16,7 +16,9 @@
  * tfdTopologyAlgorithm, shared with tfdSeparatrices and tfdHyperstreamlines.
  *
  * Input: a 2D vtkImageData or planar triangle vtkPolyData with point tensors (the active ones by
- * default; 9 or 6 components). Output: vtkPolyData vertices with point arrays TensorIndex
+ * default; 9 or 6 components), or a surface: a triangle vtkPolyData in 3D with world-space
+ * tangent tensors, whose points' indices sum to its Euler characteristic where it is closed
+ * (a merged point's index is then the sum of its triangles'). Output: vtkPolyData vertices with point arrays TensorIndex
  * (double), Type (int: 0 wedge, 1 trisector, 2 node, 3 center, 4 focus, 5 saddle,
  * 6 higher-positive, 7 higher-negative, 8 region), TypeName (string), CellId (the input cell it
  * lies in), Members (first-order points merged into it) and ElementId: where the input's field
@@ -31,6 +33,7 @@
 #include "tfdFiltersTopologyModule.h" // for export macro
 #include "tfdTopologyAlgorithm.h"
 
+#include <array>  // for std::array
 #include <vector> // for std::vector
 
 class vtkDataSet;
@@ -48,9 +51,10 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
-  /// The ElementId of each point (all -1 where the input names no elements).
+  /// The ElementId of each point (x, y, z, tensor index; all -1 where the input names no
+  /// elements); edge: the field's typical edge length.
   std::vector<int> DesignedElements(
-    vtkDataSet* input, const std::vector<tfd::DegeneratePoint>& points) const;
+    vtkDataSet* input, const std::vector<std::array<double, 4>>& points, double edge) const;
 
   tfdDegeneratePoints(const tfdDegeneratePoints&) = delete;
   void operator=(const tfdDegeneratePoints&) = delete;

@@ -95,7 +95,7 @@ int tfdHyperstreamlines::RequestData(
     for (std::size_t k = 0; k < traces.size(); ++k)
     {
       records.push_back(
-        { &traces[k], static_cast<vtkIdType>(k), family, ends[k][1], ends[k][0] });
+        { &traces[k].xy, static_cast<vtkIdType>(k), family, ends[k][1], ends[k][0] });
     }
   }
   else
@@ -115,7 +115,7 @@ int tfdHyperstreamlines::RequestData(
       eigen, separation, 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), options, stopPoints);
     for (const tfd::Trace& t : traces)
     {
-      records.push_back({ &t, -1, family, t.end, t.end });
+      records.push_back({ &t.xy, -1, family, t.end, t.end });
     }
   }
   tfd::WritePolylines(records, true, output, &this->Scratch->arrays);

@@ -24,7 +24,7 @@ void WritePolylines(const std::vector<PolylineRecord>& records, bool withBackwar
   vtkIdType lines = 0, total = 0;
   for (const PolylineRecord& r : records)
   {
-    const vtkIdType n = static_cast<vtkIdType>(r.trace->xy.size() / 2);
+    const vtkIdType n = static_cast<vtkIdType>(r.points->size()) / r.dimension;
     if (n >= 2)
     {
       ++lines;
@@ -63,10 +63,11 @@ void WritePolylines(const std::vector<PolylineRecord>& records, bool withBackwar
   vtkIdType at = 0;
   for (const PolylineRecord& r : records)
   {
-    if (r.trace->xy.size() >= 4)
+    const vtkIdType n = static_cast<vtkIdType>(r.points->size()) / r.dimension;
+    if (n >= 2)
     {
       offsets->SetValue(static_cast<vtkIdType>(kept.size()), at);
-      at += static_cast<vtkIdType>(r.trace->xy.size() / 2);
+      at += n;
       kept.push_back(&r);
     }
   }
@@ -76,13 +77,14 @@ void WritePolylines(const std::vector<PolylineRecord>& records, bool withBackwar
     for (vtkIdType line = first; line < last; ++line)
     {
       const PolylineRecord& r = *kept[line];
-      const std::vector<double>& xy = r.trace->xy;
-      const vtkIdType n = static_cast<vtkIdType>(xy.size() / 2);
+      const std::vector<double>& from = *r.points;
+      const int d = r.dimension;
+      const vtkIdType n = static_cast<vtkIdType>(from.size()) / d;
       for (vtkIdType k = 0, p = offset[line]; k < n; ++k, ++p)
       {
-        xyz[3 * p] = xy[2 * k];
-        xyz[3 * p + 1] = xy[2 * k + 1];
-        xyz[3 * p + 2] = 0.0;
+        xyz[3 * p] = from[d * k];
+        xyz[3 * p + 1] = from[d * k + 1];
+        xyz[3 * p + 2] = d == 3 ? from[d * k + 2] : 0.0;
         ids[p] = p;
       }
       seed->SetValue(line, r.seed);

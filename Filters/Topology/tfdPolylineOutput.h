@@ -18,11 +18,12 @@ namespace tfd
 {
 struct PolylineRecord
 {
-  const Trace* trace;
+  const std::vector<double>* points; ///< x, y interleaved (or x, y, z where dimension is 3)
   vtkIdType seed;      ///< -1 for free seeds
   EigenFamily family;
   Termination end;     ///< forward end (the only end of a separatrix)
   Termination backEnd; ///< backward end of a two-way hyperstreamline; same as end otherwise
+  int dimension = 2;   ///< 2: planar (written with z = 0), 3: on a surface
 };
 
 /// The big arrays of the output, kept by a filter between executions and reused when nobody
@@ -33,7 +34,7 @@ struct PolylineArrays
   vtkSmartPointer<vtkIdTypeArray> offsets, connectivity;
 };
 
-/// Replaces output's contents with the records' polylines (z = 0) and their cell arrays;
+/// Replaces output's contents with the records' polylines and their cell arrays;
 /// withBackward adds TerminationBackward.
 void WritePolylines(const std::vector<PolylineRecord>& records, bool withBackward,
   vtkPolyData* output, PolylineArrays* recycle = nullptr);

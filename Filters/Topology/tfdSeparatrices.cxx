@@ -83,7 +83,7 @@ int tfdSeparatrices::RequestData(
   std::vector<tfd::PolylineRecord> records;
   for (const tfd::Separatrix& s : separatrices)
   {
-    records.push_back({ &s.trace, static_cast<vtkIdType>(s.seed), s.family, s.trace.end,
+    records.push_back({ &s.trace.xy, static_cast<vtkIdType>(s.seed), s.family, s.trace.end,
       s.trace.end });
   }
   tfd::WritePolylines(records, false, output, &this->Scratch->arrays);

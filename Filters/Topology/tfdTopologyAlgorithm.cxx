@@ -1,13 +1,16 @@
 #include "tfdTopologyAlgorithm.h"
 
+#include "tfdSurfaceFieldIO.h"
 #include "tfdTensorFieldInput.h"
 
 #include "DegeneratePoints.h"
 #include "RegionBoundaries.h"
+#include "SurfaceDegeneratePoints.h"
 
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkInformationVector.h"
 #include "vtkSMPThreadLocal.h"
@@ -18,6 +21,7 @@
 tfdTopologyAlgorithm::tfdTopologyAlgorithm(const char* optionalType)
   : OptionalType(optionalType)
   , Input(new tfd::TensorFieldInput)
+  , SurfaceInput(new tfd::SurfaceFieldInput)
 {
   this->SetNumberOfInputPorts(optionalType ? 2 : 1);
   this->SetInputArrayToProcess(
@@ -34,6 +38,19 @@ int tfdTopologyAlgorithm::FillInputPortInformation(int port, vtkInformation* inf
 
 bool tfdTopologyAlgorithm::ReadField(vtkInformationVector** inputVector)
 {
+  vtkDataSet* given = vtkDataSet::GetData(inputVector[0], 0);
+  this->SurfaceRead = tfd::IsSurface(given);
+  if (this->SurfaceRead)
+  {
+    const std::string why = tfd::ReadSurfaceFieldInput(vtkPolyData::SafeDownCast(given),
+      this->GetInputArrayToProcess(0, inputVector), *this->SurfaceInput);
+    if (!why.empty())
+    {
+      vtkErrorMacro(<< why);
+      return false;
+    }
+    return true;
+  }
   const std::string why = tfd::ReadTensorFieldInput(vtkDataSet::GetData(inputVector[0], 0),
     this->GetInputArrayToProcess(0, inputVector), *this->Input);
   if (!why.empty())
@@ -59,6 +76,22 @@ bool tfdTopologyAlgorithm::ReadField(vtkInformationVector** inputVector)
 const tfd::TensorFieldInput& tfdTopologyAlgorithm::Field() const
 {
   return *this->Input;
+}
+
+const tfd::SurfaceFieldInput& tfdTopologyAlgorithm::Surface() const
+{
+  return *this->SurfaceInput;
+}
+
+bool tfdTopologyAlgorithm::FindSurfaceDegeneratePoints(
+  std::vector<tfd::SurfaceDegeneratePoint>& points)
+{
+  tfd::DegeneratePointOptions options;
+  options.merge = this->MergeClusters;
+  options.mergeRadius = this->MergeRadius;
+  points = tfd::FindSurfaceDegeneratePoints(
+    *this->SurfaceInput->transport, this->SurfaceInput->field, options);
+  return !this->GetAbortExecute();
 }
 
 bool tfdTopologyAlgorithm::FindDegeneratePoints(std::vector<tfd::DegeneratePoint>& points)

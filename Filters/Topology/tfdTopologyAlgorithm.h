@@ -11,6 +11,9 @@
  *
  * The degenerate points (paper 1, sections II and VI-A; docs/topology.md) are found triangle by
  * triangle in parallel, then clustered with MergeClusters and MergeRadius.
+ * A vtkPolyData in 3D (points not all at one z) is a surface field (docs/arrays.md): world-space
+ * tangent tensors, read into vertex frames and analysed on the surface's triangles through the
+ * discrete connection (paper 1, section VII).
  */
 #ifndef tfdTopologyAlgorithm_h
 #define tfdTopologyAlgorithm_h
@@ -24,6 +27,8 @@
 namespace tfd
 {
 struct DegeneratePoint;
+struct SurfaceDegeneratePoint;
+struct SurfaceFieldInput;
 struct TensorFieldInput;
 }
 
@@ -79,6 +84,12 @@ protected:
   /// where the filter was told to abort.
   bool FindDegeneratePoints(std::vector<tfd::DegeneratePoint>& points);
 
+  /// True when the field read last is a surface's: Surface() holds it then, Field() does not.
+  bool OnSurface() const { return this->SurfaceRead; }
+  const tfd::SurfaceFieldInput& Surface() const;
+  /// The surface field's degenerate points with MergeClusters and MergeRadius.
+  bool FindSurfaceDegeneratePoints(std::vector<tfd::SurfaceDegeneratePoint>& points);
+
   bool MergeClusters = true;
   double MergeRadius = 3.0;
   bool SkipRegionBoundaries = true;
@@ -89,6 +100,8 @@ private:
 
   const char* OptionalType;
   std::unique_ptr<tfd::TensorFieldInput> Input;
+  std::unique_ptr<tfd::SurfaceFieldInput> SurfaceInput;
+  bool SurfaceRead = false;
   std::vector<int> Regions; ///< the field's RegionId per point, or empty
 };
 

@@ -5,6 +5,7 @@
 
 #include "DegeneratePoints.h"
 
+#include <array>
 #include <vector>
 
 namespace tfd
@@ -16,6 +17,7 @@ struct DesignedCentre
   double x = 0.0, y = 0.0;
   double index = 0.0;
   int element = -1; ///< its place in the design's list of elements
+  double z = 0.0;   ///< on a surface
 };
 
 /// For every point, the element whose centre it is, or -1 for a point the design induced: each
@@ -25,6 +27,10 @@ struct DesignedCentre
 std::vector<int> DesignedElements(
   const std::vector<DegeneratePoint>& points, const std::vector<DesignedCentre>& centres,
   double radius);
+
+/// The same for points anywhere in 3D (on a surface): each point's x, y, z and tensor index.
+std::vector<int> DesignedElements(const std::vector<std::array<double, 4>>& points,
+  const std::vector<DesignedCentre>& centres, double radius);
 
 } // namespace tfd
 
