@@ -153,6 +153,38 @@ inline tfd::TriangleSoup FlatSheet(int n, const std::array<double, 9>& R, const 
   return soup;
 }
 
+/// The rotation Rz(az) Ry(ay) Rx(ax), row major.
+inline std::array<double, 9> Rotation(double ax, double ay, double az)
+{
+  const double cx = std::cos(ax), sx = std::sin(ax), cy = std::cos(ay), sy = std::sin(ay),
+               cz = std::cos(az), sz = std::sin(az);
+  return { cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx, sz * cy, sz * sy * sx + cz * cx,
+    sz * sy * cx - cz * sx, -sy, cy * sx, cy * cx };
+}
+
+/// The soup moved: each point p to s (R p) + shift.
+inline tfd::TriangleSoup Moved(tfd::TriangleSoup soup, const std::array<double, 9>& R,
+  const std::array<double, 3>& shift, double s = 1.0)
+{
+  for (std::size_t i = 0; i < soup.xyz.size(); i += 3)
+  {
+    const double p[3] = { soup.xyz[i], soup.xyz[i + 1], soup.xyz[i + 2] };
+    for (int r = 0; r < 3; ++r)
+    {
+      soup.xyz[i + r] = s * (R[3 * r] * p[0] + R[3 * r + 1] * p[1] + R[3 * r + 2] * p[2]) + shift[r];
+    }
+  }
+  return soup;
+}
+
+/// The ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1 from an icosphere turned by R first, so that
+/// the mesh shares none of the ellipsoid's symmetries.
+inline tfd::TriangleSoup TurnedEllipsoid(int levels, double a, double b, double c, const std::array<double, 9>& R)
+{
+  const std::array<double, 3> none = { 0.0, 0.0, 0.0 };
+  return Moved(Moved(Icosphere(levels), R, none), { a, 0.0, 0.0, 0.0, b, 0.0, 0.0, 0.0, c }, none);
+}
+
 inline tfd::SurfaceMesh Build(const tfd::TriangleSoup& soup)
 {
   return tfd::SurfaceMesh::FromTriangles(soup.xyz, soup.triangles);

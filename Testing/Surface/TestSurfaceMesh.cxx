@@ -10,6 +10,7 @@
 #include <complex>
 
 using tfd::SurfaceMesh;
+using tfdtest::Rotation;
 using tfdtest::SurfacePi;
 
 namespace
@@ -35,15 +36,6 @@ std::string ErrorOf(const tfd::TriangleSoup& soup)
     return e.what();
   }
   return "";
-}
-
-std::array<double, 9> Rotation(double ax, double ay, double az)
-{
-  const double cx = std::cos(ax), sx = std::sin(ax), cy = std::cos(ay), sy = std::sin(ay),
-               cz = std::cos(az), sz = std::sin(az);
-  // Rz * Ry * Rx
-  return { cz * cy, cz * sy * sx - sz * cx, cz * sy * cx + sz * sx, sz * cy, sz * sy * sx + cz * cx,
-    sz * sy * cx - cz * sx, -sy, cy * sx, cy * cx };
 }
 } // namespace
 
