@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
@@ -14,7 +15,6 @@ namespace
 {
 using Id = SurfaceMesh::Id;
 using Vec3 = Eigen::Vector3d;
-constexpr double HalfPi = 1.57079632679489661923;
 
 Vec3 AsVec3(const SurfaceMesh::Vector& v)
 {
@@ -33,12 +33,18 @@ struct FaceForm
 
 // Meyer, Desbrun, Schroeder and Barr's mixed area of each corner: the Voronoi region of the
 // corner inside the triangle where no angle is obtuse, else half the triangle for the obtuse
-// corner and a quarter for the two others.
-void CornerAreas(const SurfaceMesh& mesh, Id t, const Vec3 edges[3], double area, double weight[3])
+// corner and a quarter for the two others. edges[k] runs from corner k to corner k + 1.
+void CornerAreas(const Vec3 edges[3], double area, double weight[3])
 {
+  // The cosine's sign and the cotangent of the angle at each corner, from its two edges.
+  double dot[3];
   for (int k = 0; k < 3; ++k)
   {
-    if (mesh.CornerAngle(t, k) > HalfPi)
+    dot[k] = -edges[k].dot(edges[(k + 2) % 3]);
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    if (dot[k] < 0.0)
     {
       for (int c = 0; c < 3; ++c)
       {
@@ -47,14 +53,13 @@ void CornerAreas(const SurfaceMesh& mesh, Id t, const Vec3 edges[3], double area
       return;
     }
   }
+  // cot = cos / sin = dot / |cross| = dot / (2 area). Corner k's edges are edge k (opposite
+  // corner k + 2) and edge k + 2 (opposite corner k + 1); each adds |e|^2 cot(opposite) / 8.
   for (int k = 0; k < 3; ++k)
   {
-    // Corner k's edges are edge k (to k + 1, opposite corner k + 2) and edge k + 2 (from k + 2,
-    // opposite corner k + 1); each contributes |e|^2 cot(opposite angle) / 8.
     const int next = (k + 1) % 3, last = (k + 2) % 3;
-    weight[k] = 0.125 *
-      (edges[k].squaredNorm() / std::tan(mesh.CornerAngle(t, last)) +
-        edges[last].squaredNorm() / std::tan(mesh.CornerAngle(t, next)));
+    weight[k] = (edges[k].squaredNorm() * dot[last] + edges[last].squaredNorm() * dot[next]) /
+      (16.0 * area);
   }
 }
 
@@ -92,7 +97,7 @@ FaceForm FitFace(const SurfaceMesh& mesh, Id t)
   const Vec3 form = normal.ldlt().solve(rhs);
   f.w = { 0.5 * (form[0] - form[2]), form[1] };
   f.mu = 0.5 * (form[0] + form[2]);
-  CornerAreas(mesh, t, edges, mesh.TriangleArea(t), f.weight);
+  CornerAreas(edges, 0.5 * edges[0].cross(edges[1]).norm(), f.weight);
   return f;
 }
 
@@ -109,7 +114,8 @@ std::complex<double> FrameTurn(const Vec3& np, const Vec3& xp, const FaceForm& f
     x = c * xp + axis.cross(xp) + axis * (axis.dot(xp) / (1.0 + c));
   }
   const std::complex<double> z(x.dot(f.t), x.dot(f.b));
-  const double length = std::abs(z);
+  // sqrt(norm) rather than abs: hypot's care for extreme magnitudes costs more than the rest.
+  const double length = std::sqrt(std::norm(z));
   return length > 0.0 ? z / length : std::complex<double>(1.0, 0.0);
 }
 } // namespace
@@ -117,16 +123,43 @@ std::complex<double> FrameTurn(const Vec3& np, const Vec3& xp, const FaceForm& f
 CurvatureTensorField CurvatureTensor(const SurfaceMesh& mesh)
 {
   const Id nt = mesh.NumberOfTriangles(), np = mesh.NumberOfPoints();
-  std::vector<FaceForm> faces(static_cast<std::size_t>(nt));
+  // Each corner's share of its vertex's average: the triangle's form turned into the vertex's
+  // frame, times the corner's area, and the area. Computed triangle by triangle (the triangle's
+  // data at hand, the vertices' reads independent of each other), then summed per vertex in
+  // corner order, so the sums do not depend on how the threads split the work.
+  struct Share
+  {
+    std::complex<double> w;
+    double mu, weight;
+  };
+  std::vector<Share> shares(static_cast<std::size_t>(3 * nt));
   ParallelFor(
     0, nt,
     [&](Id first, Id last) {
       for (Id t = first; t < last; ++t)
       {
-        faces[t] = FitFace(mesh, t);
+        const FaceForm f = FitFace(mesh, t);
+        const auto corners = mesh.Triangle(t);
+        for (int k = 0; k < 3; ++k)
+        {
+          const Id p = corners[k];
+          // A tensor at angle theta from the face's t is at theta - phi from the vertex's x.
+          const std::complex<double> turn =
+            std::conj(FrameTurn(AsVec3(mesh.VertexNormal(p)), AsVec3(mesh.FrameX(p)), f));
+          shares[3 * t + k] = { f.weight[k] * f.w * turn * turn, f.weight[k] * f.mu, f.weight[k] };
+        }
       }
     },
     1024);
+  std::vector<Share> sums(static_cast<std::size_t>(np), Share{ { 0.0, 0.0 }, 0.0, 0.0 });
+  const auto& corners = mesh.Connectivity();
+  for (std::size_t c = 0; c < shares.size(); ++c)
+  {
+    Share& sum = sums[corners[c]];
+    sum.w += shares[c].w;
+    sum.mu += shares[c].mu;
+    sum.weight += shares[c].weight;
+  }
 
   CurvatureTensorField out;
   out.tensor.u.resize(static_cast<std::size_t>(np));
@@ -141,44 +174,26 @@ CurvatureTensorField CurvatureTensor(const SurfaceMesh& mesh)
     [&](Id first, Id last) {
       for (Id p = first; p < last; ++p)
       {
-        const Vec3 n = AsVec3(mesh.VertexNormal(p)), x = AsVec3(mesh.FrameX(p));
-        std::complex<double> w(0.0, 0.0);
-        double mu = 0.0, total = 0.0;
-        // Around p's fan counterclockwise (SurfaceMesh::BuildFans' order), to its end on a
-        // boundary or back to the first triangle.
-        Id t = mesh.VertexTriangle(p);
-        int k = mesh.VertexCorner(p);
-        const Id start = t;
-        do
-        {
-          const FaceForm& f = faces[t];
-          // A tensor at angle theta from the face's t is at theta - phi from the vertex's x.
-          const std::complex<double> turn = std::conj(FrameTurn(n, x, f));
-          w += f.weight[k] * f.w * turn * turn;
-          mu += f.weight[k] * f.mu;
-          total += f.weight[k];
-          const int previous = (k + 2) % 3;
-          const Id next = mesh.Neighbor(t, previous);
-          if (next < 0)
-          {
-            break;
-          }
-          k = mesh.NeighborEdge(t, previous);
-          t = next;
-        } while (t != start);
-        w /= total;
-        mu /= total;
-        const double theta = 0.5 * std::arg(w);
+        const std::complex<double> w = sums[p].w / sums[p].weight;
+        const double mu = sums[p].mu / sums[p].weight;
+        // The major direction at half the deviator's angle: cos and sin of it by the half-angle
+        // formulas, so no trigonometry (x and y as in SurfaceMesh::Direction).
+        const double rho = std::sqrt(std::norm(w));
+        const double c2 = rho > 0.0 ? w.real() / rho : 1.0;
+        const double c = std::sqrt(std::max(0.0, 0.5 * (1.0 + c2))),
+                     s = std::copysign(std::sqrt(std::max(0.0, 0.5 * (1.0 - c2))), w.imag());
+        const Vec3 x = AsVec3(mesh.FrameX(p)), y = AsVec3(mesh.VertexNormal(p)).cross(x);
+        const Vec3 major = c * x + s * y, minor = c * y - s * x;
         out.tensor.u[p] = w.real();
         out.tensor.v[p] = w.imag();
         out.tensor.mu[p] = mu;
-        out.k1[p] = mu + std::abs(w);
-        out.k2[p] = mu - std::abs(w);
-        out.major[p] = mesh.Direction(p, theta);
-        out.minor[p] = mesh.Direction(p, theta + HalfPi);
+        out.k1[p] = mu + rho;
+        out.k2[p] = mu - rho;
+        out.major[p] = { major[0], major[1], major[2] };
+        out.minor[p] = { minor[0], minor[1], minor[2] };
       }
     },
-    256);
+    1024);
   return out;
 }
 
