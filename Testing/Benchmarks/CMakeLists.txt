@@ -47,3 +47,15 @@ target_link_libraries(tfdBenchFieldFiles PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
 target_compile_definitions(tfdBenchFieldFiles PRIVATE
   "TFD_DEFAULT_DESIGN=\"${PROJECT_SOURCE_DIR}/Data/Designs/default.json\"")
+
+# The curvature tensor against CGAL's jet fitting (header-only CGAL; skipped without it), on the
+# bunny of CGAL's data set as the tests' build extracts it.
+find_package(CGAL QUIET)
+if (CGAL_FOUND)
+  add_executable(tfdBenchCurvature BenchCurvature.cxx RatioReporter.cxx)
+  target_include_directories(tfdBenchCurvature PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Surface")
+  target_link_libraries(tfdBenchCurvature PRIVATE
+    TFD::Core Eigen3::Eigen CGAL::CGAL benchmark::benchmark)
+  target_compile_definitions(tfdBenchCurvature PRIVATE
+    "TFD_BENCH_BUNNY=\"${PROJECT_BINARY_DIR}/Testing/meshes/data/meshes/bunny00.off\"")
+endif ()

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Builds and runs TFD's benchmarks; the figures in docs/benchmarks.md come from this command.
 #   Testing/Benchmarks/run.sh [extra Google Benchmark flags, e.g. --benchmark_filter=1024]
-# runs the field-evaluation, topology, editing, stroke-field, stroke-segmentation, library and
-# IBFV benchmarks, each ending with its peer/ours table, then the whole tfd field and tfd topology
-# processes against their maths (field_files.py: a few minutes, about 3 GB in a temporary
-# directory at a time; TFD_BEFORE=path/to/an/older/tfd times that build beside them).
+# runs the field-evaluation, topology, editing, stroke-field, stroke-segmentation, library,
+# curvature (where CMake found CGAL) and IBFV benchmarks, each ending with its peer/ours table,
+# then the whole tfd field and tfd topology processes against their maths (field_files.py: a
+# few minutes, about 3 GB in a temporary directory at a time; TFD_BEFORE=path/to/an/older/tfd
+# times that build beside them).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
@@ -15,6 +16,11 @@ for program in tfdBenchFieldEvaluation tfdBenchTopology tfdBenchEditing tfdBench
   tfdBenchStrokeSegmentation tfdBenchLibraries; do
   "$root/build/bin/$program" "$@"
 done
+# The curvature tensor's peer is CGAL's (header-only): built only where CMake found CGAL.
+if cmake --build "$root/build" --target help | grep -q tfdBenchCurvature; then
+  cmake --build "$root/build" -j 2 --target tfdBenchCurvature
+  "$root/build/bin/tfdBenchCurvature" "$@"
+fi
 # The IBFV mapper renders: through Xvfb where there is no display.
 if [ -n "${DISPLAY:-}" ]; then
   "$root/build/bin/tfdBenchIBFV" "$@"
