@@ -26,7 +26,7 @@ namespace tfdtest
 
 struct JetCurvatures
 {
-  std::vector<double> k1, k2; ///< k1 >= k2, tfd's sign
+  std::vector<double> k1, k2;                  ///< k1 >= k2, tfd's sign
   std::vector<tfd::SurfaceMesh::Vector> major; ///< unit direction of k1
 };
 
@@ -51,7 +51,8 @@ inline VertexAdjacency Adjacency(const tfd::SurfaceMesh& mesh)
   {
     count[p + 1] += count[p];
   }
-  std::vector<std::int64_t> all(static_cast<std::size_t>(count[np])), fill(count.begin(), count.end() - 1);
+  std::vector<std::int64_t> all(static_cast<std::size_t>(count[np])),
+    fill(count.begin(), count.end() - 1);
   for (std::size_t c = 0; c < tri.size(); ++c)
   {
     const std::size_t base = c - c % 3;
@@ -138,7 +139,8 @@ inline tfd::SurfaceField JetField(const tfd::SurfaceMesh& mesh, const JetCurvatu
       {
         // k1 d d^T + k2 (I - n n^T - d d^T): the tangent part, whichever way d2 points.
         const double n = mesh.VertexNormal(p)[r] * mesh.VertexNormal(p)[c];
-        T[3 * r + c] = jet.k1[p] * d[r] * d[c] + jet.k2[p] * ((r == c ? 1.0 : 0.0) - n - d[r] * d[c]);
+        T[3 * r + c] =
+          jet.k1[p] * d[r] * d[c] + jet.k2[p] * ((r == c ? 1.0 : 0.0) - n - d[r] * d[c]);
       }
     }
     const auto w = mesh.ToFrame(p, T);

@@ -171,7 +171,8 @@ inline tfd::TriangleSoup Moved(tfd::TriangleSoup soup, const std::array<double, 
     const double p[3] = { soup.xyz[i], soup.xyz[i + 1], soup.xyz[i + 2] };
     for (int r = 0; r < 3; ++r)
     {
-      soup.xyz[i + r] = s * (R[3 * r] * p[0] + R[3 * r + 1] * p[1] + R[3 * r + 2] * p[2]) + shift[r];
+      soup.xyz[i + r] =
+        s * (R[3 * r] * p[0] + R[3 * r + 1] * p[1] + R[3 * r + 2] * p[2]) + shift[r];
     }
   }
   return soup;
@@ -179,7 +180,8 @@ inline tfd::TriangleSoup Moved(tfd::TriangleSoup soup, const std::array<double, 
 
 /// The ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1 from an icosphere turned by R first, so that
 /// the mesh shares none of the ellipsoid's symmetries.
-inline tfd::TriangleSoup TurnedEllipsoid(int levels, double a, double b, double c, const std::array<double, 9>& R)
+inline tfd::TriangleSoup TurnedEllipsoid(
+  int levels, double a, double b, double c, const std::array<double, 9>& R)
 {
   const std::array<double, 3> none = { 0.0, 0.0, 0.0 };
   return Moved(Moved(Icosphere(levels), R, none), { a, 0.0, 0.0, 0.0, b, 0.0, 0.0, 0.0, c }, none);

@@ -69,7 +69,8 @@ double ExpectFourUmbilics(const SurfaceMesh& m, const tfd::SurfaceField& field)
   {
     EXPECT_EQ(u.index, 0.5);
   }
-  const auto exact = tfdtest::EllipsoidUmbilics(EllipsoidAxes[0], EllipsoidAxes[1], EllipsoidAxes[2]);
+  const auto exact =
+    tfdtest::EllipsoidUmbilics(EllipsoidAxes[0], EllipsoidAxes[1], EllipsoidAxes[2]);
   double worst = 0.0;
   for (double e : tfdtest::UmbilicErrors(found, exact))
   {
@@ -124,7 +125,8 @@ TEST(CurvatureTensor, CylinderBendsAlongItsCirclesNotItsAxis)
     const auto c = tfd::CurvatureTensor(m);
     for (SurfaceMesh::Id p = 0; p < m.NumberOfPoints(); ++p)
     {
-      const auto around = inward ? c.minor[p] : c.major[p], along = inward ? c.major[p] : c.minor[p];
+      const auto around = inward ? c.minor[p] : c.major[p],
+                 along = inward ? c.major[p] : c.minor[p];
       EXPECT_NEAR(c.k1[p], inward ? 0.0 : 2.0, 1e-6);
       EXPECT_NEAR(c.k2[p], inward ? -2.0 : 0.0, 1e-6);
       EXPECT_NEAR(c.tensor.mu[p], inward ? -1.0 : 1.0, 1e-6);
@@ -184,7 +186,8 @@ TEST(CurvatureTensor, TriaxialEllipsoidHasFourUmbilicsOfIndexHalf)
   // (Umbilics.h) until topology on surfaces takes this over.
   const SurfaceMesh m = tfdtest::Build(UmbilicEllipsoid());
   const double worst = ExpectFourUmbilics(m, tfd::CurvatureTensor(m).tensor);
-  RecordProperty("worst_umbilic_error_in_edge_lengths", std::to_string(worst / m.TypicalEdgeLength()));
+  RecordProperty(
+    "worst_umbilic_error_in_edge_lengths", std::to_string(worst / m.TypicalEdgeLength()));
 }
 
 TEST(CurvatureTensor, RigidMotionsTurnTheTensorsAndNothingElse)
@@ -195,12 +198,14 @@ TEST(CurvatureTensor, RigidMotionsTurnTheTensorsAndNothingElse)
   const auto soup = tfdtest::Ellipsoid(4, 1.0, 0.8, 0.6);
   const auto R = tfdtest::Rotation(2.0, -0.6, 0.9);
   const double s = 2.5;
-  const SurfaceMesh m = tfdtest::Build(soup), turned = tfdtest::Build(tfdtest::Moved(soup, R, { 3.0, -1.0, 0.5 })),
+  const SurfaceMesh m = tfdtest::Build(soup),
+                    turned = tfdtest::Build(tfdtest::Moved(soup, R, { 3.0, -1.0, 0.5 })),
                     scaled = tfdtest::Build(tfdtest::Moved(soup, R, { 0.0, 0.0, 0.0 }, s));
-  const auto c = tfd::CurvatureTensor(m), ct = tfd::CurvatureTensor(turned), cs = tfd::CurvatureTensor(scaled);
+  const auto c = tfd::CurvatureTensor(m), ct = tfd::CurvatureTensor(turned),
+             cs = tfd::CurvatureTensor(scaled);
   const auto turn = [&R](const SurfaceMesh::Vector& d) {
-    return SurfaceMesh::Vector{ R[0] * d[0] + R[1] * d[1] + R[2] * d[2], R[3] * d[0] + R[4] * d[1] + R[5] * d[2],
-      R[6] * d[0] + R[7] * d[1] + R[8] * d[2] };
+    return SurfaceMesh::Vector{ R[0] * d[0] + R[1] * d[1] + R[2] * d[2],
+      R[3] * d[0] + R[4] * d[1] + R[5] * d[2], R[6] * d[0] + R[7] * d[1] + R[8] * d[2] };
   };
   int compared = 0;
   for (SurfaceMesh::Id p = 0; p < m.NumberOfPoints(); ++p)
@@ -277,7 +282,8 @@ TEST(CurvatureTensor, AgreesWithCgalsJetFitting)
 {
   // The ellipsoid (level 4, 2562 vertices): measured 0.8% and 0.3%, 0.17 degrees. A sign
   // mistake gives differences near 2, swapped directions angles near 90 degrees.
-  const Agreement smooth = CompareWithJetFitting(tfdtest::Build(tfdtest::Ellipsoid(4, 1.0, 0.8, 0.6)));
+  const Agreement smooth =
+    CompareWithJetFitting(tfdtest::Build(tfdtest::Ellipsoid(4, 1.0, 0.8, 0.6)));
   EXPECT_LT(smooth.k1, 0.02);
   EXPECT_LT(smooth.k2, 0.02);
   EXPECT_LT(smooth.angle, 1.0);

@@ -27,15 +27,17 @@ namespace tfdtest
 struct Umbilic
 {
   tfd::SurfaceMesh::Vector position; ///< the mean of its triangles' zeros
-  double index = 0.0; ///< tensor index: +-1/2, +-1, ...
+  double index = 0.0;                ///< tensor index: +-1/2, +-1, ...
 };
 
 inline double Distance(const tfd::SurfaceMesh::Vector& a, const tfd::SurfaceMesh::Vector& b)
 {
-  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+  return std::sqrt(
+    (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-inline int TriangleWinding(const tfd::SurfaceMesh& mesh, const tfd::SurfaceField& field, std::int64_t t)
+inline int TriangleWinding(
+  const tfd::SurfaceMesh& mesh, const tfd::SurfaceField& field, std::int64_t t)
 {
   const auto v = mesh.Triangle(t);
   double turn = 2.0 * mesh.Curvature(t);
@@ -54,7 +56,9 @@ inline tfd::SurfaceMesh::Vector ZeroInTriangle(
   const tfd::SurfaceMesh& mesh, const tfd::SurfaceField& field, std::int64_t t)
 {
   const auto v = mesh.Triangle(t);
-  const auto at = [&](int k) { return std::complex<double>(field.u[v[k]], field.v[v[k]]); };
+  const auto at = [&](int k) {
+    return std::complex<double>(field.u[v[k]], field.v[v[k]]);
+  };
   // Edge 0 runs from corner 0 to 1 and edge 2 from corner 2 to 0.
   const std::complex<double> w0 = at(0),
                              d1 = tfd::SurfaceMesh::Transport(at(1), -mesh.Connection(t, 0)) - w0,

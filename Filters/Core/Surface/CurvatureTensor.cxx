@@ -58,8 +58,8 @@ void CornerAreas(const Vec3 edges[3], double area, double weight[3])
   for (int k = 0; k < 3; ++k)
   {
     const int next = (k + 1) % 3, last = (k + 2) % 3;
-    weight[k] = (edges[k].squaredNorm() * dot[last] + edges[last].squaredNorm() * dot[next]) /
-      (16.0 * area);
+    weight[k] =
+      (edges[k].squaredNorm() * dot[last] + edges[last].squaredNorm() * dot[next]) / (16.0 * area);
   }
 }
 
