@@ -37,7 +37,8 @@ find_package(CGAL QUIET)
 add_executable(tfdSurfaceTests
   Surface/TestSurfaceMesh.cxx
   Surface/TestSurfaceDegeneratePoints.cxx
-  Surface/TestSurfaceTracing.cxx)
+  Surface/TestSurfaceTracing.cxx
+  Surface/TestCurvatureTensor.cxx)
 target_include_directories(tfdSurfaceTests PRIVATE Surface Core)
 target_link_libraries(tfdSurfaceTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main)
 if (CGAL_FOUND)

@@ -107,10 +107,12 @@ tfd_core_subject(Surface
     Surface/SurfaceShapes.cxx
     Surface/SurfaceTransport.cxx Surface/SurfaceDegeneratePoints.cxx
     Surface/SurfaceTracing.cxx
+    Surface/CurvatureTensor.cxx
   HEADERS OffFile.h SurfaceField.h SurfaceMesh.h
     SurfaceShapes.h
     SurfaceTransport.h SurfaceDegeneratePoints.h
     SurfaceTracing.h
+    CurvatureTensor.h
   PUBLIC_LINK tfdCoreTopology tfdCoreDesign)
 
 # TFD::Core: every subject at once, for consumers that want the whole core.
