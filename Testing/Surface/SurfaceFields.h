@@ -117,20 +117,6 @@ inline std::array<double, 3> Apply(const Matrix3& R, const std::array<double, 3>
   return y;
 }
 
-/// The soup moved by x -> R x + shift.
-inline tfd::TriangleSoup Moved(
-  tfd::TriangleSoup soup, const Matrix3& R, const std::array<double, 3>& shift)
-{
-  for (std::size_t i = 0; i < soup.xyz.size(); i += 3)
-  {
-    const auto y = Apply(R, { soup.xyz[i], soup.xyz[i + 1], soup.xyz[i + 2] }, shift);
-    soup.xyz[i] = y[0];
-    soup.xyz[i + 1] = y[1];
-    soup.xyz[i + 2] = y[2];
-  }
-  return soup;
-}
-
 /// The ambient field seen through the motion: T'(R x + s) = R T(x) R^T (its terms turned).
 inline AmbientField Moved(AmbientField field, const Matrix3& R, const std::array<double, 3>& shift)
 {
