@@ -83,9 +83,9 @@ ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 xvfb-run -a ctest --output-on-failu
 
 echo "== core tests under ThreadSanitizer"
 configure "$root/build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTFD_SIMD=OFF \
-  -DTFD_SANITIZE=thread -DTFD_WRAP_PYTHON=OFF -DTFD_BUILD_BENCHMARKS=OFF -- tfdCoreTests
+  -DTFD_SANITIZE=thread -DTFD_WRAP_PYTHON=OFF -DTFD_BUILD_BENCHMARKS=OFF -- tfdCoreTests tfdSurfaceTests
 cd "$root/build-tsan"
-TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ctest --output-on-failure -j "$jobs" -L core
+TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ctest --output-on-failure -j "$jobs" -L "^(core|surface)$"
 
 # The fuzz targets, built with clang and libFuzzer, on their seeds and kept regressions
 # (Utilities/fuzz.sh without --replay fuzzes; see docs/internals/fuzzing.md).

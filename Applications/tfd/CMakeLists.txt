@@ -1,6 +1,7 @@
 add_executable(tfd
   tfd.cxx
   CommandLine.cxx
+  CurvatureCommand.cxx
   DemoCommand.cxx
   EditCommand.cxx
   FieldCommand.cxx

@@ -8,6 +8,7 @@
 
 namespace tfdcli
 {
+int Curvature(const std::vector<std::string>& args);
 int Demo(const std::vector<std::string>& args);
 int Edit(const std::vector<std::string>& args);
 int EdgeField(const std::vector<std::string>& args);

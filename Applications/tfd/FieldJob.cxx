@@ -3,10 +3,13 @@
 #include "FieldIO.h"
 
 #include "Design.h"
+#include "Error.h"
 #include "tfdDesign.h"
 #include "tfdDesignField.h"
 #include "tfdDegeneratePoints.h"
+#include "tfdHyperstreamlines.h"
 #include "tfdSeparatrices.h"
+#include "tfdSurfaceFieldIO.h"
 #include "tfdTensorArrays.h"
 
 #include "vtkDataArray.h"
@@ -17,6 +20,7 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 
+#include <cmath>
 #include <map>
 #include <ostream>
 
@@ -82,6 +86,18 @@ void PrintSummary(std::ostream& os, const tfd::Design& design, vtkDataSet* field
 FieldTopology ComputeTopology(vtkDataSet* field, bool merge, bool separatrices)
 {
   FieldTopology t;
+  if (tfd::IsSurface(field))
+  {
+    tfd::SurfaceMesh mesh;
+    const std::string why = tfd::ReadSurfaceMesh(vtkPolyData::SafeDownCast(field), mesh);
+    if (!why.empty())
+    {
+      throw tfd::Error("not a surface TFD can use: " + why);
+    }
+    t.surface = true;
+    t.euler = mesh.EulerCharacteristic();
+    t.boundaryLoops = mesh.NumberOfBoundaryLoops();
+  }
   vtkNew<tfdDegeneratePoints> points;
   points->SetInputData(field);
   points->SetMergeClusters(merge);
@@ -97,6 +113,21 @@ FieldTopology ComputeTopology(vtkDataSet* field, bool merge, bool separatrices)
   UpdateOrThrow(lines, "cannot trace the separatrices");
   t.separatrices = lines->GetOutput();
   return t;
+}
+
+vtkSmartPointer<vtkPolyData> FieldLines(vtkPolyData* surfaceField, bool minor)
+{
+  vtkNew<tfdHyperstreamlines> lines;
+  lines->SetInputData(surfaceField);
+  lines->SetSeedingToEvenlySpaced();
+  lines->SetFamily(minor ? 1 : 0);
+  double b[6];
+  surfaceField->GetBounds(b);
+  lines->SetSeparation(
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4])) /
+    40.0);
+  UpdateOrThrow(lines, "cannot trace the field lines");
+  return lines->GetOutput();
 }
 
 void PrintTopologySummary(std::ostream& os, const FieldTopology& topology)
@@ -119,6 +150,19 @@ void PrintTopologySummary(std::ostream& os, const FieldTopology& topology)
     sep = ", ";
   }
   os << " (index sum " << (sum > 0 ? "+" : "") << sum << ")\n";
+  if (topology.surface)
+  {
+    os << "  surface     Euler characteristic " << topology.euler;
+    if (topology.boundaryLoops == 0)
+    {
+      os << ", closed: the indices sum to it";
+    }
+    else
+    {
+      os << ", " << topology.boundaryLoops << " boundary loop" << (topology.boundaryLoops > 1 ? "s" : "");
+    }
+    os << "\n";
+  }
   vtkDataArray* element = p->GetPointData()->GetArray(tfd::arrays::ElementId);
   vtkIdType designed = 0;
   for (vtkIdType k = 0; element && k < p->GetNumberOfPoints(); ++k)

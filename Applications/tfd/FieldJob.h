@@ -31,11 +31,18 @@ struct FieldTopology
 {
   vtkSmartPointer<vtkPolyData> points;
   vtkSmartPointer<vtkPolyData> separatrices;
+  /// A surface field's Euler characteristic and boundary loops (surface false for the plane).
+  bool surface = false;
+  int euler = 0, boundaryLoops = 0;
 };
 
 /// Computes the topology (points, merged or not, and, when `separatrices`, their separatrices;
 /// otherwise those stay null); throws tfd::Error with the filters' reason.
 FieldTopology ComputeTopology(vtkDataSet* field, bool merge, bool separatrices = true);
+
+/// Evenly spaced hyperstreamlines of a surface field (tfdHyperstreamlines), about 1/40 of the
+/// bounding box diagonal apart: what a surface picture draws the field with.
+vtkSmartPointer<vtkPolyData> FieldLines(vtkPolyData* surfaceField, bool minor);
 
 /// One line per point type ("2 center, 3 trisector, ...") with the index sum, and the number of
 /// separatrices where they were traced.

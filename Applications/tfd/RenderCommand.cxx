@@ -5,6 +5,7 @@
 #include "CommandLine.h"
 #include "FieldIO.h"
 #include "FieldJob.h"
+#include "tfdSurfaceFieldIO.h"
 #include "Picture.h"
 
 #include "Design.h"
@@ -95,10 +96,34 @@ int Render(const std::vector<std::string>& args)
   {
     field = ReadField(input);
   }
-  int pw = 0, ph = 0;
-  PictureSize(field, picture, pw, ph);
   const std::string output = cl.Value("--output");
   std::cout << "tfd render " << input << "\n";
+  if (tfd::IsSurface(field))
+  {
+    // A surface field: shaded, with its evenly spaced lines and its topology (IBFV on surfaces
+    // is still to come).
+    auto* surface = vtkPolyData::SafeDownCast(field);
+    const vtkSmartPointer<vtkPolyData> lines = FieldLines(surface, texture.minorField);
+    FieldTopology topology;
+    if (overlays)
+    {
+      topology = ComputeTopology(field, true);
+      picture.degeneratePoints = topology.points;
+      picture.separatrices = topology.separatrices;
+    }
+    picture.title = design ? design->name : std::string();
+    RenderSurfacePicture(surface, lines, output, picture);
+    if (overlays)
+    {
+      PrintTopologySummary(std::cout, topology);
+    }
+    std::cout << "  lines       " << lines->GetNumberOfLines() << " evenly spaced, "
+              << (texture.minorField ? "minor" : "major") << " field\n";
+    std::cout << "  wrote       " << output << "\n";
+    return 0;
+  }
+  int pw = 0, ph = 0;
+  PictureSize(field, picture, pw, ph);
   vtkSmartPointer<vtkImageData> image;
   if (cpu)
   {

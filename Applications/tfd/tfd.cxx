@@ -27,6 +27,7 @@ const Command Commands[] = {
   { "edit", tfdcli::Edit, "rotate, reflect, smooth a field file; cancel or move degenerate points" },
   { "strokes", tfdcli::Strokes, "design a field from strokes over an image (line singularities)" },
   { "edge-field", tfdcli::EdgeField, "the edge field of an image (paper 1's TIEF or VIEF)" },
+  { "curvature", tfdcli::Curvature, "the curvature tensor of a triangle surface, as a field" },
 };
 
 void PrintHelp(std::ostream& os)

@@ -1,4 +1,5 @@
 set(classes
+  tfdCurvatureTensor
   tfdOFFReader)
 
 vtk_module_add_module(TFD::FiltersSurface

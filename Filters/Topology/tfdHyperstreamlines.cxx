@@ -1,10 +1,13 @@
 #include "tfdHyperstreamlines.h"
 
 #include "tfdPolylineOutput.h"
+#include "tfdSurfaceFieldIO.h"
 #include "tfdTensorFieldInput.h"
 
 #include "DegeneratePoints.h"
 #include "Hyperstreamlines.h"
+#include "SurfaceDegeneratePoints.h"
+#include "SurfaceTracing.h"
 
 #include "vtkDataSet.h"
 #include "vtkInformationVector.h"
@@ -12,6 +15,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -39,12 +43,16 @@ int tfdHyperstreamlines::RequestData(
   {
     return 0;
   }
-  const tfd::TensorFieldInput& field = this->Field();
   if (this->Seeding == SEEDS && !seeds)
   {
     vtkErrorMacro(<< "no seed points: connect them to input 1, or SetSeedingToEvenlySpaced()");
     return 0;
   }
+  if (this->OnSurface())
+  {
+    return this->TraceOnSurface(seeds, output);
+  }
+  const tfd::TensorFieldInput& field = this->Field();
 
   std::vector<std::array<double, 2>> stops;
   if (this->StopAtDegeneratePoints)
@@ -117,6 +125,109 @@ int tfdHyperstreamlines::RequestData(
     {
       records.push_back({ &t.xy, -1, family, t.end, t.end });
     }
+  }
+  tfd::WritePolylines(records, true, output, &this->Scratch->arrays);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+int tfdHyperstreamlines::TraceOnSurface(vtkDataSet* seeds, vtkPolyData* output)
+{
+  const tfd::SurfaceFieldInput& surface = this->Surface();
+  const tfd::SurfaceMesh& mesh = *surface.mesh;
+  std::vector<tfd::SurfaceMesh::Vector> stopPoints;
+  std::vector<tfd::SurfaceMesh::Id> stopTriangles;
+  if (this->StopAtDegeneratePoints)
+  {
+    std::vector<tfd::SurfaceDegeneratePoint> points;
+    if (!this->FindSurfaceDegeneratePoints(points))
+    {
+      return 1;
+    }
+    for (const tfd::SurfaceDegeneratePoint& p : points)
+    {
+      stopPoints.push_back({ p.x, p.y, p.z });
+      stopTriangles.push_back(p.triangle);
+    }
+  }
+  const tfd::EigenFamily family =
+    this->Family == 0 ? tfd::EigenFamily::Major : tfd::EigenFamily::Minor;
+  tfd::TraceOptions options;
+  options.family = family;
+  options.stepSize = this->StepSize;
+  options.maximumLength = this->MaximumLength;
+  const double edge = mesh.TypicalEdgeLength();
+  const tfd::SurfaceStops stops(
+    std::move(stopPoints), std::move(stopTriangles), std::max(options.stopRadius * edge, 1e-300));
+  const tfd::SurfaceEigenvectors eigen(*surface.transport, surface.field);
+
+  std::vector<tfd::SurfaceTrace> traces;
+  std::vector<std::array<tfd::Termination, 2>> ends;
+  std::vector<std::vector<double>> joined;
+  if (this->Seeding == SEEDS)
+  {
+    // Each seed starts in a triangle of its nearest vertex, at the seed's projection there;
+    // the line goes both ways from it.
+    const vtkIdType n = seeds->GetNumberOfPoints();
+    joined.resize(n);
+    ends.resize(n);
+    for (vtkIdType k = 0; k < n && !this->GetAbortExecute(); ++k)
+    {
+      double x[3];
+      seeds->GetPoint(k, x);
+      const tfd::SurfaceMesh::Id vertex = mesh.NearestVertex({ x[0], x[1], x[2] });
+      const tfd::SurfaceMesh::Id t = mesh.VertexTriangle(vertex);
+      auto b = mesh.Barycentric(t, { x[0], x[1], x[2] });
+      for (double& c : b)
+      {
+        c = std::clamp(c, 0.0, 1.0);
+      }
+      const double sum = b[0] + b[1] + b[2];
+      for (double& c : b)
+      {
+        c /= sum;
+      }
+      const tfd::SurfaceLocation start = eigen.At(t, b);
+      double direction[2] = { 1.0, 0.0 };
+      const double reference[2] = { 1.0, 0.0 };
+      eigen.Direction(start, family, reference, direction);
+      const double back[2] = { -direction[0], -direction[1] };
+      const tfd::SurfaceTrace forward =
+        tfd::TraceSurfaceHyperstreamline(eigen, start, direction, options, stops);
+      const tfd::SurfaceTrace backward =
+        tfd::TraceSurfaceHyperstreamline(eigen, start, back, options, stops);
+      // The backward half reversed, then the forward half from its second point.
+      std::vector<double>& line = joined[k];
+      for (std::size_t p = backward.xyz.size() / 3; p-- > 0;)
+      {
+        line.insert(line.end(), backward.xyz.begin() + 3 * p, backward.xyz.begin() + 3 * p + 3);
+      }
+      line.insert(line.end(), forward.xyz.begin() + std::min<std::size_t>(3, forward.xyz.size()),
+        forward.xyz.end());
+      ends[k] = { backward.end, forward.end };
+      this->UpdateProgress(static_cast<double>(k + 1) / n);
+    }
+  }
+  else
+  {
+    const double diagonal = mesh.BoundingDiagonal();
+    const double separation = this->Separation > 0.0 ? this->Separation : diagonal / 30.0;
+    if (separation < 0.25 * edge || diagonal / separation > 20000.0)
+    {
+      vtkErrorMacro(<< "Separation " << separation << " is too small for this field (at least "
+                    << 0.25 * edge << ")");
+      return 0;
+    }
+    traces = tfd::EvenlySpacedSurfaceHyperstreamlines(eigen, separation, 0.5 * separation, options, stops);
+  }
+  std::vector<tfd::PolylineRecord> records;
+  for (std::size_t k = 0; k < joined.size(); ++k)
+  {
+    records.push_back({ &joined[k], static_cast<vtkIdType>(k), family, ends[k][1], ends[k][0], 3 });
+  }
+  for (const tfd::SurfaceTrace& t : traces)
+  {
+    records.push_back({ &t.xyz, -1, family, t.end, t.end, 3 });
   }
   tfd::WritePolylines(records, true, output, &this->Scratch->arrays);
   this->UpdateProgress(1.0);

@@ -94,6 +94,10 @@ protected:
   bool StopAtDegeneratePoints = true;
 
 private:
+  /// RequestData's surface half: lines in 3D from the seeds (each snapped to its nearest
+  /// vertex's triangle) or evenly spaced over the surface.
+  int TraceOnSurface(vtkDataSet* seeds, vtkPolyData* output);
+
   tfdHyperstreamlines(const tfdHyperstreamlines&) = delete;
   void operator=(const tfdHyperstreamlines&) = delete;
 

@@ -5,6 +5,9 @@
 
 #include "DegeneratePoints.h"
 #include "Separatrices.h"
+#include "SurfaceDegeneratePoints.h"
+#include "SurfaceTracing.h"
+#include "tfdSurfaceFieldIO.h"
 
 #include "vtkDataArray.h"
 #include "vtkInformationVector.h"
@@ -35,6 +38,10 @@ int tfdSeparatrices::RequestData(
   if (!this->ReadField(inputVector))
   {
     return 0;
+  }
+  if (this->OnSurface())
+  {
+    return this->TraceOnSurface(given, output);
   }
   const tfd::TensorFieldInput& field = this->Field();
 
@@ -85,6 +92,68 @@ int tfdSeparatrices::RequestData(
   {
     records.push_back({ &s.trace.xy, static_cast<vtkIdType>(s.seed), s.family, s.trace.end,
       s.trace.end });
+  }
+  tfd::WritePolylines(records, false, output, &this->Scratch->arrays);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+int tfdSeparatrices::TraceOnSurface(vtkPolyData* given, vtkPolyData* output)
+{
+  const tfd::SurfaceFieldInput& surface = this->Surface();
+  std::vector<tfd::SurfaceDegeneratePoint> points;
+  if (given)
+  {
+    // On a surface a point is placed by its triangle: tfdDegeneratePoints' CellId.
+    vtkDataArray* type = given->GetPointData()->GetArray("Type");
+    vtkDataArray* cell = given->GetPointData()->GetArray("CellId");
+    if (given->GetNumberOfPoints() > 0 && (!type || !cell))
+    {
+      vtkErrorMacro(<< "the degenerate points (input 1) have no Type or CellId array; connect "
+                       "tfdDegeneratePoints' output");
+      return 0;
+    }
+    const tfd::SurfaceMesh& mesh = *surface.mesh;
+    for (vtkIdType k = 0; k < given->GetNumberOfPoints(); ++k)
+    {
+      tfd::SurfaceDegeneratePoint p;
+      double x[3];
+      given->GetPoint(k, x);
+      p.x = x[0];
+      p.y = x[1];
+      p.z = x[2];
+      p.type = static_cast<tfd::DegenerateType>(static_cast<int>(type->GetTuple1(k)));
+      p.index = given->GetPointData()->GetArray("TensorIndex")
+        ? given->GetPointData()->GetArray("TensorIndex")->GetTuple1(k)
+        : 0.0;
+      p.triangle = static_cast<tfd::SurfaceMesh::Id>(cell->GetTuple1(k));
+      if (p.triangle < 0 || p.triangle >= mesh.NumberOfTriangles())
+      {
+        vtkErrorMacro(<< "degenerate point " << k << " names cell " << p.triangle
+                      << ", which the surface does not have");
+        return 0;
+      }
+      p.barycentric = mesh.Barycentric(p.triangle, { x[0], x[1], x[2] });
+      points.push_back(p);
+    }
+  }
+  else if (!this->FindSurfaceDegeneratePoints(points))
+  {
+    return 1;
+  }
+  this->UpdateProgress(0.3);
+  tfd::TraceOptions options;
+  options.stepSize = this->StepSize;
+  options.maximumLength = this->MaximumLength;
+  options.stopRadius = this->StopRadius;
+  const tfd::SurfaceEigenvectors eigen(*surface.transport, surface.field);
+  const std::vector<tfd::SurfaceSeparatrix> separatrices =
+    tfd::TraceSurfaceSeparatrices(eigen, points, this->TraceMajor, this->TraceMinor, options);
+  std::vector<tfd::PolylineRecord> records;
+  for (const tfd::SurfaceSeparatrix& s : separatrices)
+  {
+    records.push_back({ &s.trace.xyz, static_cast<vtkIdType>(s.seed), s.family, s.trace.end,
+      s.trace.end, 3 });
   }
   tfd::WritePolylines(records, false, output, &this->Scratch->arrays);
   this->UpdateProgress(1.0);

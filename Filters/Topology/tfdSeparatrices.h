@@ -75,6 +75,9 @@ protected:
   double StopRadius = 1.0;
 
 private:
+  /// RequestData's surface half: the given points (or the field's) and their lines in 3D.
+  int TraceOnSurface(vtkPolyData* given, vtkPolyData* output);
+
   tfdSeparatrices(const tfdSeparatrices&) = delete;
   void operator=(const tfdSeparatrices&) = delete;
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace tfd
@@ -369,6 +370,35 @@ SurfaceMesh::Vector SurfaceMesh::TriangleNormal(Id t) const
     c /= length;
   }
   return n;
+}
+
+SurfaceMesh::Id SurfaceMesh::NearestVertex(const Vector& p) const
+{
+  Id best = 0;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (Id q = 0; q < this->NumberOfPoints(); ++q)
+  {
+    const Vector d = Sub(this->Point(q), p);
+    const double squared = Dot(d, d);
+    if (squared < nearest)
+    {
+      nearest = squared;
+      best = q;
+    }
+  }
+  return best;
+}
+
+std::array<double, 3> SurfaceMesh::Barycentric(Id t, const Vector& p) const
+{
+  const auto v = this->Triangle(t);
+  const Vector a = this->Point(v[0]);
+  const Vector e1 = Sub(this->Point(v[1]), a), e2 = Sub(this->Point(v[2]), a), d = Sub(p, a);
+  // Least squares p - a = s e1 + t e2 (the projection onto the plane).
+  const double g11 = Dot(e1, e1), g12 = Dot(e1, e2), g22 = Dot(e2, e2);
+  const double r1 = Dot(d, e1), r2 = Dot(d, e2), det = g11 * g22 - g12 * g12;
+  const double s = (g22 * r1 - g12 * r2) / det, u = (g11 * r2 - g12 * r1) / det;
+  return { 1.0 - s - u, s, u };
 }
 
 double SurfaceMesh::TriangleArea(Id t) const

@@ -73,6 +73,10 @@ public:
   /// Unit normals: of a triangle (corners counterclockwise seen from it), and of a vertex
   /// (its triangles' normals weighted by their corner angles at it).
   Vector TriangleNormal(Id t) const;
+  /// The vertex nearest p (the first of equals), by a scan of every vertex.
+  Id NearestVertex(const Vector& p) const;
+  /// Barycentric coordinates in triangle t of p projected onto the triangle's plane.
+  std::array<double, 3> Barycentric(Id t, const Vector& p) const;
   double TriangleArea(Id t) const;
   const Vector& VertexNormal(Id p) const { return this->Normals[p]; }
   /// The vertex's frame in 3D (see above): x and y = normal cross x.
