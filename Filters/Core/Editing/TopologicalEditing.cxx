@@ -24,13 +24,58 @@ double DistanceToSegment(double px, double py, double ax, double ay, double bx, 
   return std::hypot(ax + t * ex - px, ay + t * ey - py);
 }
 
-// The triangles reached from `start` through neighbours whose centroids lie within r of the
-// segment a-b: a connected capsule. Sorted.
-std::vector<Id> Capsule(const TriangleMesh& mesh, Id start, double ax, double ay, double bx,
-  double by, double r)
+// Marks over the mesh's triangles for the searches below, kept per thread: a triangle is marked
+// when its entry equals the current stamp, so a new search only moves the stamp on (clearing the
+// array only when the stamp wraps around).
+class TriangleMarks
 {
-  std::vector<Id> found = { start }, front = { start };
-  std::unordered_set<Id> seen = { start };
+public:
+  explicit TriangleMarks(const TriangleMesh& mesh)
+  {
+    static thread_local std::vector<unsigned> marks;
+    static thread_local unsigned stamp = 0;
+    if (marks.size() < static_cast<std::size_t>(mesh.NumberOfTriangles()))
+    {
+      marks.assign(mesh.NumberOfTriangles(), 0);
+      stamp = 0;
+    }
+    if (++stamp == 0)
+    {
+      std::fill(marks.begin(), marks.end(), 0);
+      stamp = 1;
+    }
+    this->Marks = marks.data();
+    this->Stamp = stamp;
+  }
+  /// Marks t; false if it was marked already.
+  bool Insert(Id t)
+  {
+    if (this->Marks[t] == this->Stamp)
+    {
+      return false;
+    }
+    this->Marks[t] = this->Stamp;
+    return true;
+  }
+
+private:
+  unsigned* Marks;
+  unsigned Stamp;
+};
+
+// The triangles reached from `start` (if `keep` takes it) through neighbours that `keep` takes.
+// Sorted.
+template <typename Keep>
+std::vector<Id> Reach(const TriangleMesh& mesh, Id start, Keep keep)
+{
+  std::vector<Id> found, front;
+  TriangleMarks seen(mesh);
+  seen.Insert(start);
+  if (keep(start))
+  {
+    found.push_back(start);
+    front.push_back(start);
+  }
   while (!front.empty())
   {
     std::vector<Id> next;
@@ -39,19 +84,7 @@ std::vector<Id> Capsule(const TriangleMesh& mesh, Id start, double ax, double ay
       for (int k = 0; k < 3; ++k)
       {
         const Id n = mesh.Neighbor(t, k);
-        if (n < 0 || seen.count(n))
-        {
-          continue;
-        }
-        seen.insert(n);
-        const auto p = mesh.Triangle(n);
-        double cx = 0.0, cy = 0.0;
-        for (int c = 0; c < 3; ++c)
-        {
-          cx += mesh.Point(p[c])[0] / 3.0;
-          cy += mesh.Point(p[c])[1] / 3.0;
-        }
-        if (DistanceToSegment(cx, cy, ax, ay, bx, by) <= r)
+        if (n >= 0 && seen.Insert(n) && keep(n))
         {
           next.push_back(n);
           found.push_back(n);
@@ -61,6 +94,50 @@ std::vector<Id> Capsule(const TriangleMesh& mesh, Id start, double ax, double ay
     front.swap(next);
   }
   std::sort(found.begin(), found.end());
+  return found;
+}
+
+// A triangle near the edit, and how far its centroid is from the segment.
+struct Near
+{
+  Id triangle;
+  double distance;
+};
+
+// The triangles reached from `start` through neighbours whose centroids lie within r of the
+// segment a-b (a connected capsule), sorted, with their distances.
+std::vector<Near> Capsule(const TriangleMesh& mesh, Id start, double ax, double ay, double bx,
+  double by, double r)
+{
+  auto centroidDistance = [&](Id t) {
+    const auto p = mesh.Triangle(t);
+    double cx = 0.0, cy = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      cx += mesh.Point(p[c])[0] / 3.0;
+      cy += mesh.Point(p[c])[1] / 3.0;
+    }
+    return DistanceToSegment(cx, cy, ax, ay, bx, by);
+  };
+  std::vector<Near> found;
+  for (Id t : Reach(mesh, start, [&](Id t) { return centroidDistance(t) <= r; }))
+  {
+    found.push_back({ t, centroidDistance(t) });
+  }
+  return found;
+}
+
+// The triangles of a capsule whose centroid is from `from` to `to` away from the segment, sorted.
+std::vector<Id> Within(const std::vector<Near>& capsule, double from, double to)
+{
+  std::vector<Id> found;
+  for (const Near& n : capsule)
+  {
+    if (n.distance >= from && n.distance <= to)
+    {
+      found.push_back(n.triangle);
+    }
+  }
   return found;
 }
 
@@ -362,12 +439,6 @@ std::string Describe(const DegeneratePoint& p)
     std::to_string(p.y) + ")";
 }
 
-// The angle between the major eigenvectors of w at points a and b, in [0, pi/2].
-double DirectionChange(const double* u, const double* v, Id a, Id b)
-{
-  return 0.5 * std::abs(std::remainder(std::atan2(v[a], u[a]) - std::atan2(v[b], u[b]), 2.0 * Pi));
-}
-
 // How much sharper the field turns across the edge of the points the edit changes (`inside`)
 // than it does around there: the largest ratio, over the mesh edges
 // that cross, of the direction change along the edge to the field's own variation next to it,
@@ -375,81 +446,110 @@ double DirectionChange(const double* u, const double* v, Id a, Id b)
 // largest direction change per edge length (times the typical edge length). The old field
 // decides, before the edit: a boundary through a place where the field turns fast for a few
 // edges only (near a near-zero of w) would meet the edit with a kink of the field's own.
+//
+// Only the given triangles are looked at: those around the region's edge, out to 5 edge lengths
+// beyond it.
 template <typename Inside>
-double BoundaryRoughness(const TriangleMesh& mesh, const double* u, const double* v, Id start,
-  const Blend& blend, Inside inside)
+double BoundaryRoughness(const TriangleMesh& mesh, const double* u, const double* v,
+  const std::vector<Id>& triangles, Inside inside)
 {
   const double h = mesh.TypicalEdgeLength();
-  std::unordered_map<Id, std::vector<Id>> neighbours;
-  for (Id t : Capsule(mesh, start, blend.ax, blend.ay, blend.bx, blend.by, blend.R + 5.0 * h))
+  // The points looked at, numbered 0, 1, ... here, with their neighbours, whether they are
+  // inside, and the direction of the field there (as the angle of w).
+  std::unordered_map<Id, int> local;
+  std::vector<Id> ids;
+  std::vector<std::vector<int>> around;
+  auto number = [&](Id p) {
+    const auto entry = local.emplace(p, static_cast<int>(ids.size()));
+    if (entry.second)
+    {
+      ids.push_back(p);
+      around.emplace_back();
+    }
+    return entry.first->second;
+  };
+  for (Id t : triangles)
   {
     const auto c = mesh.Triangle(t);
     for (int k = 0; k < 3; ++k)
     {
-      neighbours[c[k]].push_back(c[(k + 1) % 3]);
-      neighbours[c[(k + 1) % 3]].push_back(c[k]);
+      const int a = number(c[k]), b = number(c[(k + 1) % 3]);
+      around[a].push_back(b);
+      around[b].push_back(a);
     }
   }
-  auto distance = [&](Id a, Id b) {
-    const auto x = mesh.Point(a), y = mesh.Point(b);
-    return std::hypot(x[0] - y[0], x[1] - y[1]);
-  };
-  std::unordered_map<Id, double> variation;
-  auto variationAt = [&](Id a) {
-    auto it = variation.find(a);
-    if (it != variation.end())
-    {
-      return it->second;
-    }
-    double largest = 0.0;
-    for (Id b : neighbours[a])
-    {
-      if (!inside(b))
-      {
-        largest = std::max(largest, DirectionChange(u, v, a, b) * h / distance(a, b));
-      }
-    }
-    return variation[a] = largest;
-  };
-  double roughness = 0.0;
-  for (const auto& entry : neighbours)
+  const std::size_t n = ids.size();
+  std::vector<char> in(n);
+  std::vector<double> angle(n), x(n), y(n);
+  for (std::size_t k = 0; k < n; ++k)
   {
-    // Named, not structured, bindings: a lambda below captures them (C++17 does not allow it).
-    const Id p = entry.first;
-    const auto& around = entry.second;
-    if (inside(p))
+    in[k] = inside(ids[k]);
+    angle[k] = std::atan2(v[ids[k]], u[ids[k]]);
+    const auto point = mesh.Point(ids[k]);
+    x[k] = point[0];
+    y[k] = point[1];
+  }
+  // The angle between the major eigenvectors at two points, in [0, pi/2].
+  auto change = [&](int a, int b) {
+    return 0.5 * std::abs(std::remainder(angle[a] - angle[b], 2.0 * Pi));
+  };
+  auto distance2 = [&](int a, int b) {
+    return (x[a] - x[b]) * (x[a] - x[b]) + (y[a] - y[b]) * (y[a] - y[b]);
+  };
+  std::vector<double> variation(n, -1.0);
+  auto variationAt = [&](int a) {
+    if (variation[a] < 0.0)
+    {
+      double largest = 0.0;
+      for (int b : around[a])
+      {
+        if (!in[b])
+        {
+          largest = std::max(largest, change(a, b) * h / std::sqrt(distance2(a, b)));
+        }
+      }
+      variation[a] = largest;
+    }
+    return variation[a];
+  };
+  std::vector<int> seen(n, -1); // the point whose neighbourhood a point was last counted in
+  std::vector<double> values;
+  std::vector<int> front, next;
+  double roughness = 0.0;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const int p = static_cast<int>(k);
+    if (in[p])
     {
       continue;
     }
-    const double largest = [&] {
-      double l = 0.0;
-      for (Id q : around)
+    double largest = 0.0;
+    for (int q : around[p])
+    {
+      if (in[q])
       {
-        if (inside(q))
-        {
-          l = std::max(l, DirectionChange(u, v, p, q));
-        }
+        largest = std::max(largest, change(p, q));
       }
-      return l;
-    }();
+    }
     if (largest == 0.0)
     {
       continue;
     }
     // The unchanged points within 3 edge lengths of p, breadth-first.
-    std::vector<double> values;
-    std::unordered_set<Id> seen = { p };
-    std::vector<Id> front = { p };
+    values.clear();
+    front.assign(1, p);
+    seen[p] = p;
     for (int hop = 0; hop < 6 && !front.empty(); ++hop)
     {
-      std::vector<Id> next;
-      for (Id a : front)
+      next.clear();
+      for (int a : front)
       {
         values.push_back(variationAt(a));
-        for (Id b : neighbours[a])
+        for (int b : around[a])
         {
-          if (!inside(b) && distance(p, b) <= 3.0 * h && seen.insert(b).second)
+          if (!in[b] && seen[b] != p && distance2(p, b) <= 9.0 * h * h)
           {
+            seen[b] = p;
             next.push_back(b);
           }
         }
@@ -558,11 +658,14 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
     }
     previous = r;
     previousR = R;
+    const double upper = std::max(R, std::min(3.0 * r, others - clearance));
+    // Every triangle the try looks at: the capsule out to 5 edge lengths past the widest radius
+    // tried below.
+    const std::vector<Near> nearby = Capsule(mesh, start, ax, ay, bx, by, upper + 5.0 * h);
     // Where the field turns calmly enough along the edge: R or the first of R -+ 2, 4, 6 edge
     // lengths (the core narrowed to keep the band, the clearance kept) whose roughness is at
     // most 1.3, else the least rough.
     {
-      const double upper = std::max(R, std::min(3.0 * r, others - clearance));
       double best = std::numeric_limits<double>::infinity(), chosenR = R, chosenr = r;
       for (double offset : { 0.0, -2.0, 2.0, -4.0, 4.0, -6.0, 6.0 })
       {
@@ -574,8 +677,10 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
           continue;
         }
         const Blend b{ ax, ay, bx, by, core, candidate };
-        const double roughness = BoundaryRoughness(
-          mesh, u, v, start, b, [&](Id p) { return b.Weight(mesh, p) > 0.0; });
+        // Only the points near R can be on the edge.
+        const double roughness = BoundaryRoughness(mesh, u, v,
+          Within(nearby, candidate - 5.0 * h, candidate + 5.0 * h),
+          [&](Id p) { return b.Weight(mesh, p) > 0.0; });
         if (roughness < best)
         {
           best = roughness;
@@ -590,12 +695,15 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
       R = chosenR;
       r = chosenr;
     }
-    std::vector<Id> core = Capsule(mesh, start, ax, ay, bx, by, r);
+    const std::vector<Id> core = Within(nearby, 0.0, r);
     if (!std::binary_search(core.begin(), core.end(), mustReach))
     {
       continue;
     }
-    std::vector<Id> region = Capsule(mesh, start, ax, ay, bx, by, R);
+    // The capsule out to R (the part of it connected to the edited points).
+    const std::vector<Id> within = Within(nearby, 0.0, R);
+    std::vector<Id> region = Reach(
+      mesh, start, [&](Id t) { return std::binary_search(within.begin(), within.end(), t); });
     if (const DegeneratePoint* other = OtherInside(all, mine, region))
     {
       result.why = "the " + Describe(*other) +
@@ -634,7 +742,8 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
         }
       }
       const double roughness = zeroTriangles.empty() && accept(zeros)
-        ? BoundaryRoughness(mesh, u, v, start, blend, [&](Id p) { return changed.count(p) > 0; })
+        ? BoundaryRoughness(mesh, u, v, Within(nearby, 0.0, R + 5.0 * h),
+            [&](Id p) { return changed.count(p) > 0; })
         : std::numeric_limits<double>::infinity();
       if (std::isfinite(roughness) && roughness < roughest.roughness)
       {
