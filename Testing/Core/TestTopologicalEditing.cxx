@@ -1,5 +1,7 @@
-// Pair cancellation and movement (paper 1, VI-B3): only the points asked for change, the field
-// outside the region stays bit for bit, and impossible edits say why and change nothing.
+// Pair cancellation and movement (paper 1, VI-B3): only the points asked for change (the others
+// stay, exactly when the region keeps clear of them, within a quarter of a cell when it grows
+// past them), the field outside the region stays bit for bit, and impossible edits say why and
+// change nothing.
 #include "TopologicalEditing.h"
 
 #include "BasisField.h"
@@ -77,6 +79,20 @@ void ExpectKept(const std::vector<DegeneratePoint>& before, const std::vector<De
   }
 }
 
+// How near the points the edit keeps must stay: exactly where they were when the region kept
+// clear of them, within a quarter of a cell (of edge length h) when it grew past them.
+double KeptWithin(const tfd::TopologicalEditResult& result, double h)
+{
+  return result.keptInside == 0 ? 1e-12 : 0.25 * h;
+}
+
+double DistanceToSegment(double px, double py, double ax, double ay, double bx, double by)
+{
+  const double ex = bx - ax, ey = by - ay, len2 = ex * ex + ey * ey;
+  const double t = len2 > 0.0 ? std::clamp(((px - ax) * ex + (py - ay) * ey) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(ax + t * ex - px, ay + t * ey - py);
+}
+
 TEST(PairCancellation, RemovesExactlyThePair)
 {
   auto f = tfdtest::Sample(Elements({ { ElementType::Wedge, -0.2, 0.05 },
@@ -109,24 +125,36 @@ TEST(PairCancellation, RemovesExactlyThePair)
   const auto after = tfd::FindDegeneratePoints(f.mesh, f.u.data(), f.v.data(), Unmerged());
   EXPECT_EQ(after.size(), before.size() - 2);
   EXPECT_DOUBLE_EQ(Sum(after), Sum(before));
-  ExpectKept(before, after, { a, b }, 1e-12);
-  // Outside the region (far from both points) the field is untouched, bit for bit.
+  ExpectKept(before, after, { a, b }, KeptWithin(result, 0.02));
+  // Only the region changes: every changed point lies within its outer radius of the segment
+  // between the pair, and the rest is untouched, bit for bit. Around every other point the field
+  // is as it was, exactly if the region kept clear of them; if it grew past them, nearly: the
+  // major eigenvector there turned by less than 10 degrees.
   std::size_t changed = 0;
+  double turned = 0.0;
   for (std::size_t p = 0; p < f.u.size(); ++p)
   {
     const bool same = std::memcmp(&f.u[p], &u0[p], sizeof(double)) == 0 &&
       std::memcmp(&f.v[p], &v0[p], sizeof(double)) == 0;
     changed += !same;
     const auto q = f.mesh.Point(static_cast<tfd::TriangleMesh::Id>(p));
+    if (!same)
+    {
+      EXPECT_LE(DistanceToSegment(q[0], q[1], before[a].x, before[a].y, before[b].x, before[b].y),
+        result.outerRadius);
+    }
     for (std::size_t k = 0; k < before.size(); ++k)
     {
-      // Around every other point the field is as it was.
       if (k != a && k != b && std::hypot(q[0] - before[k].x, q[1] - before[k].y) < 0.03)
       {
-        EXPECT_TRUE(same);
+        EXPECT_TRUE(same || result.keptInside > 0);
+        turned = std::max(turned,
+          0.5 * std::abs(std::remainder(std::atan2(f.v[p], f.u[p]) - std::atan2(v0[p], u0[p]),
+                  2.0 * 3.14159265358979323846)));
       }
     }
   }
+  EXPECT_LT(turned * 180.0 / 3.14159265358979323846, 10.0);
   EXPECT_GT(changed, 0u);
   EXPECT_LE(changed, 2 * result.regionTriangles);
 }
@@ -202,7 +230,7 @@ TEST(PairCancellation, RandomDesignsSucceedOrSayWhy)
     const auto after = tfd::FindDegeneratePoints(f.mesh, f.u.data(), f.v.data(), Unmerged());
     EXPECT_EQ(after.size(), before.size() - 2) << "trial " << trial;
     EXPECT_DOUBLE_EQ(Sum(after), Sum(before));
-    ExpectKept(before, after, { a, b }, 1e-12);
+    ExpectKept(before, after, { a, b }, KeptWithin(result, 2.0 / 60));
   }
   EXPECT_GT(succeeded, 30);
   RecordProperty("refused", refused);
@@ -245,7 +273,7 @@ TEST(Movement, MovesOnePointAndNothingElse)
         "," + std::to_string(q.y) + ")";
     }
     EXPECT_TRUE(arrived) << tfd::ElementTypeName(type) << ":" << found;
-    ExpectKept(before, after, { moving }, 1e-12);
+    ExpectKept(before, after, { moving }, KeptWithin(result, 0.02));
   }
 }
 
@@ -264,8 +292,9 @@ TEST(Movement, RefusesATargetOutsideTheField)
 // moved next to a wedge, then cancelled with it, and only the centers are left of the design.
 // Every element's field decays, so on the domain's boundary the field hardly turns and the
 // points inside sum to index 0 (Poincare-Hopf): the sum of the basis fields adds trisectors of
-// its own (total -2) between the elements. Those are not part of the edit and must stay exactly
-// where they are, as must the centers.
+// its own (total -2) between the elements. Those are not part of the edit and must stay where
+// they are, as must the centers: exactly, or within a quarter of a cell where a region grew past
+// them.
 TEST(FigureTen, MoveTrisectorsThenCancelEachWithAWedge)
 {
   Design d;
@@ -331,6 +360,7 @@ TEST(FigureTen, MoveTrisectorsThenCancelEachWithAWedge)
   // Move each trisector next to a wedge: the upper one above the right wedge, the lower one
   // below the left wedge.
   const double targets[2][2] = { { 0.8, 1.0 }, { -0.8, -1.0 } };
+  bool grewPast = false; // whether an edit's region grew past other points
   for (int t = 0; t < 2; ++t)
   {
     const auto before = find();
@@ -344,7 +374,8 @@ TEST(FigureTen, MoveTrisectorsThenCancelEachWithAWedge)
     ASSERT_EQ(after.size(), before.size());
     EXPECT_LT(near(after, DegenerateType::Trisector, targets[t][0], targets[t][1], 1.0 / 30),
       after.size());
-    ExpectKept(before, after, { trisector }, 1e-12);
+    ExpectKept(before, after, { trisector }, KeptWithin(moved, 1.0 / 30));
+    grewPast = grewPast || moved.keptInside > 0;
   }
 
   // Cancel each moved trisector with the wedge next to it.
@@ -362,7 +393,8 @@ TEST(FigureTen, MoveTrisectorsThenCancelEachWithAWedge)
     ASSERT_EQ(cancelled.why, "") << "pair " << t;
     const auto after = find();
     ASSERT_EQ(after.size(), before.size() - 2);
-    ExpectKept(before, after, { trisector, wedge }, 1e-12);
+    ExpectKept(before, after, { trisector, wedge }, KeptWithin(cancelled, 1.0 / 30));
+    grewPast = grewPast || cancelled.keptInside > 0;
   }
 
   // What is left: the two centers, where they were designed, and the sum's own trisectors.
@@ -371,7 +403,7 @@ TEST(FigureTen, MoveTrisectorsThenCancelEachWithAWedge)
   EXPECT_EQ(Sum(end), 0.0);
   EXPECT_LT(near(end, DegenerateType::Center, -2.4, 0.0, 0.1), end.size());
   EXPECT_LT(near(end, DegenerateType::Center, 2.4, 0.0, 0.1), end.size());
-  ExpectKept(own, end, {}, 1e-12);
+  ExpectKept(own, end, {}, grewPast ? 0.25 / 30 : 1e-12);
 }
 
 } // namespace
@@ -503,7 +535,7 @@ TEST(EditsWithoutKinks, RandomCancellationsAndMovesMeetTheFieldSmoothly)
   std::mt19937 rng(15);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const int n = 101;
-  int cancelled = 0, moved = 0, refused = 0, rough = 0;
+  int cancelled = 0, moved = 0, refused = 0, nothing = 0, grewPast = 0;
   double worstRatio = 0.0, worstTurn = 0.0;
   std::size_t smallest = std::numeric_limits<std::size_t>::max(), largest = 0;
   for (int trial = 0; trial < 100; ++trial)
@@ -534,6 +566,7 @@ TEST(EditsWithoutKinks, RandomCancellationsAndMovesMeetTheFieldSmoothly)
     const auto u0 = f.u, v0 = f.v;
     tfd::TopologicalEditResult result;
     result.why = "nothing to edit";
+    std::vector<std::size_t> edited; // the points asked for, in `before`
     if (trial % 2 == 0)
     {
       // The closest pair whose indices cancel.
@@ -555,13 +588,15 @@ TEST(EditsWithoutKinks, RandomCancellationsAndMovesMeetTheFieldSmoothly)
       }
       if (a < before.size())
       {
+        edited = { a, b };
         result = tfd::CancelPair(f.mesh, f.u.data(), f.v.data(), before[a], before[b], before);
         cancelled += result.why.empty();
       }
     }
     else if (!before.empty())
     {
-      const auto& p = before[rng() % before.size()];
+      edited = { rng() % before.size() };
+      const auto& p = before[edited[0]];
       const double angle = Pi * unit(rng), distance = 0.1 + 0.1 * (unit(rng) + 1.0);
       const double x = std::clamp(p.x + distance * std::cos(angle), -0.9, 0.9);
       const double y = std::clamp(p.y + distance * std::sin(angle), -0.9, 0.9);
@@ -570,17 +605,26 @@ TEST(EditsWithoutKinks, RandomCancellationsAndMovesMeetTheFieldSmoothly)
     }
     if (!result.why.empty())
     {
-      ++refused;
+      (edited.empty() ? nothing : refused) += 1;
       EXPECT_EQ(f.u, u0) << result.why;
       continue;
     }
-    const auto m = kinks::Kinks(f, u0, v0, n);
-    // The edit says when no region it tried met the field smoothly.
-    if (result.roughness > 1.8)
+    // Every other point is still there, with its index: exactly, or within a quarter of a cell
+    // where the region grew past it.
+    const auto after = tfd::FindDegeneratePoints(f.mesh, f.u.data(), f.v.data(), Unmerged());
+    EXPECT_EQ(after.size() + (trial % 2 == 0 ? 2 : 0), before.size()) << "trial " << trial;
+    if (trial % 2 == 0)
     {
-      ++rough;
-      continue;
+      ExpectKept(before, after, { edited[0], edited[1] }, KeptWithin(result, 2.0 / (n - 1)));
     }
+    else
+    {
+      ExpectKept(before, after, { edited[0] }, KeptWithin(result, 2.0 / (n - 1)));
+    }
+    grewPast += result.keptInside > 0;
+    // The edit met the field as smoothly as it aims to, by its own measure, and by this one.
+    EXPECT_LE(result.roughness, 1.8) << "trial " << trial;
+    const auto m = kinks::Kinks(f, u0, v0, n);
     EXPECT_LE(m.largestRatio, 2.0) << "trial " << trial;
     EXPECT_LE(m.largestTurn, Pi / 6.0) << "trial " << trial;
     worstRatio = std::max(worstRatio, m.largestRatio);
@@ -590,13 +634,13 @@ TEST(EditsWithoutKinks, RandomCancellationsAndMovesMeetTheFieldSmoothly)
   }
   EXPECT_GE(cancelled, 15);
   EXPECT_GE(moved, 30);
-  EXPECT_LE(rough, (cancelled + moved) / 5);
   RecordProperty("refused", refused);
   RecordProperty("worstRatio", std::to_string(worstRatio));
   RecordProperty("worstTurnDegrees", std::to_string(worstTurn * 180.0 / Pi));
   RecordProperty("changedPoints", std::to_string(smallest) + ".." + std::to_string(largest));
-  std::printf("cancelled %d, moved %d (%d of them rough), refused %d; largest change across the edge %.2f x the "
-              "median beside it; largest separatrix turn there %.1f degrees; %zu to %zu points "
-              "changed\n",
-    cancelled, moved, rough, refused, worstRatio, worstTurn * 180.0 / Pi, smallest, largest);
+  std::printf("cancelled %d, moved %d (%d of them past other points), refused %d, nothing to "
+              "edit in %d; largest change across the edge %.2f x the median beside it; largest "
+              "separatrix turn there %.1f degrees; %zu to %zu points changed\n",
+    cancelled, moved, grewPast, refused, nothing, worstRatio, worstTurn * 180.0 / Pi, smallest,
+    largest);
 }

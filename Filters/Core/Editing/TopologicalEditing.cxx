@@ -141,19 +141,18 @@ std::vector<Id> Within(const std::vector<Near>& capsule, double from, double to)
   return found;
 }
 
-// A region that is a topological disk: its boundary as one counterclockwise loop of points; the
-// points of the loop that hold it (those on an edge shared with a triangle outside: the field is
-// fixed there), and the points it changes: the rest, the inside and the stretches of the loop
-// along the domain's edge, where the fill is free (its natural boundary condition) so that the
-// edit fades out along the domain's edge as well.
-struct Disk
+// The region the edit changes: its triangles; the points that hold it (those on an edge shared
+// with a triangle outside, along its outer edge and around its holes: the field is fixed
+// there); and the points it changes: the rest, the inside and the stretches along the domain's
+// edge, where the fill is free (its natural boundary condition) so that the edit fades out along
+// the domain's edge as well.
+struct Region
 {
-  std::vector<Id> triangles, loop, fixed, interior;
+  std::vector<Id> triangles, fixed, interior;
 };
 
-bool MakeDisk(const TriangleMesh& mesh, std::vector<Id> triangles, Disk& disk)
+bool MakeRegion(const TriangleMesh& mesh, std::vector<Id> triangles, Region& region)
 {
-  std::unordered_map<Id, Id> nextOnBoundary;
   std::unordered_set<Id> all, fixed;
   for (Id t : triangles)
   {
@@ -162,55 +161,30 @@ bool MakeDisk(const TriangleMesh& mesh, std::vector<Id> triangles, Disk& disk)
     {
       all.insert(p[k]);
       const Id n = mesh.Neighbor(t, k);
-      if (n >= 0 && std::binary_search(triangles.begin(), triangles.end(), n))
-      {
-        continue;
-      }
-      if (!nextOnBoundary.emplace(p[k], p[(k + 1) % 3]).second)
-      {
-        return false; // a pinch point: two boundary edges leave one point
-      }
-      if (n >= 0)
+      if (n >= 0 && !std::binary_search(triangles.begin(), triangles.end(), n))
       {
         fixed.insert(p[k]);
         fixed.insert(p[(k + 1) % 3]);
       }
     }
   }
-  if (nextOnBoundary.empty() || fixed.empty())
+  if (fixed.empty())
   {
-    return false;
+    return false; // nothing holds it: it covers a whole connected part of the field
   }
-  disk.loop.clear();
-  const Id start = nextOnBoundary.begin()->first;
-  Id at = start;
-  do
-  {
-    disk.loop.push_back(at);
-    auto it = nextOnBoundary.find(at);
-    if (it == nextOnBoundary.end() || disk.loop.size() > nextOnBoundary.size())
-    {
-      return false;
-    }
-    at = it->second;
-  } while (at != start);
-  if (disk.loop.size() != nextOnBoundary.size())
-  {
-    return false; // more than one boundary loop: the region has a hole
-  }
-  disk.fixed.assign(fixed.begin(), fixed.end());
-  std::sort(disk.fixed.begin(), disk.fixed.end());
-  disk.interior.clear();
+  region.fixed.assign(fixed.begin(), fixed.end());
+  std::sort(region.fixed.begin(), region.fixed.end());
+  region.interior.clear();
   for (Id p : all)
   {
     if (!fixed.count(p))
     {
-      disk.interior.push_back(p);
+      region.interior.push_back(p);
     }
   }
-  std::sort(disk.interior.begin(), disk.interior.end());
-  disk.triangles = std::move(triangles);
-  return true;
+  std::sort(region.interior.begin(), region.interior.end());
+  region.triangles = std::move(triangles);
+  return !region.interior.empty();
 }
 
 // The weight of the fill at distance d from the segment: 1 out to r, falling to 0 at R along
@@ -232,109 +206,98 @@ double FillWeight(double d, double r, double R)
   return inner / (inner + outer);
 }
 
-// Where the fill and the old field are blended: each point's weight of the fill (1 in the core)
-// and where it lies.
+// The weight of the fill at distance d from a zero the edit keeps: 0 at the zero, 1 from
+// `outer` on, 1 - (1 - t^2)^3 between (t = d / outer). It is smooth across the zero itself and
+// above 0 everywhere else, so that the field changes, a little, all the way in: the edit has no
+// edge there, and the zero stays, moved by a small fraction of its cell at most.
+double HoleWeight(double d, double outer)
+{
+  if (d >= outer)
+  {
+    return 1.0;
+  }
+  const double rest = 1.0 - (d / outer) * (d / outer);
+  return 1.0 - rest * rest * rest;
+}
+
+// A first-order zero of the old field that the edit keeps (of another degenerate point): the
+// fill has it too, and fades into the old field towards it (HoleWeight).
+struct Hole
+{
+  double x, y;
+  int sign;            ///< the zero's vector index
+  double outer;        ///< where the fade around it ends
+  Id triangle;         ///< the zero's triangle
+};
+
+// Where the fill and the old field are blended: each point's weight of the fill (1 in the core,
+// 0 outside R and at the kept zeros) and where it lies.
 struct Blend
 {
   double ax, ay, bx, by; ///< the segment
   double r, R;           ///< core and outer radius
+  std::vector<Hole> holes;
   double Weight(const TriangleMesh& mesh, Id p) const
   {
     const auto x = mesh.Point(p);
-    return FillWeight(DistanceToSegment(x[0], x[1], ax, ay, bx, by), r, R);
+    double s = FillWeight(DistanceToSegment(x[0], x[1], ax, ay, bx, by), r, R);
+    for (const Hole& hole : holes)
+    {
+      const double dx = x[0] - hole.x, dy = x[1] - hole.y;
+      if (s == 0.0)
+      {
+        break;
+      }
+      if (std::abs(dx) < hole.outer && std::abs(dy) < hole.outer)
+      {
+        s *= HoleWeight(std::hypot(dx, dy), hole.outer);
+      }
+    }
+    return s;
   }
 };
 
-// Refills the disk's inside with w = g h, where g matches w / h on the boundary loop and is the
-// exponential of a harmonic fill of log|g| + i arg g (so g has no zero). Returns false when
-// w / h vanishes on the loop or winds around zero along it.
+// z^n, or conj(z)^-n for negative n: a zero of vector index n.
+Complex ZeroOfIndex(Complex z, int n)
+{
+  Complex value(1.0, 0.0);
+  for (int k = 0; k < std::abs(n); ++k)
+  {
+    value *= n > 0 ? z : std::conj(z);
+  }
+  return value;
+}
+
+// Refills the region with w = g h, h having a zero of vector index `order` at (qx, qy) and one
+// like each kept zero at its place; g matches w / h on the fixed points and is the exponential
+// of a harmonic fill of log|g| + i arg g (so g has no zero, and w no zero but h's). Returns false
+// when w / h vanishes on a fixed point or winds around zero.
+//
+// arg g is unwrapped breadth-first across the region, but not through the strip within `strip`
+// of the segment, which holds the edited zeros: around each kept zero w and h wind alike, and
+// around the strip the edited zeros sum to `order`, so that gives one value per point (checked
+// on every edge), the same as unwrapping along the region's edge.
 //
 // Outside the blend's core the result is w_old (w_fill / w_old)^s, s the fill's weight: no zero
 // where the old field has none, w_fill where s = 1, w_old where s = 0. The power takes the
-// ratio's phase unwrapped inwards from the fixed points, where the ratio is 1.
-bool FillWithoutZeros(const TriangleMesh& mesh, const Disk& disk, double* u, double* v,
-  int order, double qx, double qy, const Blend& blend, LaplacianWeights weights)
+// ratio's phase unwrapped from the fixed points, where the ratio is 1.
+bool FillWithoutZeros(const TriangleMesh& mesh, const Region& region, double* u, double* v,
+  int order, double qx, double qy, const Blend& blend, double strip, LaplacianWeights weights)
 {
-  auto h = [&](Id p) {
-    if (order == 0)
-    {
-      return Complex(1.0, 0.0);
-    }
-    const auto x = mesh.Point(p);
-    Complex z(x[0] - qx, x[1] - qy);
-    if (order < 0)
-    {
-      z = std::conj(z);
-    }
-    return std::pow(z, std::abs(order));
-  };
-  // Scratch arrays over the mesh's points, kept per thread between edits: only the disk's
+  // Scratch arrays over the mesh's points, kept per thread between edits: only the region's
   // entries are written and read, so they need no clearing (and fresh zeroed memory for a large
   // mesh costs more than the edit).
   static thread_local std::vector<double> phase, logMagnitude;
+  static thread_local std::vector<Complex> hAt;
   const Id n = mesh.NumberOfPoints();
   if (static_cast<Id>(phase.size()) < n)
   {
     phase.resize(n);
     logMagnitude.resize(n);
-  }
-  double previous = 0.0, unwrapped = 0.0;
-  for (std::size_t k = 0; k <= disk.loop.size(); ++k)
-  {
-    const Id p = disk.loop[k % disk.loop.size()];
-    const Complex hp = h(p);
-    const Complex g = Complex(u[p], v[p]) / hp;
-    if (!(std::abs(g) > 0.0) || !std::isfinite(std::abs(g)))
-    {
-      return false;
-    }
-    const double angle = std::arg(g);
-    if (k == 0)
-    {
-      unwrapped = angle;
-    }
-    else
-    {
-      unwrapped += std::remainder(angle - previous, 2.0 * Pi);
-    }
-    previous = angle;
-    if (k < disk.loop.size())
-    {
-      phase[p] = unwrapped;
-      logMagnitude[p] = std::log(std::abs(g));
-    }
-    else if (std::abs(unwrapped - phase[disk.loop[0]]) > Pi)
-    {
-      return false; // winds around zero: the points inside do not sum to the index asked for
-    }
-  }
-  if (disk.interior.empty())
-  {
-    return false;
-  }
-  SmoothingOptions options;
-  options.weights = weights;
-  // Every triangle around an interior point belongs to the disk.
-  if (!SmoothRegion(mesh, disk.interior, { phase.data(), logMagnitude.data() }, options,
-        &disk.triangles)
-         .empty())
-  {
-    return false;
-  }
-  // log(w_fill / w_old) at the blended points, its phase unwrapped breadth-first from the fixed
-  // points (through the core too, where the ratio is finite).
-  std::unordered_map<Id, Complex> logRatio;
-  std::unordered_map<Id, double> weight;
-  for (Id p : disk.interior)
-  {
-    const double s = blend.Weight(mesh, p);
-    if (s < 1.0)
-    {
-      weight.emplace(p, s);
-    }
+    hAt.resize(n);
   }
   std::unordered_map<Id, std::vector<Id>> neighbours;
-  for (Id t : disk.triangles)
+  for (Id t : region.triangles)
   {
     const auto c = mesh.Triangle(t);
     for (int k = 0; k < 3; ++k)
@@ -343,59 +306,210 @@ bool FillWithoutZeros(const TriangleMesh& mesh, const Disk& disk, double* u, dou
       neighbours[c[(k + 1) % 3]].push_back(c[k]);
     }
   }
-  auto ratioAt = [&](Id p) {
-    return std::polar(std::exp(logMagnitude[p]), phase[p]) * h(p) / Complex(u[p], v[p]);
-  };
-  std::vector<Id> front;
-  std::unordered_map<Id, double> ratioPhase;
-  for (Id p : disk.fixed)
+  for (const auto& entry : neighbours)
   {
-    ratioPhase.emplace(p, 0.0);
-    front.push_back(p);
-  }
-  while (!front.empty())
-  {
-    std::vector<Id> next;
-    for (Id p : front)
+    const auto x = mesh.Point(entry.first);
+    Complex value = ZeroOfIndex(Complex(x[0] - qx, x[1] - qy), order);
+    for (const Hole& hole : blend.holes)
     {
-      const double at = ratioPhase[p];
-      const double angle = logRatio.count(p) ? std::arg(ratioAt(p)) : 0.0;
-      for (Id q : neighbours[p])
+      value *= ZeroOfIndex(Complex(x[0] - hole.x, x[1] - hole.y), hole.sign);
+    }
+    hAt[entry.first] = value;
+  }
+  auto g = [&](Id p) { return Complex(u[p], v[p]) / hAt[p]; };
+  auto inStrip = [&](Id p) {
+    const auto x = mesh.Point(p);
+    return DistanceToSegment(x[0], x[1], blend.ax, blend.ay, blend.bx, blend.by) < strip;
+  };
+  // arg g unwrapped: first around the strip, from one fixed point; then, if some fixed points
+  // are cut off from it (the strip reaches the domain's edge), through the strip as well.
+  std::unordered_map<Id, double> unwrapped;
+  std::vector<Id> front;
+  for (Id p : region.fixed)
+  {
+    if (!inStrip(p))
+    {
+      unwrapped.emplace(p, std::arg(g(p)));
+      front.push_back(p);
+      break;
+    }
+  }
+  for (int pass = 0; pass < 2 && unwrapped.size() < neighbours.size(); ++pass)
+  {
+    if (pass == 1)
+    {
+      front.clear();
+      for (const auto& entry : unwrapped)
       {
-        if (ratioPhase.count(q) || !std::binary_search(disk.interior.begin(), disk.interior.end(), q))
+        front.push_back(entry.first);
+      }
+    }
+    while (!front.empty())
+    {
+      std::vector<Id> next;
+      for (Id p : front)
+      {
+        const double at = unwrapped[p], angle = std::arg(g(p));
+        for (Id q : neighbours[p])
         {
-          continue;
+          if (unwrapped.count(q) || (pass == 0 && inStrip(q)))
+          {
+            continue;
+          }
+          unwrapped.emplace(q, at + std::remainder(std::arg(g(q)) - angle, 2.0 * Pi));
+          next.push_back(q);
         }
-        const Complex ratio = ratioAt(q);
-        if (!(std::abs(ratio) > 0.0) || !std::isfinite(std::abs(ratio)))
+      }
+      front.swap(next);
+    }
+    bool allFixed = true;
+    for (Id p : region.fixed)
+    {
+      allFixed = allFixed && unwrapped.count(p);
+    }
+    if (allFixed)
+    {
+      break;
+    }
+  }
+  for (const auto& [p, at] : unwrapped)
+  {
+    if (inStrip(p))
+    {
+      continue;
+    }
+    const double angle = std::arg(g(p));
+    for (Id q : neighbours[p])
+    {
+      const auto other = unwrapped.find(q);
+      if (other != unwrapped.end() && !inStrip(q) &&
+        std::abs(other->second - at - std::remainder(std::arg(g(q)) - angle, 2.0 * Pi)) > 1.0)
+      {
+        return false; // winds around zero: the zeros inside do not sum to what h has there
+      }
+    }
+  }
+  for (Id p : region.fixed)
+  {
+    const auto at = unwrapped.find(p);
+    const double magnitude = std::abs(g(p));
+    if (at == unwrapped.end() || !(magnitude > 0.0) || !std::isfinite(magnitude))
+    {
+      return false;
+    }
+    phase[p] = at->second;
+    logMagnitude[p] = std::log(magnitude);
+  }
+  for (Id p : region.interior)
+  {
+    // A start for the solver: the old field's own values where they are defined.
+    const auto at = unwrapped.find(p);
+    const double magnitude = std::abs(g(p));
+    phase[p] = at != unwrapped.end() ? at->second : 0.0;
+    logMagnitude[p] = magnitude > 0.0 && std::isfinite(magnitude) ? std::log(magnitude) : 0.0;
+  }
+  SmoothingOptions options;
+  options.weights = weights;
+  // Every triangle around an interior point belongs to the region.
+  if (!SmoothRegion(mesh, region.interior, { phase.data(), logMagnitude.data() }, options,
+        &region.triangles)
+         .empty())
+  {
+    return false;
+  }
+  // log(w_fill / w_old) at the blended points (those with s < 1), its phase unwrapped
+  // breadth-first over them and the fixed points, where the ratio is 1: one start per connected
+  // part, a fixed point where the part has one (phase 0), so that every edge inside a part is
+  // unwrapped alike; several fixed stretches of one part (the region cut by the domain's edge)
+  // may then be whole turns apart, which the blend turns through smoothly. Not through the core,
+  // where the ratio has the edited zeros' poles.
+  std::unordered_map<Id, Complex> logRatio;
+  std::unordered_map<Id, double> weight;
+  for (Id p : region.interior)
+  {
+    const double s = blend.Weight(mesh, p);
+    if (s < 1.0)
+    {
+      weight.emplace(p, s);
+    }
+  }
+  auto ratioAt = [&](Id p) {
+    return std::polar(std::exp(logMagnitude[p]), phase[p]) * hAt[p] / Complex(u[p], v[p]);
+  };
+  std::unordered_map<Id, double> ratioPhase;
+  auto unwrapFrom = [&](Id seed, double seedPhase) {
+    ratioPhase.emplace(seed, seedPhase);
+    front.assign(1, seed);
+    while (!front.empty())
+    {
+      std::vector<Id> next;
+      for (Id p : front)
+      {
+        const double at = ratioPhase[p];
+        const double angle = weight.count(p) ? std::arg(ratioAt(p)) : 0.0;
+        for (Id q : neighbours[p])
         {
-          if (weight.count(q))
+          const bool blended = weight.count(q) > 0;
+          if (!blended && !std::binary_search(region.fixed.begin(), region.fixed.end(), q))
+          {
+            continue; // the core
+          }
+          const Complex ratio = blended ? ratioAt(q) : Complex(1.0, 0.0);
+          if (!(std::abs(ratio) > 0.0) || !std::isfinite(std::abs(ratio)))
           {
             return false; // the old field vanishes where it is blended
           }
-          continue; // in the core, where only the fill counts: go round
+          const double unwrappedPhase = at + std::remainder(std::arg(ratio) - angle, 2.0 * Pi);
+          const auto known = ratioPhase.find(q);
+          if (known != ratioPhase.end())
+          {
+            if (std::abs(known->second - unwrappedPhase) > 1.0)
+            {
+              return false; // the ratio winds around a loop of blended points
+            }
+            continue;
+          }
+          ratioPhase.emplace(q, unwrappedPhase);
+          if (blended)
+          {
+            logRatio.emplace(q, Complex(std::log(std::abs(ratio)), unwrappedPhase));
+          }
+          next.push_back(q);
         }
-        const double unwrappedPhase = at + std::remainder(std::arg(ratio) - angle, 2.0 * Pi);
-        ratioPhase.emplace(q, unwrappedPhase);
-        logRatio.emplace(q, Complex(std::log(std::abs(ratio)), unwrappedPhase));
-        next.push_back(q);
       }
+      front.swap(next);
     }
-    front.swap(next);
+    return true;
+  };
+  for (Id p : region.fixed)
+  {
+    if (!ratioPhase.count(p) && !unwrapFrom(p, 0.0))
+    {
+      return false;
+    }
   }
   for (const auto& [p, s] : weight)
   {
-    if (!logRatio.count(p))
+    if (!ratioPhase.count(p))
     {
-      return false; // a blended point not reached from the fixed ones
+      const Complex ratio = ratioAt(p);
+      if (!(std::abs(ratio) > 0.0) || !std::isfinite(std::abs(ratio)))
+      {
+        return false;
+      }
+      logRatio.emplace(p, std::log(ratio));
+      if (!unwrapFrom(p, std::arg(ratio)))
+      {
+        return false;
+      }
     }
   }
-  for (Id p : disk.interior)
+  for (Id p : region.interior)
   {
     const auto s = weight.find(p);
     if (s == weight.end())
     {
-      const Complex w = std::polar(std::exp(logMagnitude[p]), phase[p]) * h(p);
+      const Complex w = std::polar(std::exp(logMagnitude[p]), phase[p]) * hAt[p];
       u[p] = w.real();
       v[p] = w.imag();
     }
@@ -414,23 +528,91 @@ bool Same(const DegeneratePoint& a, const DegeneratePoint& b)
   return a.triangle == b.triangle && a.x == b.x && a.y == b.y;
 }
 
-// The degenerate points other than the given ones whose triangle is in the region.
-const DegeneratePoint* OtherInside(const std::vector<DegeneratePoint>& all,
-  const std::vector<const DegeneratePoint*>& mine, const std::vector<Id>& region)
+bool IsMine(const DegeneratePoint& p, const std::vector<const DegeneratePoint*>& mine)
+{
+  for (const DegeneratePoint* m : mine)
+  {
+    if (Same(p, *m))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Whether a degenerate point other than the given ones lies in one of the (sorted) triangles.
+bool OtherInside(const std::vector<DegeneratePoint>& all,
+  const std::vector<const DegeneratePoint*>& mine, const std::vector<Id>& triangles)
 {
   for (const DegeneratePoint& p : all)
   {
-    bool isMine = false;
-    for (const DegeneratePoint* m : mine)
+    if (!IsMine(p, mine) && std::binary_search(triangles.begin(), triangles.end(), p.triangle))
     {
-      isMine = isMine || Same(p, *m);
-    }
-    if (!isMine && std::binary_search(region.begin(), region.end(), p.triangle))
-    {
-      return &p;
+      return true;
     }
   }
-  return nullptr;
+  return false;
+}
+
+// The zeros of the old field in the given triangles: the first-order zeros of the edited points
+// (in one's triangle, or nearest to one of them among all the degenerate points: a merged
+// point's zeros are around it) in `own`, the others as holes (fade unset), each with the point
+// it belongs to. Returns false if the triangles hold part of a degenerate region (w = 0 along an
+// edge), which a fill cannot keep.
+bool FindZeros(const TriangleMesh& mesh, const double* u, const double* v,
+  const std::vector<Id>& triangles, const std::vector<DegeneratePoint>& all,
+  const std::vector<const DegeneratePoint*>& mine, std::vector<FirstOrderZero>& own,
+  std::vector<Hole>& holes, std::vector<const DegeneratePoint*>& owners)
+{
+  own.clear();
+  holes.clear();
+  owners.clear();
+  auto nearest = [&](double x, double y) {
+    const DegeneratePoint* found = nullptr;
+    double best = std::numeric_limits<double>::infinity();
+    for (const DegeneratePoint& p : all)
+    {
+      const double d = std::hypot(p.x - x, p.y - y);
+      if (d < best)
+      {
+        best = d;
+        found = &p;
+      }
+    }
+    for (const DegeneratePoint* m : mine)
+    {
+      if (std::hypot(m->x - x, m->y - y) < best)
+      {
+        return m;
+      }
+    }
+    return found;
+  };
+  std::vector<FirstOrderZero> zeros;
+  std::vector<Id> zeroTriangles;
+  for (Id t : triangles)
+  {
+    FindFirstOrderZeros(mesh, u, v, t, t + 1, zeros, zeroTriangles);
+  }
+  for (const FirstOrderZero& z : zeros)
+  {
+    bool isOwn = false;
+    for (const DegeneratePoint* m : mine)
+    {
+      isOwn = isOwn || m->triangle == z.triangle;
+    }
+    const DegeneratePoint* owner = nearest(z.x, z.y);
+    if (isOwn || !owner || IsMine(*owner, mine))
+    {
+      own.push_back(z);
+    }
+    else
+    {
+      holes.push_back({ z.x, z.y, z.sign, 0.0, z.triangle });
+      owners.push_back(owner);
+    }
+  }
+  return zeroTriangles.empty();
 }
 
 std::string Describe(const DegeneratePoint& p)
@@ -579,13 +761,8 @@ const DegeneratePoint* NearestOther(const std::vector<DegeneratePoint>& all,
   distance = std::numeric_limits<double>::infinity();
   for (const DegeneratePoint& p : all)
   {
-    bool isMine = false;
-    for (const DegeneratePoint* m : mine)
-    {
-      isMine = isMine || Same(p, *m);
-    }
     const double d = DistanceToSegment(p.x, p.y, ax, ay, bx, by);
-    if (!isMine && d < distance)
+    if (!IsMine(p, mine) && d < distance)
     {
       distance = d;
       nearest = &p;
@@ -601,9 +778,15 @@ const DegeneratePoint* NearestOther(const std::vector<DegeneratePoint>& all,
 // The capsule has a core of radius r, where the field is the fill, and a band out to R where the
 // fill fades into the old field. r starts at the largest of half the pair's distance, the initial
 // radius and half the minimum radius (within the bound); R is 2 r, the band at least 8 edge
-// lengths wide where there is room. Other degenerate points are kept 2 edge lengths outside R,
-// by narrowing the core and the band when they are near. Around R, radii a few edge lengths
-// either way are tried for the smoothest edge (BoundaryRoughness).
+// lengths wide where there is room. Around R, radii a few edge lengths either way are tried for
+// the smoothest edge (BoundaryRoughness).
+//
+// First the region keeps clear of the other degenerate points, 2 edge lengths outside R, by
+// narrowing the core and the band when they are near; those points and the field around them
+// stay bit for bit. When no such region meets the field smoothly (the others hem it in), the
+// region grows past them: the fill has each of their zeros, in place, and fades back to the old
+// field within 8 edge lengths of each (less near the segment; a point too near for 3 is refused),
+// so that they stay, within a fraction of a cell, and the region has no edge there.
 template <typename Accept>
 TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id start, double ax,
   double ay, double bx, double by, Id mustReach, int order, double qx, double qy,
@@ -618,16 +801,11 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
   }
   const double h = mesh.TypicalEdgeLength();
   std::string lastWhy = "no region around them within the bound could be refilled";
-  double others = 0.0;
-  const DegeneratePoint* nearest = NearestOther(all, mine, ax, ay, bx, by, others);
   const double band = 8.0 * h, leastBand = 3.0 * h, clearance = 2.0 * h;
+  const double holeBand = 8.0 * h, leastHoleBand = 3.0 * h;
   const double hold = std::min(options.initialRadius, 1.0) * h; // a core that holds the points
-  if (nearest && std::max(others - clearance, options.minimumRadius) - leastBand < hold)
-  {
-    result.why = "the " + Describe(*nearest) +
-      " is too near for a smooth edit; edit it first, or choose other points";
-    return result;
-  }
+  double others = 0.0;
+  NearestOther(all, mine, ax, ay, bx, by, others);
   // The radius grows by half each try up to the bound. Both are finite and positive on usual
   // meshes; on one whose edges are near the doubles' range the bound overflows to infinity, and
   // r with it, and inf <= inf would try forever.
@@ -635,7 +813,6 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
   const double first = std::min(largest,
     std::max({ options.initialRadius * h, 0.5 * options.minimumRadius,
       0.5 * std::hypot(bx - ax, by - ay) }));
-  double previous = 0.0, previousR = 0.0;
   struct
   {
     double roughness = std::numeric_limits<double>::infinity();
@@ -643,144 +820,213 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
     std::vector<double> u, v;
     TopologicalEditResult result;
   } roughest;
-  for (double tried = first; tried > 0.0 && std::isfinite(tried) && tried <= largest;
-       tried *= 1.5)
+  std::vector<FirstOrderZero> own;
+  std::vector<Hole> holes;
+  std::vector<const DegeneratePoint*> owners;
+  const bool roomBetween = std::max(others - clearance, options.minimumRadius) - leastBand >= hold;
+  for (int pass = roomBetween ? 0 : 1; pass < 2; ++pass)
   {
-    double r = tried, R = std::max({ 2.0 * r, r + band, options.minimumRadius });
-    if (R > others - clearance)
+    const bool pastOthers = pass == 1;
+    double previous = 0.0, previousR = 0.0;
+    for (double tried = first; tried > 0.0 && std::isfinite(tried) && tried <= largest;
+         tried *= 1.5)
     {
-      R = std::max(others - clearance, options.minimumRadius);
-      r = std::max(hold, std::min(r, R - band));
-    }
-    if (r == previous && R == previousR)
-    {
-      break; // held by the other points: a wider try would be the same
-    }
-    previous = r;
-    previousR = R;
-    const double upper = std::max(R, std::min(3.0 * r, others - clearance));
-    // Every triangle the try looks at: the capsule out to 5 edge lengths past the widest radius
-    // tried below.
-    const std::vector<Near> nearby = Capsule(mesh, start, ax, ay, bx, by, upper + 5.0 * h);
-    // Where the field turns calmly enough along the edge: R or the first of R -+ 2, 4, 6 edge
-    // lengths (the core narrowed to keep the band, the clearance kept) whose roughness is at
-    // most 1.3, else the least rough.
-    {
-      double best = std::numeric_limits<double>::infinity(), chosenR = R, chosenr = r;
-      for (double offset : { 0.0, -2.0, 2.0, -4.0, 4.0, -6.0, 6.0 })
+      double r = tried, R = std::max({ 2.0 * r, r + band, options.minimumRadius });
+      if (!pastOthers && R > others - clearance)
       {
-        const double candidate = R + offset * h;
-        const double core = std::max(hold, std::min(r, candidate - band));
-        if (offset != 0.0 && (candidate - core < leastBand || candidate > upper ||
-                               candidate < options.minimumRadius))
-        {
-          continue;
-        }
-        const Blend b{ ax, ay, bx, by, core, candidate };
-        // Only the points near R can be on the edge.
-        const double roughness = BoundaryRoughness(mesh, u, v,
-          Within(nearby, candidate - 5.0 * h, candidate + 5.0 * h),
-          [&](Id p) { return b.Weight(mesh, p) > 0.0; });
-        if (roughness < best)
-        {
-          best = roughness;
-          chosenR = candidate;
-          chosenr = core;
-        }
-        if (roughness <= 1.3)
-        {
-          break;
-        }
+        R = std::max(others - clearance, options.minimumRadius);
+        r = std::max(hold, std::min(r, R - band));
       }
-      R = chosenR;
-      r = chosenr;
-    }
-    const std::vector<Id> core = Within(nearby, 0.0, r);
-    if (!std::binary_search(core.begin(), core.end(), mustReach))
-    {
-      continue;
-    }
-    // The capsule out to R (the part of it connected to the edited points).
-    const std::vector<Id> within = Within(nearby, 0.0, R);
-    std::vector<Id> region = Reach(
-      mesh, start, [&](Id t) { return std::binary_search(within.begin(), within.end(), t); });
-    if (const DegeneratePoint* other = OtherInside(all, mine, region))
-    {
-      result.why = "the " + Describe(*other) +
-        " lies in the region the edit needs; edit it first, or choose other points";
-      return result;
-    }
-    Disk disk;
-    if (!MakeDisk(mesh, region, disk))
-    {
-      continue;
-    }
-    // Try, check on the piecewise-linear model, and put the values back if it did not work.
-    std::vector<double> oldU, oldV;
-    for (Id p : disk.interior)
-    {
-      oldU.push_back(u[p]);
-      oldV.push_back(v[p]);
-    }
-    const Blend blend{ ax, ay, bx, by, r, R };
-    if (FillWithoutZeros(mesh, disk, u, v, order, qx, qy, blend, options.weights))
-    {
-      std::vector<FirstOrderZero> zeros;
-      std::vector<Id> zeroTriangles;
-      for (Id t : disk.triangles)
+      if (r == previous && R == previousR)
       {
-        FindFirstOrderZeros(mesh, u, v, t, t + 1, zeros, zeroTriangles);
+        break; // held by the other points: a wider try would be the same
       }
-      // The edge as drawn now: the new field inside against the untouched one around.
-      std::unordered_set<Id> changed;
-      for (std::size_t k = 0; k < disk.interior.size(); ++k)
+      previous = r;
+      previousR = R;
+      const double upper =
+        pastOthers ? std::max(R, 3.0 * r) : std::max(R, std::min(3.0 * r, others - clearance));
+      // Every triangle the tries below look at.
+      const std::vector<Near> nearby =
+        Capsule(mesh, start, ax, ay, bx, by, std::max(upper + 5.0 * h, R + 7.0 * h + holeBand));
+      // The zeros out to where the widest radius tried below, and the fade around them, reach.
+      // The strip around the segment that holds the edited zeros (the fill's phase is not
+      // unwrapped through it) and the fades keep clear of each other.
+      const bool noRegion = FindZeros(mesh, u, v,
+        Within(nearby, 0.0, std::min(upper, R + 6.0 * h) + holeBand + h), all, mine, own, holes,
+        owners);
+      double strip = 1.5 * h;
+      for (const FirstOrderZero& z : own)
       {
-        const Id p = disk.interior[k];
-        if (u[p] != oldU[k] || v[p] != oldV[k])
+        strip = std::max(strip, DistanceToSegment(z.x, z.y, ax, ay, bx, by) + 1.5 * h);
+      }
+      if (!pastOthers)
+      {
+        holes.clear(); // the region keeps clear of them
+      }
+      else
+      {
+        const DegeneratePoint* tooNear = nullptr;
+        for (std::size_t k = 0; k < holes.size() && !tooNear; ++k)
         {
-          changed.insert(p);
+          holes[k].outer = std::min(holeBand,
+            DistanceToSegment(holes[k].x, holes[k].y, ax, ay, bx, by) - strip);
+          if (holes[k].outer < leastHoleBand)
+          {
+            tooNear = owners[k];
+          }
+        }
+        if (tooNear || !noRegion)
+        {
+          if (!roughest.points.empty())
+          {
+            break; // found on a wider try: keep what the narrower ones gave
+          }
+          result.why = (tooNear ? "the " + Describe(*tooNear) + " is too near"
+                                : std::string("a degenerate region lies in the way")) +
+            " for a smooth edit; edit it first, or choose other points";
+          return result;
         }
       }
-      const double roughness = zeroTriangles.empty() && accept(zeros)
-        ? BoundaryRoughness(mesh, u, v, Within(nearby, 0.0, R + 5.0 * h),
-            [&](Id p) { return changed.count(p) > 0; })
-        : std::numeric_limits<double>::infinity();
-      if (std::isfinite(roughness) && roughness < roughest.roughness)
+      // Where the field turns calmly enough along the edge: R or the first of R -+ 2, 4, 6 edge
+      // lengths (the core narrowed to keep the band) whose roughness is at most 1.3, else the
+      // least rough.
       {
-        // The smoothest edit so far, kept in case no region is smooth enough.
-        roughest.roughness = roughness;
-        roughest.points = disk.interior;
-        roughest.u.clear();
-        roughest.v.clear();
-        for (Id p : disk.interior)
+        double best = std::numeric_limits<double>::infinity(), chosenR = R, chosenr = r;
+        for (double offset : { 0.0, -2.0, 2.0, -4.0, 4.0, -6.0, 6.0 })
         {
-          roughest.u.push_back(u[p]);
-          roughest.v.push_back(v[p]);
+          const double candidate = R + offset * h;
+          const double core = std::max(hold, std::min(r, candidate - band));
+          if (offset != 0.0 && (candidate - core < leastBand || candidate > upper ||
+                                 candidate < options.minimumRadius))
+          {
+            continue;
+          }
+          const Blend b{ ax, ay, bx, by, core, candidate, holes };
+          // Only the points near R can be on the edge.
+          const double roughness = BoundaryRoughness(mesh, u, v,
+            Within(nearby, candidate - 5.0 * h, candidate + 5.0 * h),
+            [&](Id p) { return b.Weight(mesh, p) > 0.0; });
+          if (roughness < best)
+          {
+            best = roughness;
+            chosenR = candidate;
+            chosenr = core;
+          }
+          if (roughness <= 1.3)
+          {
+            break;
+          }
         }
-        roughest.result.regionTriangles = disk.triangles.size();
-        roughest.result.regionPoints = changed.size();
-        roughest.result.radius = r;
-        roughest.result.outerRadius = R;
-        roughest.result.roughness = roughness;
+        R = chosenR;
+        r = chosenr;
       }
-      if (roughness <= smoothEnough)
+      const std::vector<Id> core = Within(nearby, 0.0, r);
+      if (!std::binary_search(core.begin(), core.end(), mustReach))
       {
-        result.regionTriangles = disk.triangles.size();
-        result.regionPoints = changed.size();
-        result.radius = r;
-        result.outerRadius = R;
-        result.roughness = roughness;
-        return result;
+        continue;
       }
-      if (!std::isfinite(roughness))
+      // The capsule out to R (the part of it connected to the edited points).
+      const std::vector<Id> within = Within(nearby, 0.0, R);
+      const std::vector<Id> triangles = Reach(mesh, start,
+        [&](Id t) { return std::binary_search(within.begin(), within.end(), t); });
+      if (!pastOthers && OtherInside(all, mine, triangles))
       {
-        lastWhy = "the refilled field kept unwanted degenerate points in every region tried";
+        continue; // the minimum radius reaches past another point
       }
-    }
-    for (std::size_t k = 0; k < disk.interior.size(); ++k)
-    {
-      u[disk.interior[k]] = oldU[k];
-      v[disk.interior[k]] = oldV[k];
+      Region region;
+      if (!MakeRegion(mesh, triangles, region))
+      {
+        continue;
+      }
+      // Try, check on the piecewise-linear model, and put the values back if it did not work.
+      std::vector<double> oldU, oldV;
+      for (Id p : region.interior)
+      {
+        oldU.push_back(u[p]);
+        oldV.push_back(v[p]);
+      }
+      const Blend blend{ ax, ay, bx, by, r, R, holes };
+      if (FillWithoutZeros(mesh, region, u, v, order, qx, qy, blend, strip, options.weights))
+      {
+        std::vector<FirstOrderZero> zeros;
+        std::vector<Id> zeroTriangles;
+        for (Id t : region.triangles)
+        {
+          FindFirstOrderZeros(mesh, u, v, t, t + 1, zeros, zeroTriangles);
+        }
+        // The edge as drawn now: the new field inside against the untouched one around.
+        std::unordered_set<Id> changed;
+        for (std::size_t k = 0; k < region.interior.size(); ++k)
+        {
+          const Id p = region.interior[k];
+          if (u[p] != oldU[k] || v[p] != oldV[k])
+          {
+            changed.insert(p);
+          }
+        }
+        // The kept zeros in the region are still there: each the same sign, within a cell or so.
+        bool kept = true;
+        std::size_t keptInside = 0;
+        for (const Hole& hole : holes)
+        {
+          if (!std::binary_search(region.triangles.begin(), region.triangles.end(), hole.triangle))
+          {
+            continue;
+          }
+          ++keptInside;
+          auto same = std::find_if(zeros.begin(), zeros.end(), [&](const FirstOrderZero& z) {
+            return z.sign == hole.sign && std::hypot(z.x - hole.x, z.y - hole.y) <= 1.5 * h;
+          });
+          if (same == zeros.end())
+          {
+            kept = false;
+            break;
+          }
+          zeros.erase(same);
+        }
+        const double roughness = kept && zeroTriangles.empty() && accept(zeros)
+          ? BoundaryRoughness(mesh, u, v, Within(nearby, 0.0, R + 5.0 * h),
+              [&](Id p) { return changed.count(p) > 0; })
+          : std::numeric_limits<double>::infinity();
+        if (std::isfinite(roughness) && roughness < roughest.roughness)
+        {
+          // The smoothest edit so far, kept in case no region is smooth enough.
+          roughest.roughness = roughness;
+          roughest.points = region.interior;
+          roughest.u.clear();
+          roughest.v.clear();
+          for (Id p : region.interior)
+          {
+            roughest.u.push_back(u[p]);
+            roughest.v.push_back(v[p]);
+          }
+          roughest.result.regionTriangles = region.triangles.size();
+          roughest.result.regionPoints = changed.size();
+          roughest.result.radius = r;
+          roughest.result.outerRadius = R;
+          roughest.result.roughness = roughness;
+          roughest.result.keptInside = keptInside;
+        }
+        if (roughness <= smoothEnough)
+        {
+          result.regionTriangles = region.triangles.size();
+          result.regionPoints = changed.size();
+          result.radius = r;
+          result.outerRadius = R;
+          result.roughness = roughness;
+          result.keptInside = keptInside;
+          return result;
+        }
+        if (!std::isfinite(roughness))
+        {
+          lastWhy = "the refilled field kept unwanted degenerate points in every region tried";
+        }
+      }
+      for (std::size_t k = 0; k < region.interior.size(); ++k)
+      {
+        u[region.interior[k]] = oldU[k];
+        v[region.interior[k]] = oldV[k];
+      }
     }
   }
   if (!roughest.points.empty())

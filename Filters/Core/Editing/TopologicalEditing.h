@@ -1,8 +1,7 @@
 // TopologicalEditing: pair cancellation and movement of degenerate points (paper 1, VI-B3).
 //
 // Both work on the vector field alpha(T) = w, the deviator, in a region of triangles around the
-// points (a capsule around the segment between them, widened step by step within a bound) that
-// holds no other degenerate point and is a topological disk:
+// points (a capsule around the segment between them, widened step by step within a bound):
 //
 // - Cancellation: the pair's indices sum to zero, so w winds zero times along the region's
 //   boundary and has a continuous angle there. The inside is refilled as
@@ -22,9 +21,15 @@
 // and at R it meets the old field without a kink. R is picked among a few nearby radii where the
 // field itself varies evenly, and the result's roughness says how the edge came out.
 //
-// The result is checked on the piecewise-linear model (no zero left inside, or exactly the one
-// at the target); if the check fails the region is widened and the edit tried again. An edit that
-// cannot be done leaves the field untouched and says why.
+// Other degenerate points: the region first keeps clear of them, so that they and the field
+// around them stay as they were. Where that leaves no region that meets the field smoothly, it
+// grows past them instead: h gets a zero like each of theirs, in place, so the fill has them
+// too, and s falls to 0 towards each (smoothly, and above 0 everywhere but at the zero), so the
+// field there is nearly the old one and the region has no edge near them.
+//
+// The result is checked on the piecewise-linear model (no zero left inside but the kept ones, or
+// exactly the one at the target); if the check fails the region is widened and the edit tried
+// again. An edit that cannot be done leaves the field untouched and says why.
 #ifndef tfd_TopologicalEditing_h
 #define tfd_TopologicalEditing_h
 
@@ -57,6 +62,10 @@ struct TopologicalEditResult
   /// over the edges that cross, to the median variation of the untouched field next to them).
   /// At most 1.8 unless no region tried was smoother; then the smoothest is used.
   double roughness = 0.0;
+  /// The first-order zeros of other degenerate points inside the region: 0 when it kept clear of
+  /// them (they and the field around them are as they were); otherwise the fill kept each, and
+  /// the field fades back to the old one towards it, which moves it by a small part of its cell.
+  std::size_t keptInside = 0;
 };
 
 /// "" for a usable minimum radius (finite, 0 or more), else why not.
