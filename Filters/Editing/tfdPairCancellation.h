@@ -6,8 +6,9 @@
  * the input field (default, merged clusters), or by positions (the nearest points are taken).
  * The field is refilled inside a region around the pair (docs/editing.md) so that exactly the
  * pair disappears; everything outside the region is copied unchanged. A pair that cannot be
- * cancelled (same-sign indices, another point in the way, no region within the bound) is an
- * error and the output is empty.
+ * cancelled (same-sign indices, another point too near, no region within the bound) is an
+ * error and the output is empty. Other points stay, exactly or, where the region has to grow
+ * past them to meet the field smoothly, within a small fraction of their cell.
  */
 #ifndef tfdPairCancellation_h
 #define tfdPairCancellation_h

@@ -6,7 +6,8 @@
  * input field (default, merged clusters), or by a position (the nearest point is taken). The
  * field is refilled inside a region around the point and the target (docs/editing.md) so that
  * exactly one degenerate point of the same index sits at the target and no other appears or
- * moves. An impossible move is an error and the output is empty.
+ * moves (by more than a small fraction of its cell, where the region has to grow past it to meet
+ * the field smoothly). An impossible move is an error and the output is empty.
  */
 #ifndef tfdPointMovement_h
 #define tfdPointMovement_h
