@@ -31,14 +31,12 @@ namespace tfdcli
 
 namespace
 {
-// Lines drawn over a surface, pulled towards the camera so the surface does not hide them.
+// Lines drawn over a surface (which is pushed back a little so that it does not hide them).
 vtkSmartPointer<vtkActor> LinesOnSurface(vtkDataSet* lines, double r, double g, double b, double width)
 {
   vtkNew<vtkDataSetMapper> mapper;
   mapper->SetInputData(lines);
   mapper->ScalarVisibilityOff();
-  mapper->SetRelativeCoincidentTopologyLineOffsetParameters(0.0, -66000.0);
-  mapper->SetResolveCoincidentTopologyToPolygonOffset();
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(r, g, b);
@@ -66,6 +64,8 @@ void RenderSurfacePicture(vtkPolyData* field, vtkPolyData* fieldLines, const std
 
   vtkNew<vtkPolyDataMapper> surfaceMapper;
   surfaceMapper->SetInputData(field);
+  surfaceMapper->SetResolveCoincidentTopologyToPolygonOffset();
+  surfaceMapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(2.0, 4.0);
   if (field->GetPointData()->GetArray(tfd::arrays::Anisotropy))
   {
     vtkSmartPointer<vtkLookupTable> lut = AnisotropyTable(field);
