@@ -72,41 +72,9 @@ double PeakWeight(int n, double d, double lo, double hi)
 
 BasisTerm Compile(const Design& design, const DesignElement& e, double tolerance)
 {
-  BasisTerm t;
+  BasisTerm t = CompileTerm(e, EffectiveDecay(design, e), tolerance);
   t.x0 = e.center[0];
   t.y0 = e.center[1];
-  t.decay = EffectiveDecay(design, e);
-  Complex a, b;
-  if (e.type == ElementType::Regular)
-  {
-    // Eq. (5): theta0 = 2 atan(VY / VX), rho0 the magnitude; the rotation turns it by 2r.
-    const double theta0 = 2.0 * std::atan2(e.direction[1], e.direction[0]);
-    a = e.scale * e.magnitude * std::polar(1.0, theta0 + 2.0 * e.rotation);
-    b = 0.0;
-    t.order = 0;
-  }
-  else
-  {
-    std::array<double, 4> m{};
-    OrderForm(e, t.order, m);
-    // The real-linear map (x, y) -> (ax + by, cx + dy) is z -> alpha z + beta conj(z).
-    const Complex alpha(0.5 * (m[0] + m[3]), 0.5 * (m[2] - m[1]));
-    const Complex beta(0.5 * (m[0] - m[3]), 0.5 * (m[2] + m[1]));
-    // T'(p) = R_r T(R_r^-1 zeta) R_r^T then R_t . R_t^T: zeta -> e^{-ir} zeta inside, and the
-    // value times e^{2i(r + t)}.
-    const int n = t.order;
-    const double r = e.rotation;
-    const double tw = e.twist;
-    a = e.scale * alpha * std::polar(1.0, (2.0 - n) * r + 2.0 * tw);
-    b = e.scale * beta * std::polar(1.0, (2.0 + n) * r + 2.0 * tw);
-  }
-  const Complex p = a + b;
-  const Complex q = Complex(0.0, 1.0) * (a - b);
-  t.pr = p.real();
-  t.pi = p.imag();
-  t.qr = q.real();
-  t.qi = q.imag();
-  t.cutoffRadius = CutoffRadius(std::abs(a) + std::abs(b), t.order, t.decay, tolerance);
   return t;
 }
 
@@ -200,6 +168,44 @@ void AccumulateRow(const BasisTerm& t, const double* ex, double ey, double zx0, 
 }
 
 } // namespace
+
+BasisTerm CompileTerm(const DesignElement& e, double decay, double tolerance)
+{
+  BasisTerm t;
+  t.decay = decay;
+  Complex a, b;
+  if (e.type == ElementType::Regular)
+  {
+    // Eq. (5): theta0 = 2 atan(VY / VX), rho0 the magnitude; the rotation turns it by 2r.
+    const double theta0 = 2.0 * std::atan2(e.direction[1], e.direction[0]);
+    a = e.scale * e.magnitude * std::polar(1.0, theta0 + 2.0 * e.rotation);
+    b = 0.0;
+    t.order = 0;
+  }
+  else
+  {
+    std::array<double, 4> m{};
+    OrderForm(e, t.order, m);
+    // The real-linear map (x, y) -> (ax + by, cx + dy) is z -> alpha z + beta conj(z).
+    const Complex alpha(0.5 * (m[0] + m[3]), 0.5 * (m[2] - m[1]));
+    const Complex beta(0.5 * (m[0] - m[3]), 0.5 * (m[2] + m[1]));
+    // T'(p) = R_r T(R_r^-1 zeta) R_r^T then R_t . R_t^T: zeta -> e^{-ir} zeta inside, and the
+    // value times e^{2i(r + t)}.
+    const int n = t.order;
+    const double r = e.rotation;
+    const double tw = e.twist;
+    a = e.scale * alpha * std::polar(1.0, (2.0 - n) * r + 2.0 * tw);
+    b = e.scale * beta * std::polar(1.0, (2.0 + n) * r + 2.0 * tw);
+  }
+  const Complex p = a + b;
+  const Complex q = Complex(0.0, 1.0) * (a - b);
+  t.pr = p.real();
+  t.pi = p.imag();
+  t.qr = q.real();
+  t.qi = q.imag();
+  t.cutoffRadius = CutoffRadius(std::abs(a) + std::abs(b), t.order, t.decay, tolerance);
+  return t;
+}
 
 Grid DomainGrid(const Domain& domain)
 {
@@ -349,18 +355,19 @@ void EvaluateWith(const BasisField& field, double x, double y, double& u, double
     {
       continue;
     }
-    double g = std::exp(-t.decay * (zx * zx + zy * zy));
-    if (!active.empty())
-    {
-      g *= OtherFactors(active, t.factor);
-    }
-    double re, im;
-    Power(zx, zy, t.order, re, im);
-    u += g * (t.pr * re + t.qr * im);
-    v += g * (t.pi * re + t.qi * im);
+    AccumulateTerm(t, zx, zy, active.empty() ? 1.0 : OtherFactors(active, t.factor), u, v);
   }
 }
 } // namespace
+
+void AccumulateTerm(const BasisTerm& t, double zx, double zy, double weight, double& u, double& v)
+{
+  const double g = weight * std::exp(-t.decay * (zx * zx + zy * zy));
+  double re, im;
+  Power(zx, zy, t.order, re, im);
+  u += g * (t.pr * re + t.qr * im);
+  v += g * (t.pi * re + t.qi * im);
+}
 
 void BasisField::Evaluate(double x, double y, double& u, double& v) const
 {

@@ -59,6 +59,18 @@ struct BasisTerm
   int factor = -1; ///< the term's own isolation factor (exact designs), -1 if none
 };
 
+/// The per-element formula (eq. 5, eq. 6 and the N-th order formula, with the rotation, twist
+/// and scale folded in): the term of a valid element, centred at the origin, with the given
+/// decay and the cut-off radius of `tolerance` (>= 0, as BasisField's). The plane and surfaces
+/// (SurfaceDesign.h, at geodesic polar coordinates) both evaluate elements through it.
+BasisTerm CompileTerm(const DesignElement& element, double decay, double tolerance);
+
+/// Adds the term's deviator at zeta = (zx, zy) from its centre, times weight (an exact
+/// design's isolation factors, else 1), to u and v: weight g (P Re zeta^N + Q Im zeta^N). No
+/// cut-off.
+void AccumulateTerm(const BasisTerm& term, double zx, double zy, double weight, double& u,
+  double& v);
+
 /// The disk around a singular element's centre, in units of its rho, where it is alone.
 constexpr double IsolationDisk = 0.75;
 
