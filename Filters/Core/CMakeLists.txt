@@ -103,7 +103,9 @@ tfd_core_subject(Strokes
 target_include_directories(tfdCoreStrokes SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 tfd_core_subject(Surface
   SOURCES Surface/OffFile.cxx Surface/SurfaceMesh.cxx
+    Surface/PolarMap.cxx
   HEADERS OffFile.h SurfaceField.h SurfaceMesh.h
+    PolarMap.h
   PUBLIC_LINK tfdCoreTopology tfdCoreDesign)
 
 # TFD::Core: every subject at once, for consumers that want the whole core.
