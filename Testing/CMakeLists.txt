@@ -36,7 +36,8 @@ gtest_discover_tests(tfdCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "core")
 find_package(CGAL QUIET)
 add_executable(tfdSurfaceTests
   Surface/TestSurfaceMesh.cxx
-  Surface/TestPolarMap.cxx)
+  Surface/TestPolarMap.cxx
+  Surface/TestSurfaceDesign.cxx)
 target_include_directories(tfdSurfaceTests PRIVATE Surface Core)
 target_link_libraries(tfdSurfaceTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main)
 if (CGAL_FOUND)

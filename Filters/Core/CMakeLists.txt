@@ -104,8 +104,10 @@ target_include_directories(tfdCoreStrokes SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 tfd_core_subject(Surface
   SOURCES Surface/OffFile.cxx Surface/SurfaceMesh.cxx
     Surface/PolarMap.cxx
+    Surface/SurfaceDesign.cxx
   HEADERS OffFile.h SurfaceField.h SurfaceMesh.h
     PolarMap.h
+    SurfaceDesign.h
   PUBLIC_LINK tfdCoreTopology tfdCoreDesign)
 
 # TFD::Core: every subject at once, for consumers that want the whole core.
