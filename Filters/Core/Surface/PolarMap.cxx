@@ -32,19 +32,27 @@ SurfaceMesh::Vector FromEigen(const Vector3& a)
   return { a[0], a[1], a[2] };
 }
 
-double WrapAngle(double angle) // to (-pi, pi]
+double WrapAngle(double angle) // to (-pi, pi]; the angles here are within a few turns
 {
-  angle = std::remainder(angle, 2.0 * Pi);
-  return angle <= -Pi ? angle + 2.0 * Pi : angle;
+  while (angle > Pi)
+  {
+    angle -= 2.0 * Pi;
+  }
+  while (angle <= -Pi)
+  {
+    angle += 2.0 * Pi;
+  }
+  return angle;
 }
 
-// The polar angle at corner k of triangle t of a direction `turn` radians counterclockwise
-// from the corner's edge to its next corner (truly, in the triangle's plane). The direction is
-// taken to lie within the corner: a turn a rounding error outside it is the nearer edge's.
-double CornerDirection(const SurfaceMesh& m, Id t, int k, double turn)
+// The polar angle at a corner of a direction `turn` radians counterclockwise from the corner's
+// edge to its next corner (truly, in the triangle's plane), given the polar angle of that edge
+// (edgeAngle), the corner's true angle and its polar angle over its true angle (scale). The
+// direction is taken to lie within the corner: a turn a rounding error outside it is the nearer
+// edge's.
+double CornerDirection(double edgeAngle, double corner, double scale, double turn)
 {
-  const double corner = m.CornerAngle(t, k);
-  return m.EdgeAngle(t, k) + std::clamp(turn, 0.0, corner) * m.PolarCornerAngle(t, k) / corner;
+  return edgeAngle + std::clamp(turn, 0.0, corner) * scale;
 }
 
 // The closest point of triangle (a, b, c) to p, as barycentric weights (by regions of the
@@ -92,15 +100,50 @@ std::array<double, 3> ClosestOnTriangle(const Vector3& p, const Vector3& a, cons
   return { va / sum, vb / sum, vc / sum };
 }
 
-// One vertex's state during propagation: the best candidate so far.
+// One vertex's state during propagation: the distance of the best candidate so far (its
+// angles are kept apart: most candidates lose on distance alone).
 struct Reached
 {
   double r = std::numeric_limits<double>::infinity();
-  double theta = 0.0, phi = 0.0;
   int settled = 0; // how many times it was taken from the queue
 };
 
-using Entry = std::pair<double, Id>;
+struct Angles
+{
+  double theta = 0.0, phi = 0.0;
+};
+
+// Each thread's propagation state: a map touches only the vertices it reaches, so its entries
+// are reset one by one after each map instead of the arrays being made for every map.
+struct Scratch
+{
+  std::vector<Reached> state;
+  std::vector<Angles> angles;
+  std::vector<std::int32_t> touched;
+
+  void Reset()
+  {
+    for (std::int32_t q : this->touched)
+    {
+      this->state[q] = Reached{};
+    }
+    this->touched.clear();
+  }
+};
+
+Scratch& ThreadScratch(std::size_t points)
+{
+  thread_local Scratch scratch;
+  scratch.Reset();
+  if (scratch.state.size() != points)
+  {
+    scratch.state.assign(points, Reached{});
+    scratch.angles.resize(points);
+  }
+  return scratch;
+}
+
+using Entry = std::pair<double, std::int32_t>;
 using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
 
 // A vertex settled this many times takes no more improvements: a guard, never reached on
@@ -146,9 +189,29 @@ SurfaceMesh::Vector PointNormal(const SurfaceMesh& mesh, const SurfacePoint& poi
   return p >= 0 ? mesh.VertexNormal(p) : mesh.TriangleNormal(point.triangle);
 }
 
-SurfacePoint ClosestSurfacePoint(const SurfaceMesh& mesh, const SurfaceMesh::Vector& position,
-  double* distance)
+SurfaceLocator::SurfaceLocator(const SurfaceMesh& mesh)
+  : Surface(&mesh)
 {
+  this->Spheres.resize(static_cast<std::size_t>(4 * mesh.NumberOfTriangles()));
+  for (Id t = 0; t < mesh.NumberOfTriangles(); ++t)
+  {
+    const auto v = mesh.Triangle(t);
+    const Vector3 a = ToEigen(mesh.Point(v[0])), b = ToEigen(mesh.Point(v[1])),
+                  c = ToEigen(mesh.Point(v[2]));
+    const Vector3 centre = (a + b + c) / 3.0;
+    const double radius = std::sqrt(std::max({ (a - centre).squaredNorm(),
+      (b - centre).squaredNorm(), (c - centre).squaredNorm() }));
+    double* sphere = this->Spheres.data() + 4 * t;
+    sphere[0] = centre[0];
+    sphere[1] = centre[1];
+    sphere[2] = centre[2];
+    sphere[3] = radius * (1.0 + 1e-12); // never below the true radius by rounding
+  }
+}
+
+SurfacePoint SurfaceLocator::Closest(const SurfaceMesh::Vector& position, double* distance) const
+{
+  const SurfaceMesh& mesh = *this->Surface;
   const Vector3 p = ToEigen(position);
   // The nearest vertex bounds the distance; a triangle is tested only where its bounding
   // sphere comes closer than the best so far.
@@ -156,25 +219,26 @@ SurfacePoint ClosestSurfacePoint(const SurfaceMesh& mesh, const SurfaceMesh::Vec
   SurfacePoint closest;
   for (Id q = 0; q < mesh.NumberOfPoints(); ++q)
   {
-    const double d = (ToEigen(mesh.Point(q)) - p).norm();
+    const double d = (ToEigen(mesh.Point(q)) - p).squaredNorm();
     if (d < best)
     {
       best = d;
       closest = VertexPoint(mesh, q);
     }
   }
+  best = std::sqrt(best);
   for (Id t = 0; t < mesh.NumberOfTriangles(); ++t)
   {
-    const auto v = mesh.Triangle(t);
-    const Vector3 a = ToEigen(mesh.Point(v[0])), b = ToEigen(mesh.Point(v[1])),
-                  c = ToEigen(mesh.Point(v[2]));
-    const Vector3 centroid = (a + b + c) / 3.0;
-    const double radius = std::sqrt(std::max({ (a - centroid).squaredNorm(),
-      (b - centroid).squaredNorm(), (c - centroid).squaredNorm() }));
-    if ((p - centroid).norm() - radius >= best)
+    const double* sphere = this->Spheres.data() + 4 * t;
+    const double reach = best + sphere[3];
+    const double dx = p[0] - sphere[0], dy = p[1] - sphere[1], dz = p[2] - sphere[2];
+    if (dx * dx + dy * dy + dz * dz >= reach * reach)
     {
       continue;
     }
+    const auto v = mesh.Triangle(t);
+    const Vector3 a = ToEigen(mesh.Point(v[0])), b = ToEigen(mesh.Point(v[1])),
+                  c = ToEigen(mesh.Point(v[2]));
     const std::array<double, 3> w = ClosestOnTriangle(p, a, b, c);
     const double d = (w[0] * a + w[1] * b + w[2] * c - p).norm();
     if (d < best)
@@ -191,25 +255,110 @@ SurfacePoint ClosestSurfacePoint(const SurfaceMesh& mesh, const SurfaceMesh::Vec
   return closest;
 }
 
+SurfacePoint ClosestSurfacePoint(const SurfaceMesh& mesh, const SurfaceMesh::Vector& position,
+  double* distance)
+{
+  return SurfaceLocator(mesh).Closest(position, distance);
+}
+
 PolarMapper::PolarMapper(const SurfaceMesh& mesh)
   : Surface(&mesh)
 {
   const Id np = mesh.NumberOfPoints(), nc = 3 * mesh.NumberOfTriangles();
+  if (nc > std::numeric_limits<Index>::max())
+  {
+    throw Error("polar maps take surfaces of at most " +
+      std::to_string(std::numeric_limits<Index>::max() / 3) + " triangles");
+  }
   const std::vector<Id>& ids = mesh.Connectivity();
-  this->CornerStart.assign(static_cast<std::size_t>(np + 1), 0);
+  // Each vertex's corners, then the vertices in breadth-first order: a vertex's neighbours get
+  // nearby numbers, so propagation reads nearby memory (mesh files often number at random).
+  std::vector<Id> start(static_cast<std::size_t>(np + 1), 0), corners(static_cast<std::size_t>(nc));
   for (Id c = 0; c < nc; ++c)
   {
-    ++this->CornerStart[ids[c] + 1];
+    ++start[ids[c] + 1];
   }
   for (Id p = 0; p < np; ++p)
   {
-    this->CornerStart[p + 1] += this->CornerStart[p];
+    start[p + 1] += start[p];
   }
-  this->Corners.resize(static_cast<std::size_t>(nc));
-  std::vector<Id> fill(this->CornerStart.begin(), this->CornerStart.end() - 1);
-  for (Id c = 0; c < nc; ++c)
   {
-    this->Corners[fill[ids[c]]++] = c;
+    std::vector<Id> fill(start.begin(), start.end() - 1);
+    for (Id c = 0; c < nc; ++c)
+    {
+      corners[fill[ids[c]]++] = c;
+    }
+  }
+  this->Order.clear();
+  this->Order.reserve(static_cast<std::size_t>(np));
+  this->Rank.assign(static_cast<std::size_t>(np), -1);
+  for (Id seed = 0; seed < np; ++seed)
+  {
+    if (this->Rank[seed] >= 0)
+    {
+      continue;
+    }
+    this->Rank[seed] = static_cast<Index>(this->Order.size());
+    this->Order.push_back(seed);
+    for (std::size_t head = this->Order.size() - 1; head < this->Order.size(); ++head)
+    {
+      const Id p = this->Order[head];
+      for (Id i = start[p]; i < start[p + 1]; ++i)
+      {
+        const Id q = ids[corners[i] - corners[i] % 3 + (corners[i] % 3 + 1) % 3];
+        if (this->Rank[q] < 0)
+        {
+          this->Rank[q] = static_cast<Index>(this->Order.size());
+          this->Order.push_back(q);
+        }
+      }
+    }
+  }
+  // The spokes, vertex by vertex in that order; and where each corner's spoke went.
+  this->SpokeStart.assign(static_cast<std::size_t>(np + 1), 0);
+  std::vector<Index> spokeOf(static_cast<std::size_t>(nc));
+  for (Index r = 0; r < np; ++r)
+  {
+    const Id p = this->Order[r];
+    this->SpokeStart[r + 1] = this->SpokeStart[r] + static_cast<Index>(start[p + 1] - start[p]);
+    for (Id i = start[p]; i < start[p + 1]; ++i)
+    {
+      spokeOf[corners[i]] = this->SpokeStart[r] + static_cast<Index>(i - start[p]);
+    }
+  }
+  // Triangle by triangle, so that each triangle's points and edges are read once.
+  this->Spokes.resize(static_cast<std::size_t>(nc));
+  for (Id t = 0; t < nc / 3; ++t)
+  {
+    const Vector3 x[3] = { ToEigen(mesh.Point(ids[3 * t])), ToEigen(mesh.Point(ids[3 * t + 1])),
+      ToEigen(mesh.Point(ids[3 * t + 2])) };
+    const Index rank[3] = { this->Rank[ids[3 * t]], this->Rank[ids[3 * t + 1]],
+      this->Rank[ids[3 * t + 2]] };
+    const Vector3 edge[3] = { x[1] - x[0], x[2] - x[1], x[0] - x[2] }; // from corner k to k + 1
+    const double length[3] = { edge[0].norm(), edge[1].norm(), edge[2].norm() };
+    for (int k = 0; k < 3; ++k)
+    {
+      const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+      Spoke& s = this->Spokes[spokeOf[3 * t + k]];
+      s.next = rank[k1];
+      s.previous = rank[k2];
+      s.nextSpoke = spokeOf[3 * t + k1];
+      s.previousSpoke = spokeOf[3 * t + k2];
+      s.boundary = mesh.Neighbor(t, k2) < 0;
+      s.length = length[k];
+      s.rho = mesh.Connection(t, k);
+      s.gamma = mesh.EdgeAngle(t, k);
+      s.angle = mesh.CornerAngle(t, k);
+      s.scale = mesh.PolarCornerAngle(t, k) / s.angle;
+      // The previous corner unfolded from q along the edge to the next, and the next unfolded
+      // from the previous along its edge to q.
+      const Vector3& w = edge[k2];
+      s.px = -w.dot(edge[k]) / s.length;
+      s.py = std::sqrt(std::max(0.0, length[k2] * length[k2] - s.px * s.px));
+      s.previousLength = length[k2];
+      s.nx = ((s.length - s.px) * -s.px + s.py * s.py) / s.previousLength;
+      s.ny = s.length * s.py / s.previousLength;
+    }
   }
 }
 
@@ -230,19 +379,24 @@ PolarMap PolarMapper::Map(
     throw Error("the polar map's reference direction has no part along the surface at its source");
   }
 
-  std::vector<Reached> state(static_cast<std::size_t>(m.NumberOfPoints()));
+  Scratch& scratch = ThreadScratch(static_cast<std::size_t>(m.NumberOfPoints()));
+  std::vector<Reached>& state = scratch.state;
+  std::vector<Angles>& angles = scratch.angles;
   Queue queue;
   // Improvements of a settled vertex smaller than this are rounding, not a better path.
   const double slack = 1e-10 * m.TypicalEdgeLength();
-  const auto offer = [&](Id q, double r, double theta, double phi) {
+  const auto offer = [&](Index q, double r, double theta, double phi) {
     Reached& s = state[q];
     if (!(r < s.r - (s.settled ? slack : 0.0)) || s.settled >= MaximumSettles)
     {
       return;
     }
+    if (s.r == std::numeric_limits<double>::infinity())
+    {
+      scratch.touched.push_back(q);
+    }
     s.r = r;
-    s.theta = theta;
-    s.phi = phi;
+    angles[q] = { theta, phi };
     queue.emplace(r, q);
   };
 
@@ -250,7 +404,7 @@ PolarMap PolarMapper::Map(
   if (vertex >= 0)
   {
     // At a vertex the polar angles are its own (scaled) ones, turned to start at the reference.
-    offer(vertex, 0.0, 0.0, m.PolarAngle(vertex, reference));
+    offer(this->Rank[vertex], 0.0, 0.0, m.PolarAngle(vertex, reference));
   }
   else
   {
@@ -267,37 +421,33 @@ PolarMap PolarMapper::Map(
       // The direction from the corner back to the source, in the corner's polar angles.
       const Vector3 next = ToEigen(m.Point(v[(k + 1) % 3])) - corner;
       const double back =
-        CornerDirection(m, t, k, std::atan2(normal.dot(next.cross(-d)), next.dot(-d)));
-      offer(v[k], d.norm(), WrapAngle(theta), WrapAngle(back + Pi - theta));
+        CornerDirection(m.EdgeAngle(t, k), m.CornerAngle(t, k),
+          m.PolarCornerAngle(t, k) / m.CornerAngle(t, k),
+          std::atan2(normal.dot(next.cross(-d)), next.dot(-d)));
+      offer(this->Rank[v[k]], d.norm(), WrapAngle(theta), WrapAngle(back + Pi - theta));
     }
   }
 
-  // Reached through vertex q along edge k -> kb of triangle t (kb the next or previous corner).
-  const auto throughVertex = [&](Id q, Id t, int k, int kb) {
-    const bool next = kb == (k + 1) % 3;
-    const Id b = m.Triangle(t)[kb];
-    const Reached& s = state[q];
-    const double length = (ToEigen(m.Point(b)) - ToEigen(m.Point(q))).norm();
-    const double gamma = m.EdgeAngle(t, k) + (next ? 0.0 : m.PolarCornerAngle(t, k));
-    const double rho = next ? m.Connection(t, k) : -m.Connection(t, kb);
+  // Reached through vertex q along an edge of the given length, polar angle gamma at q and
+  // connection rho. Most candidates lose: the distance is compared before the angles.
+  const auto throughVertex = [&](Index q, Index b, double length, double gamma, double rho) {
+    const double rq = state[q].r, r = rq + length;
+    if (!(r < state[b].r))
+    {
+      return;
+    }
     // The exponential map's step: U_b = U_q + (b - q), seen in the source's frame.
-    const std::complex<double> u =
-      std::polar(s.r, s.theta) + std::polar(length, gamma - s.phi);
-    offer(b, s.r + length, std::arg(u), WrapAngle(s.phi + rho));
+    const Angles& s = angles[q];
+    const std::complex<double> u = std::polar(rq, s.theta) + std::polar(length, gamma - s.phi);
+    offer(b, r, std::arg(u), WrapAngle(s.phi + rho));
   };
 
-  // Corner kc of triangle t from the two others, both settled: unfold and find the virtual
-  // source (see PolarMap.h).
-  const auto acrossEdge = [&](Id t, int kc) {
-    const auto v = m.Triangle(t);
-    const int ka = (kc + 1) % 3, kb = (kc + 2) % 3;
-    const Reached &sa = state[v[ka]], &sb = state[v[kb]];
-    const Vector3 a = ToEigen(m.Point(v[ka]));
-    const Vector3 e = ToEigen(m.Point(v[kb])) - a, w = ToEigen(m.Point(v[kc])) - a;
-    const double length = e.norm();
-    // Unfolded: a at the origin, b at (length, 0), c at (cx, cy) with cy > 0.
-    const double cx = w.dot(e) / length;
-    const double cy = std::sqrt(std::max(0.0, w.squaredNorm() - cx * cx));
+  // Corner c (its spoke: target) of a triangle from its two others a (the next corner of c)
+  // and b, both settled, with the triangle unfolded: a at the origin, b at (length, 0), c at (cx, cy),
+  // cy > 0. Finds the virtual source (see PolarMap.h).
+  const auto acrossEdge = [&](const Spoke& target, Index a, Index b, Index c, double length,
+                              double cx, double cy) {
+    const Reached &sa = state[a], &sb = state[b];
     const double sx = (sa.r * sa.r - sb.r * sb.r + length * length) / (2.0 * length);
     double sy2 = sa.r * sa.r - sx * sx;
     if (sy2 < 0.0)
@@ -315,13 +465,14 @@ PolarMap PolarMapper::Map(
       return;
     }
     const double along = (sx + dx * (-sy) / dy) / length; // where S c crosses ab
-    if (along < -1e-12 || along > 1.0 + 1e-12)
+    const double r = std::sqrt(dx * dx + dy * dy);
+    if (along < -1e-12 || along > 1.0 + 1e-12 || !(r < state[c].r))
     {
       return;
     }
     // The turn from the unfolded plane to the source's polar plane, seen from a and from b.
-    const double psiA = sa.theta - std::atan2(-sy, -sx);
-    const double psiB = sb.theta - std::atan2(-sy, length - sx);
+    const double psiA = angles[a].theta - std::atan2(-sy, -sx);
+    const double psiB = angles[b].theta - std::atan2(-sy, length - sx);
     double psi = psiA + std::clamp(along, 0.0, 1.0) * WrapAngle(psiB - psiA);
     if (sa.r < 1e-12 * length)
     {
@@ -334,11 +485,12 @@ PolarMap PolarMapper::Map(
     const double theta = WrapAngle(std::atan2(dy, dx) + psi);
     // The frame: the direction from c back to S, counterclockwise from c's edge to a.
     const double back =
-      CornerDirection(m, t, kc, WrapAngle(std::atan2(-dy, -dx) - std::atan2(-cy, -cx)));
-    offer(v[kc], std::hypot(dx, dy), theta, WrapAngle(back + Pi - theta));
+      CornerDirection(target.gamma, target.angle, target.scale,
+        WrapAngle(std::atan2(-dy, -dx) - std::atan2(-cy, -cx)));
+    offer(c, r, theta, WrapAngle(back + Pi - theta));
   };
 
-  PolarMap map;
+  std::vector<Index> reached;
   while (!queue.empty())
   {
     const auto [r, q] = queue.top();
@@ -354,37 +506,41 @@ PolarMap PolarMapper::Map(
     }
     if (s.settled++ == 0)
     {
-      map.vertices.push_back(q);
+      reached.push_back(q);
     }
-    for (Id i = this->CornerStart[q]; i < this->CornerStart[q + 1]; ++i)
+    for (Index i = this->SpokeStart[q]; i < this->SpokeStart[q + 1]; ++i)
     {
-      const Id t = this->Corners[i] / 3;
-      const int k = static_cast<int>(this->Corners[i] % 3), k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-      const auto v = m.Triangle(t);
-      throughVertex(q, t, k, k1);
-      if (m.Neighbor(t, k2) < 0)
+      const Spoke& e = this->Spokes[i];
+      throughVertex(q, e.next, e.length, e.gamma, e.rho);
+      if (e.boundary)
       {
-        throughVertex(q, t, k, k2); // the boundary edge no other triangle of q's fan has
+        // The boundary edge to the previous corner, which no other triangle of q's fan has.
+        throughVertex(q, e.previous, e.previousLength, e.gamma + e.angle * e.scale,
+          -this->Spokes[e.previousSpoke].rho);
       }
-      if (state[v[k1]].settled)
+      if (state[e.next].settled)
       {
-        acrossEdge(t, k2);
+        acrossEdge(this->Spokes[e.previousSpoke], q, e.next, e.previous, e.length, e.px, e.py);
       }
-      if (state[v[k2]].settled)
+      if (state[e.previous].settled)
       {
-        acrossEdge(t, k1);
+        acrossEdge(this->Spokes[e.nextSpoke], e.previous, q, e.next, e.previousLength, e.nx, e.ny);
       }
     }
   }
-  map.distance.reserve(map.vertices.size());
-  map.angle.reserve(map.vertices.size());
-  map.frame.reserve(map.vertices.size());
-  for (Id q : map.vertices)
+  PolarMap map;
+  map.vertices.reserve(reached.size());
+  map.distance.reserve(reached.size());
+  map.angle.reserve(reached.size());
+  map.frame.reserve(reached.size());
+  for (Index q : reached)
   {
+    map.vertices.push_back(this->Order[q]);
     map.distance.push_back(state[q].r);
-    map.angle.push_back(state[q].theta);
-    map.frame.push_back(state[q].phi);
+    map.angle.push_back(angles[q].theta);
+    map.frame.push_back(angles[q].phi);
   }
+  scratch.Reset();
   return map;
 }
 

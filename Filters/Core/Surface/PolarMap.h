@@ -28,6 +28,7 @@
 #include "SurfaceMesh.h"
 
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -56,7 +57,22 @@ SurfaceMesh::Vector PointPosition(const SurfaceMesh& mesh, const SurfacePoint& p
 /// its triangle's.
 SurfaceMesh::Vector PointNormal(const SurfaceMesh& mesh, const SurfacePoint& point);
 
-/// The surface point closest to `position` (finite) and, in `distance`, how far it is.
+/// Finds closest surface points: keeps each triangle's bounding sphere, so that a search tests
+/// only the triangles that could beat the nearest vertex (one pass over the spheres).
+class SurfaceLocator
+{
+public:
+  explicit SurfaceLocator(const SurfaceMesh& mesh);
+
+  /// The surface point closest to `position` (finite) and, in `distance`, how far it is.
+  SurfacePoint Closest(const SurfaceMesh::Vector& position, double* distance = nullptr) const;
+
+private:
+  const SurfaceMesh* Surface;
+  std::vector<double> Spheres; ///< per triangle: centre x, y, z and radius
+};
+
+/// SurfaceLocator(mesh).Closest(position, distance), for a single search.
 SurfacePoint ClosestSurfacePoint(const SurfaceMesh& mesh, const SurfaceMesh::Vector& position,
   double* distance = nullptr);
 
@@ -85,8 +101,28 @@ public:
     double reach = std::numeric_limits<double>::infinity()) const;
 
 private:
+  using Index = std::int32_t; ///< a vertex or a spoke, numbered as below
+
+  /// A corner of a triangle as seen from its vertex q, with what propagation reads from it.
+  /// Vertices are renumbered in breadth-first order and their spokes stored in that order, so
+  /// settling q reads nearby memory: the next and previous corners (renumbered) and their
+  /// spokes, the edge to the next (length, connection rho, polar angle gamma at q), the
+  /// corner's true angle and polar angle over true angle (scale), the previous corner unfolded
+  /// with q at the origin and the next on the positive x axis (px, py > 0), and the next
+  /// unfolded with the previous at the origin and q on the positive x axis (nx, ny > 0).
+  struct Spoke
+  {
+    Index next = 0, previous = 0, nextSpoke = 0, previousSpoke = 0;
+    bool boundary = false; ///< the edge to the previous corner is on the boundary
+    double length = 0.0, rho = 0.0, gamma = 0.0, angle = 0.0, scale = 1.0;
+    double px = 0.0, py = 0.0, previousLength = 0.0, nx = 0.0, ny = 0.0;
+  };
+
   const SurfaceMesh* Surface;
-  std::vector<SurfaceMesh::Id> CornerStart, Corners; ///< per vertex, its corners 3 t + k
+  std::vector<SurfaceMesh::Id> Order; ///< mesh vertex of each renumbered vertex
+  std::vector<Index> Rank; ///< renumbered vertex of each mesh vertex
+  std::vector<Index> SpokeStart; ///< per renumbered vertex, where its spokes start
+  std::vector<Spoke> Spokes;
 };
 
 } // namespace tfd

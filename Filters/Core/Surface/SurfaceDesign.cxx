@@ -52,6 +52,7 @@ Vector3 Tangent(const Vector3& direction, const Vector3& normal)
 SurfaceDesign::SurfaceDesign(const SurfaceMesh& mesh, double decay, double tolerance)
   : Mesh(&mesh)
   , Mapper(mesh)
+  , Locator(mesh)
   , Decay(decay)
   , Tolerance(tolerance)
 {
@@ -87,7 +88,7 @@ PlacedElement SurfaceDesign::Place(const SurfaceElement& element, std::size_t in
 
   PlacedElement placed;
   double distance = 0.0;
-  placed.point = ClosestSurfacePoint(m, element.center, &distance);
+  placed.point = this->Locator.Closest(element.center, &distance);
   const double far = 0.05 * m.BoundingDiagonal();
   if (distance > far)
   {

@@ -95,6 +95,7 @@ public:
 private:
   const SurfaceMesh* Mesh;
   PolarMapper Mapper;
+  SurfaceLocator Locator;
   double Decay, Tolerance;
   std::vector<SurfaceElement> Elements;
   std::vector<PlacedElement> Placements;
