@@ -47,3 +47,22 @@ target_link_libraries(tfdBenchFieldFiles PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
 target_compile_definitions(tfdBenchFieldFiles PRIVATE
   "TFD_DEFAULT_DESIGN=\"${PROJECT_SOURCE_DIR}/Data/Designs/default.json\"")
+
+# Surface design on CGAL's bunny against CGAL's heat method (header-only CGAL with Eigen); the
+# bunny comes from Debian's libcgal-demo data set, extracted here as Testing/ does (never
+# committed).
+find_package(CGAL QUIET)
+set(tfd_cgal_data "/usr/share/doc/libcgal-dev/data.tar.gz")
+if (CGAL_FOUND AND EXISTS "${tfd_cgal_data}")
+  include("${CGAL_MODULES_DIR}/CGAL_Eigen3_support.cmake")
+  set(tfd_bench_meshes "${CMAKE_CURRENT_BINARY_DIR}/meshes")
+  if (NOT EXISTS "${tfd_bench_meshes}/data/meshes/bunny00.off")
+    file(ARCHIVE_EXTRACT INPUT "${tfd_cgal_data}" DESTINATION "${tfd_bench_meshes}"
+      PATTERNS data/meshes/bunny00.off)
+  endif ()
+  add_executable(tfdBenchSurfaceDesign BenchSurfaceDesign.cxx RatioReporter.cxx)
+  target_link_libraries(tfdBenchSurfaceDesign PRIVATE
+    TFD::Core CGAL::CGAL CGAL::Eigen3_support benchmark::benchmark)
+  target_compile_definitions(tfdBenchSurfaceDesign PRIVATE
+    "TFD_BUNNY=\"${tfd_bench_meshes}/data/meshes/bunny00.off\"")
+endif ()

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Builds and runs TFD's benchmarks; the figures in docs/benchmarks.md come from this command.
 #   Testing/Benchmarks/run.sh [extra Google Benchmark flags, e.g. --benchmark_filter=1024]
-# runs the field-evaluation, topology, editing, stroke-field, stroke-segmentation, library and
-# IBFV benchmarks, each ending with its peer/ours table, then the whole tfd field and tfd topology
-# processes against their maths (field_files.py: a few minutes, about 3 GB in a temporary
+# runs the field-evaluation, topology, editing, stroke-field, stroke-segmentation, library,
+# surface-design (with CGAL) and IBFV benchmarks, each ending with its peer/ours table, then
+# the whole tfd field and tfd topology processes against their maths (field_files.py: a few minutes, about 3 GB in a temporary
 # directory at a time; TFD_BEFORE=path/to/an/older/tfd times that build beside them).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -15,6 +15,11 @@ for program in tfdBenchFieldEvaluation tfdBenchTopology tfdBenchEditing tfdBench
   tfdBenchStrokeSegmentation tfdBenchLibraries; do
   "$root/build/bin/$program" "$@"
 done
+# Surface design against CGAL's heat method: built where CMake found CGAL and its data set.
+if cmake --build "$root/build" --target help | grep -q tfdBenchSurfaceDesign; then
+  cmake --build "$root/build" -j 2 --target tfdBenchSurfaceDesign
+  "$root/build/bin/tfdBenchSurfaceDesign" "$@"
+fi
 # The IBFV mapper renders: through Xvfb where there is no display.
 if [ -n "${DISPLAY:-}" ]; then
   "$root/build/bin/tfdBenchIBFV" "$@"
