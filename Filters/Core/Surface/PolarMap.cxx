@@ -146,8 +146,8 @@ Scratch& ThreadScratch(std::size_t points)
 using Entry = std::pair<double, std::int32_t>;
 using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
 
-// A vertex settled this many times takes no more improvements: a guard, never reached on
-// the meshes of the tests.
+// A vertex settled this many times takes no more improvements: a guard that bounds the work
+// whatever rounding does (on the bunny, about one vertex in fifty is settled twice).
 constexpr int MaximumSettles = 8;
 } // namespace
 
