@@ -38,7 +38,9 @@ add_executable(tfdSurfaceTests
   Surface/TestSurfaceMesh.cxx
   Surface/TestSurfaceDegeneratePoints.cxx
   Surface/TestSurfaceTracing.cxx
-  Surface/TestCurvatureTensor.cxx)
+  Surface/TestCurvatureTensor.cxx
+  Surface/TestPolarMap.cxx
+  Surface/TestSurfaceDesign.cxx)
 target_include_directories(tfdSurfaceTests PRIVATE Surface Core)
 target_link_libraries(tfdSurfaceTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main)
 if (CGAL_FOUND)

@@ -108,11 +108,15 @@ tfd_core_subject(Surface
     Surface/SurfaceTransport.cxx Surface/SurfaceDegeneratePoints.cxx
     Surface/SurfaceTracing.cxx
     Surface/CurvatureTensor.cxx
+    Surface/PolarMap.cxx
+    Surface/SurfaceDesign.cxx
   HEADERS OffFile.h SurfaceField.h SurfaceMesh.h
     SurfaceShapes.h
     SurfaceTransport.h SurfaceDegeneratePoints.h
     SurfaceTracing.h
     CurvatureTensor.h
+    PolarMap.h
+    SurfaceDesign.h
   PUBLIC_LINK tfdCoreTopology tfdCoreDesign)
 
 # TFD::Core: every subject at once, for consumers that want the whole core.

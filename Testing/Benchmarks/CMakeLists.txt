@@ -63,3 +63,21 @@ if (CGAL_FOUND)
   target_compile_definitions(tfdBenchCurvature PRIVATE
     "TFD_BENCH_BUNNY=\"${PROJECT_BINARY_DIR}/Testing/meshes/data/meshes/bunny00.off\"")
 endif ()
+
+# Surface design on CGAL's bunny against CGAL's heat method (header-only CGAL with Eigen); the
+# bunny comes from Debian's libcgal-demo data set, extracted here as Testing/ does (never
+# committed).
+set(tfd_cgal_data "/usr/share/doc/libcgal-dev/data.tar.gz")
+if (CGAL_FOUND AND EXISTS "${tfd_cgal_data}")
+  include("${CGAL_MODULES_DIR}/CGAL_Eigen3_support.cmake")
+  set(tfd_bench_meshes "${CMAKE_CURRENT_BINARY_DIR}/meshes")
+  if (NOT EXISTS "${tfd_bench_meshes}/data/meshes/bunny00.off")
+    file(ARCHIVE_EXTRACT INPUT "${tfd_cgal_data}" DESTINATION "${tfd_bench_meshes}"
+      PATTERNS data/meshes/bunny00.off)
+  endif ()
+  add_executable(tfdBenchSurfaceDesign BenchSurfaceDesign.cxx RatioReporter.cxx)
+  target_link_libraries(tfdBenchSurfaceDesign PRIVATE
+    TFD::Core CGAL::CGAL CGAL::Eigen3_support benchmark::benchmark)
+  target_compile_definitions(tfdBenchSurfaceDesign PRIVATE
+    "TFD_BUNNY=\"${tfd_bench_meshes}/data/meshes/bunny00.off\"")
+endif ()
