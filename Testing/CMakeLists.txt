@@ -58,6 +58,9 @@ if (EXISTS "${tfd_cgal_data}")
   target_compile_definitions(tfdSurfaceTests PRIVATE
     "TFD_TEST_MESHES=\"${tfd_test_meshes}/data/meshes\"")
 endif ()
+if (TFD_SANITIZE)
+  target_compile_definitions(tfdSurfaceTests PRIVATE TFD_SANITIZED=1)
+endif ()
 gtest_discover_tests(tfdSurfaceTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "surface")
 
 # Portability (docs/internals/simd.md): every core source compiles for arm64, and the core tests

@@ -20,16 +20,21 @@ int Field(const std::vector<std::string>& args)
 {
   CommandLine cl("field",
     "tfd field DESIGN.json -o FIELD.vti [--resolution NX NY] [--mesh M.vtp -o FIELD.vtp]\n"
-    "          [--compress] [--double-derived]",
+    "          [--surface MESH -o FIELD.vtp] [--compress] [--double-derived]",
     "Samples a design file's elements onto the design's grid (its domain bounds and resolution)\n"
     "or onto the points of a planar triangle mesh, and writes the tensor field with the arrays\n"
-    "Tensors, MajorEigenvector, MinorEigenvector and Anisotropy (docs/arrays.md).");
+    "Tensors, MajorEigenvector, MinorEigenvector and Anisotropy (docs/arrays.md). A surface\n"
+    "design (\"domain\": {\"surface\": MESH}) is carried onto its surface by geodesic polar\n"
+    "maps and written as a .vtp surface field (docs/surfaces.md).");
   cl.Positional("DESIGN.json", "the design file (docs/design-files.md)");
   cl.Option("-o", "--output", 1, "FIELD", "output file: .vti for a grid, .vtp for a mesh (required)");
   cl.Option("", "--resolution", 2, "NX NY",
     "grid points along x and y, overriding the design's (each 2 to 8192)");
   cl.Option("", "--mesh", 1, "M.vtp",
     "sample onto this planar triangle mesh instead (.vtp, .vtk, .ply, .obj, .stl)");
+  cl.Option("", "--surface", 1, "MESH",
+    "the surface of a surface design, instead of the one its domain names (.off, .ply, .obj,\n"
+    "      .stl, .vtp, .vtk)");
   cl.Option("", "--cutoff", 1, "TOL",
     "skip basis terms below TOL; each tensor's deviator then is within (elements x TOL) of the\n"
     "      full sum (default 0: exact)");
@@ -74,13 +79,33 @@ int Field(const std::vector<std::string>& args)
   {
     mesh = ReadMesh(cl.Value("--mesh"));
   }
+  const bool surface = tfd::IsSurfaceDesign(design) || cl.Has("--surface");
+  if (surface)
+  {
+    if (cl.Has("--mesh") || cl.Has("--resolution"))
+    {
+      throw UsageError{ "--mesh and --resolution apply to planar designs, not to surfaces" };
+    }
+    mesh = DesignSurface(design, cl.PositionalValue(0), cl.Has("--surface") ? cl.Value("--surface") : "");
+  }
   vtkSmartPointer<vtkDataSet> field = SampleDesign(design, mesh, cutoff);
   WriteField(field, cl.Value("--output"), FieldFileOptionsOf(cl));
   std::string wrote = cl.Value("--output");
   if (cl.Has("--picture"))
   {
     picture.title = design.name;
-    RenderFieldPicture(field, &design, cl.Value("--picture"), picture);
+    if (surface)
+    {
+      const FieldTopology topology = ComputeTopology(field, true);
+      picture.degeneratePoints = topology.points;
+      picture.separatrices = topology.separatrices;
+      auto* polys = vtkPolyData::SafeDownCast(field);
+      RenderSurfacePicture(polys, FieldLines(polys, false), cl.Value("--picture"), picture);
+    }
+    else
+    {
+      RenderFieldPicture(field, &design, cl.Value("--picture"), picture);
+    }
     wrote += ", " + cl.Value("--picture");
   }
   std::cout << "tfd field " << cl.PositionalValue(0) << "\n";

@@ -4,6 +4,7 @@
 
 #include "Design.h"
 #include "Error.h"
+#include "tfdCurvatureTensor.h"
 #include "tfdDesign.h"
 #include "tfdDesignField.h"
 #include "tfdDegeneratePoints.h"
@@ -21,6 +22,7 @@
 #include "vtkStringArray.h"
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <ostream>
 
@@ -43,6 +45,32 @@ vtkSmartPointer<vtkDataSet> SampleDesign(
   return vtkDataSet::SafeDownCast(field->GetOutputDataObject(0));
 }
 
+vtkSmartPointer<vtkPolyData> DesignSurface(
+  const tfd::Design& design, const std::string& designPath, const std::string& surface)
+{
+  if (!tfd::IsSurfaceDesign(design))
+  {
+    throw tfd::Error("--surface needs a surface design, whose centres are [x, y, z] (\"domain\": "
+                     "{\"surface\": \"MESH\"}, docs/design-files.md)");
+  }
+  std::string path = surface;
+  if (path.empty())
+  {
+    const std::filesystem::path named(design.domain.surface);
+    path = named.is_absolute() ? named.string()
+                               : (std::filesystem::path(designPath).parent_path() / named).string();
+  }
+  vtkSmartPointer<vtkPolyData> mesh = ReadMesh(path);
+  if (!design.input)
+  {
+    return mesh;
+  }
+  vtkNew<tfdCurvatureTensor> curvature;
+  curvature->SetInputData(mesh);
+  UpdateOrThrow(curvature, "cannot estimate the curvature of " + path);
+  return curvature->GetOutput();
+}
+
 void PrintSummary(std::ostream& os, const tfd::Design& design, vtkDataSet* field)
 {
   std::map<std::string, int> counts;
@@ -63,7 +91,12 @@ void PrintSummary(std::ostream& os, const tfd::Design& design, vtkDataSet* field
      << (design.combine == tfd::Combination::Exact ? ", combined exact" : "") << ")\n";
   double b[6];
   field->GetBounds(b);
-  os << "  domain      [" << b[0] << ", " << b[1] << "] x [" << b[2] << ", " << b[3] << "]\n";
+  os << "  domain      [" << b[0] << ", " << b[1] << "] x [" << b[2] << ", " << b[3] << "]";
+  if (tfd::IsSurfaceDesign(design))
+  {
+    os << " x [" << b[4] << ", " << b[5] << "], the surface " << design.domain.surface;
+  }
+  os << "\n";
   if (auto* image = vtkImageData::SafeDownCast(field))
   {
     int dims[3];

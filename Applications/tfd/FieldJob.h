@@ -23,6 +23,12 @@ namespace tfdcli
 vtkSmartPointer<vtkDataSet> SampleDesign(
   const tfd::Design& design, vtkPolyData* mesh, double cutoffTolerance);
 
+/// The surface a surface design lives on: `surface` if given (--surface), else the design's
+/// domain.surface, relative to the design file's folder. Where the design names an input field
+/// (the curvature tensor), the mesh comes with that field as its tensors. Throws tfd::Error.
+vtkSmartPointer<vtkPolyData> DesignSurface(
+  const tfd::Design& design, const std::string& designPath, const std::string& surface = "");
+
 /// Prints the design and field summary that both commands show.
 void PrintSummary(std::ostream& os, const tfd::Design& design, vtkDataSet* field);
 

@@ -96,7 +96,8 @@ int Render(const std::vector<std::string>& args)
   if (IsDesignFile(input))
   {
     design.reset(new tfd::Design(tfd::LoadDesign(input)));
-    field = SampleDesign(*design, nullptr, 0.0);
+    field = SampleDesign(
+      *design, tfd::IsSurfaceDesign(*design) ? DesignSurface(*design, input) : nullptr, 0.0);
   }
   else
   {

@@ -4,4 +4,4 @@ set(classes
 
 vtk_module_add_module(TFD::FiltersDesign
   CLASSES ${classes})
-vtk_module_link(TFD::FiltersDesign PUBLIC TFD::CoreEditing)
+vtk_module_link(TFD::FiltersDesign PUBLIC TFD::CoreEditing TFD::CoreSurface)

@@ -2,6 +2,7 @@
 
 #include "tfdDesign.h"
 #include "tfdPlanarDomain.h"
+#include "tfdSurfaceFieldIO.h"
 #include "tfdTensorArrays.h"
 
 #include "BasisField.h"
@@ -9,6 +10,8 @@
 #include "LargeBuffer.h"
 #include "TriangleMesh.h"
 #include "Design.h"
+#include "Error.h"
+#include "SurfaceDesign.h"
 
 #include "vtkCellData.h"
 #include "vtkCommand.h"
@@ -139,6 +142,19 @@ int tfdDesignField::RequestData(
   if (const std::string why = tfd::ValidateCombination(design); !why.empty())
   {
     vtkErrorMacro(<< "design: " << why);
+    return 0;
+  }
+
+  // A surface field for a surface input, and for a surface design on any mesh (a flat one too).
+  auto* polys = vtkPolyData::SafeDownCast(input);
+  if (polys && (tfd::IsSurface(polys) || tfd::IsSurfaceDesign(design)))
+  {
+    return this->SampleOnSurface(polys, design, inputVector, output);
+  }
+  if (tfd::IsSurfaceDesign(design))
+  {
+    vtkErrorMacro(<< "a surface design is sampled on its surface: connect the mesh ("
+                  << design.domain.surface << ") to the input");
     return 0;
   }
 
@@ -297,6 +313,101 @@ int tfdDesignField::RequestData(
   {
     centers->InsertNextTuple3(e.center[0], e.center[1], 0.0);
     indices->InsertNextValue(tfd::ElementIndex(e));
+  }
+  output->GetFieldData()->AddArray(centers);
+  output->GetFieldData()->AddArray(indices);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+int tfdDesignField::SampleOnSurface(vtkPolyData* input, const tfd::Design& design,
+  vtkInformationVector** inputVector, vtkDataSet* output)
+{
+  if (design.combine == tfd::Combination::Exact)
+  {
+    vtkErrorMacro(<< "the exact combination is planar only for now: on a surface the elements "
+                     "are summed (\"combine\": \"sum\")");
+    return 0;
+  }
+  if (!design.edits.empty())
+  {
+    vtkErrorMacro(<< "design edits are planar only for now; a surface design has none");
+    return 0;
+  }
+  tfd::SurfaceMesh mesh;
+  std::string why = tfd::ReadSurfaceMesh(input, mesh);
+  if (why.empty() && mesh.NumberOfPoints() > this->MaximumNumberOfPoints)
+  {
+    why = "the surface has " + std::to_string(mesh.NumberOfPoints()) + " points, more than " +
+      "MaximumNumberOfPoints (" + std::to_string(this->MaximumNumberOfPoints) + ")";
+  }
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+  // The input's tensors (the curvature tensor, for a design that names it) the elements are
+  // added to.
+  vtkDataArray* tensors = this->GetInputArrayToProcess(0, inputVector);
+  vtkInformation* selection = this->GetInputArrayInformation(0);
+  if (!tensors && selection->Has(vtkDataObject::FIELD_NAME()))
+  {
+    vtkErrorMacro(<< "the input has no point array '" << selection->Get(vtkDataObject::FIELD_NAME())
+                  << "' to add the design to");
+    return 0;
+  }
+  if (!tensors && design.input)
+  {
+    vtkErrorMacro(<< "the design adds its elements to the surface's " << design.input->field
+                  << " tensor, and the input has no tensors: connect tfdCurvatureTensor's output");
+    return 0;
+  }
+  this->UpdateProgress(0.1);
+  // The cut-off is where an element's weight is negligible: its polar map stops there.
+  tfd::SurfaceDesign surface(mesh, design.decay, std::max(this->CutoffTolerance, 1e-12));
+  try
+  {
+    if (tensors)
+    {
+      tfd::SurfaceField base;
+      why = tfd::ReadSurfaceField(tensors, mesh, base);
+      if (!why.empty())
+      {
+        vtkErrorMacro(<< why);
+        return 0;
+      }
+      surface.SetInput(base, design.input ? design.input->weight : 1.0);
+    }
+    surface.SetElements(tfd::SurfaceElementsOf(design));
+  }
+  catch (const tfd::Error& e)
+  {
+    vtkErrorMacro(<< "design " << e.what());
+    return 0;
+  }
+  this->UpdateProgress(0.9);
+  auto* out = vtkPolyData::SafeDownCast(output);
+  out->CopyStructure(input);
+  out->GetPointData()->PassData(input->GetPointData());
+  out->GetCellData()->PassData(input->GetCellData());
+  if (!tfd::AddSurfaceFieldArrays(out, mesh, surface.Field()))
+  {
+    out->Initialize();
+    vtkErrorMacro(<< "the sampled field overflows (a NaN or infinite tensor): lower the element "
+                     "orders or scales, or raise the decay");
+    return 0;
+  }
+  // Where the elements sit on the surface (their centres snapped to it).
+  vtkNew<vtkDoubleArray> centers;
+  centers->SetName(tfd::arrays::ElementCenter);
+  centers->SetNumberOfComponents(3);
+  vtkNew<vtkDoubleArray> indices;
+  indices->SetName(tfd::arrays::ElementIndex);
+  for (std::size_t i = 0; i < design.elements.size(); ++i)
+  {
+    const auto at = tfd::PointPosition(mesh, surface.Placed(i).point);
+    centers->InsertNextTuple3(at[0], at[1], at[2]);
+    indices->InsertNextValue(tfd::ElementIndex(design.elements[i]));
   }
   output->GetFieldData()->AddArray(centers);
   output->GetFieldData()->AddArray(indices);

@@ -14,6 +14,10 @@
  * default the active point tensors; pick another with SetInputArrayToProcess(0, 0, 0,
  * vtkDataObject::FIELD_ASSOCIATION_POINTS, name)) the design is added to it.
  *
+ * A surface (a triangle vtkPolyData in 3D; docs/surfaces.md) takes a surface design: each
+ * element carried to the surface by the geodesic polar map of its centre (snapped to the
+ * surface), decaying in geodesic distance; the output is the surface field contract, with the
+ * input's tensors (the curvature tensor) added times the design's input weight.
  * Bad input (a 3D image, an empty mesh, cells that are not triangles, a non-planar mesh, zero-area
  * triangles, non-finite points or tensors, a tensor array of the wrong size, a grid over
  * MaximumNumberOfPoints) is an error with an empty output. The filter reports progress and
@@ -30,6 +34,11 @@
 #include <memory> // for std::unique_ptr
 
 class tfdDesign;
+class vtkPolyData;
+namespace tfd
+{
+struct Design;
+}
 
 class TFDFILTERSDESIGN_EXPORT tfdDesignField : public vtkDataSetAlgorithm
 {
@@ -83,6 +92,10 @@ protected:
   vtkIdType MaximumNumberOfPoints = 8192 * 8192;
 
 private:
+  /// RequestData for a surface input: the design carried by geodesic polar maps.
+  int SampleOnSurface(vtkPolyData* input, const tfd::Design& design,
+    vtkInformationVector** inputVector, vtkDataSet* output);
+
   tfdDesignField(const tfdDesignField&) = delete;
   void operator=(const tfdDesignField&) = delete;
 

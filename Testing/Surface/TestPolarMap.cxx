@@ -234,6 +234,10 @@ TEST(PolarMap, ClosestSurfacePointIsOnTheSurfaceAndNearest)
 #ifdef TFD_HAVE_CGAL
 TEST(PolarMap, MatchesCgalsExactGeodesicsOnTheBunny)
 {
+#ifdef TFD_SANITIZED
+  GTEST_SKIP() << "CGAL's exact geodesics take minutes under the sanitizers; the release suite "
+                  "runs this comparison";
+#endif
   const auto soup = tfdtest::CgalMesh("bunny00");
   if (soup.triangles.empty())
   {

@@ -233,4 +233,22 @@ SurfaceField SurfaceDesign::Field() const
   return f;
 }
 
+std::vector<SurfaceElement> SurfaceElementsOf(const Design& design)
+{
+  std::vector<SurfaceElement> elements;
+  for (const DesignElement& e : design.elements)
+  {
+    SurfaceElement s;
+    s.pattern = e;
+    s.center = e.worldCenter;
+    s.reference = e.reference;
+    if (e.type == ElementType::Regular)
+    {
+      s.direction = e.worldDirection;
+    }
+    elements.push_back(s);
+  }
+  return elements;
+}
+
 } // namespace tfd

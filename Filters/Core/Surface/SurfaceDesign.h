@@ -22,6 +22,7 @@
 
 #include "BasisField.h"
 #include "DesignElement.h"
+#include "Design.h"
 #include "PolarMap.h"
 #include "SurfaceField.h"
 #include "SurfaceMesh.h"
@@ -102,6 +103,10 @@ private:
   SurfaceField Input;
   double InputWeight = 0.0;
 };
+
+/// The elements of a surface design file (DesignElement's worldCenter, reference and, for a
+/// regular element, worldDirection) as SurfaceElements.
+std::vector<SurfaceElement> SurfaceElementsOf(const Design& design);
 
 } // namespace tfd
 
