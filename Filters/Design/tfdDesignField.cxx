@@ -29,6 +29,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -36,6 +37,30 @@
 vtkStandardNewMacro(tfdDesignField);
 vtkCxxSetObjectMacro(tfdDesignField, Design, tfdDesign);
 
+
+namespace
+{
+const char* const Overflow = "the sampled field overflows (a NaN or infinite tensor): lower the "
+                             "element orders or scales, or raise the decay";
+
+// The field data naming every element's centre and index (docs/arrays.md).
+void AddElementArrays(vtkDataSet* output, const tfd::Design& design,
+  const std::vector<std::array<double, 3>>& centres)
+{
+  vtkNew<vtkDoubleArray> centers;
+  centers->SetName(tfd::arrays::ElementCenter);
+  centers->SetNumberOfComponents(3);
+  vtkNew<vtkDoubleArray> indices;
+  indices->SetName(tfd::arrays::ElementIndex);
+  for (std::size_t i = 0; i < design.elements.size(); ++i)
+  {
+    centers->InsertNextTuple3(centres[i][0], centres[i][1], centres[i][2]);
+    indices->InsertNextValue(tfd::ElementIndex(design.elements[i]));
+  }
+  output->GetFieldData()->AddArray(centers);
+  output->GetFieldData()->AddArray(indices);
+}
+} // namespace
 
 struct tfdDesignField::Buffers
 {
@@ -299,23 +324,16 @@ int tfdDesignField::RequestData(
         base.empty() ? nullptr : base.data(), &this->Scratch->arrays))
   {
     output->Initialize();
-    vtkErrorMacro(<< "the sampled field overflows (a NaN or infinite tensor): lower the element "
-                     "orders or scales, or raise the decay");
+    vtkErrorMacro(<< Overflow);
     return 0;
   }
   // 6. Where the elements are, so that topology filters can tell designed points from induced.
-  vtkNew<vtkDoubleArray> centers;
-  centers->SetName(tfd::arrays::ElementCenter);
-  centers->SetNumberOfComponents(3);
-  vtkNew<vtkDoubleArray> indices;
-  indices->SetName(tfd::arrays::ElementIndex);
+  std::vector<std::array<double, 3>> at;
   for (const tfd::DesignElement& e : design.elements)
   {
-    centers->InsertNextTuple3(e.center[0], e.center[1], 0.0);
-    indices->InsertNextValue(tfd::ElementIndex(e));
+    at.push_back({ e.center[0], e.center[1], 0.0 });
   }
-  output->GetFieldData()->AddArray(centers);
-  output->GetFieldData()->AddArray(indices);
+  AddElementArrays(output, design, at);
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -393,24 +411,16 @@ int tfdDesignField::SampleOnSurface(vtkPolyData* input, const tfd::Design& desig
   if (!tfd::AddSurfaceFieldArrays(out, mesh, surface.Field()))
   {
     out->Initialize();
-    vtkErrorMacro(<< "the sampled field overflows (a NaN or infinite tensor): lower the element "
-                     "orders or scales, or raise the decay");
+    vtkErrorMacro(<< Overflow);
     return 0;
   }
   // Where the elements sit on the surface (their centres snapped to it).
-  vtkNew<vtkDoubleArray> centers;
-  centers->SetName(tfd::arrays::ElementCenter);
-  centers->SetNumberOfComponents(3);
-  vtkNew<vtkDoubleArray> indices;
-  indices->SetName(tfd::arrays::ElementIndex);
+  std::vector<std::array<double, 3>> at;
   for (std::size_t i = 0; i < design.elements.size(); ++i)
   {
-    const auto at = tfd::PointPosition(mesh, surface.Placed(i).point);
-    centers->InsertNextTuple3(at[0], at[1], at[2]);
-    indices->InsertNextValue(tfd::ElementIndex(design.elements[i]));
+    at.push_back(tfd::PointPosition(mesh, surface.Placed(i).point));
   }
-  output->GetFieldData()->AddArray(centers);
-  output->GetFieldData()->AddArray(indices);
+  AddElementArrays(output, design, at);
   this->UpdateProgress(1.0);
   return 1;
 }
