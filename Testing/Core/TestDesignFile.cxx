@@ -117,6 +117,44 @@ TEST(DesignFile, CombineReadsAndRoundTrips)
     std::string::npos);
 }
 
+TEST(DesignFile, OneElementReadsAsInADesignAndRoundTrips)
+{
+  // Every element of a design written alone and read back is the element written in the design.
+  const tfd::Design d = tfd::ParseDesign(tfd::DefaultDesignJSON());
+  for (const tfd::DesignElement& e : d.elements)
+  {
+    tfd::Design alone;
+    alone.elements = { tfd::ParseDesignElement(tfd::WriteDesignElement(e)) };
+    tfd::Design original;
+    original.elements = { e };
+    EXPECT_EQ(tfd::WriteDesign(alone), tfd::WriteDesign(original));
+  }
+  const tfd::DesignElement order = tfd::ParseDesignElement(
+    R"({"type": "order", "center": [1, 2], "order": 3, "matrix": [[1, 0], [0, -1]]})");
+  EXPECT_EQ(order.order, 3);
+  EXPECT_DOUBLE_EQ(order.matrix[3], -1.0);
+  EXPECT_DOUBLE_EQ(order.center[1], 2.0);
+  // The same checks as in a design, under the caller's path.
+  auto errorOf = [](const std::string& json) {
+    try
+    {
+      tfd::ParseDesignElement(json, "actions[3].element");
+    }
+    catch (const tfd::Error& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(errorOf(R"({"type": "wedge", "direction": [1, 0]})")
+              .find("actions[3].element.direction: unknown key for a wedge element"),
+    std::string::npos);
+  EXPECT_NE(errorOf(R"({"type": "wedge", )").find("actions[3].element: malformed JSON"),
+    std::string::npos);
+  EXPECT_NE(errorOf(R"({"type": "regular", "direction": [0, 0]})").find("actions[3].element"),
+    std::string::npos);
+}
+
 struct BadCase
 {
   const char* json;

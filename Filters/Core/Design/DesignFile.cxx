@@ -329,6 +329,33 @@ FieldEdit ParseEdit(const Json& j, const std::string& path)
   }
   return e;
 }
+OrderedJson ElementJson(const DesignElement& e)
+{
+  OrderedJson o;
+  o["type"] = ElementTypeName(e.type);
+  o["center"] = e.center;
+  o["rotation"] = e.rotation;
+  o["scale"] = e.scale;
+  if (e.decay)
+  {
+    o["decay"] = *e.decay;
+  }
+  if (e.type == ElementType::Regular)
+  {
+    o["direction"] = e.direction;
+    o["magnitude"] = e.magnitude;
+  }
+  else if (e.twist != 0.0)
+  {
+    o["twist"] = e.twist;
+  }
+  if (e.type == ElementType::Order)
+  {
+    o["order"] = e.order;
+    o["matrix"] = { { e.matrix[0], e.matrix[1] }, { e.matrix[2], e.matrix[3] } };
+  }
+  return o;
+}
 } // namespace
 
 Design ParseDesign(const std::string& text)
@@ -442,30 +469,7 @@ std::string WriteDesign(const Design& d)
   j["elements"] = OrderedJson::array();
   for (const DesignElement& e : d.elements)
   {
-    OrderedJson o;
-    o["type"] = ElementTypeName(e.type);
-    o["center"] = e.center;
-    o["rotation"] = e.rotation;
-    o["scale"] = e.scale;
-    if (e.decay)
-    {
-      o["decay"] = *e.decay;
-    }
-    if (e.type == ElementType::Regular)
-    {
-      o["direction"] = e.direction;
-      o["magnitude"] = e.magnitude;
-    }
-    else if (e.twist != 0.0)
-    {
-      o["twist"] = e.twist;
-    }
-    if (e.type == ElementType::Order)
-    {
-      o["order"] = e.order;
-      o["matrix"] = { { e.matrix[0], e.matrix[1] }, { e.matrix[2], e.matrix[3] } };
-    }
-    j["elements"].push_back(o);
+    j["elements"].push_back(ElementJson(e));
   }
   j["edits"] = OrderedJson::array();
   for (const FieldEdit& e : d.edits)
@@ -509,6 +513,25 @@ std::string WriteDesign(const Design& d)
     j["edits"].push_back(o);
   }
   return j.dump(2) + "\n";
+}
+
+DesignElement ParseDesignElement(const std::string& text, const std::string& path)
+{
+  Json j;
+  try
+  {
+    j = Json::parse(text);
+  }
+  catch (const Json::exception& e)
+  {
+    throw Error(path + ": malformed JSON: " + e.what());
+  }
+  return ParseElement(j, path);
+}
+
+std::string WriteDesignElement(const DesignElement& element)
+{
+  return ElementJson(element).dump();
 }
 
 Design LoadDesign(const std::string& path)

@@ -27,6 +27,14 @@ Design ParseDesign(const std::string& json);
 /// Serializes a design; ParseDesign(WriteDesign(d)) gives d back.
 std::string WriteDesign(const Design& design);
 
+/// Parses one element object, as an entry of a design file's `elements` is read (the same keys,
+/// defaults and checks); errors start with path. Throws tfd::Error.
+DesignElement ParseDesignElement(const std::string& json, const std::string& path = "element");
+
+/// Serializes one element as WriteDesign writes it (on one line);
+/// ParseDesignElement(WriteDesignElement(e)) gives e back.
+std::string WriteDesignElement(const DesignElement& element);
+
 /// ReadFile + ParseDesign; errors are prefixed with the file name.
 Design LoadDesign(const std::string& path);
 
