@@ -1,17 +1,12 @@
-add_executable(tfd
-  tfd.cxx
+# What the command line and tfd-designer share: running the filters on a design (FieldJob),
+# field files (FieldIO) and pictures (Picture), so the app draws and computes exactly as tfd.
+add_library(tfdApplicationSupport STATIC
   CommandLine.cxx
-  DemoCommand.cxx
-  EditCommand.cxx
-  FieldCommand.cxx
   FieldIO.cxx
   FieldJob.cxx
-  Picture.cxx
-  RenderCommand.cxx
-  StrokesCommand.cxx
-  TopologyCommand.cxx)
-target_compile_definitions(tfd PRIVATE TFD_VERSION="${PROJECT_VERSION}")
-target_link_libraries(tfd PRIVATE
+  Picture.cxx)
+target_include_directories(tfdApplicationSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(tfdApplicationSupport PUBLIC
   TFD::Core
   TFD::FiltersDesign
   TFD::FiltersEditing
@@ -25,6 +20,17 @@ target_link_libraries(tfd PRIVATE
   VTK::IOImage VTK::IOXML VTK::IOLegacy VTK::IOPLY VTK::IOGeometry
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::RenderingAnnotation
   VTK::InteractionStyle)
+
+add_executable(tfd
+  tfd.cxx
+  DemoCommand.cxx
+  EditCommand.cxx
+  FieldCommand.cxx
+  RenderCommand.cxx
+  StrokesCommand.cxx
+  TopologyCommand.cxx)
+target_compile_definitions(tfd PRIVATE TFD_VERSION="${PROJECT_VERSION}")
+target_link_libraries(tfd PRIVATE tfdApplicationSupport)
 vtk_module_autoinit(TARGETS tfd MODULES
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
 install(TARGETS tfd RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

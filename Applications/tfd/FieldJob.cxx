@@ -9,6 +9,10 @@
 #include "tfdSeparatrices.h"
 #include "tfdTensorArrays.h"
 
+#include "Error.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkImageData.h"
@@ -23,8 +27,53 @@
 namespace tfdcli
 {
 
-vtkSmartPointer<vtkDataSet> SampleDesign(
-  const tfd::Design& design, vtkPolyData* mesh, double cutoffTolerance)
+namespace
+{
+// Runs algorithm as UpdateOrThrow does, aborting it at a progress event where stop says so.
+void UpdateUnlessStopped(vtkAlgorithm* algorithm, const std::string& what, const StopRequest& stop)
+{
+  if (!stop)
+  {
+    UpdateOrThrow(algorithm, what);
+    return;
+  }
+  if (stop(0.0))
+  {
+    throw tfd::Error("cancelled");
+  }
+  vtkNew<vtkCallbackCommand> check;
+  check->SetClientData(const_cast<StopRequest*>(&stop));
+  check->SetCallback([](vtkObject* caller, unsigned long, void* data, void*) {
+    auto* algorithm = static_cast<vtkAlgorithm*>(caller);
+    if ((*static_cast<const StopRequest*>(data))(algorithm->GetProgress()))
+    {
+      algorithm->SetAbortExecute(1);
+    }
+  });
+  const unsigned long tag = algorithm->AddObserver(vtkCommand::ProgressEvent, check);
+  try
+  {
+    UpdateOrThrow(algorithm, what);
+  }
+  catch (const tfd::Error&)
+  {
+    algorithm->RemoveObserver(tag);
+    if (stop(1.0))
+    {
+      throw tfd::Error("cancelled");
+    }
+    throw;
+  }
+  algorithm->RemoveObserver(tag);
+  if (algorithm->GetAbortExecute() || stop(1.0))
+  {
+    throw tfd::Error("cancelled");
+  }
+}
+} // namespace
+
+vtkSmartPointer<vtkDataSet> SampleDesign(const tfd::Design& design, vtkPolyData* mesh,
+  double cutoffTolerance, const StopRequest& stop)
 {
   vtkNew<tfdDesign> holder;
   holder->SetDesign(design);
@@ -35,7 +84,7 @@ vtkSmartPointer<vtkDataSet> SampleDesign(
   {
     field->SetInputData(mesh);
   }
-  UpdateOrThrow(field, "cannot sample the design");
+  UpdateUnlessStopped(field, "cannot sample the design", stop);
   return vtkDataSet::SafeDownCast(field->GetOutputDataObject(0));
 }
 
@@ -79,13 +128,14 @@ void PrintSummary(std::ostream& os, const tfd::Design& design, vtkDataSet* field
   }
 }
 
-FieldTopology ComputeTopology(vtkDataSet* field, bool merge, bool separatrices)
+FieldTopology ComputeTopology(
+  vtkDataSet* field, bool merge, bool separatrices, const StopRequest& stop)
 {
   FieldTopology t;
   vtkNew<tfdDegeneratePoints> points;
   points->SetInputData(field);
   points->SetMergeClusters(merge);
-  UpdateOrThrow(points, "cannot find the degenerate points");
+  UpdateUnlessStopped(points, "cannot find the degenerate points", stop);
   t.points = points->GetOutput();
   if (!separatrices)
   {
@@ -94,7 +144,7 @@ FieldTopology ComputeTopology(vtkDataSet* field, bool merge, bool separatrices)
   vtkNew<tfdSeparatrices> lines;
   lines->SetInputData(field);
   lines->SetInputData(1, t.points);
-  UpdateOrThrow(lines, "cannot trace the separatrices");
+  UpdateUnlessStopped(lines, "cannot trace the separatrices", stop);
   t.separatrices = lines->GetOutput();
   return t;
 }

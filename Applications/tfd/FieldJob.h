@@ -5,6 +5,7 @@
 
 #include "vtkSmartPointer.h"
 
+#include <functional>
 #include <iosfwd>
 #include <string>
 
@@ -19,9 +20,14 @@ struct Design;
 namespace tfdcli
 {
 
+/// Asked at the filters' progress events, with the running filter's progress (0 to 1): true
+/// stops the work (an app whose result is no longer wanted); the job then throws
+/// tfd::Error("cancelled").
+using StopRequest = std::function<bool(double progress)>;
+
 /// Samples design (on mesh when it is not null). Throws tfd::Error with the filter's reason.
-vtkSmartPointer<vtkDataSet> SampleDesign(
-  const tfd::Design& design, vtkPolyData* mesh, double cutoffTolerance);
+vtkSmartPointer<vtkDataSet> SampleDesign(const tfd::Design& design, vtkPolyData* mesh,
+  double cutoffTolerance, const StopRequest& stop = {});
 
 /// Prints the design and field summary that both commands show.
 void PrintSummary(std::ostream& os, const tfd::Design& design, vtkDataSet* field);
@@ -35,7 +41,8 @@ struct FieldTopology
 
 /// Computes the topology (points, merged or not, and, when `separatrices`, their separatrices;
 /// otherwise those stay null); throws tfd::Error with the filters' reason.
-FieldTopology ComputeTopology(vtkDataSet* field, bool merge, bool separatrices = true);
+FieldTopology ComputeTopology(
+  vtkDataSet* field, bool merge, bool separatrices = true, const StopRequest& stop = {});
 
 /// One line per point type ("2 center, 3 trisector, ...") with the index sum, and the number of
 /// separatrices where they were traced.

@@ -80,14 +80,17 @@ const double PointColors[][3] = {
 const char* PointNames[] = { "wedge", "trisector", "node", "center", "focus", "saddle",
   "higher-positive", "higher-negative", "region" };
 
-void AddTopology(vtkRenderer* renderer, const PictureOptions& options, double size, int ph)
+} // namespace
+
+void AddTopology(vtkRenderer* renderer, vtkPolyData* degeneratePoints, vtkPolyData* separatrices,
+  double size, int ph)
 {
-  if (options.separatrices && options.separatrices->GetNumberOfLines() > 0)
+  if (separatrices && separatrices->GetNumberOfLines() > 0)
   {
     for (int family = 0; family < 2; ++family)
     {
       vtkNew<vtkThreshold> pick;
-      pick->SetInputData(options.separatrices);
+      pick->SetInputData(separatrices);
       pick->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Family");
       pick->SetLowerThreshold(family - 0.5);
       pick->SetUpperThreshold(family + 0.5);
@@ -103,7 +106,7 @@ void AddTopology(vtkRenderer* renderer, const PictureOptions& options, double si
       renderer->AddActor(lines);
     }
   }
-  vtkPolyData* points = options.degeneratePoints;
+  vtkPolyData* points = degeneratePoints;
   vtkDataArray* type = points ? points->GetPointData()->GetArray("Type") : nullptr;
   if (!type || points->GetNumberOfPoints() == 0)
   {
@@ -171,6 +174,8 @@ void AddTopology(vtkRenderer* renderer, const PictureOptions& options, double si
   renderer->AddActor2D(legend);
 }
 
+namespace
+{
 vtkSmartPointer<vtkActor> ElementMarkers(
   const tfd::Design& design, tfd::ElementType type, double size)
 {
@@ -227,6 +232,19 @@ vtkSmartPointer<vtkActor> ElementMarkers(
   return actor;
 }
 } // namespace
+
+std::vector<vtkSmartPointer<vtkActor>> ElementHandles(const tfd::Design& design, double size)
+{
+  std::vector<vtkSmartPointer<vtkActor>> actors;
+  for (int t = 0; t <= static_cast<int>(tfd::ElementType::Order); ++t)
+  {
+    if (auto markers = ElementMarkers(design, static_cast<tfd::ElementType>(t), size))
+    {
+      actors.push_back(markers);
+    }
+  }
+  return actors;
+}
 
 void RequireDisplay()
 {
@@ -357,6 +375,18 @@ void TextureSize(vtkDataSet* field, int pw, int ph, int size[2])
 // anisotropy, unlit, times the texture.
 vtkSmartPointer<vtkActor> GpuTexture(vtkDataSet* field, int pw, int ph, const TextureOptions& o)
 {
+  vtkNew<tfdIBFVMapper> mapper;
+  SetUpIBFVMapper(mapper, field, IBFVSurface(field), pw, ph, o);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->LightingOff();
+  actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
+  return actor;
+}
+} // namespace
+
+vtkSmartPointer<vtkPolyData> IBFVSurface(vtkDataSet* field)
+{
   vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(field);
   if (!surface)
   {
@@ -375,7 +405,12 @@ vtkSmartPointer<vtkActor> GpuTexture(vtkDataSet* field, int pw, int ph, const Te
   {
     throw tfd::Error("IBFV picture: " + why);
   }
-  vtkNew<tfdIBFVMapper> mapper;
+  return surface;
+}
+
+void SetUpIBFVMapper(tfdIBFVMapper* mapper, vtkDataSet* field, vtkPolyData* surface, int pw,
+  int ph, const TextureOptions& o)
+{
   mapper->SetInputData(surface);
   int size[2];
   TextureSize(field, pw, ph, size);
@@ -395,13 +430,7 @@ vtkSmartPointer<vtkActor> GpuTexture(vtkDataSet* field, int pw, int ph, const Te
   {
     mapper->ScalarVisibilityOff();
   }
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->LightingOff();
-  actor->GetProperty()->SetColor(1.0, 1.0, 1.0);
-  return actor;
 }
-} // namespace
 
 vtkSmartPointer<vtkImageData> MakeTexture(
   vtkDataSet* field, int pw, int ph, const TextureOptions& options)
@@ -459,16 +488,13 @@ void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std:
 
   if (design)
   {
-    for (int t = 0; t <= static_cast<int>(tfd::ElementType::Order); ++t)
+    for (const auto& handles : ElementHandles(*design, 0.05 * width))
     {
-      if (auto markers = ElementMarkers(*design, static_cast<tfd::ElementType>(t), 0.05 * width))
-      {
-        renderer->AddActor(markers);
-      }
+      renderer->AddActor(handles);
     }
   }
 
-  AddTopology(renderer, options, 0.05 * width, ph);
+  AddTopology(renderer, options.degeneratePoints, options.separatrices, 0.05 * width, ph);
 
   if (!options.title.empty())
   {

@@ -7,10 +7,14 @@
 #include "vtkSmartPointer.h"
 
 #include <string>
+#include <vector>
 
+class tfdIBFVMapper;
+class vtkActor;
 class vtkDataSet;
 class vtkImageData;
 class vtkPolyData;
+class vtkRenderer;
 
 namespace tfd
 {
@@ -65,6 +69,28 @@ void RequireDisplay();
 /// with, the GPU texture cannot be drawn in it, or the file cannot be written.
 void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std::string& png,
   const PictureOptions& options);
+
+/// The pieces of a picture, for views that keep their own renderer (tfd-designer):
+
+/// The element handles: per element type present, one actor of outlined squares (singular
+/// elements, turned by their rotation) or arrows (regular elements, along rotation + direction)
+/// at the centres, `size` world units across, coloured by type.
+std::vector<vtkSmartPointer<vtkActor>> ElementHandles(const tfd::Design& design, double size);
+
+/// Adds the topology overlays (either may be null): separatrices as lines (major red, minor
+/// green), degenerate points as dots `size` across coloured by type, and a legend of the types
+/// present no taller than a third of a view ph pixels high.
+void AddTopology(vtkRenderer* renderer, vtkPolyData* degeneratePoints, vtkPolyData* separatrices,
+  double size, int ph);
+
+/// The planar surface of field that tfdIBFVMapper draws (an image is triangulated). Throws
+/// tfd::Error when its tensors cannot be drawn.
+vtkSmartPointer<vtkPolyData> IBFVSurface(vtkDataSet* field);
+
+/// Sets mapper up to draw surface (IBFVSurface(field)) as a picture of pw x ph pixels does: one
+/// texel per pixel, options' seed and field, coloured by field's anisotropy when options.color.
+void SetUpIBFVMapper(tfdIBFVMapper* mapper, vtkDataSet* field, vtkPolyData* surface, int pw,
+  int ph, const TextureOptions& options);
 
 /// Writes image (8-bit grey, RGB or RGBA scalars) to png, atomically; throws tfd::Error.
 void WritePNG(vtkImageData* image, const std::string& png);
