@@ -22,6 +22,9 @@ option(TFD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TFD_SIMD "Also build the core's vectorized loops for x86-64-v3, picked at run time" ON)
 set(TFD_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 option(TFD_FUZZ "Build the libFuzzer targets of Testing/Fuzz (clang; Utilities/fuzz.sh)" OFF)
+# The Qt app needs Qt 5 (qtbase5-dev) and VTK's GUISupportQt (libvtk9-qt-dev); without them the
+# rest builds with -DTFD_DESIGNER=OFF.
+option(TFD_DESIGNER "Build tfd-designer, the TensorDesigner Qt app" ON)
 
 if (TFD_SANITIZE)
   add_compile_options(-fsanitize=${TFD_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -61,7 +64,21 @@ set(tfd_vtk_components
 if (TFD_WRAP_PYTHON)
   list(APPEND tfd_vtk_components Python WrappingPythonCore)
 endif ()
-find_package(VTK 9.1 REQUIRED COMPONENTS ${tfd_vtk_components})
+set(tfd_vtk_optional "")
+if (TFD_DESIGNER)
+  list(APPEND tfd_vtk_optional GUISupportQt)
+endif ()
+find_package(VTK 9.1 REQUIRED COMPONENTS ${tfd_vtk_components}
+  OPTIONAL_COMPONENTS ${tfd_vtk_optional})
+if (TFD_DESIGNER)
+  find_package(Qt5 5.12 COMPONENTS Widgets Test)
+  find_package(Threads REQUIRED)
+  if (NOT Qt5_FOUND OR NOT TARGET VTK::GUISupportQt)
+    message(FATAL_ERROR "tfd-designer needs Qt 5 Widgets and Test (qtbase5-dev) and VTK's "
+      "GUISupportQt (libvtk9-qt-dev): install them (Utilities/setup.sh does), or configure with "
+      "-DTFD_DESIGNER=OFF to build without the app")
+  endif ()
+endif ()
 
 add_subdirectory(Filters/Core)
 
@@ -116,6 +133,9 @@ install(FILES
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/TFD")
 
 add_subdirectory(Applications/tfd)
+if (TFD_DESIGNER)
+  add_subdirectory(Applications/TensorDesigner)
+endif ()
 
 if (BUILD_TESTING)
   add_subdirectory(Testing)

@@ -2,6 +2,7 @@
 # Sets up a Debian 12 machine for TFD, builds it, and runs the demo or the whole test suite.
 #
 #   Utilities/setup.sh demo   install what is missing, build, run `tfd demo` (writes tfd-demo/)
+#                             (`build/bin/tfd-designer` then starts the app, docs/designer.md)
 #   Utilities/setup.sh test   install what is missing, build, run every test; then again built
 #                             for the baseline instruction set only under AddressSanitizer and
 #                             UndefinedBehaviorSanitizer, and the core tests under
@@ -34,6 +35,8 @@ packages+=(python3-skimage python3-scipy)
 # Surfaces: CGAL (header-only) as the independent implementation the surface tests compare with,
 # and its data set of real meshes (bunny, genus-2 "eight", knot, ...).
 packages+=(libcgal-dev libcgal-demo libgmp-dev libmpfr-dev)
+# tfd-designer, the Qt app: Qt 5 and VTK's Qt widget.
+packages+=(qtbase5-dev libvtk9-qt-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -45,6 +48,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+
+# An X server with a 24-bit screen for the pictures and tfd-designer's window (xvfb-run's default
+# screen is 8-bit), and Qt on X through xcb.
+xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24")
+export QT_QPA_PLATFORM=${QT_QPA_PLATFORM:-xcb}
 
 # VTK's Python bindings belong to the system interpreter, whatever python3 is first on PATH.
 configure() { # build-dir, extra cmake arguments... [-- build targets...]
@@ -62,13 +70,13 @@ configure "$root/build" -DCMAKE_BUILD_TYPE=Release
 
 if [ "$mode" = demo ]; then
   cd "$root"
-  xvfb-run -a "$root/build/bin/tfd" demo -o tfd-demo
+  "${xvfb[@]}" "$root/build/bin/tfd" demo -o tfd-demo
   echo "== open tfd-demo/field.vti in ParaView, or look at tfd-demo/field.png"
   exit 0
 fi
 
 echo "== test suite"
-(cd "$root/build" && xvfb-run -a ctest --output-on-failure -j "$jobs")
+(cd "$root/build" && "${xvfb[@]}" ctest --output-on-failure -j "$jobs")
 
 # The portable build (TFD_SIMD=OFF: baseline x86-64 code only) is the one the sanitizers test.
 echo "== test suite, portable build, under AddressSanitizer + UndefinedBehaviorSanitizer"
@@ -76,10 +84,10 @@ configure "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTFD_SIMD=OFF \
   -DTFD_SANITIZE=address,undefined -DTFD_WRAP_PYTHON=OFF -DTFD_BUILD_BENCHMARKS=OFF
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cd "$root/build-asan"
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 xvfb-run -a ctest --output-on-failure -j "$jobs" -LE render
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 "${xvfb[@]}" ctest --output-on-failure -j "$jobs" -LE render
 # Tests that render: the OpenGL driver keeps allocations of its own until exit, so leak checking
 # is off for these; every other ASan check stays on.
-ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 xvfb-run -a ctest --output-on-failure -j "$jobs" -L render
+ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 "${xvfb[@]}" ctest --output-on-failure -j "$jobs" -L render
 
 echo "== core tests under ThreadSanitizer"
 configure "$root/build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTFD_SIMD=OFF \

@@ -1,0 +1,120 @@
+// DesignView: the planar view of tfd-designer. It draws what `tfd render` draws, through the
+// same functions (Applications/tfd/Picture.h): the field as the animated IBFV texture
+// (tfdIBFVMapper), the degenerate points coloured by type (designed ones, those with an
+// ElementId, ringed) and the separatrices, and the design's element handles on top; and it turns
+// mouse drags on the handles into moves and rotations. The view never changes the design itself:
+// it reports gestures, which the main window performs as actions.
+#ifndef tfd_designer_DesignView_h
+#define tfd_designer_DesignView_h
+
+#include "FieldWorker.h"
+
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+
+#include <QTimer>
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <array>
+
+class tfdIBFVMapper;
+class vtkActor;
+class vtkRenderer;
+
+namespace tfddesigner
+{
+
+class Session;
+
+class DesignView : public QVTKOpenGLNativeWidget
+{
+  Q_OBJECT
+public:
+  explicit DesignView(Session* session, QWidget* parent = nullptr);
+  ~DesignView() override;
+
+  /// Shows a computed field and its topology (the handles follow the session's design).
+  void ShowResult(const FieldResult& result);
+  /// Redraws the handles from the session's shown design.
+  void ShowDesign();
+
+  void SetSelected(int element);
+  int GetSelected() const { return this->Selected; }
+
+  /// What is drawn (each on by default; minor field off).
+  void SetMinorField(bool minor);
+  void SetColorByAnisotropy(bool color);
+  void SetShowTopology(bool show);
+  void SetShowHandles(bool show);
+  void SetAnimate(bool animate);
+  /// Texture frames run before a new field is first shown. Default 12: short, since a drag
+  /// shows a new field at every mouse move; a still picture wants more (tfdIBFVMapper's 50).
+  void SetWarmUpFrames(int frames);
+
+  /// World coordinates of a point in the widget (logical pixels, origin top left), and back.
+  std::array<double, 2> ToWorld(const QPointF& widgetPoint) const;
+  QPointF ToWidget(const std::array<double, 2>& world) const;
+
+  /// The handles' size in world units: 5% of the domain's width, as tfd render draws them.
+  double HandleSize() const;
+
+  vtkRenderer* GetFieldRenderer() const { return this->FieldLayer; }
+  /// Frames drawn so far.
+  long long GetFrameCount() const { return this->Frames; }
+  /// The generation of the field shown (0: none yet).
+  long long GetShownGeneration() const { return this->ShownGeneration; }
+
+signals:
+  void ElementPicked(int element);
+  /// A finished drag of a handle: move element to `to`.
+  void MoveRequested(int element, double x, double y);
+  /// A finished rotating drag (right button, or shift and left): turn element by radians.
+  void RotateRequested(int element, double radians);
+  /// A click away from the handles (where a chosen element type is placed).
+  void ClickedAt(double x, double y);
+  /// Keys on the selection: Delete removes, R turns, +/- scale.
+  void RemoveRequested(int element);
+  void ScaleRequested(int element, double factor);
+  void FrameDrawn();
+
+protected:
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+
+private:
+  int HandleAt(const QPointF& point) const;
+  void FitCamera();
+  void Render();
+
+  Session* Owner;
+  vtkNew<vtkRenderer> FieldLayer;
+  vtkNew<vtkRenderer> TopologyLayer;
+  vtkNew<vtkRenderer> HandleLayer;
+  vtkNew<tfdIBFVMapper> Mapper;
+  vtkNew<vtkActor> Texture;
+  FieldResult Shown;
+  long long ShownGeneration = 0;
+  int Selected = -1;
+  bool MinorField = false;
+  bool Color = true;
+  bool Topology = true;
+  bool Handles = true;
+  QTimer Animation;
+  long long Frames = 0;
+
+  // A drag in progress: the element, how (move or turn), where it started.
+  int Dragged = -1;
+  bool Turning = false;
+  bool Moved = false;
+  std::array<double, 2> GrabOffset{};
+  double GrabAngle = 0.0;
+  double StartRotation = 0.0;
+  std::array<double, 2> Bounds{}; // the domain the camera was fit to (width, height)
+};
+
+} // namespace tfddesigner
+
+#endif

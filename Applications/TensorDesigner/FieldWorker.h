@@ -1,0 +1,89 @@
+// FieldWorker: computes what the view shows of a design (the field by tfdDesignField, its
+// degenerate points and separatrices, the surface the IBFV mapper draws) on a thread of its own,
+// with the same calls as `tfd render`, so the GUI never waits for it. Only the newest request
+// counts: a request made while another computes stops that one at its next progress event, and
+// requests that were never started are skipped.
+#ifndef tfd_designer_FieldWorker_h
+#define tfd_designer_FieldWorker_h
+
+#include "Design.h"
+
+#include "vtkSmartPointer.h"
+
+#include <QObject>
+
+#include <atomic>
+#include <condition_variable>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+class vtkDataSet;
+class vtkPolyData;
+
+namespace tfddesigner
+{
+
+/// What one computation made of one design.
+struct FieldResult
+{
+  long long generation = 0; ///< the request's number
+  tfd::Design design;
+  vtkSmartPointer<vtkDataSet> field;
+  vtkSmartPointer<vtkPolyData> surface;
+  vtkSmartPointer<vtkPolyData> points;
+  vtkSmartPointer<vtkPolyData> separatrices;
+  std::string error; ///< why there is no field (a design the filters refuse), else empty
+  double seconds = 0.0;
+};
+
+class FieldWorker : public QObject
+{
+  Q_OBJECT
+public:
+  explicit FieldWorker(QObject* parent = nullptr);
+  ~FieldWorker() override;
+
+  /// Asks for design's picture; returns the request's number. Finished is emitted (on the GUI
+  /// thread) with the result, unless a newer request came first.
+  long long Request(const tfd::Design& design);
+
+  /// Stops the running computation and drops the pending one, if any.
+  void Cancel();
+
+  /// Whether a computation is running or waiting.
+  bool IsBusy() const;
+
+  /// The number of the newest request.
+  long long GetGeneration() const { return this->Latest.load(); }
+
+  /// How far the running computation is, 0 to 1 (the field's sampling is most of it).
+  double GetProgress() const { return this->Progress.load(); }
+
+  /// Computations stopped because a newer request came (or Cancel) since the worker started.
+  long long GetStoppedCount() const { return this->Stopped.load(); }
+
+signals:
+  void Finished(const tfddesigner::FieldResult& result);
+  void Started(long long generation);
+
+private:
+  void Run();
+
+  std::thread Thread;
+  mutable std::mutex Mutex;
+  std::condition_variable Wake;
+  std::optional<std::pair<long long, tfd::Design>> Pending;
+  bool Running = false;
+  bool Quit = false;
+  std::atomic<long long> Latest{ 0 };
+  std::atomic<long long> Wanted{ 0 }; // the generation whose result is wanted (0: none)
+  std::atomic<long long> Stopped{ 0 };
+  std::atomic<double> Progress{ 0.0 };
+};
+
+} // namespace tfddesigner
+
+Q_DECLARE_METATYPE(tfddesigner::FieldResult)
+
+#endif

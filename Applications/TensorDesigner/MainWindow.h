@@ -1,0 +1,105 @@
+// MainWindow: tfd-designer's window. A toolbar to place elements, undo and redo, file and view
+// actions; the view in the middle; a side panel with the selected element's properties and the
+// design's domain and decay; a status bar that says what the last action did or why it was
+// refused, and shows a progress bar with a cancel button while the field computes. Every change
+// it makes goes through Session::Perform as one journal action.
+#ifndef tfd_designer_MainWindow_h
+#define tfd_designer_MainWindow_h
+
+#include "FieldWorker.h"
+#include "Session.h"
+
+#include <QMainWindow>
+#include <QTimer>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QFormLayout;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QCheckBox;
+
+namespace tfddesigner
+{
+
+class DesignView;
+
+class MainWindow : public QMainWindow
+{
+  Q_OBJECT
+public:
+  MainWindow();
+  ~MainWindow() override;
+
+  Session* GetSession() { return &this->Document; }
+  DesignView* GetView() { return this->View; }
+  FieldWorker* GetWorker() { return &this->Worker; }
+
+  /// Performs an action; a refused one is shown in the status bar. Returns whether it was done.
+  bool Do(const Json& action);
+
+  /// The design file the document was last opened from or saved to (empty: none).
+  const QString& GetFileName() const { return this->FileName; }
+  void SetFileName(const QString& name) { this->FileName = name; }
+  /// Saves atomically to path; false (with the reason in the status bar) on failure.
+  bool SaveTo(const QString& path);
+
+  /// Whether the view shows the field of the document's current design.
+  bool IsUpToDate() const;
+
+  /// Don't ask before closing with unsaved changes (scripted runs).
+  void SetAskBeforeClosing(bool ask) { this->AskBeforeClosing = ask; }
+
+  /// The element type the next click in the view places (empty: none).
+  void ArmPlacement(const std::string& type) { this->Placing = type; }
+
+protected:
+  void closeEvent(QCloseEvent* event) override;
+
+private:
+  void BuildToolbar();
+  void BuildPanel();
+  void RefreshPanel();
+  void Recompute();
+  void ShowResult(const FieldResult& result);
+  void SetElementKey(const char* key, const Json& value);
+
+  Session Document;
+  FieldWorker Worker;
+  DesignView* View = nullptr;
+  QLabel* Message = nullptr;
+  QProgressBar* Progress = nullptr;
+  QPushButton* CancelButton = nullptr;
+  QTimer ProgressPoll;
+  QString FileName;
+  std::string Placing;
+  bool AskBeforeClosing = true;
+
+  // The side panel's editors, refreshed from the design (signals blocked) after every change.
+  QComboBox* Type = nullptr;
+  QDoubleSpinBox* Center[2] = {};
+  QDoubleSpinBox* Rotation = nullptr;
+  QDoubleSpinBox* Scale = nullptr;
+  QCheckBox* OwnDecay = nullptr;
+  QDoubleSpinBox* ElementDecay = nullptr;
+  QDoubleSpinBox* Twist = nullptr;
+  QDoubleSpinBox* Direction[2] = {};
+  QDoubleSpinBox* Magnitude = nullptr;
+  QSpinBox* Order = nullptr;
+  QDoubleSpinBox* Matrix[4] = {};
+  QWidget* ElementBox = nullptr;
+  QDoubleSpinBox* Bounds[4] = {};
+  QSpinBox* Resolution[2] = {};
+  QDoubleSpinBox* Decay = nullptr;
+  QComboBox* Combine = nullptr;
+};
+
+} // namespace tfddesigner
+
+#endif
