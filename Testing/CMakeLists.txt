@@ -158,7 +158,9 @@ if (TFD_WRAP_PYTHON AND NOT TFD_SANITIZE)
       --source-dir "${PROJECT_SOURCE_DIR}" --build-dir "${CMAKE_BINARY_DIR}"
       --tfd "$<TARGET_FILE:tfd>" --pythonpath "${CMAKE_BINARY_DIR}/${TFD_PYTHON_DESTINATION}"
       --work-dir "${CMAKE_CURRENT_BINARY_DIR}/docs")
-  set_tests_properties(docs.examples PROPERTIES LABELS "docs;render" TIMEOUT 900)
+  # tfd-designer's journals (docs/designer.md) go to the build tree, not the user's own.
+  set_tests_properties(docs.examples PROPERTIES LABELS "docs;render" TIMEOUT 900
+    ENVIRONMENT "TFD_DESIGNER_SESSION_DIR=${CMAKE_CURRENT_BINARY_DIR}/docs-sessions;QT_QPA_PLATFORM=xcb")
   add_test(NAME docs.runner
     COMMAND "${Python3_EXECUTABLE}" -m unittest discover -v -s "${CMAKE_CURRENT_SOURCE_DIR}/Docs")
   set_tests_properties(docs.runner PROPERTIES LABELS "docs")
@@ -176,4 +178,8 @@ if (NOT TFD_SANITIZE)
       -DEXPECT_PYTHON=${TFD_WRAP_PYTHON}
       -P "${CMAKE_CURRENT_SOURCE_DIR}/Consumer/RunConsumer.cmake")
   set_tests_properties(consumer.find_package PROPERTIES LABELS "install" TIMEOUT 600)
+endif ()
+
+if (TFD_DESIGNER)
+  add_subdirectory(Designer)
 endif ()

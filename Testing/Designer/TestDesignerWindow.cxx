@@ -1,0 +1,257 @@
+// tfd-designer's window under a real X server (Xvfb) and OpenGL: a mouse drag on a handle moves
+// the element by the drag in world coordinates and is one undo step; the event loop keeps
+// answering while a big field computes, a newer edit stops the older computation, and cancel
+// stops it. Without an OpenGL context that can draw the IBFV texture the program exits with 125
+// (skipped).
+#include "DesignView.h"
+#include "MainWindow.h"
+#include "Session.h"
+
+#include "tfdIBFVMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkRenderer.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QMouseEvent>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <QtTest>
+
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <cmath>
+#include <iostream>
+
+using tfddesigner::Json;
+
+namespace
+{
+// Waits (running the event loop) until the window shows the field of the newest design.
+bool WaitUntilDrawn(tfddesigner::MainWindow& w, int ms = 20000)
+{
+  QElapsedTimer clock;
+  clock.start();
+  while (clock.elapsed() < ms)
+  {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    if (w.IsUpToDate() && w.GetView()->GetShownGeneration() > 0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+void Send(QWidget* to, QEvent::Type type, QPointF at, Qt::MouseButton button,
+  Qt::MouseButtons buttons)
+{
+  QMouseEvent e(type, at, to->mapToGlobal(at.toPoint()), button, buttons, Qt::NoModifier);
+  QApplication::sendEvent(to, &e);
+}
+
+// A shown window with a wedge and a trisector.
+void ShowTwoElements(tfddesigner::MainWindow& w)
+{
+  w.SetAskBeforeClosing(false);
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  w.GetSession()->Replay(Json::parse(R"([
+    {"action": "add", "element": {"type": "wedge", "center": [-0.4, 0.1]}},
+    {"action": "add", "element": {"type": "trisector", "center": [0.45, -0.2], "rotation": 0.3}}
+  ])"));
+}
+} // namespace
+
+class TestDesignerWindow : public QObject
+{
+  Q_OBJECT
+private slots:
+  void dragMovesTheElementByTheDragInWorldCoordinates();
+  void rotatingDragIsOneUndoStep();
+  void eventLoopAnswersWhileABigFieldComputes();
+};
+
+void TestDesignerWindow::dragMovesTheElementByTheDragInWorldCoordinates()
+{
+  tfddesigner::MainWindow w;
+  ShowTwoElements(w);
+  tfddesigner::Session& s = *w.GetSession();
+  QVERIFY(WaitUntilDrawn(w));
+  tfddesigner::DesignView* view = w.GetView();
+
+  // Where the trisector's handle is on screen, from the camera alone: a parallel projection
+  // looking down z, the widget's height spanning twice the parallel scale.
+  vtkCamera* camera = view->GetFieldRenderer()->GetActiveCamera();
+  QVERIFY(camera->GetParallelProjection());
+  const double perPixel = 2.0 * camera->GetParallelScale() / view->height();
+  const double* f = camera->GetFocalPoint();
+  const auto c = s.GetDesign().elements[1].center;
+  const QPointF grab(0.5 * view->width() + (c[0] - f[0]) / perPixel + 2.0,
+    0.5 * view->height() - (c[1] - f[1]) / perPixel - 1.0);
+  const QPointF drag(-57.0, 23.0); // pixels: left and down
+  const int commands = s.GetUndoStack()->count();
+
+  Send(view, QEvent::MouseButtonPress, grab, Qt::LeftButton, Qt::LeftButton);
+  for (int k = 1; k <= 10; ++k)
+  {
+    Send(view, QEvent::MouseMove, grab + drag * (k / 10.0), Qt::NoButton, Qt::LeftButton);
+    QCoreApplication::processEvents();
+  }
+  // While dragging, the view shows the element moving, but nothing is performed yet.
+  QCOMPARE(s.GetUndoStack()->count(), commands);
+  QVERIFY(std::abs(s.GetShownDesign().elements[1].center[0] - c[0]) > 0.1);
+  Send(view, QEvent::MouseButtonRelease, grab + drag, Qt::LeftButton, Qt::NoButton);
+
+  const auto moved = s.GetDesign().elements[1].center;
+  QVERIFY2(std::abs(moved[0] - (c[0] + drag.x() * perPixel)) < 1e-9 * (1 + std::abs(moved[0])),
+    qPrintable(QString("x moved to %1, expected %2").arg(moved[0]).arg(c[0] + drag.x() * perPixel)));
+  QVERIFY(std::abs(moved[1] - (c[1] - drag.y() * perPixel)) < 1e-9 * (1 + std::abs(moved[1])));
+  // The other element did not move; the drag is one command and one journal action.
+  QCOMPARE(s.GetDesign().elements[0].center[0], -0.4);
+  QCOMPARE(s.GetUndoStack()->count(), commands + 1);
+  QCOMPARE(s.GetJournal().back()["action"], Json("move"));
+  QCOMPARE(s.GetJournal().back()["element"], Json(1));
+  s.Perform(Json{ { "action", "undo" } });
+  QCOMPARE(s.GetDesign().elements[1].center[0], c[0]);
+  QCOMPARE(s.GetDesign().elements[1].center[1], c[1]);
+  QVERIFY(WaitUntilDrawn(w));
+}
+
+void TestDesignerWindow::rotatingDragIsOneUndoStep()
+{
+  tfddesigner::MainWindow w;
+  ShowTwoElements(w);
+  tfddesigner::Session& s = *w.GetSession();
+  tfddesigner::DesignView* view = w.GetView();
+  const auto c = s.GetDesign().elements[0].center;
+  const QPointF centre = view->ToWidget(c);
+  const QPointF grab = centre + QPointF(6, 0);
+  const int commands = s.GetUndoStack()->count();
+  // A right-button drag a quarter turn around the centre (counterclockwise on screen).
+  Send(view, QEvent::MouseButtonPress, grab, Qt::RightButton, Qt::RightButton);
+  for (int k = 1; k <= 8; ++k)
+  {
+    const double a = (3.14159265358979323846 / 2) * k / 8;
+    Send(view, QEvent::MouseMove, centre + 6.0 * QPointF(std::cos(a), -std::sin(a)), Qt::NoButton,
+      Qt::RightButton);
+  }
+  Send(view, QEvent::MouseButtonRelease, centre + QPointF(0, -6), Qt::RightButton, Qt::NoButton);
+  QCOMPARE(s.GetUndoStack()->count(), commands + 1);
+  QCOMPARE(s.GetJournal().back()["action"], Json("rotate"));
+  QVERIFY(std::abs(s.GetDesign().elements[0].rotation - 3.14159265358979323846 / 2) < 1e-6);
+  QCOMPARE(s.GetDesign().elements[0].center, c);
+  s.Perform(Json{ { "action", "undo" } });
+  QCOMPARE(s.GetDesign().elements[0].rotation, 0.0);
+}
+
+void TestDesignerWindow::eventLoopAnswersWhileABigFieldComputes()
+{
+  tfddesigner::MainWindow w;
+  w.GetView()->SetAnimate(false);
+  ShowTwoElements(w);
+  tfddesigner::Session& s = *w.GetSession();
+  tfddesigner::FieldWorker& worker = *w.GetWorker();
+  QVERIFY(WaitUntilDrawn(w));
+  for (int k = 0; k < 12; ++k)
+  {
+    s.Perform(Json{ { "action", "add" },
+      { "element", { { "type", k % 2 ? "wedge" : "trisector" }, { "center", { -0.9 + 0.15 * k, 0.7 } } } } });
+  }
+  QVERIFY(WaitUntilDrawn(w));
+
+  // A big field: the event loop must keep answering a 10 ms timer while it computes.
+  const Json big = Json::parse(
+    R"({"action": "set-design", "key": "domain", "value": {"bounds": [-1, 1, -1, 1], "resolution": [2048, 2048]}})");
+  auto measure = [&](auto whileBusy) {
+    QElapsedTimer clock;
+    clock.start();
+    qint64 last = 0, worst = 0, ticks = 0;
+    QTimer tick;
+    tick.setInterval(10);
+    connect(&tick, &QTimer::timeout, [&]() {
+      const qint64 now = clock.elapsed();
+      worst = std::max(worst, now - last - 10);
+      last = now;
+      ++ticks;
+    });
+    tick.start();
+    whileBusy(clock);
+    tick.stop();
+    std::cout << "  timer: " << ticks << " ticks in " << clock.elapsed() << " ms, worst lateness "
+              << worst << " ms\n";
+    return worst;
+  };
+
+  // The same timer with nothing computing: what this machine's load costs by itself (CI machines
+  // are shared), allowed on top of the 50 ms.
+  const qint64 idle = measure([&](QElapsedTimer&) { QTest::qWait(400); });
+
+  // 1. Cancel: the computation stops long before it would have finished.
+  const long long stoppedBefore = worker.GetStoppedCount();
+  s.Perform(big);
+  QVERIFY(worker.IsBusy());
+  const qint64 worst = measure([&](QElapsedTimer&) { QTest::qWait(400); });
+  QVERIFY2(worker.IsBusy(), "the big field should still be computing after 400 ms");
+  QVERIFY2(worst < 50 + idle,
+    qPrintable(QString("the event loop stalled for %1 ms (%2 ms when idle)").arg(worst).arg(idle)));
+  QElapsedTimer stopping;
+  stopping.start();
+  worker.Cancel();
+  while (worker.IsBusy() && stopping.elapsed() < 5000)
+  {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+  }
+  QVERIFY(!worker.IsBusy());
+  std::cout << "  cancelled in " << stopping.elapsed() << " ms\n";
+  QCOMPARE(worker.GetStoppedCount(), stoppedBefore + 1);
+
+  // 2. Newest edit wins: a smaller domain while the big one computes stops it; the view ends
+  // with the newest design's field.
+  std::vector<long long> finished;
+  connect(&worker, &tfddesigner::FieldWorker::Finished,
+    [&](const tfddesigner::FieldResult& r) { finished.push_back(r.generation); });
+  s.Perform(Json{ { "action", "undo" } }); // back to 256 x 256 ...
+  s.Perform(Json{ { "action", "redo" } }); // ... and the big one again
+  const long long bigOne = worker.GetGeneration();
+  QTest::qWait(150);
+  QVERIFY(worker.IsBusy());
+  const long long stoppedMid = worker.GetStoppedCount();
+  s.Perform(Json::parse(
+    R"({"action": "set-design", "key": "domain", "value": {"bounds": [-1, 1, -1, 1], "resolution": [200, 150]}})"));
+  QVERIFY(WaitUntilDrawn(w));
+  QVERIFY(worker.GetStoppedCount() >= stoppedMid + 1);
+  QVERIFY2(std::find(finished.begin(), finished.end(), bigOne) == finished.end(),
+    "the superseded big field was finished anyway");
+  QCOMPARE(w.GetView()->GetShownGeneration(), worker.GetGeneration());
+  QCOMPARE(finished.back(), worker.GetGeneration());
+}
+
+int main(int argc, char** argv)
+{
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  {
+    // Can this display draw the IBFV texture at all?
+    tfddesigner::MainWindow probe;
+    probe.SetAskBeforeClosing(false);
+    probe.show();
+    if (!QTest::qWaitForWindowExposed(&probe))
+    {
+      std::cout << "no window could be shown: skipped\n";
+      return 125;
+    }
+    probe.GetView()->renderWindow()->Render();
+    if (!tfdIBFVMapper::IsSupported(probe.GetView()->renderWindow()))
+    {
+      std::cout << "this OpenGL context cannot draw the IBFV texture: skipped\n";
+      return 125;
+    }
+  }
+  TestDesignerWindow tests;
+  return QTest::qExec(&tests, argc, argv);
+}
+
+#include "TestDesignerWindow.moc"
