@@ -92,7 +92,8 @@ DesignView::DesignView(Session* session, QWidget* parent)
   this->FieldLayer->SetBackground(1.0, 1.0, 1.0);
   this->TopologyLayer->SetLayer(1);
   this->HandleLayer->SetLayer(2);
-  for (vtkRenderer* r : { this->FieldLayer.Get(), this->TopologyLayer.Get(), this->HandleLayer.Get() })
+  for (vtkRenderer* r :
+    { this->FieldLayer.Get(), this->TopologyLayer.Get(), this->HandleLayer.Get() })
   {
     window->AddRenderer(r);
   }
@@ -243,8 +244,8 @@ void DesignView::mouseMoveEvent(QMouseEvent* event)
   const auto w = this->ToWorld(event->localPos());
   if (this->Turning)
   {
-    e.rotation = this->StartRotation + std::atan2(w[1] - e.center[1], w[0] - e.center[0]) -
-      this->GrabAngle;
+    e.rotation =
+      this->StartRotation + std::atan2(w[1] - e.center[1], w[0] - e.center[0]) - this->GrabAngle;
   }
   else
   {
@@ -360,7 +361,8 @@ void DesignView::ShowResult(const FieldResult& result)
   this->TopologyLayer->RemoveAllViewProps();
   if (this->Topology)
   {
-    tfdcli::AddTopology(this->TopologyLayer, result.points, result.separatrices, size, this->height());
+    tfdcli::AddTopology(
+      this->TopologyLayer, result.points, result.separatrices, size, this->height());
     if (auto rings = DesignedRings(result.points, size))
     {
       this->TopologyLayer->AddActor(rings);

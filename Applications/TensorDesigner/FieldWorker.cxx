@@ -105,10 +105,12 @@ void FieldWorker::Run()
       result.field = tfdcli::SampleDesign(result.design, nullptr, 0.0, stop);
       base = 0.8;
       share = 0.1;
-      const tfdcli::FieldTopology topology = tfdcli::ComputeTopology(result.field, true, true, stop);
+      const tfdcli::FieldTopology topology =
+        tfdcli::ComputeTopology(result.field, true, true, stop);
       result.points = topology.points;
       result.separatrices = topology.separatrices;
-      result.surface = tfdcli::IBFVSurface(result.field);
+      base = 0.9;
+      result.surface = tfdcli::IBFVSurface(result.field, stop);
       stopped = stop(1.0);
     }
     catch (const tfd::Error& e)

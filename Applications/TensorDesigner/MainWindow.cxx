@@ -97,7 +97,12 @@ MainWindow::MainWindow()
 
   connect(&this->Document, &Session::DesignChanged, this, [this]() {
     this->Recompute();
-    this->RefreshPanel();
+    // Not while a drag is previewed: every repaint beside the OpenGL view recomposes the
+    // window, which costs a frame on a software renderer; the panel catches up at the release.
+    if (!this->Document.IsPreviewing())
+    {
+      this->RefreshPanel();
+    }
   });
   connect(&this->Document, &Session::ActionPerformed, this,
     [this](const QString& text) { this->Message->setText(text); });
@@ -146,7 +151,14 @@ MainWindow::MainWindow()
     this->RefreshPanel();
   });
   this->resize(1100, 760);
-  this->Recompute();
+  // The first field once the event loop runs: by then a design given on the command line or a
+  // recovered session has asked for its own, and the new design's would only be in its way.
+  QTimer::singleShot(0, this, [this]() {
+    if (this->Worker.GetGeneration() == 0)
+    {
+      this->Recompute();
+    }
+  });
   this->RefreshPanel();
 }
 
@@ -188,7 +200,9 @@ void MainWindow::BuildToolbar()
   QMenu* file = this->menuBar()->addMenu("&File");
   QToolBar* bar = this->addToolBar("Design");
   bar->setObjectName("design");
-  QAction* newDesign = file->addAction("&New", this, [this]() { this->Do(Json{ { "action", "new" } }); });
+  QAction* newDesign = file->addAction("&New", this, [this]() {
+    this->Do(Json{ { "action", "new" } });
+  });
   newDesign->setShortcut(QKeySequence::New);
   QAction* open = file->addAction("&Open...", this, [this]() {
     const QString path =
@@ -201,8 +215,8 @@ void MainWindow::BuildToolbar()
   });
   open->setShortcut(QKeySequence::Open);
   QAction* saveAs = file->addAction("Save &As...", this, [this]() {
-    const QString path =
-      QFileDialog::getSaveFileName(this, "Save the design", this->FileName, "Design files (*.json)");
+    const QString path = QFileDialog::getSaveFileName(
+      this, "Save the design", this->FileName, "Design files (*.json)");
     if (!path.isEmpty())
     {
       this->SaveTo(path);
@@ -220,9 +234,13 @@ void MainWindow::BuildToolbar()
   bar->addSeparator();
 
   QMenu* edit = this->menuBar()->addMenu("&Edit");
-  QAction* undo = edit->addAction("&Undo", this, [this]() { this->Do(Json{ { "action", "undo" } }); });
+  QAction* undo = edit->addAction("&Undo", this, [this]() {
+    this->Do(Json{ { "action", "undo" } });
+  });
   undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = edit->addAction("&Redo", this, [this]() { this->Do(Json{ { "action", "redo" } }); });
+  QAction* redo = edit->addAction("&Redo", this, [this]() {
+    this->Do(Json{ { "action", "redo" } });
+  });
   redo->setShortcut(QKeySequence::Redo);
   QUndoStack* stack = this->Document.GetUndoStack();
   undo->setEnabled(false);
@@ -306,9 +324,9 @@ void MainWindow::BuildPanel()
     if (p[axis] != v)
     {
       p[axis] = v;
-      this->Do(centre ? Json{ { "action", "move" }, { "element", i }, { "to", p } }
-                      : Json{ { "action", "set" }, { "element", i }, { "key", "direction" },
-                          { "value", p } });
+      this->Do(centre
+          ? Json{ { "action", "move" }, { "element", i }, { "to", p } }
+          : Json{ { "action", "set" }, { "element", i }, { "key", "direction" }, { "value", p } });
     }
   };
   for (int axis = 0; axis < 2; ++axis)
@@ -318,12 +336,12 @@ void MainWindow::BuildPanel()
   }
   this->Rotation = number("rotation (deg)", NumberBox(-1e6, 1e6, 2, 5),
     [this](double v) { this->SetElementKey("rotation", v * Degree); });
-  this->Scale = number("scale", NumberBox(-1e6, 1e6, 4, 0.1),
-    [this](double v) { this->SetElementKey("scale", v); });
+  this->Scale = number(
+    "scale", NumberBox(-1e6, 1e6, 4, 0.1), [this](double v) { this->SetElementKey("scale", v); });
   this->OwnDecay = new QCheckBox("own decay");
   form->addRow("", this->OwnDecay);
-  this->ElementDecay = number("decay", NumberBox(0, 1e6, 4, 0.1),
-    [this](double v) { this->SetElementKey("decay", v); });
+  this->ElementDecay = number(
+    "decay", NumberBox(0, 1e6, 4, 0.1), [this](double v) { this->SetElementKey("decay", v); });
   connect(this->OwnDecay, &QCheckBox::toggled, this, [this](bool own) {
     this->SetElementKey("decay", own ? Json(this->ElementDecay->value()) : Json(nullptr));
   });
@@ -382,14 +400,16 @@ void MainWindow::BuildPanel()
   connect(this->Decay, &QDoubleSpinBox::editingFinished, this, [this]() {
     if (this->Decay->value() != this->Document.GetDesign().decay)
     {
-      this->Do(Json{ { "action", "set-design" }, { "key", "decay" }, { "value", this->Decay->value() } });
+      this->Do(
+        Json{ { "action", "set-design" }, { "key", "decay" }, { "value", this->Decay->value() } });
     }
   });
   this->Combine = new QComboBox;
   this->Combine->addItems({ "exact", "sum" });
   designForm->addRow("combine", this->Combine);
   connect(this->Combine, &QComboBox::textActivated, this, [this](const QString& c) {
-    this->Do(Json{ { "action", "set-design" }, { "key", "combine" }, { "value", c.toStdString() } });
+    this->Do(
+      Json{ { "action", "set-design" }, { "key", "combine" }, { "value", c.toStdString() } });
   });
   layout->addWidget(designBox);
   layout->addStretch(1);
@@ -478,7 +498,8 @@ void MainWindow::ShowResult(const FieldResult& result)
   {
     this->Message->setText(QString("cannot draw the design: ") + result.error.c_str());
   }
-  else if (this->Message->text().isEmpty() || this->Message->text().startsWith("field "))
+  else if (!this->Document.IsPreviewing() &&
+    (this->Message->text().isEmpty() || this->Message->text().startsWith("field ")))
   {
     const vtkIdType points = result.points ? result.points->GetNumberOfPoints() : 0;
     this->Message->setText(QString("field in %1 ms, %2 degenerate points")

@@ -181,7 +181,8 @@ double Number(const Json& j, const std::string& key)
 {
   if (!j.is_number() || !std::isfinite(j.get<double>()))
   {
-    Fail(key + ": expected a finite number, got " + (j.is_number() ? "a non-finite one" : j.type_name()));
+    Fail(key + ": expected a finite number, got " +
+      (j.is_number() ? "a non-finite one" : j.type_name()));
   }
   return j.get<double>();
 }
@@ -369,7 +370,8 @@ tfd::Design Session::Apply(const Json& action) const
     const std::string key = action["key"].get<std::string>();
     if (key != "name" && key != "combine" && key != "domain" && key != "decay")
     {
-      Fail("key: '" + key + "' is not a design key set-design changes (expected combine, "
+      Fail("key: '" + key +
+        "' is not a design key set-design changes (expected combine, "
         "decay, domain or name)");
     }
     return ChangedDocument(d, [&](Json& document) { document[key] = action["value"]; });

@@ -64,6 +64,7 @@ public:
   /// which becomes one action when it ends); ClearPreview goes back to the document.
   void Preview(const tfd::Design& design);
   void ClearPreview();
+  bool IsPreviewing() const { return this->HasPreview; }
   /// The design to show: the preview while there is one, else the document's.
   const tfd::Design& GetShownDesign() const
   {

@@ -33,7 +33,8 @@ namespace
 using tfddesigner::Json;
 
 const char* Usage =
-  "usage: tfd-designer [DESIGN.json] [--replay SESSION.json] [--replay-delay MS] [--save OUT.json]\n"
+  "usage: tfd-designer [DESIGN.json] [--replay SESSION.json] [--replay-delay MS] [--save "
+  "OUT.json]\n"
   "                    [--screenshot OUT.png] [--quit] [--recover | --no-recover]\n"
   "                    [--session-dir DIR] [--timing] [--help]\n";
 
@@ -106,8 +107,10 @@ int Parse(int argc, char** argv, Options& o)
       }
       else
       {
-        (a == "--replay" ? o.replay : a == "--save" ? o.save : a == "--screenshot" ? o.screenshot
-                                                                                  : o.sessionDir) = v;
+        (a == "--replay"          ? o.replay
+            : a == "--save"       ? o.save
+            : a == "--screenshot" ? o.screenshot
+                                  : o.sessionDir) = v;
       }
     }
     else if (a == "--quit")
@@ -163,8 +166,9 @@ Json OpenAction(const std::string& path)
   {
     if (suffix == image)
     {
-      throw tfd::Error(path + ": strokes over an image are not in this version of tfd-designer "
-                              "(use `tfd strokes`); it opens design files (.json)");
+      throw tfd::Error(path +
+        ": strokes over an image are not in this version of tfd-designer "
+        "(use `tfd strokes`); it opens design files (.json)");
     }
   }
   throw tfd::Error(path + ": not a design file (.json)");
@@ -256,6 +260,19 @@ int main(int argc, char** argv)
     w.GetView()->SetWarmUpFrames(50);
   }
   w.show();
+  const auto since = [start]() {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+  };
+  if (o.timing)
+  {
+    std::cerr << "tfd-designer: window made after " << since() << " ms\n";
+    QObject::connect(w.GetWorker(), &tfddesigner::FieldWorker::Finished, &w,
+      [since](const tfddesigner::FieldResult& r) {
+        std::cerr << "tfd-designer: a field ready after " << since() << " ms (computed in "
+                  << 1000 * r.seconds << " ms)\n";
+      });
+  }
 
   int status = 0;
   try
@@ -272,8 +289,8 @@ int main(int argc, char** argv)
       if (accept)
       {
         session.Replay(tfddesigner::LoadJournal(abandoned));
-        std::cerr << "tfd-designer: recovered " << session.GetJournal().size()
-                  << " actions from " << abandoned << "\n";
+        std::cerr << "tfd-designer: recovered " << session.GetJournal().size() << " actions from "
+                  << abandoned << "\n";
       }
       tfddesigner::SetAside(abandoned, accept ? "recovered" : "declined");
     }
@@ -307,7 +324,7 @@ int main(int argc, char** argv)
     {
       auto* poll = new QTimer(&w);
       poll->setInterval(10);
-      QObject::connect(poll, &QTimer::timeout, &w, [&, poll]() {
+      QObject::connect(poll, &QTimer::timeout, &w, [&, poll, since]() {
         if (!w.IsUpToDate() || w.GetView()->GetShownGeneration() == 0)
         {
           return;
@@ -315,11 +332,7 @@ int main(int argc, char** argv)
         poll->stop();
         if (o.timing)
         {
-          std::cerr << "tfd-designer: first picture after "
-                    << std::chrono::duration<double, std::milli>(
-                         std::chrono::steady_clock::now() - start)
-                         .count()
-                    << " ms\n";
+          std::cerr << "tfd-designer: first picture after " << since() << " ms\n";
         }
         if (!o.screenshot.empty())
         {

@@ -27,9 +27,6 @@
 namespace tfdcli
 {
 
-namespace
-{
-// Runs algorithm as UpdateOrThrow does, aborting it at a progress event where stop says so.
 void UpdateUnlessStopped(vtkAlgorithm* algorithm, const std::string& what, const StopRequest& stop)
 {
   if (!stop)
@@ -70,7 +67,6 @@ void UpdateUnlessStopped(vtkAlgorithm* algorithm, const std::string& what, const
     throw tfd::Error("cancelled");
   }
 }
-} // namespace
 
 vtkSmartPointer<vtkDataSet> SampleDesign(const tfd::Design& design, vtkPolyData* mesh,
   double cutoffTolerance, const StopRequest& stop)

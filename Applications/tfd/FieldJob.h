@@ -9,6 +9,7 @@
 #include <iosfwd>
 #include <string>
 
+class vtkAlgorithm;
 class vtkDataSet;
 class vtkPolyData;
 
@@ -24,6 +25,10 @@ namespace tfdcli
 /// stops the work (an app whose result is no longer wanted); the job then throws
 /// tfd::Error("cancelled").
 using StopRequest = std::function<bool(double progress)>;
+
+/// Runs algorithm as UpdateOrThrow does (FieldIO.h), aborting it at a progress event where stop
+/// (if given) says so.
+void UpdateUnlessStopped(vtkAlgorithm* algorithm, const std::string& what, const StopRequest& stop);
 
 /// Samples design (on mesh when it is not null). Throws tfd::Error with the filter's reason.
 vtkSmartPointer<vtkDataSet> SampleDesign(const tfd::Design& design, vtkPolyData* mesh,

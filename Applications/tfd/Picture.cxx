@@ -385,7 +385,7 @@ vtkSmartPointer<vtkActor> GpuTexture(vtkDataSet* field, int pw, int ph, const Te
 }
 } // namespace
 
-vtkSmartPointer<vtkPolyData> IBFVSurface(vtkDataSet* field)
+vtkSmartPointer<vtkPolyData> IBFVSurface(vtkDataSet* field, const StopRequest& stop)
 {
   vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(field);
   if (!surface)
@@ -394,7 +394,8 @@ vtkSmartPointer<vtkPolyData> IBFVSurface(vtkDataSet* field)
     outside->SetInputData(field);
     vtkNew<vtkTriangleFilter> triangles;
     triangles->SetInputConnection(outside->GetOutputPort());
-    UpdateOrThrow(triangles, "IBFV surface");
+    UpdateUnlessStopped(outside, "IBFV surface", stop);
+    UpdateUnlessStopped(triangles, "IBFV surface", stop);
     surface = triangles->GetOutput();
   }
   // The mapper only logs what is wrong with its input; say it here, before anything is drawn.

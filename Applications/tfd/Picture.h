@@ -4,6 +4,8 @@
 #ifndef tfd_Picture_h
 #define tfd_Picture_h
 
+#include "FieldJob.h" // for StopRequest
+
 #include "vtkSmartPointer.h"
 
 #include <string>
@@ -84,8 +86,8 @@ void AddTopology(vtkRenderer* renderer, vtkPolyData* degeneratePoints, vtkPolyDa
   double size, int ph);
 
 /// The planar surface of field that tfdIBFVMapper draws (an image is triangulated). Throws
-/// tfd::Error when its tensors cannot be drawn.
-vtkSmartPointer<vtkPolyData> IBFVSurface(vtkDataSet* field);
+/// tfd::Error when its tensors cannot be drawn, or "cancelled" when stop says so.
+vtkSmartPointer<vtkPolyData> IBFVSurface(vtkDataSet* field, const StopRequest& stop = {});
 
 /// Sets mapper up to draw surface (IBFVSurface(field)) as a picture of pw x ph pixels does: one
 /// texel per pixel, options' seed and field, coloured by field's anisotropy when options.color.

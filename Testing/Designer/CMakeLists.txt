@@ -13,8 +13,9 @@ target_link_libraries(tfdDesignerWindowTests PRIVATE tfdDesignerApp Qt5::Test)
 vtk_module_autoinit(TARGETS tfdDesignerWindowTests MODULES
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
 add_test(NAME app.window COMMAND tfdDesignerWindowTests)
+# Alone: it times the event loop, which other tests' processes on the same cores would disturb.
 set_tests_properties(app.window PROPERTIES LABELS "app;render" ENVIRONMENT "${designer_env}"
-  SKIP_RETURN_CODE 125 TIMEOUT 300)
+  SKIP_RETURN_CODE 125 TIMEOUT 300 RUN_SERIAL ON)
 
 set(sessions "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Sessions")
 set(out "${CMAKE_CURRENT_BINARY_DIR}/out")

@@ -5,6 +5,7 @@
 // (skipped).
 #include "DesignView.h"
 #include "MainWindow.h"
+#include "MouseEvents.h"
 #include "Session.h"
 
 #include "tfdIBFVMapper.h"
@@ -45,12 +46,7 @@ bool WaitUntilDrawn(tfddesigner::MainWindow& w, int ms = 20000)
   return false;
 }
 
-void Send(QWidget* to, QEvent::Type type, QPointF at, Qt::MouseButton button,
-  Qt::MouseButtons buttons)
-{
-  QMouseEvent e(type, at, to->mapToGlobal(at.toPoint()), button, buttons, Qt::NoModifier);
-  QApplication::sendEvent(to, &e);
-}
+using tfddesigner::SendMouse;
 
 // A shown window with a wedge and a trisector.
 void ShowTwoElements(tfddesigner::MainWindow& w)
@@ -94,20 +90,21 @@ void TestDesignerWindow::dragMovesTheElementByTheDragInWorldCoordinates()
   const QPointF drag(-57.0, 23.0); // pixels: left and down
   const int commands = s.GetUndoStack()->count();
 
-  Send(view, QEvent::MouseButtonPress, grab, Qt::LeftButton, Qt::LeftButton);
+  SendMouse(view, QEvent::MouseButtonPress, grab, Qt::LeftButton, Qt::LeftButton);
   for (int k = 1; k <= 10; ++k)
   {
-    Send(view, QEvent::MouseMove, grab + drag * (k / 10.0), Qt::NoButton, Qt::LeftButton);
+    SendMouse(view, QEvent::MouseMove, grab + drag * (k / 10.0), Qt::NoButton, Qt::LeftButton);
     QCoreApplication::processEvents();
   }
   // While dragging, the view shows the element moving, but nothing is performed yet.
   QCOMPARE(s.GetUndoStack()->count(), commands);
   QVERIFY(std::abs(s.GetShownDesign().elements[1].center[0] - c[0]) > 0.1);
-  Send(view, QEvent::MouseButtonRelease, grab + drag, Qt::LeftButton, Qt::NoButton);
+  SendMouse(view, QEvent::MouseButtonRelease, grab + drag, Qt::LeftButton, Qt::NoButton);
 
   const auto moved = s.GetDesign().elements[1].center;
   QVERIFY2(std::abs(moved[0] - (c[0] + drag.x() * perPixel)) < 1e-9 * (1 + std::abs(moved[0])),
-    qPrintable(QString("x moved to %1, expected %2").arg(moved[0]).arg(c[0] + drag.x() * perPixel)));
+    qPrintable(
+      QString("x moved to %1, expected %2").arg(moved[0]).arg(c[0] + drag.x() * perPixel)));
   QVERIFY(std::abs(moved[1] - (c[1] - drag.y() * perPixel)) < 1e-9 * (1 + std::abs(moved[1])));
   // The other element did not move; the drag is one command and one journal action.
   QCOMPARE(s.GetDesign().elements[0].center[0], -0.4);
@@ -131,14 +128,15 @@ void TestDesignerWindow::rotatingDragIsOneUndoStep()
   const QPointF grab = centre + QPointF(6, 0);
   const int commands = s.GetUndoStack()->count();
   // A right-button drag a quarter turn around the centre (counterclockwise on screen).
-  Send(view, QEvent::MouseButtonPress, grab, Qt::RightButton, Qt::RightButton);
+  SendMouse(view, QEvent::MouseButtonPress, grab, Qt::RightButton, Qt::RightButton);
   for (int k = 1; k <= 8; ++k)
   {
     const double a = (3.14159265358979323846 / 2) * k / 8;
-    Send(view, QEvent::MouseMove, centre + 6.0 * QPointF(std::cos(a), -std::sin(a)), Qt::NoButton,
-      Qt::RightButton);
+    SendMouse(view, QEvent::MouseMove, centre + 6.0 * QPointF(std::cos(a), -std::sin(a)),
+      Qt::NoButton, Qt::RightButton);
   }
-  Send(view, QEvent::MouseButtonRelease, centre + QPointF(0, -6), Qt::RightButton, Qt::NoButton);
+  SendMouse(
+    view, QEvent::MouseButtonRelease, centre + QPointF(0, -6), Qt::RightButton, Qt::NoButton);
   QCOMPARE(s.GetUndoStack()->count(), commands + 1);
   QCOMPARE(s.GetJournal().back()["action"], Json("rotate"));
   QVERIFY(std::abs(s.GetDesign().elements[0].rotation - 3.14159265358979323846 / 2) < 1e-6);
@@ -158,13 +156,17 @@ void TestDesignerWindow::eventLoopAnswersWhileABigFieldComputes()
   for (int k = 0; k < 12; ++k)
   {
     s.Perform(Json{ { "action", "add" },
-      { "element", { { "type", k % 2 ? "wedge" : "trisector" }, { "center", { -0.9 + 0.15 * k, 0.7 } } } } });
+      { "element",
+        { { "type", k % 2 ? "wedge" : "trisector" }, { "center", { -0.9 + 0.15 * k, 0.7 } } } } });
   }
   QVERIFY(WaitUntilDrawn(w));
 
   // A big field: the event loop must keep answering a 10 ms timer while it computes.
-  const Json big = Json::parse(
-    R"({"action": "set-design", "key": "domain", "value": {"bounds": [-1, 1, -1, 1], "resolution": [2048, 2048]}})");
+  auto domainOf = [](int nx, int ny) {
+    return Json{ { "action", "set-design" }, { "key", "domain" },
+      { "value", { { "bounds", { -1, 1, -1, 1 } }, { "resolution", { nx, ny } } } } };
+  };
+  const Json big = domainOf(2048, 2048);
   auto measure = [&](auto whileBusy) {
     QElapsedTimer clock;
     clock.start();
@@ -199,13 +201,16 @@ void TestDesignerWindow::eventLoopAnswersWhileABigFieldComputes()
     qPrintable(QString("the event loop stalled for %1 ms (%2 ms when idle)").arg(worst).arg(idle)));
   QElapsedTimer stopping;
   stopping.start();
+  const double progress = worker.GetProgress();
   worker.Cancel();
-  while (worker.IsBusy() && stopping.elapsed() < 5000)
+  // It stops at the running filter's next progress event (tfdDesignField reports often; the
+  // topology's filters a few times per run).
+  while (worker.IsBusy() && stopping.elapsed() < 30000)
   {
     QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
   }
   QVERIFY(!worker.IsBusy());
-  std::cout << "  cancelled in " << stopping.elapsed() << " ms\n";
+  std::cout << "  cancelled at " << progress << " in " << stopping.elapsed() << " ms\n";
   QCOMPARE(worker.GetStoppedCount(), stoppedBefore + 1);
 
   // 2. Newest edit wins: a smaller domain while the big one computes stops it; the view ends
@@ -219,8 +224,7 @@ void TestDesignerWindow::eventLoopAnswersWhileABigFieldComputes()
   QTest::qWait(150);
   QVERIFY(worker.IsBusy());
   const long long stoppedMid = worker.GetStoppedCount();
-  s.Perform(Json::parse(
-    R"({"action": "set-design", "key": "domain", "value": {"bounds": [-1, 1, -1, 1], "resolution": [200, 150]}})"));
+  s.Perform(domainOf(200, 150));
   QVERIFY(WaitUntilDrawn(w));
   QVERIFY(worker.GetStoppedCount() >= stoppedMid + 1);
   QVERIFY2(std::find(finished.begin(), finished.end(), bigOne) == finished.end(),

@@ -222,8 +222,7 @@ void TestSession::badJournalsAreRefusedAndChangeNothing_data()
     R"(, {"action": "set", "element": 0, "key": "direction", "value": [1, 0]})",
     "actions[1]: elements[0].direction: unknown key for a center element");
   add("shared centre when exact",
-    R"(, {"action": "add", "element": {"type": "node", "center": [0.5, 0]}})",
-    "actions[1]: ");
+    R"(, {"action": "add", "element": {"type": "node", "center": [0.5, 0]}})", "actions[1]: ");
   add("missing key", R"(, {"action": "move", "element": 0})",
     "actions[1]: to: missing (the move action needs it)");
   add("unknown action key", R"(, {"action": "undo", "steps": 2})",
@@ -278,7 +277,8 @@ void TestSession::brokenDesignIsRefusedAndChangesNothing()
   }
   catch (const tfd::Error& e)
   {
-    QVERIFY2(QString(e.what()).startsWith(QString::fromStdString(path + ": design: malformed JSON")),
+    QVERIFY2(
+      QString(e.what()).startsWith(QString::fromStdString(path + ": design: malformed JSON")),
       e.what());
   }
   QCOMPARE(Text(session), before);
@@ -302,7 +302,8 @@ void TestSession::journalFileGrowsWithEveryAction()
     QCOMPARE(written.back(), Json::parse(actions[k]));
   }
   // A refused action is not written.
-  QVERIFY_EXCEPTION_THROWN(session.Perform(Json{ { "action", "remove" }, { "element", 4 } }), tfd::Error);
+  QVERIFY_EXCEPTION_THROWN(
+    session.Perform(Json{ { "action", "remove" }, { "element", 4 } }), tfd::Error);
   QCOMPARE(tfddesigner::LoadJournal(path).size(), std::size_t(3));
 }
 
