@@ -47,3 +47,11 @@ target_link_libraries(tfdBenchFieldFiles PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
 target_compile_definitions(tfdBenchFieldFiles PRIVATE
   "TFD_DEFAULT_DESIGN=\"${PROJECT_SOURCE_DIR}/Data/Designs/default.json\"")
+
+if (TFD_DESIGNER)
+  add_executable(tfdBenchDesigner BenchDesigner.cxx RatioReporter.cxx)
+  target_include_directories(tfdBenchDesigner PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Designer")
+  target_link_libraries(tfdBenchDesigner PRIVATE tfdDesignerApp benchmark::benchmark)
+  vtk_module_autoinit(TARGETS tfdBenchDesigner MODULES
+    VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+endif ()

@@ -2,7 +2,7 @@
 # Builds and runs TFD's benchmarks; the figures in docs/benchmarks.md come from this command.
 #   Testing/Benchmarks/run.sh [extra Google Benchmark flags, e.g. --benchmark_filter=1024]
 # runs the field-evaluation, topology, editing, stroke-field, stroke-segmentation, library and
-# IBFV benchmarks, each ending with its peer/ours table, then the whole tfd field and tfd topology
+# IBFV benchmarks and tfd-designer's drag, each ending with its peer/ours table, then the whole tfd field and tfd topology
 # processes against their maths (field_files.py: a few minutes, about 3 GB in a temporary
 # directory at a time; TFD_BEFORE=path/to/an/older/tfd times that build beside them).
 set -euo pipefail
@@ -10,17 +10,21 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
   -DPython3_EXECUTABLE=/usr/bin/python3 -DTFD_BUILD_BENCHMARKS=ON > /dev/null
 cmake --build "$root/build" -j 2 --target tfdBenchFieldEvaluation tfdBenchTopology tfdBenchEditing \
-  tfdBenchStrokeFields tfdBenchStrokeSegmentation tfdBenchLibraries tfdBenchIBFV tfdBenchFieldFiles tfd
+  tfdBenchStrokeFields tfdBenchStrokeSegmentation tfdBenchLibraries tfdBenchIBFV tfdBenchFieldFiles tfd \
+  tfdBenchDesigner
 for program in tfdBenchFieldEvaluation tfdBenchTopology tfdBenchEditing tfdBenchStrokeFields \
   tfdBenchStrokeSegmentation tfdBenchLibraries; do
   "$root/build/bin/$program" "$@"
 done
 # The IBFV mapper renders: through Xvfb where there is no display.
-if [ -n "${DISPLAY:-}" ]; then
-  "$root/build/bin/tfdBenchIBFV" "$@"
-else
-  xvfb-run -a "$root/build/bin/tfdBenchIBFV" "$@"
-fi
+# tfd-designer's window (a 24-bit screen, Qt on xcb) likewise.
+for program in tfdBenchIBFV tfdBenchDesigner; do
+  if [ -n "${DISPLAY:-}" ]; then
+    QT_QPA_PLATFORM=xcb "$root/build/bin/$program" "$@"
+  else
+    QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1280x1024x24" "$root/build/bin/$program" "$@"
+  fi
+done
 # Whole processes and files: Google Benchmark flags do not apply.
 /usr/bin/python3 "$root/Testing/Benchmarks/field_files.py" --build "$root/build" \
   ${TFD_BEFORE:+--before "$TFD_BEFORE"}
