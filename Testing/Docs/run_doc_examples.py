@@ -24,10 +24,11 @@ FENCE = re.compile(r"^( {0,3})(```+|~~~+)\s*([A-Za-z0-9_+-]*)\s*$")
 MARKER = re.compile(r"^\s*<!--\s*(not run|continues|file|elided)\s*(?::\s*(.*?))?\s*-->\s*$")
 # What a command or a Python example starts with, to catch those hidden in inert blocks.
 LOOKS_RUNNABLE = re.compile(
-    r"^\s*(\$ |tfd |build/bin/tfd |xvfb-run |/usr/bin/python3 |python3 |import tfd|Utilities/)")
+    r"^\s*(\$ |tfd |build/bin/tfd |tfd-designer |build/bin/tfd-designer |xvfb-run "
+    r"|/usr/bin/python3 |python3 |import tfd|Utilities/)")
 # VTK prints pipeline errors instead of raising them; a successful example must print none.
 VTK_COMPLAINT = re.compile(r"^(ERROR|Warning|Generic Warning): In ", re.MULTILINE)
-ERROR_LINE = re.compile(r"^tfd( [a-z]+)?: error: ")
+ERROR_LINE = re.compile(r"^tfd(-designer)?( [a-z]+)?: error: ")
 LINK = re.compile(r"\]\(([^)\s]+)\)")
 HEADING = re.compile(r"^#+ +(.*?) *#* *$", re.MULTILINE)
 TIMEOUT_S = 300
@@ -296,6 +297,10 @@ class Runner:
             os.symlink(os.path.join(self.args.source_dir, name), os.path.join(directory, name))
         os.makedirs(os.path.join(directory, "build", "bin"))
         os.symlink(os.path.abspath(self.args.tfd), os.path.join(directory, "build", "bin", "tfd"))
+        # The app, where it is built beside tfd (docs/designer.md).
+        designer = os.path.join(os.path.dirname(os.path.abspath(self.args.tfd)), "tfd-designer")
+        if os.path.exists(designer):
+            os.symlink(designer, os.path.join(directory, "build", "bin", "tfd-designer"))
         if self.args.build_dir:
             os.symlink(os.path.join(os.path.abspath(self.args.build_dir), "lib"),
                        os.path.join(directory, "build", "lib"))
