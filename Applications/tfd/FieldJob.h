@@ -5,9 +5,11 @@
 
 #include "vtkSmartPointer.h"
 
+#include <functional>
 #include <iosfwd>
 #include <string>
 
+class vtkAlgorithm;
 class vtkDataSet;
 class vtkPolyData;
 
@@ -19,9 +21,18 @@ struct Design;
 namespace tfdcli
 {
 
+/// Asked at the filters' progress events, with the running filter's progress (0 to 1): true
+/// stops the work (an app whose result is no longer wanted); the job then throws
+/// tfd::Error("cancelled").
+using StopRequest = std::function<bool(double progress)>;
+
+/// Runs algorithm as UpdateOrThrow does (FieldIO.h), aborting it at a progress event where stop
+/// (if given) says so.
+void UpdateUnlessStopped(vtkAlgorithm* algorithm, const std::string& what, const StopRequest& stop);
+
 /// Samples design (on mesh when it is not null). Throws tfd::Error with the filter's reason.
-vtkSmartPointer<vtkDataSet> SampleDesign(
-  const tfd::Design& design, vtkPolyData* mesh, double cutoffTolerance);
+vtkSmartPointer<vtkDataSet> SampleDesign(const tfd::Design& design, vtkPolyData* mesh,
+  double cutoffTolerance, const StopRequest& stop = {});
 
 /// The surface a surface design lives on: `surface` if given (--surface), else the design's
 /// domain.surface, relative to the design file's folder. Where the design names an input field
@@ -44,7 +55,8 @@ struct FieldTopology
 
 /// Computes the topology (points, merged or not, and, when `separatrices`, their separatrices;
 /// otherwise those stay null); throws tfd::Error with the filters' reason.
-FieldTopology ComputeTopology(vtkDataSet* field, bool merge, bool separatrices = true);
+FieldTopology ComputeTopology(
+  vtkDataSet* field, bool merge, bool separatrices = true, const StopRequest& stop = {});
 
 /// Evenly spaced hyperstreamlines of a surface field (tfdHyperstreamlines), about 1/40 of the
 /// bounding box diagonal apart: what a surface picture draws the field with.

@@ -81,3 +81,11 @@ if (CGAL_FOUND AND EXISTS "${tfd_cgal_data}")
   target_compile_definitions(tfdBenchSurfaceDesign PRIVATE
     "TFD_BUNNY=\"${tfd_bench_meshes}/data/meshes/bunny00.off\"")
 endif ()
+
+if (TFD_DESIGNER)
+  add_executable(tfdBenchDesigner BenchDesigner.cxx RatioReporter.cxx)
+  target_include_directories(tfdBenchDesigner PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Designer")
+  target_link_libraries(tfdBenchDesigner PRIVATE tfdDesignerApp benchmark::benchmark)
+  vtk_module_autoinit(TARGETS tfdBenchDesigner MODULES
+    VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+endif ()
