@@ -10,6 +10,8 @@
 #include "DefaultDesign.h"
 #include "DesignFile.h"
 #include "Error.h"
+#include "OffFile.h"
+#include "SurfaceShapes.h"
 
 #include "vtkDataSet.h"
 #include "vtkImageData.h"
@@ -21,10 +23,43 @@
 namespace tfdcli
 {
 
+namespace
+{
+// tfd demo --surface: paper 1's Fig. 11 on an icosphere written beside the design.
+int SurfaceDemo(const CommandLine& cl, const std::string& dir, PictureOptions picture)
+{
+  tfd::SaveOffFile(tfd::Icosphere(5), dir + "/sphere.off");
+  const tfd::Design design = tfd::ParseDesign(tfd::DefaultSurfaceDesignJSON());
+  const std::string designPath = dir + "/design.json";
+  vtkSmartPointer<vtkDataSet> field = SampleDesign(design, DesignSurface(design, designPath), 0.0);
+  const FieldTopology topology = ComputeTopology(field, true);
+  tfd::SaveDesign(design, designPath);
+  WriteField(field, dir + "/field.vtp", FieldFileOptionsOf(cl));
+  WriteField(topology.points, dir + "/degenerate_points.vtp");
+  WriteField(topology.separatrices, dir + "/separatrices.vtp");
+  std::string wrote =
+    dir + ": sphere.off, design.json, field.vtp, degenerate_points.vtp, separatrices.vtp";
+  if (!cl.Has("--no-picture"))
+  {
+    picture.title = "tfd demo --surface: " + design.name;
+    picture.degeneratePoints = topology.points;
+    picture.separatrices = topology.separatrices;
+    auto* surface = vtkPolyData::SafeDownCast(field);
+    RenderSurfacePicture(surface, FieldLines(surface, false), dir + "/field.png", picture);
+    wrote += ", field.png";
+  }
+  std::cout << "tfd demo --surface\n";
+  PrintSummary(std::cout, design, field);
+  PrintTopologySummary(std::cout, topology);
+  std::cout << "  wrote       " << wrote << "\n";
+  return 0;
+}
+} // namespace
+
 int Demo(const std::vector<std::string>& args)
 {
   CommandLine cl("demo",
-    "tfd demo [-o DIR] [--width W] [--no-picture] [--compress] [--double-derived]",
+    "tfd demo [-o DIR] [--surface] [--width W] [--no-picture] [--compress] [--double-derived]",
     "Samples the embedded default design (two centers, two trisectors and a regular element, after\n"
     "paper 1's Fig. 10) and writes DIR/design.json (the design, to edit and re-run with\n"
     "`tfd field`), DIR/field.vti (the tensor field, for ParaView), DIR/degenerate_points.vtp\n"
@@ -35,6 +70,10 @@ int Demo(const std::vector<std::string>& args)
   cl.Option("-o", "--output", 1, "DIR", "output directory, created if missing (default: tfd-demo)");
   cl.Option("", "--width", 1, "W", "picture width in pixels, 64 to 8192 (default 900)");
   cl.Option("", "--no-picture", 0, "", "skip the PNG picture (no display needed)");
+  cl.Option("", "--surface", 0, "",
+    "the embedded surface design instead: six centers on a sphere (paper 1, Fig. 11), written\n"
+    "      as DIR/sphere.off (an icosphere of 10,242 vertices), design.json, field.vtp, the\n"
+    "      topology files and field.png");
   DeclareFieldFileOptions(cl);
   if (!cl.Parse(args))
   {
@@ -57,6 +96,10 @@ int Demo(const std::vector<std::string>& args)
     throw tfd::Error("cannot create directory " + dir + ": " + ec.message());
   }
 
+  if (cl.Has("--surface"))
+  {
+    return SurfaceDemo(cl, dir, picture);
+  }
   const tfd::Design design = tfd::ParseDesign(tfd::DefaultDesignJSON());
   vtkSmartPointer<vtkDataSet> field = SampleDesign(design, nullptr, 0.0);
   const FieldTopology topology = ComputeTopology(field, true);

@@ -61,8 +61,11 @@ add_subdirectory(simd)
 # The default design lives once, in Data/Designs/default.json, and is compiled in from there.
 set(tfd_default_design "${PROJECT_SOURCE_DIR}/Data/Designs/default.json")
 file(READ "${tfd_default_design}" TFD_DEFAULT_DESIGN_JSON)
+set(tfd_default_surface_design "${PROJECT_SOURCE_DIR}/Data/Designs/sphere.json")
+file(READ "${tfd_default_surface_design}" TFD_DEFAULT_SURFACE_DESIGN_JSON)
 configure_file(Design/DefaultDesign.cxx.in "${CMAKE_CURRENT_BINARY_DIR}/DefaultDesign.cxx" @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${tfd_default_design}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  "${tfd_default_design}" "${tfd_default_surface_design}")
 tfd_core_subject(Design
   SOURCES Design/BasisField.cxx Design/Design.cxx Design/DesignElement.cxx Design/DesignFile.cxx
     "${CMAKE_CURRENT_BINARY_DIR}/DefaultDesign.cxx"

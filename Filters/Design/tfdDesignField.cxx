@@ -172,9 +172,16 @@ int tfdDesignField::RequestData(
 
   // A surface field for a surface input, and for a surface design on any mesh (a flat one too).
   auto* polys = vtkPolyData::SafeDownCast(input);
-  if (polys && (tfd::IsSurface(polys) || tfd::IsSurfaceDesign(design)))
+  if (polys && tfd::IsSurfaceDesign(design))
   {
     return this->SampleOnSurface(polys, design, inputVector, output);
+  }
+  if (polys && tfd::IsSurface(polys))
+  {
+    vtkErrorMacro(<< "the mesh is not planar: a planar design is sampled on planar meshes; a "
+                     "design on a surface names it (\"domain\": {\"surface\": ...}) and gives "
+                     "[x, y, z] centres (docs/design-files.md)");
+    return 0;
   }
   if (tfd::IsSurfaceDesign(design))
   {

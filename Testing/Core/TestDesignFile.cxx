@@ -139,6 +139,7 @@ TEST(DesignFile, SurfaceDesignsReadAndRoundTrip)
   EXPECT_EQ(tfd::WriteDesign(tfd::ParseDesign(written)), written);
   EXPECT_EQ(written.find("bounds"), std::string::npos);
   EXPECT_FALSE(tfd::IsSurfaceDesign(tfd::ParseDesign(Wrap(R"({"type": "node"})"))));
+}
 
 TEST(DesignFile, OneElementReadsAsInADesignAndRoundTrips)
 {

@@ -10,6 +10,11 @@ namespace tfd
 /// The embedded default design, as design-file JSON (also in Data/Designs/default.json).
 const char* DefaultDesignJSON();
 
+/// The embedded surface design `tfd demo --surface` runs (Data/Designs/sphere.json): paper 1's
+/// Fig. 11, six centers at the axis points of the unit sphere, on "sphere.off", the icosphere
+/// the demo writes beside it.
+const char* DefaultSurfaceDesignJSON();
+
 } // namespace tfd
 
 #endif

@@ -1,5 +1,6 @@
 #include "OffFile.h"
 
+#include "AtomicFile.h"
 #include "Error.h"
 
 #include <cctype>
@@ -194,6 +195,28 @@ TriangleSoup ParseOff(const std::string& text, const std::string& name)
     tokens.SkipLine();
   }
   return soup;
+}
+
+std::string WriteOff(const TriangleSoup& soup)
+{
+  std::ostringstream out;
+  out.precision(17);
+  out << "OFF\n" << soup.xyz.size() / 3 << " " << soup.triangles.size() / 3 << " 0\n";
+  for (std::size_t i = 0; i + 2 < soup.xyz.size(); i += 3)
+  {
+    out << soup.xyz[i] << " " << soup.xyz[i + 1] << " " << soup.xyz[i + 2] << "\n";
+  }
+  for (std::size_t i = 0; i + 2 < soup.triangles.size(); i += 3)
+  {
+    out << "3 " << soup.triangles[i] << " " << soup.triangles[i + 1] << " " << soup.triangles[i + 2]
+        << "\n";
+  }
+  return out.str();
+}
+
+void SaveOffFile(const TriangleSoup& soup, const std::string& path)
+{
+  WriteFileAtomically(path, WriteOff(soup));
 }
 
 TriangleSoup ReadOffFile(const std::string& path)

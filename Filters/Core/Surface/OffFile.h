@@ -23,6 +23,12 @@ struct TriangleSoup
 /// number, a face that is not a triangle, or an id out of range.
 TriangleSoup ReadOffFile(const std::string& path);
 
+/// The soup as OFF text (coordinates to 17 significant digits, so they read back exactly).
+std::string WriteOff(const TriangleSoup& soup);
+
+/// WriteOff saved atomically (a temporary file renamed over path); throws tfd::Error.
+void SaveOffFile(const TriangleSoup& soup, const std::string& path);
+
 /// Parses OFF text (what ReadOffFile does after reading the file; `name` is for the messages).
 TriangleSoup ParseOff(const std::string& text, const std::string& name);
 
