@@ -19,6 +19,7 @@ add_executable(tfdCoreTests
   Core/TestLineGradient.cxx
   Core/TestLargeBuffer.cxx
   Core/TestNearestLanes.cxx
+  Core/TestPainterly.cxx
   Core/TestParallel.cxx
   Core/TestStrokeFields.cxx
   Core/TestStrokeSegmentation.cxx

@@ -11,7 +11,7 @@
 #   Strokes    paper 2: segmentation, splines, line/user/colour fields  -> Editing, simd
 #   Surface    meshes in 3D, frames and transport, OFF files (the surface half)
 #                                                                     -> Topology, Design
-#   (Painterly: the subject to come, its own tfd_core_subject below)
+#   Painterly  layered brush strokes along a field, their rendering and emboss -> Common
 #
 # Public headers sit in a subject's folder and are installed (flat, under include/tfd/Core);
 # headers under a subject's detail/ folder are internal: not installed, included as
@@ -106,11 +106,17 @@ tfd_core_subject(Surface
   HEADERS OffFile.h SurfaceField.h SurfaceMesh.h
   PUBLIC_LINK tfdCoreTopology tfdCoreDesign)
 
+tfd_core_subject(Painterly
+  SOURCES Painterly/GaussianSmoothing.cxx Painterly/LineField.cxx Painterly/PainterlyRendering.cxx
+    Painterly/StrokeRendering.cxx
+  HEADERS BrushStroke.h PainterlyRendering.h StrokeRendering.h
+  PUBLIC_LINK tfdCoreCommon)
+
 # TFD::Core: every subject at once, for consumers that want the whole core.
 add_library(tfdCore INTERFACE)
 add_library(TFD::Core ALIAS tfdCore)
 set_target_properties(tfdCore PROPERTIES EXPORT_NAME Core)
 target_link_libraries(tfdCore INTERFACE
   tfdCoreCommon tfdCoreDesign tfdCoreTopology tfdCoreEditing tfdCoreIBFV tfdCoreStrokes
-  tfdCoreSurface)
+  tfdCoreSurface tfdCorePainterly)
 install(TARGETS tfdCore EXPORT TFD)

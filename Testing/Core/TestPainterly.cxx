@@ -1,0 +1,345 @@
+// Painterly rendering (Filters/Core/Painterly): strokes follow the field, the painting keeps the
+// image's colours, detail gets small strokes, a seed fixes the bytes, and the stroke list draws
+// the painting again.
+#include "PainterlyRendering.h"
+#include "StrokeRendering.h"
+#include "detail/LineField.h"
+
+#include "Error.h"
+
+#include "PaintingImages.h"
+#include "TextureOrientation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+// The fraction of the pixels `usable` accepts where the painting's streaks (its structure
+// tensor's minor eigenvector, TextureOrientation.h) lie within 15 degrees of theta(x, y).
+template <typename Theta, typename Usable>
+double Agreement(const tfd::Raster<unsigned char>& painting, Theta theta, Usable usable)
+{
+  const std::vector<double> streaks =
+    tfdtest::StreakAngles(tfdtest::GreyOf(painting), painting.width, painting.height);
+  long n = 0, good = 0;
+  for (int y = 0; y < painting.height; ++y)
+  {
+    for (int x = 0; x < painting.width; ++x)
+    {
+      if (usable(x, y))
+      {
+        ++n;
+        good += tfdtest::LineAngleDegrees(streaks[y * painting.width + x], theta(x, y)) <= 15.0;
+      }
+    }
+  }
+  return n ? static_cast<double>(good) / n : 0.0;
+}
+
+// The image with a flat grey background and a disk of small random-coloured squares.
+tfd::Raster<float> ObjectImage(int w, int h)
+{
+  tfd::Raster<float> image(w, h, 3, 128.0f);
+  const tfd::Raster<float> noise = tfdtest::NoiseImage(w / 4 + 1, h / 4 + 1, 11);
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      if (std::hypot(x - 0.5 * w, y - 0.5 * h) < 0.3 * std::min(w, h))
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          image(x, y, c) = noise(x / 4, y / 4, c);
+        }
+      }
+    }
+  }
+  return image;
+}
+} // namespace
+
+TEST(Painterly, StrokesFollowStraightLinesAt30Degrees)
+{
+  const int w = 240, h = 160;
+  const double theta = 30.0 * Pi / 180.0;
+  const tfd::Painting p =
+    tfd::Paint(tfdtest::NoiseImage(w, h), tfdtest::StraightField(w, h, theta));
+  const double agree = Agreement(
+    p.image, [&](int, int) { return theta; },
+    [&](int x, int y) { return x >= 8 && y >= 8 && x < w - 8 && y < h - 8; });
+  EXPECT_GE(agree, 0.8);
+  // Against the perpendicular field the same measure must fail: it measures something.
+  const double across = Agreement(
+    p.image, [&](int, int) { return theta + 0.5 * Pi; },
+    [&](int x, int y) { return x >= 8 && y >= 8 && x < w - 8 && y < h - 8; });
+  EXPECT_LT(across, 0.2);
+}
+
+TEST(Painterly, StrokesFollowACenterBentAndTraced)
+{
+  const int w = 200, h = 200;
+  const double cx = 99.5, cy = 99.5;
+  const auto field = tfdtest::CenterField(w, h, cx, cy);
+  const auto theta = [&](int x, int y) { return std::atan2(x - cx, -(y - cy)); };
+  // Away from the degenerate point (beyond 15% of the size) and the border.
+  const auto usable = [&](int x, int y) {
+    return std::hypot(x - cx, y - cy) > 30.0 && x >= 8 && y >= 8 && x < w - 8 && y < h - 8;
+  };
+  tfd::PainterlyOptions options;
+  for (auto shape : { tfd::PainterlyOptions::Shape::Bent, tfd::PainterlyOptions::Shape::Traced })
+  {
+    options.shape = shape;
+    const tfd::Painting p = tfd::Paint(tfdtest::NoiseImage(w, h), field, options);
+    EXPECT_GE(Agreement(p.image, theta, usable), 0.8)
+      << (shape == tfd::PainterlyOptions::Shape::Bent ? "bent" : "traced");
+  }
+}
+
+TEST(Painterly, BentStrokesAreArcsOfTheFieldsCurvature)
+{
+  // Around a center the integral curves are circles: curvature 1 / r.
+  const int w = 101, h = 101;
+  const tfd::detail::LineField lines(w, h, tfdtest::CenterField(w, h, 50.0, 50.0));
+  for (double r : { 10.0, 20.0, 40.0 })
+  {
+    double e[2];
+    ASSERT_TRUE(lines.Major(50.0 + r, 50.0, e));
+    EXPECT_NEAR(std::abs(e[1]), 1.0, 1e-9);
+    EXPECT_NEAR(std::abs(lines.Curvature(50.0 + r, 50.0, e)), 1.0 / r, 0.02 / r) << r;
+  }
+  double none[2];
+  EXPECT_FALSE(lines.Major(50.0, 50.0, none));
+  // A painting's strokes around a center stay at their start's distance from it.
+  tfd::PainterlyOptions options;
+  options.layers = 1;
+  const tfd::Painting p =
+    tfd::Paint(tfd::Raster<float>(w, h, 3, 90.0f), tfdtest::CenterField(w, h, 50.0, 50.0), options);
+  int checked = 0;
+  for (const tfd::BrushStroke& s : p.strokes)
+  {
+    const double r0 = std::hypot(s.points.front()[0] - 50.0, s.points.front()[1] - 50.0);
+    if (r0 < 15.0 || s.points.size() < 3)
+    {
+      continue;
+    }
+    for (const auto& q : s.points)
+    {
+      EXPECT_NEAR(std::hypot(q[0] - 50.0, q[1] - 50.0), r0, 0.05 * r0 + 0.5);
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+}
+
+TEST(Painterly, BlockColoursStayTheImages)
+{
+  const int w = 256, h = 192;
+  // A photograph-like image: smooth colour ramps, a few disks, and fine noise.
+  tfd::Raster<float> image(w, h, 3);
+  const tfd::Raster<float> noise = tfdtest::NoiseImage(w, h, 3);
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      const bool disk = std::hypot(x - 80.0, y - 90.0) < 40.0 || std::hypot(x - 190.0, y - 60.0) < 25.0;
+      image(x, y, 0) = static_cast<float>(disk ? 220.0 : 255.0 * x / w);
+      image(x, y, 1) = static_cast<float>(disk ? 40.0 : 255.0 * y / h);
+      image(x, y, 2) = static_cast<float>(0.7 * (disk ? 90.0 : 128.0) + 0.3 * noise(x, y, 2));
+    }
+  }
+  for (const tfd::Raster<float>& input : { image, tfdtest::NoiseImage(w, h) })
+  {
+    const tfd::Painting p = tfd::Paint(input, tfdtest::CenterField(w, h, 128.0, 96.0));
+    double worst = 0.0;
+    for (int by = 0; by + 32 <= h; by += 32)
+    {
+      for (int bx = 0; bx + 32 <= w; bx += 32)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          double painted = 0.0, original = 0.0;
+          for (int y = by; y < by + 32; ++y)
+          {
+            for (int x = bx; x < bx + 32; ++x)
+            {
+              painted += p.image(x, y, c);
+              original += input(x, y, c);
+            }
+          }
+          worst = std::max(worst, std::abs(painted - original) / (32.0 * 32.0 * 255.0));
+        }
+      }
+    }
+    EXPECT_LE(worst, 0.08);
+  }
+}
+
+TEST(Painterly, DetailGetsSmallerStrokesThanTheBackground)
+{
+  const int w = 240, h = 200;
+  const tfd::Raster<float> image = ObjectImage(w, h);
+  const auto inside = [&](const tfd::BrushStroke& s) {
+    const auto& q = s.points[s.points.size() / 2];
+    return std::hypot(q[0] - 0.5 * w, q[1] - 0.5 * h) < 0.3 * std::min(w, h) - s.radius;
+  };
+  const auto meanRadius = [&](const tfd::Painting& p, bool over) {
+    double sum = 0.0;
+    int n = 0;
+    for (const auto& s : p.strokes)
+    {
+      if (inside(s) == over)
+      {
+        sum += s.radius;
+        ++n;
+      }
+    }
+    return n ? sum / n : 0.0;
+  };
+  const auto field = tfdtest::StraightField(w, h, 0.3);
+  const tfd::Painting plain = tfd::Paint(image, field);
+  EXPECT_LT(meanRadius(plain, true), 0.75 * meanRadius(plain, false));
+  // With regions (the disk a region, the rest background) the background takes layer 0 only.
+  tfd::Raster<int> regions(w, h, 1, 0);
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      regions(x, y) = std::hypot(x - 0.5 * w, y - 0.5 * h) < 0.3 * std::min(w, h);
+    }
+  }
+  tfd::PainterlyOptions options;
+  options.finestLayer = tfd::FinestLayersOfRegions(regions, options.layers);
+  const tfd::Painting layered = tfd::Paint(image, field, options);
+  int fine = 0;
+  for (const auto& s : layered.strokes)
+  {
+    // Finer strokes start and stay in the region (their centre lines; the brush reaches out).
+    for (const auto& q : s.points)
+    {
+      const int x = static_cast<int>(std::lround(q[0])), y = static_cast<int>(std::lround(q[1]));
+      ASSERT_TRUE(s.layer == 0 || regions(x, y) != 0) << x << " " << y << " layer " << s.layer;
+    }
+    fine += s.layer == 2;
+  }
+  EXPECT_GT(fine, 50);
+}
+
+TEST(Painterly, ASeedFixesTheBytesAndTheStrokesDrawThePaintingAgain)
+{
+  const int w = 160, h = 120;
+  const auto image = tfdtest::NoiseImage(w, h);
+  const auto field = tfdtest::CenterField(w, h, 60.0, 50.0);
+  tfd::PainterlyOptions options;
+  options.seed = 5;
+  const tfd::Painting a = tfd::Paint(image, field, options);
+  const tfd::Painting b = tfd::Paint(image, field, options);
+  EXPECT_EQ(a.image.data, b.image.data);
+  ASSERT_EQ(a.strokes.size(), b.strokes.size());
+  options.seed = 6;
+  const tfd::Painting c = tfd::Paint(image, field, options);
+  std::size_t differ = 0;
+  for (std::size_t k = 0; k < a.image.data.size(); ++k)
+  {
+    differ += a.image.data[k] != c.image.data[k];
+  }
+  EXPECT_GT(differ, a.image.data.size() / 10);
+  // The stroke list alone gives the same bytes, and each stroke is what the docs say it is.
+  EXPECT_EQ(tfd::RenderStrokes(a.strokes, w, h, options.render).data, a.image.data);
+  for (const auto& s : a.strokes)
+  {
+    ASSERT_FALSE(s.points.empty());
+    EXPECT_TRUE(s.layer >= 0 && s.layer < 3);
+    for (double v : s.color)
+    {
+      EXPECT_EQ(v, std::floor(v));
+    }
+  }
+}
+
+TEST(Painterly, GreyImagesArePaintedInGrey)
+{
+  const int w = 90, h = 70;
+  tfd::Raster<float> grey(w, h, 1);
+  for (int y = 0; y < h; ++y)
+  {
+    for (int x = 0; x < w; ++x)
+    {
+      grey(x, y) = static_cast<float>((x * 7 + y * 3) % 256);
+    }
+  }
+  const tfd::Painting p = tfd::Paint(grey, tfdtest::StraightField(w, h, 1.0));
+  for (std::size_t k = 0; k < p.image.data.size(); k += 3)
+  {
+    ASSERT_EQ(p.image.data[k], p.image.data[k + 1]);
+    ASSERT_EQ(p.image.data[k], p.image.data[k + 2]);
+  }
+  // A one-pixel image and a thin strip paint too.
+  EXPECT_EQ(tfd::Paint(tfd::Raster<float>(1, 1, 3, 40.0f), tfdtest::StraightField(1, 1, 0.0))
+              .image.data,
+    std::vector<unsigned char>(3, 40));
+  EXPECT_EQ(tfd::Paint(grey, tfdtest::StraightField(w, h, 0.0)).image.width, w);
+}
+
+TEST(Painterly, StrokeEdgesAreAntiAliasedAndTheEmbossLightsTheRelief)
+{
+  tfd::BrushStroke s;
+  s.points = { { 10.0, 20.3 }, { 50.0, 20.3 } };
+  s.radius = 4.0;
+  s.color = { 200.0, 100.0, 50.0 };
+  tfd::StrokeRenderOptions flat;
+  flat.emboss = false;
+  const auto image = tfd::RenderStrokes({ s }, 64, 40, flat);
+  EXPECT_EQ(image(30, 20, 0), 200);
+  EXPECT_EQ(image(30, 30, 0), 0);
+  // The edge pixel at distance 3.7 + ... : rows 24 and 16 are 3.7 and 4.3 from the centre line.
+  EXPECT_EQ(image(30, 24, 0), static_cast<int>(std::floor(200.0 * 0.8 + 0.5)));
+  EXPECT_EQ(image(30, 16, 0), static_cast<int>(std::floor(200.0 * 0.2 + 0.5)));
+  const auto lit = tfd::RenderStrokes({ s }, 64, 40);
+  double sum = 0.0, lo = 255.0, hi = 0.0;
+  for (int y = 18; y <= 22; ++y)
+  {
+    for (int x = 15; x <= 45; ++x)
+    {
+      sum += lit(x, y, 0);
+      lo = std::min<double>(lo, lit(x, y, 0));
+      hi = std::max<double>(hi, lit(x, y, 0));
+    }
+  }
+  EXPECT_GT(hi - lo, 20.0); // ridges, lit and in shade
+  EXPECT_NEAR(sum / (5 * 31), 200.0, 20.0);
+}
+
+TEST(Painterly, BadInputIsRefusedWithItsReason)
+{
+  const auto image = tfdtest::NoiseImage(20, 10);
+  const auto expectError = [](const std::function<void()>& f, const std::string& part) {
+    try
+    {
+      f();
+      ADD_FAILURE() << "no error; expected one with: " << part;
+    }
+    catch (const tfd::Error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+    }
+  };
+  expectError([&] { tfd::Paint(image, tfdtest::StraightField(21, 10, 0.0)); }, "image's grid");
+  auto nan = tfdtest::StraightField(20, 10, 0.0);
+  nan[25].xy = std::nan("");
+  expectError([&] { tfd::Paint(image, nan); }, "not finite at pixel (5, 1)");
+  tfd::PainterlyOptions zero;
+  zero.layers = 0;
+  expectError([&] { tfd::Paint(image, tfdtest::StraightField(20, 10, 0.0), zero); },
+    "layers must be from 1 to 8");
+  expectError(
+    [&] { tfd::Paint(tfd::Raster<float>(4, 4, 2), tfdtest::StraightField(4, 4, 0.0)); },
+    "2 channels");
+  expectError([&] { tfd::Paint(tfd::Raster<float>(), {}); }, "empty");
+  tfd::BrushStroke empty;
+  expectError([&] { tfd::RenderStrokes({ empty }, 4, 4); }, "stroke 0: its centre line");
+}
