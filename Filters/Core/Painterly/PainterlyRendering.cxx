@@ -135,7 +135,7 @@ struct Layer
   void Half(const Point& start, const double e[2], double kappa, double sign, const float* color,
     std::vector<Point>& out) const
   {
-    const double step = std::max(1.0, 0.5 * radius);
+    const double step = std::max(1.0, 0.75 * radius);
     double reach = 0.5 * options.maxLength * radius;
     if (options.shape == PainterlyOptions::Shape::Bent && kappa != 0.0)
     {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
 
 namespace tfd
@@ -14,7 +15,6 @@ namespace tfd
 namespace
 {
 constexpr int BandRows = 16;
-constexpr double Pi = 3.14159265358979323846;
 
 // The pixels a stroke can touch: its centre line's box grown by the radius and the half pixel
 // of the anti-aliased edge, clipped to the image (empty when x1 < x0 or y1 < y0).
@@ -75,67 +75,104 @@ void CheckStroke(const BrushStroke& stroke, std::size_t k)
   }
 }
 
-// The bristles' phase of the stroke at place k of its list: a fixed hash (SplitMix64's mix) of k.
+// The bristles' phase (a fraction of their spacing) of the stroke at place k of its list: a fixed hash (SplitMix64's mix) of k.
 double BristlePhase(std::size_t k)
 {
   std::uint64_t z = static_cast<std::uint64_t>(k) + 0x9E3779B97F4A7C15ULL;
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
   z ^= z >> 31;
-  return 2.0 * Pi * static_cast<double>(z >> 11) / 9007199254740992.0;
+  return static_cast<double>(z >> 11) / 9007199254740992.0; // in [0, 1)
 }
 
-// Per band: the stroke's coverage and height texture on its box's rows within the band.
+// Per band: the squared distance of each pixel of the stroke's box (on the band's rows) to the
+// centre line, as the bits of the float (for non-negative floats their order as integers is the
+// order of the values, and integer comparisons let the loop below vectorize), and the side of
+// the line the pixel is on (+1 or -1).
 struct Scratch
 {
-  std::vector<float> coverage, height;
+  std::vector<std::int32_t> distance2, side;
 };
+
+std::int32_t Bits(float v)
+{
+  std::int32_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  return bits;
+}
+
+float FromBits(std::int32_t bits)
+{
+  float v;
+  std::memcpy(&v, &bits, sizeof v);
+  return v;
+}
+
+// The squared distances to segment ab of the pixels [i0, i1) of one row (x = box x0 + i),
+// kept where nearer than before. Free of branches so that the compiler vectorizes it: the
+// distance beyond either end along the segment is max(0, -u) + max(0, u - 1) of the position u
+// along it, each max written as (|x| + x) / 2. Every lane rounds as the scalar loop would.
+void NearerToSegment(std::int32_t* distance2, std::int32_t* side, int i0, int i1, float ax,
+  float apy, float abx, float aby, float length2)
+{
+  const float inverse = 1.0f / length2;
+  for (int i = i0; i < i1; ++i)
+  {
+    const float apx = static_cast<float>(i) - ax;
+    const float along = (apx * abx + apy * aby) * inverse;
+    const float cross = abx * apy - aby * apx;
+    const float out =
+      0.5f * (std::fabs(along) - along) + 0.5f * (std::fabs(along - 1.0f) + (along - 1.0f));
+    const std::int32_t d2 = Bits(cross * cross * inverse + out * out * length2);
+    const std::int32_t before = distance2[i], beside = side[i];
+    const std::int32_t here = cross < 0.0f ? -1 : 1;
+    distance2[i] = d2 < before ? d2 : before;
+    side[i] = d2 < before ? here : beside;
+  }
+}
 
 void DrawStroke(const BrushStroke& stroke, std::size_t k, const PixelBox& box, int y0, int y1,
   StrokeCanvas& canvas, const StrokeRenderOptions& options, Scratch& scratch)
 {
   const int bw = box.x1 - box.x0 + 1, bh = y1 - y0 + 1;
-  scratch.coverage.assign(static_cast<std::size_t>(bw) * bh, 0.0f);
-  scratch.height.assign(scratch.coverage.size(), 0.0f);
-  const double r = stroke.radius, phase = BristlePhase(k);
-  const double ridge = 2.0 * Pi / options.bristleSpacing;
+  const double r = stroke.radius, grow = r + 0.5;
+  const std::int32_t far = Bits(static_cast<float>(grow * grow));
+  scratch.distance2.assign(static_cast<std::size_t>(bw) * bh, far);
+  scratch.side.assign(scratch.distance2.size(), 1);
+  // The nearest segment per pixel first (squared distances only); the coverage and the texture,
+  // which need a square root, once per pixel after.
   const std::size_t segments = std::max<std::size_t>(1, stroke.points.size() - 1);
   for (std::size_t s = 0; s < segments; ++s)
   {
     const auto& a = stroke.points[s];
     const auto& b = stroke.points[std::min(s + 1, stroke.points.size() - 1)];
-    const double ab[2] = { b[0] - a[0], b[1] - a[1] };
-    const double length2 = ab[0] * ab[0] + ab[1] * ab[1];
-    const double grow = r + 0.5;
+    const float abx = static_cast<float>(b[0] - a[0]), aby = static_cast<float>(b[1] - a[1]);
+    const float length2 = abx * abx + aby * aby;
     const int sx0 = std::max(box.x0, static_cast<int>(std::ceil(std::min(a[0], b[0]) - grow)));
     const int sx1 = std::min(box.x1, static_cast<int>(std::floor(std::max(a[0], b[0]) + grow)));
     const int sy0 = std::max(y0, static_cast<int>(std::ceil(std::min(a[1], b[1]) - grow)));
     const int sy1 = std::min(y1, static_cast<int>(std::floor(std::max(a[1], b[1]) + grow)));
+    const float ax = static_cast<float>(a[0] - box.x0);
     for (int y = sy0; y <= sy1; ++y)
     {
-      for (int x = sx0; x <= sx1; ++x)
+      const std::size_t row = static_cast<std::size_t>(y - y0) * bw;
+      const float apy = static_cast<float>(y - a[1]);
+      const int i0 = sx0 - box.x0, i1 = sx1 - box.x0 + 1;
+      if (length2 > 0.0f)
       {
-        const double ap[2] = { x - a[0], y - a[1] };
-        double t = length2 > 0.0 ? (ap[0] * ab[0] + ap[1] * ab[1]) / length2 : 0.0;
-        t = std::min(1.0, std::max(0.0, t));
-        const double dx = ap[0] - t * ab[0], dy = ap[1] - t * ab[1];
-        const double d = std::sqrt(dx * dx + dy * dy);
-        const double cover = std::min(1.0, std::max(0.0, r + 0.5 - d));
-        const std::size_t i = static_cast<std::size_t>(y - y0) * bw + (x - box.x0);
-        if (cover > scratch.coverage[i])
-        {
-          // Signed distance across the stroke: the side of the centre line the pixel is on.
-          const double side = ab[0] * ap[1] - ab[1] * ap[0] < 0.0 ? -1.0 : 1.0;
-          const double across = side * d;
-          const double v = std::min(1.0, d / r);
-          const double bead = std::sqrt(std::max(0.0, 1.0 - v * v));
-          const double bristles = 0.7 + 0.3 * std::sin(ridge * across + phase);
-          scratch.coverage[i] = static_cast<float>(cover);
-          scratch.height[i] = static_cast<float>(options.embossRelief * r * bead * bristles);
-        }
+        NearerToSegment(scratch.distance2.data() + row, scratch.side.data() + row, i0, i1, ax,
+          apy, abx, aby, length2);
+        continue;
+      }
+      for (int i = i0; i < i1; ++i) // a dab: the distance to its point
+      {
+        const float apx = static_cast<float>(i) - ax;
+        scratch.distance2[row + i] =
+          std::min(scratch.distance2[row + i], Bits(apx * apx + apy * apy));
       }
     }
   }
+  const double phase = BristlePhase(k), ridge = 1.0 / options.bristleSpacing;
   const float opacity = static_cast<float>(options.opacity);
   const float c[3] = { static_cast<float>(stroke.color[0]), static_cast<float>(stroke.color[1]),
     static_cast<float>(stroke.color[2]) };
@@ -146,15 +183,26 @@ void DrawStroke(const BrushStroke& stroke, std::size_t k, const PixelBox& box, i
     const std::size_t row = static_cast<std::size_t>(y - y0) * bw;
     for (int i = 0; i < bw; ++i)
     {
-      const float alpha = opacity * scratch.coverage[row + i];
-      if (alpha > 0.0f)
+      if (!(scratch.distance2[row + i] < far))
       {
-        for (int ch = 0; ch < 3; ++ch)
-        {
-          color[3 * i + ch] += alpha * (c[ch] - color[3 * i + ch]);
-        }
-        height[i] += alpha * (scratch.height[row + i] - height[i]);
+        continue;
       }
+      const double d = std::sqrt(static_cast<double>(FromBits(scratch.distance2[row + i])));
+      const float alpha = opacity * static_cast<float>(std::min(1.0, grow - d));
+      // The bead across the stroke, ridged by bristles that run along it.
+      const double v = std::min(1.0, d / r);
+      const double bead = std::sqrt(1.0 - v * v);
+      // Bristles: parabolic ridges 4 f (1 - f) of the fraction f of a spacing across the
+      // stroke, the creases between them where f wraps.
+      double f = ridge * scratch.side[row + i] * d + phase;
+      f -= std::floor(f);
+      const double bristles = 0.7 + 1.2 * f * (1.0 - f);
+      const float paint = static_cast<float>(options.embossRelief * r * bead * bristles);
+      for (int ch = 0; ch < 3; ++ch)
+      {
+        color[3 * i + ch] += alpha * (c[ch] - color[3 * i + ch]);
+      }
+      height[i] += alpha * (paint - height[i]);
     }
   }
 }

@@ -5,8 +5,8 @@
 //
 // A stroke covers the pixels within `radius` of its centre line; its edge is anti-aliased by the
 // coverage clamp(radius + 1/2 - d, 0, 1) of a pixel centre at distance d. Its height texture
-// is a bead across the stroke (sqrt(1 - v^2), v the signed distance across it over the radius)
-// ridged by bristles that run along it; the bristles' phase follows from the stroke's place in
+// is a bead across the stroke (sqrt(1 - v^2), v the distance across it over the radius) ridged
+// by bristles that run along it; the bristles' phase follows from the stroke's place in
 // the list, so the same list always gives the same bytes.
 #ifndef tfd_StrokeRendering_h
 #define tfd_StrokeRendering_h
