@@ -86,6 +86,7 @@ add_executable(tfdFilterTests
   Editing/TestEditingFilters.cxx
   LineSingularity/TestStrokeFieldFilters.cxx
   LineSingularity/TestStrokeSegmentationFilter.cxx
+  Painterly/TestPainterlyFilter.cxx
   Rendering/TestIBFVImage.cxx
   Surface/TestSurfaceFilters.cxx
   Topology/TestTopologyFilters.cxx)
@@ -93,7 +94,8 @@ target_include_directories(tfdFilterTests PRIVATE Core Surface)
 target_compile_definitions(tfdFilterTests PRIVATE "TFD_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
 target_link_libraries(tfdFilterTests PRIVATE
   TFD::Core TFD::FiltersDesign TFD::FiltersEditing TFD::FiltersTopology
-  TFD::FiltersLineSingularity TFD::FiltersSurface TFD::RenderingIBFV Eigen3::Eigen
+  TFD::FiltersLineSingularity TFD::FiltersPainterly TFD::FiltersSurface TFD::RenderingIBFV
+  Eigen3::Eigen
   GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::FiltersFlowPaths)
 if (EXISTS "${tfd_cgal_data}")

@@ -15,6 +15,7 @@ from .tfdFiltersTopology import *  # noqa: F401,F403
 from .tfdFiltersEditing import *  # noqa: F401,F403
 from .tfdFiltersLineSingularity import *  # noqa: F401,F403
 from .tfdFiltersSurface import *  # noqa: F401,F403
+from .tfdFiltersPainterly import *  # noqa: F401,F403
 from .tfdRenderingIBFV import *  # noqa: F401,F403
 
 __version__ = "@PROJECT_VERSION@"
