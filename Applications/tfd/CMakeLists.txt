@@ -6,8 +6,10 @@ add_executable(tfd
   FieldCommand.cxx
   FieldIO.cxx
   FieldJob.cxx
+  PaintCommand.cxx
   Picture.cxx
   RenderCommand.cxx
+  StrokeDesign.cxx
   StrokesCommand.cxx
   SurfacePicture.cxx
   TopologyCommand.cxx)
@@ -17,6 +19,7 @@ target_link_libraries(tfd PRIVATE
   TFD::FiltersDesign
   TFD::FiltersEditing
   TFD::FiltersLineSingularity
+  TFD::FiltersPainterly
   TFD::FiltersSurface
   TFD::FiltersTopology
   TFD::RenderingIBFV

@@ -7,6 +7,7 @@
 #include "FieldIO.h"
 #include "FieldJob.h"
 #include "Picture.h"
+#include "StrokeDesign.h"
 
 #include "tfdCombinedTensorField.h"
 #include "tfdImageEdgeField.h"
@@ -35,16 +36,6 @@ namespace tfdcli
 
 namespace
 {
-// The reference image as a VTK image (origin 0, spacing 1; VTK row j is pixel row h - 1 - j)
-// holding the file's channels as point scalars.
-vtkSmartPointer<vtkImageData> ImageOf(const tfd::Raster<float>& pixels)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(pixels.width, pixels.height, 1);
-  image->GetPointData()->SetScalars(tfd::RasterToPointArray(pixels, "Pixels"));
-  return image;
-}
-
 // An option's number within [lo, hi], or its default.
 double Bounded(const CommandLine& cl, const std::string& option, double fallback, double lo,
   double hi, const char* what)
@@ -174,23 +165,13 @@ int Strokes(const std::vector<std::string>& args)
   const tfd::Raster<float> pixels = tfd::ReadImageFile(cl.PositionalValue(0));
   vtkSmartPointer<vtkImageData> image = ImageOf(pixels);
 
-  // Section IV-A: regions, boundaries, splines (with the file's continuity changes). The file
-  // goes through the filter, as in a Python pipeline, so both build the same field.
-  vtkNew<tfdStrokeSegmentation> segmentation;
-  segmentation->SetImageData(image);
-  segmentation->SetStrokesFileName(cl.PositionalValue(1).c_str());
-  segmentation->SetTau(options.tau);
-  segmentation->SetGamma(options.gamma);
-  UpdateOrThrow(segmentation, "segmentation");
-  // Section IV-B: the fields of each region, combined.
-  vtkNew<tfdCombinedTensorField> field;
-  field->SetInputData(image);
-  field->SetRegionsConnection(segmentation->GetOutputPort(0));
-  field->SetSplinesConnection(segmentation->GetOutputPort(1));
-  field->SetStrokesConnection(segmentation->GetOutputPort(3));
-  field->SetColorScale(colorScale);
-  field->SetColorContrast(colorContrast);
-  UpdateOrThrow(field, "field");
+  tfd::StrokeFieldOptions fieldOptions;
+  fieldOptions.colorScale = colorScale;
+  fieldOptions.colorContrast = colorContrast;
+  const StrokeDesign design =
+    DesignFromStrokes(image, cl.PositionalValue(1), options, fieldOptions);
+  tfdStrokeSegmentation* segmentation = design.segmentation;
+  tfdCombinedTensorField* field = design.field;
   vtkImageData* out = field->GetOutput();
   WriteField(out, cl.Value("--output"), FieldFileOptionsOf(cl));
   std::string wrote = cl.Value("--output");

@@ -27,6 +27,7 @@ const Command Commands[] = {
   { "edit", tfdcli::Edit, "rotate, reflect, smooth a field file; cancel or move degenerate points" },
   { "strokes", tfdcli::Strokes, "design a field from strokes over an image (line singularities)" },
   { "edge-field", tfdcli::EdgeField, "the edge field of an image (paper 1's TIEF or VIEF)" },
+  { "paint", tfdcli::Paint, "a painting of an image with brush strokes along a field" },
 };
 
 void PrintHelp(std::ostream& os)

@@ -256,6 +256,65 @@ tfd_cli_test(strokes_render_without_display 1 "no X display" NO_DISPLAY
   ARGS strokes "${images}/shapes.png" "${images}/shapes.json" -o "${out}/sbad8.vti"
     --render "${out}/sbad8.png" NO_FILES "${out}/sbad8.vti")
 
+# tfd paint: paintings along each kind of field, the same bytes for a seed, and bad input.
+set(paint_data "${data}/Painterly")
+tfd_cli_test(paint_help 0 "--field F.vti.*--edge-field.*--layers N.*--seed S.*--no-emboss.*--strokes-out P.vtp"
+  ARGS paint --help)
+tfd_cli_test(paint_edge_field 0 "256 x 192 pixels.*image's edge field.*layer 1 +[1-9][0-9]* strokes of radius 4.1.*layer 3 +[0-9]+ strokes of radius 2.0"
+  ARGS paint "${images}/shapes.png" --edge-field -o "${out}/paint_edges.png"
+    --strokes-out "${out}/paint_edges.vtp"
+  FILES "${out}/paint_edges.png|${out}/paint_edges.vtp")
+tfd_cli_test(paint_strokes 0 "strokes .*shapes.json \\(2 regions; the background takes layer 1 only\\)"
+  ARGS paint "${images}/shapes.png" --strokes "${images}/shapes.json" -o "${out}/paint_strokes.png"
+    --layers 2 --traced
+  FILES "${out}/paint_strokes.png")
+tfd_cli_test(paint_design 0 "design .*default.json, sampled on the image's grid.*flat"
+  ARGS paint "${images}/shapes.png" --design "${PROJECT_SOURCE_DIR}/Data/Designs/default.json"
+    -o "${out}/paint_design.png" --no-emboss
+  FILES "${out}/paint_design.png")
+tfd_cli_test(paint_field 0 "field .*strokes.vti"
+  ARGS paint "${images}/shapes.png" --field "${out}/strokes.vti" -o "${out}/paint_field.png"
+  FILES "${out}/paint_field.png")
+set_tests_properties(cli.strokes PROPERTIES FIXTURES_SETUP strokes_vti)
+set_tests_properties(cli.paint_field PROPERTIES FIXTURES_REQUIRED strokes_vti)
+# The same seed twice gives the same file (cli.paint_edge_field wrote the first).
+tfd_cli_test(paint_again 0 "seed 1"
+  ARGS paint "${images}/shapes.png" --edge-field -o "${out}/paint_edges_again.png" --seed 1
+  FILES "${out}/paint_edges_again.png")
+set_tests_properties(cli.paint_edge_field PROPERTIES FIXTURES_SETUP paint_edges)
+set_tests_properties(cli.paint_again PROPERTIES FIXTURES_SETUP paint_edges_again
+  FIXTURES_REQUIRED paint_edges)
+add_test(NAME cli.paint_same_seed_same_bytes
+  COMMAND "${CMAKE_COMMAND}" -E compare_files "${out}/paint_edges.png" "${out}/paint_edges_again.png")
+set_tests_properties(cli.paint_same_seed_same_bytes PROPERTIES LABELS "cli"
+  FIXTURES_REQUIRED "paint_edges;paint_edges_again")
+tfd_cli_test(paint_no_field 2 "give exactly one of --field, --design, --strokes and --edge-field"
+  ARGS paint "${images}/shapes.png" -o "${out}/pbad1.png" NO_FILES "${out}/pbad1.png")
+tfd_cli_test(paint_two_fields 2 "give exactly one of"
+  ARGS paint "${images}/shapes.png" --edge-field --strokes "${images}/shapes.json"
+    -o "${out}/pbad2.png" NO_FILES "${out}/pbad2.png")
+tfd_cli_test(paint_zero_layers 2 "--layers: expected an integer from 1 to 8, got '0'"
+  ARGS paint "${images}/shapes.png" --edge-field --layers 0 -o "${out}/pbad3.png"
+  NO_FILES "${out}/pbad3.png")
+tfd_cli_test(paint_other_grid 1 "the tensor field is on a 64 x 48 x 1 grid; the image is 256 x 192 pixels"
+  ARGS paint "${images}/shapes.png" --field "${out}/field.vti" -o "${out}/pbad4.png"
+  NO_FILES "${out}/pbad4.png")
+set_tests_properties(cli.paint_other_grid PROPERTIES FIXTURES_REQUIRED field_vti)
+tfd_cli_test(paint_nan_field 1 "NaN or infinite value \\(tuple 37\\)"
+  ARGS paint "${paint_data}/tiny.png" --field "${paint_data}/nan_16x12.vti" -o "${out}/pbad5.png"
+  NO_FILES "${out}/pbad5.png")
+tfd_cli_test(paint_mesh_field 1 "is not an image field \\(.vti\\)"
+  ARGS paint "${images}/shapes.png" --field "${out}/mesh_field.vtp" -o "${out}/pbad6.png"
+  NO_FILES "${out}/pbad6.png")
+set_tests_properties(cli.paint_mesh_field PROPERTIES FIXTURES_REQUIRED mesh_field_vtp)
+tfd_cli_test(paint_missing_image 1 "cannot open image .*missing.png"
+  ARGS paint "${strokes_data}/missing.png" --edge-field -o "${out}/pbad7.png"
+  NO_FILES "${out}/pbad7.png")
+tfd_cli_test(paint_not_png 2 "name it \\*.png"
+  ARGS paint "${images}/shapes.png" --edge-field -o "${out}/pbad8.jpg" NO_FILES "${out}/pbad8.jpg")
+tfd_cli_test(paint_unwritable 1 "cannot create a file in"
+  ARGS paint "${paint_data}/tiny.png" --edge-field -o "${out}/no/such/dir/p.png")
+
 # tfd render: IBFV pictures.
 tfd_cli_test(render_help 0 "--size W H.*--cpu.*--frames N" ARGS render --help)
 tfd_cli_test(render_design 0 "degenerate  6: 2 center, 4 trisector.*texture +GPU, frame 3" RENDER
