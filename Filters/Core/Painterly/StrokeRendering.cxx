@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <string>
 
 namespace tfd
@@ -92,7 +93,73 @@ double BristlePhase(std::size_t k)
 struct Scratch
 {
   std::vector<std::int32_t> distance2, side;
+  std::vector<int> first, last; ///< per row, the pixels [first, last) any segment reached
+  std::vector<float> alpha, paint; ///< one row's coverage and height texture
 };
+
+// The pixels of row y within `grow` of segment ab: the row's chord of the capsule around the
+// segment, which is convex, so the union of the chords of its end disks and of its middle band
+// (between the ends along the segment, within grow across it). Returns [lo, hi] (empty when
+// lo > hi), the x of pixel centres.
+void CapsuleChord(const std::array<double, 2>& a, const std::array<double, 2>& b, double grow,
+  double y, double& lo, double& hi)
+{
+  lo = std::numeric_limits<double>::infinity();
+  hi = -lo;
+  for (const auto* p : { &a, &b })
+  {
+    const double dy = y - (*p)[1];
+    if (dy * dy <= grow * grow)
+    {
+      const double half = std::sqrt(grow * grow - dy * dy);
+      lo = std::min(lo, (*p)[0] - half);
+      hi = std::max(hi, (*p)[0] + half);
+    }
+  }
+  const double abx = b[0] - a[0], aby = b[1] - a[1], length2 = abx * abx + aby * aby;
+  if (!(length2 > 0.0))
+  {
+    return;
+  }
+  const double dy = y - a[1], reach = grow * std::sqrt(length2);
+  const double all = std::numeric_limits<double>::infinity();
+  // Along: 0 <= (x - ax) abx + dy aby <= |ab|^2.
+  double l0 = -all, h0 = all;
+  if (abx != 0.0)
+  {
+    l0 = (-dy * aby) / abx;
+    h0 = (length2 - dy * aby) / abx;
+    if (l0 > h0)
+    {
+      std::swap(l0, h0);
+    }
+  }
+  else if (dy * aby < 0.0 || dy * aby > length2)
+  {
+    return;
+  }
+  // Across: |abx dy - aby (x - ax)| <= grow |ab|.
+  double l1 = -all, h1 = all;
+  if (aby != 0.0)
+  {
+    l1 = (abx * dy - reach) / aby;
+    h1 = (abx * dy + reach) / aby;
+    if (l1 > h1)
+    {
+      std::swap(l1, h1);
+    }
+  }
+  else if (std::abs(abx * dy) > reach)
+  {
+    return;
+  }
+  const double l = std::max(l0, l1), h = std::min(h0, h1);
+  if (l <= h)
+  {
+    lo = std::min(lo, a[0] + l);
+    hi = std::max(hi, a[0] + h);
+  }
+}
 
 std::int32_t Bits(float v)
 {
@@ -139,8 +206,12 @@ void DrawStroke(const BrushStroke& stroke, std::size_t k, const PixelBox& box, i
   const std::int32_t far = Bits(static_cast<float>(grow * grow));
   scratch.distance2.assign(static_cast<std::size_t>(bw) * bh, far);
   scratch.side.assign(scratch.distance2.size(), 1);
-  // The nearest segment per pixel first (squared distances only); the coverage and the texture,
-  // which need a square root, once per pixel after.
+  scratch.first.assign(bh, bw);
+  scratch.alpha.resize(bw);
+  scratch.paint.resize(bw);
+  scratch.last.assign(bh, 0);
+  // The nearest segment per pixel first (squared distances only, on each segment's chords of
+  // the rows); the coverage and the texture, which need a square root, once per pixel after.
   const std::size_t segments = std::max<std::size_t>(1, stroke.points.size() - 1);
   for (std::size_t s = 0; s < segments; ++s)
   {
@@ -148,16 +219,23 @@ void DrawStroke(const BrushStroke& stroke, std::size_t k, const PixelBox& box, i
     const auto& b = stroke.points[std::min(s + 1, stroke.points.size() - 1)];
     const float abx = static_cast<float>(b[0] - a[0]), aby = static_cast<float>(b[1] - a[1]);
     const float length2 = abx * abx + aby * aby;
-    const int sx0 = std::max(box.x0, static_cast<int>(std::ceil(std::min(a[0], b[0]) - grow)));
-    const int sx1 = std::min(box.x1, static_cast<int>(std::floor(std::max(a[0], b[0]) + grow)));
     const int sy0 = std::max(y0, static_cast<int>(std::ceil(std::min(a[1], b[1]) - grow)));
     const int sy1 = std::min(y1, static_cast<int>(std::floor(std::max(a[1], b[1]) + grow)));
     const float ax = static_cast<float>(a[0] - box.x0);
     for (int y = sy0; y <= sy1; ++y)
     {
+      double lo, hi;
+      CapsuleChord(a, b, grow, y, lo, hi);
+      const int i0 = std::max(0, static_cast<int>(std::ceil(lo - 1e-6)) - box.x0);
+      const int i1 = std::min(bw, static_cast<int>(std::floor(hi + 1e-6)) - box.x0 + 1);
+      if (i0 >= i1)
+      {
+        continue;
+      }
       const std::size_t row = static_cast<std::size_t>(y - y0) * bw;
+      scratch.first[y - y0] = std::min(scratch.first[y - y0], i0);
+      scratch.last[y - y0] = std::max(scratch.last[y - y0], i1);
       const float apy = static_cast<float>(y - a[1]);
-      const int i0 = sx0 - box.x0, i1 = sx1 - box.x0 + 1;
       if (length2 > 0.0f)
       {
         NearerToSegment(scratch.distance2.data() + row, scratch.side.data() + row, i0, i1, ax,
@@ -172,37 +250,44 @@ void DrawStroke(const BrushStroke& stroke, std::size_t k, const PixelBox& box, i
       }
     }
   }
-  const double phase = BristlePhase(k), ridge = 1.0 / options.bristleSpacing;
-  const float opacity = static_cast<float>(options.opacity);
+  const float phase = static_cast<float>(BristlePhase(k)) + 4096.0f; // f below stays positive
+  const float ridge = static_cast<float>(1.0 / options.bristleSpacing);
+  const float opacity = static_cast<float>(options.opacity), outer = static_cast<float>(grow);
+  const float inverseRadius = static_cast<float>(1.0 / r);
+  const float relief = static_cast<float>(options.embossRelief * r);
   const float c[3] = { static_cast<float>(stroke.color[0]), static_cast<float>(stroke.color[1]),
     static_cast<float>(stroke.color[2]) };
   for (int y = y0; y <= y1; ++y)
   {
     float* color = &canvas.color.data[canvas.color.Index(box.x0, y)];
     float* height = &canvas.height.data[canvas.height.Index(box.x0, y)];
-    const std::size_t row = static_cast<std::size_t>(y - y0) * bw;
-    for (int i = 0; i < bw; ++i)
+    const std::int32_t* distance2 = scratch.distance2.data() + static_cast<std::size_t>(y - y0) * bw;
+    const std::int32_t* side = scratch.side.data() + static_cast<std::size_t>(y - y0) * bw;
+    const int first = scratch.first[y - y0], last = scratch.last[y - y0];
+    float* alpha = scratch.alpha.data();
+    float* paint = scratch.paint.data();
+    // Branch-free, so that it vectorizes: clamps as (x + |x|) / 2, the fraction by truncation.
+    for (int i = first; i < last; ++i)
     {
-      if (!(scratch.distance2[row + i] < far))
-      {
-        continue;
-      }
-      const double d = std::sqrt(static_cast<double>(FromBits(scratch.distance2[row + i])));
-      const float alpha = opacity * static_cast<float>(std::min(1.0, grow - d));
-      // The bead across the stroke, ridged by bristles that run along it.
-      const double v = std::min(1.0, d / r);
-      const double bead = std::sqrt(1.0 - v * v);
-      // Bristles: parabolic ridges 4 f (1 - f) of the fraction f of a spacing across the
-      // stroke, the creases between them where f wraps.
-      double f = ridge * scratch.side[row + i] * d + phase;
-      f -= std::floor(f);
-      const double bristles = 0.7 + 1.2 * f * (1.0 - f);
-      const float paint = static_cast<float>(options.embossRelief * r * bead * bristles);
+      const float d = std::sqrt(FromBits(distance2[i]));
+      const float edge = outer - d; // in [0, 1] on the anti-aliased rim, 1 or more inside
+      alpha[i] = opacity * 0.5f * (edge + 1.0f - std::fabs(edge - 1.0f));
+      // The bead across the stroke, ridged by bristles that run along it: parabolic ridges
+      // 4 f (1 - f) of the fraction f of a spacing across it, creases where f wraps.
+      const float u = 1.0f - d * inverseRadius;
+      const float v = 1.0f - 0.5f * (u + std::fabs(u)); // min(1, d / r)
+      const float bead = std::sqrt(1.0f - v * v);
+      float f = ridge * static_cast<float>(side[i]) * d + phase;
+      f -= static_cast<float>(static_cast<std::int32_t>(f));
+      paint[i] = relief * bead * (0.7f + 1.2f * f * (1.0f - f));
+    }
+    for (int i = first; i < last; ++i)
+    {
       for (int ch = 0; ch < 3; ++ch)
       {
-        color[3 * i + ch] += alpha * (c[ch] - color[3 * i + ch]);
+        color[3 * i + ch] += alpha[i] * (c[ch] - color[3 * i + ch]);
       }
-      height[i] += alpha * (paint - height[i]);
+      height[i] += alpha[i] * (paint[i] - height[i]);
     }
   }
 }
