@@ -47,3 +47,16 @@ target_link_libraries(tfdBenchFieldFiles PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML)
 target_compile_definitions(tfdBenchFieldFiles PRIVATE
   "TFD_DEFAULT_DESIGN=\"${PROJECT_SOURCE_DIR}/Data/Designs/default.json\"")
+
+# Painterly rendering on scikit-image's coffee.png where it is installed (never copied into the
+# tree), else on a synthetic image of its size.
+find_package(OpenCV QUIET COMPONENTS photo)
+execute_process(
+  COMMAND "${Python3_EXECUTABLE}" -c "import os, skimage; print(os.path.join(os.path.dirname(skimage.__file__), 'data', 'coffee.png'))"
+  OUTPUT_VARIABLE tfd_coffee OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+add_executable(tfdBenchPainterly BenchPainterly.cxx RatioReporter.cxx)
+target_include_directories(tfdBenchPainterly SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(tfdBenchPainterly PRIVATE TFD::Core benchmark::benchmark ${OpenCV_LIBS})
+if (tfd_coffee AND EXISTS "${tfd_coffee}")
+  target_compile_definitions(tfdBenchPainterly PRIVATE "TFD_PHOTO=\"${tfd_coffee}\"")
+endif ()
