@@ -31,6 +31,8 @@
 #include <iomanip>
 #include <iostream>
 
+#include <unistd.h>
+
 namespace tfdcli
 {
 
@@ -41,7 +43,8 @@ bool EndsWith(const std::string& s, const std::string& tail)
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-// Prints the painting's progress on stderr, a line per layer, for the seconds a photograph takes.
+// Prints the painting's progress on stderr, a line per layer, for the seconds a photograph takes
+// (on a terminal only, so that logs and pipes get the summary alone).
 class LayerProgress : public vtkCommand
 {
 public:
@@ -158,7 +161,10 @@ int Paint(const std::vector<std::string>& args)
   }
   else if (cl.Has("--strokes"))
   {
-    std::cerr << "tfd paint: the stroke design (segmentation, fields)\n";
+    if (isatty(STDERR_FILENO))
+    {
+      std::cerr << "tfd paint: the stroke design (segmentation, fields)\n";
+    }
     design = DesignFromStrokes(image, cl.Value("--strokes"), {}, {});
     paint->SetFieldConnection(design.field->GetOutputPort());
     paint->SetRegionsConnection(design.segmentation->GetOutputPort(0));
@@ -174,7 +180,10 @@ int Paint(const std::vector<std::string>& args)
   }
   vtkNew<LayerProgress> progress;
   progress->Layers = paint->GetLayers();
-  paint->AddObserver(vtkCommand::ProgressEvent, progress);
+  if (isatty(STDERR_FILENO))
+  {
+    paint->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
   UpdateOrThrow(paint, "painting");
   WritePNG(paint->GetOutput(), png);
   std::string wrote = png;
