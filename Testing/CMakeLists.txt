@@ -149,8 +149,12 @@ if (NOT TFD_SANITIZE)
   add_test(NAME photos.chelsea-edge-field
     COMMAND "${Python3_EXECUTABLE}" "${photos}/check_photo_fields.py" --tfd "$<TARGET_FILE:tfd>"
       --work "${CMAKE_CURRENT_BINARY_DIR}/photos/chelsea" edge)
+  # A painting of chelsea.png along its edge field keeps its colours and follows the field.
+  add_test(NAME photos.chelsea-painting
+    COMMAND "${Python3_EXECUTABLE}" "${photos}/check_painting.py" --tfd "$<TARGET_FILE:tfd>"
+      --work "${CMAKE_CURRENT_BINARY_DIR}/photos/chelsea-painting")
   set_tests_properties(photos.coffee-strokes photos.coffee-strokes-2 photos.chelsea-edge-field
-    PROPERTIES LABELS "photos" SKIP_RETURN_CODE 125 TIMEOUT 300)
+    photos.chelsea-painting PROPERTIES LABELS "photos" SKIP_RETURN_CODE 125 TIMEOUT 300)
 endif ()
 
 if (TFD_WRAP_PYTHON AND NOT TFD_SANITIZE)
