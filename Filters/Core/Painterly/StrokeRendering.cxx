@@ -226,8 +226,15 @@ void DrawStroke(const BrushStroke& stroke, std::size_t k, const PixelBox& box, i
     {
       double lo, hi;
       CapsuleChord(a, b, grow, y, lo, hi);
-      const int i0 = std::max(0, static_cast<int>(std::ceil(lo - 1e-6)) - box.x0);
-      const int i1 = std::min(bw, static_cast<int>(std::floor(hi + 1e-6)) - box.x0 + 1);
+      // Clipped to the box in double first: an empty chord is (+inf, -inf), not an int.
+      lo = std::max(lo - 1e-6, static_cast<double>(box.x0));
+      hi = std::min(hi + 1e-6, static_cast<double>(box.x1));
+      if (!(lo <= hi))
+      {
+        continue;
+      }
+      const int i0 = static_cast<int>(std::ceil(lo)) - box.x0;
+      const int i1 = static_cast<int>(std::floor(hi)) - box.x0 + 1;
       if (i0 >= i1)
       {
         continue;
