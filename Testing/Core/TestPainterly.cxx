@@ -278,6 +278,14 @@ TEST(Painterly, GreyImagesArePaintedInGrey)
     ASSERT_EQ(p.image.data[k], p.image.data[k + 1]);
     ASSERT_EQ(p.image.data[k], p.image.data[k + 2]);
   }
+  // A field without a direction anywhere (all degenerate) paints round dabs only.
+  const tfd::Painting dabs =
+    tfd::Paint(grey, std::vector<tfd::SymmetricTensor>(static_cast<std::size_t>(w) * h));
+  ASSERT_FALSE(dabs.strokes.empty());
+  for (const auto& s : dabs.strokes)
+  {
+    ASSERT_EQ(s.points.size(), 1u);
+  }
   // A one-pixel image and a thin strip paint too.
   EXPECT_EQ(tfd::Paint(tfd::Raster<float>(1, 1, 3, 40.0f), tfdtest::StraightField(1, 1, 0.0))
               .image.data,
