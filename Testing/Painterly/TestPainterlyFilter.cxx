@@ -110,14 +110,14 @@ TEST(PainterlyFilter, StrokesRunAlongTheFieldAndDrawThePaintingAgain)
   for (vtkIdType c = 0; c < strokes->GetNumberOfCells(); ++c)
   {
     vtkCell* cell = strokes->GetCell(c);
-    if (cell->GetNumberOfPoints() < 4)
-    {
-      continue;
-    }
     double a[3], b[3];
     strokes->GetPoint(cell->GetPointId(0), a);
     strokes->GetPoint(cell->GetPointId(cell->GetNumberOfPoints() - 1), b);
     const double dx = b[0] - a[0], dy = b[1] - a[1];
+    if (std::hypot(dx, dy) < 3.0) // world units: 6 pixels
+    {
+      continue;
+    }
     ++long_;
     along += std::abs(dx - dy) < 1e-6 * (std::abs(dx) + std::abs(dy)) + 1e-9;
   }

@@ -75,6 +75,39 @@ float ColorDistance(const float* a, const float* b)
   return std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
 }
 
+// Drops the points of a centre line that lie within `tolerance` of the chord between the points
+// kept around them (greedy, first to last): a straight stroke keeps its two ends, a bent one a
+// point every few radii. Drawing then costs fewer segments and looks the same.
+void Simplify(std::vector<Point>& points, double tolerance)
+{
+  if (points.size() < 3)
+  {
+    return;
+  }
+  std::vector<Point> kept{ points.front() };
+  std::size_t anchor = 0;
+  for (std::size_t candidate = 2; candidate < points.size(); ++candidate)
+  {
+    const Point& a = points[anchor];
+    const Point& b = points[candidate];
+    const double dx = b[0] - a[0], dy = b[1] - a[1], length = std::hypot(dx, dy);
+    bool straight = length > 0.0;
+    for (std::size_t k = anchor + 1; straight && k < candidate; ++k)
+    {
+      const double across = std::abs(dx * (points[k][1] - a[1]) - dy * (points[k][0] - a[0]));
+      const double along = dx * (points[k][0] - a[0]) + dy * (points[k][1] - a[1]);
+      straight = across <= tolerance * length && along >= 0.0 && along <= length * length;
+    }
+    if (!straight)
+    {
+      anchor = candidate - 1;
+      kept.push_back(points[anchor]);
+    }
+  }
+  kept.push_back(points.back());
+  points = std::move(kept);
+}
+
 // What one layer's strokes read: the reference, the painting before the layer, the field.
 struct Layer
 {
@@ -217,6 +250,7 @@ struct Layer
     stroke.points.assign(behind.rbegin(), behind.rend());
     stroke.points.push_back(start);
     stroke.points.insert(stroke.points.end(), ahead.begin(), ahead.end());
+    Simplify(stroke.points, 0.25);
     return stroke;
   }
 };

@@ -15,7 +15,8 @@
 //   minLength each way it ends where the colour changes: where the reference is further than
 //   `colorChange` from the stroke's colour, or (on a painted canvas) where the painting is
 //   already closer to the reference than the stroke's colour is. It also ends at maxLength, at a
-//   degenerate point, at the image border and where its layer is not allowed.
+//   degenerate point, at the image border and where its layer is not allowed. Its centre line
+//   keeps only the points it needs to stay within a quarter pixel of the path it took.
 // - Where `finestLayer` is given (one entry per pixel), a pixel takes strokes of layers up to
 //   its entry only: FinestLayersOfRegions makes it from a stroke design's regions (paper 2: large
 //   strokes for the background, small ones for the details of the foreground).
