@@ -19,6 +19,7 @@ add_executable(tfdCoreTests
   Core/TestLineGradient.cxx
   Core/TestLargeBuffer.cxx
   Core/TestNearestLanes.cxx
+  Core/TestPainterly.cxx
   Core/TestParallel.cxx
   Core/TestStrokeFields.cxx
   Core/TestStrokeSegmentation.cxx
@@ -93,6 +94,7 @@ add_executable(tfdFilterTests
   Editing/TestEditingFilters.cxx
   LineSingularity/TestStrokeFieldFilters.cxx
   LineSingularity/TestStrokeSegmentationFilter.cxx
+  Painterly/TestPainterlyFilter.cxx
   Rendering/TestIBFVImage.cxx
   Surface/TestSurfaceFilters.cxx
   Topology/TestTopologyFilters.cxx)
@@ -100,7 +102,8 @@ target_include_directories(tfdFilterTests PRIVATE Core Surface)
 target_compile_definitions(tfdFilterTests PRIVATE "TFD_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
 target_link_libraries(tfdFilterTests PRIVATE
   TFD::Core TFD::FiltersDesign TFD::FiltersEditing TFD::FiltersTopology
-  TFD::FiltersLineSingularity TFD::FiltersSurface TFD::RenderingIBFV Eigen3::Eigen
+  TFD::FiltersLineSingularity TFD::FiltersPainterly TFD::FiltersSurface TFD::RenderingIBFV
+  Eigen3::Eigen
   GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::FiltersFlowPaths)
 if (EXISTS "${tfd_cgal_data}")
@@ -154,8 +157,12 @@ if (NOT TFD_SANITIZE)
   add_test(NAME photos.chelsea-edge-field
     COMMAND "${Python3_EXECUTABLE}" "${photos}/check_photo_fields.py" --tfd "$<TARGET_FILE:tfd>"
       --work "${CMAKE_CURRENT_BINARY_DIR}/photos/chelsea" edge)
+  # A painting of chelsea.png along its edge field keeps its colours and follows the field.
+  add_test(NAME photos.chelsea-painting
+    COMMAND "${Python3_EXECUTABLE}" "${photos}/check_painting.py" --tfd "$<TARGET_FILE:tfd>"
+      --work "${CMAKE_CURRENT_BINARY_DIR}/photos/chelsea-painting")
   set_tests_properties(photos.coffee-strokes photos.coffee-strokes-2 photos.chelsea-edge-field
-    PROPERTIES LABELS "photos" SKIP_RETURN_CODE 125 TIMEOUT 300)
+    photos.chelsea-painting PROPERTIES LABELS "photos" SKIP_RETURN_CODE 125 TIMEOUT 300)
 endif ()
 
 if (TFD_WRAP_PYTHON AND NOT TFD_SANITIZE)

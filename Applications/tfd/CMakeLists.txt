@@ -13,6 +13,7 @@ target_link_libraries(tfdApplicationSupport PUBLIC
   TFD::FiltersDesign
   TFD::FiltersEditing
   TFD::FiltersLineSingularity
+  TFD::FiltersPainterly
   TFD::FiltersSurface
   TFD::FiltersTopology
   TFD::RenderingIBFV
@@ -29,7 +30,9 @@ add_executable(tfd
   DemoCommand.cxx
   EditCommand.cxx
   FieldCommand.cxx
+  PaintCommand.cxx
   RenderCommand.cxx
+  StrokeDesign.cxx
   StrokesCommand.cxx
   TopologyCommand.cxx)
 target_compile_definitions(tfd PRIVATE TFD_VERSION="${PROJECT_VERSION}")

@@ -2,19 +2,19 @@
 # Builds and runs TFD's benchmarks; the figures in docs/benchmarks.md come from this command.
 #   Testing/Benchmarks/run.sh [extra Google Benchmark flags, e.g. --benchmark_filter=1024]
 # runs the field-evaluation, topology, editing, stroke-field, stroke-segmentation, library,
-# curvature and surface-design (where CMake found CGAL) and IBFV benchmarks and tfd-designer's
-# drag, each ending with its peer/ours table, then the whole tfd field and tfd topology processes
-# against their maths (field_files.py: a few minutes, about 3 GB in a temporary directory at a
-# time; TFD_BEFORE=path/to/an/older/tfd times that build beside them).
+# curvature and surface-design (where CMake found CGAL), painterly and IBFV benchmarks and
+# tfd-designer's drag, each ending with its peer/ours table, then the whole tfd field and tfd
+# topology processes against their maths (field_files.py: a few minutes, about 3 GB in a
+# temporary directory at a time; TFD_BEFORE=path/to/an/older/tfd times that build beside them).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
   -DPython3_EXECUTABLE=/usr/bin/python3 -DTFD_BUILD_BENCHMARKS=ON > /dev/null
 cmake --build "$root/build" -j 2 --target tfdBenchFieldEvaluation tfdBenchTopology tfdBenchEditing \
   tfdBenchStrokeFields tfdBenchStrokeSegmentation tfdBenchLibraries tfdBenchIBFV tfdBenchFieldFiles \
-  tfdBenchSurfaceTopology tfd tfdBenchDesigner
+  tfdBenchSurfaceTopology tfdBenchPainterly tfd tfdBenchDesigner
 for program in tfdBenchFieldEvaluation tfdBenchTopology tfdBenchEditing tfdBenchStrokeFields \
-  tfdBenchStrokeSegmentation tfdBenchLibraries tfdBenchSurfaceTopology; do
+  tfdBenchStrokeSegmentation tfdBenchLibraries tfdBenchSurfaceTopology tfdBenchPainterly; do
   "$root/build/bin/$program" "$@"
 done
 # The curvature tensor's peer is CGAL's (header-only): built only where CMake found CGAL.
