@@ -65,7 +65,8 @@ int Curvature(const std::vector<std::string>& args)
   k->GetRange(k2, 1);
   std::cout << "  curvature   k1 from " << k1[0] << " to " << k1[1] << ", k2 from " << k2[0]
             << " to " << k2[1] << "\n";
-  const FieldTopology topology = ComputeTopology(field, true, cl.Has("--picture"));
+  const FieldTopology topology =
+    cl.Has("--picture") ? PictureTopology(field) : ComputeTopology(field, true, false);
   PrintTopologySummary(std::cout, topology);
   std::cout << "  wrote       " << cl.Value("--output");
   if (cl.Has("--picture"))

@@ -96,7 +96,7 @@ int Field(const std::vector<std::string>& args)
     picture.title = design.name;
     if (surface)
     {
-      const FieldTopology topology = ComputeTopology(field, true);
+      const FieldTopology topology = PictureTopology(field);
       picture.degeneratePoints = topology.points;
       picture.separatrices = topology.separatrices;
       auto* polys = vtkPolyData::SafeDownCast(field);

@@ -194,6 +194,17 @@ FieldTopology ComputeTopology(
   return t;
 }
 
+FieldTopology PictureTopology(vtkDataSet* field)
+{
+  FieldTopology topology = ComputeTopology(field, true, false);
+  if (topology.points->GetNumberOfPoints() <= SeparatrixPictureLimit)
+  {
+    return ComputeTopology(field, true, true);
+  }
+  topology.separatricesLeftOut = true;
+  return topology;
+}
+
 vtkSmartPointer<vtkPolyData> FieldLines(vtkPolyData* surfaceField, bool minor)
 {
   vtkNew<tfdHyperstreamlines> lines;
@@ -256,6 +267,10 @@ void PrintTopologySummary(std::ostream& os, const FieldTopology& topology)
   if (topology.separatrices)
   {
     os << "  separatrices " << topology.separatrices->GetNumberOfLines() << "\n";
+  }
+  else if (topology.separatricesLeftOut)
+  {
+    os << "  separatrices not drawn: more than " << SeparatrixPictureLimit << " points\n";
   }
 }
 

@@ -51,12 +51,20 @@ struct FieldTopology
   /// A surface field's Euler characteristic and boundary loops (surface false for the plane).
   bool surface = false;
   int euler = 0, boundaryLoops = 0;
+  /// Set by PictureTopology when it left the separatrices out.
+  bool separatricesLeftOut = false;
 };
 
 /// Computes the topology (points, merged or not, and, when `separatrices`, their separatrices;
 /// otherwise those stay null); throws tfd::Error with the filters' reason.
 FieldTopology ComputeTopology(
   vtkDataSet* field, bool merge, bool separatrices = true, const StopRequest& stop = {});
+
+/// The topology a surface picture draws: the points, and their separatrices only where there
+/// are at most SeparatrixPictureLimit points (a curvature field's hundreds of umbilics would
+/// bury the picture in lines).
+constexpr long long SeparatrixPictureLimit = 200;
+FieldTopology PictureTopology(vtkDataSet* field);
 
 /// Evenly spaced hyperstreamlines of a surface field (tfdHyperstreamlines), about 1/40 of the
 /// bounding box diagonal apart: what a surface picture draws the field with.

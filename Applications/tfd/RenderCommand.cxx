@@ -30,12 +30,6 @@ bool IsDesignFile(const std::string& path)
 }
 } // namespace
 
-namespace
-{
-// The most degenerate points a surface picture draws the separatrices of.
-constexpr vtkIdType SurfaceSeparatrixLimit = 200;
-}
-
 int Render(const std::vector<std::string>& args)
 {
   CommandLine cl("render",
@@ -112,17 +106,9 @@ int Render(const std::vector<std::string>& args)
     auto* surface = vtkPolyData::SafeDownCast(field);
     const vtkSmartPointer<vtkPolyData> lines = FieldLines(surface, texture.minorField);
     FieldTopology topology;
-    bool drawSeparatrices = false;
     if (overlays)
     {
-      // Real surfaces (a curvature field) have hundreds of points: their separatrices would
-      // cover the picture, so they are drawn for designs of a few points only.
-      topology = ComputeTopology(field, true, false);
-      drawSeparatrices = topology.points->GetNumberOfPoints() <= SurfaceSeparatrixLimit;
-      if (drawSeparatrices)
-      {
-        topology = ComputeTopology(field, true, true);
-      }
+      topology = PictureTopology(field);
       picture.degeneratePoints = topology.points;
       picture.separatrices = topology.separatrices;
     }
@@ -131,11 +117,6 @@ int Render(const std::vector<std::string>& args)
     if (overlays)
     {
       PrintTopologySummary(std::cout, topology);
-      if (!drawSeparatrices)
-      {
-        std::cout << "  (separatrices not drawn: more than " << SurfaceSeparatrixLimit
-                  << " points)\n";
-      }
     }
     std::cout << "  lines       " << lines->GetNumberOfLines() << " evenly spaced, "
               << (texture.minorField ? "minor" : "major") << " field\n";

@@ -29,7 +29,7 @@ int Topology(const std::vector<std::string>& args)
     "or any point tensors), with their tensor index and type, and optionally traces the\n"
     "separatrices from its wedges, trisectors, saddles and negative higher-order points\n"
     "(docs/topology.md).");
-  cl.Positional("FIELD", "a .vti image or .vtp planar triangle mesh with point tensors");
+  cl.Positional("FIELD", "a .vti image, or a .vtp planar triangle mesh or surface, with point tensors");
   cl.Option("-o", "--output", 1, "POINTS.vtp", "write the degenerate points (vertices with "
                                                "TensorIndex, Type, TypeName, CellId, ElementId)");
   cl.Option("", "--separatrices", 1, "SEPS.vtp",
@@ -37,7 +37,7 @@ int Topology(const std::vector<std::string>& args)
   cl.Option("", "--no-cluster", 0, "",
     "report every first-order point instead of merging clusters into higher-order points");
   cl.Option("", "--json", 0, "",
-    "print {\"degenerate_points\": [{\"id\", \"type\", \"index\", \"x\", \"y\", \"element\"}, ...], "
+    "print {\"degenerate_points\": [{\"id\", \"type\", \"index\", \"x\", \"y\", (\"z\",) \"element\"}, ...], "
     "\"separatrices\": N}\n      instead of the summary (element: the design element whose "
     "centre the point is, -1 if induced;\n      N is null without --separatrices)");
   if (!cl.Parse(args))
@@ -69,9 +69,14 @@ int Topology(const std::vector<std::string>& args)
     {
       double x[3];
       p->GetPoint(k, x);
-      out["degenerate_points"].push_back({ { "id", k }, { "type", names->GetValue(k) },
-        { "index", index->GetTuple1(k) }, { "x", x[0] }, { "y", x[1] },
-        { "element", static_cast<int>(element->GetTuple1(k)) } });
+      nlohmann::ordered_json point = { { "id", k }, { "type", names->GetValue(k) },
+        { "index", index->GetTuple1(k) }, { "x", x[0] }, { "y", x[1] } };
+      if (topology.surface)
+      {
+        point["z"] = x[2];
+      }
+      point["element"] = static_cast<int>(element->GetTuple1(k));
+      out["degenerate_points"].push_back(point);
     }
     out["separatrices"] = topology.separatrices
       ? nlohmann::ordered_json(topology.separatrices->GetNumberOfLines())

@@ -364,3 +364,54 @@ set_tests_properties(cli.field_files PROPERTIES LABELS "cli")
 tfd_cli_test(field_help_compress 0 "--compress.*zlib.*--double-derived" ARGS field --help)
 tfd_cli_test(edit_help_compress 0 "--compress.*--double-derived" ARGS edit --help)
 tfd_cli_test(strokes_help_compress 0 "--compress.*--double-derived" ARGS strokes --help)
+
+# Surfaces: the surface demo (its sphere, design and field feed the tests after it), surface
+# designs, the curvature tensor, topology in 3D, and the errors bad meshes get.
+tfd_cli_test(demo_surface 0 "6 center \\(total index \\+6\\).*10242 points, 20480 triangles.*degenerate  14: 6 center, 8 trisector \\(index sum \\+2\\).*Euler characteristic 2, closed.*designed    6 at their elements' centres, 8 induced"
+  ARGS demo --surface --no-picture -o "${out}/surface_demo"
+  FILES "${out}/surface_demo/sphere.off|${out}/surface_demo/design.json|${out}/surface_demo/field.vtp|${out}/surface_demo/degenerate_points.vtp|${out}/surface_demo/separatrices.vtp")
+set_tests_properties(cli.demo_surface PROPERTIES FIXTURES_SETUP surface_demo)
+tfd_cli_test(field_surface 0 "the surface sphere.off.*10242 points"
+  ARGS field "${out}/surface_demo/design.json" -o "${out}/surface_field.vtp"
+  FILES "${out}/surface_field.vtp")
+tfd_cli_test(field_surface_override 0 "10242 points"
+  ARGS field "${out}/surface_demo/design.json" --surface "${out}/surface_demo/sphere.off"
+    -o "${out}/surface_field2.vtp"
+  FILES "${out}/surface_field2.vtp")
+tfd_cli_test(topology_surface_json 0 "\"type\": \"center\",[^}]*\"z\": [^}]*\"element\": 0"
+  ARGS topology "${out}/surface_demo/field.vtp" --json)
+tfd_cli_test(curvature_sphere 0 "k1 from 0\\.9[0-9]* to 1\\.0[0-9]*.*Euler characteristic 2"
+  ARGS curvature "${out}/surface_demo/sphere.off" -o "${out}/sphere_curvature.vtp"
+  FILES "${out}/sphere_curvature.vtp")
+tfd_cli_test(render_surface 0 "degenerate  14: 6 center, 8 trisector.*lines       [1-9][0-9]* evenly spaced" RENDER
+  ARGS render "${out}/surface_demo/field.vtp" -o "${out}/surface_render.png"
+  FILES "${out}/surface_render.png")
+set_tests_properties(cli.field_surface cli.field_surface_override cli.topology_surface_json
+  cli.curvature_sphere cli.render_surface PROPERTIES FIXTURES_REQUIRED surface_demo)
+if (EXISTS "${tfd_cgal_data}")
+  tfd_cli_test(curvature_bunny 0 "37706 vertices, 75408 triangles.*index sum \\+2\\).*Euler characteristic 2"
+    ARGS curvature "${tfd_test_meshes}/data/meshes/bunny00.off" -o "${out}/bunny_curvature.vtp"
+    FILES "${out}/bunny_curvature.vtp")
+  tfd_cli_test(curvature_eight 0 "index sum -2\\).*Euler characteristic -2"
+    ARGS curvature "${tfd_test_meshes}/data/meshes/eight.off" -o "${out}/eight_curvature.vtp")
+endif ()
+tfd_cli_test(surface_far_center 1 "element 1: its centre \\(3, 3, 3\\) is [0-9.]+ from the surface, farther than 5%"
+  ARGS field "${data}/Designs/surface_far.json" --surface "${out}/surface_demo/sphere.off"
+    -o "${out}/bad_surface.vtp" NO_FILES "${out}/bad_surface.vtp")
+tfd_cli_test(surface_needs_surface_design 1 "--surface needs a surface design"
+  ARGS field "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" --surface "${out}/surface_demo/sphere.off"
+    -o "${out}/bad_surface2.vtp" NO_FILES "${out}/bad_surface2.vtp")
+set_tests_properties(cli.surface_far_center cli.surface_needs_surface_design
+  PROPERTIES FIXTURES_REQUIRED surface_demo)
+tfd_cli_test(curvature_flipped 1 "triangles 0 and 1 disagree in orientation across edge \\(0, 2\\)"
+  ARGS curvature "${data}/Meshes/flipped.off" -o "${out}/bad_c1.vtp" NO_FILES "${out}/bad_c1.vtp")
+tfd_cli_test(curvature_nonmanifold 1 "edge \\(0, 1\\) is shared by 3 triangles"
+  ARGS curvature "${data}/Meshes/nonmanifold_edge.off" -o "${out}/bad_c2.vtp" NO_FILES "${out}/bad_c2.vtp")
+tfd_cli_test(curvature_quad 1 "face 0 has 4 corners; surfaces must be made of triangles"
+  ARGS curvature "${data}/Meshes/quad.off" -o "${out}/bad_c3.vtp" NO_FILES "${out}/bad_c3.vtp")
+tfd_cli_test(curvature_nan 1 "vertex 1 has a coordinate that is not finite"
+  ARGS curvature "${data}/Meshes/nan.off" -o "${out}/bad_c4.vtp" NO_FILES "${out}/bad_c4.vtp")
+tfd_cli_test(curvature_zero_area 1 "triangle 0 \\(vertices 0, 1, 2\\) has zero area"
+  ARGS curvature "${data}/Meshes/zero_area.off" -o "${out}/bad_c5.vtp" NO_FILES "${out}/bad_c5.vtp")
+tfd_cli_test(curvature_empty 1 "cannot read mesh .*empty.vtp"
+  ARGS curvature "${data}/Meshes/empty.vtp" -o "${out}/bad_c6.vtp" NO_FILES "${out}/bad_c6.vtp")
