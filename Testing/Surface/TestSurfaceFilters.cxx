@@ -2,8 +2,15 @@
 // fields in and out of the contract arrays.
 #include "Meshes.h"
 
+#include "tfdDegeneratePoints.h"
+#include "tfdDesign.h"
+#include "tfdDesignField.h"
 #include "tfdOFFReader.h"
 #include "tfdSurfaceFieldIO.h"
+
+#include "DefaultDesign.h"
+#include "DegeneratePoints.h"
+#include "SurfaceShapes.h"
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
@@ -137,4 +144,52 @@ TEST(SurfaceFilters, ContractArraysAreTangentAndComeBack)
   nan->SetComponent(17, 4, std::nan(""));
   EXPECT_EQ(tfd::ReadSurfaceField(nan, mesh, back),
     "tensor array 'T' has a value that is not finite at point 17");
+}
+
+TEST(SurfaceFilters, SixCentersOnASphereGiveEightTrisectorsAtTheCubesCorners)
+{
+  // Paper 1's Fig. 11 through the filters: the embedded surface design on an icosphere.
+  const auto soup = tfd::Icosphere(5);
+  vtkSmartPointer<vtkPolyData> sphere = tfd::TrianglePolyData(soup.xyz, soup.triangles);
+  vtkNew<tfdDesign> design;
+  ASSERT_TRUE(design->ReadString(tfd::DefaultSurfaceDesignJSON()));
+  vtkNew<tfdDesignField> field;
+  field->SetDesign(design);
+  field->SetInputData(sphere);
+  vtkNew<tfdDegeneratePoints> points;
+  points->SetInputConnection(field->GetOutputPort());
+  points->Update();
+  vtkPolyData* found = points->GetOutput();
+  const double edge = tfdtest::Build(soup).TypicalEdgeLength();
+  ASSERT_EQ(found->GetNumberOfPoints(), 14);
+  vtkDataArray* type = found->GetPointData()->GetArray("Type");
+  vtkDataArray* element = found->GetPointData()->GetArray("ElementId");
+  int centers = 0, trisectors = 0;
+  for (vtkIdType k = 0; k < found->GetNumberOfPoints(); ++k)
+  {
+    double x[3];
+    found->GetPoint(k, x);
+    const auto t = static_cast<tfd::DegenerateType>(static_cast<int>(type->GetTuple1(k)));
+    if (t == tfd::DegenerateType::Center)
+    {
+      // At an axis point: one coordinate +-1, the others 0; and it is that element's point.
+      const int axis = std::abs(x[0]) > 0.5 ? 0 : (std::abs(x[1]) > 0.5 ? 1 : 2);
+      const double target[3] = { axis == 0 ? std::copysign(1.0, x[0]) : 0.0,
+        axis == 1 ? std::copysign(1.0, x[1]) : 0.0, axis == 2 ? std::copysign(1.0, x[2]) : 0.0 };
+      EXPECT_LT(std::hypot(x[0] - target[0], std::hypot(x[1] - target[1], x[2] - target[2])),
+        2.0 * edge);
+      EXPECT_EQ(static_cast<int>(element->GetTuple1(k)), 2 * axis + (target[axis] < 0.0 ? 1 : 0));
+      ++centers;
+    }
+    else if (t == tfd::DegenerateType::Trisector)
+    {
+      const double c = 1.0 / std::sqrt(3.0);
+      EXPECT_LT(std::hypot(std::abs(x[0]) - c, std::hypot(std::abs(x[1]) - c, std::abs(x[2]) - c)),
+        2.0 * edge);
+      EXPECT_EQ(static_cast<int>(element->GetTuple1(k)), -1);
+      ++trisectors;
+    }
+  }
+  EXPECT_EQ(centers, 6);
+  EXPECT_EQ(trisectors, 8);
 }
