@@ -55,8 +55,9 @@ TEST(SurfaceFilters, OFFReaderReadsCgalsBunnyAndRefusesQuads)
   std::ofstream(path) << "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n";
   vtkNew<tfdOFFReader> quads;
   quads->SetFileName(path.c_str());
-  quads->GlobalWarningDisplayOff();
+  vtkObject::GlobalWarningDisplayOff(); // a global switch: back on below
   quads->Update();
+  vtkObject::GlobalWarningDisplayOn();
   EXPECT_EQ(quads->GetOutput()->GetNumberOfPoints(), 0);
   std::remove(path.c_str());
 }
