@@ -1,6 +1,7 @@
 #include "PolarMap.h"
 
 #include "Error.h"
+#include "Parallel.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -326,39 +327,48 @@ PolarMapper::PolarMapper(const SurfaceMesh& mesh)
       spokeOf[corners[i]] = this->SpokeStart[r] + static_cast<Index>(i - start[p]);
     }
   }
-  // Triangle by triangle, so that each triangle's points and edges are read once.
-  this->Spokes.resize(static_cast<std::size_t>(nc));
-  for (Id t = 0; t < nc / 3; ++t)
-  {
-    const Vector3 x[3] = { ToEigen(mesh.Point(ids[3 * t])), ToEigen(mesh.Point(ids[3 * t + 1])),
-      ToEigen(mesh.Point(ids[3 * t + 2])) };
-    const Index rank[3] = { this->Rank[ids[3 * t]], this->Rank[ids[3 * t + 1]],
-      this->Rank[ids[3 * t + 2]] };
-    const Vector3 edge[3] = { x[1] - x[0], x[2] - x[1], x[0] - x[2] }; // from corner k to k + 1
-    const double length[3] = { edge[0].norm(), edge[1].norm(), edge[2].norm() };
-    for (int k = 0; k < 3; ++k)
+  // Triangle by triangle, so that each triangle's points and edges are read once; each corner
+  // writes its own spoke, so blocks of triangles fill the table in parallel.
+  this->Spokes.reset(new Spoke[static_cast<std::size_t>(nc)]);
+  this->BoundarySpokes.assign(static_cast<std::size_t>(nc), 0);
+  ParallelFor(0, nc / 3, [&](std::int64_t first, std::int64_t last) {
+    for (Id t = first; t < last; ++t)
     {
-      const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-      Spoke& s = this->Spokes[spokeOf[3 * t + k]];
-      s.next = rank[k1];
-      s.previous = rank[k2];
-      s.nextSpoke = spokeOf[3 * t + k1];
-      s.previousSpoke = spokeOf[3 * t + k2];
-      s.boundary = mesh.Neighbor(t, k2) < 0;
-      s.length = length[k];
-      s.rho = mesh.Connection(t, k);
-      s.gamma = mesh.EdgeAngle(t, k);
-      s.angle = mesh.CornerAngle(t, k);
-      s.scale = mesh.PolarCornerAngle(t, k) / s.angle;
-      // The previous corner unfolded from q along the edge to the next, and the next unfolded
-      // from the previous along its edge to q.
-      const Vector3& w = edge[k2];
-      s.px = -w.dot(edge[k]) / s.length;
-      s.py = std::sqrt(std::max(0.0, length[k2] * length[k2] - s.px * s.px));
-      s.previousLength = length[k2];
-      s.nx = ((s.length - s.px) * -s.px + s.py * s.py) / s.previousLength;
-      s.ny = s.length * s.py / s.previousLength;
+      this->FillSpokes(t, spokeOf);
     }
+  }, 4096);
+}
+
+void PolarMapper::FillSpokes(Id t, const std::vector<Index>& spokeOf)
+{
+  const SurfaceMesh& mesh = *this->Surface;
+  const std::vector<Id>& ids = mesh.Connectivity();
+  const Vector3 x[3] = { ToEigen(mesh.Point(ids[3 * t])), ToEigen(mesh.Point(ids[3 * t + 1])),
+    ToEigen(mesh.Point(ids[3 * t + 2])) };
+  const Index rank[3] = { this->Rank[ids[3 * t]], this->Rank[ids[3 * t + 1]],
+    this->Rank[ids[3 * t + 2]] };
+  const Vector3 edge[3] = { x[1] - x[0], x[2] - x[1], x[0] - x[2] }; // from corner k to k + 1
+  const double length[3] = { edge[0].norm(), edge[1].norm(), edge[2].norm() };
+  for (int k = 0; k < 3; ++k)
+  {
+    const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+    const Index i = spokeOf[3 * t + k];
+    Spoke& s = this->Spokes[i];
+    s.next = rank[k1];
+    s.previous = rank[k2];
+    s.nextSpoke = spokeOf[3 * t + k1];
+    s.previousSpoke = spokeOf[3 * t + k2];
+    this->BoundarySpokes[i] = mesh.Neighbor(t, k2) < 0 ? 1 : 0;
+    s.length = length[k];
+    s.rho = mesh.Connection(t, k);
+    s.gamma = mesh.EdgeAngle(t, k);
+    s.angle = mesh.CornerAngle(t, k);
+    s.scale = mesh.PolarCornerAngle(t, k) / s.angle;
+    // The previous corner unfolded from q along the edge to the next.
+    const Vector3& w = edge[k2];
+    s.px = -w.dot(edge[k]) / s.length;
+    s.py = std::sqrt(std::max(0.0, length[k2] * length[k2] - s.px * s.px));
+    s.previousLength = length[k2];
   }
 }
 
@@ -512,7 +522,7 @@ PolarMap PolarMapper::Map(
     {
       const Spoke& e = this->Spokes[i];
       throughVertex(q, e.next, e.length, e.gamma, e.rho);
-      if (e.boundary)
+      if (this->BoundarySpokes[i])
       {
         // The boundary edge to the previous corner, which no other triangle of q's fan has.
         throughVertex(q, e.previous, e.previousLength, e.gamma + e.angle * e.scale,
@@ -524,7 +534,10 @@ PolarMap PolarMapper::Map(
       }
       if (state[e.previous].settled)
       {
-        acrossEdge(this->Spokes[e.nextSpoke], e.previous, q, e.next, e.previousLength, e.nx, e.ny);
+        // The next corner unfolded from the previous, with q on the positive x axis.
+        const double nx = ((e.length - e.px) * -e.px + e.py * e.py) / e.previousLength;
+        const double ny = e.length * e.py / e.previousLength;
+        acrossEdge(this->Spokes[e.nextSpoke], e.previous, q, e.next, e.previousLength, nx, ny);
       }
     }
   }

@@ -30,6 +30,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace tfd
@@ -107,22 +108,29 @@ private:
   /// Vertices are renumbered in breadth-first order and their spokes stored in that order, so
   /// settling q reads nearby memory: the next and previous corners (renumbered) and their
   /// spokes, the edge to the next (length, connection rho, polar angle gamma at q), the
-  /// corner's true angle and polar angle over true angle (scale), the previous corner unfolded
-  /// with q at the origin and the next on the positive x axis (px, py > 0), and the next
-  /// unfolded with the previous at the origin and q on the positive x axis (nx, ny > 0).
+  /// corner's true angle and polar angle over true angle (scale), and the previous corner
+  /// unfolded with q at the origin and the next on the positive x axis (px, py > 0). The next
+  /// corner unfolded from the previous (its x axis towards q) follows from these and is worked
+  /// out where it is needed: 80 bytes a spoke, which the table's build writes out of order.
+  /// No default member values: the table is filled whole, not zeroed first.
   struct Spoke
   {
-    Index next = 0, previous = 0, nextSpoke = 0, previousSpoke = 0;
-    bool boundary = false; ///< the edge to the previous corner is on the boundary
-    double length = 0.0, rho = 0.0, gamma = 0.0, angle = 0.0, scale = 1.0;
-    double px = 0.0, py = 0.0, previousLength = 0.0, nx = 0.0, ny = 0.0;
+    Index next, previous, nextSpoke, previousSpoke;
+    double length, rho, gamma, angle, scale;
+    double px, py, previousLength;
   };
+
+  /// Fills the spokes of triangle t's corners (spokeOf: each corner's spoke).
+  void FillSpokes(SurfaceMesh::Id t, const std::vector<Index>& spokeOf);
 
   const SurfaceMesh* Surface;
   std::vector<SurfaceMesh::Id> Order; ///< mesh vertex of each renumbered vertex
   std::vector<Index> Rank; ///< renumbered vertex of each mesh vertex
   std::vector<Index> SpokeStart; ///< per renumbered vertex, where its spokes start
-  std::vector<Spoke> Spokes;
+  std::unique_ptr<Spoke[]> Spokes; ///< per corner: 3 * triangles
+  /// Per spoke: 1 where the edge to its previous corner is on the boundary (bytes, so that the
+  /// table may be filled in parallel).
+  std::vector<unsigned char> BoundarySpokes;
 };
 
 } // namespace tfd
