@@ -101,17 +101,13 @@ std::array<double, 3> ClosestOnTriangle(const Vector3& p, const Vector3& a, cons
   return { va / sum, vb / sum, vc / sum };
 }
 
-// One vertex's state during propagation: the distance of the best candidate so far (its
-// angles are kept apart: most candidates lose on distance alone).
+// One vertex's state during propagation: the distance of the best candidate so far and its
+// angles, together in 32 bytes, so that comparing a candidate and taking it read one place.
 struct Reached
 {
   double r = std::numeric_limits<double>::infinity();
-  int settled = 0; // how many times it was taken from the queue
-};
-
-struct Angles
-{
   double theta = 0.0, phi = 0.0;
+  int settled = 0; // how many times it was taken from the queue
 };
 
 // Each thread's propagation state: a map touches only the vertices it reaches, so its entries
@@ -119,7 +115,6 @@ struct Angles
 struct Scratch
 {
   std::vector<Reached> state;
-  std::vector<Angles> angles;
   std::vector<std::int32_t> touched;
 
   void Reset()
@@ -139,7 +134,6 @@ Scratch& ThreadScratch(std::size_t points)
   if (scratch.state.size() != points)
   {
     scratch.state.assign(points, Reached{});
-    scratch.angles.resize(points);
   }
   return scratch;
 }
@@ -391,7 +385,6 @@ PolarMap PolarMapper::Map(
 
   Scratch& scratch = ThreadScratch(static_cast<std::size_t>(m.NumberOfPoints()));
   std::vector<Reached>& state = scratch.state;
-  std::vector<Angles>& angles = scratch.angles;
   Queue queue;
   // Improvements of a settled vertex smaller than this are rounding, not a better path.
   const double slack = 1e-10 * m.TypicalEdgeLength();
@@ -406,7 +399,8 @@ PolarMap PolarMapper::Map(
       scratch.touched.push_back(q);
     }
     s.r = r;
-    angles[q] = { theta, phi };
+    s.theta = theta;
+    s.phi = phi;
     queue.emplace(r, q);
   };
 
@@ -447,9 +441,12 @@ PolarMap PolarMapper::Map(
       return;
     }
     // The exponential map's step: U_b = U_q + (b - q), seen in the source's frame.
-    const Angles& s = angles[q];
-    const std::complex<double> u = std::polar(rq, s.theta) + std::polar(length, gamma - s.phi);
-    offer(b, r, std::arg(u), WrapAngle(s.phi + rho));
+    // Turned by -theta_q, U_q is on the positive x axis: one sine and cosine, one arc tangent.
+    const Reached& s = state[q];
+    const double step = gamma - s.phi - s.theta;
+    const double sine = std::sin(step), cosine = std::cos(step);
+    offer(b, r, WrapAngle(s.theta + std::atan2(length * sine, rq + length * cosine)),
+      WrapAngle(s.phi + rho));
   };
 
   // Corner c (its spoke: target) of a triangle from its two others a (the next corner of c)
@@ -481,8 +478,8 @@ PolarMap PolarMapper::Map(
       return;
     }
     // The turn from the unfolded plane to the source's polar plane, seen from a and from b.
-    const double psiA = angles[a].theta - std::atan2(-sy, -sx);
-    const double psiB = angles[b].theta - std::atan2(-sy, length - sx);
+    const double psiA = sa.theta - std::atan2(-sy, -sx);
+    const double psiB = sb.theta - std::atan2(-sy, length - sx);
     double psi = psiA + std::clamp(along, 0.0, 1.0) * WrapAngle(psiB - psiA);
     if (sa.r < 1e-12 * length)
     {
@@ -493,10 +490,10 @@ PolarMap PolarMapper::Map(
       psi = psiA;
     }
     const double theta = WrapAngle(std::atan2(dy, dx) + psi);
-    // The frame: the direction from c back to S, counterclockwise from c's edge to a.
-    const double back =
-      CornerDirection(target.gamma, target.angle, target.scale,
-        WrapAngle(std::atan2(-dy, -dx) - std::atan2(-cy, -cx)));
+    // The frame: the direction from c back to S, counterclockwise from c's edge to a: the
+    // turn from -(cx, cy) to -(dx, dy), that from (cx, cy) to (dx, dy), in one arc tangent.
+    const double back = CornerDirection(target.gamma, target.angle, target.scale,
+      std::atan2(cx * dy - cy * dx, cx * dx + cy * dy));
     offer(c, r, theta, WrapAngle(back + Pi - theta));
   };
 
@@ -550,8 +547,8 @@ PolarMap PolarMapper::Map(
   {
     map.vertices.push_back(this->Order[q]);
     map.distance.push_back(state[q].r);
-    map.angle.push_back(angles[q].theta);
-    map.frame.push_back(angles[q].phi);
+    map.angle.push_back(state[q].theta);
+    map.frame.push_back(state[q].phi);
   }
   scratch.Reset();
   return map;
