@@ -343,6 +343,13 @@ void PolarMapper::FillSpokes(Id t, const std::vector<Index>& spokeOf)
     this->Rank[ids[3 * t + 2]] };
   const Vector3 edge[3] = { x[1] - x[0], x[2] - x[1], x[0] - x[2] }; // from corner k to k + 1
   const double length[3] = { edge[0].norm(), edge[1].norm(), edge[2].norm() };
+  // The mesh's corner and edge angles, read once per triangle; the connection from them as
+  // SurfaceMesh::Connection has it, wrapped without its library remainder call.
+  const double out[3] = { mesh.EdgeAngle(t, 0), mesh.EdgeAngle(t, 1), mesh.EdgeAngle(t, 2) };
+  const double corner[3] = { mesh.CornerAngle(t, 0), mesh.CornerAngle(t, 1),
+    mesh.CornerAngle(t, 2) };
+  const double polar[3] = { mesh.PolarCornerAngle(t, 0), mesh.PolarCornerAngle(t, 1),
+    mesh.PolarCornerAngle(t, 2) };
   for (int k = 0; k < 3; ++k)
   {
     const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
@@ -354,10 +361,10 @@ void PolarMapper::FillSpokes(Id t, const std::vector<Index>& spokeOf)
     s.previousSpoke = spokeOf[3 * t + k2];
     this->BoundarySpokes[i] = mesh.Neighbor(t, k2) < 0 ? 1 : 0;
     s.length = length[k];
-    s.rho = mesh.Connection(t, k);
-    s.gamma = mesh.EdgeAngle(t, k);
-    s.angle = mesh.CornerAngle(t, k);
-    s.scale = mesh.PolarCornerAngle(t, k) / s.angle;
+    s.rho = WrapAngle(out[k1] + polar[k1] - out[k] + Pi);
+    s.gamma = out[k];
+    s.angle = corner[k];
+    s.scale = polar[k] / corner[k];
     // The previous corner unfolded from q along the edge to the next.
     const Vector3& w = edge[k2];
     s.px = -w.dot(edge[k]) / s.length;
