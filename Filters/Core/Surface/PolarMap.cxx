@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <queue>
 #include <string>
 #include <utility>
 
@@ -108,6 +107,103 @@ struct Reached
   double r = std::numeric_limits<double>::infinity();
   double theta = 0.0, phi = 0.0;
   int settled = 0; // how many times it was taken from the queue
+  std::int32_t slot = -1; // where it is in the queue, or -1
+};
+
+// The queue: a binary heap of (distance, vertex), smallest first (ties by vertex), over a flat
+// array, with each vertex's slot kept in its state so that an improved candidate moves up in
+// place (decrease-key) instead of being pushed again: on the bunny a whole map then pops 38
+// thousand entries, not 82 thousand of which half were stale.
+class Heap
+{
+public:
+  bool Empty() const { return this->Entries.empty(); }
+  void Clear() { this->Entries.clear(); }
+
+  /// Puts q in at distance r, or moves it up to r (never above its distance).
+  void Offer(std::vector<Reached>& state, std::int32_t q, double r)
+  {
+    std::int32_t i = state[q].slot;
+    if (i < 0)
+    {
+      i = static_cast<std::int32_t>(this->Entries.size());
+      this->Entries.push_back({ r, q });
+    }
+    this->Up(state, i, { r, q });
+  }
+
+  /// Takes out the smallest entry's vertex.
+  std::int32_t Pop(std::vector<Reached>& state)
+  {
+    const Entry top = this->Entries.front();
+    const Entry last = this->Entries.back();
+    this->Entries.pop_back();
+    state[top.q].slot = -1;
+    if (!this->Entries.empty())
+    {
+      this->Down(state, 0, last);
+    }
+    return top.q;
+  }
+
+private:
+  struct Entry
+  {
+    double r;
+    std::int32_t q;
+  };
+
+  static bool Before(const Entry& a, const Entry& b)
+  {
+    return a.r < b.r || (a.r == b.r && a.q < b.q);
+  }
+
+  void Place(std::vector<Reached>& state, std::int32_t i, const Entry& e)
+  {
+    this->Entries[i] = e;
+    state[e.q].slot = i;
+  }
+
+  void Up(std::vector<Reached>& state, std::int32_t i, const Entry& e)
+  {
+    while (i > 0)
+    {
+      const std::int32_t parent = (i - 1) / 2;
+      if (!Before(e, this->Entries[parent]))
+      {
+        break;
+      }
+      this->Place(state, i, this->Entries[parent]);
+      i = parent;
+    }
+    this->Place(state, i, e);
+  }
+
+  void Down(std::vector<Reached>& state, std::int32_t i, const Entry& e)
+  {
+    const std::int32_t n = static_cast<std::int32_t>(this->Entries.size());
+    for (;;)
+    {
+      std::int32_t child = 2 * i + 1;
+      if (child >= n)
+      {
+        break;
+      }
+      if (child + 1 < n && Before(this->Entries[child + 1], this->Entries[child]))
+      {
+        ++child;
+      }
+      if (!Before(this->Entries[child], e))
+      {
+        break;
+      }
+      this->Place(state, i, this->Entries[child]);
+      i = child;
+    }
+    this->Place(state, i, e);
+  }
+
+  std::vector<Entry> Entries;
 };
 
 // Each thread's propagation state: a map touches only the vertices it reaches, so its entries
@@ -116,6 +212,8 @@ struct Scratch
 {
   std::vector<Reached> state;
   std::vector<std::int32_t> touched;
+  Heap queue;
+  std::vector<std::int32_t> reached;
 
   void Reset()
   {
@@ -124,6 +222,8 @@ struct Scratch
       this->state[q] = Reached{};
     }
     this->touched.clear();
+    this->queue.Clear();
+    this->reached.clear();
   }
 };
 
@@ -138,8 +238,6 @@ Scratch& ThreadScratch(std::size_t points)
   return scratch;
 }
 
-using Entry = std::pair<double, std::int32_t>;
-using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
 
 // A vertex settled this many times takes no more improvements: a guard that bounds the work
 // whatever rounding does (on the bunny, about one vertex in fifty is settled twice).
@@ -392,7 +490,7 @@ PolarMap PolarMapper::Map(
 
   Scratch& scratch = ThreadScratch(static_cast<std::size_t>(m.NumberOfPoints()));
   std::vector<Reached>& state = scratch.state;
-  Queue queue;
+  Heap& queue = scratch.queue;
   // Improvements of a settled vertex smaller than this are rounding, not a better path.
   const double slack = 1e-10 * m.TypicalEdgeLength();
   const auto offer = [&](Index q, double r, double theta, double phi) {
@@ -408,7 +506,7 @@ PolarMap PolarMapper::Map(
     s.r = r;
     s.theta = theta;
     s.phi = phi;
-    queue.emplace(r, q);
+    queue.Offer(state, q, r);
   };
 
   const Id vertex = PointVertex(m, source);
@@ -504,16 +602,12 @@ PolarMap PolarMapper::Map(
     offer(c, r, theta, WrapAngle(back + Pi - theta));
   };
 
-  std::vector<Index> reached;
-  while (!queue.empty())
+  std::vector<Index>& reached = scratch.reached;
+  while (!queue.Empty())
   {
-    const auto [r, q] = queue.top();
-    queue.pop();
+    const Index q = queue.Pop(state);
     Reached& s = state[q];
-    if (r != s.r)
-    {
-      continue; // an older candidate
-    }
+    const double r = s.r;
     if (r > reach)
     {
       break;
