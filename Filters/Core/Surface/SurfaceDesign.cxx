@@ -6,8 +6,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
+#include <numeric>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -63,6 +65,13 @@ SurfaceDesign::SurfaceDesign(const SurfaceMesh& mesh, double decay, double toler
 }
 
 PlacedElement SurfaceDesign::Place(const SurfaceElement& element, std::size_t index) const
+{
+  PlacedElement placed = this->Locate(element, index);
+  this->Carry(placed);
+  return placed;
+}
+
+PlacedElement SurfaceDesign::Locate(const SurfaceElement& element, std::size_t index) const
 {
   const SurfaceMesh& m = *this->Mesh;
   if (!Finite(element.center))
@@ -131,6 +140,11 @@ PlacedElement SurfaceDesign::Place(const SurfaceElement& element, std::size_t in
   defaults.decay = this->Decay;
   placed.term = CompileTerm(pattern, EffectiveDecay(defaults, pattern), this->Tolerance);
   placed.reach = placed.term.cutoffRadius;
+  return placed;
+}
+
+void SurfaceDesign::Carry(PlacedElement& placed) const
+{
   placed.map = this->Mapper.Map(placed.point, placed.reference, placed.reach);
   const std::size_t n = placed.map.vertices.size();
   placed.u.resize(n);
@@ -144,15 +158,22 @@ PlacedElement SurfaceDesign::Place(const SurfaceElement& element, std::size_t in
     placed.u[j] = w.real();
     placed.v[j] = w.imag();
   }
-  return placed;
 }
 
 void SurfaceDesign::SetElements(const std::vector<SurfaceElement>& elements)
 {
+  const std::int64_t n = static_cast<std::int64_t>(elements.size());
   std::vector<PlacedElement> placed(elements.size());
-  ParallelForEach(0, static_cast<std::int64_t>(elements.size()), [&](std::int64_t i) {
-    placed[i] = this->Place(elements[i], static_cast<std::size_t>(i));
+  ParallelForEach(0, n, [&](std::int64_t i) {
+    placed[i] = this->Locate(elements[i], static_cast<std::size_t>(i));
   });
+  // The maps, farthest reach first: an element's work grows with the area it reaches, so the
+  // big ones start first and the small ones fill in behind them (ties in element order).
+  std::vector<std::size_t> order(elements.size());
+  std::iota(order.begin(), order.end(), std::size_t{ 0 });
+  std::stable_sort(order.begin(), order.end(),
+    [&](std::size_t a, std::size_t b) { return placed[a].reach > placed[b].reach; });
+  ParallelForEach(0, n, [&](std::int64_t i) { this->Carry(placed[order[i]]); });
   this->Elements = elements;
   this->Placements = std::move(placed);
 }

@@ -94,6 +94,11 @@ public:
   PlacedElement Place(const SurfaceElement& element, std::size_t index) const;
 
 private:
+  /// Place's first part: checks the element, finds its point, frame, term and reach.
+  PlacedElement Locate(const SurfaceElement& element, std::size_t index) const;
+  /// Place's second part: the element's polar map and its contribution at every map vertex.
+  void Carry(PlacedElement& placed) const;
+
   const SurfaceMesh* Mesh;
   PolarMapper Mapper;
   SurfaceLocator Locator;
