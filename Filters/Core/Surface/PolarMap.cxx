@@ -1,6 +1,7 @@
 #include "PolarMap.h"
 
 #include "Error.h"
+#include "Parallel.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -8,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <queue>
 #include <string>
 #include <utility>
 
@@ -100,17 +100,110 @@ std::array<double, 3> ClosestOnTriangle(const Vector3& p, const Vector3& a, cons
   return { va / sum, vb / sum, vc / sum };
 }
 
-// One vertex's state during propagation: the distance of the best candidate so far (its
-// angles are kept apart: most candidates lose on distance alone).
+// One vertex's state during propagation: the distance of the best candidate so far and its
+// angles, together in 32 bytes, so that comparing a candidate and taking it read one place.
 struct Reached
 {
   double r = std::numeric_limits<double>::infinity();
+  double theta = 0.0, phi = 0.0;
   int settled = 0; // how many times it was taken from the queue
+  std::int32_t slot = -1; // where it is in the queue, or -1
 };
 
-struct Angles
+// The queue: a binary heap of (distance, vertex), smallest first (ties by vertex), over a flat
+// array, with each vertex's slot kept in its state so that an improved candidate moves up in
+// place (decrease-key) instead of being pushed again: on the bunny a whole map then pops 38
+// thousand entries, not 82 thousand of which half were stale.
+class Heap
 {
-  double theta = 0.0, phi = 0.0;
+public:
+  bool Empty() const { return this->Entries.empty(); }
+  void Clear() { this->Entries.clear(); }
+
+  /// Puts q in at distance r, or moves it up to r (never above its distance).
+  void Offer(std::vector<Reached>& state, std::int32_t q, double r)
+  {
+    std::int32_t i = state[q].slot;
+    if (i < 0)
+    {
+      i = static_cast<std::int32_t>(this->Entries.size());
+      this->Entries.push_back({ r, q });
+    }
+    this->Up(state, i, { r, q });
+  }
+
+  /// Takes out the smallest entry's vertex.
+  std::int32_t Pop(std::vector<Reached>& state)
+  {
+    const Entry top = this->Entries.front();
+    const Entry last = this->Entries.back();
+    this->Entries.pop_back();
+    state[top.q].slot = -1;
+    if (!this->Entries.empty())
+    {
+      this->Down(state, 0, last);
+    }
+    return top.q;
+  }
+
+private:
+  struct Entry
+  {
+    double r;
+    std::int32_t q;
+  };
+
+  static bool Before(const Entry& a, const Entry& b)
+  {
+    return a.r < b.r || (a.r == b.r && a.q < b.q);
+  }
+
+  void Place(std::vector<Reached>& state, std::int32_t i, const Entry& e)
+  {
+    this->Entries[i] = e;
+    state[e.q].slot = i;
+  }
+
+  void Up(std::vector<Reached>& state, std::int32_t i, const Entry& e)
+  {
+    while (i > 0)
+    {
+      const std::int32_t parent = (i - 1) / 2;
+      if (!Before(e, this->Entries[parent]))
+      {
+        break;
+      }
+      this->Place(state, i, this->Entries[parent]);
+      i = parent;
+    }
+    this->Place(state, i, e);
+  }
+
+  void Down(std::vector<Reached>& state, std::int32_t i, const Entry& e)
+  {
+    const std::int32_t n = static_cast<std::int32_t>(this->Entries.size());
+    for (;;)
+    {
+      std::int32_t child = 2 * i + 1;
+      if (child >= n)
+      {
+        break;
+      }
+      if (child + 1 < n && Before(this->Entries[child + 1], this->Entries[child]))
+      {
+        ++child;
+      }
+      if (!Before(this->Entries[child], e))
+      {
+        break;
+      }
+      this->Place(state, i, this->Entries[child]);
+      i = child;
+    }
+    this->Place(state, i, e);
+  }
+
+  std::vector<Entry> Entries;
 };
 
 // Each thread's propagation state: a map touches only the vertices it reaches, so its entries
@@ -118,8 +211,9 @@ struct Angles
 struct Scratch
 {
   std::vector<Reached> state;
-  std::vector<Angles> angles;
   std::vector<std::int32_t> touched;
+  Heap queue;
+  std::vector<std::int32_t> reached;
 
   void Reset()
   {
@@ -128,6 +222,8 @@ struct Scratch
       this->state[q] = Reached{};
     }
     this->touched.clear();
+    this->queue.Clear();
+    this->reached.clear();
   }
 };
 
@@ -138,13 +234,10 @@ Scratch& ThreadScratch(std::size_t points)
   if (scratch.state.size() != points)
   {
     scratch.state.assign(points, Reached{});
-    scratch.angles.resize(points);
   }
   return scratch;
 }
 
-using Entry = std::pair<double, std::int32_t>;
-using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>>;
 
 // A vertex settled this many times takes no more improvements: a guard that bounds the work
 // whatever rounding does (on the bunny, about one vertex in fifty is settled twice).
@@ -326,39 +419,55 @@ PolarMapper::PolarMapper(const SurfaceMesh& mesh)
       spokeOf[corners[i]] = this->SpokeStart[r] + static_cast<Index>(i - start[p]);
     }
   }
-  // Triangle by triangle, so that each triangle's points and edges are read once.
-  this->Spokes.resize(static_cast<std::size_t>(nc));
-  for (Id t = 0; t < nc / 3; ++t)
-  {
-    const Vector3 x[3] = { ToEigen(mesh.Point(ids[3 * t])), ToEigen(mesh.Point(ids[3 * t + 1])),
-      ToEigen(mesh.Point(ids[3 * t + 2])) };
-    const Index rank[3] = { this->Rank[ids[3 * t]], this->Rank[ids[3 * t + 1]],
-      this->Rank[ids[3 * t + 2]] };
-    const Vector3 edge[3] = { x[1] - x[0], x[2] - x[1], x[0] - x[2] }; // from corner k to k + 1
-    const double length[3] = { edge[0].norm(), edge[1].norm(), edge[2].norm() };
-    for (int k = 0; k < 3; ++k)
+  // Triangle by triangle, so that each triangle's points and edges are read once; each corner
+  // writes its own spoke, so blocks of triangles fill the table in parallel.
+  this->Spokes.reset(new Spoke[static_cast<std::size_t>(nc)]);
+  this->BoundarySpokes.assign(static_cast<std::size_t>(nc), 0);
+  ParallelFor(0, nc / 3, [&](std::int64_t first, std::int64_t last) {
+    for (Id t = first; t < last; ++t)
     {
-      const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
-      Spoke& s = this->Spokes[spokeOf[3 * t + k]];
-      s.next = rank[k1];
-      s.previous = rank[k2];
-      s.nextSpoke = spokeOf[3 * t + k1];
-      s.previousSpoke = spokeOf[3 * t + k2];
-      s.boundary = mesh.Neighbor(t, k2) < 0;
-      s.length = length[k];
-      s.rho = mesh.Connection(t, k);
-      s.gamma = mesh.EdgeAngle(t, k);
-      s.angle = mesh.CornerAngle(t, k);
-      s.scale = mesh.PolarCornerAngle(t, k) / s.angle;
-      // The previous corner unfolded from q along the edge to the next, and the next unfolded
-      // from the previous along its edge to q.
-      const Vector3& w = edge[k2];
-      s.px = -w.dot(edge[k]) / s.length;
-      s.py = std::sqrt(std::max(0.0, length[k2] * length[k2] - s.px * s.px));
-      s.previousLength = length[k2];
-      s.nx = ((s.length - s.px) * -s.px + s.py * s.py) / s.previousLength;
-      s.ny = s.length * s.py / s.previousLength;
+      this->FillSpokes(t, spokeOf);
     }
+  }, 4096);
+}
+
+void PolarMapper::FillSpokes(Id t, const std::vector<Index>& spokeOf)
+{
+  const SurfaceMesh& mesh = *this->Surface;
+  const std::vector<Id>& ids = mesh.Connectivity();
+  const Vector3 x[3] = { ToEigen(mesh.Point(ids[3 * t])), ToEigen(mesh.Point(ids[3 * t + 1])),
+    ToEigen(mesh.Point(ids[3 * t + 2])) };
+  const Index rank[3] = { this->Rank[ids[3 * t]], this->Rank[ids[3 * t + 1]],
+    this->Rank[ids[3 * t + 2]] };
+  const Vector3 edge[3] = { x[1] - x[0], x[2] - x[1], x[0] - x[2] }; // from corner k to k + 1
+  const double length[3] = { edge[0].norm(), edge[1].norm(), edge[2].norm() };
+  // The mesh's corner and edge angles, read once per triangle; the connection from them as
+  // SurfaceMesh::Connection has it, wrapped without its library remainder call.
+  const double out[3] = { mesh.EdgeAngle(t, 0), mesh.EdgeAngle(t, 1), mesh.EdgeAngle(t, 2) };
+  const double corner[3] = { mesh.CornerAngle(t, 0), mesh.CornerAngle(t, 1),
+    mesh.CornerAngle(t, 2) };
+  const double polar[3] = { mesh.PolarCornerAngle(t, 0), mesh.PolarCornerAngle(t, 1),
+    mesh.PolarCornerAngle(t, 2) };
+  for (int k = 0; k < 3; ++k)
+  {
+    const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+    const Index i = spokeOf[3 * t + k];
+    Spoke& s = this->Spokes[i];
+    s.next = rank[k1];
+    s.previous = rank[k2];
+    s.nextSpoke = spokeOf[3 * t + k1];
+    s.previousSpoke = spokeOf[3 * t + k2];
+    this->BoundarySpokes[i] = mesh.Neighbor(t, k2) < 0 ? 1 : 0;
+    s.length = length[k];
+    s.rho = WrapAngle(out[k1] + polar[k1] - out[k] + Pi);
+    s.gamma = out[k];
+    s.angle = corner[k];
+    s.scale = polar[k] / corner[k];
+    // The previous corner unfolded from q along the edge to the next.
+    const Vector3& w = edge[k2];
+    s.px = -w.dot(edge[k]) / s.length;
+    s.py = std::sqrt(std::max(0.0, length[k2] * length[k2] - s.px * s.px));
+    s.previousLength = length[k2];
   }
 }
 
@@ -381,8 +490,7 @@ PolarMap PolarMapper::Map(
 
   Scratch& scratch = ThreadScratch(static_cast<std::size_t>(m.NumberOfPoints()));
   std::vector<Reached>& state = scratch.state;
-  std::vector<Angles>& angles = scratch.angles;
-  Queue queue;
+  Heap& queue = scratch.queue;
   // Improvements of a settled vertex smaller than this are rounding, not a better path.
   const double slack = 1e-10 * m.TypicalEdgeLength();
   const auto offer = [&](Index q, double r, double theta, double phi) {
@@ -396,8 +504,9 @@ PolarMap PolarMapper::Map(
       scratch.touched.push_back(q);
     }
     s.r = r;
-    angles[q] = { theta, phi };
-    queue.emplace(r, q);
+    s.theta = theta;
+    s.phi = phi;
+    queue.Offer(state, q, r);
   };
 
   const Id vertex = PointVertex(m, source);
@@ -437,9 +546,12 @@ PolarMap PolarMapper::Map(
       return;
     }
     // The exponential map's step: U_b = U_q + (b - q), seen in the source's frame.
-    const Angles& s = angles[q];
-    const std::complex<double> u = std::polar(rq, s.theta) + std::polar(length, gamma - s.phi);
-    offer(b, r, std::arg(u), WrapAngle(s.phi + rho));
+    // Turned by -theta_q, U_q is on the positive x axis: one sine and cosine, one arc tangent.
+    const Reached& s = state[q];
+    const double step = gamma - s.phi - s.theta;
+    const double sine = std::sin(step), cosine = std::cos(step);
+    offer(b, r, WrapAngle(s.theta + std::atan2(length * sine, rq + length * cosine)),
+      WrapAngle(s.phi + rho));
   };
 
   // Corner c (its spoke: target) of a triangle from its two others a (the next corner of c)
@@ -471,8 +583,8 @@ PolarMap PolarMapper::Map(
       return;
     }
     // The turn from the unfolded plane to the source's polar plane, seen from a and from b.
-    const double psiA = angles[a].theta - std::atan2(-sy, -sx);
-    const double psiB = angles[b].theta - std::atan2(-sy, length - sx);
+    const double psiA = sa.theta - std::atan2(-sy, -sx);
+    const double psiB = sb.theta - std::atan2(-sy, length - sx);
     double psi = psiA + std::clamp(along, 0.0, 1.0) * WrapAngle(psiB - psiA);
     if (sa.r < 1e-12 * length)
     {
@@ -483,23 +595,19 @@ PolarMap PolarMapper::Map(
       psi = psiA;
     }
     const double theta = WrapAngle(std::atan2(dy, dx) + psi);
-    // The frame: the direction from c back to S, counterclockwise from c's edge to a.
-    const double back =
-      CornerDirection(target.gamma, target.angle, target.scale,
-        WrapAngle(std::atan2(-dy, -dx) - std::atan2(-cy, -cx)));
+    // The frame: the direction from c back to S, counterclockwise from c's edge to a: the
+    // turn from -(cx, cy) to -(dx, dy), that from (cx, cy) to (dx, dy), in one arc tangent.
+    const double back = CornerDirection(target.gamma, target.angle, target.scale,
+      std::atan2(cx * dy - cy * dx, cx * dx + cy * dy));
     offer(c, r, theta, WrapAngle(back + Pi - theta));
   };
 
-  std::vector<Index> reached;
-  while (!queue.empty())
+  std::vector<Index>& reached = scratch.reached;
+  while (!queue.Empty())
   {
-    const auto [r, q] = queue.top();
-    queue.pop();
+    const Index q = queue.Pop(state);
     Reached& s = state[q];
-    if (r != s.r)
-    {
-      continue; // an older candidate
-    }
+    const double r = s.r;
     if (r > reach)
     {
       break;
@@ -512,7 +620,7 @@ PolarMap PolarMapper::Map(
     {
       const Spoke& e = this->Spokes[i];
       throughVertex(q, e.next, e.length, e.gamma, e.rho);
-      if (e.boundary)
+      if (this->BoundarySpokes[i])
       {
         // The boundary edge to the previous corner, which no other triangle of q's fan has.
         throughVertex(q, e.previous, e.previousLength, e.gamma + e.angle * e.scale,
@@ -524,7 +632,10 @@ PolarMap PolarMapper::Map(
       }
       if (state[e.previous].settled)
       {
-        acrossEdge(this->Spokes[e.nextSpoke], e.previous, q, e.next, e.previousLength, e.nx, e.ny);
+        // The next corner unfolded from the previous, with q on the positive x axis.
+        const double nx = ((e.length - e.px) * -e.px + e.py * e.py) / e.previousLength;
+        const double ny = e.length * e.py / e.previousLength;
+        acrossEdge(this->Spokes[e.nextSpoke], e.previous, q, e.next, e.previousLength, nx, ny);
       }
     }
   }
@@ -537,8 +648,8 @@ PolarMap PolarMapper::Map(
   {
     map.vertices.push_back(this->Order[q]);
     map.distance.push_back(state[q].r);
-    map.angle.push_back(angles[q].theta);
-    map.frame.push_back(angles[q].phi);
+    map.angle.push_back(state[q].theta);
+    map.frame.push_back(state[q].phi);
   }
   scratch.Reset();
   return map;
