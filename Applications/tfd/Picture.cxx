@@ -82,6 +82,26 @@ const char* PointNames[] = { "wedge", "trisector", "node", "center", "focus", "s
 
 } // namespace
 
+vtkSmartPointer<vtkActor> PointMarkers(vtkPolyData* points, vtkAlgorithm* marker, double size)
+{
+  vtkNew<vtkGlyph3D> dots;
+  dots->SetInputData(points);
+  dots->SetSourceConnection(marker->GetOutputPort());
+  dots->SetScaleModeToDataScalingOff();
+  dots->SetScaleFactor(size);
+  dots->SetColorModeToColorByScalar();
+  dots->SetInputArrayToProcess(3, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Type");
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(dots->GetOutputPort());
+  mapper->SetLookupTable(PointTypeTable());
+  mapper->SetScalarRange(0, 8);
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SelectColorArray("Type");
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  return actor;
+}
+
 vtkSmartPointer<vtkLookupTable> PointTypeTable()
 {
   auto colors = vtkSmartPointer<vtkLookupTable>::New();
@@ -160,26 +180,11 @@ void AddTopology(vtkRenderer* renderer, vtkPolyData* degeneratePoints, vtkPolyDa
   {
     return;
   }
-  vtkSmartPointer<vtkLookupTable> colors = PointTypeTable();
   vtkNew<vtkGlyphSource2D> disc;
   disc->SetGlyphTypeToCircle();
   disc->FilledOn();
   disc->SetResolution(24);
-  vtkNew<vtkGlyph3D> dots;
-  dots->SetInputData(points);
-  dots->SetSourceConnection(disc->GetOutputPort());
-  dots->SetScaleModeToDataScalingOff();
-  dots->SetScaleFactor(0.6 * size);
-  dots->SetColorModeToColorByScalar();
-  dots->SetInputArrayToProcess(3, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Type");
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(dots->GetOutputPort());
-  mapper->SetLookupTable(colors);
-  mapper->SetScalarRange(0, 8);
-  mapper->SetScalarModeToUsePointFieldData();
-  mapper->SelectColorArray("Type");
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
+  vtkSmartPointer<vtkActor> actor = PointMarkers(points, disc, 0.6 * size);
   actor->SetPosition(0.0, 0.0, 0.05 * size);
   renderer->AddActor(actor);
 

@@ -13,6 +13,7 @@
 
 class tfdIBFVMapper;
 class vtkActor;
+class vtkAlgorithm;
 class vtkDataSet;
 class vtkImageData;
 class vtkLookupTable;
@@ -83,6 +84,8 @@ void RenderSurfacePicture(vtkPolyData* field, vtkPolyData* fieldLines, const std
 /// The colours of degenerate point types (by tfd::DegenerateType code), and a legend of the
 /// types present in points (with a Type array) in the lower left corner of a picture ph high.
 vtkSmartPointer<vtkLookupTable> PointTypeTable();
+/// The points (with a Type array) as copies of marker's output `size` across, coloured by type.
+vtkSmartPointer<vtkActor> PointMarkers(vtkPolyData* points, vtkAlgorithm* marker, double size);
 void AddPointLegend(vtkRenderer* renderer, vtkPolyData* points, int ph);
 
 /// The anisotropy (major minus minor eigenvalue) as a light colour wash: a log scale over three

@@ -109,22 +109,7 @@ void RenderSurfacePicture(vtkPolyData* field, vtkPolyData* fieldLines, const std
     vtkNew<vtkSphereSource> ball;
     ball->SetThetaResolution(16);
     ball->SetPhiResolution(12);
-    vtkNew<vtkGlyph3D> dots;
-    dots->SetInputData(points);
-    dots->SetSourceConnection(ball->GetOutputPort());
-    dots->SetScaleModeToDataScalingOff();
-    dots->SetScaleFactor(0.02 * diagonal);
-    dots->SetColorModeToColorByScalar();
-    dots->SetInputArrayToProcess(3, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Type");
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputConnection(dots->GetOutputPort());
-    mapper->SetLookupTable(PointTypeTable());
-    mapper->SetScalarRange(0, 8);
-    mapper->SetScalarModeToUsePointFieldData();
-    mapper->SelectColorArray("Type");
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    renderer->AddActor(actor);
+    renderer->AddActor(PointMarkers(points, ball, 0.02 * diagonal));
     AddPointLegend(renderer, points, ph);
   }
   if (!options.title.empty())
