@@ -7,6 +7,7 @@
 #include "Separatrices.h"
 #include "TriangleMesh.h"
 #include "SurfaceTracing.h"
+#include "detail/PointHash.h"
 
 #include <gtest/gtest.h>
 
@@ -265,4 +266,36 @@ TEST(SurfaceTracing, EvenlySpacedLinesKeepTheirDistance)
     far += nearest > 2.0 * separation;
   }
   EXPECT_LT(far, mesh.NumberOfPoints() / 5 / 50);
+}
+
+// The separation test's hash answers as a scan of every point does, for radii up to a cell and
+// beyond it, on points clustered and spread over many cells (negative coordinates included).
+TEST(SurfaceTracing, PointHashAgreesWithAScan)
+{
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> spread(-3.0, 3.0), jitter(-0.05, 0.05);
+  tfd::detail::PointHash hash(0.2);
+  std::vector<Vector> points;
+  for (int k = 0; k < 3000; ++k)
+  {
+    const Vector q = k % 3 == 0 ? Vector{ 1.0 + jitter(rng), -2.0 + jitter(rng), jitter(rng) }
+                                : Vector{ spread(rng), spread(rng), spread(rng) };
+    points.push_back(q);
+    hash.Add(q);
+  }
+  ASSERT_EQ(hash.Size(), points.size());
+  int near = 0;
+  for (int k = 0; k < 2000; ++k)
+  {
+    const Vector q = { spread(rng), spread(rng), spread(rng) };
+    const double radius = k % 2 ? 0.1 : 0.35;
+    bool scan = false;
+    for (const Vector& p : points)
+    {
+      scan = scan || Distance(p, q) < radius;
+    }
+    ASSERT_EQ(hash.Near(q, radius), scan) << k;
+    near += scan;
+  }
+  EXPECT_GT(near, 100); // both answers were asked
 }

@@ -2,6 +2,7 @@
 
 #include "Separatrices.h"
 #include "TriangleMesh.h"
+#include "detail/PointHash.h"
 #include "detail/TriangleIndex.h"
 
 #include <algorithm>
@@ -47,66 +48,6 @@ unsigned long long CellKey3(const Vector& q, double cell, int dx = 0, int dy = 0
   return c(q[0], dx) * 73856093ULL ^ c(q[1], dy) * 19349663ULL ^ c(q[2], dz) * 83492791ULL;
 }
 
-// Points added one by one, asked whether any lies within a radius (at most the cell) of q.
-class GrowingHash
-{
-public:
-  explicit GrowingHash(double cell)
-    : Cell(cell)
-  {
-  }
-  void Add(const Vector& q)
-  {
-    this->Points.push_back(q);
-    this->Entries.push_back({ CellKey3(q, this->Cell), this->Points.size() - 1 });
-    if (this->Entries.size() >= 2 * this->Sorted + 64)
-    {
-      this->Sort();
-    }
-  }
-  bool Near(const Vector& q, double radius) const
-  {
-    // The sorted part by binary search, the recent tail by a scan.
-    for (std::size_t e = this->Sorted; e < this->Entries.size(); ++e)
-    {
-      if (Distance(this->Points[this->Entries[e].second], q) < radius)
-      {
-        return true;
-      }
-    }
-    for (int dz = -1; dz <= 1; ++dz)
-    {
-      for (int dy = -1; dy <= 1; ++dy)
-      {
-        for (int dx = -1; dx <= 1; ++dx)
-        {
-          const unsigned long long key = CellKey3(q, this->Cell, dx, dy, dz);
-          auto it = std::lower_bound(this->Entries.begin(), this->Entries.begin() + this->Sorted,
-            std::make_pair(key, std::size_t(0)));
-          for (; it != this->Entries.begin() + this->Sorted && it->first == key; ++it)
-          {
-            if (Distance(this->Points[it->second], q) < radius)
-            {
-              return true;
-            }
-          }
-        }
-      }
-    }
-    return false;
-  }
-
-private:
-  void Sort()
-  {
-    std::sort(this->Entries.begin(), this->Entries.end());
-    this->Sorted = this->Entries.size();
-  }
-  double Cell;
-  std::vector<Vector> Points;
-  std::vector<std::pair<unsigned long long, std::size_t>> Entries;
-  std::size_t Sorted = 0;
-};
 } // namespace
 
 SurfaceEigenvectors::SurfaceEigenvectors(
@@ -118,42 +59,54 @@ SurfaceEigenvectors::SurfaceEigenvectors(
   const Id nt = mesh.NumberOfTriangles();
   this->Corners.resize(static_cast<std::size_t>(3 * nt));
   this->Turn.resize(static_cast<std::size_t>(nt));
+  this->Axes.resize(static_cast<std::size_t>(9 * nt));
+  this->Values.resize(static_cast<std::size_t>(3 * nt));
   for (Id t = 0; t < nt; ++t)
   {
-    Vector origin, x, y;
-    this->Frame(t, origin, x, y);
     const auto p = mesh.Triangle(t);
+    const Vector origin = mesh.Point(p[0]);
+    Vector x = Sub(mesh.Point(p[1]), origin);
+    const double length = std::sqrt(Dot(x, x));
+    for (double& c : x)
+    {
+      c /= length;
+    }
+    const Vector n = mesh.TriangleNormal(t);
+    const Vector y = { n[1] * x[2] - n[2] * x[1], n[2] * x[0] - n[0] * x[2],
+      n[0] * x[1] - n[1] * x[0] };
+    std::copy(origin.begin(), origin.end(), this->Axes.begin() + 9 * t);
+    std::copy(x.begin(), x.end(), this->Axes.begin() + 9 * t + 3);
+    std::copy(y.begin(), y.end(), this->Axes.begin() + 9 * t + 6);
     const Vector b = Sub(mesh.Point(p[1]), origin), c = Sub(mesh.Point(p[2]), origin);
     this->Corners[3 * t] = Dot(b, x);
     this->Corners[3 * t + 1] = Dot(c, x);
     this->Corners[3 * t + 2] = Dot(c, y);
     this->Turn[t] = mesh.EdgeAngle(t, 0);
+    std::complex<double> w[3];
+    transport.CornerValues(field.u.data(), field.v.data(), t, w);
+    // From corner 0's frame to the triangle's plane: edge 01 is at polar angle Turn there.
+    const std::complex<double> turn = std::polar(1.0, -2.0 * this->Turn[t]);
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Values[3 * t + k] = w[k] * turn;
+    }
   }
 }
 
 void SurfaceEigenvectors::Frame(Id t, Vector& origin, Vector& x, Vector& y) const
 {
-  const SurfaceMesh& mesh = this->Mesh();
-  const auto p = mesh.Triangle(t);
-  origin = mesh.Point(p[0]);
-  x = Sub(mesh.Point(p[1]), origin);
-  const double length = std::sqrt(Dot(x, x));
-  for (double& c : x)
-  {
-    c /= length;
-  }
-  const Vector n = mesh.TriangleNormal(t);
-  y = { n[1] * x[2] - n[2] * x[1], n[2] * x[0] - n[0] * x[2], n[0] * x[1] - n[1] * x[0] };
+  const double* a = &this->Axes[9 * t];
+  origin = { a[0], a[1], a[2] };
+  x = { a[3], a[4], a[5] };
+  y = { a[6], a[7], a[8] };
 }
 
 std::complex<double> SurfaceEigenvectors::Deviator(const SurfaceLocation& at) const
 {
   const double* c = &this->Corners[3 * at.triangle];
   const double l2 = at.y / c[2], l1 = (at.x - c[1] * l2) / c[0], l0 = 1.0 - l1 - l2;
-  std::complex<double> w[3];
-  this->Transport.CornerValues(this->Field.u.data(), this->Field.v.data(), at.triangle, w);
-  // From corner 0's frame to the triangle's plane: edge 01 is at polar angle Turn there.
-  return (l0 * w[0] + l1 * w[1] + l2 * w[2]) * std::polar(1.0, -2.0 * this->Turn[at.triangle]);
+  const std::complex<double>* w = &this->Values[3 * at.triangle];
+  return l0 * w[0] + l1 * w[1] + l2 * w[2];
 }
 
 bool SurfaceEigenvectors::Direction(const SurfaceLocation& at, EigenFamily family,
@@ -164,10 +117,15 @@ bool SurfaceEigenvectors::Direction(const SurfaceLocation& at, EigenFamily famil
   {
     return false;
   }
-  const double angle =
-    0.5 * std::arg(w) + (family == EigenFamily::Minor ? 0.5 * detail::SurfacePi : 0.0);
-  direction[0] = std::cos(angle);
-  direction[1] = std::sin(angle);
+  // The half angle of w without trigonometry: (|w| + a, b) and (b, |w| - a) both point along
+  // 0.5 arg(w) (up to sign); take the one that does not cancel.
+  const double a = w.real(), b = w.imag(), r = std::abs(w);
+  double hx = a >= 0.0 ? r + a : b, hy = a >= 0.0 ? b : r - a;
+  const double hl = std::sqrt(hx * hx + hy * hy);
+  hx /= hl;
+  hy /= hl;
+  direction[0] = family == EigenFamily::Minor ? -hy : hx;
+  direction[1] = family == EigenFamily::Minor ? hx : hy;
   if (direction[0] * reference[0] + direction[1] * reference[1] < 0.0)
   {
     direction[0] = -direction[0];
@@ -245,7 +203,7 @@ double SurfaceEigenvectors::Walk(
   }
   // Across the shared edge: the same fraction along it, the same angle to it.
   const double ex = P[(exit + 1) % 3][0] - P[exit][0], ey = P[(exit + 1) % 3][1] - P[exit][1];
-  const double len = std::hypot(ex, ey);
+  const double len = std::sqrt(ex * ex + ey * ey);
   const double lambda =
     std::clamp(((at.x - P[exit][0]) * ex + (at.y - P[exit][1]) * ey) / (len * len), 0.0, 1.0);
   const double along = (d[0] * ex + d[1] * ey) / len, across = (ex * d[1] - ey * d[0]) / len;
@@ -255,7 +213,7 @@ double SurfaceEigenvectors::Walk(
   const double* q0 = Q[k];
   const double* q1 = Q[(k + 1) % 3];
   const double fx = q0[0] - q1[0], fy = q0[1] - q1[1]; // n's edge, reversed: t's edge direction
-  const double flen = std::hypot(fx, fy);
+  const double flen = std::sqrt(fx * fx + fy * fy);
   const double ux = fx / flen, uy = fy / flen;
   at = { n, q1[0] + lambda * fx, q1[1] + lambda * fy };
   d[0] = along * ux - across * uy;
@@ -340,6 +298,7 @@ SurfaceTrace TraceSurfaceHyperstreamline(const SurfaceEigenvectors& field, Surfa
     return trace;
   }
   int stalled = 0;
+  Vector last = start;
   for (int step = 0;; ++step)
   {
     if (step >= options.maximumSteps)
@@ -361,7 +320,7 @@ SurfaceTrace TraceSurfaceHyperstreamline(const SurfaceEigenvectors& field, Surfa
       trace.end = Termination::VanishingField;
       return trace;
     }
-    const Vector from = field.Point(at);
+    const Vector from = last;
     const double gone = field.Walk(at, next, std::max(length, 1e-6 * h), boundary);
     dir[0] = next[0];
     dir[1] = next[1];
@@ -372,6 +331,7 @@ SurfaceTrace TraceSurfaceHyperstreamline(const SurfaceEigenvectors& field, Surfa
       return trace;
     }
     const Vector q = field.Point(at);
+    last = q;
     if (tooClose && tooClose(q))
     {
       trace.end = Termination::TooClose;
@@ -391,8 +351,10 @@ SurfaceTrace TraceSurfaceHyperstreamline(const SurfaceEigenvectors& field, Surfa
       trace.end = Termination::Boundary;
       return trace;
     }
-    const std::size_t s = stops.FirstNear(
-      q, stopRadius, trace.length < 2.0 * stopRadius ? seedStop : SurfaceStops::None);
+    const std::size_t s = stops.Points().empty()
+      ? SurfaceStops::None
+      : stops.FirstNear(
+          q, stopRadius, trace.length < 2.0 * stopRadius ? seedStop : SurfaceStops::None);
     if (s != SurfaceStops::None)
     {
       const Vector& stop = stops.Points()[s];
@@ -549,7 +511,8 @@ std::vector<SurfaceTrace> EvenlySpacedSurfaceHyperstreamlines(const SurfaceEigen
   }
   test = std::min(test, separation);
   const SurfaceMesh& mesh = field.Mesh();
-  GrowingHash accepted(separation);
+  // Cells of twice the test distance: a test visits at most eight of them.
+  detail::PointHash accepted(2.0 * test);
   const std::function<bool(const Vector&)> tooClose = [&](const Vector& q)
   { return accepted.Near(q, test); };
   // A whole line through a seed: the backward half reversed, then the forward half.
@@ -585,11 +548,27 @@ std::vector<SurfaceTrace> EvenlySpacedSurfaceHyperstreamlines(const SurfaceEigen
     line.end = forward.end;
     return line;
   };
+  // An accepted line goes into the hash as samples at most a third of the test distance apart
+  // along it (its ends included), not at every step: a point within `test` of the line is then
+  // within sqrt(1 + 1/64) test < 1.008 test of a sample, and the tests visit a few times fewer
+  // points.
+  const double sampling = test / 4.0;
   auto accept = [&](SurfaceTrace&& line)
   {
-    for (std::size_t k = 0; k < line.triangles.size(); ++k)
+    const std::size_t n = line.triangles.size();
+    Vector last = { line.xyz[0], line.xyz[1], line.xyz[2] };
+    accepted.Add(last);
+    for (std::size_t k = 1; k < n; ++k)
     {
-      accepted.Add({ line.xyz[3 * k], line.xyz[3 * k + 1], line.xyz[3 * k + 2] });
+      const Vector q = { line.xyz[3 * k], line.xyz[3 * k + 1], line.xyz[3 * k + 2] };
+      const Vector next = k + 1 < n ? Vector{ line.xyz[3 * k + 3], line.xyz[3 * k + 4],
+                                        line.xyz[3 * k + 5] }
+                                    : q;
+      if (k + 1 == n || Distance(next, last) > sampling)
+      {
+        accepted.Add(q);
+        last = q;
+      }
     }
     lines.push_back(std::move(line));
   };

@@ -33,7 +33,8 @@ struct SurfaceLocation
 class SurfaceEigenvectors
 {
 public:
-  /// The transport, mesh and field must outlive this object.
+  /// The transport, mesh and field must outlive this object. The field's corner values are
+  /// carried into each triangle's plane here, once: a field changed later is not seen.
   SurfaceEigenvectors(const SurfaceTransport& transport, const SurfaceField& field);
 
   const SurfaceMesh& Mesh() const { return this->Transport.Mesh(); }
@@ -71,6 +72,10 @@ private:
   const SurfaceField& Field;
   std::vector<double> Corners; ///< per triangle: corners 1 and 2 in its plane (x1, x2, y2)
   std::vector<double> Turn;    ///< per triangle: the polar angle of its edge 01 at corner 0
+  std::vector<double> Axes;    ///< per triangle: corner 0 and its plane's unit x and y in 3D
+  /// Per triangle: its corners' deviators carried into its plane, so a trace step reads three
+  /// numbers instead of transporting them again.
+  std::vector<std::complex<double>> Values;
 };
 
 struct SurfaceTrace
@@ -131,7 +136,10 @@ std::vector<SurfaceSeparatrix> TraceSurfaceSeparatrices(const SurfaceEigenvector
 /// about `separation` apart (3D distance), seeded at the triangles' centroids in order and then
 /// `separation` away on either side of accepted lines; a line stops where it comes closer than
 /// `test` to another one, and lines shorter than the separation are dropped. 0 < test <=
-/// separation.
+/// separation. Accepted lines are tested through samples at most test / 4 apart along them, so a
+/// line may come up to 0.8% closer than `test` to another between two samples. The cost is
+/// linear in the points traced (a hash of cells twice the test distance; docs/internals).
+
 std::vector<SurfaceTrace> EvenlySpacedSurfaceHyperstreamlines(const SurfaceEigenvectors& field,
   double separation, double test, const TraceOptions& options, const SurfaceStops& stops = {});
 
