@@ -30,6 +30,7 @@ add_executable(tfd
   DemoCommand.cxx
   EditCommand.cxx
   FieldCommand.cxx
+  HatchCommand.cxx
   PaintCommand.cxx
   RenderCommand.cxx
   StrokeDesign.cxx

@@ -13,6 +13,7 @@ int Demo(const std::vector<std::string>& args);
 int Edit(const std::vector<std::string>& args);
 int EdgeField(const std::vector<std::string>& args);
 int Field(const std::vector<std::string>& args);
+int Hatch(const std::vector<std::string>& args);
 int Paint(const std::vector<std::string>& args);
 int Render(const std::vector<std::string>& args);
 int Strokes(const std::vector<std::string>& args);

@@ -28,6 +28,7 @@ const Command Commands[] = {
   { "strokes", tfdcli::Strokes, "design a field from strokes over an image (line singularities)" },
   { "edge-field", tfdcli::EdgeField, "the edge field of an image (paper 1's TIEF or VIEF)" },
   { "curvature", tfdcli::Curvature, "the curvature tensor of a triangle surface, as a field" },
+  { "hatch", tfdcli::Hatch, "a pen-and-ink sketch of a surface: hatching along its curvature" },
   { "paint", tfdcli::Paint, "a painting of an image with brush strokes along a field" },
 };
 

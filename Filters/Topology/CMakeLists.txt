@@ -1,5 +1,6 @@
 set(classes
   tfdDegeneratePoints
+  tfdHatching
   tfdHyperstreamlines
   tfdSeparatrices
   tfdTopologyAlgorithm)

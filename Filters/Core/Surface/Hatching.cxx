@@ -290,7 +290,8 @@ HatchingDrawing DrawHatching(
       const Vector pa = mesh.Point(a), pb = mesh.Point(b);
       double sx, sy, z;
       c.Project({ 0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1]), 0.5 * (pa[2] + pb[2]) }, sx, sy, z);
-      if (!Visible(depth, c, sx, sy, z, tol))
+      // More slack than for the hatches: the depth buffer changes fastest at a contour.
+      if (!Visible(depth, c, sx, sy, z, 3.0 * tol))
       {
         continue;
       }
