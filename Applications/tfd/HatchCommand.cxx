@@ -15,6 +15,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
@@ -145,7 +146,8 @@ int Hatch(const std::vector<std::string>& args)
   if (cl.Has("--field"))
   {
     fieldName = cl.Value("--field");
-    vtkPolyData* field = vtkPolyData::SafeDownCast(ReadField(fieldName));
+    const vtkSmartPointer<vtkDataSet> read = ReadField(fieldName);
+    vtkPolyData* field = vtkPolyData::SafeDownCast(read);
     if (!field)
     {
       throw tfd::Error("field " + fieldName + ": not a surface field (.vtp) for mesh " + path);

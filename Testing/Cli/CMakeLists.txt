@@ -415,3 +415,34 @@ tfd_cli_test(curvature_zero_area 1 "triangle 0 \\(vertices 0, 1, 2\\) has zero a
   ARGS curvature "${data}/Meshes/zero_area.off" -o "${out}/bad_c5.vtp" NO_FILES "${out}/bad_c5.vtp")
 tfd_cli_test(curvature_empty 1 "cannot read mesh .*empty.vtp"
   ARGS curvature "${data}/Meshes/empty.vtp" -o "${out}/bad_c6.vtp" NO_FILES "${out}/bad_c6.vtp")
+
+# tfd hatch: a designed field on the demo's sphere (SVG), the bunny's curvature (PNG), no display
+# needed; and its errors.
+tfd_cli_test(hatch_help 0 "--field F.vtp.*--view AZ EL.*--spacing S" ARGS hatch --help)
+tfd_cli_test(hatch_sphere_field 0 "field +.*field.vtp.*lines +[1-9][0-9]* major, [1-9][0-9]* minor"
+  NO_DISPLAY ARGS hatch "${out}/surface_demo/sphere.off" --field "${out}/surface_demo/field.vtp"
+    -o "${out}/hatch_sphere.vtp" --picture "${out}/hatch_sphere.svg" --view 30 20 --spacing 0.02
+  FILES "${out}/hatch_sphere.vtp|${out}/hatch_sphere.svg")
+tfd_cli_test(hatch_other_mesh 1 "field .*field.vtp is on another mesh: 10242 points"
+  ARGS hatch "${data}/Meshes/disk.vtp" --field "${out}/surface_demo/field.vtp"
+    -o "${out}/bad_h1.vtp" NO_FILES "${out}/bad_h1.vtp")
+set_tests_properties(cli.hatch_sphere_field cli.hatch_other_mesh
+  PROPERTIES FIXTURES_REQUIRED surface_demo)
+if (EXISTS "${tfd_cgal_data}")
+  tfd_cli_test(hatch_bunny 0 "37706 vertices, 75408 triangles.*curvature tensor.*lines +[1-9][0-9]* major"
+    NO_DISPLAY ARGS hatch "${tfd_test_meshes}/data/meshes/bunny00.off" -o "${out}/hatch_bunny.vtp"
+      --picture "${out}/hatch_bunny.png" --width 500
+    FILES "${out}/hatch_bunny.vtp|${out}/hatch_bunny.png")
+endif ()
+tfd_cli_test(hatch_spacing_zero 2 "--spacing: expected a positive fraction"
+  ARGS hatch "${data}/Meshes/flipped.off" -o "${out}/bad_h2.vtp" --spacing 0
+  NO_FILES "${out}/bad_h2.vtp")
+tfd_cli_test(hatch_spacing_nan 2 "--spacing: expected a finite number, got 'nan'"
+  ARGS hatch "${data}/Meshes/flipped.off" -o "${out}/bad_h3.vtp" --spacing nan
+  NO_FILES "${out}/bad_h3.vtp")
+tfd_cli_test(hatch_nonmanifold 1 "edge \\(0, 1\\) is shared by 3 triangles"
+  ARGS hatch "${data}/Meshes/nonmanifold_edge.off" -o "${out}/bad_h4.vtp"
+  NO_FILES "${out}/bad_h4.vtp")
+tfd_cli_test(hatch_picture_type 2 "--picture: expected a .png or .svg name"
+  ARGS hatch "${data}/Meshes/flipped.off" -o "${out}/bad_h5.vtp" --picture "${out}/bad_h5.jpg"
+  NO_FILES "${out}/bad_h5.vtp|${out}/bad_h5.jpg")
