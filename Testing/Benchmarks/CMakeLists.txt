@@ -102,3 +102,20 @@ target_link_libraries(tfdBenchPainterly PRIVATE TFD::Core benchmark::benchmark $
 if (tfd_coffee AND EXISTS "${tfd_coffee}")
   target_compile_definitions(tfdBenchPainterly PRIVATE "TFD_PHOTO=\"${tfd_coffee}\"")
 endif ()
+
+# Tracing on a surface against vtkStreamTracer's surface streamlines, and hatching, on CGAL's
+# bunny (extracted here from Debian's libcgal-demo data set, never committed).
+if (EXISTS "${tfd_cgal_data}")
+  set(tfd_bench_meshes "${CMAKE_CURRENT_BINARY_DIR}/meshes")
+  if (NOT EXISTS "${tfd_bench_meshes}/data/meshes/bunny00.off")
+    file(ARCHIVE_EXTRACT INPUT "${tfd_cgal_data}" DESTINATION "${tfd_bench_meshes}"
+      PATTERNS data/meshes/bunny00.off)
+  endif ()
+  add_executable(tfdBenchSurfaceTracing BenchSurfaceTracing.cxx RatioReporter.cxx)
+  target_include_directories(tfdBenchSurfaceTracing SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(tfdBenchSurfaceTracing PRIVATE
+    TFD::Core benchmark::benchmark ${OpenCV_LIBS}
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersFlowPaths)
+  target_compile_definitions(tfdBenchSurfaceTracing PRIVATE
+    "TFD_BUNNY=\"${tfd_bench_meshes}/data/meshes/bunny00.off\"")
+endif ()

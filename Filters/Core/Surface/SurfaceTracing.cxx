@@ -41,11 +41,20 @@ double SegmentDistance(const Vector& a, const Vector& b, const Vector& c)
 }
 
 // 3D cells of points: the key of the cell holding q.
-unsigned long long CellKey3(const Vector& q, double cell, int dx = 0, int dy = 0, int dz = 0)
+unsigned long long CellKey3(long long i, long long j, long long k)
 {
-  const auto c = [&](double v, int d)
-  { return static_cast<unsigned long long>(static_cast<long long>(std::floor(v / cell)) + d); };
-  return c(q[0], dx) * 73856093ULL ^ c(q[1], dy) * 19349663ULL ^ c(q[2], dz) * 83492791ULL;
+  return static_cast<unsigned long long>(i) * 73856093ULL ^
+    static_cast<unsigned long long>(j) * 19349663ULL ^ static_cast<unsigned long long>(k) * 83492791ULL;
+}
+unsigned long long CellKey3(const Vector& q, double cell)
+{
+  return CellKey3(static_cast<long long>(std::floor(q[0] / cell)),
+    static_cast<long long>(std::floor(q[1] / cell)), static_cast<long long>(std::floor(q[2] / cell)));
+}
+// The bit of a cell key in SurfaceStops::Occupied (65536 bits).
+std::size_t OccupiedBit(unsigned long long key)
+{
+  return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> 48);
 }
 
 } // namespace
@@ -241,9 +250,12 @@ SurfaceStops::SurfaceStops(std::vector<Vector> points, std::vector<Id> triangles
   , Triangles_(std::move(triangles))
   , Cell(cell > 0.0 ? cell : 1.0)
 {
+  this->Occupied.assign(1024, 0ULL);
   for (std::size_t k = 0; k < this->Points_.size(); ++k)
   {
-    this->Cells.push_back({ CellKey3(this->Points_[k], this->Cell), k });
+    const unsigned long long key = CellKey3(this->Points_[k], this->Cell);
+    this->Cells.push_back({ key, k });
+    this->Occupied[OccupiedBit(key) / 64] |= 1ULL << (OccupiedBit(key) % 64);
   }
   std::sort(this->Cells.begin(), this->Cells.end());
 }
@@ -251,13 +263,29 @@ SurfaceStops::SurfaceStops(std::vector<Vector> points, std::vector<Id> triangles
 std::size_t SurfaceStops::FirstNear(const Vector& q, double radius, std::size_t skip) const
 {
   std::size_t best = None;
-  for (int dz = -1; dz <= 1; ++dz)
+  if (this->Cells.empty())
   {
-    for (int dy = -1; dy <= 1; ++dy)
+    return best;
+  }
+  // Only the cells the ball touches: two per axis most often, three at most (radius <= cell).
+  long long lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    lo[a] = static_cast<long long>(std::floor((q[a] - radius) / this->Cell));
+    hi[a] = static_cast<long long>(std::floor((q[a] + radius) / this->Cell));
+  }
+  for (long long k = lo[2]; k <= hi[2]; ++k)
+  {
+    for (long long j = lo[1]; j <= hi[1]; ++j)
     {
-      for (int dx = -1; dx <= 1; ++dx)
+      for (long long i = lo[0]; i <= hi[0]; ++i)
       {
-        const unsigned long long key = CellKey3(q, this->Cell, dx, dy, dz);
+        const unsigned long long key = CellKey3(i, j, k);
+        const std::size_t bit = OccupiedBit(key);
+        if (!(this->Occupied[bit / 64] >> (bit % 64) & 1ULL))
+        {
+          continue;
+        }
         auto it = std::lower_bound(
           this->Cells.begin(), this->Cells.end(), std::make_pair(key, std::size_t(0)));
         for (; it != this->Cells.end() && it->first == key; ++it)

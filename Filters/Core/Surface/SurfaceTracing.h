@@ -103,6 +103,9 @@ private:
   std::vector<SurfaceMesh::Vector> Points_;
   std::vector<SurfaceMesh::Id> Triangles_;
   std::vector<std::pair<unsigned long long, std::size_t>> Cells; ///< sorted (cell key, point)
+  /// One bit per hashed cell key that has points: most cells a trace asks about have none, and
+  /// a bit says so without a search.
+  std::vector<unsigned long long> Occupied;
   double Cell = 1.0;
 };
 
