@@ -261,6 +261,12 @@ HatchingDrawing DrawHatching(
         }
         // Heavier with the darkness: from 0.3 of the width at the threshold to all of it.
         const double weight = std::min(1.0, (dark - threshold) / std::max(1e-6, 0.6 * (1.0 - threshold)));
+        const std::size_t m = piece.width.size();
+        if (m >= 2 && std::hypot(sx - piece.xy[2 * m - 2], sy - piece.xy[2 * m - 1]) < 0.3 &&
+          k + 1 < line.triangles.size())
+        {
+          continue; // steps cut short at triangle edges: under a third of a pixel apart
+        }
         piece.xy.insert(piece.xy.end(), { sx, sy });
         piece.width.push_back(view.lineWidth * (0.3 + 0.7 * weight));
       }
