@@ -98,6 +98,7 @@ add_executable(tfdFilterTests
   Painterly/TestPainterlyFilter.cxx
   Rendering/TestIBFVImage.cxx
   Surface/TestSurfaceFilters.cxx
+  Surface/TestHatchingFilter.cxx
   Topology/TestTopologyFilters.cxx)
 target_include_directories(tfdFilterTests PRIVATE Core Surface)
 target_compile_definitions(tfdFilterTests PRIVATE "TFD_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
