@@ -24,6 +24,7 @@ add_executable(tfdCoreTests
   Core/TestStrokeFields.cxx
   Core/TestStrokeSegmentation.cxx
   Core/TestStrokesFile.cxx
+  Core/TestSurfaceIBFV.cxx
   Core/TestTopologicalEditing.cxx)
 target_include_directories(tfdCoreTests PRIVATE Core)
 target_link_libraries(tfdCoreTests PRIVATE

@@ -90,8 +90,8 @@ tfd_core_subject(Editing
   PRIVATE_LINK nlohmann_json::nlohmann_json)
 
 tfd_core_subject(IBFV
-  SOURCES IBFV/IBFV.cxx
-  HEADERS IBFV.h
+  SOURCES IBFV/IBFV.cxx IBFV/SurfaceIBFV.cxx
+  HEADERS IBFV.h SurfaceIBFV.h
   PUBLIC_LINK tfdCoreCommon)
 
 tfd_core_subject(Strokes
