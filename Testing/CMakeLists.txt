@@ -117,8 +117,9 @@ gtest_discover_tests(tfdFilterTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "filt
 # mapper skips them: the program then exits with 125, which ctest reports as skipped).
 # Regression images compare with Testing/Data/Baselines; failures leave theirs in Temporary.
 add_executable(tfdRenderTests
-  Rendering/RenderTestMain.cxx Rendering/TestIBFVMapper.cxx Rendering/TestIBFVRegression.cxx)
-target_include_directories(tfdRenderTests PRIVATE Core)
+  Rendering/RenderTestMain.cxx Rendering/TestIBFVMapper.cxx Rendering/TestIBFVRegression.cxx
+  Rendering/TestSurfaceIBFVMapper.cxx)
+target_include_directories(tfdRenderTests PRIVATE Core "${PROJECT_SOURCE_DIR}/Rendering/IBFV")
 target_compile_definitions(tfdRenderTests PRIVATE
   "TFD_BASELINE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/Data/Baselines\""
   "TFD_TEMPORARY_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/Temporary\"")

@@ -7,6 +7,11 @@ set(shader_files
   glsl/tfdIBFVAdvectFS.glsl
   glsl/tfdIBFVProxyFS.glsl
   glsl/tfdIBFVProxyVS.glsl
+  glsl/tfdIBFVSurfaceAdvectFS.glsl
+  glsl/tfdIBFVSurfaceDirectionsFS.glsl
+  glsl/tfdIBFVSurfaceDirectionsVS.glsl
+  glsl/tfdIBFVSurfaceScreenFragmentDec.glsl
+  glsl/tfdIBFVSurfaceScreenFragmentImpl.glsl
   glsl/tfdIBFVSurfaceFragmentDec.glsl
   glsl/tfdIBFVSurfaceFragmentImpl.glsl
   glsl/tfdIBFVSurfaceVertexDec.glsl
@@ -24,6 +29,6 @@ endforeach ()
 
 vtk_module_add_module(TFD::RenderingIBFV
   CLASSES ${classes}
-  SOURCES ${shader_sources}
-  PRIVATE_HEADERS tfdIBFVParameters.h ${shader_headers})
+  SOURCES ${shader_sources} tfdIBFVSurfacePass.cxx
+  PRIVATE_HEADERS tfdIBFVParameters.h tfdIBFVSurfacePass.h ${shader_headers})
 vtk_module_link(TFD::RenderingIBFV PUBLIC TFD::CoreIBFV)

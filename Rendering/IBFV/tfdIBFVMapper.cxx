@@ -1,6 +1,8 @@
 #include "tfdIBFVMapper.h"
 
 #include "tfdIBFVParameters.h"
+#include "tfdIBFVSurfacePass.h"
+#include "tfdSurfaceFieldIO.h"
 #include "tfdTensorFieldInput.h"
 
 #include "Error.h"
@@ -72,6 +74,8 @@ struct tfdIBFVMapper::Internals
   vtkOpenGLRenderWindow* window = nullptr;
   std::unique_ptr<tfd::TensorFieldInput> field;
   std::vector<std::uint8_t> inside;
+  // A surface input (not planar) is drawn by this pass instead (IBFV in screen space).
+  std::unique_ptr<tfdIBFVSurfacePass> surface;
 
   void Release(vtkWindow* w)
   {
@@ -209,6 +213,10 @@ tfdIBFVMapper::~tfdIBFVMapper() = default;
 
 long long tfdIBFVMapper::GetFrame() const
 {
+  if (this->GL->surface)
+  {
+    return this->GL->surface->Frame();
+  }
   return this->GL->frame;
 }
 
@@ -403,6 +411,12 @@ void tfdIBFVMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   {
     this->GetInputAlgorithm()->Update();
   }
+  if (this->GetInput() && tfd::IsSurface(this->GetInput()))
+  {
+    this->RenderSurface(ren, act);
+    return;
+  }
+  this->GL->surface.reset();
   if (!this->GetInput() || !this->PrepareTextures(ren))
   {
     return;
@@ -412,6 +426,30 @@ void tfdIBFVMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   {
     this->Superclass::RenderPiece(ren, act);
   }
+}
+
+void tfdIBFVMapper::RenderSurface(vtkRenderer* ren, vtkActor* act)
+{
+  Internals& gl = *this->GL;
+  if (gl.ready)
+  {
+    gl.Release(ren->GetRenderWindow()); // from planar to surface input
+  }
+  if (!gl.surface)
+  {
+    gl.surface.reset(new tfdIBFVSurfacePass);
+  }
+  std::string why = tfd::CheckIBFVSize(this->Size);
+  vtkPolyData* input = this->GetInput();
+  if (why.empty() &&
+    !gl.surface->Prepare(ren, act, input, this->GetInputArrayToProcess(0, input),
+      tfd::IBFVParametersOf(*this), this->Animate, why))
+  {
+    vtkErrorMacro(<< why);
+    return;
+  }
+  gl.drewProxy = false;
+  this->Superclass::RenderPiece(ren, act);
 }
 
 bool tfdIBFVMapper::GetDrewProxy() const
@@ -614,6 +652,13 @@ void tfdIBFVMapper::ReplaceShaderValues(
   // Each tag is kept at the head of its replacement for the superclass to fill in.
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  if (this->GL->surface)
+  {
+    tfdIBFVSurfacePass::ReplaceShaderValues(fs);
+    shaders[vtkShader::Fragment]->SetSource(fs);
+    this->Superclass::ReplaceShaderValues(shaders, ren, act);
+    return;
+  }
   vtkShaderProgram::Substitute(vs, "//VTK::PositionVC::Dec", tfdIBFVSurfaceVertexDec);
   vtkShaderProgram::Substitute(vs, "//VTK::PositionVC::Impl", tfdIBFVSurfaceVertexImpl);
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", tfdIBFVSurfaceFragmentDec);
@@ -629,6 +674,11 @@ void tfdIBFVMapper::SetMapperShaderParameters(
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
   Internals& gl = *this->GL;
   vtkShaderProgram* program = cellBO.Program;
+  if (gl.surface)
+  {
+    gl.surface->SetShaderParameters(program);
+    return;
+  }
   if (!gl.ready || !program)
   {
     return;
@@ -649,6 +699,10 @@ void tfdIBFVMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act)
   {
     gl.picture->Deactivate();
   }
+  if (gl.surface)
+  {
+    gl.surface->Finish();
+  }
   this->Superclass::RenderPieceFinish(ren, act);
 }
 
@@ -656,6 +710,10 @@ void tfdIBFVMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->GL->Release(window);
   this->GL->frame = -1;
+  if (this->GL->surface)
+  {
+    this->GL->surface->Release(window);
+  }
   this->Superclass::ReleaseGraphicsResources(window);
 }
 

@@ -25,7 +25,10 @@
  * panning show the same picture; the texture's resolution is Size, not the window's.
  *
  * Input: a planar vtkPolyData of triangles with point tensors (the active ones by default; 9 or
- * 6 components). For a vtkImageData field, pass it through vtkDataSetSurfaceFilter and
+ * 6 components). A surface in 3D (tangent tensors, docs/arrays.md) is drawn in screen space
+ * instead, per frame, as paper 1 does after van Wijk's IBFVS (Filters/Core/IBFV/SurfaceIBFV.h):
+ * the projected eigenvector field advects the images over the renderer's viewport, and the
+ * surface, shaded as usual, is multiplied by their picture; Size does not apply there. For a vtkImageData field, pass it through vtkDataSetSurfaceFilter and
  * vtkTriangleFilter. A field without tensors, bad tensors or parameters are errors and nothing is
  * drawn. IsSupported says whether a render window can run the mapper (floating point colour
  * attachments to framebuffer objects).
@@ -154,6 +157,8 @@ private:
   vtkUnsignedCharArray* ProxyColours(vtkActor* act, bool& possible);
   bool BakeColours(vtkUnsignedCharArray* colours);
   bool DrawProxy(vtkRenderer* ren, vtkActor* act);
+  // A surface input (points not all in one plane): IBFV in screen space (tfdIBFVSurfacePass).
+  void RenderSurface(vtkRenderer* ren, vtkActor* act);
 };
 
 #endif
