@@ -52,6 +52,8 @@ struct PictureOptions
   /// Or draw the IBFV texture on the GPU (tfdIBFVMapper) with these options.
   bool gpuTexture = false;
   TextureOptions gpu;
+  /// Surfaces: the camera turned from the default view by this azimuth and elevation (degrees).
+  double viewAzimuth = 0.0, viewElevation = 0.0;
 };
 
 /// The picture's size in pixels for field: options.width by options.height, or by the field's
@@ -75,7 +77,8 @@ void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std:
   const PictureOptions& options);
 
 /// Renders a surface field (a vtkPolyData in 3D with the contract's Anisotropy) shaded and
-/// washed by its anisotropy, with field lines (hyperstreamlines, may be null) drawn on it, the
+/// washed by its anisotropy, with field lines (hyperstreamlines, may be null) drawn on it or,
+/// with options.gpuTexture, the IBFV texture in screen space (tfdIBFVMapper), the
 /// topology overlays of options as spheres and lines, seen from the front-right-above of its
 /// bounding box, to png, atomically. Throws tfd::Error as RenderFieldPicture does.
 void RenderSurfacePicture(vtkPolyData* field, vtkPolyData* fieldLines, const std::string& png,

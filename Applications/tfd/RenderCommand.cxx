@@ -16,6 +16,7 @@
 #include "vtkImageData.h"
 #include "vtkPolyData.h"
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -34,7 +35,7 @@ int Render(const std::vector<std::string>& args)
 {
   CommandLine cl("render",
     "tfd render (DESIGN.json | FIELD.vti | FIELD.vtp) -o OUT.png [--size W H] [--cpu] "
-    "[--frames N]",
+    "[--frames N] [--view AZ EL]",
     "Pictures a tensor field with image-based flow visualization (docs/ibfv.md): noise advected\n"
     "along the major eigenvector field, coloured by the anisotropy, with the degenerate points\n"
     "(yellow wedges, blue trisectors, ...), the separatrices and, for a design file, its\n"
@@ -55,6 +56,9 @@ int Render(const std::vector<std::string>& args)
   cl.Option("", "--seed", 1, "S", "noise seed, 0 to 2^31 - 1 (default 1)");
   cl.Option("", "--grey", 0, "", "leave out the anisotropy colours");
   cl.Option("", "--no-overlays", 0, "", "the texture alone: no topology or element markers");
+  cl.Option("", "--view", 2, "AZ EL",
+    "surfaces: turn the camera from the default view by azimuth AZ and elevation EL, degrees "
+    "in [-360, 360] and [-89, 89] (default 0 0)");
   if (!cl.Parse(args))
   {
     return 0;
@@ -101,10 +105,25 @@ int Render(const std::vector<std::string>& args)
   std::cout << "tfd render " << input << "\n";
   if (tfd::IsSurface(field))
   {
-    // A surface field: shaded, with its evenly spaced lines and its topology (IBFV on surfaces
-    // is still to come).
+    // A surface field: its IBFV texture in screen space (tfdIBFVMapper) over the shaded mesh,
+    // with its topology.
+    if (cpu)
+    {
+      throw tfd::Error("--cpu draws planar fields only; a surface's IBFV is drawn on the GPU");
+    }
     auto* surface = vtkPolyData::SafeDownCast(field);
-    const vtkSmartPointer<vtkPolyData> lines = FieldLines(surface, texture.minorField);
+    if (cl.Has("--view"))
+    {
+      picture.viewAzimuth = cl.DoubleValue("--view", 0);
+      picture.viewElevation = cl.DoubleValue("--view", 1);
+      if (!(std::abs(picture.viewAzimuth) <= 360.0 && std::abs(picture.viewElevation) <= 89.0))
+      {
+        throw UsageError{ "--view: the azimuth must be in [-360, 360] and the elevation in "
+                          "[-89, 89] degrees" };
+      }
+    }
+    picture.gpuTexture = true;
+    picture.gpu = texture;
     FieldTopology topology;
     if (overlays)
     {
@@ -113,13 +132,13 @@ int Render(const std::vector<std::string>& args)
       picture.separatrices = topology.separatrices;
     }
     picture.title = design ? design->name : std::string();
-    RenderSurfacePicture(surface, lines, output, picture);
+    RenderSurfacePicture(surface, nullptr, output, picture);
     if (overlays)
     {
       PrintTopologySummary(std::cout, topology);
     }
-    std::cout << "  lines       " << lines->GetNumberOfLines() << " evenly spaced, "
-              << (texture.minorField ? "minor" : "major") << " field\n";
+    std::cout << "  texture     GPU, screen space, frame " << texture.frames
+              << (texture.minorField ? ", minor field" : ", major field") << "\n";
     std::cout << "  wrote       " << output << "\n";
     return 0;
   }

@@ -1,6 +1,7 @@
 #include "Picture.h"
 
 #include "Error.h"
+#include "tfdIBFVMapper.h"
 #include "tfdTensorArrays.h"
 
 #include "vtkActor.h"
@@ -62,11 +63,25 @@ void RenderSurfacePicture(vtkPolyData* field, vtkPolyData* fieldLines, const std
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
 
-  vtkNew<vtkPolyDataMapper> surfaceMapper;
+  // The IBFV texture (paper 1, section V, in screen space) or the plain shaded surface.
+  vtkSmartPointer<vtkPolyDataMapper> surfaceMapper;
+  tfdIBFVMapper* ibfv = nullptr;
+  if (options.gpuTexture)
+  {
+    auto m = vtkSmartPointer<tfdIBFVMapper>::New();
+    m->SetMinorField(options.gpu.minorField);
+    m->SetSeed(options.gpu.seed);
+    ibfv = m;
+    surfaceMapper = m;
+  }
+  else
+  {
+    surfaceMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  }
   surfaceMapper->SetInputData(field);
   surfaceMapper->SetResolveCoincidentTopologyToPolygonOffset();
   surfaceMapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(2.0, 4.0);
-  if (field->GetPointData()->GetArray(tfd::arrays::Anisotropy))
+  if (field->GetPointData()->GetArray(tfd::arrays::Anisotropy) && (!ibfv || options.gpu.color))
   {
     vtkSmartPointer<vtkLookupTable> lut = AnisotropyTable(field);
     surfaceMapper->SetScalarModeToUsePointFieldData();
@@ -129,6 +144,9 @@ void RenderSurfacePicture(vtkPolyData* field, vtkPolyData* fieldLines, const std
   camera->SetPosition(c[0] + 0.9 * diagonal, c[1] + 0.7 * diagonal, c[2] + 1.8 * diagonal);
   camera->SetViewUp(0.0, 1.0, 0.0);
   camera->SetViewAngle(30.0);
+  camera->Azimuth(options.viewAzimuth);
+  camera->Elevation(options.viewElevation);
+  camera->OrthogonalizeViewUp();
   renderer->ResetCamera();
   camera->Zoom(1.25);
   renderer->ResetCameraClippingRange();
@@ -138,7 +156,19 @@ void RenderSurfacePicture(vtkPolyData* field, vtkPolyData* fieldLines, const std
   window->SetMultiSamples(8);
   window->AddRenderer(renderer);
   window->SetSize(pw, ph);
-  window->Render();
+  window->Render(); // with IBFV: the warm-up
+  if (ibfv)
+  {
+    if (ibfv->GetFrame() < 0)
+    {
+      throw tfd::Error("the IBFV texture cannot be drawn in this OpenGL context (it needs "
+                       "floating point render targets)");
+    }
+    for (int f = 0; f < options.gpu.frames; ++f)
+    {
+      window->Render();
+    }
+  }
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
