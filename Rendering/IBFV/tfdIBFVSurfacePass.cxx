@@ -26,6 +26,7 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -144,6 +145,8 @@ struct tfdIBFVSurfacePass::Internals
   vtkSmartPointer<vtkOpenGLFramebufferObject> targets[2], directionTarget;
   std::unique_ptr<vtkOpenGLQuadHelper> advect;
   tfd::IBFVView view;
+  std::array<double, 6> bounds{};
+  std::array<int, 4> box{}; // the pixels a step advects (tfd::IBFVScreenBox)
   bool haveView = false;
   int current = 0;
   long long steps = 0, frame = -1;
@@ -270,6 +273,7 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
       return false;
     }
     gl.window = window;
+    gl.bounds = tfd::IBFVBounds(gl.surface.xyz);
     gl.source.Remember(input, tensors, p, noSize);
     built = true;
   }
@@ -336,6 +340,7 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
   vtkOpenGLState::ScopedglEnableDisable depth(state, GL_DEPTH_TEST);
   vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglEnableDisable cull(state, GL_CULL_FACE);
+  vtkOpenGLState::ScopedglScissor scissorBox(state);
   state->vtkglDisable(GL_BLEND);
   state->vtkglDisable(GL_SCISSOR_TEST);
   state->vtkglDisable(GL_CULL_FACE);
@@ -387,6 +392,7 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     gl.indices->Release();
     gl.vao->Release();
     gl.view = view;
+    gl.box = tfd::IBFVScreenBox(view, gl.bounds);
     gl.haveView = true;
   }
 
@@ -395,6 +401,9 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
   state->vtkglDisable(GL_DEPTH_TEST);
   if (frames > 0)
   {
+    // Only the box around the surface is advected (the CPU path steps the same pixels).
+    state->vtkglEnable(GL_SCISSOR_TEST);
+    state->vtkglScissor(gl.box[0], gl.box[1], gl.box[2] - gl.box[0], gl.box[3] - gl.box[1]);
     vtkShaderProgram* program = gl.advect->Program;
     window->GetShaderCache()->ReadyShaderProgram(program);
     gl.directions->Activate();

@@ -82,6 +82,17 @@ if (CGAL_FOUND AND EXISTS "${tfd_cgal_data}")
     "TFD_BUNNY=\"${tfd_bench_meshes}/data/meshes/bunny00.off\"")
 endif ()
 
+# IBFV on surfaces: the mapper on CGAL's bunny against the same mesh with a static texture.
+if (EXISTS "${PROJECT_BINARY_DIR}/Testing/meshes/data/meshes/bunny00.off")
+  add_executable(tfdBenchSurfaceIBFV BenchSurfaceIBFV.cxx RatioReporter.cxx)
+  target_link_libraries(tfdBenchSurfaceIBFV PRIVATE
+    TFD::FiltersSurface TFD::RenderingIBFV benchmark::benchmark
+    VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2)
+  target_compile_definitions(tfdBenchSurfaceIBFV PRIVATE
+    "TFD_BENCH_BUNNY=\"${PROJECT_BINARY_DIR}/Testing/meshes/data/meshes/bunny00.off\"")
+  vtk_module_autoinit(TARGETS tfdBenchSurfaceIBFV MODULES VTK::RenderingCore VTK::RenderingOpenGL2)
+endif ()
+
 if (TFD_DESIGNER)
   add_executable(tfdBenchDesigner BenchDesigner.cxx RatioReporter.cxx)
   target_include_directories(tfdBenchDesigner PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Designer")

@@ -29,7 +29,11 @@ if cmake --build "$root/build" --target help | grep -q tfdBenchSurfaceDesign; th
 fi
 # The IBFV mapper renders: through Xvfb where there is no display.
 # tfd-designer's window (a 24-bit screen, Qt on xcb) likewise.
-for program in tfdBenchIBFV tfdBenchDesigner; do
+if cmake --build "$root/build" --target help | grep -q tfdBenchSurfaceIBFV; then
+  cmake --build "$root/build" -j 2 --target tfdBenchSurfaceIBFV
+fi
+for program in tfdBenchIBFV tfdBenchSurfaceIBFV tfdBenchDesigner; do
+  [ -x "$root/build/bin/$program" ] || continue
   if [ -n "${DISPLAY:-}" ]; then
     QT_QPA_PLATFORM=xcb "$root/build/bin/$program" "$@"
   else

@@ -244,6 +244,30 @@ TEST(SurfaceIBFV, SameInputSamePicture)
   }
 }
 
+TEST(SurfaceIBFV, TheStepBoxHoldsTheSurface)
+{
+  // Zoomed out, the box a step advects is a part of the picture and holds every surface pixel.
+  const tfdtest::OrthoCamera camera(20.0, 35.0, 2.5, 128);
+  tfd::IBFVSurface s = tfdtest::LatitudeSphere();
+  const std::array<int, 4> box = tfd::IBFVScreenBox(camera.View(), tfd::IBFVBounds(s.xyz));
+  EXPECT_LT((box[2] - box[0]) * (box[3] - box[1]), 128 * 128 / 2);
+  tfd::IBFVSurfaceSimulation sim(tfd::IBFVParameters(), s);
+  sim.SetView(camera.View());
+  long n = 0;
+  for (int j = 0; j < 128; ++j)
+  {
+    for (int i = 0; i < 128; ++i)
+    {
+      if (sim.TriangleAt()[static_cast<std::size_t>(j) * 128 + i] >= 0)
+      {
+        ++n;
+        EXPECT_TRUE(i >= box[0] + 2 && i < box[2] - 2 && j >= box[1] + 2 && j < box[3] - 2);
+      }
+    }
+  }
+  EXPECT_GT(n, 1000);
+}
+
 TEST(SurfaceIBFV, ProjectionFacts)
 {
   // In the image plane a unit direction keeps its length; along the view direction it has none.

@@ -145,7 +145,7 @@ std::vector<double> CpuPicture(tfd::IBFVSurfaceSimulation& sim, Scene& scene, in
 // The tolerance the docs state: on the surface, 97% of the pixels within 8 grey levels (of 255)
 // of the CPU picture, and a mean difference below 2 levels.
 void ExpectSamePicture(const std::vector<double>& gpu, const std::vector<double>& cpu,
-  const tfd::IBFVSurfaceSimulation& sim)
+  const tfd::IBFVSurfaceSimulation& sim, long atLeast = 20000)
 {
   ASSERT_EQ(gpu.size(), cpu.size());
   long n = 0, close = 0;
@@ -161,7 +161,7 @@ void ExpectSamePicture(const std::vector<double>& gpu, const std::vector<double>
     close += d <= 8.0;
     sum += d;
   }
-  ASSERT_GT(n, 20000);
+  ASSERT_GT(n, atLeast);
   EXPECT_GE(static_cast<double>(close) / n, 0.97);
   EXPECT_LT(sum / n, 2.0);
 }
@@ -229,6 +229,18 @@ TEST(SurfaceIBFVMapper, FrameBufferIsTheCpuPicture)
   }
   ASSERT_EQ(scene.mapper->GetFrame(), 6);
   ExpectSamePicture(scene.Grab(), CpuPicture(sim, scene, 0), sim);
+
+  // Zoomed out, only the box around the sphere is advected, on the GPU as on the CPU.
+  scene.Look(tfdtest::OrthoCamera(32.0, 39.0, 2.5, Size));
+  for (int k = 0; k < 3; ++k)
+  {
+    scene.window->Render();
+  }
+  const std::vector<double> cpu = CpuPicture(sim, scene, 3);
+  const tfd::IBFVView view = tfdIBFVViewOf(scene.renderer, scene.actor);
+  const std::array<int, 4> box = tfd::IBFVScreenBox(view, tfd::IBFVBounds(surface.xyz));
+  EXPECT_LT((box[2] - box[0]) * (box[3] - box[1]), Size * Size * 3 / 4);
+  ExpectSamePicture(scene.Grab(), cpu, sim, 5000);
 }
 
 TEST(SurfaceIBFVMapper, Baselines)

@@ -78,6 +78,49 @@ std::vector<float> ProjectLineField(const IBFVView& view, const double* xyz,
   return m;
 }
 
+std::array<double, 6> IBFVBounds(const std::vector<double>& xyz)
+{
+  std::array<double, 6> b = { 0.0, -1.0, 0.0, -1.0, 0.0, -1.0 };
+  for (std::size_t k = 0; k + 2 < xyz.size(); k += 3)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      b[2 * c] = k == 0 ? xyz[k + c] : std::min(b[2 * c], xyz[k + c]);
+      b[2 * c + 1] = k == 0 ? xyz[k + c] : std::max(b[2 * c + 1], xyz[k + c]);
+    }
+  }
+  return b;
+}
+
+std::array<int, 4> IBFVScreenBox(
+  const IBFVView& view, const std::array<double, 6>& bounds, int margin)
+{
+  const std::array<int, 4> all = { 0, 0, view.width, view.height };
+  double lo[2] = { 1e300, 1e300 }, hi[2] = { -1e300, -1e300 };
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double p[3] = { bounds[(corner & 1) ? 1 : 0], bounds[(corner & 2) ? 3 : 2],
+      bounds[(corner & 4) ? 5 : 4] };
+    const std::array<double, 3> w = IBFVWindowPosition(view, p);
+    if (!(w[2] > 0.0) || !std::isfinite(w[0]) || !std::isfinite(w[1]))
+    {
+      return all;
+    }
+    for (int c = 0; c < 2; ++c)
+    {
+      lo[c] = std::min(lo[c], w[c]);
+      hi[c] = std::max(hi[c], w[c]);
+    }
+  }
+  const auto clamp = [](double x, int n) {
+    return static_cast<int>(std::min(std::max(x, 0.0), static_cast<double>(n)));
+  };
+  std::array<int, 4> box = { clamp(std::floor(lo[0]) - margin, view.width),
+    clamp(std::floor(lo[1]) - margin, view.height), clamp(std::ceil(hi[0]) + margin, view.width),
+    clamp(std::ceil(hi[1]) + margin, view.height) };
+  return box;
+}
+
 std::string CheckIBFVSurface(const IBFVSurface& s)
 {
   if (s.xyz.empty() || s.xyz.size() % 3 != 0)
@@ -128,6 +171,7 @@ IBFVSurfaceSimulation::IBFVSurfaceSimulation(
   }
   this->Noise = MakeIBFVNoise(parameters.noiseResolution, parameters.numberOfPatterns,
     parameters.seed);
+  this->Bounds = IBFVBounds(this->Surface.xyz);
 }
 
 void IBFVSurfaceSimulation::SetView(const IBFVView& view)
@@ -154,6 +198,7 @@ void IBFVSurfaceSimulation::SetView(const IBFVView& view)
   const IBFVView previous = this->View;
   this->View = view;
   this->Rasterize(resized ? nullptr : &previous);
+  this->Box = IBFVScreenBox(view, this->Bounds);
   this->Carry = !resized;
   if (resized)
   {
@@ -170,8 +215,11 @@ void IBFVSurfaceSimulation::SetView(const IBFVView& view)
       for (int i = 0; i < w; ++i)
       {
         const float start = this->Noise[IBFVNoiseTexel(i, j, this->Params.noiseCellSize, r)];
-        this->Current[0][static_cast<std::size_t>(j) * w + i] = start;
-        this->Current[1][static_cast<std::size_t>(j) * w + i] = start;
+        for (int f = 0; f < 2; ++f)
+        {
+          this->Current[f][static_cast<std::size_t>(j) * w + i] = start;
+          this->Next[f][static_cast<std::size_t>(j) * w + i] = start;
+        }
       }
     }
   }
@@ -356,10 +404,11 @@ void IBFVSurfaceSimulation::Step(bool carry)
     const float top = c[w] + fx * (c[w + 1] - c[w]);
     return bottom + fy * (top - bottom);
   };
-  ParallelFor(0, h, [&](std::int64_t rowFirst, std::int64_t rowLast) {
+  const int i0 = this->Box[0], i1 = this->Box[2];
+  ParallelFor(this->Box[1], this->Box[3], [&](std::int64_t rowFirst, std::int64_t rowLast) {
     for (int j = static_cast<int>(rowFirst); j < rowLast; ++j)
     {
-      for (int i = 0; i < w; ++i)
+      for (int i = i0; i < i1; ++i)
       {
         const std::size_t p = static_cast<std::size_t>(j) * w + i;
         const IBFVStepField& d = this->Steps[p];
@@ -372,6 +421,8 @@ void IBFVSurfaceSimulation::Step(bool carry)
       }
     }
   }, 8);
+  // Outside the box nothing is written: each of the two buffers keeps what it held, as the
+  // mapper's two targets do.
   std::swap(this->Current[0], this->Next[0]);
   std::swap(this->Current[1], this->Next[1]);
 }

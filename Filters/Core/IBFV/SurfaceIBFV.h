@@ -80,6 +80,17 @@ inline void IBFVScreenVector(float a, float b, float c, float& ex, float& ey)
   ey = b < 0.0f ? -ey : ey;
 }
 
+/// The pixels a step advects: those within `margin` pixels of the window box of the points' bounding
+/// box (xmin, xmax, ymin, ymax, zmin, zmax) under view, clamped to the picture, as
+/// { first column, first row, last column + 1, last row + 1 }; the whole picture if a corner is
+/// behind the camera. Off the surface the images only blend noise, so the rest can wait: both
+/// the CPU path and the mapper step only this box.
+std::array<int, 4> IBFVScreenBox(
+  const IBFVView& view, const std::array<double, 6>& bounds, int margin = 8);
+
+/// The bounding box (xmin, xmax, ymin, ymax, zmin, zmax) of points (x, y, z interleaved).
+std::array<double, 6> IBFVBounds(const std::vector<double>& xyz);
+
 /// A surface for IBFV: points (x, y, z interleaved), triangles (three ids each) and, per point,
 /// the unit tangent eigenvector of the chosen family (zero at degenerate points).
 struct IBFVSurface
@@ -135,6 +146,8 @@ private:
   std::vector<float> FromX, FromY; // where each pixel was in the previous view (pixel index units)
   std::vector<float> Current[2], Next[2];
   std::vector<float> Noise;
+  std::array<double, 6> Bounds{};
+  std::array<int, 4> Box{}; // the pixels a step advects (IBFVScreenBox)
   long long FrameCount = 0, StepCount = 0;
 };
 
