@@ -383,11 +383,22 @@ tfd_cli_test(topology_surface_json 0 "\"type\": \"center\",[^}]*\"z\": [^}]*\"el
 tfd_cli_test(curvature_sphere 0 "k1 from 0\\.9[0-9]* to 1\\.0[0-9]*.*Euler characteristic 2"
   ARGS curvature "${out}/surface_demo/sphere.off" -o "${out}/sphere_curvature.vtp"
   FILES "${out}/sphere_curvature.vtp")
-tfd_cli_test(render_surface 0 "degenerate  14: 6 center, 8 trisector.*lines       [1-9][0-9]* evenly spaced" RENDER
+tfd_cli_test(render_surface 0 "degenerate  14: 6 center, 8 trisector.*texture     GPU, screen space" RENDER
   ARGS render "${out}/surface_demo/field.vtp" -o "${out}/surface_render.png"
   FILES "${out}/surface_render.png")
+tfd_cli_test(render_surface_view 0 "texture     GPU, screen space, frame 3, minor field" RENDER
+  ARGS render "${out}/surface_demo/field.vtp" -o "${out}/surface_view.png" --view 40 -20
+    --frames 3 --minor --size 300 240
+  FILES "${out}/surface_view.png")
+tfd_cli_test(render_surface_bad_view 2 "--view: the azimuth must be in \\[-360, 360\\]" RENDER
+  ARGS render "${out}/surface_demo/field.vtp" -o "${out}/surface_bad.png" --view 10 95
+  NO_FILES "${out}/surface_bad.png")
+tfd_cli_test(render_surface_cpu 1 "--cpu draws planar fields only" RENDER
+  ARGS render "${out}/surface_demo/field.vtp" -o "${out}/surface_cpu.png" --cpu
+  NO_FILES "${out}/surface_cpu.png")
 set_tests_properties(cli.field_surface cli.field_surface_override cli.topology_surface_json
-  cli.curvature_sphere cli.render_surface PROPERTIES FIXTURES_REQUIRED surface_demo)
+  cli.curvature_sphere cli.render_surface cli.render_surface_view cli.render_surface_bad_view
+  cli.render_surface_cpu PROPERTIES FIXTURES_REQUIRED surface_demo)
 if (EXISTS "${tfd_cgal_data}")
   tfd_cli_test(curvature_bunny 0 "37706 vertices, 75408 triangles.*index sum \\+2\\).*Euler characteristic 2"
     ARGS curvature "${tfd_test_meshes}/data/meshes/bunny00.off" -o "${out}/bunny_curvature.vtp"
