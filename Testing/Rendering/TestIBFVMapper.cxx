@@ -11,6 +11,7 @@
 #include "IBFV.h"
 #include "SampledField.h"
 #include "TextureOrientation.h"
+#include "RenderTestSupport.h"
 #include "WedgeAndTrisector.h"
 
 #include "../Design/ErrorObserver.h"
@@ -91,22 +92,7 @@ struct Scene
   }
 
   // The frame buffer as grey values in [0, 1], rows from the bottom.
-  std::vector<double> Grab()
-  {
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(this->window);
-    grab->ReadFrontBufferOff();
-    grab->ShouldRerenderOff(); // a render would advance the animation
-    grab->SetInputBufferTypeToRGB();
-    grab->Update();
-    vtkDataArray* rgb = grab->GetOutput()->GetPointData()->GetScalars();
-    std::vector<double> g(rgb->GetNumberOfTuples());
-    for (vtkIdType k = 0; k < rgb->GetNumberOfTuples(); ++k)
-    {
-      g[k] = rgb->GetComponent(k, 0) / 255.0;
-    }
-    return g;
-  }
+  std::vector<double> Grab() { return tfdtest::FrameBufferRed(this->window, 255.0); }
 };
 
 bool Supported(Scene& scene)

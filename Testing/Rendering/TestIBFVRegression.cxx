@@ -22,6 +22,8 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTesting.h"
+
+#include "RenderTestSupport.h"
 #include "vtkTriangleFilter.h"
 
 #include <gtest/gtest.h>
@@ -54,20 +56,6 @@ vtkSmartPointer<vtkLookupTable> AnisotropyColors()
   lut->SetTableRange(0.0, 2.0);
   lut->Build();
   return lut;
-}
-
-// Compares against Testing/Data/Baselines/<name>.png; a failure leaves the rendered image in the
-// build's Testing/Temporary for a look (or to become the new baseline).
-template <typename Compare>
-void ExpectBaseline(const char* name, Compare compare)
-{
-  vtkNew<vtkTesting> testing;
-  testing->AddArgument("-V");
-  testing->AddArgument((std::string(TFD_BASELINE_DIR) + "/" + name + ".png").c_str());
-  testing->AddArgument("-T");
-  testing->AddArgument(TFD_TEMPORARY_DIR);
-  std::ostringstream log;
-  EXPECT_EQ(compare(testing.Get(), log), vtkTesting::PASSED) << log.str();
 }
 
 TEST(IBFVRegression, MapperWithOverlays)
@@ -139,7 +127,7 @@ TEST(IBFVRegression, MapperWithOverlays)
   window->Render(); // frame 2
   ASSERT_EQ(mapper->GetFrame(), 2);
   EXPECT_TRUE(mapper->GetDrewProxy()); // the anisotropy's colours baked into the proxy's texture
-  ExpectBaseline("IBFVMapperOverlays", [&](vtkTesting* t, std::ostream& log) {
+  tfdtest::ExpectBaseline("IBFVMapperOverlays", [&](vtkTesting* t, std::ostream& log) {
     t->SetRenderWindow(window);
     return t->RegressionTest(10.0, log);
   });
@@ -155,7 +143,7 @@ TEST(IBFVRegression, CpuFilterColoured)
   ibfv->ColorByAnisotropyOn();
   ibfv->SetLookupTable(AnisotropyColors());
   ibfv->Update();
-  ExpectBaseline("IBFVImageColoured", [&](vtkTesting* t, std::ostream& log) {
+  tfdtest::ExpectBaseline("IBFVImageColoured", [&](vtkTesting* t, std::ostream& log) {
     return t->RegressionTest(ibfv, 10.0, log);
   });
 }

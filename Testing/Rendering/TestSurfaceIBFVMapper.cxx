@@ -6,6 +6,7 @@
 #include "tfdIBFVSurfacePass.h"
 
 #include "IBFVSphere.h"
+#include "RenderTestSupport.h"
 #include "SurfaceIBFV.h"
 #include "TextureOrientation.h"
 
@@ -22,15 +23,12 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkTesting.h"
 #include "vtkTrivialProducer.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <sstream>
 
 namespace
 {
@@ -108,22 +106,7 @@ struct Scene
     camera->SetClippingRange(2.0, 6.0);
   }
 
-  std::vector<double> Grab()
-  {
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(this->window);
-    grab->ReadFrontBufferOff();
-    grab->ShouldRerenderOff(); // a render would advance the animation
-    grab->SetInputBufferTypeToRGB();
-    grab->Update();
-    vtkDataArray* rgb = grab->GetOutput()->GetPointData()->GetScalars();
-    std::vector<double> g(rgb->GetNumberOfTuples());
-    for (vtkIdType k = 0; k < rgb->GetNumberOfTuples(); ++k)
-    {
-      g[k] = rgb->GetComponent(k, 0);
-    }
-    return g;
-  }
+  std::vector<double> Grab() { return tfdtest::FrameBufferRed(this->window, 1.0); }
 };
 
 bool Supported(Scene& scene)
@@ -164,19 +147,6 @@ void ExpectSamePicture(const std::vector<double>& gpu, const std::vector<double>
   ASSERT_GT(n, atLeast);
   EXPECT_GE(static_cast<double>(close) / n, 0.97);
   EXPECT_LT(sum / n, 2.0);
-}
-
-// Compares against Testing/Data/Baselines/<name>.png (failures leave theirs in Temporary).
-template <typename Compare>
-void ExpectBaseline(const char* name, Compare compare)
-{
-  vtkNew<vtkTesting> testing;
-  testing->AddArgument("-V");
-  testing->AddArgument((std::string(TFD_BASELINE_DIR) + "/" + name + ".png").c_str());
-  testing->AddArgument("-T");
-  testing->AddArgument(TFD_TEMPORARY_DIR);
-  std::ostringstream log;
-  EXPECT_EQ(compare(testing.Get(), log), vtkTesting::PASSED) << log.str();
 }
 
 } // namespace
@@ -258,7 +228,7 @@ TEST(SurfaceIBFVMapper, Baselines)
     GTEST_SKIP() << "this OpenGL context cannot render into floating point textures";
   }
   scene.window->Render();
-  ExpectBaseline("SurfaceIBFVMapper", [&](vtkTesting* t, std::ostream& log) {
+  tfdtest::ExpectBaseline("SurfaceIBFVMapper", [&](vtkTesting* t, std::ostream& log) {
     t->SetRenderWindow(scene.window);
     return t->RegressionTest(10.0, log);
   });
@@ -277,7 +247,7 @@ TEST(SurfaceIBFVMapper, Baselines)
   }
   vtkNew<vtkTrivialProducer> producer;
   producer->SetOutput(image);
-  ExpectBaseline("SurfaceIBFVCpu", [&](vtkTesting* t, std::ostream& log) {
+  tfdtest::ExpectBaseline("SurfaceIBFVCpu", [&](vtkTesting* t, std::ostream& log) {
     return t->RegressionTest(producer, 10.0, log);
   });
 }
