@@ -16,6 +16,7 @@ namespace tfd
 namespace
 {
 constexpr int BandRows = 16;
+constexpr int BlockColumns = 32;
 
 // The pixels a stroke can touch: its centre line's box grown by the radius and the half pixel
 // of the anti-aliased edge, clipped to the image (empty when x1 < x0 or y1 < y0).
@@ -86,81 +87,6 @@ double BristlePhase(std::size_t k)
   return static_cast<double>(z >> 11) / 9007199254740992.0; // in [0, 1)
 }
 
-// Per band: the squared distance of each pixel of the stroke's box (on the band's rows) to the
-// centre line, as the bits of the float (for non-negative floats their order as integers is the
-// order of the values, and integer comparisons let the loop below vectorize), and the side of
-// the line the pixel is on (+1 or -1).
-struct Scratch
-{
-  std::vector<std::int32_t> distance2, side;
-  std::vector<int> first, last; ///< per row, the pixels [first, last) any segment reached
-  std::vector<float> alpha, paint; ///< one row's coverage and height texture
-};
-
-// The pixels of row y within `grow` of segment ab: the row's chord of the capsule around the
-// segment, which is convex, so the union of the chords of its end disks and of its middle band
-// (between the ends along the segment, within grow across it). Returns [lo, hi] (empty when
-// lo > hi), the x of pixel centres.
-void CapsuleChord(const std::array<double, 2>& a, const std::array<double, 2>& b, double grow,
-  double y, double& lo, double& hi)
-{
-  lo = std::numeric_limits<double>::infinity();
-  hi = -lo;
-  for (const auto* p : { &a, &b })
-  {
-    const double dy = y - (*p)[1];
-    if (dy * dy <= grow * grow)
-    {
-      const double half = std::sqrt(grow * grow - dy * dy);
-      lo = std::min(lo, (*p)[0] - half);
-      hi = std::max(hi, (*p)[0] + half);
-    }
-  }
-  const double abx = b[0] - a[0], aby = b[1] - a[1], length2 = abx * abx + aby * aby;
-  if (!(length2 > 0.0))
-  {
-    return;
-  }
-  const double dy = y - a[1], reach = grow * std::sqrt(length2);
-  const double all = std::numeric_limits<double>::infinity();
-  // Along: 0 <= (x - ax) abx + dy aby <= |ab|^2.
-  double l0 = -all, h0 = all;
-  if (abx != 0.0)
-  {
-    l0 = (-dy * aby) / abx;
-    h0 = (length2 - dy * aby) / abx;
-    if (l0 > h0)
-    {
-      std::swap(l0, h0);
-    }
-  }
-  else if (dy * aby < 0.0 || dy * aby > length2)
-  {
-    return;
-  }
-  // Across: |abx dy - aby (x - ax)| <= grow |ab|.
-  double l1 = -all, h1 = all;
-  if (aby != 0.0)
-  {
-    l1 = (abx * dy - reach) / aby;
-    h1 = (abx * dy + reach) / aby;
-    if (l1 > h1)
-    {
-      std::swap(l1, h1);
-    }
-  }
-  else if (std::abs(abx * dy) > reach)
-  {
-    return;
-  }
-  const double l = std::max(l0, l1), h = std::min(h0, h1);
-  if (l <= h)
-  {
-    lo = std::min(lo, a[0] + l);
-    hi = std::max(hi, a[0] + h);
-  }
-}
-
 std::int32_t Bits(float v)
 {
   std::int32_t bits;
@@ -198,103 +124,336 @@ void NearerToSegment(std::int32_t* distance2, std::int32_t* side, int i0, int i1
   }
 }
 
-void DrawStroke(const BrushStroke& stroke, std::size_t k, const PixelBox& box, int y0, int y1,
-  StrokeCanvas& canvas, const StrokeRenderOptions& options, Scratch& scratch)
+// A segment ab of a stroke's centre line: in float relative to the stroke box's first column
+// for the pixels' distances, the rows it can reach, and what the chords of its capsule cost
+// per row precomputed.
+struct Segment
 {
-  const int bw = box.x1 - box.x0 + 1, bh = y1 - y0 + 1;
-  const double r = stroke.radius, grow = r + 0.5;
-  const std::int32_t far = Bits(static_cast<float>(grow * grow));
-  scratch.distance2.assign(static_cast<std::size_t>(bw) * bh, far);
-  scratch.side.assign(scratch.distance2.size(), 1);
-  scratch.first.assign(bh, bw);
-  scratch.alpha.resize(bw);
-  scratch.paint.resize(bw);
-  scratch.last.assign(bh, 0);
-  // The nearest segment per pixel first (squared distances only, on each segment's chords of
-  // the rows); the coverage and the texture, which need a square root, once per pixel after.
-  const std::size_t segments = std::max<std::size_t>(1, stroke.points.size() - 1);
-  for (std::size_t s = 0; s < segments; ++s)
+  float ax, abx, aby, length2;
+  int y0, y1;
+  double a[2], b[2], grow;
+  // The middle band, in x - ax of row dy = y - ay: along, x in dy * alongSlope + [alongLo,
+  // alongHi] (abx != 0); across, x in dy * acrossSlope + [-acrossHalf, acrossHalf] (aby != 0).
+  double alongSlope = 0.0, alongLo = 0.0, alongHi = 0.0, acrossSlope = 0.0, acrossHalf = 0.0;
+  double ab2 = 0.0, reach = 0.0;
+
+  Segment(const std::array<double, 2>& p, const std::array<double, 2>& q, double g)
+    : a{ p[0], p[1] }
+    , b{ q[0], q[1] }
+    , grow(g)
   {
-    const auto& a = stroke.points[s];
-    const auto& b = stroke.points[std::min(s + 1, stroke.points.size() - 1)];
-    const float abx = static_cast<float>(b[0] - a[0]), aby = static_cast<float>(b[1] - a[1]);
-    const float length2 = abx * abx + aby * aby;
-    const int sy0 = std::max(y0, static_cast<int>(std::ceil(std::min(a[1], b[1]) - grow)));
-    const int sy1 = std::min(y1, static_cast<int>(std::floor(std::max(a[1], b[1]) + grow)));
-    const float ax = static_cast<float>(a[0] - box.x0);
-    for (int y = sy0; y <= sy1; ++y)
+    const double dx = b[0] - a[0], dy = b[1] - a[1];
+    ab2 = dx * dx + dy * dy;
+    reach = grow * std::sqrt(ab2);
+    if (dx != 0.0)
     {
-      double lo, hi;
-      CapsuleChord(a, b, grow, y, lo, hi);
-      // Clipped to the box in double first: an empty chord is (+inf, -inf), not an int.
-      lo = std::max(lo - 1e-6, static_cast<double>(box.x0));
-      hi = std::min(hi + 1e-6, static_cast<double>(box.x1));
-      if (!(lo <= hi))
+      alongSlope = -dy / dx;
+      alongLo = std::min(0.0, ab2 / dx);
+      alongHi = std::max(0.0, ab2 / dx);
+    }
+    if (dy != 0.0)
+    {
+      acrossSlope = dx / dy;
+      acrossHalf = std::abs(reach / dy);
+    }
+    abx = static_cast<float>(dx);
+    aby = static_cast<float>(dy);
+    length2 = abx * abx + aby * aby;
+  }
+
+  // The pixels of row y within `grow` of the segment: the row's chord of the capsule around it,
+  // which is convex, so the union of the chords of its end disks and of its middle band (between
+  // the ends along the segment, within grow across it). Returns [lo, hi] (empty when lo > hi),
+  // the x of pixel centres.
+  void Chord(double y, double& lo, double& hi) const
+  {
+    lo = std::numeric_limits<double>::infinity();
+    hi = -lo;
+    for (const double* p : { a, b })
+    {
+      const double dy = y - p[1];
+      if (dy * dy <= grow * grow)
       {
-        continue;
+        const double half = std::sqrt(grow * grow - dy * dy);
+        lo = std::min(lo, p[0] - half);
+        hi = std::max(hi, p[0] + half);
       }
-      const int i0 = static_cast<int>(std::ceil(lo)) - box.x0;
-      const int i1 = static_cast<int>(std::floor(hi)) - box.x0 + 1;
-      if (i0 >= i1)
+    }
+    if (!(ab2 > 0.0))
+    {
+      return;
+    }
+    const double dy = y - a[1], all = std::numeric_limits<double>::infinity();
+    const double aby0 = b[1] - a[1], abx0 = b[0] - a[0];
+    double l = -all, h = all;
+    if (abx0 != 0.0)
+    {
+      l = dy * alongSlope + alongLo;
+      h = dy * alongSlope + alongHi;
+    }
+    else if (dy * aby0 < 0.0 || dy * aby0 > ab2)
+    {
+      return;
+    }
+    if (aby0 != 0.0)
+    {
+      l = std::max(l, dy * acrossSlope - acrossHalf);
+      h = std::min(h, dy * acrossSlope + acrossHalf);
+    }
+    else if (std::abs(abx0 * dy) > reach)
+    {
+      return;
+    }
+    if (l <= h)
+    {
+      lo = std::min(lo, a[0] + l);
+      hi = std::max(hi, a[0] + h);
+    }
+  }
+};
+
+// What a stroke draws: its pixel box and its segments (a dab is one segment of length 0).
+struct StrokeGeometry
+{
+  PixelBox box;
+  std::size_t segment0 = 0, segments = 0;
+};
+
+// One band of rows, composited front to back: its strokes are drawn last to first, each under
+// the ones after it. Per pixel the planes hold the paint laid so far (colour and height, already
+// weighted) and `clear`, the fraction of what lies beneath that still shows through. Where a
+// stroke covers a pixel fully, `clear` becomes 0 and no earlier stroke is computed there: a row
+// of a stroke is trimmed to its pixels that still show through, and skipped when none does.
+struct Band
+{
+  int y0 = 0, rows = 0, width = 0;
+  std::vector<float> red, green, blue, height, clear;
+  std::vector<std::int32_t> distance2, side; ///< one row of a stroke, as NearerToSegment keeps them
+  std::vector<std::array<int, 3>> chords;    ///< one row's chords: segment, first, last pixel
+  /// Pixels that still show through, per block of BlockColumns columns: per row of the band
+  /// (rows * blocks) and per block of the whole band (blocks).
+  std::vector<int> rowOpen, blockOpen;
+  int blocks = 0;
+
+  void Reset(int first, int count, int w)
+  {
+    y0 = first;
+    rows = count;
+    width = w;
+    const std::size_t n = static_cast<std::size_t>(count) * w;
+    for (auto* plane : { &red, &green, &blue, &height })
+    {
+      plane->assign(n, 0.0f);
+    }
+    clear.assign(n, 1.0f);
+    distance2.resize(w);
+    side.resize(w);
+    blocks = (w + BlockColumns - 1) / BlockColumns;
+    rowOpen.resize(static_cast<std::size_t>(count) * blocks);
+    blockOpen.resize(blocks);
+    for (int k = 0; k < blocks; ++k)
+    {
+      const int open = std::min(BlockColumns, w - k * BlockColumns);
+      blockOpen[k] = open * count;
+      for (int r = 0; r < count; ++r)
       {
-        continue;
-      }
-      const std::size_t row = static_cast<std::size_t>(y - y0) * bw;
-      scratch.first[y - y0] = std::min(scratch.first[y - y0], i0);
-      scratch.last[y - y0] = std::max(scratch.last[y - y0], i1);
-      const float apy = static_cast<float>(y - a[1]);
-      if (length2 > 0.0f)
-      {
-        NearerToSegment(scratch.distance2.data() + row, scratch.side.data() + row, i0, i1, ax,
-          apy, abx, aby, length2);
-        continue;
-      }
-      for (int i = i0; i < i1; ++i) // a dab: the distance to its point
-      {
-        const float apx = static_cast<float>(i) - ax;
-        scratch.distance2[row + i] =
-          std::min(scratch.distance2[row + i], Bits(apx * apx + apy * apy));
+        rowOpen[static_cast<std::size_t>(r) * blocks + k] = open;
       }
     }
   }
-  const float phase = static_cast<float>(BristlePhase(k)) + 4096.0f; // f below stays positive
-  const float ridge = static_cast<float>(1.0 / options.bristleSpacing);
-  const float opacity = static_cast<float>(options.opacity), outer = static_cast<float>(grow);
-  const float inverseRadius = static_cast<float>(1.0 / r);
-  const float relief = static_cast<float>(options.embossRelief * r);
-  const float c[3] = { static_cast<float>(stroke.color[0]), static_cast<float>(stroke.color[1]),
-    static_cast<float>(stroke.color[2]) };
-  for (int y = y0; y <= y1; ++y)
+
+  // Whether any pixel of columns [x0, x1] in the band still shows through.
+  bool Open(int x0, int x1) const
   {
-    float* color = &canvas.color.data[canvas.color.Index(box.x0, y)];
-    float* height = &canvas.height.data[canvas.height.Index(box.x0, y)];
-    const std::int32_t* distance2 = scratch.distance2.data() + static_cast<std::size_t>(y - y0) * bw;
-    const std::int32_t* side = scratch.side.data() + static_cast<std::size_t>(y - y0) * bw;
-    const int first = scratch.first[y - y0], last = scratch.last[y - y0];
-    float* alpha = scratch.alpha.data();
-    float* paint = scratch.paint.data();
-    // Branch-free, so that it vectorizes: clamps as (x + |x|) / 2, the fraction by truncation.
+    for (int k = x0 / BlockColumns; k <= x1 / BlockColumns; ++k)
+    {
+      if (blockOpen[k] > 0)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+};
+
+// The per-stroke constants of DrawRow.
+struct Brush
+{
+  float outer, opacity, inverseRadius, relief, ridge, phase;
+  float color[3];
+  std::int32_t far;
+};
+
+Brush BrushOf(const BrushStroke& stroke, std::size_t k, const StrokeRenderOptions& options)
+{
+  const double grow = stroke.radius + 0.5;
+  Brush brush;
+  brush.outer = static_cast<float>(grow);
+  brush.opacity = static_cast<float>(options.opacity);
+  brush.inverseRadius = static_cast<float>(1.0 / stroke.radius);
+  brush.relief = static_cast<float>(options.embossRelief * stroke.radius);
+  brush.ridge = static_cast<float>(1.0 / options.bristleSpacing);
+  brush.phase = static_cast<float>(BristlePhase(k)) + 4096.0f; // f below stays positive
+  for (int c = 0; c < 3; ++c)
+  {
+    brush.color[c] = static_cast<float>(stroke.color[c]);
+  }
+  brush.far = Bits(static_cast<float>(grow * grow));
+  return brush;
+}
+
+// Lays one row of a stroke beneath what the band holds. Branch-free in the pixel loops, so that
+// they vectorize: clamps as (x + |x|) / 2, the fraction by truncation.
+template <bool Emboss>
+void DrawRow(const StrokeGeometry& g, const std::vector<Segment>& segments, const Brush& brush,
+  int y, Band& band)
+{
+  const int x0 = g.box.x0, bw = g.box.x1 - x0 + 1;
+  int lo = bw, hi = 0;
+  band.chords.clear();
+  for (std::size_t s = g.segment0; s < g.segment0 + g.segments; ++s)
+  {
+    const Segment& segment = segments[s];
+    if (y < segment.y0 || y > segment.y1)
+    {
+      continue;
+    }
+    double l, h;
+    segment.Chord(y, l, h);
+    // Clipped to the box in double first: an empty chord is (+inf, -inf), not an int.
+    l = std::max(l - 1e-6, static_cast<double>(x0));
+    h = std::min(h + 1e-6, static_cast<double>(g.box.x1));
+    if (!(l <= h))
+    {
+      continue;
+    }
+    const int i0 = static_cast<int>(std::ceil(l)) - x0;
+    const int i1 = static_cast<int>(std::floor(h)) - x0 + 1;
+    if (i0 < i1)
+    {
+      band.chords.push_back({ static_cast<int>(s), i0, i1 });
+      lo = std::min(lo, i0);
+      hi = std::max(hi, i1);
+    }
+  }
+  // Trimmed to the pixels that still show through: closed blocks at once, then pixel by pixel.
+  const std::size_t row = static_cast<std::size_t>(y - band.y0) * band.width + x0;
+  float* clear = band.clear.data() + row;
+  int* open = band.rowOpen.data() + static_cast<std::size_t>(y - band.y0) * band.blocks;
+  while (lo < hi)
+  {
+    const int k = (x0 + lo) / BlockColumns;
+    if (open[k] == 0)
+    {
+      lo = (k + 1) * BlockColumns - x0;
+    }
+    else if (clear[lo] == 0.0f)
+    {
+      ++lo;
+    }
+    else
+    {
+      break;
+    }
+  }
+  while (hi > lo)
+  {
+    const int k = (x0 + hi - 1) / BlockColumns;
+    if (open[k] == 0)
+    {
+      hi = k * BlockColumns - x0;
+    }
+    else if (clear[hi - 1] == 0.0f)
+    {
+      --hi;
+    }
+    else
+    {
+      break;
+    }
+  }
+  if (lo >= hi)
+  {
+    return;
+  }
+  std::int32_t* distance2 = band.distance2.data();
+  std::int32_t* side = band.side.data();
+  std::fill(distance2 + lo, distance2 + hi, brush.far);
+  std::fill(side + lo, side + hi, 1);
+  for (const auto& chord : band.chords)
+  {
+    const Segment& s = segments[chord[0]];
+    const int i0 = std::max(lo, chord[1]), i1 = std::min(hi, chord[2]);
+    const float apy = static_cast<float>(y - s.a[1]);
+    if (s.length2 > 0.0f)
+    {
+      NearerToSegment(distance2, side, i0, i1, s.ax, apy, s.abx, s.aby, s.length2);
+      continue;
+    }
+    for (int i = i0; i < i1; ++i) // a dab: the distance to its point
+    {
+      const float apx = static_cast<float>(i) - s.ax;
+      distance2[i] = std::min(distance2[i], Bits(apx * apx + apy * apy));
+    }
+  }
+  float* red = band.red.data() + row;
+  float* green = band.green.data() + row;
+  float* blue = band.blue.data() + row;
+  float* height = band.height.data() + row;
+  const float c0 = brush.color[0], c1 = brush.color[1], c2 = brush.color[2];
+  // Block by block, counting the pixels that close.
+  for (int first = lo; first < hi;)
+  {
+    const int k = (x0 + first) / BlockColumns;
+    const int last = std::min(hi, (k + 1) * BlockColumns - x0);
+    int closed = 0;
     for (int i = first; i < last; ++i)
     {
       const float d = std::sqrt(FromBits(distance2[i]));
-      const float edge = outer - d; // in [0, 1] on the anti-aliased rim, 1 or more inside
-      alpha[i] = opacity * 0.5f * (edge + 1.0f - std::fabs(edge - 1.0f));
-      // The bead across the stroke, ridged by bristles that run along it: parabolic ridges
-      // 4 f (1 - f) of the fraction f of a spacing across it, creases where f wraps.
-      const float u = 1.0f - d * inverseRadius;
-      const float v = 1.0f - 0.5f * (u + std::fabs(u)); // min(1, d / r)
-      const float bead = std::sqrt(1.0f - v * v);
-      float f = ridge * static_cast<float>(side[i]) * d + phase;
-      f -= static_cast<float>(static_cast<std::int32_t>(f));
-      paint[i] = relief * bead * (0.7f + 1.2f * f * (1.0f - f));
-    }
-    for (int i = first; i < last; ++i)
-    {
-      for (int ch = 0; ch < 3; ++ch)
+      const float edge = brush.outer - d; // in [0, 1] on the anti-aliased rim, 1 or more inside
+      const float alpha = brush.opacity * 0.5f * (edge + 1.0f - std::fabs(edge - 1.0f));
+      const float before = clear[i], weight = before * alpha, after = before - weight;
+      red[i] += weight * c0;
+      green[i] += weight * c1;
+      blue[i] += weight * c2;
+      clear[i] = after; // exactly 0 where alpha is 1
+      closed += static_cast<int>(before != 0.0f) & static_cast<int>(after == 0.0f);
+      if (Emboss)
       {
-        color[3 * i + ch] += alpha[i] * (c[ch] - color[3 * i + ch]);
+        // The bead across the stroke, ridged by bristles that run along it: parabolic ridges
+        // 4 f (1 - f) of the fraction f of a spacing across it, creases where f wraps.
+        const float u = 1.0f - d * brush.inverseRadius;
+        const float v = 1.0f - 0.5f * (u + std::fabs(u)); // min(1, d / r)
+        const float bead = std::sqrt(1.0f - v * v);
+        float f = brush.ridge * static_cast<float>(side[i]) * d + brush.phase;
+        f -= static_cast<float>(static_cast<std::int32_t>(f));
+        height[i] += weight * (brush.relief * bead * (0.7f + 1.2f * f * (1.0f - f)));
       }
-      height[i] += alpha[i] * (paint[i] - height[i]);
+    }
+    open[k] -= closed;
+    band.blockOpen[k] -= closed;
+    first = last;
+  }
+}
+
+// The band's paint over what the canvas held beneath it.
+void Settle(const Band& band, StrokeCanvas& canvas, bool emboss)
+{
+  for (int r = 0; r < band.rows; ++r)
+  {
+    const std::size_t row = static_cast<std::size_t>(r) * band.width;
+    float* color = &canvas.color.data[canvas.color.Index(0, band.y0 + r)];
+    float* height = &canvas.height.data[canvas.height.Index(0, band.y0 + r)];
+    for (int x = 0; x < band.width; ++x)
+    {
+      const float through = band.clear[row + x];
+      color[3 * x] = band.red[row + x] + through * color[3 * x];
+      color[3 * x + 1] = band.green[row + x] + through * color[3 * x + 1];
+      color[3 * x + 2] = band.blue[row + x] + through * color[3 * x + 2];
+      if (emboss)
+      {
+        height[x] = band.height[row + x] + through * height[x];
+      }
     }
   }
 }
@@ -327,26 +486,78 @@ void CompositeStrokes(const std::vector<BrushStroke>& strokes, std::size_t first
 {
   CheckStrokeRenderOptions(options);
   last = std::min(last, strokes.size());
+  if (last <= first)
+  {
+    return;
+  }
   const int w = canvas.color.width, h = canvas.color.height;
-  std::vector<PixelBox> boxes(last > first ? last - first : 0);
+  const int bands = (h + BandRows - 1) / BandRows;
+  std::vector<StrokeGeometry> geometry(last - first);
+  std::vector<Segment> segments;
+  // Each band's strokes, in list order, with the columns of their boxes (all a band reads of a
+  // stroke it skips).
+  std::vector<std::vector<std::array<std::int32_t, 3>>> inBand(bands);
   for (std::size_t k = first; k < last; ++k)
   {
-    CheckStroke(strokes[k], k);
-    boxes[k - first] = BoxOf(strokes[k], w, h);
-  }
-  const int bands = (h + BandRows - 1) / BandRows;
-  ParallelForEach(0, bands, [&](std::int64_t band) {
-    const int y0 = static_cast<int>(band) * BandRows;
-    const int y1 = std::min(h - 1, y0 + BandRows - 1);
-    Scratch scratch;
-    for (std::size_t k = first; k < last; ++k)
+    const BrushStroke& stroke = strokes[k];
+    CheckStroke(stroke, k);
+    StrokeGeometry& g = geometry[k - first];
+    g.box = BoxOf(stroke, w, h);
+    if (g.box.x1 < g.box.x0 || g.box.y1 < g.box.y0)
     {
-      const PixelBox& box = boxes[k - first];
-      if (box.x1 >= box.x0 && box.y0 <= y1 && box.y1 >= y0)
+      continue;
+    }
+    const double grow = stroke.radius + 0.5;
+    g.segment0 = segments.size();
+    g.segments = std::max<std::size_t>(1, stroke.points.size() - 1);
+    for (std::size_t s = 0; s < g.segments; ++s)
+    {
+      Segment segment(
+        stroke.points[s], stroke.points[std::min(s + 1, stroke.points.size() - 1)], grow);
+      segment.ax = static_cast<float>(segment.a[0] - g.box.x0);
+      // Clamped in double first, so that rows far outside do not overflow an int.
+      const double top = std::max(-1.0, std::min(segment.a[1], segment.b[1]) - grow);
+      const double bottom =
+        std::min(static_cast<double>(h), std::max(segment.a[1], segment.b[1]) + grow);
+      segment.y0 = std::max(g.box.y0, static_cast<int>(std::ceil(top)));
+      segment.y1 = std::min(g.box.y1, static_cast<int>(std::floor(bottom)));
+      segments.push_back(segment);
+    }
+    for (int b = g.box.y0 / BandRows; b <= g.box.y1 / BandRows; ++b)
+    {
+      inBand[b].push_back({ static_cast<std::int32_t>(k - first), g.box.x0, g.box.x1 });
+    }
+  }
+  ParallelFor(0, bands, [&](std::int64_t begin, std::int64_t end) {
+    Band band;
+    for (std::int64_t b = begin; b < end; ++b)
+    {
+      const int y0 = static_cast<int>(b) * BandRows;
+      const int y1 = std::min(h - 1, y0 + BandRows - 1);
+      band.Reset(y0, y1 - y0 + 1, w);
+      const auto& mine = inBand[b];
+      for (auto it = mine.rbegin(); it != mine.rend(); ++it)
       {
-        DrawStroke(strokes[k], k, box, std::max(y0, box.y0), std::min(y1, box.y1), canvas,
-          options, scratch);
+        if (!band.Open((*it)[1], (*it)[2]))
+        {
+          continue; // covered in this band by the strokes after it
+        }
+        const std::size_t k = first + (*it)[0];
+        const StrokeGeometry& g = geometry[(*it)[0]];
+        const Brush brush = BrushOf(strokes[k], k, options);
+        for (int y = std::max(y0, g.box.y0); y <= std::min(y1, g.box.y1); ++y)
+        {
+          if (options.emboss)
+          {
+            DrawRow<true>(g, segments, brush, y, band);
+          }
+          else
+          {
+            DrawRow<false>(g, segments, brush, y, band);
+          }
+        }
       }
+      Settle(band, canvas, options.emboss);
     }
   });
 }
@@ -392,7 +603,16 @@ Raster<unsigned char> RenderStrokes(const std::vector<BrushStroke>& strokes, int
     throw Error("a painting needs at least 1 x 1 pixels");
   }
   StrokeCanvas canvas(width, height);
-  CompositeStrokes(strokes, 0, strokes.size(), canvas, options);
+  // A run of strokes of one layer at a time, as Paint composites them: the same sums, so the
+  // same bytes.
+  for (std::size_t first = 0, last = 0; first < strokes.size(); first = last)
+  {
+    for (last = first + 1; last < strokes.size() && strokes[last].layer == strokes[first].layer;)
+    {
+      ++last;
+    }
+    CompositeStrokes(strokes, first, last, canvas, options);
+  }
   return FinishPainting(canvas, options);
 }
 

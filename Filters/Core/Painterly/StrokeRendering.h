@@ -8,6 +8,11 @@
 // is a bead across the stroke (sqrt(1 - v^2), v the distance across it over the radius) ridged
 // by bristles that run along it; the bristles' phase follows from the stroke's place in
 // the list, so the same list always gives the same bytes.
+//
+// Drawing is per band of rows and front to back: a band's strokes are laid last to first, each
+// beneath the ones after it, and where the paint above covers a pixel fully the strokes beneath
+// are not computed there (a painting's first layer covers each pixel many times over). The
+// result is the back-to-front one within float rounding.
 #ifndef tfd_StrokeRendering_h
 #define tfd_StrokeRendering_h
 
@@ -45,8 +50,8 @@ struct StrokeCanvas
 void CheckStrokeRenderOptions(const StrokeRenderOptions& options);
 
 /// Draws strokes[first, last) into canvas in order; strokes[k]'s bristles are those of place k.
-/// Bands of rows are drawn in parallel, each stroke after the one before it in every band, so
-/// the result does not depend on the number of threads. Throws tfd::Error naming the stroke for
+/// Bands of rows are drawn in parallel, each in a fixed order, so the result does not depend on
+/// the number of threads. The height is laid only where the options emboss. Throws tfd::Error naming the stroke for
 /// an empty centre line, a radius that is not a positive number or a point that is not finite.
 void CompositeStrokes(const std::vector<BrushStroke>& strokes, std::size_t first,
   std::size_t last, StrokeCanvas& canvas, const StrokeRenderOptions& options);
@@ -56,8 +61,9 @@ void CompositeStrokes(const std::vector<BrushStroke>& strokes, std::size_t first
 Raster<unsigned char> FinishPainting(
   const StrokeCanvas& canvas, const StrokeRenderOptions& options);
 
-/// CompositeStrokes of the whole list on a black canvas, then FinishPainting: what Paint gives
-/// for its own stroke list and render options (PainterlyRendering.h). Throws tfd::Error for a
+/// CompositeStrokes of the list on a black canvas, a run of strokes of one layer at a time, then
+/// FinishPainting: what Paint gives for its own stroke list and render options
+/// (PainterlyRendering.h). Throws tfd::Error for a
 /// size below 1 x 1 and as CompositeStrokes does.
 Raster<unsigned char> RenderStrokes(const std::vector<BrushStroke>& strokes, int width,
   int height, const StrokeRenderOptions& options = {});
