@@ -126,7 +126,8 @@ tfd_core_subject(Painterly
   SOURCES Painterly/GaussianSmoothing.cxx Painterly/LineField.cxx Painterly/PainterlyRendering.cxx
     Painterly/StrokeRendering.cxx
   HEADERS BrushStroke.h PainterlyRendering.h StrokeRendering.h
-  PUBLIC_LINK tfdCoreCommon)
+  PUBLIC_LINK tfdCoreCommon
+  PRIVATE_LINK tfdCoreSimd)
 
 # TFD::Core: every subject at once, for consumers that want the whole core.
 add_library(tfdCore INTERFACE)

@@ -1,5 +1,6 @@
 #include "StrokeRendering.h"
 
+#include "Dispatch.h"
 #include "Error.h"
 #include "Parallel.h"
 
@@ -105,7 +106,7 @@ float FromBits(std::int32_t bits)
 // kept where nearer than before. Free of branches so that the compiler vectorizes it: the
 // distance beyond either end along the segment is max(0, -u) + max(0, u - 1) of the position u
 // along it, each max written as (|x| + x) / 2. Every lane rounds as the scalar loop would.
-void NearerToSegment(std::int32_t* distance2, std::int32_t* side, int i0, int i1, float ax,
+TFD_SIMD_INLINE void NearerToSegment(std::int32_t* distance2, std::int32_t* side, int i0, int i1, float ax,
   float apy, float abx, float aby, float length2)
 {
   const float inverse = 1.0f / length2;
@@ -124,38 +125,38 @@ void NearerToSegment(std::int32_t* distance2, std::int32_t* side, int i0, int i1
   }
 }
 
-// A segment ab of a stroke's centre line: in float relative to the stroke box's first column
-// for the pixels' distances, the rows it can reach, and what the chords of its capsule cost
-// per row precomputed.
-struct Segment
+// A segment ab of a stroke's centre line, in one cache line: in float relative to the stroke
+// box's first column for the pixels' distances, the rows it can reach, and what the chords of
+// its capsule cost per row precomputed.
+struct alignas(64) Segment
 {
   float ax, abx, aby, length2;
   int y0, y1;
-  double a[2], b[2], grow;
+  float a[2], b[2], grow;
   // The middle band, in x - ax of row dy = y - ay: along, x in dy * alongSlope + [alongLo,
   // alongHi] (abx != 0); across, x in dy * acrossSlope + [-acrossHalf, acrossHalf] (aby != 0).
-  double alongSlope = 0.0, alongLo = 0.0, alongHi = 0.0, acrossSlope = 0.0, acrossHalf = 0.0;
-  double ab2 = 0.0, reach = 0.0;
+  float alongSlope = 0.0f, alongLo = 0.0f, alongHi = 0.0f, acrossSlope = 0.0f, acrossHalf = 0.0f;
+  float reach = 0.0f;
 
-  Segment(const std::array<double, 2>& p, const std::array<double, 2>& q, double g)
-    : a{ p[0], p[1] }
-    , b{ q[0], q[1] }
-    , grow(g)
+  Segment(const std::array<double, 2>& p, const std::array<double, 2>& q, double g, int x0)
+    : a{ static_cast<float>(p[0]), static_cast<float>(p[1]) }
+    , b{ static_cast<float>(q[0]), static_cast<float>(q[1]) }
+    , grow(static_cast<float>(g))
   {
-    const double dx = b[0] - a[0], dy = b[1] - a[1];
-    ab2 = dx * dx + dy * dy;
-    reach = grow * std::sqrt(ab2);
+    const double dx = q[0] - p[0], dy = q[1] - p[1], ab2 = dx * dx + dy * dy;
+    reach = static_cast<float>(g * std::sqrt(ab2));
     if (dx != 0.0)
     {
-      alongSlope = -dy / dx;
-      alongLo = std::min(0.0, ab2 / dx);
-      alongHi = std::max(0.0, ab2 / dx);
+      alongSlope = static_cast<float>(-dy / dx);
+      alongLo = static_cast<float>(std::min(0.0, ab2 / dx));
+      alongHi = static_cast<float>(std::max(0.0, ab2 / dx));
     }
     if (dy != 0.0)
     {
-      acrossSlope = dx / dy;
-      acrossHalf = std::abs(reach / dy);
+      acrossSlope = static_cast<float>(dx / dy);
+      acrossHalf = static_cast<float>(std::abs(g * std::sqrt(ab2) / dy));
     }
+    ax = static_cast<float>(p[0] - x0);
     abx = static_cast<float>(dx);
     aby = static_cast<float>(dy);
     length2 = abx * abx + aby * aby;
@@ -164,43 +165,43 @@ struct Segment
   // The pixels of row y within `grow` of the segment: the row's chord of the capsule around it,
   // which is convex, so the union of the chords of its end disks and of its middle band (between
   // the ends along the segment, within grow across it). Returns [lo, hi] (empty when lo > hi),
-  // the x of pixel centres.
-  void Chord(double y, double& lo, double& hi) const
+  // the x of pixel centres, within float rounding (DrawRow widens it: a pixel that is not within
+  // `grow` of the centre line gets no paint).
+  TFD_SIMD_INLINE void Chord(float y, float& lo, float& hi) const
   {
-    lo = std::numeric_limits<double>::infinity();
+    lo = std::numeric_limits<float>::infinity();
     hi = -lo;
-    for (const double* p : { a, b })
+    for (const float* p : { a, b })
     {
-      const double dy = y - p[1];
+      const float dy = y - p[1];
       if (dy * dy <= grow * grow)
       {
-        const double half = std::sqrt(grow * grow - dy * dy);
+        const float half = std::sqrt(grow * grow - dy * dy);
         lo = std::min(lo, p[0] - half);
         hi = std::max(hi, p[0] + half);
       }
     }
-    if (!(ab2 > 0.0))
+    if (!(length2 > 0.0f))
     {
       return;
     }
-    const double dy = y - a[1], all = std::numeric_limits<double>::infinity();
-    const double aby0 = b[1] - a[1], abx0 = b[0] - a[0];
-    double l = -all, h = all;
-    if (abx0 != 0.0)
+    const float dy = y - a[1], all = std::numeric_limits<float>::infinity();
+    float l = -all, h = all;
+    if (abx != 0.0f)
     {
       l = dy * alongSlope + alongLo;
       h = dy * alongSlope + alongHi;
     }
-    else if (dy * aby0 < 0.0 || dy * aby0 > ab2)
+    else if (dy * aby < 0.0f || dy * aby > length2)
     {
       return;
     }
-    if (aby0 != 0.0)
+    if (aby != 0.0f)
     {
       l = std::max(l, dy * acrossSlope - acrossHalf);
       h = std::min(h, dy * acrossSlope + acrossHalf);
     }
-    else if (std::abs(abx0 * dy) > reach)
+    else if (std::abs(abx * dy) > reach)
     {
       return;
     }
@@ -212,11 +213,21 @@ struct Segment
   }
 };
 
-// What a stroke draws: its pixel box and its segments (a dab is one segment of length 0).
-struct StrokeGeometry
+// The per-stroke constants of DrawRow.
+struct Brush
+{
+  float outer, opacity, inverseRadius, relief, ridge, phase;
+  float color[3];
+  std::int32_t far;
+};
+
+// What a stroke draws, in one cache line: its pixel box, its segments (a dab is one segment of
+// length 0) and its brush.
+struct alignas(64) StrokeGeometry
 {
   PixelBox box;
-  std::size_t segment0 = 0, segments = 0;
+  std::uint32_t segment0 = 0, segments = 0;
+  Brush brush;
 };
 
 // One band of rows, composited front to back: its strokes are drawn last to first, each under
@@ -276,14 +287,6 @@ struct Band
   }
 };
 
-// The per-stroke constants of DrawRow.
-struct Brush
-{
-  float outer, opacity, inverseRadius, relief, ridge, phase;
-  float color[3];
-  std::int32_t far;
-};
-
 Brush BrushOf(const BrushStroke& stroke, std::size_t k, const StrokeRenderOptions& options)
 {
   const double grow = stroke.radius + 0.5;
@@ -305,9 +308,10 @@ Brush BrushOf(const BrushStroke& stroke, std::size_t k, const StrokeRenderOption
 // Lays one row of a stroke beneath what the band holds. Branch-free in the pixel loops, so that
 // they vectorize: clamps as (x + |x|) / 2, the fraction by truncation.
 template <bool Emboss>
-void DrawRow(const StrokeGeometry& g, const std::vector<Segment>& segments, const Brush& brush,
-  int y, Band& band)
+TFD_SIMD_INLINE void DrawRow(
+  const StrokeGeometry& g, const std::vector<Segment>& segments, int y, Band& band)
 {
+  const Brush& brush = g.brush;
   const int x0 = g.box.x0, bw = g.box.x1 - x0 + 1;
   int lo = bw, hi = 0;
   band.chords.clear();
@@ -318,11 +322,12 @@ void DrawRow(const StrokeGeometry& g, const std::vector<Segment>& segments, cons
     {
       continue;
     }
-    double l, h;
-    segment.Chord(y, l, h);
-    // Clipped to the box in double first: an empty chord is (+inf, -inf), not an int.
-    l = std::max(l - 1e-6, static_cast<double>(x0));
-    h = std::min(h + 1e-6, static_cast<double>(g.box.x1));
+    float l, h;
+    segment.Chord(static_cast<float>(y), l, h);
+    // Widened by more than the rounding, clipped to the box in float first: an empty chord is
+    // (+inf, -inf), not an int.
+    l = std::max(l - 1e-3f * (1.0f + std::abs(l)), static_cast<float>(x0));
+    h = std::min(h + 1e-3f * (1.0f + std::abs(h)), static_cast<float>(g.box.x1));
     if (!(l <= h))
     {
       continue;
@@ -384,7 +389,7 @@ void DrawRow(const StrokeGeometry& g, const std::vector<Segment>& segments, cons
   {
     const Segment& s = segments[chord[0]];
     const int i0 = std::max(lo, chord[1]), i1 = std::min(hi, chord[2]);
-    const float apy = static_cast<float>(y - s.a[1]);
+    const float apy = static_cast<float>(y) - s.a[1];
     if (s.length2 > 0.0f)
     {
       NearerToSegment(distance2, side, i0, i1, s.ax, apy, s.abx, s.aby, s.length2);
@@ -457,6 +462,57 @@ void Settle(const Band& band, StrokeCanvas& canvas, bool emboss)
     }
   }
 }
+using BandStrokes = std::vector<std::array<std::int32_t, 3>>;
+
+// One band's strokes (list order, with their boxes' columns) drawn front to back into `band`.
+// Its pixel loops are the hot ones of a painting: also built for x86-64-v3 (simd/Dispatch.h).
+template <bool Emboss>
+TFD_SIMD_INLINE void DrawBandBody(const BandStrokes& mine,
+  const std::vector<StrokeGeometry>& geometry, const std::vector<Segment>& segments, Band& band)
+{
+  const int y1 = band.y0 + band.rows - 1;
+  for (auto it = mine.rbegin(); it != mine.rend(); ++it)
+  {
+    if (!band.Open((*it)[1], (*it)[2]))
+    {
+      continue; // covered in this band by the strokes after it
+    }
+    const StrokeGeometry& g = geometry[(*it)[0]];
+    for (int y = std::max(band.y0, g.box.y0); y <= std::min(y1, g.box.y1); ++y)
+    {
+      DrawRow<Emboss>(g, segments, y, band);
+    }
+  }
+}
+
+void DrawBandBaseline(const BandStrokes& mine, const std::vector<StrokeGeometry>& geometry,
+  const std::vector<Segment>& segments, bool emboss, Band& band)
+{
+  emboss ? DrawBandBody<true>(mine, geometry, segments, band)
+         : DrawBandBody<false>(mine, geometry, segments, band);
+}
+
+#if TFD_SIMD_HAVE_V3
+TFD_SIMD_V3 void DrawBandV3(const BandStrokes& mine, const std::vector<StrokeGeometry>& geometry,
+  const std::vector<Segment>& segments, bool emboss, Band& band)
+{
+  emboss ? DrawBandBody<true>(mine, geometry, segments, band)
+         : DrawBandBody<false>(mine, geometry, segments, band);
+}
+#endif
+
+void DrawBand(const BandStrokes& mine, const std::vector<StrokeGeometry>& geometry,
+  const std::vector<Segment>& segments, bool emboss, Band& band)
+{
+#if TFD_SIMD_HAVE_V3
+  if (simd::UseV3())
+  {
+    DrawBandV3(mine, geometry, segments, emboss, band);
+    return;
+  }
+#endif
+  DrawBandBaseline(mine, geometry, segments, emboss, band);
+}
 } // namespace
 
 StrokeCanvas::StrokeCanvas(int width, int height)
@@ -496,7 +552,7 @@ void CompositeStrokes(const std::vector<BrushStroke>& strokes, std::size_t first
   std::vector<Segment> segments;
   // Each band's strokes, in list order, with the columns of their boxes (all a band reads of a
   // stroke it skips).
-  std::vector<std::vector<std::array<std::int32_t, 3>>> inBand(bands);
+  std::vector<BandStrokes> inBand(bands);
   for (std::size_t k = first; k < last; ++k)
   {
     const BrushStroke& stroke = strokes[k];
@@ -508,19 +564,19 @@ void CompositeStrokes(const std::vector<BrushStroke>& strokes, std::size_t first
       continue;
     }
     const double grow = stroke.radius + 0.5;
-    g.segment0 = segments.size();
-    g.segments = std::max<std::size_t>(1, stroke.points.size() - 1);
+    g.brush = BrushOf(stroke, k, options);
+    g.segment0 = static_cast<std::uint32_t>(segments.size());
+    g.segments = static_cast<std::uint32_t>(std::max<std::size_t>(1, stroke.points.size() - 1));
     for (std::size_t s = 0; s < g.segments; ++s)
     {
-      Segment segment(
-        stroke.points[s], stroke.points[std::min(s + 1, stroke.points.size() - 1)], grow);
-      segment.ax = static_cast<float>(segment.a[0] - g.box.x0);
+      const auto& p = stroke.points[s];
+      const auto& q = stroke.points[std::min(s + 1, stroke.points.size() - 1)];
+      Segment segment(p, q, grow, g.box.x0);
       // Clamped in double first, so that rows far outside do not overflow an int.
-      const double top = std::max(-1.0, std::min(segment.a[1], segment.b[1]) - grow);
-      const double bottom =
-        std::min(static_cast<double>(h), std::max(segment.a[1], segment.b[1]) + grow);
-      segment.y0 = std::max(g.box.y0, static_cast<int>(std::ceil(top)));
-      segment.y1 = std::min(g.box.y1, static_cast<int>(std::floor(bottom)));
+      const double y0 = std::min(p[1], q[1]), y1 = std::max(p[1], q[1]);
+      segment.y0 = std::max(g.box.y0, static_cast<int>(std::ceil(std::max(-1.0, y0 - grow))));
+      segment.y1 = std::min(
+        g.box.y1, static_cast<int>(std::floor(std::min(static_cast<double>(h), y1 + grow))));
       segments.push_back(segment);
     }
     for (int b = g.box.y0 / BandRows; b <= g.box.y1 / BandRows; ++b)
@@ -535,28 +591,7 @@ void CompositeStrokes(const std::vector<BrushStroke>& strokes, std::size_t first
       const int y0 = static_cast<int>(b) * BandRows;
       const int y1 = std::min(h - 1, y0 + BandRows - 1);
       band.Reset(y0, y1 - y0 + 1, w);
-      const auto& mine = inBand[b];
-      for (auto it = mine.rbegin(); it != mine.rend(); ++it)
-      {
-        if (!band.Open((*it)[1], (*it)[2]))
-        {
-          continue; // covered in this band by the strokes after it
-        }
-        const std::size_t k = first + (*it)[0];
-        const StrokeGeometry& g = geometry[(*it)[0]];
-        const Brush brush = BrushOf(strokes[k], k, options);
-        for (int y = std::max(y0, g.box.y0); y <= std::min(y1, g.box.y1); ++y)
-        {
-          if (options.emboss)
-          {
-            DrawRow<true>(g, segments, brush, y, band);
-          }
-          else
-          {
-            DrawRow<false>(g, segments, brush, y, band);
-          }
-        }
-      }
+      DrawBand(inBand[b], geometry, segments, options.emboss, band);
       Settle(band, canvas, options.emboss);
     }
   });
@@ -567,28 +602,40 @@ Raster<unsigned char> FinishPainting(
 {
   const int w = canvas.color.width, h = canvas.color.height;
   Raster<unsigned char> out(w, h, 3);
-  ParallelForEach(0, h, [&](std::int64_t row) {
-    const int y = static_cast<int>(row);
-    for (int x = 0; x < w; ++x)
+  ParallelFor(0, h, [&](std::int64_t begin, std::int64_t end) {
+    std::vector<double> shade(w, 1.0);
+    for (std::int64_t row = begin; row < end; ++row)
     {
-      double shade = 1.0;
+      const int y = static_cast<int>(row);
       if (options.emboss)
       {
         // The height field's normal n = (-hx, -hy, 1) / |.| lit by a light from the top left,
-        // L ~ (-1, -1, 1.5) (y down), relative to a flat surface's n . L.
-        const auto at = [&](int i, int j) {
-          return static_cast<double>(canvas.height(
-            std::min(w - 1, std::max(0, i)), std::min(h - 1, std::max(0, j))));
+        // L ~ (-1, -1, 1.5) (y down), relative to a flat surface's n . L; central differences,
+        // the border pixel standing in for its missing neighbour.
+        const float* above = &canvas.height.data[canvas.height.Index(0, std::max(0, y - 1))];
+        const float* here = &canvas.height.data[canvas.height.Index(0, y)];
+        const float* below = &canvas.height.data[canvas.height.Index(0, std::min(h - 1, y + 1))];
+        const auto lit = [&](int x, double left, double right) {
+          const double hx = 0.5 * (right - left);
+          const double hy = 0.5 * (static_cast<double>(below[x]) - static_cast<double>(above[x]));
+          return std::max(0.2, (hx + hy + 1.5) / (1.5 * std::sqrt(1.0 + hx * hx + hy * hy)));
         };
-        const double hx = 0.5 * (at(x + 1, y) - at(x - 1, y));
-        const double hy = 0.5 * (at(x, y + 1) - at(x, y - 1));
-        shade = (hx + hy + 1.5) / (1.5 * std::sqrt(1.0 + hx * hx + hy * hy));
-        shade = std::max(0.2, shade);
+        for (int x = 1; x < w - 1; ++x)
+        {
+          shade[x] = lit(x, here[x - 1], here[x + 1]);
+        }
+        shade[0] = lit(0, here[0], here[std::min(w - 1, 1)]);
+        shade[w - 1] = lit(w - 1, here[std::max(0, w - 2)], here[w - 1]);
       }
-      for (int ch = 0; ch < 3; ++ch)
+      const float* color = &canvas.color.data[canvas.color.Index(0, y)];
+      unsigned char* target = &out.data[out.Index(0, y)];
+      for (int x = 0; x < w; ++x)
       {
-        const double v = std::min(255.0, std::max(0.0, shade * canvas.color(x, y, ch)));
-        out(x, y, ch) = static_cast<unsigned char>(std::floor(v + 0.5));
+        for (int ch = 0; ch < 3; ++ch)
+        {
+          const double v = std::min(255.0, std::max(0.0, shade[x] * color[3 * x + ch]));
+          target[3 * x + ch] = static_cast<unsigned char>(std::floor(v + 0.5));
+        }
       }
     }
   });
