@@ -3,16 +3,21 @@
 // the painting again.
 #include "PainterlyRendering.h"
 #include "StrokeRendering.h"
+#include "detail/GaussianSmoothing.h"
 #include "detail/LineField.h"
+#include "detail/StrokeCompositing.h"
 
 #include "Error.h"
+#include "Parallel.h"
 
 #include "PaintingImages.h"
 #include "TextureOrientation.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 namespace
@@ -350,4 +355,109 @@ TEST(Painterly, BadInputIsRefusedWithItsReason)
   expectError([&] { tfd::Paint(tfd::Raster<float>(), {}); }, "empty");
   tfd::BrushStroke empty;
   expectError([&] { tfd::RenderStrokes({ empty }, 4, 4); }, "stroke 0: its centre line");
+}
+
+// The drawing, front to back with the pixels under full cover skipped, against the definition
+// drawn back to front pixel by pixel in double (StrokeRendering.h): coverage clamp(r + 1/2 - d,
+// 0, 1) of the distance d to the centre line, each stroke blended over the ones before it.
+TEST(Painterly, TheDrawingIsTheBackToFrontBlendOfItsStrokes)
+{
+  const int w = 150, h = 110;
+  tfd::PainterlyOptions options;
+  options.render.emboss = false;
+  const tfd::Painting p =
+    tfd::Paint(tfdtest::NoiseImage(w, h), tfdtest::CenterField(w, h, 70.0, 50.0), options);
+  ASSERT_GT(p.strokes.size(), 500u);
+  std::vector<double> color(static_cast<std::size_t>(w) * h * 3, 0.0);
+  for (const tfd::BrushStroke& s : p.strokes)
+  {
+    double lo[2] = { 1e9, 1e9 }, hi[2] = { -1e9, -1e9 };
+    for (const auto& q : s.points)
+    {
+      for (int k = 0; k < 2; ++k)
+      {
+        lo[k] = std::min(lo[k], q[k] - s.radius - 1.0);
+        hi[k] = std::max(hi[k], q[k] + s.radius + 1.0);
+      }
+    }
+    // Outside this box every pixel is further than r + 1/2 from the centre line.
+    const int x0 = std::max(0, static_cast<int>(lo[0])), x1 = std::min(w - 1, static_cast<int>(hi[0]));
+    const int y0 = std::max(0, static_cast<int>(lo[1])), y1 = std::min(h - 1, static_cast<int>(hi[1]));
+    for (int y = y0; y <= y1; ++y)
+    {
+      for (int x = x0; x <= x1; ++x)
+      {
+        double d = std::numeric_limits<double>::infinity();
+        for (std::size_t k = 0; k < s.points.size(); ++k)
+        {
+          const auto& a = s.points[k];
+          const auto& b = s.points[std::min(k + 1, s.points.size() - 1)];
+          const double abx = b[0] - a[0], aby = b[1] - a[1], l2 = abx * abx + aby * aby;
+          const double t =
+            l2 > 0.0 ? std::clamp(((x - a[0]) * abx + (y - a[1]) * aby) / l2, 0.0, 1.0) : 0.0;
+          d = std::min(d, std::hypot(x - a[0] - t * abx, y - a[1] - t * aby));
+        }
+        const double alpha = std::clamp(s.radius + 0.5 - d, 0.0, 1.0);
+        for (int c = 0; c < 3; ++c)
+        {
+          double& v = color[(static_cast<std::size_t>(y) * w + x) * 3 + c];
+          v += alpha * (s.color[c] - v);
+        }
+      }
+    }
+  }
+  std::size_t off = 0;
+  for (std::size_t k = 0; k < color.size(); ++k)
+  {
+    const double diff = std::abs(p.image.data[k] - color[k]);
+    ASSERT_LE(diff, 1.0) << "pixel " << k / 3;
+    off += diff > 0.5 + 1e-3;
+  }
+  EXPECT_LE(off, color.size() / 1000); // rounding the other way, nothing more
+}
+
+// The x86-64-v3 builds of the drawing and of the blur give the baseline builds' bits (where
+// TFD_SIMD is off both calls run the baseline, and the test still checks that they agree).
+TEST(Painterly, BuildsGiveTheSameBits)
+{
+  const int w = 173, h = 91; // not a multiple of a band, a block or a vector
+  const tfd::Raster<float> image = tfdtest::NoiseImage(w, h);
+  const tfd::Painting p = tfd::Paint(image, tfdtest::CenterField(w, h, 80.0, 40.0));
+  for (const bool emboss : { true, false })
+  {
+    tfd::StrokeRenderOptions options;
+    options.emboss = emboss;
+    tfd::StrokeCanvas wide(w, h), baseline(w, h);
+    tfd::detail::CompositeStrokes(p.strokes, 0, p.strokes.size(), wide, options, false);
+    tfd::detail::CompositeStrokes(p.strokes, 0, p.strokes.size(), baseline, options, true);
+    EXPECT_EQ(wide.color.data, baseline.color.data) << emboss;
+    EXPECT_EQ(wide.height.data, baseline.height.data) << emboss;
+  }
+  for (const double sigma : { 0.7, 2.0, 8.2 })
+  {
+    EXPECT_EQ(tfd::detail::GaussianSmoothing(image, sigma, false).data,
+      tfd::detail::GaussianSmoothing(image, sigma, true).data)
+      << sigma;
+  }
+}
+
+// A painting made on one thread (a loop nested in a parallel loop's body runs on its caller's
+// thread, Parallel.h) has the bytes and strokes of one made on all of them.
+TEST(Painterly, ThreadsDoNotChangeThePainting)
+{
+  const int w = 130, h = 97;
+  const tfd::Raster<float> image = tfdtest::NoiseImage(w, h);
+  const auto field = tfdtest::StraightField(w, h, 0.7);
+  const tfd::Painting all = tfd::Paint(image, field);
+  std::vector<tfd::Painting> alone(2);
+  tfd::ParallelForEach(0, 2, [&](std::int64_t k) { alone[k] = tfd::Paint(image, field); });
+  for (const tfd::Painting& p : alone)
+  {
+    EXPECT_EQ(p.image.data, all.image.data);
+    ASSERT_EQ(p.strokes.size(), all.strokes.size());
+    for (std::size_t k = 0; k < p.strokes.size(); ++k)
+    {
+      ASSERT_EQ(p.strokes[k].points, all.strokes[k].points) << k;
+    }
+  }
 }

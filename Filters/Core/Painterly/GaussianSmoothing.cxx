@@ -37,10 +37,10 @@ TFD_SIMD_V3 void AddWeightedV3(float* target, const float* source, float weight,
 }
 #endif
 
-void AddWeighted(float* target, const float* source, float weight, std::size_t n)
+void AddWeighted(float* target, const float* source, float weight, std::size_t n, bool baseline)
 {
 #if TFD_SIMD_HAVE_V3
-  if (simd::UseV3())
+  if (!baseline && simd::UseV3())
   {
     AddWeightedV3(target, source, weight, n);
     return;
@@ -65,7 +65,7 @@ std::vector<float> Weights(double sigma, int radius)
 }
 } // namespace
 
-Raster<float> GaussianSmoothing(const Raster<float>& in, double sigma)
+Raster<float> GaussianSmoothing(const Raster<float>& in, double sigma, bool baseline)
 {
   const int radius = std::max(1, static_cast<int>(std::ceil(3.0 * sigma)));
   const std::vector<float> weights = Weights(sigma, radius);
@@ -91,7 +91,8 @@ Raster<float> GaussianSmoothing(const Raster<float>& in, double sigma)
       std::fill(target, target + n, 0.0f);
       for (int k = 0; k <= 2 * radius; ++k)
       {
-        AddWeighted(target, padded.data() + static_cast<std::size_t>(k) * c, weights[k], n);
+        const float* source = padded.data() + static_cast<std::size_t>(k) * c;
+        AddWeighted(target, source, weights[k], n, baseline);
       }
     }
   });
@@ -104,7 +105,7 @@ Raster<float> GaussianSmoothing(const Raster<float>& in, double sigma)
     for (int k = -radius; k <= radius; ++k)
     {
       const int ys = std::min(h - 1, std::max(0, y + k));
-      AddWeighted(target, &across.data[across.Index(0, ys)], weights[k + radius], n);
+      AddWeighted(target, &across.data[across.Index(0, ys)], weights[k + radius], n, baseline);
     }
   });
   return out;

@@ -1,4 +1,5 @@
 #include "StrokeRendering.h"
+#include "detail/StrokeCompositing.h"
 
 #include "Dispatch.h"
 #include "Error.h"
@@ -106,8 +107,8 @@ float FromBits(std::int32_t bits)
 // kept where nearer than before. Free of branches so that the compiler vectorizes it: the
 // distance beyond either end along the segment is max(0, -u) + max(0, u - 1) of the position u
 // along it, each max written as (|x| + x) / 2. Every lane rounds as the scalar loop would.
-TFD_SIMD_INLINE void NearerToSegment(std::int32_t* distance2, std::int32_t* side, int i0, int i1, float ax,
-  float apy, float abx, float aby, float length2)
+TFD_SIMD_INLINE void NearerToSegment(std::int32_t* distance2, std::int32_t* side, int i0,
+  int i1, float ax, float apy, float abx, float aby, float length2)
 {
   const float inverse = 1.0f / length2;
   for (int i = i0; i < i1; ++i)
@@ -239,7 +240,10 @@ struct Band
 {
   int y0 = 0, rows = 0, width = 0;
   std::vector<float> red, green, blue, height, clear;
-  std::vector<std::int32_t> distance2, side; ///< one row of a stroke, as NearerToSegment keeps them
+  /// One row of a stroke: squared distances to the centre line as the bits of the floats (for
+  /// non-negative floats their order as integers is the order of the values, and integer
+  /// comparisons let NearerToSegment vectorize), and the side of the line (+1 or -1).
+  std::vector<std::int32_t> distance2, side;
   std::vector<std::array<int, 3>> chords;    ///< one row's chords: segment, first, last pixel
   /// Pixels that still show through, per block of BlockColumns columns: per row of the band
   /// (rows * blocks) and per block of the whole band (blocks).
@@ -502,10 +506,10 @@ TFD_SIMD_V3 void DrawBandV3(const BandStrokes& mine, const std::vector<StrokeGeo
 #endif
 
 void DrawBand(const BandStrokes& mine, const std::vector<StrokeGeometry>& geometry,
-  const std::vector<Segment>& segments, bool emboss, Band& band)
+  const std::vector<Segment>& segments, bool emboss, bool baseline, Band& band)
 {
 #if TFD_SIMD_HAVE_V3
-  if (simd::UseV3())
+  if (!baseline && simd::UseV3())
   {
     DrawBandV3(mine, geometry, segments, emboss, band);
     return;
@@ -539,6 +543,12 @@ void CheckStrokeRenderOptions(const StrokeRenderOptions& options)
 
 void CompositeStrokes(const std::vector<BrushStroke>& strokes, std::size_t first,
   std::size_t last, StrokeCanvas& canvas, const StrokeRenderOptions& options)
+{
+  detail::CompositeStrokes(strokes, first, last, canvas, options, false);
+}
+
+void detail::CompositeStrokes(const std::vector<BrushStroke>& strokes, std::size_t first,
+  std::size_t last, StrokeCanvas& canvas, const StrokeRenderOptions& options, bool baseline)
 {
   CheckStrokeRenderOptions(options);
   last = std::min(last, strokes.size());
@@ -591,7 +601,7 @@ void CompositeStrokes(const std::vector<BrushStroke>& strokes, std::size_t first
       const int y0 = static_cast<int>(b) * BandRows;
       const int y1 = std::min(h - 1, y0 + BandRows - 1);
       band.Reset(y0, y1 - y0 + 1, w);
-      DrawBand(inBand[b], geometry, segments, options.emboss, band);
+      DrawBand(inBand[b], geometry, segments, options.emboss, baseline, band);
       Settle(band, canvas, options.emboss);
     }
   });

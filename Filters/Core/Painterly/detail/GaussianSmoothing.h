@@ -13,8 +13,9 @@ namespace detail
 
 /// The separable Gaussian blur of standard deviation sigma (pixels, > 0) of every channel of
 /// `in`, over a radius of ceil(3 sigma), borders clamped (the edge pixel repeats). Rows run in
-/// parallel; each output value is summed in the same order on any number of threads.
-Raster<float> GaussianSmoothing(const Raster<float>& in, double sigma);
+/// parallel; each output value is summed in the same order on any number of threads. `baseline`
+/// runs the baseline build of the taps even where the x86-64-v3 one could (the same bits).
+Raster<float> GaussianSmoothing(const Raster<float>& in, double sigma, bool baseline = false);
 
 } // namespace detail
 } // namespace tfd
