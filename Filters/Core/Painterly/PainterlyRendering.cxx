@@ -90,7 +90,7 @@ void Simplify(std::vector<Point>& points, double tolerance)
   {
     const Point& a = points[anchor];
     const Point& b = points[candidate];
-    const double dx = b[0] - a[0], dy = b[1] - a[1], length = std::hypot(dx, dy);
+    const double dx = b[0] - a[0], dy = b[1] - a[1], length = std::sqrt(dx * dx + dy * dy);
     bool straight = length > 0.0;
     for (std::size_t k = anchor + 1; straight && k < candidate; ++k)
     {

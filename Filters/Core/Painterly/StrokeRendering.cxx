@@ -222,13 +222,23 @@ struct Brush
   std::int32_t far;
 };
 
-// What a stroke draws, in one cache line: its pixel box, its segments (a dab is one segment of
-// length 0) and its brush.
+// What a stroke draws: its pixel box, its segments (a dab is one segment of length 0), the
+// first of them itself (most strokes have one or two), and its brush. Each band holds a copy
+// of the strokes it draws, so that it reads them in one stream.
 struct alignas(64) StrokeGeometry
 {
+  Segment first;
   PixelBox box;
   std::uint32_t segment0 = 0, segments = 0;
   Brush brush;
+  StrokeGeometry(const Segment& s)
+    : first(s)
+  {
+  }
+  const Segment& SegmentAt(std::size_t s, const std::vector<Segment>& rest) const
+  {
+    return s == 0 ? first : rest[segment0 + s - 1];
+  }
 };
 
 // One band of rows, composited front to back: its strokes are drawn last to first, each under
@@ -319,9 +329,9 @@ TFD_SIMD_INLINE void DrawRow(
   const int x0 = g.box.x0, bw = g.box.x1 - x0 + 1;
   int lo = bw, hi = 0;
   band.chords.clear();
-  for (std::size_t s = g.segment0; s < g.segment0 + g.segments; ++s)
+  for (std::size_t s = 0; s < g.segments; ++s)
   {
-    const Segment& segment = segments[s];
+    const Segment& segment = g.SegmentAt(s, segments);
     if (y < segment.y0 || y > segment.y1)
     {
       continue;
@@ -391,7 +401,7 @@ TFD_SIMD_INLINE void DrawRow(
   std::fill(side + lo, side + hi, 1);
   for (const auto& chord : band.chords)
   {
-    const Segment& s = segments[chord[0]];
+    const Segment& s = g.SegmentAt(chord[0], segments);
     const int i0 = std::max(lo, chord[1]), i1 = std::min(hi, chord[2]);
     const float apy = static_cast<float>(y) - s.a[1];
     if (s.length2 > 0.0f)
@@ -466,22 +476,22 @@ void Settle(const Band& band, StrokeCanvas& canvas, bool emboss)
     }
   }
 }
-using BandStrokes = std::vector<std::array<std::int32_t, 3>>;
+using BandStrokes = std::vector<StrokeGeometry>;
 
-// One band's strokes (list order, with their boxes' columns) drawn front to back into `band`.
+// One band's strokes (in list order) drawn front to back into `band`.
 // Its pixel loops are the hot ones of a painting: also built for x86-64-v3 (simd/Dispatch.h).
 template <bool Emboss>
-TFD_SIMD_INLINE void DrawBandBody(const BandStrokes& mine,
-  const std::vector<StrokeGeometry>& geometry, const std::vector<Segment>& segments, Band& band)
+TFD_SIMD_INLINE void DrawBandBody(
+  const BandStrokes& mine, const std::vector<Segment>& segments, Band& band)
 {
   const int y1 = band.y0 + band.rows - 1;
   for (auto it = mine.rbegin(); it != mine.rend(); ++it)
   {
-    if (!band.Open((*it)[1], (*it)[2]))
+    const StrokeGeometry& g = *it;
+    if (!band.Open(g.box.x0, g.box.x1))
     {
       continue; // covered in this band by the strokes after it
     }
-    const StrokeGeometry& g = geometry[(*it)[0]];
     for (int y = std::max(band.y0, g.box.y0); y <= std::min(y1, g.box.y1); ++y)
     {
       DrawRow<Emboss>(g, segments, y, band);
@@ -489,33 +499,30 @@ TFD_SIMD_INLINE void DrawBandBody(const BandStrokes& mine,
   }
 }
 
-void DrawBandBaseline(const BandStrokes& mine, const std::vector<StrokeGeometry>& geometry,
-  const std::vector<Segment>& segments, bool emboss, Band& band)
+void DrawBandBaseline(const BandStrokes& mine, const std::vector<Segment>& segments, bool emboss, Band& band)
 {
-  emboss ? DrawBandBody<true>(mine, geometry, segments, band)
-         : DrawBandBody<false>(mine, geometry, segments, band);
+  emboss ? DrawBandBody<true>(mine, segments, band)
+         : DrawBandBody<false>(mine, segments, band);
 }
 
 #if TFD_SIMD_HAVE_V3
-TFD_SIMD_V3 void DrawBandV3(const BandStrokes& mine, const std::vector<StrokeGeometry>& geometry,
-  const std::vector<Segment>& segments, bool emboss, Band& band)
+TFD_SIMD_V3 void DrawBandV3(const BandStrokes& mine, const std::vector<Segment>& segments, bool emboss, Band& band)
 {
-  emboss ? DrawBandBody<true>(mine, geometry, segments, band)
-         : DrawBandBody<false>(mine, geometry, segments, band);
+  emboss ? DrawBandBody<true>(mine, segments, band)
+         : DrawBandBody<false>(mine, segments, band);
 }
 #endif
 
-void DrawBand(const BandStrokes& mine, const std::vector<StrokeGeometry>& geometry,
-  const std::vector<Segment>& segments, bool emboss, bool baseline, Band& band)
+void DrawBand(const BandStrokes& mine, const std::vector<Segment>& segments, bool emboss, bool baseline, Band& band)
 {
 #if TFD_SIMD_HAVE_V3
   if (!baseline && simd::UseV3())
   {
-    DrawBandV3(mine, geometry, segments, emboss, band);
+    DrawBandV3(mine, segments, emboss, band);
     return;
   }
 #endif
-  DrawBandBaseline(mine, geometry, segments, emboss, band);
+  DrawBandBaseline(mine, segments, emboss, band);
 }
 } // namespace
 
@@ -558,40 +565,40 @@ void detail::CompositeStrokes(const std::vector<BrushStroke>& strokes, std::size
   }
   const int w = canvas.color.width, h = canvas.color.height;
   const int bands = (h + BandRows - 1) / BandRows;
-  std::vector<StrokeGeometry> geometry(last - first);
-  std::vector<Segment> segments;
-  // Each band's strokes, in list order, with the columns of their boxes (all a band reads of a
-  // stroke it skips).
-  std::vector<BandStrokes> inBand(bands);
+  std::vector<Segment> segments, own; // the segments after each stroke's first; one stroke's
+  std::vector<BandStrokes> inBand(bands); // each band's strokes, in list order
   for (std::size_t k = first; k < last; ++k)
   {
     const BrushStroke& stroke = strokes[k];
     CheckStroke(stroke, k);
-    StrokeGeometry& g = geometry[k - first];
-    g.box = BoxOf(stroke, w, h);
-    if (g.box.x1 < g.box.x0 || g.box.y1 < g.box.y0)
+    const PixelBox box = BoxOf(stroke, w, h);
+    if (box.x1 < box.x0 || box.y1 < box.y0)
     {
       continue;
     }
     const double grow = stroke.radius + 0.5;
-    g.brush = BrushOf(stroke, k, options);
-    g.segment0 = static_cast<std::uint32_t>(segments.size());
-    g.segments = static_cast<std::uint32_t>(std::max<std::size_t>(1, stroke.points.size() - 1));
-    for (std::size_t s = 0; s < g.segments; ++s)
+    own.clear();
+    for (std::size_t s = 0; s < std::max<std::size_t>(1, stroke.points.size() - 1); ++s)
     {
       const auto& p = stroke.points[s];
       const auto& q = stroke.points[std::min(s + 1, stroke.points.size() - 1)];
-      Segment segment(p, q, grow, g.box.x0);
+      Segment segment(p, q, grow, box.x0);
       // Clamped in double first, so that rows far outside do not overflow an int.
       const double y0 = std::min(p[1], q[1]), y1 = std::max(p[1], q[1]);
-      segment.y0 = std::max(g.box.y0, static_cast<int>(std::ceil(std::max(-1.0, y0 - grow))));
+      segment.y0 = std::max(box.y0, static_cast<int>(std::ceil(std::max(-1.0, y0 - grow))));
       segment.y1 = std::min(
-        g.box.y1, static_cast<int>(std::floor(std::min(static_cast<double>(h), y1 + grow))));
-      segments.push_back(segment);
+        box.y1, static_cast<int>(std::floor(std::min(static_cast<double>(h), y1 + grow))));
+      own.push_back(segment);
     }
-    for (int b = g.box.y0 / BandRows; b <= g.box.y1 / BandRows; ++b)
+    StrokeGeometry g(own[0]);
+    g.box = box;
+    g.brush = BrushOf(stroke, k, options);
+    g.segment0 = static_cast<std::uint32_t>(segments.size());
+    g.segments = static_cast<std::uint32_t>(own.size());
+    segments.insert(segments.end(), own.begin() + 1, own.end());
+    for (int b = box.y0 / BandRows; b <= box.y1 / BandRows; ++b)
     {
-      inBand[b].push_back({ static_cast<std::int32_t>(k - first), g.box.x0, g.box.x1 });
+      inBand[b].push_back(g);
     }
   }
   ParallelFor(0, bands, [&](std::int64_t begin, std::int64_t end) {
@@ -601,7 +608,7 @@ void detail::CompositeStrokes(const std::vector<BrushStroke>& strokes, std::size
       const int y0 = static_cast<int>(b) * BandRows;
       const int y1 = std::min(h - 1, y0 + BandRows - 1);
       band.Reset(y0, y1 - y0 + 1, w);
-      DrawBand(inBand[b], geometry, segments, options.emboss, baseline, band);
+      DrawBand(inBand[b], segments, options.emboss, baseline, band);
       Settle(band, canvas, options.emboss);
     }
   });
