@@ -12,6 +12,7 @@ import tempfile
 
 import numpy as np
 import skimage
+from PIL import Image
 from skimage import io, transform
 
 
@@ -25,7 +26,9 @@ def side_by_side(left, right, scale, out):
     gap = np.full((a.shape[0], 6, 3), 255, np.uint8)
     both = np.concatenate([a, gap, b], axis=1)
     small = transform.rescale(both, scale, channel_axis=2, anti_aliasing=True)
-    io.imsave(out, (small * 255.0 + 0.5).astype(np.uint8), check_contrast=False)
+    # 256 colours (octree, no dithering): a third of the bytes; the eyes stay green.
+    picture = Image.fromarray((small * 255.0 + 0.5).astype(np.uint8))
+    picture.quantize(256, Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE).save(out, optimize=True)
     print("wrote", out, os.path.getsize(out) // 1024, "KB")
 
 
