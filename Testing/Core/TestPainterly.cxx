@@ -15,6 +15,9 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -459,5 +462,27 @@ TEST(Painterly, ThreadsDoNotChangeThePainting)
     {
       ASSERT_EQ(p.strokes[k].points, all.strokes[k].points) << k;
     }
+  }
+}
+
+// The layers' reference blur against OpenCV's Gaussian blur of the same kernel size and border
+// (the edge pixel repeated).
+TEST(Painterly, TheReferenceBlurIsOpenCVsGaussian)
+{
+  const int w = 97, h = 61;
+  tfd::Raster<float> image = tfdtest::NoiseImage(w, h);
+  for (const double sigma : { 0.6, 2.05, 8.2 })
+  {
+    const tfd::Raster<float> ours = tfd::detail::GaussianSmoothing(image, sigma);
+    const int radius = std::max(1, static_cast<int>(std::ceil(3.0 * sigma)));
+    cv::Mat in(h, w, CV_32FC3, image.data.data()), theirs;
+    cv::GaussianBlur(in, theirs, cv::Size(2 * radius + 1, 2 * radius + 1), sigma, sigma,
+      cv::BORDER_REPLICATE);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < ours.data.size(); ++k)
+    {
+      worst = std::max(worst, std::abs(static_cast<double>(ours.data[k]) - theirs.ptr<float>()[k]));
+    }
+    EXPECT_LT(worst, 0.02) << sigma; // levels 0..255, float sums in another order
   }
 }
