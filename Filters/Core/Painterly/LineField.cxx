@@ -18,7 +18,7 @@ LineField::LineField(
   for (std::size_t k = 0; k < tensors.size(); ++k)
   {
     this->W[k] = tfd::Deviator(tensors[k]);
-    total += std::abs(this->W[k]);
+    total += std::sqrt(std::norm(this->W[k])); // |W|, without std::hypot's cost
   }
   this->Floor = degenerateFraction * total / std::max<std::size_t>(1, tensors.size());
 }
@@ -39,7 +39,7 @@ std::complex<double> LineField::Deviator(double x, double y) const
 bool LineField::Major(double x, double y, double e[2]) const
 {
   const std::complex<double> w = this->Deviator(x, y);
-  if (!(std::abs(w) > this->Floor))
+  if (!(std::norm(w) > this->Floor * this->Floor)) // |w| > Floor without std::hypot's cost
   {
     return false;
   }
@@ -54,14 +54,16 @@ double LineField::Curvature(double x, double y, const double e[2], double h) con
   const std::complex<double> ahead = this->Deviator(x + h * e[0], y + h * e[1]);
   const std::complex<double> behind = this->Deviator(x - h * e[0], y - h * e[1]);
   const std::complex<double> here = this->Deviator(x, y);
-  if (!(std::abs(ahead) > this->Floor && std::abs(behind) > this->Floor &&
-        std::abs(here) > this->Floor))
+  // Moduli as square roots of the norms: std::abs is std::hypot, several times slower, and the
+  // deviators are far from overflowing.
+  const double a = std::sqrt(std::norm(ahead)), b = std::sqrt(std::norm(behind));
+  const double c = std::sqrt(std::norm(here));
+  if (!(a > this->Floor && b > this->Floor && c > this->Floor))
   {
     return 0.0;
   }
-  const std::complex<double> du =
-    (ahead / std::abs(ahead) - behind / std::abs(behind)) / (2.0 * h);
-  return 0.5 * (std::conj(here / std::abs(here)) * du).imag();
+  const std::complex<double> du = (ahead / a - behind / b) / (2.0 * h);
+  return 0.5 * (std::conj(here / c) * du).imag();
 }
 
 } // namespace detail
