@@ -384,8 +384,10 @@ TEST(Painterly, TheDrawingIsTheBackToFrontBlendOfItsStrokes)
       }
     }
     // Outside this box every pixel is further than r + 1/2 from the centre line.
-    const int x0 = std::max(0, static_cast<int>(lo[0])), x1 = std::min(w - 1, static_cast<int>(hi[0]));
-    const int y0 = std::max(0, static_cast<int>(lo[1])), y1 = std::min(h - 1, static_cast<int>(hi[1]));
+    const int x0 = std::max(0, static_cast<int>(lo[0]));
+    const int x1 = std::min(w - 1, static_cast<int>(hi[0]));
+    const int y0 = std::max(0, static_cast<int>(lo[1]));
+    const int y1 = std::min(h - 1, static_cast<int>(hi[1]));
     for (int y = y0; y <= y1; ++y)
     {
       for (int x = x0; x <= x1; ++x)

@@ -231,7 +231,7 @@ struct alignas(64) StrokeGeometry
   PixelBox box;
   std::uint32_t segment0 = 0, segments = 0;
   Brush brush;
-  StrokeGeometry(const Segment& s)
+  explicit StrokeGeometry(const Segment& s)
     : first(s)
   {
   }
@@ -499,21 +499,24 @@ TFD_SIMD_INLINE void DrawBandBody(
   }
 }
 
-void DrawBandBaseline(const BandStrokes& mine, const std::vector<Segment>& segments, bool emboss, Band& band)
+void DrawBandBaseline(
+  const BandStrokes& mine, const std::vector<Segment>& segments, bool emboss, Band& band)
 {
   emboss ? DrawBandBody<true>(mine, segments, band)
          : DrawBandBody<false>(mine, segments, band);
 }
 
 #if TFD_SIMD_HAVE_V3
-TFD_SIMD_V3 void DrawBandV3(const BandStrokes& mine, const std::vector<Segment>& segments, bool emboss, Band& band)
+TFD_SIMD_V3 void DrawBandV3(
+  const BandStrokes& mine, const std::vector<Segment>& segments, bool emboss, Band& band)
 {
   emboss ? DrawBandBody<true>(mine, segments, band)
          : DrawBandBody<false>(mine, segments, band);
 }
 #endif
 
-void DrawBand(const BandStrokes& mine, const std::vector<Segment>& segments, bool emboss, bool baseline, Band& band)
+void DrawBand(const BandStrokes& mine, const std::vector<Segment>& segments, bool emboss,
+  bool baseline, Band& band)
 {
 #if TFD_SIMD_HAVE_V3
   if (!baseline && simd::UseV3())
