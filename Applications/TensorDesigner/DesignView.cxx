@@ -8,10 +8,12 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkGlyph3D.h"
 #include "vtkGlyphSource2D.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -79,6 +81,57 @@ std::vector<vtkSmartPointer<vtkActor>> SelectionFrame(const tfd::DesignElement& 
   }
   return frame;
 }
+
+// The editing overlay in world coordinates: a polyline through corners (closed or not) and
+// rings around marks, in one colour, above the topology.
+vtkSmartPointer<vtkActor> EditOverlay(const DesignView::Polygon& corners, bool closed,
+  const DesignView::Polygon& marks, double size, const double colour[3])
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  const double z = 0.1 * size;
+  for (const auto& c : corners)
+  {
+    points->InsertNextPoint(c[0], c[1], z);
+  }
+  if (corners.size() >= 2)
+  {
+    lines->InsertNextCell(static_cast<int>(corners.size() + (closed ? 1 : 0)));
+    for (std::size_t k = 0; k < corners.size(); ++k)
+    {
+      lines->InsertCellPoint(static_cast<vtkIdType>(k));
+    }
+    if (closed)
+    {
+      lines->InsertCellPoint(0);
+    }
+  }
+  const int segments = 24;
+  for (const auto& m : marks)
+  {
+    const vtkIdType first = points->GetNumberOfPoints();
+    for (int k = 0; k < segments; ++k)
+    {
+      const double a = 2.0 * 3.14159265358979323846 * k / segments;
+      points->InsertNextPoint(m[0] + 0.6 * size * std::cos(a), m[1] + 0.6 * size * std::sin(a), z);
+    }
+    lines->InsertNextCell(segments + 1);
+    for (int k = 0; k <= segments; ++k)
+    {
+      lines->InsertCellPoint(first + k % segments);
+    }
+  }
+  vtkNew<vtkPolyData> overlay;
+  overlay->SetPoints(points);
+  overlay->SetLines(lines);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(overlay);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+  actor->GetProperty()->SetLineWidth(3.0);
+  return actor;
+}
 } // namespace
 
 DesignView::DesignView(Session* session, QWidget* parent)
@@ -104,7 +157,7 @@ DesignView::DesignView(Session* session, QWidget* parent)
   this->interactor()->SetInteractorStyle(nullptr);
 
   // A short warm-up: while a handle is dragged, every new field restarts the texture.
-  this->Mapper->SetWarmUpFrames(12);
+  this->Mapper->SetWarmUpFrames(this->WarmUpFrames);
   this->Texture->SetMapper(this->Mapper);
   this->Texture->GetProperty()->LightingOff();
   this->Texture->GetProperty()->SetColor(1.0, 1.0, 1.0);
@@ -115,7 +168,8 @@ DesignView::DesignView(Session* session, QWidget* parent)
   this->setMinimumSize(320, 240);
   this->Animation.setInterval(33);
   connect(&this->Animation, &QTimer::timeout, this, [this]() {
-    if (this->Texture->GetVisibility() && this->isVisible())
+    // While a drag is previewed, the view draws when a new field arrives, not on the timer.
+    if (this->Texture->GetVisibility() && this->isVisible() && !this->Owner->IsPreviewing())
     {
       this->Render();
     }
@@ -202,10 +256,101 @@ int DesignView::HandleAt(const QPointF& point) const
   return best;
 }
 
+int DesignView::DegeneratePointAt(const QPointF& point) const
+{
+  vtkPolyData* points = this->Shown.points;
+  if (!points)
+  {
+    return -1;
+  }
+  int best = -1;
+  double bestDistance = 8.0; // pixels
+  for (vtkIdType k = 0; k < points->GetNumberOfPoints(); ++k)
+  {
+    double p[3];
+    points->GetPoint(k, p);
+    const QPointF at = this->ToWidget({ p[0], p[1] });
+    const double d = std::hypot(at.x() - point.x(), at.y() - point.y());
+    if (d <= bestDistance)
+    {
+      best = static_cast<int>(k);
+      bestDistance = d;
+    }
+  }
+  return best;
+}
+
+void DesignView::ClearPickedPoints()
+{
+  if (!this->Picked.empty())
+  {
+    this->Picked.clear();
+    emit this->PointsPicked(0);
+    this->ShowDesign();
+  }
+}
+
+void DesignView::BeginPolygon()
+{
+  this->Drawing = true;
+  this->Corners.clear();
+  this->ShowDesign();
+}
+
+void DesignView::FinishPolygon()
+{
+  if (!this->Drawing)
+  {
+    return;
+  }
+  Polygon corners = std::move(this->Corners);
+  this->Drawing = false;
+  this->Corners.clear();
+  this->ShowDesign();
+  emit this->PolygonDrawn(corners);
+}
+
+void DesignView::mouseDoubleClickEvent(QMouseEvent* event)
+{
+  if (this->Drawing && event->button() == Qt::LeftButton)
+  {
+    this->FinishPolygon();
+    return;
+  }
+  this->mousePressEvent(event);
+}
+
 void DesignView::mousePressEvent(QMouseEvent* event)
 {
   this->setFocus();
-  const int hit = this->HandleAt(event->localPos());
+  if (this->Drawing)
+  {
+    if (event->button() == Qt::LeftButton)
+    {
+      this->Corners.push_back(this->ToWorld(event->localPos()));
+      this->ShowDesign();
+    }
+    else
+    {
+      this->FinishPolygon();
+    }
+    return;
+  }
+  // A degenerate point: under a handle only with ctrl (the handle comes first otherwise).
+  const bool pointFirst = event->modifiers() & Qt::ControlModifier;
+  const int point =
+    event->button() == Qt::LeftButton ? this->DegeneratePointAt(event->localPos()) : -1;
+  const int hit = pointFirst && point >= 0 ? -1 : this->HandleAt(event->localPos());
+  if (hit < 0 && point >= 0)
+  {
+    double p[3];
+    this->Shown.points->GetPoint(point, p);
+    this->DraggingPoint = true;
+    this->PointMoved = false;
+    this->PointFrom = this->PointTo = { p[0], p[1] };
+    this->PointGrab = event->localPos();
+    return;
+  }
   if (hit < 0)
   {
     if (event->button() == Qt::LeftButton)
@@ -230,6 +375,16 @@ void DesignView::mousePressEvent(QMouseEvent* event)
 
 void DesignView::mouseMoveEvent(QMouseEvent* event)
 {
+  if (this->DraggingPoint && (event->buttons() & Qt::LeftButton))
+  {
+    const QPointF d = event->localPos() - this->PointGrab;
+    this->PointMoved = this->PointMoved || std::hypot(d.x(), d.y()) > 3.0;
+    const auto w = this->ToWorld(event->localPos());
+    const auto g = this->ToWorld(this->PointGrab);
+    this->PointTo = { this->PointFrom[0] + w[0] - g[0], this->PointFrom[1] + w[1] - g[1] };
+    this->ShowDesign();
+    return;
+  }
   if (this->Dragged < 0 || !(event->buttons() & (Qt::LeftButton | Qt::RightButton)))
   {
     return;
@@ -255,8 +410,37 @@ void DesignView::mouseMoveEvent(QMouseEvent* event)
   this->Owner->Preview(design); // the field follows live; the action comes at the release
 }
 
-void DesignView::mouseReleaseEvent(QMouseEvent*)
+void DesignView::mouseReleaseEvent(QMouseEvent* event)
 {
+  if (this->DraggingPoint)
+  {
+    this->DraggingPoint = false;
+    if (this->PointMoved)
+    {
+      this->ShowDesign();
+      emit this->MovePointRequested(
+        this->PointFrom[0], this->PointFrom[1], this->PointTo[0], this->PointTo[1]);
+      return;
+    }
+    // A click: pick the point, or unpick it if it was picked; the last two are kept.
+    const auto same = std::find(this->Picked.begin(), this->Picked.end(), this->PointFrom);
+    if (same != this->Picked.end())
+    {
+      this->Picked.erase(same);
+    }
+    else
+    {
+      this->Picked.push_back(this->PointFrom);
+      if (this->Picked.size() > 2)
+      {
+        this->Picked.erase(this->Picked.begin());
+      }
+    }
+    emit this->PointsPicked(static_cast<int>(this->Picked.size()));
+    this->ShowDesign();
+    return;
+  }
+  (void)event;
   const int element = this->Dragged;
   this->Dragged = -1;
   if (element < 0 || !this->Moved)
@@ -281,6 +465,19 @@ void DesignView::mouseReleaseEvent(QMouseEvent*)
 
 void DesignView::keyPressEvent(QKeyEvent* event)
 {
+  if (event->key() == Qt::Key_Escape)
+  {
+    this->Drawing = false;
+    this->Corners.clear();
+    this->ClearPickedPoints();
+    this->ShowDesign();
+    return;
+  }
+  if (this->Drawing && (event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter))
+  {
+    this->FinishPolygon();
+    return;
+  }
   const int n = static_cast<int>(this->Owner->GetDesign().elements.size());
   if (this->Selected < 0 || this->Selected >= n)
   {
@@ -339,7 +536,28 @@ void DesignView::ShowDesign()
       }
     }
   }
-  this->Render();
+  // Editing: the picked points and a dragged point's way (orange), the polygon drawn (magenta).
+  const double orange[3] = { 1.0, 0.5, 0.0 }, magenta[3] = { 0.85, 0.0, 0.85 };
+  if (!this->Picked.empty() || this->DraggingPoint)
+  {
+    Polygon way, marks = this->Picked;
+    if (this->DraggingPoint && this->PointMoved)
+    {
+      way = { this->PointFrom, this->PointTo };
+      marks.push_back(this->PointTo);
+    }
+    this->HandleLayer->AddActor(EditOverlay(way, false, marks, this->HandleSize(), orange));
+  }
+  if (this->Drawing && !this->Corners.empty())
+  {
+    this->HandleLayer->AddActor(EditOverlay(
+      this->Corners, false, { this->Corners.front() }, 0.3 * this->HandleSize(), magenta));
+  }
+  // While a drag is previewed, the handles are drawn with the field of the move, which follows.
+  if (!this->Owner->IsPreviewing())
+  {
+    this->Render();
+  }
 }
 
 void DesignView::ShowResult(const FieldResult& result)
@@ -352,7 +570,13 @@ void DesignView::ShowResult(const FieldResult& result)
     return;
   }
   const double size = this->HandleSize();
-  const int pw = std::clamp(this->width(), 64, 768), ph = std::clamp(this->height(), 64, 768);
+  // While a drag is previewed, half the texels and a shorter warm-up: the texture is set up anew
+  // for every field, on this thread; the release draws it in full.
+  const bool dragging = this->Owner->IsPreviewing();
+  const int texel = dragging ? 2 : 1;
+  const int pw = std::clamp(this->width(), 64, 768) / texel;
+  const int ph = std::clamp(this->height(), 64, 768) / texel;
+  this->Mapper->SetWarmUpFrames(dragging ? DragWarmUpFrames : this->WarmUpFrames);
   tfdcli::TextureOptions options;
   options.minorField = this->MinorField;
   options.color = this->Color;
@@ -397,6 +621,7 @@ void DesignView::SetShowHandles(bool show)
 
 void DesignView::SetWarmUpFrames(int frames)
 {
+  this->WarmUpFrames = frames;
   this->Mapper->SetWarmUpFrames(frames);
 }
 

@@ -16,6 +16,7 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <array>
+#include <vector>
 
 class tfdIBFVMapper;
 class vtkActor;
@@ -59,6 +60,21 @@ public:
   double HandleSize() const;
 
   vtkRenderer* GetFieldRenderer() const { return this->FieldLayer; }
+  /// The field, points and separatrices shown.
+  const FieldResult& GetShownResult() const { return this->Shown; }
+
+  /// Editing by picking. A click on a degenerate point (ctrl-click where a handle covers it)
+  /// picks it: the two last picked points are kept, ringed, for a cancel; a drag of one asks to
+  /// move it. The polygon tool takes clicks as corners until a double click or Enter closes it
+  /// (Escape drops it).
+  using Polygon = std::vector<std::array<double, 2>>;
+  const Polygon& GetPickedPoints() const { return this->Picked; }
+  void ClearPickedPoints();
+  void BeginPolygon();
+  bool IsDrawingPolygon() const { return this->Drawing; }
+  /// The degenerate point shown nearest a widget position, within 8 pixels (-1: none).
+  int DegeneratePointAt(const QPointF& widgetPoint) const;
+
   /// Frames drawn so far.
   long long GetFrameCount() const { return this->Frames; }
   /// The generation of the field shown (0: none yet).
@@ -76,17 +92,25 @@ signals:
   void RemoveRequested(int element);
   void ScaleRequested(int element, double factor);
   void FrameDrawn();
+  /// The picked degenerate points changed (how many there are now, 0 to 2).
+  void PointsPicked(int count);
+  /// A finished drag of a degenerate point: from its position to `to`.
+  void MovePointRequested(double fromX, double fromY, double toX, double toY);
+  /// The polygon tool's polygon, closed (its corners in world coordinates).
+  void PolygonDrawn(const tfddesigner::DesignView::Polygon& corners);
 
 protected:
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
 
 private:
   int HandleAt(const QPointF& point) const;
   void FitCamera();
+  void FinishPolygon();
   void Render();
 
   Session* Owner;
@@ -102,6 +126,8 @@ private:
   bool Color = true;
   bool Topology = true;
   bool Handles = true;
+  int WarmUpFrames = 12;
+  static constexpr int DragWarmUpFrames = 4;
   QTimer Animation;
   long long Frames = 0;
 
@@ -113,6 +139,15 @@ private:
   double GrabAngle = 0.0;
   double StartRotation = 0.0;
   std::array<double, 2> Bounds{}; // the domain the camera was fit to (width, height)
+
+  // Editing by picking: the picked points, a point being dragged (from, to), the polygon drawn.
+  Polygon Picked;
+  bool DraggingPoint = false;
+  bool PointMoved = false;
+  std::array<double, 2> PointFrom{}, PointTo{};
+  QPointF PointGrab;
+  bool Drawing = false;
+  Polygon Corners;
 };
 
 } // namespace tfddesigner

@@ -10,7 +10,9 @@
 
 #include <QMetaObject>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include <sys/resource.h>
 #include <sys/syscall.h>
@@ -18,6 +20,23 @@
 
 namespace tfddesigner
 {
+
+tfd::Design OnCoarserGrid(const tfd::Design& design, long long points)
+{
+  tfd::Design coarse = design;
+  auto& r = coarse.domain.resolution;
+  const double n = static_cast<double>(r[0]) * r[1];
+  if (tfd::IsSurfaceDesign(design) || n <= static_cast<double>(points))
+  {
+    return coarse;
+  }
+  const double shrink = std::sqrt(static_cast<double>(points) / n);
+  for (int& k : r)
+  {
+    k = std::max(2, static_cast<int>(std::floor(k * shrink)));
+  }
+  return coarse;
+}
 
 FieldWorker::FieldWorker(QObject* parent)
   : QObject(parent)

@@ -37,6 +37,15 @@ struct FieldResult
   double seconds = 0.0;
 };
 
+/// The points of the grid a design is computed on while an element is dragged: few enough that
+/// the field, its points and separatrices follow the mouse; the release computes the design's own
+/// grid.
+constexpr long long DragGridPoints = 128 * 64;
+
+/// design on a grid of at most points points (its own when that is smaller), over the same
+/// bounds with the same ratio of points along x and y (each at least 2).
+tfd::Design OnCoarserGrid(const tfd::Design& design, long long points);
+
 class FieldWorker : public QObject
 {
   Q_OBJECT

@@ -116,6 +116,39 @@ MainWindow::MainWindow()
   });
 
   connect(this->View, &DesignView::ElementPicked, this, [this](int) { this->RefreshPanel(); });
+  connect(this->View, &DesignView::PointsPicked, this, [this](int count) {
+    this->CancelPair->setEnabled(count == 2);
+    if (count > 0)
+    {
+      this->Message->setText(count == 2 ? "two degenerate points picked: Cancel pair removes them"
+                                        : "one degenerate point picked: pick another to cancel");
+    }
+  });
+  connect(this->View, &DesignView::MovePointRequested, this,
+    [this](double fx, double fy, double tx, double ty) {
+      this->Do(Json{ { "action", "move-point" }, { "point", { fx, fy } }, { "to", { tx, ty } } });
+    });
+  connect(this->View, &DesignView::PolygonDrawn, this, [this](const DesignView::Polygon& corners) {
+    const std::string type = std::move(this->RegionEdit);
+    this->RegionEdit.clear();
+    if (type.empty())
+    {
+      return;
+    }
+    Json edit = { { "type", type } };
+    if (type != "smooth")
+    {
+      edit["angle"] = this->EditAngle->value() * Degree;
+    }
+    edit["region"] = Json::array();
+    for (const auto& c : corners)
+    {
+      edit["region"].push_back({ c[0], c[1] });
+    }
+    this->Do(Json{ { "action", "edit" }, { "edit", edit } });
+  });
+  // Picked points are positions in the field shown: a new action makes them stale.
+  connect(&this->Document, &Session::ActionPerformed, this->View, &DesignView::ClearPickedPoints);
   connect(this->View, &DesignView::MoveRequested, this, [this](int i, double x, double y) {
     Json a = { { "action", "move" }, { "element", i }, { "to", { x, y } } };
     this->Do(a);
@@ -139,6 +172,7 @@ MainWindow::MainWindow()
   connect(this->View, &DesignView::ClickedAt, this, [this](double x, double y) {
     if (this->Placing.empty())
     {
+      this->View->ClearPickedPoints();
       this->View->SetSelected(-1);
       this->RefreshPanel();
       return;
@@ -259,6 +293,21 @@ void MainWindow::BuildToolbar()
       this->Message->setText(QString("click in the view to place a ") + type);
     });
     add->setToolTip(QString("Add a %1 element: click where it goes").arg(type));
+  }
+  bar->addSeparator();
+
+  // Editing by picking (docs/designer.md): cancel the two picked points, or draw a region.
+  this->CancelPair =
+    edit->addAction("&Cancel pair", this, [this]() { this->CancelPickedPoints(); });
+  this->CancelPair->setToolTip("Cancel the two picked degenerate points (click them first)");
+  this->CancelPair->setEnabled(false);
+  bar->addAction(this->CancelPair);
+  for (const char* type : { "rotate", "reflect", "smooth" })
+  {
+    QAction* region = edit->addAction(QString(type) + " region", this,
+      [this, type]() { this->ArmRegionEdit(type); });
+    region->setToolTip(QString("Draw a polygon to %1 the field inside it").arg(type));
+    bar->addAction(region);
   }
   bar->addSeparator();
 
@@ -412,6 +461,13 @@ void MainWindow::BuildPanel()
       Json{ { "action", "set-design" }, { "key", "combine" }, { "value", c.toStdString() } });
   });
   layout->addWidget(designBox);
+
+  auto* editBox = new QGroupBox("Region edits");
+  auto* editForm = new QFormLayout(editBox);
+  this->EditAngle = NumberBox(-360, 360, 2, 5);
+  this->EditAngle->setValue(90.0);
+  editForm->addRow("angle (deg)", this->EditAngle);
+  layout->addWidget(editBox);
   layout->addStretch(1);
 
   auto* dock = new QDockWidget("Properties", this);
@@ -475,9 +531,37 @@ void MainWindow::RefreshPanel()
   }
 }
 
+bool MainWindow::CancelPickedPoints()
+{
+  const DesignView::Polygon& picked = this->View->GetPickedPoints();
+  if (picked.size() != 2)
+  {
+    this->Message->setText("refused: pick two degenerate points to cancel first");
+    return false;
+  }
+  const Json points = { { picked[0][0], picked[0][1] }, { picked[1][0], picked[1][1] } };
+  return this->Do(Json{ { "action", "cancel" }, { "points", points } });
+}
+
+void MainWindow::ArmRegionEdit(const std::string& type)
+{
+  this->RegionEdit = type;
+  this->View->BeginPolygon();
+  this->Message->setText(QString::fromStdString(
+    "click the corners of the region to " + type + "; double-click or Enter closes it"));
+}
+
+QString MainWindow::GetMessage() const
+{
+  return this->Message->text();
+}
+
 void MainWindow::Recompute()
 {
-  this->Worker.Request(this->Document.GetShownDesign());
+  // While a drag is previewed, a coarser grid: the release computes the design's own.
+  this->Worker.Request(this->Document.IsPreviewing()
+      ? OnCoarserGrid(this->Document.GetShownDesign(), DragGridPoints)
+      : this->Document.GetShownDesign());
 }
 
 bool MainWindow::IsUpToDate() const

@@ -24,6 +24,7 @@ class QProgressBar;
 class QPushButton;
 class QSpinBox;
 class QCheckBox;
+class QAction;
 
 namespace tfddesigner
 {
@@ -59,6 +60,14 @@ public:
   /// The element type the next click in the view places (empty: none).
   void ArmPlacement(const std::string& type) { this->Placing = type; }
 
+  /// Editing by picking: cancels the two picked degenerate points (one "cancel" action);
+  /// starts a polygon in the view for a region edit of type "rotate", "reflect" or "smooth"
+  /// (one "edit" action when it closes, rotate and reflect by the panel's edit angle).
+  bool CancelPickedPoints();
+  void ArmRegionEdit(const std::string& type);
+  /// The status bar's message.
+  QString GetMessage() const;
+
 protected:
   void closeEvent(QCloseEvent* event) override;
 
@@ -79,6 +88,9 @@ private:
   QTimer ProgressPoll;
   QString FileName;
   std::string Placing;
+  std::string RegionEdit; // the edit the polygon being drawn is for
+  QAction* CancelPair = nullptr;
+  QDoubleSpinBox* EditAngle = nullptr;
   bool AskBeforeClosing = true;
 
   // The side panel's editors, refreshed from the design (signals blocked) after every change.

@@ -117,6 +117,7 @@ const std::map<std::string, std::pair<std::set<std::string>, std::set<std::strin
       { "remove", { { "element" }, {} } },
       { "cancel", { { "points" }, { "radius" } } },
       { "move-point", { { "point", "to" }, { "radius" } } },
+      { "edit", { { "edit" }, {} } },
       { "undo", { {}, {} } },
       { "redo", { {}, {} } },
     };
@@ -376,8 +377,19 @@ tfd::Design Session::Apply(const Json& action) const
     }
     return ChangedDocument(d, [&](Json& document) { document[key] = action["value"]; });
   }
-  // cancel and move-point: the design's edits (paper 1, VI-B), replayed after the elements; the
-  // field is sampled once here so an edit that cannot be done is refused now, with its reason.
+  // edit, cancel and move-point: the design's edits (paper 1, VI-B), replayed after the
+  // elements; the field is sampled once here so an edit that cannot be done is refused now, with
+  // its reason.
+  if (name == "edit")
+  {
+    if (!action["edit"].is_object())
+    {
+      Fail("edit: expected an edit object, as in a design file's edits");
+    }
+    out = ChangedDocument(d, [&](Json& document) { document["edits"].push_back(action["edit"]); });
+    tfdcli::SampleDesign(out, nullptr, 0.0);
+    return out;
+  }
   tfd::FieldEdit edit;
   if (name == "cancel")
   {
@@ -431,6 +443,10 @@ void Session::Perform(const Json& action)
   if (action.contains("element") && action["element"].is_number_integer())
   {
     text += QString(" element %1").arg(action["element"].get<long long>());
+  }
+  if (name == "edit" && action["edit"].contains("type") && action["edit"]["type"].is_string())
+  {
+    text += QString(" (%1)").arg(QString::fromStdString(action["edit"]["type"].get<std::string>()));
   }
   this->Stack.push(new DesignCommand(this, this->Design, std::move(after), text));
   this->Journal.push_back(action);

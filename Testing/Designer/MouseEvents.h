@@ -9,10 +9,10 @@
 namespace tfddesigner
 {
 
-inline void SendMouse(
-  QWidget* to, QEvent::Type type, QPointF at, Qt::MouseButton button, Qt::MouseButtons buttons)
+inline void SendMouse(QWidget* to, QEvent::Type type, QPointF at, Qt::MouseButton button,
+  Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers = Qt::NoModifier)
 {
-  QMouseEvent e(type, at, to->mapToGlobal(at.toPoint()), button, buttons, Qt::NoModifier);
+  QMouseEvent e(type, at, to->mapToGlobal(at.toPoint()), button, buttons, modifiers);
   QApplication::sendEvent(to, &e);
 }
 

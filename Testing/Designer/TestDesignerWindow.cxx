@@ -1,14 +1,21 @@
 // tfd-designer's window under a real X server (Xvfb) and OpenGL: a mouse drag on a handle moves
 // the element by the drag in world coordinates and is one undo step; the event loop keeps
 // answering while a big field computes, a newer edit stops the older computation, and cancel
-// stops it. Without an OpenGL context that can draw the IBFV texture the program exits with 125
-// (skipped).
+// stops it; picking two degenerate points and choosing cancel removes them, a cancel the field
+// refuses changes nothing and says why, dragging a degenerate point moves it. Without an OpenGL
+// context that can draw the IBFV texture the program exits with 125 (skipped).
 #include "DesignView.h"
 #include "MainWindow.h"
 #include "MouseEvents.h"
 #include "Session.h"
 
+#include "DefaultDesign.h"
+#include "DesignFile.h"
 #include "tfdIBFVMapper.h"
+
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkPointData.h"
 
 #include "vtkCamera.h"
 #include "vtkGenericOpenGLRenderWindow.h"
@@ -17,7 +24,10 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QMouseEvent>
+#include <QAction>
+#include <QFile>
 #include <QSurfaceFormat>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest>
 
@@ -59,6 +69,83 @@ void ShowTwoElements(tfddesigner::MainWindow& w)
     {"action": "add", "element": {"type": "trisector", "center": [0.45, -0.2], "rotation": 0.3}}
   ])"));
 }
+// A shown window with the default design (two centers, two trisectors, a regular element; a
+// wedge and a trisector between the centers that the sum puts there) at 160 x 120.
+void ShowDefaultDesign(tfddesigner::MainWindow& w, const QTemporaryDir& dir)
+{
+  w.SetAskBeforeClosing(false);
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  const QString path = dir.filePath("default.json");
+  QFile file(path);
+  QVERIFY(file.open(QIODevice::WriteOnly));
+  file.write(tfd::DefaultDesignJSON());
+  file.close();
+  w.GetSession()->Replay(Json::array({ { { "action", "open" }, { "design", path.toStdString() } },
+    { { "action", "set-design" }, { "key", "domain" },
+      { "value", { { "bounds", { -4, 4, -3, 3 } }, { "resolution", { 160, 120 } } } } } }));
+}
+
+struct ShownPoint
+{
+  std::array<double, 2> at;
+  std::string type;
+};
+
+std::vector<ShownPoint> ShownPoints(tfddesigner::DesignView* view)
+{
+  std::vector<ShownPoint> out;
+  vtkPolyData* points = view->GetShownResult().points;
+  auto* names = points
+    ? vtkStringArray::SafeDownCast(points->GetPointData()->GetAbstractArray("TypeName"))
+    : nullptr;
+  for (vtkIdType k = 0; names && k < points->GetNumberOfPoints(); ++k)
+  {
+    double p[3];
+    points->GetPoint(k, p);
+    out.push_back({ { p[0], p[1] }, names->GetValue(k) });
+  }
+  return out;
+}
+
+// A ctrl-click (a degenerate point even under a handle) at a world position.
+void CtrlClick(tfddesigner::DesignView* view, const std::array<double, 2>& at)
+{
+  const QPointF p = view->ToWidget(at);
+  tfddesigner::SendMouse(
+    view, QEvent::MouseButtonPress, p, Qt::LeftButton, Qt::LeftButton, Qt::ControlModifier);
+  tfddesigner::SendMouse(
+    view, QEvent::MouseButtonRelease, p, Qt::LeftButton, Qt::NoButton, Qt::ControlModifier);
+}
+
+QAction* ActionNamed(tfddesigner::MainWindow& w, const QString& text)
+{
+  for (QAction* a : w.findChildren<QAction*>())
+  {
+    if (a->text().remove('&') == text)
+    {
+      return a;
+    }
+  }
+  return nullptr;
+}
+
+const ShownPoint* Wedge(const std::vector<ShownPoint>& points)
+{
+  for (const ShownPoint& p : points)
+  {
+    if (p.type == "wedge")
+    {
+      return &p;
+    }
+  }
+  return nullptr;
+}
+
+double Distance(const std::array<double, 2>& a, const std::array<double, 2>& b)
+{
+  return std::hypot(a[0] - b[0], a[1] - b[1]);
+}
 } // namespace
 
 class TestDesignerWindow : public QObject
@@ -68,7 +155,135 @@ private slots:
   void dragMovesTheElementByTheDragInWorldCoordinates();
   void rotatingDragIsOneUndoStep();
   void eventLoopAnswersWhileABigFieldComputes();
+  void pickingTwoPointsCancelsThemDraggingOneMovesIt();
+  void refusedCancelChangesNothing();
 };
+
+void TestDesignerWindow::pickingTwoPointsCancelsThemDraggingOneMovesIt()
+{
+  QTemporaryDir dir;
+  tfddesigner::MainWindow w;
+  ShowDefaultDesign(w, dir);
+  QVERIFY(WaitUntilDrawn(w));
+  tfddesigner::Session& s = *w.GetSession();
+  tfddesigner::DesignView* view = w.GetView();
+  const std::vector<ShownPoint> before = ShownPoints(view);
+  // The wedge, and the trisector nearest it: the pair the sum made between the centers.
+  const ShownPoint* wedge = Wedge(before);
+  QVERIFY2(wedge, "the default design's field has a wedge");
+  const ShownPoint* trisector = nullptr;
+  for (const ShownPoint& p : before)
+  {
+    if (p.type == "trisector" &&
+      (!trisector || Distance(p.at, wedge->at) < Distance(trisector->at, wedge->at)))
+    {
+      trisector = &p;
+    }
+  }
+  QVERIFY(trisector);
+  QAction* cancel = ActionNamed(w, "Cancel pair");
+  QVERIFY(cancel);
+  QVERIFY(!cancel->isEnabled());
+  CtrlClick(view, wedge->at);
+  QCOMPARE(view->GetPickedPoints().size(), std::size_t(1));
+  CtrlClick(view, trisector->at);
+  QCOMPARE(view->GetPickedPoints().size(), std::size_t(2));
+  QVERIFY(cancel->isEnabled());
+  const int commands = s.GetUndoStack()->count();
+  cancel->trigger();
+  QVERIFY2(!w.GetMessage().startsWith("refused"), qPrintable(w.GetMessage()));
+  QCOMPARE(s.GetUndoStack()->count(), commands + 1);
+  QCOMPARE(s.GetJournal().back()["action"], Json("cancel"));
+  QCOMPARE(s.GetDesign().edits.size(), std::size_t(1));
+  QVERIFY(view->GetPickedPoints().empty());
+  QVERIFY(WaitUntilDrawn(w));
+  // Both are gone, the others stay where they were.
+  const std::vector<ShownPoint> after = ShownPoints(view);
+  QCOMPARE(after.size(), before.size() - 2);
+  for (const ShownPoint& p : after)
+  {
+    QVERIFY(Distance(p.at, wedge->at) > 0.3 && Distance(p.at, trisector->at) > 0.3);
+    const bool kept = std::any_of(before.begin(), before.end(), [&](const ShownPoint& q) {
+      return q.type == p.type && Distance(p.at, q.at) < 0.05;
+    });
+    QVERIFY2(kept, qPrintable(QString("a %1 appeared at (%2, %3)")
+                                .arg(p.type.c_str()).arg(p.at[0]).arg(p.at[1])));
+  }
+  // One undo step brings them back.
+  s.Perform(Json{ { "action", "undo" } });
+  QVERIFY(WaitUntilDrawn(w));
+  QCOMPARE(ShownPoints(view).size(), before.size());
+
+  // Dragging the wedge (ctrl: even under a handle) moves it where it is dropped: one action.
+  const QPointF from = view->ToWidget(wedge->at);
+  const QPointF drag(0.0, -30.0); // pixels: up
+  tfddesigner::SendMouse(
+    view, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton, Qt::ControlModifier);
+  for (int k = 1; k <= 5; ++k)
+  {
+    tfddesigner::SendMouse(
+      view, QEvent::MouseMove, from + drag * (k / 5.0), Qt::NoButton, Qt::LeftButton);
+  }
+  tfddesigner::SendMouse(
+    view, QEvent::MouseButtonRelease, from + drag, Qt::LeftButton, Qt::NoButton);
+  QVERIFY2(!w.GetMessage().startsWith("refused"), qPrintable(w.GetMessage()));
+  QCOMPARE(s.GetUndoStack()->count(), commands + 1); // the cancel was undone
+  QCOMPARE(s.GetJournal().back()["action"], Json("move-point"));
+  const std::array<double, 2> to = view->ToWorld(from + drag);
+  QVERIFY(WaitUntilDrawn(w));
+  // A wedge where it was dropped (within a cell), none where it was.
+  const std::vector<ShownPoint> moved = ShownPoints(view);
+  QCOMPARE(moved.size(), before.size());
+  const double cell = 8.0 / 159;
+  QVERIFY(std::any_of(moved.begin(), moved.end(),
+    [&](const ShownPoint& p) { return p.type == "wedge" && Distance(p.at, to) < 1.5 * cell; }));
+  QVERIFY(std::none_of(moved.begin(), moved.end(),
+    [&](const ShownPoint& p) { return Distance(p.at, wedge->at) < 0.2; }));
+}
+
+void TestDesignerWindow::refusedCancelChangesNothing()
+{
+  QTemporaryDir dir;
+  tfddesigner::MainWindow w;
+  ShowDefaultDesign(w, dir);
+  QVERIFY(WaitUntilDrawn(w));
+  tfddesigner::Session& s = *w.GetSession();
+  tfddesigner::DesignView* view = w.GetView();
+  // The two centers: their indices sum to 2, not 0.
+  std::vector<std::array<double, 2>> centers;
+  for (const ShownPoint& p : ShownPoints(view))
+  {
+    if (p.type == "center")
+    {
+      centers.push_back(p.at);
+    }
+  }
+  QCOMPARE(centers.size(), std::size_t(2));
+  CtrlClick(view, centers[0]);
+  CtrlClick(view, centers[1]);
+  const std::string design = tfd::WriteDesign(s.GetDesign());
+  const int commands = s.GetUndoStack()->count();
+  const std::size_t journal = s.GetJournal().size();
+  const long long generation = w.GetWorker()->GetGeneration();
+  ActionNamed(w, "Cancel pair")->trigger();
+  QVERIFY2(w.GetMessage().startsWith("refused: ") && w.GetMessage().contains("do not cancel"),
+    qPrintable(w.GetMessage()));
+  QCOMPARE(tfd::WriteDesign(s.GetDesign()), design);
+  QCOMPARE(s.GetUndoStack()->count(), commands);
+  QCOMPARE(s.GetJournal().size(), journal);
+  QCOMPARE(w.GetWorker()->GetGeneration(), generation); // nothing to recompute
+  // A region of two corners is refused as well, with the design file's reason.
+  ActionNamed(w, "rotate region")->trigger();
+  QVERIFY(view->IsDrawingPolygon());
+  const QPointF a = view->ToWidget({ -1.0, -1.0 }), b = view->ToWidget({ 1.0, 1.0 });
+  QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, a.toPoint());
+  QTest::mouseDClick(view, Qt::LeftButton, Qt::NoModifier, b.toPoint());
+  QVERIFY(!view->IsDrawingPolygon());
+  QVERIFY2(w.GetMessage().startsWith("refused: ") && w.GetMessage().contains("region"),
+    qPrintable(w.GetMessage()));
+  QCOMPARE(tfd::WriteDesign(s.GetDesign()), design);
+  QCOMPARE(s.GetUndoStack()->count(), commands);
+}
 
 void TestDesignerWindow::dragMovesTheElementByTheDragInWorldCoordinates()
 {

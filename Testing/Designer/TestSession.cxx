@@ -235,6 +235,11 @@ void TestSession::badJournalsAreRefusedAndChangeNothing_data()
     "actions[1]: cannot open no/such/design.json");
   add("bad design key", R"(, {"action": "set-design", "key": "elements", "value": []})",
     "actions[1]: key: 'elements' is not a design key");
+  add("edit not an object", R"(, {"action": "edit", "edit": [1, 2]})",
+    "actions[1]: edit: expected an edit object");
+  add("region of two corners",
+    R"(, {"action": "edit", "edit": {"type": "smooth", "region": [[0, 0], [1, 0]]}})",
+    "actions[1]: edits[0].region: ");
   add("bad domain",
     R"(, {"action": "set-design", "key": "domain", "value": {"resolution": [1, 5]}})",
     "actions[1]: domain.resolution[0]: expected an integer from 2");

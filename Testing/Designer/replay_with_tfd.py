@@ -128,6 +128,10 @@ def apply(design, action):
             edit["radius"] = action["radius"]
         doc["edits"].append(edit)
         replace(d, doc)
+    elif kind == "edit":
+        doc = document(d)
+        doc["edits"].append(action["edit"])
+        replace(d, doc)
     else:
         raise Failed("unknown action " + kind)
     return d
