@@ -155,11 +155,10 @@ private slots:
   void dragMovesTheElementByTheDragInWorldCoordinates();
   void rotatingDragIsOneUndoStep();
   void eventLoopAnswersWhileABigFieldComputes();
-  void pickingTwoPointsCancelsThemDraggingOneMovesIt();
-  void refusedCancelChangesNothing();
+  void editingByPicking();
 };
 
-void TestDesignerWindow::pickingTwoPointsCancelsThemDraggingOneMovesIt()
+void TestDesignerWindow::editingByPicking()
 {
   QTemporaryDir dir;
   tfddesigner::MainWindow w;
@@ -167,8 +166,44 @@ void TestDesignerWindow::pickingTwoPointsCancelsThemDraggingOneMovesIt()
   QVERIFY(WaitUntilDrawn(w));
   tfddesigner::Session& s = *w.GetSession();
   tfddesigner::DesignView* view = w.GetView();
+
+  // Refused: the two centers (their indices sum to 2, not 0), a region of two corners.
+  std::vector<std::array<double, 2>> centers;
+  for (const ShownPoint& p : ShownPoints(view))
+  {
+    if (p.type == "center")
+    {
+      centers.push_back(p.at);
+    }
+  }
+  QCOMPARE(centers.size(), std::size_t(2));
+  CtrlClick(view, centers[0]);
+  CtrlClick(view, centers[1]);
+  const std::string design = tfd::WriteDesign(s.GetDesign());
+  const int commands = s.GetUndoStack()->count();
+  const std::size_t journal = s.GetJournal().size();
+  const long long generation = w.GetWorker()->GetGeneration();
+  ActionNamed(w, "Cancel pair")->trigger();
+  QVERIFY2(w.GetMessage().startsWith("refused: ") && w.GetMessage().contains("do not cancel"),
+    qPrintable(w.GetMessage()));
+  QCOMPARE(tfd::WriteDesign(s.GetDesign()), design);
+  QCOMPARE(s.GetUndoStack()->count(), commands);
+  QCOMPARE(s.GetJournal().size(), journal);
+  QCOMPARE(w.GetWorker()->GetGeneration(), generation); // nothing to recompute
+  // A region of two corners is refused as well, with the design file's reason.
+  ActionNamed(w, "rotate region")->trigger();
+  QVERIFY(view->IsDrawingPolygon());
+  const QPointF a = view->ToWidget({ -1.0, -1.0 }), b = view->ToWidget({ 1.0, 1.0 });
+  QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, a.toPoint());
+  QTest::mouseDClick(view, Qt::LeftButton, Qt::NoModifier, b.toPoint());
+  QVERIFY(!view->IsDrawingPolygon());
+  QVERIFY2(w.GetMessage().startsWith("refused: ") && w.GetMessage().contains("region"),
+    qPrintable(w.GetMessage()));
+  QCOMPARE(tfd::WriteDesign(s.GetDesign()), design);
+  QCOMPARE(s.GetUndoStack()->count(), commands);
+
   const std::vector<ShownPoint> before = ShownPoints(view);
-  // The wedge, and the trisector nearest it: the pair the sum made between the centers.
+  // Done: the wedge, and the trisector nearest it: the pair the sum made between the centers.
   const ShownPoint* wedge = Wedge(before);
   QVERIFY2(wedge, "the default design's field has a wedge");
   const ShownPoint* trisector = nullptr;
@@ -182,14 +217,15 @@ void TestDesignerWindow::pickingTwoPointsCancelsThemDraggingOneMovesIt()
   }
   QVERIFY(trisector);
   QAction* cancel = ActionNamed(w, "Cancel pair");
-  QVERIFY(cancel);
+  QVERIFY(cancel->isEnabled()); // the two centers are still picked: Escape drops them
+  QTest::keyClick(view, Qt::Key_Escape);
+  QVERIFY(view->GetPickedPoints().empty());
   QVERIFY(!cancel->isEnabled());
   CtrlClick(view, wedge->at);
   QCOMPARE(view->GetPickedPoints().size(), std::size_t(1));
   CtrlClick(view, trisector->at);
   QCOMPARE(view->GetPickedPoints().size(), std::size_t(2));
   QVERIFY(cancel->isEnabled());
-  const int commands = s.GetUndoStack()->count();
   cancel->trigger();
   QVERIFY2(!w.GetMessage().startsWith("refused"), qPrintable(w.GetMessage()));
   QCOMPARE(s.GetUndoStack()->count(), commands + 1);
@@ -239,50 +275,6 @@ void TestDesignerWindow::pickingTwoPointsCancelsThemDraggingOneMovesIt()
     [&](const ShownPoint& p) { return p.type == "wedge" && Distance(p.at, to) < 1.5 * cell; }));
   QVERIFY(std::none_of(moved.begin(), moved.end(),
     [&](const ShownPoint& p) { return Distance(p.at, wedge->at) < 0.2; }));
-}
-
-void TestDesignerWindow::refusedCancelChangesNothing()
-{
-  QTemporaryDir dir;
-  tfddesigner::MainWindow w;
-  ShowDefaultDesign(w, dir);
-  QVERIFY(WaitUntilDrawn(w));
-  tfddesigner::Session& s = *w.GetSession();
-  tfddesigner::DesignView* view = w.GetView();
-  // The two centers: their indices sum to 2, not 0.
-  std::vector<std::array<double, 2>> centers;
-  for (const ShownPoint& p : ShownPoints(view))
-  {
-    if (p.type == "center")
-    {
-      centers.push_back(p.at);
-    }
-  }
-  QCOMPARE(centers.size(), std::size_t(2));
-  CtrlClick(view, centers[0]);
-  CtrlClick(view, centers[1]);
-  const std::string design = tfd::WriteDesign(s.GetDesign());
-  const int commands = s.GetUndoStack()->count();
-  const std::size_t journal = s.GetJournal().size();
-  const long long generation = w.GetWorker()->GetGeneration();
-  ActionNamed(w, "Cancel pair")->trigger();
-  QVERIFY2(w.GetMessage().startsWith("refused: ") && w.GetMessage().contains("do not cancel"),
-    qPrintable(w.GetMessage()));
-  QCOMPARE(tfd::WriteDesign(s.GetDesign()), design);
-  QCOMPARE(s.GetUndoStack()->count(), commands);
-  QCOMPARE(s.GetJournal().size(), journal);
-  QCOMPARE(w.GetWorker()->GetGeneration(), generation); // nothing to recompute
-  // A region of two corners is refused as well, with the design file's reason.
-  ActionNamed(w, "rotate region")->trigger();
-  QVERIFY(view->IsDrawingPolygon());
-  const QPointF a = view->ToWidget({ -1.0, -1.0 }), b = view->ToWidget({ 1.0, 1.0 });
-  QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, a.toPoint());
-  QTest::mouseDClick(view, Qt::LeftButton, Qt::NoModifier, b.toPoint());
-  QVERIFY(!view->IsDrawingPolygon());
-  QVERIFY2(w.GetMessage().startsWith("refused: ") && w.GetMessage().contains("region"),
-    qPrintable(w.GetMessage()));
-  QCOMPARE(tfd::WriteDesign(s.GetDesign()), design);
-  QCOMPARE(s.GetUndoStack()->count(), commands);
 }
 
 void TestDesignerWindow::dragMovesTheElementByTheDragInWorldCoordinates()
