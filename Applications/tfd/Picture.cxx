@@ -13,11 +13,13 @@
 #include "vtkCamera.h"
 #include "vtkCoordinate.h"
 #include "vtkDataSetMapper.h"
+#include "vtkCellArray.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkDoubleArray.h"
 #include "vtkExtractVOI.h"
 #include "vtkGlyph3D.h"
 #include "vtkGlyphSource2D.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageActor.h"
 #include "vtkImageData.h"
 #include "vtkImageMapper3D.h"
@@ -399,9 +401,66 @@ vtkSmartPointer<vtkActor> GpuTexture(vtkDataSet* field, int pw, int ph, const Te
 }
 } // namespace
 
+namespace
+{
+// A planar image's grid as triangles, two per cell split along the diagonal from its lower left
+// corner, the points in the image's order, so the image's point data is shared, not copied:
+// what vtkDataSetSurfaceFilter and vtkTriangleFilter make of it, at a fraction of their cost.
+vtkSmartPointer<vtkPolyData> GridTriangles(vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  if (dims[2] != 1 || dims[0] < 2 || dims[1] < 2)
+  {
+    return nullptr;
+  }
+  const vtkIdType nx = dims[0], ny = dims[1];
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nx * ny);
+  double x[3];
+  for (vtkIdType k = 0; k < nx * ny; ++k)
+  {
+    image->GetPoint(k, x);
+    points->SetPoint(k, x);
+  }
+  const vtkIdType triangles = 2 * (nx - 1) * (ny - 1);
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfValues(triangles + 1);
+  connectivity->SetNumberOfValues(3 * triangles);
+  vtkIdType t = 0;
+  for (vtkIdType j = 0; j + 1 < ny; ++j)
+  {
+    for (vtkIdType i = 0; i + 1 < nx; ++i)
+    {
+      const vtkIdType p0 = j * nx + i, p1 = p0 + 1, p2 = p1 + nx, p3 = p0 + nx;
+      for (const vtkIdType c : { p0, p1, p2, p0, p2, p3 })
+      {
+        connectivity->SetValue(t++, c);
+      }
+    }
+  }
+  for (vtkIdType k = 0; k <= triangles; ++k)
+  {
+    offsets->SetValue(k, 3 * k);
+  }
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(offsets, connectivity);
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->SetPoints(points);
+  surface->SetPolys(cells);
+  surface->GetPointData()->ShallowCopy(image->GetPointData());
+  return surface;
+}
+} // namespace
+
 vtkSmartPointer<vtkPolyData> IBFVSurface(vtkDataSet* field, const StopRequest& stop)
 {
   vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(field);
+  if (!surface && vtkImageData::SafeDownCast(field))
+  {
+    surface = GridTriangles(vtkImageData::SafeDownCast(field));
+  }
   if (!surface)
   {
     vtkNew<vtkDataSetSurfaceFilter> outside;
