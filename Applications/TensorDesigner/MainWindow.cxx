@@ -309,6 +309,12 @@ void MainWindow::BuildToolbar()
     region->setToolTip(QString("Draw a polygon to %1 the field inside it").arg(type));
     bar->addAction(region);
   }
+  // The angle of the region's rotation or reflection.
+  this->EditAngle = NumberBox(-360, 360, 1, 15);
+  this->EditAngle->setValue(90.0);
+  this->EditAngle->setSuffix(QString::fromUtf8("\u00b0"));
+  this->EditAngle->setToolTip("The angle a region is rotated by, or the reflection line's angle");
+  bar->addWidget(this->EditAngle);
   bar->addSeparator();
 
   QMenu* view = this->menuBar()->addMenu("&View");
@@ -461,13 +467,6 @@ void MainWindow::BuildPanel()
       Json{ { "action", "set-design" }, { "key", "combine" }, { "value", c.toStdString() } });
   });
   layout->addWidget(designBox);
-
-  auto* editBox = new QGroupBox("Region edits");
-  auto* editForm = new QFormLayout(editBox);
-  this->EditAngle = NumberBox(-360, 360, 2, 5);
-  this->EditAngle->setValue(90.0);
-  editForm->addRow("angle (deg)", this->EditAngle);
-  layout->addWidget(editBox);
   layout->addStretch(1);
 
   auto* dock = new QDockWidget("Properties", this);

@@ -60,6 +60,7 @@ if (TFD_WRAP_PYTHON AND NOT TFD_SANITIZE)
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/replay_with_tfd.py" compare
       --designer "$<TARGET_FILE:tfd-designer>" --work "${out}/replay"
       --expect "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json"
+      --baseline "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Baselines/DesignerFig10.png"
       "${sessions}/fig10-by-hand.json" "${sessions}/every-kind.json"
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
   set_tests_properties(app.replay_matches_tfd PROPERTIES LABELS "app;render;python"

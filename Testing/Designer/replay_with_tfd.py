@@ -1,9 +1,13 @@
 """The session journal applied without tfd-designer: each action done with tfd's Python package
 (tfdDesign's setters, or its design-file document where it has none) and the result written by
 tfdDesign.WriteFile. `compare` runs `tfd-designer --replay J --save OUT --quit` beside it and
-checks that the two files are the same, byte for byte.
+checks that the two files are the same, byte for byte. With --baseline, the first journal's
+run also writes --screenshot, which must match that image (vtkTesting's comparison, as the
+rendering tests do, both shrunk by 4 so the baseline stays small).
 
     python3 replay_with_tfd.py compare --designer BIN JOURNAL... --work DIR [--expect DESIGN]
+        [--baseline PNG]
+    python3 replay_with_tfd.py baseline SCREENSHOT BASELINE   # a new baseline from a screenshot
 """
 
 import argparse
@@ -154,6 +158,50 @@ def replay(actions):
     return history[at]
 
 
+def shrunk(png):
+    """The PNG's colours (no alpha) averaged over 4 x 4 pixels."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    from vtkmodules.vtkImagingCore import vtkImageExtractComponents, vtkImageShrink3D
+    reader = vtkPNGReader()
+    reader.SetFileName(png)
+    shrink = vtkImageShrink3D()
+    shrink.SetInputConnection(reader.GetOutputPort())
+    shrink.SetShrinkFactors(4, 4, 1)
+    shrink.AveragingOn()
+    rgb = vtkImageExtractComponents()
+    rgb.SetInputConnection(shrink.GetOutputPort())
+    rgb.SetComponents(0, 1, 2)
+    rgb.Update()
+    rgb.sources = (reader, shrink)  # the pipeline lives as long as its end
+    return rgb
+
+
+def write_baseline(png, baseline):
+    """Makes baseline of a screenshot (`python3 replay_with_tfd.py baseline SHOT BASELINE`)."""
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    writer = vtkPNGWriter()
+    picture = shrunk(png)
+    writer.SetInputData(picture.GetOutput())
+    writer.SetFileName(baseline)
+    writer.Write()
+    return 0
+
+
+def matches_baseline(png, baseline, work):
+    """vtkTesting's regression test of the screenshot, shrunk, against the baseline (threshold
+    10, as Testing/Rendering); a failure leaves the shrunk screenshot in work."""
+    from vtkmodules.vtkTestingRendering import vtkTesting
+    if not os.path.exists(png):
+        print("no screenshot " + png)
+        return False
+    testing = vtkTesting()
+    for a in ("-V", baseline, "-T", work):
+        testing.AddArgument(a)
+    ok = testing.RegressionTest(shrunk(png), 10.0) == vtkTesting.PASSED
+    print("%s: %s the baseline %s" % (png, "matches" if ok else "DOES NOT MATCH", baseline))
+    return ok
+
+
 def compare(args):
     os.makedirs(args.work, exist_ok=True)
     failures = 0
@@ -169,9 +217,12 @@ def compare(args):
         design = replay(actions)
         if not design.WriteFile(ours):
             raise Failed(design.GetLastError())
-        run = subprocess.run([args.designer, "--replay", journal, "--save", theirs, "--quit",
-                              "--no-recover", "--session-dir", args.work],
-                             capture_output=True, text=True, timeout=120)
+        command = [args.designer, "--replay", journal, "--save", theirs, "--quit",
+                   "--no-recover", "--session-dir", args.work]
+        shot = os.path.join(args.work, name + ".png")
+        if args.baseline and journal == args.journals[0]:
+            command += ["--screenshot", shot]
+        run = subprocess.run(command, capture_output=True, text=True, timeout=120)
         sys.stdout.write(run.stdout + run.stderr)
         if run.returncode != 0:
             print("%s: tfd-designer exited with %d" % (name, run.returncode))
@@ -183,6 +234,10 @@ def compare(args):
         if not same:
             subprocess.run(["diff", ours, theirs])
             failures += 1
+    if args.baseline:
+        failures += 0 if matches_baseline(
+            os.path.join(args.work, os.path.splitext(os.path.basename(args.journals[0]))[0] + ".png"),
+            args.baseline, args.work) else 1
     if args.expect:
         # The first journal builds a design file by hand: it must be that file, as tfd writes it.
         d = tfd.tfdDesign()
@@ -203,8 +258,14 @@ def main():
     c.add_argument("--designer", required=True)
     c.add_argument("--work", required=True)
     c.add_argument("--expect")
+    c.add_argument("--baseline")
     c.add_argument("journals", nargs="+")
+    b = sub.add_parser("baseline")
+    b.add_argument("screenshot")
+    b.add_argument("baseline")
     args = parser.parse_args()
+    if args.command == "baseline":
+        return write_baseline(args.screenshot, args.baseline)
     return compare(args)
 
 
