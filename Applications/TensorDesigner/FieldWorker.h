@@ -37,9 +37,9 @@ struct FieldResult
   double seconds = 0.0;
 };
 
-/// The points of the grid a design is computed on while an element is dragged: few enough that
-/// the field, its points and separatrices follow the mouse; the release computes the design's own
-/// grid.
+/// The points of the grid a design is computed on while an element is dragged, by default: few
+/// enough that the field, its points and separatrices follow the mouse; the release computes the
+/// design's own grid.
 constexpr long long DragGridPoints = 128 * 64;
 
 /// design on a grid of at most points points (its own when that is smaller), over the same

@@ -558,8 +558,8 @@ QString MainWindow::GetMessage() const
 void MainWindow::Recompute()
 {
   // While a drag is previewed, a coarser grid: the release computes the design's own.
-  this->Worker.Request(this->Document.IsPreviewing()
-      ? OnCoarserGrid(this->Document.GetShownDesign(), DragGridPoints)
+  this->Worker.Request(this->Document.IsPreviewing() && this->DragPoints > 0
+      ? OnCoarserGrid(this->Document.GetShownDesign(), this->DragPoints)
       : this->Document.GetShownDesign());
 }
 

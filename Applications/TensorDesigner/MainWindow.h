@@ -65,6 +65,10 @@ public:
   /// (one "edit" action when it closes, rotate and reflect by the panel's edit angle).
   bool CancelPickedPoints();
   void ArmRegionEdit(const std::string& type);
+  /// The most points of the grid computed while a drag is previewed (DragGridPoints); 0: the
+  /// design's own grid.
+  void SetDragGridPoints(long long points) { this->DragPoints = points; }
+
   /// The status bar's message.
   QString GetMessage() const;
 
@@ -89,6 +93,7 @@ private:
   QString FileName;
   std::string Placing;
   std::string RegionEdit; // the edit the polygon being drawn is for
+  long long DragPoints = DragGridPoints;
   QAction* CancelPair = nullptr;
   QDoubleSpinBox* EditAngle = nullptr;
   bool AskBeforeClosing = true;

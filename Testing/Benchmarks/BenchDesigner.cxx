@@ -3,7 +3,8 @@
 // on llvmpipe). Each iteration is one mouse move of the drag, sent to the view as a real mouse
 // event, and ends when the view has drawn the field of that move. The peer, "compute-only", is
 // the same update without the app: the design sampled and its topology found as tfd render does,
-// on the calling thread, so the ratio says what the app adds to the computation.
+// on the calling thread, so the ratio says what the app adds to the computation; "full-grid" is
+// the drag computed on the design's own grid throughout (no coarser grid while dragging).
 // Needs an X display (Testing/Benchmarks/run.sh uses Xvfb) with QT_QPA_PLATFORM=xcb.
 #include "RatioReporter.h"
 
@@ -58,9 +59,10 @@ bool UpToDate(tfddesigner::MainWindow& w)
   return w.IsUpToDate() && w.GetView()->GetShownGeneration() == w.GetWorker()->GetGeneration();
 }
 
-void DragUpdate(benchmark::State& state)
+void Drag(benchmark::State& state, long long dragGridPoints)
 {
   tfddesigner::MainWindow w;
+  w.SetDragGridPoints(dragGridPoints);
   w.SetAskBeforeClosing(false);
   w.show();
   w.GetSession()->Replay(ThirtyTwoElements(static_cast<int>(state.range(0))));
@@ -87,6 +89,16 @@ void DragUpdate(benchmark::State& state)
   state.SetItemsProcessed(state.iterations()); // items per second: updated frames per second
 }
 
+void DragUpdate(benchmark::State& state)
+{
+  Drag(state, tfddesigner::DragGridPoints);
+}
+
+void DragOnTheFullGrid(benchmark::State& state)
+{
+  Drag(state, 0);
+}
+
 void ComputeOnly(benchmark::State& state)
 {
   tfddesigner::Session session;
@@ -106,6 +118,12 @@ void ComputeOnly(benchmark::State& state)
 
 BENCHMARK(DragUpdate)
   ->Name("DesignerDrag/ours")
+  ->Arg(256)
+  ->Arg(512)
+  ->Unit(benchmark::kMillisecond)
+  ->UseRealTime();
+BENCHMARK(DragOnTheFullGrid)
+  ->Name("DesignerDrag/full-grid")
   ->Arg(256)
   ->Arg(512)
   ->Unit(benchmark::kMillisecond)
