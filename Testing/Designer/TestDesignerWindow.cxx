@@ -2,7 +2,8 @@
 // the element by the drag in world coordinates and is one undo step; the event loop keeps
 // answering while a big field computes, a newer edit stops the older computation, and cancel
 // stops it; picking two degenerate points and choosing cancel removes them, a cancel the field
-// refuses changes nothing and says why, dragging a degenerate point moves it. Without an OpenGL
+// refuses changes nothing and says why, dragging a degenerate point moves it, a polygon drawn
+// with the smooth tool smooths the pair inside it away. Without an OpenGL
 // context that can draw the IBFV texture the program exits with 125 (skipped).
 #include "DesignView.h"
 #include "MainWindow.h"
@@ -275,6 +276,30 @@ void TestDesignerWindow::editingByPicking()
     [&](const ShownPoint& p) { return p.type == "wedge" && Distance(p.at, to) < 1.5 * cell; }));
   QVERIFY(std::none_of(moved.begin(), moved.end(),
     [&](const ShownPoint& p) { return Distance(p.at, wedge->at) < 0.2; }));
+
+  // Smoothing inside a polygon drawn with four clicks and Enter: the square [-1, 1]^2 between the
+  // centers holds the wedge and the trisector beside it and nothing else; both go, as in
+  // docs/editing.md.
+  s.Perform(Json{ { "action", "undo" } });
+  QVERIFY(WaitUntilDrawn(w));
+  ActionNamed(w, "smooth region")->trigger();
+  const std::array<double, 2> square[] = { { -1, -1 }, { 1, -1 }, { 1, 1 }, { -1, 1 } };
+  for (const auto& corner : square)
+  {
+    QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, view->ToWidget(corner).toPoint());
+  }
+  QTest::keyClick(view, Qt::Key_Return);
+  QVERIFY2(!w.GetMessage().startsWith("refused"), qPrintable(w.GetMessage()));
+  QCOMPARE(s.GetUndoStack()->count(), commands + 1);
+  const Json& smooth = s.GetJournal().back();
+  QCOMPARE(smooth["action"], Json("edit"));
+  QCOMPARE(smooth["edit"]["type"], Json("smooth"));
+  QCOMPARE(smooth["edit"]["region"].size(), std::size_t(4));
+  QVERIFY(std::abs(smooth["edit"]["region"][2][0].get<double>() - 1.0) < 0.05);
+  QVERIFY(WaitUntilDrawn(w));
+  const std::vector<ShownPoint> smoothed = ShownPoints(view);
+  QCOMPARE(smoothed.size(), before.size() - 2);
+  QVERIFY(!Wedge(smoothed));
 }
 
 void TestDesignerWindow::dragMovesTheElementByTheDragInWorldCoordinates()
