@@ -82,9 +82,9 @@ std::vector<vtkSmartPointer<vtkActor>> SelectionFrame(const tfd::DesignElement& 
   return frame;
 }
 
-// The editing overlay in world coordinates: a polyline through corners (closed or not) and
-// rings around marks, in one colour, above the topology.
-vtkSmartPointer<vtkActor> EditOverlay(const DesignView::Polygon& corners, bool closed,
+// The editing overlay in world coordinates: a polyline through corners and rings around marks,
+// in one colour, above the topology.
+vtkSmartPointer<vtkActor> EditOverlay(const DesignView::Polygon& corners,
   const DesignView::Polygon& marks, double size, const double colour[3])
 {
   vtkNew<vtkPoints> points;
@@ -96,14 +96,10 @@ vtkSmartPointer<vtkActor> EditOverlay(const DesignView::Polygon& corners, bool c
   }
   if (corners.size() >= 2)
   {
-    lines->InsertNextCell(static_cast<int>(corners.size() + (closed ? 1 : 0)));
+    lines->InsertNextCell(static_cast<int>(corners.size()));
     for (std::size_t k = 0; k < corners.size(); ++k)
     {
       lines->InsertCellPoint(static_cast<vtkIdType>(k));
-    }
-    if (closed)
-    {
-      lines->InsertCellPoint(0);
     }
   }
   const int segments = 24;
@@ -546,12 +542,12 @@ void DesignView::ShowDesign()
       way = { this->PointFrom, this->PointTo };
       marks.push_back(this->PointTo);
     }
-    this->HandleLayer->AddActor(EditOverlay(way, false, marks, this->HandleSize(), orange));
+    this->HandleLayer->AddActor(EditOverlay(way, marks, this->HandleSize(), orange));
   }
   if (this->Drawing && !this->Corners.empty())
   {
-    this->HandleLayer->AddActor(EditOverlay(
-      this->Corners, false, { this->Corners.front() }, 0.3 * this->HandleSize(), magenta));
+    this->HandleLayer->AddActor(
+      EditOverlay(this->Corners, { this->Corners.front() }, 0.3 * this->HandleSize(), magenta));
   }
   // While a drag is previewed, the handles are drawn with the field of the move, which follows.
   if (!this->Owner->IsPreviewing())
