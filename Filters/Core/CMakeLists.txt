@@ -9,8 +9,8 @@
 #   Editing    matrix actions, region smoothing, pair cancellation      -> Topology, Design
 #   IBFV       paper 1's advection and blending                        -> Common
 #   Strokes    paper 2: segmentation, splines, line/user/colour fields  -> Editing, simd
-#   Surface    meshes in 3D, frames and transport, OFF files (the surface half)
-#                                                                     -> Topology, Design
+#   Surface    meshes in 3D, frames and transport, OFF files, editing (the surface half)
+#                                                                     -> Topology, Design, Editing
 #   Painterly  layered brush strokes along a field, their rendering and emboss -> Common
 #
 # Public headers sit in a subject's folder and are installed (flat, under include/tfd/Core);
@@ -113,6 +113,7 @@ tfd_core_subject(Surface
     Surface/CurvatureTensor.cxx
     Surface/PolarMap.cxx
     Surface/SurfaceDesign.cxx
+    Surface/SurfaceRegion.cxx Surface/SurfaceSmoothing.cxx Surface/SurfaceEditing.cxx
   HEADERS OffFile.h SurfaceField.h SurfaceMesh.h
     SurfaceShapes.h
     SurfaceTransport.h SurfaceDegeneratePoints.h
@@ -120,7 +121,8 @@ tfd_core_subject(Surface
     CurvatureTensor.h
     PolarMap.h
     SurfaceDesign.h
-  PUBLIC_LINK tfdCoreTopology tfdCoreDesign)
+    SurfaceRegion.h SurfaceSmoothing.h SurfaceEditing.h
+  PUBLIC_LINK tfdCoreTopology tfdCoreDesign tfdCoreEditing)
 
 tfd_core_subject(Painterly
   SOURCES Painterly/GaussianSmoothing.cxx Painterly/LineField.cxx Painterly/PainterlyRendering.cxx

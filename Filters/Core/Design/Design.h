@@ -53,6 +53,11 @@ struct FieldEdit
   std::array<double, 2> first = { 0.0, 0.0 };
   std::array<double, 2> second = { 0.0, 0.0 };
   double radius = 0.0; ///< cancel, move: the least radius of the region changed (0: any)
+  /// Surface designs: the region as a closed polyline of [x, y, z] points on the surface
+  /// (SurfaceRegion.h; empty: everywhere), and first and second in 3D.
+  std::vector<std::array<double, 3>> surfaceRegion;
+  std::array<double, 3> surfaceFirst = { 0.0, 0.0, 0.0 };
+  std::array<double, 3> surfaceSecond = { 0.0, 0.0, 0.0 };
 };
 
 /// How the elements' basis fields make the field.

@@ -53,7 +53,11 @@ std::vector<TriangleMesh::Id> PointsInPolygon(
   return ids;
 }
 
-std::vector<std::array<double, 2>> ParsePolygon(const std::string& text)
+namespace
+{
+// A polygon document with points of N coordinates ("[x, y]" or "[x, y, z]", as `shape` says).
+template <std::size_t N>
+std::vector<std::array<double, N>> ParsePoints(const std::string& text, const std::string& shape)
 {
   nlohmann::json j;
   try
@@ -69,7 +73,8 @@ std::vector<std::array<double, 2>> ParsePolygon(const std::string& text)
   {
     if (!j.contains("polygon") || j.size() != 1)
     {
-      throw Error("expected {\"polygon\": [[x, y], ...]} or an array of [x, y] points");
+      throw Error("expected {\"polygon\": [" + shape + ", ...]} or an array of " + shape +
+        " points");
     }
     j = j["polygon"];
     where = "polygon";
@@ -77,38 +82,70 @@ std::vector<std::array<double, 2>> ParsePolygon(const std::string& text)
   if (!j.is_array() || j.size() < 3)
   {
     throw Error((where.empty() ? std::string("polygon") : where) +
-      ": expected an array of at least 3 [x, y] points");
+      ": expected an array of at least 3 " + shape + " points");
   }
-  std::vector<std::array<double, 2>> polygon;
+  std::vector<std::array<double, N>> polygon;
   for (std::size_t k = 0; k < j.size(); ++k)
   {
     const auto& p = j[k];
     const std::string at = where + "[" + std::to_string(k) + "]";
-    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+    bool numbers = p.is_array() && p.size() == N;
+    for (std::size_t c = 0; numbers && c < N; ++c)
     {
-      throw Error(at + ": expected [x, y]");
+      numbers = p[c].is_number();
     }
-    const double x = p[0].get<double>(), y = p[1].get<double>();
-    if (!std::isfinite(x) || !std::isfinite(y))
+    if (!numbers)
     {
-      throw Error(at + ": expected finite coordinates");
+      throw Error(at + ": expected " + shape);
     }
-    polygon.push_back({ x, y });
+    std::array<double, N> q;
+    for (std::size_t c = 0; c < N; ++c)
+    {
+      q[c] = p[c].get<double>();
+      if (!std::isfinite(q[c]))
+      {
+        throw Error(at + ": expected finite coordinates");
+      }
+    }
+    polygon.push_back(q);
   }
   return polygon;
 }
 
-std::vector<std::array<double, 2>> LoadPolygon(const std::string& path)
+// Read(text) on the file's contents; errors are prefixed with the file name.
+template <typename Parse>
+auto LoadWith(const std::string& path, Parse read)
 {
   const std::string text = ReadFile(path);
   try
   {
-    return ParsePolygon(text);
+    return read(text);
   }
   catch (const Error& e)
   {
     throw Error(path + ": " + e.what());
   }
+}
+} // namespace
+
+std::vector<std::array<double, 2>> ParsePolygon(const std::string& text)
+{
+  return ParsePoints<2>(text, "[x, y]");
+}
+
+std::vector<std::array<double, 3>> ParseSurfacePolygon(const std::string& text)
+{
+  return ParsePoints<3>(text, "[x, y, z]");
+}
+
+std::vector<std::array<double, 3>> LoadSurfacePolygon(const std::string& path)
+{
+  return LoadWith(path, ParseSurfacePolygon);
+}
+
+std::vector<std::array<double, 2>> LoadPolygon(const std::string& path)
+{
+  return LoadWith(path, ParsePolygon);
 }
 
 } // namespace tfd

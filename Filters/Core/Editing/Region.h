@@ -27,6 +27,10 @@ std::vector<std::array<double, 2>> ParsePolygon(const std::string& json);
 /// ReadFile + ParsePolygon; errors are prefixed with the file name.
 std::vector<std::array<double, 2>> LoadPolygon(const std::string& path);
 
+/// The same document with [x, y, z] points: a closed polyline on a surface (SurfaceRegion.h).
+std::vector<std::array<double, 3>> ParseSurfacePolygon(const std::string& json);
+std::vector<std::array<double, 3>> LoadSurfacePolygon(const std::string& path);
+
 } // namespace tfd
 
 #endif

@@ -51,6 +51,15 @@ Vector3 Tangent(const Vector3& direction, const Vector3& normal)
 }
 } // namespace
 
+SurfaceMesh::Vector DefaultReferenceAxis(const SurfaceMesh::Vector& normal)
+{
+  if (std::abs(normal[0]) > std::cos(25.0 * 3.14159265358979323846 / 180.0))
+  {
+    return { 0.0, 1.0, 0.0 };
+  }
+  return { 1.0, 0.0, 0.0 };
+}
+
 SurfaceDesign::SurfaceDesign(const SurfaceMesh& mesh, double decay, double tolerance)
   : Mesh(&mesh)
   , Mapper(mesh)
@@ -108,15 +117,8 @@ PlacedElement SurfaceDesign::Locate(const SurfaceElement& element, std::size_t i
     throw Error(s.str());
   }
   const Vector3 normal = ToEigen(PointNormal(m, placed.point));
-  Vector3 axis = Vector3::UnitX();
-  if (element.reference)
-  {
-    axis = ToEigen(*element.reference);
-  }
-  else if (std::abs(normal.x()) > std::cos(25.0 * 3.14159265358979323846 / 180.0))
-  {
-    axis = Vector3::UnitY();
-  }
+  const Vector3 axis = ToEigen(element.reference ? *element.reference
+                                                : DefaultReferenceAxis(PointNormal(m, placed.point)));
   const Vector3 reference = Tangent(axis, normal);
   if (reference.isZero())
   {

@@ -109,6 +109,11 @@ private:
   double InputWeight = 0.0;
 };
 
+/// The direction of polar angle 0 where none is given, at a point of the surface with this unit
+/// normal: the global x axis, or the y axis where x is within 25 degrees of the normal (to be
+/// projected onto the tangent plane).
+SurfaceMesh::Vector DefaultReferenceAxis(const SurfaceMesh::Vector& normal);
+
 /// The elements of a surface design file (DesignElement's worldCenter, reference and, for a
 /// regular element, worldDirection) as SurfaceElements.
 std::vector<SurfaceElement> SurfaceElementsOf(const Design& design);
