@@ -93,6 +93,7 @@ add_executable(tfdFilterTests
   Common/TestXMLFieldCheck.cxx
   Design/TestDesignField.cxx
   Editing/TestEditingFilters.cxx
+  Editing/TestSurfaceEditingFilters.cxx
   LineSingularity/TestStrokeFieldFilters.cxx
   LineSingularity/TestStrokeSegmentationFilter.cxx
   Painterly/TestPainterlyFilter.cxx

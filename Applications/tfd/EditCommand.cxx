@@ -7,6 +7,8 @@
 
 #include "Region.h"
 
+#include "tfdSurfaceFieldIO.h"
+
 #include "tfdMatrixAction.h"
 #include "tfdPairCancellation.h"
 #include "tfdPointMovement.h"
@@ -35,14 +37,17 @@ int Edit(const std::vector<std::string>& args)
     "two degenerate points of opposite index and nothing else; moving puts one at (X, Y); both\n"
     "change a region that fades smoothly into the field around it. IDs are the ids\n"
     "`tfd topology` prints. A polygon file is a JSON array of [x, y] points, or\n"
-    "{\"polygon\": [[x, y], ...]}.");
-  cl.Positional("FIELD", "a .vti image or .vtp planar triangle mesh with point tensors");
+    "{\"polygon\": [[x, y], ...]}. On a surface field (.vtp, docs/surfaces.md) the polygon is a\n"
+    "closed polyline of [x, y, z] points on the surface and the edit encloses the patch it cuts\n"
+    "off; --move takes the target's z with --z.");
+  cl.Positional("FIELD", "a .vti image, or a .vtp planar triangle mesh or surface with point tensors");
   cl.Option("-o", "--output", 1, "OUT", "the edited field (.vti or .vtp, as the input; required)");
   cl.Option("", "--rotate", 1, "DEG", "turn the eigenvectors by DEG degrees counterclockwise");
   cl.Option("", "--reflect", 1, "DEG", "mirror the eigenvectors in the line at DEG degrees");
   cl.Option("", "--smooth", 1, "POLY.json", "smooth inside this polygon");
   cl.Option("", "--cancel", 2, "ID ID", "cancel these two degenerate points (ids of tfd topology)");
   cl.Option("", "--move", 3, "ID X Y", "move this degenerate point to (X, Y)");
+  cl.Option("", "--z", 1, "Z", "with --move on a surface: the target's z");
   cl.Option("", "--radius", 1, "R",
     "with --cancel or --move: change a region of at least this radius around the points");
   cl.Option("", "--region", 1, "POLY.json", "rotate or reflect inside this polygon only");
@@ -79,6 +84,31 @@ int Edit(const std::vector<std::string>& args)
   {
     throw UsageError{ "--smooth takes its polygon itself; --region is for --rotate and --reflect" };
   }
+  vtkSmartPointer<vtkDataSet> field = ReadField(cl.PositionalValue(0));
+  const bool surface = tfd::IsSurface(field);
+  if (cl.Has("--z") && !(surface && cl.Has("--move")))
+  {
+    throw UsageError{ "--z goes with --move on a surface field" };
+  }
+  if (surface && cl.Has("--move") && !cl.Has("--z"))
+  {
+    throw UsageError{ "the field is on a surface: give the target's z with --z" };
+  }
+  // A region polygon: [x, y] points in the plane, a closed polyline of [x, y, z] on a surface.
+  const auto addRegion = [surface](tfdFieldEdit* e, const std::string& path) {
+    if (surface)
+    {
+      for (const auto& p : tfd::LoadSurfacePolygon(path))
+      {
+        e->AddRegionSurfacePoint(p[0], p[1], p[2]);
+      }
+      return;
+    }
+    for (const auto& p : tfd::LoadPolygon(path))
+    {
+      e->AddRegionPoint(p[0], p[1]);
+    }
+  };
   vtkSmartPointer<tfdFieldEdit> edit;
   std::string done;
   std::function<vtkIdType()> changed; // points changed, for --cancel and --move
@@ -98,11 +128,16 @@ int Edit(const std::vector<std::string>& args)
     auto move = vtkSmartPointer<tfdPointMovement>::New();
     move->SetPointId(cl.IntValue("--move", 0, 0, 1 << 30));
     move->SetTarget(cl.DoubleValue("--move", 1), cl.DoubleValue("--move", 2));
+    if (surface)
+    {
+      move->SetSurfaceTarget(
+        cl.DoubleValue("--move", 1), cl.DoubleValue("--move", 2), cl.DoubleValue("--z", 0));
+    }
     move->SetMinimumRadius(radius);
     edit = move;
     changed = [move]() { return move->GetChangedPoints(); };
     done = "moved degenerate point " + cl.Values("--move")[0] + " to (" + cl.Values("--move")[1] +
-      ", " + cl.Values("--move")[2] + ")";
+      ", " + cl.Values("--move")[2] + (surface ? ", " + cl.Value("--z") : std::string()) + ")";
   }
   else if (cl.Has("--smooth"))
   {
@@ -115,10 +150,7 @@ int Edit(const std::vector<std::string>& args)
     {
       smooth->SetWeightsToUniform();
     }
-    for (const auto& p : tfd::LoadPolygon(cl.Value("--smooth")))
-    {
-      smooth->AddRegionPoint(p[0], p[1]);
-    }
+    addRegion(smooth, cl.Value("--smooth"));
     edit = smooth;
     done = "smoothed inside " + cl.Value("--smooth");
   }
@@ -135,16 +167,12 @@ int Edit(const std::vector<std::string>& args)
     action->SetAngle(degrees * 3.14159265358979323846 / 180.0);
     if (cl.Has("--region"))
     {
-      for (const auto& p : tfd::LoadPolygon(cl.Value("--region")))
-      {
-        action->AddRegionPoint(p[0], p[1]);
-      }
+      addRegion(action, cl.Value("--region"));
     }
     edit = action;
     done = std::string(rotate ? "rotated by " : "reflected at ") + cl.Value(rotate ? "--rotate" : "--reflect") +
       " degrees" + (cl.Has("--region") ? " inside " + cl.Value("--region") : "");
   }
-  vtkSmartPointer<vtkDataSet> field = ReadField(cl.PositionalValue(0));
   edit->SetInputData(field);
   UpdateOrThrow(edit, "cannot edit the field");
   WriteField(edit->GetOutputDataObject(0), cl.Value("--output"), FieldFileOptionsOf(cl));

@@ -12,6 +12,8 @@
 #include "Design.h"
 #include "Error.h"
 #include "SurfaceDesign.h"
+#include "SurfaceEditing.h"
+#include "SurfaceTransport.h"
 
 #include "vtkCellData.h"
 #include "vtkCommand.h"
@@ -354,11 +356,6 @@ int tfdDesignField::SampleOnSurface(vtkPolyData* input, const tfd::Design& desig
                      "are summed (\"combine\": \"sum\")");
     return 0;
   }
-  if (!design.edits.empty())
-  {
-    vtkErrorMacro(<< "design edits are planar only for now; a surface design has none");
-    return 0;
-  }
   tfd::SurfaceMesh mesh;
   std::string why = tfd::ReadSurfaceMesh(input, mesh);
   if (why.empty() && mesh.NumberOfPoints() > this->MaximumNumberOfPoints)
@@ -410,12 +407,30 @@ int tfdDesignField::SampleOnSurface(vtkPolyData* input, const tfd::Design& desig
     vtkErrorMacro(<< "design " << e.what());
     return 0;
   }
+  this->UpdateProgress(0.8);
+  tfd::SurfaceField field = surface.Field();
+  // The design's edits, replayed in order on the whole field, as in the plane.
+  if (!design.edits.empty())
+  {
+    if (field.mu.empty())
+    {
+      field.mu.assign(field.u.size(), 0.0);
+    }
+    const tfd::SurfaceTransport transport(mesh);
+    const tfd::PolarMapper mapper(mesh);
+    why = tfd::ApplySurfaceEdits(design.edits, transport, mapper, field);
+    if (!why.empty())
+    {
+      vtkErrorMacro(<< "design " << why);
+      return 0;
+    }
+  }
   this->UpdateProgress(0.9);
   auto* out = vtkPolyData::SafeDownCast(output);
   out->CopyStructure(input);
   out->GetPointData()->PassData(input->GetPointData());
   out->GetCellData()->PassData(input->GetCellData());
-  if (!tfd::AddSurfaceFieldArrays(out, mesh, surface.Field()))
+  if (!tfd::AddSurfaceFieldArrays(out, mesh, field))
   {
     out->Initialize();
     vtkErrorMacro(<< Overflow);

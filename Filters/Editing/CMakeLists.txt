@@ -7,4 +7,4 @@ set(classes
 
 vtk_module_add_module(TFD::FiltersEditing
   CLASSES ${classes})
-vtk_module_link(TFD::FiltersEditing PUBLIC TFD::CoreEditing)
+vtk_module_link(TFD::FiltersEditing PUBLIC TFD::CoreEditing TFD::CoreSurface)

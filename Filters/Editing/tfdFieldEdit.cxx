@@ -1,9 +1,12 @@
 #include "tfdFieldEdit.h"
 
 #include "tfdPlanarDomain.h"
+#include "tfdSurfaceFieldIO.h"
 #include "tfdTensorArrays.h"
 
+#include "PolarMap.h"
 #include "Region.h"
+#include "SurfaceRegion.h"
 #include "TriangleMesh.h"
 
 #include "vtkCellData.h"
@@ -16,6 +19,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 
 #include <algorithm>
 
@@ -34,6 +38,18 @@ void tfdFieldEdit::AddRegionPoint(double x, double y)
 void tfdFieldEdit::RemoveAllRegionPoints()
 {
   this->Region.clear();
+  this->Modified();
+}
+
+void tfdFieldEdit::AddRegionSurfacePoint(double x, double y, double z)
+{
+  this->SurfaceRegion.push_back({ x, y, z });
+  this->Modified();
+}
+
+void tfdFieldEdit::RemoveAllRegionSurfacePoints()
+{
+  this->SurfaceRegion.clear();
   this->Modified();
 }
 
@@ -58,15 +74,11 @@ void tfdFieldEdit::RemoveAllRegionIds()
 
 namespace
 {
-// The region's point ids: inside the polygon, named, or corners of named cells; sorted, unique.
-std::string GatherRegion(vtkDataSet* input, const tfd::TriangleMesh& mesh,
-  const std::vector<std::array<double, 2>>& polygon, const std::vector<vtkIdType>& pointIds,
+// The region's point ids: inside the polygon (given as `region`), named, or corners of named
+// cells; sorted, unique.
+std::string GatherRegion(vtkDataSet* input, const std::vector<vtkIdType>& pointIds,
   const std::vector<vtkIdType>& cellIds, std::vector<std::int64_t>& region)
 {
-  if (!polygon.empty())
-  {
-    region = tfd::PointsInPolygon(mesh, polygon);
-  }
   const vtkIdType points = input->GetNumberOfPoints(), cells = input->GetNumberOfCells();
   for (vtkIdType id : pointIds)
   {
@@ -109,6 +121,16 @@ int tfdFieldEdit::RequestData(
                      "with SetInputArrayToProcess)");
     return 0;
   }
+  if (tfd::IsSurface(input))
+  {
+    return this->RequestSurface(input, tensors, output);
+  }
+  if (!this->SurfaceRegion.empty())
+  {
+    vtkErrorMacro(<< "a region on a surface (AddRegionSurfacePoint) was given for a planar field: "
+                     "give its polygon with AddRegionPoint");
+    return 0;
+  }
   tfd::PlanarDomain domain;
   std::string why = tfd::ReadPlanarDomain(input, domain);
   if (why.empty() && tensors->GetNumberOfTuples() != domain.numberOfPoints)
@@ -142,8 +164,11 @@ int tfdFieldEdit::RequestData(
   std::vector<std::int64_t> region;
   if (!whole)
   {
-    why = GatherRegion(
-      input, mesh, this->Region, this->RegionPointIds, this->RegionCellIds, region);
+    if (!this->Region.empty())
+    {
+      region = tfd::PointsInPolygon(mesh, this->Region);
+    }
+    why = GatherRegion(input, this->RegionPointIds, this->RegionCellIds, region);
   }
   if (why.empty() && !whole && region.empty())
   {
@@ -191,10 +216,68 @@ int tfdFieldEdit::RequestData(
   return 1;
 }
 
+int tfdFieldEdit::RequestSurface(vtkDataSet* input, vtkDataArray* tensors, vtkDataSet* output)
+{
+  tfd::SurfaceFieldInput in;
+  std::string why = tfd::ReadSurfaceFieldInput(vtkPolyData::SafeDownCast(input), tensors, in);
+  if (why.empty() && !this->Region.empty())
+  {
+    why = "the field is on a surface: give its region as a closed polyline on it "
+          "(AddRegionSurfacePoint), not a planar polygon";
+  }
+  const bool whole =
+    this->SurfaceRegion.empty() && this->RegionPointIds.empty() && this->RegionCellIds.empty();
+  if (why.empty() && whole && !this->AllowsWholeField())
+  {
+    why = "no region: give the polyline on the surface to edit inside with "
+          "AddRegionSurfacePoint, or points or cells with AddRegionPointId / AddRegionCellId";
+  }
+  std::vector<std::int64_t> region;
+  if (why.empty() && !this->SurfaceRegion.empty())
+  {
+    why = tfd::SurfaceRegionInsidePolygon(*in.mesh, this->SurfaceRegion, region);
+  }
+  if (why.empty() && !whole)
+  {
+    why = GatherRegion(input, this->RegionPointIds, this->RegionCellIds, region);
+  }
+  if (why.empty() && !whole && region.empty())
+  {
+    why = "the region holds no point of the field";
+  }
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+  this->UpdateProgress(0.2);
+  const tfd::PolarMapper mapper(*in.mesh);
+  why = this->EditSurface(*in.transport, mapper, region, whole, in.field);
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< why);
+    return 0;
+  }
+  auto* out = vtkPolyData::SafeDownCast(output);
+  out->CopyStructure(input);
+  out->GetPointData()->PassData(input->GetPointData());
+  out->GetCellData()->PassData(input->GetCellData());
+  out->GetFieldData()->PassData(input->GetFieldData());
+  if (!tfd::AddSurfaceFieldArrays(out, *in.mesh, in.field))
+  {
+    out->Initialize();
+    vtkErrorMacro(<< "the edit produced NaN or infinite tensors");
+    return 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
 void tfdFieldEdit::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "RegionPoints: " << this->Region.size() << "\n";
   os << indent << "RegionPointIds: " << this->RegionPointIds.size() << "\n";
   os << indent << "RegionCellIds: " << this->RegionCellIds.size() << "\n";
+  os << indent << "RegionSurfacePoints: " << this->SurfaceRegion.size() << "\n";
 }

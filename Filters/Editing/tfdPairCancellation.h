@@ -9,6 +9,9 @@
  * cancelled (same-sign indices, another point too near, no region within the bound) is an
  * error and the output is empty. Other points stay, exactly or, where the region has to grow
  * past them to meet the field smoothly, within a small fraction of their cell.
+ *
+ * On a surface field the same edit runs on a geodesic polar chart around the pair and is
+ * checked on the surface's own piecewise-linear field (docs/editing.md).
  */
 #ifndef tfdPairCancellation_h
 #define tfdPairCancellation_h
@@ -32,6 +35,8 @@ public:
   ///@{
   /** Or by positions: the points nearest (x1, y1) and (x2, y2). Used when the ids are unset. */
   void SetPositions(double x1, double y1, double x2, double y2);
+  /** On a surface: the points nearest (x1, y1, z1) and (x2, y2, z2). */
+  void SetSurfacePositions(double x1, double y1, double z1, double x2, double y2, double z2);
   ///@}
 
   /** The ids of the cancelled points in the input's degenerate points, after an update. */
@@ -55,9 +60,11 @@ protected:
 
   std::string Edit(const tfd::TriangleMesh& mesh, const std::vector<std::int64_t>& region,
     bool whole, std::vector<double>& mu, std::vector<double>& u, std::vector<double>& v) override;
+  std::string EditSurface(const tfd::SurfaceTransport& transport, const tfd::PolarMapper& mapper,
+    const std::vector<std::int64_t>& region, bool whole, tfd::SurfaceField& field) override;
 
   int PointIds[2] = { -1, -1 };
-  double Positions[4] = { 0.0, 0.0, 0.0, 0.0 };
+  double Positions[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }; ///< x1, y1, x2, y2 (or z1, z2 after)
   bool UsePositions = false;
   int CancelledIds[2] = { -1, -1 };
 

@@ -7,7 +7,8 @@
  * field is refilled inside a region around the point and the target (docs/editing.md) so that
  * exactly one degenerate point of the same index sits at the target and no other appears or
  * moves (by more than a small fraction of its cell, where the region has to grow past it to meet
- * the field smoothly). An impossible move is an error and the output is empty.
+ * the field smoothly). An impossible move is an error and the output is empty. On a surface field
+ * the point goes to SurfaceTarget, by the planar edit on a geodesic polar chart (docs/editing.md).
  */
 #ifndef tfdPointMovement_h
 #define tfdPointMovement_h
@@ -30,11 +31,19 @@ public:
 
   /** Or by position: the point nearest (x, y). Used when the id is unset. */
   void SetPosition(double x, double y);
+  /** On a surface: the point nearest (x, y, z). */
+  void SetSurfacePosition(double x, double y, double z);
 
   ///@{
   /** Where the point goes. Default (0, 0). */
   vtkSetVector2Macro(Target, double);
   vtkGetVector2Macro(Target, double);
+  ///@}
+
+  ///@{
+  /** On a surface, where the point goes: the surface point nearest (x, y, z). Default (0, 0, 0). */
+  vtkSetVector3Macro(SurfaceTarget, double);
+  vtkGetVector3Macro(SurfaceTarget, double);
   ///@}
 
   ///@{
@@ -55,11 +64,15 @@ protected:
 
   std::string Edit(const tfd::TriangleMesh& mesh, const std::vector<std::int64_t>& region,
     bool whole, std::vector<double>& mu, std::vector<double>& u, std::vector<double>& v) override;
+  std::string EditSurface(const tfd::SurfaceTransport& transport, const tfd::PolarMapper& mapper,
+    const std::vector<std::int64_t>& region, bool whole, tfd::SurfaceField& field) override;
 
   int PointId = -1;
   double Position[2] = { 0.0, 0.0 };
   bool UsePosition = false;
   double Target[2] = { 0.0, 0.0 };
+  double SurfaceTarget[3] = { 0.0, 0.0, 0.0 };
+  double PositionZ = 0.0;
 
   double MinimumRadius = 0.0;
   vtkIdType ChangedPoints = 0;

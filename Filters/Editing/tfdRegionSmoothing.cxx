@@ -1,6 +1,7 @@
 #include "tfdRegionSmoothing.h"
 
 #include "RegionSmoothing.h"
+#include "SurfaceSmoothing.h"
 
 #include "vtkObjectFactory.h"
 
@@ -15,6 +16,16 @@ std::string tfdRegionSmoothing::Edit(const tfd::TriangleMesh& mesh,
   options.weights =
     this->Weights == COTANGENT ? tfd::LaplacianWeights::Cotangent : tfd::LaplacianWeights::Uniform;
   return tfd::SmoothRegion(mesh, region, { mu.data(), u.data(), v.data() }, options);
+}
+
+std::string tfdRegionSmoothing::EditSurface(const tfd::SurfaceTransport& transport,
+  const tfd::PolarMapper&, const std::vector<std::int64_t>& region, bool, tfd::SurfaceField& field)
+{
+  tfd::SmoothingOptions options;
+  options.iterations = this->Iterations;
+  options.weights =
+    this->Weights == COTANGENT ? tfd::LaplacianWeights::Cotangent : tfd::LaplacianWeights::Uniform;
+  return tfd::SmoothSurfaceRegion(transport, region, field, options);
 }
 
 void tfdRegionSmoothing::PrintSelf(ostream& os, vtkIndent indent)

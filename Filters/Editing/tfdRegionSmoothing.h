@@ -47,6 +47,8 @@ protected:
 
   std::string Edit(const tfd::TriangleMesh& mesh, const std::vector<std::int64_t>& region,
     bool whole, std::vector<double>& mu, std::vector<double>& u, std::vector<double>& v) override;
+  std::string EditSurface(const tfd::SurfaceTransport& transport, const tfd::PolarMapper& mapper,
+    const std::vector<std::int64_t>& region, bool whole, tfd::SurfaceField& field) override;
   bool AllowsWholeField() const override { return false; }
 
   int Iterations = 0;

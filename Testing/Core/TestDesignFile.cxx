@@ -287,8 +287,10 @@ const BadCase BadCases[] = {
     "input: an input field needs a surface domain" },
   { R"({"format": "tfd-design", "version": 1, "domain": {"surface": "m.off"}, "input": {"field": "curvatur"}, "elements": []})",
     "input.field: expected \"curvature\"" },
-  { R"({"format": "tfd-design", "version": 1, "domain": {"surface": "m.off"}, "elements": [], "edits": [{"type": "rotate", "angle": 1}]})",
-    "edits: edits on surfaces are not supported yet" },
+  { R"({"format": "tfd-design", "version": 1, "domain": {"surface": "m.off"}, "elements": [], "edits": [{"type": "smooth", "region": [[0, 0], [1, 0], [1, 1]]}]})",
+    "edits[0].region[0]: expected an array of 3 numbers, got an array of 2" },
+  { R"({"format": "tfd-design", "version": 1, "domain": {"surface": "m.off"}, "elements": [], "edits": [{"type": "cancel", "points": [[0, 0], [1, 0]]}]})",
+    "edits[0].points[0]: expected an array of 3 numbers, got an array of 2" },
   { R"({"format": "tfd-design", "version": 1, "domain": {"surface": "m.off"}, "combine": "exact", "elements": [{"type": "node", "center": [1, 0, 0]}, {"type": "wedge", "center": [1, 0, 0]}]})",
     "elements: elements 0 and 1 are both singular at (1, 0, 0)" },
 };

@@ -286,21 +286,38 @@ InputField ParseInput(const Json& j, const std::string& path, bool surface)
   return input;
 }
 
-std::vector<std::array<double, 2>> Polygon(const Json& j, const std::string& path)
+// A polygon of [x, y] points (N = 2) or, on a surface, a closed polyline of [x, y, z] points.
+template <std::size_t N>
+std::vector<std::array<double, N>> Polygon(const Json& j, const std::string& path)
 {
   if (!j.is_array() || j.size() < 3)
   {
-    Fail(path, "expected a polygon: an array of at least 3 [x, y] points");
+    Fail(path, N == 2 ? "expected a polygon: an array of at least 3 [x, y] points"
+                      : "expected a closed polyline on the surface: an array of at least 3 "
+                        "[x, y, z] points");
   }
-  std::vector<std::array<double, 2>> polygon;
+  std::vector<std::array<double, N>> polygon;
   for (std::size_t k = 0; k < j.size(); ++k)
   {
-    polygon.push_back(Numbers<2>(j[k], path + "[" + std::to_string(k) + "]"));
+    polygon.push_back(Numbers<N>(j[k], path + "[" + std::to_string(k) + "]"));
   }
   return polygon;
 }
 
-FieldEdit ParseEdit(const Json& j, const std::string& path)
+// The edit's region, on a surface or in the plane.
+void ParseEditRegion(const Json& j, const std::string& path, bool surface, FieldEdit& e)
+{
+  if (surface)
+  {
+    e.surfaceRegion = Polygon<3>(j, path);
+  }
+  else
+  {
+    e.region = Polygon<2>(j, path);
+  }
+}
+
+FieldEdit ParseEdit(const Json& j, const std::string& path, bool surface)
 {
   if (!j.is_object())
   {
@@ -341,7 +358,7 @@ FieldEdit ParseEdit(const Json& j, const std::string& path)
       e.angle = Number(j["angle"], path + ".angle");
       if (j.contains("region"))
       {
-        e.region = Polygon(j["region"], path + ".region");
+        ParseEditRegion(j["region"], path + ".region", surface, e);
       }
       break;
     case EditType::Smooth:
@@ -350,7 +367,7 @@ FieldEdit ParseEdit(const Json& j, const std::string& path)
       {
         Fail(path + ".region", "missing: the polygon to smooth inside");
       }
-      e.region = Polygon(j["region"], path + ".region");
+      ParseEditRegion(j["region"], path + ".region", surface, e);
       if (j.contains("iterations"))
       {
         e.iterations = Integer(j["iterations"], path + ".iterations", 0, 1000000);
@@ -368,10 +385,20 @@ FieldEdit ParseEdit(const Json& j, const std::string& path)
       CheckKeys(j, path, { "type", "points", "radius" }, " for a cancel edit");
       if (!j.contains("points") || !j["points"].is_array() || j["points"].size() != 2)
       {
-        Fail(path + ".points", "expected [[x1, y1], [x2, y2]]: near the two points to cancel");
+        Fail(path + ".points", surface
+            ? "expected [[x1, y1, z1], [x2, y2, z2]]: near the two points to cancel"
+            : "expected [[x1, y1], [x2, y2]]: near the two points to cancel");
       }
-      e.first = Numbers<2>(j["points"][0], path + ".points[0]");
-      e.second = Numbers<2>(j["points"][1], path + ".points[1]");
+      if (surface)
+      {
+        e.surfaceFirst = Numbers<3>(j["points"][0], path + ".points[0]");
+        e.surfaceSecond = Numbers<3>(j["points"][1], path + ".points[1]");
+      }
+      else
+      {
+        e.first = Numbers<2>(j["points"][0], path + ".points[0]");
+        e.second = Numbers<2>(j["points"][1], path + ".points[1]");
+      }
       break;
     case EditType::Move:
       CheckKeys(j, path, { "type", "point", "target", "radius" }, " for a move edit");
@@ -379,8 +406,16 @@ FieldEdit ParseEdit(const Json& j, const std::string& path)
       {
         Fail(path, "a move edit needs \"point\" (near the point to move) and \"target\"");
       }
-      e.first = Numbers<2>(j["point"], path + ".point");
-      e.second = Numbers<2>(j["target"], path + ".target");
+      if (surface)
+      {
+        e.surfaceFirst = Numbers<3>(j["point"], path + ".point");
+        e.surfaceSecond = Numbers<3>(j["target"], path + ".target");
+      }
+      else
+      {
+        e.first = Numbers<2>(j["point"], path + ".point");
+        e.second = Numbers<2>(j["target"], path + ".target");
+      }
       break;
   }
   if (j.contains("radius"))
@@ -518,10 +553,6 @@ Design ParseDesign(const std::string& text)
     d.elements.push_back(
       ParseElement(elements[i], "elements[" + std::to_string(i) + "]", IsSurfaceDesign(d)));
   }
-  if (IsSurfaceDesign(d) && j.contains("edits") && !j["edits"].empty())
-  {
-    Fail("edits", "edits on surfaces are not supported yet; a surface design has none");
-  }
   if (j.contains("edits"))
   {
     const Json& edits = j["edits"];
@@ -531,7 +562,8 @@ Design ParseDesign(const std::string& text)
     }
     for (std::size_t i = 0; i < edits.size(); ++i)
     {
-      d.edits.push_back(ParseEdit(edits[i], "edits[" + std::to_string(i) + "]"));
+      d.edits.push_back(
+        ParseEdit(edits[i], "edits[" + std::to_string(i) + "]", IsSurfaceDesign(d)));
     }
   }
   const std::string why = ValidateCombination(d);
@@ -586,20 +618,21 @@ std::string WriteDesign(const Design& d)
       case EditType::Reflect:
         o["type"] = e.type == EditType::Rotate ? "rotate" : "reflect";
         o["angle"] = e.angle;
-        if (!e.region.empty())
+        if (!e.region.empty() || !e.surfaceRegion.empty())
         {
-          o["region"] = e.region;
+          o["region"] = surface ? OrderedJson(e.surfaceRegion) : OrderedJson(e.region);
         }
         break;
       case EditType::Smooth:
         o["type"] = "smooth";
-        o["region"] = e.region;
+        o["region"] = surface ? OrderedJson(e.surfaceRegion) : OrderedJson(e.region);
         o["iterations"] = e.iterations;
         o["weights"] = e.uniform ? "uniform" : "cotangent";
         break;
       case EditType::Cancel:
         o["type"] = "cancel";
-        o["points"] = { e.first, e.second };
+        o["points"] = surface ? OrderedJson({ e.surfaceFirst, e.surfaceSecond })
+                              : OrderedJson({ e.first, e.second });
         if (e.radius > 0.0)
         {
           o["radius"] = e.radius;
@@ -607,8 +640,8 @@ std::string WriteDesign(const Design& d)
         break;
       case EditType::Move:
         o["type"] = "move";
-        o["point"] = e.first;
-        o["target"] = e.second;
+        o["point"] = surface ? OrderedJson(e.surfaceFirst) : OrderedJson(e.first);
+        o["target"] = surface ? OrderedJson(e.surfaceSecond) : OrderedJson(e.second);
         if (e.radius > 0.0)
         {
           o["radius"] = e.radius;

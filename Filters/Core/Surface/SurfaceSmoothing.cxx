@@ -275,7 +275,9 @@ double SurfaceHarmonicResidual(const SurfaceTransport& transport, const std::vec
     worstW = std::max(worstW, std::abs(lw));
     worstMu = std::max(worstMu, std::abs(lmu));
   }
-  return std::max(scaleW > 0.0 ? worstW / scaleW : worstW, scaleMu > 0.0 ? worstMu / scaleMu : worstMu);
+  // One scale for both parts: a field whose mu is rounding noise around 0 is not "rough".
+  const double scale = std::max(scaleW, scaleMu);
+  return scale > 0.0 ? std::max(worstW, worstMu) / scale : std::max(worstW, worstMu);
 }
 
 } // namespace tfd

@@ -34,9 +34,9 @@ std::string SmoothSurfaceRegion(const SurfaceTransport& transport,
   const std::vector<SurfaceMesh::Id>& region, SurfaceField& field,
   const SmoothingOptions& options = {});
 
-/// The largest |sum_j c_ij (w_j e^{-2 i rho_ij} - w_i)| over the region's vertices, relative to
-/// the largest |w| its equations read (and the same for mu, if not empty): how far the field is
-/// from harmonic under the connection.
+/// The largest |sum_j c_ij (w_j e^{-2 i rho_ij} - w_i)| over the region's vertices (and the same
+/// for mu, if not empty), relative to the largest |w| or |mu| its equations read: how far the
+/// field is from harmonic under the connection.
 double SurfaceHarmonicResidual(const SurfaceTransport& transport,
   const std::vector<SurfaceMesh::Id>& region, const SurfaceField& field,
   LaplacianWeights weights = LaplacianWeights::Cotangent);
