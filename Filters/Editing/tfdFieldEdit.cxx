@@ -75,7 +75,7 @@ void tfdFieldEdit::RemoveAllRegionIds()
 namespace
 {
 // The region's point ids: inside the polygon (given as `region`), named, or corners of named
-// cells; sorted, unique.
+// cells; sorted, unique, and not none.
 std::string GatherRegion(vtkDataSet* input, const std::vector<vtkIdType>& pointIds,
   const std::vector<vtkIdType>& cellIds, std::vector<std::int64_t>& region)
 {
@@ -105,7 +105,7 @@ std::string GatherRegion(vtkDataSet* input, const std::vector<vtkIdType>& pointI
   }
   std::sort(region.begin(), region.end());
   region.erase(std::unique(region.begin(), region.end()), region.end());
-  return {};
+  return region.empty() ? "the region holds no point of the field" : std::string();
 }
 } // namespace
 
@@ -169,10 +169,6 @@ int tfdFieldEdit::RequestData(
       region = tfd::PointsInPolygon(mesh, this->Region);
     }
     why = GatherRegion(input, this->RegionPointIds, this->RegionCellIds, region);
-  }
-  if (why.empty() && !whole && region.empty())
-  {
-    why = "the region holds no point of the field";
   }
   if (!why.empty())
   {
@@ -240,10 +236,6 @@ int tfdFieldEdit::RequestSurface(vtkDataSet* input, vtkDataArray* tensors, vtkDa
   if (why.empty() && !whole)
   {
     why = GatherRegion(input, this->RegionPointIds, this->RegionCellIds, region);
-  }
-  if (why.empty() && !whole && region.empty())
-  {
-    why = "the region holds no point of the field";
   }
   if (!why.empty())
   {

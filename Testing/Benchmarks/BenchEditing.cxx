@@ -7,6 +7,13 @@
 //   (region, phase and log-magnitude harmonic fills, check), the field restored between
 //   iterations outside the timing. Baseline: the harmonic fill of both deviator components over
 //   the whole domain, the boundary fixed.
+// - Cancellation on a surface: a wedge and a trisector designed 0.4 apart (about 22 edge lengths)
+//   on the equator of a unit icosphere of 40962 vertices (level 6), over the projected constant
+//   tensor 0.3 z z^T (a node at each pole). Ours: tfd::CancelSurfacePair (the geodesic polar
+//   chart, the planar edit on it, the check on the surface's PL field), the mesh's transport and
+//   polar-map table built once outside the timing, as an application keeps them. Peer: the planar
+//   tfd::CancelPair on a 512^2 grid with the same pair as far apart in cells, with the same
+//   least radius in edge lengths (the argument), which makes both change about 10k vertices.
 // - Smoothing: a square region of about 100k vertices of the field with noise added. Ours:
 //   tfd::SmoothRegion (harmonic fill of the isotropic part and both deviator components; on a
 //   grid, multigrid conjugate gradients), warm (scratch memory reused) and first call (a fresh
@@ -16,6 +23,9 @@
 #include "BasisField.h"
 #include "Region.h"
 #include "RegionSmoothing.h"
+#include "SurfaceDesign.h"
+#include "SurfaceEditing.h"
+#include "SurfaceShapes.h"
 #include "TopologicalEditing.h"
 
 #include <benchmark/benchmark.h>
@@ -23,7 +33,10 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include <array>
 #include <cmath>
+#include <memory>
+#include <optional>
 #include <random>
 #include <thread>
 
@@ -37,32 +50,38 @@ struct Field
   std::vector<double> mu, u, v;
 };
 
+// A 512^2 field of a wedge, a trisector and a regular element (its decay: unset, the design's).
+Field MakeField(double decay, std::array<double, 2> wedgeAt, std::array<double, 2> trisectorAt,
+  std::array<double, 2> regularAt, double magnitude, std::optional<double> regularDecay)
+{
+  Field f;
+  tfd::Design d;
+  d.decay = decay;
+  tfd::DesignElement wedge, trisector, regular;
+  wedge.type = tfd::ElementType::Wedge;
+  wedge.center = wedgeAt;
+  trisector.type = tfd::ElementType::Trisector;
+  trisector.center = trisectorAt;
+  regular.type = tfd::ElementType::Regular;
+  regular.center = regularAt;
+  regular.magnitude = magnitude;
+  regular.decay = regularDecay;
+  d.elements = { wedge, trisector, regular };
+  tfd::Domain domain;
+  domain.bounds = { -1.0, 1.0, -1.0, 1.0 };
+  domain.resolution = { 512, 512 };
+  f.grid = tfd::DomainGrid(domain);
+  f.mesh = tfd::TriangleMesh::FromGrid(f.grid);
+  f.u.resize(512 * 512);
+  f.v.resize(f.u.size());
+  f.mu.assign(f.u.size(), 1.0);
+  tfd::BasisField(d).EvaluateGrid(f.grid, f.u.data(), f.v.data());
+  return f;
+}
+
 const Field& Input()
 {
-  static Field f;
-  if (f.u.empty())
-  {
-    tfd::Design d;
-    d.decay = 3.0;
-    tfd::DesignElement wedge, trisector, regular;
-    wedge.type = tfd::ElementType::Wedge;
-    wedge.center = { -0.2, 0.05 };
-    trisector.type = tfd::ElementType::Trisector;
-    trisector.center = { 0.2, -0.05 };
-    regular.type = tfd::ElementType::Regular;
-    regular.center = { 0.0, 0.8 };
-    regular.magnitude = 0.3;
-    d.elements = { wedge, trisector, regular };
-    tfd::Domain domain;
-    domain.bounds = { -1.0, 1.0, -1.0, 1.0 };
-    domain.resolution = { 512, 512 };
-    f.grid = tfd::DomainGrid(domain);
-    f.mesh = tfd::TriangleMesh::FromGrid(f.grid);
-    f.u.resize(512 * 512);
-    f.v.resize(f.u.size());
-    f.mu.assign(f.u.size(), 1.0);
-    tfd::BasisField(d).EvaluateGrid(f.grid, f.u.data(), f.v.data());
-  }
+  static const Field f = MakeField(3.0, { -0.2, 0.05 }, { 0.2, -0.05 }, { 0.0, 0.8 }, 0.3, {});
   return f;
 }
 
@@ -124,9 +143,11 @@ void WholeDomainFill(const tfd::Grid& g, std::vector<std::vector<double>*> field
   }
 }
 
-void BM_CancelOurs(benchmark::State& state)
+// Times tfd::CancelPair of the field's wedge and trisector, the field restored between
+// iterations outside the timing.
+void TimeCancellation(
+  benchmark::State& state, const Field& in, const tfd::TopologicalEditOptions& options)
 {
-  const Field& in = Input();
   const auto points = tfd::FindDegeneratePoints(in.mesh, in.u.data(), in.v.data());
   std::size_t a = points.size(), b = points.size();
   for (std::size_t k = 0; k < points.size(); ++k)
@@ -145,8 +166,6 @@ void BM_CancelOurs(benchmark::State& state)
     state.SkipWithError("the benchmark field lacks its wedge-trisector pair");
     return;
   }
-  tfd::TopologicalEditOptions options;
-  options.initialRadius = 27.0; // a region of about 10k vertices, as the target names
   std::vector<double> u = in.u, v = in.v;
   tfd::TopologicalEditResult result;
   for (auto _ : state)
@@ -164,6 +183,105 @@ void BM_CancelOurs(benchmark::State& state)
   }
   state.counters["region_triangles"] = static_cast<double>(result.regionTriangles);
   state.counters["region_vertices"] = static_cast<double>(result.regionTriangles) / 2.0;
+  state.counters["changed_vertices"] = static_cast<double>(result.regionPoints);
+}
+
+void BM_CancelOurs(benchmark::State& state)
+{
+  tfd::TopologicalEditOptions options;
+  options.initialRadius = 27.0; // a region of about 10k vertices, as the target names
+  TimeCancellation(state, Input(), options);
+}
+
+struct SurfaceInput
+{
+  tfd::SurfaceMesh mesh;
+  std::unique_ptr<tfd::SurfaceTransport> transport;
+  std::unique_ptr<tfd::PolarMapper> mapper;
+  tfd::SurfaceField field;
+  std::vector<tfd::SurfaceDegeneratePoint> points;
+  int a = -1, b = -1;
+};
+
+const SurfaceInput& Surface()
+{
+  static SurfaceInput s;
+  if (s.transport)
+  {
+    return s;
+  }
+  const tfd::TriangleSoup soup = tfd::Icosphere(6);
+  s.mesh = tfd::SurfaceMesh::FromTriangles(soup.xyz, soup.triangles);
+  s.transport = std::make_unique<tfd::SurfaceTransport>(s.mesh);
+  s.mapper = std::make_unique<tfd::PolarMapper>(s.mesh);
+  tfd::SurfaceField base;
+  const double zz[9] = { 0, 0, 0, 0, 0, 0, 0, 0, 1 };
+  for (tfd::SurfaceMesh::Id p = 0; p < s.mesh.NumberOfPoints(); ++p)
+  {
+    const std::complex<double> w = s.mesh.ToFrame(p, zz);
+    base.u.push_back(0.3 * w.real());
+    base.v.push_back(0.3 * w.imag());
+  }
+  tfd::SurfaceDesign design(s.mesh, 8.0);
+  design.SetInput(base, 1.0);
+  tfd::SurfaceElement wedge, trisector;
+  wedge.pattern.type = tfd::ElementType::Wedge;
+  wedge.center = { 1.0, 0.0, 0.0 };
+  trisector.pattern.type = tfd::ElementType::Trisector;
+  trisector.center = { std::cos(0.4), std::sin(0.4), 0.0 };
+  design.SetElements({ wedge, trisector });
+  s.field = design.Field();
+  s.points = tfd::FindSurfaceDegeneratePoints(*s.transport, s.field);
+  for (int k = 0; k < static_cast<int>(s.points.size()); ++k)
+  {
+    s.a = s.points[k].type == tfd::DegenerateType::Wedge ? k : s.a;
+    s.b = s.points[k].type == tfd::DegenerateType::Trisector ? k : s.b;
+  }
+  return s;
+}
+
+// The planar peer's field: a wedge and a trisector with a constant background, as on the sphere,
+// about as far apart in cells as the surface's in edge lengths.
+const Field& PlanarPeerInput()
+{
+  static const Field f = MakeField(100.0, { -0.08, 0.0 }, { 0.08, 0.0 }, { 0.0, 0.0 }, 0.03, 0.0);
+  return f;
+}
+
+void BM_CancelPlanarPeer(benchmark::State& state)
+{
+  const Field& in = PlanarPeerInput();
+  tfd::TopologicalEditOptions options;
+  options.minimumRadius = static_cast<double>(state.range(0)) * in.mesh.TypicalEdgeLength();
+  TimeCancellation(state, in, options);
+}
+
+void BM_CancelSurface(benchmark::State& state)
+{
+  const SurfaceInput& in = Surface();
+  if (in.a < 0 || in.b < 0 || in.points[in.a].index + in.points[in.b].index != 0.0)
+  {
+    state.SkipWithError("the benchmark surface field lacks its wedge-trisector pair");
+    return;
+  }
+  tfd::TopologicalEditOptions options;
+  options.minimumRadius = static_cast<double>(state.range(0)) * in.mesh.TypicalEdgeLength();
+  tfd::SurfaceField field = in.field;
+  tfd::SurfaceEditResult result;
+  for (auto _ : state)
+  {
+    result = tfd::CancelSurfacePair(
+      *in.transport, *in.mapper, field, in.points[in.a], in.points[in.b], in.points, options);
+    state.PauseTiming();
+    if (!result.why.empty())
+    {
+      state.SkipWithError(result.why.c_str());
+      break;
+    }
+    field = in.field;
+    state.ResumeTiming();
+  }
+  state.counters["changed_vertices"] = static_cast<double>(result.regionPoints);
 }
 
 void BM_CancelBaseline(benchmark::State& state)
@@ -270,6 +388,8 @@ void BM_SmoothBaseline(benchmark::State& state)
 
 BENCHMARK(BM_CancelOurs)->Name("PairCancellation/ours/grid:512")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CancelBaseline)->Name("PairCancellation/eigen_whole_domain/grid:512")->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CancelSurface)->Name("SurfaceCancellation/ours/least_radius")->Arg(50)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CancelPlanarPeer)->Name("SurfaceCancellation/planar/least_radius")->Arg(50)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SmoothOurs)->Name("RegionSmoothing/ours/grid:512")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SmoothBaseline)->Name("RegionSmoothing/eigen_whole_domain/grid:512")->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SmoothOursFirstCall)->Name("RegionSmoothingFirstCall/ours/grid:512")->Unit(benchmark::kMillisecond)->UseRealTime();
