@@ -388,6 +388,30 @@ tfd_cli_test(render_surface 0 "degenerate  14: 6 center, 8 trisector.*lines     
   FILES "${out}/surface_render.png")
 set_tests_properties(cli.field_surface cli.field_surface_override cli.topology_surface_json
   cli.curvature_sphere cli.render_surface PROPERTIES FIXTURES_REQUIRED surface_demo)
+# tfd edit on the surface field: inside a closed polyline on the sphere (the cap around the north
+# pole's center), the index sum stays the Euler characteristic; bad regions and pairs are errors.
+tfd_cli_test(edit_surface_smooth 0 "smoothed inside .*north_cap.json.*wrote"
+  ARGS edit "${out}/surface_demo/field.vtp" --smooth "${data}/Regions/north_cap.json"
+    -o "${out}/surface_smoothed.vtp" FILES "${out}/surface_smoothed.vtp")
+set_tests_properties(cli.edit_surface_smooth PROPERTIES FIXTURES_SETUP surface_smoothed)
+tfd_cli_test(edit_surface_smooth_topology 0 "index sum \\+2\\).*Euler characteristic 2"
+  ARGS topology "${out}/surface_smoothed.vtp")
+set_tests_properties(cli.edit_surface_smooth_topology PROPERTIES FIXTURES_REQUIRED surface_smoothed)
+tfd_cli_test(edit_surface_reflect 0 "reflected at 30 degrees inside"
+  ARGS edit "${out}/surface_demo/field.vtp" --reflect 30 --region "${data}/Regions/north_cap.json"
+    -o "${out}/surface_reflected.vtp" FILES "${out}/surface_reflected.vtp")
+tfd_cli_test(edit_surface_same_sign 1 "cannot cancel points 0 and 2: the trisector at .*do not cancel: their indices sum to -1"
+  ARGS edit "${out}/surface_demo/field.vtp" --cancel 0 2 -o "${out}/bad_surface1.vtp"
+  NO_FILES "${out}/bad_surface1.vtp")
+tfd_cli_test(edit_surface_planar_polygon 1 "center_square.json: \\[0\\]: expected \\[x, y, z\\]"
+  ARGS edit "${out}/surface_demo/field.vtp" --smooth "${data}/Regions/center_square.json"
+    -o "${out}/bad_surface2.vtp" NO_FILES "${out}/bad_surface2.vtp")
+tfd_cli_test(edit_surface_move_without_z 2 "give the target's z with --z"
+  ARGS edit "${out}/surface_demo/field.vtp" --move 6 0 0 -o "${out}/bad_surface3.vtp"
+  NO_FILES "${out}/bad_surface3.vtp")
+set_tests_properties(cli.edit_surface_smooth cli.edit_surface_reflect cli.edit_surface_same_sign
+  cli.edit_surface_planar_polygon cli.edit_surface_move_without_z
+  PROPERTIES FIXTURES_REQUIRED surface_demo)
 if (EXISTS "${tfd_cgal_data}")
   tfd_cli_test(curvature_bunny 0 "37706 vertices, 75408 triangles.*index sum \\+2\\).*Euler characteristic 2"
     ARGS curvature "${tfd_test_meshes}/data/meshes/bunny00.off" -o "${out}/bunny_curvature.vtp"
