@@ -183,6 +183,16 @@ int ChartPoint(const SurfaceMesh& mesh, const Chart& chart, const std::vector<De
   return k;
 }
 
+// The planar edit's result, its reason (if any) saying that the places it names are on the chart.
+TopologicalEditResult OnChart(TopologicalEditResult r)
+{
+  if (r.why.find(" at (") != std::string::npos)
+  {
+    r.why = "on the flat chart around the edit (positions in its coordinates): " + r.why;
+  }
+  return r;
+}
+
 // The planar edit on the chart: the chart mesh, its field (u, v, in the carried frame) and its
 // degenerate points; returns the planar result (why set where it cannot be done).
 using PlanarEdit = std::function<TopologicalEditResult(const TriangleMesh&, const Chart&,
@@ -222,10 +232,7 @@ SurfaceEditResult EditOnChart(const SurfaceTransport& transport, const PolarMapp
     const TopologicalEditResult r = edit(flat, chart, u.data(), v.data(), planar);
     if (!r.why.empty())
     {
-      // The planar edit names places in the chart's coordinates (polar, around its centre).
-      result.why = r.why.find(" at (") != std::string::npos
-        ? "on the flat chart around the edit (chart coordinates): " + r.why
-        : r.why;
+      result.why = r.why;
       return result;
     }
     std::vector<std::size_t> changed;
@@ -499,7 +506,8 @@ SurfaceEditResult CancelSurfacePair(const SurfaceTransport& transport, const Pol
       {
         r.why = "on the flat chart around them the two points are one";
       }
-      return r.why.empty() ? CancelPair(flat, u, v, planar[ia], planar[ib], planar, options) : r;
+      return r.why.empty() ? OnChart(CancelPair(flat, u, v, planar[ia], planar[ib], planar, options))
+                           : r;
     },
     [&](const std::vector<SurfaceDegeneratePoint>& after) {
       std::vector<SurfaceDegeneratePoint> extra;
@@ -569,7 +577,7 @@ SurfaceEditResult MoveSurfacePoint(const SurfaceTransport& transport, const Pola
       {
         r.why = "the target is beyond the flat chart of the surface around the edit";
       }
-      return r.why.empty() ? MovePoint(flat, u, v, planar[ip], x, y, planar, options) : r;
+      return r.why.empty() ? OnChart(MovePoint(flat, u, v, planar[ip], x, y, planar, options)) : r;
     },
     [&](const std::vector<SurfaceDegeneratePoint>& after) {
       std::vector<SurfaceDegeneratePoint> extra;
