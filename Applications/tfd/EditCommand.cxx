@@ -43,7 +43,7 @@ int Edit(const std::vector<std::string>& args)
   cl.Positional("FIELD", "a .vti image, or a .vtp planar triangle mesh or surface with point tensors");
   cl.Option("-o", "--output", 1, "OUT", "the edited field (.vti or .vtp, as the input; required)");
   cl.Option("", "--rotate", 1, "DEG", "turn the eigenvectors by DEG degrees counterclockwise");
-  cl.Option("", "--reflect", 1, "DEG", "mirror the eigenvectors in the line at DEG degrees");
+  cl.Option("", "--reflect", 1, "DEG", "mirror the eigenvectors in the line at DEG / 2 degrees");
   cl.Option("", "--smooth", 1, "POLY.json", "smooth inside this polygon");
   cl.Option("", "--cancel", 2, "ID ID", "cancel these two degenerate points (ids of tfd topology)");
   cl.Option("", "--move", 3, "ID X Y", "move this degenerate point to (X, Y)");

@@ -4,7 +4,7 @@
  *
  * Paper 1, section VI-B1: T -> M^T T M. SetActionToRotate turns every eigenvector by Angle
  * (radians, counterclockwise): indices are kept and a node becomes a focus, then a center.
- * SetActionToReflect mirrors the eigenvectors in the line at Angle: indices are negated. Neither
+ * SetActionToReflect mirrors the eigenvectors in the line at Angle / 2: indices are negated. Neither
  * moves a degenerate point. Without a region polygon the whole field is edited.
  *
  * On a surface the reflection's line is given relative to an axis carried by parallel transport

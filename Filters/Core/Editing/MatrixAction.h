@@ -4,7 +4,7 @@
 // that map deviators to deviators are rotations and reflections:
 //   rotate(theta):  the eigenvectors turn by theta counterclockwise; w -> w e^{2 i theta}
 //                   (M = R_{-theta}). Indices are kept; a node turns into a focus, then a center.
-//   reflect(theta): the eigenvectors are mirrored in the line at angle theta;
+//   reflect(theta): the eigenvectors are mirrored in the line at angle theta / 2;
 //                   w -> e^{2 i theta} conj(w) (M = F_theta). Indices are negated.
 // Neither moves a degenerate point: w = 0 stays w = 0. The isotropic part is unchanged.
 #ifndef tfd_MatrixAction_h
