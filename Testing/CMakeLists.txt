@@ -43,7 +43,8 @@ add_executable(tfdSurfaceTests
   Surface/TestCurvatureTensor.cxx
   Surface/TestPolarMap.cxx
   Surface/TestSurfaceDesign.cxx
-  Surface/TestHatching.cxx)
+  Surface/TestHatching.cxx
+  Surface/TestSurfaceEditing.cxx)
 target_include_directories(tfdSurfaceTests PRIVATE Surface Core)
 target_link_libraries(tfdSurfaceTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main)
 if (CGAL_FOUND)
@@ -94,6 +95,7 @@ add_executable(tfdFilterTests
   Common/TestXMLFieldCheck.cxx
   Design/TestDesignField.cxx
   Editing/TestEditingFilters.cxx
+  Editing/TestSurfaceEditingFilters.cxx
   LineSingularity/TestStrokeFieldFilters.cxx
   LineSingularity/TestStrokeSegmentationFilter.cxx
   Painterly/TestPainterlyFilter.cxx
