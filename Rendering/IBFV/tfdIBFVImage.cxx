@@ -129,8 +129,9 @@ int tfdIBFVImage::RequestData(
     try
     {
       tfd::IBFVDirections directions = tfd::SampleIBFVDirections(field.mesh, field.u.data(),
-        field.v.data(), bounds, this->Size[0], this->Size[1], p.minorField);
-      run.anisotropy = directions.anisotropy;
+        field.v.data(), bounds, this->Size[0], this->Size[1], p.minorField,
+        tfd::IBFVMargin(p, this->Size[0], this->Size[1]));
+      run.anisotropy = tfd::IBFVPictureOf(directions, directions.anisotropy);
       run.simulation.reset(
         new tfd::IBFVSimulation(p, std::move(directions)));
     }

@@ -104,10 +104,23 @@ public:
 
   ///@{
   /**
-   * Contrast stretch about mid-grey: value = 1/2 + Contrast (I - 1/2), clamped. Default 2.
+   * Contrast stretch: value = Brightness + Contrast (I - 1/2), clamped to [0, 1]. Contrast
+   * default 2, Brightness (the grey of I = 1/2, in [0, 1]) default 0.5.
    */
   vtkSetMacro(Contrast, double);
   vtkGetMacro(Contrast, double);
+  vtkSetMacro(Brightness, double);
+  vtkGetMacro(Brightness, double);
+  ///@}
+
+  ///@{
+  /**
+   * Pixels simulated beyond each edge of the picture, so that streaks cross its edges formed
+   * instead of starting there: -1 (default) is automatic, two streak lengths
+   * (tfd::IBFVAutomaticMargin); 0 none. At most 4096.
+   */
+  vtkSetMacro(Margin, int);
+  vtkGetMacro(Margin, int);
   ///@}
 
   ///@{
@@ -150,6 +163,8 @@ protected:
   int Frame = 0;
   bool MinorField = false;
   double Contrast = 0.0;
+  double Brightness = 0.0;
+  int Margin = 0;
   bool ColorByAnisotropy = false;
   vtkScalarsToColors* LookupTable = nullptr;
 

@@ -66,6 +66,10 @@ struct tfdIBFVMapper::Internals
   long long steps = 0;
   long long frame = -1;
   std::array<double, 4> bounds{};
+  // The simulation's textures reach margin texels beyond the bounds on each side: size[0] x
+  // size[1] texels in all.
+  int margin = 0;
+  int size[2] = { 0, 0 };
 
   // What the textures were built from, and in which window.
   tfd::IBFVSource source;
@@ -260,7 +264,8 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
   vtkDataArray* tensors = input ? this->GetInputArrayToProcess(0, input) : nullptr;
   const bool same =
     gl.ready && gl.window == window && gl.source.Same(input, tensors, p, this->Size);
-  const int w = this->Size[0], h = this->Size[1];
+  const int margin = tfd::IBFVMargin(p, this->Size[0], this->Size[1]);
+  const int w = this->Size[0] + 2 * margin, h = this->Size[1] + 2 * margin;
   if (!same)
   {
     gl.Release(window);
@@ -284,8 +289,8 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
     tfd::IBFVSetUp setUp;
     try
     {
-      d = tfd::SampleIBFVDirections(field.mesh, field.u.data(), field.v.data(), gl.bounds, w, h,
-        p.minorField);
+      d = tfd::SampleIBFVDirections(field.mesh, field.u.data(), field.v.data(), gl.bounds,
+        this->Size[0], this->Size[1], p.minorField, margin);
       setUp = tfd::MakeIBFVSetUp(p, d);
     }
     catch (const tfd::Error& e)
@@ -302,6 +307,7 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
     std::vector<float> start(2 * n);
     std::vector<unsigned char> picture(n);
     const float contrast = static_cast<float>(p.contrast);
+    const float brightness = static_cast<float>(p.brightness);
     for (std::size_t k = 0; k < n; ++k)
     {
       const tfd::IBFVStepField& step = setUp.steps[k];
@@ -310,7 +316,7 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
       texels[4 * k + 2] = step.signY;
       texels[4 * k + 3] = step.weightX;
       start[2 * k] = start[2 * k + 1] = setUp.start[k];
-      picture[k] = tfd::IBFVGrey8(tfd::IBFVStretch(setUp.start[k], contrast));
+      picture[k] = tfd::IBFVGrey8(tfd::IBFVStretch(setUp.start[k], contrast, brightness));
     }
     const std::vector<float>& noise = setUp.noise;
     window->MakeCurrent();
@@ -337,7 +343,10 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
       return false;
     }
     gl.window = window;
-    gl.inside = std::move(d.inside);
+    gl.inside = tfd::IBFVPictureOf(d, d.inside);
+    gl.margin = margin;
+    gl.size[0] = w;
+    gl.size[1] = h;
     gl.source.Remember(input, tensors, p, this->Size);
     gl.current = 0;
     gl.steps = 0;
@@ -368,6 +377,7 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
     const float noiseScale[2] = { w / span, h / span };
     program->SetUniform2f("noiseScale", noiseScale);
     program->SetUniformf("contrast", static_cast<float>(p.contrast));
+    program->SetUniformf("brightness", static_cast<float>(p.brightness));
     for (long long f = 0; f < frames; ++f)
     {
       for (int s = 0; s < p.stepsPerFrame; ++s)
@@ -595,6 +605,11 @@ bool tfdIBFVMapper::DrawProxy(vtkRenderer* ren, vtkActor* act)
     gl.colours->Activate();
     program->SetUniformi("colours", gl.colours->GetTextureUnit());
   }
+  // The picture texture reaches the margin beyond the bounds: the bounds' part of it.
+  const float window[4] = { static_cast<float>(gl.margin) / gl.size[0],
+    static_cast<float>(gl.margin) / gl.size[1], static_cast<float>(this->Size[0]) / gl.size[0],
+    static_cast<float>(this->Size[1]) / gl.size[1] };
+  program->SetUniform4f("pictureWindow", window);
   program->SetUniformMatrix("MCDCMatrix", gl.toClip);
   program->SetUniform4f("bounds", bounds);
   program->SetUniformf("planeZ", static_cast<float>(0.5 * (b[4] + b[5])));
@@ -635,9 +650,13 @@ void tfdIBFVMapper::SetMapperShaderParameters(
   }
   gl.picture->Activate();
   program->SetUniformi("ibfvPicture", gl.picture->GetTextureUnit());
-  const float origin[2] = { static_cast<float>(gl.bounds[0]), static_cast<float>(gl.bounds[2]) };
-  const float extent[2] = { static_cast<float>(gl.bounds[1] - gl.bounds[0]),
-    static_cast<float>(gl.bounds[3] - gl.bounds[2]) };
+  // The picture texture covers the bounds and the margin around them.
+  const double tx = (gl.bounds[1] - gl.bounds[0]) / this->Size[0];
+  const double ty = (gl.bounds[3] - gl.bounds[2]) / this->Size[1];
+  const float origin[2] = { static_cast<float>(gl.bounds[0] - gl.margin * tx),
+    static_cast<float>(gl.bounds[2] - gl.margin * ty) };
+  const float extent[2] = { static_cast<float>(gl.size[0] * tx),
+    static_cast<float>(gl.size[1] * ty) };
   program->SetUniform2f("ibfvOrigin", origin);
   program->SetUniform2f("ibfvExtent", extent);
 }

@@ -61,7 +61,9 @@ public:
   /**
    * The algorithm's parameters, with tfdIBFVImage's meaning and defaults: NoiseResolution 64,
    * NoiseCellSize 2, NumberOfPatterns 32, Seed 1, AdvectionStep 2, BlendAlpha 0.1,
-   * StepsPerFrame 1, WarmUpFrames 50, MinorField off, Contrast 2.
+   * StepsPerFrame 1, WarmUpFrames 50, MinorField off, Contrast 2, Brightness 0.5, Margin -1
+   * (automatic: the textures reach Margin texels beyond the bounds, so streaks cross the
+   * domain's edges formed).
    */
   vtkSetMacro(NoiseResolution, int);
   vtkGetMacro(NoiseResolution, int);
@@ -84,6 +86,10 @@ public:
   vtkBooleanMacro(MinorField, bool);
   vtkSetMacro(Contrast, double);
   vtkGetMacro(Contrast, double);
+  vtkSetMacro(Brightness, double);
+  vtkGetMacro(Brightness, double);
+  vtkSetMacro(Margin, int);
+  vtkGetMacro(Margin, int);
   ///@}
 
   ///@{
@@ -138,6 +144,8 @@ protected:
   int WarmUpFrames = 0;
   bool MinorField = false;
   double Contrast = 0.0;
+  double Brightness = 0.0;
+  int Margin = 0;
   bool Animate = true;
 
 private:

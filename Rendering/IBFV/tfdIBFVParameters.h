@@ -32,6 +32,8 @@ IBFVParameters IBFVParametersOf(Holder& h)
   p.warmUpFrames = h.GetWarmUpFrames();
   p.minorField = h.GetMinorField();
   p.contrast = h.GetContrast();
+  p.brightness = h.GetBrightness();
+  p.margin = h.GetMargin();
   return p;
 }
 
@@ -49,6 +51,8 @@ void CopyIBFVParameters(const IBFVParameters& p, Holder& h)
   h.SetWarmUpFrames(p.warmUpFrames);
   h.SetMinorField(p.minorField);
   h.SetContrast(p.contrast);
+  h.SetBrightness(p.brightness);
+  h.SetMargin(p.margin);
 }
 
 /// What both constructors do: the core's defaults, and the active point tensors as the field.
@@ -75,6 +79,8 @@ void PrintIBFVParameters(Holder& h, std::ostream& os, vtkIndent indent)
   os << indent << "WarmUpFrames: " << p.warmUpFrames << "\n";
   os << indent << "MinorField: " << p.minorField << "\n";
   os << indent << "Contrast: " << p.contrast << "\n";
+  os << indent << "Brightness: " << p.brightness << "\n";
+  os << indent << "Margin: " << p.margin << "\n";
 }
 
 /// What a picture or a texture was made from, to tell whether a later request can continue it.

@@ -114,7 +114,8 @@ TEST(IBFVImage, MatchesTheCoreAndContinuesFrames)
   p.warmUpFrames = 20;
   p.seed = 5;
   tfd::IBFVSimulation sim(p, tfd::SampleIBFVDirections(f.mesh, f.u.data(), f.v.data(),
-                               { -1.0, 1.0, -1.0, 1.0 }, 96, 64, false));
+                               { -1.0, 1.0, -1.0, 1.0 }, 96, 64, false,
+                               tfd::IBFVMargin(p, 96, 64)));
   sim.Advance(20);
   std::vector<std::uint8_t> core(96 * 64);
   sim.Compose(core.data());

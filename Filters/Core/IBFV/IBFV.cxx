@@ -16,7 +16,7 @@ bool IBFVParameters::operator==(const IBFVParameters& o) const
     numberOfPatterns == o.numberOfPatterns && blendAlpha == o.blendAlpha &&
     advectionStep == o.advectionStep && stepsPerFrame == o.stepsPerFrame &&
     warmUpFrames == o.warmUpFrames && minorField == o.minorField && contrast == o.contrast &&
-    seed == o.seed;
+    brightness == o.brightness && seed == o.seed && margin == o.margin;
 }
 
 std::string CheckIBFVParameters(const IBFVParameters& p)
@@ -55,13 +55,67 @@ std::string CheckIBFVParameters(const IBFVParameters& p)
   {
     return "the contrast must be in (0, 100], not " + std::to_string(p.contrast);
   }
+  if (!(p.brightness >= 0.0 && p.brightness <= 1.0))
+  {
+    return "the brightness must be in [0, 1], not " + std::to_string(p.brightness);
+  }
+  if (p.margin < -1 || p.margin > 4096)
+  {
+    return "the margin must be -1 (automatic) or 0 to 4096 pixels, not " +
+      std::to_string(p.margin);
+  }
   return {};
 }
 
 namespace
 {
 constexpr int MaxPictureSide = 16384;
+// The automatic margin in streak lengths: what the picture's edge injects has faded to e^-2.
+constexpr double MarginStreaks = 2.0;
+} // namespace
 
+double IBFVStreakLength(const IBFVParameters& p)
+{
+  return p.advectionStep / -std::log1p(-p.blendAlpha);
+}
+
+int IBFVAutomaticMargin(const IBFVParameters& p)
+{
+  return static_cast<int>(std::ceil(MarginStreaks * IBFVStreakLength(p)));
+}
+
+int IBFVMargin(const IBFVParameters& p, int width, int height)
+{
+  const int wanted = p.margin >= 0 ? p.margin : IBFVAutomaticMargin(p);
+  return std::max(0, std::min(wanted, (MaxPictureSide - std::max(width, height)) / 2));
+}
+
+IBFVParameters ScaleIBFVParameters(
+  const IBFVParameters& base, int width, int height, double streakLength)
+{
+  IBFVParameters p = base;
+  const double s = std::max(width, height) / 512.0;
+  p.noiseCellSize = static_cast<int>(std::clamp<long>(std::lround(base.noiseCellSize * s), 1, 64));
+  p.advectionStep = std::clamp(base.advectionStep * s, 0.25, 16.0);
+  const double length = streakLength > 0.0 ? streakLength : IBFVStreakLength(base) * s;
+  // length = step / -ln(1 - alpha); a long streak first lowers alpha, then lengthens the step.
+  constexpr double minAlpha = 0.01, maxAlpha = 0.5;
+  if (-std::expm1(-p.advectionStep / length) < minAlpha)
+  {
+    p.advectionStep = std::min(16.0, -length * std::log1p(-minAlpha));
+  }
+  p.blendAlpha = std::clamp(-std::expm1(-p.advectionStep / length), minAlpha, maxAlpha);
+  // The spread of an exponential average of independent noise is proportional to
+  // sqrt(alpha / (2 - alpha)): the contrast makes up for a lower or higher alpha.
+  const auto spread = [](double a) { return std::sqrt(a / (2.0 - a)); };
+  p.contrast = std::min(100.0, base.contrast * spread(base.blendAlpha) / spread(p.blendAlpha));
+  const double frames = 5.0 * IBFVStreakLength(p) / (p.advectionStep * p.stepsPerFrame);
+  p.warmUpFrames = std::min(100000, std::max(base.warmUpFrames, static_cast<int>(std::ceil(frames))));
+  return p;
+}
+
+namespace
+{
 // Rows [0, n) in parallel, a few rows a range.
 void RunRows(int n, const std::function<void(int, int)>& body)
 {
@@ -88,15 +142,19 @@ bool DeviatorAt(const TriangleMesh& mesh, const double* u, const double* v, doub
 }
 
 IBFVDirections SampleIBFVDirections(const TriangleMesh& mesh, const double* u, const double* v,
-  const std::array<double, 4>& bounds, int width, int height, bool minorField)
+  const std::array<double, 4>& bounds, int pictureWidth, int pictureHeight, bool minorField,
+  int margin)
 {
-  if (width < 2 || height < 2 || width > MaxPictureSide || height > MaxPictureSide)
+  if (pictureWidth < 2 || pictureHeight < 2 || margin < 0 ||
+    pictureWidth + 2LL * margin > MaxPictureSide || pictureHeight + 2LL * margin > MaxPictureSide)
   {
     throw Error("the picture must be 2 to " + std::to_string(MaxPictureSide) +
-      " pixels per side, not " + std::to_string(width) + " x " + std::to_string(height));
+      " pixels per side with its margin, not " + std::to_string(pictureWidth) + " x " +
+      std::to_string(pictureHeight) + " and " + std::to_string(margin));
   }
-  const double dx = (bounds[1] - bounds[0]) / width;
-  const double dy = (bounds[3] - bounds[2]) / height;
+  const int width = pictureWidth + 2 * margin, height = pictureHeight + 2 * margin;
+  const double dx = (bounds[1] - bounds[0]) / pictureWidth;
+  const double dy = (bounds[3] - bounds[2]) / pictureHeight;
   if (!(dx > 0.0 && dy > 0.0) || !std::isfinite(dx) || !std::isfinite(dy))
   {
     throw Error("the field's bounds have no area to draw");
@@ -104,6 +162,13 @@ IBFVDirections SampleIBFVDirections(const TriangleMesh& mesh, const double* u, c
   IBFVDirections d;
   d.width = width;
   d.height = height;
+  d.margin = margin;
+  // A margin pixel samples the nearest pixel centre of the picture.
+  const auto clampTo = [](double value, double lo, double hi) {
+    return std::min(std::max(value, lo), hi);
+  };
+  const double xlo = bounds[0] + 0.5 * dx, xhi = bounds[1] - 0.5 * dx;
+  const double ylo = bounds[2] + 0.5 * dy, yhi = bounds[3] - 0.5 * dy;
   const std::size_t n = static_cast<std::size_t>(width) * height;
   d.x.assign(n, 0.0f);
   d.y.assign(n, 0.0f);
@@ -113,10 +178,10 @@ IBFVDirections SampleIBFVDirections(const TriangleMesh& mesh, const double* u, c
     TriangleMesh::Id hint = -1;
     for (int j = begin; j < end; ++j)
     {
-      const double y = bounds[2] + (j + 0.5) * dy;
+      const double y = clampTo(bounds[2] + (j - margin + 0.5) * dy, ylo, yhi);
       for (int i = 0; i < width; ++i)
       {
-        const double x = bounds[0] + (i + 0.5) * dx;
+        const double x = clampTo(bounds[0] + (i - margin + 0.5) * dx, xlo, xhi);
         double wu = 0.0, wv = 0.0;
         if (!DeviatorAt(mesh, u, v, x, y, hint, wu, wv))
         {
@@ -192,8 +257,9 @@ IBFVSetUp MakeIBFVSetUp(const IBFVParameters& parameters, const IBFVDirections& 
   }
   const int w = directions.width, h = directions.height;
   const std::size_t n = static_cast<std::size_t>(w) * h;
-  if (w < 2 || h < 2 || w > MaxPictureSide || h > MaxPictureSide || directions.x.size() != n ||
-    directions.y.size() != n || directions.inside.size() != n)
+  const int m = directions.margin;
+  if (m < 0 || w - 2 * m < 2 || h - 2 * m < 2 || w > MaxPictureSide || h > MaxPictureSide ||
+    directions.x.size() != n || directions.y.size() != n || directions.inside.size() != n)
   {
     throw Error("IBFV directions of the wrong size");
   }
@@ -341,16 +407,24 @@ void IBFVSimulation::StepRows(int begin, int end, const float* noise)
 template <typename T, typename Convert>
 void IBFVSimulation::ComposeWith(T* picture, Convert convert) const
 {
-  const int w = this->Directions.width;
+  const int w = this->Directions.width, m = this->Directions.margin;
+  const int pw = this->PictureWidth(), ph = this->PictureHeight();
   const float gain = static_cast<float>(this->Params.contrast);
-  this->ForRows([&](int begin, int end) {
-    for (std::size_t p = static_cast<std::size_t>(begin) * w; p < static_cast<std::size_t>(end) * w;
-         ++p)
+  const float brightness = static_cast<float>(this->Params.brightness);
+  RunRows(ph, [&](int begin, int end) {
+    for (int j = begin; j < end; ++j)
     {
-      // Section V: I = I_x cos^2 theta + I_y sin^2 theta, then the contrast stretch.
-      const float wx = this->Weight[p];
-      const float value = this->Current[0][p] * wx + this->Current[1][p] * (1.0f - wx);
-      picture[p] = convert(this->Directions.inside[p] ? IBFVStretch(value, gain) : 0.0f);
+      const std::size_t row = static_cast<std::size_t>(j + m) * w + m;
+      T* out = picture + static_cast<std::size_t>(j) * pw;
+      for (int i = 0; i < pw; ++i)
+      {
+        // Section V: I = I_x cos^2 theta + I_y sin^2 theta, then the contrast stretch.
+        const std::size_t p = row + i;
+        const float wx = this->Weight[p];
+        const float value = this->Current[0][p] * wx + this->Current[1][p] * (1.0f - wx);
+        out[i] =
+          convert(this->Directions.inside[p] ? IBFVStretch(value, gain, brightness) : 0.0f);
+      }
     }
   });
 }

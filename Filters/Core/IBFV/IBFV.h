@@ -43,8 +43,13 @@ struct IBFVParameters
   int stepsPerFrame = 1;    ///< steps between two displayed frames
   int warmUpFrames = 50;    ///< frames run before the first one shown, so the streaks form
   bool minorField = false;  ///< follow the minor eigenvector instead of the major one
-  double contrast = 2.0;    ///< the picture is 1/2 + contrast (I - 1/2), clamped to [0, 1]
+  double contrast = 2.0;    ///< the picture is brightness + contrast (I - 1/2), clamped to [0, 1]
+  double brightness = 0.5;  ///< the picture's grey where I = 1/2 (mid-grey), in [0, 1]
   std::uint32_t seed = 1;   ///< noise seed: the same seed gives the same pictures
+  /// Pixels simulated beyond each edge of the picture, so that streaks enter it already formed
+  /// instead of starting from the edge (where the backward sources leave the picture): -1
+  /// (automatic) takes IBFVAutomaticMargin, 0 none.
+  int margin = -1;
 
   bool operator==(const IBFVParameters& o) const;
   bool operator!=(const IBFVParameters& o) const { return !(*this == o); }
@@ -53,11 +58,35 @@ struct IBFVParameters
 /// "" if the parameters can be used, otherwise which one is out of range and why.
 std::string CheckIBFVParameters(const IBFVParameters& parameters);
 
+/// The streaks' length in pixels: the distance over which a step's noise fades to 1/e of its
+/// weight, advectionStep / -ln(1 - blendAlpha) (about advectionStep / blendAlpha).
+double IBFVStreakLength(const IBFVParameters& parameters);
+
+/// The automatic margin: two streak lengths, where what the edge injected has faded below
+/// e^-2 of its weight.
+int IBFVAutomaticMargin(const IBFVParameters& parameters);
+
+/// The margin a picture of width x height pixels is simulated with: parameters.margin, or the
+/// automatic one when it is -1, cut so that the simulated picture stays within 16384 per side.
+int IBFVMargin(const IBFVParameters& parameters, int width, int height);
+
+/// The parameters that draw a picture of width x height pixels as base draws one of 512 on its
+/// larger side, scaled by s = (larger side) / 512: noise cells s times as large, the advection
+/// step s times as long (at most 16 pixels), so that the streaks are s times as long, or
+/// streakLength pixels when it is > 0 (the blend alpha then follows, within [0.01, 0.5]); the
+/// contrast compensates a lower or higher alpha's lower or higher spread, and the warm-up lasts
+/// at least five streak lengths. A picture then looks the same at any size.
+IBFVParameters ScaleIBFVParameters(
+  const IBFVParameters& base, int width, int height, double streakLength = 0.0);
+
 /// The per-pixel field a picture shows. Pixel (i, j) (i to the right, j up, row-major from the
-/// bottom row) has its centre at bounds[0] + (i + 1/2) dx, bounds[2] + (j + 1/2) dy.
+/// bottom row) has its centre at bounds[0] + (i - margin + 1/2) dx, bounds[2] + (j - margin +
+/// 1/2) dy: the picture is the inner (width - 2 margin) x (height - 2 margin) pixels, the margin
+/// around it is only simulated.
 struct IBFVDirections
 {
   int width = 0, height = 0;
+  int margin = 0;
   /// The chosen eigenvector in pixel units (unit length; (0, 0) at a degenerate point).
   std::vector<float> x, y;
   /// 1 where the pixel lies on the field's domain, 0 outside a mesh.
@@ -66,6 +95,21 @@ struct IBFVDirections
   std::vector<float> anisotropy;
 };
 
+/// The picture's part of per-pixel values of directions' simulated grid (its margin cut away).
+template <typename T>
+std::vector<T> IBFVPictureOf(const IBFVDirections& directions, const std::vector<T>& values)
+{
+  const int m = directions.margin, w = directions.width;
+  const int pw = w - 2 * m, ph = directions.height - 2 * m;
+  std::vector<T> picture(static_cast<std::size_t>(pw) * ph);
+  for (int j = 0; j < ph; ++j)
+  {
+    const auto from = values.begin() + (static_cast<std::ptrdiff_t>(j + m) * w + m);
+    std::copy(from, from + pw, picture.begin() + static_cast<std::ptrdiff_t>(j) * pw);
+  }
+  return picture;
+}
+
 /// The piecewise-linear deviator (u, v given at the vertices of mesh) at (x, y): false if the
 /// point is outside the mesh. hint is the triangle to start looking from and becomes the one
 /// found (start with -1).
@@ -73,10 +117,12 @@ bool DeviatorAt(const TriangleMesh& mesh, const double* u, const double* v, doub
   TriangleMesh::Id& hint, double& wu, double& wv);
 
 /// Samples the piecewise-linear field with deviators (u, v) at the vertices of mesh at the pixel
-/// centres of a width x height picture of bounds (xmin, xmax, ymin, ymax), rows in parallel
-/// (ParallelFor). Throws tfd::Error for a picture size below 2 x 2 or above 16384 per side.
+/// centres of a width x height picture of bounds (xmin, xmax, ymin, ymax) and of a margin of
+/// `margin` pixels around it, rows in parallel (ParallelFor). A margin pixel takes the field at
+/// the nearest point of the bounds, so the streaks run on straight across the picture's edge.
+/// Throws tfd::Error for a picture size below 2 x 2 or, with its margin, above 16384 per side.
 IBFVDirections SampleIBFVDirections(const TriangleMesh& mesh, const double* u, const double* v,
-  const std::array<double, 4>& bounds, int width, int height, bool minorField);
+  const std::array<double, 4>& bounds, int width, int height, bool minorField, int margin = 0);
 
 /// The noise patterns: count patterns of resolution^2 values in {0, 1}, pattern k at
 /// [k resolution^2 ...], texel (s, t) at s + t resolution. The same seed gives the same values.
@@ -127,10 +173,10 @@ inline int IBFVPatternOfStep(long long step, int numberOfPatterns)
 }
 
 /// The picture's grey value of I = I_x cos^2 theta + I_y sin^2 theta (section V), stretched
-/// about mid-grey: 1/2 + contrast (I - 1/2), clamped to [0, 1].
-inline float IBFVStretch(float value, float contrast)
+/// about mid-grey: brightness + contrast (I - 1/2), clamped to [0, 1].
+inline float IBFVStretch(float value, float contrast, float brightness = 0.5f)
 {
-  return std::min(std::max(0.5f + contrast * (value - 0.5f), 0.0f), 1.0f);
+  return std::min(std::max(brightness + contrast * (value - 0.5f), 0.0f), 1.0f);
 }
 
 /// A grey value in [0, 1] as 8 bits, rounded to the nearest.
@@ -153,7 +199,8 @@ public:
   /// Frames run so far.
   long long Frame() const { return this->FrameCount; }
 
-  /// The picture, width x height grey values in [0, 1] (0 outside the domain).
+  /// The picture, PictureWidth() x PictureHeight() grey values in [0, 1] (0 outside the
+  /// domain): the simulated images without their margin.
   void Compose(float* picture) const;
   /// The same as 8-bit grey (0..255).
   void Compose(std::uint8_t* picture) const;
@@ -164,8 +211,12 @@ public:
   /// cos^2 theta per pixel: the weight of I_x.
   const std::vector<float>& WeightX() const { return this->Weight; }
 
+  /// The simulated images' size (ImageX, ImageY, WeightX), margin included.
   int Width() const { return this->Directions.width; }
   int Height() const { return this->Directions.height; }
+  /// The picture's size: the simulated size less the margin on each side.
+  int PictureWidth() const { return this->Directions.width - 2 * this->Directions.margin; }
+  int PictureHeight() const { return this->Directions.height - 2 * this->Directions.margin; }
   const IBFVParameters& Parameters() const { return this->Params; }
 
 private:

@@ -3,8 +3,8 @@
 // One IBFV step of both images at once (paper 1, section V; Filters/Core/IBFV.h): I_x in the red
 // channel is advected along V_x (eq. 3), I_y in green along V_y (eq. 4), each sampled backwards
 // from where the field brings it and blended with the current noise pattern. The second target
-// gets the picture, I = I_x cos^2 theta + I_y sin^2 theta stretched about mid-grey, in 8 bits, so
-// that drawing the surface takes one cheap lookup.
+// gets the picture, I = I_x cos^2 theta + I_y sin^2 theta stretched about the brightness, in 8
+// bits, so that drawing the surface takes one cheap lookup.
 //VTK::Output::Dec
 layout(location = 0) out vec4 next;    // rg: I_x, I_y after the step
 layout(location = 1) out vec4 picture; // r: their picture
@@ -16,6 +16,7 @@ uniform float blendAlpha;
 uniform vec2 noiseScale;      // size / (noise cell size * noise resolution)
 uniform float pattern;        // the slice's centre, (k + 1/2) / number of patterns
 uniform float contrast;
+uniform float brightness;
 
 void main()
 {
@@ -32,5 +33,5 @@ void main()
   vec2 value = (1.0 - blendAlpha) * from + injected;
   next = vec4(value, 0.0, 1.0);
   float grey = mix(value.g, value.r, d.w);
-  picture = vec4(clamp(0.5 + contrast * (grey - 0.5), 0.0, 1.0));
+  picture = vec4(clamp(brightness + contrast * (grey - 0.5), 0.0, 1.0));
 }
