@@ -5,6 +5,7 @@
 #include "FieldIO.h"
 #include "FieldJob.h"
 #include "Picture.h"
+#include "PictureOptions.h"
 
 #include "DesignFile.h"
 
@@ -12,6 +13,7 @@
 #include "vtkPolyData.h"
 
 #include <iostream>
+#include <sstream>
 
 namespace tfdcli
 {
@@ -40,6 +42,7 @@ int Field(const std::vector<std::string>& args)
     "      full sum (default 0: exact)");
   cl.Option("", "--picture", 1, "OUT.png", "also render a picture of the field (needs a display)");
   cl.Option("", "--width", 1, "W", "picture width in pixels (default 900)");
+  DeclarePictureOptions(cl, true);
   DeclareFieldFileOptions(cl);
   if (!cl.Parse(args))
   {
@@ -69,7 +72,8 @@ int Field(const std::vector<std::string>& args)
       throw UsageError{ "--cutoff must be >= 0" };
     }
   }
-  PictureOptions picture;
+  PictureRequest request = ReadPictureOptions(cl);
+  PictureOptions& picture = request.options;
   if (cl.Has("--width"))
   {
     picture.width = cl.IntValue("--width", 0, 64, 8192);
@@ -91,25 +95,30 @@ int Field(const std::vector<std::string>& args)
   vtkSmartPointer<vtkDataSet> field = SampleDesign(design, mesh, cutoff);
   WriteField(field, cl.Value("--output"), FieldFileOptionsOf(cl));
   std::string wrote = cl.Value("--output");
+  std::string pictureSummary;
   if (cl.Has("--picture"))
   {
     picture.title = design.name;
+    const FieldTopology topology =
+      surface ? PictureTopology(field) : ComputeTopology(field, true, picture.showSeparatrices);
+    picture.degeneratePoints = topology.points;
+    picture.separatrices = topology.separatrices;
     if (surface)
     {
-      const FieldTopology topology = PictureTopology(field);
-      picture.degeneratePoints = topology.points;
-      picture.separatrices = topology.separatrices;
       auto* polys = vtkPolyData::SafeDownCast(field);
       RenderSurfacePicture(polys, FieldLines(polys, false), cl.Value("--picture"), picture);
     }
     else
     {
-      RenderFieldPicture(field, &design, cl.Value("--picture"), picture);
+      std::ostringstream summary;
+      DrawPicture(field, &design, cl.Value("--picture"), request, summary);
+      pictureSummary = summary.str();
     }
     wrote += ", " + cl.Value("--picture");
   }
   std::cout << "tfd field " << cl.PositionalValue(0) << "\n";
   PrintSummary(std::cout, design, field);
+  std::cout << pictureSummary;
   std::cout << "  wrote       " << wrote << "\n";
   return 0;
 }

@@ -1,6 +1,8 @@
 // Picture: an offscreen rendering of a tensor field, with the design's elements marked and
-// optionally its topology, written to PNG. The field is drawn as an IBFV texture when one is
-// given (tfd render, tfd demo), otherwise as major-eigenvector glyphs over its anisotropy.
+// optionally its topology, written to PNG. Every planar picture (tfd render, tfd field
+// --picture, tfd strokes --render, tfd demo) is the same IBFV texture, on the GPU or the CPU,
+// coloured by the anisotropy or laid over an image, with overlays sized for their number and a
+// key to them.
 #ifndef tfd_Picture_h
 #define tfd_Picture_h
 
@@ -23,6 +25,7 @@ class vtkRenderer;
 namespace tfd
 {
 struct Design;
+struct IBFVParameters;
 }
 
 namespace tfdcli
@@ -34,8 +37,18 @@ struct TextureOptions
   int frames = 0;          ///< animation frames after the warm-up
   bool minorField = false; ///< follow the minor eigenvector
   unsigned int seed = 1;   ///< noise seed
-  bool color = true;       ///< multiply by the anisotropy's colour (the wash of the glyph picture)
+  bool color = true;       ///< multiply by the anisotropy's colour
+  /// The streaks' length in pixels; 0 follows the picture's size (tfd::ScaleIBFVParameters:
+  /// about 19 pixels at 512, 4% of the larger side).
+  double streakLength = 0.0;
+  /// The contrast stretch; 0 is automatic (2 at the default streak length, more for longer ones).
+  double contrast = 0.0;
 };
+
+/// The IBFV parameters of a picture of pw x ph pixels with options (the mapper's and the CPU
+/// filter's, the same for both).
+tfd::IBFVParameters PictureIBFVParameters(int pw, int ph, const TextureOptions& options,
+  bool overImage);
 
 struct PictureOptions
 {
@@ -52,7 +65,42 @@ struct PictureOptions
   /// Or draw the IBFV texture on the GPU (tfdIBFVMapper) with these options.
   bool gpuTexture = false;
   TextureOptions gpu;
+  /// Leave the degenerate points' markers or the separatrices out (the points still tell which
+  /// elements lost theirs).
+  bool showPoints = true;
+  bool showSeparatrices = true;
+  /// An image on the field's grid (point scalars, grey or RGB, 0..255) drawn beneath the
+  /// texture instead of the anisotropy's colours.
+  vtkImageData* image = nullptr;
+  /// Stroke designs (may be null): the user's strokes, the region boundaries and the splines
+  /// (with their Type cell array: 0 dual, 1 single, 2 separatrix), in the field's coordinates.
+  vtkPolyData* strokes = nullptr;
+  vtkPolyData* boundaries = nullptr;
+  vtkPolyData* splines = nullptr;
+  /// A folder to write the animation's frames to (frame-0000.png ...), with gpu.frames + 1
+  /// frames (the first the picture itself); empty: none.
+  std::string animation;
 };
+
+/// What RenderFieldPicture drew, for the summary: how the overlays were sized for their number.
+struct PictureReport
+{
+  long long points = 0;          ///< degenerate points drawn
+  double markerPixels = 0.0;     ///< their markers' diameter in pixels
+  long long separatrices = 0;    ///< separatrices in the topology
+  long long separatrixStride = 1; ///< every stride-th of them drawn
+  int cancelledElements = 0;     ///< singular elements without their point (drawn crossed out)
+  int frames = 0;                ///< animation frames written
+};
+
+/// The summary line of a picture whose overlays were made smaller or thinned for their number
+/// ("" when they were drawn at full size).
+std::string PictureSummary(const PictureReport& report);
+
+/// The font size (points) and the text of a title that fits a picture pw pixels wide: the
+/// largest size from 16 down to 9 at which it fits, else size 9 and the title cut in its middle
+/// with "...". textWidth (if given) gets its width in pixels.
+std::string FitTitle(const std::string& title, int pw, int& fontSize, int* textWidth = nullptr);
 
 /// The picture's size in pixels for field: options.width by options.height, or by the field's
 /// aspect ratio when height is 0, each clamped to [64, 8192].
@@ -71,8 +119,12 @@ void RequireDisplay();
 /// Renders field (with the contract's MajorEigenvector and Anisotropy arrays) and the elements of
 /// design (may be null) to png, atomically. Throws tfd::Error when there is no display to render
 /// with, the GPU texture cannot be drawn in it, or the file cannot be written.
-void RenderFieldPicture(vtkDataSet* field, const tfd::Design* design, const std::string& png,
-  const PictureOptions& options);
+PictureReport RenderFieldPicture(vtkDataSet* field, const tfd::Design* design,
+  const std::string& png, const PictureOptions& options);
+
+/// The texture-only picture without a display (tfd render --cpu --no-overlays): the CPU
+/// texture of the part of the field a pw x ph picture shows, written to png.
+void WriteTexturePicture(vtkDataSet* field, const PictureOptions& options, const std::string& png);
 
 /// Renders a surface field (a vtkPolyData in 3D with the contract's Anisotropy) shaded and
 /// washed by its anisotropy, with field lines (hyperstreamlines, may be null) drawn on it, the

@@ -7,6 +7,7 @@
 #include "FieldJob.h"
 #include "tfdSurfaceFieldIO.h"
 #include "Picture.h"
+#include "PictureOptions.h"
 
 #include "Design.h"
 #include "DesignFile.h"
@@ -34,51 +35,39 @@ int Render(const std::vector<std::string>& args)
 {
   CommandLine cl("render",
     "tfd render (DESIGN.json | FIELD.vti | FIELD.vtp) -o OUT.png [--size W H] [--cpu] "
-    "[--frames N]",
+    "[--frames N]\n"
+    "           [--animation DIR] [--streak-length L] [--contrast C] [--image IMAGE]\n"
+    "           [--no-points] [--no-separatrices] [--no-overlays]",
     "Pictures a tensor field with image-based flow visualization (docs/ibfv.md): noise advected\n"
     "along the major eigenvector field, coloured by the anisotropy, with the degenerate points\n"
     "(yellow wedges, blue trisectors, ...), the separatrices and, for a design file, its\n"
     "elements (arrows for regular elements, boxes for singular ones) drawn over it. A design\n"
     "file is sampled on its own grid first. The texture is computed on the GPU (tfdIBFVMapper)\n"
-    "or, with --cpu, on the CPU (tfdIBFVImage); both give the same picture. Rendering is\n"
-    "offscreen through X: run under `xvfb-run -a` where there is no display (--cpu with\n"
-    "--no-overlays needs none).");
+    "or, with --cpu, on the CPU (tfdIBFVImage); both give the same picture, to a grey level\n"
+    "(docs/ibfv.md). Rendering is offscreen through X: run under `xvfb-run -a` where there is\n"
+    "no display (--cpu with --no-overlays needs none).");
   cl.Positional("INPUT", "a design file (.json) or a field file (.vti image, .vtp planar mesh)");
   cl.Option("-o", "--output", 1, "OUT.png", "the picture to write (required)");
   cl.Option("", "--size", 2, "W H",
-    "picture size in pixels, each 64 to 8192 (default 900 wide, the height by the field's "
-    "aspect ratio)");
-  cl.Option("", "--cpu", 0, "", "compute the texture on the CPU (tfdIBFVImage) instead of the GPU");
-  cl.Option("", "--frames", 1, "N",
-    "animation frames to run after the warm-up, 0 to 100000 (default 0)");
-  cl.Option("", "--minor", 0, "", "follow the minor eigenvector instead of the major one");
-  cl.Option("", "--seed", 1, "S", "noise seed, 0 to 2^31 - 1 (default 1)");
-  cl.Option("", "--grey", 0, "", "leave out the anisotropy colours");
+    "picture size in pixels, each 64 to 8192 (default 900 wide, the height by the field's\n"
+    "      aspect ratio; another aspect ratio shows the field's middle, without margins)");
+  DeclarePictureOptions(cl, true);
   cl.Option("", "--no-overlays", 0, "", "the texture alone: no topology or element markers");
   if (!cl.Parse(args))
   {
     return 0;
   }
   cl.Require("--output");
-  PictureOptions picture;
+  PictureRequest request = ReadPictureOptions(cl);
+  PictureOptions& picture = request.options;
   if (cl.Has("--size"))
   {
     picture.width = cl.IntValue("--size", 0, 64, 8192);
     picture.height = cl.IntValue("--size", 1, 64, 8192);
   }
-  TextureOptions texture;
-  if (cl.Has("--frames"))
-  {
-    texture.frames = cl.IntValue("--frames", 0, 0, 100000);
-  }
-  if (cl.Has("--seed"))
-  {
-    texture.seed = static_cast<unsigned int>(cl.IntValue("--seed", 0, 0, 2147483647));
-  }
-  texture.minorField = cl.Has("--minor");
-  texture.color = !cl.Has("--grey");
+  const TextureOptions& texture = picture.gpu;
   const bool overlays = !cl.Has("--no-overlays");
-  const bool cpu = cl.Has("--cpu");
+  const bool cpu = request.cpu;
   if (overlays || !cpu)
   {
     RequireDisplay();
@@ -123,35 +112,22 @@ int Render(const std::vector<std::string>& args)
     std::cout << "  wrote       " << output << "\n";
     return 0;
   }
-  int pw = 0, ph = 0;
-  PictureSize(field, picture, pw, ph);
-  vtkSmartPointer<vtkImageData> image;
-  if (cpu)
-  {
-    image = MakeTexture(field, pw, ph, texture);
-    picture.texture = image;
-  }
-  else
-  {
-    picture.gpuTexture = true;
-    picture.gpu = texture;
-  }
   if (overlays)
   {
-    const FieldTopology topology = ComputeTopology(field, true);
+    const FieldTopology topology = ComputeTopology(field, true, picture.showSeparatrices);
     picture.degeneratePoints = topology.points;
     picture.separatrices = topology.separatrices;
     picture.title = design ? design->name : std::string();
-    RenderFieldPicture(field, design.get(), output, picture);
     PrintTopologySummary(std::cout, topology);
+    DrawPicture(field, design.get(), output, request, std::cout);
   }
-  else if (cpu)
+  else if (cpu && picture.animation.empty())
   {
-    WritePNG(image, output);
+    WriteTexturePicture(field, picture, output);
   }
   else
   {
-    RenderFieldPicture(field, nullptr, output, picture);
+    DrawPicture(field, nullptr, output, request, std::cout);
   }
   std::cout << "  texture     " << (cpu ? "CPU" : "GPU") << ", frame " << texture.frames
             << (texture.minorField ? ", minor field" : ", major field") << "\n";

@@ -7,6 +7,7 @@
 #include "FieldIO.h"
 #include "FieldJob.h"
 #include "Picture.h"
+#include "PictureOptions.h"
 #include "StrokeDesign.h"
 
 #include "tfdCombinedTensorField.h"
@@ -30,6 +31,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <sstream>
 
 namespace tfdcli
 {
@@ -129,7 +131,11 @@ int Strokes(const std::vector<std::string>& args)
     "      0.1; docs/strokes.md)");
   cl.Option("", "--splines", 1, "S.vtp", "also write the splines (polylines with their flags)");
   cl.Option("", "--regions", 1, "R.vti", "also write the region index image (RegionId)");
-  cl.Option("", "--render", 1, "OUT.png", "also render a picture of the field (needs a display)");
+  cl.Option("", "--render", 1, "OUT.png",
+    "also render a picture of the field over the image, with the strokes, the region\n"
+    "      boundaries, the splines by type and the topology (needs a display)");
+  cl.Option("", "--width", 1, "W", "picture width in pixels (default 900)");
+  DeclarePictureOptions(cl, false);
   DeclareFieldFileOptions(cl);
   if (!cl.Parse(args))
   {
@@ -158,6 +164,11 @@ int Strokes(const std::vector<std::string>& args)
     Bounded(cl, "--color-scale", defaults.colorScale, 0.0, 1.0, "a fraction from 0 to 1");
   const double colorContrast =
     Bounded(cl, "--color-contrast", defaults.colorContrast, 0.0, 1000.0, "a number from 0 to 1000");
+  PictureRequest request = ReadPictureOptions(cl);
+  if (cl.Has("--width"))
+  {
+    request.options.width = cl.IntValue("--width", 0, 64, 8192);
+  }
   if (cl.Has("--render"))
   {
     RequireDisplay();
@@ -186,11 +197,22 @@ int Strokes(const std::vector<std::string>& args)
     WriteField(splines, cl.Value("--splines"));
     wrote += ", " + cl.Value("--splines");
   }
-  if (cl.Has("--render"))
+  // What the design made: its degenerate points (merged, as tfd topology reports them).
+  const bool render = cl.Has("--render");
+  const FieldTopology topology =
+    ComputeTopology(out, true, render && request.options.showSeparatrices);
+  std::ostringstream pictureSummary;
+  if (render)
   {
-    PictureOptions picture;
+    PictureOptions& picture = request.options;
     picture.title = "strokes: " + cl.PositionalValue(1);
-    RenderFieldPicture(out, nullptr, cl.Value("--render"), picture);
+    picture.image = image;
+    picture.strokes = segmentation->GetStrokeOutput();
+    picture.boundaries = segmentation->GetBoundaryOutput();
+    picture.splines = splines;
+    picture.degeneratePoints = topology.points;
+    picture.separatrices = topology.separatrices;
+    DrawPicture(out, nullptr, cl.Value("--render"), request, pictureSummary);
     wrote += ", " + cl.Value("--render");
   }
   int types[3] = { 0, 0, 0 };
@@ -207,8 +229,10 @@ int Strokes(const std::vector<std::string>& args)
             << "  regions     " << segmentation->GetSegmentation().boundaries.size() << "\n"
             << "  splines     " << splines->GetNumberOfCells() << ": " << types[0] << " dual, "
             << types[1] << " single, " << types[2] << " separatrix\n";
-  // What the design made: its degenerate points (merged, as tfd topology reports them).
-  PrintTopologySummary(std::cout, ComputeTopology(out, true, false));
+  FieldTopology points = topology;
+  points.separatrices = nullptr; // the summary says what the design made: its points
+  PrintTopologySummary(std::cout, points);
+  std::cout << pictureSummary.str();
   std::cout << "  wrote       " << wrote << "\n";
   return 0;
 }

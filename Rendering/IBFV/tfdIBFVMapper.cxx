@@ -23,7 +23,6 @@
 #include "vtkOpenGLActor.h"
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLFramebufferObject.h"
-#include "vtkSMPTools.h"
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -479,11 +478,11 @@ bool tfdIBFVMapper::BakeColours(vtkUnsignedCharArray* colours)
   // Each texel gets the point colours interpolated linearly at its centre, as the surface's
   // triangles would (alpha: on the domain or not).
   const int w = this->Size[0], h = this->Size[1];
-  const double dx = (gl.bounds[1] - gl.bounds[0]) / w, dy = (gl.bounds[3] - gl.bounds[2]) / h;
   std::vector<unsigned char> texels(4 * static_cast<std::size_t>(w) * h, 255);
-  std::vector<double> channels[3];
+  std::vector<std::uint8_t> rgb;
   if (colours)
   {
+    std::vector<double> channels[3];
     for (int c = 0; c < 3; ++c)
     {
       channels[c].resize(colours->GetNumberOfTuples());
@@ -492,39 +491,17 @@ bool tfdIBFVMapper::BakeColours(vtkUnsignedCharArray* colours)
         channels[c][k] = colours->GetValue(4 * k + c);
       }
     }
+    rgb = tfd::SampleIBFVColours(gl.field->mesh, channels[0].data(), channels[1].data(),
+      channels[2].data(), gl.bounds, w, h);
   }
-  vtkSMPTools::For(0, h, 8, [&](int first, int last) {
-    tfd::TriangleMesh::Id hint = -1;
-    for (int j = first; j < last; ++j)
+  for (std::size_t k = 0; k < gl.inside.size(); ++k)
+  {
+    texels[4 * k + 3] = gl.inside[k] ? 255 : 0;
+    for (int c = 0; colours && gl.inside[k] && c < 3; ++c)
     {
-      for (int i = 0; i < w; ++i)
-      {
-        const std::size_t k = static_cast<std::size_t>(j) * w + i;
-        unsigned char* t = texels.data() + 4 * k;
-        t[3] = gl.inside[k] ? 255 : 0;
-        if (!colours || !gl.inside[k])
-        {
-          continue;
-        }
-        const double x = gl.bounds[0] + (i + 0.5) * dx, y = gl.bounds[2] + (j + 0.5) * dy;
-        double rgb[3] = { 255.0, 255.0, 255.0 }, ignored = 0.0;
-        // (DeviatorAt interpolates any two point values linearly: here two of the channels.)
-        tfd::TriangleMesh::Id cell = hint;
-        const tfd::TriangleMesh& mesh = gl.field->mesh;
-        if (tfd::DeviatorAt(
-              mesh, channels[0].data(), channels[1].data(), x, y, cell, rgb[0], rgb[1]))
-        {
-          tfd::DeviatorAt(
-            mesh, channels[2].data(), channels[2].data(), x, y, cell, rgb[2], ignored);
-          hint = cell;
-        }
-        for (int c = 0; c < 3; ++c)
-        {
-          t[c] = static_cast<unsigned char>(std::min(std::max(rgb[c], 0.0), 255.0) + 0.5);
-        }
-      }
+      texels[4 * k + c] = rgb[3 * k + c];
     }
-  });
+  }
   gl.colours = vtkSmartPointer<vtkTextureObject>::New();
   gl.colours->SetContext(gl.window);
   gl.colours->SetWrapS(vtkTextureObject::ClampToEdge);

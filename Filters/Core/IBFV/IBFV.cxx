@@ -213,6 +213,39 @@ IBFVDirections SampleIBFVDirections(const TriangleMesh& mesh, const double* u, c
   return d;
 }
 
+std::vector<std::uint8_t> SampleIBFVColours(const TriangleMesh& mesh, const double* red,
+  const double* green, const double* blue, const std::array<double, 4>& bounds, int width,
+  int height)
+{
+  const double dx = (bounds[1] - bounds[0]) / width, dy = (bounds[3] - bounds[2]) / height;
+  std::vector<std::uint8_t> rgb(3 * static_cast<std::size_t>(width) * height, 255);
+  RunRows(height, [&](int begin, int end) {
+    TriangleMesh::Id hint = -1;
+    for (int j = begin; j < end; ++j)
+    {
+      for (int i = 0; i < width; ++i)
+      {
+        const double x = bounds[0] + (i + 0.5) * dx, y = bounds[2] + (j + 0.5) * dy;
+        double c[3] = { 255.0, 255.0, 255.0 }, ignored = 0.0;
+        // (DeviatorAt interpolates any two vertex values linearly: here two of the channels.)
+        TriangleMesh::Id cell = hint;
+        if (!DeviatorAt(mesh, red, green, x, y, cell, c[0], c[1]))
+        {
+          continue;
+        }
+        DeviatorAt(mesh, blue, blue, x, y, cell, c[2], ignored);
+        hint = cell;
+        std::uint8_t* out = rgb.data() + 3 * (static_cast<std::size_t>(j) * width + i);
+        for (int k = 0; k < 3; ++k)
+        {
+          out[k] = static_cast<std::uint8_t>(std::min(std::max(c[k], 0.0), 255.0) + 0.5);
+        }
+      }
+    }
+  });
+  return rgb;
+}
+
 std::vector<float> MakeIBFVNoise(int resolution, int count, std::uint32_t seed)
 {
   const std::size_t texels = static_cast<std::size_t>(resolution) * resolution;

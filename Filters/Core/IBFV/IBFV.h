@@ -124,6 +124,14 @@ bool DeviatorAt(const TriangleMesh& mesh, const double* u, const double* v, doub
 IBFVDirections SampleIBFVDirections(const TriangleMesh& mesh, const double* u, const double* v,
   const std::array<double, 4>& bounds, int width, int height, bool minorField, int margin = 0);
 
+/// Colours at the vertices of mesh (red, green, blue per vertex, 0 to 255) interpolated linearly
+/// at the pixel centres of a width x height picture of bounds, as 8-bit RGB (3 per pixel, rows
+/// from the bottom), rows in parallel; pixels off the mesh are white. What the mapper bakes for
+/// its proxy and what the command line's CPU pictures are coloured with.
+std::vector<std::uint8_t> SampleIBFVColours(const TriangleMesh& mesh, const double* red,
+  const double* green, const double* blue, const std::array<double, 4>& bounds, int width,
+  int height);
+
 /// The noise patterns: count patterns of resolution^2 values in {0, 1}, pattern k at
 /// [k resolution^2 ...], texel (s, t) at s + t resolution. The same seed gives the same values.
 std::vector<float> MakeIBFVNoise(int resolution, int count, std::uint32_t seed);
