@@ -61,6 +61,7 @@ if (EXISTS "${tfd_cgal_data}")
 endif ()
 if (TFD_SANITIZE)
   target_compile_definitions(tfdSurfaceTests PRIVATE TFD_SANITIZED=1)
+  target_compile_definitions(tfdCoreTests PRIVATE TFD_SANITIZED=1)
 endif ()
 gtest_discover_tests(tfdSurfaceTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "surface")
 

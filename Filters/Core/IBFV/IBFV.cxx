@@ -105,6 +105,12 @@ IBFVParameters ScaleIBFVParameters(
     p.advectionStep = std::min(16.0, -length * std::log1p(-minAlpha));
   }
   p.blendAlpha = std::clamp(-std::expm1(-p.advectionStep / length), minAlpha, maxAlpha);
+  // A noise texel blinks once a cycle of patterns: a streak of more steps than base's needs a
+  // longer cycle, or its far end would already blink out of step with its near one.
+  const double steps = IBFVStreakLength(p) / p.advectionStep;
+  const double baseSteps = IBFVStreakLength(base) / base.advectionStep;
+  p.numberOfPatterns = static_cast<int>(std::clamp<long>(
+    std::lround(base.numberOfPatterns * std::max(1.0, steps / baseSteps)), base.numberOfPatterns, 1024));
   // The spread of an exponential average of independent noise is proportional to
   // sqrt(alpha / (2 - alpha)): the contrast makes up for a lower or higher alpha.
   const auto spread = [](double a) { return std::sqrt(a / (2.0 - a)); };

@@ -74,8 +74,9 @@ int IBFVMargin(const IBFVParameters& parameters, int width, int height);
 /// larger side, scaled by s = (larger side) / 512: noise cells s times as large, the advection
 /// step s times as long (at most 16 pixels), so that the streaks are s times as long, or
 /// streakLength pixels when it is > 0 (the blend alpha then follows, within [0.01, 0.5]); the
-/// contrast compensates a lower or higher alpha's lower or higher spread, and the warm-up lasts
-/// at least five streak lengths. A picture then looks the same at any size.
+/// contrast compensates a lower or higher alpha's lower or higher spread, the cycle of noise
+/// patterns lengthens with the steps a streak spans, and the warm-up lasts at least five
+/// streak lengths. A picture then looks the same at any size.
 IBFVParameters ScaleIBFVParameters(
   const IBFVParameters& base, int width, int height, double streakLength = 0.0);
 
