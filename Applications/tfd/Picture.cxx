@@ -736,7 +736,7 @@ tfd::IBFVParameters PictureIBFVParameters(
 std::string PictureSummary(const PictureReport& r)
 {
   const bool small = r.points > 200, thinned = r.separatrixStride > 1 || r.separatrices > 300;
-  if (!small && !thinned && r.cancelledElements == 0)
+  if (!small && !thinned && r.cancelledElements == 0 && !r.titleCut)
   {
     return {};
   }
@@ -762,6 +762,10 @@ std::string PictureSummary(const PictureReport& r)
     os << sep << r.cancelledElements << " element" << (r.cancelledElements > 1 ? "s" : "")
        << " without their point crossed out";
   }
+  if (r.titleCut)
+  {
+    os << sep << "the title cut to fit";
+  }
   os << "\n";
   return os.str();
 }
@@ -780,14 +784,51 @@ std::string FitTitle(const std::string& title, int pw, int& fontSize, int* textW
     }
     return bbox[1] - bbox[0] + 1;
   };
-  std::string shown = title;
-  for (fontSize = 16; fontSize > 9 && widthOf(shown, fontSize) > room; --fontSize)
+  // Words onto at most three lines, each as wide as it fits.
+  const auto wrap = [&](int size) {
+    std::istringstream words(title);
+    std::string word, line, lines;
+    int count = 1;
+    while (words >> word)
+    {
+      const std::string longer = line.empty() ? word : line + " " + word;
+      if (!line.empty() && widthOf(longer, size) > room)
+      {
+        lines += line + "\n";
+        line = word;
+        ++count;
+      }
+      else
+      {
+        line = longer;
+      }
+    }
+    return count <= 3 ? lines + line : std::string();
+  };
+  std::string shown;
+  for (fontSize = 16; fontSize >= 9; --fontSize)
   {
+    if (widthOf(title, fontSize) <= room)
+    {
+      shown = title;
+      break;
+    }
+    // Smaller on one line down to 12 points, then on more lines.
+    if (fontSize <= 12 && !(shown = wrap(fontSize)).empty() && widthOf(shown, fontSize) <= room)
+    {
+      break;
+    }
+    shown.clear();
   }
-  // Still too wide at the smallest size: cut its middle.
-  for (std::size_t keep = title.size(); keep > 4 && widthOf(shown, fontSize) > room; --keep)
+  if (shown.empty())
   {
-    shown = title.substr(0, keep / 2) + "..." + title.substr(title.size() - (keep - keep / 2));
+    // Too long even on three lines at 9 points: cut its middle.
+    fontSize = 9;
+    shown = title;
+    for (std::size_t keep = title.size(); keep > 4 && widthOf(shown, fontSize) > room; --keep)
+    {
+      shown = title.substr(0, keep / 2) + "..." + title.substr(title.size() - (keep - keep / 2));
+    }
   }
   if (textWidth)
   {
@@ -1066,13 +1107,16 @@ PictureReport RenderFieldPicture(vtkDataSet* field, const tfd::Design* design,
   {
     int fontSize = 16;
     const std::string shown = FitTitle(options.title, pw, fontSize);
+    report.titleCut = shown.find("...") != std::string::npos &&
+      options.title.find("...") == std::string::npos;
+    const int lines = static_cast<int>(std::count(shown.begin(), shown.end(), '\n')) + 1;
     vtkNew<vtkTextActor> title;
     title->SetInput(shown.c_str());
     title->GetTextProperty()->SetFontSize(fontSize);
     title->GetTextProperty()->SetColor(0.0, 0.0, 0.0);
     title->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);
     title->GetTextProperty()->SetBackgroundOpacity(0.8);
-    title->SetDisplayPosition(8, ph - fontSize - 10);
+    title->SetDisplayPosition(8, ph - lines * (fontSize + 4) - 6);
     renderer->AddActor2D(title);
   }
 

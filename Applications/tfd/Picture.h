@@ -91,15 +91,17 @@ struct PictureReport
   long long separatrixStride = 1; ///< every stride-th of them drawn
   int cancelledElements = 0;     ///< singular elements without their point (drawn crossed out)
   int frames = 0;                ///< animation frames written
+  bool titleCut = false;         ///< the title did not fit on three lines and lost its middle
 };
 
 /// The summary line of a picture whose overlays were made smaller or thinned for their number
 /// ("" when they were drawn at full size).
 std::string PictureSummary(const PictureReport& report);
 
-/// The font size (points) and the text of a title that fits a picture pw pixels wide: the
-/// largest size from 16 down to 9 at which it fits, else size 9 and the title cut in its middle
-/// with "...". textWidth (if given) gets its width in pixels.
+/// The font size (points) and the text of a title that fits a picture pw pixels wide: on one
+/// line at the largest size from 16 down to 12, else wrapped at spaces onto up to three lines
+/// at 12 down to 9, else at 9 cut in its middle with "...". textWidth (if given) gets the
+/// widest line's width in pixels.
 std::string FitTitle(const std::string& title, int pw, int& fontSize, int* textWidth = nullptr);
 
 /// The picture's size in pixels for field: options.width by options.height, or by the field's

@@ -30,6 +30,7 @@
 #include "vtkSmartPointer.h"
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -205,7 +206,7 @@ int Strokes(const std::vector<std::string>& args)
   if (render)
   {
     PictureOptions& picture = request.options;
-    picture.title = "strokes: " + cl.PositionalValue(1);
+    picture.title = "strokes: " + std::filesystem::path(cl.PositionalValue(1)).filename().string();
     picture.image = image;
     picture.strokes = segmentation->GetStrokeOutput();
     picture.boundaries = segmentation->GetBoundaryOutput();

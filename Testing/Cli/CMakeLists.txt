@@ -361,6 +361,25 @@ add_test(NAME cli.field_files
     "${PROJECT_SOURCE_DIR}/Data/Designs/default.json"
     "${data}/Fields/default_16x12_zlib_base64.vti" "${out}/field_files")
 set_tests_properties(cli.field_files PROPERTIES LABELS "cli")
+# Pictures (docs/ibfv.md): GPU and CPU agree in every mode, stroke pictures show their image and
+# type-coloured splines, no margins, whole titles, many points legible, animation frames.
+add_test(NAME cli.pictures
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/pictures.py" "$<TARGET_FILE:tfd>"
+    "${PROJECT_SOURCE_DIR}/Data" "${out}/pictures")
+set_tests_properties(cli.pictures PROPERTIES LABELS "cli;render")
+tfd_cli_test(render_bad_streak_length 2 "--streak-length must be a number from 1 to 2000"
+  ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" -o "${out}/bad_render5.png"
+    --streak-length 0 NO_FILES "${out}/bad_render5.png")
+tfd_cli_test(render_bad_contrast 2 "--contrast must be a number from 0.1 to 100"
+  ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/fig10.json" -o "${out}/bad_render6.png"
+    --contrast 0 NO_FILES "${out}/bad_render6.png")
+tfd_cli_test(render_image_other_grid 1 "--image: the image is 256 x 192 pixels, but the field has 400 x 300 points" RENDER
+  ARGS render "${PROJECT_SOURCE_DIR}/Data/Designs/default.json" -o "${out}/bad_render7.png"
+    --image "${PROJECT_SOURCE_DIR}/Data/Images/shapes.png" NO_FILES "${out}/bad_render7.png")
+tfd_cli_test(render_help_picture 0 "--streak-length L.*--contrast C.*--no-points.*--no-separatrices.*--image IMAGE.*--no-overlays"
+  ARGS render --help)
+tfd_cli_test(field_help_picture 0 "--picture OUT.png.*--streak-length L.*--image IMAGE" ARGS field --help)
+tfd_cli_test(strokes_help_picture 0 "--render OUT.png.*--width W.*--animation DIR" ARGS strokes --help)
 tfd_cli_test(field_help_compress 0 "--compress.*zlib.*--double-derived" ARGS field --help)
 tfd_cli_test(edit_help_compress 0 "--compress.*--double-derived" ARGS edit --help)
 tfd_cli_test(strokes_help_compress 0 "--compress.*--double-derived" ARGS strokes --help)
