@@ -113,11 +113,7 @@ int Demo(const std::vector<std::string>& args)
     picture.title = "tfd demo: " + design.name;
     picture.degeneratePoints = topology.points;
     picture.separatrices = topology.separatrices;
-    int pw = 0, ph = 0;
-    PictureSize(field, picture, pw, ph);
-    const vtkSmartPointer<vtkImageData> texture = MakeTexture(field, pw, ph, TextureOptions());
-    picture.texture = texture;
-    RenderFieldPicture(field, &design, dir + "/field.png", picture);
+    RenderFieldPicture(field, &design, dir + "/field.png", picture); // the CPU texture
     wrote += ", field.png";
   }
   std::cout << "tfd demo\n";

@@ -44,7 +44,7 @@
 #include "vtkScalarBarActor.h"
 #include "vtkProperty2D.h"
 #include "vtkUnstructuredGrid.h"
-#include "vtkMaskPolyData.h"
+#include "vtkIdList.h"
 #include "vtkCellData.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkAlgorithmOutput.h"
@@ -1006,13 +1006,20 @@ PictureReport RenderFieldPicture(vtkDataSet* field, const tfd::Design* design,
     report.separatrices = separatrices->GetNumberOfLines();
     report.separatrixStride = (report.separatrices + 1999) / 2000;
     const bool many = report.separatrices > 300;
-    vtkNew<vtkMaskPolyData> every;
-    every->SetInputData(separatrices);
-    every->SetOnRatio(static_cast<int>(report.separatrixStride));
-    every->Update();
+    vtkSmartPointer<vtkPolyData> drawn = separatrices;
+    if (report.separatrixStride > 1)
+    {
+      vtkNew<vtkIdList> every;
+      for (vtkIdType c = 0; c < separatrices->GetNumberOfCells(); c += report.separatrixStride)
+      {
+        every->InsertNextId(c);
+      }
+      drawn = vtkSmartPointer<vtkPolyData>::New();
+      drawn->CopyCells(separatrices, every); // with their cell data (Family)
+    }
     for (int family = 0; family < 2; ++family)
     {
-      vtkSmartPointer<vtkThreshold> pick = CellsWith(every->GetOutput(), "Family", family);
+      vtkSmartPointer<vtkThreshold> pick = CellsWith(drawn, "Family", family);
       renderer->AddActor(Lines(pick->GetOutputPort(), family == 0 ? MajorColor : MinorColor,
         many ? 1.0 : 2.0, many ? 0.6 : 1.0, 3.0 * lift));
     }

@@ -41,6 +41,12 @@ target_link_libraries(tfdBenchIBFV PRIVATE
   VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2)
 vtk_module_autoinit(TARGETS tfdBenchIBFV MODULES VTK::RenderingCore VTK::RenderingOpenGL2)
 
+# tfd render's picture of a field with 5,579 degenerate points (needs an X display).
+add_executable(tfdBenchPicture BenchPicture.cxx RatioReporter.cxx)
+target_link_libraries(tfdBenchPicture PRIVATE tfdApplicationSupport benchmark::benchmark)
+vtk_module_autoinit(TARGETS tfdBenchPicture MODULES
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+
 add_executable(tfdBenchFieldFiles BenchFieldFiles.cxx)
 target_link_libraries(tfdBenchFieldFiles PRIVATE
   TFD::Core TFD::FiltersDesign TFD::FiltersTopology benchmark::benchmark

@@ -12,7 +12,7 @@ cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILE
   -DPython3_EXECUTABLE=/usr/bin/python3 -DTFD_BUILD_BENCHMARKS=ON > /dev/null
 cmake --build "$root/build" -j 2 --target tfdBenchFieldEvaluation tfdBenchTopology tfdBenchEditing \
   tfdBenchStrokeFields tfdBenchStrokeSegmentation tfdBenchLibraries tfdBenchIBFV tfdBenchFieldFiles \
-  tfdBenchSurfaceTopology tfdBenchPainterly tfd tfdBenchDesigner
+  tfdBenchSurfaceTopology tfdBenchPainterly tfd tfdBenchDesigner tfdBenchPicture
 for program in tfdBenchFieldEvaluation tfdBenchTopology tfdBenchEditing tfdBenchStrokeFields \
   tfdBenchStrokeSegmentation tfdBenchLibraries tfdBenchSurfaceTopology tfdBenchPainterly; do
   "$root/build/bin/$program" "$@"
@@ -28,8 +28,8 @@ if cmake --build "$root/build" --target help | grep -q tfdBenchSurfaceDesign; th
   "$root/build/bin/tfdBenchSurfaceDesign" "$@"
 fi
 # The IBFV mapper renders: through Xvfb where there is no display.
-# tfd-designer's window (a 24-bit screen, Qt on xcb) likewise.
-for program in tfdBenchIBFV tfdBenchDesigner; do
+# tfd-designer's window (a 24-bit screen, Qt on xcb) and tfd render's picture likewise.
+for program in tfdBenchIBFV tfdBenchDesigner tfdBenchPicture; do
   if [ -n "${DISPLAY:-}" ]; then
     QT_QPA_PLATFORM=xcb "$root/build/bin/$program" "$@"
   else
