@@ -864,8 +864,15 @@ vtkSmartPointer<vtkPolyData> IBFVSurface(vtkDataSet* field, const StopRequest& s
 void SetUpIBFVMapper(tfdIBFVMapper* mapper, vtkDataSet* field, vtkPolyData* surface, int pw,
   int ph, const TextureOptions& o)
 {
-  const View v = ViewOf(field, pw, ph);
-  SetUpPictureMapper(mapper, surface, v, PictureIBFVParameters(pw, ph, o, false));
+  SetUpPictureMapper(mapper, surface, ViewOf(field, pw, ph), PictureIBFVParameters(pw, ph, o, false));
+  // A view that keeps the whole field in sight (tfd-designer) needs only the texels its larger
+  // side shows: as many as the field's bounds cover when fitted into pw x ph.
+  double b[6];
+  field->GetBounds(b);
+  const double width = std::max(b[1] - b[0], 1e-12), height = std::max(b[3] - b[2], 1e-12);
+  const double fit = std::min(pw / width, ph / height);
+  mapper->SetSize(std::max(2, static_cast<int>(std::lround(width * fit))),
+    std::max(2, static_cast<int>(std::lround(height * fit))));
   if (o.color && field->GetPointData()->GetArray(tfd::arrays::Anisotropy))
   {
     vtkSmartPointer<vtkLookupTable> lut = AnisotropyTable(field);

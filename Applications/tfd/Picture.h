@@ -164,8 +164,9 @@ void AddTopology(vtkRenderer* renderer, vtkPolyData* degeneratePoints, vtkPolyDa
 /// tfd::Error when its tensors cannot be drawn, or "cancelled" when stop says so.
 vtkSmartPointer<vtkPolyData> IBFVSurface(vtkDataSet* field, const StopRequest& stop = {});
 
-/// Sets mapper up to draw surface (IBFVSurface(field)) as a picture of pw x ph pixels does: one
-/// texel per pixel, options' seed and field, coloured by field's anisotropy when options.color.
+/// Sets mapper up to draw surface (IBFVSurface(field)) fitted into a view of pw x ph pixels: one
+/// texel per pixel, the parameters of PictureIBFVParameters (streaks that follow the size),
+/// options' seed and field, coloured by field's anisotropy when options.color.
 void SetUpIBFVMapper(tfdIBFVMapper* mapper, vtkDataSet* field, vtkPolyData* surface, int pw,
   int ph, const TextureOptions& options);
 
