@@ -24,6 +24,7 @@ add_executable(tfdCoreTests
   Core/TestStrokeFields.cxx
   Core/TestStrokeSegmentation.cxx
   Core/TestStrokesFile.cxx
+  Core/TestSurfaceIBFV.cxx
   Core/TestTopologicalEditing.cxx)
 target_include_directories(tfdCoreTests PRIVATE Core)
 target_link_libraries(tfdCoreTests PRIVATE
@@ -41,7 +42,8 @@ add_executable(tfdSurfaceTests
   Surface/TestSurfaceTracing.cxx
   Surface/TestCurvatureTensor.cxx
   Surface/TestPolarMap.cxx
-  Surface/TestSurfaceDesign.cxx)
+  Surface/TestSurfaceDesign.cxx
+  Surface/TestHatching.cxx)
 target_include_directories(tfdSurfaceTests PRIVATE Surface Core)
 target_link_libraries(tfdSurfaceTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main)
 if (CGAL_FOUND)
@@ -98,6 +100,7 @@ add_executable(tfdFilterTests
   Painterly/TestPainterlyFilter.cxx
   Rendering/TestIBFVImage.cxx
   Surface/TestSurfaceFilters.cxx
+  Surface/TestHatchingFilter.cxx
   Topology/TestTopologyFilters.cxx)
 target_include_directories(tfdFilterTests PRIVATE Core Surface)
 target_compile_definitions(tfdFilterTests PRIVATE "TFD_DATA_DIR=\"${PROJECT_SOURCE_DIR}/Data\"")
@@ -117,8 +120,9 @@ gtest_discover_tests(tfdFilterTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "filt
 # mapper skips them: the program then exits with 125, which ctest reports as skipped).
 # Regression images compare with Testing/Data/Baselines; failures leave theirs in Temporary.
 add_executable(tfdRenderTests
-  Rendering/RenderTestMain.cxx Rendering/TestIBFVMapper.cxx Rendering/TestIBFVRegression.cxx)
-target_include_directories(tfdRenderTests PRIVATE Core)
+  Rendering/RenderTestMain.cxx Rendering/TestIBFVMapper.cxx Rendering/TestIBFVRegression.cxx
+  Rendering/TestSurfaceIBFVMapper.cxx)
+target_include_directories(tfdRenderTests PRIVATE Core "${PROJECT_SOURCE_DIR}/Rendering/IBFV")
 target_compile_definitions(tfdRenderTests PRIVATE
   "TFD_BASELINE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/Data/Baselines\""
   "TFD_TEMPORARY_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/Temporary\"")

@@ -80,6 +80,8 @@ struct PictureOptions
   /// A folder to write the animation's frames to (frame-0000.png ...), with gpu.frames + 1
   /// frames (the first the picture itself); empty: none.
   std::string animation;
+  /// Surfaces: the camera turned from the default view by this azimuth and elevation (degrees).
+  double viewAzimuth = 0.0, viewElevation = 0.0;
 };
 
 /// What RenderFieldPicture drew, for the summary: how the overlays were sized for their number.
@@ -129,7 +131,8 @@ PictureReport RenderFieldPicture(vtkDataSet* field, const tfd::Design* design,
 void WriteTexturePicture(vtkDataSet* field, const PictureOptions& options, const std::string& png);
 
 /// Renders a surface field (a vtkPolyData in 3D with the contract's Anisotropy) shaded and
-/// washed by its anisotropy, with field lines (hyperstreamlines, may be null) drawn on it, the
+/// washed by its anisotropy, with field lines (hyperstreamlines, may be null) drawn on it or,
+/// with options.gpuTexture, the IBFV texture in screen space (tfdIBFVMapper), the
 /// topology overlays of options as spheres and lines, seen from the front-right-above of its
 /// bounding box, to png, atomically. Throws tfd::Error as RenderFieldPicture does.
 void RenderSurfacePicture(vtkPolyData* field, vtkPolyData* fieldLines, const std::string& png,

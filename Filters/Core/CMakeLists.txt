@@ -90,8 +90,8 @@ tfd_core_subject(Editing
   PRIVATE_LINK nlohmann_json::nlohmann_json)
 
 tfd_core_subject(IBFV
-  SOURCES IBFV/IBFV.cxx
-  HEADERS IBFV.h
+  SOURCES IBFV/IBFV.cxx IBFV/SurfaceIBFV.cxx
+  HEADERS IBFV.h SurfaceIBFV.h
   PUBLIC_LINK tfdCoreCommon)
 
 tfd_core_subject(Strokes
@@ -113,6 +113,7 @@ tfd_core_subject(Surface
     Surface/CurvatureTensor.cxx
     Surface/PolarMap.cxx
     Surface/SurfaceDesign.cxx
+    Surface/Hatching.cxx
   HEADERS OffFile.h SurfaceField.h SurfaceMesh.h
     SurfaceShapes.h
     SurfaceTransport.h SurfaceDegeneratePoints.h
@@ -120,13 +121,15 @@ tfd_core_subject(Surface
     CurvatureTensor.h
     PolarMap.h
     SurfaceDesign.h
+    Hatching.h
   PUBLIC_LINK tfdCoreTopology tfdCoreDesign)
 
 tfd_core_subject(Painterly
   SOURCES Painterly/GaussianSmoothing.cxx Painterly/LineField.cxx Painterly/PainterlyRendering.cxx
     Painterly/StrokeRendering.cxx
   HEADERS BrushStroke.h PainterlyRendering.h StrokeRendering.h
-  PUBLIC_LINK tfdCoreCommon)
+  PUBLIC_LINK tfdCoreCommon
+  PRIVATE_LINK tfdCoreSimd)
 
 # TFD::Core: every subject at once, for consumers that want the whole core.
 add_library(tfdCore INTERFACE)

@@ -88,6 +88,17 @@ if (CGAL_FOUND AND EXISTS "${tfd_cgal_data}")
     "TFD_BUNNY=\"${tfd_bench_meshes}/data/meshes/bunny00.off\"")
 endif ()
 
+# IBFV on surfaces: the mapper on CGAL's bunny against the same mesh with a static texture.
+if (EXISTS "${PROJECT_BINARY_DIR}/Testing/meshes/data/meshes/bunny00.off")
+  add_executable(tfdBenchSurfaceIBFV BenchSurfaceIBFV.cxx RatioReporter.cxx)
+  target_link_libraries(tfdBenchSurfaceIBFV PRIVATE
+    TFD::FiltersSurface TFD::RenderingIBFV benchmark::benchmark
+    VTK::CommonCore VTK::CommonDataModel VTK::RenderingCore VTK::RenderingOpenGL2)
+  target_compile_definitions(tfdBenchSurfaceIBFV PRIVATE
+    "TFD_BENCH_BUNNY=\"${PROJECT_BINARY_DIR}/Testing/meshes/data/meshes/bunny00.off\"")
+  vtk_module_autoinit(TARGETS tfdBenchSurfaceIBFV MODULES VTK::RenderingCore VTK::RenderingOpenGL2)
+endif ()
+
 if (TFD_DESIGNER)
   add_executable(tfdBenchDesigner BenchDesigner.cxx RatioReporter.cxx)
   target_include_directories(tfdBenchDesigner PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Designer")
@@ -107,4 +118,21 @@ target_include_directories(tfdBenchPainterly SYSTEM PRIVATE ${OpenCV_INCLUDE_DIR
 target_link_libraries(tfdBenchPainterly PRIVATE TFD::Core benchmark::benchmark ${OpenCV_LIBS})
 if (tfd_coffee AND EXISTS "${tfd_coffee}")
   target_compile_definitions(tfdBenchPainterly PRIVATE "TFD_PHOTO=\"${tfd_coffee}\"")
+endif ()
+
+# Tracing on a surface against vtkStreamTracer's surface streamlines, and hatching, on CGAL's
+# bunny (extracted here from Debian's libcgal-demo data set, never committed).
+if (EXISTS "${tfd_cgal_data}")
+  set(tfd_bench_meshes "${CMAKE_CURRENT_BINARY_DIR}/meshes")
+  if (NOT EXISTS "${tfd_bench_meshes}/data/meshes/bunny00.off")
+    file(ARCHIVE_EXTRACT INPUT "${tfd_cgal_data}" DESTINATION "${tfd_bench_meshes}"
+      PATTERNS data/meshes/bunny00.off)
+  endif ()
+  add_executable(tfdBenchSurfaceTracing BenchSurfaceTracing.cxx RatioReporter.cxx)
+  target_include_directories(tfdBenchSurfaceTracing SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_link_libraries(tfdBenchSurfaceTracing PRIVATE
+    TFD::Core benchmark::benchmark ${OpenCV_LIBS}
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersFlowPaths)
+  target_compile_definitions(tfdBenchSurfaceTracing PRIVATE
+    "TFD_BUNNY=\"${tfd_bench_meshes}/data/meshes/bunny00.off\"")
 endif ()

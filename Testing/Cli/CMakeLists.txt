@@ -402,11 +402,22 @@ tfd_cli_test(topology_surface_json 0 "\"type\": \"center\",[^}]*\"z\": [^}]*\"el
 tfd_cli_test(curvature_sphere 0 "k1 from 0\\.9[0-9]* to 1\\.0[0-9]*.*Euler characteristic 2"
   ARGS curvature "${out}/surface_demo/sphere.off" -o "${out}/sphere_curvature.vtp"
   FILES "${out}/sphere_curvature.vtp")
-tfd_cli_test(render_surface 0 "degenerate  14: 6 center, 8 trisector.*lines       [1-9][0-9]* evenly spaced" RENDER
+tfd_cli_test(render_surface 0 "degenerate  14: 6 center, 8 trisector.*texture     GPU, screen space" RENDER
   ARGS render "${out}/surface_demo/field.vtp" -o "${out}/surface_render.png"
   FILES "${out}/surface_render.png")
+tfd_cli_test(render_surface_view 0 "texture     GPU, screen space, frame 3, minor field" RENDER
+  ARGS render "${out}/surface_demo/field.vtp" -o "${out}/surface_view.png" --view 40 -20
+    --frames 3 --minor --size 300 240
+  FILES "${out}/surface_view.png")
+tfd_cli_test(render_surface_bad_view 2 "--view: the azimuth must be in \\[-360, 360\\]" RENDER
+  ARGS render "${out}/surface_demo/field.vtp" -o "${out}/surface_bad.png" --view 10 95
+  NO_FILES "${out}/surface_bad.png")
+tfd_cli_test(render_surface_cpu 1 "--cpu draws planar fields only" RENDER
+  ARGS render "${out}/surface_demo/field.vtp" -o "${out}/surface_cpu.png" --cpu
+  NO_FILES "${out}/surface_cpu.png")
 set_tests_properties(cli.field_surface cli.field_surface_override cli.topology_surface_json
-  cli.curvature_sphere cli.render_surface PROPERTIES FIXTURES_REQUIRED surface_demo)
+  cli.curvature_sphere cli.render_surface cli.render_surface_view cli.render_surface_bad_view
+  cli.render_surface_cpu PROPERTIES FIXTURES_REQUIRED surface_demo)
 if (EXISTS "${tfd_cgal_data}")
   tfd_cli_test(curvature_bunny 0 "37706 vertices, 75408 triangles.*index sum \\+2\\).*Euler characteristic 2"
     ARGS curvature "${tfd_test_meshes}/data/meshes/bunny00.off" -o "${out}/bunny_curvature.vtp"
@@ -434,3 +445,34 @@ tfd_cli_test(curvature_zero_area 1 "triangle 0 \\(vertices 0, 1, 2\\) has zero a
   ARGS curvature "${data}/Meshes/zero_area.off" -o "${out}/bad_c5.vtp" NO_FILES "${out}/bad_c5.vtp")
 tfd_cli_test(curvature_empty 1 "cannot read mesh .*empty.vtp"
   ARGS curvature "${data}/Meshes/empty.vtp" -o "${out}/bad_c6.vtp" NO_FILES "${out}/bad_c6.vtp")
+
+# tfd hatch: a designed field on the demo's sphere (SVG), the bunny's curvature (PNG), no display
+# needed; and its errors.
+tfd_cli_test(hatch_help 0 "--field F.vtp.*--view AZ EL.*--spacing S" ARGS hatch --help)
+tfd_cli_test(hatch_sphere_field 0 "field +.*field.vtp.*lines +[1-9][0-9]* major, [1-9][0-9]* minor"
+  NO_DISPLAY ARGS hatch "${out}/surface_demo/sphere.off" --field "${out}/surface_demo/field.vtp"
+    -o "${out}/hatch_sphere.vtp" --picture "${out}/hatch_sphere.svg" --view 30 20 --spacing 0.02
+  FILES "${out}/hatch_sphere.vtp|${out}/hatch_sphere.svg")
+tfd_cli_test(hatch_other_mesh 1 "field .*field.vtp is on another mesh: 10242 points"
+  ARGS hatch "${data}/Meshes/disk.vtp" --field "${out}/surface_demo/field.vtp"
+    -o "${out}/bad_h1.vtp" NO_FILES "${out}/bad_h1.vtp")
+set_tests_properties(cli.hatch_sphere_field cli.hatch_other_mesh
+  PROPERTIES FIXTURES_REQUIRED surface_demo)
+if (EXISTS "${tfd_cgal_data}")
+  tfd_cli_test(hatch_bunny 0 "37706 vertices, 75408 triangles.*curvature tensor.*lines +[1-9][0-9]* major"
+    NO_DISPLAY ARGS hatch "${tfd_test_meshes}/data/meshes/bunny00.off" -o "${out}/hatch_bunny.vtp"
+      --picture "${out}/hatch_bunny.png" --width 500
+    FILES "${out}/hatch_bunny.vtp|${out}/hatch_bunny.png")
+endif ()
+tfd_cli_test(hatch_spacing_zero 2 "--spacing: expected a positive fraction"
+  ARGS hatch "${data}/Meshes/flipped.off" -o "${out}/bad_h2.vtp" --spacing 0
+  NO_FILES "${out}/bad_h2.vtp")
+tfd_cli_test(hatch_spacing_nan 2 "--spacing: expected a finite number, got 'nan'"
+  ARGS hatch "${data}/Meshes/flipped.off" -o "${out}/bad_h3.vtp" --spacing nan
+  NO_FILES "${out}/bad_h3.vtp")
+tfd_cli_test(hatch_nonmanifold 1 "edge \\(0, 1\\) is shared by 3 triangles"
+  ARGS hatch "${data}/Meshes/nonmanifold_edge.off" -o "${out}/bad_h4.vtp"
+  NO_FILES "${out}/bad_h4.vtp")
+tfd_cli_test(hatch_picture_type 2 "--picture: expected a .png or .svg name"
+  ARGS hatch "${data}/Meshes/flipped.off" -o "${out}/bad_h5.vtp" --picture "${out}/bad_h5.jpg"
+  NO_FILES "${out}/bad_h5.vtp|${out}/bad_h5.jpg")
