@@ -32,6 +32,7 @@ add_executable(tfd
   FieldCommand.cxx
   HatchCommand.cxx
   PaintCommand.cxx
+  PictureOptions.cxx
   RenderCommand.cxx
   StrokeDesign.cxx
   StrokesCommand.cxx

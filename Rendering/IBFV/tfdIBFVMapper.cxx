@@ -25,7 +25,6 @@
 #include "vtkOpenGLActor.h"
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLFramebufferObject.h"
-#include "vtkSMPTools.h"
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -68,6 +67,10 @@ struct tfdIBFVMapper::Internals
   long long steps = 0;
   long long frame = -1;
   std::array<double, 4> bounds{};
+  // The simulation's textures reach margin texels beyond the bounds on each side: size[0] x
+  // size[1] texels in all.
+  int margin = 0;
+  int size[2] = { 0, 0 };
 
   // What the textures were built from, and in which window.
   tfd::IBFVSource source;
@@ -268,7 +271,8 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
   vtkDataArray* tensors = input ? this->GetInputArrayToProcess(0, input) : nullptr;
   const bool same =
     gl.ready && gl.window == window && gl.source.Same(input, tensors, p, this->Size);
-  const int w = this->Size[0], h = this->Size[1];
+  const int margin = tfd::IBFVMargin(p, this->Size[0], this->Size[1]);
+  const int w = this->Size[0] + 2 * margin, h = this->Size[1] + 2 * margin;
   if (!same)
   {
     gl.Release(window);
@@ -292,8 +296,8 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
     tfd::IBFVSetUp setUp;
     try
     {
-      d = tfd::SampleIBFVDirections(field.mesh, field.u.data(), field.v.data(), gl.bounds, w, h,
-        p.minorField);
+      d = tfd::SampleIBFVDirections(field.mesh, field.u.data(), field.v.data(), gl.bounds,
+        this->Size[0], this->Size[1], p.minorField, margin);
       setUp = tfd::MakeIBFVSetUp(p, d);
     }
     catch (const tfd::Error& e)
@@ -310,6 +314,7 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
     std::vector<float> start(2 * n);
     std::vector<unsigned char> picture(n);
     const float contrast = static_cast<float>(p.contrast);
+    const float brightness = static_cast<float>(p.brightness);
     for (std::size_t k = 0; k < n; ++k)
     {
       const tfd::IBFVStepField& step = setUp.steps[k];
@@ -318,7 +323,7 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
       texels[4 * k + 2] = step.signY;
       texels[4 * k + 3] = step.weightX;
       start[2 * k] = start[2 * k + 1] = setUp.start[k];
-      picture[k] = tfd::IBFVGrey8(tfd::IBFVStretch(setUp.start[k], contrast));
+      picture[k] = tfd::IBFVGrey8(tfd::IBFVStretch(setUp.start[k], contrast, brightness));
     }
     const std::vector<float>& noise = setUp.noise;
     window->MakeCurrent();
@@ -345,7 +350,10 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
       return false;
     }
     gl.window = window;
-    gl.inside = std::move(d.inside);
+    gl.inside = tfd::IBFVPictureOf(d, d.inside);
+    gl.margin = margin;
+    gl.size[0] = w;
+    gl.size[1] = h;
     gl.source.Remember(input, tensors, p, this->Size);
     gl.current = 0;
     gl.steps = 0;
@@ -376,6 +384,7 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
     const float noiseScale[2] = { w / span, h / span };
     program->SetUniform2f("noiseScale", noiseScale);
     program->SetUniformf("contrast", static_cast<float>(p.contrast));
+    program->SetUniformf("brightness", static_cast<float>(p.brightness));
     for (long long f = 0; f < frames; ++f)
     {
       for (int s = 0; s < p.stepsPerFrame; ++s)
@@ -507,11 +516,11 @@ bool tfdIBFVMapper::BakeColours(vtkUnsignedCharArray* colours)
   // Each texel gets the point colours interpolated linearly at its centre, as the surface's
   // triangles would (alpha: on the domain or not).
   const int w = this->Size[0], h = this->Size[1];
-  const double dx = (gl.bounds[1] - gl.bounds[0]) / w, dy = (gl.bounds[3] - gl.bounds[2]) / h;
   std::vector<unsigned char> texels(4 * static_cast<std::size_t>(w) * h, 255);
-  std::vector<double> channels[3];
+  std::vector<std::uint8_t> rgb;
   if (colours)
   {
+    std::vector<double> channels[3];
     for (int c = 0; c < 3; ++c)
     {
       channels[c].resize(colours->GetNumberOfTuples());
@@ -520,39 +529,17 @@ bool tfdIBFVMapper::BakeColours(vtkUnsignedCharArray* colours)
         channels[c][k] = colours->GetValue(4 * k + c);
       }
     }
+    rgb = tfd::SampleIBFVColours(gl.field->mesh, channels[0].data(), channels[1].data(),
+      channels[2].data(), gl.bounds, w, h);
   }
-  vtkSMPTools::For(0, h, 8, [&](int first, int last) {
-    tfd::TriangleMesh::Id hint = -1;
-    for (int j = first; j < last; ++j)
+  for (std::size_t k = 0; k < gl.inside.size(); ++k)
+  {
+    texels[4 * k + 3] = gl.inside[k] ? 255 : 0;
+    for (int c = 0; colours && gl.inside[k] && c < 3; ++c)
     {
-      for (int i = 0; i < w; ++i)
-      {
-        const std::size_t k = static_cast<std::size_t>(j) * w + i;
-        unsigned char* t = texels.data() + 4 * k;
-        t[3] = gl.inside[k] ? 255 : 0;
-        if (!colours || !gl.inside[k])
-        {
-          continue;
-        }
-        const double x = gl.bounds[0] + (i + 0.5) * dx, y = gl.bounds[2] + (j + 0.5) * dy;
-        double rgb[3] = { 255.0, 255.0, 255.0 }, ignored = 0.0;
-        // (DeviatorAt interpolates any two point values linearly: here two of the channels.)
-        tfd::TriangleMesh::Id cell = hint;
-        const tfd::TriangleMesh& mesh = gl.field->mesh;
-        if (tfd::DeviatorAt(
-              mesh, channels[0].data(), channels[1].data(), x, y, cell, rgb[0], rgb[1]))
-        {
-          tfd::DeviatorAt(
-            mesh, channels[2].data(), channels[2].data(), x, y, cell, rgb[2], ignored);
-          hint = cell;
-        }
-        for (int c = 0; c < 3; ++c)
-        {
-          t[c] = static_cast<unsigned char>(std::min(std::max(rgb[c], 0.0), 255.0) + 0.5);
-        }
-      }
+      texels[4 * k + c] = rgb[3 * k + c];
     }
-  });
+  }
   gl.colours = vtkSmartPointer<vtkTextureObject>::New();
   gl.colours->SetContext(gl.window);
   gl.colours->SetWrapS(vtkTextureObject::ClampToEdge);
@@ -633,6 +620,11 @@ bool tfdIBFVMapper::DrawProxy(vtkRenderer* ren, vtkActor* act)
     gl.colours->Activate();
     program->SetUniformi("colours", gl.colours->GetTextureUnit());
   }
+  // The picture texture reaches the margin beyond the bounds: the bounds' part of it.
+  const float window[4] = { static_cast<float>(gl.margin) / gl.size[0],
+    static_cast<float>(gl.margin) / gl.size[1], static_cast<float>(this->Size[0]) / gl.size[0],
+    static_cast<float>(this->Size[1]) / gl.size[1] };
+  program->SetUniform4f("pictureWindow", window);
   program->SetUniformMatrix("MCDCMatrix", gl.toClip);
   program->SetUniform4f("bounds", bounds);
   program->SetUniformf("planeZ", static_cast<float>(0.5 * (b[4] + b[5])));
@@ -685,9 +677,13 @@ void tfdIBFVMapper::SetMapperShaderParameters(
   }
   gl.picture->Activate();
   program->SetUniformi("ibfvPicture", gl.picture->GetTextureUnit());
-  const float origin[2] = { static_cast<float>(gl.bounds[0]), static_cast<float>(gl.bounds[2]) };
-  const float extent[2] = { static_cast<float>(gl.bounds[1] - gl.bounds[0]),
-    static_cast<float>(gl.bounds[3] - gl.bounds[2]) };
+  // The picture texture covers the bounds and the margin around them.
+  const double tx = (gl.bounds[1] - gl.bounds[0]) / this->Size[0];
+  const double ty = (gl.bounds[3] - gl.bounds[2]) / this->Size[1];
+  const float origin[2] = { static_cast<float>(gl.bounds[0] - gl.margin * tx),
+    static_cast<float>(gl.bounds[2] - gl.margin * ty) };
+  const float extent[2] = { static_cast<float>(gl.size[0] * tx),
+    static_cast<float>(gl.size[1] * ty) };
   program->SetUniform2f("ibfvOrigin", origin);
   program->SetUniform2f("ibfvExtent", extent);
 }

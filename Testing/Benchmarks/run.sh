@@ -13,7 +13,7 @@ cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILE
   -DPython3_EXECUTABLE=/usr/bin/python3 -DTFD_BUILD_BENCHMARKS=ON > /dev/null
 cmake --build "$root/build" -j 2 --target tfdBenchFieldEvaluation tfdBenchTopology tfdBenchEditing \
   tfdBenchStrokeFields tfdBenchStrokeSegmentation tfdBenchLibraries tfdBenchIBFV tfdBenchFieldFiles \
-  tfdBenchSurfaceTopology tfdBenchPainterly tfd tfdBenchDesigner
+  tfdBenchSurfaceTopology tfdBenchPainterly tfd tfdBenchDesigner tfdBenchPicture
 for program in tfdBenchFieldEvaluation tfdBenchTopology tfdBenchEditing tfdBenchStrokeFields \
   tfdBenchStrokeSegmentation tfdBenchLibraries tfdBenchSurfaceTopology tfdBenchPainterly; do
   "$root/build/bin/$program" "$@"
@@ -34,11 +34,11 @@ if cmake --build "$root/build" --target help | grep -q tfdBenchSurfaceTracing; t
   "$root/build/bin/tfdBenchSurfaceTracing" "$@"
 fi
 # The IBFV mapper renders: through Xvfb where there is no display.
-# tfd-designer's window (a 24-bit screen, Qt on xcb) likewise.
+# tfd-designer's window (a 24-bit screen, Qt on xcb) and tfd render's picture likewise.
 if cmake --build "$root/build" --target help | grep -q tfdBenchSurfaceIBFV; then
   cmake --build "$root/build" -j 2 --target tfdBenchSurfaceIBFV
 fi
-for program in tfdBenchIBFV tfdBenchSurfaceIBFV tfdBenchDesigner; do
+for program in tfdBenchIBFV tfdBenchSurfaceIBFV tfdBenchDesigner tfdBenchPicture; do
   [ -x "$root/build/bin/$program" ] || continue
   if [ -n "${DISPLAY:-}" ]; then
     QT_QPA_PLATFORM=xcb "$root/build/bin/$program" "$@"
