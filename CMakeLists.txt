@@ -25,6 +25,10 @@ option(TFD_FUZZ "Build the libFuzzer targets of Testing/Fuzz (clang; Utilities/f
 # The Qt app needs Qt 5 (qtbase5-dev) and VTK's GUISupportQt (libvtk9-qt-dev); without them the
 # rest builds with -DTFD_DESIGNER=OFF.
 option(TFD_DESIGNER "Build tfd-designer, the TensorDesigner Qt app" ON)
+# ON makes this build directory the ParaView plugin's instead (docs/paraview.md): the core and the
+# same VTK modules built a second time against ParaView 5.11's own VTK (paraview-dev), so nothing
+# linked to the system VTK is ever loaded into ParaView. Use a build directory of its own.
+option(TFD_PARAVIEW "Build the ParaView plugin (and only it) against ParaView's VTK" OFF)
 
 if (TFD_SANITIZE)
   add_compile_options(-fsanitize=${TFD_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -54,6 +58,12 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # OpenCV is used privately by the core (image filters and distance transforms for stroke design).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+
+if (TFD_PARAVIEW)
+  add_subdirectory(Filters/Core)
+  add_subdirectory(ParaView)
+  return ()
+endif ()
 
 set(tfd_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath

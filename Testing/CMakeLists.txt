@@ -91,6 +91,7 @@ add_executable(tfdFilterTests
   Common/TestTensorArrays.cxx
   Common/TestXMLFieldCheck.cxx
   Design/TestDesignField.cxx
+  Design/TestDesignPieces.cxx
   Editing/TestEditingFilters.cxx
   LineSingularity/TestStrokeFieldFilters.cxx
   LineSingularity/TestStrokeSegmentationFilter.cxx

@@ -6,7 +6,7 @@
 #   Utilities/setup.sh test   install what is missing, build, run every test; then again built
 #                             for the baseline instruction set only under AddressSanitizer and
 #                             UndefinedBehaviorSanitizer, and the core tests under
-#                             ThreadSanitizer
+#                             ThreadSanitizer, and the ParaView plugin built and tested
 #
 # Builds go to build/ (build-asan/ and build-tsan/ for the sanitizer runs), with ccache and two
 # jobs.
@@ -37,6 +37,9 @@ packages+=(python3-skimage python3-scipy)
 packages+=(libcgal-dev libcgal-demo libgmp-dev libmpfr-dev)
 # tfd-designer, the Qt app: Qt 5 and VTK's Qt widget.
 packages+=(qtbase5-dev libvtk9-qt-dev)
+# The ParaView plugin (docs/paraview.md): ParaView 5.11 and its own VTK, MPI for pvbatch.
+# python3-paraview is never installed (it replaces python3-vtk9): the plugin's configure unpacks it.
+packages+=(paraview paraview-dev libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -94,6 +97,12 @@ configure "$root/build-tsan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTFD_SIMD=OFF \
   -DTFD_SANITIZE=thread -DTFD_WRAP_PYTHON=OFF -DTFD_BUILD_BENCHMARKS=OFF -- tfdCoreTests tfdSurfaceTests
 cd "$root/build-tsan"
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ctest --output-on-failure -j "$jobs" -L "^(core|surface)$"
+
+# The ParaView plugin: the same modules built against ParaView's VTK, and its tests (pvpython,
+# pvbatch on 1 to 4 MPI ranks, the GUI under Xvfb).
+echo "== the ParaView plugin"
+configure "$root/build-paraview" -DCMAKE_BUILD_TYPE=Release -DTFD_PARAVIEW=ON
+(cd "$root/build-paraview" && "${xvfb[@]}" ctest --output-on-failure -L paraview)
 
 # The fuzz targets, built with clang and libFuzzer, on their seeds and kept regressions
 # (Utilities/fuzz.sh without --replay fuzzes; see docs/internals/fuzzing.md).

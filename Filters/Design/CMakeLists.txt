@@ -1,6 +1,7 @@
 set(classes
   tfdDesign
-  tfdDesignField)
+  tfdDesignField
+  tfdDesignReader)
 
 vtk_module_add_module(TFD::FiltersDesign
   CLASSES ${classes})

@@ -143,8 +143,55 @@ int tfdDesignField::RequestInformation(
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
   outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  // Any sub-extent (docs/paraview.md); slabs of rows, which TFD's topology filters ask for, cost
+  // only their rows.
+  outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
   return 1;
 }
+
+namespace
+{
+// The requested extent within the whole grid: points [e0, e1] x [e2, e3] (the whole grid when
+// nothing narrower is asked for).
+void RequestedWindow(vtkInformation* outInfo, const tfd::Grid& grid, int window[6])
+{
+  const int whole[6] = { 0, grid.size[0] - 1, 0, grid.size[1] - 1, 0, 0 };
+  std::copy(whole, whole + 6, window);
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    int asked[6];
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), asked);
+    for (int k = 0; k < 2; ++k)
+    {
+      window[2 * k] = std::max(whole[2 * k], asked[2 * k]);
+      window[2 * k + 1] = std::min(whole[2 * k + 1], asked[2 * k + 1]);
+    }
+    if (window[0] > window[1] || window[2] > window[3])
+    {
+      std::copy(whole, whole + 6, window); // an empty request: the whole grid, as VTK does
+    }
+  }
+}
+
+// Keeps columns [i0, i1] of rows of nx values, in place.
+template <typename T>
+void KeepColumns(T* values, vtkIdType rows, int nx, int i0, int i1)
+{
+  const int w = i1 - i0 + 1;
+  if (w == nx)
+  {
+    return;
+  }
+  for (vtkIdType r = 0; r < rows; ++r)
+  {
+    if (r * nx + i0 != r * w) // forward, so rows never overwrite what is still to be moved
+    {
+      std::copy(values + r * nx + i0, values + r * nx + i0 + w, values + r * w);
+    }
+  }
+}
+
+} // namespace
 
 int tfdDesignField::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -190,19 +237,27 @@ int tfdDesignField::RequestData(
     return 0;
   }
 
-  // 1. Where to sample.
+  // 1. Where to sample: as a source, the requested piece of the grid (window), computed on the
+  // rows it covers, or on the whole grid where the design's edits need all of it.
   tfd::PlanarDomain samples;
   std::string why;
+  int window[6] = { 0, -1, 0, -1, 0, 0 };
+  int rows[2] = { 0, 0 }; // the rows computed, [rows[0], rows[1])
   if (!input)
   {
     why = tfd::ValidateDomain(design.domain, this->MaximumNumberOfPoints);
     samples.isGrid = true;
     samples.grid = tfd::DomainGrid(design.domain);
-    samples.numberOfPoints = static_cast<vtkIdType>(samples.grid.size[0]) * samples.grid.size[1];
+    RequestedWindow(outputVector->GetInformationObject(0), samples.grid, window);
+    const bool whole = !design.edits.empty();
+    rows[0] = whole ? 0 : window[2];
+    rows[1] = whole ? samples.grid.size[1] : window[3] + 1;
+    samples.numberOfPoints = static_cast<vtkIdType>(samples.grid.size[0]) * (rows[1] - rows[0]);
   }
   else
   {
     why = tfd::ReadPlanarDomain(input, samples);
+    rows[1] = samples.isGrid ? samples.grid.size[1] : 0; // every row of a given image
   }
   if (why.empty() && samples.numberOfPoints > this->MaximumNumberOfPoints)
   {
@@ -254,13 +309,13 @@ int tfdDesignField::RequestData(
   if (samples.isGrid)
   {
     const tfd::GridSampler sampler(field, samples.grid);
-    const int rows = samples.grid.size[1];
+    const int count = rows[1] - rows[0];
     for (int b = 0; b < blocks && !this->GetAbortExecute(); ++b)
     {
-      const int r0 = static_cast<int>(static_cast<long long>(rows) * b / blocks);
-      const int r1 = static_cast<int>(static_cast<long long>(rows) * (b + 1) / blocks);
+      const int r0 = rows[0] + static_cast<int>(static_cast<long long>(count) * b / blocks);
+      const int r1 = rows[0] + static_cast<int>(static_cast<long long>(count) * (b + 1) / blocks);
       vtkSMPTools::For(r0, r1, 1, [&](int j0, int j1) {
-        sampler.EvaluateRows(j0, j1, u.data(), v.data());
+        sampler.EvaluateRows(j0, j1, u.data(), v.data(), rows[0]);
       });
       this->UpdateProgress(0.9 * (b + 1) / blocks);
     }
@@ -295,7 +350,7 @@ int tfdDesignField::RequestData(
   else
   {
     auto* image = vtkImageData::SafeDownCast(output);
-    image->SetExtent(0, samples.grid.size[0] - 1, 0, samples.grid.size[1] - 1, 0, 0);
+    image->SetExtent(window);
     image->SetOrigin(samples.grid.origin[0], samples.grid.origin[1], 0.0);
     image->SetSpacing(samples.grid.spacing[0], samples.grid.spacing[1], 1.0);
   }
@@ -326,6 +381,31 @@ int tfdDesignField::RequestData(
     {
       base[k] = tfd::IsotropicTensor(mu[k]);
     }
+  }
+  if (!input)
+  {
+    // The window's rows and columns of what was computed.
+    const int nx = samples.grid.size[0];
+    const vtkIdType skip = static_cast<vtkIdType>(window[2] - rows[0]) * nx;
+    const vtkIdType kept = static_cast<vtkIdType>(window[3] - window[2] + 1);
+    for (double* values : { u.data(), v.data() })
+    {
+      if (skip > 0)
+      {
+        std::copy(values + skip, values + skip + kept * nx, values);
+      }
+      KeepColumns(values, kept, nx, window[0], window[1]);
+    }
+    if (!base.empty())
+    {
+      if (skip > 0)
+      {
+        std::copy(base.begin() + skip, base.begin() + skip + kept * nx, base.begin());
+      }
+      KeepColumns(base.data(), kept, nx, window[0], window[1]);
+      base.resize(kept * (window[1] - window[0] + 1));
+    }
+    samples.numberOfPoints = kept * (window[1] - window[0] + 1);
   }
   if (!tfd::AddTensorFieldArrays(output->GetPointData(), samples.numberOfPoints, u.data(), v.data(),
         base.empty() ? nullptr : base.data(), &this->Scratch->arrays))

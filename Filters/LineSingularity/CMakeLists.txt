@@ -5,6 +5,7 @@ set(classes
   tfdLineTensorField
   tfdStrokeFieldAlgorithm
   tfdStrokeSegmentation
+  tfdStrokesReader
   tfdUserTensorField)
 
 vtk_module_add_module(TFD::FiltersLineSingularity

@@ -20,6 +20,12 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
 
 vtkStandardNewMacro(tfdDegeneratePoints);
 
@@ -53,6 +59,41 @@ std::vector<int> tfdDegeneratePoints::DesignedElements(
   }
   // A designed point lies where the element is, within a cluster's merge radius.
   return tfd::DesignedElements(points, designed, this->MergeRadius * edge);
+}
+
+std::vector<bool> tfdDegeneratePoints::OwnCells(
+  vtkDataSet* input, vtkInformationVector* outputVector, const std::vector<vtkIdType>& cells)
+{
+  std::vector<bool> own(cells.size(), true);
+  int piece, pieces;
+  GetPiece(outputVector, piece, pieces);
+  auto* image = vtkImageData::SafeDownCast(input);
+  vtkInformation* inInfo = this->GetInputInformation(0, 0);
+  if (image && pieces > 1 && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    int whole[6], mine[6];
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    const bool any = PieceExtent(whole, piece, pieces, 0, mine) != 0;
+    const int* extent = image->GetExtent();
+    const int nx = std::max(extent[1] - extent[0], 1); // cells per row
+    for (std::size_t k = 0; k < cells.size(); ++k)
+    {
+      // The cell's row in the whole grid; a slab owns the cells from its first row of points up
+      // to its last (the next slab's first), so the slabs' cells partition the grid.
+      const int row = extent[2] + static_cast<int>(cells[k] / nx);
+      own[k] = any && row >= mine[2] && row < mine[3];
+    }
+    return own;
+  }
+  if (vtkUnsignedCharArray* ghosts = input->GetCellGhostArray())
+  {
+    for (std::size_t k = 0; k < cells.size(); ++k)
+    {
+      own[k] = !(cells[k] >= 0 && cells[k] < ghosts->GetNumberOfTuples() &&
+        (ghosts->GetValue(cells[k]) & vtkDataSetAttributes::DUPLICATECELL));
+    }
+  }
+  return own;
 }
 
 int tfdDegeneratePoints::RequestData(
@@ -102,6 +143,27 @@ int tfdDegeneratePoints::RequestData(
     }
     edge = this->Field().mesh.TypicalEdgeLength();
   }
+  // The owner rule of a distributed run (docs/paraview.md): a piece reports the points in its
+  // own cells: of an image, the cells of its slab of rows (the rest of its input is ghost rows);
+  // of a mesh, the cells not marked as ghosts.
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
+  const std::vector<bool> own = this->OwnCells(input, outputVector, cells);
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < located.size(); ++k)
+  {
+    if (own[k])
+    {
+      located[kept] = located[k];
+      types[kept] = types[k];
+      cells[kept] = cells[k];
+      memberCounts[kept] = memberCounts[k];
+      ++kept;
+    }
+  }
+  located.resize(kept);
+  types.resize(kept);
+  cells.resize(kept);
+  memberCounts.resize(kept);
   this->UpdateProgress(0.7);
 
   const vtkIdType n = static_cast<vtkIdType>(located.size());
@@ -128,7 +190,7 @@ int tfdDegeneratePoints::RequestData(
   element->SetName(tfd::arrays::ElementId);
   element->SetNumberOfTuples(n);
   const std::vector<int> elements =
-    this->DesignedElements(vtkDataSet::GetData(inputVector[0], 0), located, edge);
+    this->DesignedElements(input, located, edge);
   for (vtkIdType k = 0; k < n; ++k)
   {
     xyz->SetPoint(k, located[k][0], located[k][1], located[k][2]);

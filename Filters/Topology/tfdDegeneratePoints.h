@@ -51,6 +51,10 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
+  /// Which of the points (their input cells) this piece reports: all of them outside a
+  /// distributed run (the owner rule, docs/paraview.md).
+  std::vector<bool> OwnCells(vtkDataSet* input, vtkInformationVector* outputVector,
+    const std::vector<vtkIdType>& cells);
   /// The ElementId of each point (x, y, z, tensor index; all -1 where the input names no
   /// elements); edge: the field's typical edge length.
   std::vector<int> DesignedElements(

@@ -43,6 +43,14 @@ int tfdHyperstreamlines::RequestData(
   {
     return 0;
   }
+  // A distributed run has the whole field on every piece and traces the lines on the first
+  // (evenly spaced seeds depend on every line before them).
+  int piece, pieces;
+  GetPiece(outputVector, piece, pieces);
+  if (piece != 0)
+  {
+    return 1;
+  }
   if (this->Seeding == SEEDS && !seeds)
   {
     vtkErrorMacro(<< "no seed points: connect them to input 1, or SetSeedingToEvenlySpaced()");

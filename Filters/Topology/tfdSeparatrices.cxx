@@ -39,9 +39,12 @@ int tfdSeparatrices::RequestData(
   {
     return 0;
   }
+  int piece, pieces;
+  GetPiece(outputVector, piece, pieces);
   if (this->OnSurface())
   {
-    return this->TraceOnSurface(given, output);
+    // A distributed run traces a surface's separatrices on the first piece.
+    return piece == 0 ? this->TraceOnSurface(given, output) : 1;
   }
   const tfd::TensorFieldInput& field = this->Field();
 
@@ -76,6 +79,16 @@ int tfdSeparatrices::RequestData(
     if (!this->FindDegeneratePoints(points))
     {
       return 1;
+    }
+  }
+  // A distributed run: every piece has the whole field and all points (RequestUpdateExtent)
+  // and traces the separatrices of every pieces-th point from its piece number on; the others
+  // stay stops.
+  for (std::size_t k = 0; k < points.size() && pieces > 1; ++k)
+  {
+    if (static_cast<int>(k % pieces) != piece)
+    {
+      points[k].type = tfd::DegenerateType::Region; // a stop, never a seed
     }
   }
   this->UpdateProgress(0.3);

@@ -12,11 +12,16 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkExtentTranslator.h"
+#include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <cmath>
 
 tfdTopologyAlgorithm::tfdTopologyAlgorithm(const char* optionalType)
   : OptionalType(optionalType)
@@ -33,6 +38,68 @@ tfdTopologyAlgorithm::~tfdTopologyAlgorithm() = default;
 int tfdTopologyAlgorithm::FillInputPortInformation(int port, vtkInformation* info)
 {
   tfd::FillTopologyInputPort(port, info, this->OptionalType);
+  return 1;
+}
+
+int tfdTopologyAlgorithm::GhostLevels() const
+{
+  return static_cast<int>(std::ceil(this->MergeRadius)) + 2;
+}
+
+void tfdTopologyAlgorithm::GetPiece(vtkInformationVector* outputVector, int& piece, int& pieces)
+{
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  piece = info->Has(SDDP::UPDATE_PIECE_NUMBER()) ? info->Get(SDDP::UPDATE_PIECE_NUMBER()) : 0;
+  pieces =
+    info->Has(SDDP::UPDATE_NUMBER_OF_PIECES()) ? info->Get(SDDP::UPDATE_NUMBER_OF_PIECES()) : 1;
+  if (pieces < 1 || piece < 0 || piece >= pieces)
+  {
+    piece = 0;
+    pieces = 1;
+  }
+}
+
+int tfdTopologyAlgorithm::PieceExtent(
+  const int whole[6], int piece, int pieces, int ghosts, int extent[6])
+{
+  int all[6];
+  std::copy(whole, whole + 6, all);
+  vtkNew<vtkExtentTranslator> translator;
+  return translator->PieceToExtentThreadSafe(
+    piece, pieces, ghosts, all, extent, vtkExtentTranslator::Y_SLAB_MODE, 0);
+}
+
+int tfdTopologyAlgorithm::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  int piece, pieces;
+  GetPiece(outputVector, piece, pieces);
+  // The degenerate points: this piece's slab of rows grown by the ghost levels (a field without
+  // an extent: its piece, with as many ghost levels); the rest: everything. The extent is asked
+  // for as one piece, so that the pipeline does not split it again.
+  const bool ownPiece = this->OptionalType == nullptr && pieces > 1;
+  for (int port = 0; port < this->GetNumberOfInputPorts(); ++port)
+  {
+    for (int i = 0; i < inputVector[port]->GetNumberOfInformationObjects(); ++i)
+    {
+      vtkInformation* in = inputVector[port]->GetInformationObject(i);
+      const bool structured = in->Has(SDDP::WHOLE_EXTENT()) != 0;
+      const bool split = ownPiece && !structured;
+      in->Set(SDDP::UPDATE_PIECE_NUMBER(), split ? piece : 0);
+      in->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), split ? pieces : 1);
+      in->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), split ? this->GhostLevels() : 0);
+      if (structured)
+      {
+        int whole[6], extent[6];
+        in->Get(SDDP::WHOLE_EXTENT(), whole);
+        PieceExtent(whole, ownPiece ? piece : 0, ownPiece ? pieces : 1,
+          ownPiece ? this->GhostLevels() : 0, extent);
+        in->Set(SDDP::UPDATE_EXTENT(), extent, 6);
+      }
+    }
+  }
   return 1;
 }
 

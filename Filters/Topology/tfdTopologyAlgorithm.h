@@ -14,6 +14,13 @@
  * A vtkPolyData in 3D (points not all at one z) is a surface field (docs/arrays.md): world-space
  * tangent tensors, read into vertex frames and analysed on the surface's triangles through the
  * discrete connection (paper 1, section VII).
+ *
+ * Distributed runs (several pieces, as under pvbatch with MPI; docs/paraview.md):
+ * tfdDegeneratePoints asks for its piece of the field grown by GhostLevels() ghost levels (of
+ * an image: a slab of rows, PieceExtent) and reports the points of the piece's own cells only;
+ * the filters with a second input
+ * ask for the whole field and all of that input on every piece, and say in their RequestData
+ * which share of the lines a piece traces.
  */
 #ifndef tfdTopologyAlgorithm_h
 #define tfdTopologyAlgorithm_h
@@ -75,6 +82,16 @@ protected:
   ~tfdTopologyAlgorithm() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// The ghost levels a piece needs to find the points of its own cells as the whole field
+  /// would: a cluster's merge radius, plus the two triangle rings its winding is taken on.
+  int GhostLevels() const;
+  /// This execution's piece and number of pieces (0 and 1 outside a distributed run).
+  static void GetPiece(vtkInformationVector* outputVector, int& piece, int& pieces);
+  /// The extent of a piece of an image (a slab of rows of the whole extent), grown by ghost
+  /// levels; returns 0 where the piece is empty.
+  static int PieceExtent(const int whole[6], int piece, int pieces, int ghosts, int extent[6]);
 
   /// Reads port 0's field into Field(); false, the reason reported, where it cannot be used.
   bool ReadField(vtkInformationVector** inputVector);

@@ -465,7 +465,7 @@ void GridSampler::EvaluateFactors(double y, std::vector<double>& values,
   }
 }
 
-void GridSampler::EvaluateRows(int rowBegin, int rowEnd, double* u, double* v) const
+void GridSampler::EvaluateRows(int rowBegin, int rowEnd, double* u, double* v, int firstRow) const
 {
   const std::vector<BasisTerm>& terms = this->Field.Terms();
   const Grid& grid = this->Grid_;
@@ -487,8 +487,8 @@ void GridSampler::EvaluateRows(int rowBegin, int rowEnd, double* u, double* v) c
   };
   for (int j = rowBegin; j < rowEnd; ++j)
   {
-    double* ur = u + static_cast<std::size_t>(j) * nx;
-    double* vr = v + static_cast<std::size_t>(j) * nx;
+    double* ur = u + static_cast<std::size_t>(j - firstRow) * nx;
+    double* vr = v + static_cast<std::size_t>(j - firstRow) * nx;
     std::fill(ur, ur + nx, 0.0);
     std::fill(vr, vr + nx, 0.0);
     const double y = grid.origin[1] + j * grid.spacing[1];

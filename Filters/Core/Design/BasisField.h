@@ -124,8 +124,9 @@ class GridSampler
 public:
   GridSampler(const BasisField& field, const Grid& grid);
 
-  /// Writes rows [rowBegin, rowEnd); u and v hold the whole grid.
-  void EvaluateRows(int rowBegin, int rowEnd, double* u, double* v) const;
+  /// Writes rows [rowBegin, rowEnd); u and v hold the grid's rows from firstRow on (the whole
+  /// grid by default; a piece of it in a distributed run, with the same values bit for bit).
+  void EvaluateRows(int rowBegin, int rowEnd, double* u, double* v, int firstRow = 0) const;
 
 private:
   struct Span
