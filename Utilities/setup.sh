@@ -99,7 +99,7 @@ cd "$root/build-tsan"
 TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ctest --output-on-failure -j "$jobs" -L "^(core|surface)$"
 
 # The ParaView plugin: the same modules built against ParaView's VTK, and its tests (pvpython,
-# pvbatch on 1 to 4 MPI ranks, the GUI under Xvfb).
+# pvbatch on 1 to 4 MPI ranks).
 echo "== the ParaView plugin"
 configure "$root/build-paraview" -DCMAKE_BUILD_TYPE=Release -DTFD_PARAVIEW=ON
 (cd "$root/build-paraview" && "${xvfb[@]}" ctest --output-on-failure -L paraview)

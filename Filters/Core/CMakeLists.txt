@@ -48,9 +48,9 @@ endfunction ()
 find_package(Threads REQUIRED)
 
 tfd_core_subject(Common
-  SOURCES Common/AtomicFile.cxx Common/ImageFile.cxx Common/LargeBuffer.cxx Common/Parallel.cxx
+  SOURCES Common/AtomicFile.cxx Common/FileHead.cxx Common/ImageFile.cxx Common/LargeBuffer.cxx Common/Parallel.cxx
     Common/SymmetricTensor.cxx Common/TriangleMesh.cxx
-  HEADERS AtomicFile.h Error.h Grid.h ImageFile.h LargeBuffer.h Parallel.h Raster.h
+  HEADERS AtomicFile.h Error.h FileHead.h Grid.h ImageFile.h LargeBuffer.h Parallel.h Raster.h
     SymmetricTensor.h TriangleMesh.h
   PUBLIC_LINK Eigen3::Eigen
   PRIVATE_LINK Threads::Threads ${OpenCV_LIBS})

@@ -2,7 +2,7 @@
 
 #include "tfdDesign.h"
 
-#include "AtomicFile.h"
+#include "FileHead.h"
 
 #include "vtkInformation.h"
 #include "vtkNew.h"

@@ -2,7 +2,7 @@
 
 #include "tfdStrokeFieldIO.h"
 
-#include "AtomicFile.h"
+#include "FileHead.h"
 #include "Error.h"
 #include "StrokesFile.h"
 

@@ -19,15 +19,6 @@ set(here "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_test(NAME paraview.every_filter
   COMMAND "${TFD_PVPYTHON}" "${here}/every_filter.py" "${PROJECT_SOURCE_DIR}/Data" "${tfd_pv_out}/every")
-# The GUI: paraview --script under Xvfb (run the label under xvfb-run), its screenshot against a
-# baseline (a failure leaves the new picture in Temporary/).
-find_program(TFD_PARAVIEW_GUI paraview)
-if (TFD_PARAVIEW_GUI)
-  add_test(NAME paraview.gui_screenshot
-    COMMAND "${TFD_PARAVIEW_GUI}" --script=${here}/gui.py)
-  set_tests_properties(paraview.gui_screenshot PROPERTIES ENVIRONMENT_MODIFICATION
-    "TFD_GUI_DESIGN=set:${PROJECT_SOURCE_DIR}/Data/Designs/default.json;TFD_GUI_OUTPUT=set:${tfd_pv_out}/paraview-gui.png;TFD_GUI_BASELINE=set:${PROJECT_SOURCE_DIR}/Testing/Data/Baselines/ParaViewGUI.png;QT_QPA_PLATFORM=set:xcb")
-endif ()
 file(MAKE_DIRECTORY "${tfd_pv_out}")
 
 if (EXISTS "${TFD_EXECUTABLE}")

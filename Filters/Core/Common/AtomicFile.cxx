@@ -2,7 +2,6 @@
 
 #include "Error.h"
 
-#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -101,15 +100,6 @@ void WriteFileAtomically(const std::string& path, const std::string& content)
     throw Error("cannot write " + path + ": " + reason);
   }
   CommitTemporaryFile(temporary, path);
-}
-
-bool FileHeadContains(const std::string& path, const std::string& text, std::size_t bytes)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::string head(bytes, '\0');
-  in.read(&head[0], static_cast<std::streamsize>(bytes));
-  head.resize(in ? bytes : static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
-  return head.find(text) != std::string::npos;
 }
 
 std::string ReadFile(const std::string& path)

@@ -4,7 +4,6 @@
 #ifndef tfd_AtomicFile_h
 #define tfd_AtomicFile_h
 
-#include <cstddef>
 #include <string>
 
 namespace tfd
@@ -22,10 +21,6 @@ void DiscardTemporaryFile(const std::string& temporary);
 
 /// Reads a whole file; throws tfd::Error naming the path when it cannot.
 std::string ReadFile(const std::string& path);
-
-/// Whether the file's first `bytes` bytes hold `text` (false for a file that cannot be read):
-/// how readers tell their files from other JSON documents.
-bool FileHeadContains(const std::string& path, const std::string& text, std::size_t bytes = 4096);
 
 } // namespace tfd
 
