@@ -95,6 +95,7 @@ add_executable(tfdFilterTests
   Common/TestTensorArrays.cxx
   Common/TestXMLFieldCheck.cxx
   Design/TestDesignField.cxx
+  Design/TestDesignPieces.cxx
   Editing/TestEditingFilters.cxx
   Editing/TestSurfaceEditingFilters.cxx
   LineSingularity/TestStrokeFieldFilters.cxx
