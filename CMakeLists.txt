@@ -61,7 +61,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 if (TFD_PARAVIEW)
   add_subdirectory(Filters/Core)
-  add_subdirectory(ParaView)
+  add_subdirectory(Applications/ParaView)
   return ()
 endif ()
 
