@@ -41,7 +41,8 @@ add_executable(tfdSurfaceTests
   Surface/TestSurfaceTracing.cxx
   Surface/TestCurvatureTensor.cxx
   Surface/TestPolarMap.cxx
-  Surface/TestSurfaceDesign.cxx)
+  Surface/TestSurfaceDesign.cxx
+  Surface/TestRemeshing.cxx)
 target_include_directories(tfdSurfaceTests PRIVATE Surface Core)
 target_link_libraries(tfdSurfaceTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main)
 if (CGAL_FOUND)

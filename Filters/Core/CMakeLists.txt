@@ -113,6 +113,7 @@ tfd_core_subject(Surface
     Surface/CurvatureTensor.cxx
     Surface/PolarMap.cxx
     Surface/SurfaceDesign.cxx
+    Surface/Remeshing.cxx
   HEADERS OffFile.h SurfaceField.h SurfaceMesh.h
     SurfaceShapes.h
     SurfaceTransport.h SurfaceDegeneratePoints.h
@@ -120,6 +121,7 @@ tfd_core_subject(Surface
     CurvatureTensor.h
     PolarMap.h
     SurfaceDesign.h
+    Remeshing.h
   PUBLIC_LINK tfdCoreTopology tfdCoreDesign)
 
 tfd_core_subject(Painterly
