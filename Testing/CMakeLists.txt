@@ -97,6 +97,7 @@ add_executable(tfdFilterTests
   LineSingularity/TestStrokeSegmentationFilter.cxx
   Painterly/TestPainterlyFilter.cxx
   Rendering/TestIBFVImage.cxx
+  Surface/TestRemeshingFilter.cxx
   Surface/TestSurfaceFilters.cxx
   Topology/TestTopologyFilters.cxx)
 target_include_directories(tfdFilterTests PRIVATE Core Surface)

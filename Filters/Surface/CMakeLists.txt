@@ -1,4 +1,5 @@
 set(classes
+  tfdAnisotropicRemeshing
   tfdCurvatureTensor
   tfdOFFReader)
 
