@@ -31,6 +31,7 @@ add_executable(tfd
   EditCommand.cxx
   FieldCommand.cxx
   PaintCommand.cxx
+  RemeshCommand.cxx
   RenderCommand.cxx
   StrokeDesign.cxx
   StrokesCommand.cxx

@@ -14,6 +14,7 @@ int Edit(const std::vector<std::string>& args);
 int EdgeField(const std::vector<std::string>& args);
 int Field(const std::vector<std::string>& args);
 int Paint(const std::vector<std::string>& args);
+int Remesh(const std::vector<std::string>& args);
 int Render(const std::vector<std::string>& args);
 int Strokes(const std::vector<std::string>& args);
 int Topology(const std::vector<std::string>& args);

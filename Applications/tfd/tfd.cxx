@@ -29,6 +29,7 @@ const Command Commands[] = {
   { "edge-field", tfdcli::EdgeField, "the edge field of an image (paper 1's TIEF or VIEF)" },
   { "curvature", tfdcli::Curvature, "the curvature tensor of a triangle surface, as a field" },
   { "paint", tfdcli::Paint, "a painting of an image with brush strokes along a field" },
+  { "remesh", tfdcli::Remesh, "a quad-dominant remeshing of a surface along a field's lines" },
 };
 
 void PrintHelp(std::ostream& os)

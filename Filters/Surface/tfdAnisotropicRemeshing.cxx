@@ -97,6 +97,7 @@ int tfdAnisotropicRemeshing::RequestData(
   vtkPolyData* linesOut = vtkPolyData::GetData(outputVector, 1);
   this->QuadFraction = 0.0;
   this->MajorLines = this->MinorLines = this->DanglingEdges = this->IrregularNear = 0;
+  this->RegionFaces = this->RegionIrregular = 0;
   this->VertexDistance[0] = this->VertexDistance[1] = 0.0;
   this->CentroidDistance[0] = this->CentroidDistance[1] = 0.0;
   this->DegeneratePoints.clear();
@@ -232,6 +233,22 @@ int tfdAnisotropicRemeshing::RequestData(
   }
   this->IrregularNear = static_cast<vtkIdType>(
     tfd::IrregularFacesNear(remeshed, where, this->DegenerateRadius * this->Spacing));
+  if (this->RegionRadius > 0.0)
+  {
+    const std::vector<tfd::SurfaceMesh::Vector> center = { { this->RegionCenter[0],
+      this->RegionCenter[1], this->RegionCenter[2] } };
+    this->RegionIrregular =
+      static_cast<vtkIdType>(tfd::IrregularFacesNear(remeshed, center, this->RegionRadius));
+    for (vtkIdType f = 0; f < remeshed.NumberOfFaces(); ++f)
+    {
+      const auto c = remeshed.Centroid(f);
+      const double d[3] = { c[0] - center[0][0], c[1] - center[0][1], c[2] - center[0][2] };
+      this->RegionFaces += d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <=
+          this->RegionRadius * this->RegionRadius
+        ? 1
+        : 0;
+    }
+  }
   vtkNew<vtkPolyData> surface;
   surface->SetPoints(input->GetPoints());
   surface->SetPolys(input->GetPolys());
@@ -260,4 +277,7 @@ void tfdAnisotropicRemeshing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Test: " << this->Test << "\n";
   os << indent << "MaximumSides: " << this->MaximumSides << "\n";
   os << indent << "DegenerateRadius: " << this->DegenerateRadius << "\n";
+  os << indent << "RegionCenter: " << this->RegionCenter[0] << ", " << this->RegionCenter[1]
+     << ", " << this->RegionCenter[2] << "\n";
+  os << indent << "RegionRadius: " << this->RegionRadius << "\n";
 }

@@ -65,6 +65,15 @@ public:
   vtkGetMacro(DegenerateRadius, double);
   ///@}
 
+  ///@{
+  /// A region to count irregular faces in (Fig. 15's comparison): the faces whose centroid lies
+  /// within RegionRadius of RegionCenter (default radius 0: no region).
+  vtkSetVector3Macro(RegionCenter, double);
+  vtkGetVector3Macro(RegionCenter, double);
+  vtkSetClampMacro(RegionRadius, double, 0.0, 1e300);
+  vtkGetMacro(RegionRadius, double);
+  ///@}
+
   /// The optional field on input 0's mesh (input 1).
   void SetFieldConnection(vtkAlgorithmOutput* field) { this->SetInputConnection(1, field); }
   void SetFieldData(vtkDataObject* field) { this->SetInputData(1, field); }
@@ -93,6 +102,9 @@ public:
     }
   }
   vtkIdType GetIrregularFacesNearDegeneratePoints() const { return this->IrregularNear; }
+  /// The faces in the region, and those of them that are not quads.
+  vtkIdType GetFacesInRegion() const { return this->RegionFaces; }
+  vtkIdType GetIrregularFacesInRegion() const { return this->RegionIrregular; }
   /// Whether the field was the curvature tensor (no tensors given).
   bool GetUsedCurvatureTensor() const { return this->UsedCurvature; }
   ///@}
@@ -107,10 +119,13 @@ protected:
   double Test = 0.5;
   int MaximumSides = 12;
   double DegenerateRadius = 1.0;
+  double RegionCenter[3] = { 0.0, 0.0, 0.0 };
+  double RegionRadius = 0.0;
 
 private:
   double QuadFraction = 0.0;
   vtkIdType MajorLines = 0, MinorLines = 0, DanglingEdges = 0, IrregularNear = 0;
+  vtkIdType RegionFaces = 0, RegionIrregular = 0;
   double VertexDistance[2] = { 0.0, 0.0 }, CentroidDistance[2] = { 0.0, 0.0 };
   std::vector<double> DegeneratePoints;
   bool UsedCurvature = false;

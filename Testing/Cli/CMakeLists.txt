@@ -415,3 +415,24 @@ tfd_cli_test(curvature_zero_area 1 "triangle 0 \\(vertices 0, 1, 2\\) has zero a
   ARGS curvature "${data}/Meshes/zero_area.off" -o "${out}/bad_c5.vtp" NO_FILES "${out}/bad_c5.vtp")
 tfd_cli_test(curvature_empty 1 "cannot read mesh .*empty.vtp"
   ARGS curvature "${data}/Meshes/empty.vtp" -o "${out}/bad_c6.vtp" NO_FILES "${out}/bad_c6.vtp")
+
+# Remeshing: a planar field's grid as a flat surface, and the errors bad input gets.
+tfd_cli_test(remesh_help 0 "--spacing S.*--field F.vtp.*--region X Y Z R" ARGS remesh --help)
+tfd_cli_test(remesh_plane 0 "6 degenerate points.*mesh        [0-9]+ vertices, [0-9]+ faces, (8|9)[0-9]\\.[0-9]% quads.*vertices max 0\\.00e\\+00.*irregular   [0-9]+ faces.*region      [0-9]+ faces, [0-9]+ of them irregular"
+  ARGS remesh "${out}/field.vti" --spacing 0.15 --region 2 1.5 0 0.5 -o "${out}/remesh_plane.ply"
+    --lines "${out}/remesh_lines.vtp"
+  FILES "${out}/remesh_plane.ply|${out}/remesh_lines.vtp")
+set_tests_properties(cli.remesh_plane PROPERTIES FIXTURES_REQUIRED field_vti)
+tfd_cli_test(remesh_spacing_zero 1 "the spacing must be a positive number"
+  ARGS remesh "${data}/Meshes/disk.vtp" --spacing 0 -o "${out}/bad_r1.ply" NO_FILES "${out}/bad_r1.ply")
+tfd_cli_test(remesh_spacing_nan 2 "--spacing: expected a finite number, got 'nan'"
+  ARGS remesh "${data}/Meshes/disk.vtp" --spacing nan -o "${out}/bad_r2.ply" NO_FILES "${out}/bad_r2.ply")
+tfd_cli_test(remesh_nonmanifold 1 "edge \\(0, 1\\) is shared by 3 triangles"
+  ARGS remesh "${data}/Meshes/nonmanifold_edge.off" --spacing 0.5 -o "${out}/bad_r3.ply"
+    NO_FILES "${out}/bad_r3.ply")
+tfd_cli_test(remesh_other_mesh 1 "the field is on another mesh"
+  ARGS remesh "${data}/Meshes/disk.vtp" --field "${out}/surface_demo/field.vtp" --spacing 0.5
+    -o "${out}/bad_r4.ply" NO_FILES "${out}/bad_r4.ply")
+set_tests_properties(cli.remesh_other_mesh PROPERTIES FIXTURES_REQUIRED surface_demo)
+tfd_cli_test(remesh_format 2 "the mesh is written as .ply, .vtp or .obj"
+  ARGS remesh "${data}/Meshes/disk.vtp" --spacing 0.5 -o "${out}/bad_r5.stl" NO_FILES "${out}/bad_r5.stl")
