@@ -212,8 +212,8 @@ int Remesh(const std::vector<std::string>& args)
                                                    : std::string("the curvature tensor")))
             << ", " << remesh->GetNumberOfDegeneratePoints() << " degenerate points\n";
   std::cout << "  lines       " << remesh->GetNumberOfMajorLines() << " major, "
-            << remesh->GetNumberOfMinorLines() << " minor, " << remesh->GetNumberOfDanglingEdges()
-            << " dangling edges removed\n";
+            << remesh->GetNumberOfMinorLines() << " minor (dangling edges removed: "
+            << remesh->GetNumberOfDanglingEdges() << ")\n";
   std::cout << "  mesh        " << polygons->GetNumberOfPoints() << " vertices, "
             << polygons->GetNumberOfCells() << " faces, " << std::fixed << std::setprecision(1)
             << 100.0 * remesh->GetQuadFraction() << "% quads\n";

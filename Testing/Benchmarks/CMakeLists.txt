@@ -82,6 +82,18 @@ if (CGAL_FOUND AND EXISTS "${tfd_cgal_data}")
     "TFD_BUNNY=\"${tfd_bench_meshes}/data/meshes/bunny00.off\"")
 endif ()
 
+# Remeshing CGAL's elephant against CGAL's isotropic remeshing (header-only CGAL).
+if (CGAL_FOUND AND EXISTS "${tfd_cgal_data}")
+  if (NOT EXISTS "${tfd_bench_meshes}/data/meshes/elephant.off")
+    file(ARCHIVE_EXTRACT INPUT "${tfd_cgal_data}" DESTINATION "${tfd_bench_meshes}"
+      PATTERNS data/meshes/elephant.off)
+  endif ()
+  add_executable(tfdBenchRemeshing BenchRemeshing.cxx RatioReporter.cxx)
+  target_link_libraries(tfdBenchRemeshing PRIVATE TFD::Core CGAL::CGAL benchmark::benchmark)
+  target_compile_definitions(tfdBenchRemeshing PRIVATE
+    "TFD_BENCH_ELEPHANT=\"${tfd_bench_meshes}/data/meshes/elephant.off\"")
+endif ()
+
 if (TFD_DESIGNER)
   add_executable(tfdBenchDesigner BenchDesigner.cxx RatioReporter.cxx)
   target_include_directories(tfdBenchDesigner PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Designer")

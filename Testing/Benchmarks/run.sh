@@ -2,7 +2,7 @@
 # Builds and runs TFD's benchmarks; the figures in docs/benchmarks.md come from this command.
 #   Testing/Benchmarks/run.sh [extra Google Benchmark flags, e.g. --benchmark_filter=1024]
 # runs the field-evaluation, topology, editing, stroke-field, stroke-segmentation, library,
-# curvature and surface-design (where CMake found CGAL), painterly and IBFV benchmarks and
+# curvature, surface-design and remeshing (where CMake found CGAL), painterly and IBFV benchmarks and
 # tfd-designer's drag, each ending with its peer/ours table, then the whole tfd field and tfd
 # topology processes against their maths (field_files.py: a few minutes, about 3 GB in a
 # temporary directory at a time; TFD_BEFORE=path/to/an/older/tfd times that build beside them).
@@ -26,6 +26,11 @@ fi
 if cmake --build "$root/build" --target help | grep -q tfdBenchSurfaceDesign; then
   cmake --build "$root/build" -j 2 --target tfdBenchSurfaceDesign
   "$root/build/bin/tfdBenchSurfaceDesign" "$@"
+fi
+# Remeshing against CGAL's isotropic remeshing: built where CMake found CGAL and its data set.
+if cmake --build "$root/build" --target help | grep -q tfdBenchRemeshing; then
+  cmake --build "$root/build" -j 2 --target tfdBenchRemeshing
+  "$root/build/bin/tfdBenchRemeshing" "$@"
 fi
 # The IBFV mapper renders: through Xvfb where there is no display.
 # tfd-designer's window (a 24-bit screen, Qt on xcb) likewise.
