@@ -315,7 +315,7 @@ TEST(Remeshing, RefusesBadSpacingAndOptions)
   refused(-0.1, 0.5, "positive");
   refused(std::nan(""), 0.5, "positive");
   refused(std::numeric_limits<double>::infinity(), 0.5, "positive");
-  refused(0.1 * mesh.TypicalEdgeLength(), 0.5, "two tracing steps");
+  refused(0.1 * mesh.TypicalEdgeLength(), 0.5, "below a tracing step");
   refused(0.2, 0.0, "test distance");
   refused(0.2, 1.5, "test distance");
   tfd::RemeshingOptions fine;

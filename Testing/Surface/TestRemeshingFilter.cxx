@@ -31,7 +31,7 @@ namespace
 {
 vtkSmartPointer<vtkPolyData> TorusPolyData()
 {
-  const auto soup = tfdtest::Torus(64, 26, 1.0, 0.4);
+  const auto soup = tfdtest::Torus(100, 40, 1.0, 0.4);
   return tfd::TrianglePolyData(soup.xyz, soup.triangles);
 }
 
@@ -52,7 +52,7 @@ TEST(RemeshingFilter, TorusFromItsCurvatureIsQuadsOnTheSurface)
   vtkSmartPointer<vtkPolyData> torus = TorusPolyData();
   vtkNew<tfdAnisotropicRemeshing> remesh;
   remesh->SetInputData(torus);
-  remesh->SetSpacing(0.1);
+  remesh->SetSpacing(0.07);
   remesh->Update();
   EXPECT_TRUE(remesh->GetUsedCurvatureTensor());
   vtkPolyData* out = remesh->GetOutput();
@@ -109,7 +109,7 @@ TEST(RemeshingFilter, TorusFromItsCurvatureIsQuadsOnTheSurface)
   vtkNew<tfdAnisotropicRemeshing> given;
   given->SetInputData(torus);
   given->SetFieldConnection(curvature->GetOutputPort());
-  given->SetSpacing(0.1);
+  given->SetSpacing(0.07);
   given->Update();
   EXPECT_FALSE(given->GetUsedCurvatureTensor());
   EXPECT_EQ(given->GetOutput()->GetNumberOfCells(), out->GetNumberOfCells());

@@ -377,10 +377,10 @@ std::string CheckRemeshingOptions(const RemeshingOptions& options, const Surface
   {
     return "the spacing must be a positive number (the distance between neighbouring lines)";
   }
-  if (options.spacing < 2.0 * step)
+  if (options.spacing < step)
   {
     return "the spacing " + std::to_string(options.spacing) +
-      " is below two tracing steps of this mesh (" + std::to_string(2.0 * step) + ")";
+      " is below a tracing step of this mesh (" + std::to_string(step) + ")";
   }
   double area = 0.0;
   for (Id t = 0; t < mesh.NumberOfTriangles(); ++t)

@@ -54,8 +54,9 @@ struct RemeshingOptions
   /// A line ends where it comes closer than test x spacing to another of its family (Jobard and
   /// Lefer's d_test / d_sep; default 0.5).
   double test = 0.5;
-  /// Tracing step in typical edge lengths of the input (default 0.25).
-  double stepSize = 0.25;
+  /// Tracing step in typical edge lengths of the input (default 0.5: a step also ends where it
+  /// leaves its triangle, so the lines follow the piecewise-linear field as closely).
+  double stepSize = 0.5;
   /// Face walks with more sides are holes, not faces (default 12).
   int maximumSides = 12;
 };
@@ -68,8 +69,8 @@ struct RemeshingStatistics
   std::size_t droppedWalks = 0;   ///< face walks that were not faces (see above)
 };
 
-/// "" when the options suit the mesh, else why not: the spacing must be finite, at least two
-/// tracing steps and small enough that the lines stay within memory (about 10^7 vertices);
+/// "" when the options suit the mesh, else why not: the spacing must be finite, at least a
+/// tracing step and small enough that the lines stay within memory (about 10^7 vertices);
 /// 0 < test <= 1; stepSize finite and positive; maximumSides at least 4.
 std::string CheckRemeshingOptions(const RemeshingOptions& options, const SurfaceMesh& mesh);
 
