@@ -2,32 +2,35 @@
 
 import unittest
 
-from vtkmodules.vtkFiltersSources import vtkParametricFunctionSource
-from vtkmodules.vtkCommonComputationalGeometry import vtkParametricTorus
-from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkTriangleFilter
-from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray, vtk_to_numpy
 
 import numpy as np
 
 import tfd
 
 
-def torus():
-    shape = vtkParametricTorus()
-    shape.SetRingRadius(1.0)
-    shape.SetCrossSectionRadius(0.4)
-    source = vtkParametricFunctionSource()
-    source.SetParametricFunction(shape)
-    source.SetUResolution(100)
-    source.SetVResolution(40)
-    source.GenerateTextureCoordinatesOff()
-    source.GenerateNormalsOff()
-    clean = vtkCleanPolyData()  # the seam's points are repeated
-    clean.SetInputConnection(source.GetOutputPort())
-    triangles = vtkTriangleFilter()
-    triangles.SetInputConnection(clean.GetOutputPort())
-    triangles.Update()
-    return triangles.GetOutput()
+def torus(nu=100, nv=40, R=1.0, r=0.4):
+    """The torus as a wrapped grid, two triangles a cell, facing out."""
+    u, v = np.meshgrid(2 * np.pi * np.arange(nu) / nu, 2 * np.pi * np.arange(nv) / nv)
+    xyz = np.stack([(R + r * np.cos(v)) * np.cos(u), (R + r * np.cos(v)) * np.sin(u),
+                    r * np.sin(v)], axis=-1).reshape(-1, 3)
+    i, j = np.meshgrid(np.arange(nu), np.arange(nv))
+    a, b = j * nu + i, j * nu + (i + 1) % nu
+    c, d = ((j + 1) % nv) * nu + (i + 1) % nu, ((j + 1) % nv) * nu + i
+    triangles = np.concatenate([np.stack([a, b, c], -1).reshape(-1, 3),
+                                np.stack([a, c, d], -1).reshape(-1, 3)])
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(np.ascontiguousarray(xyz), deep=True))
+    cells = vtkCellArray()
+    offsets = np.arange(0, 3 * len(triangles) + 1, 3)
+    cells.SetData(numpy_to_vtkIdTypeArray(offsets.astype(np.int64), deep=True),
+                  numpy_to_vtkIdTypeArray(triangles.reshape(-1).astype(np.int64), deep=True))
+    mesh = vtkPolyData()
+    mesh.SetPoints(points)
+    mesh.SetPolys(cells)
+    return mesh
 
 
 class Remeshing(unittest.TestCase):
