@@ -90,8 +90,8 @@ tfd_core_subject(Editing
   PRIVATE_LINK nlohmann_json::nlohmann_json)
 
 tfd_core_subject(IBFV
-  SOURCES IBFV/IBFV.cxx
-  HEADERS IBFV.h
+  SOURCES IBFV/IBFV.cxx IBFV/SurfaceIBFV.cxx
+  HEADERS IBFV.h SurfaceIBFV.h
   PUBLIC_LINK tfdCoreCommon)
 
 tfd_core_subject(Strokes
@@ -114,6 +114,7 @@ tfd_core_subject(Surface
     Surface/PolarMap.cxx
     Surface/SurfaceDesign.cxx
     Surface/Remeshing.cxx
+    Surface/Hatching.cxx
   HEADERS OffFile.h SurfaceField.h SurfaceMesh.h
     SurfaceShapes.h
     SurfaceTransport.h SurfaceDegeneratePoints.h
@@ -122,6 +123,7 @@ tfd_core_subject(Surface
     PolarMap.h
     SurfaceDesign.h
     Remeshing.h
+    Hatching.h
   PUBLIC_LINK tfdCoreTopology tfdCoreDesign)
 
 tfd_core_subject(Painterly

@@ -2,7 +2,8 @@
 # Builds and runs TFD's benchmarks; the figures in docs/benchmarks.md come from this command.
 #   Testing/Benchmarks/run.sh [extra Google Benchmark flags, e.g. --benchmark_filter=1024]
 # runs the field-evaluation, topology, editing, stroke-field, stroke-segmentation, library,
-# curvature, surface-design and remeshing (where CMake found CGAL), painterly and IBFV benchmarks and
+# curvature, surface-design and remeshing (where CMake found CGAL), surface tracing and
+# hatching (where CMake found CGAL's data set), painterly and IBFV benchmarks and
 # tfd-designer's drag, each ending with its peer/ours table, then the whole tfd field and tfd
 # topology processes against their maths (field_files.py: a few minutes, about 3 GB in a
 # temporary directory at a time; TFD_BEFORE=path/to/an/older/tfd times that build beside them).
@@ -32,9 +33,18 @@ if cmake --build "$root/build" --target help | grep -q tfdBenchRemeshing; then
   cmake --build "$root/build" -j 2 --target tfdBenchRemeshing
   "$root/build/bin/tfdBenchRemeshing" "$@"
 fi
+# Tracing on a surface against vtkStreamTracer, and hatching: where CMake found CGAL's data set.
+if cmake --build "$root/build" --target help | grep -q tfdBenchSurfaceTracing; then
+  cmake --build "$root/build" -j 2 --target tfdBenchSurfaceTracing
+  "$root/build/bin/tfdBenchSurfaceTracing" "$@"
+fi
 # The IBFV mapper renders: through Xvfb where there is no display.
 # tfd-designer's window (a 24-bit screen, Qt on xcb) likewise.
-for program in tfdBenchIBFV tfdBenchDesigner; do
+if cmake --build "$root/build" --target help | grep -q tfdBenchSurfaceIBFV; then
+  cmake --build "$root/build" -j 2 --target tfdBenchSurfaceIBFV
+fi
+for program in tfdBenchIBFV tfdBenchSurfaceIBFV tfdBenchDesigner; do
+  [ -x "$root/build/bin/$program" ] || continue
   if [ -n "${DISPLAY:-}" ]; then
     QT_QPA_PLATFORM=xcb "$root/build/bin/$program" "$@"
   else
