@@ -44,7 +44,8 @@ add_executable(tfdSurfaceTests
   Surface/TestPolarMap.cxx
   Surface/TestSurfaceDesign.cxx
   Surface/TestRemeshing.cxx
-  Surface/TestHatching.cxx)
+  Surface/TestHatching.cxx
+  Surface/TestSurfaceEditing.cxx)
 target_include_directories(tfdSurfaceTests PRIVATE Surface Core)
 target_link_libraries(tfdSurfaceTests PRIVATE TFD::Core Eigen3::Eigen GTest::gtest_main)
 if (CGAL_FOUND)
@@ -95,6 +96,7 @@ add_executable(tfdFilterTests
   Common/TestXMLFieldCheck.cxx
   Design/TestDesignField.cxx
   Editing/TestEditingFilters.cxx
+  Editing/TestSurfaceEditingFilters.cxx
   LineSingularity/TestStrokeFieldFilters.cxx
   LineSingularity/TestStrokeSegmentationFilter.cxx
   Painterly/TestPainterlyFilter.cxx
