@@ -43,6 +43,7 @@ add_executable(tfdSurfaceTests
   Surface/TestCurvatureTensor.cxx
   Surface/TestPolarMap.cxx
   Surface/TestSurfaceDesign.cxx
+  Surface/TestRemeshing.cxx
   Surface/TestHatching.cxx
   Surface/TestSurfaceEditing.cxx)
 target_include_directories(tfdSurfaceTests PRIVATE Surface Core)
@@ -102,6 +103,7 @@ add_executable(tfdFilterTests
   LineSingularity/TestStrokeSegmentationFilter.cxx
   Painterly/TestPainterlyFilter.cxx
   Rendering/TestIBFVImage.cxx
+  Surface/TestRemeshingFilter.cxx
   Surface/TestSurfaceFilters.cxx
   Surface/TestHatchingFilter.cxx
   Topology/TestTopologyFilters.cxx)

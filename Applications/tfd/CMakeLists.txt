@@ -33,6 +33,7 @@ add_executable(tfd
   HatchCommand.cxx
   PaintCommand.cxx
   PictureOptions.cxx
+  RemeshCommand.cxx
   RenderCommand.cxx
   StrokeDesign.cxx
   StrokesCommand.cxx

@@ -30,6 +30,7 @@ const Command Commands[] = {
   { "curvature", tfdcli::Curvature, "the curvature tensor of a triangle surface, as a field" },
   { "hatch", tfdcli::Hatch, "a pen-and-ink sketch of a surface: hatching along its curvature" },
   { "paint", tfdcli::Paint, "a painting of an image with brush strokes along a field" },
+  { "remesh", tfdcli::Remesh, "a quad-dominant remeshing of a surface along a field's lines" },
 };
 
 void PrintHelp(std::ostream& os)

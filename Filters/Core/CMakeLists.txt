@@ -113,6 +113,7 @@ tfd_core_subject(Surface
     Surface/CurvatureTensor.cxx
     Surface/PolarMap.cxx
     Surface/SurfaceDesign.cxx
+    Surface/Remeshing.cxx
     Surface/Hatching.cxx
     Surface/SurfaceRegion.cxx Surface/SurfaceSmoothing.cxx Surface/SurfaceEditing.cxx
   HEADERS OffFile.h SurfaceField.h SurfaceMesh.h
@@ -122,6 +123,7 @@ tfd_core_subject(Surface
     CurvatureTensor.h
     PolarMap.h
     SurfaceDesign.h
+    Remeshing.h
     Hatching.h
     SurfaceRegion.h SurfaceSmoothing.h SurfaceEditing.h
   PUBLIC_LINK tfdCoreTopology tfdCoreDesign tfdCoreEditing)
