@@ -3,6 +3,7 @@
 #include "Error.h"
 #include "Parallel.h"
 #include "SurfaceDegeneratePoints.h"
+#include "detail/Vector3.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,15 +19,9 @@ namespace
 {
 using Id = SurfaceMesh::Id;
 using Vector = SurfaceMesh::Vector;
+using detail::Dot;
+using detail::Cross;
 
-double Dot(const Vector& a, const Vector& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-Vector Cross(const Vector& a, const Vector& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
 Vector Unit(const Vector& a)
 {
   const double l = std::sqrt(Dot(a, a));

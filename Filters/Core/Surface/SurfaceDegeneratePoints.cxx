@@ -3,6 +3,7 @@
 #include "Parallel.h"
 #include "TriangleRings.h"
 #include "detail/TriangleIndex.h"
+#include "detail/Vector3.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,11 +17,8 @@ namespace
 {
 using Id = SurfaceMesh::Id;
 using Vector = SurfaceMesh::Vector;
+using detail::Dot;
 
-double Dot(const Vector& a, const Vector& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
 
 // Where the linear field of triangle t vanishes, and its barycentric coordinates.
 void PlaceZero(const SurfaceTransport& transport, const SurfaceField& field, Id t, int sign,

@@ -1,6 +1,7 @@
 #include "SurfaceMesh.h"
 
 #include "Error.h"
+#include "detail/Vector3.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,19 +16,10 @@ namespace
 constexpr double Pi = 3.14159265358979323846;
 
 using Vector = SurfaceMesh::Vector;
+using detail::Sub;
+using detail::Cross;
+using detail::Dot;
 
-Vector Sub(const Vector& a, const Vector& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-Vector Cross(const Vector& a, const Vector& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-double Dot(const Vector& a, const Vector& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
 double Norm(const Vector& a)
 {
   return std::sqrt(Dot(a, a));

@@ -4,6 +4,7 @@
 #include "TriangleMesh.h"
 #include "detail/PointHash.h"
 #include "detail/TriangleIndex.h"
+#include "detail/Vector3.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,15 +17,9 @@ namespace
 {
 using Id = SurfaceMesh::Id;
 using Vector = SurfaceMesh::Vector;
+using detail::Sub;
+using detail::Dot;
 
-Vector Sub(const Vector& a, const Vector& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-double Dot(const Vector& a, const Vector& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
 double Distance(const Vector& a, const Vector& b)
 {
   const Vector d = Sub(a, b);
