@@ -20,6 +20,12 @@ set(here "${CMAKE_CURRENT_SOURCE_DIR}")
 add_test(NAME paraview.every_filter
   COMMAND "${TFD_PVPYTHON}" "${here}/every_filter.py" "${PROJECT_SOURCE_DIR}/Data" "${tfd_pv_out}/every")
 file(MAKE_DIRECTORY "${tfd_pv_out}")
+find_program(TFD_PARAVIEW_GUI paraview)
+if (TFD_PARAVIEW_GUI)
+  add_test(NAME paraview.gui_screenshot
+    COMMAND "${Python3_EXECUTABLE}" "${here}/gui_screenshot.py"
+      "${PROJECT_SOURCE_DIR}/Testing/Data/Baselines/ParaViewDesign.png" "${tfd_pv_out}/gui")
+endif ()
 
 if (EXISTS "${TFD_EXECUTABLE}")
   foreach (design IN ITEMS default five-elements)
