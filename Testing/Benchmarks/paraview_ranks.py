@@ -115,14 +115,14 @@ def main():
     pv = run([os.path.join(PV, "python3-paraview", "usr", "bin", "pvpython"), me, "--worker", "pvpython", str(m)], env)
     tfd_env = dict(os.environ, PYTHONPATH=os.path.join(args.standalone, "lib", "python3.11", "dist-packages"))
     alone = run([sys.executable, me, "--worker", "standalone", str(m)], tfd_env)
-    # ParaView's VTK (Debian's 5.11) runs vtkSMPTools sequentially; the system VTK uses TBB.
+    # ParaView's VTK (Debian's 5.11) links no TBB; the system VTK's vtkSMPTools uses it.
     one_thread = run([sys.executable, me, "--worker", "standalone", str(m)],
                      dict(tfd_env, VTK_SMP_BACKEND_IN_USE="Sequential"))
     print("\n%d x %d: pvpython %.2f s (UpdatePipeline, with ParaView's data information), the "
           "filters' Update in pvpython %.2f s, standalone (import tfd) %.2f s: ratio %.2f; %d and "
           "%d points" % (m, m, pv["seconds"], pv["raw"], alone["seconds"],
                          pv["raw"] / alone["seconds"], pv["points"], alone["points"]))
-    print("standalone on one thread (VTK_SMP_BACKEND_IN_USE=Sequential, as ParaView's VTK): "
+    print("standalone on one thread (VTK_SMP_BACKEND_IN_USE=Sequential): "
           "%.2f s: ratio %.2f" % (one_thread["seconds"], pv["raw"] / one_thread["seconds"]))
 
 
