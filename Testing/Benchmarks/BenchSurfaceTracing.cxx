@@ -105,6 +105,17 @@ const Bunny& TheBunny()
   return *in;
 }
 
+// The same counters for both tracers: points written and length traced, each also per second.
+void SetLineCounters(benchmark::State& state, double points, double length)
+{
+  state.counters["points"] = points;
+  state.counters["length"] = length;
+  state.counters["length/s"] =
+    benchmark::Counter(length * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["points/s"] =
+    benchmark::Counter(points * state.iterations(), benchmark::Counter::kIsRate);
+}
+
 void BM_TracingOurs(benchmark::State& state)
 {
   const Bunny& b = TheBunny();
@@ -132,12 +143,7 @@ void BM_TracingOurs(benchmark::State& state)
     }
     benchmark::DoNotOptimize(points);
   }
-  state.counters["points"] = static_cast<double>(points);
-  state.counters["length"] = length;
-  state.counters["length/s"] =
-    benchmark::Counter(length * state.iterations(), benchmark::Counter::kIsRate);
-  state.counters["points/s"] = benchmark::Counter(
-    static_cast<double>(points) * state.iterations(), benchmark::Counter::kIsRate);
+  SetLineCounters(state, static_cast<double>(points), length);
 }
 
 void BM_TracingVTK(benchmark::State& state)
@@ -196,12 +202,7 @@ void BM_TracingVTK(benchmark::State& state)
       length -= std::sqrt(vtkMath::Distance2BetweenPoints(a, c));
     }
   }
-  state.counters["points"] = static_cast<double>(points);
-  state.counters["length"] = length;
-  state.counters["length/s"] =
-    benchmark::Counter(length * state.iterations(), benchmark::Counter::kIsRate);
-  state.counters["points/s"] = benchmark::Counter(
-    static_cast<double>(points) * state.iterations(), benchmark::Counter::kIsRate);
+  SetLineCounters(state, static_cast<double>(points), length);
 }
 
 void BM_HatchBunny(benchmark::State& state)
