@@ -285,6 +285,32 @@ class Runner:
             self.env["PYTHONPATH"] = args.pythonpath
         self.env["TFD_EXECUTABLE"] = os.path.abspath(args.tfd)
         self.lines = []
+        self.shims = None
+        if self.env.get("DISPLAY"):
+            self.use_the_display()
+
+    def use_the_display(self):
+        """Under a display already (ctest run in xvfb-run), the docs' own `xvfb-run -a ...`
+        runs its command on that display: a second X server started per block races with the
+        other tests' for a server number, and one lost race aborts the block."""
+        self.shims = tempfile.mkdtemp(prefix="tfd-docs-shims-")
+        shim = os.path.join(self.shims, "xvfb-run")
+        with open(shim, "w") as f:
+            f.write("#!/bin/bash\n"
+                    "# xvfb-run's options, dropped: the display is there already.\n"
+                    "while [ $# -gt 0 ]; do\n"
+                    "  case \"$1\" in\n"
+                    "    -a|-w|--auto-servernum|--listen-tcp) shift ;;\n"
+                    "    -s|-n|-e|-f|-p|--server-args|--server-num|--error-file|--auth-file"
+                    "|--xauth-protocol|--wait) shift 2 ;;\n"
+                    "    --*=*) shift ;;\n"
+                    "    --) shift; break ;;\n"
+                    "    *) break ;;\n"
+                    "  esac\n"
+                    "done\n"
+                    "exec \"$@\"\n")
+        os.chmod(shim, 0o755)
+        self.env["PATH"] = self.shims + os.pathsep + self.env["PATH"]
 
     def report(self, line):
         self.lines.append(line)
@@ -337,6 +363,8 @@ class Runner:
                 shutil.rmtree(directory)
             failures += page_failures
         self.failures = failures
+        if self.shims:
+            shutil.rmtree(self.shims, ignore_errors=True)
         for failure in failures:
             print("FAIL " + failure)
         print("%d block(s) passed or marked not run, %d failure(s)" % (

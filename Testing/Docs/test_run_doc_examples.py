@@ -53,6 +53,24 @@ class Runner(unittest.TestCase):
             '''
             """)
 
+    def test_xvfb_run_uses_the_display_already_there(self):
+        display = os.environ.get("DISPLAY")
+        os.environ["DISPLAY"] = ":4711"
+        try:
+            self.assertPasses("""
+                '''console
+                $ xvfb-run -a -s "-screen 0 1280x1024x24" printenv DISPLAY
+                :4711
+                $ xvfb-run --server-args="-screen 0 64x64x24" -- echo run
+                run
+                '''
+                """)
+        finally:
+            if display is None:
+                del os.environ["DISPLAY"]
+            else:
+                os.environ["DISPLAY"] = display
+
     def test_other_output_fails(self):
         self.assertFailsWith("""
             '''console
