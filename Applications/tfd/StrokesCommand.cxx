@@ -54,7 +54,9 @@ double Bounded(const CommandLine& cl, const std::string& option, double fallback
 
 int EdgeField(const std::vector<std::string>& args)
 {
-  CommandLine cl("edge-field", "tfd edge-field IMAGE -o FIELD.vti [--vector] [--scale F] [--confidence C]",
+  CommandLine cl("edge-field",
+    "tfd edge-field IMAGE -o FIELD.vti [--vector] [--sigma S] [--scale F] [--confidence C]"
+    " [--contrast C]",
     "The image edge field of paper 1, section III (docs/strokes.md): where the image's\n"
     "structure is coherent its edge direction is held, elsewhere it is filled in harmonically.\n"
     "TIEF (default) fills the tensor t t^T of the edge direction t, VIEF (--vector) the turned\n"
