@@ -288,125 +288,152 @@ bool FillWithoutZeros(const TriangleMesh& mesh, const Region& region, double* u,
   // entries are written and read, so they need no clearing (and fresh zeroed memory for a large
   // mesh costs more than the edit).
   static thread_local std::vector<double> phase, logMagnitude;
-  static thread_local std::vector<Complex> hAt;
+  static thread_local std::vector<int> localOf;
   const Id n = mesh.NumberOfPoints();
   if (static_cast<Id>(phase.size()) < n)
   {
     phase.resize(n);
     logMagnitude.resize(n);
-    hAt.resize(n);
+    localOf.resize(n);
   }
-  std::unordered_map<Id, std::vector<Id>> neighbours;
+  // The region's points numbered 0, 1, ...: the fixed ones first, then the interior; everything
+  // below is a plain array over that numbering, with the neighbours as compressed rows (in
+  // the order the triangles list them).
+  const int fixedCount = static_cast<int>(region.fixed.size());
+  const int m = fixedCount + static_cast<int>(region.interior.size());
+  std::vector<Id> ids(region.fixed);
+  ids.insert(ids.end(), region.interior.begin(), region.interior.end());
+  for (int k = 0; k < m; ++k)
+  {
+    localOf[ids[k]] = k;
+  }
+  std::vector<int> rowStart(m + 1, 0), column(6 * region.triangles.size());
   for (Id t : region.triangles)
   {
     const auto c = mesh.Triangle(t);
     for (int k = 0; k < 3; ++k)
     {
-      neighbours[c[k]].push_back(c[(k + 1) % 3]);
-      neighbours[c[(k + 1) % 3]].push_back(c[k]);
+      ++rowStart[localOf[c[k]] + 1];
+      ++rowStart[localOf[c[(k + 1) % 3]] + 1];
     }
   }
-  for (const auto& entry : neighbours)
+  for (int k = 0; k < m; ++k)
   {
-    const auto x = mesh.Point(entry.first);
+    rowStart[k + 1] += rowStart[k];
+  }
+  {
+    std::vector<int> fill(rowStart.begin(), rowStart.end() - 1);
+    for (Id t : region.triangles)
+    {
+      const auto c = mesh.Triangle(t);
+      for (int k = 0; k < 3; ++k)
+      {
+        const int a = localOf[c[k]], b = localOf[c[(k + 1) % 3]];
+        column[fill[a]++] = b;
+        column[fill[b]++] = a;
+      }
+    }
+  }
+  // h, g = w / h (its angle and magnitude) and whether a point is in the strip.
+  std::vector<Complex> hAt(m);
+  std::vector<double> angle(m), magnitude(m);
+  std::vector<char> inStrip(m);
+  for (int k = 0; k < m; ++k)
+  {
+    const auto x = mesh.Point(ids[k]);
     Complex value = ZeroOfIndex(Complex(x[0] - qx, x[1] - qy), order);
     for (const Hole& hole : blend.holes)
     {
       value *= ZeroOfIndex(Complex(x[0] - hole.x, x[1] - hole.y), hole.sign);
     }
-    hAt[entry.first] = value;
+    hAt[k] = value;
+    const Complex g = Complex(u[ids[k]], v[ids[k]]) / value;
+    angle[k] = std::arg(g);
+    magnitude[k] = std::abs(g);
+    inStrip[k] = DistanceToSegment(x[0], x[1], blend.ax, blend.ay, blend.bx, blend.by) < strip;
   }
-  auto g = [&](Id p) { return Complex(u[p], v[p]) / hAt[p]; };
-  auto inStrip = [&](Id p) {
-    const auto x = mesh.Point(p);
-    return DistanceToSegment(x[0], x[1], blend.ax, blend.ay, blend.bx, blend.by) < strip;
-  };
   // arg g unwrapped: first around the strip, from one fixed point; then, if some fixed points
   // are cut off from it (the strip reaches the domain's edge), through the strip as well.
-  std::unordered_map<Id, double> unwrapped;
-  std::vector<Id> front;
-  for (Id p : region.fixed)
+  std::vector<double> unwrapped(m);
+  std::vector<char> known(m, 0);
+  int knownCount = 0;
+  std::vector<int> front, next;
+  for (int k = 0; k < fixedCount; ++k)
   {
-    if (!inStrip(p))
+    if (!inStrip[k])
     {
-      unwrapped.emplace(p, std::arg(g(p)));
-      front.push_back(p);
+      unwrapped[k] = angle[k];
+      known[k] = 1;
+      ++knownCount;
+      front.push_back(k);
       break;
     }
   }
-  for (int pass = 0; pass < 2 && unwrapped.size() < neighbours.size(); ++pass)
+  for (int pass = 0; pass < 2 && knownCount < m; ++pass)
   {
     if (pass == 1)
     {
       front.clear();
-      for (const auto& entry : unwrapped)
+      for (int k = 0; k < m; ++k)
       {
-        front.push_back(entry.first);
+        if (known[k])
+        {
+          front.push_back(k);
+        }
       }
     }
     while (!front.empty())
     {
-      std::vector<Id> next;
-      for (Id p : front)
+      next.clear();
+      for (int p : front)
       {
-        const double at = unwrapped[p], angle = std::arg(g(p));
-        for (Id q : neighbours[p])
+        for (int e = rowStart[p]; e < rowStart[p + 1]; ++e)
         {
-          if (unwrapped.count(q) || (pass == 0 && inStrip(q)))
+          const int q = column[e];
+          if (known[q] || (pass == 0 && inStrip[q]))
           {
             continue;
           }
-          unwrapped.emplace(q, at + std::remainder(std::arg(g(q)) - angle, 2.0 * Pi));
+          unwrapped[q] = unwrapped[p] + std::remainder(angle[q] - angle[p], 2.0 * Pi);
+          known[q] = 1;
+          ++knownCount;
           next.push_back(q);
         }
       }
       front.swap(next);
     }
-    bool allFixed = true;
-    for (Id p : region.fixed)
-    {
-      allFixed = allFixed && unwrapped.count(p);
-    }
-    if (allFixed)
+    if (std::all_of(known.begin(), known.begin() + fixedCount, [](char k) { return k != 0; }))
     {
       break;
     }
   }
-  for (const auto& [p, at] : unwrapped)
+  for (int p = 0; p < m; ++p)
   {
-    if (inStrip(p))
+    if (!known[p] || inStrip[p])
     {
       continue;
     }
-    const double angle = std::arg(g(p));
-    for (Id q : neighbours[p])
+    for (int e = rowStart[p]; e < rowStart[p + 1]; ++e)
     {
-      const auto other = unwrapped.find(q);
-      if (other != unwrapped.end() && !inStrip(q) &&
-        std::abs(other->second - at - std::remainder(std::arg(g(q)) - angle, 2.0 * Pi)) > 1.0)
+      const int q = column[e];
+      if (known[q] && !inStrip[q] &&
+        std::abs(unwrapped[q] - unwrapped[p] - std::remainder(angle[q] - angle[p], 2.0 * Pi)) >
+          1.0)
       {
         return false; // winds around zero: the zeros inside do not sum to what h has there
       }
     }
   }
-  for (Id p : region.fixed)
+  for (int k = 0; k < m; ++k)
   {
-    const auto at = unwrapped.find(p);
-    const double magnitude = std::abs(g(p));
-    if (at == unwrapped.end() || !(magnitude > 0.0) || !std::isfinite(magnitude))
+    const bool usable = magnitude[k] > 0.0 && std::isfinite(magnitude[k]);
+    if (k < fixedCount && (!known[k] || !usable))
     {
       return false;
     }
-    phase[p] = at->second;
-    logMagnitude[p] = std::log(magnitude);
-  }
-  for (Id p : region.interior)
-  {
-    // A start for the solver: the old field's own values where they are defined.
-    const auto at = unwrapped.find(p);
-    const double magnitude = std::abs(g(p));
-    phase[p] = at != unwrapped.end() ? at->second : 0.0;
-    logMagnitude[p] = magnitude > 0.0 && std::isfinite(magnitude) ? std::log(magnitude) : 0.0;
+    // Inside, a start for the solver: the old field's own values where they are defined.
+    phase[ids[k]] = known[k] ? unwrapped[k] : 0.0;
+    logMagnitude[ids[k]] = usable ? std::log(magnitude[k]) : 0.0;
   }
   SmoothingOptions options;
   options.weights = weights;
@@ -423,56 +450,59 @@ bool FillWithoutZeros(const TriangleMesh& mesh, const Region& region, double* u,
   // unwrapped alike; several fixed stretches of one part (the region cut by the domain's edge)
   // may then be whole turns apart, which the blend turns through smoothly. Not through the core,
   // where the ratio has the edited zeros' poles.
-  std::unordered_map<Id, Complex> logRatio;
-  std::unordered_map<Id, double> weight;
-  for (Id p : region.interior)
+  std::vector<double> weight(m, 1.0), ratioAngle(m, 0.0), ratioPhase(m);
+  std::vector<Complex> ratio(m, Complex(1.0, 0.0)), logRatio(m);
+  std::vector<char> blended(m, 0), reached(m, 0);
+  for (int k = fixedCount; k < m; ++k)
   {
-    const double s = blend.Weight(mesh, p);
-    if (s < 1.0)
+    weight[k] = blend.Weight(mesh, ids[k]);
+    if (weight[k] < 1.0)
     {
-      weight.emplace(p, s);
+      const Id p = ids[k];
+      blended[k] = 1;
+      ratio[k] = std::polar(std::exp(logMagnitude[p]), phase[p]) * hAt[k] / Complex(u[p], v[p]);
+      ratioAngle[k] = std::arg(ratio[k]);
     }
   }
-  auto ratioAt = [&](Id p) {
-    return std::polar(std::exp(logMagnitude[p]), phase[p]) * hAt[p] / Complex(u[p], v[p]);
+  auto usableRatio = [&](int k) {
+    const double r = std::abs(ratio[k]);
+    return r > 0.0 && std::isfinite(r);
   };
-  std::unordered_map<Id, double> ratioPhase;
-  auto unwrapFrom = [&](Id seed, double seedPhase) {
-    ratioPhase.emplace(seed, seedPhase);
+  auto unwrapFrom = [&](int seed, double seedPhase) {
+    ratioPhase[seed] = seedPhase;
+    reached[seed] = 1;
     front.assign(1, seed);
     while (!front.empty())
     {
-      std::vector<Id> next;
-      for (Id p : front)
+      next.clear();
+      for (int p : front)
       {
-        const double at = ratioPhase[p];
-        const double angle = weight.count(p) ? std::arg(ratioAt(p)) : 0.0;
-        for (Id q : neighbours[p])
+        for (int e = rowStart[p]; e < rowStart[p + 1]; ++e)
         {
-          const bool blended = weight.count(q) > 0;
-          if (!blended && !std::binary_search(region.fixed.begin(), region.fixed.end(), q))
+          const int q = column[e];
+          if (!blended[q] && q >= fixedCount)
           {
             continue; // the core
           }
-          const Complex ratio = blended ? ratioAt(q) : Complex(1.0, 0.0);
-          if (!(std::abs(ratio) > 0.0) || !std::isfinite(std::abs(ratio)))
+          if (!usableRatio(q))
           {
             return false; // the old field vanishes where it is blended
           }
-          const double unwrappedPhase = at + std::remainder(std::arg(ratio) - angle, 2.0 * Pi);
-          const auto known = ratioPhase.find(q);
-          if (known != ratioPhase.end())
+          const double unwrappedPhase =
+            ratioPhase[p] + std::remainder(ratioAngle[q] - ratioAngle[p], 2.0 * Pi);
+          if (reached[q])
           {
-            if (std::abs(known->second - unwrappedPhase) > 1.0)
+            if (std::abs(ratioPhase[q] - unwrappedPhase) > 1.0)
             {
               return false; // the ratio winds around a loop of blended points
             }
             continue;
           }
-          ratioPhase.emplace(q, unwrappedPhase);
-          if (blended)
+          ratioPhase[q] = unwrappedPhase;
+          reached[q] = 1;
+          if (blended[q])
           {
-            logRatio.emplace(q, Complex(std::log(std::abs(ratio)), unwrappedPhase));
+            logRatio[q] = Complex(std::log(std::abs(ratio[q])), unwrappedPhase);
           }
           next.push_back(q);
         }
@@ -481,41 +511,40 @@ bool FillWithoutZeros(const TriangleMesh& mesh, const Region& region, double* u,
     }
     return true;
   };
-  for (Id p : region.fixed)
+  for (int k = 0; k < fixedCount; ++k)
   {
-    if (!ratioPhase.count(p) && !unwrapFrom(p, 0.0))
+    if (!reached[k] && !unwrapFrom(k, 0.0))
     {
       return false;
     }
   }
-  for (const auto& [p, s] : weight)
+  for (int k = fixedCount; k < m; ++k)
   {
-    if (!ratioPhase.count(p))
+    if (blended[k] && !reached[k])
     {
-      const Complex ratio = ratioAt(p);
-      if (!(std::abs(ratio) > 0.0) || !std::isfinite(std::abs(ratio)))
+      if (!usableRatio(k))
       {
         return false;
       }
-      logRatio.emplace(p, std::log(ratio));
-      if (!unwrapFrom(p, std::arg(ratio)))
+      logRatio[k] = std::log(ratio[k]);
+      if (!unwrapFrom(k, ratioAngle[k]))
       {
         return false;
       }
     }
   }
-  for (Id p : region.interior)
+  for (int k = fixedCount; k < m; ++k)
   {
-    const auto s = weight.find(p);
-    if (s == weight.end())
+    const Id p = ids[k];
+    if (!blended[k])
     {
-      const Complex w = std::polar(std::exp(logMagnitude[p]), phase[p]) * hAt[p];
+      const Complex w = std::polar(std::exp(logMagnitude[p]), phase[p]) * hAt[k];
       u[p] = w.real();
       v[p] = w.imag();
     }
-    else if (s->second > 0.0)
+    else if (weight[k] > 0.0)
     {
-      const Complex w = Complex(u[p], v[p]) * std::exp(s->second * logRatio[p]);
+      const Complex w = Complex(u[p], v[p]) * std::exp(weight[k] * logRatio[k]);
       u[p] = w.real();
       v[p] = w.imag();
     }
@@ -638,17 +667,23 @@ double BoundaryRoughness(const TriangleMesh& mesh, const double* u, const double
   const double h = mesh.TypicalEdgeLength();
   // The points looked at, numbered 0, 1, ... here, with their neighbours, whether they are
   // inside, and the direction of the field there (as the angle of w).
-  std::unordered_map<Id, int> local;
+  // (The numbers over the mesh's points, kept per thread: -1 for a point not numbered, and put
+  // back to -1 before returning.)
+  static thread_local std::vector<int> local;
+  if (local.size() < static_cast<std::size_t>(mesh.NumberOfPoints()))
+  {
+    local.assign(mesh.NumberOfPoints(), -1);
+  }
   std::vector<Id> ids;
   std::vector<std::vector<int>> around;
   auto number = [&](Id p) {
-    const auto entry = local.emplace(p, static_cast<int>(ids.size()));
-    if (entry.second)
+    if (local[p] < 0)
     {
+      local[p] = static_cast<int>(ids.size());
       ids.push_back(p);
       around.emplace_back();
     }
-    return entry.first->second;
+    return local[p];
   };
   for (Id t : triangles)
   {
@@ -661,6 +696,10 @@ double BoundaryRoughness(const TriangleMesh& mesh, const double* u, const double
     }
   }
   const std::size_t n = ids.size();
+  for (Id p : ids)
+  {
+    local[p] = -1;
+  }
   std::vector<char> in(n);
   std::vector<double> angle(n), x(n), y(n);
   for (std::size_t k = 0; k < n; ++k)
