@@ -5,8 +5,6 @@
 #include <complex>
 #include <limits>
 #include <sstream>
-#include <unordered_map>
-#include <unordered_set>
 
 namespace tfd
 {
@@ -47,6 +45,7 @@ public:
     this->Marks = marks.data();
     this->Stamp = stamp;
   }
+  bool Contains(Id t) const { return this->Marks[t] == this->Stamp; }
   /// Marks t; false if it was marked already.
   bool Insert(Id t)
   {
@@ -153,35 +152,49 @@ struct Region
 
 bool MakeRegion(const TriangleMesh& mesh, std::vector<Id> triangles, Region& region)
 {
-  std::unordered_set<Id> all, fixed;
+  TriangleMarks inRegion(mesh);
+  for (Id t : triangles)
+  {
+    inRegion.Insert(t);
+  }
+  // Each point's role, kept per thread over the mesh's points and put back to 0 before
+  // returning: 0 not seen, 1 in the region, 2 fixed.
+  static thread_local std::vector<char> role;
+  if (role.size() < static_cast<std::size_t>(mesh.NumberOfPoints()))
+  {
+    role.assign(mesh.NumberOfPoints(), 0);
+  }
+  std::vector<Id> all;
+  auto see = [&](Id p, char as) {
+    if (role[p] == 0)
+    {
+      all.push_back(p);
+    }
+    role[p] = std::max(role[p], as);
+  };
   for (Id t : triangles)
   {
     const auto p = mesh.Triangle(t);
     for (int k = 0; k < 3; ++k)
     {
-      all.insert(p[k]);
       const Id n = mesh.Neighbor(t, k);
-      if (n >= 0 && !std::binary_search(triangles.begin(), triangles.end(), n))
-      {
-        fixed.insert(p[k]);
-        fixed.insert(p[(k + 1) % 3]);
-      }
+      const char as = n >= 0 && !inRegion.Contains(n) ? 2 : 1;
+      see(p[k], as);
+      see(p[(k + 1) % 3], as);
     }
   }
-  if (fixed.empty())
-  {
-    return false; // nothing holds it: it covers a whole connected part of the field
-  }
-  region.fixed.assign(fixed.begin(), fixed.end());
-  std::sort(region.fixed.begin(), region.fixed.end());
+  region.fixed.clear();
   region.interior.clear();
   for (Id p : all)
   {
-    if (!fixed.count(p))
-    {
-      region.interior.push_back(p);
-    }
+    (role[p] == 2 ? region.fixed : region.interior).push_back(p);
+    role[p] = 0;
   }
+  if (region.fixed.empty())
+  {
+    return false; // nothing holds it: it covers a whole connected part of the field
+  }
+  std::sort(region.fixed.begin(), region.fixed.end());
   std::sort(region.interior.begin(), region.interior.end());
   region.triangles = std::move(triangles);
   return !region.interior.empty();
@@ -994,13 +1007,15 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
           FindFirstOrderZeros(mesh, u, v, t, t + 1, zeros, zeroTriangles);
         }
         // The edge as drawn now: the new field inside against the untouched one around.
-        std::unordered_set<Id> changed;
+        std::vector<char> changed(mesh.NumberOfPoints(), 0);
+        std::size_t changedCount = 0;
         for (std::size_t k = 0; k < region.interior.size(); ++k)
         {
           const Id p = region.interior[k];
           if (u[p] != oldU[k] || v[p] != oldV[k])
           {
-            changed.insert(p);
+            changed[p] = 1;
+            ++changedCount;
           }
         }
         // The kept zeros in the region are still there: each the same sign, within a cell or so.
@@ -1025,7 +1040,7 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
         }
         const double roughness = kept && zeroTriangles.empty() && accept(zeros)
           ? BoundaryRoughness(mesh, u, v, Within(nearby, 0.0, R + 5.0 * h),
-              [&](Id p) { return changed.count(p) > 0; })
+              [&](Id p) { return changed[p] != 0; })
           : std::numeric_limits<double>::infinity();
         if (std::isfinite(roughness) && roughness < roughest.roughness)
         {
@@ -1040,7 +1055,7 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
             roughest.v.push_back(v[p]);
           }
           roughest.result.regionTriangles = region.triangles.size();
-          roughest.result.regionPoints = changed.size();
+          roughest.result.regionPoints = changedCount;
           roughest.result.radius = r;
           roughest.result.outerRadius = R;
           roughest.result.roughness = roughness;
@@ -1049,7 +1064,7 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
         if (roughness <= smoothEnough)
         {
           result.regionTriangles = region.triangles.size();
-          result.regionPoints = changed.size();
+          result.regionPoints = changedCount;
           result.radius = r;
           result.outerRadius = R;
           result.roughness = roughness;
