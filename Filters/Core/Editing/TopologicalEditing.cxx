@@ -838,7 +838,9 @@ const DegeneratePoint* NearestOther(const std::vector<DegeneratePoint>& all,
 // stay bit for bit. When no such region meets the field smoothly (the others hem it in), the
 // region grows past them: the fill has each of their zeros, in place, and fades back to the old
 // field within 8 edge lengths of each (less near the segment; a point too near for 3 is refused),
-// so that they stay, within a fraction of a cell, and the region has no edge there.
+// so that they stay, within a fraction of a cell, and the region has no edge there. That second
+// pass runs only where another point lies within reach of the tries: elsewhere it would repeat
+// the first pass's tries one for one.
 template <typename Accept>
 TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id start, double ax,
   double ay, double bx, double by, Id mustReach, int order, double qx, double qy,
@@ -876,9 +878,17 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
   std::vector<Hole> holes;
   std::vector<const DegeneratePoint*> owners;
   const bool roomBetween = std::max(others - clearance, options.minimumRadius) - leastBand >= hold;
+  // The farthest from the segment any try looks (the triangles it gathers at the widest core):
+  // with no other point within it, growing past them would repeat the first pass's tries.
+  const double widest = std::max({ 3.0 * largest, largest + band, options.minimumRadius });
+  const bool othersInReach = others <= widest + 8.0 * h + holeBand + clearance;
   for (int pass = roomBetween ? 0 : 1; pass < 2; ++pass)
   {
     const bool pastOthers = pass == 1;
+    if (pastOthers && !othersInReach)
+    {
+      break;
+    }
     double previous = 0.0, previousR = 0.0;
     for (double tried = first; tried > 0.0 && std::isfinite(tried) && tried <= largest;
          tried *= 1.5)
