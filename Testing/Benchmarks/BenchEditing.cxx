@@ -2,15 +2,14 @@
 // names, Eigen's direct sparse solver (SimplicialLDLT) on the whole domain, on the same 512^2
 // field in the same run. Run with run.sh.
 //
-// - Cancellation: a wedge and a trisector 44 cells apart in a constant field (where they are
-//   placed: the elements' decay keeps each to itself), with the default options, which makes
-//   the region about 10k vertices: a smooth edit's core reaches at least half the pair's distance
-//   and its fade band about as far again. And the first design (pair:far): a pair designed 105
-//   cells apart that the sum of the elements puts 180 cells apart, so that its core is as wide as
-//   the bound allows (40 edge lengths) and the region 48k vertices. Ours: tfd::CancelPair
-//   (region, phase and log-magnitude harmonic fills, blend, check), the field restored between
-//   iterations outside the timing. Baseline: the harmonic fill of both deviator components over
-//   the whole domain, the boundary fixed.
+// - Cancellation, with the default options: a smooth edit's core reaches at least half the
+//   pair's distance (at most 40 edge lengths) and its fade band about as far again, so the
+//   pair's distance sets the region. pair:56: a wedge and a trisector 56 cells apart (decay 30),
+//   a region of about 11k vertices, the size. pair:180: the first design, a pair placed
+//   105 cells apart that the sum of the elements puts 180 cells apart: the widest core and a
+//   region of 48k vertices. Ours: tfd::CancelPair (region, phase and log-magnitude harmonic
+//   fills, blend, check), the field restored between iterations outside the timing. Baseline:
+//   the harmonic fill of both deviator components over the whole domain, the boundary fixed.
 // - Cancellation on a surface: a wedge and a trisector designed 0.4 apart (about 22 edge lengths)
 //   on the equator of a unit icosphere of 40962 vertices (level 6), over the projected constant
 //   tensor 0.3 z z^T (a node at each pole). Ours: tfd::CancelSurfacePair (the geodesic polar
@@ -190,22 +189,22 @@ void TimeCancellation(
   state.counters["changed_vertices"] = static_cast<double>(result.regionPoints);
 }
 
-// The pair 44 cells apart in a constant field (see the top).
+// The pair 56 cells apart (see the top).
 const Field& NearPairInput()
 {
-  static const Field f = MakeField(100.0, { -22.0 * 2.0 / 511.0, 0.0 },
-    { 22.0 * 2.0 / 511.0, 0.0 }, { 0.0, 0.0 }, 0.03, 0.0);
+  static const Field f = MakeField(30.0, { -0.09, 0.02 }, { 0.09, -0.02 }, { 0.0, 0.7 }, 1.0, {});
   return f;
+}
+
+// range(0): 1 for the near pair, 0 for the first design's.
+const Field& CancellationInput(const benchmark::State& state)
+{
+  return state.range(0) ? NearPairInput() : Input();
 }
 
 void BM_CancelOurs(benchmark::State& state)
 {
-  TimeCancellation(state, NearPairInput(), {});
-}
-
-void BM_CancelOursFar(benchmark::State& state)
-{
-  TimeCancellation(state, Input(), {});
+  TimeCancellation(state, CancellationInput(state), {});
 }
 
 struct SurfaceInput
@@ -301,7 +300,7 @@ void BM_CancelSurface(benchmark::State& state)
 
 void BM_CancelBaseline(benchmark::State& state)
 {
-  const Field& in = state.range(0) ? NearPairInput() : Input();
+  const Field& in = CancellationInput(state);
   std::vector<double> u = in.u, v = in.v;
   for (auto _ : state)
   {
@@ -401,10 +400,10 @@ void BM_SmoothBaseline(benchmark::State& state)
 
 } // namespace
 
-BENCHMARK(BM_CancelOurs)->Name("PairCancellation/ours/grid:512/pair:44")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_CancelBaseline)->Name("PairCancellation/eigen_whole_domain/grid:512/pair:44")->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_CancelOursFar)->Name("PairCancellation/ours/grid:512/pair:far")->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_CancelBaseline)->Name("PairCancellation/eigen_whole_domain/grid:512/pair:far")->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CancelOurs)->Name("PairCancellation/ours/grid:512/pair:56")->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CancelBaseline)->Name("PairCancellation/eigen_whole_domain/grid:512/pair:56")->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CancelOurs)->Name("PairCancellation/ours/grid:512/pair:180")->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CancelBaseline)->Name("PairCancellation/eigen_whole_domain/grid:512/pair:180")->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CancelSurface)->Name("SurfaceCancellation/ours/least_radius")->Arg(50)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CancelPlanarPeer)->Name("SurfaceCancellation/planar/least_radius")->Arg(50)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SmoothOurs)->Name("RegionSmoothing/ours/grid:512")->Unit(benchmark::kMillisecond)->UseRealTime();
