@@ -1,7 +1,7 @@
 // Anisotropic remeshing (paper 1, section VII, Fig. 15): a torus along its lines of curvature is
 // quads, on the surface, and manifold; a constant field on a flat sheet is a grid of quads with
 // its boundary band left open; cancelling a wedge-trisector pair leaves fewer irregular faces
-// around it; bad options are refused.
+// around it, on a flat sheet and on CGAL's bunny; bad options are refused.
 #include "Remeshing.h"
 
 #include "BasisField.h"
@@ -9,6 +9,9 @@
 #include "DegeneratePoints.h"
 #include "Error.h"
 #include "Meshes.h"
+#include "PolarMap.h"
+#include "SurfaceDesign.h"
+#include "SurfaceEditing.h"
 #include "SurfaceFields.h"
 #include "TopologicalEditing.h"
 #include "TriangleMesh.h"
@@ -295,6 +298,109 @@ TEST(Remeshing, CancellingAPairLeavesFewerIrregularFacesAroundIt)
   EXPECT_LT(irregularAfter, irregularBefore);
   ExpectManifold(before);
   ExpectManifold(after);
+}
+
+// Fig. 15 on a curved surface: CGAL's bunny (bunny00), a wedge-trisector pair designed on its
+// hip in a weak regular field, cancelled by the surface pair cancellation; remeshed before and
+// after with the same spacing, the disc around the pair has fewer irregular faces. (The
+// curvature tensors of CGAL's animals have no such pair to cancel: their umbilics come in
+// clusters, so the cancellation refuses nearly every pair for another point too near, and the
+// one it did, on the camel, changed 47 vertices and no face count; docs/remeshing.md.)
+TEST(Remeshing, CancellingADesignedPairOnTheBunnyLeavesFewerIrregularFacesAroundIt)
+{
+#ifdef TFD_SANITIZED
+  GTEST_SKIP() << "a design, a cancellation and two remeshings of 37k vertices: release only";
+#endif
+  const tfd::TriangleSoup soup = tfdtest::CgalMesh("bunny00");
+  if (soup.triangles.empty())
+  {
+    GTEST_SKIP() << "CGAL's data set was not found at configure time";
+  }
+  const SurfaceMesh mesh = tfdtest::Build(soup);
+  const tfd::SurfaceTransport transport(mesh);
+  const tfd::PolarMapper mapper(mesh);
+  // As docs/remeshing.md's bunny-pair.json: decay 100, a regular element along x everywhere
+  // (decay 0, magnitude 0.02), a wedge and a trisector 0.16 apart on the hip.
+  tfd::SurfaceDesign design(mesh, 100.0);
+  std::vector<tfd::SurfaceElement> elements(3);
+  elements[0].pattern.type = tfd::ElementType::Regular;
+  elements[0].pattern.decay = 0.0;
+  elements[0].pattern.magnitude = 0.02;
+  elements[0].center = { 0.05, -0.05, 0.29 };
+  elements[0].direction = Vector{ 1.0, 0.0, 0.0 };
+  elements[1].pattern.type = tfd::ElementType::Wedge;
+  elements[1].center = { -0.03, -0.05, 0.29 };
+  elements[2].pattern.type = tfd::ElementType::Trisector;
+  elements[2].center = { 0.13, -0.05, 0.29 };
+  design.SetElements(elements);
+  tfd::SurfaceField field = design.Field();
+  const auto before = tfd::FindSurfaceDegeneratePoints(transport, field);
+  auto distance = [](const tfd::SurfaceDegeneratePoint& p, const Vector& q) {
+    return tfd::detail::Distance({ p.x, p.y, p.z }, q);
+  };
+  // The designed wedge, and the trisector nearest it: the pair (the weak field puts it on the
+  // wedge's other side).
+  int a = -1, b = -1;
+  for (int k = 0; k < static_cast<int>(before.size()); ++k)
+  {
+    if (before[k].type == tfd::DegenerateType::Wedge &&
+      (a < 0 || distance(before[k], elements[1].center) < distance(before[a], elements[1].center)))
+    {
+      a = k;
+    }
+  }
+  ASSERT_GE(a, 0);
+  const Vector wedge = { before[a].x, before[a].y, before[a].z };
+  ASSERT_LT(distance(before[a], elements[1].center), 0.03);
+  for (int k = 0; k < static_cast<int>(before.size()); ++k)
+  {
+    if (before[k].type == tfd::DegenerateType::Trisector &&
+      (b < 0 || distance(before[k], wedge) < distance(before[b], wedge)))
+    {
+      b = k;
+    }
+  }
+  ASSERT_GE(b, 0);
+  // The region: the disc of radius 0.12 around the pair's midpoint, both in it.
+  const std::vector<Vector> region = { { 0.5 * (before[a].x + before[b].x),
+    0.5 * (before[a].y + before[b].y), 0.5 * (before[a].z + before[b].z) } };
+  const double radius = 0.12, spacing = 0.02;
+  ASSERT_LT(distance(before[a], region[0]), radius);
+  ASSERT_LT(distance(before[b], region[0]), radius);
+  auto inRegion = [&](const std::vector<tfd::SurfaceDegeneratePoint>& points) {
+    std::size_t n = 0;
+    for (const auto& p : points)
+    {
+      n += distance(p, region[0]) < radius ? 1 : 0;
+    }
+    return n;
+  };
+
+  const PolygonMesh remeshedBefore = Remesh(mesh, field, spacing);
+  const tfd::SurfaceEditResult edit =
+    tfd::CancelSurfacePair(transport, mapper, field, before[a], before[b], before);
+  ASSERT_EQ(edit.why, "");
+  std::vector<tfd::SurfaceDegeneratePoint> after;
+  const PolygonMesh remeshedAfter = Remesh(mesh, field, spacing, nullptr, &after);
+  // Exactly the pair is gone, and the indices still sum to the Euler characteristic.
+  EXPECT_EQ(after.size() + 2, before.size());
+  EXPECT_EQ(inRegion(after) + 2, inRegion(before));
+  double sum = 0.0;
+  for (const auto& p : after)
+  {
+    sum += p.index;
+  }
+  EXPECT_EQ(sum, mesh.EulerCharacteristic());
+  EXPECT_EQ(mesh.EulerCharacteristic(), 2);
+
+  const std::size_t irregularBefore = tfd::IrregularFacesNear(remeshedBefore, region, radius);
+  const std::size_t irregularAfter = tfd::IrregularFacesNear(remeshedAfter, region, radius);
+  RecordProperty("irregularBefore", static_cast<int>(irregularBefore));
+  RecordProperty("irregularAfter", static_cast<int>(irregularAfter));
+  EXPECT_GT(irregularBefore, 0u);
+  EXPECT_LT(irregularAfter, irregularBefore);
+  ExpectManifold(remeshedBefore);
+  ExpectManifold(remeshedAfter);
 }
 
 TEST(Remeshing, RefusesBadSpacingAndOptions)
