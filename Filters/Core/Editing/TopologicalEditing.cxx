@@ -724,8 +724,11 @@ double BoundaryRoughness(const TriangleMesh& mesh, const double* u, const double
     y[k] = point[1];
   }
   // The angle between the major eigenvectors at two points, in [0, pi/2].
+  // (Both angles are in [-pi, pi], so one turn brings their difference into [-pi, pi]: cheaper
+  // than std::remainder, which this is the most called part of an edit.)
   auto change = [&](int a, int b) {
-    return 0.5 * std::abs(std::remainder(angle[a] - angle[b], 2.0 * Pi));
+    const double d = std::abs(angle[a] - angle[b]);
+    return 0.5 * (d > Pi ? 2.0 * Pi - d : d);
   };
   auto distance2 = [&](int a, int b) {
     return (x[a] - x[b]) * (x[a] - x[b]) + (y[a] - y[b]) * (y[a] - y[b]);
