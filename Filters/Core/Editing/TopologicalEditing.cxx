@@ -140,6 +140,58 @@ std::vector<Id> Within(const std::vector<Near>& capsule, double from, double to)
   return found;
 }
 
+// The neighbours of points numbered 0 .. n - 1 (number(p) gives p's) along the edges of the
+// given triangles, as compressed rows: each edge both ways, in the order the triangles list
+// them (an edge of two triangles twice).
+struct Neighbours
+{
+  std::vector<int> start, column;
+  struct Row
+  {
+    const int *first, *last;
+    const int* begin() const { return first; }
+    const int* end() const { return last; }
+  };
+  Row operator()(int a) const
+  {
+    return { column.data() + start[a], column.data() + start[a + 1] };
+  }
+};
+
+template <typename Number>
+Neighbours NeighboursAlong(
+  const TriangleMesh& mesh, const std::vector<Id>& triangles, int n, Number number)
+{
+  Neighbours around;
+  around.start.assign(n + 1, 0);
+  around.column.resize(6 * triangles.size());
+  for (Id t : triangles)
+  {
+    const auto c = mesh.Triangle(t);
+    for (int k = 0; k < 3; ++k)
+    {
+      ++around.start[number(c[k]) + 1];
+      ++around.start[number(c[(k + 1) % 3]) + 1];
+    }
+  }
+  for (int k = 0; k < n; ++k)
+  {
+    around.start[k + 1] += around.start[k];
+  }
+  std::vector<int> next(around.start.begin(), around.start.end() - 1);
+  for (Id t : triangles)
+  {
+    const auto c = mesh.Triangle(t);
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = number(c[k]), b = number(c[(k + 1) % 3]);
+      around.column[next[a]++] = b;
+      around.column[next[b]++] = a;
+    }
+  }
+  return around;
+}
+
 // The region the edit changes: its triangles; the points that hold it (those on an edge shared
 // with a triangle outside, along its outer edge and around its holes: the field is fixed
 // there); and the points it changes: the rest, the inside and the stretches along the domain's
@@ -310,8 +362,7 @@ bool FillWithoutZeros(const TriangleMesh& mesh, const Region& region, double* u,
     localOf.resize(n);
   }
   // The region's points numbered 0, 1, ...: the fixed ones first, then the interior; everything
-  // below is a plain array over that numbering, with the neighbours as compressed rows (in
-  // the order the triangles list them).
+  // below is a plain array over that numbering.
   const int fixedCount = static_cast<int>(region.fixed.size());
   const int m = fixedCount + static_cast<int>(region.interior.size());
   std::vector<Id> ids(region.fixed);
@@ -320,33 +371,8 @@ bool FillWithoutZeros(const TriangleMesh& mesh, const Region& region, double* u,
   {
     localOf[ids[k]] = k;
   }
-  std::vector<int> rowStart(m + 1, 0), column(6 * region.triangles.size());
-  for (Id t : region.triangles)
-  {
-    const auto c = mesh.Triangle(t);
-    for (int k = 0; k < 3; ++k)
-    {
-      ++rowStart[localOf[c[k]] + 1];
-      ++rowStart[localOf[c[(k + 1) % 3]] + 1];
-    }
-  }
-  for (int k = 0; k < m; ++k)
-  {
-    rowStart[k + 1] += rowStart[k];
-  }
-  {
-    std::vector<int> fill(rowStart.begin(), rowStart.end() - 1);
-    for (Id t : region.triangles)
-    {
-      const auto c = mesh.Triangle(t);
-      for (int k = 0; k < 3; ++k)
-      {
-        const int a = localOf[c[k]], b = localOf[c[(k + 1) % 3]];
-        column[fill[a]++] = b;
-        column[fill[b]++] = a;
-      }
-    }
-  }
+  const Neighbours around =
+    NeighboursAlong(mesh, region.triangles, m, [&](Id p) { return localOf[p]; });
   // h, g = w / h (its angle and magnitude) and whether a point is in the strip.
   std::vector<Complex> hAt(m);
   std::vector<double> angle(m), magnitude(m);
@@ -400,9 +426,8 @@ bool FillWithoutZeros(const TriangleMesh& mesh, const Region& region, double* u,
       next.clear();
       for (int p : front)
       {
-        for (int e = rowStart[p]; e < rowStart[p + 1]; ++e)
+        for (int q : around(p))
         {
-          const int q = column[e];
           if (known[q] || (pass == 0 && inStrip[q]))
           {
             continue;
@@ -426,9 +451,8 @@ bool FillWithoutZeros(const TriangleMesh& mesh, const Region& region, double* u,
     {
       continue;
     }
-    for (int e = rowStart[p]; e < rowStart[p + 1]; ++e)
+    for (int q : around(p))
     {
-      const int q = column[e];
       if (known[q] && !inStrip[q] &&
         std::abs(unwrapped[q] - unwrapped[p] - std::remainder(angle[q] - angle[p], 2.0 * Pi)) >
           1.0)
@@ -490,9 +514,8 @@ bool FillWithoutZeros(const TriangleMesh& mesh, const Region& region, double* u,
       next.clear();
       for (int p : front)
       {
-        for (int e = rowStart[p]; e < rowStart[p + 1]; ++e)
+        for (int q : around(p))
         {
-          const int q = column[e];
           if (!blended[q] && q >= fixedCount)
           {
             continue; // the core
@@ -688,27 +711,20 @@ double BoundaryRoughness(const TriangleMesh& mesh, const double* u, const double
     local.assign(mesh.NumberOfPoints(), -1);
   }
   std::vector<Id> ids;
-  std::vector<std::vector<int>> around;
-  auto number = [&](Id p) {
-    if (local[p] < 0)
-    {
-      local[p] = static_cast<int>(ids.size());
-      ids.push_back(p);
-      around.emplace_back();
-    }
-    return local[p];
-  };
   for (Id t : triangles)
   {
-    const auto c = mesh.Triangle(t);
-    for (int k = 0; k < 3; ++k)
+    for (Id p : mesh.Triangle(t))
     {
-      const int a = number(c[k]), b = number(c[(k + 1) % 3]);
-      around[a].push_back(b);
-      around[b].push_back(a);
+      if (local[p] < 0)
+      {
+        local[p] = static_cast<int>(ids.size());
+        ids.push_back(p);
+      }
     }
   }
   const std::size_t n = ids.size();
+  const Neighbours around = NeighboursAlong(
+    mesh, triangles, static_cast<int>(n), [&](Id p) { return local[p]; });
   for (Id p : ids)
   {
     local[p] = -1;
@@ -738,7 +754,7 @@ double BoundaryRoughness(const TriangleMesh& mesh, const double* u, const double
     if (variation[a] < 0.0)
     {
       double largest = 0.0;
-      for (int b : around[a])
+      for (int b : around(a))
       {
         if (!in[b])
         {
@@ -761,7 +777,7 @@ double BoundaryRoughness(const TriangleMesh& mesh, const double* u, const double
       continue;
     }
     double largest = 0.0;
-    for (int q : around[p])
+    for (int q : around(p))
     {
       if (in[q])
       {
@@ -782,7 +798,7 @@ double BoundaryRoughness(const TriangleMesh& mesh, const double* u, const double
       for (int a : front)
       {
         values.push_back(variationAt(a));
-        for (int b : around[a])
+        for (int b : around(a))
         {
           if (!in[b] && seen[b] != p && distance2(p, b) <= 9.0 * h * h)
           {
