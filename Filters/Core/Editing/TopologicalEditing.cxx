@@ -926,15 +926,17 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
       previousR = R;
       const double upper =
         pastOthers ? std::max(R, 3.0 * r) : std::max(R, std::min(3.0 * r, others - clearance));
-      // Every triangle the tries below look at.
+      // Every triangle the tries below look at: out to where the widest radius tried below (at
+      // most R + 6 edge lengths), and the fade around the zeros there, reach; the edges looked at
+      // for roughness lie within 5 edge lengths of a radius tried, nearer than that.
+      const double widestTried = std::min(upper, R + 6.0 * h);
       const std::vector<Near> nearby =
-        Capsule(mesh, start, ax, ay, bx, by, std::max(upper + 5.0 * h, R + 7.0 * h + holeBand));
-      // The zeros out to where the widest radius tried below, and the fade around them, reach.
-      // The strip around the segment that holds the edited zeros (the fill's phase is not
-      // unwrapped through it) and the fades keep clear of each other.
-      const bool noRegion = FindZeros(mesh, u, v,
-        Within(nearby, 0.0, std::min(upper, R + 6.0 * h) + holeBand + h), all, mine, own, holes,
-        owners);
+        Capsule(mesh, start, ax, ay, bx, by, widestTried + std::max(holeBand + h, 5.0 * h));
+      // The zeros there. The strip around the segment that holds the edited zeros (the fill's
+      // phase is not unwrapped through it) and the fades keep clear of each other.
+      const bool noRegion =
+        FindZeros(mesh, u, v, Within(nearby, 0.0, widestTried + holeBand + h), all, mine, own,
+          holes, owners);
       double strip = 1.5 * h;
       for (const FirstOrderZero& z : own)
       {
