@@ -5,8 +5,6 @@
 #include <complex>
 #include <limits>
 #include <sstream>
-#include <unordered_map>
-#include <unordered_set>
 
 namespace tfd
 {
@@ -47,6 +45,7 @@ public:
     this->Marks = marks.data();
     this->Stamp = stamp;
   }
+  bool Contains(Id t) const { return this->Marks[t] == this->Stamp; }
   /// Marks t; false if it was marked already.
   bool Insert(Id t)
   {
@@ -141,6 +140,58 @@ std::vector<Id> Within(const std::vector<Near>& capsule, double from, double to)
   return found;
 }
 
+// The neighbours of points numbered 0 .. n - 1 (number(p) gives p's) along the edges of the
+// given triangles, as compressed rows: each edge both ways, in the order the triangles list
+// them (an edge of two triangles twice).
+struct Neighbours
+{
+  std::vector<int> start, column;
+  struct Row
+  {
+    const int *first, *last;
+    const int* begin() const { return first; }
+    const int* end() const { return last; }
+  };
+  Row operator()(int a) const
+  {
+    return { column.data() + start[a], column.data() + start[a + 1] };
+  }
+};
+
+template <typename Number>
+Neighbours NeighboursAlong(
+  const TriangleMesh& mesh, const std::vector<Id>& triangles, int n, Number number)
+{
+  Neighbours around;
+  around.start.assign(n + 1, 0);
+  around.column.resize(6 * triangles.size());
+  for (Id t : triangles)
+  {
+    const auto c = mesh.Triangle(t);
+    for (int k = 0; k < 3; ++k)
+    {
+      ++around.start[number(c[k]) + 1];
+      ++around.start[number(c[(k + 1) % 3]) + 1];
+    }
+  }
+  for (int k = 0; k < n; ++k)
+  {
+    around.start[k + 1] += around.start[k];
+  }
+  std::vector<int> next(around.start.begin(), around.start.end() - 1);
+  for (Id t : triangles)
+  {
+    const auto c = mesh.Triangle(t);
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = number(c[k]), b = number(c[(k + 1) % 3]);
+      around.column[next[a]++] = b;
+      around.column[next[b]++] = a;
+    }
+  }
+  return around;
+}
+
 // The region the edit changes: its triangles; the points that hold it (those on an edge shared
 // with a triangle outside, along its outer edge and around its holes: the field is fixed
 // there); and the points it changes: the rest, the inside and the stretches along the domain's
@@ -153,35 +204,49 @@ struct Region
 
 bool MakeRegion(const TriangleMesh& mesh, std::vector<Id> triangles, Region& region)
 {
-  std::unordered_set<Id> all, fixed;
+  TriangleMarks inRegion(mesh);
+  for (Id t : triangles)
+  {
+    inRegion.Insert(t);
+  }
+  // Each point's role, kept per thread over the mesh's points and put back to 0 before
+  // returning: 0 not seen, 1 in the region, 2 fixed.
+  static thread_local std::vector<char> role;
+  if (role.size() < static_cast<std::size_t>(mesh.NumberOfPoints()))
+  {
+    role.assign(mesh.NumberOfPoints(), 0);
+  }
+  std::vector<Id> all;
+  auto see = [&](Id p, char as) {
+    if (role[p] == 0)
+    {
+      all.push_back(p);
+    }
+    role[p] = std::max(role[p], as);
+  };
   for (Id t : triangles)
   {
     const auto p = mesh.Triangle(t);
     for (int k = 0; k < 3; ++k)
     {
-      all.insert(p[k]);
       const Id n = mesh.Neighbor(t, k);
-      if (n >= 0 && !std::binary_search(triangles.begin(), triangles.end(), n))
-      {
-        fixed.insert(p[k]);
-        fixed.insert(p[(k + 1) % 3]);
-      }
+      const char as = n >= 0 && !inRegion.Contains(n) ? 2 : 1;
+      see(p[k], as);
+      see(p[(k + 1) % 3], as);
     }
   }
-  if (fixed.empty())
-  {
-    return false; // nothing holds it: it covers a whole connected part of the field
-  }
-  region.fixed.assign(fixed.begin(), fixed.end());
-  std::sort(region.fixed.begin(), region.fixed.end());
+  region.fixed.clear();
   region.interior.clear();
   for (Id p : all)
   {
-    if (!fixed.count(p))
-    {
-      region.interior.push_back(p);
-    }
+    (role[p] == 2 ? region.fixed : region.interior).push_back(p);
+    role[p] = 0;
   }
+  if (region.fixed.empty())
+  {
+    return false; // nothing holds it: it covers a whole connected part of the field
+  }
+  std::sort(region.fixed.begin(), region.fixed.end());
   std::sort(region.interior.begin(), region.interior.end());
   region.triangles = std::move(triangles);
   return !region.interior.empty();
@@ -288,125 +353,124 @@ bool FillWithoutZeros(const TriangleMesh& mesh, const Region& region, double* u,
   // entries are written and read, so they need no clearing (and fresh zeroed memory for a large
   // mesh costs more than the edit).
   static thread_local std::vector<double> phase, logMagnitude;
-  static thread_local std::vector<Complex> hAt;
+  static thread_local std::vector<int> localOf;
   const Id n = mesh.NumberOfPoints();
   if (static_cast<Id>(phase.size()) < n)
   {
     phase.resize(n);
     logMagnitude.resize(n);
-    hAt.resize(n);
+    localOf.resize(n);
   }
-  std::unordered_map<Id, std::vector<Id>> neighbours;
-  for (Id t : region.triangles)
+  // The region's points numbered 0, 1, ...: the fixed ones first, then the interior; everything
+  // below is a plain array over that numbering.
+  const int fixedCount = static_cast<int>(region.fixed.size());
+  const int m = fixedCount + static_cast<int>(region.interior.size());
+  std::vector<Id> ids(region.fixed);
+  ids.insert(ids.end(), region.interior.begin(), region.interior.end());
+  for (int k = 0; k < m; ++k)
   {
-    const auto c = mesh.Triangle(t);
-    for (int k = 0; k < 3; ++k)
-    {
-      neighbours[c[k]].push_back(c[(k + 1) % 3]);
-      neighbours[c[(k + 1) % 3]].push_back(c[k]);
-    }
+    localOf[ids[k]] = k;
   }
-  for (const auto& entry : neighbours)
+  const Neighbours around =
+    NeighboursAlong(mesh, region.triangles, m, [&](Id p) { return localOf[p]; });
+  // h, g = w / h (its angle and magnitude) and whether a point is in the strip.
+  std::vector<Complex> hAt(m);
+  std::vector<double> angle(m), magnitude(m);
+  std::vector<char> inStrip(m);
+  for (int k = 0; k < m; ++k)
   {
-    const auto x = mesh.Point(entry.first);
+    const auto x = mesh.Point(ids[k]);
     Complex value = ZeroOfIndex(Complex(x[0] - qx, x[1] - qy), order);
     for (const Hole& hole : blend.holes)
     {
       value *= ZeroOfIndex(Complex(x[0] - hole.x, x[1] - hole.y), hole.sign);
     }
-    hAt[entry.first] = value;
+    hAt[k] = value;
+    const Complex g = Complex(u[ids[k]], v[ids[k]]) / value;
+    angle[k] = std::arg(g);
+    magnitude[k] = std::abs(g);
+    inStrip[k] = DistanceToSegment(x[0], x[1], blend.ax, blend.ay, blend.bx, blend.by) < strip;
   }
-  auto g = [&](Id p) { return Complex(u[p], v[p]) / hAt[p]; };
-  auto inStrip = [&](Id p) {
-    const auto x = mesh.Point(p);
-    return DistanceToSegment(x[0], x[1], blend.ax, blend.ay, blend.bx, blend.by) < strip;
-  };
   // arg g unwrapped: first around the strip, from one fixed point; then, if some fixed points
   // are cut off from it (the strip reaches the domain's edge), through the strip as well.
-  std::unordered_map<Id, double> unwrapped;
-  std::vector<Id> front;
-  for (Id p : region.fixed)
+  std::vector<double> unwrapped(m);
+  std::vector<char> known(m, 0);
+  int knownCount = 0;
+  std::vector<int> front, next;
+  for (int k = 0; k < fixedCount; ++k)
   {
-    if (!inStrip(p))
+    if (!inStrip[k])
     {
-      unwrapped.emplace(p, std::arg(g(p)));
-      front.push_back(p);
+      unwrapped[k] = angle[k];
+      known[k] = 1;
+      ++knownCount;
+      front.push_back(k);
       break;
     }
   }
-  for (int pass = 0; pass < 2 && unwrapped.size() < neighbours.size(); ++pass)
+  for (int pass = 0; pass < 2 && knownCount < m; ++pass)
   {
     if (pass == 1)
     {
       front.clear();
-      for (const auto& entry : unwrapped)
+      for (int k = 0; k < m; ++k)
       {
-        front.push_back(entry.first);
+        if (known[k])
+        {
+          front.push_back(k);
+        }
       }
     }
     while (!front.empty())
     {
-      std::vector<Id> next;
-      for (Id p : front)
+      next.clear();
+      for (int p : front)
       {
-        const double at = unwrapped[p], angle = std::arg(g(p));
-        for (Id q : neighbours[p])
+        for (int q : around(p))
         {
-          if (unwrapped.count(q) || (pass == 0 && inStrip(q)))
+          if (known[q] || (pass == 0 && inStrip[q]))
           {
             continue;
           }
-          unwrapped.emplace(q, at + std::remainder(std::arg(g(q)) - angle, 2.0 * Pi));
+          unwrapped[q] = unwrapped[p] + std::remainder(angle[q] - angle[p], 2.0 * Pi);
+          known[q] = 1;
+          ++knownCount;
           next.push_back(q);
         }
       }
       front.swap(next);
     }
-    bool allFixed = true;
-    for (Id p : region.fixed)
-    {
-      allFixed = allFixed && unwrapped.count(p);
-    }
-    if (allFixed)
+    if (std::all_of(known.begin(), known.begin() + fixedCount, [](char k) { return k != 0; }))
     {
       break;
     }
   }
-  for (const auto& [p, at] : unwrapped)
+  for (int p = 0; p < m; ++p)
   {
-    if (inStrip(p))
+    if (!known[p] || inStrip[p])
     {
       continue;
     }
-    const double angle = std::arg(g(p));
-    for (Id q : neighbours[p])
+    for (int q : around(p))
     {
-      const auto other = unwrapped.find(q);
-      if (other != unwrapped.end() && !inStrip(q) &&
-        std::abs(other->second - at - std::remainder(std::arg(g(q)) - angle, 2.0 * Pi)) > 1.0)
+      if (known[q] && !inStrip[q] &&
+        std::abs(unwrapped[q] - unwrapped[p] - std::remainder(angle[q] - angle[p], 2.0 * Pi)) >
+          1.0)
       {
         return false; // winds around zero: the zeros inside do not sum to what h has there
       }
     }
   }
-  for (Id p : region.fixed)
+  for (int k = 0; k < m; ++k)
   {
-    const auto at = unwrapped.find(p);
-    const double magnitude = std::abs(g(p));
-    if (at == unwrapped.end() || !(magnitude > 0.0) || !std::isfinite(magnitude))
+    const bool usable = magnitude[k] > 0.0 && std::isfinite(magnitude[k]);
+    if (k < fixedCount && (!known[k] || !usable))
     {
       return false;
     }
-    phase[p] = at->second;
-    logMagnitude[p] = std::log(magnitude);
-  }
-  for (Id p : region.interior)
-  {
-    // A start for the solver: the old field's own values where they are defined.
-    const auto at = unwrapped.find(p);
-    const double magnitude = std::abs(g(p));
-    phase[p] = at != unwrapped.end() ? at->second : 0.0;
-    logMagnitude[p] = magnitude > 0.0 && std::isfinite(magnitude) ? std::log(magnitude) : 0.0;
+    // Inside, a start for the solver: the old field's own values where they are defined.
+    phase[ids[k]] = known[k] ? unwrapped[k] : 0.0;
+    logMagnitude[ids[k]] = usable ? std::log(magnitude[k]) : 0.0;
   }
   SmoothingOptions options;
   options.weights = weights;
@@ -423,56 +487,58 @@ bool FillWithoutZeros(const TriangleMesh& mesh, const Region& region, double* u,
   // unwrapped alike; several fixed stretches of one part (the region cut by the domain's edge)
   // may then be whole turns apart, which the blend turns through smoothly. Not through the core,
   // where the ratio has the edited zeros' poles.
-  std::unordered_map<Id, Complex> logRatio;
-  std::unordered_map<Id, double> weight;
-  for (Id p : region.interior)
+  std::vector<double> weight(m, 1.0), ratioAngle(m, 0.0), ratioPhase(m);
+  std::vector<Complex> ratio(m, Complex(1.0, 0.0)), logRatio(m);
+  std::vector<char> blended(m, 0), reached(m, 0);
+  for (int k = fixedCount; k < m; ++k)
   {
-    const double s = blend.Weight(mesh, p);
-    if (s < 1.0)
+    weight[k] = blend.Weight(mesh, ids[k]);
+    if (weight[k] < 1.0)
     {
-      weight.emplace(p, s);
+      const Id p = ids[k];
+      blended[k] = 1;
+      ratio[k] = std::polar(std::exp(logMagnitude[p]), phase[p]) * hAt[k] / Complex(u[p], v[p]);
+      ratioAngle[k] = std::arg(ratio[k]);
     }
   }
-  auto ratioAt = [&](Id p) {
-    return std::polar(std::exp(logMagnitude[p]), phase[p]) * hAt[p] / Complex(u[p], v[p]);
+  auto usableRatio = [&](int k) {
+    const double r = std::abs(ratio[k]);
+    return r > 0.0 && std::isfinite(r);
   };
-  std::unordered_map<Id, double> ratioPhase;
-  auto unwrapFrom = [&](Id seed, double seedPhase) {
-    ratioPhase.emplace(seed, seedPhase);
+  auto unwrapFrom = [&](int seed, double seedPhase) {
+    ratioPhase[seed] = seedPhase;
+    reached[seed] = 1;
     front.assign(1, seed);
     while (!front.empty())
     {
-      std::vector<Id> next;
-      for (Id p : front)
+      next.clear();
+      for (int p : front)
       {
-        const double at = ratioPhase[p];
-        const double angle = weight.count(p) ? std::arg(ratioAt(p)) : 0.0;
-        for (Id q : neighbours[p])
+        for (int q : around(p))
         {
-          const bool blended = weight.count(q) > 0;
-          if (!blended && !std::binary_search(region.fixed.begin(), region.fixed.end(), q))
+          if (!blended[q] && q >= fixedCount)
           {
             continue; // the core
           }
-          const Complex ratio = blended ? ratioAt(q) : Complex(1.0, 0.0);
-          if (!(std::abs(ratio) > 0.0) || !std::isfinite(std::abs(ratio)))
+          if (!usableRatio(q))
           {
             return false; // the old field vanishes where it is blended
           }
-          const double unwrappedPhase = at + std::remainder(std::arg(ratio) - angle, 2.0 * Pi);
-          const auto known = ratioPhase.find(q);
-          if (known != ratioPhase.end())
+          const double unwrappedPhase =
+            ratioPhase[p] + std::remainder(ratioAngle[q] - ratioAngle[p], 2.0 * Pi);
+          if (reached[q])
           {
-            if (std::abs(known->second - unwrappedPhase) > 1.0)
+            if (std::abs(ratioPhase[q] - unwrappedPhase) > 1.0)
             {
               return false; // the ratio winds around a loop of blended points
             }
             continue;
           }
-          ratioPhase.emplace(q, unwrappedPhase);
-          if (blended)
+          ratioPhase[q] = unwrappedPhase;
+          reached[q] = 1;
+          if (blended[q])
           {
-            logRatio.emplace(q, Complex(std::log(std::abs(ratio)), unwrappedPhase));
+            logRatio[q] = Complex(std::log(std::abs(ratio[q])), unwrappedPhase);
           }
           next.push_back(q);
         }
@@ -481,41 +547,40 @@ bool FillWithoutZeros(const TriangleMesh& mesh, const Region& region, double* u,
     }
     return true;
   };
-  for (Id p : region.fixed)
+  for (int k = 0; k < fixedCount; ++k)
   {
-    if (!ratioPhase.count(p) && !unwrapFrom(p, 0.0))
+    if (!reached[k] && !unwrapFrom(k, 0.0))
     {
       return false;
     }
   }
-  for (const auto& [p, s] : weight)
+  for (int k = fixedCount; k < m; ++k)
   {
-    if (!ratioPhase.count(p))
+    if (blended[k] && !reached[k])
     {
-      const Complex ratio = ratioAt(p);
-      if (!(std::abs(ratio) > 0.0) || !std::isfinite(std::abs(ratio)))
+      if (!usableRatio(k))
       {
         return false;
       }
-      logRatio.emplace(p, std::log(ratio));
-      if (!unwrapFrom(p, std::arg(ratio)))
+      logRatio[k] = std::log(ratio[k]);
+      if (!unwrapFrom(k, ratioAngle[k]))
       {
         return false;
       }
     }
   }
-  for (Id p : region.interior)
+  for (int k = fixedCount; k < m; ++k)
   {
-    const auto s = weight.find(p);
-    if (s == weight.end())
+    const Id p = ids[k];
+    if (!blended[k])
     {
-      const Complex w = std::polar(std::exp(logMagnitude[p]), phase[p]) * hAt[p];
+      const Complex w = std::polar(std::exp(logMagnitude[p]), phase[p]) * hAt[k];
       u[p] = w.real();
       v[p] = w.imag();
     }
-    else if (s->second > 0.0)
+    else if (weight[k] > 0.0)
     {
-      const Complex w = Complex(u[p], v[p]) * std::exp(s->second * logRatio[p]);
+      const Complex w = Complex(u[p], v[p]) * std::exp(weight[k] * logRatio[k]);
       u[p] = w.real();
       v[p] = w.imag();
     }
@@ -638,29 +703,32 @@ double BoundaryRoughness(const TriangleMesh& mesh, const double* u, const double
   const double h = mesh.TypicalEdgeLength();
   // The points looked at, numbered 0, 1, ... here, with their neighbours, whether they are
   // inside, and the direction of the field there (as the angle of w).
-  std::unordered_map<Id, int> local;
+  // (The numbers over the mesh's points, kept per thread: -1 for a point not numbered, and put
+  // back to -1 before returning.)
+  static thread_local std::vector<int> local;
+  if (local.size() < static_cast<std::size_t>(mesh.NumberOfPoints()))
+  {
+    local.assign(mesh.NumberOfPoints(), -1);
+  }
   std::vector<Id> ids;
-  std::vector<std::vector<int>> around;
-  auto number = [&](Id p) {
-    const auto entry = local.emplace(p, static_cast<int>(ids.size()));
-    if (entry.second)
-    {
-      ids.push_back(p);
-      around.emplace_back();
-    }
-    return entry.first->second;
-  };
   for (Id t : triangles)
   {
-    const auto c = mesh.Triangle(t);
-    for (int k = 0; k < 3; ++k)
+    for (Id p : mesh.Triangle(t))
     {
-      const int a = number(c[k]), b = number(c[(k + 1) % 3]);
-      around[a].push_back(b);
-      around[b].push_back(a);
+      if (local[p] < 0)
+      {
+        local[p] = static_cast<int>(ids.size());
+        ids.push_back(p);
+      }
     }
   }
   const std::size_t n = ids.size();
+  const Neighbours around = NeighboursAlong(
+    mesh, triangles, static_cast<int>(n), [&](Id p) { return local[p]; });
+  for (Id p : ids)
+  {
+    local[p] = -1;
+  }
   std::vector<char> in(n);
   std::vector<double> angle(n), x(n), y(n);
   for (std::size_t k = 0; k < n; ++k)
@@ -672,8 +740,11 @@ double BoundaryRoughness(const TriangleMesh& mesh, const double* u, const double
     y[k] = point[1];
   }
   // The angle between the major eigenvectors at two points, in [0, pi/2].
+  // (Both angles are in [-pi, pi], so one turn brings their difference into [-pi, pi]: cheaper
+  // than std::remainder, which this is the most called part of an edit.)
   auto change = [&](int a, int b) {
-    return 0.5 * std::abs(std::remainder(angle[a] - angle[b], 2.0 * Pi));
+    const double d = std::abs(angle[a] - angle[b]);
+    return 0.5 * (d > Pi ? 2.0 * Pi - d : d);
   };
   auto distance2 = [&](int a, int b) {
     return (x[a] - x[b]) * (x[a] - x[b]) + (y[a] - y[b]) * (y[a] - y[b]);
@@ -683,7 +754,7 @@ double BoundaryRoughness(const TriangleMesh& mesh, const double* u, const double
     if (variation[a] < 0.0)
     {
       double largest = 0.0;
-      for (int b : around[a])
+      for (int b : around(a))
       {
         if (!in[b])
         {
@@ -706,7 +777,7 @@ double BoundaryRoughness(const TriangleMesh& mesh, const double* u, const double
       continue;
     }
     double largest = 0.0;
-    for (int q : around[p])
+    for (int q : around(p))
     {
       if (in[q])
       {
@@ -727,7 +798,7 @@ double BoundaryRoughness(const TriangleMesh& mesh, const double* u, const double
       for (int a : front)
       {
         values.push_back(variationAt(a));
-        for (int b : around[a])
+        for (int b : around(a))
         {
           if (!in[b] && seen[b] != p && distance2(p, b) <= 9.0 * h * h)
           {
@@ -786,7 +857,9 @@ const DegeneratePoint* NearestOther(const std::vector<DegeneratePoint>& all,
 // stay bit for bit. When no such region meets the field smoothly (the others hem it in), the
 // region grows past them: the fill has each of their zeros, in place, and fades back to the old
 // field within 8 edge lengths of each (less near the segment; a point too near for 3 is refused),
-// so that they stay, within a fraction of a cell, and the region has no edge there.
+// so that they stay, within a fraction of a cell, and the region has no edge there. That second
+// pass runs only where another point lies within reach of the tries: elsewhere it would repeat
+// the first pass's tries one for one.
 template <typename Accept>
 TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id start, double ax,
   double ay, double bx, double by, Id mustReach, int order, double qx, double qy,
@@ -824,9 +897,17 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
   std::vector<Hole> holes;
   std::vector<const DegeneratePoint*> owners;
   const bool roomBetween = std::max(others - clearance, options.minimumRadius) - leastBand >= hold;
+  // The farthest from the segment any try looks (the triangles it gathers at the widest core):
+  // with no other point within it, growing past them would repeat the first pass's tries.
+  const double widest = std::max({ 3.0 * largest, largest + band, options.minimumRadius });
+  const bool othersInReach = others <= widest + 8.0 * h + holeBand + clearance;
   for (int pass = roomBetween ? 0 : 1; pass < 2; ++pass)
   {
     const bool pastOthers = pass == 1;
+    if (pastOthers && !othersInReach)
+    {
+      break;
+    }
     double previous = 0.0, previousR = 0.0;
     for (double tried = first; tried > 0.0 && std::isfinite(tried) && tried <= largest;
          tried *= 1.5)
@@ -845,15 +926,17 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
       previousR = R;
       const double upper =
         pastOthers ? std::max(R, 3.0 * r) : std::max(R, std::min(3.0 * r, others - clearance));
-      // Every triangle the tries below look at.
+      // Every triangle the tries below look at: out to where the widest radius tried below (at
+      // most R + 6 edge lengths), and the fade around the zeros there, reach; the edges looked at
+      // for roughness lie within 5 edge lengths of a radius tried, nearer than that.
+      const double widestTried = std::min(upper, R + 6.0 * h);
       const std::vector<Near> nearby =
-        Capsule(mesh, start, ax, ay, bx, by, std::max(upper + 5.0 * h, R + 7.0 * h + holeBand));
-      // The zeros out to where the widest radius tried below, and the fade around them, reach.
-      // The strip around the segment that holds the edited zeros (the fill's phase is not
-      // unwrapped through it) and the fades keep clear of each other.
-      const bool noRegion = FindZeros(mesh, u, v,
-        Within(nearby, 0.0, std::min(upper, R + 6.0 * h) + holeBand + h), all, mine, own, holes,
-        owners);
+        Capsule(mesh, start, ax, ay, bx, by, widestTried + std::max(holeBand + h, 5.0 * h));
+      // The zeros there. The strip around the segment that holds the edited zeros (the fill's
+      // phase is not unwrapped through it) and the fades keep clear of each other.
+      const bool noRegion =
+        FindZeros(mesh, u, v, Within(nearby, 0.0, widestTried + holeBand + h), all, mine, own,
+          holes, owners);
       double strip = 1.5 * h;
       for (const FirstOrderZero& z : own)
       {
@@ -955,13 +1038,15 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
           FindFirstOrderZeros(mesh, u, v, t, t + 1, zeros, zeroTriangles);
         }
         // The edge as drawn now: the new field inside against the untouched one around.
-        std::unordered_set<Id> changed;
+        std::vector<char> changed(mesh.NumberOfPoints(), 0);
+        std::size_t changedCount = 0;
         for (std::size_t k = 0; k < region.interior.size(); ++k)
         {
           const Id p = region.interior[k];
           if (u[p] != oldU[k] || v[p] != oldV[k])
           {
-            changed.insert(p);
+            changed[p] = 1;
+            ++changedCount;
           }
         }
         // The kept zeros in the region are still there: each the same sign, within a cell or so.
@@ -986,7 +1071,7 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
         }
         const double roughness = kept && zeroTriangles.empty() && accept(zeros)
           ? BoundaryRoughness(mesh, u, v, Within(nearby, 0.0, R + 5.0 * h),
-              [&](Id p) { return changed.count(p) > 0; })
+              [&](Id p) { return changed[p] != 0; })
           : std::numeric_limits<double>::infinity();
         if (std::isfinite(roughness) && roughness < roughest.roughness)
         {
@@ -1001,7 +1086,7 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
             roughest.v.push_back(v[p]);
           }
           roughest.result.regionTriangles = region.triangles.size();
-          roughest.result.regionPoints = changed.size();
+          roughest.result.regionPoints = changedCount;
           roughest.result.radius = r;
           roughest.result.outerRadius = R;
           roughest.result.roughness = roughness;
@@ -1010,7 +1095,7 @@ TopologicalEditResult Refill(const TriangleMesh& mesh, double* u, double* v, Id 
         if (roughness <= smoothEnough)
         {
           result.regionTriangles = region.triangles.size();
-          result.regionPoints = changed.size();
+          result.regionPoints = changedCount;
           result.radius = r;
           result.outerRadius = R;
           result.roughness = roughness;
