@@ -134,7 +134,8 @@ struct tfdIBFVSurfacePass::Internals
   // The surface, its buffers and what it was built from.
   tfd::IBFVSource source;
   tfd::IBFVSurface surface;
-  vtkNew<vtkOpenGLBufferObject> positions, tensors, indices;
+  // Points and their unit tangent eigenvectors: static, the direction pass projects them.
+  vtkNew<vtkOpenGLBufferObject> positions, eigenvectors, indices;
   vtkNew<vtkOpenGLVertexArrayObject> vao;
   vtkShaderProgram* directionsProgram = nullptr;
   std::size_t indexCount = 0;
@@ -143,7 +144,8 @@ struct tfdIBFVSurfacePass::Internals
   int width = 0, height = 0;
   vtkSmartPointer<vtkTextureObject> images[2], picture, directions, motion;
   vtkSmartPointer<vtkOpenGLFramebufferObject> targets[2], directionTarget;
-  std::unique_ptr<vtkOpenGLQuadHelper> advect;
+  // The step from the pixel itself, and the one from where the pixel's surface point was.
+  std::unique_ptr<vtkOpenGLQuadHelper> advect, advectCarry;
   tfd::IBFVView view;
   std::array<double, 6> bounds{};
   std::array<int, 4> box{}; // the pixels a step advects (tfd::IBFVScreenBox)
@@ -183,13 +185,16 @@ struct tfdIBFVSurfacePass::Internals
       this->noise->ReleaseGraphicsResources(w);
       this->noise = nullptr;
     }
-    if (this->advect)
+    for (auto* q : { &this->advect, &this->advectCarry })
     {
-      this->advect->ReleaseGraphicsResources(w);
-      this->advect.reset();
+      if (*q)
+      {
+        (*q)->ReleaseGraphicsResources(w);
+        q->reset();
+      }
     }
     this->positions->ReleaseGraphicsResources();
-    this->tensors->ReleaseGraphicsResources();
+    this->eigenvectors->ReleaseGraphicsResources();
     this->indices->ReleaseGraphicsResources();
     this->vao->ReleaseGraphicsResources();
     this->directionsProgram = nullptr;
@@ -244,6 +249,7 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     }
     window->MakeCurrent();
     const std::vector<float> xyz(gl.surface.xyz.begin(), gl.surface.xyz.end());
+    const std::vector<float> e(gl.surface.directions.begin(), gl.surface.directions.end());
     const std::vector<unsigned int> ids(gl.surface.triangles.begin(), gl.surface.triangles.end());
     gl.indexCount = ids.size();
     std::vector<float> noise =
@@ -259,14 +265,18 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     gl.noise->SetMinificationFilter(vtkTextureObject::Nearest);
     gl.noise->SetMagnificationFilter(vtkTextureObject::Nearest);
     const bool made = gl.positions->Upload(xyz, vtkOpenGLBufferObject::ArrayBuffer) &&
+      gl.eigenvectors->Upload(e, vtkOpenGLBufferObject::ArrayBuffer) &&
       gl.indices->Upload(ids, vtkOpenGLBufferObject::ElementArrayBuffer) &&
       gl.noise->Create3DFromRaw(static_cast<unsigned int>(p.noiseResolution),
         static_cast<unsigned int>(p.noiseResolution), static_cast<unsigned int>(p.numberOfPatterns),
         1, VTK_FLOAT, noise.data());
+    std::string carrying = tfdIBFVSurfaceAdvectFS;
+    vtkShaderProgram::Substitute(carrying, "//TFD::Carry::Dec", "#define CARRY");
     gl.advect.reset(new vtkOpenGLQuadHelper(window, nullptr, tfdIBFVSurfaceAdvectFS, ""));
+    gl.advectCarry.reset(new vtkOpenGLQuadHelper(window, nullptr, carrying.c_str(), ""));
     gl.directionsProgram = window->GetShaderCache()->ReadyShaderProgram(
       tfdIBFVSurfaceDirectionsVS, tfdIBFVSurfaceDirectionsFS, "");
-    if (!made || !gl.advect->Program || !gl.directionsProgram)
+    if (!made || !gl.advect->Program || !gl.advectCarry->Program || !gl.directionsProgram)
     {
       error = "this OpenGL context cannot run the surface IBFV passes";
       gl.Release(window);
@@ -305,7 +315,8 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     gl.images[0] = Texture2D(window, w, h, GL_RG32F, GL_RG, 2, VTK_FLOAT, start.data(), true);
     gl.images[1] = Texture2D(window, w, h, GL_RG32F, GL_RG, 2, VTK_FLOAT, start.data(), true);
     gl.picture = Texture2D(window, w, h, GL_R8, GL_RED, 1, VTK_UNSIGNED_CHAR, nullptr, true);
-    gl.directions = Texture2D(window, w, h, GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT, nullptr, false);
+    // Half floats are enough for the step (a few pixels, to 1/1000 of a pixel) and cos^2.
+    gl.directions = Texture2D(window, w, h, GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT, nullptr, false);
     gl.motion = Texture2D(window, w, h, GL_RG32F, GL_RG, 2, VTK_FLOAT, nullptr, false);
     bool made = gl.images[0] && gl.images[1] && gl.picture && gl.directions && gl.motion;
     for (int k = 0; k < 2 && made; ++k)
@@ -348,14 +359,13 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
   const GLenum drawBuffers[2] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1 };
   const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
 
-  // A new view: the direction pass (the projected line tensors from the CPU, per vertex).
+  // A new view: the direction pass, the mesh drawn once into the box around it (the vertex shader
+  // projects the static eigenvectors); a still view reuses its directions.
   const bool viewChanged = !gl.haveView || !(view == gl.view);
   const bool carry = viewChanged && gl.haveView;
   if (viewChanged)
   {
-    const std::vector<float> m = tfd::ProjectLineField(view, gl.surface.xyz.data(),
-      gl.surface.directions.data(), static_cast<std::int64_t>(gl.surface.xyz.size() / 3));
-    gl.tensors->Upload(m, vtkOpenGLBufferObject::ArrayBuffer);
+    gl.box = tfd::IBFVScreenBox(view, gl.bounds);
     vtkNew<vtkMatrix4x4> now, before;
     for (int r = 0; r < 4; ++r)
     {
@@ -369,6 +379,9 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     gl.directionTarget->Bind();
     glDrawBuffers(2, drawBuffers);
     state->vtkglViewport(0, 0, w, h);
+    // Only the box is cleared and drawn: the steps read the directions there alone.
+    state->vtkglEnable(GL_SCISSOR_TEST);
+    state->vtkglScissor(gl.box[0], gl.box[1], gl.box[2] - gl.box[0], gl.box[3] - gl.box[1]);
     state->vtkglEnable(GL_DEPTH_TEST);
     state->vtkglDepthMask(GL_TRUE);
     const float clearDirection[4] = { 0.0f, 0.0f, 1.0f, 0.5f }, clearMotion[4] = { 0, 0, 0, 0 };
@@ -385,14 +398,13 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     gl.vao->Bind();
     gl.vao->AddAttributeArray(program, gl.positions, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT,
       3, false);
-    gl.vao->AddAttributeArray(program, gl.tensors, "lineTensor", 0, 3 * sizeof(float), VTK_FLOAT,
-      3, false);
+    gl.vao->AddAttributeArray(program, gl.eigenvectors, "eigenvector", 0, 3 * sizeof(float),
+      VTK_FLOAT, 3, false);
     gl.indices->Bind();
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(gl.indexCount), GL_UNSIGNED_INT, nullptr);
     gl.indices->Release();
     gl.vao->Release();
     gl.view = view;
-    gl.box = tfd::IBFVScreenBox(view, gl.bounds);
     gl.haveView = true;
   }
 
@@ -404,35 +416,38 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     // Only the box around the surface is advected (the CPU path steps the same pixels).
     state->vtkglEnable(GL_SCISSOR_TEST);
     state->vtkglScissor(gl.box[0], gl.box[1], gl.box[2] - gl.box[0], gl.box[3] - gl.box[1]);
-    vtkShaderProgram* program = gl.advect->Program;
-    window->GetShaderCache()->ReadyShaderProgram(program);
     gl.directions->Activate();
     gl.motion->Activate();
     gl.noise->Activate();
-    program->SetUniformi("directions", gl.directions->GetTextureUnit());
-    program->SetUniformi("motion", gl.motion->GetTextureUnit());
-    program->SetUniformi("noise", gl.noise->GetTextureUnit());
-    program->SetUniformf("blendAlpha", static_cast<float>(p.blendAlpha));
     const float span = static_cast<float>(p.noiseCellSize * p.noiseResolution);
     const float noiseScale[2] = { w / span, h / span };
-    program->SetUniform2f("noiseScale", noiseScale);
-    program->SetUniformf("contrast", static_cast<float>(p.contrast));
     bool first = true;
     for (long long f = 0; f < frames; ++f)
     {
       for (int s = 0; s < p.stepsPerFrame; ++s)
       {
+        vtkOpenGLQuadHelper& step = carry && first ? *gl.advectCarry : *gl.advect;
+        first = false;
+        vtkShaderProgram* program = step.Program;
+        window->GetShaderCache()->ReadyShaderProgram(program);
+        program->SetUniformi("directions", gl.directions->GetTextureUnit());
+        if (program->IsUniformUsed("motion"))
+        {
+          program->SetUniformi("motion", gl.motion->GetTextureUnit());
+        }
+        program->SetUniformi("noise", gl.noise->GetTextureUnit());
+        program->SetUniformf("blendAlpha", static_cast<float>(p.blendAlpha));
+        program->SetUniform2f("noiseScale", noiseScale);
+        program->SetUniformf("contrast", static_cast<float>(p.contrast));
         const int next = 1 - gl.current;
         gl.targets[next]->Bind();
         glDrawBuffers(2, drawBuffers);
         state->vtkglViewport(0, 0, w, h);
         gl.images[gl.current]->Activate();
         program->SetUniformi("images", gl.images[gl.current]->GetTextureUnit());
-        program->SetUniformf("carry", carry && first ? 1.0f : 0.0f);
-        first = false;
         const int k = tfd::IBFVPatternOfStep(++gl.steps, p.numberOfPatterns);
         program->SetUniformf("pattern", (k + 0.5f) / p.numberOfPatterns);
-        gl.advect->Render();
+        step.Render();
         gl.images[gl.current]->Deactivate();
         gl.current = next;
       }

@@ -1,11 +1,13 @@
 // tfdIBFVSurfacePass: how tfdIBFVMapper draws a surface (a vtkPolyData whose points are not all in
 // one plane): IBFV in screen space, per frame (Filters/Core/IBFV/SurfaceIBFV.h, after van Wijk's
-// IBFVS). When the view changes, a direction pass draws the mesh into a framebuffer object, each
-// pixel getting the step field of its projected line tensor and where its surface point was in
-// the previous view; every frame, full-screen passes advect the two images there (the first one
-// after a change of view fetching from the previous pixel) and draw their picture; the mapper then
-// draws the mesh with its ordinary shading times the picture at each fragment's pixel. The CPU
-// twin is tfd::IBFVSurfaceSimulation, fed by the two functions below.
+// IBFVS). When the view changes, a direction pass draws the mesh once into a framebuffer object,
+// over the box around it; its vertex shader projects the static eigenvectors (nothing is
+// computed on the CPU or uploaded per view) and each pixel gets the step field of its projected
+// line tensor and where its surface point was in the previous view. Every frame, a full-screen
+// pass over the box advects the two images there (the first one after a change of view fetching
+// from the previous pixel) and draws their picture; the mapper then draws the mesh with its
+// ordinary shading times the picture at each fragment's pixel. A still view draws the mesh once
+// per frame. The CPU twin is tfd::IBFVSurfaceSimulation, fed by the two functions below.
 #ifndef tfdIBFVSurfacePass_h
 #define tfdIBFVSurfacePass_h
 

@@ -1,17 +1,20 @@
 //VTK::System::Dec
 #extension GL_ARB_explicit_attrib_location : require
 // IBFV on a surface, one step of both images in screen space (Filters/Core/IBFV/SurfaceIBFV.h):
-// as the planar step (tfdIBFVAdvectFS.glsl), from the pixel the surface point was in when the
-// view has just changed (carry = 1), from the pixel itself otherwise (carry = 0).
+// as the planar step (tfdIBFVAdvectFS.glsl), from the pixel itself, or, in the program built with
+// CARRY (the first step after a change of view), from the pixel the surface point was in. Two
+// programs rather than a uniform: a still view's step then never fetches the motion texture.
+//TFD::Carry::Dec
 //VTK::Output::Dec
 layout(location = 0) out vec4 next;    // rg: I_x, I_y after the step
 layout(location = 1) out vec4 picture; // r: their picture
 in vec2 texCoord;
 uniform sampler2D images;
 uniform sampler2D directions;
+#ifdef CARRY
 uniform sampler2D motion;
+#endif
 uniform sampler3D noise;
-uniform float carry;
 uniform float blendAlpha;
 uniform vec2 noiseScale;
 uniform float pattern;
@@ -21,7 +24,11 @@ void main()
 {
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   vec4 d = texelFetch(directions, pixel, 0);
-  vec2 base = texCoord - carry * texelFetch(motion, pixel, 0).xy;
+#ifdef CARRY
+  vec2 base = texCoord - texelFetch(motion, pixel, 0).xy;
+#else
+  vec2 base = texCoord;
+#endif
   vec2 from = texture(images, base - d.xy).rg;
   if (d.z < 0.0)
   {
