@@ -26,6 +26,7 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -252,13 +253,17 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     const std::vector<float> e(gl.surface.directions.begin(), gl.surface.directions.end());
     const std::vector<unsigned int> ids(gl.surface.triangles.begin(), gl.surface.triangles.end());
     gl.indexCount = ids.size();
-    std::vector<float> noise =
+    // The patterns are 0 or 1: 8 bits hold them exactly, in a quarter of the memory.
+    const std::vector<float> patterns =
       tfd::MakeIBFVNoise(p.noiseResolution, p.numberOfPatterns, p.seed);
+    std::vector<unsigned char> noise(patterns.size());
+    std::transform(patterns.begin(), patterns.end(), noise.begin(),
+      [](float v) { return static_cast<unsigned char>(v > 0.5f ? 255 : 0); });
     gl.noise = vtkSmartPointer<vtkTextureObject>::New();
     gl.noise->SetContext(window);
-    gl.noise->SetInternalFormat(GL_R32F);
+    gl.noise->SetInternalFormat(GL_R8);
     gl.noise->SetFormat(GL_RED);
-    gl.noise->SetDataType(GL_FLOAT);
+    gl.noise->SetDataType(GL_UNSIGNED_BYTE);
     gl.noise->SetWrapS(vtkTextureObject::Repeat);
     gl.noise->SetWrapT(vtkTextureObject::Repeat);
     gl.noise->SetWrapR(vtkTextureObject::ClampToEdge);
@@ -269,7 +274,7 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
       gl.indices->Upload(ids, vtkOpenGLBufferObject::ElementArrayBuffer) &&
       gl.noise->Create3DFromRaw(static_cast<unsigned int>(p.noiseResolution),
         static_cast<unsigned int>(p.noiseResolution), static_cast<unsigned int>(p.numberOfPatterns),
-        1, VTK_FLOAT, noise.data());
+        1, VTK_UNSIGNED_CHAR, noise.data());
     std::string carrying = tfdIBFVSurfaceAdvectFS;
     vtkShaderProgram::Substitute(carrying, "//TFD::Carry::Dec", "#define CARRY");
     gl.advect.reset(new vtkOpenGLQuadHelper(window, nullptr, tfdIBFVSurfaceAdvectFS, ""));
