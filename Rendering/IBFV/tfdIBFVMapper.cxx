@@ -452,7 +452,7 @@ void tfdIBFVMapper::RenderSurface(vtkRenderer* ren, vtkActor* act)
   vtkPolyData* input = this->GetInput();
   if (why.empty() &&
     !gl.surface->Prepare(ren, act, input, this->GetInputArrayToProcess(0, input),
-      tfd::IBFVParametersOf(*this), this->Animate, why))
+      tfd::IBFVParametersOf(*this), this->Animate, this->ComputeOnCPU, why))
   {
     vtkErrorMacro(<< why);
     return;
@@ -718,6 +718,7 @@ void tfdIBFVMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   tfd::PrintIBFVParameters(*this, os, indent);
   os << indent << "Animate: " << this->Animate << "\n";
+  os << indent << "ComputeOnCPU: " << this->ComputeOnCPU << "\n";
   os << indent << "Frame: " << this->GL->frame << "\n";
   os << indent << "DrewProxy: " << this->GL->drewProxy << "\n";
 }

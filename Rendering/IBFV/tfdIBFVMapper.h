@@ -31,7 +31,7 @@
  * surface, shaded as usual, is multiplied by their picture; Size does not apply there. For a vtkImageData field, pass it through vtkDataSetSurfaceFilter and
  * vtkTriangleFilter. A field without tensors, bad tensors or parameters are errors and nothing is
  * drawn. IsSupported says whether a render window can run the mapper (floating point colour
- * attachments to framebuffer objects).
+ * attachments to framebuffer objects); a surface with ComputeOnCPU needs none.
  */
 #ifndef tfdIBFVMapper_h
 #define tfdIBFVMapper_h
@@ -104,6 +104,19 @@ public:
   vtkBooleanMacro(Animate, bool);
   ///@}
 
+  ///@{
+  /**
+   * Surfaces only: compute the picture on the CPU (tfd::IBFVSurfaceSimulation, the same frames
+   * and the same picture within the tolerance docs/ibfv.md states) and upload it every frame
+   * as an 8-bit texture, which the surface is drawn with as usual: for OpenGL contexts without
+   * floating point render targets, and for tests. Default off. A planar input ignores it (its
+   * CPU path is tfdIBFVImage).
+   */
+  vtkSetMacro(ComputeOnCPU, bool);
+  vtkGetMacro(ComputeOnCPU, bool);
+  vtkBooleanMacro(ComputeOnCPU, bool);
+  ///@}
+
   /**
    * Frames run so far, counted after the warm-up (-1 before the first render).
    */
@@ -150,6 +163,7 @@ protected:
   double Brightness = 0.0;
   int Margin = 0;
   bool Animate = true;
+  bool ComputeOnCPU = false;
 
 private:
   tfdIBFVMapper(const tfdIBFVMapper&) = delete;

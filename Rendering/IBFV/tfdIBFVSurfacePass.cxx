@@ -3,6 +3,8 @@
 #include "tfdIBFVParameters.h"
 #include "tfdSurfaceFieldIO.h"
 
+#include "Error.h"
+
 #include "tfdIBFVSurfaceAdvectFS.h"
 #include "tfdIBFVSurfaceDirectionsFS.h"
 #include "tfdIBFVSurfaceDirectionsVS.h"
@@ -135,6 +137,9 @@ struct tfdIBFVSurfacePass::Internals
   // The surface, its buffers and what it was built from.
   tfd::IBFVSource source;
   tfd::IBFVSurface surface;
+  // The CPU path, when the picture is computed there and only drawn with OpenGL.
+  std::unique_ptr<tfd::IBFVSurfaceSimulation> cpu;
+  std::vector<std::uint8_t> composed;
   // Points and their unit tangent eigenvectors: static, the direction pass projects them.
   vtkNew<vtkOpenGLBufferObject> positions, eigenvectors, indices;
   vtkNew<vtkOpenGLVertexArrayObject> vao;
@@ -154,6 +159,17 @@ struct tfdIBFVSurfacePass::Internals
   int current = 0;
   long long steps = 0, frame = -1;
   float viewport[4] = { 0.0f, 0.0f, 1.0f, 1.0f };
+
+  // Where the renderer's viewport lies in the window, for the mapper's lookup of the picture.
+  void SetViewport(vtkRenderer* ren)
+  {
+    int vx = 0, vy = 0, vw = 0, vh = 0;
+    ren->GetTiledSizeAndOrigin(&vw, &vh, &vx, &vy);
+    this->viewport[0] = static_cast<float>(vx);
+    this->viewport[1] = static_cast<float>(vy);
+    this->viewport[2] = static_cast<float>(vw);
+    this->viewport[3] = static_cast<float>(vh);
+  }
 
   void ReleaseViewport(vtkWindow* w)
   {
@@ -199,6 +215,7 @@ struct tfdIBFVSurfacePass::Internals
     this->indices->ReleaseGraphicsResources();
     this->vao->ReleaseGraphicsResources();
     this->directionsProgram = nullptr;
+    this->cpu.reset();
     this->source = tfd::IBFVSource();
     this->window = nullptr;
   }
@@ -223,7 +240,8 @@ void tfdIBFVSurfacePass::Release(vtkWindow* window)
 }
 
 bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* input,
-  vtkDataArray* tensors, const tfd::IBFVParameters& p, bool animate, std::string& error)
+  vtkDataArray* tensors, const tfd::IBFVParameters& p, bool animate, bool onCPU,
+  std::string& error)
 {
   Internals& gl = *this->GL;
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
@@ -239,7 +257,8 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
   }
   const int noSize[2] = { 0, 0 };
   bool built = false;
-  if (gl.window != window || !gl.source.Same(input, tensors, p, noSize))
+  if (gl.window != window || (gl.cpu != nullptr) != onCPU ||
+    !gl.source.Same(input, tensors, p, noSize))
   {
     gl.Release(window);
     error = tensors ? tfdIBFVSurfaceOf(input, tensors, p.minorField, gl.surface)
@@ -247,6 +266,21 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     if (!error.empty())
     {
       return false;
+    }
+    if (onCPU)
+    {
+      try
+      {
+        gl.cpu.reset(new tfd::IBFVSurfaceSimulation(p, gl.surface));
+      }
+      catch (const tfd::Error& e)
+      {
+        error = e.what();
+        return false;
+      }
+      gl.window = window;
+      gl.source.Remember(input, tensors, p, noSize);
+      return this->StepOnCPU(ren, act, p, animate, true, error);
     }
     window->MakeCurrent();
     const std::vector<float> xyz(gl.surface.xyz.begin(), gl.surface.xyz.end());
@@ -291,6 +325,11 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     gl.bounds = tfd::IBFVBounds(gl.surface.xyz);
     gl.source.Remember(input, tensors, p, noSize);
     built = true;
+  }
+
+  if (gl.cpu)
+  {
+    return this->StepOnCPU(ren, act, p, animate, false, error);
   }
 
   // The viewport's textures; a new size starts the images again from noise.
@@ -344,12 +383,7 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     gl.frame = -static_cast<long long>(p.warmUpFrames);
     built = true;
   }
-  int vx = 0, vy = 0, vw = 0, vh = 0;
-  ren->GetTiledSizeAndOrigin(&vw, &vh, &vx, &vy);
-  gl.viewport[0] = static_cast<float>(vx);
-  gl.viewport[1] = static_cast<float>(vy);
-  gl.viewport[2] = static_cast<float>(vw);
-  gl.viewport[3] = static_cast<float>(vh);
+  gl.SetViewport(ren);
 
   vtkOpenGLState::ScopedglViewport viewport(state);
   vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
@@ -463,6 +497,70 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     gl.noise->Deactivate();
   }
   state->PopFramebufferBindings();
+  return true;
+}
+
+bool tfdIBFVSurfacePass::StepOnCPU(vtkRenderer* ren, vtkActor* act, const tfd::IBFVParameters& p,
+  bool animate, bool built, std::string& error)
+{
+  // The CPU path (tfd::IBFVSurfaceSimulation) runs the same frames as the passes above would,
+  // and its picture replaces theirs in the 8-bit texture the mapper draws with.
+  Internals& gl = *this->GL;
+  const tfd::IBFVView view = tfdIBFVViewOf(ren, act);
+  const int w = view.width, h = view.height;
+  if (w < 2 || h < 2)
+  {
+    error = "the renderer's viewport is empty";
+    return false;
+  }
+  const bool resized = built || w != gl.width || h != gl.height;
+  const bool viewChanged = resized || !gl.haveView || !(view == gl.view);
+  if (resized)
+  {
+    gl.ReleaseViewport(gl.window);
+    gl.picture = Texture2D(gl.window, w, h, GL_R8, GL_RED, 1, VTK_UNSIGNED_CHAR, nullptr, true);
+    if (!gl.picture)
+    {
+      error = "this OpenGL context cannot hold the IBFV picture";
+      return false;
+    }
+    gl.width = w;
+    gl.height = h;
+    gl.frame = -static_cast<long long>(p.warmUpFrames);
+  }
+  gl.SetViewport(ren);
+  if (viewChanged)
+  {
+    try
+    {
+      gl.cpu->SetView(view);
+    }
+    catch (const tfd::Error& e)
+    {
+      error = e.what();
+      return false;
+    }
+    gl.view = view;
+    gl.haveView = true;
+  }
+  const int frames = resized ? p.warmUpFrames : ((animate || viewChanged) ? 1 : 0);
+  if (frames > 0 || resized)
+  {
+    gl.cpu->Advance(frames);
+    gl.frame += frames;
+    gl.composed.resize(static_cast<std::size_t>(w) * h);
+    gl.cpu->Compose(gl.composed.data());
+    vtkOpenGLState* state = gl.window->GetState();
+    state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1); // rows of any width
+    const bool made = gl.picture->Create2DFromRaw(static_cast<unsigned int>(w),
+      static_cast<unsigned int>(h), 1, VTK_UNSIGNED_CHAR, gl.composed.data());
+    state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    if (!made)
+    {
+      error = "this OpenGL context cannot hold the IBFV picture";
+      return false;
+    }
+  }
   return true;
 }
 

@@ -46,9 +46,11 @@ public:
 
   /// Builds what changed (the surface, the viewport's textures, the directions of a new view)
   /// and runs the frames: the warm-up after a build, then one frame when animating or when the
-  /// view changed. False with why in error if nothing can be drawn.
+  /// view changed. onCPU: the CPU path (tfd::IBFVSurfaceSimulation) runs the same frames and
+  /// its picture is uploaded for the mapper to draw (no floating point render targets needed).
+  /// False with why in error if nothing can be drawn.
   bool Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* input, vtkDataArray* tensors,
-    const tfd::IBFVParameters& parameters, bool animate, std::string& error);
+    const tfd::IBFVParameters& parameters, bool animate, bool onCPU, std::string& error);
 
   /// The mapper's fragment shader: its colour times the picture at the fragment's pixel.
   static void ReplaceShaderValues(std::string& fragmentShader);
@@ -61,6 +63,8 @@ public:
   long long Frame() const;
 
 private:
+  bool StepOnCPU(vtkRenderer* ren, vtkActor* act, const tfd::IBFVParameters& parameters,
+    bool animate, bool built, std::string& error);
   struct Internals;
   std::unique_ptr<Internals> GL;
 };

@@ -213,6 +213,62 @@ TEST(SurfaceIBFVMapper, FrameBufferIsTheCpuPicture)
   ExpectSamePicture(scene.Grab(), cpu, sim, 5000);
 }
 
+TEST(SurfaceIBFVMapper, ComputeOnCPUDrawsTheCpuPicture)
+{
+  // No floating point render targets needed: this test runs (not skips) in any context.
+  vtkSmartPointer<vtkPolyData> field = SphereField();
+  Scene scene(field);
+  scene.mapper->ComputeOnCPUOn();
+  scene.window->Render();
+  ASSERT_EQ(scene.mapper->GetFrame(), 0); // the warm-up
+  scene.window->Render();
+  tfd::IBFVSurface surface;
+  ASSERT_EQ(tfdIBFVSurfaceOf(field, field->GetPointData()->GetTensors(), false, surface), "");
+  tfd::IBFVSurfaceSimulation sim(tfd::IBFVParameters(), surface);
+  // The frame buffer is the CPU picture itself, pixel for pixel, but where the two rasterizers
+  // disagree on the silhouette; then again after the view turned twice.
+  auto expectExact = [&](const std::vector<double>& drawn, const std::vector<double>& cpu) {
+    long n = 0, same = 0;
+    for (std::size_t p = 0; p < cpu.size(); ++p)
+    {
+      if (sim.TriangleAt()[p] >= 0)
+      {
+        ++n;
+        same += std::abs(drawn[p] - cpu[p]) <= 1.0;
+      }
+    }
+    ASSERT_GT(n, 20000);
+    EXPECT_GE(static_cast<double>(same) / n, 0.995);
+  };
+  expectExact(scene.Grab(), CpuPicture(sim, scene, tfd::IBFVParameters().warmUpFrames + 1));
+  for (int k = 1; k <= 2; ++k)
+  {
+    scene.Look(tfdtest::OrthoCamera(20.0 + 3.0 * k, 35.0 + k, 1.15, Size));
+    scene.window->Render();
+    CpuPicture(sim, scene, 1);
+  }
+  EXPECT_EQ(scene.mapper->GetFrame(), 3);
+  const std::vector<double> cpuDrawn = scene.Grab();
+  expectExact(cpuDrawn, CpuPicture(sim, scene, 0));
+
+  // Where the context can run the GPU passes, their frame buffer agrees within the tolerance.
+  if (tfdIBFVMapper::IsSupported(scene.window))
+  {
+    Scene gpu(field);
+    gpu.window->Render();
+    for (int k = 1; k <= 3; ++k)
+    {
+      if (k > 1)
+      {
+        gpu.Look(tfdtest::OrthoCamera(20.0 + 3.0 * (k - 1), 35.0 + (k - 1), 1.15, Size));
+      }
+      gpu.window->Render();
+    }
+    ASSERT_EQ(gpu.mapper->GetFrame(), 3);
+    ExpectSamePicture(gpu.Grab(), cpuDrawn, sim);
+  }
+}
+
 TEST(SurfaceIBFVMapper, Baselines)
 {
   vtkSmartPointer<vtkPolyData> field = SphereField();
