@@ -65,6 +65,9 @@ struct PictureOptions
   /// Or draw the IBFV texture on the GPU (tfdIBFVMapper) with these options.
   bool gpuTexture = false;
   TextureOptions gpu;
+  /// A surface's texture (with gpuTexture) computed on the CPU and only drawn with OpenGL
+  /// (tfdIBFVMapper::ComputeOnCPU): the same picture without floating point render targets.
+  bool surfaceTextureOnCpu = false;
   /// Leave the degenerate points' markers or the separatrices out (the points still tell which
   /// elements lost theirs).
   bool showPoints = true;

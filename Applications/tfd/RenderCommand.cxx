@@ -44,9 +44,10 @@ int Render(const std::vector<std::string>& args)
     "(yellow wedges, blue trisectors, ...), the separatrices and, for a design file, its\n"
     "elements (arrows for regular elements, boxes for singular ones) drawn over it. A design\n"
     "file is sampled on its own grid first. The texture is computed on the GPU (tfdIBFVMapper)\n"
-    "or, with --cpu, on the CPU (tfdIBFVImage); both give the same picture, to a grey level\n"
-    "(docs/ibfv.md). Rendering is offscreen through X: run under `xvfb-run -a` where there is\n"
-    "no display (--cpu with --no-overlays needs none).");
+    "or, with --cpu, on the CPU (tfdIBFVImage; on a surface tfd::IBFVSurfaceSimulation); both\n"
+    "give the same picture, to a grey level (docs/ibfv.md). Rendering is offscreen through X:\n"
+    "run under `xvfb-run -a` where there is no display (--cpu with --no-overlays needs none on\n"
+    "the plane; a surface is always shaded with OpenGL).");
   cl.Positional("INPUT", "a design file (.json) or a field file (.vti image, .vtp planar mesh)");
   cl.Option("-o", "--output", 1, "OUT.png", "the picture to write (required)");
   cl.Option("", "--size", 2, "W H",
@@ -94,12 +95,8 @@ int Render(const std::vector<std::string>& args)
   std::cout << "tfd render " << input << "\n";
   if (tfd::IsSurface(field))
   {
-    // A surface field: its IBFV texture in screen space (tfdIBFVMapper) over the shaded mesh,
-    // with its topology.
-    if (cpu)
-    {
-      throw tfd::Error("--cpu draws planar fields only; a surface's IBFV is drawn on the GPU");
-    }
+    // A surface field: its IBFV texture in screen space (tfdIBFVMapper; with --cpu computed by
+    // the CPU path and only drawn with OpenGL) over the shaded mesh, with its topology.
     auto* surface = vtkPolyData::SafeDownCast(field);
     if (cl.Has("--view"))
     {
@@ -112,6 +109,7 @@ int Render(const std::vector<std::string>& args)
       }
     }
     picture.gpuTexture = true;
+    picture.surfaceTextureOnCpu = cpu;
     FieldTopology topology;
     if (overlays)
     {
@@ -125,7 +123,7 @@ int Render(const std::vector<std::string>& args)
     {
       PrintTopologySummary(std::cout, topology);
     }
-    std::cout << "  texture     GPU, screen space, frame " << texture.frames
+    std::cout << "  texture     " << (cpu ? "CPU" : "GPU") << ", screen space, frame " << texture.frames
               << (texture.minorField ? ", minor field" : ", major field") << "\n";
     std::cout << "  wrote       " << output << "\n";
     return 0;

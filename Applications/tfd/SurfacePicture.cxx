@@ -71,6 +71,7 @@ void RenderSurfacePicture(vtkPolyData* field, vtkPolyData* fieldLines, const std
     auto m = vtkSmartPointer<tfdIBFVMapper>::New();
     m->SetMinorField(options.gpu.minorField);
     m->SetSeed(options.gpu.seed);
+    m->SetComputeOnCPU(options.surfaceTextureOnCpu);
     ibfv = m;
     surfaceMapper = m;
   }

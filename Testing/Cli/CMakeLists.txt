@@ -412,9 +412,11 @@ tfd_cli_test(render_surface_view 0 "texture     GPU, screen space, frame 3, mino
 tfd_cli_test(render_surface_bad_view 2 "--view: the azimuth must be in \\[-360, 360\\]" RENDER
   ARGS render "${out}/surface_demo/field.vtp" -o "${out}/surface_bad.png" --view 10 95
   NO_FILES "${out}/surface_bad.png")
-tfd_cli_test(render_surface_cpu 1 "--cpu draws planar fields only" RENDER
-  ARGS render "${out}/surface_demo/field.vtp" -o "${out}/surface_cpu.png" --cpu
-  NO_FILES "${out}/surface_cpu.png")
+# --cpu on a surface: the CPU path's picture is the GPU one within the stated tolerance.
+add_test(NAME cli.render_surface_cpu
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/pictures.py" "$<TARGET_FILE:tfd>"
+    "${PROJECT_SOURCE_DIR}/Data" "${out}/surface_pictures" "${out}/surface_demo/field.vtp")
+set_tests_properties(cli.render_surface_cpu PROPERTIES LABELS "cli;render")
 set_tests_properties(cli.field_surface cli.field_surface_override cli.topology_surface_json
   cli.curvature_sphere cli.render_surface cli.render_surface_view cli.render_surface_bad_view
   cli.render_surface_cpu PROPERTIES FIXTURES_REQUIRED surface_demo)

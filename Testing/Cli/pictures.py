@@ -7,9 +7,12 @@
 - a picture of another aspect ratio than the field's has no margins, and a 400-pixel-wide one
   shows its whole title;
 - 5,000 degenerate points cover less than a fifth of the picture;
-- --animation writes the frames, the last one the picture.
+- --animation writes the frames, the last one the picture;
+- given a surface field, its CPU picture (tfd render --cpu) is the GPU one within the tolerance
+  docs/surfaces.md states, and a picture of another seed is not.
 
-Usage: pictures.py TFD DATA WORKDIR (DATA: the repository's Data folder). Needs a display.
+Usage: pictures.py TFD DATA WORKDIR [SURFACE.vtp] (DATA: the repository's Data folder; with a
+surface field only its test runs, without it that test is skipped). Needs a display.
 """
 
 import os
@@ -25,6 +28,7 @@ from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataReader
 
 TFD, DATA, WORK = sys.argv[1:4]
+SURFACE = sys.argv[4] if len(sys.argv) > 4 else None
 FIG10 = os.path.join(DATA, "Designs", "fig10.json")
 SHAPES = os.path.join(DATA, "Images", "shapes.png")
 SHAPES_STROKES = os.path.join(DATA, "Images", "shapes.json")
@@ -207,6 +211,33 @@ class Animation(unittest.TestCase):
         self.assertEqual(numpy.abs(frames[-1] - read_png(out("last.png"))).max(), 0)
 
 
+@unittest.skipUnless(SURFACE, "no surface field given")
+class SurfaceAgreement(unittest.TestCase):
+    """On a surface: on its pixels (not the white background), 97% within 8 levels of the GPU
+    picture and a mean difference below 2 levels."""
+
+    def differences(self, mode, cpu_mode):
+        text = run("render", SURFACE, "-o", out("surface_gpu.png"), "--size", "320", "240", *mode)
+        self.assertIn("texture     GPU, screen space", text)
+        text = run("render", SURFACE, "-o", out("surface_cpu.png"), "--size", "320", "240",
+                   "--cpu", *mode, *cpu_mode)
+        self.assertIn("texture     CPU, screen space", text)
+        gpu, cpu = read_png(out("surface_gpu.png")), read_png(out("surface_cpu.png"))
+        on = (gpu.min(axis=2) < 250) | (cpu.min(axis=2) < 250)
+        self.assertGreater(on.mean(), 0.2)
+        return numpy.abs(gpu - cpu).max(axis=2)[on]
+
+    def test_cpu_is_the_gpu_picture(self):
+        for mode in ([], ["--no-overlays", "--minor", "--view", "40", "-20", "--frames", "3"]):
+            with self.subTest(mode=mode):
+                difference = self.differences(mode, [])
+                self.assertGreaterEqual((difference <= 8).mean(), 0.97)
+                self.assertLess(difference.mean(), 2.0)
+
+    def test_another_seed_is_another_picture(self):
+        self.assertGreater(self.differences(["--no-overlays"], ["--seed", "7"]).mean(), 10.0)
+
+
 if __name__ == "__main__":
     os.makedirs(WORK, exist_ok=True)
-    unittest.main(argv=sys.argv[:1], verbosity=2)
+    unittest.main(argv=sys.argv[:1] + (["SurfaceAgreement"] if SURFACE else []), verbosity=2)
