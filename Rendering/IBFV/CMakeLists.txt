@@ -10,6 +10,7 @@ set(shader_files
   glsl/tfdIBFVSurfaceAdvectFS.glsl
   glsl/tfdIBFVSurfaceDirectionsFS.glsl
   glsl/tfdIBFVSurfaceDirectionsVS.glsl
+  glsl/tfdIBFVSurfaceStepVS.glsl
   glsl/tfdIBFVSurfaceScreenFragmentDec.glsl
   glsl/tfdIBFVSurfaceScreenFragmentImpl.glsl
   glsl/tfdIBFVSurfaceFragmentDec.glsl

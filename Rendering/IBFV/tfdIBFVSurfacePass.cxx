@@ -10,6 +10,7 @@
 #include "tfdIBFVSurfaceDirectionsVS.h"
 #include "tfdIBFVSurfaceScreenFragmentDec.h"
 #include "tfdIBFVSurfaceScreenFragmentImpl.h"
+#include "tfdIBFVSurfaceStepVS.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -107,10 +108,10 @@ vtkSmartPointer<vtkTextureObject> Texture2D(vtkOpenGLRenderWindow* window, int w
   return t;
 }
 
-// A framebuffer object drawing into textures (attachment k into the k-th), with a depth buffer
-// if asked; null if incomplete.
+// A framebuffer object drawing into textures (attachment k into the k-th) and depth; null if
+// incomplete.
 vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer(vtkOpenGLRenderWindow* window,
-  std::initializer_list<vtkTextureObject*> textures, bool depth)
+  std::initializer_list<vtkTextureObject*> textures, vtkTextureObject* depth)
 {
   auto f = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
   f->SetContext(window);
@@ -121,10 +122,7 @@ vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer(vtkOpenGLRenderWindow* w
   {
     f->AddColorAttachment(k++, t);
   }
-  if (depth)
-  {
-    f->AddDepthAttachment();
-  }
+  f->AddDepthAttachment(depth);
   const bool complete = f->CheckFrameBufferStatus(vtkOpenGLFramebufferObject::GetDrawMode()) != 0;
   window->GetState()->PopFramebufferBindings();
   return complete ? f : nullptr;
@@ -148,7 +146,9 @@ struct tfdIBFVSurfacePass::Internals
   vtkSmartPointer<vtkTextureObject> noise;
   // The viewport's: images[k] holds I_x, I_y; directions and motion come from the direction pass.
   int width = 0, height = 0;
-  vtkSmartPointer<vtkTextureObject> images[2], picture, directions, motion;
+  // depth: the direction pass's, shared by all three targets, so that a step reaches only the
+  // pixels the surface covers.
+  vtkSmartPointer<vtkTextureObject> images[2], picture, directions, motion, depth;
   vtkSmartPointer<vtkOpenGLFramebufferObject> targets[2], directionTarget;
   // The step from the pixel itself, and the one from where the pixel's surface point was.
   std::unique_ptr<vtkOpenGLQuadHelper> advect, advectCarry;
@@ -174,7 +174,7 @@ struct tfdIBFVSurfacePass::Internals
   void ReleaseViewport(vtkWindow* w)
   {
     for (auto* t : { &this->images[0], &this->images[1], &this->picture, &this->directions,
-           &this->motion })
+           &this->motion, &this->depth })
     {
       if (*t)
       {
@@ -311,8 +311,10 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
         1, VTK_UNSIGNED_CHAR, noise.data());
     std::string carrying = tfdIBFVSurfaceAdvectFS;
     vtkShaderProgram::Substitute(carrying, "//TFD::Carry::Dec", "#define CARRY");
-    gl.advect.reset(new vtkOpenGLQuadHelper(window, nullptr, tfdIBFVSurfaceAdvectFS, ""));
-    gl.advectCarry.reset(new vtkOpenGLQuadHelper(window, nullptr, carrying.c_str(), ""));
+    gl.advect.reset(
+      new vtkOpenGLQuadHelper(window, tfdIBFVSurfaceStepVS, tfdIBFVSurfaceAdvectFS, ""));
+    gl.advectCarry.reset(
+      new vtkOpenGLQuadHelper(window, tfdIBFVSurfaceStepVS, carrying.c_str(), ""));
     gl.directionsProgram = window->GetShaderCache()->ReadyShaderProgram(
       tfdIBFVSurfaceDirectionsVS, tfdIBFVSurfaceDirectionsFS, "");
     if (!made || !gl.advect->Program || !gl.advectCarry->Program || !gl.directionsProgram)
@@ -362,13 +364,18 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     // Half floats are enough for the step (a few pixels, to 1/1000 of a pixel) and cos^2.
     gl.directions = Texture2D(window, w, h, GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT, nullptr, false);
     gl.motion = Texture2D(window, w, h, GL_RG32F, GL_RG, 2, VTK_FLOAT, nullptr, false);
-    bool made = gl.images[0] && gl.images[1] && gl.picture && gl.directions && gl.motion;
+    gl.depth = vtkSmartPointer<vtkTextureObject>::New();
+    gl.depth->SetContext(window);
+    bool made = gl.images[0] && gl.images[1] && gl.picture && gl.directions && gl.motion &&
+      gl.depth->AllocateDepth(
+        static_cast<unsigned int>(w), static_cast<unsigned int>(h), vtkTextureObject::Fixed24);
     for (int k = 0; k < 2 && made; ++k)
     {
-      gl.targets[k] = Framebuffer(window, { gl.images[k], gl.picture }, false);
+      gl.targets[k] = Framebuffer(window, { gl.images[k], gl.picture }, gl.depth);
       made = gl.targets[k] != nullptr;
     }
-    gl.directionTarget = made ? Framebuffer(window, { gl.directions, gl.motion }, true) : nullptr;
+    gl.directionTarget =
+      made ? Framebuffer(window, { gl.directions, gl.motion }, gl.depth) : nullptr;
     if (!gl.directionTarget)
     {
       error = "this OpenGL context cannot render into floating point textures; the IBFV mapper "
@@ -391,6 +398,8 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
   vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglEnableDisable cull(state, GL_CULL_FACE);
   vtkOpenGLState::ScopedglScissor scissorBox(state);
+  vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
   state->vtkglDisable(GL_BLEND);
   state->vtkglDisable(GL_SCISSOR_TEST);
   state->vtkglDisable(GL_CULL_FACE);
@@ -422,6 +431,7 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     state->vtkglEnable(GL_SCISSOR_TEST);
     state->vtkglScissor(gl.box[0], gl.box[1], gl.box[2] - gl.box[0], gl.box[3] - gl.box[1]);
     state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_LEQUAL);
     state->vtkglDepthMask(GL_TRUE);
     const float clearDirection[4] = { 0.0f, 0.0f, 1.0f, 0.5f }, clearMotion[4] = { 0, 0, 0, 0 };
     glClearBufferfv(GL_COLOR, 0, clearDirection);
@@ -449,10 +459,14 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
 
   // The frames: the warm-up after a build, then one per render while animating or turning.
   const long long frames = built ? p.warmUpFrames : ((animate || viewChanged) ? 1 : 0);
-  state->vtkglDisable(GL_DEPTH_TEST);
   if (frames > 0)
   {
-    // Only the box around the surface is advected (the CPU path steps the same pixels).
+    // Only the pixels the surface covers are advected, those where the direction pass left a
+    // depth nearer than the quad's far plane (the CPU path steps the same pixels), and only in
+    // the box around it.
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_GREATER);
+    state->vtkglDepthMask(GL_FALSE);
     state->vtkglEnable(GL_SCISSOR_TEST);
     state->vtkglScissor(gl.box[0], gl.box[1], gl.box[2] - gl.box[0], gl.box[3] - gl.box[1]);
     gl.directions->Activate();

@@ -411,6 +411,10 @@ void IBFVSurfaceSimulation::Step(bool carry)
       for (int i = i0; i < i1; ++i)
       {
         const std::size_t p = static_cast<std::size_t>(j) * w + i;
+        if (this->Triangle[p] < 0)
+        {
+          continue; // off the surface: nothing is drawn there, nothing is stepped
+        }
         const IBFVStepField& d = this->Steps[p];
         const float bx = carry ? this->FromX[p] : static_cast<float>(i);
         const float by = carry ? this->FromY[p] : static_cast<float>(j);
@@ -421,7 +425,7 @@ void IBFVSurfaceSimulation::Step(bool carry)
       }
     }
   }, 8);
-  // Outside the box nothing is written: each of the two buffers keeps what it held, as the
+  // Off the surface nothing is written: each of the two buffers keeps what it held, as the
   // mapper's two targets do.
   std::swap(this->Current[0], this->Next[0]);
   std::swap(this->Current[1], this->Next[1]);

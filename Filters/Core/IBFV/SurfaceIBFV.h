@@ -80,11 +80,12 @@ inline void IBFVScreenVector(float a, float b, float c, float& ex, float& ey)
   ey = b < 0.0f ? -ey : ey;
 }
 
-/// The pixels a step advects: those within `margin` pixels of the window box of the points' bounding
-/// box (xmin, xmax, ymin, ymax, zmin, zmax) under view, clamped to the picture, as
+/// The box a step advects: the pixels within `margin` pixels of the window box of the points'
+/// bounding box (xmin, xmax, ymin, ymax, zmin, zmax) under view, clamped to the picture, as
 /// { first column, first row, last column + 1, last row + 1 }; the whole picture if a corner is
-/// behind the camera. Off the surface the images only blend noise, so the rest can wait: both
-/// the CPU path and the mapper step only this box.
+/// behind the camera. Inside it only the pixels the surface covers are stepped (nothing is drawn
+/// elsewhere; they keep their values, and linear lookups at the silhouette read them), by the
+/// CPU path as by the mapper, which masks its step with the direction pass's depth.
 std::array<int, 4> IBFVScreenBox(
   const IBFVView& view, const std::array<double, 6>& bounds, int margin = 8);
 
