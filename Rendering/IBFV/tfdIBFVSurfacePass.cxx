@@ -3,11 +3,14 @@
 #include "tfdIBFVParameters.h"
 #include "tfdSurfaceFieldIO.h"
 
+#include "Error.h"
+
 #include "tfdIBFVSurfaceAdvectFS.h"
 #include "tfdIBFVSurfaceDirectionsFS.h"
 #include "tfdIBFVSurfaceDirectionsVS.h"
 #include "tfdIBFVSurfaceScreenFragmentDec.h"
 #include "tfdIBFVSurfaceScreenFragmentImpl.h"
+#include "tfdIBFVSurfaceStepVS.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -26,6 +29,7 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -104,10 +108,10 @@ vtkSmartPointer<vtkTextureObject> Texture2D(vtkOpenGLRenderWindow* window, int w
   return t;
 }
 
-// A framebuffer object drawing into textures (attachment k into the k-th), with a depth buffer
-// if asked; null if incomplete.
+// A framebuffer object drawing into textures (attachment k into the k-th) and depth; null if
+// incomplete.
 vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer(vtkOpenGLRenderWindow* window,
-  std::initializer_list<vtkTextureObject*> textures, bool depth)
+  std::initializer_list<vtkTextureObject*> textures, vtkTextureObject* depth)
 {
   auto f = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
   f->SetContext(window);
@@ -118,10 +122,7 @@ vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer(vtkOpenGLRenderWindow* w
   {
     f->AddColorAttachment(k++, t);
   }
-  if (depth)
-  {
-    f->AddDepthAttachment();
-  }
+  f->AddDepthAttachment(depth);
   const bool complete = f->CheckFrameBufferStatus(vtkOpenGLFramebufferObject::GetDrawMode()) != 0;
   window->GetState()->PopFramebufferBindings();
   return complete ? f : nullptr;
@@ -134,16 +135,23 @@ struct tfdIBFVSurfacePass::Internals
   // The surface, its buffers and what it was built from.
   tfd::IBFVSource source;
   tfd::IBFVSurface surface;
-  vtkNew<vtkOpenGLBufferObject> positions, tensors, indices;
+  // The CPU path, when the picture is computed there and only drawn with OpenGL.
+  std::unique_ptr<tfd::IBFVSurfaceSimulation> cpu;
+  std::vector<std::uint8_t> composed;
+  // Points and their unit tangent eigenvectors: static, the direction pass projects them.
+  vtkNew<vtkOpenGLBufferObject> positions, eigenvectors, indices;
   vtkNew<vtkOpenGLVertexArrayObject> vao;
   vtkShaderProgram* directionsProgram = nullptr;
   std::size_t indexCount = 0;
   vtkSmartPointer<vtkTextureObject> noise;
   // The viewport's: images[k] holds I_x, I_y; directions and motion come from the direction pass.
   int width = 0, height = 0;
-  vtkSmartPointer<vtkTextureObject> images[2], picture, directions, motion;
+  // depth: the direction pass's, shared by all three targets, so that a step reaches only the
+  // pixels the surface covers.
+  vtkSmartPointer<vtkTextureObject> images[2], picture, directions, motion, depth;
   vtkSmartPointer<vtkOpenGLFramebufferObject> targets[2], directionTarget;
-  std::unique_ptr<vtkOpenGLQuadHelper> advect;
+  // The step from the pixel itself, and the one from where the pixel's surface point was.
+  std::unique_ptr<vtkOpenGLQuadHelper> advect, advectCarry;
   tfd::IBFVView view;
   std::array<double, 6> bounds{};
   std::array<int, 4> box{}; // the pixels a step advects (tfd::IBFVScreenBox)
@@ -152,10 +160,21 @@ struct tfdIBFVSurfacePass::Internals
   long long steps = 0, frame = -1;
   float viewport[4] = { 0.0f, 0.0f, 1.0f, 1.0f };
 
+  // Where the renderer's viewport lies in the window, for the mapper's lookup of the picture.
+  void SetViewport(vtkRenderer* ren)
+  {
+    int vx = 0, vy = 0, vw = 0, vh = 0;
+    ren->GetTiledSizeAndOrigin(&vw, &vh, &vx, &vy);
+    this->viewport[0] = static_cast<float>(vx);
+    this->viewport[1] = static_cast<float>(vy);
+    this->viewport[2] = static_cast<float>(vw);
+    this->viewport[3] = static_cast<float>(vh);
+  }
+
   void ReleaseViewport(vtkWindow* w)
   {
     for (auto* t : { &this->images[0], &this->images[1], &this->picture, &this->directions,
-           &this->motion })
+           &this->motion, &this->depth })
     {
       if (*t)
       {
@@ -183,16 +202,20 @@ struct tfdIBFVSurfacePass::Internals
       this->noise->ReleaseGraphicsResources(w);
       this->noise = nullptr;
     }
-    if (this->advect)
+    for (auto* q : { &this->advect, &this->advectCarry })
     {
-      this->advect->ReleaseGraphicsResources(w);
-      this->advect.reset();
+      if (*q)
+      {
+        (*q)->ReleaseGraphicsResources(w);
+        q->reset();
+      }
     }
     this->positions->ReleaseGraphicsResources();
-    this->tensors->ReleaseGraphicsResources();
+    this->eigenvectors->ReleaseGraphicsResources();
     this->indices->ReleaseGraphicsResources();
     this->vao->ReleaseGraphicsResources();
     this->directionsProgram = nullptr;
+    this->cpu.reset();
     this->source = tfd::IBFVSource();
     this->window = nullptr;
   }
@@ -217,7 +240,8 @@ void tfdIBFVSurfacePass::Release(vtkWindow* window)
 }
 
 bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* input,
-  vtkDataArray* tensors, const tfd::IBFVParameters& p, bool animate, std::string& error)
+  vtkDataArray* tensors, const tfd::IBFVParameters& p, bool animate, bool onCPU,
+  std::string& error)
 {
   Internals& gl = *this->GL;
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
@@ -233,7 +257,8 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
   }
   const int noSize[2] = { 0, 0 };
   bool built = false;
-  if (gl.window != window || !gl.source.Same(input, tensors, p, noSize))
+  if (gl.window != window || (gl.cpu != nullptr) != onCPU ||
+    !gl.source.Same(input, tensors, p, noSize))
   {
     gl.Release(window);
     error = tensors ? tfdIBFVSurfaceOf(input, tensors, p.minorField, gl.surface)
@@ -242,31 +267,57 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     {
       return false;
     }
+    if (onCPU)
+    {
+      try
+      {
+        gl.cpu.reset(new tfd::IBFVSurfaceSimulation(p, gl.surface));
+      }
+      catch (const tfd::Error& e)
+      {
+        error = e.what();
+        return false;
+      }
+      gl.window = window;
+      gl.source.Remember(input, tensors, p, noSize);
+      return this->StepOnCPU(ren, act, p, animate, true, error);
+    }
     window->MakeCurrent();
     const std::vector<float> xyz(gl.surface.xyz.begin(), gl.surface.xyz.end());
+    const std::vector<float> e(gl.surface.directions.begin(), gl.surface.directions.end());
     const std::vector<unsigned int> ids(gl.surface.triangles.begin(), gl.surface.triangles.end());
     gl.indexCount = ids.size();
-    std::vector<float> noise =
+    // The patterns are 0 or 1: 8 bits hold them exactly, in a quarter of the memory.
+    const std::vector<float> patterns =
       tfd::MakeIBFVNoise(p.noiseResolution, p.numberOfPatterns, p.seed);
+    std::vector<unsigned char> noise(patterns.size());
+    std::transform(patterns.begin(), patterns.end(), noise.begin(),
+      [](float v) { return static_cast<unsigned char>(v > 0.5f ? 255 : 0); });
     gl.noise = vtkSmartPointer<vtkTextureObject>::New();
     gl.noise->SetContext(window);
-    gl.noise->SetInternalFormat(GL_R32F);
+    gl.noise->SetInternalFormat(GL_R8);
     gl.noise->SetFormat(GL_RED);
-    gl.noise->SetDataType(GL_FLOAT);
+    gl.noise->SetDataType(GL_UNSIGNED_BYTE);
     gl.noise->SetWrapS(vtkTextureObject::Repeat);
     gl.noise->SetWrapT(vtkTextureObject::Repeat);
     gl.noise->SetWrapR(vtkTextureObject::ClampToEdge);
     gl.noise->SetMinificationFilter(vtkTextureObject::Nearest);
     gl.noise->SetMagnificationFilter(vtkTextureObject::Nearest);
     const bool made = gl.positions->Upload(xyz, vtkOpenGLBufferObject::ArrayBuffer) &&
+      gl.eigenvectors->Upload(e, vtkOpenGLBufferObject::ArrayBuffer) &&
       gl.indices->Upload(ids, vtkOpenGLBufferObject::ElementArrayBuffer) &&
       gl.noise->Create3DFromRaw(static_cast<unsigned int>(p.noiseResolution),
         static_cast<unsigned int>(p.noiseResolution), static_cast<unsigned int>(p.numberOfPatterns),
-        1, VTK_FLOAT, noise.data());
-    gl.advect.reset(new vtkOpenGLQuadHelper(window, nullptr, tfdIBFVSurfaceAdvectFS, ""));
+        1, VTK_UNSIGNED_CHAR, noise.data());
+    std::string carrying = tfdIBFVSurfaceAdvectFS;
+    vtkShaderProgram::Substitute(carrying, "//TFD::Carry::Dec", "#define CARRY");
+    gl.advect.reset(
+      new vtkOpenGLQuadHelper(window, tfdIBFVSurfaceStepVS, tfdIBFVSurfaceAdvectFS, ""));
+    gl.advectCarry.reset(
+      new vtkOpenGLQuadHelper(window, tfdIBFVSurfaceStepVS, carrying.c_str(), ""));
     gl.directionsProgram = window->GetShaderCache()->ReadyShaderProgram(
       tfdIBFVSurfaceDirectionsVS, tfdIBFVSurfaceDirectionsFS, "");
-    if (!made || !gl.advect->Program || !gl.directionsProgram)
+    if (!made || !gl.advect->Program || !gl.advectCarry->Program || !gl.directionsProgram)
     {
       error = "this OpenGL context cannot run the surface IBFV passes";
       gl.Release(window);
@@ -276,6 +327,11 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     gl.bounds = tfd::IBFVBounds(gl.surface.xyz);
     gl.source.Remember(input, tensors, p, noSize);
     built = true;
+  }
+
+  if (gl.cpu)
+  {
+    return this->StepOnCPU(ren, act, p, animate, false, error);
   }
 
   // The viewport's textures; a new size starts the images again from noise.
@@ -305,15 +361,21 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     gl.images[0] = Texture2D(window, w, h, GL_RG32F, GL_RG, 2, VTK_FLOAT, start.data(), true);
     gl.images[1] = Texture2D(window, w, h, GL_RG32F, GL_RG, 2, VTK_FLOAT, start.data(), true);
     gl.picture = Texture2D(window, w, h, GL_R8, GL_RED, 1, VTK_UNSIGNED_CHAR, nullptr, true);
-    gl.directions = Texture2D(window, w, h, GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT, nullptr, false);
+    // Half floats are enough for the step (a few pixels, to 1/1000 of a pixel) and cos^2.
+    gl.directions = Texture2D(window, w, h, GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT, nullptr, false);
     gl.motion = Texture2D(window, w, h, GL_RG32F, GL_RG, 2, VTK_FLOAT, nullptr, false);
-    bool made = gl.images[0] && gl.images[1] && gl.picture && gl.directions && gl.motion;
+    gl.depth = vtkSmartPointer<vtkTextureObject>::New();
+    gl.depth->SetContext(window);
+    bool made = gl.images[0] && gl.images[1] && gl.picture && gl.directions && gl.motion &&
+      gl.depth->AllocateDepth(
+        static_cast<unsigned int>(w), static_cast<unsigned int>(h), vtkTextureObject::Fixed24);
     for (int k = 0; k < 2 && made; ++k)
     {
-      gl.targets[k] = Framebuffer(window, { gl.images[k], gl.picture }, false);
+      gl.targets[k] = Framebuffer(window, { gl.images[k], gl.picture }, gl.depth);
       made = gl.targets[k] != nullptr;
     }
-    gl.directionTarget = made ? Framebuffer(window, { gl.directions, gl.motion }, true) : nullptr;
+    gl.directionTarget =
+      made ? Framebuffer(window, { gl.directions, gl.motion }, gl.depth) : nullptr;
     if (!gl.directionTarget)
     {
       error = "this OpenGL context cannot render into floating point textures; the IBFV mapper "
@@ -328,12 +390,7 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     gl.frame = -static_cast<long long>(p.warmUpFrames);
     built = true;
   }
-  int vx = 0, vy = 0, vw = 0, vh = 0;
-  ren->GetTiledSizeAndOrigin(&vw, &vh, &vx, &vy);
-  gl.viewport[0] = static_cast<float>(vx);
-  gl.viewport[1] = static_cast<float>(vy);
-  gl.viewport[2] = static_cast<float>(vw);
-  gl.viewport[3] = static_cast<float>(vh);
+  gl.SetViewport(ren);
 
   vtkOpenGLState::ScopedglViewport viewport(state);
   vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
@@ -341,6 +398,8 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
   vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
   vtkOpenGLState::ScopedglEnableDisable cull(state, GL_CULL_FACE);
   vtkOpenGLState::ScopedglScissor scissorBox(state);
+  vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
   state->vtkglDisable(GL_BLEND);
   state->vtkglDisable(GL_SCISSOR_TEST);
   state->vtkglDisable(GL_CULL_FACE);
@@ -348,14 +407,13 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
   const GLenum drawBuffers[2] = { GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1 };
   const float size[2] = { static_cast<float>(w), static_cast<float>(h) };
 
-  // A new view: the direction pass (the projected line tensors from the CPU, per vertex).
+  // A new view: the direction pass, the mesh drawn once into the box around it (the vertex shader
+  // projects the static eigenvectors); a still view reuses its directions.
   const bool viewChanged = !gl.haveView || !(view == gl.view);
   const bool carry = viewChanged && gl.haveView;
   if (viewChanged)
   {
-    const std::vector<float> m = tfd::ProjectLineField(view, gl.surface.xyz.data(),
-      gl.surface.directions.data(), static_cast<std::int64_t>(gl.surface.xyz.size() / 3));
-    gl.tensors->Upload(m, vtkOpenGLBufferObject::ArrayBuffer);
+    gl.box = tfd::IBFVScreenBox(view, gl.bounds);
     vtkNew<vtkMatrix4x4> now, before;
     for (int r = 0; r < 4; ++r)
     {
@@ -369,7 +427,11 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     gl.directionTarget->Bind();
     glDrawBuffers(2, drawBuffers);
     state->vtkglViewport(0, 0, w, h);
+    // Only the box is cleared and drawn: the steps read the directions there alone.
+    state->vtkglEnable(GL_SCISSOR_TEST);
+    state->vtkglScissor(gl.box[0], gl.box[1], gl.box[2] - gl.box[0], gl.box[3] - gl.box[1]);
     state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_LEQUAL);
     state->vtkglDepthMask(GL_TRUE);
     const float clearDirection[4] = { 0.0f, 0.0f, 1.0f, 0.5f }, clearMotion[4] = { 0, 0, 0, 0 };
     glClearBufferfv(GL_COLOR, 0, clearDirection);
@@ -385,54 +447,60 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     gl.vao->Bind();
     gl.vao->AddAttributeArray(program, gl.positions, "vertexMC", 0, 3 * sizeof(float), VTK_FLOAT,
       3, false);
-    gl.vao->AddAttributeArray(program, gl.tensors, "lineTensor", 0, 3 * sizeof(float), VTK_FLOAT,
-      3, false);
+    gl.vao->AddAttributeArray(program, gl.eigenvectors, "eigenvector", 0, 3 * sizeof(float),
+      VTK_FLOAT, 3, false);
     gl.indices->Bind();
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(gl.indexCount), GL_UNSIGNED_INT, nullptr);
     gl.indices->Release();
     gl.vao->Release();
     gl.view = view;
-    gl.box = tfd::IBFVScreenBox(view, gl.bounds);
     gl.haveView = true;
   }
 
   // The frames: the warm-up after a build, then one per render while animating or turning.
   const long long frames = built ? p.warmUpFrames : ((animate || viewChanged) ? 1 : 0);
-  state->vtkglDisable(GL_DEPTH_TEST);
   if (frames > 0)
   {
-    // Only the box around the surface is advected (the CPU path steps the same pixels).
+    // Only the pixels the surface covers are advected, those where the direction pass left a
+    // depth nearer than the quad's far plane (the CPU path steps the same pixels), and only in
+    // the box around it.
+    state->vtkglEnable(GL_DEPTH_TEST);
+    state->vtkglDepthFunc(GL_GREATER);
+    state->vtkglDepthMask(GL_FALSE);
     state->vtkglEnable(GL_SCISSOR_TEST);
     state->vtkglScissor(gl.box[0], gl.box[1], gl.box[2] - gl.box[0], gl.box[3] - gl.box[1]);
-    vtkShaderProgram* program = gl.advect->Program;
-    window->GetShaderCache()->ReadyShaderProgram(program);
     gl.directions->Activate();
     gl.motion->Activate();
     gl.noise->Activate();
-    program->SetUniformi("directions", gl.directions->GetTextureUnit());
-    program->SetUniformi("motion", gl.motion->GetTextureUnit());
-    program->SetUniformi("noise", gl.noise->GetTextureUnit());
-    program->SetUniformf("blendAlpha", static_cast<float>(p.blendAlpha));
     const float span = static_cast<float>(p.noiseCellSize * p.noiseResolution);
     const float noiseScale[2] = { w / span, h / span };
-    program->SetUniform2f("noiseScale", noiseScale);
-    program->SetUniformf("contrast", static_cast<float>(p.contrast));
     bool first = true;
     for (long long f = 0; f < frames; ++f)
     {
       for (int s = 0; s < p.stepsPerFrame; ++s)
       {
+        vtkOpenGLQuadHelper& step = carry && first ? *gl.advectCarry : *gl.advect;
+        first = false;
+        vtkShaderProgram* program = step.Program;
+        window->GetShaderCache()->ReadyShaderProgram(program);
+        program->SetUniformi("directions", gl.directions->GetTextureUnit());
+        if (program->IsUniformUsed("motion"))
+        {
+          program->SetUniformi("motion", gl.motion->GetTextureUnit());
+        }
+        program->SetUniformi("noise", gl.noise->GetTextureUnit());
+        program->SetUniformf("blendAlpha", static_cast<float>(p.blendAlpha));
+        program->SetUniform2f("noiseScale", noiseScale);
+        program->SetUniformf("contrast", static_cast<float>(p.contrast));
         const int next = 1 - gl.current;
         gl.targets[next]->Bind();
         glDrawBuffers(2, drawBuffers);
         state->vtkglViewport(0, 0, w, h);
         gl.images[gl.current]->Activate();
         program->SetUniformi("images", gl.images[gl.current]->GetTextureUnit());
-        program->SetUniformf("carry", carry && first ? 1.0f : 0.0f);
-        first = false;
         const int k = tfd::IBFVPatternOfStep(++gl.steps, p.numberOfPatterns);
         program->SetUniformf("pattern", (k + 0.5f) / p.numberOfPatterns);
-        gl.advect->Render();
+        step.Render();
         gl.images[gl.current]->Deactivate();
         gl.current = next;
       }
@@ -443,6 +511,70 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
     gl.noise->Deactivate();
   }
   state->PopFramebufferBindings();
+  return true;
+}
+
+bool tfdIBFVSurfacePass::StepOnCPU(vtkRenderer* ren, vtkActor* act, const tfd::IBFVParameters& p,
+  bool animate, bool built, std::string& error)
+{
+  // The CPU path (tfd::IBFVSurfaceSimulation) runs the same frames as the passes above would,
+  // and its picture replaces theirs in the 8-bit texture the mapper draws with.
+  Internals& gl = *this->GL;
+  const tfd::IBFVView view = tfdIBFVViewOf(ren, act);
+  const int w = view.width, h = view.height;
+  if (w < 2 || h < 2)
+  {
+    error = "the renderer's viewport is empty";
+    return false;
+  }
+  const bool resized = built || w != gl.width || h != gl.height;
+  const bool viewChanged = resized || !gl.haveView || !(view == gl.view);
+  if (resized)
+  {
+    gl.ReleaseViewport(gl.window);
+    gl.picture = Texture2D(gl.window, w, h, GL_R8, GL_RED, 1, VTK_UNSIGNED_CHAR, nullptr, true);
+    if (!gl.picture)
+    {
+      error = "this OpenGL context cannot hold the IBFV picture";
+      return false;
+    }
+    gl.width = w;
+    gl.height = h;
+    gl.frame = -static_cast<long long>(p.warmUpFrames);
+  }
+  gl.SetViewport(ren);
+  if (viewChanged)
+  {
+    try
+    {
+      gl.cpu->SetView(view);
+    }
+    catch (const tfd::Error& e)
+    {
+      error = e.what();
+      return false;
+    }
+    gl.view = view;
+    gl.haveView = true;
+  }
+  const int frames = resized ? p.warmUpFrames : ((animate || viewChanged) ? 1 : 0);
+  if (frames > 0 || resized)
+  {
+    gl.cpu->Advance(frames);
+    gl.frame += frames;
+    gl.composed.resize(static_cast<std::size_t>(w) * h);
+    gl.cpu->Compose(gl.composed.data());
+    vtkOpenGLState* state = gl.window->GetState();
+    state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1); // rows of any width
+    const bool made = gl.picture->Create2DFromRaw(static_cast<unsigned int>(w),
+      static_cast<unsigned int>(h), 1, VTK_UNSIGNED_CHAR, gl.composed.data());
+    state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    if (!made)
+    {
+      error = "this OpenGL context cannot hold the IBFV picture";
+      return false;
+    }
+  }
   return true;
 }
 

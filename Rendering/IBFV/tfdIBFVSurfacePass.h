@@ -1,11 +1,13 @@
 // tfdIBFVSurfacePass: how tfdIBFVMapper draws a surface (a vtkPolyData whose points are not all in
 // one plane): IBFV in screen space, per frame (Filters/Core/IBFV/SurfaceIBFV.h, after van Wijk's
-// IBFVS). When the view changes, a direction pass draws the mesh into a framebuffer object, each
-// pixel getting the step field of its projected line tensor and where its surface point was in
-// the previous view; every frame, full-screen passes advect the two images there (the first one
-// after a change of view fetching from the previous pixel) and draw their picture; the mapper then
-// draws the mesh with its ordinary shading times the picture at each fragment's pixel. The CPU
-// twin is tfd::IBFVSurfaceSimulation, fed by the two functions below.
+// IBFVS). When the view changes, a direction pass draws the mesh once into a framebuffer object,
+// over the box around it; its vertex shader projects the static eigenvectors (nothing is
+// computed on the CPU or uploaded per view) and each pixel gets the step field of its projected
+// line tensor and where its surface point was in the previous view. Every frame, a full-screen
+// pass over the box advects the two images there (the first one after a change of view fetching
+// from the previous pixel) and draws their picture; the mapper then draws the mesh with its
+// ordinary shading times the picture at each fragment's pixel. A still view draws the mesh once
+// per frame. The CPU twin is tfd::IBFVSurfaceSimulation, fed by the two functions below.
 #ifndef tfdIBFVSurfacePass_h
 #define tfdIBFVSurfacePass_h
 
@@ -44,9 +46,11 @@ public:
 
   /// Builds what changed (the surface, the viewport's textures, the directions of a new view)
   /// and runs the frames: the warm-up after a build, then one frame when animating or when the
-  /// view changed. False with why in error if nothing can be drawn.
+  /// view changed. onCPU: the CPU path (tfd::IBFVSurfaceSimulation) runs the same frames and
+  /// its picture is uploaded for the mapper to draw (no floating point render targets needed).
+  /// False with why in error if nothing can be drawn.
   bool Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* input, vtkDataArray* tensors,
-    const tfd::IBFVParameters& parameters, bool animate, std::string& error);
+    const tfd::IBFVParameters& parameters, bool animate, bool onCPU, std::string& error);
 
   /// The mapper's fragment shader: its colour times the picture at the fragment's pixel.
   static void ReplaceShaderValues(std::string& fragmentShader);
@@ -59,6 +63,8 @@ public:
   long long Frame() const;
 
 private:
+  bool StepOnCPU(vtkRenderer* ren, vtkActor* act, const tfd::IBFVParameters& parameters,
+    bool animate, bool built, std::string& error);
   struct Internals;
   std::unique_ptr<Internals> GL;
 };
