@@ -7,7 +7,9 @@ add_library(tfdDesignerApp STATIC
   FieldWorker.cxx
   MainWindow.cxx
   Recovery.cxx
-  Session.cxx)
+  Session.cxx
+  SurfaceMode.cxx
+  SurfaceView.cxx)
 target_include_directories(tfdDesignerApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(tfdDesignerApp PUBLIC
   tfdApplicationSupport Qt5::Widgets VTK::GUISupportQt Threads::Threads)

@@ -2,6 +2,7 @@
 
 #include "FieldJob.h"
 #include "Picture.h"
+#include "SurfaceMode.h"
 
 #include "Error.h"
 
@@ -121,7 +122,9 @@ void FieldWorker::Run()
     bool stopped = false;
     try
     {
-      result.field = tfdcli::SampleDesign(result.design, nullptr, 0.0, stop);
+      // A surface design on its mesh, read once (SurfaceMode.h), as `tfd field` samples it.
+      result.field = tfdcli::SampleDesign(result.design,
+        tfd::IsSurfaceDesign(result.design) ? SurfaceOf(result.design).Get() : nullptr, 0.0, stop);
       base = 0.8;
       share = 0.1;
       const tfdcli::FieldTopology topology =
@@ -129,7 +132,11 @@ void FieldWorker::Run()
       result.points = topology.points;
       result.separatrices = topology.separatrices;
       base = 0.9;
-      result.surface = tfdcli::IBFVSurface(result.field, stop);
+      // A surface field is drawn as it is (in screen space), with no planar surface of its own.
+      if (!tfd::IsSurfaceDesign(result.design))
+      {
+        result.surface = tfdcli::IBFVSurface(result.field, stop);
+      }
       stopped = stop(1.0);
     }
     catch (const tfd::Error& e)

@@ -1,6 +1,8 @@
 #include "MainWindow.h"
 
 #include "DesignView.h"
+#include "SurfaceMode.h"
+#include "SurfaceView.h"
 
 #include "DesignFile.h"
 #include "Error.h"
@@ -22,6 +24,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QStackedWidget>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QVBoxLayout>
@@ -62,7 +65,10 @@ MainWindow::MainWindow()
 {
   this->setWindowTitle("TensorDesigner");
   this->View = new DesignView(&this->Document, this);
-  this->setCentralWidget(this->View);
+  this->Views = new QStackedWidget;
+  this->Views->addWidget(this->View);
+  this->setCentralWidget(this->Views);
+  this->BuildSurfaceMode();
   this->BuildToolbar();
   this->BuildPanel();
 
@@ -216,7 +222,8 @@ bool MainWindow::SaveTo(const QString& path)
 {
   try
   {
-    tfd::SaveDesign(this->Document.GetDesign(), path.toStdString());
+    // A surface design names its mesh relative to the file, as `tfd field` reads it.
+    tfd::SaveDesign(ForSaving(this->Document.GetDesign(), path.toStdString()), path.toStdString());
   }
   catch (const tfd::Error& e)
   {
@@ -482,6 +489,14 @@ void MainWindow::RefreshPanel()
   const int i = this->View->GetSelected();
   const bool selected = i >= 0 && i < static_cast<int>(d.elements.size());
   this->ElementBox->setEnabled(selected);
+  // On a surface the centre is placed by picking and the domain is the mesh.
+  const bool planar = !tfd::IsSurfaceDesign(d);
+  const std::vector<QWidget*> planarOnly = { this->Center[0], this->Center[1], this->Bounds[0],
+    this->Bounds[1], this->Bounds[2], this->Bounds[3], this->Resolution[0], this->Resolution[1] };
+  for (QWidget* editor : planarOnly)
+  {
+    editor->setEnabled(planar);
+  }
   const QList<QWidget*> editors = this->findChildren<QWidget*>();
   for (QWidget* w : editors)
   {
@@ -565,7 +580,7 @@ void MainWindow::Recompute()
 
 bool MainWindow::IsUpToDate() const
 {
-  return !this->Worker.IsBusy() && this->View->GetShownGeneration() == this->Worker.GetGeneration();
+  return !this->Worker.IsBusy() && this->GetShownGeneration() == this->Worker.GetGeneration();
 }
 
 void MainWindow::ShowResult(const FieldResult& result)
@@ -589,7 +604,14 @@ void MainWindow::ShowResult(const FieldResult& result)
                              .arg(std::lround(1000 * result.seconds))
                              .arg(points));
   }
-  this->View->ShowResult(result);
+  if (tfd::IsSurfaceDesign(result.design))
+  {
+    this->Surface->ShowResult(result);
+  }
+  else
+  {
+    this->View->ShowResult(result);
+  }
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

@@ -25,11 +25,14 @@ class QPushButton;
 class QSpinBox;
 class QCheckBox;
 class QAction;
+class QStackedWidget;
+class QVTKOpenGLNativeWidget;
 
 namespace tfddesigner
 {
 
 class DesignView;
+class SurfaceView;
 
 class MainWindow : public QMainWindow
 {
@@ -41,6 +44,11 @@ public:
   Session* GetSession() { return &this->Document; }
   DesignView* GetView() { return this->View; }
   FieldWorker* GetWorker() { return &this->Worker; }
+  /// The view of surface designs (SurfaceView.h), in DesignView's place while one is shown.
+  SurfaceView* GetSurfaceView() { return this->Surface; }
+  /// The view that shows the shown design, and the generation of the field it shows.
+  QVTKOpenGLNativeWidget* GetShownView();
+  long long GetShownGeneration() const;
 
   /// Performs an action; a refused one is shown in the status bar. Returns whether it was done.
   bool Do(const Json& action);
@@ -82,10 +90,14 @@ private:
   void Recompute();
   void ShowResult(const FieldResult& result);
   void SetElementKey(const char* key, const Json& value);
+  // The surface mode (SurfaceMode.cxx): its view beside the planar one, its gestures as actions.
+  void BuildSurfaceMode();
 
   Session Document;
   FieldWorker Worker;
   DesignView* View = nullptr;
+  SurfaceView* Surface = nullptr;
+  QStackedWidget* Views = nullptr;
   QLabel* Message = nullptr;
   QProgressBar* Progress = nullptr;
   QPushButton* CancelButton = nullptr;

@@ -1,6 +1,7 @@
 #include "Session.h"
 
 #include "FieldJob.h"
+#include "SurfaceMode.h"
 
 #include "AtomicFile.h"
 #include "DesignFile.h"
@@ -108,7 +109,7 @@ const std::map<std::string, std::pair<std::set<std::string>, std::set<std::strin
   static const std::map<std::string, std::pair<std::set<std::string>, std::set<std::string>>>
     keys = {
       { "new", { {}, {} } },
-      { "open", { { "design" }, {} } },
+      { "open", { {}, { "design", "mesh" } } }, // one of the two
       { "add", { { "element" }, {} } },
       { "move", { { "element", "to" }, {} } },
       { "rotate", { { "element", "angle" }, {} } },
@@ -195,6 +196,15 @@ std::array<double, 2> Point(const Json& j, const std::string& key)
     Fail(key + ": expected [x, y]");
   }
   return { Number(j[0], key + "[0]"), Number(j[1], key + "[1]") };
+}
+
+std::array<double, 3> Point3(const Json& j, const std::string& key)
+{
+  if (!j.is_array() || j.size() != 3)
+  {
+    Fail(key + ": expected [x, y, z] (a point of the surface)");
+  }
+  return { Number(j[0], key + "[0]"), Number(j[1], key + "[1]"), Number(j[2], key + "[2]") };
 }
 
 std::size_t ElementIndex(const Json& j, const tfd::Design& design)
@@ -306,11 +316,46 @@ tfd::Design Session::Apply(const Json& action) const
   }
   if (name == "open")
   {
+    if (action.contains("mesh") == action.contains("design"))
+    {
+      Fail("open: expected \"design\" (a design file's path) or \"mesh\" (a surface mesh's), "
+           "one of the two");
+    }
+    if (action.contains("mesh"))
+    {
+      if (!action["mesh"].is_string())
+      {
+        Fail("mesh: expected the path of a mesh file (.off, .ply, .obj, .stl, .vtp, .vtk)");
+      }
+      return NewSurfaceDesign(action["mesh"].get<std::string>());
+    }
     if (!action["design"].is_string())
     {
       Fail("design: expected the path of a design file");
     }
-    return tfd::LoadDesign(action["design"].get<std::string>());
+    const std::string path = action["design"].get<std::string>();
+    return WithAbsoluteSurface(tfd::LoadDesign(path), path);
+  }
+  // On a surface, elements are placed at [x, y, z] and checked as a design file's are.
+  if (tfd::IsSurfaceDesign(d) && (name == "add" || name == "move"))
+  {
+    if (name == "add" && !action["element"].is_object())
+    {
+      Fail("element: expected an element object, as in a surface design file's elements");
+    }
+    const std::size_t i =
+      name == "add" ? d.elements.size() : ElementIndex(action["element"], d);
+    const Json to = name == "add" ? Json() : Json(Point3(action["to"], "to"));
+    return ChangedDocument(d, [&](Json& document) {
+      if (name == "add")
+      {
+        document["elements"].push_back(action["element"]);
+      }
+      else
+      {
+        document["elements"][i]["center"] = to;
+      }
+    });
   }
   if (name == "add")
   {

@@ -2,8 +2,10 @@
 // describes the window, the session journal and recovery.
 #include "DesignView.h"
 #include "MainWindow.h"
+#include "SurfaceView.h"
 #include "Recovery.h"
 #include "Session.h"
+#include "SurfaceMode.h"
 
 #include "AtomicFile.h"
 #include "Error.h"
@@ -33,7 +35,7 @@ namespace
 using tfddesigner::Json;
 
 const char* Usage =
-  "usage: tfd-designer [DESIGN.json] [--replay SESSION.json] [--replay-delay MS] [--save "
+  "usage: tfd-designer [DESIGN.json | MESH] [--replay SESSION.json] [--replay-delay MS] [--save "
   "OUT.json]\n"
   "                    [--screenshot OUT.png] [--quit] [--recover | --no-recover]\n"
   "                    [--session-dir DIR] [--timing] [--help]\n";
@@ -44,6 +46,7 @@ const char* Help =
   "session journal, undoable, written to the session directory as it goes, and offered back at\n"
   "the next start if the app did not close.\n\n"
   "  DESIGN.json          open this design file (otherwise a new design, combined exact)\n"
+  "  MESH                 or design on this surface (.off, .ply, .obj, .stl, .vtp, .vtk)\n"
   "  --replay SESSION     perform the actions of a session journal, then go on\n"
   "  --replay-delay MS    wait MS milliseconds before each replayed action\n"
   "  --save OUT.json      after the replay, save the design (atomically)\n"
@@ -161,6 +164,10 @@ Json OpenAction(const std::string& path)
   {
     return Json{ { "action", "open" }, { "design", path } };
   }
+  if (tfddesigner::IsMeshFile(path))
+  {
+    return Json{ { "action", "open" }, { "mesh", path } };
+  }
   static const char* images[] = { "png", "jpg", "jpeg", "tif", "tiff", "bmp", "pgm", "ppm" };
   for (const char* image : images)
   {
@@ -171,11 +178,11 @@ Json OpenAction(const std::string& path)
         "(use `tfd strokes`); it opens design files (.json)");
     }
   }
-  throw tfd::Error(path + ": not a design file (.json)");
+  throw tfd::Error(path + ": not a design file (.json) or a mesh (.off, .ply, .obj, .stl, .vtp, .vtk)");
 }
 
 // Writes the view's picture as a PNG, atomically.
-void WriteScreenshot(tfddesigner::DesignView* view, const std::string& path)
+void WriteScreenshot(QVTKOpenGLNativeWidget* view, const std::string& path)
 {
   const QImage picture = view->grabFramebuffer();
   if (picture.isNull())
@@ -258,6 +265,8 @@ int main(int argc, char** argv)
     // One settled, fixed frame: the same picture every run.
     w.GetView()->SetAnimate(false);
     w.GetView()->SetWarmUpFrames(50);
+    w.GetSurfaceView()->SetAnimate(false);
+    w.GetSurfaceView()->SetWarmUpFrames(50);
   }
   w.show();
   const auto since = [start]() {
@@ -325,7 +334,7 @@ int main(int argc, char** argv)
       auto* poll = new QTimer(&w);
       poll->setInterval(10);
       QObject::connect(poll, &QTimer::timeout, &w, [&, poll, since]() {
-        if (!w.IsUpToDate() || w.GetView()->GetShownGeneration() == 0)
+        if (!w.IsUpToDate() || w.GetShownGeneration() == 0)
         {
           return;
         }
@@ -338,7 +347,7 @@ int main(int argc, char** argv)
         {
           try
           {
-            WriteScreenshot(w.GetView(), o.screenshot);
+            WriteScreenshot(w.GetShownView(), o.screenshot);
           }
           catch (const tfd::Error& e)
           {

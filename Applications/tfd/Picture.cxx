@@ -44,6 +44,7 @@
 #include "vtkTextRenderer.h"
 #include "vtkTrivialProducer.h"
 #include "vtkScalarBarActor.h"
+#include "vtkSphereSource.h"
 #include "vtkProperty2D.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkIdList.h"
@@ -275,6 +276,43 @@ std::vector<vtkSmartPointer<vtkActor>> ElementHandles(const tfd::Design& design,
     if (auto markers = ElementMarkers(design, static_cast<tfd::ElementType>(t), size))
     {
       actors.push_back(markers);
+    }
+  }
+  return actors;
+}
+
+std::vector<vtkSmartPointer<vtkActor>> SurfaceElementHandles(
+  const tfd::Design& design, double size, int selected)
+{
+  std::vector<vtkSmartPointer<vtkActor>> actors;
+  for (std::size_t i = 0; i < design.elements.size(); ++i)
+  {
+    const tfd::DesignElement& e = design.elements[i];
+    const bool chosen = static_cast<int>(i) == selected;
+    for (int ring = 0; ring < (chosen ? 2 : 1); ++ring)
+    {
+      vtkNew<vtkSphereSource> ball;
+      ball->SetCenter(e.worldCenter.data());
+      ball->SetRadius((ring ? 0.8 : 0.5) * size);
+      ball->SetThetaResolution(16);
+      ball->SetPhiResolution(12);
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputConnection(ball->GetOutputPort());
+      auto actor = vtkSmartPointer<vtkActor>::New();
+      actor->SetMapper(mapper);
+      double rgb[3] = { 0.0, 0.0, 0.0 };
+      if (ring)
+      {
+        actor->GetProperty()->SetRepresentationToWireframe();
+        actor->GetProperty()->LightingOff();
+      }
+      else
+      {
+        TypeColor(e.type, rgb);
+      }
+      actor->GetProperty()->SetColor(rgb);
+      actor->PickableOff();
+      actors.push_back(actor);
     }
   }
   return actors;

@@ -19,6 +19,7 @@ class vtkAlgorithm;
 class vtkDataSet;
 class vtkImageData;
 class vtkLookupTable;
+class vtkPolyDataMapper;
 class vtkPolyData;
 class vtkRenderer;
 
@@ -162,6 +163,32 @@ std::vector<vtkSmartPointer<vtkActor>> ElementHandles(const tfd::Design& design,
 /// present no taller than a third of a view ph pixels high.
 void AddTopology(vtkRenderer* renderer, vtkPolyData* degeneratePoints, vtkPolyData* separatrices,
   double size, int ph);
+
+/// The pieces of a surface picture, for views that keep their own renderer (tfd-designer):
+
+/// The length of the diagonal of bounds (xmin, xmax, ymin, ymax, zmin, zmax), at least 1e-12.
+double BoundsDiagonal(const double bounds[6]);
+
+/// The actor of a surface field drawn by mapper (a tfdIBFVMapper or a plain one), shaded, and
+/// washed by the anisotropy's colour when colour is set and the field has it.
+vtkSmartPointer<vtkActor> SurfaceFieldActor(
+  vtkPolyDataMapper* mapper, vtkPolyData* field, bool colour);
+
+/// Adds the topology of a surface field (either may be null): separatrices as lines (major red,
+/// minor green), degenerate points as balls 2% of the diagonal across coloured by type, and
+/// their legend in a view ph pixels high.
+void AddSurfaceTopology(vtkRenderer* renderer, vtkPolyData* degeneratePoints,
+  vtkPolyData* separatrices, double diagonal, int ph);
+
+/// The camera of a surface picture: from the front, right and above of bounds, turned by azimuth
+/// and elevation (degrees), the bounds fitted in.
+void SetSurfaceCamera(vtkRenderer* renderer, const double bounds[6], double azimuth,
+  double elevation);
+
+/// A surface design's element handles: per element, a ball `size` across at its world-space
+/// centre, coloured by type; the element `selected` (-1: none) larger, with a black ring.
+std::vector<vtkSmartPointer<vtkActor>> SurfaceElementHandles(
+  const tfd::Design& design, double size, int selected);
 
 /// The planar surface of field that tfdIBFVMapper draws (an image is triangulated). Throws
 /// tfd::Error when its tensors cannot be drawn, or "cancelled" when stop says so.

@@ -47,16 +47,91 @@ vtkSmartPointer<vtkActor> LinesOnSurface(vtkDataSet* lines, double r, double g, 
 }
 } // namespace
 
+double BoundsDiagonal(const double b[6])
+{
+  return std::max(std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+                    (b[5] - b[4]) * (b[5] - b[4])),
+    1e-12);
+}
+
+vtkSmartPointer<vtkActor> SurfaceFieldActor(
+  vtkPolyDataMapper* mapper, vtkPolyData* field, bool colour)
+{
+  mapper->SetInputData(field);
+  mapper->SetResolveCoincidentTopologyToPolygonOffset();
+  mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(2.0, 4.0);
+  if (field->GetPointData()->GetArray(tfd::arrays::Anisotropy) && colour)
+  {
+    vtkSmartPointer<vtkLookupTable> lut = AnisotropyTable(field);
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectColorArray(tfd::arrays::Anisotropy);
+    mapper->SetScalarRange(lut->GetRange());
+    mapper->SetLookupTable(lut);
+  }
+  else
+  {
+    mapper->ScalarVisibilityOff();
+  }
+  auto surface = vtkSmartPointer<vtkActor>::New();
+  surface->SetMapper(mapper);
+  surface->GetProperty()->SetInterpolationToGouraud();
+  surface->GetProperty()->SetAmbient(0.35);
+  surface->GetProperty()->SetDiffuse(0.7);
+  return surface;
+}
+
+void AddSurfaceTopology(vtkRenderer* renderer, vtkPolyData* points, vtkPolyData* separatrices,
+  double diagonal, int ph)
+{
+  if (separatrices && separatrices->GetNumberOfLines() > 0)
+  {
+    for (int family = 0; family < 2; ++family)
+    {
+      vtkNew<vtkThreshold> pick;
+      pick->SetInputData(separatrices);
+      pick->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Family");
+      pick->SetLowerThreshold(family - 0.5);
+      pick->SetUpperThreshold(family + 0.5);
+      pick->Update();
+      renderer->AddActor(LinesOnSurface(pick->GetOutput(), family == 0 ? 0.75 : 0.05,
+        family == 0 ? 0.05 : 0.5, family == 0 ? 0.05 : 0.15, 2.5));
+    }
+  }
+  if (points && points->GetNumberOfPoints() > 0 && points->GetPointData()->GetArray("Type"))
+  {
+    vtkNew<vtkSphereSource> ball;
+    ball->SetThetaResolution(16);
+    ball->SetPhiResolution(12);
+    renderer->AddActor(PointMarkers(points, ball, 0.02 * diagonal));
+    AddPointLegend(renderer, points, ph);
+  }
+}
+
+void SetSurfaceCamera(vtkRenderer* renderer, const double b[6], double azimuth, double elevation)
+{
+  // From the front, a little right and above: the view of the paper's figures.
+  const double diagonal = BoundsDiagonal(b);
+  const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(c);
+  camera->SetPosition(c[0] + 0.9 * diagonal, c[1] + 0.7 * diagonal, c[2] + 1.8 * diagonal);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->SetViewAngle(30.0);
+  camera->Azimuth(azimuth);
+  camera->Elevation(elevation);
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCamera();
+  camera->Zoom(1.25);
+  renderer->ResetCameraClippingRange();
+}
+
 void RenderSurfacePicture(vtkPolyData* field, vtkPolyData* fieldLines, const std::string& png,
   const PictureOptions& options)
 {
   RequireDisplay();
   double b[6];
   field->GetBounds(b);
-  const double diagonal =
-    std::max(std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-               (b[5] - b[4]) * (b[5] - b[4])),
-      1e-12);
+  const double diagonal = BoundsDiagonal(b);
   const int pw = std::clamp(options.width, 64, 8192);
   const int ph = std::clamp(options.height > 0 ? options.height : options.width * 3 / 4, 64, 8192);
 
@@ -78,55 +153,13 @@ void RenderSurfacePicture(vtkPolyData* field, vtkPolyData* fieldLines, const std
   {
     surfaceMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   }
-  surfaceMapper->SetInputData(field);
-  surfaceMapper->SetResolveCoincidentTopologyToPolygonOffset();
-  surfaceMapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(2.0, 4.0);
-  if (field->GetPointData()->GetArray(tfd::arrays::Anisotropy) && (!ibfv || options.gpu.color))
-  {
-    vtkSmartPointer<vtkLookupTable> lut = AnisotropyTable(field);
-    surfaceMapper->SetScalarModeToUsePointFieldData();
-    surfaceMapper->SelectColorArray(tfd::arrays::Anisotropy);
-    surfaceMapper->SetScalarRange(lut->GetRange());
-    surfaceMapper->SetLookupTable(lut);
-  }
-  else
-  {
-    surfaceMapper->ScalarVisibilityOff();
-  }
-  vtkNew<vtkActor> surface;
-  surface->SetMapper(surfaceMapper);
-  surface->GetProperty()->SetInterpolationToGouraud();
-  surface->GetProperty()->SetAmbient(0.35);
-  surface->GetProperty()->SetDiffuse(0.7);
-  renderer->AddActor(surface);
+  renderer->AddActor(SurfaceFieldActor(surfaceMapper, field, !ibfv || options.gpu.color));
 
   if (fieldLines && fieldLines->GetNumberOfLines() > 0)
   {
     renderer->AddActor(LinesOnSurface(fieldLines, 0.15, 0.15, 0.2, 1.0));
   }
-  if (options.separatrices && options.separatrices->GetNumberOfLines() > 0)
-  {
-    for (int family = 0; family < 2; ++family)
-    {
-      vtkNew<vtkThreshold> pick;
-      pick->SetInputData(options.separatrices);
-      pick->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Family");
-      pick->SetLowerThreshold(family - 0.5);
-      pick->SetUpperThreshold(family + 0.5);
-      pick->Update();
-      renderer->AddActor(LinesOnSurface(pick->GetOutput(), family == 0 ? 0.75 : 0.05,
-        family == 0 ? 0.05 : 0.5, family == 0 ? 0.05 : 0.15, 2.5));
-    }
-  }
-  vtkPolyData* points = options.degeneratePoints;
-  if (points && points->GetNumberOfPoints() > 0 && points->GetPointData()->GetArray("Type"))
-  {
-    vtkNew<vtkSphereSource> ball;
-    ball->SetThetaResolution(16);
-    ball->SetPhiResolution(12);
-    renderer->AddActor(PointMarkers(points, ball, 0.02 * diagonal));
-    AddPointLegend(renderer, points, ph);
-  }
+  AddSurfaceTopology(renderer, options.degeneratePoints, options.separatrices, diagonal, ph);
   if (!options.title.empty())
   {
     vtkNew<vtkTextActor> title;
@@ -137,19 +170,7 @@ void RenderSurfacePicture(vtkPolyData* field, vtkPolyData* fieldLines, const std
     renderer->AddActor2D(title);
   }
 
-  // From the front, a little right and above: the view of the paper's figures.
-  const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetFocalPoint(c);
-  camera->SetPosition(c[0] + 0.9 * diagonal, c[1] + 0.7 * diagonal, c[2] + 1.8 * diagonal);
-  camera->SetViewUp(0.0, 1.0, 0.0);
-  camera->SetViewAngle(30.0);
-  camera->Azimuth(options.viewAzimuth);
-  camera->Elevation(options.viewElevation);
-  camera->OrthogonalizeViewUp();
-  renderer->ResetCamera();
-  camera->Zoom(1.25);
-  renderer->ResetCameraClippingRange();
+  SetSurfaceCamera(renderer, b, options.viewAzimuth, options.viewElevation);
 
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
