@@ -17,6 +17,17 @@ add_test(NAME app.window COMMAND tfdDesignerWindowTests)
 set_tests_properties(app.window PROPERTIES LABELS "app;render" ENVIRONMENT "${designer_env}"
   SKIP_RETURN_CODE 125 TIMEOUT 300 RUN_SERIAL ON)
 
+# The surfaces mode: picking and dragging on a mesh, bad meshes, the field `tfd field` samples.
+add_executable(tfdDesignerSurfaceTests TestSurfaceMode.cxx)
+target_link_libraries(tfdDesignerSurfaceTests PRIVATE tfdDesignerApp Qt5::Test)
+target_compile_definitions(tfdDesignerSurfaceTests PRIVATE
+  "TFD_EXECUTABLE=\"$<TARGET_FILE:tfd>\"" "TFD_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
+vtk_module_autoinit(TARGETS tfdDesignerSurfaceTests MODULES
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+add_test(NAME app.surface COMMAND tfdDesignerSurfaceTests)
+set_tests_properties(app.surface PROPERTIES LABELS "app;render" ENVIRONMENT "${designer_env}"
+  SKIP_RETURN_CODE 125 TIMEOUT 300)
+
 set(sessions "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Sessions")
 set(out "${CMAKE_CURRENT_BINARY_DIR}/out")
 file(MAKE_DIRECTORY "${out}")
@@ -64,6 +75,17 @@ if (TFD_WRAP_PYTHON AND NOT TFD_SANITIZE)
       "${sessions}/fig10-by-hand.json" "${sessions}/every-kind.json"
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
   set_tests_properties(app.replay_matches_tfd PROPERTIES LABELS "app;render;python"
+    ENVIRONMENT "${designer_env};PYTHONPATH=${CMAKE_BINARY_DIR}/${TFD_PYTHON_DESTINATION}")
+endif ()
+
+# A surface journal: the same file as tfd's Python package makes of it.
+if (TFD_WRAP_PYTHON AND NOT TFD_SANITIZE)
+  add_test(NAME app.replay_surface_matches_tfd
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/replay_with_tfd.py" compare
+      --designer "$<TARGET_FILE:tfd-designer>" --work "${out}/replay-surface"
+      "${sessions}/sphere-by-hand.json"
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(app.replay_surface_matches_tfd PROPERTIES LABELS "app;render;python"
     ENVIRONMENT "${designer_env};PYTHONPATH=${CMAKE_BINARY_DIR}/${TFD_PYTHON_DESTINATION}")
 endif ()
 

@@ -1,6 +1,7 @@
 """The session journal applied without tfd-designer: each action done with tfd's Python package
 (tfdDesign's setters, or its design-file document where it has none) and the result written by
-tfdDesign.WriteFile. `compare` runs `tfd-designer --replay J --save OUT --quit` beside it and
+tfdDesign.WriteFile (a surface design's mesh named relative to the file written, as
+tfd-designer saves it). `compare` runs `tfd-designer --replay J --save OUT --quit` beside it and
 checks that the two files are the same, byte for byte. With --baseline, the first journal's
 run also writes --screenshot, which must match that image (vtkTesting's comparison, as the
 rendering tests do, both shrunk by 4 so the baseline stays small).
@@ -87,14 +88,37 @@ def apply(design, action):
     kind = action["action"]
     if kind == "new":
         return new_design()
+    if kind == "open" and "mesh" in action:
+        # A surface design names its mesh by an absolute path until it is written (write()).
+        d = tfd.tfdDesign()
+        replace(d, {"format": "tfd-design", "version": 1,
+                    "domain": {"surface": os.path.abspath(action["mesh"])}, "elements": []})
+        return d
     if kind == "open":
         d = tfd.tfdDesign()
         if not d.ReadFile(action["design"]):
             raise Failed(d.GetLastError())
+        doc = document(d)
+        if "surface" in doc["domain"]:
+            doc["domain"]["surface"] = os.path.normpath(os.path.join(
+                os.path.dirname(os.path.abspath(action["design"])), doc["domain"]["surface"]))
+            replace(d, doc)
         return d
     d = tfd.tfdDesign()
     replace(d, document(design))
-    if kind == "add":
+    surface = "surface" in document(d)["domain"]
+    points = kind in ("add", "move") or (
+        kind == "set" and action["key"] in ("center", "direction", "reference"))
+    if surface and points:
+        # tfdDesign's element setters are planar: [x, y, z] points go into the document.
+        doc = document(d)
+        if kind == "add":
+            doc["elements"].append(action["element"])
+        else:
+            key = "center" if kind == "move" else action["key"]
+            doc["elements"][action["element"]][key] = action["to" if kind == "move" else "value"]
+        replace(d, doc)
+    elif kind == "add":
         e = action["element"]
         i = checked(d, d.AddElement, e["type"], *e.get("center", [0.0, 0.0]))
         for key, value in e.items():
@@ -139,6 +163,18 @@ def apply(design, action):
     else:
         raise Failed("unknown action " + kind)
     return d
+
+
+def write(design, path):
+    """design to path as tfd-designer saves it: a surface design's mesh relative to the file."""
+    doc = document(design)
+    if "surface" in doc["domain"]:
+        doc["domain"]["surface"] = os.path.relpath(
+            doc["domain"]["surface"], os.path.dirname(os.path.abspath(path)))
+        design = tfd.tfdDesign()
+        replace(design, doc)
+    if not design.WriteFile(path):
+        raise Failed(design.GetLastError())
 
 
 def replay(actions):
@@ -214,9 +250,7 @@ def compare(args):
         for path in (ours, theirs):
             if os.path.exists(path):
                 os.remove(path)
-        design = replay(actions)
-        if not design.WriteFile(ours):
-            raise Failed(design.GetLastError())
+        write(replay(actions), ours)
         command = [args.designer, "--replay", journal, "--save", theirs, "--quit",
                    "--no-recover", "--session-dir", args.work]
         shot = os.path.join(args.work, name + ".png")
