@@ -50,7 +50,21 @@ tfd::Design NewSurfaceDesign(const std::string& meshPath)
   tfd::Design d;
   d.combine = tfd::Combination::Sum;
   d.domain.surface = Absolute(meshPath);
-  SurfaceOf(d); // refused here, with its reason, rather than when the field is computed
+  try
+  {
+    SurfaceOf(d); // refused here, with its reason, rather than when the field is computed
+  }
+  catch (const tfd::Error& e)
+  {
+    // Named as the user named it.
+    std::string why = e.what();
+    for (std::size_t at = why.find(d.domain.surface); at != std::string::npos;
+         at = why.find(d.domain.surface, at + meshPath.size()))
+    {
+      why.replace(at, d.domain.surface.size(), meshPath);
+    }
+    throw tfd::Error(why);
+  }
   return d;
 }
 
