@@ -6,6 +6,7 @@
 #include "tfdIBFVMapper.h"
 
 #include "vtkActor.h"
+#include "vtkCamera.h"
 #include "vtkCellPicker.h"
 #include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkInteractorStyleTrackballCamera.h"
@@ -102,7 +103,23 @@ QPointF SurfaceView::ToWidget(const std::array<double, 3>& w) const
   return { d[0] / r, this->height() - d[1] / r };
 }
 
-int SurfaceView::HandleAt(const QPointF& point) const
+bool SurfaceView::IsHidden(const std::array<double, 3>& p)
+{
+  // Behind the surface: the surface point drawn where p is lies nearer the eye by more than a
+  // handle's size.
+  std::array<double, 3> front;
+  if (!this->PickSurface(this->ToWidget(p), front))
+  {
+    return false;
+  }
+  const double* eye = this->Renderer->GetActiveCamera()->GetPosition();
+  auto distance = [eye](const std::array<double, 3>& q) {
+    return std::hypot(q[0] - eye[0], q[1] - eye[1], q[2] - eye[2]);
+  };
+  return distance(front) < distance(p) - this->HandleSize();
+}
+
+int SurfaceView::HandleAt(const QPointF& point)
 {
   const tfd::Design& design = this->Owner->GetShownDesign();
   int best = -1;
@@ -111,7 +128,7 @@ int SurfaceView::HandleAt(const QPointF& point) const
   {
     const QPointF at = this->ToWidget(design.elements[i].worldCenter);
     const double d = std::hypot(at.x() - point.x(), at.y() - point.y());
-    if (d <= bestDistance)
+    if (d <= bestDistance && !this->IsHidden(design.elements[i].worldCenter))
     {
       best = static_cast<int>(i);
       bestDistance = d;

@@ -80,7 +80,9 @@ private:
   // Mouse events this view handles itself (true) rather than the camera.
   bool Mouse(QMouseEvent* event);
   bool Key(QKeyEvent* event);
-  int HandleAt(const QPointF& point) const;
+  // The handle drawn within GrabPixels of point and not hidden behind the surface (-1: none).
+  int HandleAt(const QPointF& point);
+  bool IsHidden(const std::array<double, 3>& world);
   double ScreenAngle(const QPointF& point, const std::array<double, 3>& centre) const;
   void Render();
 

@@ -1,6 +1,7 @@
 // tfd-designer's surfaces mode under a real X server (Xvfb) and OpenGL: a click on the drawn
 // surface places the armed element at the surface point under the cursor (on the mesh, on its
-// side facing the camera); a drag of a handle follows the surface and is one undo step; a mesh
+// side facing the camera); a drag of a handle follows the surface and is one undo step, a drag
+// elsewhere turns the camera, a handle behind the surface cannot be grabbed; a mesh
 // that is not a manifold triangle mesh, or not a mesh at all, is refused with its reason and
 // changes nothing; the design a surface journal builds, saved, is the one `tfd field` samples to
 // the field the window shows. Without an OpenGL context that can draw the IBFV texture the
@@ -202,6 +203,20 @@ void TestSurfaceMode::dragFollowsTheSurfaceAndIsOneUndoStep()
   const double* after = view->GetRenderer()->GetActiveCamera()->GetPosition();
   QVERIFY(std::hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]) > 1e-3);
   QCOMPARE(s.GetUndoStack()->count(), commands + 1);
+
+  // A handle behind the surface is not grabbed: a click where it is drawn is on the front.
+  const std::array<double, 3> back = { 0.0, 0.0, -1.0 };
+  QVERIFY(!FacesTheCamera(view, back));
+  s.Perform(Json{ { "action", "add" }, { "element", { { "type", "node" }, { "center", back } } } });
+  QVERIFY(WaitUntilDrawn(w));
+  const QPointF behind = view->ToWidget(back);
+  w.ArmPlacement("saddle");
+  tfddesigner::SendMouse(view, QEvent::MouseButtonPress, behind, Qt::LeftButton, Qt::LeftButton);
+  tfddesigner::SendMouse(view, QEvent::MouseButtonRelease, behind, Qt::LeftButton, Qt::NoButton);
+  QCOMPARE(s.GetDesign().elements.size(), std::size_t(4));
+  QCOMPARE(s.GetDesign().elements[2].worldCenter, back);
+  QCOMPARE(s.GetDesign().elements[3].type, tfd::ElementType::Saddle);
+  QVERIFY(FacesTheCamera(view, s.GetDesign().elements[3].worldCenter));
 }
 
 void TestSurfaceMode::badMeshesAreRefusedAndChangeNothing()
