@@ -6,8 +6,11 @@ add_library(tfdDesignerApp STATIC
   DesignView.cxx
   FieldWorker.cxx
   MainWindow.cxx
+  MainWindowStrokes.cxx
   Recovery.cxx
-  Session.cxx)
+  Session.cxx
+  StrokesMode.cxx
+  StrokesView.cxx)
 target_include_directories(tfdDesignerApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(tfdDesignerApp PUBLIC
   tfdApplicationSupport Qt5::Widgets VTK::GUISupportQt Threads::Threads)

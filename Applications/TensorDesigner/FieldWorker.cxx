@@ -6,7 +6,10 @@
 #include "Error.h"
 
 #include "vtkDataSet.h"
+#include "vtkImageData.h"
 #include "vtkPolyData.h"
+#include "tfdCombinedTensorField.h"
+#include "tfdStrokeSegmentation.h"
 
 #include <QMetaObject>
 
@@ -63,11 +66,43 @@ long long FieldWorker::Request(const tfd::Design& design)
   {
     std::lock_guard<std::mutex> lock(this->Mutex);
     this->Pending.emplace(generation, design);
+    this->PendingScene.reset();
   }
   this->Wanted = generation; // a running computation of an older one stops at its next check
   this->Wake.notify_all();
   return generation;
 }
+
+long long FieldWorker::RequestStrokes(const StrokesScene& scene)
+{
+  const long long generation = ++this->Latest;
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    this->Pending.emplace(generation, tfd::Design());
+    this->PendingScene = scene;
+  }
+  this->Wanted = generation;
+  this->Wake.notify_all();
+  return generation;
+}
+
+namespace
+{
+// A strokes scene's picture: the segmentation and the combined field (most of the work), the
+// field's degenerate points, the texture's surface over the image.
+void ComputeStrokes(FieldResult& result, const tfdcli::StopRequest& stop)
+{
+  const tfdcli::StrokeDesign design = ComputeScene(result.scene, stop);
+  result.image = vtkImageData::SafeDownCast(design.field->GetInputDataObject(0, 0));
+  result.regions = design.segmentation->GetRegionOutput();
+  result.splines = design.segmentation->GetSplineOutput();
+  result.boundaries = design.segmentation->GetBoundaryOutput();
+  result.strokes = design.segmentation->GetStrokeOutput();
+  result.field = design.field->GetOutput();
+  result.points = tfdcli::ComputeTopology(result.field, true, false, stop).points;
+  result.surface = tfdcli::IBFVSurfaceOverImage(result.field, result.image, stop);
+}
+} // namespace
 
 void FieldWorker::Cancel()
 {
@@ -92,6 +127,7 @@ void FieldWorker::Run()
   for (;;)
   {
     std::pair<long long, tfd::Design> job;
+    std::optional<StrokesScene> scene;
     {
       std::unique_lock<std::mutex> lock(this->Mutex);
       this->Running = false;
@@ -102,6 +138,7 @@ void FieldWorker::Run()
       }
       job = std::move(*this->Pending);
       this->Pending.reset();
+      scene.swap(this->PendingScene);
       this->Running = true;
     }
     QMetaObject::invokeMethod(
@@ -121,15 +158,23 @@ void FieldWorker::Run()
     bool stopped = false;
     try
     {
-      result.field = tfdcli::SampleDesign(result.design, nullptr, 0.0, stop);
-      base = 0.8;
-      share = 0.1;
-      const tfdcli::FieldTopology topology =
-        tfdcli::ComputeTopology(result.field, true, true, stop);
-      result.points = topology.points;
-      result.separatrices = topology.separatrices;
-      base = 0.9;
-      result.surface = tfdcli::IBFVSurface(result.field, stop);
+      if (scene)
+      {
+        result.scene = std::move(*scene);
+        ComputeStrokes(result, stop);
+      }
+      else
+      {
+        result.field = tfdcli::SampleDesign(result.design, nullptr, 0.0, stop);
+        base = 0.8;
+        share = 0.1;
+        const tfdcli::FieldTopology topology =
+          tfdcli::ComputeTopology(result.field, true, true, stop);
+        result.points = topology.points;
+        result.separatrices = topology.separatrices;
+        base = 0.9;
+        result.surface = tfdcli::IBFVSurface(result.field, stop);
+      }
       stopped = stop(1.0);
     }
     catch (const tfd::Error& e)
@@ -151,6 +196,8 @@ void FieldWorker::Run()
     {
       result.field = nullptr;
       result.surface = result.points = result.separatrices = nullptr;
+      result.splines = result.boundaries = result.strokes = nullptr;
+      result.image = result.regions = nullptr;
     }
     result.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -7,7 +7,9 @@
 #define tfd_designer_FieldWorker_h
 
 #include "Design.h"
+#include "StrokesMode.h"
 
+#include "vtkImageData.h"
 #include "vtkSmartPointer.h"
 
 #include <QObject>
@@ -35,6 +37,11 @@ struct FieldResult
   vtkSmartPointer<vtkPolyData> separatrices;
   std::string error; ///< why there is no field (a design the filters refuse), else empty
   double seconds = 0.0;
+  /// A strokes scene's result (RequestStrokes): the scene, its image, the segmentation's regions
+  /// (RegionId), splines, boundaries and strokes; the field is the combined field.
+  StrokesScene scene;
+  vtkSmartPointer<vtkImageData> image, regions;
+  vtkSmartPointer<vtkPolyData> splines, boundaries, strokes;
 };
 
 /// The points of the grid a design is computed on while an element is dragged, by default: few
@@ -56,6 +63,9 @@ public:
   /// Asks for design's picture; returns the request's number. Finished is emitted (on the GUI
   /// thread) with the result, unless a newer request came first.
   long long Request(const tfd::Design& design);
+  /// The same for a strokes scene: paper 2's pipeline as tfd strokes runs it (ComputeScene), the
+  /// degenerate points of the combined field, and its texture's surface over the image.
+  long long RequestStrokes(const StrokesScene& scene);
 
   /// Stops the running computation and drops the pending one, if any.
   void Cancel();
@@ -83,6 +93,7 @@ private:
   mutable std::mutex Mutex;
   std::condition_variable Wake;
   std::optional<std::pair<long long, tfd::Design>> Pending;
+  std::optional<StrokesScene> PendingScene; // with Pending, for a strokes request
   bool Running = false;
   bool Quit = false;
   std::atomic<long long> Latest{ 0 };

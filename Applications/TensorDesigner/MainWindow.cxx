@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "DesignView.h"
+#include "StrokesView.h"
 
 #include "DesignFile.h"
 #include "Error.h"
@@ -62,9 +63,9 @@ MainWindow::MainWindow()
 {
   this->setWindowTitle("TensorDesigner");
   this->View = new DesignView(&this->Document, this);
-  this->setCentralWidget(this->View);
   this->BuildToolbar();
   this->BuildPanel();
+  this->BuildStrokesMode();
 
   this->Message = new QLabel;
   this->Progress = new QProgressBar;
@@ -96,6 +97,7 @@ MainWindow::MainWindow()
   });
 
   connect(&this->Document, &Session::DesignChanged, this, [this]() {
+    this->ShowMode();
     this->Recompute();
     // Not while a drag is previewed: every repaint beside the OpenGL view recomposes the
     // window, which costs a frame on a software renderer; the panel catches up at the release.
@@ -216,7 +218,14 @@ bool MainWindow::SaveTo(const QString& path)
 {
   try
   {
-    tfd::SaveDesign(this->Document.GetDesign(), path.toStdString());
+    if (this->Document.IsStrokesMode())
+    {
+      SaveScene(this->Document.GetScene(), path.toStdString());
+    }
+    else
+    {
+      tfd::SaveDesign(this->Document.GetDesign(), path.toStdString());
+    }
   }
   catch (const tfd::Error& e)
   {
@@ -239,12 +248,12 @@ void MainWindow::BuildToolbar()
   });
   newDesign->setShortcut(QKeySequence::New);
   QAction* open = file->addAction("&Open...", this, [this]() {
-    const QString path =
-      QFileDialog::getOpenFileName(this, "Open a design", QString(), "Design files (*.json)");
-    if (!path.isEmpty() && this->Do(Json{ { "action", "open" }, { "design", path.toStdString() } }))
+    const QString path = QFileDialog::getOpenFileName(this, "Open a design or an image", QString(),
+      "Designs and images (*.json *.png *.jpg *.jpeg *.tif *.tiff *.bmp *.pgm *.ppm);;"
+      "Design files (*.json);;Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp *.pgm *.ppm)");
+    if (!path.isEmpty())
     {
-      this->FileName = path;
-      this->Document.GetUndoStack()->setClean();
+      this->Open(path);
     }
   });
   open->setShortcut(QKeySequence::Open);
@@ -469,7 +478,7 @@ void MainWindow::BuildPanel()
   layout->addWidget(designBox);
   layout->addStretch(1);
 
-  auto* dock = new QDockWidget("Properties", this);
+  auto* dock = this->Panel = new QDockWidget("Properties", this);
   dock->setObjectName("properties");
   dock->setWidget(panel);
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
@@ -558,6 +567,11 @@ QString MainWindow::GetMessage() const
 void MainWindow::Recompute()
 {
   // While a drag is previewed, a coarser grid: the release computes the design's own.
+  if (this->Document.IsStrokesMode())
+  {
+    this->Worker.RequestStrokes(this->Document.GetScene());
+    return;
+  }
   this->Worker.Request(this->Document.IsPreviewing() && this->DragPoints > 0
       ? OnCoarserGrid(this->Document.GetShownDesign(), this->DragPoints)
       : this->Document.GetShownDesign());
@@ -565,7 +579,7 @@ void MainWindow::Recompute()
 
 bool MainWindow::IsUpToDate() const
 {
-  return !this->Worker.IsBusy() && this->View->GetShownGeneration() == this->Worker.GetGeneration();
+  return !this->Worker.IsBusy() && this->GetShownGeneration() == this->Worker.GetGeneration();
 }
 
 void MainWindow::ShowResult(const FieldResult& result)
@@ -579,7 +593,8 @@ void MainWindow::ShowResult(const FieldResult& result)
   this->CancelButton->hide();
   if (!result.error.empty())
   {
-    this->Message->setText(QString("cannot draw the design: ") + result.error.c_str());
+    this->Message->setText(QString(result.scene.IsOpen() ? "no field: " : "cannot draw the design: ") +
+      result.error.c_str());
   }
   else if (!this->Document.IsPreviewing() &&
     (this->Message->text().isEmpty() || this->Message->text().startsWith("field ")))
@@ -589,7 +604,7 @@ void MainWindow::ShowResult(const FieldResult& result)
                              .arg(std::lround(1000 * result.seconds))
                              .arg(points));
   }
-  this->View->ShowResult(result);
+  result.scene.IsOpen() ? this->Strokes->ShowResult(result) : this->View->ShowResult(result);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

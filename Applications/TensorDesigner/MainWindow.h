@@ -10,6 +10,7 @@
 #include "Session.h"
 
 #include <QMainWindow>
+#include <QVTKOpenGLNativeWidget.h>
 #include <QTimer>
 
 #include <functional>
@@ -25,11 +26,16 @@ class QPushButton;
 class QSpinBox;
 class QCheckBox;
 class QAction;
+class QDockWidget;
+class QSlider;
+class QStackedWidget;
+class QToolBar;
 
 namespace tfddesigner
 {
 
 class DesignView;
+class StrokesView;
 
 class MainWindow : public QMainWindow
 {
@@ -40,6 +46,17 @@ public:
 
   Session* GetSession() { return &this->Document; }
   DesignView* GetView() { return this->View; }
+  /// The strokes mode's view (MainWindowStrokes.cxx), shown instead of the design's while the
+  /// session shows strokes on an image.
+  StrokesView* GetStrokesView() { return this->Strokes; }
+  /// The view shown now (the design's or the strokes mode's).
+  QVTKOpenGLNativeWidget* GetShownView();
+  /// The generation of the field the shown view draws (0: none yet).
+  long long GetShownGeneration() const;
+
+  /// Opens a design file (.json) or an image (PNG, JPEG, TIFF, ...: the strokes mode) as one
+  /// action; another file is refused with a message, and nothing changes.
+  bool Open(const QString& path);
   FieldWorker* GetWorker() { return &this->Worker; }
 
   /// Performs an action; a refused one is shown in the status bar. Returns whether it was done.
@@ -82,10 +99,20 @@ private:
   void Recompute();
   void ShowResult(const FieldResult& result);
   void SetElementKey(const char* key, const Json& value);
+  // The strokes mode (MainWindowStrokes.cxx): its view, toolbar and sliders, and the switch
+  // between it and the design's view and panel.
+  void BuildStrokesMode();
+  void ShowMode();
 
   Session Document;
   FieldWorker Worker;
   DesignView* View = nullptr;
+  StrokesView* Strokes = nullptr;
+  QStackedWidget* Views = nullptr;
+  QToolBar* StrokesBar = nullptr;
+  QDockWidget* Panel = nullptr;
+  QSlider* Tau = nullptr;
+  QSlider* Gamma = nullptr;
   QLabel* Message = nullptr;
   QProgressBar* Progress = nullptr;
   QPushButton* CancelButton = nullptr;

@@ -75,24 +75,30 @@ Json LoadJournal(const std::string& path)
   }
 }
 
-// One performed action: the designs before and after it, so undo and redo give them back exactly.
+// One performed action: the designs (and strokes scenes) before and after it, so undo and redo
+// give them back exactly.
 class DesignCommand : public QUndoCommand
 {
 public:
-  DesignCommand(Session* session, tfd::Design before, tfd::Design after, const QString& text)
+  DesignCommand(Session* session, tfd::Design before, tfd::Design after, const QString& text,
+    StrokesScene sceneBefore, StrokesScene sceneAfter)
     : QUndoCommand(text)
     , Owner(session)
     , Before(std::move(before))
     , After(std::move(after))
+    , SceneBefore(std::move(sceneBefore))
+    , SceneAfter(std::move(sceneAfter))
   {
   }
-  void undo() override { this->Owner->SetDocumentDesign(this->Before); }
-  void redo() override { this->Owner->SetDocumentDesign(this->After); }
+  void undo() override { this->Owner->SetDocumentDesign(this->Before, this->SceneBefore); }
+  void redo() override { this->Owner->SetDocumentDesign(this->After, this->SceneAfter); }
 
 private:
   Session* Owner;
   tfd::Design Before;
   tfd::Design After;
+  StrokesScene SceneBefore;
+  StrokesScene SceneAfter;
 };
 
 namespace
@@ -108,7 +114,10 @@ const std::map<std::string, std::pair<std::set<std::string>, std::set<std::strin
   static const std::map<std::string, std::pair<std::set<std::string>, std::set<std::string>>>
     keys = {
       { "new", { {}, {} } },
-      { "open", { { "design" }, {} } },
+      { "open", { {}, { "design", "image", "strokes" } } },
+      { "stroke", { { "points" }, {} } },
+      { "spline", { { "region", "spline" }, { "inward", "outward" } } },
+      { "set-strokes", { { "key", "value" }, {} } },
       { "add", { { "element" }, {} } },
       { "move", { { "element", "to" }, {} } },
       { "rotate", { { "element", "angle" }, {} } },
@@ -270,9 +279,10 @@ Session::Session(QObject* parent)
 {
 }
 
-void Session::SetDocumentDesign(const tfd::Design& design)
+void Session::SetDocumentDesign(const tfd::Design& design, const StrokesScene& scene)
 {
   this->Design = design;
+  this->Scene = scene;
   if (!this->HasPreview)
   {
     emit this->DesignChanged();
@@ -306,6 +316,12 @@ tfd::Design Session::Apply(const Json& action) const
   }
   if (name == "open")
   {
+    if (action.contains("design") == action.contains("image") ||
+      (action.contains("strokes") && !action.contains("image")))
+    {
+      Fail("expected \"design\": a design file, or \"image\": an image (with \"strokes\": a "
+           "strokes file, optionally)");
+    }
     if (!action["design"].is_string())
     {
       Fail("design: expected the path of a design file");
@@ -438,7 +454,26 @@ void Session::Perform(const Json& action)
     emit this->ActionPerformed((undo ? "undid " : "redid ") + text);
     return;
   }
-  tfd::Design after = this->Apply(action); // throws, changing nothing
+  // The strokes mode's actions change the scene; "new" and opening a design leave the mode.
+  StrokesScene scene;
+  tfd::Design after = this->Design;
+  if (name == "open" && action.contains("image"))
+  {
+    scene = OpenImage(action); // throws, changing nothing
+  }
+  else if (IsStrokesAction(name))
+  {
+    scene = ApplyStrokesAction(action, this->Scene);
+  }
+  else if (this->Scene.IsOpen() && name != "new" && name != "open")
+  {
+    Fail("the " + name + " action edits a design, and the session shows strokes on an image "
+         "(open a design, or new, first)");
+  }
+  else
+  {
+    after = this->Apply(action);
+  }
   QString text = QString::fromStdString(name);
   if (action.contains("element") && action["element"].is_number_integer())
   {
@@ -448,7 +483,8 @@ void Session::Perform(const Json& action)
   {
     text += QString(" (%1)").arg(QString::fromStdString(action["edit"]["type"].get<std::string>()));
   }
-  this->Stack.push(new DesignCommand(this, this->Design, std::move(after), text));
+  this->Stack.push(new DesignCommand(
+    this, this->Design, std::move(after), text, this->Scene, std::move(scene)));
   this->Journal.push_back(action);
   this->WriteJournal();
   emit this->ActionPerformed(text);
@@ -477,6 +513,7 @@ void Session::Replay(const Json& actions)
   {
     Session dry;
     dry.Design = this->Design;
+    dry.Scene = this->Scene;
     tryAll(dry);
   }
   this->Batch = true;

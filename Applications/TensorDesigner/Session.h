@@ -7,6 +7,7 @@
 #define tfd_designer_Session_h
 
 #include "Design.h"
+#include "StrokesMode.h"
 
 #include <QObject>
 #include <QUndoStack>
@@ -40,6 +41,9 @@ public:
   explicit Session(QObject* parent = nullptr);
 
   const tfd::Design& GetDesign() const { return this->Design; }
+  /// The strokes mode's scene (StrokesMode.h); open while the session shows strokes on an image.
+  const StrokesScene& GetScene() const { return this->Scene; }
+  bool IsStrokesMode() const { return this->Scene.IsOpen(); }
   QUndoStack* GetUndoStack() { return &this->Stack; }
 
   /// Performs one action of the journal's vocabulary (docs/designer.md): on success it is one
@@ -79,12 +83,13 @@ signals:
 
 private:
   friend class DesignCommand;
-  void SetDocumentDesign(const tfd::Design& design);
+  void SetDocumentDesign(const tfd::Design& design, const StrokesScene& scene);
   // The design an action makes of the current one (undo and redo are not handled here); throws.
   tfd::Design Apply(const Json& action) const;
   void WriteJournal();
 
   tfd::Design Design;
+  StrokesScene Scene;
   tfd::Design PreviewDesign;
   bool HasPreview = false;
   QUndoStack Stack;

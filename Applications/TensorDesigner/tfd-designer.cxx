@@ -4,6 +4,7 @@
 #include "MainWindow.h"
 #include "Recovery.h"
 #include "Session.h"
+#include "StrokesView.h"
 
 #include "AtomicFile.h"
 #include "Error.h"
@@ -33,7 +34,7 @@ namespace
 using tfddesigner::Json;
 
 const char* Usage =
-  "usage: tfd-designer [DESIGN.json] [--replay SESSION.json] [--replay-delay MS] [--save "
+  "usage: tfd-designer [DESIGN.json | IMAGE] [--replay SESSION.json] [--replay-delay MS] [--save "
   "OUT.json]\n"
   "                    [--screenshot OUT.png] [--quit] [--recover | --no-recover]\n"
   "                    [--session-dir DIR] [--timing] [--help]\n";
@@ -44,9 +45,11 @@ const char* Help =
   "session journal, undoable, written to the session directory as it goes, and offered back at\n"
   "the next start if the app did not close.\n\n"
   "  DESIGN.json          open this design file (otherwise a new design, combined exact)\n"
+  "  IMAGE                or draw strokes on this image (PNG, JPEG, ...; paper 2's design)\n"
   "  --replay SESSION     perform the actions of a session journal, then go on\n"
   "  --replay-delay MS    wait MS milliseconds before each replayed action\n"
-  "  --save OUT.json      after the replay, save the design (atomically)\n"
+  "  --save OUT.json      after the replay, save the design (atomically); on an image, the\n"
+  "                       strokes file, or the combined field when OUT ends in .vti\n"
   "  --screenshot OUT.png after the replay, when the field is drawn, write the view's picture\n"
   "  --quit               then exit: 0, or 1 with the message when an action failed\n"
   "  --recover            recover the last session that did not close, without asking\n"
@@ -153,29 +156,22 @@ int Parse(int argc, char** argv, Options& o)
   return 0;
 }
 
-// The design argument as an action; throws tfd::Error for what this version cannot open.
+// The design or image argument as an action; throws tfd::Error for what it cannot open.
 Json OpenAction(const std::string& path)
 {
-  const QString suffix = QFileInfo(QString::fromStdString(path)).suffix().toLower();
-  if (suffix == "json")
+  if (tfddesigner::IsImagePath(path))
+  {
+    return Json{ { "action", "open" }, { "image", path } };
+  }
+  if (QFileInfo(QString::fromStdString(path)).suffix().toLower() == "json")
   {
     return Json{ { "action", "open" }, { "design", path } };
   }
-  static const char* images[] = { "png", "jpg", "jpeg", "tif", "tiff", "bmp", "pgm", "ppm" };
-  for (const char* image : images)
-  {
-    if (suffix == image)
-    {
-      throw tfd::Error(path +
-        ": strokes over an image are not in this version of tfd-designer "
-        "(use `tfd strokes`); it opens design files (.json)");
-    }
-  }
-  throw tfd::Error(path + ": not a design file (.json)");
+  throw tfd::Error(path + ": not a design file (.json) or an image (PNG, JPEG, TIFF, BMP, PGM, PPM)");
 }
 
 // Writes the view's picture as a PNG, atomically.
-void WriteScreenshot(tfddesigner::DesignView* view, const std::string& path)
+void WriteScreenshot(QVTKOpenGLNativeWidget* view, const std::string& path)
 {
   const QImage picture = view->grabFramebuffer();
   if (picture.isNull())
@@ -258,6 +254,8 @@ int main(int argc, char** argv)
     // One settled, fixed frame: the same picture every run.
     w.GetView()->SetAnimate(false);
     w.GetView()->SetWarmUpFrames(50);
+    w.GetStrokesView()->SetAnimate(false);
+    w.GetStrokesView()->SetWarmUpFrames(50);
   }
   w.show();
   const auto since = [start]() {
@@ -301,7 +299,7 @@ int main(int argc, char** argv)
     if (!opening.empty())
     {
       session.Replay(opening);
-      w.SetFileName(QString::fromStdString(o.design));
+      w.SetFileName(session.IsStrokesMode() ? QString() : QString::fromStdString(o.design));
       session.GetUndoStack()->setClean();
     }
   }
@@ -325,7 +323,7 @@ int main(int argc, char** argv)
       auto* poll = new QTimer(&w);
       poll->setInterval(10);
       QObject::connect(poll, &QTimer::timeout, &w, [&, poll, since]() {
-        if (!w.IsUpToDate() || w.GetView()->GetShownGeneration() == 0)
+        if (!w.IsUpToDate() || w.GetShownGeneration() == 0)
         {
           return;
         }
@@ -338,7 +336,7 @@ int main(int argc, char** argv)
         {
           try
           {
-            WriteScreenshot(w.GetView(), o.screenshot);
+            WriteScreenshot(w.GetShownView(), o.screenshot);
           }
           catch (const tfd::Error& e)
           {

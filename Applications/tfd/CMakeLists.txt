@@ -1,11 +1,12 @@
 # What the command line and tfd-designer share: running the filters on a design (FieldJob),
-# field files (FieldIO) and pictures (Picture, SurfacePicture), so the app draws and computes
-# exactly as tfd.
+# field files (FieldIO), pictures (Picture, SurfacePicture) and stroke designs (StrokeDesign), so
+# the app draws and computes exactly as tfd.
 add_library(tfdApplicationSupport STATIC
   CommandLine.cxx
   FieldIO.cxx
   FieldJob.cxx
   Picture.cxx
+  StrokeDesign.cxx
   SurfacePicture.cxx)
 target_include_directories(tfdApplicationSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(tfdApplicationSupport PUBLIC
@@ -35,7 +36,6 @@ add_executable(tfd
   PictureOptions.cxx
   RemeshCommand.cxx
   RenderCommand.cxx
-  StrokeDesign.cxx
   StrokesCommand.cxx
   TopologyCommand.cxx)
 target_compile_definitions(tfd PRIVATE TFD_VERSION="${PROJECT_VERSION}")

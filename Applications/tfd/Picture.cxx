@@ -920,10 +920,20 @@ vtkSmartPointer<vtkPolyData> IBFVSurface(vtkDataSet* field, const StopRequest& s
   return surface;
 }
 
+vtkSmartPointer<vtkPolyData> IBFVSurfaceOverImage(
+  vtkDataSet* field, vtkImageData* image, const StopRequest& stop)
+{
+  PictureOptions options;
+  options.image = image;
+  return IBFVSurface(WithPictureColours(field, options, true), stop);
+}
+
 void SetUpIBFVMapper(tfdIBFVMapper* mapper, vtkDataSet* field, vtkPolyData* surface, int pw,
   int ph, const TextureOptions& o)
 {
-  SetUpPictureMapper(mapper, surface, ViewOf(field, pw, ph), PictureIBFVParameters(pw, ph, o, false));
+  const bool overImage = surface->GetPointData()->GetArray("PictureColour") != nullptr;
+  SetUpPictureMapper(
+    mapper, surface, ViewOf(field, pw, ph), PictureIBFVParameters(pw, ph, o, overImage));
   // A view that keeps the whole field in sight (tfd-designer) needs only the texels its larger
   // side shows: as many as the field's bounds cover when fitted into pw x ph.
   double b[6];
@@ -932,7 +942,7 @@ void SetUpIBFVMapper(tfdIBFVMapper* mapper, vtkDataSet* field, vtkPolyData* surf
   const double fit = std::min(pw / width, ph / height);
   mapper->SetSize(std::max(2, static_cast<int>(std::lround(width * fit))),
     std::max(2, static_cast<int>(std::lround(height * fit))));
-  if (o.color && field->GetPointData()->GetArray(tfd::arrays::Anisotropy))
+  if (!overImage && o.color && field->GetPointData()->GetArray(tfd::arrays::Anisotropy))
   {
     vtkSmartPointer<vtkLookupTable> lut = AnisotropyTable(field);
     mapper->SetScalarModeToUsePointFieldData();
@@ -971,6 +981,45 @@ void WriteTexturePicture(vtkDataSet* field, const PictureOptions& options, const
   shown->SetVOI(v.offset[0], v.offset[0] + pw - 1, v.offset[1], v.offset[1] + ph - 1, 0, 0);
   shown->Update();
   WritePNG(shown->GetOutput(), png);
+}
+
+std::vector<OverlayLayer> StrokeOverlays(
+  vtkPolyData* strokes, vtkPolyData* boundaries, vtkPolyData* splines, double lift)
+{
+  std::vector<OverlayLayer> layers;
+  const struct
+  {
+    vtkPolyData* lines;
+    double rgb[3], width, opacity, z;
+    const char* label;
+  } strokeLayers[] = { { boundaries, { 0.0, 0.0, 0.0 }, 1.0, 0.6, 1.0, "region boundary" },
+    { strokes, { 1.0, 1.0, 1.0 }, 4.0, 0.9, 1.5, "stroke" } };
+  for (const auto& layer : strokeLayers)
+  {
+    if (layer.lines && layer.lines->GetNumberOfCells() > 0)
+    {
+      vtkNew<vtkTrivialProducer> lines;
+      lines->SetOutput(layer.lines);
+      layers.push_back({ Lines(lines->GetOutputPort(), layer.rgb, layer.width, layer.opacity,
+                           layer.z * lift),
+        layer.label, { layer.rgb[0], layer.rgb[1], layer.rgb[2] } });
+    }
+  }
+  if (splines && splines->GetNumberOfCells() > 0 && splines->GetCellData()->GetArray("Type"))
+  {
+    for (int type = 0; type < 3; ++type)
+    {
+      vtkSmartPointer<vtkThreshold> pick = CellsWith(splines, "Type", type);
+      pick->Update();
+      if (pick->GetOutput()->GetNumberOfCells() > 0)
+      {
+        const double* rgb = SplineColors[type];
+        layers.push_back({ Lines(pick->GetOutputPort(), rgb, 2.5, 1.0, 2.0 * lift),
+          SplineNames[type], { rgb[0], rgb[1], rgb[2] } });
+      }
+    }
+  }
+  return layers;
 }
 
 PictureReport RenderFieldPicture(vtkDataSet* field, const tfd::Design* design,
@@ -1032,37 +1081,11 @@ PictureReport RenderFieldPicture(vtkDataSet* field, const tfd::Design* design,
   const double lift = 0.01 * width; // overlays above the texture, in this order
   Key key;
   // Stroke designs: region boundaries, the user's strokes, the splines by type.
-  const struct
+  for (const OverlayLayer& layer :
+    StrokeOverlays(options.strokes, options.boundaries, options.splines, lift))
   {
-    vtkPolyData* lines;
-    double rgb[3], width, opacity, z;
-    const char* label;
-  } strokeLayers[] = { { options.boundaries, { 0.0, 0.0, 0.0 }, 1.0, 0.6, 1.0, "region boundary" },
-    { options.strokes, { 1.0, 1.0, 1.0 }, 4.0, 0.9, 1.5, "stroke" } };
-  for (const auto& layer : strokeLayers)
-  {
-    if (layer.lines && layer.lines->GetNumberOfCells() > 0)
-    {
-      vtkNew<vtkTrivialProducer> lines;
-      lines->SetOutput(layer.lines);
-      renderer->AddActor(
-        Lines(lines->GetOutputPort(), layer.rgb, layer.width, layer.opacity, layer.z * lift));
-      key.Add(Symbol(VTK_DASH_GLYPH, false), layer.label, layer.rgb);
-    }
-  }
-  if (options.splines && options.splines->GetNumberOfCells() > 0 &&
-    options.splines->GetCellData()->GetArray("Type"))
-  {
-    for (int type = 0; type < 3; ++type)
-    {
-      vtkSmartPointer<vtkThreshold> pick = CellsWith(options.splines, "Type", type);
-      pick->Update();
-      if (pick->GetOutput()->GetNumberOfCells() > 0)
-      {
-        renderer->AddActor(Lines(pick->GetOutputPort(), SplineColors[type], 2.5, 1.0, 2.0 * lift));
-        key.Add(Symbol(VTK_DASH_GLYPH, false), SplineNames[type], SplineColors[type]);
-      }
-    }
+    renderer->AddActor(layer.actor);
+    key.Add(Symbol(VTK_DASH_GLYPH, false), layer.label, layer.rgb);
   }
 
   // Separatrices by family; many are drawn thin and translucent, more than 2000 thinned.

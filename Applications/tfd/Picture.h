@@ -167,9 +167,28 @@ void AddTopology(vtkRenderer* renderer, vtkPolyData* degeneratePoints, vtkPolyDa
 /// tfd::Error when its tensors cannot be drawn, or "cancelled" when stop says so.
 vtkSmartPointer<vtkPolyData> IBFVSurface(vtkDataSet* field, const StopRequest& stop = {});
 
+/// The same surface with the pixels of image (on field's grid, as PictureOptions::image) as its
+/// colours (the point array PictureColour): what a stroke design's picture draws over its image.
+vtkSmartPointer<vtkPolyData> IBFVSurfaceOverImage(
+  vtkDataSet* field, vtkImageData* image, const StopRequest& stop = {});
+
+/// A stroke design's overlays, as tfd strokes --render draws them: the region boundaries (thin,
+/// black), the user's strokes (white) and the splines by their Type (dual cyan, single orange,
+/// separatrix magenta), one actor per layer that has cells (any input may be null), with its
+/// key's label and colour, lifted above the texture by lift world units per layer.
+struct OverlayLayer
+{
+  vtkSmartPointer<vtkActor> actor;
+  std::string label;
+  double rgb[3];
+};
+std::vector<OverlayLayer> StrokeOverlays(
+  vtkPolyData* strokes, vtkPolyData* boundaries, vtkPolyData* splines, double lift);
+
 /// Sets mapper up to draw surface (IBFVSurface(field)) fitted into a view of pw x ph pixels: one
 /// texel per pixel, the parameters of PictureIBFVParameters (streaks that follow the size),
-/// options' seed and field, coloured by field's anisotropy when options.color.
+/// options' seed and field, coloured by field's anisotropy when options.color, or by the image
+/// beneath when the surface is IBFVSurfaceOverImage's.
 void SetUpIBFVMapper(tfdIBFVMapper* mapper, vtkDataSet* field, vtkPolyData* surface, int pw,
   int ph, const TextureOptions& options);
 

@@ -1,6 +1,7 @@
 #include "StrokeDesign.h"
 
 #include "FieldIO.h"
+#include "FieldJob.h"
 
 #include "tfdCombinedTensorField.h"
 #include "tfdPixelRaster.h"
@@ -21,17 +22,26 @@ vtkSmartPointer<vtkImageData> ImageOf(const tfd::Raster<float>& pixels)
   return image;
 }
 
-StrokeDesign DesignFromStrokes(vtkImageData* image, const std::string& strokesFile,
-  const tfd::SegmentationOptions& options, const tfd::StrokeFieldOptions& fieldOptions)
+namespace
+{
+// Section IV-A on image with the strokes set by strokesFrom, then (withField) section IV-B.
+template <typename StrokesFrom>
+StrokeDesign Design(vtkImageData* image, StrokesFrom strokesFrom,
+  const tfd::SegmentationOptions& options, const tfd::StrokeFieldOptions& fieldOptions,
+  const StopRequest& stop, bool withField)
 {
   StrokeDesign design;
   // Section IV-A: regions, boundaries, splines (with the file's continuity changes).
   design.segmentation = vtkSmartPointer<tfdStrokeSegmentation>::New();
   design.segmentation->SetImageData(image);
-  design.segmentation->SetStrokesFileName(strokesFile.c_str());
+  strokesFrom(design.segmentation.Get());
   design.segmentation->SetTau(options.tau);
   design.segmentation->SetGamma(options.gamma);
-  UpdateOrThrow(design.segmentation, "segmentation");
+  UpdateUnlessStopped(design.segmentation, "segmentation", stop);
+  if (!withField)
+  {
+    return design;
+  }
   // Section IV-B: the fields of each region, combined.
   design.field = vtkSmartPointer<tfdCombinedTensorField>::New();
   design.field->SetInputData(image);
@@ -40,8 +50,31 @@ StrokeDesign DesignFromStrokes(vtkImageData* image, const std::string& strokesFi
   design.field->SetStrokesConnection(design.segmentation->GetOutputPort(3));
   design.field->SetColorScale(fieldOptions.colorScale);
   design.field->SetColorContrast(fieldOptions.colorContrast);
-  UpdateOrThrow(design.field, "field");
+  UpdateUnlessStopped(design.field, "field", stop);
   return design;
+}
+} // namespace
+
+StrokeDesign DesignFromStrokes(vtkImageData* image, const std::string& strokesFile,
+  const tfd::SegmentationOptions& options, const tfd::StrokeFieldOptions& fieldOptions)
+{
+  return Design(
+    image,
+    [&strokesFile](tfdStrokeSegmentation* s) { s->SetStrokesFileName(strokesFile.c_str()); },
+    options, fieldOptions, {}, true);
+}
+
+StrokeDesign DesignFromStrokes(vtkImageData* image, const tfd::StrokesDocument& strokes,
+  const tfd::SegmentationOptions& options, const tfd::StrokeFieldOptions& fieldOptions,
+  const StopRequest& stop, bool withField)
+{
+  return Design(
+    image,
+    [&strokes](tfdStrokeSegmentation* s) {
+      s->SetStrokes(strokes.strokes);
+      s->SetSplineChanges(strokes.splines);
+    },
+    options, fieldOptions, stop, withField);
 }
 
 } // namespace tfdcli

@@ -4,9 +4,11 @@
 #ifndef tfd_StrokeDesign_h
 #define tfd_StrokeDesign_h
 
+#include "FieldJob.h" // for StopRequest
 #include "Raster.h"
 #include "StrokeFields.h"
 #include "StrokeSegmentation.h"
+#include "StrokesFile.h"
 
 #include "vtkSmartPointer.h"
 
@@ -35,6 +37,13 @@ struct StrokeDesign
 /// the filters' reason.
 StrokeDesign DesignFromStrokes(vtkImageData* image, const std::string& strokesFile,
   const tfd::SegmentationOptions& options, const tfd::StrokeFieldOptions& fieldOptions);
+
+/// The same with the strokes and spline changes of a document in memory (tfd-designer's strokes
+/// mode), stopped at the filters' progress events when stop says so; without withField only
+/// the segmentation runs (field stays null).
+StrokeDesign DesignFromStrokes(vtkImageData* image, const tfd::StrokesDocument& strokes,
+  const tfd::SegmentationOptions& options, const tfd::StrokeFieldOptions& fieldOptions,
+  const StopRequest& stop = {}, bool withField = true);
 
 } // namespace tfdcli
 

@@ -149,3 +149,45 @@ TEST(StrokesFile, SplineChangesApplyOrNameTheMissingSpline)
 }
 
 } // namespace
+
+// What tfd-designer saves: written and read back, the same strokes to the last bit and the same
+// changes, and writing that again gives the same text.
+TEST(StrokesFile, WrittenDocumentsReadBackExactly)
+{
+  tfd::StrokesDocument d;
+  d.strokes.push_back({ { { 0.1 + 0.2, 1.0 / 3.0 }, { 255.5, -0.5 }, { 1e-300, 7.0 } } });
+  d.strokes.push_back({ { { 12.0, 34.0 } } });
+  tfd::SplineContinuityChange inward;
+  inward.region = 2;
+  inward.spline = 5;
+  inward.setInward = true;
+  inward.inwardContinuous = false;
+  tfd::SplineContinuityChange both;
+  both.setInward = both.setOutward = true;
+  both.outwardContinuous = true;
+  d.splines = { inward, both };
+  const std::string text = tfd::WriteStrokes(d);
+  const tfd::StrokesDocument back = tfd::ParseStrokes(text);
+  ASSERT_EQ(back.strokes.size(), 2u);
+  for (std::size_t s = 0; s < d.strokes.size(); ++s)
+  {
+    ASSERT_EQ(back.strokes[s].points.size(), d.strokes[s].points.size());
+    for (std::size_t k = 0; k < d.strokes[s].points.size(); ++k)
+    {
+      EXPECT_EQ(back.strokes[s].points[k][0], d.strokes[s].points[k][0]);
+      EXPECT_EQ(back.strokes[s].points[k][1], d.strokes[s].points[k][1]);
+    }
+  }
+  ASSERT_EQ(back.splines.size(), 2u);
+  EXPECT_EQ(back.splines[0].region, 2);
+  EXPECT_EQ(back.splines[0].spline, 5);
+  EXPECT_TRUE(back.splines[0].setInward);
+  EXPECT_FALSE(back.splines[0].inwardContinuous);
+  EXPECT_FALSE(back.splines[0].setOutward);
+  EXPECT_TRUE(back.splines[1].setInward && back.splines[1].inwardContinuous);
+  EXPECT_TRUE(back.splines[1].setOutward && back.splines[1].outwardContinuous);
+  EXPECT_EQ(tfd::WriteStrokes(back), text);
+  // Without changes there is no "splines" key.
+  d.splines.clear();
+  EXPECT_EQ(tfd::WriteStrokes(d).find("splines"), std::string::npos);
+}

@@ -232,6 +232,45 @@ StrokesDocument ReadStrokesFile(const std::string& path)
   }
 }
 
+std::string WriteStrokes(const StrokesDocument& document)
+{
+  // nlohmann writes doubles with the shortest digits that read back to the same value; keys in
+  // the order of docs/strokes.md.
+  using Ordered = nlohmann::ordered_json;
+  auto line = [](const Ordered& j) { return j.dump(); };
+  std::string out = "{\"strokes\": [";
+  for (std::size_t k = 0; k < document.strokes.size(); ++k)
+  {
+    Ordered points = Ordered::array();
+    for (const PixelPoint& p : document.strokes[k].points)
+    {
+      points.push_back({ p[0], p[1] });
+    }
+    out += std::string(k ? ",\n  " : "\n  ") + line(Ordered{ { "points", points } });
+  }
+  out += "]";
+  if (!document.splines.empty())
+  {
+    out += ",\n \"splines\": [";
+    for (std::size_t k = 0; k < document.splines.size(); ++k)
+    {
+      const SplineContinuityChange& c = document.splines[k];
+      Ordered change = { { "region", c.region }, { "spline", c.spline } };
+      if (c.setInward)
+      {
+        change["inward"] = c.inwardContinuous ? "continuous" : "discontinuous";
+      }
+      if (c.setOutward)
+      {
+        change["outward"] = c.outwardContinuous ? "continuous" : "discontinuous";
+      }
+      out += std::string(k ? ",\n  " : "\n  ") + line(change);
+    }
+    out += "]";
+  }
+  return out + "}\n";
+}
+
 void ApplySplineChanges(const std::vector<SplineContinuityChange>& changes, Segmentation& result)
 {
   for (std::size_t k = 0; k < changes.size(); ++k)

@@ -49,6 +49,11 @@ StrokesDocument ParseStrokes(const std::string& json);
 /// ReadFile + ParseStrokes; errors are prefixed with the file name.
 StrokesDocument ReadStrokesFile(const std::string& path);
 
+/// The document as a strokes file (one stroke, one change a line), which ParseStrokes reads
+/// back to the same document: coordinates are written with as many digits as they need to
+/// round-trip, and a change writes only the sides it sets.
+std::string WriteStrokes(const StrokesDocument& document);
+
 /// Applies the changes to a segmentation's splines. Throws tfd::Error naming the entry
 /// (splines[j]) when its region or spline does not exist.
 void ApplySplineChanges(const std::vector<SplineContinuityChange>& changes, Segmentation& result);
