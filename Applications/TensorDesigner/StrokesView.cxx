@@ -93,6 +93,8 @@ StrokesView::StrokesView(Session* session, QWidget* parent)
   this->Image->InterpolateOff();
   this->Image->VisibilityOff();
   this->Layer->AddActor(this->Image);
+  // A short warm-up, as the design's view has: every stroke, flip or slider step restarts it.
+  this->Mapper->SetWarmUpFrames(12);
   this->Texture->SetMapper(this->Mapper);
   this->Texture->GetProperty()->LightingOff();
   this->Texture->GetProperty()->SetColor(1.0, 1.0, 1.0);
@@ -212,8 +214,8 @@ void StrokesView::ShowResult(const FieldResult& result)
   if (result.field && result.surface)
   {
     tfdcli::TextureOptions options;
-    const int pw = std::clamp(this->width(), 64, 1024);
-    const int ph = std::clamp(this->height(), 64, 1024);
+    const int pw = std::clamp(this->width(), 64, 768);
+    const int ph = std::clamp(this->height(), 64, 768);
     tfdcli::SetUpIBFVMapper(this->Mapper, result.field, result.surface, pw, ph, options);
     this->Texture->VisibilityOn();
     this->Image->VisibilityOff();

@@ -17,6 +17,15 @@ add_test(NAME app.window COMMAND tfdDesignerWindowTests)
 set_tests_properties(app.window PROPERTIES LABELS "app;render" ENVIRONMENT "${designer_env}"
   SKIP_RETURN_CODE 125 TIMEOUT 300 RUN_SERIAL ON)
 
+# The strokes mode: drawing, flipping, refusing (in the source tree, for Data/Images).
+add_executable(tfdDesignerStrokesTests TestStrokesMode.cxx)
+target_link_libraries(tfdDesignerStrokesTests PRIVATE tfdDesignerApp Qt5::Test)
+vtk_module_autoinit(TARGETS tfdDesignerStrokesTests MODULES
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+add_test(NAME app.strokes COMMAND tfdDesignerStrokesTests WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties(app.strokes PROPERTIES LABELS "app;render" ENVIRONMENT "${designer_env}"
+  SKIP_RETURN_CODE 125 TIMEOUT 300)
+
 set(sessions "${CMAKE_CURRENT_SOURCE_DIR}/../Data/Sessions")
 set(out "${CMAKE_CURRENT_BINARY_DIR}/out")
 file(MAKE_DIRECTORY "${out}")
@@ -48,8 +57,12 @@ tfd_designer_test(index_out_of_range 1
 tfd_designer_test(broken_design 1 "malformed.json: design: malformed JSON"
   ARGS "${PROJECT_SOURCE_DIR}/Testing/Data/Designs/malformed.json" --save "${out}/bad3.json" --quit
   NO_FILES "${out}/bad3.json")
-tfd_designer_test(image_not_supported_yet 1 "strokes over an image are not in this version"
-  ARGS "${out}/picture.png" --quit)
+file(WRITE "${out}/notes.txt" "not a design\n")
+tfd_designer_test(neither_design_nor_image 1
+  "notes.txt: not a design file \\(.json\\) or an image \\(PNG, JPEG"
+  ARGS "${out}/notes.txt" --save "${out}/bad4.json" --quit NO_FILES "${out}/bad4.json")
+tfd_designer_test(unreadable_image 1 "picture.png"
+  ARGS "${out}/picture.png" --save "${out}/bad5.json" --quit NO_FILES "${out}/bad5.json")
 file(WRITE "${out}/not-a-session.json" [[{"format": "tfd-design", "version": 1, "elements": []}]])
 tfd_designer_test(not_a_session 1 "not-a-session.json: format: expected \"tfd-session\""
   ARGS --replay "${out}/not-a-session.json" --quit)
@@ -66,6 +79,17 @@ if (TFD_WRAP_PYTHON AND NOT TFD_SANITIZE)
   set_tests_properties(app.replay_matches_tfd PROPERTIES LABELS "app;render;python"
     ENVIRONMENT "${designer_env};PYTHONPATH=${CMAKE_BINARY_DIR}/${TFD_PYTHON_DESTINATION}")
 endif ()
+
+# A strokes journal saves the strokes file it builds (Data/Images/shapes.json) and the field that
+# tfd strokes writes of it, byte for byte.
+add_test(NAME app.strokes_match_tfd
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/strokes_match_tfd.py"
+    --designer "$<TARGET_FILE:tfd-designer>" --tfd "$<TARGET_FILE:tfd>"
+    --journal "${sessions}/shapes-strokes.json" --image Data/Images/shapes.png
+    --strokes Data/Images/shapes.json --tau 150 --gamma 3 --work "${out}/strokes"
+  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties(app.strokes_match_tfd PROPERTIES LABELS "app;render"
+  ENVIRONMENT "${designer_env}")
 
 # Killed mid-session, recovered at the next start to the last completed action.
 add_test(NAME app.recover_after_kill

@@ -9,6 +9,7 @@
 #include "MainWindow.h"
 #include "MouseEvents.h"
 #include "Session.h"
+#include "WindowTests.h"
 
 #include "DefaultDesign.h"
 #include "DesignFile.h"
@@ -41,23 +42,8 @@ using tfddesigner::Json;
 
 namespace
 {
-// Waits (running the event loop) until the window shows the field of the newest design.
-bool WaitUntilDrawn(tfddesigner::MainWindow& w, int ms = 20000)
-{
-  QElapsedTimer clock;
-  clock.start();
-  while (clock.elapsed() < ms)
-  {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    if (w.IsUpToDate() && w.GetView()->GetShownGeneration() > 0)
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
 using tfddesigner::SendMouse;
+using tfddesigner::WaitUntilDrawn;
 
 // A shown window with a wedge and a trisector.
 void ShowTwoElements(tfddesigner::MainWindow& w)
@@ -469,22 +455,10 @@ int main(int argc, char** argv)
 {
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
+  // Can this display draw the IBFV texture at all?
+  if (const int skip = tfddesigner::SkipUnlessTheTextureDraws())
   {
-    // Can this display draw the IBFV texture at all?
-    tfddesigner::MainWindow probe;
-    probe.SetAskBeforeClosing(false);
-    probe.show();
-    if (!QTest::qWaitForWindowExposed(&probe))
-    {
-      std::cout << "no window could be shown: skipped\n";
-      return 125;
-    }
-    probe.GetView()->renderWindow()->Render();
-    if (!tfdIBFVMapper::IsSupported(probe.GetView()->renderWindow()))
-    {
-      std::cout << "this OpenGL context cannot draw the IBFV texture: skipped\n";
-      return 125;
-    }
+    return skip;
   }
   TestDesignerWindow tests;
   return QTest::qExec(&tests, argc, argv);
