@@ -457,7 +457,7 @@ void Session::Perform(const Json& action)
   // The strokes mode's actions change the scene; "new" and opening a design leave the mode.
   StrokesScene scene;
   tfd::Design after = this->Design;
-  if (name == "open" && action.contains("image"))
+  if (name == "open" && action.contains("image") && !action.contains("design"))
   {
     scene = OpenImage(action); // throws, changing nothing
   }

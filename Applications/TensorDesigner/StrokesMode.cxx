@@ -58,9 +58,18 @@ tfd::StrokesDocument AsDocument(const Json& strokes, const Json& splines)
   return tfd::ParseStrokes(document.dump());
 }
 
-std::string WithoutPrefix(const std::string& message, const std::string& prefix)
+// The reader's message without the JSON path of the piece ("strokes[0].points" is the action's
+// "points"; "splines[0]: ..." is about the action itself).
+std::string WithoutPrefix(const std::string& message, const std::string& piece)
 {
-  return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
+  for (const std::string& prefix : { piece + ".", piece + ": " })
+  {
+    if (message.rfind(prefix, 0) == 0)
+    {
+      return message.substr(prefix.size());
+    }
+  }
+  return message;
 }
 } // namespace
 
@@ -120,7 +129,7 @@ StrokesScene ApplyStrokesAction(const Json& action, const StrokesScene& scene)
     }
     catch (const tfd::Error& e)
     {
-      Fail(WithoutPrefix(e.what(), "strokes[0]."));
+      Fail(WithoutPrefix(e.what(), "strokes[0]"));
     }
   }
   else if (name == "spline")
@@ -134,7 +143,7 @@ StrokesScene ApplyStrokesAction(const Json& action, const StrokesScene& scene)
     }
     catch (const tfd::Error& e)
     {
-      Fail(WithoutPrefix(e.what(), "splines[0]."));
+      Fail(WithoutPrefix(e.what(), "splines[0]"));
     }
   }
   else
@@ -171,7 +180,7 @@ StrokesScene ApplyStrokesAction(const Json& action, const StrokesScene& scene)
   catch (const tfd::Error& e)
   {
     // The segmentation's own words, without the filter's name: "strokes[2]: point 4 ..."
-    Fail(WithoutPrefix(e.what(), "segmentation: "));
+    Fail(WithoutPrefix(e.what(), "segmentation"));
   }
   return out;
 }

@@ -5,6 +5,7 @@ set(designer_env "QT_QPA_PLATFORM=xcb")
 
 add_executable(tfdDesignerSessionTests TestSession.cxx)
 target_link_libraries(tfdDesignerSessionTests PRIVATE tfdDesignerApp Qt5::Test)
+target_compile_definitions(tfdDesignerSessionTests PRIVATE TFD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME app.session COMMAND tfdDesignerSessionTests)
 set_tests_properties(app.session PROPERTIES LABELS "app" ENVIRONMENT "QT_QPA_PLATFORM=minimal")
 

@@ -106,6 +106,7 @@ private slots:
   void journalFileGrowsWithEveryAction();
   void journalFilesAreChecked();
   void previewIsNotAnAction();
+  void imageOpensAndUndoesBackToTheDesign();
 };
 
 void TestSession::randomJournalsUndoAndRedoExactly()
@@ -243,6 +244,30 @@ void TestSession::badJournalsAreRefusedAndChangeNothing_data()
   add("bad domain",
     R"(, {"action": "set-design", "key": "domain", "value": {"resolution": [1, 5]}})",
     "actions[1]: domain.resolution[0]: expected an integer from 2");
+  // The strokes mode (StrokesMode.h): on Data/Images/shapes.png, 256 x 192.
+  const std::string image =
+    R"(, {"action": "open", "image": ")" + std::string(TFD_SOURCE_DIR) + R"(/Data/Images/shapes.png"})";
+  const std::string stroke = R"(, {"action": "stroke", "points": [[60, 80], [100, 112]]})";
+  add("stroke without an image", stroke, "actions[1]: the stroke action needs an image");
+  add("open a design and an image", R"(, {"action": "open", "design": "a.json", "image": "b.png"})",
+    "actions[1]: expected \"design\": a design file, or \"image\"");
+  add("missing image", R"(, {"action": "open", "image": "no/such/image.png"})",
+    "actions[1]: cannot ");
+  add("stroke outside the image", image + R"(, {"action": "stroke", "points": [[300, 5]]})",
+    "actions[2]: stroke 0, point 0 (300.000000, 5.000000) lies outside the 256 x 192 image");
+  add("stroke point not a pair", image + R"(, {"action": "stroke", "points": [[1]]})",
+    "actions[2]: points[0]: expected [x, y]");
+  add("spline that does not exist",
+    image + stroke + R"(, {"action": "spline", "region": 1, "spline": 99, "inward": "discontinuous"})",
+    "actions[3]: splines[0]: region 1 has ");
+  add("spline without a side", image + stroke + R"(, {"action": "spline", "region": 1, "spline": 0})",
+    "actions[3]: expected \"inward\", \"outward\" or both");
+  add("tau not positive", image + R"(, {"action": "set-strokes", "key": "tau", "value": 0})",
+    "actions[2]: value: tau must be > 0");
+  add("unknown strokes key", image + R"(, {"action": "set-strokes", "key": "sigma", "value": 1})",
+    "actions[2]: key: expected \"tau\" or \"gamma\"");
+  add("design action on an image", image + R"(, {"action": "remove", "element": 0})",
+    "actions[2]: the remove action edits a design, and the session shows strokes on an image");
 }
 
 void TestSession::badJournalsAreRefusedAndChangeNothing()
@@ -266,6 +291,39 @@ void TestSession::badJournalsAreRefusedAndChangeNothing()
   QCOMPARE(Text(session), before);
   QCOMPARE(session.GetUndoStack()->count(), commands);
   QCOMPARE(session.GetJournal().size(), std::size_t(1));
+  QVERIFY(!session.IsStrokesMode());
+}
+
+void TestSession::imageOpensAndUndoesBackToTheDesign()
+{
+  Session session;
+  session.Perform(Json::parse(R"({"action": "add", "element": {"type": "wedge"}})"));
+  const std::string design = Text(session);
+  const std::string image = std::string(TFD_SOURCE_DIR) + "/Data/Images/shapes.png";
+  session.Replay(Json::parse(R"([{"action": "open", "image": ")" + image + R"("},
+    {"action": "set-strokes", "key": "gamma", "value": 3},
+    {"action": "stroke", "points": [[60, 80], [100, 112]]}])"));
+  QVERIFY(session.IsStrokesMode());
+  QCOMPARE(session.GetScene().pixels->width, 256);
+  QCOMPARE(session.GetScene().options.gamma, 3.0);
+  QCOMPARE(session.GetScene().strokes.strokes.size(), std::size_t(1));
+  for (int k = 0; k < 3; ++k)
+  {
+    session.Perform(Json{ { "action", "undo" } });
+  }
+  QVERIFY(!session.IsStrokesMode());
+  QCOMPARE(Text(session), design);
+  for (int k = 0; k < 3; ++k)
+  {
+    session.Perform(Json{ { "action", "redo" } });
+  }
+  QCOMPARE(session.GetScene().strokes.strokes.size(), std::size_t(1));
+  QCOMPARE(session.GetScene().strokes.strokes[0].points[1][1], 112.0);
+  // "new" leaves the mode, and undo comes back to it.
+  session.Perform(Json{ { "action", "new" } });
+  QVERIFY(!session.IsStrokesMode());
+  session.Perform(Json{ { "action", "undo" } });
+  QCOMPARE(session.GetScene().options.gamma, 3.0);
 }
 
 void TestSession::brokenDesignIsRefusedAndChangesNothing()
