@@ -258,8 +258,10 @@ void MainWindow::BuildToolbar()
   });
   open->setShortcut(QKeySequence::Open);
   QAction* saveAs = file->addAction("Save &As...", this, [this]() {
-    const QString path = QFileDialog::getSaveFileName(
-      this, "Save the design", this->FileName, "Design files (*.json)");
+    const bool strokes = this->Document.IsStrokesMode();
+    const QString path = QFileDialog::getSaveFileName(this,
+      strokes ? "Save the strokes or the field" : "Save the design", this->FileName,
+      strokes ? "Strokes files (*.json);;Fields (*.vti)" : "Design files (*.json)");
     if (!path.isEmpty())
     {
       this->SaveTo(path);

@@ -242,12 +242,14 @@ void StrokesView::ShowOverlays()
   const bool current = this->Shown.scene.image == scene.image;
   vtkSmartPointer<vtkPolyData> strokes = tfd::StrokesToPolyData(
     vtkImageData::SafeDownCast(this->Image->GetInput()), scene.strokes.strokes, nullptr);
-  for (const tfdcli::OverlayLayer& layer : tfdcli::StrokeOverlays(strokes,
-         current ? this->Shown.boundaries.Get() : nullptr,
-         current ? this->Shown.splines.Get() : nullptr, lift))
+  const std::vector<tfdcli::OverlayLayer> layers = tfdcli::StrokeOverlays(strokes,
+    current ? this->Shown.boundaries.Get() : nullptr, current ? this->Shown.splines.Get() : nullptr,
+    lift);
+  for (const tfdcli::OverlayLayer& layer : layers)
   {
     this->OverlayLayer->AddActor(layer.actor);
   }
+  tfdcli::AddOverlayKey(this->OverlayLayer, layers, this->width(), this->height());
   if (current)
   {
     tfdcli::AddTopology(this->OverlayLayer, this->Shown.points, nullptr,

@@ -393,8 +393,9 @@ vtkSmartPointer<vtkPolyData> Symbol(int glyph, bool filled)
   return source->GetOutput();
 }
 
-// The key in the lower left corner, dark so that light colours (the yellow wedge) read on it.
-void AddKey(vtkRenderer* renderer, const Key& key, int pw, int ph)
+// The key in the lower left (or right) corner, dark so that light colours (the yellow wedge)
+// read on it.
+void AddKey(vtkRenderer* renderer, const Key& key, int pw, int ph, bool right = false)
 {
   if (key.entries.empty())
   {
@@ -430,7 +431,7 @@ void AddKey(vtkRenderer* renderer, const Key& key, int pw, int ph)
   const int height = std::min(ph / 2, 16 * rows + 8);
   const int width = std::min(pw / 3, 170);
   legend->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
-  legend->GetPositionCoordinate()->SetValue(6, 6);
+  legend->GetPositionCoordinate()->SetValue(right ? pw - width - 6 : 6, 6);
   legend->GetPosition2Coordinate()->SetCoordinateSystemToDisplay();
   legend->GetPosition2Coordinate()->SetValue(width, height);
   renderer->AddActor2D(legend);
@@ -1020,6 +1021,16 @@ std::vector<OverlayLayer> StrokeOverlays(
     }
   }
   return layers;
+}
+
+void AddOverlayKey(vtkRenderer* renderer, const std::vector<OverlayLayer>& layers, int pw, int ph)
+{
+  Key key;
+  for (const OverlayLayer& layer : layers)
+  {
+    key.Add(Symbol(VTK_DASH_GLYPH, false), layer.label, layer.rgb);
+  }
+  AddKey(renderer, key, pw, ph, true);
 }
 
 PictureReport RenderFieldPicture(vtkDataSet* field, const tfd::Design* design,

@@ -184,6 +184,9 @@ struct OverlayLayer
 };
 std::vector<OverlayLayer> StrokeOverlays(
   vtkPolyData* strokes, vtkPolyData* boundaries, vtkPolyData* splines, double lift);
+/// The key of such layers (a dash of each colour with its label) in the lower right corner of a
+/// view pw x ph pixels, as the pictures draw their key.
+void AddOverlayKey(vtkRenderer* renderer, const std::vector<OverlayLayer>& layers, int pw, int ph);
 
 /// Sets mapper up to draw surface (IBFVSurface(field)) fitted into a view of pw x ph pixels: one
 /// texel per pixel, the parameters of PictureIBFVParameters (streaks that follow the size),
