@@ -5,19 +5,15 @@
 // image file that cannot be read, is refused with its reason and changes nothing. Runs in the
 // source tree (Data/Images/shapes.png). Without an OpenGL context that can draw the IBFV texture
 // the program exits with 125 (skipped).
-#include "DesignView.h"
 #include "MainWindow.h"
 #include "MouseEvents.h"
 #include "Session.h"
 #include "StrokesView.h"
 #include "WindowTests.h"
 
-#include "tfdIBFVMapper.h"
-
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
@@ -26,7 +22,6 @@
 #include "vtkRendererCollection.h"
 
 #include <QApplication>
-#include <QElapsedTimer>
 #include <QFile>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
@@ -35,7 +30,6 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <cmath>
-#include <iostream>
 
 using tfddesigner::Json;
 using tfddesigner::SendMouse;
