@@ -324,6 +324,12 @@ void TestSession::imageOpensAndUndoesBackToTheDesign()
   QVERIFY(!session.IsStrokesMode());
   session.Perform(Json{ { "action", "undo" } });
   QCOMPARE(session.GetScene().options.gamma, 3.0);
+  // An image with a strokes file: its strokes and its spline change.
+  session.Perform(Json{ { "action", "open" }, { "image", image },
+    { "strokes", std::string(TFD_SOURCE_DIR) + "/Data/Images/shapes.json" } });
+  QCOMPARE(session.GetScene().strokes.strokes.size(), std::size_t(2));
+  QCOMPARE(session.GetScene().strokes.splines.size(), std::size_t(1));
+  QCOMPARE(session.GetScene().strokes.splines[0].region, 2);
 }
 
 void TestSession::brokenDesignIsRefusedAndChangesNothing()
