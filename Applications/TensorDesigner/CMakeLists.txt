@@ -6,8 +6,11 @@ add_library(tfdDesignerApp STATIC
   DesignView.cxx
   FieldWorker.cxx
   MainWindow.cxx
+  MainWindowStrokes.cxx
   Recovery.cxx
   Session.cxx
+  StrokesMode.cxx
+  StrokesView.cxx
   SurfaceMode.cxx
   SurfaceView.cxx)
 target_include_directories(tfdDesignerApp PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

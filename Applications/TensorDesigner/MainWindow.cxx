@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "DesignView.h"
+#include "StrokesView.h"
 #include "SurfaceMode.h"
 #include "SurfaceView.h"
 
@@ -71,6 +72,7 @@ MainWindow::MainWindow()
   this->BuildSurfaceMode();
   this->BuildToolbar();
   this->BuildPanel();
+  this->BuildStrokesMode();
 
   this->Message = new QLabel;
   this->Progress = new QProgressBar;
@@ -102,6 +104,7 @@ MainWindow::MainWindow()
   });
 
   connect(&this->Document, &Session::DesignChanged, this, [this]() {
+    this->ShowMode();
     this->Recompute();
     // Not while a drag is previewed: every repaint beside the OpenGL view recomposes the
     // window, which costs a frame on a software renderer; the panel catches up at the release.
@@ -222,8 +225,16 @@ bool MainWindow::SaveTo(const QString& path)
 {
   try
   {
-    // A surface design names its mesh relative to the file, as `tfd field` reads it.
-    tfd::SaveDesign(ForSaving(this->Document.GetDesign(), path.toStdString()), path.toStdString());
+    if (this->Document.IsStrokesMode())
+    {
+      SaveScene(this->Document.GetScene(), path.toStdString());
+    }
+    else
+    {
+      // A surface design names its mesh relative to the file, as `tfd field` reads it.
+      tfd::SaveDesign(
+        ForSaving(this->Document.GetDesign(), path.toStdString()), path.toStdString());
+    }
   }
   catch (const tfd::Error& e)
   {
@@ -246,18 +257,23 @@ void MainWindow::BuildToolbar()
   });
   newDesign->setShortcut(QKeySequence::New);
   QAction* open = file->addAction("&Open...", this, [this]() {
-    const QString path =
-      QFileDialog::getOpenFileName(this, "Open a design", QString(), "Design files (*.json)");
-    if (!path.isEmpty() && this->Do(Json{ { "action", "open" }, { "design", path.toStdString() } }))
+    const QString path = QFileDialog::getOpenFileName(this, "Open a design, a mesh or an image",
+      QString(),
+      "Designs, meshes and images (*.json *.off *.ply *.obj *.stl *.vtp *.vtk *.png *.jpg *.jpeg "
+      "*.tif *.tiff *.bmp *.pgm *.ppm);;Design files (*.json);;"
+      "Meshes (*.off *.ply *.obj *.stl *.vtp *.vtk);;"
+      "Images (*.png *.jpg *.jpeg *.tif *.tiff *.bmp *.pgm *.ppm)");
+    if (!path.isEmpty())
     {
-      this->FileName = path;
-      this->Document.GetUndoStack()->setClean();
+      this->Open(path);
     }
   });
   open->setShortcut(QKeySequence::Open);
   QAction* saveAs = file->addAction("Save &As...", this, [this]() {
-    const QString path = QFileDialog::getSaveFileName(
-      this, "Save the design", this->FileName, "Design files (*.json)");
+    const bool strokes = this->Document.IsStrokesMode();
+    const QString path = QFileDialog::getSaveFileName(this,
+      strokes ? "Save the strokes or the field" : "Save the design", this->FileName,
+      strokes ? "Strokes files (*.json);;Fields (*.vti)" : "Design files (*.json)");
     if (!path.isEmpty())
     {
       this->SaveTo(path);
@@ -476,7 +492,7 @@ void MainWindow::BuildPanel()
   layout->addWidget(designBox);
   layout->addStretch(1);
 
-  auto* dock = new QDockWidget("Properties", this);
+  auto* dock = this->Panel = new QDockWidget("Properties", this);
   dock->setObjectName("properties");
   dock->setWidget(panel);
   dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
@@ -573,6 +589,11 @@ QString MainWindow::GetMessage() const
 void MainWindow::Recompute()
 {
   // While a drag is previewed, a coarser grid: the release computes the design's own.
+  if (this->Document.IsStrokesMode())
+  {
+    this->Worker.RequestStrokes(this->Document.GetScene());
+    return;
+  }
   this->Worker.Request(this->Document.IsPreviewing() && this->DragPoints > 0
       ? OnCoarserGrid(this->Document.GetShownDesign(), this->DragPoints)
       : this->Document.GetShownDesign());
@@ -594,7 +615,8 @@ void MainWindow::ShowResult(const FieldResult& result)
   this->CancelButton->hide();
   if (!result.error.empty())
   {
-    this->Message->setText(QString("cannot draw the design: ") + result.error.c_str());
+    this->Message->setText(QString(result.scene.IsOpen() ? "no field: " : "cannot draw the design: ") +
+      result.error.c_str());
   }
   else if (!this->Document.IsPreviewing() &&
     (this->Message->text().isEmpty() || this->Message->text().startsWith("field ")))
@@ -604,7 +626,11 @@ void MainWindow::ShowResult(const FieldResult& result)
                              .arg(std::lround(1000 * result.seconds))
                              .arg(points));
   }
-  if (tfd::IsSurfaceDesign(result.design))
+  if (result.scene.IsOpen())
+  {
+    this->Strokes->ShowResult(result);
+  }
+  else if (tfd::IsSurfaceDesign(result.design))
   {
     this->Surface->ShowResult(result);
   }

@@ -10,6 +10,7 @@
 #include "Session.h"
 
 #include <QMainWindow>
+#include <QVTKOpenGLNativeWidget.h>
 #include <QTimer>
 
 #include <functional>
@@ -25,13 +26,17 @@ class QPushButton;
 class QSpinBox;
 class QCheckBox;
 class QAction;
+class QDockWidget;
+class QSlider;
 class QStackedWidget;
+class QToolBar;
 class QVTKOpenGLNativeWidget;
 
 namespace tfddesigner
 {
 
 class DesignView;
+class StrokesView;
 class SurfaceView;
 
 class MainWindow : public QMainWindow
@@ -43,12 +48,20 @@ public:
 
   Session* GetSession() { return &this->Document; }
   DesignView* GetView() { return this->View; }
+  /// The strokes mode's view (MainWindowStrokes.cxx), shown instead of the design's while the
+  /// session shows strokes on an image.
+  StrokesView* GetStrokesView() { return this->Strokes; }
+  /// The view shown now: the design's, the surface design's or the strokes mode's.
+  QVTKOpenGLNativeWidget* GetShownView();
+  /// The generation of the field the shown view draws (0: none yet).
+  long long GetShownGeneration() const;
+
+  /// Opens a design file (.json) or an image (PNG, JPEG, TIFF, ...: the strokes mode) as one
+  /// action; another file is refused with a message, and nothing changes.
+  bool Open(const QString& path);
   FieldWorker* GetWorker() { return &this->Worker; }
   /// The view of surface designs (SurfaceView.h), in DesignView's place while one is shown.
   SurfaceView* GetSurfaceView() { return this->Surface; }
-  /// The view that shows the shown design, and the generation of the field it shows.
-  QVTKOpenGLNativeWidget* GetShownView();
-  long long GetShownGeneration() const;
 
   /// Performs an action; a refused one is shown in the status bar. Returns whether it was done.
   bool Do(const Json& action);
@@ -92,12 +105,21 @@ private:
   void SetElementKey(const char* key, const Json& value);
   // The surface mode (SurfaceMode.cxx): its view beside the planar one, its gestures as actions.
   void BuildSurfaceMode();
+  // The strokes mode (MainWindowStrokes.cxx): its view, toolbar and sliders, and the switch
+  // between it and the design's view and panel.
+  void BuildStrokesMode();
+  void ShowMode();
 
   Session Document;
   FieldWorker Worker;
   DesignView* View = nullptr;
   SurfaceView* Surface = nullptr;
+  StrokesView* Strokes = nullptr;
   QStackedWidget* Views = nullptr;
+  QToolBar* StrokesBar = nullptr;
+  QDockWidget* Panel = nullptr;
+  QSlider* Tau = nullptr;
+  QSlider* Gamma = nullptr;
   QLabel* Message = nullptr;
   QProgressBar* Progress = nullptr;
   QPushButton* CancelButton = nullptr;

@@ -76,24 +76,30 @@ Json LoadJournal(const std::string& path)
   }
 }
 
-// One performed action: the designs before and after it, so undo and redo give them back exactly.
+// One performed action: the designs (and strokes scenes) before and after it, so undo and redo
+// give them back exactly.
 class DesignCommand : public QUndoCommand
 {
 public:
-  DesignCommand(Session* session, tfd::Design before, tfd::Design after, const QString& text)
+  DesignCommand(Session* session, tfd::Design before, tfd::Design after, const QString& text,
+    StrokesScene sceneBefore, StrokesScene sceneAfter)
     : QUndoCommand(text)
     , Owner(session)
     , Before(std::move(before))
     , After(std::move(after))
+    , SceneBefore(std::move(sceneBefore))
+    , SceneAfter(std::move(sceneAfter))
   {
   }
-  void undo() override { this->Owner->SetDocumentDesign(this->Before); }
-  void redo() override { this->Owner->SetDocumentDesign(this->After); }
+  void undo() override { this->Owner->SetDocumentDesign(this->Before, this->SceneBefore); }
+  void redo() override { this->Owner->SetDocumentDesign(this->After, this->SceneAfter); }
 
 private:
   Session* Owner;
   tfd::Design Before;
   tfd::Design After;
+  StrokesScene SceneBefore;
+  StrokesScene SceneAfter;
 };
 
 namespace
@@ -109,7 +115,10 @@ const std::map<std::string, std::pair<std::set<std::string>, std::set<std::strin
   static const std::map<std::string, std::pair<std::set<std::string>, std::set<std::string>>>
     keys = {
       { "new", { {}, {} } },
-      { "open", { {}, { "design", "mesh" } } }, // one of the two
+      { "open", { {}, { "design", "mesh", "image", "strokes" } } }, // one of the first three
+      { "stroke", { { "points" }, {} } },
+      { "spline", { { "region", "spline" }, { "inward", "outward" } } },
+      { "set-strokes", { { "key", "value" }, {} } },
       { "add", { { "element" }, {} } },
       { "move", { { "element", "to" }, {} } },
       { "rotate", { { "element", "angle" }, {} } },
@@ -280,9 +289,10 @@ Session::Session(QObject* parent)
 {
 }
 
-void Session::SetDocumentDesign(const tfd::Design& design)
+void Session::SetDocumentDesign(const tfd::Design& design, const StrokesScene& scene)
 {
   this->Design = design;
+  this->Scene = scene;
   if (!this->HasPreview)
   {
     emit this->DesignChanged();
@@ -316,10 +326,11 @@ tfd::Design Session::Apply(const Json& action) const
   }
   if (name == "open")
   {
-    if (action.contains("mesh") == action.contains("design"))
+    if (action.contains("design") + action.contains("mesh") + action.contains("image") != 1 ||
+      (action.contains("strokes") && !action.contains("image")))
     {
-      Fail("open: expected \"design\" (a design file's path) or \"mesh\" (a surface mesh's), "
-           "one of the two");
+      Fail("expected \"design\": a design file, or \"image\": an image (with \"strokes\": a "
+           "strokes file, optionally), or \"mesh\": a surface mesh; one of the three");
     }
     if (action.contains("mesh"))
     {
@@ -483,7 +494,27 @@ void Session::Perform(const Json& action)
     emit this->ActionPerformed((undo ? "undid " : "redid ") + text);
     return;
   }
-  tfd::Design after = this->Apply(action); // throws, changing nothing
+  // The strokes mode's actions change the scene; "new" and opening a design leave the mode.
+  StrokesScene scene;
+  tfd::Design after = this->Design;
+  if (name == "open" && action.contains("image") && !action.contains("design") &&
+    !action.contains("mesh"))
+  {
+    scene = OpenImage(action); // throws, changing nothing
+  }
+  else if (IsStrokesAction(name))
+  {
+    scene = ApplyStrokesAction(action, this->Scene);
+  }
+  else if (this->Scene.IsOpen() && name != "new" && name != "open")
+  {
+    Fail("the " + name + " action edits a design, and the session shows strokes on an image "
+         "(open a design, or new, first)");
+  }
+  else
+  {
+    after = this->Apply(action);
+  }
   QString text = QString::fromStdString(name);
   if (action.contains("element") && action["element"].is_number_integer())
   {
@@ -493,7 +524,8 @@ void Session::Perform(const Json& action)
   {
     text += QString(" (%1)").arg(QString::fromStdString(action["edit"]["type"].get<std::string>()));
   }
-  this->Stack.push(new DesignCommand(this, this->Design, std::move(after), text));
+  this->Stack.push(new DesignCommand(
+    this, this->Design, std::move(after), text, this->Scene, std::move(scene)));
   this->Journal.push_back(action);
   this->WriteJournal();
   emit this->ActionPerformed(text);
@@ -522,6 +554,7 @@ void Session::Replay(const Json& actions)
   {
     Session dry;
     dry.Design = this->Design;
+    dry.Scene = this->Scene;
     tryAll(dry);
   }
   this->Batch = true;

@@ -2,6 +2,7 @@
 
 #include "DesignView.h"
 #include "MainWindow.h"
+#include "StrokesView.h"
 #include "SurfaceView.h"
 
 #include "FieldJob.h"
@@ -188,6 +189,10 @@ void MainWindow::BuildSurfaceMode()
 
 QVTKOpenGLNativeWidget* MainWindow::GetShownView()
 {
+  if (this->Document.IsStrokesMode())
+  {
+    return this->Strokes;
+  }
   if (tfd::IsSurfaceDesign(this->Document.GetShownDesign()))
   {
     return this->Surface;
@@ -197,6 +202,10 @@ QVTKOpenGLNativeWidget* MainWindow::GetShownView()
 
 long long MainWindow::GetShownGeneration() const
 {
+  if (this->Document.IsStrokesMode())
+  {
+    return this->Strokes->GetShownGeneration();
+  }
   return tfd::IsSurfaceDesign(this->Document.GetShownDesign())
     ? this->Surface->GetShownGeneration()
     : this->View->GetShownGeneration();

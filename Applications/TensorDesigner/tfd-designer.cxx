@@ -5,6 +5,7 @@
 #include "SurfaceView.h"
 #include "Recovery.h"
 #include "Session.h"
+#include "StrokesView.h"
 #include "SurfaceMode.h"
 
 #include "AtomicFile.h"
@@ -35,9 +36,8 @@ namespace
 using tfddesigner::Json;
 
 const char* Usage =
-  "usage: tfd-designer [DESIGN.json | MESH] [--replay SESSION.json] [--replay-delay MS] [--save "
-  "OUT.json]\n"
-  "                    [--screenshot OUT.png] [--quit] [--recover | --no-recover]\n"
+  "usage: tfd-designer [DESIGN.json | MESH | IMAGE] [--replay SESSION.json] [--replay-delay MS]\n"
+  "                    [--save OUT.json] [--screenshot OUT.png] [--quit] [--recover | --no-recover]\n"
   "                    [--session-dir DIR] [--timing] [--help]\n";
 
 const char* Help =
@@ -47,9 +47,11 @@ const char* Help =
   "the next start if the app did not close.\n\n"
   "  DESIGN.json          open this design file (otherwise a new design, combined exact)\n"
   "  MESH                 or design on this surface (.off, .ply, .obj, .stl, .vtp, .vtk)\n"
+  "  IMAGE                or draw strokes on this image (PNG, JPEG, ...; paper 2's design)\n"
   "  --replay SESSION     perform the actions of a session journal, then go on\n"
   "  --replay-delay MS    wait MS milliseconds before each replayed action\n"
-  "  --save OUT.json      after the replay, save the design (atomically)\n"
+  "  --save OUT.json      after the replay, save the design (atomically); on an image, the\n"
+  "                       strokes file, or the combined field when OUT ends in .vti\n"
   "  --screenshot OUT.png after the replay, when the field is drawn, write the view's picture\n"
   "  --quit               then exit: 0, or 1 with the message when an action failed\n"
   "  --recover            recover the last session that did not close, without asking\n"
@@ -156,11 +158,14 @@ int Parse(int argc, char** argv, Options& o)
   return 0;
 }
 
-// The design argument as an action; throws tfd::Error for what this version cannot open.
+// The design or image argument as an action; throws tfd::Error for what it cannot open.
 Json OpenAction(const std::string& path)
 {
-  const QString suffix = QFileInfo(QString::fromStdString(path)).suffix().toLower();
-  if (suffix == "json")
+  if (tfddesigner::IsImagePath(path))
+  {
+    return Json{ { "action", "open" }, { "image", path } };
+  }
+  if (QFileInfo(QString::fromStdString(path)).suffix().toLower() == "json")
   {
     return Json{ { "action", "open" }, { "design", path } };
   }
@@ -168,17 +173,9 @@ Json OpenAction(const std::string& path)
   {
     return Json{ { "action", "open" }, { "mesh", path } };
   }
-  static const char* images[] = { "png", "jpg", "jpeg", "tif", "tiff", "bmp", "pgm", "ppm" };
-  for (const char* image : images)
-  {
-    if (suffix == image)
-    {
-      throw tfd::Error(path +
-        ": strokes over an image are not in this version of tfd-designer "
-        "(use `tfd strokes`); it opens design files (.json)");
-    }
-  }
-  throw tfd::Error(path + ": not a design file (.json) or a mesh (.off, .ply, .obj, .stl, .vtp, .vtk)");
+  throw tfd::Error(path +
+    ": not a design file (.json), a mesh (.off, .ply, .obj, .stl, .vtp, .vtk) or an image (PNG, "
+    "JPEG, TIFF, BMP, PGM, PPM)");
 }
 
 // Writes the view's picture as a PNG, atomically.
@@ -267,6 +264,8 @@ int main(int argc, char** argv)
     w.GetView()->SetWarmUpFrames(50);
     w.GetSurfaceView()->SetAnimate(false);
     w.GetSurfaceView()->SetWarmUpFrames(50);
+    w.GetStrokesView()->SetAnimate(false);
+    w.GetStrokesView()->SetWarmUpFrames(50);
   }
   w.show();
   const auto since = [start]() {
@@ -310,7 +309,7 @@ int main(int argc, char** argv)
     if (!opening.empty())
     {
       session.Replay(opening);
-      w.SetFileName(QString::fromStdString(o.design));
+      w.SetFileName(session.IsStrokesMode() ? QString() : QString::fromStdString(o.design));
       session.GetUndoStack()->setClean();
     }
   }

@@ -253,7 +253,7 @@ void TestSurfaceMode::badMeshesAreRefusedAndChangeNothing()
       "cannot open mesh" },
     { { { "action", "open" }, { "design", design } }, "shared by" },
     { { { "action", "open" }, { "mesh", 3 } }, "mesh: expected the path of a mesh file" },
-    { { { "action", "open" }, { "mesh", text }, { "design", design } }, "one of the two" },
+    { { { "action", "open" }, { "mesh", text }, { "design", design } }, "one of the three" },
     { { { "action", "move" }, { "element", 0 }, { "to", { 1, 0 } } }, "to: expected [x, y, z]" },
     { { { "action", "add" }, { "element", { { "type", "wedge" }, { "center", { 0, 0 } } } } },
       "elements[1].center" },
