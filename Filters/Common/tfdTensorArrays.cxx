@@ -1,16 +1,23 @@
 #include "tfdTensorArrays.h"
 
 #include "LargeBuffer.h"
+#include "Parallel.h"
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationDoubleVectorKey.h"
+#include "vtkInformationInformationVectorKey.h"
+#include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
-#include "vtkSMPTools.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
+#include <mutex>
 
 namespace tfd
 {
@@ -38,7 +45,8 @@ bool ForEachPlanarTensor(vtkDataArray* array, std::string& why, F f)
   // The raw pointer once: GetPointer marks the array modified, which is a global atomic.
   auto* doubleArray = vtkDoubleArray::FastDownCast(array);
   const double* doubles = doubleArray ? doubleArray->GetPointer(0) : nullptr;
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+  // The core's threads, not vtkSMPTools: ParaView's VTK has no threaded SMP backend.
+  ParallelFor(0, n, [&](std::int64_t begin, std::int64_t end) {
     double buffer[9];
     for (vtkIdType k = begin; k < end; ++k)
     {
@@ -128,6 +136,95 @@ vtkDoubleArray* Array(vtkSmartPointer<vtkDoubleArray>& slot, const char* name, i
 }
 } // namespace
 
+namespace
+{
+// Running minima and maxima of the contract arrays' components and L2 norms, the figures
+// vtkDataArray::GetRange and GetFiniteRange give (ParaView asks for all of them after every
+// update). Kept while the arrays are written, so nobody reads the arrays again for them.
+struct ComponentRanges
+{
+  static constexpr int Count = 11; // xx, xy, yy, |T|^2, major x, y, |major|^2, minor ..., anisotropy
+  double low[Count], high[Count];
+
+  ComponentRanges()
+  {
+    std::fill(low, low + Count, std::numeric_limits<double>::max());
+    std::fill(high, high + Count, std::numeric_limits<double>::lowest());
+  }
+  void Add(int i, double value)
+  {
+    low[i] = std::min(low[i], value);
+    high[i] = std::max(high[i], value);
+  }
+  void Merge(const ComponentRanges& other)
+  {
+    for (int i = 0; i < Count; ++i)
+    {
+      low[i] = std::min(low[i], other.low[i]);
+      high[i] = std::max(high[i], other.high[i]);
+    }
+  }
+  // Component (or squared norm) i's range; roots of squared norms are taken once, here.
+  void Get(int i, bool squared, double range[2]) const
+  {
+    range[0] = squared ? std::sqrt(low[i]) : low[i];
+    range[1] = squared ? std::sqrt(high[i]) : high[i];
+  }
+};
+
+// Stores an array's ranges where vtkDataArray::GetRange and GetFiniteRange look first: the
+// per-component information vectors and the L2 norm keys. The values are all finite, so the
+// finite ranges are the same. Set after Modified(), so the cache is newer than the values.
+void CacheRanges(vtkDataArray* array, const double* components, const double norm[2])
+{
+  array->Modified(); // drops ranges cached for earlier values of a recycled array
+  const int nc = array->GetNumberOfComponents();
+  vtkInformation* info = array->GetInformation();
+  for (vtkInformationInformationVectorKey* key :
+    { vtkAbstractArray::PER_COMPONENT(), vtkAbstractArray::PER_FINITE_COMPONENT() })
+  {
+    vtkNew<vtkInformationVector> perComponent;
+    perComponent->SetNumberOfInformationObjects(nc);
+    for (int c = 0; c < nc; ++c)
+    {
+      perComponent->GetInformationObject(c)->Set(
+        vtkDataArray::COMPONENT_RANGE(), components + 2 * c, 2);
+    }
+    info->Set(key, perComponent);
+  }
+  if (nc > 1)
+  {
+    info->Set(vtkDataArray::L2_NORM_RANGE(), norm, 2);
+    info->Set(vtkDataArray::L2_NORM_FINITE_RANGE(), norm, 2);
+  }
+}
+
+// Caches the ranges of the four contract arrays from what AddTensorFieldArrays gathered: the
+// z row and column and the vectors' z are zero everywhere.
+void CacheContractRanges(const ComponentRanges& r, vtkDataArray* tensors, vtkDataArray* major,
+  vtkDataArray* minor, vtkDataArray* anisotropy)
+{
+  double t[18] = {}, norm[2];
+  r.Get(0, false, t);     // xx
+  r.Get(1, false, t + 2); // xy
+  r.Get(1, false, t + 6); // yx
+  r.Get(2, false, t + 8); // yy
+  r.Get(3, true, norm);
+  CacheRanges(tensors, t, norm);
+  for (int e = 0; e < 2; ++e)
+  {
+    double v[6] = {};
+    r.Get(4 + 3 * e, false, v);
+    r.Get(5 + 3 * e, false, v + 2);
+    r.Get(6 + 3 * e, true, norm);
+    CacheRanges(e == 0 ? major : minor, v, norm);
+  }
+  double a[2];
+  r.Get(10, false, a);
+  CacheRanges(anisotropy, a, a);
+}
+} // namespace
+
 bool AddTensorFieldArrays(vtkPointData* pd, vtkIdType n, const double* u, const double* v,
   const SymmetricTensor* base, TensorFieldArrays* recycle)
 {
@@ -143,9 +240,13 @@ bool AddTensorFieldArrays(vtkPointData* pd, vtkIdType n, const double* u, const 
   double* E2 = minor->GetPointer(0);
   double* A = anisotropy->GetPointer(0);
   std::atomic<bool> finite(true);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+  ComponentRanges ranges;
+  std::mutex merging;
+  // The core's threads, not vtkSMPTools: ParaView's VTK has no threaded SMP backend.
+  ParallelFor(0, n, [&](std::int64_t begin, std::int64_t end) {
     bool ok = true;
-    for (vtkIdType k = begin; k < end; ++k)
+    ComponentRanges r;
+    for (std::int64_t k = begin; k < end; ++k)
     {
       SymmetricTensor s = base ? base[k] : SymmetricTensor{};
       s.xx += u[k];
@@ -170,7 +271,21 @@ bool AddTensorFieldArrays(vtkPointData* pd, vtkIdType n, const double* u, const 
       E2[3 * k + 1] = e.minor[1];
       E2[3 * k + 2] = 0.0;
       A[k] = e.anisotropy;
+      // Squared norms summed in component order, as VTK sums them, so the roots are VTK's.
+      r.Add(0, s.xx);
+      r.Add(1, s.xy);
+      r.Add(2, s.yy);
+      r.Add(3, s.xx * s.xx + s.xy * s.xy + s.xy * s.xy + s.yy * s.yy);
+      r.Add(4, e.major[0]);
+      r.Add(5, e.major[1]);
+      r.Add(6, e.major[0] * e.major[0] + e.major[1] * e.major[1]);
+      r.Add(7, e.minor[0]);
+      r.Add(8, e.minor[1]);
+      r.Add(9, e.minor[0] * e.minor[0] + e.minor[1] * e.minor[1]);
+      r.Add(10, e.anisotropy);
     }
+    std::lock_guard<std::mutex> lock(merging);
+    ranges.Merge(r);
     if (!ok)
     {
       finite = false;
@@ -179,6 +294,10 @@ bool AddTensorFieldArrays(vtkPointData* pd, vtkIdType n, const double* u, const 
   if (!finite)
   {
     return false;
+  }
+  if (n > 0)
+  {
+    CacheContractRanges(ranges, tensors, major, minor, anisotropy);
   }
   pd->AddArray(major);
   pd->AddArray(minor);
@@ -203,8 +322,8 @@ void UseSinglePrecisionDerivedArrays(vtkPointData* pd)
     floats->SetNumberOfTuples(doubles->GetNumberOfTuples());
     const double* from = doubles->GetPointer(0);
     float* to = floats->GetPointer(0);
-    vtkSMPTools::For(0, doubles->GetNumberOfValues(), [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType k = begin; k < end; ++k)
+    ParallelFor(0, doubles->GetNumberOfValues(), [&](std::int64_t begin, std::int64_t end) {
+      for (std::int64_t k = begin; k < end; ++k)
       {
         to[k] = static_cast<float>(from[k]);
       }
