@@ -8,6 +8,7 @@
 #include "BasisField.h"
 #include "FieldEdits.h"
 #include "LargeBuffer.h"
+#include "Parallel.h"
 #include "TriangleMesh.h"
 #include "Design.h"
 #include "Error.h"
@@ -27,7 +28,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
@@ -316,8 +316,9 @@ int tfdDesignField::RequestData(
     {
       const int r0 = rows[0] + static_cast<int>(static_cast<long long>(count) * b / blocks);
       const int r1 = rows[0] + static_cast<int>(static_cast<long long>(count) * (b + 1) / blocks);
-      vtkSMPTools::For(r0, r1, 1, [&](int j0, int j1) {
-        sampler.EvaluateRows(j0, j1, u.data(), v.data(), rows[0]);
+      // The core's threads, not vtkSMPTools: ParaView's VTK has no threaded SMP backend.
+      tfd::ParallelFor(r0, r1, [&](std::int64_t j0, std::int64_t j1) {
+        sampler.EvaluateRows(static_cast<int>(j0), static_cast<int>(j1), u.data(), v.data(), rows[0]);
       });
       this->UpdateProgress(0.9 * (b + 1) / blocks);
     }
@@ -329,7 +330,7 @@ int tfdDesignField::RequestData(
     {
       const vtkIdType k0 = n * b / blocks;
       const vtkIdType k1 = n * (b + 1) / blocks;
-      vtkSMPTools::For(k0, k1, [&](vtkIdType a, vtkIdType e) {
+      tfd::ParallelFor(k0, k1, [&](std::int64_t a, std::int64_t e) {
         field.EvaluatePoints(samples.coordinates + samples.stride * a, e - a, samples.stride,
           u.data() + a, v.data() + a);
       });

@@ -4,6 +4,7 @@
 #include "tfdTensorFieldInput.h"
 
 #include "DegeneratePoints.h"
+#include "Parallel.h"
 #include "RegionBoundaries.h"
 #include "SurfaceDegeneratePoints.h"
 
@@ -17,8 +18,6 @@
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkSMPThreadLocal.h"
-#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -165,23 +164,23 @@ bool tfdTopologyAlgorithm::FindDegeneratePoints(std::vector<tfd::DegeneratePoint
 {
   points.clear();
   const tfd::TensorFieldInput& field = *this->Input;
-  // Phase 1 per triangle, in parallel.
+  // Phase 1 per triangle, in parallel on the core's threads (ParaView's VTK has no threaded SMP
+  // backend), each block of triangles into its own lists, joined in block order.
   using Id = tfd::TriangleMesh::Id;
-  vtkSMPThreadLocal<std::vector<tfd::FirstOrderZero>> localZeros;
-  vtkSMPThreadLocal<std::vector<Id>> localZeroTriangles;
-  vtkSMPTools::For(0, field.mesh.NumberOfTriangles(), 4096, [&](Id begin, Id end) {
-    tfd::FindFirstOrderZeros(field.mesh, field.u.data(), field.v.data(), begin, end,
-      localZeros.Local(), localZeroTriangles.Local());
+  const Id triangles = field.mesh.NumberOfTriangles(), block = 65536;
+  const Id blocks = (triangles + block - 1) / block;
+  std::vector<std::vector<tfd::FirstOrderZero>> blockZeros(blocks);
+  std::vector<std::vector<Id>> blockTriangles(blocks);
+  tfd::ParallelForEach(0, blocks, [&](std::int64_t b) {
+    tfd::FindFirstOrderZeros(field.mesh, field.u.data(), field.v.data(), b * block,
+      std::min(triangles, (b + 1) * block), blockZeros[b], blockTriangles[b]);
   });
   std::vector<tfd::FirstOrderZero> zeros;
   std::vector<Id> zeroTriangles;
-  for (auto& z : localZeros)
+  for (Id b = 0; b < blocks; ++b)
   {
-    zeros.insert(zeros.end(), z.begin(), z.end());
-  }
-  for (auto& z : localZeroTriangles)
-  {
-    zeroTriangles.insert(zeroTriangles.end(), z.begin(), z.end());
+    zeros.insert(zeros.end(), blockZeros[b].begin(), blockZeros[b].end());
+    zeroTriangles.insert(zeroTriangles.end(), blockTriangles[b].begin(), blockTriangles[b].end());
   }
   // Sorted by triangle, the order of one thread (a triangle holds at most one zero): the output
   // does not depend on the threads.

@@ -86,3 +86,22 @@ TEST(Parallel, LoopsInsideLoopsAndFromSeveralThreadsComplete)
   }
   EXPECT_EQ(total.load(), 4 * 20 * 500);
 }
+
+// The pool's size: TFD_NUM_THREADS when it is a positive count, else the cores shared among the
+// MPI ranks of the machine, never below 1 or above 64.
+TEST(Parallel, PoolConcurrencySharesTheCoresAmongRanks)
+{
+  EXPECT_EQ(tfd::PoolConcurrency(16, nullptr, nullptr), 16);
+  EXPECT_EQ(tfd::PoolConcurrency(2, nullptr, "1"), 2);
+  EXPECT_EQ(tfd::PoolConcurrency(2, nullptr, "2"), 1);
+  EXPECT_EQ(tfd::PoolConcurrency(16, nullptr, "3"), 5);
+  EXPECT_EQ(tfd::PoolConcurrency(2, nullptr, "4"), 1); // oversubscribed ranks: one thread each
+  EXPECT_EQ(tfd::PoolConcurrency(2, "3", "2"), 3);     // asked for: wins over the share
+  EXPECT_EQ(tfd::PoolConcurrency(2, "1", nullptr), 1);
+  EXPECT_EQ(tfd::PoolConcurrency(8, "0", nullptr), 8); // not a positive count: ignored
+  EXPECT_EQ(tfd::PoolConcurrency(8, "2x", nullptr), 8);
+  EXPECT_EQ(tfd::PoolConcurrency(8, "", "-2"), 8);
+  EXPECT_EQ(tfd::PoolConcurrency(0, nullptr, nullptr), 1); // cores unknown
+  EXPECT_EQ(tfd::PoolConcurrency(256, nullptr, nullptr), 64);
+  EXPECT_EQ(tfd::PoolConcurrency(2, "1000", nullptr), 64);
+}

@@ -2,7 +2,8 @@
 // piece of tfdDesignField's grid is the whole grid's values bit for bit, with its ghost
 // rows, and tfdDegeneratePoints over the pieces reports every point of the whole field exactly
 // once (the owner rule of docs/paraview.md), also for points exactly on piece boundaries; the
-// reader of design files is tfdDesignField with a file name.
+// reader of design files is tfdDesignField with a file name. The field and its points are the
+// same bit for bit whatever the number of threads.
 #include "tfdDegeneratePoints.h"
 #include "tfdDesign.h"
 #include "tfdDesignField.h"
@@ -10,6 +11,7 @@
 #include "tfdSeparatrices.h"
 
 #include "ErrorObserver.h"
+#include "Parallel.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -22,6 +24,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -168,6 +171,58 @@ TEST(DesignPieces, DegeneratePointsOverPiecesAreTheWholeFieldsOnce)
       EXPECT_NEAR(got[k][2], expected[k][2], 1e-9) << pieces << " pieces, point " << k;
       EXPECT_NEAR(got[k][3], expected[k][3], 1e-9) << pieces << " pieces, point " << k;
     }
+  }
+}
+
+namespace
+{
+// The field's arrays and the degenerate points' positions and indices of one run, as raw values.
+std::vector<double> FieldAndPoints(tfdDesign* design)
+{
+  vtkNew<tfdDesignField> field;
+  field->SetDesign(design);
+  vtkNew<tfdDegeneratePoints> points;
+  points->SetInputConnection(field->GetOutputPort());
+  points->Update();
+  std::vector<double> values;
+  vtkPointData* pd = vtkImageData::SafeDownCast(field->GetOutputDataObject(0))->GetPointData();
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = pd->GetArray(a);
+    for (vtkIdType k = 0; k < array->GetNumberOfValues(); ++k)
+    {
+      values.push_back(array->GetComponent(k / array->GetNumberOfComponents(),
+        static_cast<int>(k % array->GetNumberOfComponents())));
+    }
+    double range[2];
+    array->GetRange(range, -1);
+    values.insert(values.end(), range, range + 2);
+  }
+  for (const Point& p : PointsOf(points->GetOutput()))
+  {
+    values.insert(values.end(), p.begin(), p.end());
+  }
+  return values;
+}
+} // namespace
+
+// The filters' loops run on the core's threads (Parallel.h); a loop started inside a running
+// loop's body runs on its caller's thread, which gives the one-thread run to compare with.
+TEST(DesignPieces, FieldAndPointsAreTheSameOnOneThreadAsOnAll)
+{
+  if (tfd::ParallelConcurrency() < 2)
+  {
+    GTEST_SKIP() << "one thread only (TFD_NUM_THREADS or the machine)";
+  }
+  auto design = BoundaryDesign(401, 301); // 240,000 triangles: four blocks of the zeros' search
+  const std::vector<double> all = FieldAndPoints(design);
+  ASSERT_GT(all.size(), 401u * 301u * 16u);
+  std::vector<double> alone[2];
+  tfd::ParallelForEach(0, 2, [&](std::int64_t k) { alone[k] = FieldAndPoints(design); });
+  for (const std::vector<double>& one : alone)
+  {
+    ASSERT_EQ(one.size(), all.size());
+    EXPECT_EQ(std::memcmp(one.data(), all.data(), all.size() * sizeof(double)), 0);
   }
 }
 

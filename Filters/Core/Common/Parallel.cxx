@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <cstdlib>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -14,8 +15,7 @@ namespace tfd
 namespace
 {
 // A fixed set of threads that share one loop at a time with the thread that asked for it.
-// Made on first use, with as many threads as the machine has cores less the caller's; ended at
-// exit. Everything is plain std::thread, mutex and atomics, so ThreadSanitizer sees every
+// Made on first use, with PoolConcurrency() threads less the caller's; ended at exit. Everything is plain std::thread, mutex and atomics, so ThreadSanitizer sees every
 // synchronisation (the core's tests run under it in CI).
 class Pool
 {
@@ -65,8 +65,10 @@ public:
 private:
   Pool()
   {
-    const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    for (unsigned t = 1; t < std::min(cores, 64u); ++t)
+    const char* localRanks = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+    const int threads = PoolConcurrency(std::thread::hardware_concurrency(),
+      std::getenv("TFD_NUM_THREADS"), localRanks ? localRanks : std::getenv("MPI_LOCALNRANKS"));
+    for (int t = 1; t < threads; ++t)
     {
       this->Workers.emplace_back([this] { this->Serve(); });
     }
@@ -182,6 +184,32 @@ void ParallelFor(std::int64_t begin, std::int64_t end,
   {
     body(begin, end); // nested in another loop's body: on this thread
   }
+}
+
+namespace
+{
+// A positive count in `text`, or 0.
+long PositiveCount(const char* text)
+{
+  if (!text || !*text)
+  {
+    return 0;
+  }
+  char* end = nullptr;
+  const long n = std::strtol(text, &end, 10);
+  return *end == '\0' && n > 0 ? n : 0;
+}
+} // namespace
+
+int PoolConcurrency(unsigned cores, const char* threads, const char* localRanks)
+{
+  long n = PositiveCount(threads);
+  if (n == 0)
+  {
+    const long ranks = std::max(1L, PositiveCount(localRanks));
+    n = std::max(1L, static_cast<long>(std::max(1u, cores)) / ranks);
+  }
+  return static_cast<int>(std::min(n, 64L));
 }
 
 int ParallelConcurrency()

@@ -1,7 +1,9 @@
 // Parallel: the core's one way of running work in parallel: a pool of std::threads, one per core
 // beside the caller's, that shares one loop at a time (Parallel.cxx). It is the core's own so
 // that ThreadSanitizer sees all of its synchronisation (TBB's, in an uninstrumented library, it
-// cannot); VTK filters keep using vtkSMPTools.
+// cannot), and so that the filters' big loops (sampling a design, the contract arrays, the
+// first-order zeros) run on every core in ParaView too, whose VTK has no threaded SMP backend;
+// the other VTK filters keep using vtkSMPTools.
 //
 // Every parallel loop in Filters/Core goes through these two functions; nothing else in the core
 // starts threads. Bodies must only write what their own range owns. A loop started while the
@@ -38,6 +40,13 @@ void ParallelForEach(std::int64_t begin, std::int64_t end, F&& body)
 
 /// How many threads ParallelFor may use at most (the pool's concurrency, at least 1).
 int ParallelConcurrency();
+
+/// The pool's concurrency on a machine of `cores` cores, given the environment variables
+/// TFD_NUM_THREADS (`threads`) and the number of MPI ranks started on this machine
+/// (`localRanks`: Open MPI's OMPI_COMM_WORLD_LOCAL_SIZE or MPICH's MPI_LOCALNRANKS); null when
+/// unset. A positive TFD_NUM_THREADS wins; else the ranks share the cores (2 ranks on 2 cores run
+/// a thread each instead of 4 threads fighting for 2 cores). Always in [1, 64].
+int PoolConcurrency(unsigned cores, const char* threads, const char* localRanks);
 
 } // namespace tfd
 
