@@ -7,7 +7,10 @@ docs/paraview.md): TFD Design File -> TFD Degenerate Points on an N x N grid of
 Data/Designs/default.json under `mpiexec -n R pvbatch` for each R (the slowest rank's seconds,
 the largest peak resident memory of a rank, and from it the bytes per point and what a 16384^2
 field needs per rank on 4 ranks); then, on an M x M grid, the same two filters in pvpython against
-the standalone build's (`import tfd`, build/lib/python3.11/dist-packages) in one process each.
+the standalone build's (`import tfd`, build/lib/python3.11/dist-packages) in one process each,
+first update and a second one after the field is modified.
+Threads: TFD's pool shares the machine's cores among the ranks (1 rank x 2 threads, 2 ranks x 1
+thread on 2 cores: the same total); `--threads T` runs every rank with T (TFD_NUM_THREADS).
 Prints a markdown table with the load average.
 """
 import argparse
@@ -38,7 +41,10 @@ def worker(mode, n):
         points.Update()
         seconds = time.perf_counter() - start
         count, rank = points.GetOutput().GetNumberOfPoints(), 0
-        raw = seconds
+        field.Modified()  # the second update, as in pvpython below
+        start = time.perf_counter()
+        points.Update()
+        raw = time.perf_counter() - start
     else:
         sys.path.insert(0, os.path.join(ROOT, "Utilities", "paraview"))
         import tfd_paraview
@@ -67,14 +73,21 @@ def worker(mode, n):
           flush=True)
 
 
+def children_cpu():
+    used = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return used.ru_utime + used.ru_stime
+
+
 def run(command, env=None):
+    cpu = children_cpu()
     out = subprocess.run(command, env=env, capture_output=True, text=True, timeout=1800)
+    cpu = children_cpu() - cpu  # every rank's threads, start-up included
     rows = [json.loads(line[9:]) for line in out.stdout.splitlines() if line.startswith("TFDBENCH ")]
     if out.returncode or not rows:
         sys.exit("paraview_ranks.py: %s failed:\n%s%s" % (command[0], out.stdout, out.stderr))
     return {"seconds": max(r["seconds"] for r in rows), "rss": max(r["rss"] for r in rows),
             "grown": max(r["grown"] for r in rows),
-            "points": max(r["points"] for r in rows), "raw": rows[0]["raw"]}
+            "points": max(r["points"] for r in rows), "raw": rows[0]["raw"], "cpu": cpu}
 
 
 def main():
@@ -82,6 +95,7 @@ def main():
     parser.add_argument("--resolution", type=int, default=8192)
     parser.add_argument("--ranks", type=int, nargs="+", default=[1, 2, 4])
     parser.add_argument("--serial", type=int, default=2048, help="the grid of the pvpython/standalone pair")
+    parser.add_argument("--threads", type=int, help="threads per rank (default: the cores shared)")
     parser.add_argument("--standalone", default=os.path.join(ROOT, "build"),
                         help="the standalone build (default build/)")
     parser.add_argument("--worker", nargs=2, metavar=("MODE", "N"), help=argparse.SUPPRESS)
@@ -91,11 +105,14 @@ def main():
     me = os.path.abspath(__file__)
     env = dict(os.environ, PYTHONPATH=PV_PYTHONPATH, OMPI_ALLOW_RUN_AS_ROOT="1",
                OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+    if args.threads:
+        env["TFD_NUM_THREADS"] = str(args.threads)
+    cores = os.cpu_count()
     load = os.getloadavg()
     n = args.resolution
     print("%d x %d, load average %.1f %.1f %.1f\n" % (n, n, *load))
-    print("| run | seconds | vs 1 rank | peak MB per rank | of which the pipeline | bytes per point |")
-    print("|---|---|---|---|---|---|")
+    print("| run | threads per rank | seconds | vs 1 rank | CPU s, all ranks and start-up | peak MB per rank | of which the pipeline | bytes per point |")
+    print("|---|---|---|---|---|---|---|---|")
     one = None
     per_point = None
     base = None
@@ -105,8 +122,9 @@ def main():
         bytes_per_point = got["grown"] * r / (n * n)
         base = base or got["rss"] - got["grown"]
         per_point = per_point or got["grown"] / (n * n)
-        print("| pvbatch, %d rank%s | %.1f | %.2fx | %.0f | %.0f | %.0f |" % (
-            r, "s" if r > 1 else "", got["seconds"], one / got["seconds"], got["rss"] / 2**20,
+        print("| pvbatch, %d rank%s | %d | %.1f | %.2fx | %.1f | %.0f | %.0f | %.0f |" % (
+            r, "s" if r > 1 else "", args.threads or max(1, cores // r), got["seconds"],
+            one / got["seconds"], got["cpu"], got["rss"] / 2**20,
             got["grown"] / 2**20, bytes_per_point))
     print("\n16384^2 on 4 ranks: about %.1f GB per rank (%.0f MB before the pipeline + "
           "the 1-rank bytes per point x 16384^2 / 4)" % (
@@ -114,17 +132,14 @@ def main():
     m = args.serial
     pv = run([os.path.join(PV, "python3-paraview", "usr", "bin", "pvpython"), me, "--worker", "pvpython", str(m)], env)
     tfd_env = dict(os.environ, PYTHONPATH=os.path.join(args.standalone, "lib", "python3.11", "dist-packages"))
+    if args.threads:
+        tfd_env["TFD_NUM_THREADS"] = str(args.threads)
     alone = run([sys.executable, me, "--worker", "standalone", str(m)], tfd_env)
-    # ParaView's VTK (Debian's 5.11) links no TBB; the system VTK's vtkSMPTools uses it.
-    one_thread = run([sys.executable, me, "--worker", "standalone", str(m)],
-                     dict(tfd_env, VTK_SMP_BACKEND_IN_USE="Sequential"))
-    print("\n%d x %d: pvpython %.2f s (UpdatePipeline, with ParaView's data information), the "
-          "filters' Update in pvpython %.2f s, standalone (import tfd) %.2f s: ratio %.2f; %d and "
-          "%d points" % (m, m, pv["seconds"], pv["raw"], alone["seconds"],
-                         pv["raw"] / alone["seconds"], pv["points"], alone["points"]))
-    print("standalone on one thread (VTK_SMP_BACKEND_IN_USE=Sequential): "
-          "%.2f s: ratio %.2f" % (one_thread["seconds"], pv["raw"] / one_thread["seconds"]))
-
+    print("\n%d x %d, %d and %d points: pvpython's UpdatePipeline (with ParaView's data information) "
+          "%.2f s, standalone's first Update %.2f s: ratio %.2f; after the field is modified, the "
+          "filters' Update in pvpython %.2f s, standalone %.2f s: ratio %.2f" % (
+              m, m, pv["points"], alone["points"], pv["seconds"], alone["seconds"],
+              pv["seconds"] / alone["seconds"], pv["raw"], alone["raw"], pv["raw"] / alone["raw"]))
 
 if __name__ == "__main__":
     main()
