@@ -152,7 +152,7 @@ DesignView::DesignView(Session* session, QWidget* parent)
   // The view's own gestures only: no camera interaction from VTK's default style.
   this->interactor()->SetInteractorStyle(nullptr);
 
-  // A short warm-up: while a handle is dragged, every new field restarts the texture.
+  // The warm-up runs once, for the first field: later fields carry the animated texture on.
   this->Mapper->SetWarmUpFrames(this->WarmUpFrames);
   this->Texture->SetMapper(this->Mapper);
   this->Texture->GetProperty()->LightingOff();
@@ -566,13 +566,10 @@ void DesignView::ShowResult(const FieldResult& result)
     return;
   }
   const double size = this->HandleSize();
-  // While a drag is previewed, half the texels and a shorter warm-up: the texture is set up anew
-  // for every field, on this thread; the release draws it in full.
-  const bool dragging = this->Owner->IsPreviewing();
-  const int texel = dragging ? 2 : 1;
-  const int pw = std::clamp(this->width(), 64, 768) / texel;
-  const int ph = std::clamp(this->height(), 64, 768) / texel;
-  this->Mapper->SetWarmUpFrames(dragging ? DragWarmUpFrames : this->WarmUpFrames);
+  // The same texture size and parameters for every field (a drag's too): the animated texture
+  // then goes on from what it shows, and only a new field's steps are uploaded.
+  const int pw = std::clamp(this->width(), 64, 768);
+  const int ph = std::clamp(this->height(), 64, 768);
   tfdcli::TextureOptions options;
   options.minorField = this->MinorField;
   options.color = this->Color;

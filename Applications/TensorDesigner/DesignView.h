@@ -48,8 +48,8 @@ public:
   void SetShowTopology(bool show);
   void SetShowHandles(bool show);
   void SetAnimate(bool animate);
-  /// Texture frames run before a new field is first shown. Default 12: short, since a drag
-  /// shows a new field at every mouse move; a still picture wants more (tfdIBFVMapper's 50).
+  /// Texture frames run before the first field is shown (and before each field while the
+  /// animation is off). Default 12; a still picture wants more (tfdIBFVMapper's 50).
   void SetWarmUpFrames(int frames);
 
   /// World coordinates of a point in the widget (logical pixels, origin top left), and back.
@@ -127,7 +127,6 @@ private:
   bool Topology = true;
   bool Handles = true;
   int WarmUpFrames = 12;
-  static constexpr int DragWarmUpFrames = 4;
   QTimer Animation;
   long long Frames = 0;
 

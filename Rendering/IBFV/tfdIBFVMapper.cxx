@@ -80,6 +80,23 @@ struct tfdIBFVMapper::Internals
   // A surface input (not planar) is drawn by this pass instead (IBFV in screen space).
   std::unique_ptr<tfdIBFVSurfacePass> surface;
 
+  // What a new field replaces: its step texture and baked colours (the images stay).
+  void ReleaseField(vtkWindow* w)
+  {
+    for (auto* t : { &this->directions, &this->colours })
+    {
+      if (*t)
+      {
+        (*t)->ReleaseGraphicsResources(w);
+        *t = nullptr;
+      }
+    }
+    this->colouredBy = nullptr;
+    this->plain = false;
+    this->field.reset();
+    this->inside.clear();
+  }
+
   void Release(vtkWindow* w)
   {
     for (auto* t : { &this->directions, &this->noise, &this->images[0], &this->images[1],
@@ -138,6 +155,23 @@ vtkSmartPointer<vtkTextureObject> FloatTexture(vtkOpenGLRenderWindow* window, in
     return nullptr;
   }
   return t;
+}
+
+// The step field (tfd::IBFVStepField) as the directions texture's texels: d V_x in texture
+// coordinates, the sign of V_y and the weight of I_x.
+std::vector<float> StepTexels(const tfd::IBFVSetUp& setUp, int w, int h)
+{
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  std::vector<float> texels(4 * n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const tfd::IBFVStepField& step = setUp.steps[k];
+    texels[4 * k] = step.dx / static_cast<float>(w);
+    texels[4 * k + 1] = step.dy / static_cast<float>(h);
+    texels[4 * k + 2] = step.signY;
+    texels[4 * k + 3] = step.weightX;
+  }
+  return texels;
 }
 
 // The noise patterns (count slices of resolution^2 texels, as MakeIBFVNoise lays them out) as
@@ -273,9 +307,23 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
     gl.ready && gl.window == window && gl.source.Same(input, tensors, p, this->Size);
   const int margin = tfd::IBFVMargin(p, this->Size[0], this->Size[1]);
   const int w = this->Size[0] + 2 * margin, h = this->Size[1] + 2 * margin;
+  // A new field with the same parameters and size, animated: the images keep what they have
+  // accumulated and only the step field changes, so the animation goes on across field updates
+  // (an app that shows a new field at every mouse move) instead of restarting from the noise.
+  // A still texture is rebuilt from the noise, so that it is the same whatever came before.
+  const bool keep = !same && this->Animate && gl.ready && gl.window == window &&
+    gl.source.parameters == p && gl.source.size[0] == this->Size[0] &&
+    gl.source.size[1] == this->Size[1];
   if (!same)
   {
-    gl.Release(window);
+    if (keep)
+    {
+      gl.ReleaseField(window);
+    }
+    else
+    {
+      gl.Release(window);
+    }
     // Kept for baking the proxy's colours (its mesh refers to the domain's storage: no copies).
     gl.field.reset(new tfd::TensorFieldInput);
     tfd::TensorFieldInput& field = *gl.field;
@@ -309,61 +357,73 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
     // texture coordinates, and both images' start with its picture. Clamping the sources to the
     // texel centres, as the CPU simulation does, is what the textures' clamp-to-edge bilinear
     // lookups do by themselves.
-    const std::size_t n = static_cast<std::size_t>(w) * h;
-    std::vector<float> texels(4 * n);
-    std::vector<float> start(2 * n);
-    std::vector<unsigned char> picture(n);
-    const float contrast = static_cast<float>(p.contrast);
-    const float brightness = static_cast<float>(p.brightness);
-    for (std::size_t k = 0; k < n; ++k)
+    if (keep)
     {
-      const tfd::IBFVStepField& step = setUp.steps[k];
-      texels[4 * k] = step.dx / static_cast<float>(w);
-      texels[4 * k + 1] = step.dy / static_cast<float>(h);
-      texels[4 * k + 2] = step.signY;
-      texels[4 * k + 3] = step.weightX;
-      start[2 * k] = start[2 * k + 1] = setUp.start[k];
-      picture[k] = tfd::IBFVGrey8(tfd::IBFVStretch(setUp.start[k], contrast, brightness));
+      const std::vector<float> texels = StepTexels(setUp, w, h);
+      window->MakeCurrent();
+      gl.directions = FloatTexture(window, w, h, 4, texels.data(), false);
+      if (!gl.directions)
+      {
+        vtkErrorMacro(<< "the IBFV mapper could not upload the new field's step texture");
+        gl.Release(window);
+        return false;
+      }
+      gl.inside = tfd::IBFVPictureOf(d, d.inside);
+      gl.source.Remember(input, tensors, p, this->Size);
     }
-    const std::vector<float>& noise = setUp.noise;
-    window->MakeCurrent();
-    gl.directions = FloatTexture(window, w, h, 4, texels.data(), false);
-    gl.noise = NoiseTexture(window, p.noiseResolution, p.numberOfPatterns, noise.data());
-    gl.picture = PictureTexture(window, w, h, picture.data());
-    bool made = gl.directions && gl.noise && gl.picture;
-    for (int k = 0; k < 2 && made; ++k)
+    else
     {
-      gl.images[k] = FloatTexture(window, w, h, 2, start.data(), true);
-      made = gl.images[k] != nullptr;
+      const std::size_t n = static_cast<std::size_t>(w) * h;
+      const std::vector<float> texels = StepTexels(setUp, w, h);
+      std::vector<float> start(2 * n);
+      std::vector<unsigned char> picture(n);
+      const float contrast = static_cast<float>(p.contrast);
+      const float brightness = static_cast<float>(p.brightness);
+      for (std::size_t k = 0; k < n; ++k)
+      {
+        start[2 * k] = start[2 * k + 1] = setUp.start[k];
+        picture[k] = tfd::IBFVGrey8(tfd::IBFVStretch(setUp.start[k], contrast, brightness));
+      }
+      const std::vector<float>& noise = setUp.noise;
+      window->MakeCurrent();
+      gl.directions = FloatTexture(window, w, h, 4, texels.data(), false);
+      gl.noise = NoiseTexture(window, p.noiseResolution, p.numberOfPatterns, noise.data());
+      gl.picture = PictureTexture(window, w, h, picture.data());
+      bool made = gl.directions && gl.noise && gl.picture;
+      for (int k = 0; k < 2 && made; ++k)
+      {
+        gl.images[k] = FloatTexture(window, w, h, 2, start.data(), true);
+        made = gl.images[k] != nullptr;
+      }
+      for (int k = 0; k < 2 && made; ++k)
+      {
+        gl.targets[k] = TargetFor(window, { gl.images[k], gl.picture });
+        made = gl.targets[k] != nullptr;
+      }
+      gl.advect.reset(new vtkOpenGLQuadHelper(window, nullptr, tfdIBFVAdvectFS, ""));
+      if (!made || !gl.advect->Program)
+      {
+        vtkErrorMacro(<< "this OpenGL context cannot render into floating point textures; the IBFV "
+                         "mapper cannot draw (use tfdIBFVImage instead)");
+        gl.Release(window);
+        return false;
+      }
+      gl.window = window;
+      gl.inside = tfd::IBFVPictureOf(d, d.inside);
+      gl.margin = margin;
+      gl.size[0] = w;
+      gl.size[1] = h;
+      gl.source.Remember(input, tensors, p, this->Size);
+      gl.current = 0;
+      gl.steps = 0;
+      gl.frame = -static_cast<long long>(p.warmUpFrames);
+      gl.ready = true;
     }
-    for (int k = 0; k < 2 && made; ++k)
-    {
-      gl.targets[k] = TargetFor(window, { gl.images[k], gl.picture });
-      made = gl.targets[k] != nullptr;
-    }
-    gl.advect.reset(new vtkOpenGLQuadHelper(window, nullptr, tfdIBFVAdvectFS, ""));
-    if (!made || !gl.advect->Program)
-    {
-      vtkErrorMacro(<< "this OpenGL context cannot render into floating point textures; the IBFV "
-                       "mapper cannot draw (use tfdIBFVImage instead)");
-      gl.Release(window);
-      return false;
-    }
-    gl.window = window;
-    gl.inside = tfd::IBFVPictureOf(d, d.inside);
-    gl.margin = margin;
-    gl.size[0] = w;
-    gl.size[1] = h;
-    gl.source.Remember(input, tensors, p, this->Size);
-    gl.current = 0;
-    gl.steps = 0;
-    gl.frame = -static_cast<long long>(p.warmUpFrames);
-    gl.ready = true;
   }
   if (!same || this->Animate)
   {
     // The warm-up on the first render, then one frame per render.
-    const long long frames = same ? 1 : p.warmUpFrames;
+    const long long frames = same || keep ? 1 : p.warmUpFrames;
     vtkOpenGLState* state = window->GetState();
     vtkOpenGLState::ScopedglViewport viewport(state);
     vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);

@@ -1,7 +1,8 @@
 // tfdIBFVMapper in a render window (under Xvfb here): the frame buffer shows the CPU filter's
 // picture (same parameters, same algorithm), its streaks follow the field, it animates one
-// frame per render, stays right after a resize, zoom and pan, survives releasing its graphics
-// resources, and draws nothing for a field without tensors. A window that cannot run it skips.
+// frame per render, carries the animated texture on to a new field, stays right after a resize,
+// zoom and pan, survives releasing its graphics resources, and draws nothing for a field
+// without tensors. A window that cannot run it skips.
 #include "tfdIBFVImage.h"
 #include "tfdIBFVMapper.h"
 
@@ -309,6 +310,86 @@ TEST(IBFVMapper, ReleasingResourcesStartsAgain)
   scene.window->Render();
   EXPECT_EQ(scene.mapper->GetFrame(), 0);
   EXPECT_GT(MeanAbsoluteDifference(scene.Grab(), frame0), 0.05);
+}
+
+// The surface with every tensor turned by r (w -> w e^{2ir}, the trace kept).
+vtkSmartPointer<vtkPolyData> Turned(vtkPolyData* surface, double r)
+{
+  auto turned = vtkSmartPointer<vtkPolyData>::New();
+  turned->DeepCopy(surface);
+  vtkDataArray* t = turned->GetPointData()->GetTensors();
+  const double c = std::cos(2.0 * r), s = std::sin(2.0 * r);
+  for (vtkIdType p = 0; p < t->GetNumberOfTuples(); ++p)
+  {
+    double v[9];
+    t->GetTuple(p, v);
+    const double mean = 0.5 * (v[0] + v[4]), u = 0.5 * (v[0] - v[4]), w = v[1];
+    const double tu = c * u - s * w, tw = s * u + c * w;
+    v[0] = mean + tu;
+    v[4] = mean - tu;
+    v[1] = v[3] = tw;
+    t->SetTuple(p, v);
+  }
+  t->Modified();
+  return turned;
+}
+
+TEST(IBFVMapper, ANewFieldCarriesTheAnimatedTextureOn)
+{
+  vtkSmartPointer<vtkPolyData> surface = Surface();
+  Scene scene(surface);
+  SKIP_UNLESS_SUPPORTED(scene);
+  scene.window->Render();
+  scene.window->Render();
+  ASSERT_EQ(scene.mapper->GetFrame(), 2);
+
+  // Animated, a new field of the same size goes on from the texture shown: no new warm-up, the
+  // frame count goes on, and the next frame on a slightly turned field is nearly the one the old
+  // field would have shown next, where a texture started anew on it is another picture.
+  vtkSmartPointer<vtkPolyData> nudged = Turned(surface, 0.1);
+  scene.mapper->SetInputData(nudged);
+  scene.window->Render();
+  EXPECT_EQ(scene.mapper->GetFrame(), 3);
+  const std::vector<double> after = scene.Grab();
+  Scene fresh(nudged);
+  fresh.window->Render();
+  ASSERT_EQ(fresh.mapper->GetFrame(), 0);
+  Scene unchanged(surface);
+  for (int k = 0; k < 4; ++k)
+  {
+    unchanged.window->Render();
+  }
+  ASSERT_EQ(unchanged.mapper->GetFrame(), 3);
+  const std::vector<double> next = unchanged.Grab();
+  const double carried = MeanAbsoluteDifference(after, next);
+  const double restarted = MeanAbsoluteDifference(fresh.Grab(), next);
+  EXPECT_LT(carried, 0.5 * restarted) << carried << " vs " << restarted;
+
+  // The streaks turn to a new field: a quarter turn (the old field's minor eigenvectors), and
+  // after twice a warm-up's frames they follow it.
+  vtkSmartPointer<vtkPolyData> turned = Turned(surface, 0.5 * 3.14159265358979323846);
+  scene.mapper->SetInputData(turned);
+  for (int k = 0; k < 100; ++k)
+  {
+    scene.window->Render();
+  }
+  EXPECT_EQ(scene.mapper->GetFrame(), 103);
+  const auto f = FieldOf(turned);
+  const auto at =
+    tfdtest::SampleFieldAtPixels(f.mesh, f.u.data(), f.v.data(), Square, 256, 256, false, 5.0, 12);
+  EXPECT_GE(tfdtest::AgreementFraction(
+              tfdtest::StreakAngles(scene.Grab(), 256, 256), at, 10.0, [](double) { return true; }),
+    0.9);
+
+  // Held still, a new field starts anew from the noise: the picture is the new field's own,
+  // whatever the texture showed before.
+  scene.mapper->AnimateOff();
+  scene.mapper->SetInputData(surface);
+  scene.window->Render();
+  EXPECT_EQ(scene.mapper->GetFrame(), 0);
+  Scene still(surface);
+  still.window->Render();
+  EXPECT_EQ(scene.Grab(), still.Grab());
 }
 
 TEST(IBFVMapper, AFieldWithoutTensorsIsAnErrorAndDrawsNothing)
