@@ -1,9 +1,13 @@
+// vtkSMPTools.h first: with TBB it declares functions named emit, which Qt defines as a macro.
+#include "vtkSMPTools.h"
+
 #include "FieldWorker.h"
 
 #include "FieldJob.h"
 #include "Picture.h"
 
 #include "Error.h"
+#include "Parallel.h"
 
 #include "vtkDataSet.h"
 #include "vtkPolyData.h"
@@ -42,7 +46,13 @@ FieldWorker::FieldWorker(QObject* parent)
   : QObject(parent)
 {
   qRegisterMetaType<tfddesigner::FieldResult>();
-  this->Thread = std::thread([this]() { this->Run(); });
+  for (int lane = 0; lane < 2; ++lane)
+  {
+    this->Lanes[lane].thread = std::thread([this, lane]() { this->Run(lane); });
+  }
+  // The pools start from lane 1 before anything else can start them from another thread.
+  std::unique_lock<std::mutex> lock(this->Mutex);
+  this->Wake.wait(lock, [this]() { return this->PoolsStarted; });
 }
 
 FieldWorker::~FieldWorker()
@@ -50,19 +60,30 @@ FieldWorker::~FieldWorker()
   {
     std::lock_guard<std::mutex> lock(this->Mutex);
     this->Quit = true;
-    this->Pending.reset();
+    for (Lane& lane : this->Lanes)
+    {
+      lane.pending.reset();
+    }
   }
   this->Wanted = 0;
   this->Wake.notify_all();
-  this->Thread.join();
+  for (Lane& lane : this->Lanes)
+  {
+    lane.thread.join();
+  }
 }
 
-long long FieldWorker::Request(const tfd::Design& design)
+long long FieldWorker::Request(const tfd::Design& design, Purpose purpose)
 {
   const long long generation = ++this->Latest;
+  const auto& r = design.domain.resolution;
+  const bool small = tfd::IsSurfaceDesign(design) ||
+    static_cast<double>(r[0]) * r[1] <= static_cast<double>(QuickGridPoints);
   {
     std::lock_guard<std::mutex> lock(this->Mutex);
-    this->Pending.emplace(generation, design);
+    // Only the newest request counts: the other lane's waiting one is dropped.
+    this->Lanes[small ? 1 : 0].pending.reset();
+    this->Lanes[small ? 0 : 1].pending = Job{ generation, purpose, design };
   }
   this->Wanted = generation; // a running computation of an older one stops at its next check
   this->Wake.notify_all();
@@ -73,7 +94,10 @@ void FieldWorker::Cancel()
 {
   {
     std::lock_guard<std::mutex> lock(this->Mutex);
-    this->Pending.reset();
+    for (Lane& lane : this->Lanes)
+    {
+      lane.pending.reset();
+    }
   }
   this->Wanted = 0;
 }
@@ -81,83 +105,121 @@ void FieldWorker::Cancel()
 bool FieldWorker::IsBusy() const
 {
   std::lock_guard<std::mutex> lock(this->Mutex);
-  return this->Running || this->Pending.has_value();
+  for (const Lane& lane : this->Lanes)
+  {
+    if (lane.running || lane.pending.has_value())
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
-void FieldWorker::Run()
+void FieldWorker::Run(int lane)
 {
-  // Below the GUI thread: on a loaded machine the window answers first. The filters' own threads
-  // (vtkSMPTools) are started from this one and inherit its priority.
-  setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 10);
+  if (lane == 1)
+  {
+    // Below the GUI thread: while a big field computes, the window answers first. The filters'
+    // pools (the core's and vtkSMPTools') start their threads here, which inherit this
+    // priority, whatever thread uses them later.
+    setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 10);
+    tfd::ParallelFor(0, 4 * tfd::ParallelConcurrency(), [](std::int64_t, std::int64_t) {});
+    vtkSMPTools::For(0, 1024, 1, [](vtkIdType, vtkIdType) {});
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      this->PoolsStarted = true;
+    }
+    this->Wake.notify_all();
+  }
+  Lane& mine = this->Lanes[lane];
   for (;;)
   {
-    std::pair<long long, tfd::Design> job;
+    Job job;
     {
       std::unique_lock<std::mutex> lock(this->Mutex);
-      this->Running = false;
-      this->Wake.wait(lock, [this]() { return this->Quit || this->Pending.has_value(); });
+      mine.running = false;
+      this->Wake.wait(lock, [this, &mine]() { return this->Quit || mine.pending.has_value(); });
       if (this->Quit)
       {
         return;
       }
-      job = std::move(*this->Pending);
-      this->Pending.reset();
-      this->Running = true;
+      job = std::move(*mine.pending);
+      mine.pending.reset();
+      mine.running = true;
     }
     QMetaObject::invokeMethod(
-      this, [this, g = job.first]() { emit this->Started(g); }, Qt::QueuedConnection);
-    const long long generation = job.first;
-    // Sampling the field is about 80% of the work; the topology's filters share the rest.
-    double base = 0.0, share = 0.8;
-    this->Progress = 0.0;
-    const auto stop = [this, generation, &base, &share](double progress) {
-      this->Progress = base + share * progress;
-      return this->Wanted.load() != generation;
-    };
-    FieldResult result;
-    result.generation = generation;
-    result.design = std::move(job.second);
-    const auto start = std::chrono::steady_clock::now();
-    bool stopped = false;
-    try
-    {
-      result.field = tfdcli::SampleDesign(result.design, nullptr, 0.0, stop);
-      base = 0.8;
-      share = 0.1;
-      const tfdcli::FieldTopology topology =
-        tfdcli::ComputeTopology(result.field, true, true, stop);
-      result.points = topology.points;
-      result.separatrices = topology.separatrices;
-      base = 0.9;
-      result.surface = tfdcli::IBFVSurface(result.field, stop);
-      stopped = stop(1.0);
-    }
-    catch (const tfd::Error& e)
-    {
-      stopped = stop(1.0);
-      result.error = e.what();
-    }
-    catch (const std::bad_alloc&)
-    {
-      stopped = stop(1.0);
-      result.error = "out of memory";
-    }
-    if (stopped)
+      this, [this, g = job.generation]() { emit this->Started(g); }, Qt::QueuedConnection);
+    FieldResult result = this->Compute(std::move(job));
+    if (result.generation == 0)
     {
       ++this->Stopped;
       continue;
     }
-    if (!result.error.empty())
-    {
-      result.field = nullptr;
-      result.surface = result.points = result.separatrices = nullptr;
-    }
-    result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // Handed to the GUI thread whole; the worker keeps no reference to it.
     QMetaObject::invokeMethod(
       this, [this, result]() { emit this->Finished(result); }, Qt::QueuedConnection);
   }
+}
+
+FieldResult FieldWorker::Compute(Job job)
+{
+  const long long generation = job.generation;
+  // Sampling the field is about 80% of the work; the topology's filters share the rest.
+  double base = 0.0, share = 0.8;
+  this->Progress = 0.0;
+  const auto stop = [this, generation, &base, &share](double progress) {
+    this->Progress = base + share * progress;
+    return this->Wanted.load() != generation;
+  };
+  FieldResult result;
+  result.generation = generation;
+  result.purpose = job.purpose;
+  result.design = std::move(job.design);
+  const auto start = std::chrono::steady_clock::now();
+  bool stopped = false;
+  try
+  {
+    result.field = tfdcli::SampleDesign(result.design, nullptr, 0.0, stop);
+    base = 0.8;
+    share = 0.1;
+    // A drag's separatrices: twice the step over the domain's diagonal (not four times it).
+    tfdcli::SeparatrixTracing tracing;
+    if (result.purpose == Purpose::Drag)
+    {
+      const auto& b = result.design.domain.bounds;
+      tracing.stepSize = 0.5;
+      tracing.maximumLength = std::hypot(b[1] - b[0], b[3] - b[2]);
+    }
+    const tfdcli::FieldTopology topology =
+      tfdcli::ComputeTopology(result.field, true, true, stop, tracing);
+    result.points = topology.points;
+    result.separatrices = topology.separatrices;
+    base = 0.9;
+    result.surface = tfdcli::IBFVSurface(result.field, stop);
+    stopped = stop(1.0);
+  }
+  catch (const tfd::Error& e)
+  {
+    stopped = stop(1.0);
+    result.error = e.what();
+  }
+  catch (const std::bad_alloc&)
+  {
+    stopped = stop(1.0);
+    result.error = "out of memory";
+  }
+  if (stopped)
+  {
+    return FieldResult(); // generation 0: not wanted any more
+  }
+  if (!result.error.empty())
+  {
+    result.field = nullptr;
+    result.surface = result.points = result.separatrices = nullptr;
+  }
+  result.seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
 }
 
 } // namespace tfddesigner

@@ -1,8 +1,13 @@
 // FieldWorker: computes what the view shows of a design (the field by tfdDesignField, its
-// degenerate points and separatrices, the surface the IBFV mapper draws) on a thread of its own,
+// degenerate points and separatrices, the surface the IBFV mapper draws) off the GUI thread,
 // with the same calls as `tfd render`, so the GUI never waits for it. Only the newest request
 // counts: a request made while another computes stops that one at its next progress event, and
 // requests that were never started are skipped.
+//
+// Two threads share the requests: small designs (at most QuickGridPoints, a drag's among them)
+// compute on one at the GUI's priority, so that on a loaded machine a drag is not starved by the
+// other processes; bigger ones on one below it, with the filters' thread pools (started from
+// that thread, so they inherit its priority), so that the window answers first while they run.
 #ifndef tfd_designer_FieldWorker_h
 #define tfd_designer_FieldWorker_h
 
@@ -24,10 +29,21 @@ class vtkPolyData;
 namespace tfddesigner
 {
 
+/// Why a field is asked for: to show it; to show it while a handle is dragged (separatrices
+/// traced with longer steps and over a shorter length, exact at the release); to check an edit
+/// (the edited design must sample: where it does not, the result's error says why).
+enum class Purpose
+{
+  Show,
+  Drag,
+  Check
+};
+
 /// What one computation made of one design.
 struct FieldResult
 {
   long long generation = 0; ///< the request's number
+  Purpose purpose = Purpose::Show;
   tfd::Design design;
   vtkSmartPointer<vtkDataSet> field;
   vtkSmartPointer<vtkPolyData> surface;
@@ -46,6 +62,9 @@ constexpr long long DragGridPoints = 128 * 64;
 /// bounds with the same ratio of points along x and y (each at least 2).
 tfd::Design OnCoarserGrid(const tfd::Design& design, long long points);
 
+/// The most grid points of a design computed at the GUI's priority (see above).
+constexpr long long QuickGridPoints = 512 * 512;
+
 class FieldWorker : public QObject
 {
   Q_OBJECT
@@ -55,7 +74,7 @@ public:
 
   /// Asks for design's picture; returns the request's number. Finished is emitted (on the GUI
   /// thread) with the result, unless a newer request came first.
-  long long Request(const tfd::Design& design);
+  long long Request(const tfd::Design& design, Purpose purpose = Purpose::Show);
 
   /// Stops the running computation and drops the pending one, if any.
   void Cancel();
@@ -77,14 +96,27 @@ signals:
   void Started(long long generation);
 
 private:
-  void Run();
+  struct Job
+  {
+    long long generation = 0;
+    Purpose purpose = Purpose::Show;
+    tfd::Design design;
+  };
+  // One thread and its next job: lane 0 computes small designs, lane 1 big ones.
+  struct Lane
+  {
+    std::thread thread;
+    std::optional<Job> pending;
+    bool running = false;
+  };
+  void Run(int lane);
+  FieldResult Compute(Job job);
 
-  std::thread Thread;
+  Lane Lanes[2];
   mutable std::mutex Mutex;
   std::condition_variable Wake;
-  std::optional<std::pair<long long, tfd::Design>> Pending;
-  bool Running = false;
   bool Quit = false;
+  bool PoolsStarted = false; // lane 1 has started the filters' thread pools
   std::atomic<long long> Latest{ 0 };
   std::atomic<long long> Wanted{ 0 }; // the generation whose result is wanted (0: none)
   std::atomic<long long> Stopped{ 0 };

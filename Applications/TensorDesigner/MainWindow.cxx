@@ -87,6 +87,13 @@ MainWindow::MainWindow()
   this->statusBar()->addWidget(this->Message, 1);
   this->statusBar()->addPermanentWidget(this->Progress);
   this->statusBar()->addPermanentWidget(this->CancelButton);
+  // The bar's height with the progress bar and button shown, kept when they are hidden: showing
+  // them must not shrink the view, whose every resize redraws it whole.
+  this->CancelButton->show();
+  this->Progress->show();
+  this->statusBar()->setMinimumHeight(this->statusBar()->sizeHint().height());
+  this->CancelButton->hide();
+  this->Progress->hide();
   connect(this->CancelButton, &QPushButton::clicked, this, [this]() {
     this->Worker.Cancel();
     this->ProgressPoll.stop();
@@ -202,6 +209,17 @@ bool MainWindow::Do(const Json& action)
 {
   try
   {
+    if (Session::ChecksField(action))
+    {
+      // The edited design's field is sampled by the worker, not here: ShowResult performs the
+      // action, or says why it was refused, when it is done.
+      tfd::Design after = this->Document.Planned(action);
+      this->Checking = action;
+      this->CheckGeneration = this->Worker.Request(after, Purpose::Check);
+      this->Message->setText(
+        QString("checking the %1...").arg(QString::fromStdString(action["action"].get<std::string>())));
+      return true;
+    }
     this->Document.Perform(action);
     return true;
   }
@@ -557,10 +575,22 @@ QString MainWindow::GetMessage() const
 
 void MainWindow::Recompute()
 {
+  if (this->Adopting)
+  {
+    return; // the checked edit's field is the one to show
+  }
+  if (this->CheckGeneration != 0)
+  {
+    this->CheckGeneration = 0;
+    this->Message->setText(QString("%1 not done: the design changed while it was checked")
+                             .arg(QString::fromStdString(this->Checking["action"].get<std::string>())));
+  }
   // While a drag is previewed, a coarser grid: the release computes the design's own.
-  this->Worker.Request(this->Document.IsPreviewing() && this->DragPoints > 0
+  const bool drag = this->Document.IsPreviewing();
+  this->Worker.Request(drag && this->DragPoints > 0
       ? OnCoarserGrid(this->Document.GetShownDesign(), this->DragPoints)
-      : this->Document.GetShownDesign());
+      : this->Document.GetShownDesign(),
+    drag ? Purpose::Drag : Purpose::Show);
 }
 
 bool MainWindow::IsUpToDate() const
@@ -577,6 +607,23 @@ void MainWindow::ShowResult(const FieldResult& result)
   this->ProgressPoll.stop();
   this->Progress->hide();
   this->CancelButton->hide();
+  if (result.purpose == Purpose::Check && result.generation == this->CheckGeneration)
+  {
+    this->CheckGeneration = 0;
+    if (!result.error.empty())
+    {
+      this->Message->setText(QString("refused: ") + result.error.c_str());
+      FieldResult unchanged = this->View->GetShownResult(); // the design's own field stays
+      unchanged.generation = result.generation;
+      this->View->ShowResult(unchanged);
+      return;
+    }
+    this->Adopting = true;
+    this->Document.Adopt(this->Checking, result.design); // the status bar says what it did
+    this->Adopting = false;
+    this->View->ShowResult(result);
+    return;
+  }
   if (!result.error.empty())
   {
     this->Message->setText(QString("cannot draw the design: ") + result.error.c_str());

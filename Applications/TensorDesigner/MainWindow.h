@@ -42,7 +42,9 @@ public:
   DesignView* GetView() { return this->View; }
   FieldWorker* GetWorker() { return &this->Worker; }
 
-  /// Performs an action; a refused one is shown in the status bar. Returns whether it was done.
+  /// Performs an action; a refused one is shown in the status bar. Returns whether it was done,
+  /// or, for an edit whose field must sample (Session::ChecksField), sent to the worker to
+  /// check: it is performed, or refused in the status bar, when the worker is done.
   bool Do(const Json& action);
 
   /// The design file the document was last opened from or saved to (empty: none).
@@ -94,6 +96,11 @@ private:
   std::string Placing;
   std::string RegionEdit; // the edit the polygon being drawn is for
   long long DragPoints = DragGridPoints;
+  // An edit whose field the worker is sampling (CheckGeneration 0: none), and while it is
+  // adopted, no new computation: its field is shown.
+  Json Checking;
+  long long CheckGeneration = 0;
+  bool Adopting = false;
   QAction* CancelPair = nullptr;
   QDoubleSpinBox* EditAngle = nullptr;
   bool AskBeforeClosing = true;

@@ -295,7 +295,7 @@ void Session::ClearPreview()
   }
 }
 
-tfd::Design Session::Apply(const Json& action) const
+tfd::Design Session::Apply(const Json& action, bool sampleEdits) const
 {
   const std::string name = action["action"].get<std::string>();
   const tfd::Design& d = this->Design;
@@ -387,7 +387,10 @@ tfd::Design Session::Apply(const Json& action) const
       Fail("edit: expected an edit object, as in a design file's edits");
     }
     out = ChangedDocument(d, [&](Json& document) { document["edits"].push_back(action["edit"]); });
-    tfdcli::SampleDesign(out, nullptr, 0.0);
+    if (sampleEdits)
+    {
+      tfdcli::SampleDesign(out, nullptr, 0.0);
+    }
     return out;
   }
   tfd::FieldEdit edit;
@@ -417,8 +420,24 @@ tfd::Design Session::Apply(const Json& action) const
     }
   }
   out.edits.push_back(edit);
-  tfdcli::SampleDesign(out, nullptr, 0.0);
+  if (sampleEdits)
+  {
+    tfdcli::SampleDesign(out, nullptr, 0.0);
+  }
   return out;
+}
+
+bool Session::ChecksField(const Json& action)
+{
+  const Json* name = action.is_object() && action.contains("action") ? &action["action"] : nullptr;
+  return name && name->is_string() &&
+    (*name == "edit" || *name == "cancel" || *name == "move-point");
+}
+
+tfd::Design Session::Planned(const Json& action) const
+{
+  CheckAction(action);
+  return this->Apply(action, false);
 }
 
 void Session::Perform(const Json& action)
@@ -438,7 +457,12 @@ void Session::Perform(const Json& action)
     emit this->ActionPerformed((undo ? "undid " : "redid ") + text);
     return;
   }
-  tfd::Design after = this->Apply(action); // throws, changing nothing
+  this->Adopt(action, this->Apply(action)); // Apply throws, changing nothing
+}
+
+void Session::Adopt(const Json& action, tfd::Design after)
+{
+  const std::string name = action["action"].get<std::string>();
   QString text = QString::fromStdString(name);
   if (action.contains("element") && action["element"].is_number_integer())
   {

@@ -47,6 +47,14 @@ public:
   /// otherwise throws tfd::Error saying why, and nothing has changed.
   void Perform(const Json& action);
 
+  /// The actions whose check samples the edited design's field (edit, cancel, move-point): the
+  /// window has its worker sample it, off the GUI thread, instead of Perform: Planned makes the
+  /// design with every other check (throws tfd::Error, changing nothing), Adopt performs it once
+  /// its field sampled.
+  static bool ChecksField(const Json& action);
+  tfd::Design Planned(const Json& action) const;
+  void Adopt(const Json& action, tfd::Design after);
+
   /// Performs a journal's actions in order. On the first failure, throws tfd::Error
   /// ("actions[k]: why") after taking back what the journal had done, so the session is as it
   /// was.
@@ -81,7 +89,7 @@ private:
   friend class DesignCommand;
   void SetDocumentDesign(const tfd::Design& design);
   // The design an action makes of the current one (undo and redo are not handled here); throws.
-  tfd::Design Apply(const Json& action) const;
+  tfd::Design Apply(const Json& action, bool sampleEdits = true) const;
   void WriteJournal();
 
   tfd::Design Design;

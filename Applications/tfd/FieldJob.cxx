@@ -161,8 +161,8 @@ void PrintSummary(std::ostream& os, const tfd::Design& design, vtkDataSet* field
   }
 }
 
-FieldTopology ComputeTopology(
-  vtkDataSet* field, bool merge, bool separatrices, const StopRequest& stop)
+FieldTopology ComputeTopology(vtkDataSet* field, bool merge, bool separatrices,
+  const StopRequest& stop, const SeparatrixTracing& tracing)
 {
   FieldTopology t;
   if (tfd::IsSurface(field))
@@ -189,6 +189,14 @@ FieldTopology ComputeTopology(
   vtkNew<tfdSeparatrices> lines;
   lines->SetInputData(field);
   lines->SetInputData(1, t.points);
+  if (tracing.stepSize > 0.0)
+  {
+    lines->SetStepSize(tracing.stepSize);
+  }
+  if (tracing.maximumLength > 0.0)
+  {
+    lines->SetMaximumLength(tracing.maximumLength);
+  }
   UpdateUnlessStopped(lines, "cannot trace the separatrices", stop);
   t.separatrices = lines->GetOutput();
   return t;

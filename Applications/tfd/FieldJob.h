@@ -55,10 +55,18 @@ struct FieldTopology
   bool separatricesLeftOut = false;
 };
 
+/// How the separatrices are traced: tfdSeparatrices' StepSize and MaximumLength, 0 for its
+/// defaults (what `tfd topology` draws); tfd-designer's drag takes cheaper ones.
+struct SeparatrixTracing
+{
+  double stepSize = 0.0;
+  double maximumLength = 0.0;
+};
+
 /// Computes the topology (points, merged or not, and, when `separatrices`, their separatrices;
 /// otherwise those stay null); throws tfd::Error with the filters' reason.
-FieldTopology ComputeTopology(
-  vtkDataSet* field, bool merge, bool separatrices = true, const StopRequest& stop = {});
+FieldTopology ComputeTopology(vtkDataSet* field, bool merge, bool separatrices = true,
+  const StopRequest& stop = {}, const SeparatrixTracing& tracing = {});
 
 /// The topology a surface picture draws: the points, and their separatrices only where there
 /// are at most SeparatrixPictureLimit points (a curvature field's hundreds of umbilics would

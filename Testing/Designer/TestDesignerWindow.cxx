@@ -2,7 +2,7 @@
 // the element by the drag in world coordinates and is one undo step; the event loop keeps
 // answering while a big field computes, a newer edit stops the older computation, and cancel
 // stops it; picking two degenerate points and choosing cancel removes them, a cancel the field
-// refuses changes nothing and says why, dragging a degenerate point moves it, a polygon drawn
+// refuses (checked in the worker, not on the GUI thread) changes nothing and says why, dragging a degenerate point moves it, a polygon drawn
 // with the smooth tool smooths the pair inside it away. Without an OpenGL context that can draw
 // the IBFV texture the program exits with 125 (skipped).
 #include "DesignView.h"
@@ -30,6 +30,7 @@
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QSignalSpy>
 #include <QtTest>
 
 #include <QVTKOpenGLNativeWidget.h>
@@ -58,6 +59,17 @@ bool WaitUntilDrawn(tfddesigner::MainWindow& w, int ms = 20000)
 }
 
 using tfddesigner::SendMouse;
+
+// Lets the view draw what it was last asked to (the widget paints on the event loop, after
+// Render; the IBFV texture of a new field is built then, and a software renderer takes a
+// while): waits until no frame came for 300 ms (at most ten frames).
+void LetTheViewDraw(tfddesigner::DesignView* view)
+{
+  QSignalSpy swapped(view, &QOpenGLWidget::frameSwapped);
+  for (int k = 0; k < 10 && swapped.wait(300); ++k)
+  {
+  }
+}
 
 // A shown window with a wedge and a trisector.
 void ShowTwoElements(tfddesigner::MainWindow& w)
@@ -185,12 +197,17 @@ void TestDesignerWindow::editingByPicking()
   const std::size_t journal = s.GetJournal().size();
   const long long generation = w.GetWorker()->GetGeneration();
   ActionNamed(w, "Cancel pair")->trigger();
+  // The check samples the edited field in the worker: the GUI thread goes on at once, and the
+  // status bar says so until the worker refuses the edit.
+  QVERIFY2(w.GetMessage().startsWith("checking the cancel"), qPrintable(w.GetMessage()));
+  QCOMPARE(w.GetWorker()->GetGeneration(), generation + 1);
+  QVERIFY(WaitUntilDrawn(w));
   QVERIFY2(w.GetMessage().startsWith("refused: ") && w.GetMessage().contains("do not cancel"),
     qPrintable(w.GetMessage()));
   QCOMPARE(tfd::WriteDesign(s.GetDesign()), design);
   QCOMPARE(s.GetUndoStack()->count(), commands);
   QCOMPARE(s.GetJournal().size(), journal);
-  QCOMPARE(w.GetWorker()->GetGeneration(), generation); // nothing to recompute
+  QCOMPARE(w.GetWorker()->GetGeneration(), generation + 1); // the check; nothing recomputed
   // A region of two corners is refused as well, with the design file's reason.
   ActionNamed(w, "rotate region")->trigger();
   QVERIFY(view->IsDrawingPolygon());
@@ -228,6 +245,8 @@ void TestDesignerWindow::editingByPicking()
   QCOMPARE(view->GetPickedPoints().size(), std::size_t(2));
   QVERIFY(cancel->isEnabled());
   cancel->trigger();
+  QCOMPARE(s.GetUndoStack()->count(), commands); // performed once its field sampled
+  QVERIFY(WaitUntilDrawn(w));
   QVERIFY2(!w.GetMessage().startsWith("refused"), qPrintable(w.GetMessage()));
   QCOMPARE(s.GetUndoStack()->count(), commands + 1);
   QCOMPARE(s.GetJournal().back()["action"], Json("cancel"));
@@ -263,6 +282,7 @@ void TestDesignerWindow::editingByPicking()
   }
   tfddesigner::SendMouse(
     view, QEvent::MouseButtonRelease, from + drag, Qt::LeftButton, Qt::NoButton);
+  QVERIFY(WaitUntilDrawn(w));
   QVERIFY2(!w.GetMessage().startsWith("refused"), qPrintable(w.GetMessage()));
   QCOMPARE(s.GetUndoStack()->count(), commands + 1); // the cancel was undone
   QCOMPARE(s.GetJournal().back()["action"], Json("move-point"));
@@ -289,6 +309,7 @@ void TestDesignerWindow::editingByPicking()
     QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, view->ToWidget(corner).toPoint());
   }
   QTest::keyClick(view, Qt::Key_Return);
+  QVERIFY(WaitUntilDrawn(w));
   QVERIFY2(!w.GetMessage().startsWith("refused"), qPrintable(w.GetMessage()));
   QCOMPARE(s.GetUndoStack()->count(), commands + 1);
   const Json& smooth = s.GetJournal().back();
@@ -419,18 +440,21 @@ void TestDesignerWindow::eventLoopAnswersWhileABigFieldComputes()
     return worst;
   };
 
-  // The same timer with nothing computing: what this machine's load costs by itself (CI machines
-  // are shared), allowed on top of the 50 ms.
-  const qint64 idle = measure([&](QElapsedTimer&) { QTest::qWait(400); });
+  // The same timer with nothing computing, just before and just after: what this machine's load
+  // costs by itself (CI machines are shared), allowed on top of the 50 ms. (The worker computes
+  // a big field below the GUI's priority, its thread pools too: the computation itself adds
+  // little.)
+  LetTheViewDraw(w.GetView());
+  const qint64 idleBefore = measure([&](QElapsedTimer&) { QTest::qWait(400); });
 
   // 1. Cancel: the computation stops long before it would have finished.
   const long long stoppedBefore = worker.GetStoppedCount();
   s.Perform(big);
   QVERIFY(worker.IsBusy());
+  LetTheViewDraw(w.GetView()); // the handles of the change: drawing them is not the computation's
+  QVERIFY(worker.IsBusy());
   const qint64 worst = measure([&](QElapsedTimer&) { QTest::qWait(400); });
   QVERIFY2(worker.IsBusy(), "the big field should still be computing after 400 ms");
-  QVERIFY2(worst < 50 + idle,
-    qPrintable(QString("the event loop stalled for %1 ms (%2 ms when idle)").arg(worst).arg(idle)));
   QElapsedTimer stopping;
   stopping.start();
   const double progress = worker.GetProgress();
@@ -444,6 +468,10 @@ void TestDesignerWindow::eventLoopAnswersWhileABigFieldComputes()
   QVERIFY(!worker.IsBusy());
   std::cout << "  cancelled at " << progress << " in " << stopping.elapsed() << " ms\n";
   QCOMPARE(worker.GetStoppedCount(), stoppedBefore + 1);
+  LetTheViewDraw(w.GetView());
+  const qint64 idle = std::max(idleBefore, measure([&](QElapsedTimer&) { QTest::qWait(400); }));
+  QVERIFY2(worst < 50 + idle,
+    qPrintable(QString("the event loop stalled for %1 ms (%2 ms when idle)").arg(worst).arg(idle)));
 
   // 2. Newest edit wins: a smaller domain while the big one computes stops it; the view ends
   // with the newest design's field.
