@@ -48,6 +48,12 @@ QDoubleSpinBox* NumberBox(double lo, double hi, int decimals, double step)
   return box;
 }
 
+// An action's name ("cancel", "move-point", ...), for the status bar.
+QString ActionName(const Json& action)
+{
+  return QString::fromStdString(action["action"].get<std::string>());
+}
+
 // The new element an "add" action places at (x, y): the type's defaults, as in a design file.
 Json NewElement(const std::string& type, double x, double y)
 {
@@ -216,8 +222,7 @@ bool MainWindow::Do(const Json& action)
       tfd::Design after = this->Document.Planned(action);
       this->Checking = action;
       this->CheckGeneration = this->Worker.Request(after, Purpose::Check);
-      this->Message->setText(
-        QString("checking the %1...").arg(QString::fromStdString(action["action"].get<std::string>())));
+      this->Message->setText(QString("checking the %1...").arg(ActionName(action)));
       return true;
     }
     this->Document.Perform(action);
@@ -583,7 +588,7 @@ void MainWindow::Recompute()
   {
     this->CheckGeneration = 0;
     this->Message->setText(QString("%1 not done: the design changed while it was checked")
-                             .arg(QString::fromStdString(this->Checking["action"].get<std::string>())));
+                             .arg(ActionName(this->Checking)));
   }
   // While a drag is previewed, a coarser grid: the release computes the design's own.
   const bool drag = this->Document.IsPreviewing();

@@ -2,8 +2,9 @@
 // the element by the drag in world coordinates and is one undo step; the event loop keeps
 // answering while a big field computes, a newer edit stops the older computation, and cancel
 // stops it; picking two degenerate points and choosing cancel removes them, a cancel the field
-// refuses (checked in the worker, not on the GUI thread) changes nothing and says why, dragging a degenerate point moves it, a polygon drawn
-// with the smooth tool smooths the pair inside it away. Without an OpenGL context that can draw
+// refuses (checked in the worker, not on the GUI thread) changes nothing and says why, dragging
+// a degenerate point moves it, a polygon drawn with the smooth tool smooths the pair inside it
+// away. Without an OpenGL context that can draw
 // the IBFV texture the program exits with 125 (skipped).
 #include "DesignView.h"
 #include "MainWindow.h"
