@@ -566,10 +566,13 @@ void DesignView::ShowResult(const FieldResult& result)
     return;
   }
   const double size = this->HandleSize();
-  // The same texture size and parameters for every field (a drag's too): the animated texture
-  // then goes on from what it shows, and only a new field's steps are uploaded.
-  const int pw = std::clamp(this->width(), 64, 768);
-  const int ph = std::clamp(this->height(), 64, 768);
+  // While a drag is previewed, half the texels (the texture's set-up samples the field at every
+  // texel, on this thread); the same size for every field of the drag, so that the animated
+  // texture goes on from what it shows and only a new field's steps are uploaded. The release
+  // draws it in full.
+  const int texel = this->Owner->IsPreviewing() ? 2 : 1;
+  const int pw = std::clamp(this->width(), 64, 768) / texel;
+  const int ph = std::clamp(this->height(), 64, 768) / texel;
   tfdcli::TextureOptions options;
   options.minorField = this->MinorField;
   options.color = this->Color;
