@@ -77,7 +77,8 @@ long long FieldWorker::Request(const tfd::Design& design, Purpose purpose)
 {
   const long long generation = ++this->Latest;
   const auto& r = design.domain.resolution;
-  const bool small = tfd::IsSurfaceDesign(design) ||
+  // (A surface design's cost is its mesh's, unknown here: below the GUI, as a big one.)
+  const bool small = !tfd::IsSurfaceDesign(design) &&
     static_cast<double>(r[0]) * r[1] <= static_cast<double>(QuickGridPoints);
   {
     std::lock_guard<std::mutex> lock(this->Mutex);

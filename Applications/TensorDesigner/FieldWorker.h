@@ -4,10 +4,10 @@
 // counts: a request made while another computes stops that one at its next progress event, and
 // requests that were never started are skipped.
 //
-// Two threads share the requests: small designs (at most QuickGridPoints, a drag's among them)
-// compute on one at the GUI's priority, so that on a loaded machine a drag is not starved by the
-// other processes; bigger ones on one below it, with the filters' thread pools (started from
-// that thread, so they inherit its priority), so that the window answers first while they run.
+// Two threads share the requests: small planar designs (at most QuickGridPoints, drags among
+// them) compute on one at the GUI's priority, so that on a loaded machine a drag is not starved
+// by the other processes; the others on one below it, with the filters' thread pools (started
+// from that thread, so they inherit its priority), so that the window answers first meanwhile.
 #ifndef tfd_designer_FieldWorker_h
 #define tfd_designer_FieldWorker_h
 
