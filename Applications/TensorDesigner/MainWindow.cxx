@@ -52,6 +52,12 @@ QDoubleSpinBox* NumberBox(double lo, double hi, int decimals, double step)
   return box;
 }
 
+// An action's name ("cancel", "move-point", ...), for the status bar.
+QString ActionName(const Json& action)
+{
+  return QString::fromStdString(action["action"].get<std::string>());
+}
+
 // The new element an "add" action places at (x, y): the type's defaults, as in a design file.
 Json NewElement(const std::string& type, double x, double y)
 {
@@ -95,6 +101,13 @@ MainWindow::MainWindow()
   this->statusBar()->addWidget(this->Message, 1);
   this->statusBar()->addPermanentWidget(this->Progress);
   this->statusBar()->addPermanentWidget(this->CancelButton);
+  // The bar's height with the progress bar and button shown, kept when they are hidden: showing
+  // them must not shrink the view, whose every resize redraws it whole.
+  this->CancelButton->show();
+  this->Progress->show();
+  this->statusBar()->setMinimumHeight(this->statusBar()->sizeHint().height());
+  this->CancelButton->hide();
+  this->Progress->hide();
   connect(this->CancelButton, &QPushButton::clicked, this, [this]() {
     this->Worker.Cancel();
     this->ProgressPoll.stop();
@@ -211,6 +224,17 @@ bool MainWindow::Do(const Json& action)
 {
   try
   {
+    // (In the strokes mode Perform refuses a design's edit, with its reason.)
+    if (Session::ChecksField(action) && !this->Document.IsStrokesMode())
+    {
+      // The edited design's field is sampled by the worker, not here: ShowResult performs the
+      // action, or says why it was refused, when it is done.
+      tfd::Design after = this->Document.Planned(action);
+      this->Checking = action;
+      this->CheckGeneration = this->Worker.Request(after, Purpose::Check);
+      this->Message->setText(QString("checking the %1...").arg(ActionName(action)));
+      return true;
+    }
     this->Document.Perform(action);
     return true;
   }
@@ -588,15 +612,27 @@ QString MainWindow::GetMessage() const
 
 void MainWindow::Recompute()
 {
+  if (this->Adopting)
+  {
+    return; // the checked edit's field is the one to show
+  }
+  if (this->CheckGeneration != 0)
+  {
+    this->CheckGeneration = 0;
+    this->Message->setText(QString("%1 not done: the design changed while it was checked")
+                             .arg(ActionName(this->Checking)));
+  }
   // While a drag is previewed, a coarser grid: the release computes the design's own.
   if (this->Document.IsStrokesMode())
   {
     this->Worker.RequestStrokes(this->Document.GetScene());
     return;
   }
-  this->Worker.Request(this->Document.IsPreviewing() && this->DragPoints > 0
+  const bool drag = this->Document.IsPreviewing();
+  this->Worker.Request(drag && this->DragPoints > 0
       ? OnCoarserGrid(this->Document.GetShownDesign(), this->DragPoints)
-      : this->Document.GetShownDesign());
+      : this->Document.GetShownDesign(),
+    drag ? Purpose::Drag : Purpose::Show);
 }
 
 bool MainWindow::IsUpToDate() const
@@ -613,6 +649,23 @@ void MainWindow::ShowResult(const FieldResult& result)
   this->ProgressPoll.stop();
   this->Progress->hide();
   this->CancelButton->hide();
+  if (result.purpose == Purpose::Check && result.generation == this->CheckGeneration)
+  {
+    this->CheckGeneration = 0;
+    if (!result.error.empty())
+    {
+      this->Message->setText(QString("refused: ") + result.error.c_str());
+      FieldResult unchanged = this->View->GetShownResult(); // the design's own field stays
+      unchanged.generation = result.generation;
+      this->View->ShowResult(unchanged);
+      return;
+    }
+    this->Adopting = true;
+    this->Document.Adopt(this->Checking, result.design); // the status bar says what it did
+    this->Adopting = false;
+    this->View->ShowResult(result);
+    return;
+  }
   if (!result.error.empty())
   {
     this->Message->setText(QString(result.scene.IsOpen() ? "no field: " : "cannot draw the design: ") +
