@@ -237,7 +237,7 @@ void TestStrokesMode::aFileThatIsNoImageIsRefused()
   text.write("not a picture\n");
   text.close();
   QVERIFY(!w.Open(notes));
-  QVERIFY2(w.GetMessage().contains("notes.txt: not a design file (.json) or an image"),
+  QVERIFY2(w.GetMessage().contains("notes.txt: not a design file (.json), a mesh"),
     qPrintable(w.GetMessage()));
   // A .png that holds text: the reader's reason, nothing changed.
   const QString fake = dir.filePath("fake.png");
