@@ -219,23 +219,6 @@ vtkSmartPointer<vtkTextureObject> PictureTexture(
   return t;
 }
 
-// A framebuffer drawing into the textures, attachment k into textures[k].
-vtkSmartPointer<vtkOpenGLFramebufferObject> TargetFor(
-  vtkOpenGLRenderWindow* window, std::initializer_list<vtkTextureObject*> textures)
-{
-  auto f = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-  f->SetContext(window);
-  window->GetState()->PushFramebufferBindings();
-  f->Bind();
-  unsigned int k = 0;
-  for (vtkTextureObject* t : textures)
-  {
-    f->AddColorAttachment(k++, t);
-  }
-  const bool complete = f->CheckFrameBufferStatus(vtkOpenGLFramebufferObject::GetDrawMode()) != 0;
-  window->GetState()->PopFramebufferBindings();
-  return complete ? f : nullptr;
-}
 } // namespace
 
 tfdIBFVMapper::tfdIBFVMapper()
@@ -277,7 +260,7 @@ bool tfdIBFVMapper::IsSupported(vtkRenderWindow* window)
   {
     return false;
   }
-  vtkSmartPointer<vtkOpenGLFramebufferObject> f = TargetFor(gl, { t });
+  vtkSmartPointer<vtkOpenGLFramebufferObject> f = tfdIBFVFramebuffer(gl, { t });
   if (f)
   {
     f->ReleaseGraphicsResources(gl);
@@ -397,7 +380,7 @@ bool tfdIBFVMapper::PrepareTextures(vtkRenderer* ren)
       }
       for (int k = 0; k < 2 && made; ++k)
       {
-        gl.targets[k] = TargetFor(window, { gl.images[k], gl.picture });
+        gl.targets[k] = tfdIBFVFramebuffer(window, { gl.images[k], gl.picture });
         made = gl.targets[k] != nullptr;
       }
       gl.advect.reset(new vtkOpenGLQuadHelper(window, nullptr, tfdIBFVAdvectFS, ""));

@@ -108,9 +108,9 @@ vtkSmartPointer<vtkTextureObject> Texture2D(vtkOpenGLRenderWindow* window, int w
   return t;
 }
 
-// A framebuffer object drawing into textures (attachment k into the k-th) and depth; null if
-// incomplete.
-vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer(vtkOpenGLRenderWindow* window,
+} // namespace
+
+vtkSmartPointer<vtkOpenGLFramebufferObject> tfdIBFVFramebuffer(vtkOpenGLRenderWindow* window,
   std::initializer_list<vtkTextureObject*> textures, vtkTextureObject* depth)
 {
   auto f = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
@@ -122,12 +122,14 @@ vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer(vtkOpenGLRenderWindow* w
   {
     f->AddColorAttachment(k++, t);
   }
-  f->AddDepthAttachment(depth);
+  if (depth)
+  {
+    f->AddDepthAttachment(depth);
+  }
   const bool complete = f->CheckFrameBufferStatus(vtkOpenGLFramebufferObject::GetDrawMode()) != 0;
   window->GetState()->PopFramebufferBindings();
   return complete ? f : nullptr;
 }
-} // namespace
 
 struct tfdIBFVSurfacePass::Internals
 {
@@ -371,11 +373,11 @@ bool tfdIBFVSurfacePass::Prepare(vtkRenderer* ren, vtkActor* act, vtkPolyData* i
         static_cast<unsigned int>(w), static_cast<unsigned int>(h), vtkTextureObject::Fixed24);
     for (int k = 0; k < 2 && made; ++k)
     {
-      gl.targets[k] = Framebuffer(window, { gl.images[k], gl.picture }, gl.depth);
+      gl.targets[k] = tfdIBFVFramebuffer(window, { gl.images[k], gl.picture }, gl.depth);
       made = gl.targets[k] != nullptr;
     }
     gl.directionTarget =
-      made ? Framebuffer(window, { gl.directions, gl.motion }, gl.depth) : nullptr;
+      made ? tfdIBFVFramebuffer(window, { gl.directions, gl.motion }, gl.depth) : nullptr;
     if (!gl.directionTarget)
     {
       error = "this OpenGL context cannot render into floating point textures; the IBFV mapper "

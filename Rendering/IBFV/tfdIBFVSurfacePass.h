@@ -15,15 +15,26 @@
 
 #include "SurfaceIBFV.h" // for tfd::IBFVSurface, tfd::IBFVView
 
-#include <memory> // for std::unique_ptr
-#include <string> // for std::string
+#include "vtkSmartPointer.h" // for the framebuffer's
+
+#include <initializer_list> // for the framebuffer's textures
+#include <memory>           // for std::unique_ptr
+#include <string>           // for std::string
 
 class vtkActor;
 class vtkDataArray;
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLRenderWindow;
 class vtkPolyData;
 class vtkRenderer;
 class vtkShaderProgram;
+class vtkTextureObject;
 class vtkWindow;
+
+/// A framebuffer object of window drawing into textures (attachment k into the k-th) and, where
+/// given, into depth; null if incomplete. The planar mapper's targets and the surface pass's.
+vtkSmartPointer<vtkOpenGLFramebufferObject> tfdIBFVFramebuffer(vtkOpenGLRenderWindow* window,
+  std::initializer_list<vtkTextureObject*> textures, vtkTextureObject* depth = nullptr);
 
 /// The surface IBFV advects, from a surface vtkPolyData and its point tensors (9 or 6
 /// components): points, triangles and per point the unit tangent eigenvector of the chosen
