@@ -37,8 +37,8 @@ using tfddesigner::Json;
 
 const char* Usage =
   "usage: tfd-designer [DESIGN.json | MESH | IMAGE] [--replay SESSION.json] [--replay-delay MS]\n"
-  "                    [--save OUT.json] [--screenshot OUT.png] [--quit] [--recover | --no-recover]\n"
-  "                    [--session-dir DIR] [--timing] [--help]\n";
+  "                    [--save OUT.json] [--screenshot OUT.png] [--quit]\n"
+  "                    [--recover | --no-recover] [--session-dir DIR] [--timing] [--help]\n";
 
 const char* Help =
   "\nTensorDesigner: place design elements and see the tensor field, its degenerate points and\n"

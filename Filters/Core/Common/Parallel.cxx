@@ -15,8 +15,9 @@ namespace tfd
 namespace
 {
 // A fixed set of threads that share one loop at a time with the thread that asked for it.
-// Made on first use, with PoolConcurrency() threads less the caller's; ended at exit. Everything is plain std::thread, mutex and atomics, so ThreadSanitizer sees every
-// synchronisation (the core's tests run under it in CI).
+// Made on first use, with PoolConcurrency() threads less the caller's; ended at exit. Everything
+// is plain std::thread, mutex and atomics, so ThreadSanitizer sees every synchronisation (the
+// core's tests run under it in CI).
 class Pool
 {
 public:
